@@ -1,0 +1,33 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Composition roots: the GUI, the command-line tool, and what both share (paths, logging).
+
+add_library(neurohand_app_common STATIC)
+add_library(neurohand::app_common ALIAS neurohand_app_common)
+target_sources(neurohand_app_common PRIVATE
+    common/app_paths.cpp
+    common/app_paths.h
+    common/file_logging.cpp
+    common/file_logging.h)
+target_include_directories(neurohand_app_common PUBLIC common)
+target_link_libraries(neurohand_app_common
+    PUBLIC Qt6::Core neurohand::engine
+    PRIVATE neurohand::options neurohand::warnings)
+
+add_executable(neurohand-cli)
+target_sources(neurohand-cli PRIVATE
+    cli/cli_main.cpp
+    cli/commands.cpp
+    cli/commands.h)
+target_link_libraries(neurohand-cli PRIVATE
+    neurohand::app_common neurohand::engine neurohand::db
+    neurohand::options neurohand::warnings)
+install(TARGETS neurohand-cli RUNTIME DESTINATION bin)
+
+if(NEUROHAND_BUILD_GUI)
+    add_executable(neurohand)
+    target_sources(neurohand PRIVATE gui/gui_main.cpp)
+    target_link_libraries(neurohand PRIVATE
+        neurohand::app_common neurohand::ui neurohand::engine neurohand::db
+        neurohand::options neurohand::warnings)
+    install(TARGETS neurohand RUNTIME DESTINATION bin)
+endif()

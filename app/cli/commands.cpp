@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "commands.h"
+
+#include "app_paths.h"
+
+#include <QCommandLineParser>
+#include <QTextStream>
+
+#include <array>
+#include <cstdio>
+
+namespace neurohand::cli {
+
+namespace {
+
+constexpr std::array kCommands = {
+    Command{"paths", "print the data folder, database and log file this run would use", runPaths},
+};
+
+} // namespace
+
+std::span<const Command> allCommands() { return kCommands; }
+
+int reportError(const QString& message, int exitCode) {
+    QString oneLine = message;
+    oneLine.replace(QLatin1Char('\n'), QLatin1Char(' '));
+    std::fprintf(stderr, "neurohand-cli: %s\n", qPrintable(oneLine));
+    return exitCode;
+}
+
+int usageError(const QString& message) { return reportError(message, kExitUsage); }
+
+int runPaths(const QStringList& arguments) {
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral("Print the paths this run would use."));
+    parser.addHelpOption();
+    const QCommandLineOption dataDir(QStringLiteral("data-dir"),
+                                     QStringLiteral("Data folder (default: per-user data)."),
+                                     QStringLiteral("DIR"));
+    const QCommandLineOption database(QStringLiteral("db"),
+                                      QStringLiteral("SQLite file or PostgreSQL URL."),
+                                      QStringLiteral("PATH"));
+    parser.addOption(dataDir);
+    parser.addOption(database);
+    if (!parser.parse(arguments)) {
+        return usageError(parser.errorText());
+    }
+    if (parser.isSet(QStringLiteral("help"))) {
+        QTextStream(stdout) << parser.helpText();
+        return kExitOk;
+    }
+    if (!parser.positionalArguments().isEmpty()) {
+        return usageError(QStringLiteral("paths: unexpected argument '%1'")
+                              .arg(parser.positionalArguments().constFirst()));
+    }
+    const auto paths = app::resolvePaths(parser.value(dataDir), parser.value(database));
+    QTextStream out(stdout);
+    out << "data-dir " << paths.dataDir << '\n'
+        << "database " << paths.database << '\n'
+        << "log-file " << paths.logFile << '\n';
+    return kExitOk;
+}
+
+} // namespace neurohand::cli

@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <QStringList>
+
+#include <span>
+
+namespace neurohand::cli {
+
+/// Exit codes of neurohand-cli, the same for every subcommand.
+inline constexpr int kExitOk = 0;      ///< done
+inline constexpr int kExitFailure = 1; ///< the work itself failed (device, I/O at run time)
+inline constexpr int kExitUsage = 2;   ///< bad option, unknown subcommand or bad input file
+
+/// One subcommand. `run` gets its arguments with the program and subcommand name first
+/// ("neurohand-cli info", then the options), ready for QCommandLineParser::parse().
+struct Command {
+    const char* name;
+    const char* summary;
+    int (*run)(const QStringList& arguments);
+};
+
+/// Every subcommand, in the order `--help` lists them.
+[[nodiscard]] std::span<const Command> allCommands();
+
+/// Writes "neurohand-cli: <message>" as one line to stderr and returns kExitUsage.
+int usageError(const QString& message);
+
+/// Writes "neurohand-cli: <message>" as one line to stderr and returns `exitCode`.
+int reportError(const QString& message, int exitCode);
+
+// One function per subcommand, each in its own cmd_<name>.cpp.
+int runPaths(const QStringList& arguments);
+
+} // namespace neurohand::cli

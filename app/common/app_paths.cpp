@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "app_paths.h"
+
+#include <neurohand/engine/version.h>
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QSettings>
+#include <QStandardPaths>
+
+namespace neurohand::app {
+
+void setApplicationIdentity() {
+    QCoreApplication::setOrganizationName(QStringLiteral("NeuroHand"));
+    QCoreApplication::setOrganizationDomain(QStringLiteral("neurohand.invalid"));
+    QCoreApplication::setApplicationName(QStringLiteral("neurohand"));
+    const auto version = versionString();
+    QCoreApplication::setApplicationVersion(
+        QString::fromUtf8(version.data(), static_cast<qsizetype>(version.size())));
+}
+
+AppPaths resolvePaths(const QString& dataDirOverride, const QString& databaseOverride) {
+    AppPaths paths;
+    const QString fromEnv = qEnvironmentVariable("NEUROHAND_DATA_DIR");
+    if (!dataDirOverride.isEmpty()) {
+        paths.dataDir = dataDirOverride;
+    } else if (!fromEnv.isEmpty()) {
+        paths.dataDir = fromEnv;
+    } else {
+        paths.dataDir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+    }
+    paths.dataDir = QDir::cleanPath(QDir(paths.dataDir).absolutePath());
+
+    const QSettings settings;
+    if (!databaseOverride.isEmpty()) {
+        paths.database = databaseOverride;
+    } else {
+        paths.database = settings.value(QStringLiteral("paths/database")).toString();
+    }
+    if (paths.database.isEmpty()) {
+        paths.database = QDir(paths.dataDir).filePath(QStringLiteral("neurohand.sqlite"));
+    }
+    paths.logFile = QDir(paths.dataDir).filePath(QStringLiteral("logs/neurohand.log"));
+    return paths;
+}
+
+void publishPaths(const AppPaths& paths) {
+    auto* app = QCoreApplication::instance();
+    app->setProperty("neurohandDataDir", paths.dataDir);
+    app->setProperty("neurohandDatabase", paths.database);
+    app->setProperty("neurohandLogFile", paths.logFile);
+}
+
+} // namespace neurohand::app

@@ -1,0 +1,28 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <QString>
+
+namespace neurohand::app {
+
+/// Where this run keeps its data. Resolved once in main() and published on the application
+/// object as properties (neurohandDataDir, neurohandDatabase, neurohandLogFile) for the UI.
+struct AppPaths {
+    QString dataDir;  ///< per-user data folder (QStandardPaths::AppDataLocation by default)
+    QString database; ///< SQLite file, or a PostgreSQL URL (postgresql://…)
+    QString logFile;  ///< current log file (rotated: neurohand.log.1 … .5)
+};
+
+/// Applies, in order of precedence: the command-line overrides (empty = none), the
+/// NEUROHAND_DATA_DIR environment variable, QSettings "paths/database", and the defaults.
+/// Requires QCoreApplication with organisation and application names set.
+[[nodiscard]] AppPaths resolvePaths(const QString& dataDirOverride,
+                                    const QString& databaseOverride);
+
+/// Sets the organisation/application names and version used by QSettings and paths.
+void setApplicationIdentity();
+
+/// Publishes `paths` as properties of the QCoreApplication instance.
+void publishPaths(const AppPaths& paths);
+
+} // namespace neurohand::app

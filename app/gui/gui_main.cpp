@@ -1,0 +1,111 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// neurohand: the therapist's GUI. Composition root: paths, logging, settings, main window.
+#include "app_paths.h"
+#include "file_logging.h"
+
+#include <neurohand/engine/version.h>
+#include <neurohand/ui/main_window.h>
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QLoggingCategory>
+#include <QTextStream>
+
+#include <cstdio>
+#include <cstring>
+#include <exception>
+
+Q_LOGGING_CATEGORY(lcApp, "neurohand.app")
+
+namespace {
+
+constexpr const char* kHelp =
+    "Usage: neurohand [options]\n"
+    "NeuroHand: brain-computer interface for stroke hand rehabilitation.\n\n"
+    "Options:\n"
+    "  -h, --help           Show this help and exit.\n"
+    "  -v, --version        Print the version and exit.\n"
+    "  --data-dir DIR       Data folder (default: the per-user data folder).\n"
+    "  --db PATH            SQLite database file or PostgreSQL URL\n"
+    "                       (default: DATA-DIR/neurohand.sqlite).\n"
+    "  --demo               Demo mode: simulated EPOC+ headset and exoskeleton.\n";
+
+// --help and --version must work without a display, so they are answered before QApplication.
+bool answerWithoutDisplay(int argc, char** argv, int& exitCode) {
+    for (int i = 1; i < argc; ++i) {
+        if (std::strcmp(argv[i], "--version") == 0 || std::strcmp(argv[i], "-v") == 0) {
+            std::printf("neurohand %s\n", neurohand::versionString().data());
+            exitCode = 0;
+            return true;
+        }
+        if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
+            std::fputs(kHelp, stdout);
+            exitCode = 0;
+            return true;
+        }
+    }
+    return false;
+}
+
+bool haveDisplay() {
+    return !qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") ||
+           !qEnvironmentVariableIsEmpty("DISPLAY") ||
+           !qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY");
+}
+
+int run(int argc, char** argv) {
+    QApplication app(argc, argv);
+    neurohand::app::setApplicationIdentity();
+
+    QCommandLineParser parser;
+    const QCommandLineOption dataDir(QStringLiteral("data-dir"), QStringLiteral("Data folder."),
+                                     QStringLiteral("DIR"));
+    const QCommandLineOption database(QStringLiteral("db"), QStringLiteral("Database."),
+                                      QStringLiteral("PATH"));
+    const QCommandLineOption demo(QStringLiteral("demo"), QStringLiteral("Demo mode."));
+    parser.addOption(dataDir);
+    parser.addOption(database);
+    parser.addOption(demo);
+    if (!parser.parse(QCoreApplication::arguments())) {
+        std::fprintf(stderr, "neurohand: %s (see --help)\n", qPrintable(parser.errorText()));
+        return 2;
+    }
+
+    const auto paths = neurohand::app::resolvePaths(parser.value(dataDir), parser.value(database));
+    neurohand::app::publishPaths(paths);
+    app.setProperty("neurohandDemo", parser.isSet(demo));
+    if (auto logging = neurohand::app::installFileLogging(paths.logFile); !logging) {
+        std::fprintf(stderr, "neurohand: %s\n", logging.error().message().c_str());
+    }
+    qCInfo(lcApp) << "NeuroHand" << QCoreApplication::applicationVersion() << "starting;"
+                  << "data" << paths.dataDir << "database" << paths.database
+                  << (parser.isSet(demo) ? "demo mode" : "");
+
+    neurohand::ui::MainWindow window;
+    window.show();
+    const int code = QApplication::exec();
+    qCInfo(lcApp) << "NeuroHand exiting with code" << code;
+    neurohand::app::uninstallFileLogging();
+    return code;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    int exitCode = 0;
+    if (answerWithoutDisplay(argc, argv, exitCode)) {
+        return exitCode;
+    }
+    if (!haveDisplay()) {
+        std::fputs("neurohand: no display found (DISPLAY, WAYLAND_DISPLAY and QT_QPA_PLATFORM are "
+                   "unset); run 'neurohand-cli demo' for the headless demo\n",
+                   stderr);
+        return 3;
+    }
+    try {
+        return run(argc, argv);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "neurohand: internal error: %s\n", e.what());
+        return 1;
+    }
+}

@@ -1,0 +1,11 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The engine: plain C++ DSP, data, models and evaluation; Qt Core only in devices.
+# Each sub-library lives in its own folder under src/ and registers itself with
+# neurohand_engine_library() so that the configure step can check it never links QtGui/QtWidgets.
+
+add_subdirectory(src/core)
+
+add_library(neurohand_engine INTERFACE)
+add_library(neurohand::engine ALIAS neurohand_engine)
+target_link_libraries(neurohand_engine INTERFACE neurohand::engine_core)
+neurohand_engine_library(neurohand_engine)

@@ -1,0 +1,125 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "process_helpers.h"
+
+#include <neurohand/engine/version.h>
+
+#include <QTemporaryDir>
+
+#include <gtest/gtest.h>
+
+namespace neurohand::test {
+namespace {
+
+const QString kCli = QStringLiteral(NEUROHAND_CLI_PATH);
+
+QString version() {
+    return QString::fromLatin1(versionString().data(),
+                               static_cast<qsizetype>(versionString().size()));
+}
+
+TEST(Cli, VersionPrintsTheProjectVersion) {
+    const auto r = runProcess(kCli, {QStringLiteral("--version")});
+    ASSERT_TRUE(r.finished);
+    EXPECT_EQ(r.exitCode, 0);
+    EXPECT_EQ(r.out.trimmed(), QStringLiteral("neurohand-cli ") + version());
+}
+
+TEST(Cli, HelpListsEverySubcommand) {
+    const auto r = runProcess(kCli, {QStringLiteral("--help")});
+    ASSERT_TRUE(r.finished);
+    EXPECT_EQ(r.exitCode, 0);
+    EXPECT_TRUE(r.out.contains(QStringLiteral("Commands:"))) << r.out.toStdString();
+    EXPECT_TRUE(r.out.contains(QStringLiteral("  paths "))) << r.out.toStdString();
+}
+
+TEST(Cli, UnknownSubcommandExitsTwoWithOneLineOnStderr) {
+    const auto r = runProcess(kCli, {QStringLiteral("frobnicate")});
+    ASSERT_TRUE(r.finished);
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(r.out.isEmpty());
+    EXPECT_EQ(r.err.count(QLatin1Char('\n')), 1) << r.err.toStdString();
+    EXPECT_TRUE(r.err.startsWith(QStringLiteral("neurohand-cli: unknown command 'frobnicate'")))
+        << r.err.toStdString();
+}
+
+TEST(Cli, UnknownTopLevelOptionExitsTwo) {
+    const auto r = runProcess(kCli, {QStringLiteral("--frobnicate")});
+    ASSERT_TRUE(r.finished);
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(r.err.count(QLatin1Char('\n')), 1) << r.err.toStdString();
+}
+
+TEST(Cli, BadOptionOfASubcommandExitsTwo) {
+    const auto r = runProcess(kCli, {QStringLiteral("paths"), QStringLiteral("--no-such-option")});
+    ASSERT_TRUE(r.finished);
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(r.err.contains(QStringLiteral("no-such-option"))) << r.err.toStdString();
+    EXPECT_EQ(r.err.count(QLatin1Char('\n')), 1) << r.err.toStdString();
+}
+
+TEST(Cli, PathsHonoursTheDataDirAndDatabaseOptions) {
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    const auto r = runProcess(kCli, {QStringLiteral("paths"), QStringLiteral("--data-dir"),
+                                     dir.path()});
+    ASSERT_TRUE(r.finished);
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_TRUE(r.out.contains(QStringLiteral("database ") + dir.path() +
+                               QStringLiteral("/neurohand.sqlite")))
+        << r.out.toStdString();
+    EXPECT_TRUE(r.out.contains(QStringLiteral("log-file ") + dir.path() +
+                               QStringLiteral("/logs/neurohand.log")))
+        << r.out.toStdString();
+}
+
+#ifdef NEUROHAND_GUI_PATH
+const QString kGui = QStringLiteral(NEUROHAND_GUI_PATH);
+
+QProcessEnvironment withoutDisplay() {
+    auto env = QProcessEnvironment::systemEnvironment();
+    env.remove(QStringLiteral("DISPLAY"));
+    env.remove(QStringLiteral("WAYLAND_DISPLAY"));
+    env.remove(QStringLiteral("QT_QPA_PLATFORM"));
+    return env;
+}
+
+TEST(Gui, VersionWorksWithoutADisplay) {
+    const auto r = runProcess(kGui, {QStringLiteral("--version")}, withoutDisplay());
+    ASSERT_TRUE(r.finished);
+    EXPECT_EQ(r.exitCode, 0);
+    EXPECT_EQ(r.out.trimmed(), QStringLiteral("neurohand ") + version());
+}
+
+TEST(Gui, WithoutADisplayItSaysSoInOneLineInsteadOfAQtPlatformError) {
+    const auto r = runProcess(kGui, {}, withoutDisplay());
+    ASSERT_TRUE(r.finished);
+    EXPECT_EQ(r.exitCode, 3);
+    EXPECT_EQ(r.err.count(QLatin1Char('\n')), 1) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains(QStringLiteral("no display"))) << r.err.toStdString();
+    EXPECT_FALSE(r.err.contains(QStringLiteral("qt.qpa"))) << r.err.toStdString();
+}
+
+TEST(Gui, OffscreenKeepsRunningUntilKilledAndWritesItsLog) {
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    auto env = withoutDisplay();
+    env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+    env.insert(QStringLiteral("XDG_CONFIG_HOME"), dir.filePath(QStringLiteral("config")));
+    QProcess gui;
+    gui.setProcessEnvironment(env);
+    gui.start(kGui, {QStringLiteral("--data-dir"), dir.path(), QStringLiteral("--demo")});
+    ASSERT_TRUE(gui.waitForStarted(10000));
+    // Still running after three seconds: waitForFinished times out.
+    EXPECT_FALSE(gui.waitForFinished(3000)) << gui.readAllStandardError().toStdString();
+    EXPECT_EQ(gui.state(), QProcess::Running);
+    gui.kill();
+    gui.waitForFinished(10000);
+    QFile log(dir.filePath(QStringLiteral("logs/neurohand.log")));
+    ASSERT_TRUE(log.open(QIODevice::ReadOnly));
+    const QString text = QString::fromUtf8(log.readAll());
+    EXPECT_TRUE(text.contains(QStringLiteral("neurohand.app: NeuroHand"))) << text.toStdString();
+}
+#endif
+
+} // namespace
+} // namespace neurohand::test

@@ -1,0 +1,17 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+add_library(neurohand_ui STATIC)
+add_library(neurohand::ui ALIAS neurohand_ui)
+target_sources(neurohand_ui PRIVATE
+    include/neurohand/ui/about_dialog.h
+    include/neurohand/ui/main_window.h
+    include/neurohand/ui/settings_page.h
+    src/about_dialog.cpp
+    src/main_window.cpp
+    src/settings_page.cpp
+    src/touch_style.cpp
+    src/touch_style.h)
+target_include_directories(neurohand_ui PUBLIC include PRIVATE src)
+set_target_properties(neurohand_ui PROPERTIES AUTOMOC ON)
+target_link_libraries(neurohand_ui
+    PUBLIC Qt6::Widgets Qt6::PrintSupport QCustomPlotQt6::QCustomPlotQt6 neurohand::engine neurohand::db
+    PRIVATE neurohand::options neurohand::warnings)

@@ -1,0 +1,217 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <neurohand/ui/about_dialog.h>
+#include <neurohand/ui/main_window.h>
+#include <neurohand/ui/settings_page.h>
+
+#include <QButtonGroup>
+#include <QEvent>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QStackedWidget>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+#include "touch_style.h"
+
+namespace neurohand::ui {
+
+namespace {
+
+constexpr std::array<const char*, MainWindow::kPageCount> kPageKeys = {
+    "patients", "session", "records", "reports", "settings"};
+
+QString pageTitle(MainWindow::Page page) {
+    switch (page) {
+    case MainWindow::Page::Patients:
+        return MainWindow::tr("Patients");
+    case MainWindow::Page::Session:
+        return MainWindow::tr("Session");
+    case MainWindow::Page::Records:
+        return MainWindow::tr("Records");
+    case MainWindow::Page::Reports:
+        return MainWindow::tr("Reports");
+    case MainWindow::Page::Settings:
+        return MainWindow::tr("Settings");
+    }
+    return {};
+}
+
+QString pageHint(MainWindow::Page page) {
+    switch (page) {
+    case MainWindow::Page::Patients:
+        return MainWindow::tr("Choose a patient, or create one, to start working.");
+    case MainWindow::Page::Session:
+        return MainWindow::tr("Electrode check, calibration and therapy for the chosen patient.");
+    case MainWindow::Page::Records:
+        return MainWindow::tr("Every session and trial stored for the chosen patient.");
+    case MainWindow::Page::Reports:
+        return MainWindow::tr("The course of the therapy over time, as plots and PDF.");
+    case MainWindow::Page::Settings:
+        return {};
+    }
+    return {};
+}
+
+} // namespace
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+    setObjectName(QStringLiteral("mainWindow"));
+    resize(1024, 600);
+
+    auto* central = new QWidget(this);
+    auto* outer = new QVBoxLayout(central);
+    outer->setContentsMargins(0, 0, 0, 0);
+    outer->setSpacing(0);
+
+    // Title bar: product name, current page, About.
+    auto* titleBar = new QWidget(central);
+    titleBar->setObjectName(QStringLiteral("titleBar"));
+    titleBar->setStyleSheet(QStringLiteral(
+        "#titleBar { background: #1f4e79; } #titleBar QLabel { color: white; }"));
+    auto* titleLayout = new QHBoxLayout(titleBar);
+    titleLayout->setContentsMargins(12, 4, 8, 4);
+    m_title = new QLabel(titleBar);
+    m_title->setObjectName(QStringLiteral("title"));
+    QFont titleFont = m_title->font();
+    titleFont.setPointSizeF(16);
+    titleFont.setBold(true);
+    m_title->setFont(titleFont);
+    titleLayout->addWidget(m_title, 1);
+    auto* about = new QToolButton(titleBar);
+    about->setObjectName(QStringLiteral("aboutButton"));
+    about->setText(QStringLiteral("?"));
+    makeTouchFriendly(about);
+    connect(about, &QToolButton::clicked, this, &MainWindow::showAbout);
+    titleLayout->addWidget(about);
+    outer->addWidget(titleBar);
+
+    auto* body = new QHBoxLayout;
+    body->setContentsMargins(0, 0, 0, 0);
+    body->setSpacing(0);
+    outer->addLayout(body, 1);
+
+    // Navigation rail: one large checkable button per page.
+    auto* rail = new QWidget(central);
+    rail->setObjectName(QStringLiteral("navigationRail"));
+    rail->setStyleSheet(QStringLiteral(
+        "#navigationRail { background: #e8eef4; }"
+        "#navigationRail QToolButton { border: none; padding: 6px 12px; text-align: left; }"
+        "#navigationRail QToolButton:checked { background: #1f4e79; color: white; }"));
+    rail->setFixedWidth(170);
+    auto* railLayout = new QVBoxLayout(rail);
+    railLayout->setContentsMargins(0, 8, 0, 8);
+    railLayout->setSpacing(4);
+    m_navigation = new QButtonGroup(this);
+    m_navigation->setExclusive(true);
+
+    m_pages = new QStackedWidget(central);
+    m_pages->setObjectName(QStringLiteral("pages"));
+
+    for (int i = 0; i < kPageCount; ++i) {
+        const auto page = static_cast<Page>(i);
+        auto* button = new QToolButton(rail);
+        button->setObjectName(QStringLiteral("nav.%1").arg(QLatin1String(kPageKeys[i])));
+        button->setCheckable(true);
+        button->setToolButtonStyle(Qt::ToolButtonTextOnly);
+        button->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+        makeTouchFriendly(button);
+        button->setMinimumHeight(64);
+        QFont navFont = button->font();
+        navFont.setPointSizeF(14);
+        button->setFont(navFont);
+        m_navigation->addButton(button, i);
+        railLayout->addWidget(button);
+
+        QWidget* content = nullptr;
+        if (page == Page::Settings) {
+            content = new SettingsPage(m_pages);
+            content->setObjectName(QStringLiteral("page.settings"));
+        } else {
+            content = makePlaceholderPage(
+                QStringLiteral("page.%1").arg(QLatin1String(kPageKeys[i])));
+            m_pageHints[static_cast<std::size_t>(i)] = content->findChild<QLabel*>(
+                QStringLiteral("hint"));
+        }
+        m_pages->addWidget(content);
+    }
+    railLayout->addStretch(1);
+    connect(m_navigation, &QButtonGroup::idClicked, this,
+            [this](int id) { showPage(static_cast<Page>(id)); });
+
+    body->addWidget(rail);
+    body->addWidget(m_pages, 1);
+    setCentralWidget(central);
+
+    retranslate();
+    showPage(Page::Patients);
+}
+
+QWidget* MainWindow::makePlaceholderPage(const QString& objectName) {
+    auto* page = new QWidget(m_pages);
+    page->setObjectName(objectName);
+    auto* layout = new QVBoxLayout(page);
+    layout->setContentsMargins(24, 24, 24, 24);
+    auto* heading = new QLabel(page);
+    heading->setObjectName(QStringLiteral("heading"));
+    QFont font = heading->font();
+    font.setPointSizeF(18);
+    font.setBold(true);
+    heading->setFont(font);
+    layout->addWidget(heading);
+    auto* hint = new QLabel(page);
+    hint->setObjectName(QStringLiteral("hint"));
+    hint->setWordWrap(true);
+    layout->addWidget(hint);
+    layout->addStretch(1);
+    return page;
+}
+
+MainWindow::Page MainWindow::currentPage() const {
+    return static_cast<Page>(m_pages->currentIndex());
+}
+
+void MainWindow::showPage(Page page) {
+    const int index = static_cast<int>(page);
+    if (index < 0 || index >= kPageCount) {
+        return;
+    }
+    if (auto* button = m_navigation->button(index); button && !button->isChecked()) {
+        button->setChecked(true);
+    }
+    const bool changed = m_pages->currentIndex() != index;
+    m_pages->setCurrentIndex(index);
+    m_title->setText(tr("NeuroHand — %1").arg(pageTitle(page)));
+    if (changed) {
+        Q_EMIT pageChanged(page);
+    }
+}
+
+void MainWindow::showAbout() {
+    AboutDialog dialog(this);
+    dialog.exec();
+}
+
+void MainWindow::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QMainWindow::changeEvent(event);
+}
+
+void MainWindow::retranslate() {
+    setWindowTitle(tr("NeuroHand"));
+    for (int i = 0; i < kPageCount; ++i) {
+        const auto page = static_cast<Page>(i);
+        m_navigation->button(i)->setText(pageTitle(page));
+        if (auto* heading = m_pages->widget(i)->findChild<QLabel*>(QStringLiteral("heading"))) {
+            heading->setText(pageTitle(page));
+        }
+        if (auto* hint = m_pageHints[static_cast<std::size_t>(i)]) {
+            hint->setText(pageHint(page));
+        }
+    }
+    m_title->setText(tr("NeuroHand — %1").arg(pageTitle(currentPage())));
+}
+
+} // namespace neurohand::ui
