@@ -14,7 +14,7 @@ packages=(
     # plotting
     libqcustomplot-dev
     # numerics, models
-    libeigen3-dev libopencv-dev
+    libeigen3-dev libopencv-dev nlohmann-json3-dev
     # storage
     libsqlite3-dev sqlite3 postgresql
     # tests and benchmarks

@@ -22,8 +22,8 @@ void printHelp() {
            "NeuroHand command-line tools: EEG files, models, replay, records.\n\n"
            "Commands:\n";
     for (const auto& command : allCommands()) {
-        out << "  " << QString::fromLatin1(command.name).leftJustified(10) << ' '
-            << command.summary << '\n';
+        out << "  " << QString::fromLatin1(command.name).leftJustified(10) << ' ' << command.summary
+            << '\n';
     }
     out << "\nRun 'neurohand-cli <command> --help' for the options of a command.\n"
            "Exit codes: 0 done, 1 the work failed, 2 bad usage or bad input.\n";
@@ -62,8 +62,8 @@ int dispatch(const QStringList& args) {
         if (command == nullptr) {
             return usageError(QStringLiteral("unknown command '%1' (see --help)").arg(args.at(2)));
         }
-        return command->run({QStringLiteral("neurohand-cli %1").arg(args.at(2)),
-                             QStringLiteral("--help")});
+        return command->run(
+            {QStringLiteral("neurohand-cli %1").arg(args.at(2)), QStringLiteral("--help")});
     }
     if (first.startsWith(QLatin1Char('-'))) {
         return usageError(QStringLiteral("unknown option '%1' (see --help)").arg(first));
@@ -85,8 +85,8 @@ int main(int argc, char** argv) {
         neurohand::app::setApplicationIdentity();
         return dispatch(QCoreApplication::arguments());
     } catch (const std::exception& e) {
-        return neurohand::cli::reportError(QStringLiteral("internal error: %1")
-                                               .arg(QString::fromUtf8(e.what())),
-                                           neurohand::cli::kExitFailure);
+        return neurohand::cli::reportError(
+            QStringLiteral("internal error: %1").arg(QString::fromUtf8(e.what())),
+            neurohand::cli::kExitFailure);
     }
 }

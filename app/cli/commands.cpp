@@ -19,7 +19,9 @@ constexpr std::array kCommands = {
 
 } // namespace
 
-std::span<const Command> allCommands() { return kCommands; }
+std::span<const Command> allCommands() {
+    return kCommands;
+}
 
 int reportError(const QString& message, int exitCode) {
     QString oneLine = message;
@@ -28,7 +30,9 @@ int reportError(const QString& message, int exitCode) {
     return exitCode;
 }
 
-int usageError(const QString& message) { return reportError(message, kExitUsage); }
+int usageError(const QString& message) {
+    return reportError(message, kExitUsage);
+}
 
 int runPaths(const QStringList& arguments) {
     QCommandLineParser parser;

@@ -60,12 +60,12 @@ void rotateLocked(LogState& s) {
 }
 
 void handler(QtMsgType type, const QMessageLogContext& context, const QString& message) {
-    const QByteArray line = QStringLiteral("%1 %2 %3: %4\n")
-                                .arg(QDateTime::currentDateTime().toString(Qt::ISODateWithMs),
-                                     QLatin1String(levelName(type)),
-                                     QLatin1String(context.category ? context.category : "default"),
-                                     message)
-                                .toUtf8();
+    const QByteArray line =
+        QStringLiteral("%1 %2 %3: %4\n")
+            .arg(QDateTime::currentDateTime().toString(Qt::ISODateWithMs),
+                 QLatin1String(levelName(type)),
+                 QLatin1String(context.category ? context.category : "default"), message)
+            .toUtf8();
     auto& s = state();
     {
         const std::lock_guard lock(s.mutex);

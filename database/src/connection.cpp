@@ -16,10 +16,10 @@ namespace {
 Result<void> exec(QSqlDatabase& db, const QString& statement) {
     QSqlQuery query(db);
     if (!query.exec(statement)) {
-        return fail(ErrorCode::Database, QStringLiteral("%1: %2 failed: %3")
-                                             .arg(db.databaseName(), statement,
-                                                  query.lastError().text())
-                                             .toStdString());
+        return fail(ErrorCode::Database,
+                    QStringLiteral("%1: %2 failed: %3")
+                        .arg(db.databaseName(), statement, query.lastError().text())
+                        .toStdString());
     }
     return {};
 }

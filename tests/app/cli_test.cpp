@@ -60,8 +60,8 @@ TEST(Cli, BadOptionOfASubcommandExitsTwo) {
 TEST(Cli, PathsHonoursTheDataDirAndDatabaseOptions) {
     QTemporaryDir dir;
     ASSERT_TRUE(dir.isValid());
-    const auto r = runProcess(kCli, {QStringLiteral("paths"), QStringLiteral("--data-dir"),
-                                     dir.path()});
+    const auto r =
+        runProcess(kCli, {QStringLiteral("paths"), QStringLiteral("--data-dir"), dir.path()});
     ASSERT_TRUE(r.finished);
     ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
     EXPECT_TRUE(r.out.contains(QStringLiteral("database ") + dir.path() +

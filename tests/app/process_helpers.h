@@ -16,10 +16,10 @@ struct ProcessResult {
 };
 
 /// Runs `program` with `arguments` to completion (at most `timeoutMs`) in `environment`.
-inline ProcessResult runProcess(const QString& program, const QStringList& arguments,
-                                const QProcessEnvironment& environment =
-                                    QProcessEnvironment::systemEnvironment(),
-                                int timeoutMs = 60000) {
+inline ProcessResult
+runProcess(const QString& program, const QStringList& arguments,
+           const QProcessEnvironment& environment = QProcessEnvironment::systemEnvironment(),
+           int timeoutMs = 60000) {
     QProcess process;
     process.setProcessEnvironment(environment);
     process.start(program, arguments);

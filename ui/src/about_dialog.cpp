@@ -1,4 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "touch_style.h"
+
 #include <neurohand/engine/version.h>
 #include <neurohand/ui/about_dialog.h>
 
@@ -7,13 +9,11 @@
 #include <QTextBrowser>
 #include <QVBoxLayout>
 
-#include "touch_style.h"
-
 namespace neurohand::ui {
 
 QString AboutDialog::aboutHtml() {
-    const QString version = QString::fromUtf8(versionString().data(),
-                                              static_cast<qsizetype>(versionString().size()));
+    const QString version =
+        QString::fromUtf8(versionString().data(), static_cast<qsizetype>(versionString().size()));
     return tr("<h2>NeuroHand %1</h2>"
               "<p>Brain-computer interface for stroke hand rehabilitation: decodes the intention "
               "to close the hand from EEG and drives a hand exoskeleton.</p>"
@@ -40,7 +40,8 @@ QString AboutDialog::aboutHtml() {
         .arg(version);
 }
 
-AboutDialog::AboutDialog(QWidget* parent) : QDialog(parent) {
+AboutDialog::AboutDialog(QWidget* parent)
+    : QDialog(parent) {
     setObjectName(QStringLiteral("aboutDialog"));
     setWindowTitle(tr("About NeuroHand"));
     resize(720, 520);

@@ -1,4 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "touch_style.h"
+
 #include <neurohand/ui/about_dialog.h>
 #include <neurohand/ui/main_window.h>
 #include <neurohand/ui/settings_page.h>
@@ -11,8 +13,6 @@
 #include <QStackedWidget>
 #include <QToolButton>
 #include <QVBoxLayout>
-
-#include "touch_style.h"
 
 namespace neurohand::ui {
 
@@ -55,7 +55,8 @@ QString pageHint(MainWindow::Page page) {
 
 } // namespace
 
-MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent) {
     setObjectName(QStringLiteral("mainWindow"));
     resize(1024, 600);
 
@@ -67,8 +68,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     // Title bar: product name, current page, About.
     auto* titleBar = new QWidget(central);
     titleBar->setObjectName(QStringLiteral("titleBar"));
-    titleBar->setStyleSheet(QStringLiteral(
-        "#titleBar { background: #1f4e79; } #titleBar QLabel { color: white; }"));
+    titleBar->setStyleSheet(
+        QStringLiteral("#titleBar { background: #1f4e79; } #titleBar QLabel { color: white; }"));
     auto* titleLayout = new QHBoxLayout(titleBar);
     titleLayout->setContentsMargins(12, 4, 8, 4);
     m_title = new QLabel(titleBar);
@@ -128,10 +129,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
             content = new SettingsPage(m_pages);
             content->setObjectName(QStringLiteral("page.settings"));
         } else {
-            content = makePlaceholderPage(
-                QStringLiteral("page.%1").arg(QLatin1String(kPageKeys[i])));
-            m_pageHints[static_cast<std::size_t>(i)] = content->findChild<QLabel*>(
-                QStringLiteral("hint"));
+            content =
+                makePlaceholderPage(QStringLiteral("page.%1").arg(QLatin1String(kPageKeys[i])));
+            m_pageHints[static_cast<std::size_t>(i)] =
+                content->findChild<QLabel*>(QStringLiteral("hint"));
         }
         m_pages->addWidget(content);
     }

@@ -26,7 +26,8 @@ QLabel* makeValueLabel(QWidget* parent, const QString& objectName) {
 
 } // namespace
 
-SettingsPage::SettingsPage(QWidget* parent) : QWidget(parent) {
+SettingsPage::SettingsPage(QWidget* parent)
+    : QWidget(parent) {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(24, 24, 24, 24);
     auto* heading = new QLabel(tr("Settings"), this);
@@ -67,8 +68,8 @@ void SettingsPage::load() {
     m_database->setText(appProperty("neurohandDatabase"));
     m_logFile->setText(appProperty("neurohandLogFile"));
     const QSettings settings;
-    const QString language = settings.value(QStringLiteral("ui/language"), QStringLiteral("en"))
-                                 .toString();
+    const QString language =
+        settings.value(QStringLiteral("ui/language"), QStringLiteral("en")).toString();
     const int index = m_language->findData(language);
     m_language->setCurrentIndex(index < 0 ? 0 : index);
 }

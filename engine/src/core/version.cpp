@@ -4,6 +4,8 @@
 
 namespace neurohand {
 
-std::string_view versionString() noexcept { return NEUROHAND_VERSION_STRING; }
+std::string_view versionString() noexcept {
+    return NEUROHAND_VERSION_STRING;
+}
 
 } // namespace neurohand

@@ -24,9 +24,9 @@ TEST(Error, MessageNamesTheCategoryAndTheDetail) {
 }
 
 TEST(Error, EveryCodeHasADistinctName) {
-    const ErrorCode codes[] = {ErrorCode::InvalidInput,  ErrorCode::Io,
+    const ErrorCode codes[] = {ErrorCode::InvalidInput,   ErrorCode::Io,
                                ErrorCode::DeviceNotFound, ErrorCode::DeviceTimeout,
-                               ErrorCode::ModelInvalid,  ErrorCode::Database,
+                               ErrorCode::ModelInvalid,   ErrorCode::Database,
                                ErrorCode::Safety};
     std::set<std::string_view> names;
     for (auto code : codes) {
