@@ -13,6 +13,8 @@ option(NEUROHAND_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(NEUROHAND_BUILD_GUI "Build the Qt Widgets GUI" ON)
 option(NEUROHAND_ENABLE_ASAN "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(NEUROHAND_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(NEUROHAND_FUZZ "Build the libFuzzer targets (clang only) instead of the test suite" OFF)
+set(NEUROHAND_FUZZ_SECONDS 20 CACHE STRING "How long ctest runs each libFuzzer target")
 set(NEUROHAND_WITH_TRAINER "AUTO" CACHE STRING "Build the libtorch trainer (ON, OFF or AUTO = when libtorch is found)")
 set(NEUROHAND_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Folder with the real recorded EEG used by tests tagged 'data'")

@@ -15,6 +15,18 @@ if(NEUROHAND_ENABLE_ASAN)
     target_link_options(neurohand_options INTERFACE -fsanitize=address,undefined)
 endif()
 
+if(NEUROHAND_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+        message(FATAL_ERROR "NEUROHAND_FUZZ needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++-16)")
+    endif()
+    # libstdc++ 12 only declares std::expected when __cpp_concepts >= 202002L; clang 16 implements
+    # what <expected> needs but still reports 201907L. The fuzz build alone raises the macro.
+    target_compile_options(neurohand_options INTERFACE
+        -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+        -D__cpp_concepts=202002L -Wno-macro-redefined)
+    target_link_options(neurohand_options INTERFACE -fsanitize=address,undefined)
+endif()
+
 add_library(neurohand_warnings INTERFACE)
 add_library(neurohand::warnings ALIAS neurohand_warnings)
 target_compile_options(neurohand_warnings INTERFACE

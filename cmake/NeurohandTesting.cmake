@@ -21,3 +21,39 @@ function(neurohand_add_gtest target)
             SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
             ENVIRONMENT "QT_QPA_PLATFORM=offscreen;NEUROHAND_SHARED_DATA_DIR=${NEUROHAND_SHARED_DATA_DIR}")
 endfunction()
+
+# neurohand_add_fuzzer(<name> SOURCES <file>... LIBRARIES <lib>... [CORPUS <dir>])
+# <file>s define `extern "C" int LLVMFuzzerTestOneInput(const uint8_t*, size_t)`.
+# - NEUROHAND_FUZZ=ON (clang): a libFuzzer binary `fuzz_<name>`; ctest runs it for
+#   NEUROHAND_FUZZ_SECONDS from the seed corpus (label fuzz).
+# - otherwise: the same entry point linked with tests/fuzz/standalone_driver.cpp, which feeds it
+#   every seed file and a fixed number of deterministic mutations of them (label fuzz, in the
+#   normal suite), so every build re-checks the parser on hostile input.
+function(neurohand_add_fuzzer name)
+    cmake_parse_arguments(ARG "" "CORPUS" "SOURCES;LIBRARIES" ${ARGN})
+    set(target fuzz_${name})
+    add_executable(${target})
+    target_sources(${target} PRIVATE ${ARG_SOURCES})
+    target_link_libraries(${target} PRIVATE ${ARG_LIBRARIES} neurohand::options neurohand::warnings)
+    if(NOT ARG_CORPUS)
+        set(ARG_CORPUS "${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}")
+    endif()
+    if(NEUROHAND_FUZZ)
+        target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+        set(work "${CMAKE_CURRENT_BINARY_DIR}/corpus_${name}")
+        add_test(NAME fuzz.${name}
+                 COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1
+                         $<TARGET_FILE:${target}> -max_total_time=${NEUROHAND_FUZZ_SECONDS}
+                         -rss_limit_mb=2048 -print_final_stats=1 "${work}" "${ARG_CORPUS}")
+        set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz
+                             TIMEOUT 600 FIXTURES_REQUIRED fuzz_corpus_${name})
+        add_test(NAME fuzz.${name}.corpus COMMAND ${CMAKE_COMMAND} -E make_directory "${work}")
+        set_tests_properties(fuzz.${name}.corpus PROPERTIES FIXTURES_SETUP fuzz_corpus_${name}
+                             LABELS fuzz)
+        add_dependencies(fuzzers ${target})
+    else()
+        target_sources(${target} PRIVATE "${PROJECT_SOURCE_DIR}/tests/fuzz/standalone_driver.cpp")
+        add_test(NAME fuzz.${name} COMMAND ${target} "${ARG_CORPUS}")
+        set_tests_properties(fuzz.${name} PROPERTIES LABELS "fuzz;unit" TIMEOUT 300)
+    endif()
+endfunction()

@@ -1,10 +1,22 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
-# The test command of README.md: installs what is missing, builds (dev preset), runs all of ctest.
+# The test command of README.md: installs what is missing, builds, and runs the whole suite:
+# the libFuzzer targets (clang build, each for NEUROHAND_FUZZ_SECONDS) and then all of ctest.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 bash packaging/setup-deps.sh
+jobs=$(nproc)
+
+# 1. libFuzzer targets, built with clang in their own tree.
+cmake -S . -B build/fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_C_COMPILER=clang-16 -DCMAKE_CXX_COMPILER=clang++-16 \
+    -DNEUROHAND_FUZZ=ON -DNEUROHAND_BUILD_GUI=OFF -DNEUROHAND_BUILD_BENCHMARKS=OFF \
+    -DNEUROHAND_WITH_TRAINER=OFF -DNEUROHAND_FUZZ_SECONDS="${NEUROHAND_FUZZ_SECONDS:-20}" >/dev/null
+cmake --build build/fuzz --target fuzzers -j "$jobs"
+ctest --test-dir build/fuzz -L fuzz --output-on-failure
+
+# 2. Everything else (unit, ui, integration, data), GCC, warnings as errors.
 cmake --preset dev
-cmake --build --preset dev -j "$(nproc)"
+cmake --build --preset dev -j "$jobs"
 ctest --preset dev "$@"

@@ -7,6 +7,8 @@ set -euo pipefail
 packages=(
     # toolchain
     build-essential cmake ninja-build pkg-config git clang-format clang-tidy
+    # fuzzing (libFuzzer): clang 16 with its runtime
+    clang-16 libclang-rt-16-dev
     # Qt 6
     qt6-base-dev qt6-base-dev-tools libqt6sql6-sqlite libqt6sql6-psql libqt6opengl6-dev
     qt6-serialport-dev qt6-websockets-dev qt6-svg-dev qt6-tools-dev qt6-tools-dev-tools

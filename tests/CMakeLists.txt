@@ -1,6 +1,10 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # ctest labels: unit, ui, integration, data (reads ../shared/data; skips visibly when absent).
 add_subdirectory(support)
+if(NEUROHAND_FUZZ)
+    add_subdirectory(fuzz)
+    return()
+endif()
 add_subdirectory(engine/core)
 add_subdirectory(database)
 add_subdirectory(app)

@@ -1,2 +1,3 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# libFuzzer targets; they build only with clang (-fsanitize=fuzzer). See tests/fuzz/README.md.
+# Fuzz targets: see neurohand_add_fuzzer() in cmake/NeurohandTesting.cmake and README.md there.
+add_custom_target(fuzzers)
