@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <optional>
 
 Q_LOGGING_CATEGORY(lcApp, "neurohand.app")
 
@@ -28,7 +29,8 @@ constexpr const char* kHelp =
     "  --data-dir DIR       Data folder (default: the per-user data folder).\n"
     "  --db PATH            SQLite database file or PostgreSQL URL\n"
     "                       (default: DATA-DIR/neurohand.sqlite).\n"
-    "  --demo               Demo mode: simulated EPOC+ headset and exoskeleton.\n";
+    "  --demo               Demo mode: simulated EPOC+ headset and exoskeleton.\n"
+    "  --page NAME          Open on a page: patients, session, records, reports, settings.\n";
 
 // --help and --version must work without a display, so they are answered before QApplication.
 bool answerWithoutDisplay(int argc, char** argv, int& exitCode) {
@@ -56,6 +58,10 @@ bool haveDisplay() {
 int run(int argc, char** argv) {
     QApplication app(argc, argv);
     neurohand::app::setApplicationIdentity();
+    // Readable at arm's length on the 7–10" touchscreen.
+    QFont font = QApplication::font();
+    font.setPointSizeF(qMax(font.pointSizeF(), 12.0));
+    QApplication::setFont(font);
 
     QCommandLineParser parser;
     const QCommandLineOption dataDir(QStringLiteral("data-dir"), QStringLiteral("Data folder."),
@@ -65,7 +71,10 @@ int run(int argc, char** argv) {
     const QCommandLineOption demo(QStringLiteral("demo"), QStringLiteral("Demo mode."));
     parser.addOption(dataDir);
     parser.addOption(database);
+    const QCommandLineOption page(QStringLiteral("page"), QStringLiteral("First page."),
+                                  QStringLiteral("NAME"));
     parser.addOption(demo);
+    parser.addOption(page);
     if (!parser.parse(QCoreApplication::arguments())) {
         std::fprintf(stderr, "neurohand: %s (see --help)\n", qPrintable(parser.errorText()));
         return 2;
@@ -81,7 +90,20 @@ int run(int argc, char** argv) {
                   << "data" << paths.dataDir << "database" << paths.database
                   << (parser.isSet(demo) ? "demo mode" : "");
 
+    std::optional<neurohand::ui::MainWindow::Page> firstPage;
+    if (parser.isSet(page)) {
+        firstPage = neurohand::ui::MainWindow::pageFromKey(parser.value(page));
+        if (!firstPage) {
+            std::fprintf(stderr, "neurohand: unknown page '%s' (see --help)\n",
+                         qPrintable(parser.value(page)));
+            return 2;
+        }
+    }
+
     neurohand::ui::MainWindow window;
+    if (firstPage) {
+        window.showPage(*firstPage);
+    }
     window.show();
     const int code = QApplication::exec();
     qCInfo(lcApp) << "NeuroHand exiting with code" << code;

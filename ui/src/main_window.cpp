@@ -6,6 +6,7 @@
 #include <neurohand/ui/settings_page.h>
 
 #include <QButtonGroup>
+#include <QCoreApplication>
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -79,6 +80,12 @@ MainWindow::MainWindow(QWidget* parent)
     titleFont.setBold(true);
     m_title->setFont(titleFont);
     titleLayout->addWidget(m_title, 1);
+    m_demoBadge = new QLabel(titleBar);
+    m_demoBadge->setObjectName(QStringLiteral("demoBadge"));
+    m_demoBadge->setStyleSheet(QStringLiteral(
+        "background: #f0b429; color: #1b1b1b; border-radius: 6px; padding: 4px 10px;"));
+    m_demoBadge->setVisible(QCoreApplication::instance()->property("neurohandDemo").toBool());
+    titleLayout->addWidget(m_demoBadge);
     auto* about = new QToolButton(titleBar);
     about->setObjectName(QStringLiteral("aboutButton"));
     about->setText(QStringLiteral("?"));
@@ -163,9 +170,21 @@ QWidget* MainWindow::makePlaceholderPage(const QString& objectName) {
     auto* hint = new QLabel(page);
     hint->setObjectName(QStringLiteral("hint"));
     hint->setWordWrap(true);
+    QFont hintFont = hint->font();
+    hintFont.setPointSizeF(13);
+    hint->setFont(hintFont);
     layout->addWidget(hint);
     layout->addStretch(1);
     return page;
+}
+
+std::optional<MainWindow::Page> MainWindow::pageFromKey(const QString& key) {
+    for (int i = 0; i < kPageCount; ++i) {
+        if (key == QLatin1String(kPageKeys[static_cast<std::size_t>(i)])) {
+            return static_cast<Page>(i);
+        }
+    }
+    return std::nullopt;
 }
 
 MainWindow::Page MainWindow::currentPage() const {
@@ -202,6 +221,7 @@ void MainWindow::changeEvent(QEvent* event) {
 
 void MainWindow::retranslate() {
     setWindowTitle(tr("NeuroHand"));
+    m_demoBadge->setText(tr("DEMO: simulated headset and hand"));
     for (int i = 0; i < kPageCount; ++i) {
         const auto page = static_cast<Page>(i);
         m_navigation->button(i)->setText(pageTitle(page));

@@ -4,6 +4,7 @@
 #include <QMainWindow>
 
 #include <array>
+#include <optional>
 
 class QButtonGroup;
 class QLabel;
@@ -23,6 +24,9 @@ public:
     static constexpr int kPageCount = 5;
 
     explicit MainWindow(QWidget* parent = nullptr);
+
+    /// The page whose key ("patients", "session", "records", "reports", "settings") is `key`.
+    [[nodiscard]] static std::optional<Page> pageFromKey(const QString& key);
 
     /// The page now shown.
     [[nodiscard]] Page currentPage() const;
@@ -44,6 +48,7 @@ private:
     QStackedWidget* m_pages = nullptr;
     QButtonGroup* m_navigation = nullptr;
     QLabel* m_title = nullptr;
+    QLabel* m_demoBadge = nullptr;
     std::array<QLabel*, kPageCount> m_pageHints{};
 };
 
