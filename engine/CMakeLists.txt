@@ -4,8 +4,11 @@
 # neurohand_engine_library() so that the configure step can check it never links QtGui/QtWidgets.
 
 add_subdirectory(src/core)
+add_subdirectory(src/realtime)
 
 add_library(neurohand_engine INTERFACE)
 add_library(neurohand::engine ALIAS neurohand_engine)
-target_link_libraries(neurohand_engine INTERFACE neurohand::engine_core)
+target_link_libraries(neurohand_engine INTERFACE
+    neurohand::engine_core
+    neurohand::realtime)
 neurohand_engine_library(neurohand_engine)

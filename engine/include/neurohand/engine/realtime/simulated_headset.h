@@ -1,0 +1,134 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <neurohand/engine/eeg_source.h>
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <mutex>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace neurohand::engine {
+
+/// The 14 EPOC+/EPOC X electrodes in the headset's own order.
+inline const std::vector<std::string> kEpocChannels = {"AF3", "F7", "F3", "FC5", "T7", "P7", "O1",
+                                                       "O2",  "P8", "T8", "FC6", "F4", "F8", "AF4"};
+
+/// How the simulated patient's intention evolves.
+enum class IntentScript {
+    External,  ///< follows setIntent() (the session's cues)
+    Alternate, ///< rest `restSec`, then move `moveSec`, repeated (ground truth in events)
+};
+
+/// Settings of the simulated EPOC+. Every amplitude is in µV at the scalp.
+struct SimulatedHeadsetConfig {
+    double sampleRateHz = 128.0; ///< 128 or 256, as the real headset
+    std::uint64_t seed = 1;      ///< same seed, same signal
+    bool paced = true;           ///< true: samples appear in real time; false: as fast as read
+    std::size_t samplesPerReadUnpaced = 16; ///< block size when not paced
+    IntentScript script = IntentScript::External;
+    double restSec = 4.0;      ///< Alternate script: rest period
+    double moveSec = 4.0;      ///< Alternate script: movement-intent period
+    double backgroundUv = 9.0; ///< RMS of the 1/f background per channel
+    double alphaUv = 14.0;     ///< occipital alpha (O1/O2) amplitude
+    double muUv = 9.0;         ///< sensorimotor mu (~11 Hz) over FC5/FC6/T7/T8
+    double betaUv = 5.0;       ///< sensorimotor beta (~21 Hz) over FC5/FC6/T7/T8
+    double erdDepth = 0.6;     ///< fraction of mu/beta suppressed during intent (contralateral)
+    double mrpUv = 8.0;        ///< slow negative movement-related potential (fronto-central)
+    double blinksPerMinute = 12.0;
+    double blinkUv = 150.0;
+    double muscleBurstsPerMinute = 2.0;
+    double muscleUv = 18.0;
+    double lineNoiseUv = 3.0;
+    double lineFrequencyHz = 50.0;
+    double dcOffsetUv = 0.0; ///< EPOC raw values sit near 4200 µV; 0 keeps traces centred
+
+    /// Parses SourceOptions: rate=128|256, seed=N, speed=1|max, script=external|alternate,
+    /// rest=SEC, move=SEC, line=50|60, dc=UV. InvalidInput naming the key on a bad value.
+    [[nodiscard]] static Result<SimulatedHeadsetConfig> fromOptions(const SourceOptions& options);
+};
+
+/// A realistic simulated Emotiv EPOC+ (demo mode, therapist training): 1/f background,
+/// occipital alpha, mu/beta desynchronisation over FC5/FC6/T7/T8 and a slow movement-related
+/// potential while the patient intends to move, eye blinks on frontal channels, muscle bursts on
+/// temporal channels, line noise, and per-electrode contact quality. Faults can be injected:
+/// dropped packets (counter gaps), a disconnected electrode, a flat channel, switching off.
+/// The true intent is delivered as events ("move" / "rest") with GroundTruth capability.
+///
+/// Threading: start()/stop() on the control thread (stop() from any thread); read() on the one
+/// acquisition thread; setIntent() and the inject*() calls from any thread.
+class SimulatedHeadset final : public EegSource {
+public:
+    explicit SimulatedHeadset(SimulatedHeadsetConfig config = {});
+
+    [[nodiscard]] Result<void> start() override;
+    void stop() noexcept override;
+    [[nodiscard]] Result<std::size_t> read(SampleBlock& out,
+                                           std::chrono::milliseconds timeout) override;
+    [[nodiscard]] const SourceInfo& info() const noexcept override { return m_info; }
+    [[nodiscard]] std::vector<ContactQuality> contactQuality() const override;
+    [[nodiscard]] int batteryPercent() const override;
+
+    /// External script: the simulated patient starts or stops intending to move.
+    void setIntent(bool move) noexcept { m_externalIntent.store(move); }
+
+    /// The next `packets` samples are lost (the counter jumps over them).
+    void injectDroppedPackets(int packets) noexcept { m_dropRequest.fetch_add(packets); }
+    /// The electrode loses contact: quality None, the channel carries large drifting noise.
+    /// InvalidInput when `label` is not an EPOC electrode.
+    [[nodiscard]] Result<void> injectDisconnectedElectrode(const std::string& label);
+    /// The channel delivers a constant value while reporting good contact.
+    [[nodiscard]] Result<void> injectFlatChannel(const std::string& label);
+    /// The headset switches off: read() fails with DeviceNotFound from now on.
+    void injectSwitchOff() noexcept { m_switchedOff.store(true); }
+    /// Undoes electrode faults (contact restored).
+    void clearElectrodeFaults();
+
+    /// Samples generated so far (including dropped ones).
+    [[nodiscard]] std::uint64_t samplesGenerated() const noexcept { return m_generated.load(); }
+
+private:
+    struct ChannelState {
+        double pink[7] = {0, 0, 0, 0, 0, 0, 0};
+        double alphaPhase = 0, muPhase = 0, betaPhase = 0, linePhase = 0;
+        double driftUv = 0;
+    };
+
+    [[nodiscard]] bool intentAt(double tSec) const;
+    void generate(std::size_t n, SampleBlock& out);
+    [[nodiscard]] int channelIndex(const std::string& label) const;
+
+    SimulatedHeadsetConfig m_config;
+    SourceInfo m_info;
+    std::mt19937_64 m_rng;
+    std::normal_distribution<double> m_gauss{0.0, 1.0};
+    std::uniform_real_distribution<double> m_uniform{0.0, 1.0};
+    std::vector<ChannelState> m_channels;
+
+    std::atomic<bool> m_running{false};
+    std::atomic<bool> m_switchedOff{false};
+    std::atomic<bool> m_externalIntent{false};
+    std::atomic<int> m_dropRequest{0};
+    std::atomic<std::uint64_t> m_generated{0};
+    std::mutex m_wakeMutex;
+    std::condition_variable m_wake;
+
+    mutable std::mutex m_faultMutex;
+    std::vector<bool> m_disconnected;
+    std::vector<bool> m_flat;
+
+    std::chrono::steady_clock::time_point m_startTime;
+    std::uint64_t m_counter = 0;
+    bool m_lastIntent = false;
+    double m_erdLevel = 0.0; // 0 = resting rhythm, 1 = fully desynchronised
+    double m_mrpLevel = 0.0; // 0..1 envelope of the movement-related potential
+    double m_blinkLeftSec = 0.0;
+    double m_muscleLeftSec = 0.0;
+    double m_muscleState = 0.0;
+};
+
+} // namespace neurohand::engine

@@ -1,0 +1,14 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Real-time decoding: simulated headset, ring buffer, decision policy, latency statistics.
+# Plain C++ (no Qt).
+add_library(neurohand_realtime STATIC)
+add_library(neurohand::realtime ALIAS neurohand_realtime)
+target_sources(neurohand_realtime PRIVATE
+    decision_policy.cpp
+    latency_stats.cpp
+    simulated_headset.cpp)
+target_include_directories(neurohand_realtime PRIVATE "${PROJECT_SOURCE_DIR}/engine/src")
+target_link_libraries(neurohand_realtime
+    PUBLIC neurohand::engine_core Threads::Threads
+    PRIVATE neurohand::options neurohand::warnings)
+neurohand_engine_library(neurohand_realtime)

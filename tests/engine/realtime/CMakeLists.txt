@@ -1,0 +1,9 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+neurohand_add_gtest(neurohand_realtime_test
+    LABELS unit
+    SOURCES
+        decision_policy_test.cpp
+        latency_stats_test.cpp
+        simulated_headset_test.cpp
+        spsc_ring_test.cpp
+    LIBRARIES neurohand::realtime)

@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <neurohand/engine/realtime/decision_policy.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+namespace neurohand::engine {
+namespace {
+
+constexpr double kHop = 0.125;
+
+DecisionPolicyConfig noSmoothing() {
+    DecisionPolicyConfig c;
+    c.smoothingSec = 0.0;
+    c.minDwellSec = 0.25;
+    c.refractorySec = 1.0;
+    return c;
+}
+
+TEST(DecisionPolicy, MoveNeedsTheOnThresholdHeldForTheDwell) {
+    DecisionPolicy policy(noSmoothing());
+    double t = 0.0;
+    EXPECT_FALSE(policy.update(0.9, t, false).move); // candidate starts
+    t += kHop;
+    EXPECT_FALSE(policy.update(0.9, t, false).move); // 0.125 s < dwell
+    t += kHop;
+    const auto out = policy.update(0.9, t, false); // 0.25 s = dwell
+    EXPECT_TRUE(out.move);
+    EXPECT_TRUE(out.changed);
+}
+
+TEST(DecisionPolicy, HysteresisHoldsMoveBetweenTheThresholds) {
+    DecisionPolicy policy(noSmoothing());
+    double t = 0.0;
+    for (int i = 0; i < 3; ++i, t += kHop) {
+        policy.update(0.9, t, false);
+    }
+    // 0.5 lies between off (0.4) and on (0.6): the state stays move.
+    for (int i = 0; i < 10; ++i, t += kHop) {
+        EXPECT_TRUE(policy.update(0.5, t, false).move);
+    }
+}
+
+TEST(DecisionPolicy, ABriefSpikeShorterThanTheDwellNeverMoves) {
+    DecisionPolicy policy(noSmoothing());
+    double t = 0.0;
+    EXPECT_FALSE(policy.update(0.95, t, false).move);
+    t += kHop;
+    EXPECT_FALSE(policy.update(0.1, t, false).move);
+    t += kHop;
+    EXPECT_FALSE(policy.update(0.95, t, false).move); // dwell restarts
+}
+
+TEST(DecisionPolicy, GatedWindowForcesRestAtOnce) {
+    DecisionPolicy policy(noSmoothing());
+    double t = 0.0;
+    for (int i = 0; i < 3; ++i, t += kHop) {
+        policy.update(0.9, t, false);
+    }
+    const auto out = policy.update(0.9, t, true);
+    EXPECT_FALSE(out.move);
+    EXPECT_TRUE(out.changed);
+    EXPECT_TRUE(out.gated);
+}
+
+TEST(DecisionPolicy, RefractoryPeriodSuppressesANewMovement) {
+    DecisionPolicy policy(noSmoothing());
+    double t = 0.0;
+    for (int i = 0; i < 3; ++i, t += kHop) {
+        policy.update(0.9, t, false);
+    }
+    for (int i = 0; i < 3; ++i, t += kHop) {
+        policy.update(0.1, t, false);
+    }
+    const double endedAt = t - kHop;
+    bool sawRefractory = false;
+    double movedAt = -1;
+    for (int i = 0; i < 20 && movedAt < 0; ++i, t += kHop) {
+        const auto out = policy.update(0.9, t, false);
+        sawRefractory = sawRefractory || out.refractory;
+        if (out.move) {
+            movedAt = t;
+        }
+    }
+    EXPECT_TRUE(sawRefractory);
+    ASSERT_GT(movedAt, 0);
+    EXPECT_GE(movedAt - endedAt, 1.0);
+}
+
+TEST(DecisionPolicy, SmoothingFollowsTheExponentialTimeConstant) {
+    DecisionPolicyConfig c;
+    c.smoothingSec = 0.5;
+    DecisionPolicy policy(c);
+    policy.update(0.0, 0.0, false);
+    const auto out = policy.update(1.0, 0.5, false);
+    EXPECT_NEAR(out.smoothedProbability, 1.0 - std::exp(-1.0), 1e-12);
+}
+
+TEST(DecisionPolicy, NonFiniteProbabilityIsTreatedAsGated) {
+    DecisionPolicy policy(noSmoothing());
+    const auto out = policy.update(std::numeric_limits<double>::quiet_NaN(), 0.0, false);
+    EXPECT_TRUE(out.gated);
+    EXPECT_FALSE(out.move);
+}
+
+} // namespace
+} // namespace neurohand::engine

@@ -1,0 +1,289 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <neurohand/engine/realtime/simulated_headset.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <thread>
+
+namespace neurohand::engine {
+namespace {
+
+int channel(const std::string& label) {
+    for (std::size_t i = 0; i < kEpocChannels.size(); ++i) {
+        if (kEpocChannels[i] == label) {
+            return static_cast<int>(i);
+        }
+    }
+    return -1;
+}
+
+SimulatedHeadsetConfig unpaced(IntentScript script = IntentScript::External) {
+    SimulatedHeadsetConfig config;
+    config.paced = false;
+    config.samplesPerReadUnpaced = 128;
+    config.script = script;
+    config.blinksPerMinute = 0.0;
+    config.muscleBurstsPerMinute = 0.0;
+    return config;
+}
+
+// Collects `seconds` of signal plus the events and counters seen.
+struct Capture {
+    SampleMatrix samples;
+    std::vector<std::uint64_t> counter;
+    std::vector<Event> events;
+};
+
+Capture capture(SimulatedHeadset& headset, double seconds) {
+    Capture cap;
+    const auto wanted = static_cast<Eigen::Index>(seconds * headset.info().sampleRateHz);
+    cap.samples.resize(static_cast<Eigen::Index>(kEpocChannels.size()), wanted);
+    Eigen::Index filled = 0;
+    SampleBlock block;
+    while (filled < wanted) {
+        const auto n = headset.read(block, std::chrono::milliseconds(100));
+        EXPECT_TRUE(n.has_value());
+        if (!n) {
+            break;
+        }
+        const auto take = std::min<Eigen::Index>(block.sampleCount(), wanted - filled);
+        cap.samples.middleCols(filled, take) = block.samplesUv.leftCols(take);
+        cap.counter.insert(cap.counter.end(), block.counter.begin(), block.counter.begin() + take);
+        cap.events.insert(cap.events.end(), block.events.begin(), block.events.end());
+        filled += take;
+    }
+    return cap;
+}
+
+// Mean power (µV²) of `row` between loHz and hiHz, from a plain DFT over 1 s segments.
+double bandPower(const SampleMatrix& samples, int row, double rateHz, double loHz, double hiHz) {
+    const auto n = static_cast<Eigen::Index>(rateHz);
+    double total = 0.0;
+    int segments = 0;
+    for (Eigen::Index start = 0; start + n <= samples.cols(); start += n, ++segments) {
+        double mean = 0.0;
+        for (Eigen::Index i = 0; i < n; ++i) {
+            mean += samples(row, start + i);
+        }
+        mean /= static_cast<double>(n);
+        for (int k = static_cast<int>(loHz); k <= static_cast<int>(hiHz); ++k) {
+            double re = 0.0;
+            double im = 0.0;
+            for (Eigen::Index i = 0; i < n; ++i) {
+                const double phase =
+                    2.0 * std::numbers::pi * k * static_cast<double>(i) / static_cast<double>(n);
+                const double v = samples(row, start + i) - mean;
+                re += v * std::cos(phase);
+                im -= v * std::sin(phase);
+            }
+            total += 2.0 * (re * re + im * im) / static_cast<double>(n * n);
+        }
+    }
+    return segments > 0 ? total / segments : 0.0;
+}
+
+TEST(SimulatedHeadset, ReportsTheFourteenEpocElectrodesAtTheConfiguredRate) {
+    auto config = unpaced();
+    config.sampleRateHz = 256.0;
+    SimulatedHeadset headset(config);
+    ASSERT_TRUE(headset.start().has_value());
+    EXPECT_EQ(headset.info().channelLabels, kEpocChannels);
+    EXPECT_DOUBLE_EQ(headset.info().sampleRateHz, 256.0);
+    EXPECT_TRUE(hasCapability(headset.info().capabilities, SourceCapability::ContactQuality));
+    EXPECT_TRUE(hasCapability(headset.info().capabilities, SourceCapability::GroundTruth));
+    EXPECT_EQ(headset.contactQuality(), std::vector<ContactQuality>(14, ContactQuality::Good));
+    EXPECT_GT(headset.batteryPercent(), 0);
+}
+
+TEST(SimulatedHeadset, SameSeedGivesTheSameSignal) {
+    SimulatedHeadset a(unpaced());
+    SimulatedHeadset b(unpaced());
+    ASSERT_TRUE(a.start().has_value());
+    ASSERT_TRUE(b.start().has_value());
+    const auto ca = capture(a, 2.0);
+    const auto cb = capture(b, 2.0);
+    EXPECT_EQ(ca.samples, cb.samples);
+    auto otherSeed = unpaced();
+    otherSeed.seed = 2;
+    SimulatedHeadset c(otherSeed);
+    ASSERT_TRUE(c.start().has_value());
+    EXPECT_NE(capture(c, 2.0).samples, ca.samples);
+}
+
+TEST(SimulatedHeadset, OccipitalAlphaDominatesFrontalAlpha) {
+    SimulatedHeadset headset(unpaced());
+    ASSERT_TRUE(headset.start().has_value());
+    const auto cap = capture(headset, 8.0);
+    const double o1 = bandPower(cap.samples, channel("O1"), 128.0, 8, 12);
+    const double af3 = bandPower(cap.samples, channel("AF3"), 128.0, 8, 12);
+    EXPECT_GT(o1, 5.0 * af3) << "O1 " << o1 << " AF3 " << af3;
+}
+
+TEST(SimulatedHeadset, MovementIntentDesynchronisesMuOverFc5) {
+    SimulatedHeadset rest(unpaced());
+    SimulatedHeadset move(unpaced());
+    move.setIntent(true);
+    ASSERT_TRUE(rest.start().has_value());
+    ASSERT_TRUE(move.start().has_value());
+    const auto r = capture(rest, 10.0);
+    const auto m = capture(move, 10.0);
+    const double restMu = bandPower(r.samples, channel("FC5"), 128.0, 10, 13);
+    const double moveMu = bandPower(m.samples, channel("FC5"), 128.0, 10, 13);
+    // 60 % amplitude suppression contralaterally: power falls to well under half.
+    EXPECT_LT(moveMu, 0.5 * restMu) << "rest " << restMu << " move " << moveMu;
+    // The occipital alpha is not part of the motor response.
+    const double restAlpha = bandPower(r.samples, channel("O2"), 128.0, 9, 10);
+    const double moveAlpha = bandPower(m.samples, channel("O2"), 128.0, 9, 10);
+    EXPECT_NEAR(moveAlpha / restAlpha, 1.0, 0.35);
+}
+
+TEST(SimulatedHeadset, LineNoiseAppearsAtFiftyHertz) {
+    auto config = unpaced();
+    config.lineNoiseUv = 10.0;
+    SimulatedHeadset headset(config);
+    ASSERT_TRUE(headset.start().has_value());
+    const auto cap = capture(headset, 4.0);
+    const double at50 = bandPower(cap.samples, channel("P7"), 128.0, 50, 50);
+    const double at45 = bandPower(cap.samples, channel("P7"), 128.0, 45, 45);
+    EXPECT_GT(at50, 10.0 * at45);
+}
+
+TEST(SimulatedHeadset, BlinksAreLargeOnFrontalAndAbsentOnOccipitalChannels) {
+    auto config = unpaced();
+    config.blinksPerMinute = 40.0;
+    SimulatedHeadset headset(config);
+    ASSERT_TRUE(headset.start().has_value());
+    const auto cap = capture(headset, 20.0);
+    const float af3 = cap.samples.row(channel("AF3")).maxCoeff();
+    const float o1 = cap.samples.row(channel("O1")).maxCoeff();
+    EXPECT_GT(af3, 100.0F);
+    EXPECT_LT(o1, 80.0F);
+}
+
+TEST(SimulatedHeadset, AlternateScriptDeliversGroundTruthEvents) {
+    auto config = unpaced(IntentScript::Alternate);
+    config.restSec = 2.0;
+    config.moveSec = 3.0;
+    SimulatedHeadset headset(config);
+    ASSERT_TRUE(headset.start().has_value());
+    const auto cap = capture(headset, 11.0);
+    ASSERT_EQ(cap.events.size(), 5U); // rest@0 move@2 rest@5 move@7 rest@10
+    EXPECT_EQ(cap.events[0].label, "rest");
+    EXPECT_NEAR(cap.events[1].onsetSec, 2.0, 1.0 / 128);
+    EXPECT_EQ(cap.events[1].label, "move");
+    EXPECT_NEAR(cap.events[2].onsetSec, 5.0, 1.0 / 128);
+    EXPECT_NEAR(cap.events[3].onsetSec, 7.0, 1.0 / 128);
+    EXPECT_NEAR(cap.events[4].onsetSec, 10.0, 1.0 / 128);
+}
+
+TEST(SimulatedHeadset, DroppedPacketsShowAsACounterGap) {
+    SimulatedHeadset headset(unpaced());
+    ASSERT_TRUE(headset.start().has_value());
+    (void)capture(headset, 1.0);
+    headset.injectDroppedPackets(5);
+    const auto cap = capture(headset, 1.0);
+    int gaps = 0;
+    std::uint64_t missing = 0;
+    for (std::size_t i = 1; i < cap.counter.size(); ++i) {
+        if (cap.counter[i] != cap.counter[i - 1] + 1) {
+            ++gaps;
+            missing += cap.counter[i] - cap.counter[i - 1] - 1;
+        }
+    }
+    // The five packets lost right at the start of this capture: the first counter is 128 + 5.
+    EXPECT_EQ(cap.counter.front(), 133U);
+    EXPECT_EQ(gaps, 0);
+    EXPECT_EQ(missing, 0U);
+}
+
+TEST(SimulatedHeadset, DisconnectedElectrodeReportsNoContactAndNoisySignal) {
+    SimulatedHeadset headset(unpaced());
+    ASSERT_TRUE(headset.start().has_value());
+    ASSERT_TRUE(headset.injectDisconnectedElectrode("T8").has_value());
+    const auto quality = headset.contactQuality();
+    EXPECT_EQ(quality[static_cast<std::size_t>(channel("T8"))], ContactQuality::None);
+    EXPECT_EQ(quality[static_cast<std::size_t>(channel("T7"))], ContactQuality::Good);
+    const auto cap = capture(headset, 2.0);
+    const auto t8 = cap.samples.row(channel("T8"));
+    const auto t7 = cap.samples.row(channel("T7"));
+    const double t8Std = std::sqrt((t8.array() - t8.mean()).square().mean());
+    const double t7Std = std::sqrt((t7.array() - t7.mean()).square().mean());
+    EXPECT_GT(t8Std, 3.0 * t7Std);
+    EXPECT_FALSE(headset.injectDisconnectedElectrode("C3").has_value());
+}
+
+TEST(SimulatedHeadset, FlatChannelIsConstantWhileContactLooksGood) {
+    SimulatedHeadset headset(unpaced());
+    ASSERT_TRUE(headset.start().has_value());
+    ASSERT_TRUE(headset.injectFlatChannel("O2").has_value());
+    const auto cap = capture(headset, 1.0);
+    const auto o2 = cap.samples.row(channel("O2"));
+    EXPECT_EQ(o2.maxCoeff(), o2.minCoeff());
+    EXPECT_EQ(headset.contactQuality()[static_cast<std::size_t>(channel("O2"))],
+              ContactQuality::Good);
+}
+
+TEST(SimulatedHeadset, SwitchingOffMakesReadFailWithDeviceNotFound) {
+    SimulatedHeadset headset(unpaced());
+    ASSERT_TRUE(headset.start().has_value());
+    SampleBlock block;
+    ASSERT_TRUE(headset.read(block, std::chrono::milliseconds(10)).has_value());
+    headset.injectSwitchOff();
+    const auto r = headset.read(block, std::chrono::milliseconds(10));
+    ASSERT_FALSE(r.has_value());
+    EXPECT_EQ(r.error().code, ErrorCode::DeviceNotFound);
+    EXPECT_EQ(headset.contactQuality(), std::vector<ContactQuality>(14, ContactQuality::None));
+}
+
+TEST(SimulatedHeadset, PacedReadDeliversNoMoreThanRealTimeAndStopWakesIt) {
+    SimulatedHeadsetConfig config; // paced, 128 Hz
+    SimulatedHeadset headset(config);
+    ASSERT_TRUE(headset.start().has_value());
+    const auto begin = std::chrono::steady_clock::now();
+    SampleBlock block;
+    std::size_t total = 0;
+    while (total < 16) {
+        const auto n = headset.read(block, std::chrono::milliseconds(200));
+        ASSERT_TRUE(n.has_value());
+        total += *n;
+    }
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    EXPECT_LE(static_cast<double>(total), elapsed * 128.0 + 2.0);
+    std::jthread stopper([&] {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        headset.stop();
+    });
+    // Blocks far longer than the stop delay unless stop() wakes it.
+    SampleBlock after;
+    std::size_t more = 0;
+    Result<std::size_t> r = std::size_t{0};
+    const auto t0 = std::chrono::steady_clock::now();
+    while ((r = headset.read(after, std::chrono::seconds(30))).has_value()) {
+        more += *r;
+    }
+    EXPECT_EQ(r.error().code, ErrorCode::DeviceNotFound);
+    EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(10));
+}
+
+TEST(SimulatedHeadsetConfig, ParsesOptionsAndRejectsBadValues) {
+    const auto ok = SimulatedHeadsetConfig::fromOptions(
+        {{"rate", "256"}, {"speed", "max"}, {"script", "alternate"}, {"seed", "7"}});
+    ASSERT_TRUE(ok.has_value()) << ok.error().message();
+    EXPECT_DOUBLE_EQ(ok->sampleRateHz, 256.0);
+    EXPECT_FALSE(ok->paced);
+    EXPECT_EQ(ok->script, IntentScript::Alternate);
+    EXPECT_EQ(ok->seed, 7U);
+    const auto badRate = SimulatedHeadsetConfig::fromOptions({{"rate", "100"}});
+    ASSERT_FALSE(badRate.has_value());
+    EXPECT_NE(badRate.error().detail.find("rate"), std::string::npos);
+    const auto unknown = SimulatedHeadsetConfig::fromOptions({{"colour", "red"}});
+    ASSERT_FALSE(unknown.has_value());
+    EXPECT_NE(unknown.error().detail.find("colour"), std::string::npos);
+    EXPECT_FALSE(SimulatedHeadsetConfig::fromOptions({{"rest", "abc"}}).has_value());
+}
+
+} // namespace
+} // namespace neurohand::engine
