@@ -8,7 +8,6 @@ target_compile_definitions(neurohand_options INTERFACE
     QT_NO_CAST_FROM_ASCII
     QT_NO_CONTEXTLESS_CONNECT
     QT_NO_NARROWING_CONVERSIONS_IN_CONNECT
-    QT_NO_KEYWORDS
     $<$<CONFIG:Debug>:NEUROHAND_DEBUG>)
 if(NEUROHAND_ENABLE_ASAN)
     target_compile_options(neurohand_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)

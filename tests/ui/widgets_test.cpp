@@ -1,0 +1,174 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <neurohand/ui/eeg_trace_widget.h>
+#include <neurohand/ui/hand_widget.h>
+#include <neurohand/ui/head_map_widget.h>
+
+#include <QApplication>
+#include <QImage>
+#include <QTest>
+#include <qcustomplot.h>
+
+using neurohand::engine::ContactQuality;
+
+namespace {
+// With NEUROHAND_SCREENSHOT_DIR set, the tests also save what they drew, for people to look at.
+void keepScreenshot(const QImage& image, const QString& name) {
+    const QString dir = qEnvironmentVariable("NEUROHAND_SCREENSHOT_DIR");
+    if (!dir.isEmpty()) {
+        image.save(dir + QLatin1Char('/') + name + QStringLiteral(".png"));
+    }
+}
+} // namespace
+
+using neurohand::engine::SampleMatrix;
+
+class WidgetsTest : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void handAnimatesToTheTargetAnglesAndClampsThem();
+    void closedHandLooksDifferentFromOpenHand();
+    void headMapColoursEachElectrodeByItsQuality();
+    void tracesCoalesceManyBlocksIntoOneReplot();
+    void tracesKeepOnlyTheVisibleWindow();
+    void pausedTracesDoNotReplot();
+    void probabilityTraceShowsThresholdLines();
+};
+
+void WidgetsTest::handAnimatesToTheTargetAnglesAndClampsThem() {
+    neurohand::ui::HandWidget hand;
+    hand.resize(320, 360);
+    hand.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&hand));
+    hand.setFingerAngles({120, 120, 200, -10, 60});
+    QTRY_COMPARE(hand.displayedAngles()[0], 120.0);
+    QTRY_COMPARE(hand.displayedAngles()[2], 120.0); // clamped to the range
+    QTRY_COMPARE(hand.displayedAngles()[3], 0.0);   // clamped to open
+    QTRY_COMPARE(hand.displayedAngles()[4], 60.0);
+    QCOMPARE(hand.displayedClosure(), (120.0 + 120 + 120 + 0 + 60) / 120.0 / 5.0);
+}
+
+void WidgetsTest::closedHandLooksDifferentFromOpenHand() {
+    neurohand::ui::HandWidget hand;
+    hand.resize(320, 360);
+    hand.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&hand));
+    const QImage open = hand.grab().toImage();
+    hand.setFingerAngles({120, 120, 120, 120, 120});
+    QTRY_COMPARE(hand.displayedClosure(), 1.0);
+    const QImage closed = hand.grab().toImage();
+    keepScreenshot(open, QStringLiteral("hand_open"));
+    keepScreenshot(closed, QStringLiteral("hand_closed"));
+    QCOMPARE(open.size(), closed.size());
+    // Closed fingers are foreshortened: the top quarter of the widget (finger tips when open)
+    // holds far fewer skin-coloured pixels.
+    auto skinPixelsInTopQuarter = [](const QImage& image) {
+        int count = 0;
+        for (int y = 0; y < image.height() / 4; ++y) {
+            for (int x = 0; x < image.width(); ++x) {
+                const QColor c = image.pixelColor(x, y);
+                if (c.red() > 180 && c.green() > 120 && c.green() < 210 && c.blue() < 170) {
+                    ++count;
+                }
+            }
+        }
+        return count;
+    };
+    const int openSkin = skinPixelsInTopQuarter(open);
+    const int closedSkin = skinPixelsInTopQuarter(closed);
+    QVERIFY2(openSkin > 500, qPrintable(QString::number(openSkin)));
+    QVERIFY2(closedSkin < openSkin / 4,
+             qPrintable(QStringLiteral("open %1 closed %2").arg(openSkin).arg(closedSkin)));
+}
+
+void WidgetsTest::headMapColoursEachElectrodeByItsQuality() {
+    neurohand::ui::HeadMapWidget map;
+    map.resize(360, 380);
+    map.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&map));
+    map.setContactQuality({"O1", "FC5", "AF3", "T8"}, {ContactQuality::Good, ContactQuality::Bad,
+                                                       ContactQuality::Fair, ContactQuality::None});
+    QCOMPARE(map.qualityOf("FC5"), ContactQuality::Bad);
+    QCOMPARE(map.qualityOf("C3"), ContactQuality::None);
+    const QImage image = map.grab().toImage();
+    keepScreenshot(image, QStringLiteral("head_map"));
+    const auto colourAt = [&](const char* label) {
+        const QPointF c = map.electrodeCentre(label);
+        // Just left of the label text, inside the disc.
+        return image.pixelColor(static_cast<int>(c.x()) - 11, static_cast<int>(c.y()) + 9);
+    };
+    QCOMPARE(colourAt("O1"), neurohand::ui::HeadMapWidget::colourFor(ContactQuality::Good));
+    QCOMPARE(colourAt("FC5"), neurohand::ui::HeadMapWidget::colourFor(ContactQuality::Bad));
+    QCOMPARE(colourAt("AF3"), neurohand::ui::HeadMapWidget::colourFor(ContactQuality::Fair));
+    QCOMPARE(colourAt("T8"), neurohand::ui::HeadMapWidget::colourFor(ContactQuality::None));
+}
+
+void WidgetsTest::tracesCoalesceManyBlocksIntoOneReplot() {
+    neurohand::ui::EegTraceWidget traces;
+    traces.resize(700, 400);
+    traces.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&traces));
+    traces.setChannels({"F7", "F3", "FC5"}, 128.0);
+    QTRY_COMPARE(traces.refreshCount(), 1);
+    const int before = traces.refreshCount();
+    for (int i = 0; i < 50; ++i) {
+        traces.appendSamples(SampleMatrix::Constant(3, 4, static_cast<float>(i)));
+    }
+    // Nothing replots synchronously; the single-shot timer fires once for all 50 blocks.
+    QCOMPARE(traces.refreshCount(), before);
+    QTRY_COMPARE(traces.refreshCount(), before + 1);
+    QCOMPARE(traces.plottedSamples(0), 200);
+    QCOMPARE(traces.plot()->graphCount(), 3);
+}
+
+void WidgetsTest::tracesKeepOnlyTheVisibleWindow() {
+    neurohand::ui::EegTraceWidget traces;
+    traces.resize(700, 300);
+    traces.setChannels({"O1", "O2"}, 128.0);
+    traces.setWindowSec(5.0);
+    for (int i = 0; i < 20; ++i) {
+        traces.appendSamples(SampleMatrix::Random(2, 64));
+    }
+    QCOMPARE(traces.bufferedSamples(), 640); // 5 s × 128 Hz of the 1280 appended
+    QTRY_COMPARE(traces.plottedSamples(1), 640);
+    keepScreenshot(traces.grab().toImage(), QStringLiteral("eeg_traces"));
+    traces.setWindowSec(30.0); // clamped to 10 s
+    QCOMPARE(traces.bufferedSamples(), 1280);
+}
+
+void WidgetsTest::pausedTracesDoNotReplot() {
+    neurohand::ui::EegTraceWidget traces;
+    traces.setChannels({"T7"}, 128.0);
+    QTRY_VERIFY(traces.refreshCount() >= 1);
+    traces.setPaused(true);
+    const int frozen = traces.refreshCount();
+    traces.appendSamples(SampleMatrix::Random(1, 128));
+    // A check that nothing happens needs time to pass: three replot intervals.
+    QTest::qWait(3 * neurohand::ui::EegTraceWidget::kReplotIntervalMs);
+    QCOMPARE(traces.refreshCount(), frozen);
+    QCOMPARE(traces.bufferedSamples(), 128); // still buffered while paused
+    traces.setPaused(false);
+    QTRY_COMPARE(traces.refreshCount(), frozen + 1);
+    QCOMPARE(traces.plottedSamples(0), 128);
+}
+
+void WidgetsTest::probabilityTraceShowsThresholdLines() {
+    neurohand::ui::ProbabilityTraceWidget trace;
+    trace.setThresholds(0.7, 0.3);
+    for (int i = 0; i < 40; ++i) {
+        trace.appendProbability(i * 0.125, i < 20 ? 0.2 : 0.9, i >= 24);
+    }
+    QTRY_COMPARE(trace.plottedPoints(), 40);
+    QCOMPARE(trace.plot()->graph(2)->data()->at(0)->value, 0.7);
+    QCOMPARE(trace.plot()->graph(3)->data()->at(0)->value, 0.3);
+}
+
+int main(int argc, char** argv) {
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    }
+    QApplication app(argc, argv);
+    WidgetsTest test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "widgets_test.moc"

@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <QTimer>
+#include <QWidget>
+
+#include <array>
+
+namespace neurohand::ui {
+
+/// The virtual hand: a dorsal view of a right hand whose five fingers flex from the
+/// exoskeleton's finger angles (0° = open, `maxAngleDeg` = closed), animated smoothly towards
+/// the latest angles. Drawn with QPainter; purely a view.
+class HandWidget : public QWidget {
+    Q_OBJECT
+public:
+    static constexpr int kFingers = 5; ///< thumb, index, middle, ring, little
+
+    explicit HandWidget(QWidget* parent = nullptr);
+
+    /// New target angles in degrees (thumb first); values are clamped to [0, maxAngleDeg].
+    void setFingerAngles(const std::array<double, kFingers>& degrees);
+    /// Angle that draws as a fully closed finger (the exoskeleton's range; default 120°).
+    void setMaxAngle(double degrees);
+    /// Shows an overlay word (e.g. "STOP", "Relaxed") across the hand; empty hides it.
+    void setOverlayText(const QString& text);
+
+    /// The angles currently drawn (they approach the targets over ~0.3 s).
+    [[nodiscard]] std::array<double, kFingers> displayedAngles() const { return m_shown; }
+    /// Mean closure 0..1 of what is drawn.
+    [[nodiscard]] double displayedClosure() const;
+
+    [[nodiscard]] QSize sizeHint() const override { return {320, 360}; }
+
+protected:
+    void paintEvent(QPaintEvent* event) override;
+
+private:
+    void step();
+
+    std::array<double, kFingers> m_target{};
+    std::array<double, kFingers> m_shown{};
+    double m_maxAngleDeg = 120.0;
+    QString m_overlay;
+    QTimer m_animation;
+};
+
+} // namespace neurohand::ui

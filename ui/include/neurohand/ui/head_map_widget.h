@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <neurohand/engine/eeg_types.h>
+
+#include <QWidget>
+
+#include <string>
+#include <vector>
+
+namespace neurohand::ui {
+
+/// A top view of the head with the 14 EPOC+ electrodes coloured by contact quality
+/// (green good, amber fair, red bad, grey none). The 12 electrodes the model uses carry a ring.
+class HeadMapWidget : public QWidget {
+    Q_OBJECT
+public:
+    explicit HeadMapWidget(QWidget* parent = nullptr);
+
+    /// Quality per electrode in `labels` order (EPOC labels; unknown labels are ignored).
+    void setContactQuality(const std::vector<std::string>& labels,
+                           const std::vector<engine::ContactQuality>& quality);
+    /// The electrodes drawn with the "used by the model" ring.
+    void setModelChannels(const std::vector<std::string>& labels);
+
+    /// Quality shown for `label`, None when unknown.
+    [[nodiscard]] engine::ContactQuality qualityOf(const std::string& label) const;
+    /// Colour used for a quality level (also used by the legend and tests).
+    [[nodiscard]] static QColor colourFor(engine::ContactQuality quality);
+    /// Centre of an electrode in widget coordinates; (-1,-1) when unknown.
+    [[nodiscard]] QPointF electrodeCentre(const std::string& label) const;
+
+    [[nodiscard]] QSize sizeHint() const override { return {360, 380}; }
+
+protected:
+    void paintEvent(QPaintEvent* event) override;
+
+private:
+    struct Electrode {
+        std::string label;
+        QPointF unit; // position on the unit head circle, nose up
+        engine::ContactQuality quality = engine::ContactQuality::None;
+        bool model = false;
+    };
+    [[nodiscard]] QRectF headRect() const;
+    std::vector<Electrode> m_electrodes;
+};
+
+} // namespace neurohand::ui

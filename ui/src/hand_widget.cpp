@@ -1,0 +1,167 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <neurohand/ui/hand_widget.h>
+
+#include <QPainter>
+#include <QPainterPath>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace neurohand::ui {
+
+namespace {
+
+constexpr int kFrameMs = 33;
+constexpr double kTimeConstantSec = 0.09; // ~0.3 s to settle
+
+struct FingerGeometry {
+    double baseX;    // knuckle position across the palm, fraction of palm width
+    double baseY;    // knuckle height, fraction of palm height from its top
+    double angleDeg; // direction the finger points when open (0 = straight up)
+    double length;   // total length, fraction of palm height
+    double width;    // fraction of palm width
+    int segments;
+};
+
+// Dorsal view of a right hand: the thumb on the left.
+constexpr FingerGeometry kGeometry[HandWidget::kFingers] = {
+    {0.02, 0.62, -48.0, 0.70, 0.24, 2}, // thumb
+    {0.16, 0.02, -8.0, 0.95, 0.21, 3},  // index
+    {0.40, -0.02, -1.0, 1.05, 0.22, 3}, // middle
+    {0.63, 0.02, 5.0, 0.97, 0.21, 3},   // ring
+    {0.85, 0.10, 12.0, 0.76, 0.19, 3},  // little
+};
+
+} // namespace
+
+HandWidget::HandWidget(QWidget* parent)
+    : QWidget(parent) {
+    setObjectName(QStringLiteral("handWidget"));
+    setMinimumSize(200, 220);
+    m_animation.setInterval(kFrameMs);
+    connect(&m_animation, &QTimer::timeout, this, &HandWidget::step);
+}
+
+void HandWidget::setFingerAngles(const std::array<double, kFingers>& degrees) {
+    for (int i = 0; i < kFingers; ++i) {
+        const double v = degrees[static_cast<std::size_t>(i)];
+        m_target[static_cast<std::size_t>(i)] =
+            std::isfinite(v) ? std::clamp(v, 0.0, m_maxAngleDeg) : 0.0;
+    }
+    if (!m_animation.isActive()) {
+        m_animation.start();
+    }
+}
+
+void HandWidget::setMaxAngle(double degrees) {
+    m_maxAngleDeg = std::max(1.0, degrees);
+    update();
+}
+
+void HandWidget::setOverlayText(const QString& text) {
+    m_overlay = text;
+    update();
+}
+
+double HandWidget::displayedClosure() const {
+    double sum = 0.0;
+    for (double a : m_shown) {
+        sum += a / m_maxAngleDeg;
+    }
+    return sum / kFingers;
+}
+
+void HandWidget::step() {
+    const double alpha = 1.0 - std::exp(-(kFrameMs / 1000.0) / kTimeConstantSec);
+    bool settled = true;
+    for (std::size_t i = 0; i < m_shown.size(); ++i) {
+        const double diff = m_target[i] - m_shown[i];
+        if (std::abs(diff) < 0.2) {
+            m_shown[i] = m_target[i];
+        } else {
+            m_shown[i] += diff * alpha;
+            settled = false;
+        }
+    }
+    if (settled) {
+        m_animation.stop();
+    }
+    update();
+}
+
+void HandWidget::paintEvent(QPaintEvent* /*event*/) {
+    QPainter p(this);
+    p.setRenderHint(QPainter::Antialiasing);
+    p.fillRect(rect(), palette().window());
+
+    const double side = std::min(width() / 1.45, height() / 2.05);
+    const double palmW = side * 0.80;
+    const double palmH = side * 0.78;
+    const QPointF palmTopLeft(width() / 2.0 - palmW / 2.0 + side * 0.08,
+                              height() - palmH - side * 0.36);
+    const QColor skin(0xf1, 0xc2, 0x9b);
+    const QColor skinEdge(0xb5, 0x83, 0x5a);
+    const QColor exo(0x5b, 0x6b, 0x7a);
+
+    // Forearm and palm.
+    p.setPen(QPen(skinEdge, 2));
+    p.setBrush(skin);
+    p.drawRoundedRect(QRectF(palmTopLeft.x() + palmW * 0.15, palmTopLeft.y() + palmH * 0.8,
+                             palmW * 0.7, side * 0.5),
+                      10, 10);
+    p.drawRoundedRect(QRectF(palmTopLeft, QSizeF(palmW, palmH)), palmW * 0.18, palmW * 0.18);
+
+    // Fingers: each joint flexes by an equal share of the finger angle; seen from the back of the
+    // hand, a flexed phalanx is foreshortened by the cosine of its accumulated flexion.
+    for (int f = 0; f < kFingers; ++f) {
+        const auto& g = kGeometry[f];
+        const double closure = m_shown[static_cast<std::size_t>(f)] / m_maxAngleDeg;
+        const double jointFlex = closure * (g.segments == 2 ? 80.0 : 95.0);
+        const double direction = g.angleDeg * std::numbers::pi / 180.0;
+        QPointF joint(palmTopLeft.x() + g.baseX * palmW + g.width * palmW / 2.0,
+                      palmTopLeft.y() + g.baseY * palmH + palmW * 0.06);
+        const double segmentLength = g.length * palmH / g.segments;
+        const double fingerWidth = g.width * palmW;
+        double accumulated = 0.0;
+        for (int s = 0; s < g.segments; ++s) {
+            accumulated += jointFlex * std::numbers::pi / 180.0;
+            const double projected = segmentLength * std::cos(std::min(accumulated, 3.0));
+            const QPointF end(joint.x() + std::sin(direction) * projected,
+                              joint.y() - std::cos(direction) * projected);
+            QPainterPath bone;
+            bone.moveTo(joint);
+            bone.lineTo(end);
+            const double shade = 1.0 - 0.25 * std::min(1.0, accumulated / 2.5);
+            p.setPen(QPen(skinEdge, fingerWidth + 3, Qt::SolidLine, Qt::RoundCap));
+            p.drawPath(bone);
+            p.setPen(QPen(skin.darker(static_cast<int>(100 / shade)), fingerWidth, Qt::SolidLine,
+                          Qt::RoundCap));
+            p.drawPath(bone);
+            joint = end;
+        }
+        // The exoskeleton's cable guide along the finger's back.
+        p.setPen(QPen(exo, std::max(2.0, fingerWidth * 0.18), Qt::SolidLine, Qt::RoundCap));
+        const QPointF knuckle(palmTopLeft.x() + g.baseX * palmW + g.width * palmW / 2.0,
+                              palmTopLeft.y() + g.baseY * palmH + palmW * 0.06);
+        p.drawLine(knuckle, joint);
+    }
+
+    // Actuator housing on the back of the hand.
+    p.setPen(Qt::NoPen);
+    p.setBrush(exo);
+    p.drawRoundedRect(QRectF(palmTopLeft.x() + palmW * 0.18, palmTopLeft.y() + palmH * 0.30,
+                             palmW * 0.64, palmH * 0.34),
+                      8, 8);
+
+    if (!m_overlay.isEmpty()) {
+        QFont font = p.font();
+        font.setPointSizeF(std::max(14.0, side * 0.12));
+        font.setBold(true);
+        p.setFont(font);
+        p.setPen(QColor(0xc6, 0x28, 0x28));
+        p.drawText(rect(), Qt::AlignCenter, m_overlay);
+    }
+}
+
+} // namespace neurohand::ui

@@ -1,0 +1,127 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <neurohand/ui/head_map_widget.h>
+
+#include <QPainter>
+#include <QPainterPath>
+
+#include <algorithm>
+
+namespace neurohand::ui {
+
+using engine::ContactQuality;
+
+HeadMapWidget::HeadMapWidget(QWidget* parent)
+    : QWidget(parent) {
+    setObjectName(QStringLiteral("headMap"));
+    setMinimumSize(240, 260);
+    // Azimuthal projection of the 10-20 positions of the EPOC+ electrodes (x right, y nose).
+    m_electrodes = {
+        {"AF3", {-0.27, 0.80}}, {"AF4", {0.27, 0.80}},  {"F7", {-0.70, 0.56}},
+        {"F8", {0.70, 0.56}},   {"F3", {-0.37, 0.50}},  {"F4", {0.37, 0.50}},
+        {"FC5", {-0.62, 0.24}}, {"FC6", {0.62, 0.24}},  {"T7", {-0.90, 0.0}},
+        {"T8", {0.90, 0.0}},    {"P7", {-0.72, -0.56}}, {"P8", {0.72, -0.56}},
+        {"O1", {-0.28, -0.88}}, {"O2", {0.28, -0.88}},
+    };
+    setModelChannels({"F7", "F3", "FC5", "T7", "P7", "O1", "O2", "P8", "T8", "FC6", "F4", "F8"});
+}
+
+void HeadMapWidget::setContactQuality(const std::vector<std::string>& labels,
+                                      const std::vector<ContactQuality>& quality) {
+    for (std::size_t i = 0; i < labels.size() && i < quality.size(); ++i) {
+        for (auto& e : m_electrodes) {
+            if (e.label == labels[i]) {
+                e.quality = quality[i];
+            }
+        }
+    }
+    update();
+}
+
+void HeadMapWidget::setModelChannels(const std::vector<std::string>& labels) {
+    for (auto& e : m_electrodes) {
+        e.model = std::find(labels.begin(), labels.end(), e.label) != labels.end();
+    }
+    update();
+}
+
+ContactQuality HeadMapWidget::qualityOf(const std::string& label) const {
+    for (const auto& e : m_electrodes) {
+        if (e.label == label) {
+            return e.quality;
+        }
+    }
+    return ContactQuality::None;
+}
+
+QColor HeadMapWidget::colourFor(ContactQuality quality) {
+    switch (quality) {
+    case ContactQuality::Good:
+        return {0x2e, 0x9d, 0x4c};
+    case ContactQuality::Fair:
+        return {0xf0, 0xb4, 0x29};
+    case ContactQuality::Bad:
+        return {0xd6, 0x3b, 0x2f};
+    case ContactQuality::None:
+        break;
+    }
+    return {0x80, 0x80, 0x80};
+}
+
+QRectF HeadMapWidget::headRect() const {
+    const double side = std::min(width(), height()) * 0.80;
+    return {(width() - side) / 2.0, (height() - side) / 2.0 + side * 0.04, side, side};
+}
+
+QPointF HeadMapWidget::electrodeCentre(const std::string& label) const {
+    const QRectF head = headRect();
+    for (const auto& e : m_electrodes) {
+        if (e.label == label) {
+            return {head.center().x() + e.unit.x() * head.width() / 2.0 * 0.92,
+                    head.center().y() - e.unit.y() * head.height() / 2.0 * 0.92};
+        }
+    }
+    return {-1, -1};
+}
+
+void HeadMapWidget::paintEvent(QPaintEvent* /*event*/) {
+    QPainter p(this);
+    p.setRenderHint(QPainter::Antialiasing);
+    const QRectF head = headRect();
+    const QColor outline = palette().windowText().color();
+
+    // Nose and ears, then the head.
+    p.setPen(QPen(outline, 2));
+    p.setBrush(palette().base());
+    QPainterPath nose;
+    nose.moveTo(head.center().x() - head.width() * 0.07, head.top() + head.height() * 0.01);
+    nose.lineTo(head.center().x(), head.top() - head.height() * 0.08);
+    nose.lineTo(head.center().x() + head.width() * 0.07, head.top() + head.height() * 0.01);
+    p.drawPath(nose);
+    p.drawEllipse(QRectF(head.left() - head.width() * 0.05, head.center().y() - head.height() * 0.1,
+                         head.width() * 0.1, head.height() * 0.2));
+    p.drawEllipse(QRectF(head.right() - head.width() * 0.05,
+                         head.center().y() - head.height() * 0.1, head.width() * 0.1,
+                         head.height() * 0.2));
+    p.drawEllipse(head);
+
+    const double radius = std::max(14.0, head.width() * 0.065);
+    QFont font = p.font();
+    font.setPointSizeF(std::max(8.0, radius * 0.48));
+    font.setBold(true);
+    p.setFont(font);
+    for (const auto& e : m_electrodes) {
+        const QPointF c = electrodeCentre(e.label);
+        if (e.model) {
+            p.setPen(QPen(outline, 3));
+        } else {
+            p.setPen(QPen(outline.lighter(180), 1, Qt::DashLine));
+        }
+        p.setBrush(colourFor(e.quality));
+        p.drawEllipse(c, radius, radius);
+        p.setPen(e.quality == ContactQuality::Fair ? Qt::black : Qt::white);
+        p.drawText(QRectF(c.x() - radius, c.y() - radius, 2 * radius, 2 * radius), Qt::AlignCenter,
+                   QString::fromStdString(e.label));
+    }
+}
+
+} // namespace neurohand::ui
