@@ -5,10 +5,11 @@ add_library(neurohand_realtime STATIC)
 add_library(neurohand::realtime ALIAS neurohand_realtime)
 target_sources(neurohand_realtime PRIVATE
     decision_policy.cpp
+    decoder_engine.cpp
     latency_stats.cpp
     simulated_headset.cpp)
 target_include_directories(neurohand_realtime PRIVATE "${PROJECT_SOURCE_DIR}/engine/src")
 target_link_libraries(neurohand_realtime
-    PUBLIC neurohand::engine_core Threads::Threads
+    PUBLIC neurohand::engine_core neurohand::dsp neurohand::exo Threads::Threads
     PRIVATE neurohand::options neurohand::warnings)
 neurohand_engine_library(neurohand_realtime)

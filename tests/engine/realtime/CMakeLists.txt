@@ -3,6 +3,7 @@ neurohand_add_gtest(neurohand_realtime_test
     LABELS unit
     SOURCES
         decision_policy_test.cpp
+        decoder_engine_test.cpp
         latency_stats_test.cpp
         simulated_headset_test.cpp
         spsc_ring_test.cpp
