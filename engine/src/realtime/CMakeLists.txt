@@ -7,9 +7,11 @@ target_sources(neurohand_realtime PRIVATE
     decision_policy.cpp
     decoder_engine.cpp
     latency_stats.cpp
+    replay_session.cpp
+    replay_source.cpp
     simulated_headset.cpp)
 target_include_directories(neurohand_realtime PRIVATE "${PROJECT_SOURCE_DIR}/engine/src")
 target_link_libraries(neurohand_realtime
-    PUBLIC neurohand::engine_core neurohand::dsp neurohand::exo Threads::Threads
+    PUBLIC neurohand::engine_core neurohand::dsp neurohand::data neurohand::model neurohand::exo Threads::Threads
     PRIVATE neurohand::options neurohand::warnings)
 neurohand_engine_library(neurohand_realtime)

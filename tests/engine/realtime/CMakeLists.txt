@@ -8,3 +8,8 @@ neurohand_add_gtest(neurohand_realtime_test
         simulated_headset_test.cpp
         spsc_ring_test.cpp
     LIBRARIES neurohand::realtime)
+
+neurohand_add_gtest(neurohand_realtime_data_test
+    LABELS "data;integration"
+    SOURCES replay_test.cpp
+    LIBRARIES neurohand::realtime neurohand::data)
