@@ -5,6 +5,7 @@
 
 #include <QCoreApplication>
 #include <QDir>
+#include <QFileInfo>
 #include <QSettings>
 #include <QStandardPaths>
 
@@ -42,6 +43,23 @@ AppPaths resolvePaths(const QString& dataDirOverride, const QString& databaseOve
     }
     paths.logFile = QDir(paths.dataDir).filePath(QStringLiteral("logs/neurohand.log"));
     return paths;
+}
+
+QString defaultBundlePath() {
+    if (const QString env = qEnvironmentVariable("NEUROHAND_BUNDLE"); !env.isEmpty()) {
+        return env;
+    }
+    const QSettings settings;
+    if (const QString chosen = settings.value(QStringLiteral("model/bundle")).toString();
+        !chosen.isEmpty()) {
+        return chosen;
+    }
+    const QString installed = QDir(QCoreApplication::applicationDirPath())
+                                  .filePath(QStringLiteral("../share/neurohand/models/default"));
+    if (QFileInfo::exists(installed + QStringLiteral("/model.json"))) {
+        return QDir::cleanPath(installed);
+    }
+    return QStringLiteral(NEUROHAND_SOURCE_BUNDLE_DIR);
 }
 
 void publishPaths(const AppPaths& paths) {

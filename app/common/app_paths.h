@@ -19,6 +19,11 @@ struct AppPaths {
 [[nodiscard]] AppPaths resolvePaths(const QString& dataDirOverride,
                                     const QString& databaseOverride);
 
+/// The model bundle to use when none is named: $NEUROHAND_BUNDLE, QSettings "model/bundle",
+/// the installed default (<prefix>/share/neurohand/models/default next to the executable's
+/// bin folder), else the source tree's resources/models/default. May not exist.
+[[nodiscard]] QString defaultBundlePath();
+
 /// Sets the organisation/application names and version used by QSettings and paths.
 void setApplicationIdentity();
 

@@ -227,7 +227,12 @@ Result<std::size_t> SimulatedHeadset::read(SampleBlock& out, std::chrono::millis
         const double elapsed = std::chrono::duration<double>(now - m_startTime).count();
         const auto due = static_cast<std::uint64_t>(elapsed * m_config.sampleRateHz);
         const std::uint64_t generated = m_generated.load();
-        if (due > generated) {
+        if (due > generated && m_stalled.load()) {
+            // Nothing reaches the host; the samples of this time are lost.
+            m_dropRequest.fetch_add(static_cast<int>(due - generated));
+            SampleBlock lost;
+            generate(static_cast<std::size_t>(due - generated), lost);
+        } else if (due > generated) {
             generate(static_cast<std::size_t>(std::min(due - generated, maxPerRead)), out);
             return static_cast<std::size_t>(out.sampleCount());
         }

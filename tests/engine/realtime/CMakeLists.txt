@@ -11,5 +11,7 @@ neurohand_add_gtest(neurohand_realtime_test
 
 neurohand_add_gtest(neurohand_realtime_data_test
     LABELS "data;integration"
-    SOURCES replay_test.cpp
-    LIBRARIES neurohand::realtime neurohand::data)
+    SOURCES parity_test.cpp replay_test.cpp
+    LIBRARIES neurohand::realtime neurohand::data neurohand::model)
+target_compile_definitions(neurohand_realtime_data_test PRIVATE
+    NEUROHAND_DEFAULT_BUNDLE_DIR="${PROJECT_SOURCE_DIR}/resources/models/default")

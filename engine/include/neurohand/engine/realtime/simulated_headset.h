@@ -83,6 +83,9 @@ public:
     [[nodiscard]] Result<void> injectDisconnectedElectrode(const std::string& label);
     /// The channel delivers a constant value while reporting good contact.
     [[nodiscard]] Result<void> injectFlatChannel(const std::string& label);
+    /// The radio link goes silent (true) or comes back (false): while silent, read() delivers
+    /// nothing and the samples of that time are lost (a counter gap when it comes back).
+    void injectStall(bool stalled) noexcept { m_stalled.store(stalled); }
     /// The headset switches off: read() fails with DeviceNotFound from now on.
     void injectSwitchOff() noexcept { m_switchedOff.store(true); }
     /// Undoes electrode faults (contact restored).
@@ -111,6 +114,7 @@ private:
 
     std::atomic<bool> m_running{false};
     std::atomic<bool> m_switchedOff{false};
+    std::atomic<bool> m_stalled{false};
     std::atomic<bool> m_externalIntent{false};
     std::atomic<int> m_dropRequest{0};
     std::atomic<std::uint64_t> m_generated{0};
