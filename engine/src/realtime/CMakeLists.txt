@@ -10,7 +10,8 @@ target_sources(neurohand_realtime PRIVATE
     latency_stats.cpp
     replay_session.cpp
     replay_source.cpp
-    simulated_headset.cpp)
+    simulated_headset.cpp
+    trial_tracker.cpp)
 target_include_directories(neurohand_realtime PRIVATE "${PROJECT_SOURCE_DIR}/engine/src")
 target_link_libraries(neurohand_realtime
     PUBLIC neurohand::engine_core neurohand::dsp neurohand::data neurohand::model neurohand::exo Threads::Threads

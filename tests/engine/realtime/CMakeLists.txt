@@ -7,6 +7,7 @@ neurohand_add_gtest(neurohand_realtime_test
         latency_stats_test.cpp
         simulated_headset_test.cpp
         spsc_ring_test.cpp
+        trial_tracker_test.cpp
     LIBRARIES neurohand::realtime)
 
 neurohand_add_gtest(neurohand_realtime_data_test

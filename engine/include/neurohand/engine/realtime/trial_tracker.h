@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <neurohand/engine/realtime/decoder_engine.h>
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace neurohand::engine {
+
+/// What the patient was asked to do in a trial.
+enum class Cue { Rest = 0, Move = 1 };
+
+[[nodiscard]] const char* toString(Cue cue) noexcept;
+
+/// One finished cue-driven trial.
+struct TrialResult {
+    int index = 0; ///< 1-based, in session order
+    Cue cue = Cue::Rest;
+    double onsetSec = 0.0; ///< session clock
+    double durationSec = 0.0;
+    bool decodedMove = false;     ///< a usable movement decision fell inside the trial
+    bool correct = false;         ///< decodedMove == (cue == Move)
+    double meanProbability = 0.0; ///< mean smoothed p(move) of the usable decisions
+    double maxProbability = 0.0;
+    std::optional<double> firstMoveDelaySec; ///< onset → first usable movement decision
+    double meanLatencyMs = 0.0;              ///< decision latency, mean over the trial's decisions
+    std::size_t decisions = 0;               ///< all decisions inside the trial
+    std::size_t usableDecisions = 0;
+    std::map<std::string, std::size_t> gateReasons; ///< gated decisions per reason
+};
+
+/// Turns the stream of decisions of a cue-driven session into trial results. Decisions carry
+/// the session time of their window (WindowDecision::streamTimeSec, or the caller's clock).
+/// One owner thread.
+class TrialTracker {
+public:
+    /// Ends the running trial (if any) and starts a new one at `onsetSec`.
+    std::optional<TrialResult> begin(Cue cue, double onsetSec);
+    /// Adds a decision made at `timeSec` to the running trial (ignored when none runs).
+    void add(const WindowDecision& decision, double timeSec);
+    /// Ends the running trial at `endSec`.
+    std::optional<TrialResult> end(double endSec);
+
+    [[nodiscard]] bool running() const noexcept { return m_current.has_value(); }
+    [[nodiscard]] const std::vector<TrialResult>& results() const noexcept { return m_results; }
+
+    /// Share of movement trials with a decoded movement (true positive rate).
+    [[nodiscard]] double truePositiveRate() const;
+    /// Share of rest trials with a decoded movement (false positive rate).
+    [[nodiscard]] double falsePositiveRate() const;
+    /// Share of trials decoded correctly.
+    [[nodiscard]] double successRate() const;
+
+private:
+    struct Running {
+        TrialResult result;
+        double probabilitySum = 0.0;
+        double latencySum = 0.0;
+    };
+    std::optional<Running> m_current;
+    std::vector<TrialResult> m_results;
+};
+
+} // namespace neurohand::engine

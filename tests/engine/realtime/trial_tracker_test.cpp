@@ -1,0 +1,69 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <neurohand/engine/realtime/trial_tracker.h>
+
+#include <gtest/gtest.h>
+
+namespace neurohand::engine {
+namespace {
+
+WindowDecision decision(bool move, double p, std::vector<std::string> gates = {}) {
+    WindowDecision d;
+    d.decision.move = move;
+    d.decision.probability = p;
+    d.decision.gateReasons = std::move(gates);
+    d.latencyMs = 0.5;
+    return d;
+}
+
+TEST(TrialTracker, ScoresMoveAndRestTrials) {
+    TrialTracker tracker;
+    EXPECT_FALSE(tracker.begin(Cue::Move, 0.0).has_value());
+    tracker.add(decision(false, 0.3), 0.5);
+    tracker.add(decision(true, 0.8), 1.25);
+    tracker.add(decision(true, 0.9), 1.5);
+    const auto move = tracker.begin(Cue::Rest, 4.0);
+    ASSERT_TRUE(move.has_value());
+    EXPECT_EQ(move->index, 1);
+    EXPECT_TRUE(move->decodedMove);
+    EXPECT_TRUE(move->correct);
+    ASSERT_TRUE(move->firstMoveDelaySec.has_value());
+    EXPECT_DOUBLE_EQ(*move->firstMoveDelaySec, 1.25);
+    EXPECT_NEAR(move->meanProbability, (0.3 + 0.8 + 0.9) / 3.0, 1e-12);
+    EXPECT_DOUBLE_EQ(move->maxProbability, 0.9);
+    EXPECT_DOUBLE_EQ(move->durationSec, 4.0);
+
+    tracker.add(decision(true, 0.7), 5.0); // a false positive during rest
+    const auto rest = tracker.end(8.0);
+    ASSERT_TRUE(rest.has_value());
+    EXPECT_TRUE(rest->decodedMove);
+    EXPECT_FALSE(rest->correct);
+    EXPECT_DOUBLE_EQ(tracker.truePositiveRate(), 1.0);
+    EXPECT_DOUBLE_EQ(tracker.falsePositiveRate(), 1.0);
+    EXPECT_DOUBLE_EQ(tracker.successRate(), 0.5);
+}
+
+TEST(TrialTracker, GatedDecisionsNeverCountAsMovementAndAreTallied) {
+    TrialTracker tracker;
+    tracker.begin(Cue::Move, 0.0);
+    tracker.add(decision(true, 0.95, {kGateArtifact}), 1.0);
+    tracker.add(decision(false, 0.0, {kGateContact}), 1.5);
+    const auto r = tracker.end(4.0);
+    ASSERT_TRUE(r.has_value());
+    EXPECT_FALSE(r->decodedMove);
+    EXPECT_FALSE(r->correct);
+    EXPECT_EQ(r->usableDecisions, 0U);
+    EXPECT_EQ(r->decisions, 2U);
+    EXPECT_EQ(r->gateReasons.at(kGateArtifact), 1U);
+    EXPECT_EQ(r->gateReasons.at(kGateContact), 1U);
+}
+
+TEST(TrialTracker, DecisionsOutsideATrialAreIgnored) {
+    TrialTracker tracker;
+    tracker.add(decision(true, 0.9), 0.0);
+    EXPECT_FALSE(tracker.end(1.0).has_value());
+    EXPECT_TRUE(tracker.results().empty());
+    EXPECT_DOUBLE_EQ(tracker.successRate(), 0.0);
+}
+
+} // namespace
+} // namespace neurohand::engine
