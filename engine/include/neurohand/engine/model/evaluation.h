@@ -1,0 +1,104 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Fitting and scoring decoders on folds: hyper-parameters chosen on the validation part of the
+// training side only, test metrics pooled over folds with bootstrap intervals.
+#pragma once
+
+#include <neurohand/engine/error.h>
+#include <neurohand/engine/model/classifier.h>
+#include <neurohand/engine/model/dataset.h>
+#include <neurohand/engine/model/encoder.h>
+#include <neurohand/engine/model/metrics.h>
+#include <neurohand/engine/model/splits.h>
+
+#include <cstddef>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace neurohand::engine::model {
+
+/// Features of one fold, computed by an extractor fitted on that fold's training side.
+struct FoldFeatures {
+    FeatureMatrix train;
+    FeatureMatrix validation;
+    FeatureMatrix test;
+};
+
+/// Outcome of one classifier on one fold.
+struct FoldOutcome {
+    Params chosen; ///< the grid entry with the best validation accuracy
+    double trainAccuracy = 0.0;
+    double validationAccuracy = 0.0;
+    std::vector<int> testPredicted; ///< one per fold.test index
+    double fitSeconds = 0.0;
+    double predictSecondsPerWindow = 0.0; ///< classifier only, on the test windows
+    std::size_t modelBytes = 0;           ///< size of the saved classifier file
+};
+
+/// Tries every entry of parameterGrid(kind) trained on features.train, keeps the best on
+/// features.validation (ties: the earlier entry), and predicts features.test with it.
+/// InvalidInput when every grid entry fails to train (with the last error).
+[[nodiscard]] Result<FoldOutcome> runClassifierOnFold(const std::string& kind,
+                                                      const WindowDataset& dataset,
+                                                      const Fold& fold,
+                                                      const FoldFeatures& features);
+
+/// A decoder's result over all folds of a protocol.
+struct DecoderReport {
+    std::string name;                      ///< "cae+adaboost-real", "csp+lda-shrinkage", …
+    std::string error;                     ///< non-empty when it could not be fitted
+    double trainAccuracy = 0.0;            ///< mean over folds
+    double validationAccuracy = 0.0;       ///< mean over folds
+    MetricsWithCi window;                  ///< pooled test windows of every fold
+    MetricsWithCi trial;                   ///< pooled test blocks (majority vote)
+    std::vector<std::string> chosenParams; ///< per fold
+    double microsecondsPerWindow = 0.0;    ///< features + classifier, measured on test windows
+    std::size_t modelBytes = 0;            ///< classifier file (+ encoder / spatial filters)
+};
+
+/// Pools fold outcomes into a report: window-level metrics bootstrap whole blocks (overlapping
+/// windows are correlated); trial-level metrics bootstrap trials. Deterministic for `seed`.
+[[nodiscard]] DecoderReport poolOutcomes(const std::string& name, const WindowDataset& dataset,
+                                         const std::vector<Fold>& folds,
+                                         const std::vector<FoldOutcome>& outcomes,
+                                         std::size_t bootstrapIterations = 1000,
+                                         std::uint64_t seed = 1);
+
+/// An encoder trained on one fold's training side, with that fold's normalisation.
+struct FoldEncoder {
+    const OnnxEncoder* encoder = nullptr;
+    std::vector<float> normMean;
+    std::vector<float> normStd;
+    std::size_t bytes = 0; ///< size of encoder.onnx
+};
+
+/// Which decoders compareDecoders() fits.
+struct CompareOptions {
+    std::vector<std::string> latentClassifiers = {"adaboost-real",   "adaboost-discrete",
+                                                  "adaboost-gentle", "svm-rbf",
+                                                  "dtrees",          "rtrees",
+                                                  "logreg-opencv",   "knn",
+                                                  "normal-bayes",    "ann-mlp",
+                                                  "lda-shrinkage"};
+    bool baselines = true; ///< CSP+LDA, tangent space + LR / LDA, MDM
+    std::size_t bootstrapIterations = 1000;
+    std::uint64_t seed = 1;
+};
+
+/// Fits every decoder on every fold of `raw` (windows in µV, not normalised) and pools the test
+/// predictions. `encoders` is empty (no CAE rows) or has one entry per fold. Rows: one
+/// "cae+<classifier>" per latent classifier, then "csp+lda-shrinkage", "ts+logreg",
+/// "ts+lda-shrinkage", "mdm". A decoder that fails on a fold gets `error` set.
+[[nodiscard]] Result<std::vector<DecoderReport>>
+compareDecoders(const WindowDataset& raw, const std::vector<Fold>& folds,
+                const std::vector<FoldEncoder>& encoders, const CompareOptions& options);
+
+/// {"value": v, "ci95": [low, high]}
+[[nodiscard]] nlohmann::json toJson(const Estimate& estimate);
+/// accuracy, f1, macro_f1 (each with ci95), confusion, n.
+[[nodiscard]] nlohmann::json toJson(const MetricsWithCi& metrics);
+[[nodiscard]] nlohmann::json toJson(const DecoderReport& report);
+/// "0.612 [0.571, 0.655]"
+[[nodiscard]] std::string formatEstimate(const Estimate& estimate);
+
+} // namespace neurohand::engine::model

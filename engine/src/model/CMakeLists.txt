@@ -1,0 +1,28 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Plain C++ model code (no Qt): ONNX encoder on OpenCV dnn, OpenCV ml and Eigen classifiers, CSP,
+# Riemannian decoders, evaluation protocols and metrics, the model bundle.
+add_library(neurohand_model STATIC)
+add_library(neurohand::model ALIAS neurohand_model)
+target_sources(neurohand_model PRIVATE
+    bundle.cpp
+    classifier.cpp
+    dataset.cpp
+    encoder.cpp
+    evaluation.cpp
+    features.cpp
+    metrics.cpp
+    projection.cpp
+    random.h
+    riemann.cpp
+    sha256.cpp
+    splits.cpp
+    windows_io.cpp)
+target_include_directories(neurohand_model
+    PUBLIC "${PROJECT_SOURCE_DIR}/engine/include"
+    PRIVATE "${PROJECT_SOURCE_DIR}/engine/src")
+target_link_libraries(neurohand_model
+    PUBLIC neurohand::engine_core neurohand::dsp neurohand::data Eigen3::Eigen
+           nlohmann_json::nlohmann_json opencv_core
+    PRIVATE opencv_dnn opencv_ml neurohand::options neurohand::warnings)
+target_compile_features(neurohand_model PUBLIC cxx_std_23)
+neurohand_engine_library(neurohand_model)

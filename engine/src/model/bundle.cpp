@@ -1,0 +1,335 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <neurohand/engine/model/bundle.h>
+#include <neurohand/engine/model/sha256.h>
+
+#include <chrono>
+#include <ctime>
+#include <fstream>
+#include <sstream>
+
+namespace neurohand::engine::model {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string utcNow() {
+    const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+    std::tm tm{};
+    gmtime_r(&now, &tm);
+    char buffer[32];
+    std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", &tm);
+    return buffer;
+}
+
+json toJson(const ModelInfo& info) {
+    json files = json::array();
+    for (const auto& f : info.trainingFiles) {
+        files.push_back({{"path", f.path}, {"sha256", f.sha256}, {"windows", f.windows}});
+    }
+    return {{"format_version", info.formatVersion},
+            {"created_utc", info.createdUtc},
+            {"generator", info.generator},
+            {"classifier", info.classifierKind},
+            {"label_rule", info.labelRule},
+            {"channels", info.channels},
+            {"samples", info.samples},
+            {"latent_dims", info.latentDims},
+            {"training_files", files},
+            {"windows_per_class", info.windowsPerClass},
+            {"training", info.training},
+            {"metrics", info.metrics}};
+}
+
+Result<ModelInfo> modelInfoFromJson(const json& j) {
+    ModelInfo info;
+    const auto missing = [](const char* key) {
+        return fail(ErrorCode::ModelInvalid,
+                    std::string(kModelFile) + ": field '" + key + "' missing or of the wrong type");
+    };
+    if (!j.is_object()) {
+        return fail(ErrorCode::ModelInvalid, std::string(kModelFile) + ": not a JSON object");
+    }
+    try {
+        if (!j.contains("format_version") || !j["format_version"].is_number_integer()) {
+            return missing("format_version");
+        }
+        info.formatVersion = j["format_version"].get<int>();
+        if (info.formatVersion != kBundleFormatVersion) {
+            return fail(ErrorCode::ModelInvalid, std::string(kModelFile) + ": format_version " +
+                                                     std::to_string(info.formatVersion) +
+                                                     " is not supported (expected " +
+                                                     std::to_string(kBundleFormatVersion) + ")");
+        }
+        for (const char* key : {"created_utc", "generator", "classifier", "label_rule"}) {
+            if (!j.contains(key) || !j[key].is_string()) {
+                return missing(key);
+            }
+        }
+        for (const char* key : {"channels", "samples", "latent_dims"}) {
+            if (!j.contains(key) || !j[key].is_number_integer() || j[key].get<int>() <= 0) {
+                return missing(key);
+            }
+        }
+        info.createdUtc = j["created_utc"].get<std::string>();
+        info.generator = j["generator"].get<std::string>();
+        info.classifierKind = j["classifier"].get<std::string>();
+        info.labelRule = j["label_rule"].get<std::string>();
+        info.channels = j["channels"].get<int>();
+        info.samples = j["samples"].get<int>();
+        info.latentDims = j["latent_dims"].get<int>();
+        if (!j.contains("training_files") || !j["training_files"].is_array()) {
+            return missing("training_files");
+        }
+        for (const auto& f : j["training_files"]) {
+            info.trainingFiles.push_back({f.at("path").get<std::string>(),
+                                          f.at("sha256").get<std::string>(),
+                                          f.at("windows").get<std::size_t>()});
+        }
+        if (!j.contains("windows_per_class") || !j["windows_per_class"].is_object()) {
+            return missing("windows_per_class");
+        }
+        info.windowsPerClass = j["windows_per_class"].get<std::map<std::string, std::size_t>>();
+        info.training = j.value("training", json::object());
+        info.metrics = j.value("metrics", json::object());
+    } catch (const json::exception& e) {
+        return fail(ErrorCode::ModelInvalid, std::string(kModelFile) + ": " + e.what());
+    }
+    return info;
+}
+
+namespace {
+
+Result<void> writeText(const fs::path& path, const std::string& text) {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.close();
+    if (!out) {
+        return fail(ErrorCode::Io, path.string() + ": write failed");
+    }
+    return {};
+}
+
+Result<std::string> readText(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        return fail(ErrorCode::ModelInvalid, path.filename().string() + ": missing or unreadable");
+    }
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+Result<void> writeParts(const fs::path& dir, const BundleParts& parts) {
+    std::error_code ec;
+    json partTable = json::object();
+    const auto record = [&](const char* name) -> Result<void> {
+        auto hash = sha256OfFile(dir / name);
+        if (!hash) {
+            return std::unexpected(hash.error());
+        }
+        partTable[name] = {{"sha256", *hash}, {"bytes", fs::file_size(dir / name, ec)}};
+        return {};
+    };
+    fs::copy_file(parts.encoderOnnx, dir / kEncoderFile, fs::copy_options::overwrite_existing, ec);
+    if (ec) {
+        return fail(ErrorCode::Io,
+                    parts.encoderOnnx.string() + ": cannot copy (" + ec.message() + ")");
+    }
+    if (auto ok = record(kEncoderFile); !ok) {
+        return ok;
+    }
+    if (!parts.encoderFp16Onnx.empty()) {
+        fs::copy_file(parts.encoderFp16Onnx, dir / kEncoderFp16File,
+                      fs::copy_options::overwrite_existing, ec);
+        if (ec) {
+            return fail(ErrorCode::Io,
+                        parts.encoderFp16Onnx.string() + ": cannot copy (" + ec.message() + ")");
+        }
+        if (auto ok = record(kEncoderFp16File); !ok) {
+            return ok;
+        }
+    }
+    if (parts.classifier == nullptr) {
+        return fail(ErrorCode::InvalidInput, "bundle: no classifier");
+    }
+    if (auto ok = parts.classifier->save(dir / kClassifierFile); !ok) {
+        return ok;
+    }
+    if (auto ok = record(kClassifierFile); !ok) {
+        return ok;
+    }
+    if (auto ok = parts.preprocess.validate(); !ok) {
+        return fail(ErrorCode::InvalidInput,
+                    std::string(kPreprocessFile) + ": " + ok.error().detail);
+    }
+    if (auto ok = writeText(dir / kPreprocessFile, parts.preprocess.toJson().dump(2) + '\n'); !ok) {
+        return ok;
+    }
+    if (auto ok = record(kPreprocessFile); !ok) {
+        return ok;
+    }
+    json model = toJson(parts.info);
+    model["parts"] = partTable;
+    return writeText(dir / kModelFile, model.dump(2) + '\n');
+}
+
+} // namespace
+
+Result<void> writeBundle(const fs::path& target, const BundleParts& parts, bool overwrite) {
+    std::error_code ec;
+    const fs::path absolute = fs::absolute(target, ec);
+    if (fs::exists(absolute, ec) && !overwrite) {
+        return fail(ErrorCode::InvalidInput, absolute.string() + ": already exists");
+    }
+    fs::create_directories(absolute.parent_path(), ec);
+    const fs::path temporary =
+        absolute.parent_path() /
+        ("." + absolute.filename().string() + ".partial-" +
+         std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
+    fs::create_directory(temporary, ec);
+    if (ec) {
+        return fail(ErrorCode::Io, temporary.string() + ": cannot create (" + ec.message() + ")");
+    }
+    if (auto ok = writeParts(temporary, parts); !ok) {
+        fs::remove_all(temporary, ec);
+        return ok;
+    }
+    if (fs::exists(absolute, ec)) {
+        const fs::path old = temporary.string() + ".old";
+        fs::rename(absolute, old, ec);
+        if (ec) {
+            fs::remove_all(temporary, ec);
+            return fail(ErrorCode::Io,
+                        absolute.string() + ": cannot replace (" + ec.message() + ")");
+        }
+        fs::remove_all(old, ec);
+    }
+    fs::rename(temporary, absolute, ec);
+    if (ec) {
+        const std::string message = ec.message();
+        fs::remove_all(temporary, ec);
+        return fail(ErrorCode::Io,
+                    absolute.string() + ": cannot rename into place (" + message + ")");
+    }
+    return {};
+}
+
+Result<ModelBundle> ModelBundle::load(const fs::path& folder) {
+    ModelBundle bundle;
+    bundle.m_folder = folder;
+    std::error_code ec;
+    if (!fs::is_directory(folder, ec)) {
+        return fail(ErrorCode::ModelInvalid, folder.string() + ": not a model bundle folder");
+    }
+    auto text = readText(folder / kModelFile);
+    if (!text) {
+        return std::unexpected(text.error());
+    }
+    json model;
+    try {
+        model = json::parse(*text);
+    } catch (const json::parse_error& e) {
+        return fail(ErrorCode::ModelInvalid,
+                    std::string(kModelFile) + ": corrupt JSON at byte " + std::to_string(e.byte));
+    }
+    auto info = modelInfoFromJson(model);
+    if (!info) {
+        return std::unexpected(info.error());
+    }
+    bundle.m_info = std::move(*info);
+    if (!model.contains("parts") || !model["parts"].is_object()) {
+        return fail(ErrorCode::ModelInvalid, std::string(kModelFile) + ": field 'parts' missing");
+    }
+    const json& partTable = model["parts"];
+    for (const char* required : {kEncoderFile, kClassifierFile, kPreprocessFile}) {
+        if (!partTable.contains(required)) {
+            return fail(ErrorCode::ModelInvalid,
+                        std::string(required) + ": not listed in " + kModelFile);
+        }
+    }
+    for (const auto& [name, entry] : partTable.items()) {
+        const fs::path path = folder / name;
+        if (name.find('/') != std::string::npos || name.find("..") != std::string::npos) {
+            return fail(ErrorCode::ModelInvalid, name + ": part name must be a plain file name");
+        }
+        if (!fs::is_regular_file(path, ec)) {
+            return fail(ErrorCode::ModelInvalid, name + ": part missing from the bundle");
+        }
+        auto hash = sha256OfFile(path);
+        if (!hash) {
+            return fail(ErrorCode::ModelInvalid, name + ": unreadable");
+        }
+        if (!entry.is_object() || !entry.contains("sha256") || !entry["sha256"].is_string() ||
+            entry["sha256"].get<std::string>() != *hash) {
+            return fail(ErrorCode::ModelInvalid,
+                        name + ": content changed (SHA-256 differs from " + kModelFile + ")");
+        }
+    }
+    auto preprocessText = readText(folder / kPreprocessFile);
+    if (!preprocessText) {
+        return std::unexpected(preprocessText.error());
+    }
+    try {
+        auto config = dsp::PreprocessConfig::fromJson(json::parse(*preprocessText));
+        if (!config) {
+            return fail(ErrorCode::ModelInvalid,
+                        std::string(kPreprocessFile) + ": " + config.error().detail);
+        }
+        bundle.m_preprocess = std::move(*config);
+    } catch (const json::parse_error& e) {
+        return fail(ErrorCode::ModelInvalid, std::string(kPreprocessFile) +
+                                                 ": corrupt JSON at byte " +
+                                                 std::to_string(e.byte));
+    }
+    const auto channels = static_cast<std::size_t>(bundle.m_info.channels);
+    if (bundle.m_preprocess.channelLabels.size() != channels) {
+        return fail(ErrorCode::ModelInvalid,
+                    std::string(kPreprocessFile) + ": " +
+                        std::to_string(bundle.m_preprocess.channelLabels.size()) +
+                        " channels, model.json says " + std::to_string(channels));
+    }
+    if (bundle.m_preprocess.normMean.size() != channels ||
+        bundle.m_preprocess.normStd.size() != channels) {
+        return fail(ErrorCode::ModelInvalid,
+                    std::string(kPreprocessFile) + ": per-channel normalisation missing");
+    }
+    auto encoder =
+        OnnxEncoder::load(folder / kEncoderFile, bundle.m_info.channels, bundle.m_info.samples);
+    if (!encoder) {
+        return fail(ErrorCode::ModelInvalid,
+                    std::string(kEncoderFile) + ": " + encoder.error().detail);
+    }
+    if (encoder->latentDims() != bundle.m_info.latentDims) {
+        return fail(ErrorCode::ModelInvalid, std::string(kEncoderFile) + ": yields " +
+                                                 std::to_string(encoder->latentDims()) +
+                                                 " latent values, model.json says " +
+                                                 std::to_string(bundle.m_info.latentDims));
+    }
+    bundle.m_encoder = std::move(*encoder);
+    auto classifier = loadClassifier(folder / kClassifierFile);
+    if (!classifier) {
+        return fail(ErrorCode::ModelInvalid,
+                    std::string(kClassifierFile) + ": " + classifier.error().detail);
+    }
+    if ((*classifier)->kind() != bundle.m_info.classifierKind ||
+        (*classifier)->dims() != bundle.m_info.latentDims) {
+        return fail(ErrorCode::ModelInvalid,
+                    std::string(kClassifierFile) + ": a " + (*classifier)->kind() + " on " +
+                        std::to_string((*classifier)->dims()) + " features, model.json says " +
+                        bundle.m_info.classifierKind + " on " +
+                        std::to_string(bundle.m_info.latentDims));
+    }
+    bundle.m_classifier = std::move(*classifier);
+    return bundle;
+}
+
+Result<int> ModelBundle::predict(const SampleMatrix& window) const {
+    auto latent = m_encoder.encode(window);
+    if (!latent) {
+        return std::unexpected(latent.error());
+    }
+    return m_classifier->predict(
+        std::span<const float>(latent->data(), static_cast<std::size_t>(latent->size())));
+}
+
+} // namespace neurohand::engine::model

@@ -1,0 +1,288 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <neurohand/engine/model/evaluation.h>
+#include <neurohand/engine/model/features.h>
+#include <neurohand/engine/model/windows_io.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <numeric>
+
+namespace neurohand::engine::model {
+
+namespace {
+
+double accuracyOf(const std::vector<int>& predicted, const std::vector<int>& truth) {
+    if (truth.empty()) {
+        return 0.0;
+    }
+    std::size_t correct = 0;
+    for (std::size_t i = 0; i < truth.size(); ++i) {
+        correct += predicted[i] == truth[i] ? 1U : 0U;
+    }
+    return static_cast<double>(correct) / static_cast<double>(truth.size());
+}
+
+} // namespace
+
+Result<FoldOutcome> runClassifierOnFold(const std::string& kind, const WindowDataset& dataset,
+                                        const Fold& fold, const FoldFeatures& features) {
+    const std::vector<int> yTrain = labelsAt(dataset, fold.train);
+    const std::vector<int> yVal = labelsAt(dataset, fold.validation);
+    std::vector<Params> grid = parameterGrid(kind);
+    if (grid.empty()) {
+        return fail(ErrorCode::InvalidInput, "unknown classifier '" + kind + "'");
+    }
+    if (fold.validation.empty()) {
+        grid.resize(1); // nothing to choose on: the default
+    }
+    FoldOutcome best;
+    std::unique_ptr<Classifier> bestModel;
+    double bestVal = -1.0;
+    std::string lastError;
+    const auto start = std::chrono::steady_clock::now();
+    for (const Params& p : grid) {
+        auto model = makeClassifier(kind, p);
+        if (!model) {
+            return std::unexpected(model.error());
+        }
+        if (auto ok = (*model)->fit(features.train, yTrain); !ok) {
+            lastError = ok.error().detail;
+            continue;
+        }
+        const double val = fold.validation.empty()
+                               ? 0.0
+                               : accuracyOf((*model)->predictAll(features.validation), yVal);
+        if (val > bestVal) {
+            bestVal = val;
+            best.chosen = (*model)->params();
+            best.validationAccuracy = val;
+            bestModel = std::move(*model);
+        }
+    }
+    if (!bestModel) {
+        return fail(ErrorCode::InvalidInput, kind + ": " + lastError);
+    }
+    best.fitSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    best.trainAccuracy = accuracyOf(bestModel->predictAll(features.train), yTrain);
+    const auto predictStart = std::chrono::steady_clock::now();
+    best.testPredicted = bestModel->predictAll(features.test);
+    best.predictSecondsPerWindow =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - predictStart).count() /
+        static_cast<double>(std::max<std::size_t>(1, fold.test.size()));
+    const auto file =
+        std::filesystem::temp_directory_path() /
+        ("neurohand-size-" +
+         std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()) + ".xml");
+    if (bestModel->save(file)) {
+        std::error_code ec;
+        best.modelBytes = static_cast<std::size_t>(std::filesystem::file_size(file, ec));
+        std::filesystem::remove(file, ec);
+    }
+    return best;
+}
+
+DecoderReport poolOutcomes(const std::string& name, const WindowDataset& dataset,
+                           const std::vector<Fold>& folds, const std::vector<FoldOutcome>& outcomes,
+                           std::size_t bootstrapIterations, std::uint64_t seed) {
+    DecoderReport report;
+    report.name = name;
+    std::vector<int> truth;
+    std::vector<int> predicted;
+    std::vector<std::string> blocks;
+    for (std::size_t f = 0; f < folds.size() && f < outcomes.size(); ++f) {
+        report.trainAccuracy += outcomes[f].trainAccuracy;
+        report.validationAccuracy += outcomes[f].validationAccuracy;
+        report.chosenParams.push_back(toString(outcomes[f].chosen));
+        for (std::size_t k = 0; k < folds[f].test.size(); ++k) {
+            const std::size_t i = folds[f].test[k];
+            truth.push_back(dataset.labels[i]);
+            predicted.push_back(outcomes[f].testPredicted[k]);
+            // Folds of protocol (a) may reuse blocks on both sides; keys stay per fold.
+            blocks.push_back(std::to_string(f) + ':' + dataset.blockKey(i));
+        }
+    }
+    const auto n = static_cast<double>(std::max<std::size_t>(1, outcomes.size()));
+    report.trainAccuracy /= n;
+    report.validationAccuracy /= n;
+    report.window = bootstrapMetrics(truth, predicted, blocks, bootstrapIterations, seed);
+    const TrialDecisions trials = trialLevel(truth, predicted, blocks);
+    report.trial = bootstrapMetrics(trials.truth, trials.predicted, {}, bootstrapIterations, seed);
+    double predictSeconds = 0.0;
+    for (const FoldOutcome& o : outcomes) {
+        predictSeconds += o.predictSecondsPerWindow;
+        report.modelBytes = std::max(report.modelBytes, o.modelBytes);
+    }
+    report.microsecondsPerWindow = 1e6 * predictSeconds / n;
+    return report;
+}
+
+namespace {
+
+FeatureMatrix rowsOf(const FeatureMatrix& all, const std::vector<std::size_t>& indices) {
+    FeatureMatrix out(static_cast<Eigen::Index>(indices.size()), all.cols());
+    for (std::size_t r = 0; r < indices.size(); ++r) {
+        out.row(static_cast<Eigen::Index>(r)) = all.row(static_cast<Eigen::Index>(indices[r]));
+    }
+    return out;
+}
+
+struct Accumulator {
+    std::vector<FoldOutcome> outcomes;
+    std::string error;
+    double extraSecondsPerWindow = 0.0; // feature extraction, summed over folds
+    std::size_t extraBytes = 0;
+};
+
+Result<FoldFeatures> extract(FeatureExtractor& extractor, const WindowDataset& data,
+                             const Fold& fold, double& secondsPerTestWindow) {
+    if (auto ok = extractor.fit(data, fold.train); !ok) {
+        return std::unexpected(ok.error());
+    }
+    FoldFeatures f;
+    auto train = extractor.transform(data, fold.train);
+    auto validation = extractor.transform(data, fold.validation);
+    const auto start = std::chrono::steady_clock::now();
+    auto test = extractor.transform(data, fold.test);
+    secondsPerTestWindow =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() /
+        static_cast<double>(std::max<std::size_t>(1, fold.test.size()));
+    if (!train || !validation || !test) {
+        return fail(ErrorCode::InvalidInput, "feature extraction failed");
+    }
+    f.train = std::move(*train);
+    f.validation = std::move(*validation);
+    f.test = std::move(*test);
+    return f;
+}
+
+} // namespace
+
+Result<std::vector<DecoderReport>> compareDecoders(const WindowDataset& raw,
+                                                   const std::vector<Fold>& folds,
+                                                   const std::vector<FoldEncoder>& encoders,
+                                                   const CompareOptions& options) {
+    if (!encoders.empty() && encoders.size() != folds.size()) {
+        return fail(ErrorCode::InvalidInput, "one encoder per fold is needed");
+    }
+    std::vector<std::string> names;
+    std::map<std::string, Accumulator> acc;
+    const auto row = [&](const std::string& name) -> Accumulator& {
+        if (!acc.contains(name)) {
+            names.push_back(name);
+        }
+        return acc[name];
+    };
+    const auto record = [&](Accumulator& a, Result<FoldOutcome> outcome, double extraSeconds,
+                            std::size_t extraBytes) {
+        if (!outcome) {
+            a.error = outcome.error().detail;
+            return;
+        }
+        outcome->predictSecondsPerWindow += extraSeconds;
+        outcome->modelBytes += extraBytes;
+        a.outcomes.push_back(std::move(*outcome));
+    };
+    for (std::size_t f = 0; f < folds.size(); ++f) {
+        const Fold& fold = folds[f];
+        if (!encoders.empty()) {
+            const FoldEncoder& e = encoders[f];
+            WindowDataset normalised = raw;
+            normalise(normalised, {e.normMean, e.normStd});
+            const auto start = std::chrono::steady_clock::now();
+            auto latents = e.encoder->encodeAll(normalised.samples);
+            const double perWindow =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() /
+                static_cast<double>(std::max<std::size_t>(1, raw.size()));
+            if (!latents) {
+                return std::unexpected(latents.error());
+            }
+            FoldFeatures features{rowsOf(*latents, fold.train), rowsOf(*latents, fold.validation),
+                                  rowsOf(*latents, fold.test)};
+            for (const std::string& kind : options.latentClassifiers) {
+                record(row("cae+" + kind), runClassifierOnFold(kind, raw, fold, features),
+                       perWindow, e.bytes);
+            }
+        }
+        if (!options.baselines) {
+            continue;
+        }
+        struct Baseline {
+            std::unique_ptr<FeatureExtractor> extractor;
+            std::vector<std::pair<std::string, std::string>> rows; // name, classifier
+            std::size_t bytes;
+        };
+        std::vector<Baseline> baselines;
+        baselines.push_back({std::make_unique<CspExtractor>(6),
+                             {{"csp+lda-shrinkage", "lda-shrinkage"}},
+                             6 * 12 * sizeof(double)});
+        baselines.push_back({std::make_unique<TangentSpaceExtractor>(),
+                             {{"ts+logreg", "logreg"}, {"ts+lda-shrinkage", "lda-shrinkage"}},
+                             12 * 12 * sizeof(double)});
+        baselines.push_back({std::make_unique<CovarianceExtractor>(), {{"mdm", "mdm"}}, 0});
+        for (Baseline& b : baselines) {
+            double seconds = 0.0;
+            auto features = extract(*b.extractor, raw, fold, seconds);
+            for (const auto& [name, kind] : b.rows) {
+                if (!features) {
+                    row(name).error = features.error().detail;
+                    continue;
+                }
+                record(row(name), runClassifierOnFold(kind, raw, fold, *features), seconds,
+                       b.bytes);
+            }
+        }
+    }
+    std::vector<DecoderReport> reports;
+    for (const std::string& name : names) {
+        const Accumulator& a = acc[name];
+        if (!a.error.empty() || a.outcomes.size() != folds.size()) {
+            DecoderReport failed;
+            failed.name = name;
+            failed.error = a.error.empty() ? "failed on a fold" : a.error;
+            reports.push_back(failed);
+            continue;
+        }
+        reports.push_back(
+            poolOutcomes(name, raw, folds, a.outcomes, options.bootstrapIterations, options.seed));
+    }
+    return reports;
+}
+
+nlohmann::json toJson(const Estimate& e) {
+    return {{"value", e.value}, {"ci95", {e.low, e.high}}};
+}
+
+nlohmann::json toJson(const MetricsWithCi& m) {
+    return {{"accuracy", toJson(m.accuracy)},
+            {"f1", toJson(m.f1)},
+            {"macro_f1", toJson(m.macroF1)},
+            {"confusion", m.confusion.counts},
+            {"n", m.n}};
+}
+
+nlohmann::json toJson(const DecoderReport& r) {
+    nlohmann::json j = {{"name", r.name}};
+    if (!r.error.empty()) {
+        j["error"] = r.error;
+        return j;
+    }
+    j["train_accuracy"] = r.trainAccuracy;
+    j["validation_accuracy"] = r.validationAccuracy;
+    j["test_window"] = toJson(r.window);
+    j["test_trial"] = toJson(r.trial);
+    j["chosen_params"] = r.chosenParams;
+    j["microseconds_per_window"] = r.microsecondsPerWindow;
+    j["model_bytes"] = r.modelBytes;
+    return j;
+}
+
+std::string formatEstimate(const Estimate& e) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%.3f [%.3f, %.3f]", e.value, e.low, e.high);
+    return buffer;
+}
+
+} // namespace neurohand::engine::model

@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// What `neurohand-train` (and `neurohand-cli train`, which runs it) does: recordings → windows →
+// CAE → ONNX encoder → classifier on the latents → model bundle.
+#pragma once
+
+#include <neurohand/engine/error.h>
+#include <neurohand/engine/model/splits.h>
+#include <neurohand/trainer/cae.h>
+
+#include <filesystem>
+#include <iosfwd>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace neurohand::trainer {
+
+/// Parsed command line of neurohand-train.
+struct TrainCommand {
+    std::vector<std::filesystem::path> data;     ///< labelled recordings
+    std::vector<std::filesystem::path> pretrain; ///< unlabelled use: reconstruction pre-training
+    std::string labels = "eegmmidb";
+    std::filesystem::path out;
+    bool overwrite = false;
+    double hopSec = 0.25;
+    double notchHz = 0.0;
+    std::string classifier = "adaboost-real";
+    double validationFraction = 0.15;
+    CaeOptions cae;
+    TrainOptions train;
+    /// When set, train only on the training side of fold `foldIndex` of this protocol, computed
+    /// on the windows of `data` exactly as `neurohand-cli compare` computes it.
+    std::optional<engine::model::SplitOptions> split;
+    std::size_t foldIndex = 0;
+    bool help = false;
+};
+
+/// Parses arguments (without the program name). Multi-valued options (--data, --pretrain,
+/// --train-files, --test-files) take every following argument up to the next "--option".
+/// InvalidInput naming the option on unknown options, missing or malformed values.
+[[nodiscard]] Result<TrainCommand> parseTrainArguments(std::span<const std::string> arguments);
+
+/// Help text.
+[[nodiscard]] std::string trainUsage();
+
+/// Runs the whole command, writing one progress line per epoch to `log` (and a progress bar
+/// when `terminal`). Errors: InvalidInput for bad input (no labelled windows of a class, too few
+/// windows, bad files), ModelInvalid/Io when the export or the bundle fails; nothing is left at
+/// `out` on failure.
+[[nodiscard]] Result<void> runTrainCommand(const TrainCommand& command, std::ostream& log,
+                                           bool terminal);
+
+} // namespace neurohand::trainer

@@ -1,0 +1,364 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <neurohand/trainer/cae.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+
+namespace neurohand::trainer {
+
+namespace F = torch::nn::functional;
+using engine::model::FeatureMatrix;
+using engine::model::WindowDataset;
+
+namespace {
+
+// Portable deterministic shuffling (the same order on every platform).
+class SplitMix64 {
+public:
+    explicit SplitMix64(std::uint64_t seed)
+        : m_state(seed) {}
+    std::uint64_t next() {
+        std::uint64_t z = (m_state += 0x9E3779B97F4A7C15ULL);
+        z = (z ^ (z >> 30U)) * 0xBF58476D1CE4E5B9ULL;
+        z = (z ^ (z >> 27U)) * 0x94D049BB133111EBULL;
+        return z ^ (z >> 31U);
+    }
+    void shuffle(std::vector<std::int64_t>& v) {
+        for (std::size_t i = v.size(); i > 1; --i) {
+            std::swap(v[i - 1], v[static_cast<std::size_t>(next() % i)]);
+        }
+    }
+
+private:
+    std::uint64_t m_state;
+};
+
+torch::Tensor labelTensor(const WindowDataset& dataset, const std::vector<std::size_t>& indices) {
+    torch::Tensor y = torch::empty({static_cast<std::int64_t>(indices.size())}, torch::kInt64);
+    auto* out = y.data_ptr<std::int64_t>();
+    for (std::size_t k = 0; k < indices.size(); ++k) {
+        out[k] = dataset.labels[indices[k]];
+    }
+    return y;
+}
+
+struct Snapshot {
+    std::vector<torch::Tensor> values;
+
+    void take(torch::nn::Module& module) {
+        values.clear();
+        for (const auto& p : module.parameters()) {
+            values.push_back(p.detach().clone());
+        }
+        for (const auto& b : module.buffers()) {
+            values.push_back(b.detach().clone());
+        }
+    }
+    void restore(torch::nn::Module& module) const {
+        torch::NoGradGuard noGrad;
+        std::size_t k = 0;
+        for (auto& p : module.parameters()) {
+            p.copy_(values[k++]);
+        }
+        for (auto& b : module.buffers()) {
+            b.copy_(values[k++]);
+        }
+    }
+};
+
+} // namespace
+
+CaeImpl::CaeImpl(const CaeOptions& options)
+    : m_options(options) {
+    int inChannels = options.channels;
+    int length = options.samples;
+    std::vector<int> lengths = {length};
+    for (std::size_t b = 0; b < options.filters.size(); ++b) {
+        const int k = options.kernels[b];
+        convs.push_back(register_module(
+            "conv" + std::to_string(b),
+            torch::nn::Conv2d(torch::nn::Conv2dOptions(inChannels, options.filters[b], {1, k})
+                                  .padding({0, k / 2}))));
+        norms.push_back(
+            register_module("bn" + std::to_string(b), torch::nn::BatchNorm2d(options.filters[b])));
+        inChannels = options.filters[b];
+        length /= options.pool;
+        lengths.push_back(length);
+    }
+    m_encodedLength = length;
+    const int flat = inChannels * length;
+    latentDropout = register_module("latent_dropout", torch::nn::Dropout(options.dropout));
+    toLatent = register_module(
+        "to_latent", torch::nn::Linear(options.globalPool ? inChannels : flat, options.latentDims));
+    m_fromLatent = register_module("from_latent", torch::nn::Linear(options.latentDims, flat));
+    const int last = inChannels;
+    m_up1 = register_module(
+        "up1", torch::nn::Conv2d(torch::nn::Conv2dOptions(last, last / 2, {1, 5}).padding({0, 2})));
+    m_up2 = register_module(
+        "up2",
+        torch::nn::Conv2d(torch::nn::Conv2dOptions(last / 2, last / 4, {1, 5}).padding({0, 2})));
+    m_out = register_module(
+        "out", torch::nn::Conv2d(
+                   torch::nn::Conv2dOptions(last / 4, options.channels, {1, 7}).padding({0, 3})));
+    m_headDropout = register_module("head_dropout", torch::nn::Dropout(options.dropout));
+    m_head = register_module("head", torch::nn::Linear(options.latentDims, 2));
+}
+
+torch::Tensor CaeImpl::encode(const torch::Tensor& x) {
+    torch::Tensor h = x;
+    for (std::size_t b = 0; b < convs.size(); ++b) {
+        h = convs[b]->forward(h);
+        h = norms[b]->forward(h);
+        h = F::leaky_relu(h, F::LeakyReLUFuncOptions().negative_slope(m_options.leakySlope));
+        h = F::max_pool2d(h,
+                          F::MaxPool2dFuncOptions({1, m_options.pool}).stride({1, m_options.pool}));
+    }
+    h = m_options.globalPool ? h.mean({2, 3}) : h.flatten(1);
+    h = latentDropout->forward(h);
+    return toLatent->forward(h);
+}
+
+torch::Tensor CaeImpl::decode(const torch::Tensor& latent) {
+    const auto n = latent.size(0);
+    const int last = m_options.filters.back();
+    torch::Tensor h = m_fromLatent->forward(latent).view({n, last, 1, m_encodedLength});
+    h = F::leaky_relu(h, F::LeakyReLUFuncOptions().negative_slope(m_options.leakySlope));
+    const auto up = [&](const torch::Tensor& t, std::int64_t length) {
+        return F::interpolate(t, F::InterpolateFuncOptions()
+                                     .size(std::vector<std::int64_t>{1, length})
+                                     .mode(torch::kNearest));
+    };
+    const std::int64_t quarter = m_options.samples / (m_options.pool * m_options.pool);
+    h = up(h, std::max<std::int64_t>(quarter, m_encodedLength));
+    h = F::leaky_relu(m_up1->forward(h),
+                      F::LeakyReLUFuncOptions().negative_slope(m_options.leakySlope));
+    h = up(h, m_options.samples / m_options.pool);
+    h = F::leaky_relu(m_up2->forward(h),
+                      F::LeakyReLUFuncOptions().negative_slope(m_options.leakySlope));
+    h = up(h, m_options.samples);
+    return m_out->forward(h);
+}
+
+torch::Tensor CaeImpl::classify(const torch::Tensor& latent) {
+    return m_head->forward(m_headDropout->forward(latent));
+}
+
+torch::Tensor toTensor(const WindowDataset& dataset, const std::vector<std::size_t>& indices) {
+    if (indices.empty()) {
+        return torch::empty({0});
+    }
+    const auto& first = dataset.samples[indices[0]];
+    const std::int64_t c = first.rows();
+    const std::int64_t t = first.cols();
+    torch::Tensor x =
+        torch::empty({static_cast<std::int64_t>(indices.size()), c, 1, t}, torch::kFloat32);
+    float* out = x.data_ptr<float>();
+    const auto per = static_cast<std::size_t>(c * t);
+    for (std::size_t k = 0; k < indices.size(); ++k) {
+        std::memcpy(out + k * per, dataset.samples[indices[k]].data(), per * sizeof(float));
+    }
+    return x;
+}
+
+FeatureMatrix encodeWithTorch(Cae& model, const WindowDataset& dataset,
+                              const std::vector<std::size_t>& indices) {
+    model->eval();
+    torch::NoGradGuard noGrad;
+    FeatureMatrix out(static_cast<Eigen::Index>(indices.size()), model->options().latentDims);
+    for (std::size_t first = 0; first < indices.size(); first += 256) {
+        const std::vector<std::size_t> part(
+            indices.begin() + static_cast<std::ptrdiff_t>(first),
+            indices.begin() + static_cast<std::ptrdiff_t>(std::min(first + 256, indices.size())));
+        const torch::Tensor z = model->encode(toTensor(dataset, part)).contiguous();
+        std::memcpy(out.row(static_cast<Eigen::Index>(first)).data(), z.data_ptr<float>(),
+                    static_cast<std::size_t>(z.numel()) * sizeof(float));
+    }
+    return out;
+}
+
+Result<TrainOutcome> trainCae(const WindowDataset& dataset, const std::vector<std::size_t>& train,
+                              const std::vector<std::size_t>& validation,
+                              const WindowDataset& unlabelled, const CaeOptions& cae,
+                              const TrainOptions& options, const Progress& progress) {
+    if (train.empty()) {
+        return fail(ErrorCode::InvalidInput, "no training windows");
+    }
+    if (cae.filters.size() != cae.kernels.size() || cae.filters.empty()) {
+        return fail(ErrorCode::InvalidInput, "one kernel size per convolution block is needed");
+    }
+    for (const auto* set : {&train, &validation}) {
+        for (const std::size_t i : *set) {
+            if (dataset.samples[i].rows() != cae.channels ||
+                dataset.samples[i].cols() != cae.samples) {
+                return fail(ErrorCode::InvalidInput,
+                            dataset.files[i] + ": window at " +
+                                std::to_string(dataset.onsetSec[i]) + " s is " +
+                                std::to_string(dataset.samples[i].rows()) + "x" +
+                                std::to_string(dataset.samples[i].cols()) + ", the CAE needs " +
+                                std::to_string(cae.channels) + "x" + std::to_string(cae.samples));
+            }
+        }
+    }
+    const auto start = std::chrono::steady_clock::now();
+    const auto elapsed = [&] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+    torch::manual_seed(options.seed);
+    at::set_num_threads(std::max(1, options.threads));
+    TrainOutcome outcome;
+    outcome.model = Cae(cae);
+    Cae& model = outcome.model;
+    torch::optim::AdamW optimiser(
+        model->parameters(),
+        torch::optim::AdamWOptions(options.learningRate).weight_decay(options.weightDecay));
+    SplitMix64 rng(options.seed);
+
+    const torch::Tensor x = toTensor(dataset, train);
+    const torch::Tensor y = labelTensor(dataset, train);
+    const torch::Tensor xv = validation.empty() ? torch::Tensor() : toTensor(dataset, validation);
+    const torch::Tensor yv =
+        validation.empty() ? torch::Tensor() : labelTensor(dataset, validation);
+    // Balanced cross-entropy: weight n / (2 n_k).
+    const double ones = y.sum().item<double>();
+    const double n = static_cast<double>(train.size());
+    const torch::Tensor classWeights = torch::tensor(
+        {n / (2.0 * std::max(1.0, n - ones)), n / (2.0 * std::max(1.0, ones))}, torch::kFloat32);
+
+    const auto augment = [&](const torch::Tensor& clean) {
+        torch::Tensor noisy = clean;
+        if (options.noiseStd > 0.0) {
+            noisy = noisy + options.noiseStd * torch::randn_like(clean);
+        }
+        if (options.channelDropout > 0.0) {
+            const torch::Tensor keep =
+                (torch::rand({clean.size(0), clean.size(1), 1, 1}) >= options.channelDropout)
+                    .to(torch::kFloat32);
+            noisy = noisy * keep;
+        }
+        return noisy;
+    };
+
+    const auto runEpoch = [&](const torch::Tensor& inputs, const torch::Tensor& labels,
+                              bool supervised, double& mseOut, double& ceOut) {
+        model->train();
+        const std::int64_t count = inputs.size(0);
+        std::vector<std::int64_t> order(static_cast<std::size_t>(count));
+        for (std::int64_t i = 0; i < count; ++i) {
+            order[static_cast<std::size_t>(i)] = i;
+        }
+        rng.shuffle(order);
+        double mseSum = 0.0;
+        double ceSum = 0.0;
+        std::int64_t seen = 0;
+        for (std::int64_t first = 0; first < count; first += options.batchSize) {
+            const std::int64_t size = std::min<std::int64_t>(options.batchSize, count - first);
+            if (size < 2) {
+                break; // BatchNorm needs two samples
+            }
+            const torch::Tensor index =
+                torch::from_blob(order.data() + first, {size}, torch::kInt64).clone();
+            const torch::Tensor clean = inputs.index_select(0, index);
+            const torch::Tensor z = model->encode(augment(clean));
+            const torch::Tensor mse = F::mse_loss(model->decode(z), clean);
+            torch::Tensor loss = mse;
+            torch::Tensor ce;
+            if (supervised) {
+                ce = F::cross_entropy(model->classify(z), labels.index_select(0, index),
+                                      F::CrossEntropyFuncOptions().weight(classWeights));
+                loss = mse + options.lambda * ce;
+                ceSum += ce.item<double>() * static_cast<double>(size);
+            }
+            optimiser.zero_grad();
+            loss.backward();
+            optimiser.step();
+            mseSum += mse.item<double>() * static_cast<double>(size);
+            seen += size;
+            if (progress.onBatch) {
+                progress.onBatch(static_cast<double>(first + size) / static_cast<double>(count));
+            }
+        }
+        mseOut = seen > 0 ? mseSum / static_cast<double>(seen) : 0.0;
+        ceOut = seen > 0 ? ceSum / static_cast<double>(seen) : 0.0;
+    };
+
+    const int totalEpochs = options.pretrainEpochs + options.epochs;
+    int epochIndex = 0;
+    if (options.pretrainEpochs > 0 && !unlabelled.empty()) {
+        std::vector<std::size_t> all(unlabelled.size());
+        for (std::size_t i = 0; i < all.size(); ++i) {
+            all[i] = i;
+        }
+        const torch::Tensor u = toTensor(unlabelled, all);
+        for (int e = 0; e < options.pretrainEpochs; ++e) {
+            EpochReport report;
+            report.pretraining = true;
+            report.epoch = ++epochIndex;
+            report.epochs = totalEpochs;
+            runEpoch(u, torch::Tensor(), false, report.trainMse, report.trainCe);
+            report.elapsedSec = elapsed();
+            report.remainingSec = report.elapsedSec / epochIndex * (totalEpochs - epochIndex);
+            if (progress.onEpoch) {
+                progress.onEpoch(report);
+            }
+        }
+    }
+
+    Snapshot best;
+    best.take(*model);
+    double bestLoss = std::numeric_limits<double>::infinity();
+    int sinceBest = 0;
+    for (int e = 0; e < options.epochs; ++e) {
+        EpochReport report;
+        report.epoch = ++epochIndex;
+        report.epochs = totalEpochs;
+        runEpoch(x, y, true, report.trainMse, report.trainCe);
+        if (xv.defined()) {
+            model->eval();
+            torch::NoGradGuard noGrad;
+            const torch::Tensor z = model->encode(xv);
+            report.validationMse = F::mse_loss(model->decode(z), xv).item<double>();
+            const torch::Tensor logits = model->classify(z);
+            report.validationCe =
+                F::cross_entropy(logits, yv, F::CrossEntropyFuncOptions().weight(classWeights))
+                    .item<double>();
+            report.validationAccuracy =
+                logits.argmax(1).eq(yv).to(torch::kFloat64).mean().item<double>();
+            const double loss = report.validationMse + options.lambda * report.validationCe;
+            if (loss < bestLoss - 1e-6) {
+                bestLoss = loss;
+                best.take(*model);
+                outcome.bestEpoch = e + 1;
+                sinceBest = 0;
+                report.improved = true;
+            } else {
+                ++sinceBest;
+            }
+        } else {
+            best.take(*model);
+            outcome.bestEpoch = e + 1;
+            report.improved = true;
+        }
+        report.elapsedSec = elapsed();
+        const int remainingEpochs =
+            std::min(totalEpochs - epochIndex, options.patience - sinceBest);
+        report.remainingSec =
+            report.elapsedSec / epochIndex *
+            std::max(0, xv.defined() ? remainingEpochs : totalEpochs - epochIndex);
+        if (progress.onEpoch) {
+            progress.onEpoch(report);
+        }
+        outcome.epochsRun = e + 1;
+        if (xv.defined() && sinceBest >= options.patience) {
+            break;
+        }
+    }
+    best.restore(*model);
+    model->eval();
+    outcome.bestValidationLoss = bestLoss;
+    outcome.seconds = elapsed();
+    return outcome;
+}
+
+} // namespace neurohand::trainer

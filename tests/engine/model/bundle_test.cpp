@@ -1,0 +1,124 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The bundled default model (resources/models/default, trained by neurohand-train on eegmmidb
+// S001 R03+R07) loads, classifies real windows, and every kind of damage to it is refused.
+#include "shared_data.h"
+
+#include <neurohand/engine/data/label_rule.h>
+#include <neurohand/engine/model/bundle.h>
+#include <neurohand/engine/model/windows_io.h>
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+using namespace neurohand::engine;
+using namespace neurohand::engine::model;
+namespace fs = std::filesystem;
+
+namespace {
+
+class BundleTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        m_dir = fs::temp_directory_path() / ("nh_bundle_test_" + std::to_string(::getpid()));
+        fs::remove_all(m_dir);
+        fs::create_directories(m_dir);
+        m_copy = m_dir / "bundle";
+        fs::copy(NEUROHAND_DEFAULT_MODEL_DIR, m_copy, fs::copy_options::recursive);
+    }
+    void TearDown() override { fs::remove_all(m_dir); }
+
+    void expectRefused(const std::string& part, const std::string& words) {
+        auto bundle = ModelBundle::load(m_copy);
+        ASSERT_FALSE(bundle) << "a damaged bundle was accepted";
+        EXPECT_EQ(bundle.error().code, neurohand::ErrorCode::ModelInvalid);
+        EXPECT_EQ(bundle.error().detail.rfind(part, 0), 0U) << bundle.error().detail;
+        EXPECT_NE(bundle.error().detail.find(words), std::string::npos) << bundle.error().detail;
+    }
+
+    fs::path m_dir;
+    fs::path m_copy;
+};
+
+TEST_F(BundleTest, DefaultModelLoadsAndDecodesRealWindows) {
+    NEUROHAND_REQUIRE_DATA("eegmmidb/S001/S001R07.edf");
+    auto bundle = ModelBundle::load(m_copy);
+    ASSERT_TRUE(bundle) << bundle.error().detail;
+    EXPECT_EQ(bundle->info().channels, 12);
+    EXPECT_EQ(bundle->info().samples, 250);
+    EXPECT_EQ(bundle->info().classifierKind, "adaboost-real");
+    EXPECT_EQ(bundle->info().trainingFiles.size(), 2U);
+    EXPECT_EQ(bundle->preprocess().normMean.size(), 12U);
+    auto rule = data::LabelRule::parse("eegmmidb");
+    data::WindowOptions options;
+    options.hopSec = 1.0;
+    auto windows =
+        loadLabelledWindows({neurohand::test::sharedDataFile("eegmmidb/S001/S001R07.edf")}, *rule,
+                            bundle->preprocess(), options);
+    ASSERT_TRUE(windows) << windows.error().detail;
+    ASSERT_GT(windows->size(), 50U);
+    std::size_t ones = 0;
+    for (const auto& w : windows->samples) {
+        auto label = bundle->predict(w);
+        ASSERT_TRUE(label) << label.error().detail;
+        ones += *label == 1 ? 1U : 0U;
+    }
+    // Both decisions occur on a real run (a constant decoder would be useless).
+    EXPECT_GT(ones, 0U);
+    EXPECT_LT(ones, windows->size());
+}
+
+TEST_F(BundleTest, MissingPartIsRefused) {
+    fs::remove(m_copy / kClassifierFile);
+    expectRefused(kClassifierFile, "missing");
+}
+
+TEST_F(BundleTest, ChangedEncoderIsRefused) {
+    std::ofstream(m_copy / kEncoderFile, std::ios::app | std::ios::binary) << '\0';
+    expectRefused(kEncoderFile, "changed");
+}
+
+TEST_F(BundleTest, ChangedPreprocessingIsRefused) {
+    std::ofstream(m_copy / kPreprocessFile, std::ios::app) << ' ';
+    expectRefused(kPreprocessFile, "changed");
+}
+
+TEST_F(BundleTest, CorruptModelJsonIsRefused) {
+    std::ofstream(m_copy / kModelFile, std::ios::trunc) << "{\"format_version\": 1, \"created";
+    expectRefused(kModelFile, "corrupt JSON at byte");
+}
+
+TEST_F(BundleTest, WrongChannelCountIsRefused) {
+    std::ifstream in(m_copy / kModelFile);
+    nlohmann::json j = nlohmann::json::parse(in);
+    in.close();
+    j["channels"] = 14;
+    std::ofstream(m_copy / kModelFile, std::ios::trunc) << j.dump(2);
+    expectRefused(kPreprocessFile, "12 channels, model.json says 14");
+}
+
+TEST_F(BundleTest, WritingIsAtomic) {
+    auto bundle = ModelBundle::load(m_copy);
+    ASSERT_TRUE(bundle) << bundle.error().detail;
+    BundleParts parts;
+    parts.encoderOnnx = m_copy / kEncoderFile;
+    parts.classifier = &bundle->classifier();
+    parts.preprocess = bundle->preprocess();
+    parts.info = bundle->info();
+    const fs::path target = m_dir / "rewritten";
+    ASSERT_TRUE(writeBundle(target, parts)) << "writing a copy failed";
+    EXPECT_TRUE(ModelBundle::load(target));
+    EXPECT_FALSE(writeBundle(target, parts)) << "an existing bundle was overwritten";
+    // A part that cannot be produced: nothing is left behind, not even a temporary folder.
+    parts.encoderOnnx = m_dir / "no-such-encoder.onnx";
+    const fs::path failed = m_dir / "failed";
+    ASSERT_FALSE(writeBundle(failed, parts));
+    EXPECT_FALSE(fs::exists(failed));
+    for (const auto& entry : fs::directory_iterator(m_dir)) {
+        EXPECT_EQ(entry.path().filename().string().find(".failed.partial"), std::string::npos);
+    }
+}
+
+} // namespace

@@ -1,0 +1,190 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "synthetic.h"
+
+#include <neurohand/engine/model/classifier.h>
+#include <neurohand/engine/model/features.h>
+#include <neurohand/engine/model/riemann.h>
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+#include <random>
+
+using namespace neurohand::engine::model;
+namespace fs = std::filesystem;
+
+namespace {
+
+double accuracy(const std::vector<int>& a, const std::vector<int>& b) {
+    std::size_t same = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        same += a[i] == b[i] ? 1U : 0U;
+    }
+    return static_cast<double>(same) / static_cast<double>(a.size());
+}
+
+// Two Gaussian blobs in 4-D, class 1 shifted by 3 along the first axis.
+void blobs(int n, std::uint32_t seed, FeatureMatrix& x, std::vector<int>& y) {
+    std::mt19937 rng(seed);
+    std::normal_distribution<float> g(0.0F, 1.0F);
+    x.resize(n, 4);
+    y.resize(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) {
+        const int label = i % 2;
+        for (int c = 0; c < 4; ++c) {
+            x(i, c) = g(rng) + (c == 0 && label == 1 ? 3.0F : 0.0F);
+        }
+        y[static_cast<std::size_t>(i)] = label;
+    }
+}
+
+fs::path scratchDir(const std::string& name) {
+    const fs::path dir =
+        fs::temp_directory_path() / ("nh_model_test_" + name + "_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    return dir;
+}
+
+TEST(ShrinkageLda, HandWorkedBoundary) {
+    // Class 0 around (0,0), class 1 around (4,0), within-class covariance 0.5·I:
+    // w = S⁻¹(μ1 − μ0) = (8, 0), b = −w·(μ0 + μ1)/2 = −16, so the boundary is x = 2.
+    FeatureMatrix x(8, 2);
+    x << -1, 0, 1, 0, 0, -1, 0, 1, 3, 0, 5, 0, 4, -1, 4, 1;
+    const std::vector<int> y = {0, 0, 0, 0, 1, 1, 1, 1};
+    auto lda = makeClassifier("lda-shrinkage", {{"shrinkage", 0.0}});
+    ASSERT_TRUE(lda);
+    ASSERT_TRUE((*lda)->fit(x, y));
+    const float left[] = {1.95F, 3.0F};
+    const float right[] = {2.05F, -3.0F};
+    EXPECT_EQ((*lda)->predict(left), 0);
+    EXPECT_EQ((*lda)->predict(right), 1);
+}
+
+TEST(Classifiers, EveryKindLearnsBlobsAndRoundTripsThroughAFile) {
+    FeatureMatrix train;
+    FeatureMatrix test;
+    std::vector<int> yTrain;
+    std::vector<int> yTest;
+    blobs(300, 1, train, yTrain);
+    blobs(200, 2, test, yTest);
+    const fs::path dir = scratchDir("roundtrip");
+    for (const std::string& kind : classifierKinds()) {
+        if (kind == "mdm") {
+            continue; // needs covariance features: tested below
+        }
+        SCOPED_TRACE(kind);
+        auto model = makeClassifier(kind);
+        ASSERT_TRUE(model);
+        ASSERT_TRUE((*model)->fit(train, yTrain));
+        const std::vector<int> predicted = (*model)->predictAll(test);
+        // Bayes accuracy for a shift of 3 sd is Φ(1.5) = 0.933.
+        EXPECT_GT(accuracy(predicted, yTest), 0.85);
+        const fs::path file = dir / (kind + ".xml");
+        ASSERT_TRUE((*model)->save(file));
+        auto loaded = loadClassifier(file);
+        ASSERT_TRUE(loaded) << loaded.error().detail;
+        EXPECT_EQ((*loaded)->kind(), kind);
+        EXPECT_EQ((*loaded)->dims(), 4);
+        EXPECT_EQ((*loaded)->predictAll(test), predicted);
+    }
+    fs::remove_all(dir);
+}
+
+TEST(Classifiers, RejectsBadInputAndCorruptFiles) {
+    EXPECT_FALSE(makeClassifier("perceptron"));
+    EXPECT_FALSE(makeClassifier("knn", {{"neighbours", 3}}));
+    auto knn = makeClassifier("knn");
+    FeatureMatrix x(4, 2);
+    x.setOnes();
+    const std::vector<int> oneClass = {1, 1, 1, 1};
+    EXPECT_FALSE((*knn)->fit(x, oneClass));
+    const fs::path dir = scratchDir("corrupt");
+    const fs::path file = dir / "classifier.xml";
+    std::ofstream(file) << "<?xml version=\"1.0\"?>\n<opencv_storage>\n<kind>adaboost-real";
+    auto loaded = loadClassifier(file);
+    ASSERT_FALSE(loaded);
+    EXPECT_EQ(loaded.error().code, neurohand::ErrorCode::ModelInvalid);
+    EXPECT_NE(loaded.error().detail.find("classifier.xml"), std::string::npos);
+    EXPECT_FALSE(loadClassifier(dir / "missing.xml"));
+    fs::remove_all(dir);
+}
+
+TEST(Csp, FindsTheDiscriminativeChannels) {
+    // Class 1 has 3× amplitude on channel 0, class 0 on channel 3.
+    const WindowDataset d = neurohand::test::makeVarianceDataset(1, 20, 3, 6, 200, 3.0, 0, 3, 5);
+    std::vector<std::size_t> all(d.size());
+    std::iota(all.begin(), all.end(), 0);
+    CspExtractor csp(4);
+    ASSERT_TRUE(csp.fit(d, all));
+    const Eigen::MatrixXd& w = csp.filters();
+    ASSERT_EQ(w.rows(), 4);
+    Eigen::Index argmax = 0;
+    w.row(0).cwiseAbs().maxCoeff(&argmax);
+    EXPECT_EQ(argmax, 3); // first filter: most rest (class 0) variance
+    w.row(3).cwiseAbs().maxCoeff(&argmax);
+    EXPECT_EQ(argmax, 0); // last filter: most movement variance
+    const WindowDataset test = neurohand::test::makeVarianceDataset(1, 10, 3, 6, 200, 3.0, 0, 3, 6);
+    std::vector<std::size_t> testIdx(test.size());
+    std::iota(testIdx.begin(), testIdx.end(), 0);
+    auto lda = makeClassifier("lda-shrinkage");
+    ASSERT_TRUE((*lda)->fit(*csp.transform(d, all), labelsAt(d, all)));
+    EXPECT_GT(accuracy((*lda)->predictAll(*csp.transform(test, testIdx)), labelsAt(test, testIdx)),
+              0.97);
+}
+
+TEST(Riemann, KnownMeansAndDistances) {
+    Eigen::MatrixXd a = Eigen::Vector2d(1.0, 4.0).asDiagonal();
+    Eigen::MatrixXd b = Eigen::Vector2d(4.0, 1.0).asDiagonal();
+    const std::vector<Eigen::MatrixXd> both = {a, b};
+    const Eigen::MatrixXd mean = riemannMean(both);
+    EXPECT_NEAR(mean(0, 0), 2.0, 1e-9); // geometric mean of commuting matrices
+    EXPECT_NEAR(mean(1, 1), 2.0, 1e-9);
+    EXPECT_NEAR(mean(0, 1), 0.0, 1e-9);
+    const Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(2, 2);
+    const Eigen::MatrixXd c = Eigen::Vector2d(std::exp(1.0), std::exp(2.0)).asDiagonal();
+    EXPECT_NEAR(riemannDistance(identity, c), std::sqrt(5.0), 1e-9);
+    // Affine invariance: d(M A Mᵀ, M B Mᵀ) = d(A, B).
+    Eigen::MatrixXd m(2, 2);
+    m << 2.0, 1.0, 0.5, 3.0;
+    EXPECT_NEAR(riemannDistance(m * a * m.transpose(), m * b * m.transpose()),
+                riemannDistance(a, b), 1e-9);
+    // The tangent vector's norm is the distance to the reference.
+    const Eigen::VectorXd v = tangentVector(c, spdInvSqrt(identity));
+    EXPECT_NEAR(v.norm(), std::sqrt(5.0), 1e-9);
+    EXPECT_NEAR(tangentVector(a, spdInvSqrt(a)).norm(), 0.0, 1e-9);
+}
+
+TEST(Riemann, TangentSpaceAndMdmSeparateCovarianceClasses) {
+    const WindowDataset train =
+        neurohand::test::makeVarianceDataset(1, 20, 3, 5, 200, 2.0, 1, 4, 8);
+    const WindowDataset test = neurohand::test::makeVarianceDataset(1, 10, 3, 5, 200, 2.0, 1, 4, 9);
+    std::vector<std::size_t> a(train.size());
+    std::iota(a.begin(), a.end(), 0);
+    std::vector<std::size_t> b(test.size());
+    std::iota(b.begin(), b.end(), 0);
+    TangentSpaceExtractor ts;
+    ASSERT_TRUE(ts.fit(train, a));
+    for (const std::string kind : {"logreg", "lda-shrinkage"}) {
+        auto clf = makeClassifier(kind);
+        ASSERT_TRUE((*clf)->fit(*ts.transform(train, a), labelsAt(train, a)));
+        EXPECT_GT(accuracy((*clf)->predictAll(*ts.transform(test, b)), labelsAt(test, b)), 0.97)
+            << kind;
+    }
+    CovarianceExtractor cov;
+    auto mdm = makeClassifier("mdm");
+    ASSERT_TRUE((*mdm)->fit(*cov.transform(train, a), labelsAt(train, a)));
+    EXPECT_GT(accuracy((*mdm)->predictAll(*cov.transform(test, b)), labelsAt(test, b)), 0.97);
+    const fs::path dir = scratchDir("mdm");
+    ASSERT_TRUE((*mdm)->save(dir / "mdm.yml"));
+    auto loaded = loadClassifier(dir / "mdm.yml");
+    ASSERT_TRUE(loaded);
+    EXPECT_EQ((*loaded)->predictAll(*cov.transform(test, b)),
+              (*mdm)->predictAll(*cov.transform(test, b)));
+    fs::remove_all(dir);
+}
+
+} // namespace

@@ -1,0 +1,192 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The exported ONNX encoder run by OpenCV dnn reproduces the libtorch encoder on real windows;
+// training is deterministic for a seed; the command line is checked.
+#include "shared_data.h"
+
+#include <neurohand/engine/data/label_rule.h>
+#include <neurohand/engine/model/encoder.h>
+#include <neurohand/engine/model/windows_io.h>
+#include <neurohand/trainer/cae.h>
+#include <neurohand/trainer/onnx_export.h>
+#include <neurohand/trainer/train_command.h>
+
+#include <gtest/gtest.h>
+#include <onnx/onnx_pb.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+
+using namespace neurohand;
+using namespace neurohand::engine;
+namespace fs = std::filesystem;
+
+namespace {
+
+model::WindowDataset realWindows() {
+    auto rule = data::LabelRule::parse("eegmmidb");
+    dsp::PreprocessConfig config;
+    data::WindowOptions options;
+    options.hopSec = 0.5;
+    auto windows = model::loadLabelledWindows({test::sharedDataFile("eegmmidb/S001/S001R03.edf")},
+                                              *rule, config, options);
+    EXPECT_TRUE(windows) << windows.error().detail;
+    std::vector<std::size_t> all(windows->size());
+    std::iota(all.begin(), all.end(), 0);
+    model::normalise(*windows, model::computeNormalisation(*windows, all));
+    return std::move(*windows);
+}
+
+float halfToFloat(std::uint16_t h) {
+    const int sign = (h >> 15) & 1;
+    const int exponent = (h >> 10) & 0x1F;
+    const int mantissa = h & 0x3FF;
+    float value = 0.0F;
+    if (exponent == 0) {
+        value = std::ldexp(static_cast<float>(mantissa), -24);
+    } else {
+        value = std::ldexp(static_cast<float>(mantissa + 1024), exponent - 25);
+    }
+    return sign != 0 ? -value : value;
+}
+
+trainer::TrainOptions quickOptions() {
+    trainer::TrainOptions o;
+    o.epochs = 2;
+    o.patience = 5;
+    o.threads = 1;
+    o.seed = 3;
+    return o;
+}
+
+TEST(Trainer, OnnxEncoderOnOpenCvMatchesLibtorchOnRealWindows) {
+    NEUROHAND_REQUIRE_DATA("eegmmidb/S001/S001R03.edf");
+    const model::WindowDataset d = realWindows();
+    ASSERT_GT(d.size(), 100U);
+    std::vector<std::size_t> train;
+    std::vector<std::size_t> validation;
+    for (std::size_t i = 0; i < d.size(); ++i) {
+        (i % 5 == 0 ? validation : train).push_back(i);
+    }
+    auto trained = trainer::trainCae(d, train, validation, {}, {}, quickOptions());
+    ASSERT_TRUE(trained) << trained.error().detail;
+    // Training moved the BatchNorm statistics away from (0, 1), so the folding is exercised.
+    EXPECT_GT(trained->model->norms[0]->running_var.sub(1.0).abs().max().item<double>(), 1e-3);
+    const fs::path dir =
+        fs::temp_directory_path() / ("nh_trainer_test_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    ASSERT_TRUE(trainer::exportEncoderOnnx(trained->model, dir / "e32.onnx"));
+    ASSERT_TRUE(trainer::exportEncoderOnnx(trained->model, dir / "e16.onnx",
+                                           trainer::OnnxPrecision::Float16));
+    auto e32 = model::OnnxEncoder::load(dir / "e32.onnx", 12, 250);
+    ASSERT_TRUE(e32) << e32.error().detail;
+    EXPECT_EQ(e32->latentDims(), 64);
+    std::vector<std::size_t> all(d.size());
+    std::iota(all.begin(), all.end(), 0);
+    const model::FeatureMatrix reference = trainer::encodeWithTorch(trained->model, d, all);
+    auto latents = e32->encodeAll(d.samples);
+    ASSERT_TRUE(latents);
+    const double maxDiff = (reference - *latents).cwiseAbs().maxCoeff();
+    EXPECT_LT(maxDiff, 1e-4) << "FP32 ONNX on OpenCV dnn vs libtorch";
+    EXPECT_GT(reference.cwiseAbs().maxCoeff(), 0.1); // not a degenerate all-zero latent
+    // FP16 copy: every weight stored as float16 equals the FP32 weight rounded to half precision
+    // (OpenCV 4.6 dnn cannot import FLOAT16 initializers, so this is checked on the ONNX content).
+    onnx::ModelProto m32;
+    onnx::ModelProto m16;
+    std::ifstream in32(dir / "e32.onnx", std::ios::binary);
+    std::ifstream in16(dir / "e16.onnx", std::ios::binary);
+    ASSERT_TRUE(m32.ParseFromIstream(&in32));
+    ASSERT_TRUE(m16.ParseFromIstream(&in16));
+    ASSERT_EQ(m32.graph().initializer_size(), m16.graph().initializer_size());
+    int casts = 0;
+    for (const auto& node : m16.graph().node()) {
+        casts += node.op_type() == "Cast" ? 1 : 0;
+    }
+    EXPECT_EQ(casts, m16.graph().initializer_size()); // one Cast back to float32 per weight
+    for (int t = 0; t < m32.graph().initializer_size(); ++t) {
+        const auto& w32 = m32.graph().initializer(t);
+        const auto& w16 = m16.graph().initializer(t);
+        ASSERT_EQ(w16.data_type(), onnx::TensorProto::FLOAT16);
+        const std::size_t n = w32.raw_data().size() / 4;
+        ASSERT_EQ(w16.raw_data().size(), 2 * n);
+        for (std::size_t i = 0; i < n; ++i) {
+            float f = 0.0F;
+            std::memcpy(&f, w32.raw_data().data() + 4 * i, 4);
+            std::uint16_t h = 0;
+            std::memcpy(&h, w16.raw_data().data() + 2 * i, 2);
+            const float back = halfToFloat(h);
+            ASSERT_LE(std::abs(back - f), std::abs(f) * 0x1.0p-11F + 0x1.0p-24F) << w32.name() << i;
+        }
+    }
+    EXPECT_LT(fs::file_size(dir / "e16.onnx"),
+              0.6 * static_cast<double>(fs::file_size(dir / "e32.onnx")));
+    fs::remove_all(dir);
+}
+
+TEST(Trainer, DeterministicForASeed) {
+    NEUROHAND_REQUIRE_DATA("eegmmidb/S001/S001R03.edf");
+    const model::WindowDataset d = realWindows();
+    std::vector<std::size_t> train(d.size());
+    std::iota(train.begin(), train.end(), 0);
+    trainer::TrainOptions o = quickOptions();
+    o.epochs = 1;
+    auto a = trainer::trainCae(d, train, {}, {}, {}, o);
+    auto b = trainer::trainCae(d, train, {}, {}, {}, o);
+    ASSERT_TRUE(a && b);
+    const std::vector<std::size_t> some = {0, 7, 42};
+    const model::FeatureMatrix za = trainer::encodeWithTorch(a->model, d, some);
+    const model::FeatureMatrix zb = trainer::encodeWithTorch(b->model, d, some);
+    EXPECT_EQ((za - zb).cwiseAbs().maxCoeff(), 0.0F);
+    o.seed = 4;
+    auto c = trainer::trainCae(d, train, {}, {}, {}, o);
+    ASSERT_TRUE(c);
+    EXPECT_GT((za - trainer::encodeWithTorch(c->model, d, some)).cwiseAbs().maxCoeff(), 1e-4F);
+}
+
+TEST(Trainer, RejectsBadShapesAndArguments) {
+    model::WindowDataset d;
+    for (int i = 0; i < 4; ++i) {
+        d.add(SampleMatrix::Zero(8, 250), i % 2, i, "x.edf", i);
+    }
+    auto r = trainer::trainCae(d, {0, 1, 2, 3}, {}, {}, {}, quickOptions());
+    ASSERT_FALSE(r);
+    EXPECT_NE(r.error().detail.find("8x250"), std::string::npos) << r.error().detail;
+
+    const std::vector<std::string> noOut = {"--data", "a.edf", "b.edf", "--labels", "eegmmidb"};
+    auto c = trainer::parseTrainArguments(noOut);
+    ASSERT_FALSE(c);
+    EXPECT_NE(c.error().detail.find("--out"), std::string::npos);
+    const std::vector<std::string> badEpochs = {"--data", "a.edf", "--out", "b", "--epochs", "x"};
+    c = trainer::parseTrainArguments(badEpochs);
+    ASSERT_FALSE(c);
+    EXPECT_NE(c.error().detail.find("--epochs"), std::string::npos);
+    const std::vector<std::string> good = {
+        "--data", "a.edf",  "b.edf", "--out",         "m",     "--lambda",     "2",    "--protocol",
+        "d",      "--fold", "0",     "--train-files", "a.edf", "--test-files", "b.edf"};
+    c = trainer::parseTrainArguments(good);
+    ASSERT_TRUE(c) << c.error().detail;
+    EXPECT_EQ(c->data.size(), 2U);
+    EXPECT_DOUBLE_EQ(c->train.lambda, 2.0);
+    ASSERT_TRUE(c->split.has_value());
+    EXPECT_EQ(c->split->testFiles, std::vector<std::string>{"b.edf"});
+}
+
+TEST(Trainer, FileWithoutTheRequestedLabelsIsBadInputAndLeavesNoBundle) {
+    NEUROHAND_REQUIRE_DATA("eegmmidb/S001/S001R01.edf");
+    const fs::path out =
+        fs::temp_directory_path() / ("nh_trainer_nobundle_" + std::to_string(::getpid()));
+    trainer::TrainCommand c;
+    c.data = {test::sharedDataFile("eegmmidb/S001/S001R01.edf")}; // baseline run: rest only
+    c.out = out;
+    std::ostringstream log;
+    auto r = trainer::runTrainCommand(c, log, false);
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.error().code, ErrorCode::InvalidInput);
+    EXPECT_NE(r.error().detail.find("no 'move' windows"), std::string::npos) << r.error().detail;
+    EXPECT_FALSE(fs::exists(out));
+}
+
+} // namespace
