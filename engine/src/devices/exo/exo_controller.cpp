@@ -1,0 +1,456 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <neurohand/engine/devices/exo_controller.h>
+
+#include <QLoggingCategory>
+
+#include <chrono>
+#include <string>
+
+namespace neurohand::engine {
+
+namespace {
+
+Q_LOGGING_CATEGORY(lcExo, "neurohand.engine.exo")
+
+using exo::Command;
+
+std::int64_t steadyNs() {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(
+               std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+}
+
+QByteArray bytesOf(const std::uint8_t* data, std::size_t size) {
+    return {reinterpret_cast<const char*>(data), static_cast<qsizetype>(size)};
+}
+
+const auto* udata(const QByteArray& bytes) {
+    return reinterpret_cast<const std::uint8_t*>(bytes.constData());
+}
+
+Error nackError(std::uint8_t command, std::uint8_t code) {
+    const auto nack = static_cast<exo::NackCode>(code);
+    const bool safety = nack == exo::NackCode::OutOfRange || nack == exo::NackCode::SpeedLimit ||
+                        nack == exo::NackCode::EStopLatched || nack == exo::NackCode::Faulted ||
+                        nack == exo::NackCode::NoHeartbeat || nack == exo::NackCode::WrongMode;
+    return Error{safety ? ErrorCode::Safety : ErrorCode::InvalidInput,
+                 std::string("device refused ") + exo::commandName(command) + ": " +
+                     exo::nackName(code)};
+}
+
+} // namespace
+
+ExoController::ExoController(std::unique_ptr<ExoLink> link, ExoControllerOptions options,
+                             QObject* parent)
+    : QObject(parent)
+    , m_link(std::move(link))
+    , m_options(options)
+    , m_ackTimer(this)
+    , m_heartbeatTimer(this)
+    , m_reconnectTimer(this) {
+    // Children, so that moveToThread() moves the link and the timers with the controller. The
+    // members are destroyed before ~QObject, and each unregisters itself from its parent then.
+    m_link->setParent(this);
+    m_ackTimer.setSingleShot(true);
+    m_ackTimer.setTimerType(Qt::PreciseTimer);
+    m_heartbeatTimer.setTimerType(Qt::PreciseTimer);
+    m_heartbeatTimer.setInterval(m_options.heartbeatIntervalMs);
+    m_reconnectTimer.setInterval(m_options.reconnectIntervalMs);
+    connect(&m_ackTimer, &QTimer::timeout, this, &ExoController::onAckTimeout);
+    connect(&m_heartbeatTimer, &QTimer::timeout, this, &ExoController::onHeartbeat);
+    connect(&m_reconnectTimer, &QTimer::timeout, this, &ExoController::openLink);
+    connect(m_link.get(), &ExoLink::bytesReceived, this, &ExoController::onBytes);
+    connect(m_link.get(), &ExoLink::linkLost, this, &ExoController::onLinkLost);
+}
+
+ExoController::~ExoController() {
+    m_heartbeatTimer.stop();
+    m_ackTimer.stop();
+    m_reconnectTimer.stop();
+    m_link->close();
+}
+
+Result<void> ExoController::start() {
+    if (m_state != State::Stopped) {
+        return {};
+    }
+    m_state = State::Connecting;
+    auto opened = m_link->open();
+    if (!opened) {
+        if (m_options.autoReconnect) {
+            m_state = State::Reconnecting;
+            m_reconnectTimer.start();
+        } else {
+            m_state = State::Stopped;
+        }
+        return opened;
+    }
+    beginHandshake();
+    return {};
+}
+
+void ExoController::stop() {
+    const bool wasActive = m_state != State::Stopped;
+    if (m_state == State::Connected && m_link->isOpen()) {
+        // Orderly goodbye: idle relaxes the hand at once and without a watchdog fault. Not
+        // retransmitted; if it is lost, the device watchdog relaxes the hand 250 ms later.
+        const auto idle = static_cast<std::uint8_t>(exo::DeviceMode::Idle);
+        writeFrame(nextSeq(), Command::SetMode, bytesOf(&idle, 1));
+    }
+    m_reconnectTimer.stop();
+    m_heartbeatTimer.stop();
+    m_ackTimer.stop();
+    m_queue.clear();
+    m_inFlight.reset();
+    m_link->close();
+    m_parser.reset();
+    m_state = State::Stopped;
+    if (wasActive) {
+        Q_EMIT disconnected(QStringLiteral("stopped by the host"));
+    }
+}
+
+void ExoController::openLink() {
+    if (m_link->isOpen()) {
+        m_link->close();
+    }
+    auto opened = m_link->open();
+    if (!opened) {
+        qCDebug(lcExo) << "reconnect failed:" << opened.error().detail.c_str();
+        return;
+    }
+    m_reconnectTimer.stop();
+    ++m_stats.reconnects;
+    beginHandshake();
+}
+
+void ExoController::beginHandshake() {
+    m_state = State::Connecting;
+    m_parser.reset();
+    m_info.reset();
+    m_helloAttempts = 0;
+    m_sinceLastFrame.start();
+    sendHello();
+}
+
+void ExoController::sendHello() {
+    ++m_helloAttempts;
+    m_helloSeq = nextSeq();
+    const std::uint8_t version = exo::kProtocolVersion;
+    writeFrame(m_helloSeq, Command::Hello, bytesOf(&version, 1));
+    m_ackTimer.start(m_options.helloTimeoutMs);
+}
+
+std::uint8_t ExoController::nextSeq() {
+    m_seq = static_cast<std::uint8_t>(m_seq + 1);
+    if (m_seq == exo::kUnsolicitedSeq) {
+        m_seq = 1;
+    }
+    return m_seq;
+}
+
+void ExoController::writeFrame(std::uint8_t seq, Command command, const QByteArray& payload) {
+    std::uint8_t buffer[exo::kMaxFrameSize];
+    const std::size_t size =
+        exo::encodeFrame(seq, static_cast<std::uint8_t>(command), udata(payload),
+                         static_cast<std::size_t>(payload.size()), buffer, sizeof buffer);
+    auto written = m_link->write(bytesOf(buffer, size));
+    if (!written) {
+        qCWarning(lcExo) << "write failed:" << written.error().detail.c_str();
+        return;
+    }
+    ++m_stats.framesSent;
+    if (command != Command::Heartbeat) {
+        Q_EMIT commandWritten(command, steadyNs());
+    }
+}
+
+Result<void> ExoController::enqueue(Command command, QByteArray payload) {
+    if (m_state != State::Connected) {
+        return fail(ErrorCode::DeviceNotFound,
+                    std::string("exoskeleton not connected (") +
+                        exo::commandName(static_cast<std::uint8_t>(command)) + ")");
+    }
+    if (command == Command::SetTargets && !m_queue.empty() &&
+        m_queue.back().command == Command::SetTargets) {
+        m_queue.back().payload = std::move(payload); // only the newest targets matter
+    } else {
+        m_queue.push_back(Pending{command, std::move(payload)});
+    }
+    if (!m_inFlight) {
+        sendNext();
+    }
+    return {};
+}
+
+Result<void> ExoController::setTargets(const exo::TargetsCommand& command) {
+    if (!m_info) {
+        return fail(ErrorCode::DeviceNotFound, "exoskeleton not connected (set-targets)");
+    }
+    for (std::size_t i = 0; i < exo::kFingerCount; ++i) {
+        const auto& limit = m_info->limits[i];
+        if (command.targetsDeci[i] < limit.minDeci || command.targetsDeci[i] > limit.maxDeci) {
+            return fail(ErrorCode::Safety,
+                        "set-targets: finger " + std::to_string(i) + " target " +
+                            std::to_string(command.targetsDeci[i]) + " (0.1 deg) outside " +
+                            std::to_string(limit.minDeci) + ".." + std::to_string(limit.maxDeci));
+        }
+    }
+    if (command.speedDps == 0 || command.speedDps > m_info->speedCapDps) {
+        return fail(ErrorCode::Safety, "set-targets: speed " + std::to_string(command.speedDps) +
+                                           " deg/s outside 1.." +
+                                           std::to_string(m_info->speedCapDps));
+    }
+    std::uint8_t payload[exo::kSetTargetsSize];
+    exo::encodeTargets(command, payload);
+    return enqueue(Command::SetTargets, bytesOf(payload, sizeof payload));
+}
+
+Result<void> ExoController::setMode(exo::DeviceMode mode) {
+    const auto byte = static_cast<std::uint8_t>(mode);
+    return enqueue(Command::SetMode, bytesOf(&byte, 1));
+}
+
+Result<void> ExoController::emergencyStop() {
+    if (!m_link->isOpen()) {
+        return fail(ErrorCode::DeviceNotFound, "exoskeleton link not open (e-stop)");
+    }
+    if (m_state != State::Connected) {
+        // Handshake in progress: the ack timer belongs to HELLO, so send the e-stop untracked.
+        writeFrame(nextSeq(), Command::EStop, {});
+        return {};
+    }
+    m_queue.clear();
+    if (m_inFlight && m_inFlight->command != Command::EStop) {
+        Q_EMIT commandFailed(
+            m_inFlight->command,
+            Error{ErrorCode::Safety,
+                  std::string(exo::commandName(static_cast<std::uint8_t>(m_inFlight->command))) +
+                      " cancelled by e-stop"});
+    }
+    m_inFlight = Pending{Command::EStop, {}, nextSeq(), 0};
+    transmit(*m_inFlight);
+    return {};
+}
+
+Result<void> ExoController::clearEmergencyStop() {
+    return enqueue(Command::ClearEStop, {});
+}
+
+Result<void> ExoController::clearFaults() {
+    return enqueue(Command::ClearFaults, {});
+}
+
+Result<void> ExoController::requestStatus() {
+    return enqueue(Command::StatusRequest, {});
+}
+
+void ExoController::sendNext() {
+    if (m_inFlight || m_queue.empty() || m_state != State::Connected) {
+        return;
+    }
+    m_inFlight = std::move(m_queue.front());
+    m_queue.pop_front();
+    m_inFlight->seq = nextSeq();
+    m_inFlight->attempts = 0;
+    transmit(*m_inFlight);
+}
+
+void ExoController::transmit(Pending& pending) {
+    ++pending.attempts;
+    writeFrame(pending.seq, pending.command, pending.payload);
+    m_ackTimer.start(m_options.ackTimeoutMs);
+}
+
+void ExoController::completeInFlight() {
+    m_ackTimer.stop();
+    m_inFlight.reset();
+    sendNext();
+}
+
+void ExoController::onAckTimeout() {
+    ++m_stats.timeouts;
+    if (m_state == State::Connecting) {
+        if (m_helloAttempts <= m_options.maxRetransmissions) {
+            ++m_stats.retransmissions;
+            sendHello();
+            return;
+        }
+        Q_EMIT connectionFailed(
+            Error{ErrorCode::DeviceTimeout,
+                  "no HELLO reply from " + m_link->description().toStdString()});
+        dropConnection(QStringLiteral("no HELLO reply"));
+        return;
+    }
+    if (!m_inFlight) {
+        return;
+    }
+    if (m_inFlight->attempts <= m_options.maxRetransmissions) {
+        ++m_stats.retransmissions;
+        transmit(*m_inFlight);
+        return;
+    }
+    const Command command = m_inFlight->command;
+    const int attempts = m_inFlight->attempts;
+    m_ackTimer.stop();
+    m_inFlight.reset();
+    Q_EMIT commandFailed(
+        command, Error{ErrorCode::DeviceTimeout,
+                       std::string(exo::commandName(static_cast<std::uint8_t>(command))) +
+                           ": no reply after " + std::to_string(attempts) + " transmissions"});
+    sendNext();
+}
+
+void ExoController::onHeartbeat() {
+    if (m_state != State::Connected) {
+        return;
+    }
+    if (m_sinceLastFrame.elapsed() > m_options.linkTimeoutMs) {
+        dropConnection(QStringLiteral("no reply from the exoskeleton for %1 ms")
+                           .arg(m_sinceLastFrame.elapsed()));
+        return;
+    }
+    ++m_stats.heartbeatsSent;
+    writeFrame(nextSeq(), Command::Heartbeat, {});
+}
+
+void ExoController::onLinkLost(const QString& reason) {
+    if (m_state == State::Stopped || m_state == State::Reconnecting) {
+        return;
+    }
+    dropConnection(reason);
+}
+
+void ExoController::dropConnection(const QString& reason) {
+    m_heartbeatTimer.stop();
+    m_ackTimer.stop();
+    const bool wasConnected = m_state == State::Connected;
+    if (m_inFlight) {
+        Q_EMIT commandFailed(m_inFlight->command,
+                             Error{ErrorCode::DeviceTimeout, "link lost: " + reason.toStdString()});
+    }
+    m_inFlight.reset();
+    m_queue.clear();
+    m_link->close();
+    m_parser.reset();
+    qCWarning(lcExo) << "exoskeleton disconnected:" << reason;
+    if (m_options.autoReconnect) {
+        m_state = State::Reconnecting;
+        m_reconnectTimer.start();
+    } else {
+        m_state = State::Stopped;
+    }
+    if (wasConnected) {
+        Q_EMIT disconnected(reason);
+    }
+}
+
+void ExoController::onBytes(const QByteArray& bytes) {
+    m_parser.parse(udata(bytes), static_cast<std::size_t>(bytes.size()),
+                   [this](exo::ParseStatus status, const exo::Frame& frame) {
+                       if (status == exo::ParseStatus::Frame) {
+                           ++m_stats.framesReceived;
+                           m_sinceLastFrame.restart();
+                           onFrame(frame);
+                       } else if (status == exo::ParseStatus::BadCrc) {
+                           ++m_stats.crcErrors;
+                       }
+                   });
+}
+
+void ExoController::onFrame(const exo::Frame& frame) {
+    const auto command = static_cast<Command>(frame.command);
+    if (m_state == State::Connecting) {
+        if (frame.seq != m_helloSeq) {
+            return;
+        }
+        if (command == Command::HelloReply) {
+            exo::DeviceInfo info;
+            if (!exo::decodeDeviceInfo(frame.payload.data(), frame.length, info) ||
+                info.protocolVersion != exo::kProtocolVersion ||
+                info.fingerCount != exo::kFingerCount) {
+                m_ackTimer.stop();
+                Q_EMIT connectionFailed(Error{ErrorCode::InvalidInput,
+                                              "HELLO reply: unsupported protocol version " +
+                                                  std::to_string(info.protocolVersion) +
+                                                  " (expected " +
+                                                  std::to_string(exo::kProtocolVersion) + ")"});
+                dropConnection(QStringLiteral("protocol version mismatch"));
+                return;
+            }
+            m_ackTimer.stop();
+            m_info = info;
+            m_state = State::Connected;
+            m_heartbeatTimer.start();
+            onHeartbeat(); // feed the watchdog at once
+            Q_EMIT connected(info);
+            sendNext();
+        } else if (command == Command::Nack && frame.length == exo::kNackSize &&
+                   frame.payload[1] == static_cast<std::uint8_t>(exo::NackCode::VersionMismatch)) {
+            m_ackTimer.stop();
+            Q_EMIT connectionFailed(
+                Error{ErrorCode::InvalidInput,
+                      "device refused protocol version " + std::to_string(exo::kProtocolVersion)});
+            dropConnection(QStringLiteral("protocol version mismatch"));
+        }
+        return;
+    }
+    switch (command) {
+    case Command::Status: {
+        exo::DeviceStatus status;
+        if (!exo::decodeStatus(frame.payload.data(), frame.length, status)) {
+            qCWarning(lcExo) << "malformed status frame, length" << frame.length;
+            return;
+        }
+        onStatus(status);
+        if (m_inFlight && m_inFlight->command == Command::StatusRequest &&
+            frame.seq == m_inFlight->seq) {
+            completeInFlight();
+        }
+        return;
+    }
+    case Command::Ack:
+        if (m_inFlight && frame.seq == m_inFlight->seq && frame.length == exo::kAckSize &&
+            frame.payload[0] == static_cast<std::uint8_t>(m_inFlight->command)) {
+            const Command done = m_inFlight->command;
+            const std::uint8_t seq = m_inFlight->seq;
+            completeInFlight();
+            Q_EMIT commandAcknowledged(done, seq);
+        }
+        return;
+    case Command::Nack: {
+        ++m_stats.nacks;
+        if (!m_inFlight || frame.seq != m_inFlight->seq || frame.length != exo::kNackSize) {
+            return;
+        }
+        if (frame.payload[1] == static_cast<std::uint8_t>(exo::NackCode::BadCrc)) {
+            if (m_inFlight->attempts <= m_options.maxRetransmissions) {
+                ++m_stats.retransmissions;
+                transmit(*m_inFlight);
+            }
+            return; // otherwise the ack timer reports the failure
+        }
+        if (frame.payload[0] != static_cast<std::uint8_t>(m_inFlight->command)) {
+            return;
+        }
+        const Command refused = m_inFlight->command;
+        completeInFlight();
+        Q_EMIT commandFailed(refused, nackError(frame.payload[0], frame.payload[1]));
+        return;
+    }
+    default:
+        return;
+    }
+}
+
+void ExoController::onStatus(const exo::DeviceStatus& status) {
+    const std::uint16_t before = m_status ? m_status->faults : 0;
+    m_status = status;
+    Q_EMIT statusReceived(status);
+    const auto fresh = static_cast<std::uint16_t>(status.faults & ~before);
+    if (fresh != 0) {
+        Q_EMIT faultsRaised(fresh, status.faults);
+    }
+}
+
+} // namespace neurohand::engine

@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <neurohand/engine/devices/serial_exo_link.h>
+#include <neurohand/engine/devices/simulated_exo.h>
+
+#include <QFileInfo>
+
+#include <string>
+
+namespace neurohand::engine {
+
+std::unique_ptr<ExoLink> makeExoLink(const QString& port, qint32 baudRate) {
+    if (port == QLatin1String("simulated")) {
+        return std::make_unique<SimulatedExoLink>();
+    }
+    return std::make_unique<SerialExoLink>(port, baudRate);
+}
+
+SerialExoLink::SerialExoLink(QString portName, qint32 baudRate, QObject* parent)
+    : ExoLink(parent)
+    , m_portName(std::move(portName))
+    , m_baudRate(baudRate)
+    , m_port(this) {
+    connect(&m_port, &QSerialPort::readyRead, this, &SerialExoLink::onReadyRead);
+    connect(&m_port, &QSerialPort::errorOccurred, this, &SerialExoLink::onError);
+}
+
+SerialExoLink::~SerialExoLink() {
+    close();
+}
+
+Result<void> SerialExoLink::open() {
+    if (m_port.isOpen()) {
+        return {};
+    }
+    if (!QFileInfo::exists(m_portName)) {
+        return fail(ErrorCode::DeviceNotFound,
+                    "serial port " + m_portName.toStdString() + ": no such device");
+    }
+    m_port.setPortName(m_portName);
+    if (!m_port.open(QIODevice::ReadWrite)) {
+        return fail(ErrorCode::Io, "serial port " + m_portName.toStdString() + ": " +
+                                       m_port.errorString().toStdString());
+    }
+    const bool configured =
+        m_port.setBaudRate(m_baudRate) && m_port.setDataBits(QSerialPort::Data8) &&
+        m_port.setParity(QSerialPort::NoParity) && m_port.setStopBits(QSerialPort::OneStop) &&
+        m_port.setFlowControl(QSerialPort::NoFlowControl);
+    if (!configured) {
+        const std::string why = m_port.errorString().toStdString();
+        m_port.close();
+        return fail(ErrorCode::Io, "serial port " + m_portName.toStdString() +
+                                       ": cannot set 8N1 at " + std::to_string(m_baudRate) +
+                                       " baud: " + why);
+    }
+    m_port.clear(); // stale bytes from before the open
+    return {};
+}
+
+void SerialExoLink::close() {
+    if (m_port.isOpen()) {
+        m_port.close();
+    }
+}
+
+bool SerialExoLink::isOpen() const {
+    return m_port.isOpen();
+}
+
+Result<void> SerialExoLink::write(const QByteArray& bytes) {
+    if (!m_port.isOpen()) {
+        return fail(ErrorCode::Io, "serial port " + m_portName.toStdString() + " is closed");
+    }
+    if (m_port.write(bytes) != bytes.size()) {
+        return fail(ErrorCode::Io, "serial port " + m_portName.toStdString() + ": " +
+                                       m_port.errorString().toStdString());
+    }
+    m_port.flush(); // hand the frame to the driver now, not on the next event-loop turn
+    return {};
+}
+
+QString SerialExoLink::description() const {
+    return QStringLiteral("serial %1 @%2").arg(m_portName).arg(m_baudRate);
+}
+
+void SerialExoLink::onReadyRead() {
+    const QByteArray bytes = m_port.readAll();
+    if (!bytes.isEmpty()) {
+        Q_EMIT bytesReceived(bytes);
+    }
+}
+
+void SerialExoLink::onError(QSerialPort::SerialPortError error) {
+    switch (error) {
+    case QSerialPort::ResourceError:
+    case QSerialPort::ReadError:
+    case QSerialPort::WriteError:
+    case QSerialPort::PermissionError:
+    case QSerialPort::DeviceNotFoundError: {
+        const QString reason =
+            QStringLiteral("serial port %1: %2").arg(m_portName, m_port.errorString());
+        m_port.clearError();
+        if (m_port.isOpen()) {
+            m_port.close();
+        }
+        Q_EMIT linkLost(reason);
+        return;
+    }
+    default:
+        return;
+    }
+}
+
+} // namespace neurohand::engine

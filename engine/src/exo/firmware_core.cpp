@@ -1,0 +1,428 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <neurohand/engine/exo/firmware_core.h>
+
+#include <cmath>
+#include <cstring>
+
+namespace neurohand::engine::exo {
+
+namespace {
+
+constexpr float kArrivedDeg = 1e-3F;
+
+float clampF(float v, float lo, float hi) noexcept {
+    return v < lo ? lo : (v > hi ? hi : v);
+}
+
+} // namespace
+
+bool isValidConfig(const FirmwareConfig& config) noexcept {
+    for (const auto& limit : config.limits) {
+        if (limit.minDeci >= limit.maxDeci || limit.maxDeci > kServoTravelDeci) {
+            return false;
+        }
+    }
+    return config.speedCapDps > 0 && config.speedCapDps <= kMaxSpeedCapDps &&
+           config.relaxSpeedDps > 0 && config.relaxSpeedDps <= config.speedCapDps &&
+           config.accelerationDps2 > 0 && config.heartbeatTimeoutMs >= 50 &&
+           config.heartbeatTimeoutMs <= 1000;
+}
+
+FirmwareCore::FirmwareCore(const FirmwareConfig& config, std::uint32_t nowMs) noexcept
+    : m_config(config)
+    , m_configValid(isValidConfig(config))
+    , m_lastTickMs(nowMs)
+    , m_nowMs(nowMs) {
+    if (!m_configValid) {
+        m_config = FirmwareConfig{};
+    }
+    // A hobby servo has no position feedback: at power-on it goes to the commanded open position.
+    for (std::size_t i = 0; i < kFingerCount; ++i) {
+        m_fingers[i].posDeg = minDeg(i);
+        m_fingers[i].targetDeg = minDeg(i);
+        m_fingers[i].speedDps = m_config.relaxSpeedDps;
+    }
+}
+
+float FirmwareCore::minDeg(std::size_t finger) const noexcept {
+    return static_cast<float>(m_config.limits[finger].minDeci) / 10.0F;
+}
+
+float FirmwareCore::maxDeg(std::size_t finger) const noexcept {
+    return static_cast<float>(m_config.limits[finger].maxDeci) / 10.0F;
+}
+
+bool FirmwareCore::heartbeatLive(std::uint32_t nowMs) const noexcept {
+    return m_heartbeatSeen &&
+           static_cast<std::uint32_t>(nowMs - m_lastHeartbeatMs) <= m_config.heartbeatTimeoutMs;
+}
+
+void FirmwareCore::receive(const std::uint8_t* data, std::size_t size,
+                           std::uint32_t nowMs) noexcept {
+    m_nowMs = nowMs;
+    checkWatchdog(nowMs);
+    m_parser.parse(data, size, [this, nowMs](ParseStatus status, const Frame& frame) {
+        if (status == ParseStatus::Frame) {
+            handleFrame(frame, nowMs);
+        } else if (status == ParseStatus::BadCrc && frame.seq != kUnsolicitedSeq) {
+            // Best effort: the header may itself be corrupted; a wrong NACK only causes one
+            // harmless retransmission of an idempotent command.
+            nack(frame.seq, frame.command, NackCode::BadCrc);
+        }
+    });
+}
+
+void FirmwareCore::handleFrame(const Frame& frame, std::uint32_t nowMs) noexcept {
+    const auto command = static_cast<Command>(frame.command);
+    const auto expectEmpty = [&]() {
+        if (frame.length != 0) {
+            nack(frame.seq, frame.command, NackCode::BadLength);
+            return false;
+        }
+        return true;
+    };
+    switch (command) {
+    case Command::Hello: {
+        if (frame.length != kHelloSize) {
+            nack(frame.seq, frame.command, NackCode::BadLength);
+            return;
+        }
+        if (frame.payload[0] != kProtocolVersion) {
+            nack(frame.seq, frame.command, NackCode::VersionMismatch);
+            return;
+        }
+        std::uint8_t payload[kDeviceInfoSize];
+        encodeDeviceInfo(info(), payload);
+        send(frame.seq, Command::HelloReply, payload, sizeof payload);
+        return;
+    }
+    case Command::Heartbeat:
+        if (!expectEmpty()) {
+            return;
+        }
+        m_heartbeatSeen = true;
+        m_lastHeartbeatMs = nowMs;
+        sendStatus(frame.seq, nowMs);
+        return;
+    case Command::SetTargets:
+        handleSetTargets(frame, nowMs);
+        return;
+    case Command::SetMode:
+        if (frame.length != kSetModeSize) {
+            nack(frame.seq, frame.command, NackCode::BadLength);
+            return;
+        }
+        if (!isValidMode(frame.payload[0])) {
+            nack(frame.seq, frame.command, NackCode::BadValue);
+            return;
+        }
+        m_mode = static_cast<DeviceMode>(frame.payload[0]);
+        if (m_mode == DeviceMode::Idle && (m_faults & (kFaultEStop | kFaultBrownOut)) == 0) {
+            relaxToOpen();
+        }
+        ack(frame);
+        return;
+    case Command::EStop:
+        if (!expectEmpty()) {
+            return;
+        }
+        emergencyStop();
+        ack(frame);
+        return;
+    case Command::ClearEStop:
+        if (!expectEmpty()) {
+            return;
+        }
+        if ((m_faults & kFaultEStop) != 0) {
+            m_faults = static_cast<std::uint16_t>(m_faults & ~kFaultEStop);
+            const bool supplyOk = (m_faults & kFaultBrownOut) == 0;
+            for (auto& finger : m_fingers) {
+                finger.targetDeg = finger.posDeg;
+                finger.velDps = 0.0F;
+                finger.powered = supplyOk && !finger.stalled;
+            }
+        }
+        ack(frame);
+        return;
+    case Command::ClearFaults:
+        if (!expectEmpty()) {
+            return;
+        }
+        if ((m_faults & ~kFaultEStop) != 0) {
+            m_faults = static_cast<std::uint16_t>(m_faults & kFaultEStop);
+            m_relaxing = false;
+            for (auto& finger : m_fingers) {
+                finger.targetDeg = finger.posDeg;
+                finger.velDps = 0.0F;
+                finger.stalled = false;
+                finger.powered = (m_faults & kFaultEStop) == 0;
+            }
+        }
+        ack(frame);
+        return;
+    case Command::StatusRequest:
+        if (!expectEmpty()) {
+            return;
+        }
+        sendStatus(frame.seq, nowMs);
+        return;
+    case Command::Ack:
+    case Command::HelloReply:
+    case Command::Status:
+    case Command::Nack:
+        break;
+    }
+    nack(frame.seq, frame.command, NackCode::UnknownCommand);
+}
+
+void FirmwareCore::handleSetTargets(const Frame& frame, std::uint32_t nowMs) noexcept {
+    TargetsCommand cmd;
+    if (!decodeTargets(frame.payload.data(), frame.length, cmd)) {
+        nack(frame.seq, frame.command, NackCode::BadLength);
+        return;
+    }
+    if ((m_faults & kFaultEStop) != 0) {
+        nack(frame.seq, frame.command, NackCode::EStopLatched);
+        return;
+    }
+    if ((m_faults & kBlockingFaults) != 0) {
+        nack(frame.seq, frame.command, NackCode::Faulted);
+        return;
+    }
+    if (!heartbeatLive(nowMs)) {
+        nack(frame.seq, frame.command, NackCode::NoHeartbeat);
+        return;
+    }
+    if (m_mode == DeviceMode::Idle) {
+        nack(frame.seq, frame.command, NackCode::WrongMode);
+        return;
+    }
+    for (std::size_t i = 0; i < kFingerCount; ++i) {
+        if (cmd.targetsDeci[i] < m_config.limits[i].minDeci ||
+            cmd.targetsDeci[i] > m_config.limits[i].maxDeci) {
+            nack(frame.seq, frame.command, NackCode::OutOfRange);
+            raiseFault(kFaultRangeLimit);
+            return;
+        }
+    }
+    if (cmd.speedDps == 0 || cmd.speedDps > m_config.speedCapDps) {
+        nack(frame.seq, frame.command, NackCode::SpeedLimit);
+        return;
+    }
+    m_relaxing = false;
+    for (std::size_t i = 0; i < kFingerCount; ++i) {
+        m_fingers[i].targetDeg = static_cast<float>(cmd.targetsDeci[i]) / 10.0F;
+        m_fingers[i].speedDps = static_cast<float>(cmd.speedDps);
+    }
+    ack(frame);
+}
+
+void FirmwareCore::checkWatchdog(std::uint32_t nowMs) noexcept {
+    if (m_heartbeatSeen && !heartbeatLive(nowMs)) {
+        m_heartbeatSeen = false;
+        const bool armed = m_mode != DeviceMode::Idle;
+        m_mode = DeviceMode::Idle;
+        if ((m_faults & (kFaultEStop | kFaultBrownOut)) == 0) {
+            relaxToOpen();
+        }
+        // A host that leaves while idle (a CLI status query) is not a fault; losing it while a
+        // therapy mode is armed is.
+        if (armed) {
+            raiseFault(kFaultWatchdog);
+        }
+    }
+}
+
+void FirmwareCore::relaxToOpen() noexcept {
+    m_relaxing = true;
+    for (std::size_t i = 0; i < kFingerCount; ++i) {
+        auto& finger = m_fingers[i];
+        // Stop any flexion at once; an extension already under way may continue.
+        if (finger.velDps > 0.0F) {
+            finger.velDps = 0.0F;
+        }
+        finger.targetDeg = minDeg(i);
+        finger.speedDps = static_cast<float>(m_config.relaxSpeedDps);
+    }
+}
+
+void FirmwareCore::freezeAll(bool unpower) noexcept {
+    m_relaxing = false;
+    for (auto& finger : m_fingers) {
+        finger.velDps = 0.0F;
+        finger.targetDeg = finger.posDeg;
+        if (unpower) {
+            finger.powered = false;
+        }
+    }
+}
+
+void FirmwareCore::emergencyStop() noexcept {
+    freezeAll(true);
+    m_mode = DeviceMode::Idle;
+    raiseFault(kFaultEStop);
+}
+
+void FirmwareCore::reportSupplyMv(std::uint16_t supplyMv) noexcept {
+    m_supplyMv = supplyMv;
+    if (supplyMv < m_config.brownOutMv) {
+        freezeAll(true);
+        m_mode = DeviceMode::Idle;
+        raiseFault(kFaultBrownOut);
+    }
+}
+
+void FirmwareCore::reportStall(std::size_t finger) noexcept {
+    if (finger >= kFingerCount) {
+        return;
+    }
+    auto& f = m_fingers[finger];
+    f.velDps = 0.0F;
+    f.targetDeg = f.posDeg;
+    f.powered = false;
+    f.stalled = true;
+    raiseFault(kFaultStall);
+}
+
+void FirmwareCore::raiseFault(std::uint16_t bit) noexcept {
+    const bool isNew = (m_faults & bit) == 0;
+    m_faults = static_cast<std::uint16_t>(m_faults | bit);
+    if (isNew) {
+        sendStatus(kUnsolicitedSeq, m_nowMs);
+    }
+}
+
+void FirmwareCore::tick(std::uint32_t nowMs) noexcept {
+    m_nowMs = nowMs;
+    checkWatchdog(nowMs);
+    std::uint32_t stepMs = nowMs - m_lastTickMs;
+    m_lastTickMs = nowMs;
+    if (stepMs > kMaxTickStepMs) {
+        stepMs = kMaxTickStepMs;
+    }
+    if (stepMs == 0 || (m_faults & (kFaultEStop | kFaultBrownOut)) != 0) {
+        return;
+    }
+    const float dt = static_cast<float>(stepMs) / 1000.0F;
+    const auto accel = static_cast<float>(m_config.accelerationDps2);
+    const auto cap = static_cast<float>(m_config.speedCapDps);
+    for (std::size_t i = 0; i < kFingerCount; ++i) {
+        auto& f = m_fingers[i];
+        if (!f.powered) {
+            f.velDps = 0.0F;
+            continue;
+        }
+        const float vmax = f.speedDps < cap ? f.speedDps : cap;
+        const float err = f.targetDeg - f.posDeg;
+        if (std::fabs(err) < kArrivedDeg) {
+            f.posDeg = f.targetDeg;
+            f.velDps = 0.0F;
+            continue;
+        }
+        // Trapezoidal ramp: accelerate by at most accel·dt towards the fastest speed from which
+        // the finger can still stop at the target.
+        const float stopping = std::sqrt(2.0F * accel * std::fabs(err));
+        const float wanted = std::copysign(stopping < vmax ? stopping : vmax, err);
+        f.velDps += clampF(wanted - f.velDps, -accel * dt, accel * dt);
+        f.velDps = clampF(f.velDps, -vmax, vmax);
+        const float step = f.velDps * dt;
+        if ((err > 0.0F && step >= err) || (err < 0.0F && step <= err)) {
+            f.posDeg = f.targetDeg;
+            f.velDps = 0.0F;
+        } else {
+            f.posDeg += step;
+        }
+        f.posDeg = clampF(f.posDeg, minDeg(i), maxDeg(i));
+    }
+}
+
+std::size_t FirmwareCore::takeOutput(std::uint8_t* out, std::size_t capacity) noexcept {
+    const std::size_t n = m_txSize < capacity ? m_txSize : capacity;
+    if (n > 0) {
+        std::memcpy(out, m_tx.data(), n);
+        std::memmove(m_tx.data(), m_tx.data() + n, m_txSize - n);
+        m_txSize -= n;
+    }
+    return n;
+}
+
+void FirmwareCore::send(std::uint8_t seq, Command command, const std::uint8_t* payload,
+                        std::size_t size) noexcept {
+    const std::size_t written = encodeFrame(seq, static_cast<std::uint8_t>(command), payload, size,
+                                            m_tx.data() + m_txSize, m_tx.size() - m_txSize);
+    if (written == 0) {
+        ++m_txDropped;
+    }
+    m_txSize += written;
+}
+
+void FirmwareCore::ack(const Frame& frame) noexcept {
+    send(frame.seq, Command::Ack, &frame.command, 1);
+}
+
+void FirmwareCore::nack(std::uint8_t seq, std::uint8_t command, NackCode code) noexcept {
+    const std::uint8_t payload[kNackSize] = {command, static_cast<std::uint8_t>(code)};
+    send(seq, Command::Nack, payload, sizeof payload);
+}
+
+void FirmwareCore::sendStatus(std::uint8_t seq, std::uint32_t nowMs) noexcept {
+    std::uint8_t payload[kStatusSize];
+    encodeStatus(status(nowMs), payload);
+    send(seq, Command::Status, payload, sizeof payload);
+}
+
+float FirmwareCore::outputDeg(std::size_t finger) const noexcept {
+    return finger < kFingerCount ? m_fingers[finger].posDeg : 0.0F;
+}
+
+std::uint16_t FirmwareCore::outputDeci(std::size_t finger) const noexcept {
+    return static_cast<std::uint16_t>(std::lround(outputDeg(finger) * 10.0F));
+}
+
+bool FirmwareCore::servoPowered(std::size_t finger) const noexcept {
+    return finger < kFingerCount && m_fingers[finger].powered;
+}
+
+DeviceStatus FirmwareCore::status(std::uint32_t nowMs) const noexcept {
+    DeviceStatus s;
+    bool moving = false;
+    for (std::size_t i = 0; i < kFingerCount; ++i) {
+        const auto& f = m_fingers[i];
+        s.anglesDeci[i] = outputDeci(i);
+        s.targetsDeci[i] = static_cast<std::uint16_t>(std::lround(f.targetDeg * 10.0F));
+        if (f.powered) {
+            s.powerMask = static_cast<std::uint8_t>(s.powerMask | (1U << i));
+            moving = moving || std::fabs(f.targetDeg - f.posDeg) >= kArrivedDeg;
+        }
+        if (static_cast<std::uint16_t>(f.speedDps) > s.speedDps) {
+            s.speedDps = static_cast<std::uint16_t>(f.speedDps);
+        }
+    }
+    s.mode = m_mode;
+    s.faults = m_faults;
+    s.supplyMv = m_supplyMv;
+    s.heartbeatLive = heartbeatLive(nowMs);
+    if ((m_faults & (kFaultEStop | kFaultBrownOut)) != 0) {
+        s.motion = MotionState::Stopped;
+    } else if (moving) {
+        s.motion = m_relaxing ? MotionState::Relaxing : MotionState::Moving;
+    } else {
+        s.motion = MotionState::Holding;
+    }
+    return s;
+}
+
+DeviceInfo FirmwareCore::info() const noexcept {
+    DeviceInfo d;
+    d.protocolVersion = kProtocolVersion;
+    d.firmwareVersion = m_config.firmwareVersion;
+    d.fingerCount = kFingerCount;
+    d.limits = m_config.limits;
+    d.speedCapDps = m_config.speedCapDps;
+    d.relaxSpeedDps = m_config.relaxSpeedDps;
+    d.accelerationDps2 = m_config.accelerationDps2;
+    d.heartbeatTimeoutMs = m_config.heartbeatTimeoutMs;
+    return d;
+}
+
+} // namespace neurohand::engine::exo

@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// `neurohand-cli exo` as a process against the firmware core on a real pseudo-terminal.
+#include "pty_device.h"
+
+#include <QProcess>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+namespace neurohand::test {
+namespace {
+
+struct Run {
+    int exitCode = -1;
+    QString out;
+    QString err;
+};
+
+Run runCli(const QStringList& args) {
+    QProcess p;
+    p.start(QStringLiteral(NEUROHAND_CLI_PATH), args);
+    Run r;
+    if (!p.waitForFinished(30'000)) {
+        p.kill();
+        p.waitForFinished();
+        return r;
+    }
+    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+    r.out = QString::fromUtf8(p.readAllStandardOutput());
+    r.err = QString::fromUtf8(p.readAllStandardError());
+    return r;
+}
+
+TEST(CliExo, StatusOverAPtyPrintsTheDeviceLimits) {
+    PtyDevice device;
+    const auto r = runCli({QStringLiteral("exo"), QStringLiteral("--port"),
+                           QString::fromStdString(device.slavePath()), QStringLiteral("status")});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_TRUE(r.out.contains(QStringLiteral("limits-deg 0.0-120.0 0.0-120.0")))
+        << r.out.toStdString();
+    EXPECT_TRUE(r.out.contains(QStringLiteral("faults none"))) << r.out.toStdString();
+}
+
+TEST(CliExo, TestMoveFlexesToTheRangeAndReturnsOpen) {
+    PtyDevice device;
+    const auto r = runCli({QStringLiteral("exo"), QStringLiteral("--port"),
+                           QString::fromStdString(device.slavePath()), QStringLiteral("--range"),
+                           QStringLiteral("25"), QStringLiteral("--speed"), QStringLiteral("40"),
+                           QStringLiteral("test-move")});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    float peak = 0.0F;
+    for (const auto& tick : device.history()) {
+        peak = std::max(peak, tick.outputsDeg[0]);
+    }
+    EXPECT_NEAR(peak, 30.0F, 0.05F); // 25 % of 120°
+    EXPECT_EQ(device.status().anglesDeci[0], 0);
+    EXPECT_EQ(device.status().mode, engine::exo::DeviceMode::Idle);
+}
+
+TEST(CliExo, EStopThenClearOverAPty) {
+    PtyDevice device;
+    const QString port = QString::fromStdString(device.slavePath());
+    auto r =
+        runCli({QStringLiteral("exo"), QStringLiteral("--port"), port, QStringLiteral("estop")});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_NE(device.status().faults & engine::exo::kFaultEStop, 0);
+    r = runCli(
+        {QStringLiteral("exo"), QStringLiteral("--port"), port, QStringLiteral("test-move")});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_EQ(r.err.count(QLatin1Char('\n')), 1) << r.err.toStdString();
+    r = runCli(
+        {QStringLiteral("exo"), QStringLiteral("--port"), port, QStringLiteral("clear-estop")});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_EQ(device.status().faults & engine::exo::kFaultEStop, 0);
+}
+
+TEST(CliExo, MissingPortIsAUsageError) {
+    const auto r = runCli({QStringLiteral("exo"), QStringLiteral("status")});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(r.err.count(QLatin1Char('\n')), 1);
+}
+
+} // namespace
+} // namespace neurohand::test

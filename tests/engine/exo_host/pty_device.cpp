@@ -1,0 +1,170 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "pty_device.h"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <pty.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <stdexcept>
+
+namespace neurohand::test {
+
+PtyDevice::PtyDevice(const exo::FirmwareConfig& config, std::uint32_t seed)
+    : m_start(std::chrono::steady_clock::now())
+    , m_core(config, 0)
+    , m_rng(seed) {
+    char name[128] = {};
+    if (openpty(&m_master, &m_slave, name, nullptr, nullptr) != 0) {
+        throw std::runtime_error("openpty failed");
+    }
+    termios raw{};
+    tcgetattr(m_slave, &raw);
+    cfmakeraw(&raw);
+    tcsetattr(m_slave, TCSANOW, &raw);
+    // Keep our slave descriptor open so the master never sees a hang-up before the host opens
+    // the port; it is never read.
+    m_slavePath = name;
+    fcntl(m_master, F_SETFL, fcntl(m_master, F_GETFL) | O_NONBLOCK);
+    m_thread = std::jthread([this](const std::stop_token& stop) { run(stop); });
+}
+
+PtyDevice::~PtyDevice() {
+    m_thread.request_stop();
+    m_thread.join();
+    std::lock_guard lock(m_mutex);
+    if (!m_masterClosed) {
+        ::close(m_master);
+    }
+    ::close(m_slave);
+}
+
+std::uint32_t PtyDevice::nowMs() const {
+    return static_cast<std::uint32_t>(std::chrono::duration_cast<std::chrono::milliseconds>(
+                                          std::chrono::steady_clock::now() - m_start)
+                                          .count());
+}
+
+void PtyDevice::setFaults(const LinkFaults& faults) {
+    std::lock_guard lock(m_mutex);
+    m_faults = faults;
+}
+
+void PtyDevice::injectGarbage(std::size_t count) {
+    std::vector<std::uint8_t> toHost(count);
+    std::lock_guard lock(m_mutex);
+    for (auto& b : toHost) {
+        b = static_cast<std::uint8_t>(m_rng() % 4 == 0 ? exo::kStartByte : m_rng());
+    }
+    for (std::size_t i = 0; i < count; ++i) {
+        m_pendingGarbageIn.push_back(
+            static_cast<std::uint8_t>(m_rng() % 4 == 0 ? exo::kStartByte : m_rng()));
+    }
+    if (!m_masterClosed) {
+        writeToHost(std::move(toHost));
+    }
+}
+
+void PtyDevice::closeMaster() {
+    std::lock_guard lock(m_mutex);
+    if (!m_masterClosed) {
+        ::close(m_master);
+        m_masterClosed = true;
+    }
+}
+
+exo::DeviceStatus PtyDevice::status() {
+    std::lock_guard lock(m_mutex);
+    return m_core.status(nowMs());
+}
+
+std::vector<TickRecord> PtyDevice::history() {
+    std::lock_guard lock(m_mutex);
+    return m_history;
+}
+
+exo::FrameParser::Stats PtyDevice::parserStats() {
+    std::lock_guard lock(m_mutex);
+    return m_core.parserStats();
+}
+
+void PtyDevice::writeToHost(std::vector<std::uint8_t> bytes) {
+    // Called with m_mutex held. The pty buffer is far larger than our traffic; a short write
+    // would only lose bytes, which the protocol tolerates.
+    std::size_t done = 0;
+    while (done < bytes.size()) {
+        const ssize_t n = ::write(m_master, bytes.data() + done, bytes.size() - done);
+        if (n <= 0) {
+            if (n < 0 && errno == EINTR) {
+                continue;
+            }
+            return;
+        }
+        done += static_cast<std::size_t>(n);
+    }
+}
+
+void PtyDevice::run(const std::stop_token& stop) {
+    std::uint32_t nextTickMs = 10;
+    std::vector<std::uint8_t> buffer(512);
+    while (!stop.stop_requested()) {
+        bool closed = false;
+        {
+            std::lock_guard lock(m_mutex);
+            closed = m_masterClosed;
+        }
+        if (!closed) {
+            pollfd pfd{m_master, POLLIN, 0};
+            ::poll(&pfd, 1, 2);
+        } else {
+            std::this_thread::sleep_for(std::chrono::milliseconds(2)); // board clock, not a wait
+        }
+        std::lock_guard lock(m_mutex);
+        const std::uint32_t now = nowMs();
+        if (!m_pendingGarbageIn.empty()) {
+            m_core.receive(m_pendingGarbageIn.data(), m_pendingGarbageIn.size(), now);
+            m_pendingGarbageIn.clear();
+        }
+        if (!m_masterClosed) {
+            const ssize_t n = ::read(m_master, buffer.data(), buffer.size());
+            if (n > 0) {
+                std::vector<std::uint8_t> chunk(buffer.begin(), buffer.begin() + n);
+                std::uniform_real_distribution<double> u(0.0, 1.0);
+                const bool drop = m_faults.deafen || u(m_rng) < m_faults.dropInbound;
+                if (!drop) {
+                    if (u(m_rng) < m_faults.corruptInbound) {
+                        chunk[m_rng() % chunk.size()] ^=
+                            static_cast<std::uint8_t>(1U << (m_rng() % 8));
+                    }
+                    m_core.receive(chunk.data(), chunk.size(), now);
+                }
+            }
+        }
+        if (now >= nextTickMs) {
+            m_core.tick(now);
+            nextTickMs = now + 10;
+            TickRecord record;
+            record.nowMs = now;
+            record.heartbeatLive = m_core.heartbeatLive(now);
+            for (std::size_t i = 0; i < exo::kFingerCount; ++i) {
+                record.outputsDeg[i] = m_core.outputDeg(i);
+            }
+            m_history.push_back(record);
+        }
+        std::vector<std::uint8_t> out(m_core.pendingOutput());
+        out.resize(m_core.takeOutput(out.data(), out.size()));
+        if (!out.empty() && !m_masterClosed) {
+            std::uniform_real_distribution<double> u(0.0, 1.0);
+            if (u(m_rng) >= m_faults.dropOutbound) {
+                if (u(m_rng) < m_faults.corruptOutbound) {
+                    out[m_rng() % out.size()] ^= static_cast<std::uint8_t>(1U << (m_rng() % 8));
+                }
+                writeToHost(std::move(out));
+            }
+        }
+    }
+}
+
+} // namespace neurohand::test

@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+// The far end of a real pseudo-terminal pair: the firmware core served by a thread that reads
+// and writes the master side, with switchable link faults (corruption, drops, garbage, a pulled
+// cable, lost heartbeats). The host opens the slave path with QSerialPort.
+
+#include <neurohand/engine/exo/firmware_core.h>
+
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <mutex>
+#include <random>
+#include <stop_token>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace neurohand::test {
+
+namespace exo = neurohand::engine::exo;
+
+/// Link faults applied by the device thread. All probabilities are per read/write chunk.
+struct LinkFaults {
+    double corruptInbound = 0.0;  ///< flip one bit in a chunk from the host
+    double corruptOutbound = 0.0; ///< flip one bit in a chunk to the host
+    double dropInbound = 0.0;     ///< discard a chunk from the host
+    double dropOutbound = 0.0;    ///< discard a reply to the host
+    bool deafen = false;          ///< discard everything from the host (heartbeat loss)
+};
+
+/// One control tick as seen by the device.
+struct TickRecord {
+    std::uint32_t nowMs = 0;
+    bool heartbeatLive = false;
+    std::array<float, exo::kFingerCount> outputsDeg{};
+};
+
+class PtyDevice {
+public:
+    explicit PtyDevice(const exo::FirmwareConfig& config = {}, std::uint32_t seed = 1);
+    ~PtyDevice();
+    PtyDevice(const PtyDevice&) = delete;
+    PtyDevice& operator=(const PtyDevice&) = delete;
+
+    /// Path of the slave side, for QSerialPort ("/dev/pts/N").
+    [[nodiscard]] const std::string& slavePath() const { return m_slavePath; }
+
+    void setFaults(const LinkFaults& faults);
+    /// Writes `count` random bytes to the host and feeds `count` random bytes to the firmware.
+    void injectGarbage(std::size_t count);
+    /// Closes the master side (the cable is pulled); the board keeps running without I/O.
+    void closeMaster();
+
+    [[nodiscard]] exo::DeviceStatus status();
+    [[nodiscard]] std::vector<TickRecord> history();
+    [[nodiscard]] exo::FrameParser::Stats parserStats();
+    [[nodiscard]] std::uint32_t nowMs() const;
+
+private:
+    void run(const std::stop_token& stop);
+    void writeToHost(std::vector<std::uint8_t> bytes);
+
+    int m_master = -1;
+    int m_slave = -1;
+    std::string m_slavePath;
+    std::chrono::steady_clock::time_point m_start;
+    std::mutex m_mutex; // guards everything below
+    exo::FirmwareCore m_core;
+    LinkFaults m_faults;
+    std::mt19937 m_rng;
+    std::vector<TickRecord> m_history;
+    std::vector<std::uint8_t> m_pendingGarbageIn;
+    bool m_masterClosed = false;
+    std::jthread m_thread; // last: starts after everything it uses exists
+};
+
+} // namespace neurohand::test

@@ -1,0 +1,127 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// ExoController against the in-process simulated exoskeleton (the same firmware core).
+#include <neurohand/engine/devices/exo_controller.h>
+#include <neurohand/engine/devices/simulated_exo.h>
+#include <neurohand/engine/exo/modes.h>
+
+#include <QSignalSpy>
+#include <QTest>
+#include <QThread>
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+
+namespace neurohand::test {
+namespace {
+
+namespace exo = neurohand::engine::exo;
+using engine::ExoController;
+
+std::int64_t nowNs() {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(
+               std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+}
+
+TEST(SimulatedExo, MakeExoLinkGivesTheSimulatedHandForTheNameSimulated) {
+    const auto link = engine::makeExoLink(QStringLiteral("simulated"));
+    EXPECT_EQ(link->description(), QStringLiteral("simulated"));
+    const auto serial = engine::makeExoLink(QStringLiteral("/dev/does-not-exist"));
+    const auto opened = serial->open();
+    ASSERT_FALSE(opened);
+    EXPECT_EQ(opened.error().code, ErrorCode::DeviceNotFound);
+}
+
+TEST(SimulatedExo, ActiveModeDecisionsCloseAndOpenTheSimulatedHand) {
+    auto link = std::make_unique<engine::SimulatedExoLink>();
+    auto* sim = link.get();
+    ExoController c(std::move(link));
+    QSignalSpy connected(&c, &ExoController::connected);
+    ASSERT_TRUE(c.start());
+    ASSERT_TRUE(QTest::qWaitFor([&] { return connected.count() > 0; }, 2000));
+    QSignalSpy acked(&c, &ExoController::commandAcknowledged);
+    ASSERT_TRUE(c.setMode(exo::DeviceMode::Active));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return acked.count() == 1; }, 1000));
+
+    exo::ActiveMode mode(exo::HandLimits::fromDeviceInfo(*c.deviceInfo()),
+                         {100'000'000, 50.0, 60.0});
+    const std::int64_t t0 = nowNs();
+    engine::Decision move{true, 0.95, t0, {}};
+    EXPECT_FALSE(mode.onDecision(move, t0));
+    const auto close = mode.onDecision(move, t0 + 150'000'000);
+    ASSERT_TRUE(close);
+    ASSERT_TRUE(c.setTargets(*close));
+    // 50 % of 120° = 60° at 60 °/s: ~1.25 s.
+    ASSERT_TRUE(QTest::qWaitFor([&] { return sim->core().outputDeci(0) == 600; }, 3000));
+    engine::Decision rest{false, 0.05, t0, {}};
+    EXPECT_FALSE(mode.onDecision(rest, t0 + 200'000'000));
+    const auto open = mode.onDecision(rest, t0 + 400'000'000);
+    ASSERT_TRUE(open);
+    ASSERT_TRUE(c.setTargets(*open));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return sim->core().outputDeci(0) == 0; }, 3000));
+    EXPECT_EQ(c.lastStatus()->faults, 0);
+}
+
+TEST(SimulatedExo, StoppingTheControllerRelaxesTheSimulatedHand) {
+    auto link = std::make_unique<engine::SimulatedExoLink>();
+    auto* sim = link.get();
+    ExoController c(std::move(link));
+    QSignalSpy connected(&c, &ExoController::connected);
+    ASSERT_TRUE(c.start());
+    ASSERT_TRUE(QTest::qWaitFor([&] { return connected.count() > 0; }, 2000));
+    ASSERT_TRUE(c.setMode(exo::DeviceMode::PassiveAssist));
+    exo::TargetsCommand cmd;
+    cmd.targetsDeci.fill(900);
+    cmd.speedDps = 60;
+    ASSERT_TRUE(c.setTargets(cmd));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return sim->core().outputDeci(0) > 300; }, 3000));
+    c.stop();
+    ASSERT_TRUE(QTest::qWaitFor([&] { return sim->core().outputDeci(0) == 0; }, 5000));
+    EXPECT_EQ(sim->core().status(0).mode, exo::DeviceMode::Idle);
+}
+
+TEST(SimulatedExo, AStallReportReachesTheHostAsAFault) {
+    auto link = std::make_unique<engine::SimulatedExoLink>();
+    auto* sim = link.get();
+    ExoController c(std::move(link));
+    QSignalSpy connected(&c, &ExoController::connected);
+    ASSERT_TRUE(c.start());
+    ASSERT_TRUE(QTest::qWaitFor([&] { return connected.count() > 0; }, 2000));
+    QSignalSpy faults(&c, &ExoController::faultsRaised);
+    sim->reportStall(2);
+    ASSERT_TRUE(QTest::qWaitFor([&] { return faults.count() > 0; }, 1000));
+    EXPECT_EQ(faults.first().at(0).value<std::uint16_t>(), exo::kFaultStall);
+    EXPECT_EQ(c.lastStatus()->powerMask, 0x1F & ~(1U << 2));
+}
+
+} // namespace
+} // namespace neurohand::test
+
+namespace neurohand::test {
+namespace {
+
+TEST(SimulatedExo, AControllerMovedToAWorkerThreadKeepsItsLinkAndTimers) {
+    QThread worker;
+    auto* c = new ExoController(std::make_unique<engine::SimulatedExoLink>());
+    c->moveToThread(&worker);
+    QObject::connect(&worker, &QThread::finished, c, &QObject::deleteLater);
+    QObject context; // main-thread receiver: signals arrive queued
+    std::atomic<int> statuses{0};
+    bool connected = false;
+    QObject::connect(c, &ExoController::connected, &context, [&] { connected = true; });
+    QObject::connect(c, &ExoController::statusReceived, &context, [&] { ++statuses; });
+    worker.start();
+    QMetaObject::invokeMethod(
+        c, [c] { (void)c->start(); }, Qt::QueuedConnection);
+    ASSERT_TRUE(QTest::qWaitFor([&] { return connected; }, 2000));
+    // Heartbeat replies keep coming: the heartbeat timer runs in the worker thread.
+    ASSERT_TRUE(QTest::qWaitFor([&] { return statuses.load() >= 5; }, 2000));
+    EXPECT_EQ(c->link().thread(), &worker);
+    worker.quit();
+    worker.wait();
+}
+
+} // namespace
+} // namespace neurohand::test
