@@ -1,0 +1,555 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "sql_util.h"
+
+#include <neurohand/db/repositories.h>
+
+#include <QJsonArray>
+#include <QJsonObject>
+#include <QSysInfo>
+
+#include <cmath>
+
+namespace neurohand::db {
+
+namespace {
+
+using detail::run;
+
+QVariant idValue(RowId id) {
+    return QVariant::fromValue(static_cast<qlonglong>(id));
+}
+
+Error invalid(const QString& what, const QString& why) {
+    return Error{ErrorCode::InvalidInput, QStringLiteral("%1: %2").arg(what, why).toStdString()};
+}
+
+QJsonObject toJson(const Session& s) {
+    return QJsonObject{
+        {QStringLiteral("id"), static_cast<qint64>(s.id)},
+        {QStringLiteral("patient_id"), static_cast<qint64>(s.start.patientId)},
+        {QStringLiteral("therapist_id"), s.start.therapistId
+                                             ? QJsonValue(static_cast<qint64>(*s.start.therapistId))
+                                             : QJsonValue()},
+        {QStringLiteral("mode"), toDbString(s.start.mode)},
+        {QStringLiteral("eeg_device"), s.start.eegDevice},
+        {QStringLiteral("exo_device"), s.start.exoDevice},
+        {QStringLiteral("model_bundle_hash"), s.start.modelBundleHash},
+        {QStringLiteral("station"), s.station},
+        {QStringLiteral("started_at"), detail::timeToDb(s.start.startedAt).toString()},
+        {QStringLiteral("ended_at"), detail::timeToDb(s.endedAt).toString()},
+        {QStringLiteral("status"), toDbString(s.status)}};
+}
+
+QJsonObject toJson(const TrialRecord& t) {
+    return QJsonObject{
+        {QStringLiteral("id"), static_cast<qint64>(t.id)},
+        {QStringLiteral("session_id"), static_cast<qint64>(t.sessionId)},
+        {QStringLiteral("trial_index"), t.index},
+        {QStringLiteral("cue"), toDbString(t.cue)},
+        {QStringLiteral("decoded"), toDbString(t.decoded)},
+        {QStringLiteral("latency_ms"), t.latencyMs},
+        {QStringLiteral("correct"), t.correct ? QJsonValue(*t.correct) : QJsonValue()}};
+}
+
+QJsonObject toJson(const CalibrationRecord& c) {
+    QJsonArray removed;
+    for (int component : c.icaComponentsRemoved) {
+        removed.append(component);
+    }
+    return QJsonObject{{QStringLiteral("id"), static_cast<qint64>(c.id)},
+                       {QStringLiteral("session_id"), static_cast<qint64>(c.sessionId)},
+                       {QStringLiteral("trials"), c.trials},
+                       {QStringLiteral("accuracy"), c.accuracy},
+                       {QStringLiteral("accuracy_ci_low"), c.accuracyCiLow},
+                       {QStringLiteral("accuracy_ci_high"), c.accuracyCiHigh},
+                       {QStringLiteral("ica_components_removed"), removed},
+                       {QStringLiteral("accepted"), c.accepted}};
+}
+
+QJsonObject toJson(const ExoEvent& e) {
+    return QJsonObject{{QStringLiteral("id"), static_cast<qint64>(e.id)},
+                       {QStringLiteral("session_id"), static_cast<qint64>(e.sessionId)},
+                       {QStringLiteral("trial_id"),
+                        e.trialId ? QJsonValue(static_cast<qint64>(*e.trialId)) : QJsonValue()},
+                       {QStringLiteral("kind"), e.kind},
+                       {QStringLiteral("detail"), e.detail}};
+}
+
+const QString kSessionColumns = QStringLiteral(
+    "id, patient_id, therapist_id, mode, eeg_device, exo_device, model_bundle_hash, station, "
+    "started_at, ended_at, status, notes");
+
+Session sessionFrom(const QSqlQuery& q) {
+    Session s;
+    s.id = q.value(0).toLongLong();
+    s.start.patientId = q.value(1).toLongLong();
+    s.start.therapistId = detail::optionalIdFromDb(q.value(2));
+    s.start.mode = sessionModeFromDb(q.value(3).toString()).value_or(SessionMode::Active);
+    s.start.eegDevice = q.value(4).toString();
+    s.start.exoDevice = q.value(5).toString();
+    s.start.modelBundleHash = q.value(6).toString();
+    s.station = q.value(7).toString();
+    s.start.startedAt = detail::timeFromDb(q.value(8));
+    s.endedAt = detail::timeFromDb(q.value(9));
+    s.status = sessionStatusFromDb(q.value(10).toString()).value_or(SessionStatus::Interrupted);
+    s.start.notes = q.value(11).toString();
+    return s;
+}
+
+bool isProbability(double p) {
+    return std::isfinite(p) && p >= 0.0 && p <= 1.0;
+}
+
+Result<void> validateTrial(const TrialRecord& t, const QString& what) {
+    if (t.index < 0) {
+        return std::unexpected(invalid(what, QStringLiteral("field 'index' must be >= 0")));
+    }
+    if (t.cue == Intent::None) {
+        return std::unexpected(invalid(what, QStringLiteral("field 'cue' must be rest or move")));
+    }
+    if (!isProbability(t.probabilityMean) || !isProbability(t.probabilityMin) ||
+        !isProbability(t.probabilityMax) || t.probabilityMin > t.probabilityMax) {
+        return std::unexpected(invalid(
+            what, QStringLiteral("fields 'probability_*' must lie in 0..1 with min <= max")));
+    }
+    if (!std::isfinite(t.latencyMs) || t.latencyMs < 0.0 || !std::isfinite(t.onsetSec) ||
+        t.windows < 0) {
+        return std::unexpected(invalid(
+            what, QStringLiteral("fields 'latency_ms', 'onset_sec', 'windows' must be >= 0")));
+    }
+    return {};
+}
+
+} // namespace
+
+SessionRepository::SessionRepository(Connection connection, QString station)
+    : m_connection(std::move(connection))
+    , m_station(station.isEmpty() ? QSysInfo::machineHostName() : std::move(station)) {}
+
+Result<Session> SessionRepository::begin(const Actor& actor, const SessionStart& start) {
+    const QString what = QStringLiteral("begin session of patient %1").arg(start.patientId);
+    if (start.eegDevice.isEmpty()) {
+        return std::unexpected(invalid(what, QStringLiteral("field 'eeg_device' is empty")));
+    }
+    auto transaction = detail::Transaction::begin(m_connection, what);
+    if (!transaction) {
+        return std::unexpected(transaction.error());
+    }
+    auto patient = run(m_connection, QStringLiteral("SELECT id FROM patients WHERE id = ?"),
+                       {idValue(start.patientId)}, what);
+    if (!patient) {
+        return std::unexpected(patient.error());
+    }
+    if (!patient->next()) {
+        return std::unexpected(
+            invalid(what, QStringLiteral("no patient with id %1").arg(start.patientId)));
+    }
+    Session session;
+    session.start = start;
+    if (!session.start.startedAt.isValid()) {
+        session.start.startedAt = detail::nowUtc();
+    }
+    session.station = m_station;
+    session.status = SessionStatus::Running;
+    auto id = detail::insertReturningId(
+        m_connection,
+        QStringLiteral("INSERT INTO sessions (patient_id, therapist_id, mode, eeg_device, "
+                       "exo_device, model_bundle_hash, station, started_at, status, notes) "
+                       "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
+        {idValue(start.patientId), detail::optionalId(start.therapistId), toDbString(start.mode),
+         start.eegDevice, start.exoDevice.isEmpty() ? QStringLiteral("none") : start.exoDevice,
+         start.modelBundleHash, m_station, detail::timeToDb(session.start.startedAt),
+         toDbString(SessionStatus::Running), start.notes},
+        what);
+    if (!id) {
+        return std::unexpected(id.error());
+    }
+    session.id = *id;
+    if (session.start.exoDevice.isEmpty()) {
+        session.start.exoDevice = QStringLiteral("none");
+    }
+    if (auto ok = detail::writeAudit(m_connection, actor, QStringLiteral("create"),
+                                     QStringLiteral("sessions"), session.id, std::nullopt,
+                                     toJson(session));
+        !ok) {
+        return std::unexpected(ok.error());
+    }
+    if (auto ok = transaction->commit(); !ok) {
+        return std::unexpected(ok.error());
+    }
+    return session;
+}
+
+Result<TrialRecord> SessionRepository::addTrial(const Actor& actor, const TrialRecord& trial) {
+    const QString what =
+        QStringLiteral("store trial %1 of session %2").arg(trial.index).arg(trial.sessionId);
+    if (auto ok = validateTrial(trial, what); !ok) {
+        return std::unexpected(ok.error());
+    }
+    auto transaction = detail::Transaction::begin(m_connection, what);
+    if (!transaction) {
+        return std::unexpected(transaction.error());
+    }
+    auto status = run(m_connection, QStringLiteral("SELECT status FROM sessions WHERE id = ?"),
+                      {idValue(trial.sessionId)}, what);
+    if (!status) {
+        return std::unexpected(status.error());
+    }
+    if (!status->next()) {
+        return std::unexpected(invalid(what, QStringLiteral("no such session")));
+    }
+    if (status->value(0).toString() != toDbString(SessionStatus::Running)) {
+        return std::unexpected(invalid(
+            what,
+            QStringLiteral("the session is %1, not running").arg(status->value(0).toString())));
+    }
+    auto duplicate =
+        run(m_connection,
+            QStringLiteral("SELECT id FROM trials WHERE session_id = ? AND trial_index = ?"),
+            {idValue(trial.sessionId), trial.index}, what);
+    if (!duplicate) {
+        return std::unexpected(duplicate.error());
+    }
+    if (duplicate->next()) {
+        return std::unexpected(invalid(
+            what, QStringLiteral("field 'index': trial %1 already stored").arg(trial.index)));
+    }
+    TrialRecord stored = trial;
+    if (!stored.onsetAt.isValid()) {
+        stored.onsetAt = detail::nowUtc();
+    }
+    auto id = detail::insertReturningId(
+        m_connection,
+        QStringLiteral("INSERT INTO trials (session_id, trial_index, cue, onset_at, onset_sec, "
+                       "decoded, probability_mean, probability_min, probability_max, windows, "
+                       "latency_ms, correct, gate_reasons) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
+                       "?, ?, ?)"),
+        {idValue(trial.sessionId), trial.index, toDbString(trial.cue),
+         detail::timeToDb(stored.onsetAt), trial.onsetSec, toDbString(trial.decoded),
+         trial.probabilityMean, trial.probabilityMin, trial.probabilityMax, trial.windows,
+         trial.latencyMs,
+         trial.correct ? QVariant(*trial.correct ? 1 : 0) : QVariant(QMetaType::fromType<int>()),
+         trial.gateReasons.join(QLatin1Char(','))},
+        what);
+    if (!id) {
+        return std::unexpected(id.error());
+    }
+    stored.id = *id;
+    if (auto ok =
+            detail::writeAudit(m_connection, actor, QStringLiteral("create"),
+                               QStringLiteral("trials"), stored.id, std::nullopt, toJson(stored));
+        !ok) {
+        return std::unexpected(ok.error());
+    }
+    if (auto ok = transaction->commit(); !ok) {
+        return std::unexpected(ok.error());
+    }
+    return stored;
+}
+
+Result<CalibrationRecord> SessionRepository::addCalibration(const Actor& actor,
+                                                            const CalibrationRecord& calibration) {
+    const QString what =
+        QStringLiteral("store calibration of session %1").arg(calibration.sessionId);
+    if (calibration.trials < 0 || !isProbability(calibration.accuracy) ||
+        !isProbability(calibration.accuracyCiLow) || !isProbability(calibration.accuracyCiHigh) ||
+        calibration.accuracyCiLow > calibration.accuracy ||
+        calibration.accuracy > calibration.accuracyCiHigh) {
+        return std::unexpected(invalid(
+            what, QStringLiteral("fields 'accuracy*' must lie in 0..1 with low <= accuracy <= "
+                                 "high, 'trials' >= 0")));
+    }
+    auto transaction = detail::Transaction::begin(m_connection, what);
+    if (!transaction) {
+        return std::unexpected(transaction.error());
+    }
+    CalibrationRecord stored = calibration;
+    if (!stored.createdAt.isValid()) {
+        stored.createdAt = detail::nowUtc();
+    }
+    QStringList removed;
+    for (int component : calibration.icaComponentsRemoved) {
+        removed << QString::number(component);
+    }
+    auto id = detail::insertReturningId(
+        m_connection,
+        QStringLiteral("INSERT INTO calibrations (session_id, created_at, trials, accuracy, "
+                       "accuracy_ci_low, accuracy_ci_high, ica_components_removed, accepted) "
+                       "VALUES (?, ?, ?, ?, ?, ?, ?, ?)"),
+        {idValue(calibration.sessionId), detail::timeToDb(stored.createdAt), calibration.trials,
+         calibration.accuracy, calibration.accuracyCiLow, calibration.accuracyCiHigh,
+         removed.join(QLatin1Char(',')), calibration.accepted ? 1 : 0},
+        what);
+    if (!id) {
+        return std::unexpected(id.error());
+    }
+    stored.id = *id;
+    if (auto ok = detail::writeAudit(m_connection, actor, QStringLiteral("create"),
+                                     QStringLiteral("calibrations"), stored.id, std::nullopt,
+                                     toJson(stored));
+        !ok) {
+        return std::unexpected(ok.error());
+    }
+    if (auto ok = transaction->commit(); !ok) {
+        return std::unexpected(ok.error());
+    }
+    return stored;
+}
+
+Result<ExoEvent> SessionRepository::addExoEvent(const Actor& actor, const ExoEvent& event) {
+    const QString what =
+        QStringLiteral("store exoskeleton event of session %1").arg(event.sessionId);
+    if (event.kind.isEmpty() || event.kind.size() > 32) {
+        return std::unexpected(
+            invalid(what, QStringLiteral("field 'kind' must be 1..32 characters")));
+    }
+    auto transaction = detail::Transaction::begin(m_connection, what);
+    if (!transaction) {
+        return std::unexpected(transaction.error());
+    }
+    ExoEvent stored = event;
+    if (!stored.at.isValid()) {
+        stored.at = detail::nowUtc();
+    }
+    auto id = detail::insertReturningId(
+        m_connection,
+        QStringLiteral("INSERT INTO exo_events (session_id, trial_id, at, kind, detail) VALUES "
+                       "(?, ?, ?, ?, ?)"),
+        {idValue(event.sessionId), detail::optionalId(event.trialId), detail::timeToDb(stored.at),
+         event.kind, event.detail},
+        what);
+    if (!id) {
+        return std::unexpected(id.error());
+    }
+    stored.id = *id;
+    if (auto ok = detail::writeAudit(m_connection, actor, QStringLiteral("create"),
+                                     QStringLiteral("exo_events"), stored.id, std::nullopt,
+                                     toJson(stored));
+        !ok) {
+        return std::unexpected(ok.error());
+    }
+    if (auto ok = transaction->commit(); !ok) {
+        return std::unexpected(ok.error());
+    }
+    return stored;
+}
+
+Result<Session> SessionRepository::finish(const Actor& actor, RowId sessionId, SessionStatus status,
+                                          QDateTime endedAt) {
+    const QString what = QStringLiteral("finish session %1").arg(sessionId);
+    if (status == SessionStatus::Running) {
+        return std::unexpected(invalid(what, QStringLiteral("a session cannot finish as running")));
+    }
+    auto transaction = detail::Transaction::begin(m_connection, what);
+    if (!transaction) {
+        return std::unexpected(transaction.error());
+    }
+    auto before = find(sessionId);
+    if (!before) {
+        return std::unexpected(before.error());
+    }
+    if (!*before) {
+        return std::unexpected(invalid(what, QStringLiteral("no such session")));
+    }
+    if ((*before)->status != SessionStatus::Running) {
+        return std::unexpected(invalid(
+            what, QStringLiteral("the session is already %1").arg(toDbString((*before)->status))));
+    }
+    Session after = **before;
+    after.status = status;
+    after.endedAt = endedAt.isValid() ? endedAt.toUTC() : detail::nowUtc();
+    auto q = run(m_connection,
+                 QStringLiteral("UPDATE sessions SET status = ?, ended_at = ? WHERE id = ?"),
+                 {toDbString(status), detail::timeToDb(after.endedAt), idValue(sessionId)}, what);
+    if (!q) {
+        return std::unexpected(q.error());
+    }
+    if (auto ok = detail::writeAudit(m_connection, actor, QStringLiteral("update"),
+                                     QStringLiteral("sessions"), sessionId, toJson(**before),
+                                     toJson(after));
+        !ok) {
+        return std::unexpected(ok.error());
+    }
+    if (auto ok = transaction->commit(); !ok) {
+        return std::unexpected(ok.error());
+    }
+    return after;
+}
+
+Result<int> SessionRepository::markInterrupted(const Actor& actor) {
+    const QString what = QStringLiteral("mark interrupted sessions of station %1").arg(m_station);
+    auto transaction = detail::Transaction::begin(m_connection, what);
+    if (!transaction) {
+        return std::unexpected(transaction.error());
+    }
+    auto running = run(m_connection,
+                       QStringLiteral("SELECT %1 FROM sessions WHERE status = ? AND station = ?")
+                           .arg(kSessionColumns),
+                       {toDbString(SessionStatus::Running), m_station}, what);
+    if (!running) {
+        return std::unexpected(running.error());
+    }
+    std::vector<Session> sessions;
+    while (running->next()) {
+        sessions.push_back(sessionFrom(*running));
+    }
+    for (const auto& before : sessions) {
+        auto last = run(m_connection,
+                        QStringLiteral("SELECT max(onset_at) FROM trials WHERE session_id = ?"),
+                        {idValue(before.id)}, what);
+        if (!last) {
+            return std::unexpected(last.error());
+        }
+        Session after = before;
+        after.status = SessionStatus::Interrupted;
+        after.endedAt = before.start.startedAt;
+        if (last->next() && !last->value(0).isNull()) {
+            after.endedAt = detail::timeFromDb(last->value(0));
+        }
+        auto q = run(m_connection,
+                     QStringLiteral("UPDATE sessions SET status = ?, ended_at = ? WHERE id = ?"),
+                     {toDbString(SessionStatus::Interrupted), detail::timeToDb(after.endedAt),
+                      idValue(before.id)},
+                     what);
+        if (!q) {
+            return std::unexpected(q.error());
+        }
+        if (auto ok = detail::writeAudit(m_connection, actor, QStringLiteral("interrupted"),
+                                         QStringLiteral("sessions"), before.id, toJson(before),
+                                         toJson(after));
+            !ok) {
+            return std::unexpected(ok.error());
+        }
+    }
+    if (auto ok = transaction->commit(); !ok) {
+        return std::unexpected(ok.error());
+    }
+    if (!sessions.empty()) {
+        qCWarning(lcDb) << m_connection.location() << "marked" << sessions.size() << "session(s) of"
+                        << m_station << "as interrupted";
+    }
+    return static_cast<int>(sessions.size());
+}
+
+Result<std::optional<Session>> SessionRepository::find(RowId sessionId) const {
+    auto q = run(m_connection,
+                 QStringLiteral("SELECT %1 FROM sessions WHERE id = ?").arg(kSessionColumns),
+                 {idValue(sessionId)}, QStringLiteral("read session %1").arg(sessionId));
+    if (!q) {
+        return std::unexpected(q.error());
+    }
+    if (!q->next()) {
+        return std::optional<Session>();
+    }
+    return std::optional<Session>(sessionFrom(*q));
+}
+
+Result<std::vector<Session>> SessionRepository::sessionsOf(RowId patientId) const {
+    auto q =
+        run(m_connection,
+            QStringLiteral("SELECT %1 FROM sessions WHERE patient_id = ? ORDER BY started_at, id")
+                .arg(kSessionColumns),
+            {idValue(patientId)}, QStringLiteral("read sessions of patient %1").arg(patientId));
+    if (!q) {
+        return std::unexpected(q.error());
+    }
+    std::vector<Session> sessions;
+    while (q->next()) {
+        sessions.push_back(sessionFrom(*q));
+    }
+    return sessions;
+}
+
+Result<std::vector<TrialRecord>> SessionRepository::trialsOf(RowId sessionId) const {
+    auto q = run(m_connection,
+                 QStringLiteral("SELECT id, session_id, trial_index, cue, onset_at, onset_sec, "
+                                "decoded, probability_mean, probability_min, probability_max, "
+                                "windows, latency_ms, correct, gate_reasons FROM trials WHERE "
+                                "session_id = ? ORDER BY trial_index"),
+                 {idValue(sessionId)}, QStringLiteral("read trials of session %1").arg(sessionId));
+    if (!q) {
+        return std::unexpected(q.error());
+    }
+    std::vector<TrialRecord> trials;
+    while (q->next()) {
+        TrialRecord t;
+        t.id = q->value(0).toLongLong();
+        t.sessionId = q->value(1).toLongLong();
+        t.index = q->value(2).toInt();
+        t.cue = intentFromDb(q->value(3).toString()).value_or(Intent::None);
+        t.onsetAt = detail::timeFromDb(q->value(4));
+        t.onsetSec = q->value(5).toDouble();
+        t.decoded = intentFromDb(q->value(6).toString()).value_or(Intent::None);
+        t.probabilityMean = q->value(7).toDouble();
+        t.probabilityMin = q->value(8).toDouble();
+        t.probabilityMax = q->value(9).toDouble();
+        t.windows = q->value(10).toInt();
+        t.latencyMs = q->value(11).toDouble();
+        if (!q->value(12).isNull()) {
+            t.correct = q->value(12).toInt() != 0;
+        }
+        const QString reasons = q->value(13).toString();
+        if (!reasons.isEmpty()) {
+            t.gateReasons = reasons.split(QLatin1Char(','));
+        }
+        trials.push_back(std::move(t));
+    }
+    return trials;
+}
+
+Result<std::vector<CalibrationRecord>> SessionRepository::calibrationsOf(RowId sessionId) const {
+    auto q =
+        run(m_connection,
+            QStringLiteral("SELECT id, session_id, created_at, trials, accuracy, "
+                           "accuracy_ci_low, accuracy_ci_high, ica_components_removed, "
+                           "accepted FROM calibrations WHERE session_id = ? ORDER BY id"),
+            {idValue(sessionId)}, QStringLiteral("read calibrations of session %1").arg(sessionId));
+    if (!q) {
+        return std::unexpected(q.error());
+    }
+    std::vector<CalibrationRecord> calibrations;
+    while (q->next()) {
+        CalibrationRecord c;
+        c.id = q->value(0).toLongLong();
+        c.sessionId = q->value(1).toLongLong();
+        c.createdAt = detail::timeFromDb(q->value(2));
+        c.trials = q->value(3).toInt();
+        c.accuracy = q->value(4).toDouble();
+        c.accuracyCiLow = q->value(5).toDouble();
+        c.accuracyCiHigh = q->value(6).toDouble();
+        const QString removed = q->value(7).toString();
+        if (!removed.isEmpty()) {
+            for (const auto& part : removed.split(QLatin1Char(','))) {
+                c.icaComponentsRemoved.push_back(part.toInt());
+            }
+        }
+        c.accepted = q->value(8).toInt() != 0;
+        calibrations.push_back(std::move(c));
+    }
+    return calibrations;
+}
+
+Result<std::vector<ExoEvent>> SessionRepository::exoEventsOf(RowId sessionId) const {
+    auto q = run(m_connection,
+                 QStringLiteral("SELECT id, session_id, trial_id, at, kind, detail FROM exo_events "
+                                "WHERE session_id = ? ORDER BY at, id"),
+                 {idValue(sessionId)},
+                 QStringLiteral("read exoskeleton events of session %1").arg(sessionId));
+    if (!q) {
+        return std::unexpected(q.error());
+    }
+    std::vector<ExoEvent> events;
+    while (q->next()) {
+        ExoEvent e;
+        e.id = q->value(0).toLongLong();
+        e.sessionId = q->value(1).toLongLong();
+        e.trialId = detail::optionalIdFromDb(q->value(2));
+        e.at = detail::timeFromDb(q->value(3));
+        e.kind = q->value(4).toString();
+        e.detail = q->value(5).toString();
+        events.push_back(std::move(e));
+    }
+    return events;
+}
+
+} // namespace neurohand::db

@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Private helpers shared by the repositories: statements with bound values, errors that name
+// the database and what was being done, transactions, UTC time text.
+#pragma once
+
+#include <neurohand/db/connection.h>
+#include <neurohand/db/records.h>
+
+#include <QJsonObject>
+#include <QLoggingCategory>
+#include <QSqlError>
+#include <QSqlQuery>
+#include <QVariant>
+#include <QVariantList>
+
+#include <optional>
+
+Q_DECLARE_LOGGING_CATEGORY(lcDb)
+
+namespace neurohand::db::detail {
+
+/// "<location>: <what>: <driver message>", classified: a locked or busy database and a
+/// read-only database get words a therapist can act on.
+[[nodiscard]] Error sqlError(const Connection& connection, const QString& what,
+                             const QSqlError& error);
+
+/// Prepares and runs `sql` with positional `?` values. The query is positioned before the first
+/// row. `what` names the work for the error message ("insert patient P-001").
+[[nodiscard]] Result<QSqlQuery> run(const Connection& connection, const QString& sql,
+                                    const QVariantList& values, const QString& what);
+
+/// Runs a statement without values (DDL, PRAGMA).
+[[nodiscard]] Result<QSqlQuery> runPlain(const Connection& connection, const QString& sql,
+                                         const QString& what);
+
+/// A write transaction: BEGIN IMMEDIATE on SQLite (takes the write lock up front so that two
+/// writers never deadlock), BEGIN on PostgreSQL. Rolls back unless commit() succeeded.
+class Transaction {
+public:
+    [[nodiscard]] static Result<Transaction> begin(const Connection& connection,
+                                                   const QString& what);
+    Transaction(Transaction&& other) noexcept;
+    Transaction& operator=(Transaction&&) = delete;
+    Transaction(const Transaction&) = delete;
+    Transaction& operator=(const Transaction&) = delete;
+    ~Transaction();
+
+    /// Commits; when this returns success the change is on disk (synchronous=FULL).
+    [[nodiscard]] Result<void> commit();
+
+private:
+    Transaction(Connection connection, QString what)
+        : m_connection(std::move(connection))
+        , m_what(std::move(what)) {}
+    Connection m_connection;
+    QString m_what;
+    bool m_open = false;
+};
+
+/// UTC text "yyyy-MM-ddTHH:mm:ss.zzzZ" (sorts like time); null QVariant for an invalid time.
+[[nodiscard]] QVariant timeToDb(const QDateTime& time);
+[[nodiscard]] QDateTime timeFromDb(const QVariant& value);
+[[nodiscard]] QVariant dateToDb(const QDate& date);
+[[nodiscard]] QDate dateFromDb(const QVariant& value);
+[[nodiscard]] QVariant optionalId(const std::optional<RowId>& id);
+[[nodiscard]] std::optional<RowId> optionalIdFromDb(const QVariant& value);
+/// Current UTC time with millisecond precision (what the database stores).
+[[nodiscard]] QDateTime nowUtc();
+
+/// Appends one row to audit_log inside the caller's transaction.
+[[nodiscard]] Result<void> writeAudit(const Connection& connection, const Actor& actor,
+                                      const QString& action, const QString& entity,
+                                      std::optional<RowId> entityId,
+                                      const std::optional<QJsonObject>& before,
+                                      const std::optional<QJsonObject>& after);
+
+/// Runs an INSERT ... RETURNING id and returns the id.
+[[nodiscard]] Result<RowId> insertReturningId(const Connection& connection, const QString& sql,
+                                              const QVariantList& values, const QString& what);
+
+} // namespace neurohand::db::detail

@@ -1,0 +1,201 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "records_fixture.h"
+
+#include <neurohand/db/accounts.h>
+#include <neurohand/db/repositories.h>
+
+namespace neurohand::db::test {
+namespace {
+
+class Accounts : public RecordsTest {
+protected:
+    AccountPolicy policy() const {
+        AccountPolicy p;
+        p.maxFailedLogins = 3;
+        p.lockout = std::chrono::minutes(10);
+        p.hashing = PasswordHashing::minimal(); // fast; production uses interactive()
+        return p;
+    }
+    AccountService service() {
+        return AccountService(m_connection, policy(), [this] { return clock; });
+    }
+    Therapist firstAdmin(AccountService& accounts) {
+        auto admin = accounts.createFirstAdministrator(QStringLiteral("admin"),
+                                                       QStringLiteral("Head Therapist"),
+                                                       QStringLiteral("correct horse battery"));
+        EXPECT_TRUE(admin.has_value()) << admin.error().message();
+        return admin.value_or(Therapist{});
+    }
+    QDateTime clock = QDateTime(QDate(2026, 12, 1), QTime(8, 0, 0), QTimeZone::utc());
+};
+
+TEST_P(Accounts, FirstRunCreatesOneAdministratorWithAnArgon2idHash) {
+    auto accounts = service();
+    EXPECT_TRUE(accounts.needsFirstAdministrator().value_or(false));
+    const auto admin = firstAdmin(accounts);
+    EXPECT_EQ(admin.role, Role::Administrator);
+    EXPECT_FALSE(accounts.needsFirstAdministrator().value_or(true));
+    auto second = accounts.createFirstAdministrator(QStringLiteral("mallory"), QStringLiteral("M"),
+                                                    QStringLiteral("another password"));
+    ASSERT_FALSE(second.has_value());
+    EXPECT_EQ(second.error().code, ErrorCode::Safety);
+    QSqlQuery q(m_connection.sql());
+    ASSERT_TRUE(q.exec(QStringLiteral("SELECT password_hash FROM therapists")) && q.next());
+    EXPECT_TRUE(q.value(0).toString().startsWith(QStringLiteral("$argon2id$v=19$")))
+        << q.value(0).toString().toStdString();
+    EXPECT_FALSE(q.value(0).toString().contains(QStringLiteral("correct horse")));
+    EXPECT_FALSE(q.next());
+}
+
+TEST_P(Accounts, LoginsAndFailuresGoIntoTheAuditLog) {
+    auto accounts = service();
+    firstAdmin(accounts);
+    auto ok = accounts.login(QStringLiteral("admin"), QStringLiteral("correct horse battery"));
+    ASSERT_TRUE(ok.has_value()) << ok.error().message();
+    auto wrong = accounts.login(QStringLiteral("admin"), QStringLiteral("wrong password!"));
+    ASSERT_FALSE(wrong.has_value());
+    EXPECT_EQ(wrong.error().code, ErrorCode::InvalidInput);
+    auto unknown = accounts.login(QStringLiteral("nobody"), QStringLiteral("whatever12345"));
+    ASSERT_FALSE(unknown.has_value());
+    // Same words for an unknown user and a wrong password: no hint which accounts exist.
+    EXPECT_NE(unknown.error().detail.find("wrong username or password"), std::string::npos);
+    EXPECT_NE(wrong.error().detail.find("wrong username or password"), std::string::npos);
+    auto audit = AuditLogRepository(m_connection).recent(10, QStringLiteral("therapists"));
+    ASSERT_TRUE(audit.has_value());
+    ASSERT_EQ(audit->size(), 4u);
+    EXPECT_EQ((*audit)[0].action, QStringLiteral("login-failed"));
+    EXPECT_EQ((*audit)[0].actor, QStringLiteral("nobody"));
+    EXPECT_EQ((*audit)[1].action, QStringLiteral("login-failed"));
+    EXPECT_EQ((*audit)[1].actor, QStringLiteral("admin"));
+    EXPECT_EQ((*audit)[2].action, QStringLiteral("login"));
+    EXPECT_EQ((*audit)[3].action, QStringLiteral("create"));
+    EXPECT_EQ((*audit)[3].actor, QStringLiteral("system:first-run"));
+}
+
+TEST_P(Accounts, RepeatedFailuresLockTheAccountUntilTheLockoutPasses) {
+    auto accounts = service();
+    firstAdmin(accounts);
+    for (int i = 0; i < 2; ++i) {
+        EXPECT_EQ(
+            accounts.login(QStringLiteral("admin"), QStringLiteral("bad password 1")).error().code,
+            ErrorCode::InvalidInput);
+    }
+    auto third = accounts.login(QStringLiteral("admin"), QStringLiteral("bad password 1"));
+    ASSERT_FALSE(third.has_value());
+    EXPECT_EQ(third.error().code, ErrorCode::Safety);
+    EXPECT_NE(third.error().detail.find("locked until 2026-12-01 08:10:00"), std::string::npos)
+        << third.error().detail;
+    // Even the right password is refused while locked.
+    clock = clock.addSecs(9 * 60);
+    auto refused = accounts.login(QStringLiteral("admin"), QStringLiteral("correct horse battery"));
+    ASSERT_FALSE(refused.has_value());
+    EXPECT_EQ(refused.error().code, ErrorCode::Safety);
+    EXPECT_EQ(accounts.find(QStringLiteral("admin")).value()->failedLogins, 3);
+    clock = clock.addSecs(2 * 60);
+    auto back = accounts.login(QStringLiteral("admin"), QStringLiteral("correct horse battery"));
+    ASSERT_TRUE(back.has_value()) << back.error().message();
+    EXPECT_EQ(back->failedLogins, 0);
+    EXPECT_FALSE(back->lockedUntil.isValid());
+    auto audit = AuditLogRepository(m_connection).recent(20, QStringLiteral("therapists"));
+    ASSERT_TRUE(audit.has_value());
+    int locks = 0;
+    for (const auto& e : *audit) {
+        locks += e.action == QStringLiteral("lock") ? 1 : 0;
+    }
+    EXPECT_EQ(locks, 1);
+}
+
+TEST_P(Accounts, AdministratorUnlocksALockedAccount) {
+    auto accounts = service();
+    const auto admin = firstAdmin(accounts);
+    auto tina = accounts.createAccount(Actor::fromTherapist(admin), QStringLiteral("tina"),
+                                       QStringLiteral("Tina T."), Role::Therapist,
+                                       QStringLiteral("tina's password"));
+    ASSERT_TRUE(tina.has_value()) << tina.error().message();
+    for (int i = 0; i < 3; ++i) {
+        (void)accounts.login(QStringLiteral("tina"), QStringLiteral("not her password"));
+    }
+    EXPECT_EQ(
+        accounts.login(QStringLiteral("tina"), QStringLiteral("tina's password")).error().code,
+        ErrorCode::Safety);
+    ASSERT_TRUE(accounts.unlock(Actor::fromTherapist(admin), tina->id).has_value());
+    EXPECT_TRUE(
+        accounts.login(QStringLiteral("tina"), QStringLiteral("tina's password")).has_value());
+}
+
+TEST_P(Accounts, PasswordChangeNeedsTheCurrentPassword) {
+    auto accounts = service();
+    const auto admin = firstAdmin(accounts);
+    const Actor self = Actor::fromTherapist(admin);
+    auto wrong = accounts.changePassword(self, QStringLiteral("not it at all"),
+                                         QStringLiteral("a new long password"));
+    ASSERT_FALSE(wrong.has_value());
+    EXPECT_EQ(wrong.error().code, ErrorCode::InvalidInput);
+    auto tooShort = accounts.changePassword(self, QStringLiteral("correct horse battery"),
+                                            QStringLiteral("short"));
+    ASSERT_FALSE(tooShort.has_value());
+    EXPECT_NE(tooShort.error().detail.find("'password'"), std::string::npos);
+    ASSERT_TRUE(accounts
+                    .changePassword(self, QStringLiteral("correct horse battery"),
+                                    QStringLiteral("a new long password"))
+                    .has_value());
+    EXPECT_FALSE(accounts.login(QStringLiteral("admin"), QStringLiteral("correct horse battery"))
+                     .has_value());
+    EXPECT_TRUE(
+        accounts.login(QStringLiteral("admin"), QStringLiteral("a new long password")).has_value());
+    auto audit = AuditLogRepository(m_connection).recent(20, QStringLiteral("therapists"));
+    ASSERT_TRUE(audit.has_value());
+    bool changed = false;
+    for (const auto& e : *audit) {
+        changed = changed || e.action == QStringLiteral("password");
+        EXPECT_FALSE(e.afterJson.contains(QStringLiteral("argon2"))) << "hash leaked into the log";
+    }
+    EXPECT_TRUE(changed);
+}
+
+TEST_P(Accounts, OnlyAdministratorsManageAccountsAndTheLastOneStays) {
+    auto accounts = service();
+    const auto admin = firstAdmin(accounts);
+    const Actor adminActor = Actor::fromTherapist(admin);
+    auto tina = accounts.createAccount(adminActor, QStringLiteral("tina"), QStringLiteral("Tina"),
+                                       Role::Therapist, QStringLiteral("tina's password"));
+    ASSERT_TRUE(tina.has_value());
+    const Actor tinaActor = Actor::fromTherapist(*tina);
+    auto denied = accounts.createAccount(tinaActor, QStringLiteral("tom"), QStringLiteral("Tom"),
+                                         Role::Administrator, QStringLiteral("tom's password"));
+    ASSERT_FALSE(denied.has_value());
+    EXPECT_EQ(denied.error().code, ErrorCode::Safety);
+    EXPECT_EQ(accounts.setRole(tinaActor, tina->id, Role::Administrator).error().code,
+              ErrorCode::Safety);
+    EXPECT_EQ(accounts.setActive(tinaActor, admin.id, false).error().code, ErrorCode::Safety);
+    EXPECT_EQ(
+        accounts.resetPassword(tinaActor, admin.id, QStringLiteral("hijacked pass")).error().code,
+        ErrorCode::Safety);
+    auto last = accounts.setRole(adminActor, admin.id, Role::Therapist);
+    ASSERT_FALSE(last.has_value());
+    EXPECT_NE(last.error().detail.find("last active administrator"), std::string::npos);
+    EXPECT_EQ(accounts.setActive(adminActor, admin.id, false).error().code, ErrorCode::Safety);
+    // Promote tina; now the first admin may step down.
+    auto promoted = accounts.setRole(adminActor, tina->id, Role::Administrator);
+    ASSERT_TRUE(promoted.has_value()) << promoted.error().message();
+    const Actor tinaAdmin = Actor::fromTherapist(*promoted);
+    ASSERT_TRUE(accounts.setRole(adminActor, admin.id, Role::Therapist).has_value());
+    EXPECT_EQ(accounts.list().value().size(), 2u);
+    // A deactivated account cannot log in.
+    auto deactivated = accounts.setActive(tinaAdmin, admin.id, false);
+    ASSERT_TRUE(deactivated.has_value()) << deactivated.error().message();
+    auto gone = accounts.login(QStringLiteral("admin"), QStringLiteral("correct horse battery"));
+    ASSERT_FALSE(gone.has_value());
+    EXPECT_NE(gone.error().detail.find("deactivated"), std::string::npos);
+    auto dup = accounts.createAccount(tinaAdmin, QStringLiteral("tina"), QStringLiteral("Tina 2"),
+                                      Role::Therapist, QStringLiteral("tina's password"));
+    ASSERT_FALSE(dup.has_value());
+    EXPECT_NE(dup.error().detail.find("already exists"), std::string::npos);
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, Accounts,
+                         ::testing::Values(TestBackend::Sqlite, TestBackend::Postgres),
+                         backendName);
+
+} // namespace
+} // namespace neurohand::db::test

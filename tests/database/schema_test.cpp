@@ -1,0 +1,106 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "records_fixture.h"
+
+#include <neurohand/db/repositories.h>
+
+namespace neurohand::db::test {
+namespace {
+
+class Schema : public RecordsTest {};
+
+TEST_P(Schema, FreshDatabaseHasTheLatestVersionAndEveryTable) {
+    auto version = schemaVersion(m_connection);
+    ASSERT_TRUE(version.has_value()) << version.error().message();
+    EXPECT_EQ(*version, kSchemaVersion);
+    for (const auto* table : {"therapists", "patients", "sessions", "calibrations", "trials",
+                              "exo_events", "audit_log"}) {
+        EXPECT_EQ(count(QString::fromLatin1(table)), 0) << table;
+    }
+    auto check = integrityCheck(m_connection);
+    ASSERT_TRUE(check.has_value());
+    EXPECT_EQ(*check, QStringLiteral("ok"));
+}
+
+TEST_P(Schema, ForeignKeysAreEnforced) {
+    QSqlQuery q(m_connection.sql());
+    EXPECT_FALSE(q.exec(QStringLiteral(
+        "INSERT INTO sessions (patient_id, mode, eeg_device, exo_device, model_bundle_hash, "
+        "station, started_at, status) VALUES (4242, 'active', 'sim', 'none', '', 's', "
+        "'2026-01-01T00:00:00.000Z', 'running')")));
+    EXPECT_EQ(count(QStringLiteral("sessions")), 0);
+}
+
+TEST_P(Schema, ReopeningTwiceDoesNotMigrateAgain) {
+    auto second = openSecond(QStringLiteral(":again"));
+    ASSERT_TRUE(second.has_value()) << second.error().message();
+    auto version = schemaVersion(*second);
+    ASSERT_TRUE(version.has_value());
+    EXPECT_EQ(*version, kSchemaVersion);
+    *second = Connection();
+    closeConnection(m_connectionName + QStringLiteral(":again"));
+}
+
+TEST_P(Schema, MigrationFromVersionOneKeepsTheRecords) {
+    // Start over with a database that only has migration 1.
+    m_connection = Connection();
+    closeConnection(m_connectionName);
+    if (isPostgres()) {
+        auto c = openDatabase(m_location, m_connectionName);
+        ASSERT_TRUE(c.has_value());
+        QSqlQuery q(c->sql());
+        ASSERT_TRUE(q.exec(QStringLiteral("DROP SCHEMA %1 CASCADE").arg(m_schema)));
+        *c = Connection();
+        closeConnection(m_connectionName);
+    } else {
+        ASSERT_TRUE(QFile::remove(m_location));
+    }
+    auto old = openDatabase(m_location, m_connectionName);
+    ASSERT_TRUE(old.has_value()) << old.error().message();
+    ASSERT_TRUE(migrate(*old, 1).has_value());
+    EXPECT_EQ(schemaVersion(*old).value_or(-1), 1);
+    PatientRepository patients(*old);
+    ASSERT_TRUE(
+        patients.create(Actor::system(QStringLiteral("test")), samplePatient(QStringLiteral("P-1")))
+            .has_value());
+    auto upgraded = migrate(*old);
+    ASSERT_TRUE(upgraded.has_value()) << upgraded.error().message();
+    EXPECT_EQ(schemaVersion(*old).value_or(-1), 2);
+    auto found = patients.findByCode(QStringLiteral("P-1"));
+    ASSERT_TRUE(found.has_value() && found->has_value());
+    EXPECT_EQ((*found)->fields.name, QStringLiteral("Alex Example"));
+    m_connection = *old;
+}
+
+TEST_P(Schema, NewerSchemaVersionIsRefusedAndNothingChanges) {
+    PatientRepository patients(m_connection);
+    ASSERT_TRUE(
+        patients.create(Actor::system(QStringLiteral("test")), samplePatient(QStringLiteral("P-7")))
+            .has_value());
+    {
+        QSqlQuery q(m_connection.sql());
+        ASSERT_TRUE(q.exec(isPostgres() ? QStringLiteral("UPDATE neurohand_schema SET version = 99")
+                                        : QStringLiteral("PRAGMA user_version = 99")));
+    }
+    m_connection = Connection();
+    closeConnection(m_connectionName);
+
+    auto refused = openRecords(m_location, m_connectionName);
+    ASSERT_FALSE(refused.has_value());
+    EXPECT_EQ(refused.error().code, ErrorCode::Database);
+    EXPECT_NE(refused.error().detail.find("newer NeuroHand (schema version 99"), std::string::npos)
+        << refused.error().detail;
+    EXPECT_FALSE(QSqlDatabase::contains(m_connectionName));
+
+    auto raw = openDatabase(m_location, m_connectionName);
+    ASSERT_TRUE(raw.has_value());
+    m_connection = *raw;
+    EXPECT_EQ(schemaVersion(m_connection).value_or(-1), 99);
+    EXPECT_EQ(count(QStringLiteral("patients")), 1);
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, Schema,
+                         ::testing::Values(TestBackend::Sqlite, TestBackend::Postgres),
+                         backendName);
+
+} // namespace
+} // namespace neurohand::db::test

@@ -1,0 +1,199 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "records_fixture.h"
+
+#include <neurohand/db/repositories.h>
+
+namespace neurohand::db::test {
+namespace {
+
+class Sessions : public RecordsTest {
+protected:
+    void SetUp() override {
+        RecordsTest::SetUp();
+        if (IsSkipped() || HasFatalFailure()) {
+            return;
+        }
+        auto patient =
+            PatientRepository(m_connection).create(actor, samplePatient(QStringLiteral("P-100")));
+        ASSERT_TRUE(patient.has_value()) << patient.error().message();
+        patientId = patient->id;
+    }
+
+    SessionStart startOf(SessionMode mode = SessionMode::Active) const {
+        SessionStart s;
+        s.patientId = patientId;
+        s.mode = mode;
+        s.eegDevice = QStringLiteral("simulated");
+        s.exoDevice = QStringLiteral("serial:/dev/ttyACM0");
+        s.modelBundleHash = QStringLiteral("ab12cd34");
+        s.startedAt = QDateTime(QDate(2026, 12, 1), QTime(9, 0, 0), QTimeZone::utc());
+        return s;
+    }
+
+    Actor actor = Actor::system(QStringLiteral("test"));
+    RowId patientId = 0;
+};
+
+TrialRecord sampleTrial(RowId session, int index) {
+    TrialRecord t;
+    t.sessionId = session;
+    t.index = index;
+    t.cue = Intent::Move;
+    t.onsetAt = QDateTime(QDate(2026, 12, 1), QTime(9, 1, index), QTimeZone::utc());
+    t.onsetSec = 60.0 + index;
+    t.decoded = Intent::Rest;
+    t.probabilityMean = 0.375;
+    t.probabilityMin = 0.125;
+    t.probabilityMax = 0.625;
+    t.windows = 4;
+    t.latencyMs = 212.5;
+    t.correct = false;
+    t.gateReasons = {QStringLiteral("artifact"), QStringLiteral("contact")};
+    return t;
+}
+
+TEST_P(Sessions, TrialRoundTripKeepsEveryField) {
+    SessionRepository repo(m_connection, QStringLiteral("station-a"));
+    auto session = repo.begin(actor, startOf());
+    ASSERT_TRUE(session.has_value()) << session.error().message();
+    EXPECT_EQ(session->status, SessionStatus::Running);
+    auto stored = repo.addTrial(actor, sampleTrial(session->id, 0));
+    ASSERT_TRUE(stored.has_value()) << stored.error().message();
+    auto trials = repo.trialsOf(session->id);
+    ASSERT_TRUE(trials.has_value());
+    ASSERT_EQ(trials->size(), 1u);
+    const auto& t = trials->front();
+    EXPECT_EQ(t.id, stored->id);
+    EXPECT_EQ(t.cue, Intent::Move);
+    EXPECT_EQ(t.decoded, Intent::Rest);
+    EXPECT_EQ(t.onsetAt, QDateTime(QDate(2026, 12, 1), QTime(9, 1, 0), QTimeZone::utc()));
+    EXPECT_DOUBLE_EQ(t.onsetSec, 60.0);
+    EXPECT_DOUBLE_EQ(t.probabilityMean, 0.375);
+    EXPECT_DOUBLE_EQ(t.probabilityMin, 0.125);
+    EXPECT_DOUBLE_EQ(t.probabilityMax, 0.625);
+    EXPECT_EQ(t.windows, 4);
+    EXPECT_DOUBLE_EQ(t.latencyMs, 212.5);
+    ASSERT_TRUE(t.correct.has_value());
+    EXPECT_FALSE(*t.correct);
+    EXPECT_EQ(t.gateReasons, (QStringList{QStringLiteral("artifact"), QStringLiteral("contact")}));
+
+    auto read = repo.find(session->id);
+    ASSERT_TRUE(read.has_value() && read->has_value());
+    EXPECT_EQ((*read)->start.modelBundleHash, QStringLiteral("ab12cd34"));
+    EXPECT_EQ((*read)->start.exoDevice, QStringLiteral("serial:/dev/ttyACM0"));
+    EXPECT_EQ((*read)->station, QStringLiteral("station-a"));
+    EXPECT_EQ((*read)->start.startedAt, startOf().startedAt);
+}
+
+TEST_P(Sessions, DuplicateTrialIndexAndBadValuesAreRefused) {
+    SessionRepository repo(m_connection, QStringLiteral("station-a"));
+    auto session = repo.begin(actor, startOf());
+    ASSERT_TRUE(session.has_value());
+    ASSERT_TRUE(repo.addTrial(actor, sampleTrial(session->id, 3)).has_value());
+    auto again = repo.addTrial(actor, sampleTrial(session->id, 3));
+    ASSERT_FALSE(again.has_value());
+    EXPECT_EQ(again.error().code, ErrorCode::InvalidInput);
+    EXPECT_NE(again.error().detail.find("already stored"), std::string::npos);
+    auto bad = sampleTrial(session->id, 4);
+    bad.probabilityMax = 1.5;
+    EXPECT_EQ(repo.addTrial(actor, bad).error().code, ErrorCode::InvalidInput);
+    bad = sampleTrial(session->id, 4);
+    bad.cue = Intent::None;
+    EXPECT_EQ(repo.addTrial(actor, bad).error().code, ErrorCode::InvalidInput);
+    EXPECT_EQ(count(QStringLiteral("trials")), 1);
+}
+
+TEST_P(Sessions, FinishedSessionTakesNoMoreTrials) {
+    SessionRepository repo(m_connection, QStringLiteral("station-a"));
+    auto session = repo.begin(actor, startOf());
+    ASSERT_TRUE(session.has_value());
+    auto finished = repo.finish(actor, session->id, SessionStatus::Completed,
+                                QDateTime(QDate(2026, 12, 1), QTime(9, 30, 0), QTimeZone::utc()));
+    ASSERT_TRUE(finished.has_value()) << finished.error().message();
+    EXPECT_EQ(finished->status, SessionStatus::Completed);
+    auto late = repo.addTrial(actor, sampleTrial(session->id, 0));
+    ASSERT_FALSE(late.has_value());
+    EXPECT_NE(late.error().detail.find("completed, not running"), std::string::npos);
+    EXPECT_FALSE(repo.finish(actor, session->id, SessionStatus::Completed).has_value());
+    EXPECT_EQ(repo.find(session->id).value()->endedAt,
+              QDateTime(QDate(2026, 12, 1), QTime(9, 30, 0), QTimeZone::utc()));
+}
+
+TEST_P(Sessions, RunningSessionsOfThisStationAreMarkedInterrupted) {
+    SessionRepository here(m_connection, QStringLiteral("station-a"));
+    SessionRepository there(m_connection, QStringLiteral("station-b"));
+    auto mine = here.begin(actor, startOf());
+    auto theirs = there.begin(actor, startOf());
+    auto done = here.begin(actor, startOf());
+    ASSERT_TRUE(mine && theirs && done);
+    ASSERT_TRUE(here.addTrial(actor, sampleTrial(mine->id, 0)).has_value());
+    ASSERT_TRUE(here.addTrial(actor, sampleTrial(mine->id, 7)).has_value());
+    ASSERT_TRUE(here.finish(actor, done->id, SessionStatus::Completed).has_value());
+
+    auto marked = here.markInterrupted(actor);
+    ASSERT_TRUE(marked.has_value()) << marked.error().message();
+    EXPECT_EQ(*marked, 1);
+    const auto after = here.find(mine->id).value().value();
+    EXPECT_EQ(after.status, SessionStatus::Interrupted);
+    EXPECT_EQ(after.endedAt, sampleTrial(mine->id, 7).onsetAt); // the last stored trial
+    EXPECT_EQ(there.find(theirs->id).value()->status, SessionStatus::Running);
+    EXPECT_EQ(here.find(done->id).value()->status, SessionStatus::Completed);
+    EXPECT_EQ(here.markInterrupted(actor).value_or(-1), 0);
+    auto audit = AuditLogRepository(m_connection).recent(1, QStringLiteral("sessions"));
+    ASSERT_TRUE(audit.has_value() && !audit->empty());
+    EXPECT_EQ(audit->front().action, QStringLiteral("interrupted"));
+}
+
+TEST_P(Sessions, CalibrationsAndExoskeletonEventsRoundTrip) {
+    SessionRepository repo(m_connection, QStringLiteral("station-a"));
+    auto session = repo.begin(actor, startOf(SessionMode::Calibration));
+    ASSERT_TRUE(session.has_value());
+    CalibrationRecord c;
+    c.sessionId = session->id;
+    c.trials = 40;
+    c.accuracy = 0.75;
+    c.accuracyCiLow = 0.6;
+    c.accuracyCiHigh = 0.86;
+    c.icaComponentsRemoved = {0, 3};
+    c.accepted = true;
+    ASSERT_TRUE(repo.addCalibration(actor, c).has_value());
+    c.accuracyCiLow = 0.8; // above the accuracy: refused
+    EXPECT_EQ(repo.addCalibration(actor, c).error().code, ErrorCode::InvalidInput);
+    auto trial = repo.addTrial(actor, sampleTrial(session->id, 0));
+    ASSERT_TRUE(trial.has_value());
+    ExoEvent e;
+    e.sessionId = session->id;
+    e.trialId = trial->id;
+    e.kind = QStringLiteral("close");
+    e.detail = QStringLiteral("all fingers 80%");
+    ASSERT_TRUE(repo.addExoEvent(actor, e).has_value());
+    auto calibrations = repo.calibrationsOf(session->id);
+    ASSERT_TRUE(calibrations.has_value());
+    ASSERT_EQ(calibrations->size(), 1u);
+    EXPECT_EQ(calibrations->front().trials, 40);
+    EXPECT_DOUBLE_EQ(calibrations->front().accuracyCiHigh, 0.86);
+    EXPECT_EQ(calibrations->front().icaComponentsRemoved, (std::vector<int>{0, 3}));
+    EXPECT_TRUE(calibrations->front().accepted);
+    auto events = repo.exoEventsOf(session->id);
+    ASSERT_TRUE(events.has_value());
+    ASSERT_EQ(events->size(), 1u);
+    EXPECT_EQ(events->front().kind, QStringLiteral("close"));
+    EXPECT_EQ(events->front().trialId, trial->id);
+}
+
+TEST_P(Sessions, SessionOfAnUnknownPatientIsRefused) {
+    SessionRepository repo(m_connection, QStringLiteral("station-a"));
+    SessionStart s = startOf();
+    s.patientId = 987654;
+    auto session = repo.begin(actor, s);
+    ASSERT_FALSE(session.has_value());
+    EXPECT_EQ(session.error().code, ErrorCode::InvalidInput);
+    EXPECT_NE(session.error().detail.find("no patient with id 987654"), std::string::npos);
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, Sessions,
+                         ::testing::Values(TestBackend::Sqlite, TestBackend::Postgres),
+                         backendName);
+
+} // namespace
+} // namespace neurohand::db::test
