@@ -9,6 +9,8 @@ target_sources(neurohand_app_common PRIVATE
     common/file_logging.cpp
     common/file_logging.h)
 target_include_directories(neurohand_app_common PUBLIC common)
+target_compile_definitions(neurohand_app_common PRIVATE
+    NEUROHAND_SOURCE_BUNDLE_DIR="${PROJECT_SOURCE_DIR}/resources/models/default")
 target_link_libraries(neurohand_app_common
     PUBLIC Qt6::Core neurohand::engine
     PRIVATE neurohand::options neurohand::warnings)
@@ -16,10 +18,20 @@ target_link_libraries(neurohand_app_common
 add_executable(neurohand-cli)
 target_sources(neurohand-cli PRIVATE
     cli/cli_main.cpp
+    cli/cmd_compare.cpp
+    cli/cmd_evaluate.cpp
+    cli/cmd_train.cpp
+    cli/trainer_process.h
+    cli/cmd_exo.cpp
+    cli/cmd_info.cpp
+    cli/cmd_backup.cpp
+    cli/cmd_report.cpp
+    cli/cmd_demo.cpp
+    cli/cmd_replay.cpp
     cli/commands.cpp
     cli/commands.h)
 target_link_libraries(neurohand-cli PRIVATE
-    neurohand::app_common neurohand::engine neurohand::db
+    neurohand::app_common neurohand::engine neurohand::db neurohand::report
     neurohand::options neurohand::warnings)
 install(TARGETS neurohand-cli RUNTIME DESTINATION bin)
 

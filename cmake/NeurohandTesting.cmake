@@ -7,6 +7,8 @@ function(neurohand_add_gtest target)
     if(NOT ARG_TIMEOUT)
         set(ARG_TIMEOUT 300)
     endif()
+    # gtest_discover_tests() passes PROPERTIES through one more list expansion.
+    string(REPLACE ";" "\\;" labels "${ARG_LABELS}")
     add_executable(${target})
     target_sources(${target} PRIVATE ${ARG_SOURCES})
     target_link_libraries(${target} PRIVATE ${ARG_LIBRARIES} neurohand::test_support
@@ -16,10 +18,10 @@ function(neurohand_add_gtest target)
         DISCOVERY_MODE PRE_TEST
         DISCOVERY_TIMEOUT 60
         PROPERTIES
-            LABELS "${ARG_LABELS}"
+            LABELS "${labels}"
             TIMEOUT ${ARG_TIMEOUT}
             SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
-            ENVIRONMENT "QT_QPA_PLATFORM=offscreen;NEUROHAND_SHARED_DATA_DIR=${NEUROHAND_SHARED_DATA_DIR}")
+            ENVIRONMENT "QT_QPA_PLATFORM=offscreen\\;NEUROHAND_SHARED_DATA_DIR=${NEUROHAND_SHARED_DATA_DIR}")
 endfunction()
 
 # neurohand_add_fuzzer(<name> SOURCES <file>... LIBRARIES <lib>... [CORPUS <dir>])

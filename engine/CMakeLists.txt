@@ -4,11 +4,28 @@
 # neurohand_engine_library() so that the configure step can check it never links QtGui/QtWidgets.
 
 add_subdirectory(src/core)
+add_subdirectory(src/dsp)
+add_subdirectory(src/data)
+add_subdirectory(src/model)
+if(NEUROHAND_TRAINER_ENABLED)
+    add_subdirectory(trainer) # libtorch; never linked into neurohand_engine
+endif()
+add_subdirectory(src/exo)
+add_subdirectory(src/devices/exo)
+add_subdirectory(src/devices/emotiv)
 add_subdirectory(src/realtime)
+add_subdirectory(src/devices/session)
 
 add_library(neurohand_engine INTERFACE)
 add_library(neurohand::engine ALIAS neurohand_engine)
 target_link_libraries(neurohand_engine INTERFACE
     neurohand::engine_core
-    neurohand::realtime)
+    neurohand::dsp
+    neurohand::data
+    neurohand::model
+    neurohand::emotiv
+    neurohand::exo
+    neurohand::exo_host
+    neurohand::realtime
+    neurohand::session)
 neurohand_engine_library(neurohand_engine)

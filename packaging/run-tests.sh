@@ -16,7 +16,15 @@ cmake -S . -B build/fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 cmake --build build/fuzz --target fuzzers -j "$jobs"
 ctest --test-dir build/fuzz -L fuzz --output-on-failure
 
-# 2. Everything else (unit, ui, integration, data), GCC, warnings as errors.
+# 2. Everything else (unit, ui, integration, data), GCC, warnings as errors. A throw-away
+#    PostgreSQL server on 127.0.0.1:55432 runs the same repository tests on QPSQL; if it cannot
+#    start, those variants are skipped visibly.
+if NEUROHAND_TEST_PG_URL="$(bash packaging/test-postgres.sh start)"; then
+    export NEUROHAND_TEST_PG_URL
+    trap 'bash packaging/test-postgres.sh stop >/dev/null 2>&1 || true' EXIT
+else
+    echo "run-tests: PostgreSQL test server did not start; PostgreSQL variants will be skipped" >&2
+fi
 cmake --preset dev
 cmake --build --preset dev -j "$jobs"
 ctest --preset dev "$@"

@@ -19,10 +19,12 @@ packages=(
     libeigen3-dev libopencv-dev nlohmann-json3-dev
     # storage
     libsqlite3-dev sqlite3 postgresql
+    # report checks (pdfinfo, pdftoppm)
+    poppler-utils
     # tests and benchmarks
     libgtest-dev libgmock-dev googletest libbenchmark-dev
     # EEG file formats
-    libbiosig-dev libxdf-dev
+    libbiosig-dev libxdf-dev libpugixml-dev
     # trainer (optional target)
     libtorch-dev libonnx-dev protobuf-compiler libprotobuf-dev
     # accounts, devices

@@ -81,7 +81,7 @@ int dispatch(const QStringList& args) {
 
 int main(int argc, char** argv) {
     try {
-        QCoreApplication app(argc, argv);
+        const auto app = neurohand::cli::createApplication(argc, argv);
         neurohand::app::setApplicationIdentity();
         return dispatch(QCoreApplication::arguments());
     } catch (const std::exception& e) {

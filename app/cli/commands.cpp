@@ -15,6 +15,21 @@ namespace {
 
 constexpr std::array kCommands = {
     Command{"paths", "print the data folder, database and log file this run would use", runPaths},
+    Command{"info", "what an EEG file holds: format, channels, rate, length, events", runInfo},
+    Command{"train", "train the CAE + classifier and write a model bundle (runs neurohand-train)",
+            runTrain},
+    Command{"evaluate", "test a model bundle on other recordings: accuracy, F1 with 95 % CIs",
+            runEvaluate},
+    Command{"compare", "all decoders on the same windows and folds (protocols a-d)", runCompare},
+    Command{"demo", "headless therapy session: simulated headset and hand, live decisions",
+            runDemo},
+    Command{"replay", "run the online decoder on a recording; accuracy, delay and latency",
+            runReplay},
+    Command{"exo", "exoskeleton: status, e-stop, clear faults, one slow test movement", runExo},
+    Command{"report", "progress report of a patient as PDF (plots) and CSV", runReport},
+    Command{"backup", "copy the SQLite records with the online backup API", runBackup},
+    Command{"restore", "replace the records with a checked backup (--force to overwrite)",
+            runRestore},
 };
 
 } // namespace

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <QCoreApplication>
 #include <QStringList>
 
+#include <memory>
 #include <span>
 
 namespace neurohand::cli {
@@ -31,5 +33,23 @@ int reportError(const QString& message, int exitCode);
 
 // One function per subcommand, each in its own cmd_<name>.cpp.
 int runPaths(const QStringList& arguments);
+int runTrain(const QStringList& arguments);
+int runEvaluate(const QStringList& arguments);
+int runCompare(const QStringList& arguments);
+int runExo(const QStringList& arguments);
+int runReport(const QStringList& arguments);  // cmd_report.cpp
+int runBackup(const QStringList& arguments);  // cmd_backup.cpp
+int runRestore(const QStringList& arguments); // cmd_backup.cpp
+int runInfo(const QStringList& arguments);    // cmd_info.cpp
+int runReplay(const QStringList& arguments);  // cmd_replay.cpp
+int runDemo(const QStringList& arguments);    // cmd_demo.cpp
+
+/// The application object for this run: a QGuiApplication (offscreen when there is no
+/// display) for `report`, which paints PDF pages, a QCoreApplication otherwise. cmd_report.cpp.
+[[nodiscard]] std::unique_ptr<QCoreApplication> createApplication(int& argc, char** argv);
+
+/// Hides neurohand.db progress (info) messages on stderr unless QT_LOGGING_RULES is set; the
+/// records commands call it first. cmd_report.cpp.
+void quietDatabaseLog();
 
 } // namespace neurohand::cli

@@ -3,7 +3,7 @@
 neurohand_add_gtest(neurohand_app_test
     LABELS integration
     SOURCES cli_test.cpp file_logging_test.cpp process_helpers.h
-    LIBRARIES neurohand::app_common Qt6::Core)
+    LIBRARIES neurohand::app_common Qt6::Core Qt6::Sql)
 target_compile_definitions(neurohand_app_test PRIVATE
     NEUROHAND_CLI_PATH="$<TARGET_FILE:neurohand-cli>"
     $<$<TARGET_EXISTS:neurohand>:NEUROHAND_GUI_PATH="$<TARGET_FILE:neurohand>">)

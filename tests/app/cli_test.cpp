@@ -3,6 +3,8 @@
 
 #include <neurohand/engine/version.h>
 
+#include <QSqlDatabase>
+#include <QSqlQuery>
 #include <QTemporaryDir>
 
 #include <gtest/gtest.h>
@@ -120,6 +122,104 @@ TEST(Gui, OffscreenKeepsRunningUntilKilledAndWritesItsLog) {
     EXPECT_TRUE(text.contains(QStringLiteral("neurohand.app: NeuroHand"))) << text.toStdString();
 }
 #endif
+
+} // namespace
+} // namespace neurohand::test
+
+namespace neurohand::test {
+namespace {
+
+TEST(CliDemo, RecordsItsSessionAndEveryTrialInTheDatabase) {
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    const QString db = dir.filePath(QStringLiteral("demo.sqlite"));
+    auto env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("XDG_CONFIG_HOME"), dir.filePath(QStringLiteral("config")));
+    const auto r = runProcess(kCli,
+                              {QStringLiteral("demo"), QStringLiteral("--minutes"),
+                               QStringLiteral("0.25"), QStringLiteral("--db"), db},
+                              env, 120000);
+    ASSERT_TRUE(r.finished);
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString() << r.out.toStdString();
+    EXPECT_TRUE(r.out.contains(QStringLiteral("exoskeleton connected"))) << r.out.toStdString();
+    EXPECT_TRUE(r.out.contains(QStringLiteral("session ended"))) << r.out.toStdString();
+    const auto printedTrials = r.out.count(QStringLiteral(" trial "));
+    ASSERT_GE(printedTrials, 2) << r.out.toStdString();
+    EXPECT_TRUE(r.out.contains(
+        QStringLiteral("records: %1 trials stored; session completed").arg(printedTrials)))
+        << r.out.toStdString();
+
+    const QString name = QStringLiteral("cli_demo_check");
+    {
+        QSqlDatabase check = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
+        check.setDatabaseName(db);
+        ASSERT_TRUE(check.open());
+        QSqlQuery q(check);
+        ASSERT_TRUE(q.exec(QStringLiteral(
+            "SELECT s.status, COUNT(t.id) FROM sessions s JOIN patients p ON p.id = s.patient_id "
+            "LEFT JOIN trials t ON t.session_id = s.id WHERE p.code = 'DEMO-001' "
+            "GROUP BY s.id")));
+        ASSERT_TRUE(q.next());
+        EXPECT_EQ(q.value(0).toString(), QStringLiteral("completed"));
+        EXPECT_EQ(q.value(1).toInt(), printedTrials);
+        EXPECT_FALSE(q.next()); // one session
+    }
+    QSqlDatabase::removeDatabase(name);
+}
+
+TEST(CliDemo, BadOptionsExitTwo) {
+    const auto r = runProcess(
+        kCli, {QStringLiteral("demo"), QStringLiteral("--minutes"), QStringLiteral("-3")});
+    ASSERT_TRUE(r.finished);
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(r.err.contains(QStringLiteral("--minutes"))) << r.err.toStdString();
+}
+
+TEST(CliReplay, MissingInputFileExitsTwoNamingIt) {
+    const auto r = runProcess(kCli, {QStringLiteral("replay"), QStringLiteral("--input"),
+                                     QStringLiteral("/nonexistent/rec.edf")});
+    ASSERT_TRUE(r.finished);
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(r.err.count(QLatin1Char('\n')), 1) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains(QStringLiteral("/nonexistent/rec.edf"))) << r.err.toStdString();
+}
+
+} // namespace
+} // namespace neurohand::test
+
+#include "shared_data.h"
+
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+namespace neurohand::test {
+namespace {
+
+TEST(CliReplay, ScoresARealRecordingAndWritesJson) {
+    NEUROHAND_REQUIRE_DATA("eegmmidb/S001/S001R04.edf");
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    const QString json = dir.filePath(QStringLiteral("replay.json"));
+    const auto r = runProcess(
+        kCli, {QStringLiteral("replay"), QStringLiteral("--input"),
+               QString::fromStdString(sharedDataFile("eegmmidb/S001/S001R04.edf").string()),
+               QStringLiteral("--speed"), QStringLiteral("max"), QStringLiteral("--json"), json});
+    ASSERT_TRUE(r.finished);
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_TRUE(r.out.contains(QStringLiteral("latency (ms)"))) << r.out.toStdString();
+    QFile file(json);
+    ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+    const auto doc = QJsonDocument::fromJson(file.readAll()).object();
+    // 125 s at 250 Hz: windows end from 2 s on, one every 0.125 s → 985 decisions.
+    EXPECT_EQ(doc.value(QStringLiteral("decisions")).toInt(), 985);
+    EXPECT_EQ(doc.value(QStringLiteral("move_blocks")).toInt(), 15);
+    const double accuracy =
+        doc.value(QStringLiteral("accuracy")).toObject().value(QStringLiteral("value")).toDouble();
+    EXPECT_GE(accuracy, 0.0);
+    EXPECT_LE(accuracy, 1.0);
+    EXPECT_GT(doc.value(QStringLiteral("real_time_factor")).toDouble(), 1.0);
+}
 
 } // namespace
 } // namespace neurohand::test

@@ -1,3 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Fuzz targets: see neurohand_add_fuzzer() in cmake/NeurohandTesting.cmake and README.md there.
 add_custom_target(fuzzers)
+neurohand_add_fuzzer(exo_frame SOURCES exo_frame_fuzz.cpp LIBRARIES neurohand::exo)
+neurohand_add_fuzzer(epoc_report SOURCES epoc_report_fuzz.cpp LIBRARIES neurohand::emotiv)
+neurohand_add_fuzzer(csv SOURCES csv_fuzz.cpp LIBRARIES neurohand::data)
+neurohand_add_fuzzer(file_open SOURCES file_open_fuzz.cpp LIBRARIES neurohand::data)

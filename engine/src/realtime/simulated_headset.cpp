@@ -288,12 +288,17 @@ void SimulatedHeadset::generate(std::size_t n, SampleBlock& out) {
         m_erdLevel += ((intent ? 1.0 : 0.0) - m_erdLevel) * erdAlpha;
         m_mrpLevel += ((intent ? 1.0 : 0.0) - m_mrpLevel) * mrpAlpha;
 
-        if (m_blinkLeftSec <= 0.0 && m_uniform(m_rng) < m_config.blinksPerMinute / 60.0 * dt) {
+        // Every random draw happens on every sample, whatever the settings, so that two
+        // headsets with the same seed differ only by the generators that are switched on.
+        const double blinkDraw = m_uniform(m_rng);
+        const double muscleDraw = m_uniform(m_rng);
+        const double muscleLength = m_uniform(m_rng);
+        const double muscleWhite = m_gauss(m_rng);
+        if (m_blinkLeftSec <= 0.0 && blinkDraw < m_config.blinksPerMinute / 60.0 * dt) {
             m_blinkLeftSec = kBlinkSec;
         }
-        if (m_muscleLeftSec <= 0.0 &&
-            m_uniform(m_rng) < m_config.muscleBurstsPerMinute / 60.0 * dt) {
-            m_muscleLeftSec = 0.3 + 0.7 * m_uniform(m_rng);
+        if (m_muscleLeftSec <= 0.0 && muscleDraw < m_config.muscleBurstsPerMinute / 60.0 * dt) {
+            m_muscleLeftSec = 0.3 + 0.7 * muscleLength;
         }
         const double blink =
             m_blinkLeftSec > 0.0
@@ -303,11 +308,10 @@ void SimulatedHeadset::generate(std::size_t n, SampleBlock& out) {
         double muscle = 0.0;
         if (m_muscleLeftSec > 0.0) {
             // First difference of white noise: energy rising with frequency, like EMG.
-            const double white = m_gauss(m_rng);
-            muscle = (white - m_muscleState) * 0.7;
-            m_muscleState = white;
+            muscle = (muscleWhite - m_muscleState) * 0.7;
             m_muscleLeftSec -= dt;
         }
+        m_muscleState = muscleWhite;
         const double common = m_gauss(m_rng);
         const double lineStep = kTwoPi * m_config.lineFrequencyHz * dt;
 
@@ -337,8 +341,9 @@ void SimulatedHeadset::generate(std::size_t n, SampleBlock& out) {
             v += m_config.lineNoiseUv * std::sin(s.linePhase);
             v += m_config.dcOffsetUv;
             if (disconnected[c]) {
-                s.driftUv = std::clamp(s.driftUv + 4.0 * m_gauss(m_rng), -400.0, 400.0);
-                v = m_config.dcOffsetUv + s.driftUv + 60.0 * m_gauss(m_rng);
+                // A floating electrode: large drift and wide-band noise.
+                s.driftUv = std::clamp(s.driftUv + 8.0 * m_gauss(m_rng), -800.0, 800.0);
+                v = m_config.dcOffsetUv + s.driftUv + 150.0 * m_gauss(m_rng);
             } else if (flat[c]) {
                 v = m_config.dcOffsetUv;
             }

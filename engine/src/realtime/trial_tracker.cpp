@@ -32,6 +32,9 @@ void TrialTracker::add(const WindowDecision& decision, double timeSec) {
         }
         return;
     }
+    r.minProbability = r.usableDecisions == 0
+                           ? decision.decision.probability
+                           : std::min(r.minProbability, decision.decision.probability);
     ++r.usableDecisions;
     m_current->probabilitySum += decision.decision.probability;
     r.maxProbability = std::max(r.maxProbability, decision.decision.probability);

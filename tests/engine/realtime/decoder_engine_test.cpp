@@ -17,6 +17,11 @@ SimulatedHeadsetConfig quietUnpaced(IntentScript script = IntentScript::External
     c.script = script;
     c.blinksPerMinute = 0.0;
     c.muscleBurstsPerMinute = 0.0;
+    // A clear rhythm over a quiet background, so that the band-power rule below has an answer.
+    c.backgroundUv = 9.0;
+    c.alphaUv = 14.0;
+    c.muUv = 9.0;
+    c.betaUv = 5.0;
     return c;
 }
 

@@ -151,15 +151,20 @@ TEST(SimulatedHeadset, LineNoiseAppearsAtFiftyHertz) {
 }
 
 TEST(SimulatedHeadset, BlinksAreLargeOnFrontalAndAbsentOnOccipitalChannels) {
+    // Same seed with and without blinks: the random streams stay aligned, so the difference
+    // of the two signals is the blinks alone.
     auto config = unpaced();
     config.blinksPerMinute = 40.0;
-    SimulatedHeadset headset(config);
-    ASSERT_TRUE(headset.start().has_value());
-    const auto cap = capture(headset, 20.0);
-    const float af3 = cap.samples.row(channel("AF3")).maxCoeff();
-    const float o1 = cap.samples.row(channel("O1")).maxCoeff();
-    EXPECT_GT(af3, 100.0F);
-    EXPECT_LT(o1, 80.0F);
+    SimulatedHeadset blinking(config);
+    SimulatedHeadset still(unpaced());
+    ASSERT_TRUE(blinking.start().has_value());
+    ASSERT_TRUE(still.start().has_value());
+    const SampleMatrix blinks = capture(blinking, 20.0).samples - capture(still, 20.0).samples;
+    EXPECT_GT(blinks.row(channel("AF3")).maxCoeff(), 100.0F);
+    EXPECT_GT(blinks.row(channel("AF4")).maxCoeff(), 100.0F);
+    EXPECT_LT(blinks.row(channel("F7")).maxCoeff(), blinks.row(channel("AF3")).maxCoeff());
+    EXPECT_EQ(blinks.row(channel("O1")).cwiseAbs().maxCoeff(), 0.0F);
+    EXPECT_GE(blinks.row(channel("AF3")).minCoeff(), 0.0F); // positive deflections only
 }
 
 TEST(SimulatedHeadset, AlternateScriptDeliversGroundTruthEvents) {

@@ -30,6 +30,7 @@ TEST(TrialTracker, ScoresMoveAndRestTrials) {
     EXPECT_DOUBLE_EQ(*move->firstMoveDelaySec, 1.25);
     EXPECT_NEAR(move->meanProbability, (0.3 + 0.8 + 0.9) / 3.0, 1e-12);
     EXPECT_DOUBLE_EQ(move->maxProbability, 0.9);
+    EXPECT_DOUBLE_EQ(move->minProbability, 0.3);
     EXPECT_DOUBLE_EQ(move->durationSec, 4.0);
 
     tracker.add(decision(true, 0.7), 5.0); // a false positive during rest

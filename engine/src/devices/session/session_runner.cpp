@@ -104,6 +104,17 @@ void SessionRunner::acquire(const std::stop_token& stop) {
             m_lastSampleNs.store(steadyNowNs());
             // A full ring means the decoder fell behind: the block is refused and counted.
             (void)m_ring.tryPush(std::move(block));
+            // Wake the decoder at once (one queued call at a time) instead of waiting for the
+            // next poll: the poll timer only catches stalls and failures.
+            if (!m_drainQueued.exchange(true)) {
+                QMetaObject::invokeMethod(
+                    this,
+                    [this] {
+                        m_drainQueued.store(false);
+                        drain();
+                    },
+                    Qt::QueuedConnection);
+            }
         }
     } catch (const std::exception& e) {
         const std::lock_guard lock(m_errorMutex);
@@ -122,6 +133,9 @@ void SessionRunner::failSource(const Error& error) {
 
 // Runner thread: drains the ring, decodes, emits.
 void SessionRunner::drain() {
+    if (!m_running.load()) {
+        return; // a wake-up queued before stop()
+    }
     try {
         while (auto block = m_ring.tryPop()) {
             if (!block->events.empty()) {

@@ -18,7 +18,7 @@ namespace neurohand::engine {
 
 /// Timing of a SessionRunner.
 struct SessionRunnerOptions {
-    int pollIntervalMs = 10;      ///< how often the decoder drains the acquisition ring
+    int pollIntervalMs = 50;      ///< stall/failure checks (each block wakes the decoder at once)
     int readTimeoutMs = 50;       ///< one blocking read of the source
     int stallTimeoutMs = 1000;    ///< no samples this long → source-stalled (hand relaxes)
     std::size_t ringBlocks = 512; ///< acquisition ring capacity in blocks
@@ -78,6 +78,7 @@ private:
     QTimer m_poll;
     std::jthread m_acquisition;
     std::atomic<bool> m_running{false};
+    std::atomic<bool> m_drainQueued{false};
     std::atomic<std::int64_t> m_lastSampleNs{0};
     std::mutex m_errorMutex;
     std::optional<Error> m_acquisitionError; ///< set by the acquisition thread

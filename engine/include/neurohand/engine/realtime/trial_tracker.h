@@ -24,6 +24,7 @@ struct TrialResult {
     bool decodedMove = false;     ///< a usable movement decision fell inside the trial
     bool correct = false;         ///< decodedMove == (cue == Move)
     double meanProbability = 0.0; ///< mean smoothed p(move) of the usable decisions
+    double minProbability = 0.0;  ///< of the usable decisions (0 when none)
     double maxProbability = 0.0;
     std::optional<double> firstMoveDelaySec; ///< onset → first usable movement decision
     double meanLatencyMs = 0.0;              ///< decision latency, mean over the trial's decisions
