@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Plain C++ model code (no Qt): ONNX encoder on OpenCV dnn, OpenCV ml and Eigen classifiers, CSP,
 # Riemannian decoders, evaluation protocols and metrics, the model bundle.
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 add_library(neurohand_model STATIC)
 add_library(neurohand::model ALIAS neurohand_model)
 target_sources(neurohand_model PRIVATE
@@ -23,6 +24,6 @@ target_include_directories(neurohand_model
 target_link_libraries(neurohand_model
     PUBLIC neurohand::engine_core neurohand::dsp neurohand::data Eigen3::Eigen
            nlohmann_json::nlohmann_json opencv_core
-    PRIVATE opencv_dnn opencv_ml neurohand::options neurohand::warnings)
+    PRIVATE opencv_dnn opencv_ml OpenSSL::Crypto neurohand::options neurohand::warnings)
 target_compile_features(neurohand_model PUBLIC cxx_std_23)
 neurohand_engine_library(neurohand_model)
