@@ -37,7 +37,8 @@ install(TARGETS neurohand-cli RUNTIME DESTINATION bin)
 
 if(NEUROHAND_BUILD_GUI)
     add_executable(neurohand)
-    target_sources(neurohand PRIVATE gui/gui_main.cpp)
+    target_sources(neurohand PRIVATE gui/gui_main.cpp gui/demo_controller.cpp gui/demo_controller.h)
+    set_target_properties(neurohand PROPERTIES AUTOMOC ON)
     target_link_libraries(neurohand PRIVATE
         neurohand::app_common neurohand::ui neurohand::engine neurohand::db
         neurohand::options neurohand::warnings)

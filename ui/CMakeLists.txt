@@ -6,12 +6,14 @@ target_sources(neurohand_ui PRIVATE
     include/neurohand/ui/eeg_trace_widget.h
     include/neurohand/ui/hand_widget.h
     include/neurohand/ui/head_map_widget.h
+    include/neurohand/ui/live_session_page.h
     include/neurohand/ui/main_window.h
     include/neurohand/ui/settings_page.h
     src/about_dialog.cpp
     src/eeg_trace_widget.cpp
     src/hand_widget.cpp
     src/head_map_widget.cpp
+    src/live_session_page.cpp
     src/main_window.cpp
     src/settings_page.cpp
     src/touch_style.cpp

@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // neurohand: the therapist's GUI. Composition root: paths, logging, settings, main window.
 #include "app_paths.h"
+#include "demo_controller.h"
 #include "file_logging.h"
 
+#include <neurohand/db/worker.h>
 #include <neurohand/engine/version.h>
+#include <neurohand/ui/live_session_page.h>
 #include <neurohand/ui/main_window.h>
 
 #include <QApplication>
@@ -14,6 +17,7 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <memory>
 #include <optional>
 
 Q_LOGGING_CATEGORY(lcApp, "neurohand.app")
@@ -101,11 +105,38 @@ int run(int argc, char** argv) {
     }
 
     neurohand::ui::MainWindow window;
+
+    // The records: opened (and migrated) on the database worker thread at start.
+    auto records = neurohand::db::DatabaseWorker::start(paths.database);
+    if (!records) {
+        qCWarning(lcApp) << "records unavailable:" << records.error().message().c_str();
+    }
+
+    std::unique_ptr<neurohand::app::DemoController> demoController;
+    if (parser.isSet(demo)) {
+        auto bundle = neurohand::engine::model::ModelBundle::load(
+            neurohand::app::defaultBundlePath().toStdString());
+        if (!bundle) {
+            qCWarning(lcApp) << "demo: no model:" << bundle.error().message().c_str();
+        } else {
+            auto* live = new neurohand::ui::LiveSessionPage;
+            window.setPageContent(neurohand::ui::MainWindow::Page::Session, live);
+            demoController =
+                std::make_unique<neurohand::app::DemoController>(std::move(*bundle), live);
+            if (auto started = demoController->start(); !started) {
+                qCWarning(lcApp) << "demo:" << started.error().message().c_str();
+            }
+            if (!firstPage) {
+                firstPage = neurohand::ui::MainWindow::Page::Session;
+            }
+        }
+    }
     if (firstPage) {
         window.showPage(*firstPage);
     }
     window.show();
     const int code = QApplication::exec();
+    demoController.reset(); // relax the hand and stop the engine thread before the window goes
     qCInfo(lcApp) << "NeuroHand exiting with code" << code;
     neurohand::app::uninstallFileLogging();
     return code;

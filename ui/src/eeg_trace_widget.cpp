@@ -11,7 +11,7 @@ namespace neurohand::ui {
 
 namespace {
 
-constexpr double kDefaultScaleUv = 50.0;
+constexpr double kDefaultScaleUv = 120.0; // µV between rows: ±3 SD of 8–40 Hz EEG fits
 
 QCustomPlot* makePlot(QWidget* parent, const QString& objectName) {
     auto* plot = new QCustomPlot(parent);

@@ -187,6 +187,21 @@ std::optional<MainWindow::Page> MainWindow::pageFromKey(const QString& key) {
     return std::nullopt;
 }
 
+void MainWindow::setPageContent(Page page, QWidget* content) {
+    const int index = static_cast<int>(page);
+    if (index < 0 || index >= kPageCount || content == nullptr) {
+        return;
+    }
+    const int shown = m_pages->currentIndex();
+    QWidget* old = m_pages->widget(index);
+    content->setObjectName(old->objectName());
+    m_pages->insertWidget(index, content);
+    m_pages->removeWidget(old);
+    old->deleteLater();
+    m_pageHints[static_cast<std::size_t>(index)] = nullptr;
+    m_pages->setCurrentIndex(shown);
+}
+
 MainWindow::Page MainWindow::currentPage() const {
     return static_cast<Page>(m_pages->currentIndex());
 }

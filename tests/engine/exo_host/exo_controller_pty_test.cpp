@@ -158,7 +158,9 @@ TEST(ExoControllerPty, DroppedFramesAreRetransmittedAfterTimeout) {
     PtyDevice device({}, 11);
     ExoControllerOptions options;
     options.heartbeatIntervalMs = 25;
-    options.maxRetransmissions = 8;
+    // 25 % loss each way leaves 44 % of attempts unanswered; 20 retransmissions (2 s at the
+    // 100 ms ACK timeout) also ride out a device thread starved by a loaded machine.
+    options.maxRetransmissions = 20;
     auto c = makeController(device, options);
     ASSERT_TRUE(connectTo(*c));
     ASSERT_TRUE(sendAndWait(*c, [&] { return c->setMode(exo::DeviceMode::Active); }));

@@ -30,7 +30,7 @@ public:
     void setChannels(const std::vector<std::string>& labels, double sampleRateHz);
     /// Visible time span, clamped to 5–10 s.
     void setWindowSec(double seconds);
-    /// Microvolts per channel spacing for every channel (default 50 µV).
+    /// Microvolts per channel spacing for every channel (default 120 µV).
     void setScaleUv(double microvolts);
     /// Microvolts per channel spacing for one channel.
     void setChannelScaleUv(int channel, double microvolts);

@@ -31,6 +31,10 @@ public:
     /// The page now shown.
     [[nodiscard]] Page currentPage() const;
 
+    /// Replaces the content of `page` with `content` (the window takes ownership); the
+    /// composition root uses it to put the live session view in place.
+    void setPageContent(Page page, QWidget* content);
+
 public Q_SLOTS:
     void showPage(neurohand::ui::MainWindow::Page page);
     void showAbout();
