@@ -120,6 +120,11 @@ TEST(Gui, OffscreenKeepsRunningUntilKilledAndWritesItsLog) {
     ASSERT_TRUE(log.open(QIODevice::ReadOnly));
     const QString text = QString::fromUtf8(log.readAll());
     EXPECT_TRUE(text.contains(QStringLiteral("neurohand.app: NeuroHand"))) << text.toStdString();
+    // Demo mode runs the simulated headset through the bundled model and opens the records.
+    EXPECT_TRUE(text.contains(QStringLiteral("session source started: simulated")))
+        << text.toStdString();
+    EXPECT_TRUE(text.contains(QStringLiteral("migrated to schema version"))) << text.toStdString();
+    EXPECT_TRUE(QFile::exists(dir.filePath(QStringLiteral("neurohand.sqlite"))));
 }
 #endif
 
