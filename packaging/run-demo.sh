@@ -7,7 +7,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 bash packaging/setup-deps.sh
-cmake --preset release
+# The clinical programs need no libtorch: the trainer is left out of this build.
+cmake --preset release -DNEUROHAND_WITH_TRAINER=OFF
 cmake --build --preset release -j "$(nproc)"
 
 bin=build/release/app
