@@ -6,6 +6,7 @@
 
 #include <neurohand/engine/data/label_rule.h>
 #include <neurohand/engine/model/bundle.h>
+#include <neurohand/engine/model/evaluation.h>
 #include <neurohand/engine/realtime/bundle_scorer.h>
 #include <neurohand/engine/realtime/replay_session.h>
 
@@ -21,25 +22,11 @@ namespace neurohand::cli {
 
 namespace {
 
-using engine::model::Estimate;
+using engine::model::formatEstimate;
+using engine::model::toJson;
 
-nlohmann::json estimateJson(const Estimate& e) {
-    return {{"value", e.value}, {"ci_low", e.low}, {"ci_high", e.high}};
-}
-
-QString formatEstimate(const Estimate& e) {
-    return QStringLiteral("%1 [%2, %3]")
-        .arg(e.value, 0, 'f', 3)
-        .arg(e.low, 0, 'f', 3)
-        .arg(e.high, 0, 'f', 3);
-}
-
-nlohmann::json metricsJson(const engine::model::MetricsWithCi& m) {
-    return {{"n", m.n},
-            {"accuracy", estimateJson(m.accuracy)},
-            {"f1", estimateJson(m.f1)},
-            {"macro_f1", estimateJson(m.macroF1)},
-            {"confusion", m.confusion.counts}};
+QString q(const std::string& text) {
+    return QString::fromStdString(text);
 }
 
 double median(std::vector<double> v) {
@@ -161,13 +148,13 @@ int runReplay(const QStringList& arguments) {
         << report->stats.nonFiniteSamples << "\n";
     if (report->decided.n > 0) {
         out << "  windows (classifier, n=" << report->windows.n << ")  accuracy "
-            << formatEstimate(report->windows.accuracy) << "  F1 "
-            << formatEstimate(report->windows.f1) << "  macro-F1 "
-            << formatEstimate(report->windows.macroF1) << "\n"
+            << q(formatEstimate(report->windows.accuracy)) << "  F1 "
+            << q(formatEstimate(report->windows.f1)) << "  macro-F1 "
+            << q(formatEstimate(report->windows.macroF1)) << "\n"
             << "  decisions (policy, n=" << report->decided.n << ")  accuracy "
-            << formatEstimate(report->decided.accuracy) << "  F1 "
-            << formatEstimate(report->decided.f1) << "  macro-F1 "
-            << formatEstimate(report->decided.macroF1) << "\n";
+            << q(formatEstimate(report->decided.accuracy)) << "  F1 "
+            << q(formatEstimate(report->decided.f1)) << "  macro-F1 "
+            << q(formatEstimate(report->decided.macroF1)) << "\n";
     } else {
         out << "  no labelled, ungated decision to score\n";
     }
@@ -194,10 +181,10 @@ int runReplay(const QStringList& arguments) {
         j["decisions"] = report->decisions.size();
         j["gated"] = report->stats.gated;
         j["dropped_packets"] = report->stats.droppedPackets;
-        j["windows"] = metricsJson(report->windows);
-        j["decided"] = metricsJson(report->decided);
-        j["accuracy"] = estimateJson(report->decided.accuracy);
-        j["f1"] = estimateJson(report->decided.f1);
+        j["windows"] = toJson(report->windows);
+        j["decided"] = toJson(report->decided);
+        j["accuracy"] = toJson(report->decided.accuracy);
+        j["f1"] = toJson(report->decided.f1);
         j["move_blocks"] = report->moveBlocks;
         j["detected_blocks"] = report->detectedBlocks;
         j["detection_delay_sec"] = report->detectionDelaySec;
