@@ -26,8 +26,10 @@ endfunction()
 
 # neurohand_add_fuzzer(<name> SOURCES <file>... LIBRARIES <lib>... [CORPUS <dir>])
 # <file>s define `extern "C" int LLVMFuzzerTestOneInput(const uint8_t*, size_t)`.
-# - NEUROHAND_FUZZ=ON (clang): a libFuzzer binary `fuzz_<name>`; ctest runs it for
-#   NEUROHAND_FUZZ_SECONDS from the seed corpus (label fuzz).
+# - NEUROHAND_FUZZ=ON (clang): a libFuzzer binary `fuzz_<name>`; ctest runs it from the seed
+#   corpus for NEUROHAND_FUZZ_RUNS inputs with the fixed NEUROHAND_FUZZ_SEED (so a CI run is
+#   repeatable), bounded by NEUROHAND_FUZZ_SECONDS (label fuzz). Longer, randomly seeded runs:
+#   build/fuzz/tests/fuzz/fuzz_<name> -max_total_time=600 CORPUS_DIR.
 # - otherwise: the same entry point linked with tests/fuzz/standalone_driver.cpp, which feeds it
 #   every seed file and a fixed number of deterministic mutations of them (label fuzz, in the
 #   normal suite), so every build re-checks the parser on hostile input.
@@ -45,7 +47,8 @@ function(neurohand_add_fuzzer name)
         set(work "${CMAKE_CURRENT_BINARY_DIR}/corpus_${name}")
         add_test(NAME fuzz.${name}
                  COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1
-                         $<TARGET_FILE:${target}> -max_total_time=${NEUROHAND_FUZZ_SECONDS}
+                         $<TARGET_FILE:${target}> -seed=${NEUROHAND_FUZZ_SEED}
+                         -runs=${NEUROHAND_FUZZ_RUNS} -max_total_time=${NEUROHAND_FUZZ_SECONDS}
                          -rss_limit_mb=2048 -print_final_stats=1 "${work}" "${ARG_CORPUS}")
         set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz
                              TIMEOUT 600 FIXTURES_REQUIRED fuzz_corpus_${name})

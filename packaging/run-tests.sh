@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The test command of README.md: installs what is missing, builds, and runs the whole suite:
-# the libFuzzer targets (clang build, each for NEUROHAND_FUZZ_SECONDS) and then all of ctest.
+# the libFuzzer targets (clang build, NEUROHAND_FUZZ_RUNS inputs each, fixed seed) and then all of
+# ctest.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -12,7 +13,7 @@ jobs=$(nproc)
 cmake -S . -B build/fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_C_COMPILER=clang-16 -DCMAKE_CXX_COMPILER=clang++-16 \
     -DNEUROHAND_FUZZ=ON -DNEUROHAND_BUILD_GUI=OFF -DNEUROHAND_BUILD_BENCHMARKS=OFF \
-    -DNEUROHAND_WITH_TRAINER=OFF -DNEUROHAND_FUZZ_SECONDS="${NEUROHAND_FUZZ_SECONDS:-20}" >/dev/null
+    -DNEUROHAND_WITH_TRAINER=OFF -DNEUROHAND_FUZZ_RUNS="${NEUROHAND_FUZZ_RUNS:-20000}" >/dev/null
 cmake --build build/fuzz --target fuzzers -j "$jobs"
 ctest --test-dir build/fuzz -L fuzz --output-on-failure
 

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <map>
 #include <pugixml.hpp>
+#include <vector>
 
 namespace neurohand::engine::data::detail {
 
@@ -219,6 +220,50 @@ Result<std::string> checkEdfHeader(std::string_view h, std::uint64_t fileSize,
     }
     const std::string_view reserved = field(h, 192, 44);
     const bool plus = reserved.starts_with("EDF+") || reserved.starts_with("BDF+");
+    if (plus) {
+        // EDF+ (spec section 2.1.3) fixes the subfields of the patient and recording fields;
+        // BioSig splits them without checking and crashes on a missing one (found by fuzzing).
+        const auto words = [](std::string_view text) {
+            std::vector<std::string_view> out;
+            std::size_t i = 0;
+            while (i < text.size()) {
+                while (i < text.size() && (text[i] == ' ' || text[i] == '\0')) {
+                    ++i;
+                }
+                const std::size_t from = i;
+                while (i < text.size() && text[i] != ' ' && text[i] != '\0') {
+                    ++i;
+                }
+                if (i > from) {
+                    out.push_back(text.substr(from, i - from));
+                }
+            }
+            return out;
+        };
+        // A date subfield is "X" (unknown) or dd-MMM-yyyy.
+        const auto isDate = [](std::string_view d) {
+            if (d == "X") {
+                return true;
+            }
+            const auto digit = [&](std::size_t k) { return d[k] >= '0' && d[k] <= '9'; };
+            const auto upper = [&](std::size_t k) { return d[k] >= 'A' && d[k] <= 'Z'; };
+            return d.size() == 11 && digit(0) && digit(1) && d[2] == '-' && upper(3) && upper(4) &&
+                   upper(5) && d[6] == '-' && digit(7) && digit(8) && digit(9) && digit(10);
+        };
+        const auto patient = words(field(h, 8, 80));
+        if (patient.size() < 4 || !isDate(patient[2])) {
+            return fail(ErrorCode::InvalidInput,
+                        at(name, 8) + "EDF+ patient field '" + printable(field(h, 8, 80)) +
+                            "' is not '<code> <sex> <dd-MMM-yyyy or X> <name>'");
+        }
+        const auto recording = words(field(h, 88, 80));
+        if (recording.size() < 5 || recording[0] != "Startdate" || !isDate(recording[1])) {
+            return fail(ErrorCode::InvalidInput,
+                        at(name, 88) + "EDF+ recording field '" + printable(field(h, 88, 80)) +
+                            "' is not 'Startdate <dd-MMM-yyyy or X> <admin> <technician> "
+                            "<equipment>'");
+        }
+    }
     const auto base = static_cast<std::size_t>(kFixedHeader);
     const auto n = static_cast<std::size_t>(ns);
     long long samplesPerRecord = 0;

@@ -351,6 +351,14 @@ Result<Recording> readRecording(const std::filesystem::path& path) {
         }
         break;
     }
+    // BioSig's format detection looks for other formats' signatures inside the header and then
+    // hands the file to that reader; its Alpha-Trace reader crashes on such files (found by
+    // fuzzing a BDF header), so a file carrying that signature is refused here.
+    if (const auto at = head->find("ALPHA-TRACE-MEDICAL"); at != std::string::npos) {
+        return fail(ErrorCode::InvalidInput,
+                    path.string() + ": byte " + std::to_string(at) +
+                        ": header carries the Alpha-Trace signature; not a supported EEG file");
+    }
     return readWithBiosig(path, format);
 }
 
