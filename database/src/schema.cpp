@@ -108,6 +108,17 @@ const std::array kMigrations = {
                   "CREATE INDEX exo_events_by_session ON exo_events (session_id, at)",
                   "CREATE INDEX audit_log_by_time ON audit_log (at)",
               }},
+    // Version 3: a calibration names the bundle it produced and the base model's accuracy on
+    // the same trials, so that the therapist can roll back to an earlier calibration.
+    Migration{3,
+              {
+                  "ALTER TABLE calibrations ADD COLUMN bundle_path TEXT NOT NULL DEFAULT ''",
+                  "ALTER TABLE calibrations ADD COLUMN base_accuracy {real} NOT NULL DEFAULT 0",
+                  "ALTER TABLE calibrations ADD COLUMN base_accuracy_ci_low {real} NOT NULL "
+                  "DEFAULT 0",
+                  "ALTER TABLE calibrations ADD COLUMN base_accuracy_ci_high {real} NOT NULL "
+                  "DEFAULT 0",
+              }},
 };
 
 QString dialect(const Connection& connection, const char* statement) {

@@ -63,7 +63,11 @@ QJsonObject toJson(const CalibrationRecord& c) {
                        {QStringLiteral("accuracy_ci_low"), c.accuracyCiLow},
                        {QStringLiteral("accuracy_ci_high"), c.accuracyCiHigh},
                        {QStringLiteral("ica_components_removed"), removed},
-                       {QStringLiteral("accepted"), c.accepted}};
+                       {QStringLiteral("accepted"), c.accepted},
+                       {QStringLiteral("bundle_path"), c.bundlePath},
+                       {QStringLiteral("base_accuracy"), c.baseAccuracy},
+                       {QStringLiteral("base_accuracy_ci_low"), c.baseAccuracyCiLow},
+                       {QStringLiteral("base_accuracy_ci_high"), c.baseAccuracyCiHigh}};
 }
 
 QJsonObject toJson(const ExoEvent& e) {
@@ -254,7 +258,9 @@ Result<CalibrationRecord> SessionRepository::addCalibration(const Actor& actor,
     if (calibration.trials < 0 || !isProbability(calibration.accuracy) ||
         !isProbability(calibration.accuracyCiLow) || !isProbability(calibration.accuracyCiHigh) ||
         calibration.accuracyCiLow > calibration.accuracy ||
-        calibration.accuracy > calibration.accuracyCiHigh) {
+        calibration.accuracy > calibration.accuracyCiHigh ||
+        !isProbability(calibration.baseAccuracy) || !isProbability(calibration.baseAccuracyCiLow) ||
+        !isProbability(calibration.baseAccuracyCiHigh)) {
         return std::unexpected(invalid(
             what, QStringLiteral("fields 'accuracy*' must lie in 0..1 with low <= accuracy <= "
                                  "high, 'trials' >= 0")));
@@ -274,11 +280,13 @@ Result<CalibrationRecord> SessionRepository::addCalibration(const Actor& actor,
     auto id = detail::insertReturningId(
         m_connection,
         QStringLiteral("INSERT INTO calibrations (session_id, created_at, trials, accuracy, "
-                       "accuracy_ci_low, accuracy_ci_high, ica_components_removed, accepted) "
-                       "VALUES (?, ?, ?, ?, ?, ?, ?, ?)"),
+                       "accuracy_ci_low, accuracy_ci_high, ica_components_removed, accepted, "
+                       "bundle_path, base_accuracy, base_accuracy_ci_low, base_accuracy_ci_high) "
+                       "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
         {idValue(calibration.sessionId), detail::timeToDb(stored.createdAt), calibration.trials,
          calibration.accuracy, calibration.accuracyCiLow, calibration.accuracyCiHigh,
-         removed.join(QLatin1Char(',')), calibration.accepted ? 1 : 0},
+         removed.join(QLatin1Char(',')), calibration.accepted ? 1 : 0, calibration.bundlePath,
+         calibration.baseAccuracy, calibration.baseAccuracyCiLow, calibration.baseAccuracyCiHigh},
         what);
     if (!id) {
         return std::unexpected(id.error());
@@ -497,36 +505,86 @@ Result<std::vector<TrialRecord>> SessionRepository::trialsOf(RowId sessionId) co
     return trials;
 }
 
-Result<std::vector<CalibrationRecord>> SessionRepository::calibrationsOf(RowId sessionId) const {
-    auto q =
-        run(m_connection,
-            QStringLiteral("SELECT id, session_id, created_at, trials, accuracy, "
-                           "accuracy_ci_low, accuracy_ci_high, ica_components_removed, "
-                           "accepted FROM calibrations WHERE session_id = ? ORDER BY id"),
-            {idValue(sessionId)}, QStringLiteral("read calibrations of session %1").arg(sessionId));
-    if (!q) {
-        return std::unexpected(q.error());
-    }
+namespace {
+
+constexpr const char* kCalibrationColumns =
+    "c.id, c.session_id, c.created_at, c.trials, c.accuracy, c.accuracy_ci_low, "
+    "c.accuracy_ci_high, c.ica_components_removed, c.accepted, c.bundle_path, c.base_accuracy, "
+    "c.base_accuracy_ci_low, c.base_accuracy_ci_high";
+
+std::vector<CalibrationRecord> readCalibrations(QSqlQuery& q) {
     std::vector<CalibrationRecord> calibrations;
-    while (q->next()) {
+    while (q.next()) {
         CalibrationRecord c;
-        c.id = q->value(0).toLongLong();
-        c.sessionId = q->value(1).toLongLong();
-        c.createdAt = detail::timeFromDb(q->value(2));
-        c.trials = q->value(3).toInt();
-        c.accuracy = q->value(4).toDouble();
-        c.accuracyCiLow = q->value(5).toDouble();
-        c.accuracyCiHigh = q->value(6).toDouble();
-        const QString removed = q->value(7).toString();
+        c.id = q.value(0).toLongLong();
+        c.sessionId = q.value(1).toLongLong();
+        c.createdAt = detail::timeFromDb(q.value(2));
+        c.trials = q.value(3).toInt();
+        c.accuracy = q.value(4).toDouble();
+        c.accuracyCiLow = q.value(5).toDouble();
+        c.accuracyCiHigh = q.value(6).toDouble();
+        const QString removed = q.value(7).toString();
         if (!removed.isEmpty()) {
             for (const auto& part : removed.split(QLatin1Char(','))) {
                 c.icaComponentsRemoved.push_back(part.toInt());
             }
         }
-        c.accepted = q->value(8).toInt() != 0;
+        c.accepted = q.value(8).toInt() != 0;
+        c.bundlePath = q.value(9).toString();
+        c.baseAccuracy = q.value(10).toDouble();
+        c.baseAccuracyCiLow = q.value(11).toDouble();
+        c.baseAccuracyCiHigh = q.value(12).toDouble();
         calibrations.push_back(std::move(c));
     }
     return calibrations;
+}
+
+} // namespace
+
+Result<std::vector<CalibrationRecord>> SessionRepository::calibrationsOf(RowId sessionId) const {
+    auto q =
+        run(m_connection,
+            QStringLiteral("SELECT %1 FROM calibrations c WHERE c.session_id = ? ORDER BY c.id")
+                .arg(QLatin1String(kCalibrationColumns)),
+            {idValue(sessionId)}, QStringLiteral("read calibrations of session %1").arg(sessionId));
+    if (!q) {
+        return std::unexpected(q.error());
+    }
+    return readCalibrations(*q);
+}
+
+Result<std::vector<CalibrationRecord>>
+SessionRepository::acceptedCalibrationsOf(RowId patientId) const {
+    auto q = run(m_connection,
+                 QStringLiteral("SELECT %1 FROM calibrations c JOIN sessions s ON s.id = "
+                                "c.session_id WHERE s.patient_id = ? AND c.accepted = 1 "
+                                "ORDER BY c.created_at DESC, c.id DESC")
+                     .arg(QLatin1String(kCalibrationColumns)),
+                 {idValue(patientId)},
+                 QStringLiteral("read accepted calibrations of patient %1").arg(patientId));
+    if (!q) {
+        return std::unexpected(q.error());
+    }
+    return readCalibrations(*q);
+}
+
+Result<void> SessionRepository::logSessionEvent(const Actor& actor, RowId sessionId,
+                                                const QString& action, const QJsonObject& detail) {
+    const QString what = QStringLiteral("log '%1' for session %2").arg(action).arg(sessionId);
+    if (action.isEmpty() || action.size() > 64) {
+        return std::unexpected(invalid(what, QStringLiteral("field 'action' must be 1..64 "
+                                                            "characters")));
+    }
+    auto transaction = detail::Transaction::begin(m_connection, what);
+    if (!transaction) {
+        return std::unexpected(transaction.error());
+    }
+    if (auto ok = detail::writeAudit(m_connection, actor, action, QStringLiteral("sessions"),
+                                     sessionId, std::nullopt, detail);
+        !ok) {
+        return std::unexpected(ok.error());
+    }
+    return transaction->commit();
 }
 
 Result<std::vector<ExoEvent>> SessionRepository::exoEventsOf(RowId sessionId) const {

@@ -134,6 +134,18 @@ SessionRecorder::recordCalibration(CalibrationRecord calibration) {
         });
 }
 
+std::future<Result<void>> SessionRecorder::logEvent(QString action, QJsonObject detail) {
+    return m_worker.submit<void>(
+        [state = m_state, actor = m_actor, action = std::move(action), detail = std::move(detail),
+         station = m_worker.station()](const Connection& c) -> Result<void> {
+            if (!state->sessionId) {
+                return std::unexpected(state->beginError);
+            }
+            return SessionRepository(c, station)
+                .logSessionEvent(actor, *state->sessionId, action, detail);
+        });
+}
+
 std::future<Result<ExoEvent>> SessionRecorder::recordExoEvent(ExoEvent event) {
     return m_worker.submit<ExoEvent>(
         [state = m_state, actor = m_actor, event = std::move(event),

@@ -64,7 +64,7 @@ TEST_P(Schema, MigrationFromVersionOneKeepsTheRecords) {
             .has_value());
     auto upgraded = migrate(*old);
     ASSERT_TRUE(upgraded.has_value()) << upgraded.error().message();
-    EXPECT_EQ(schemaVersion(*old).value_or(-1), 2);
+    EXPECT_EQ(schemaVersion(*old).value_or(-1), kSchemaVersion);
     auto found = patients.findByCode(QStringLiteral("P-1"));
     ASSERT_TRUE(found.has_value() && found->has_value());
     EXPECT_EQ((*found)->fields.name, QStringLiteral("Alex Example"));

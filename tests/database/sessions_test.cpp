@@ -3,6 +3,8 @@
 
 #include <neurohand/db/repositories.h>
 
+#include <QJsonObject>
+
 namespace neurohand::db::test {
 namespace {
 
@@ -179,6 +181,58 @@ TEST_P(Sessions, CalibrationsAndExoskeletonEventsRoundTrip) {
     ASSERT_EQ(events->size(), 1u);
     EXPECT_EQ(events->front().kind, QStringLiteral("close"));
     EXPECT_EQ(events->front().trialId, trial->id);
+}
+
+TEST_P(Sessions, AcceptedCalibrationsOfAPatientNewestFirstWithTheirBundles) {
+    SessionRepository repo(m_connection, QStringLiteral("station-a"));
+    auto first = repo.begin(actor, startOf(SessionMode::Calibration));
+    auto second = repo.begin(actor, startOf(SessionMode::Calibration));
+    ASSERT_TRUE(first.has_value() && second.has_value());
+    CalibrationRecord c;
+    c.trials = 20;
+    c.accuracy = 0.7;
+    c.accuracyCiLow = 0.5;
+    c.accuracyCiHigh = 0.85;
+    c.baseAccuracy = 0.5;
+    c.baseAccuracyCiLow = 0.35;
+    c.baseAccuracyCiHigh = 0.65;
+    c.accepted = true;
+    c.sessionId = first->id;
+    c.createdAt = QDateTime(QDate(2026, 12, 1), QTime(10, 0), Qt::UTC);
+    c.bundlePath = QStringLiteral("/data/models/P-1/older");
+    ASSERT_TRUE(repo.addCalibration(actor, c).has_value());
+    c.sessionId = second->id;
+    c.createdAt = QDateTime(QDate(2026, 12, 8), QTime(10, 0), Qt::UTC);
+    c.bundlePath = QStringLiteral("/data/models/P-1/newer");
+    ASSERT_TRUE(repo.addCalibration(actor, c).has_value());
+    c.accepted = false; // rejected: never offered for roll-back
+    c.bundlePath = QStringLiteral("/data/models/P-1/rejected");
+    ASSERT_TRUE(repo.addCalibration(actor, c).has_value());
+    c.baseAccuracyCiHigh = 1.5; // not a fraction: refused
+    EXPECT_EQ(repo.addCalibration(actor, c).error().code, ErrorCode::InvalidInput);
+
+    auto accepted = repo.acceptedCalibrationsOf(first->start.patientId);
+    ASSERT_TRUE(accepted.has_value()) << accepted.error().message();
+    ASSERT_EQ(accepted->size(), 2u);
+    EXPECT_EQ(accepted->at(0).bundlePath, QStringLiteral("/data/models/P-1/newer"));
+    EXPECT_EQ(accepted->at(1).bundlePath, QStringLiteral("/data/models/P-1/older"));
+    EXPECT_DOUBLE_EQ(accepted->at(0).baseAccuracyCiLow, 0.35);
+}
+
+TEST_P(Sessions, SessionEventsGoToTheAuditLog) {
+    SessionRepository repo(m_connection, QStringLiteral("station-a"));
+    auto session = repo.begin(actor, startOf());
+    ASSERT_TRUE(session.has_value());
+    const QJsonObject detail{{QStringLiteral("reason"), QStringLiteral("gel drying, checked")},
+                             {QStringLiteral("electrodes"), QStringLiteral("F3,T7")}};
+    ASSERT_TRUE(repo.logSessionEvent(actor, session->id, QStringLiteral("contact-override"), detail)
+                    .has_value());
+    EXPECT_FALSE(repo.logSessionEvent(actor, session->id, QString(), detail).has_value());
+    auto audit = AuditLogRepository(m_connection).recent(1, QStringLiteral("sessions"));
+    ASSERT_TRUE(audit.has_value() && !audit->empty());
+    EXPECT_EQ(audit->front().action, QStringLiteral("contact-override"));
+    EXPECT_EQ(audit->front().entityId, session->id);
+    EXPECT_TRUE(audit->front().afterJson.contains(QStringLiteral("gel drying, checked")));
 }
 
 TEST_P(Sessions, SessionOfAnUnknownPatientIsRefused) {

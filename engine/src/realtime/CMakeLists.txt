@@ -5,6 +5,7 @@ add_library(neurohand_realtime STATIC)
 add_library(neurohand::realtime ALIAS neurohand_realtime)
 target_sources(neurohand_realtime PRIVATE
     bundle_scorer.cpp
+    cue_schedule.cpp
     decision_policy.cpp
     decoder_engine.cpp
     latency_stats.cpp

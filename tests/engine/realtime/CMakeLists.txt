@@ -2,6 +2,7 @@
 neurohand_add_gtest(neurohand_realtime_test
     LABELS unit
     SOURCES
+        cue_schedule_test.cpp
         decision_policy_test.cpp
         decoder_engine_test.cpp
         latency_stats_test.cpp

@@ -68,3 +68,25 @@ TEST(TrialTracker, DecisionsOutsideATrialAreIgnored) {
 
 } // namespace
 } // namespace neurohand::engine
+
+namespace neurohand::engine {
+namespace {
+
+TEST(TrialTracker, ADiscardedTrialLeavesNoResultAndKeepsTheNumbering) {
+    TrialTracker tracker;
+    (void)tracker.begin(Cue::Move, 0.0);
+    tracker.add(decision(true, 0.9), 1.0);
+    tracker.discard(); // paused mid-trial: repeated from its start
+    EXPECT_FALSE(tracker.running());
+    EXPECT_FALSE(tracker.end(2.0).has_value());
+    (void)tracker.begin(Cue::Move, 10.0);
+    tracker.add(decision(false, 0.2), 11.0);
+    const auto repeated = tracker.end(14.0);
+    ASSERT_TRUE(repeated.has_value());
+    EXPECT_EQ(repeated->index, 1);
+    EXPECT_FALSE(repeated->decodedMove);
+    EXPECT_EQ(tracker.results().size(), 1u);
+}
+
+} // namespace
+} // namespace neurohand::engine

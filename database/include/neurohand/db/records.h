@@ -124,6 +124,10 @@ struct CalibrationRecord {
     double accuracyCiHigh = 0.0; ///< 95 % confidence interval, fraction
     std::vector<int> icaComponentsRemoved;
     bool accepted = false;
+    QString bundlePath;              ///< the calibrated model bundle folder (empty: none kept)
+    double baseAccuracy = 0.0;       ///< the uncalibrated model on the same trials, fraction
+    double baseAccuracyCiLow = 0.0;  ///< 95 % confidence interval, fraction
+    double baseAccuracyCiHigh = 0.0; ///< 95 % confidence interval, fraction
 };
 
 /// Table `trials`: one cue and what the decoder made of it.

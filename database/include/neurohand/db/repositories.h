@@ -4,6 +4,8 @@
 #include <neurohand/db/connection.h>
 #include <neurohand/db/records.h>
 
+#include <QJsonObject>
+
 #include <optional>
 #include <vector>
 
@@ -71,6 +73,14 @@ public:
     /// Trials of a session by index.
     [[nodiscard]] Result<std::vector<TrialRecord>> trialsOf(RowId sessionId) const;
     [[nodiscard]] Result<std::vector<CalibrationRecord>> calibrationsOf(RowId sessionId) const;
+    /// The accepted calibrations of a patient over all sessions, newest first (the first is
+    /// the one in force; the next is where "roll back" goes).
+    [[nodiscard]] Result<std::vector<CalibrationRecord>>
+    acceptedCalibrationsOf(RowId patientId) const;
+    /// Writes an audit_log row about session `sessionId` (entity "sessions") with `detail` as the
+    /// after-JSON, e.g. action "contact-override" with the reason and the bad electrodes.
+    [[nodiscard]] Result<void> logSessionEvent(const Actor& actor, RowId sessionId,
+                                               const QString& action, const QJsonObject& detail);
     [[nodiscard]] Result<std::vector<ExoEvent>> exoEventsOf(RowId sessionId) const;
 
     [[nodiscard]] const QString& station() const noexcept { return m_station; }

@@ -94,6 +94,8 @@ public:
     std::future<Result<TrialRecord>> recordTrial(TrialRecord trial);
     std::future<Result<CalibrationRecord>> recordCalibration(CalibrationRecord calibration);
     std::future<Result<ExoEvent>> recordExoEvent(ExoEvent event);
+    /// Writes an audit_log row about this session (SessionRepository::logSessionEvent).
+    std::future<Result<void>> logEvent(QString action, QJsonObject detail);
     /// Ends the session as Completed (or Interrupted, e.g. after an e-stop).
     std::future<Result<Session>> finish(SessionStatus status = SessionStatus::Completed);
 

@@ -45,6 +45,10 @@ public:
     /// Ends the running trial at `endSec`.
     std::optional<TrialResult> end(double endSec);
 
+    /// Drops the running trial without a result (e.g. a pause interrupted it and it is
+    /// repeated from its start).
+    void discard() noexcept { m_current.reset(); }
+
     [[nodiscard]] bool running() const noexcept { return m_current.has_value(); }
     [[nodiscard]] const std::vector<TrialResult>& results() const noexcept { return m_results; }
 
