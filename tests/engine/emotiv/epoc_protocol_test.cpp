@@ -8,9 +8,15 @@
 #include <gtest/gtest.h>
 #include <openssl/evp.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -271,6 +277,289 @@ TEST(EpocDecoder, RateMustMatchTheModel) {
     EXPECT_NE(tooHigh.error().detail.find("counter byte 200"), std::string::npos);
 }
 
+// ---------------------------------------------------------------------------------------------
+// 16-bit models: bytes 16–17 kept raw, no battery, signal-derived contact quality.
+
+constexpr double kUvPerCount16 = 0.128205128205129;
+constexpr double kPi = 3.14159265358979323846;
+
+// Raw count of a µV value in the 16-bit layout (the inverse of the CyKit conversion).
+std::uint32_t countsOf(double uv) {
+    return static_cast<std::uint32_t>(std::lround(uv / kUvPerCount16));
+}
+
+// A 16-bit EEG frame whose 14 channels (frame order F3 FC5 AF3 F7 T7 P7 O1 O2 P8 T8 F8 AF4 FC6
+// F4) carry `countsFor(frameChannel)`, with bytes 16–17 = aux.
+template <typename F>
+Frame sixteenBitFrameWith(std::uint8_t counter, F countsFor, std::array<std::uint8_t, 2> aux = {}) {
+    Frame f{};
+    f[0] = counter;
+    f[1] = 16;
+    for (std::size_t ch = 0; ch < 14; ++ch) {
+        const std::size_t off = ch < 7 ? 2 + 2 * ch : 18 + 2 * (ch - 7);
+        const std::uint32_t raw = countsFor(ch);
+        f[off] = static_cast<std::uint8_t>(raw & 0xFFU);
+        f[off + 1] = static_cast<std::uint8_t>(raw >> 8U);
+    }
+    f[16] = aux[0];
+    f[17] = aux[1];
+    return f;
+}
+
+// Per frame-order channel, the µV signal at sample n of a rate-Hz stream: around the EPOC+ DC
+// level of ~4200 µV, a 10 Hz sine of 10 µV amplitude (std 7.1 µV: good) on most channels,
+// 130 µV amplitude on F3 (std 92 µV, p2p 260 µV: fair), flat on FC5, 300 µV amplitude on AF3
+// (std 212 µV: bad), railing at full scale on O2.
+double testSignalUv(std::size_t frameChannel, int n, double rateHz) {
+    const double phase = 2.0 * kPi * 10.0 * n / rateHz;
+    switch (frameChannel) {
+    case 0: // F3
+        return 4200.0 + 130.0 * std::sin(phase);
+    case 1: // FC5
+        return 4200.0;
+    case 2: // AF3
+        return 4200.0 + 300.0 * std::sin(phase);
+    case 7: // O2
+        return 65535 * kUvPerCount16;
+    default:
+        return 4200.0 + 10.0 * std::sin(phase + static_cast<double>(frameChannel));
+    }
+}
+
+// Expected quality in output order (AF3 F7 F3 FC5 T7 P7 O1 O2 P8 T8 FC6 F4 F8 AF4).
+const std::array<ContactQuality, 14> kExpectedSignalQuality = {
+    ContactQuality::Bad,  ContactQuality::Good, ContactQuality::Fair, ContactQuality::Bad,
+    ContactQuality::Good, ContactQuality::Good, ContactQuality::Good, ContactQuality::Bad,
+    ContactQuality::Good, ContactQuality::Good, ContactQuality::Good, ContactQuality::Good,
+    ContactQuality::Good, ContactQuality::Good};
+
+TEST(EpocSignalContact, ThresholdsOnKnownSignals) {
+    auto sine = [](double offset, double amplitude, int count) {
+        std::vector<float> v;
+        for (int n = 0; n < count; ++n) {
+            v.push_back(
+                static_cast<float>(offset + amplitude * std::sin(2.0 * kPi * 10.0 * n / 256.0)));
+        }
+        return v;
+    };
+    const double fs = kEpocSixteenBitFullScaleUv;
+    EXPECT_NEAR(fs, 8401.92, 0.01);
+    // Sample std of 10 whole cycles over 256 samples = amplitude / sqrt(2) · sqrt(256 / 255).
+    EXPECT_EQ(epocSignalContact(sine(4200, 10, 256), fs), ContactQuality::Good);  // 7.1 µV
+    EXPECT_EQ(epocSignalContact(sine(4200, 105, 256), fs), ContactQuality::Good); // 74.5, p2p 210
+    EXPECT_EQ(epocSignalContact(sine(4200, 106, 256), fs), ContactQuality::Fair); // 75.1
+    EXPECT_EQ(epocSignalContact(sine(4200, 211, 256), fs), ContactQuality::Fair); // 149.5
+    EXPECT_EQ(epocSignalContact(sine(4200, 213, 256), fs), ContactQuality::Bad);  // 150.9
+    EXPECT_EQ(epocSignalContact(sine(4200, 2.5, 256), fs), ContactQuality::Bad);  // 1.77: quiet
+    EXPECT_EQ(epocSignalContact(sine(4200, 3.0, 256), fs), ContactQuality::Good); // 2.13
+    EXPECT_EQ(epocSignalContact(std::vector<float>(256, 4200.0F), fs), ContactQuality::Bad);
+    // A 5 µV signal with one spike: the std stays small (≈ 38 µV for +600 µV), the peak-to-peak
+    // decides: 605 µV > 500 → fair, 1105 µV > 1000 → bad.
+    auto spike = sine(4200, 5, 256);
+    spike[100] = 4800.0F;
+    EXPECT_EQ(epocSignalContact(spike, fs), ContactQuality::Fair);
+    spike[100] = 5300.0F;
+    EXPECT_EQ(epocSignalContact(spike, fs), ContactQuality::Bad);
+    // Railing: a sample within 100 µV of either end of the range.
+    auto low = sine(4200, 10, 256);
+    low[7] = 99.0F;
+    EXPECT_EQ(epocSignalContact(low, fs), ContactQuality::Bad);
+    // Near the top of the range: peaks at fs − 101 µV still pass, at fs − 99 µV they rail.
+    EXPECT_EQ(epocSignalContact(sine(fs - 111.0, 10, 256), fs), ContactQuality::Good);
+    EXPECT_EQ(epocSignalContact(sine(fs - 109.0, 10, 256), fs), ContactQuality::Bad);
+    EXPECT_EQ(epocSignalContact(sine(111.0, 10, 256), fs), ContactQuality::Good);
+    EXPECT_EQ(epocSignalContact(sine(109.0, 10, 256), fs), ContactQuality::Bad);
+    // Too short or non-finite: no verdict.
+    EXPECT_EQ(epocSignalContact({}, fs), ContactQuality::None);
+    const std::array<float, 1> one = {4200.0F};
+    EXPECT_EQ(epocSignalContact(one, fs), ContactQuality::None);
+    auto nan = sine(4200, 10, 256);
+    nan[3] = std::numeric_limits<float>::quiet_NaN();
+    EXPECT_EQ(epocSignalContact(nan, fs), ContactQuality::None);
+}
+
+TEST(EpocDecoder, EpocPlusContactQualityFromTheLastSecondOfSignal) {
+    auto decoder = EpocDecoder::create(kSerial, EpocModel::EpocPlus, 256).value();
+    for (int n = 0; n < 256; ++n) {
+        const auto frame = sixteenBitFrameWith(
+            static_cast<std::uint8_t>(n),
+            [n](std::size_t ch) { return countsOf(testSignalUv(ch, n, 256.0)); },
+            {static_cast<std::uint8_t>(n % 4 == 3 ? 89 : 29), 0});
+        const auto s = decoder.feed(encrypt(frame, kPlusKey)).value();
+        ASSERT_TRUE(s.has_value());
+        // A motion packet between EEG packets changes nothing.
+        EXPECT_FALSE(decoder.feed(encrypt(sixteenBitFrame(7, 32), kPlusKey)).value().has_value());
+        if (n < 255) {
+            for (const auto q : decoder.contactQuality()) {
+                ASSERT_EQ(q, ContactQuality::None) << "before a whole second, sample " << n;
+            }
+        }
+    }
+    const auto& q = decoder.contactQuality();
+    for (std::size_t i = 0; i < 14; ++i) {
+        EXPECT_EQ(q[i], kExpectedSignalQuality[i]) << epocChannelLabels()[i];
+    }
+    EXPECT_EQ(decoder.batteryPercent(), -1); // no public battery byte for the 16-bit models
+    EXPECT_EQ(decoder.lastAuxBytes(), (std::array<std::uint8_t, 2>{89, 0}));
+    EXPECT_EQ(decoder.droppedTotal(), 0U);
+}
+
+TEST(EpocDecoder, EpocPlusContactFollowsTheSignalAndIgnoresCorruptReports) {
+    auto decoder = EpocDecoder::create(kSerial, EpocModel::EpocPlusPremium, 128).value();
+    int n = 0;
+    auto feedSeconds = [&](double seconds, double f3AmplitudeUv) {
+        for (int i = 0; i < static_cast<int>(seconds * 128); ++i, ++n) {
+            const auto frame =
+                sixteenBitFrameWith(static_cast<std::uint8_t>(n % 128), [&](std::size_t ch) {
+                    const double phase = 2.0 * kPi * 10.0 * n / 128.0;
+                    return countsOf(4200.0 + (ch == 0 ? f3AmplitudeUv : 10.0) * std::sin(phase));
+                });
+            ASSERT_TRUE(decoder.feed(encrypt(frame, kPlusPremiumKey)));
+        }
+    };
+    feedSeconds(1.0, 10.0);
+    EXPECT_EQ(decoder.contactQuality()[2], ContactQuality::Good); // F3
+    // A corrupt report (one flipped ciphertext bit garbles its whole AES block, and with it the
+    // type byte) is refused and leaves the estimate alone.
+    auto corrupt = encrypt(sixteenBitFrameWith(static_cast<std::uint8_t>(n % 128),
+                                               [](std::size_t) { return countsOf(4200.0); }),
+                           kPlusPremiumKey);
+    corrupt[3] ^= 0x10U;
+    const auto refused = decoder.feed(corrupt);
+    ASSERT_FALSE(refused);
+    EXPECT_EQ(refused.error().code, neurohand::ErrorCode::InvalidInput);
+    EXPECT_EQ(decoder.contactQuality()[2], ContactQuality::Good);
+    // F3 comes off the scalp (300 µV swings): within one second plus one refresh (1/8 s) it is
+    // bad, the others stay good.
+    feedSeconds(1.125, 300.0);
+    EXPECT_EQ(decoder.contactQuality()[2], ContactQuality::Bad);
+    EXPECT_EQ(decoder.contactQuality()[0], ContactQuality::Good); // AF3
+    // Back on: good again after the next second.
+    feedSeconds(1.125, 10.0);
+    EXPECT_EQ(decoder.contactQuality()[2], ContactQuality::Good);
+}
+
+TEST(EpocDecoder, EpocXContactQualityAt128Hz) {
+    auto decoder = EpocDecoder::create(kSerial, EpocModel::EpocX, 128).value();
+    for (int n = 0; n < 128; ++n) {
+        const auto frame = sixteenBitFrameWith(static_cast<std::uint8_t>(n), [n](std::size_t ch) {
+            return countsOf(testSignalUv(ch, n, 128.0));
+        });
+        ASSERT_TRUE(decoder.feed(encrypt(frame, kXKey, 0x55)).value().has_value());
+    }
+    const auto& q = decoder.contactQuality();
+    for (std::size_t i = 0; i < 14; ++i) {
+        EXPECT_EQ(q[i], kExpectedSignalQuality[i]) << epocChannelLabels()[i];
+    }
+}
+
+TEST(EpocDecoder, SixteenBitShortAndLongReportsAreRefused) {
+    auto decoder = EpocDecoder::create(kSerial, EpocModel::EpocPlus, 256).value();
+    const Frame enc = encrypt(sixteenBitFrame(1), kPlusKey);
+    for (const std::size_t n : {std::size_t{0}, std::size_t{16}, std::size_t{31}}) {
+        const auto r = decoder.feed(std::span<const std::uint8_t>(enc.data(), n));
+        ASSERT_FALSE(r) << n;
+        EXPECT_NE(r.error().detail.find("has " + std::to_string(n) + " bytes, expected 32"),
+                  std::string::npos);
+    }
+    std::vector<std::uint8_t> longer(enc.begin(), enc.end());
+    longer.push_back(0);
+    EXPECT_FALSE(decoder.feed(longer)); // 33 bytes without a leading zero report id
+    for (const auto q : decoder.contactQuality()) {
+        EXPECT_EQ(q, ContactQuality::None);
+    }
+}
+
+TEST(EpocDecoder, WrongSixteenBitModelNamesTheModelThatDecodes) {
+    const Frame xReport = encrypt(sixteenBitFrame(5), kXKey, 0x55);
+    const auto matches = sixteenBitModelsDecoding(kSerial, xReport);
+    EXPECT_NE(std::find(matches.begin(), matches.end(), EpocModel::EpocX), matches.end());
+    EXPECT_TRUE(sixteenBitModelsDecoding(kSerial, std::span(xReport.data(), 31)).empty());
+    auto plus = EpocDecoder::create(kSerial, EpocModel::EpocPlus, 128).value();
+    const auto refused = plus.feed(xReport);
+    ASSERT_FALSE(refused);
+    EXPECT_NE(refused.error().detail.find("wrong key or model"), std::string::npos);
+    EXPECT_NE(refused.error().detail.find("option model=epoc-x"), std::string::npos)
+        << refused.error().detail;
+    // The premium key is told apart from the consumer one the same way.
+    const auto premium =
+        sixteenBitModelsDecoding(kSerial, encrypt(sixteenBitFrame(9), kPlusPremiumKey));
+    EXPECT_NE(std::find(premium.begin(), premium.end(), EpocModel::EpocPlusPremium), premium.end());
+}
+
+TEST(EpocDecoder, RateMismatchIsNamed) {
+    // A 128 Hz headset read as 256 Hz: the counter wraps after 127; the second wrap in a row
+    // is refused (the first could be a real loss of 128 packets).
+    auto decoder = EpocDecoder::create(kSerial, EpocModel::EpocPlus, 256).value();
+    for (int n = 0; n < 256; ++n) {
+        ASSERT_TRUE(
+            decoder.feed(encrypt(sixteenBitFrame(static_cast<std::uint8_t>(n % 128)), kPlusKey)))
+            << n;
+    }
+    EXPECT_EQ(decoder.droppedTotal(), 128U); // the first wrap, taken as a loss
+    const auto refused = decoder.feed(encrypt(sixteenBitFrame(0), kPlusKey));
+    ASSERT_FALSE(refused);
+    EXPECT_NE(refused.error().detail.find("set rate=128"), std::string::npos);
+    // A 256 Hz headset read as 128 Hz.
+    auto slow = EpocDecoder::create(kSerial, EpocModel::EpocX, 128).value();
+    const auto high = slow.feed(encrypt(sixteenBitFrame(130), kXKey, 0x55));
+    ASSERT_FALSE(high);
+    EXPECT_NE(high.error().detail.find("set rate=256"), std::string::npos);
+    // Real 256 Hz streams pass counters above 127 and never trip the 128 Hz check.
+    auto fast = EpocDecoder::create(kSerial, EpocModel::EpocPlus, 256).value();
+    for (int n = 0; n < 1024; ++n) {
+        ASSERT_TRUE(
+            fast.feed(encrypt(sixteenBitFrame(static_cast<std::uint8_t>(n % 256)), kPlusKey)));
+    }
+    EXPECT_EQ(fast.droppedTotal(), 0U);
+}
+
+// packaging/udev/60-neurohand-epoc.rules must let a non-root user open every dongle id the
+// source looks for, through hidraw (the hidapi backend linked here), without world access.
+TEST(EpocHidSource, UdevRuleCoversEveryDongleId) {
+    std::ifstream in(std::string(NEUROHAND_SOURCE_DIR) + "/packaging/udev/60-neurohand-epoc.rules");
+    ASSERT_TRUE(in) << "udev rule missing";
+    std::vector<std::string> rules;
+    for (std::string line; std::getline(in, line);) {
+        if (!line.empty() && line[0] != '#') {
+            rules.push_back(line);
+        }
+    }
+    auto hex = [](unsigned short v) {
+        std::array<char, 5> buf{};
+        std::snprintf(buf.data(), buf.size(), "%04x", static_cast<unsigned>(v));
+        return std::string(buf.data());
+    };
+    for (const auto& [vid, pid] : {std::pair{kEmotivVendorId, kEmotivProductId},
+                                   std::pair{kEmotivLegacyVendorId, kEmotivLegacyProductId}}) {
+        const std::string vendor = "ATTRS{idVendor}==\"" + hex(vid) + "\"";
+        const std::string product = "ATTRS{idProduct}==\"" + hex(pid) + "\"";
+        const bool covered = std::any_of(rules.begin(), rules.end(), [&](const std::string& r) {
+            return r.find("SUBSYSTEM==\"hidraw\"") != std::string::npos &&
+                   r.find(vendor) != std::string::npos && r.find(product) != std::string::npos &&
+                   (r.find("TAG+=\"uaccess\"") != std::string::npos ||
+                    r.find("GROUP=") != std::string::npos);
+        });
+        EXPECT_TRUE(covered) << hex(vid) << ":" << hex(pid);
+    }
+    for (const auto& r : rules) {
+        EXPECT_EQ(r.find("0666"), std::string::npos) << "world-writable: " << r;
+    }
+}
+
+TEST(EpocHidSource, CapabilitiesPerModel) {
+    const EpocHidSource plus(EpocHidOptions::parse({{"model", "epoc-plus"}}).value());
+    EXPECT_TRUE(hasCapability(plus.info().capabilities, SourceCapability::ContactQuality));
+    EXPECT_FALSE(hasCapability(plus.info().capabilities, SourceCapability::Battery));
+    const EpocHidSource x(EpocHidOptions::parse({{"model", "epoc-x"}}).value());
+    EXPECT_TRUE(hasCapability(x.info().capabilities, SourceCapability::ContactQuality));
+    const EpocHidSource legacy(EpocHidOptions::parse({{"model", "epoc-research"}}).value());
+    EXPECT_TRUE(hasCapability(legacy.info().capabilities, SourceCapability::ContactQuality));
+    EXPECT_TRUE(hasCapability(legacy.info().capabilities, SourceCapability::Battery));
+    EXPECT_EQ(plus.info().channelLabels, epocChannelLabels());
+    EXPECT_EQ(plus.info().sampleRateHz, 256.0);
+}
+
 TEST(EpocHidSource, ReportsNoHeadsetFoundWithoutADongle) {
     if (!listEpocDongles().empty()) {
         GTEST_SKIP() << "an Emotiv dongle is plugged in";
@@ -283,6 +572,29 @@ TEST(EpocHidSource, ReportsNoHeadsetFoundWithoutADongle) {
     SampleBlock block;
     EXPECT_EQ(source.read(block, std::chrono::milliseconds(10)).value(), 0U);
     source.stop();
+}
+
+TEST(EpocHidSource, NamesTheMissingSerialAndTheUnopenablePath) {
+    if (!listEpocDongles().empty()) {
+        GTEST_SKIP() << "an Emotiv dongle is plugged in";
+    }
+    EpocHidSource bySerial(EpocHidOptions::parse({{"serial", "SN0000TEST"}}).value());
+    const auto noSerial = bySerial.start();
+    ASSERT_FALSE(noSerial);
+    EXPECT_EQ(noSerial.error().code, neurohand::ErrorCode::DeviceNotFound);
+    EXPECT_NE(noSerial.error().detail.find("no Emotiv EPOC dongle with serial 'SN0000TEST'"),
+              std::string::npos)
+        << noSerial.error().detail;
+    EpocHidSource byPath(EpocHidOptions::parse({{"path", "/dev/hidraw-neurohand-test"}}).value());
+    const auto noPath = byPath.start();
+    ASSERT_FALSE(noPath);
+    EXPECT_EQ(noPath.error().code, neurohand::ErrorCode::DeviceNotFound);
+    EXPECT_NE(noPath.error().detail.find("cannot open Emotiv dongle at /dev/hidraw-neurohand-test"),
+              std::string::npos)
+        << noPath.error().detail;
+    EXPECT_NE(noPath.error().detail.find("60-neurohand-epoc.rules"), std::string::npos);
+    SampleBlock block;
+    EXPECT_EQ(byPath.read(block, std::chrono::milliseconds(5)).value(), 0U);
 }
 
 TEST(EpocHidOptions, DefaultsAndBadValues) {

@@ -150,7 +150,7 @@ EpocHidSource::EpocHidSource(EpocHidOptions options)
     m_info.sampleRateHz = m_options.sampleRateHz;
     m_info.capabilities = usesFourteenBitFrames(m_options.model)
                               ? (SourceCapability::ContactQuality | SourceCapability::Battery)
-                              : SourceCapability::None;
+                              : SourceCapability::ContactQuality;
     m_quality.assign(kEpocChannelCount, ContactQuality::None);
 }
 

@@ -250,6 +250,44 @@ ContactQuality epocContactQuality(std::uint16_t raw) noexcept {
     return ContactQuality::Bad;
 }
 
+ContactQuality epocSignalContact(std::span<const float> windowUv, double fullScaleUv,
+                                 const EpocSignalContactThresholds& t) noexcept {
+    if (windowUv.size() < 2) {
+        return ContactQuality::None;
+    }
+    double sum = 0.0;
+    float lo = windowUv.front();
+    float hi = windowUv.front();
+    for (const float v : windowUv) {
+        if (!std::isfinite(v)) {
+            return ContactQuality::None;
+        }
+        sum += v;
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+    }
+    if (lo <= t.railMarginUv || hi >= fullScaleUv - t.railMarginUv) {
+        return ContactQuality::Bad;
+    }
+    const double mean = sum / static_cast<double>(windowUv.size());
+    double squares = 0.0;
+    for (const float v : windowUv) {
+        squares += (v - mean) * (v - mean);
+    }
+    const double stdUv = std::sqrt(squares / static_cast<double>(windowUv.size() - 1));
+    const double peakToPeak = static_cast<double>(hi) - static_cast<double>(lo);
+    if (stdUv < t.flatMaxStdUv) {
+        return ContactQuality::Bad;
+    }
+    if (stdUv <= t.goodMaxStdUv && peakToPeak <= t.goodMaxPeakToPeakUv) {
+        return ContactQuality::Good;
+    }
+    if (stdUv <= t.fairMaxStdUv && peakToPeak <= t.fairMaxPeakToPeakUv) {
+        return ContactQuality::Fair;
+    }
+    return ContactQuality::Bad;
+}
+
 Result<EpocFrame> decodeEpocFrame(std::span<const std::uint8_t> frame, EpocModel model) {
     if (frame.size() != kEpocReportBytes) {
         return fail(ErrorCode::InvalidInput, lengthError("decrypted EPOC frame", frame.size()));
@@ -289,15 +327,70 @@ Result<EpocFrame> decodeEpocFrame(std::span<const std::uint8_t> frame, EpocModel
         out.samplesUv[static_cast<std::size_t>(kOutputIndex[ch])] =
             static_cast<float>(raw * kSixteenBitUvPerCount);
     }
+    out.auxBytes = {frame[16], frame[17]};
     return out;
 }
 
 // ---------------------------------------------------------------------------------------------
-EpocDecoder::EpocDecoder(EpocCipher cipher, EpocModel model, double rateHz)
+std::vector<EpocModel> sixteenBitModelsDecoding(std::string_view serial,
+                                                std::span<const std::uint8_t> report) {
+    if (report.size() == kEpocReportBytes + 1 && report[0] == 0) {
+        report = report.subspan(1);
+    }
+    std::vector<EpocModel> out;
+    if (report.size() != kEpocReportBytes) {
+        return out;
+    }
+    for (const auto model : {EpocModel::EpocPlus, EpocModel::EpocPlusPremium, EpocModel::EpocX}) {
+        auto key = deriveEpocKey(serial, model);
+        if (!key) {
+            return out;
+        }
+        auto cipher = EpocCipher::create(*key, model == EpocModel::EpocX ? 0x55 : 0x00);
+        if (!cipher) {
+            continue;
+        }
+        const auto plain = cipher->decrypt(report);
+        if (plain && ((*plain)[1] == kSixteenBitEegType || (*plain)[1] == kSixteenBitMotionType)) {
+            out.push_back(model);
+        }
+    }
+    return out;
+}
+
+EpocDecoder::EpocDecoder(EpocCipher cipher, EpocModel model, double rateHz, std::string serial)
     : m_cipher(std::move(cipher))
+    , m_serial(std::move(serial))
     , m_model(model)
     , m_rateHz(rateHz) {
     m_quality.fill(ContactQuality::None);
+    if (!usesFourteenBitFrames(model)) {
+        m_historyLength = static_cast<std::size_t>(rateHz); // one second
+        m_history.assign(kEpocChannelCount * m_historyLength, 0.0F);
+    }
+}
+
+void EpocDecoder::updateSignalContact(const std::array<float, kEpocChannelCount>& samplesUv) {
+    for (std::size_t ch = 0; ch < kEpocChannelCount; ++ch) {
+        m_history[ch * m_historyLength + m_historyPos] = samplesUv[ch];
+    }
+    m_historyPos = (m_historyPos + 1) % m_historyLength;
+    m_historyFill = std::min(m_historyFill + 1, m_historyLength);
+    // Refresh when the first whole second is there, then 8 times a second (the order in the
+    // window does not matter to the estimate, so the ring is read as it lies).
+    if (m_historyFill < m_historyLength) {
+        return;
+    }
+    const bool due = m_sinceContactUpdate == 0;
+    m_sinceContactUpdate = (m_sinceContactUpdate + 1) % (m_historyLength / 8);
+    if (!due) {
+        return;
+    }
+    for (std::size_t ch = 0; ch < kEpocChannelCount; ++ch) {
+        const std::span<const float> window(m_history.data() + ch * m_historyLength,
+                                            m_historyLength);
+        m_quality[ch] = epocSignalContact(window, kEpocSixteenBitFullScaleUv);
+    }
 }
 
 Result<EpocDecoder> EpocDecoder::create(std::string_view serial, EpocModel model,
@@ -316,7 +409,7 @@ Result<EpocDecoder> EpocDecoder::create(std::string_view serial, EpocModel model
     if (!cipher) {
         return std::unexpected(cipher.error());
     }
-    return EpocDecoder(std::move(*cipher), model, sampleRateHz);
+    return EpocDecoder(std::move(*cipher), model, sampleRateHz, std::string(serial));
 }
 
 Result<std::optional<EpocSample>> EpocDecoder::feed(std::span<const std::uint8_t> report) {
@@ -333,7 +426,16 @@ Result<std::optional<EpocSample>> EpocDecoder::feed(std::span<const std::uint8_t
     }
     auto frame = decodeEpocFrame(*plain, m_model);
     if (!frame) {
-        return std::unexpected(frame.error());
+        Error error = frame.error();
+        for (const auto other : sixteenBitModelsDecoding(m_serial, report)) {
+            if (other != m_model) {
+                error.detail += "; this report does decode as model '" +
+                                std::string(toString(other)) +
+                                "' (option model=" + std::string(toString(other)) + ")";
+                break;
+            }
+        }
+        return std::unexpected(error);
     }
     if (frame->isMotionPacket) {
         return std::optional<EpocSample>{};
@@ -353,9 +455,26 @@ Result<std::optional<EpocSample>> EpocDecoder::feed(std::span<const std::uint8_t
     const std::uint32_t slot =
         fourteen ? (frame->isBatteryPacket ? 128U : frame->counterByte) : frame->counterByte;
     if (slot >= slots) {
-        return fail(ErrorCode::InvalidInput, "EPOC+ counter byte " + std::to_string(slot) +
-                                                 " exceeds the " + std::to_string(slots) +
-                                                 "-sample cycle of the configured rate");
+        return fail(ErrorCode::InvalidInput,
+                    "EPOC+ counter byte " + std::to_string(slot) + " exceeds the " +
+                        std::to_string(slots) +
+                        "-sample cycle of the configured rate: the headset sends 256 Hz, set "
+                        "rate=256");
+    }
+    if (!fourteen && slots == 256U && m_haveCounter) {
+        if (m_lastSlot == 127U && slot == 0U) {
+            if (++m_wrapsAfter127 >= 2) {
+                return fail(ErrorCode::InvalidInput,
+                            "EPOC+ counter wrapped after 127 twice in a row at a configured "
+                            "256 Hz: the headset sends 128 Hz, set rate=128");
+            }
+        } else if (slot >= 128U) {
+            m_wrapsAfter127 = 0;
+        }
+    }
+    if (!fourteen) {
+        m_aux = frame->auxBytes;
+        updateSignalContact(frame->samplesUv);
     }
     EpocSample sample;
     sample.samplesUv = frame->samplesUv;

@@ -54,8 +54,10 @@ struct EpocHidOptions {
     [[nodiscard]] static Result<EpocHidOptions> parse(const SourceOptions& options);
 };
 
-/// EPOC dongle source. Capabilities: ContactQuality and Battery for the 14-bit models (the
-/// 16-bit EPOC+/EPOC X quality bytes have no public description, so none there).
+/// EPOC dongle source. Capabilities: ContactQuality for every model (14-bit: the headset's
+/// rotating measurement; 16-bit EPOC+/EPOC X: the signal-derived estimate of EpocDecoder, as no
+/// public description of their quality bytes holds, see epoc_protocol.h); Battery for the 14-bit
+/// models only.
 /// Threading: start()/stop() control thread (stop() any thread, idempotent, wakes read() within
 /// ~50 ms); read() acquisition thread; contactQuality()/batteryPercent() any thread.
 class EpocHidSource final : public EegSource {
