@@ -237,6 +237,10 @@ int runCompare(const QStringList& arguments) {
     QTemporaryDir scratch;
     if (parser.isSet(noCaeOpt)) {
         caeNote = QStringLiteral("CAE rows skipped (--no-cae)");
+    } else if (fixedBundle && !fixedBundle->hasEncoder()) {
+        caeNote = QStringLiteral("CAE rows skipped: %1 is a window decoder (%2) without an "
+                                 "encoder; its preprocessing is used")
+                      .arg(parser.value(bundleOpt), q(fixedBundle->info().decoder));
     } else if (fixedBundle) {
         bool leaks = false;
         std::set<std::string> trainedOn;

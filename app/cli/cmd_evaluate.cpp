@@ -128,7 +128,10 @@ int runEvaluate(const QStringList& arguments) {
     QTextStream out(stdout);
     const auto q = [](const std::string& s) { return QString::fromStdString(s); };
     out << "bundle " << parser.value(bundleOpt) << " (" << q(bundle->info().classifierKind)
-        << " on a " << bundle->info().latentDims << "-d CAE latent)\n"
+        << " on " << bundle->info().latentDims
+        << (bundle->hasEncoder() ? QStringLiteral("-d CAE latent")
+                                 : QStringLiteral(" values of %1").arg(q(bundle->info().decoder)))
+        << ")\n"
         << "protocol d-train-test: test files " << files.join(QLatin1Char(' ')) << '\n';
     if (overlaps) {
         out << "WARNING: a test file is one of the bundle's training files: these numbers leak\n";
@@ -147,6 +150,8 @@ int runEvaluate(const QStringList& arguments) {
     if (parser.isSet(jsonOpt)) {
         nlohmann::json j = {{"bundle", parser.value(bundleOpt).toStdString()},
                             {"protocol", "d-train-test"},
+                            {"decoder", bundle->info().decoder},
+                            {"classifier", bundle->info().classifierKind},
                             {"test_files_overlap_training", overlaps},
                             {"windows", windows->size()},
                             {"window", model::toJson(window)},

@@ -17,6 +17,7 @@ target_sources(neurohand_model PRIVATE
     riemann.cpp
     sha256.cpp
     splits.cpp
+    window_decoder.cpp
     windows_io.cpp)
 target_include_directories(neurohand_model
     PUBLIC "${PROJECT_SOURCE_DIR}/engine/include"

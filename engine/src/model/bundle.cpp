@@ -30,6 +30,7 @@ json toJson(const ModelInfo& info) {
             {"created_utc", info.createdUtc},
             {"generator", info.generator},
             {"classifier", info.classifierKind},
+            {"decoder", info.decoder},
             {"label_rule", info.labelRule},
             {"channels", info.channels},
             {"samples", info.samples},
@@ -77,6 +78,18 @@ Result<ModelInfo> modelInfoFromJson(const json& j) {
         info.channels = j["channels"].get<int>();
         info.samples = j["samples"].get<int>();
         info.latentDims = j["latent_dims"].get<int>();
+        // Bundles written before window decoders existed carry no "decoder": a CAE.
+        if (j.contains("decoder")) {
+            if (!j["decoder"].is_string()) {
+                return missing("decoder");
+            }
+            info.decoder = j["decoder"].get<std::string>();
+        }
+        if (info.decoder != kCaeDecoder && !info.decoder.starts_with(kFeaturesDecoderPrefix)) {
+            return fail(ErrorCode::ModelInvalid, std::string(kModelFile) + ": decoder '" +
+                                                     info.decoder +
+                                                     "' is neither 'cae' nor 'features:<kind>'");
+        }
         if (!j.contains("training_files") || !j["training_files"].is_array()) {
             return missing("training_files");
         }
@@ -130,13 +143,33 @@ Result<void> writeParts(const fs::path& dir, const BundleParts& parts) {
         partTable[name] = {{"sha256", *hash}, {"bytes", fs::file_size(dir / name, ec)}};
         return {};
     };
-    fs::copy_file(parts.encoderOnnx, dir / kEncoderFile, fs::copy_options::overwrite_existing, ec);
-    if (ec) {
-        return fail(ErrorCode::Io,
-                    parts.encoderOnnx.string() + ": cannot copy (" + ec.message() + ")");
+    const bool windowDecoder = parts.info.decoder != kCaeDecoder;
+    if (windowDecoder) {
+        if (parts.features == nullptr ||
+            parts.info.decoder != kFeaturesDecoderPrefix + parts.features->kind()) {
+            return fail(ErrorCode::InvalidInput,
+                        "bundle: decoder '" + parts.info.decoder +
+                            "' needs the fitted feature extractor of that kind");
+        }
+        if (auto ok = parts.features->save(dir / kFeaturesFile); !ok) {
+            return ok;
+        }
+        if (auto ok = record(kFeaturesFile); !ok) {
+            return ok;
+        }
+    } else if (parts.encoderOnnx.empty()) {
+        return fail(ErrorCode::InvalidInput, "bundle: a 'cae' decoder needs encoder.onnx");
     }
-    if (auto ok = record(kEncoderFile); !ok) {
-        return ok;
+    if (!parts.encoderOnnx.empty()) {
+        fs::copy_file(parts.encoderOnnx, dir / kEncoderFile, fs::copy_options::overwrite_existing,
+                      ec);
+        if (ec) {
+            return fail(ErrorCode::Io,
+                        parts.encoderOnnx.string() + ": cannot copy (" + ec.message() + ")");
+        }
+        if (auto ok = record(kEncoderFile); !ok) {
+            return ok;
+        }
     }
     if (!parts.encoderFp16Onnx.empty()) {
         fs::copy_file(parts.encoderFp16Onnx, dir / kEncoderFp16File,
@@ -241,7 +274,9 @@ Result<ModelBundle> ModelBundle::load(const fs::path& folder) {
         return fail(ErrorCode::ModelInvalid, std::string(kModelFile) + ": field 'parts' missing");
     }
     const json& partTable = model["parts"];
-    for (const char* required : {kEncoderFile, kClassifierFile, kPreprocessFile}) {
+    const bool windowDecoder = bundle.m_info.decoder != kCaeDecoder;
+    for (const char* required :
+         {windowDecoder ? kFeaturesFile : kEncoderFile, kClassifierFile, kPreprocessFile}) {
         if (!partTable.contains(required)) {
             return fail(ErrorCode::ModelInvalid,
                         std::string(required) + ": not listed in " + kModelFile);
@@ -293,19 +328,39 @@ Result<ModelBundle> ModelBundle::load(const fs::path& folder) {
         return fail(ErrorCode::ModelInvalid,
                     std::string(kPreprocessFile) + ": per-channel normalisation missing");
     }
-    auto encoder =
-        OnnxEncoder::load(folder / kEncoderFile, bundle.m_info.channels, bundle.m_info.samples);
-    if (!encoder) {
-        return fail(ErrorCode::ModelInvalid,
-                    std::string(kEncoderFile) + ": " + encoder.error().detail);
+    if (windowDecoder) {
+        auto features = loadFeatureExtractor(folder / kFeaturesFile);
+        if (!features) {
+            return fail(ErrorCode::ModelInvalid,
+                        std::string(kFeaturesFile) + ": " + features.error().detail);
+        }
+        if (kFeaturesDecoderPrefix + (*features)->kind() != bundle.m_info.decoder ||
+            (*features)->channels() != bundle.m_info.channels ||
+            (*features)->dims() != bundle.m_info.latentDims) {
+            return fail(ErrorCode::ModelInvalid,
+                        std::string(kFeaturesFile) + ": " + (*features)->kind() + " on " +
+                            std::to_string((*features)->channels()) + " channels yielding " +
+                            std::to_string((*features)->dims()) + " values, model.json says " +
+                            bundle.m_info.decoder + " on " +
+                            std::to_string(bundle.m_info.channels) + " yielding " +
+                            std::to_string(bundle.m_info.latentDims));
+        }
+        bundle.m_features = std::move(*features);
+    } else {
+        auto encoder =
+            OnnxEncoder::load(folder / kEncoderFile, bundle.m_info.channels, bundle.m_info.samples);
+        if (!encoder) {
+            return fail(ErrorCode::ModelInvalid,
+                        std::string(kEncoderFile) + ": " + encoder.error().detail);
+        }
+        if (encoder->latentDims() != bundle.m_info.latentDims) {
+            return fail(ErrorCode::ModelInvalid, std::string(kEncoderFile) + ": yields " +
+                                                     std::to_string(encoder->latentDims()) +
+                                                     " latent values, model.json says " +
+                                                     std::to_string(bundle.m_info.latentDims));
+        }
+        bundle.m_encoder = std::move(*encoder);
     }
-    if (encoder->latentDims() != bundle.m_info.latentDims) {
-        return fail(ErrorCode::ModelInvalid, std::string(kEncoderFile) + ": yields " +
-                                                 std::to_string(encoder->latentDims()) +
-                                                 " latent values, model.json says " +
-                                                 std::to_string(bundle.m_info.latentDims));
-    }
-    bundle.m_encoder = std::move(*encoder);
     auto classifier = loadClassifier(folder / kClassifierFile);
     if (!classifier) {
         return fail(ErrorCode::ModelInvalid,
@@ -323,12 +378,28 @@ Result<ModelBundle> ModelBundle::load(const fs::path& folder) {
     return bundle;
 }
 
+Result<Eigen::VectorXf> ModelBundle::featuresOf(const SampleMatrix& window) const {
+    if (m_features != nullptr) {
+        return m_features->extract(window);
+    }
+    return m_encoder.encode(window);
+}
+
 Result<int> ModelBundle::predict(const SampleMatrix& window) const {
-    auto latent = m_encoder.encode(window);
+    auto latent = featuresOf(window);
     if (!latent) {
         return std::unexpected(latent.error());
     }
     return m_classifier->predict(
+        std::span<const float>(latent->data(), static_cast<std::size_t>(latent->size())));
+}
+
+Result<double> ModelBundle::probability(const SampleMatrix& window) const {
+    auto latent = featuresOf(window);
+    if (!latent) {
+        return std::unexpected(latent.error());
+    }
+    return m_classifier->probability(
         std::span<const float>(latent->data(), static_cast<std::size_t>(latent->size())));
 }
 

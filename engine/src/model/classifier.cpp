@@ -5,6 +5,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <opencv2/core.hpp>
@@ -22,6 +23,29 @@ std::vector<int> Classifier::predictAll(const FeatureMatrix& features) const {
     return out;
 }
 
+std::vector<double> Classifier::probabilityAll(const FeatureMatrix& features) const {
+    std::vector<double> out(static_cast<std::size_t>(features.rows()));
+    for (Eigen::Index r = 0; r < features.rows(); ++r) {
+        out[static_cast<std::size_t>(r)] = probability(std::span<const float>(
+            features.row(r).data(), static_cast<std::size_t>(features.cols())));
+    }
+    return out;
+}
+
+double agreeWithClass(double p, int predicted) noexcept {
+    if (std::isnan(p)) {
+        p = 0.5;
+    }
+    p = std::clamp(p, 0.0, 1.0);
+    if (predicted == 1 && p < 0.5) {
+        return 0.5;
+    }
+    if (predicted != 1 && p >= 0.5) {
+        return std::nextafter(0.5, 0.0);
+    }
+    return p;
+}
+
 std::string toString(const Params& params) {
     std::ostringstream out;
     bool first = true;
@@ -33,6 +57,15 @@ std::string toString(const Params& params) {
 }
 
 namespace {
+
+double logistic(double z) noexcept {
+    // Written so that neither branch overflows for large |z|.
+    if (z >= 0.0) {
+        return 1.0 / (1.0 + std::exp(-z));
+    }
+    const double e = std::exp(z);
+    return e / (1.0 + e);
+}
 
 struct KindInfo {
     const char* kind;
@@ -66,7 +99,7 @@ const std::vector<KindInfo>& kinds() {
         {"ann-mlp", {{"hidden", 32}, {"iterations", 300}}, {{}, {{"hidden", 8}}}},
         {"lda-shrinkage", {{"shrinkage", -1.0}}, {{}}},
         {"logreg", {{"C", 1.0}}, {{}, {{"C", 0.1}}, {{"C", 10.0}}}},
-        {"mdm", {}, {{}}},
+        {"mdm", {{"calibrate", 1.0}}, {{}}},
     };
     return table;
 }
@@ -266,6 +299,24 @@ public:
                 m_dims = 0;
                 return fail(ErrorCode::InvalidInput, m_kind + ": OpenCV training failed");
             }
+            if (m_kind == "dtrees") {
+                countLeaves(samples, responses);
+            }
+            if (m_kind == "normal-bayes") {
+                // The Gaussians as OpenCV stored them, for log-space posteriors.
+                cv::FileStorage out(".xml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
+                out << "model"
+                    << "{";
+                m_model->write(out);
+                out << "}";
+                const cv::FileStorage in(out.releaseAndGetString(),
+                                         cv::FileStorage::READ | cv::FileStorage::MEMORY);
+                if (!readBayes(in["model"])) {
+                    m_dims = 0;
+                    return fail(ErrorCode::InvalidInput,
+                                m_kind + ": OpenCV model has an unexpected layout");
+                }
+            }
         } catch (const cv::Exception& e) {
             m_dims = 0;
             m_model.reset();
@@ -276,23 +327,84 @@ public:
     }
 
     [[nodiscard]] int predict(std::span<const float> features) const override {
-        const int d = static_cast<int>(features.size());
-        cv::Mat row(1, d, CV_32F);
-        if (m_scaled) {
-            const Eigen::RowVectorXd s = m_scaler.apply(features);
-            for (int c = 0; c < d; ++c) {
-                row.at<float>(0, c) = static_cast<float>(s(c));
-            }
-        } else {
-            std::copy(features.begin(), features.end(), row.ptr<float>(0));
-        }
+        const cv::Mat row = inputRow(features);
         if (m_kind == "ann-mlp") {
             cv::Mat out;
             m_model->predict(row, out);
             return out.at<float>(0, 1) > out.at<float>(0, 0) ? 1 : 0;
         }
+        if (m_kind.starts_with("adaboost-")) {
+            // The boosted sum; OpenCV's own class is (sum > 0), see Boost::predictTrees.
+            return m_model->predict(row, cv::noArray(), cv::ml::DTrees::PREDICT_SUM) > 0.0F ? 1 : 0;
+        }
         const float value = m_model->predict(row);
         return value >= 0.5F ? 1 : 0;
+    }
+
+    [[nodiscard]] double probability(std::span<const float> features) const override {
+        const cv::Mat row = inputRow(features);
+        if (m_kind.starts_with("adaboost-")) {
+            const double sum = m_model->predict(row, cv::noArray(), cv::ml::DTrees::PREDICT_SUM);
+            const double p = logistic(m_kind == "adaboost-discrete" ? sum : 2.0 * sum);
+            return agreeWithClass(p, sum > 0.0 ? 1 : 0);
+        }
+        if (m_kind == "ann-mlp") {
+            cv::Mat out;
+            m_model->predict(row, out);
+            const double o0 = out.at<float>(0, 0);
+            const double o1 = out.at<float>(0, 1);
+            return agreeWithClass(logistic(o1 - o0), o1 > o0 ? 1 : 0);
+        }
+        if (m_kind == "normal-bayes") {
+            // -2 log-likelihood (+ const) per class, exactly the quantity OpenCV minimises.
+            const double c0 = bayesCost(0, features);
+            const double c1 = bayesCost(1, features);
+            return agreeWithClass(logistic(0.5 * (c0 - c1)), c1 < c0 ? 1 : 0);
+        }
+        const int predicted = m_model->predict(row) >= 0.5F ? 1 : 0;
+        if (m_kind == "svm-rbf") {
+            // |decision| is the distance from the boundary; its sign convention depends on
+            // OpenCV's class order, so the side comes from the class itself.
+            const double d = std::abs(static_cast<double>(
+                m_model->predict(row, cv::noArray(), cv::ml::StatModel::RAW_OUTPUT)));
+            return agreeWithClass(logistic(predicted == 1 ? d : -d), predicted);
+        }
+        if (m_kind == "rtrees") {
+            cv::Mat votes;
+            m_model.dynamicCast<cv::ml::RTrees>()->getVotes(row, votes, 0);
+            // Row 0 holds the class labels, row 1 the vote counts of this sample.
+            double ones = 0.0;
+            double total = 0.0;
+            for (int c = 0; c < votes.cols; ++c) {
+                const double v = votes.at<int>(1, c);
+                total += v;
+                ones += votes.at<int>(0, c) == 1 ? v : 0.0;
+            }
+            return agreeWithClass(total > 0.0 ? ones / total : 0.5, predicted);
+        }
+        if (m_kind == "knn") {
+            auto knn = m_model.dynamicCast<cv::ml::KNearest>();
+            cv::Mat results;
+            cv::Mat neighbours;
+            knn->findNearest(row, knn->getDefaultK(), results, neighbours);
+            double ones = 0.0;
+            for (int c = 0; c < neighbours.cols; ++c) {
+                ones += neighbours.at<float>(0, c) >= 0.5F ? 1.0 : 0.0;
+            }
+            return agreeWithClass(ones / std::max(1, neighbours.cols), predicted);
+        }
+        if (m_kind == "logreg-opencv") {
+            cv::Mat raw;
+            m_model->predict(row, raw, cv::ml::StatModel::RAW_OUTPUT);
+            return agreeWithClass(raw.empty() ? 0.5 : static_cast<double>(raw.at<float>(0, 0)),
+                                  predicted);
+        }
+        // dtrees: the share of class-1 training vectors in the leaf this vector falls into.
+        const Eigen::Index leaf = leafOf(row);
+        if (leaf >= 0 && leaf < m_leafTotal.size() && m_leafTotal(leaf) > 0.0) {
+            return agreeWithClass(m_leafOnes(leaf) / m_leafTotal(leaf), predicted);
+        }
+        return predicted == 1 ? 1.0 : 0.0;
     }
 
     [[nodiscard]] bool readBody(const cv::FileStorage& fs) override {
@@ -310,6 +422,21 @@ public:
         }
         m_model = create();
         m_model->read(fs["model"]);
+        if (m_kind == "normal-bayes" && !readBayes(fs["model"])) {
+            return false;
+        }
+        if (m_kind == "dtrees") {
+            cv::Mat ones;
+            cv::Mat total;
+            fs["leaf_ones"] >> ones;
+            fs["leaf_total"] >> total;
+            const auto nodes = m_model.dynamicCast<cv::ml::DTrees>()->getNodes().size();
+            if (ones.total() != nodes || total.total() != nodes) {
+                return false;
+            }
+            m_leafOnes = fromMat(ones.reshape(1, 1)).row(0).transpose();
+            m_leafTotal = fromMat(total.reshape(1, 1)).row(0).transpose();
+        }
         // LogisticRegression reports its variable count differently (thetas include the bias).
         return m_model->isTrained() &&
                (m_kind == "logreg-opencv" || m_model->getVarCount() == m_dims);
@@ -321,6 +448,10 @@ protected:
             fs << "scaler_mean" << toMat(m_scaler.mean);
             fs << "scaler_scale" << toMat(m_scaler.scale);
         }
+        if (m_kind == "dtrees") {
+            fs << "leaf_ones" << toMat(m_leafOnes.transpose());
+            fs << "leaf_total" << toMat(m_leafTotal.transpose());
+        }
         fs << "model"
            << "{";
         m_model->write(fs);
@@ -328,6 +459,121 @@ protected:
     }
 
 private:
+    [[nodiscard]] cv::Mat inputRow(std::span<const float> features) const {
+        const int d = static_cast<int>(features.size());
+        cv::Mat row(1, d, CV_32F);
+        if (m_scaled) {
+            const Eigen::RowVectorXd s = m_scaler.apply(features);
+            for (int c = 0; c < d; ++c) {
+                row.at<float>(0, c) = static_cast<float>(s(c));
+            }
+        } else {
+            std::copy(features.begin(), features.end(), row.ptr<float>(0));
+        }
+        return row;
+    }
+
+    // The leaf `row` reaches, walking the tree as DTrees::predict does for ordered variables
+    // without surrogates (x <= c goes left, an inversed split swaps the sides); -1 if the model
+    // has no tree.
+    [[nodiscard]] int leafOf(const cv::Mat& row) const {
+        const auto tree = m_model.dynamicCast<cv::ml::DTrees>();
+        const auto& roots = tree->getRoots();
+        const auto& nodes = tree->getNodes();
+        const auto& splits = tree->getSplits();
+        if (roots.empty()) {
+            return -1;
+        }
+        int n = roots.front();
+        while (n >= 0 && static_cast<std::size_t>(n) < nodes.size()) {
+            const cv::ml::DTrees::Node& node = nodes[static_cast<std::size_t>(n)];
+            if (node.split < 0 || node.left < 0 || node.right < 0) {
+                return n;
+            }
+            const cv::ml::DTrees::Split& split = splits[static_cast<std::size_t>(node.split)];
+            int dir = row.at<float>(0, split.varIdx) <= split.c ? -1 : 1;
+            if (split.inversed) {
+                dir = -dir;
+            }
+            n = dir < 0 ? node.left : node.right;
+        }
+        return -1;
+    }
+
+    void countLeaves(const cv::Mat& samples, const cv::Mat& responses) {
+        const auto nodes =
+            static_cast<Eigen::Index>(m_model.dynamicCast<cv::ml::DTrees>()->getNodes().size());
+        m_leafOnes = Eigen::VectorXd::Zero(nodes);
+        m_leafTotal = Eigen::VectorXd::Zero(nodes);
+        for (int r = 0; r < samples.rows; ++r) {
+            const int leaf = leafOf(samples.row(r));
+            if (leaf >= 0) {
+                m_leafTotal(leaf) += 1.0;
+                m_leafOnes(leaf) += responses.at<int>(r, 0) == 1 ? 1.0 : 0.0;
+            }
+        }
+    }
+
+    // One Gaussian of OpenCV's NormalBayesClassifier: cost(x) = c + sum_j w_j (R (mean - x))_j^2
+    // with R the (transposed) eigenvectors and w the inverse eigenvalues of the covariance.
+    struct BayesClass {
+        Eigen::VectorXd mean;
+        Eigen::VectorXd invEigen;
+        Eigen::MatrixXd rotation;
+        double logDet = 0.0;
+    };
+
+    [[nodiscard]] bool readBayes(const cv::FileNode& node) {
+        cv::Mat labels;
+        node["cls_labels"] >> labels;
+        if (labels.total() != 2) {
+            return false;
+        }
+        cv::Mat labelsInt;
+        labels.convertTo(labelsInt, CV_32S);
+        if (labelsInt.at<int>(0) != 0 || labelsInt.at<int>(1) != 1) {
+            return false;
+        }
+        cv::Mat c;
+        node["c"] >> c;
+        const cv::FileNode avg = node["avg"];
+        const cv::FileNode inv = node["inv_eigen_values"];
+        const cv::FileNode rot = node["cov_rotate_mats"];
+        if (c.total() != 2 || avg.size() != 2 || inv.size() != 2 || rot.size() != 2) {
+            return false;
+        }
+        cv::Mat cd;
+        c.convertTo(cd, CV_64F);
+        for (int k = 0; k < 2; ++k) {
+            cv::Mat a;
+            cv::Mat w;
+            cv::Mat r;
+            avg[k] >> a;
+            inv[k] >> w;
+            rot[k] >> r;
+            if (static_cast<int>(a.total()) != m_dims || static_cast<int>(w.total()) != m_dims ||
+                r.rows != m_dims || r.cols != m_dims) {
+                return false;
+            }
+            BayesClass& b = m_bayes[static_cast<std::size_t>(k)];
+            b.mean = fromMat(a.reshape(1, m_dims)).col(0);
+            b.invEigen = fromMat(w.reshape(1, m_dims)).col(0);
+            b.rotation = fromMat(r);
+            b.logDet = cd.at<double>(k);
+        }
+        return true;
+    }
+
+    [[nodiscard]] double bayesCost(int k, std::span<const float> x) const {
+        const BayesClass& b = m_bayes[static_cast<std::size_t>(k)];
+        Eigen::VectorXd diff(b.mean.size());
+        for (Eigen::Index j = 0; j < diff.size(); ++j) {
+            diff(j) = b.mean(j) - static_cast<double>(x[static_cast<std::size_t>(j)]);
+        }
+        const Eigen::VectorXd rotated = b.rotation * diff;
+        return b.logDet + (rotated.array().square() * b.invEigen.array()).sum();
+    }
+
     [[nodiscard]] bool needsScaling() const {
         return m_kind == "svm-rbf" || m_kind == "knn" || m_kind == "logreg-opencv" ||
                m_kind == "ann-mlp";
@@ -409,6 +655,9 @@ private:
     cv::Ptr<cv::ml::StatModel> m_model;
     Scaler m_scaler;
     bool m_scaled = false;
+    std::array<BayesClass, 2> m_bayes;
+    Eigen::VectorXd m_leafOnes; // dtrees: class-1 training vectors per node
+    Eigen::VectorXd m_leafTotal;
 };
 
 // ---------------------------------------------------------------- shrinkage LDA (Eigen)
@@ -470,6 +719,11 @@ public:
 
     [[nodiscard]] int predict(std::span<const float> features) const override {
         return decision(features) > 0.0 ? 1 : 0;
+    }
+
+    [[nodiscard]] double probability(std::span<const float> features) const override {
+        const double z = decision(features);
+        return agreeWithClass(logistic(z), z > 0.0 ? 1 : 0);
     }
 
     [[nodiscard]] double decision(std::span<const float> features) const {
@@ -553,9 +807,17 @@ public:
     }
 
     [[nodiscard]] int predict(std::span<const float> features) const override {
+        return logit(features) > 0.0 ? 1 : 0;
+    }
+
+    [[nodiscard]] double probability(std::span<const float> features) const override {
+        const double z = logit(features);
+        return agreeWithClass(logistic(z), z > 0.0 ? 1 : 0);
+    }
+
+    [[nodiscard]] double logit(std::span<const float> features) const {
         const Eigen::RowVectorXd s = m_scaler.apply(features);
-        const double z = s.dot(m_w.head(s.size())) + m_w(m_w.size() - 1);
-        return z > 0.0 ? 1 : 0;
+        return s.dot(m_w.head(s.size())) + m_w(m_w.size() - 1);
     }
 
     [[nodiscard]] bool readBody(const cv::FileStorage& fs) override {
@@ -612,12 +874,63 @@ public:
             m_means[k] = riemannMean(ofClass[k]);
         }
         m_dims = static_cast<int>(c * c);
+        m_scale = 1.0;
+        if (param("calibrate") != 0.0) {
+            std::vector<double> z;
+            for (Eigen::Index r = 0; r < features.rows(); ++r) {
+                z.push_back(margin(std::span<const float>(features.row(r).data(),
+                                                          static_cast<std::size_t>(c * c))));
+            }
+            m_scale = fitScale(z, labels);
+        }
         return {};
     }
 
     [[nodiscard]] int predict(std::span<const float> features) const override {
         const Eigen::MatrixXd m = toSquare(features, m_means[0].rows());
         return riemannDistance(m_means[1], m) < riemannDistance(m_means[0], m) ? 1 : 0;
+    }
+
+    [[nodiscard]] double probability(std::span<const float> features) const override {
+        // softmax(-s·d0², -s·d1²)[1] = logistic(s·(d0² − d1²)): pyRiemann's MDM.predict_proba
+        // for s = 1; with calibrate=1 the temperature s is fitted on the training set.
+        const Eigen::MatrixXd m = toSquare(features, m_means[0].rows());
+        const double d0 = riemannDistance(m_means[0], m);
+        const double d1 = riemannDistance(m_means[1], m);
+        return agreeWithClass(logistic(m_scale * (d0 * d0 - d1 * d1)), d1 < d0 ? 1 : 0);
+    }
+
+    /// d0² − d1² of one vectorised covariance.
+    [[nodiscard]] double margin(std::span<const float> features) const {
+        const Eigen::MatrixXd m = toSquare(features, m_means[0].rows());
+        const double d0 = riemannDistance(m_means[0], m);
+        const double d1 = riemannDistance(m_means[1], m);
+        return d0 * d0 - d1 * d1;
+    }
+
+    // The s > 0 that maximises the training log-likelihood of logistic(s·z) (temperature
+    // scaling: the class boundary z = 0 and the tie rule stay), by Newton's method on log s
+    // within [1e-3, 1e3].
+    static double fitScale(const std::vector<double>& z, std::span<const int> labels) {
+        double logS = 0.0;
+        for (int it = 0; it < 100; ++it) {
+            const double s = std::exp(logS);
+            double gradient = 0.0; // d/d(log s) of the log-likelihood
+            double curvature = 0.0;
+            for (std::size_t i = 0; i < z.size(); ++i) {
+                const double y = labels[i] == 1 ? 1.0 : 0.0;
+                const double p = logistic(s * z[i]);
+                const double u = s * z[i];
+                gradient += (y - p) * u;
+                curvature += p * (1.0 - p) * u * u - (y - p) * u;
+            }
+            const double step = curvature > 1e-12 ? gradient / curvature : (gradient > 0 ? 1 : -1);
+            logS = std::clamp(logS + std::clamp(step, -2.0, 2.0), std::log(1e-3), std::log(1e3));
+            if (std::abs(step) < 1e-10) {
+                break;
+            }
+        }
+        return std::exp(logS);
     }
 
     [[nodiscard]] bool readBody(const cv::FileStorage& fs) override {
@@ -630,13 +943,18 @@ public:
         }
         m_means[0] = fromMat(m0);
         m_means[1] = fromMat(m1);
-        return true;
+        m_scale = 1.0;
+        if (!fs["scale"].empty()) {
+            fs["scale"] >> m_scale;
+        }
+        return std::isfinite(m_scale) && m_scale > 0.0;
     }
 
 protected:
     void writeBody(cv::FileStorage& fs) const override {
         fs << "mean_0" << toMat(m_means[0]);
         fs << "mean_1" << toMat(m_means[1]);
+        fs << "scale" << m_scale;
     }
 
 private:
@@ -651,6 +969,7 @@ private:
     }
 
     Eigen::MatrixXd m_means[2];
+    double m_scale = 1.0;
 };
 
 std::unique_ptr<BaseClassifier> instantiate(const std::string& kind, Params params) {

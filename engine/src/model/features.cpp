@@ -4,6 +4,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <opencv2/core.hpp>
 #include <vector>
 
 namespace neurohand::engine::model {
@@ -27,7 +28,162 @@ Result<Eigen::Index> commonChannels(const WindowDataset& dataset,
     return channels;
 }
 
+cv::Mat toMat(const Eigen::MatrixXd& m) {
+    cv::Mat out(static_cast<int>(m.rows()), static_cast<int>(m.cols()), CV_64F);
+    for (Eigen::Index r = 0; r < m.rows(); ++r) {
+        for (Eigen::Index c = 0; c < m.cols(); ++c) {
+            out.at<double>(static_cast<int>(r), static_cast<int>(c)) = m(r, c);
+        }
+    }
+    return out;
+}
+
+Eigen::MatrixXd fromMat(const cv::Mat& m) {
+    cv::Mat d;
+    m.convertTo(d, CV_64F);
+    Eigen::MatrixXd out(d.rows, d.cols);
+    for (int r = 0; r < d.rows; ++r) {
+        for (int c = 0; c < d.cols; ++c) {
+            out(r, c) = d.at<double>(r, c);
+        }
+    }
+    return out;
+}
+
+Result<void> checkWindow(const std::string& kind, int channels, const SampleMatrix& window) {
+    if (channels == 0) {
+        return fail(ErrorCode::InvalidInput, kind + " used before fit");
+    }
+    if (window.rows() != channels || window.cols() < 2) {
+        return fail(ErrorCode::InvalidInput,
+                    kind + ": window has " + std::to_string(window.rows()) +
+                        " channels, trained on " + std::to_string(channels));
+    }
+    return {};
+}
+
+// kind, channels, then `body` (one matrix) — the layout of every saved extractor.
+Result<void> saveState(const std::filesystem::path& path, const std::string& kind, int channels,
+                       const char* name, const Eigen::MatrixXd* body) {
+    if (channels == 0) {
+        return fail(ErrorCode::InvalidInput, kind + ": cannot save before fit");
+    }
+    try {
+        cv::FileStorage fs(path.string(), cv::FileStorage::WRITE);
+        if (!fs.isOpened()) {
+            return fail(ErrorCode::Io, path.string() + ": cannot open for writing");
+        }
+        fs << "kind" << kind;
+        fs << "channels" << channels;
+        if (body != nullptr) {
+            fs << name << toMat(*body);
+        }
+        fs.release();
+    } catch (const cv::Exception& e) {
+        return fail(ErrorCode::Io, path.string() + ": " + e.what());
+    }
+    return {};
+}
+
 } // namespace
+
+Result<Eigen::VectorXf> FeatureExtractor::extract(const SampleMatrix& window) const {
+    WindowDataset one;
+    one.add(window, 0, 0, std::string(), 0.0);
+    const std::size_t index = 0;
+    auto rows = transform(one, std::span<const std::size_t>(&index, 1));
+    if (!rows) {
+        return std::unexpected(rows.error());
+    }
+    return Eigen::VectorXf(rows->row(0).transpose());
+}
+
+Result<void> FeatureExtractor::save(const std::filesystem::path&) const {
+    return fail(ErrorCode::InvalidInput, kind() + ": has no saved form");
+}
+
+std::vector<std::string> featureKinds() {
+    return {"csp", "tangent-space", "covariance"};
+}
+
+Result<std::unique_ptr<FeatureExtractor>> makeFeatureExtractor(std::string_view kind) {
+    if (kind == "csp") {
+        return std::unique_ptr<FeatureExtractor>(std::make_unique<CspExtractor>(6));
+    }
+    if (kind == "tangent-space") {
+        return std::unique_ptr<FeatureExtractor>(std::make_unique<TangentSpaceExtractor>());
+    }
+    if (kind == "covariance") {
+        return std::unique_ptr<FeatureExtractor>(std::make_unique<CovarianceExtractor>());
+    }
+    return fail(ErrorCode::InvalidInput, "unknown feature kind '" + std::string(kind) +
+                                             "' (expected csp, tangent-space or covariance)");
+}
+
+Result<std::unique_ptr<FeatureExtractor>> loadFeatureExtractor(const std::filesystem::path& path) {
+    const std::string name = path.string();
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) {
+        return fail(ErrorCode::ModelInvalid, name + ": feature file missing");
+    }
+    try {
+        cv::FileStorage fs(name, cv::FileStorage::READ);
+        if (!fs.isOpened()) {
+            return fail(ErrorCode::ModelInvalid, name + ": feature file unreadable");
+        }
+        std::string kind;
+        int channels = 0;
+        fs["kind"] >> kind;
+        fs["channels"] >> channels;
+        if (channels < 2 || channels > 512) {
+            return fail(ErrorCode::ModelInvalid,
+                        name + ": field 'channels' missing or outside 2..512");
+        }
+        if (kind == "covariance") {
+            auto out = std::make_unique<CovarianceExtractor>();
+            out->setChannels(channels);
+            return std::unique_ptr<FeatureExtractor>(std::move(out));
+        }
+        if (kind == "csp") {
+            cv::Mat w;
+            fs["filters"] >> w;
+            if (w.empty() || w.cols != channels || w.rows < 2 || w.rows > channels) {
+                return fail(ErrorCode::ModelInvalid,
+                            name + ": 'filters' missing or not filters × channels");
+            }
+            Eigen::MatrixXd filters = fromMat(w);
+            if (!filters.allFinite()) {
+                return fail(ErrorCode::ModelInvalid, name + ": 'filters' not finite");
+            }
+            auto out = std::make_unique<CspExtractor>(static_cast<int>(filters.rows()));
+            out->setFilters(std::move(filters));
+            return std::unique_ptr<FeatureExtractor>(std::move(out));
+        }
+        if (kind == "tangent-space") {
+            cv::Mat r;
+            fs["reference"] >> r;
+            if (r.empty() || r.rows != channels || r.cols != channels) {
+                return fail(ErrorCode::ModelInvalid,
+                            name + ": 'reference' missing or not channels × channels");
+            }
+            Eigen::MatrixXd reference = fromMat(r);
+            const bool symmetric = reference.allFinite() &&
+                                   (reference - reference.transpose()).cwiseAbs().maxCoeff() <=
+                                       1e-9 * std::max(1.0, reference.cwiseAbs().maxCoeff());
+            const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(reference);
+            if (!symmetric || eig.info() != Eigen::Success || !(eig.eigenvalues().minCoeff() > 0)) {
+                return fail(ErrorCode::ModelInvalid,
+                            name + ": 'reference' is not symmetric positive-definite");
+            }
+            auto out = std::make_unique<TangentSpaceExtractor>();
+            out->setReference(std::move(reference));
+            return std::unique_ptr<FeatureExtractor>(std::move(out));
+        }
+        return fail(ErrorCode::ModelInvalid, name + ": unknown feature kind '" + kind + "'");
+    } catch (const cv::Exception& e) {
+        return fail(ErrorCode::ModelInvalid, name + ": corrupt feature file (" + e.msg + ")");
+    }
+}
 
 Result<void> CspExtractor::fit(const WindowDataset& dataset, std::span<const std::size_t> indices) {
     auto channels = commonChannels(dataset, indices);
@@ -85,6 +241,22 @@ Eigen::VectorXf CspExtractor::features(const SampleMatrix& window) const {
     return out;
 }
 
+Result<Eigen::VectorXf> CspExtractor::extract(const SampleMatrix& window) const {
+    if (auto ok = checkWindow(kind(), channels(), window); !ok) {
+        return std::unexpected(ok.error());
+    }
+    return features(window);
+}
+
+Result<void> CspExtractor::save(const std::filesystem::path& path) const {
+    return saveState(path, kind(), channels(), "filters", &m_w);
+}
+
+void CspExtractor::setFilters(Eigen::MatrixXd filters) {
+    m_filters = static_cast<int>(filters.rows());
+    m_w = std::move(filters);
+}
+
 Result<FeatureMatrix> CspExtractor::transform(const WindowDataset& dataset,
                                               std::span<const std::size_t> indices) const {
     if (m_w.size() == 0) {
@@ -116,6 +288,22 @@ Result<void> TangentSpaceExtractor::fit(const WindowDataset& dataset,
     return {};
 }
 
+Result<Eigen::VectorXf> TangentSpaceExtractor::extract(const SampleMatrix& window) const {
+    if (auto ok = checkWindow(kind(), channels(), window); !ok) {
+        return std::unexpected(ok.error());
+    }
+    return Eigen::VectorXf(tangentVector(windowCovariance(window), m_invSqrt).cast<float>());
+}
+
+Result<void> TangentSpaceExtractor::save(const std::filesystem::path& path) const {
+    return saveState(path, kind(), channels(), "reference", &m_reference);
+}
+
+void TangentSpaceExtractor::setReference(Eigen::MatrixXd reference) {
+    m_reference = std::move(reference);
+    m_invSqrt = spdInvSqrt(m_reference);
+}
+
 Result<FeatureMatrix> TangentSpaceExtractor::transform(const WindowDataset& dataset,
                                                        std::span<const std::size_t> indices) const {
     if (m_reference.size() == 0) {
@@ -134,6 +322,34 @@ Result<FeatureMatrix> TangentSpaceExtractor::transform(const WindowDataset& data
                 .transpose();
     }
     return out;
+}
+
+Result<void> CovarianceExtractor::fit(const WindowDataset& dataset,
+                                      std::span<const std::size_t> indices) {
+    auto channels = commonChannels(dataset, indices);
+    if (!channels) {
+        return std::unexpected(channels.error());
+    }
+    m_channels = static_cast<int>(*channels);
+    return {};
+}
+
+Result<Eigen::VectorXf> CovarianceExtractor::extract(const SampleMatrix& window) const {
+    if (auto ok = checkWindow(kind(), m_channels, window); !ok) {
+        return std::unexpected(ok.error());
+    }
+    const Eigen::MatrixXd c = windowCovariance(window);
+    Eigen::VectorXf out(c.size());
+    for (Eigen::Index i = 0; i < c.rows(); ++i) {
+        for (Eigen::Index j = 0; j < c.cols(); ++j) {
+            out(i * c.cols() + j) = static_cast<float>(c(i, j));
+        }
+    }
+    return out;
+}
+
+Result<void> CovarianceExtractor::save(const std::filesystem::path& path) const {
+    return saveState(path, kind(), m_channels, "", nullptr);
 }
 
 Result<FeatureMatrix> CovarianceExtractor::transform(const WindowDataset& dataset,

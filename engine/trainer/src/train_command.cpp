@@ -4,6 +4,7 @@
 #include <neurohand/engine/model/encoder.h>
 #include <neurohand/engine/model/metrics.h>
 #include <neurohand/engine/model/sha256.h>
+#include <neurohand/engine/model/window_decoder.h>
 #include <neurohand/engine/model/windows_io.h>
 #include <neurohand/engine/version.h>
 #include <neurohand/trainer/onnx_export.h>
@@ -86,7 +87,9 @@ std::string trainUsage() {
            "  --notch HZ              mains notch (default none)\n"
            "  --pretrain FILE...      recordings for reconstruction-only pre-training\n"
            "  --pretrain-epochs N     epochs of that pre-training (default 0)\n"
-           "  --classifier KIND       classifier on the latents (default adaboost-real)\n"
+           "  --classifier KIND       classifier on the latents (default adaboost-real); the\n"
+           "                          window decoders mdm, csp+KIND and ts+KIND are trained by\n"
+           "                          neurohand-cli train itself, without libtorch\n"
            "  --validation F          share of training blocks for early stopping (default 0.15)\n"
            "  --threads N             libtorch threads (default 2)\n"
            "  --protocol a|b|c|d --fold K [--folds N] [--group-by file|run|subject]\n"
@@ -244,6 +247,16 @@ Result<TrainCommand> parseTrainArguments(std::span<const std::string> arguments)
     }
     if (c.out.empty()) {
         return fail(ErrorCode::InvalidInput, "--out: the bundle folder is needed");
+    }
+    auto spec = model::parseWindowDecoder(c.classifier);
+    if (!spec) {
+        return fail(ErrorCode::InvalidInput, "--classifier: " + spec.error().detail);
+    }
+    if (spec->has_value()) {
+        return fail(ErrorCode::InvalidInput,
+                    "--classifier " + c.classifier +
+                        ": a window decoder (covariance / CSP / tangent-space features, not the "
+                        "CAE latent); train it with neurohand-cli train, which needs no libtorch");
     }
     if (auto k = model::makeClassifier(c.classifier); !k) {
         return fail(ErrorCode::InvalidInput, "--classifier: " + k.error().detail);

@@ -7,7 +7,7 @@ neurohand_add_gtest(neurohand_model_test
 # Reads ../shared/data and the bundled default model.
 neurohand_add_gtest(neurohand_model_data_test
     LABELS data
-    SOURCES bundle_test.cpp
+    SOURCES bundle_test.cpp window_decoder_test.cpp
     LIBRARIES neurohand::model)
 target_compile_definitions(neurohand_model_data_test PRIVATE
     NEUROHAND_DEFAULT_MODEL_DIR="${PROJECT_SOURCE_DIR}/resources/models/default")

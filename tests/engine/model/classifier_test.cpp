@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -92,6 +93,140 @@ TEST(Classifiers, EveryKindLearnsBlobsAndRoundTripsThroughAFile) {
         EXPECT_EQ((*loaded)->predictAll(test), predicted);
     }
     fs::remove_all(dir);
+}
+
+TEST(Classifiers, AgreeWithClassIsTheTieRule) {
+    EXPECT_EQ(agreeWithClass(0.3, 1), 0.5);
+    EXPECT_LT(agreeWithClass(0.5, 0), 0.5);
+    EXPECT_GT(agreeWithClass(0.5, 0), 0.4999999);
+    EXPECT_EQ(agreeWithClass(0.7, 1), 0.7);
+    EXPECT_EQ(agreeWithClass(0.2, 0), 0.2);
+    EXPECT_EQ(agreeWithClass(1.5, 1), 1.0);
+    EXPECT_EQ(agreeWithClass(-0.5, 0), 0.0);
+    EXPECT_EQ(agreeWithClass(std::nan(""), 1), 0.5);
+}
+
+TEST(Classifiers, EveryKindGivesAProbabilityOnTheSideOfItsClass) {
+    FeatureMatrix train;
+    FeatureMatrix test;
+    std::vector<int> yTrain;
+    std::vector<int> yTest;
+    blobs(300, 3, train, yTrain);
+    blobs(200, 4, test, yTest);
+    const fs::path dir = scratchDir("probability");
+    for (const std::string& kind : classifierKinds()) {
+        if (kind == "mdm") {
+            continue; // covariance features: ProbabilityOfMdmIsASoftmaxOfDistances
+        }
+        SCOPED_TRACE(kind);
+        auto model = makeClassifier(kind);
+        ASSERT_TRUE(model);
+        ASSERT_TRUE((*model)->fit(train, yTrain));
+        const std::vector<int> predicted = (*model)->predictAll(test);
+        const std::vector<double> p = (*model)->probabilityAll(test);
+        double meanP[2] = {0.0, 0.0};
+        double count[2] = {0.0, 0.0};
+        std::size_t atBoundary = 0;
+        std::vector<double> distinct;
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            ASSERT_GE(p[i], 0.0);
+            ASSERT_LE(p[i], 1.0);
+            ASSERT_EQ(p[i] >= 0.5, predicted[i] == 1) << "window " << i << " p " << p[i];
+            atBoundary += p[i] == 0.5 || p[i] == std::nextafter(0.5, 0.0) ? 1U : 0U;
+            meanP[yTest[i]] += p[i];
+            count[yTest[i]] += 1.0;
+            distinct.push_back(p[i]);
+        }
+        // The soft output itself sides with the class; the tie rule corrects rare ties only.
+        EXPECT_LE(atBoundary, 2U);
+        // Blobs 3 sd apart: the probability ranks the classes, not just the labels.
+        EXPECT_GT(meanP[1] / count[1], meanP[0] / count[0] + (kind == "logreg-opencv" ? 0.0 : 0.2));
+        if (kind == "logreg-opencv") {
+            // Documented: OpenCV's gradient descent (rate 0.01, 500 steps) leaves the thetas
+            // near 0, so its sigmoid stays near 0.5 on the right side.
+            EXPECT_NEAR(meanP[1] / count[1], 0.5, 0.05);
+        }
+        std::sort(distinct.begin(), distinct.end());
+        distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+        EXPECT_GT(distinct.size(), 3U) << "not a soft output";
+        if (kind == "knn") {
+            for (const double v : distinct) {
+                EXPECT_NEAR(v * 7.0, std::round(v * 7.0), 1e-9) << "not a share of 7 neighbours";
+            }
+        }
+        const fs::path file = dir / (kind + ".xml");
+        ASSERT_TRUE((*model)->save(file));
+        auto loaded = loadClassifier(file);
+        ASSERT_TRUE(loaded) << loaded.error().detail;
+        EXPECT_EQ((*loaded)->probabilityAll(test), p);
+    }
+    fs::remove_all(dir);
+}
+
+TEST(ShrinkageLda, ProbabilityIsTheGaussianPosterior) {
+    // The hand-worked model of HandWorkedBoundary: log-odds = 8 x0 - 16 (equal priors).
+    FeatureMatrix x(8, 2);
+    x << -1, 0, 1, 0, 0, -1, 0, 1, 3, 0, 5, 0, 4, -1, 4, 1;
+    const std::vector<int> y = {0, 0, 0, 0, 1, 1, 1, 1};
+    auto lda = makeClassifier("lda-shrinkage", {{"shrinkage", 0.0}});
+    ASSERT_TRUE((*lda)->fit(x, y));
+    const float a[] = {2.1F, 0.0F};
+    const float b[] = {1.8F, 7.0F};
+    EXPECT_NEAR((*lda)->probability(a), 1.0 / (1.0 + std::exp(-(8.0 * 2.1 - 16.0))), 1e-5);
+    EXPECT_NEAR((*lda)->probability(b), 1.0 / (1.0 + std::exp(-(8.0 * 1.8 - 16.0))), 1e-5);
+}
+
+TEST(Mdm, ProbabilityIsASoftmaxOfNegativeSquaredDistances) {
+    // Class means I and 4·I (each class: two copies), so the Karcher means are exact.
+    FeatureMatrix x(4, 4);
+    x << 1, 0, 0, 1, 1, 0, 0, 1, 4, 0, 0, 4, 4, 0, 0, 4;
+    const std::vector<int> y = {0, 0, 1, 1};
+    auto mdm = makeClassifier("mdm", {{"calibrate", 0.0}});
+    ASSERT_TRUE((*mdm)->fit(x, y));
+    // C = e·I: d0² = 2·1², d1² = 2·(1 − ln 4)².
+    const float e = static_cast<float>(std::exp(1.0));
+    const float c[] = {e, 0.0F, 0.0F, e};
+    const double d0 = 2.0;
+    const double d1 = 2.0 * std::pow(1.0 - std::log(4.0), 2.0);
+    EXPECT_NEAR((*mdm)->probability(c), 1.0 / (1.0 + std::exp(-(d0 - d1))), 1e-6);
+    EXPECT_EQ((*mdm)->predict(c), 1);
+    // 2·I is (up to rounding) equally far from both means: p is 0.5 on predict()'s side.
+    const float tie[] = {2.0F, 0.0F, 0.0F, 2.0F};
+    EXPECT_NEAR((*mdm)->probability(tie), 0.5, 1e-6);
+    EXPECT_EQ((*mdm)->probability(tie) >= 0.5, (*mdm)->predict(tie) == 1);
+}
+
+TEST(Mdm, CalibratedTemperatureFitsTheTrainingLikelihood) {
+    // Overlapping classes: diag(1, 1) vs diag(1.5, 1) scaled by noise, so p is not 0/1.
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> u(0.6F, 1.6F);
+    FeatureMatrix x(200, 4);
+    std::vector<int> y(200);
+    for (int i = 0; i < 200; ++i) {
+        y[static_cast<std::size_t>(i)] = i % 2;
+        const float a = u(rng) * (i % 2 == 1 ? 1.5F : 1.0F);
+        const float b = u(rng);
+        x.row(i) << a, 0.0F, 0.0F, b;
+    }
+    auto raw = makeClassifier("mdm", {{"calibrate", 0.0}});
+    auto calibrated = makeClassifier("mdm");
+    ASSERT_TRUE((*raw)->fit(x, y));
+    ASSERT_TRUE((*calibrated)->fit(x, y));
+    const auto logLoss = [&](const Classifier& c) {
+        double loss = 0.0;
+        for (Eigen::Index r = 0; r < x.rows(); ++r) {
+            const double p = c.probability(std::span<const float>(x.row(r).data(), 4));
+            loss -= std::log(y[static_cast<std::size_t>(r)] == 1 ? p : 1.0 - p);
+        }
+        return loss / static_cast<double>(x.rows());
+    };
+    EXPECT_LT(logLoss(**calibrated), logLoss(**raw));
+    // The temperature never moves the boundary.
+    EXPECT_EQ((*calibrated)->predictAll(x), (*raw)->predictAll(x));
+    for (Eigen::Index r = 0; r < x.rows(); ++r) {
+        const std::span<const float> row(x.row(r).data(), 4);
+        EXPECT_EQ((*calibrated)->probability(row) >= 0.5, (*calibrated)->predict(row) == 1);
+    }
 }
 
 TEST(Classifiers, RejectsBadInputAndCorruptFiles) {

@@ -8,6 +8,7 @@
 #include <neurohand/engine/error.h>
 #include <neurohand/engine/model/classifier.h>
 #include <neurohand/engine/model/encoder.h>
+#include <neurohand/engine/model/features.h>
 
 #include <cstddef>
 #include <filesystem>
@@ -28,6 +29,15 @@ inline constexpr const char* kEncoderFp16File = "encoder_fp16.onnx"; ///< option
 inline constexpr const char* kClassifierFile = "classifier.xml";
 inline constexpr const char* kPreprocessFile = "preprocess.json";
 inline constexpr const char* kModelFile = "model.json";
+/// Fitted feature extractor of a "features:<kind>" decoder (CSP filters, tangent-space
+/// reference, covariance channel count); OpenCV FileStorage.
+inline constexpr const char* kFeaturesFile = "features.xml";
+
+/// model.json "decoder" of a CAE bundle: encoder.onnx + a classifier on its latent.
+inline constexpr const char* kCaeDecoder = "cae";
+/// Prefix of a window decoder: "features:csp", "features:tangent-space",
+/// "features:covariance" — features.xml + a classifier on those features, no encoder.
+inline constexpr const char* kFeaturesDecoderPrefix = "features:";
 
 /// A recording the model was trained on.
 struct TrainingFile {
@@ -45,20 +55,26 @@ struct ModelInfo {
     std::string labelRule;      ///< e.g. "eegmmidb"
     int channels = 12;
     int samples = 250;
-    int latentDims = 0;
+    int latentDims = 0; ///< classifier input length: CAE latent, or feature count
     std::vector<TrainingFile> trainingFiles;
     std::map<std::string, std::size_t> windowsPerClass; ///< "rest", "move"
     nlohmann::json training = nlohmann::json::object(); ///< hyper-parameters, seed, timings
     nlohmann::json metrics = nlohmann::json::object();  ///< validation metrics and protocol
+    /// "cae" (default; also when model.json has no "decoder") or "features:<kind>".
+    std::string decoder = kCaeDecoder;
 };
 
-/// What writeBundle() needs: the exported encoder files and a trained classifier.
+/// What writeBundle() needs: the exported encoder files (CAE decoder) or a fitted feature
+/// extractor (window decoder), and a trained classifier.
 struct BundleParts {
-    std::filesystem::path encoderOnnx;     ///< required, copied as encoder.onnx
+    std::filesystem::path encoderOnnx;     ///< CAE: required, copied as encoder.onnx
     std::filesystem::path encoderFp16Onnx; ///< optional (empty = none)
     const Classifier* classifier = nullptr;
     dsp::PreprocessConfig preprocess; ///< with normalisation filled in
     ModelInfo info;
+    /// Window decoder: saved as features.xml; info.decoder must then be "features:" + its
+    /// kind. encoderOnnx may be empty (an encoder given anyway is copied, but not used).
+    const FeatureExtractor* features = nullptr;
 };
 
 /// Writes a bundle folder at `target`: every part goes into a temporary sibling folder which is
@@ -73,25 +89,39 @@ public:
     /// Loads and verifies every part: model.json parses with the expected version and fields;
     /// each part listed there exists with the recorded SHA-256 (a changed file is refused);
     /// preprocess.json is a valid PreprocessConfig with `channels` channels and normalisation;
-    /// the encoder accepts channels × samples windows and yields latentDims values; the
-    /// classifier loads, has that kind and takes latentDims features. ModelInvalid otherwise,
-    /// with a detail that starts with the part's file name.
+    /// for a "cae" decoder the encoder accepts channels × samples windows and yields latentDims
+    /// values; for "features:<kind>" features.xml holds a fitted extractor of that kind on
+    /// `channels` channels yielding latentDims values; the classifier loads, has that kind and
+    /// takes latentDims features. ModelInvalid otherwise, with a detail that starts with the
+    /// part's file name.
     [[nodiscard]] static Result<ModelBundle> load(const std::filesystem::path& folder);
 
     [[nodiscard]] const std::filesystem::path& folder() const noexcept { return m_folder; }
     [[nodiscard]] const ModelInfo& info() const noexcept { return m_info; }
     [[nodiscard]] const dsp::PreprocessConfig& preprocess() const noexcept { return m_preprocess; }
+    /// The CAE encoder; not loaded (latentDims() == 0) when hasEncoder() is false.
     [[nodiscard]] const OnnxEncoder& encoder() const noexcept { return m_encoder; }
     [[nodiscard]] const Classifier& classifier() const noexcept { return *m_classifier; }
+    /// True for a "cae" decoder.
+    [[nodiscard]] bool hasEncoder() const noexcept { return m_features == nullptr; }
+    /// The window decoder's extractor, or nullptr for a "cae" decoder.
+    [[nodiscard]] const FeatureExtractor* features() const noexcept { return m_features.get(); }
 
+    /// Classifier input of one preprocessed, normalised window: the CAE latent or the
+    /// window decoder's features.
+    [[nodiscard]] Result<Eigen::VectorXf> featuresOf(const SampleMatrix& window) const;
     /// Class (0 rest, 1 move) of one preprocessed, normalised window (channels × samples).
     [[nodiscard]] Result<int> predict(const SampleMatrix& window) const;
+    /// P(move) of that window: Classifier::probability() of its features; >= 0.5 exactly when
+    /// predict() gives 1.
+    [[nodiscard]] Result<double> probability(const SampleMatrix& window) const;
 
 private:
     std::filesystem::path m_folder;
     ModelInfo m_info;
     dsp::PreprocessConfig m_preprocess;
     OnnxEncoder m_encoder;
+    std::unique_ptr<FeatureExtractor> m_features;
     std::unique_ptr<Classifier> m_classifier;
 };
 

@@ -1,0 +1,240 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Probabilities on real latents and real covariance features (eegmmidb S001), and window-decoder
+// bundles (MDM, CSP+LDA) trained without libtorch: they load, are verified like CAE bundles, and
+// reproduce the matching row of compareDecoders() under protocol d exactly.
+#include "shared_data.h"
+
+#include <neurohand/engine/data/label_rule.h>
+#include <neurohand/engine/model/bundle.h>
+#include <neurohand/engine/model/evaluation.h>
+#include <neurohand/engine/model/features.h>
+#include <neurohand/engine/model/splits.h>
+#include <neurohand/engine/model/window_decoder.h>
+#include <neurohand/engine/model/windows_io.h>
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+#include <sstream>
+
+using namespace neurohand::engine;
+using namespace neurohand::engine::model;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kR03 = "eegmmidb/S001/S001R03.edf";
+constexpr const char* kR07 = "eegmmidb/S001/S001R07.edf";
+
+std::vector<std::size_t> iota(std::size_t n) {
+    std::vector<std::size_t> v(n);
+    std::iota(v.begin(), v.end(), 0);
+    return v;
+}
+
+WindowDataset windowsOf(const char* file, const dsp::PreprocessConfig& config, double hop) {
+    auto rule = data::LabelRule::parse("eegmmidb");
+    data::WindowOptions options;
+    options.hopSec = hop;
+    auto w = loadLabelledWindows({neurohand::test::sharedDataFile(file)}, *rule, config, options);
+    EXPECT_TRUE(w) << w.error().detail;
+    return w ? std::move(*w) : WindowDataset{};
+}
+
+// p in [0, 1], p >= 0.5 exactly when predict() == 1, and the tie rule rarely needed.
+void expectConsistent(const Classifier& c, const FeatureMatrix& x, bool soft) {
+    const std::vector<int> predicted = c.predictAll(x);
+    const std::vector<double> p = c.probabilityAll(x);
+    std::size_t atBoundary = 0;
+    std::size_t inside = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        ASSERT_GE(p[i], 0.0);
+        ASSERT_LE(p[i], 1.0);
+        ASSERT_EQ(p[i] >= 0.5, predicted[i] == 1) << "row " << i << " p " << p[i];
+        atBoundary += p[i] == 0.5 || p[i] == std::nextafter(0.5, 0.0) ? 1U : 0U;
+        inside += p[i] > 0.0 && p[i] < 1.0 ? 1U : 0U;
+    }
+    EXPECT_LE(atBoundary, p.size() / 50) << "the soft output disagrees with the class";
+    if (soft) {
+        // (k-NN with k = 7 is unanimous on many real windows; every soft kind has some inside.)
+        EXPECT_GT(inside, p.size() / 10) << "probabilities are (almost) all 0 or 1";
+    }
+}
+
+class RealData : public ::testing::Test {
+protected:
+    void SetUp() override {
+        m_dir = fs::temp_directory_path() / ("nh_window_decoder_" + std::to_string(::getpid()));
+        fs::remove_all(m_dir);
+        fs::create_directories(m_dir);
+    }
+    void TearDown() override { fs::remove_all(m_dir); }
+    fs::path m_dir;
+};
+
+TEST_F(RealData, DefaultBundleProbabilityMatchesItsClassOnRealWindows) {
+    NEUROHAND_REQUIRE_DATA(kR07);
+    auto bundle = ModelBundle::load(NEUROHAND_DEFAULT_MODEL_DIR);
+    ASSERT_TRUE(bundle) << bundle.error().detail;
+    const WindowDataset w = windowsOf(kR07, bundle->preprocess(), 0.5);
+    ASSERT_GT(w.size(), 100U);
+    std::vector<double> distinct;
+    for (const auto& window : w.samples) {
+        auto p = bundle->probability(window);
+        auto c = bundle->predict(window);
+        ASSERT_TRUE(p && c);
+        ASSERT_GE(*p, 0.0);
+        ASSERT_LE(*p, 1.0);
+        ASSERT_EQ(*p >= 0.5, *c == 1);
+        distinct.push_back(*p);
+    }
+    std::sort(distinct.begin(), distinct.end());
+    distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+    EXPECT_GT(distinct.size(), w.size() / 2) << "Real AdaBoost should give graded p(move)";
+}
+
+TEST_F(RealData, EveryClassifierGivesConsistentProbabilitiesOnRealLatents) {
+    NEUROHAND_REQUIRE_DATA(kR03);
+    NEUROHAND_REQUIRE_DATA(kR07);
+    auto bundle = ModelBundle::load(NEUROHAND_DEFAULT_MODEL_DIR);
+    ASSERT_TRUE(bundle) << bundle.error().detail;
+    const WindowDataset train = windowsOf(kR03, bundle->preprocess(), 0.5);
+    const WindowDataset test = windowsOf(kR07, bundle->preprocess(), 0.5);
+    auto xTrain = bundle->encoder().encodeAll(train.samples);
+    auto xTest = bundle->encoder().encodeAll(test.samples);
+    ASSERT_TRUE(xTrain && xTest);
+    for (const std::string& kind : classifierKinds()) {
+        if (kind == "mdm") {
+            continue; // needs covariances: below
+        }
+        SCOPED_TRACE(kind);
+        auto c = makeClassifier(kind);
+        ASSERT_TRUE(c);
+        ASSERT_TRUE((*c)->fit(*xTrain, train.labels));
+        expectConsistent(**c, *xTest, kind != "dtrees"); // deep leaves are often pure
+    }
+}
+
+TEST_F(RealData, RiemannianDecodersGiveConsistentProbabilitiesOnRealCovariances) {
+    NEUROHAND_REQUIRE_DATA(kR03);
+    NEUROHAND_REQUIRE_DATA(kR07);
+    const dsp::PreprocessConfig config;
+    const WindowDataset train = windowsOf(kR03, config, 0.5);
+    const WindowDataset test = windowsOf(kR07, config, 0.5);
+    const auto a = iota(train.size());
+    const auto b = iota(test.size());
+    CovarianceExtractor cov;
+    ASSERT_TRUE(cov.fit(train, a));
+    auto mdm = makeClassifier("mdm");
+    ASSERT_TRUE((*mdm)->fit(*cov.transform(train, a), train.labels));
+    expectConsistent(**mdm, *cov.transform(test, b), true);
+    TangentSpaceExtractor ts;
+    ASSERT_TRUE(ts.fit(train, a));
+    for (const std::string kind : {"logreg", "lda-shrinkage"}) {
+        auto c = makeClassifier(kind);
+        ASSERT_TRUE((*c)->fit(*ts.transform(train, a), train.labels));
+        expectConsistent(**c, *ts.transform(test, b), true);
+    }
+}
+
+TEST_F(RealData, WindowDecoderBundlesReproduceCompareUnderProtocolD) {
+    NEUROHAND_REQUIRE_DATA(kR03);
+    NEUROHAND_REQUIRE_DATA(kR07);
+    const std::string r03 = neurohand::test::sharedDataFile(kR03).string();
+    const std::string r07 = neurohand::test::sharedDataFile(kR07).string();
+    // compare's way: both files, protocol d, baselines on µV windows.
+    auto rule = data::LabelRule::parse("eegmmidb");
+    data::WindowOptions options;
+    options.hopSec = 0.5;
+    auto both = loadLabelledWindows({r03, r07}, *rule, dsp::PreprocessConfig{}, options);
+    ASSERT_TRUE(both) << both.error().detail;
+    SplitOptions split;
+    split.protocol = Protocol::TrainTest;
+    split.trainFiles = {r03};
+    split.testFiles = {r07};
+    split.seed = 1;
+    auto folds = makeFolds(*both, split);
+    ASSERT_TRUE(folds) << folds.error().detail;
+    CompareOptions compare;
+    compare.latentClassifiers.clear();
+    compare.bootstrapIterations = 0;
+    auto reports = compareDecoders(*both, *folds, {}, compare);
+    ASSERT_TRUE(reports) << reports.error().detail;
+
+    const WindowDataset test = windowsOf(kR07, dsp::PreprocessConfig{}, 0.5);
+    for (const std::string name : {"mdm", "csp+lda-shrinkage", "ts+logreg"}) {
+        SCOPED_TRACE(name);
+        auto spec = parseWindowDecoder(name);
+        ASSERT_TRUE(spec && spec->has_value());
+        WindowDecoderTraining training;
+        training.data = {r03};
+        training.out = m_dir / name;
+        training.decoder = **spec;
+        training.hopSec = 0.5;
+        std::ostringstream log;
+        auto trained = trainWindowDecoderBundle(training, log);
+        ASSERT_TRUE(trained) << trained.error().detail;
+        EXPECT_EQ(trained->trainWindows, (*folds)[0].train.size());
+        EXPECT_EQ(trained->validationWindows, (*folds)[0].validation.size());
+        EXPECT_FALSE(fs::exists(training.out / kEncoderFile));
+
+        auto bundle = ModelBundle::load(training.out);
+        ASSERT_TRUE(bundle) << bundle.error().detail;
+        EXPECT_FALSE(bundle->hasEncoder());
+        EXPECT_EQ(bundle->info().decoder, "features:" + (**spec).featureKind);
+        EXPECT_EQ(bundle->info().classifierKind, (**spec).classifier);
+        // The normalisation stage is the identity, so the run-time path sees µV like compare.
+        std::size_t correct = 0;
+        for (std::size_t i = 0; i < test.size(); ++i) {
+            auto p = bundle->probability(test.samples[i]);
+            auto c = bundle->predict(test.samples[i]);
+            ASSERT_TRUE(p && c) << (p ? c.error().detail : p.error().detail);
+            ASSERT_EQ(*p >= 0.5, *c == 1);
+            correct += *c == test.labels[i] ? 1U : 0U;
+        }
+        const auto row = std::find_if(reports->begin(), reports->end(),
+                                      [&](const DecoderReport& r) { return r.name == name; });
+        ASSERT_NE(row, reports->end());
+        ASSERT_TRUE(row->error.empty()) << row->error;
+        EXPECT_EQ(row->window.n, test.size());
+        EXPECT_DOUBLE_EQ(static_cast<double>(correct) / static_cast<double>(test.size()),
+                         row->window.accuracy.value);
+    }
+}
+
+TEST_F(RealData, WindowDecoderBundleDamageIsRefused) {
+    NEUROHAND_REQUIRE_DATA(kR03);
+    WindowDecoderTraining training;
+    training.data = {neurohand::test::sharedDataFile(kR03)};
+    training.out = m_dir / "mdm";
+    training.decoder = **parseWindowDecoder("mdm");
+    training.hopSec = 1.0;
+    std::ostringstream log;
+    ASSERT_TRUE(trainWindowDecoderBundle(training, log));
+    ASSERT_TRUE(ModelBundle::load(training.out));
+    // Existing output without overwrite: refused, the bundle stays.
+    auto again = trainWindowDecoderBundle(training, log);
+    ASSERT_FALSE(again);
+    EXPECT_EQ(again.error().code, neurohand::ErrorCode::InvalidInput);
+    { std::ofstream(training.out / kFeaturesFile, std::ios::app) << "<!-- changed -->\n"; }
+    auto changed = ModelBundle::load(training.out);
+    ASSERT_FALSE(changed);
+    EXPECT_EQ(changed.error().detail.rfind("features.xml: content changed", 0), 0U)
+        << changed.error().detail;
+    fs::remove(training.out / kFeaturesFile);
+    auto missing = ModelBundle::load(training.out);
+    ASSERT_FALSE(missing);
+    EXPECT_EQ(missing.error().detail.rfind("features.xml: part missing", 0), 0U)
+        << missing.error().detail;
+    // Unknown decoders are refused by name.
+    EXPECT_FALSE(parseWindowDecoder("csp+perceptron"));
+    EXPECT_FALSE(parseWindowDecoder("ts+mdm"));
+    auto latent = parseWindowDecoder("adaboost-real");
+    ASSERT_TRUE(latent);
+    EXPECT_FALSE(latent->has_value());
+}
+
+} // namespace
