@@ -7,6 +7,7 @@ add_subdirectory(src/core)
 add_subdirectory(src/dsp)
 add_subdirectory(src/data)
 add_subdirectory(src/model)
+add_subdirectory(src/calibration)
 if(NEUROHAND_TRAINER_ENABLED)
     add_subdirectory(trainer) # libtorch; never linked into neurohand_engine
 endif()
@@ -23,6 +24,7 @@ target_link_libraries(neurohand_engine INTERFACE
     neurohand::dsp
     neurohand::data
     neurohand::model
+    neurohand::calibration
     neurohand::emotiv
     neurohand::exo
     neurohand::exo_host

@@ -1,17 +1,24 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // neurohand-cli demo: a headless therapy session with the simulated EPOC+ headset and the
 // simulated exoskeleton: cue-driven trials, the online decoder, the active BCI mode, and the
-// decisions printed as they happen.
+// decisions printed as they happen. With --calibrate N, a calibration phase comes first: N cue
+// trials per class recorded from the simulated headset, the ICA and classifier re-fitted on them
+// (engine/calibration), and the therapy phase decoded with the calibrated bundle.
 #include "app_paths.h"
 #include "commands.h"
+#include "trial_records.h"
 
+#include <neurohand/db/progress.h>
 #include <neurohand/db/repositories.h>
 #include <neurohand/db/worker.h>
+#include <neurohand/engine/calibration/calibration.h>
+#include <neurohand/engine/data/label_rule.h>
 #include <neurohand/engine/devices/exo_controller.h>
 #include <neurohand/engine/devices/session_runner.h>
 #include <neurohand/engine/devices/simulated_exo.h>
 #include <neurohand/engine/exo/modes.h>
 #include <neurohand/engine/model/bundle.h>
+#include <neurohand/engine/model/evaluation.h>
 #include <neurohand/engine/model/sha256.h>
 #include <neurohand/engine/realtime/bundle_scorer.h>
 #include <neurohand/engine/realtime/simulated_headset.h>
@@ -20,11 +27,14 @@
 #include <QCommandLineParser>
 #include <QCoreApplication>
 #include <QDateTime>
+#include <QDir>
 #include <QElapsedTimer>
+#include <QTemporaryDir>
 #include <QTextStream>
 #include <QTimer>
 
 #include <csignal>
+#include <future>
 #include <memory>
 
 namespace neurohand::cli {
@@ -46,11 +56,21 @@ struct DemoOptions {
     double moveSec = 4.0;
     std::uint64_t seed = 1;
     QString bundle;
-    QString database; ///< empty = do not record
+    QString database;              ///< empty = do not record
+    int calibrateTrials = 0;       ///< cue trials per class in the calibration phase; 0 = none
+    QString calibrationClassifier; ///< empty = the base bundle's kind
+    bool calibrationIca = true;
+    double scoreDelaySec = 1.5; ///< second success figure: decisions from onset + this
 };
 
 /// The patient the headless demo records its sessions under.
 const QString kDemoPatientCode = QStringLiteral("DEMO-001");
+
+/// 95 % Wilson score interval of `k` successes in `n` trials, as fractions.
+std::pair<double, double> wilsonInterval(int k, int n) {
+    const db::Proportion p = db::wilsonInterval(k, n);
+    return {p.low, p.high};
+}
 
 std::int64_t steadyNowNs() {
     return std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -63,7 +83,8 @@ public:
     DemoSession(const DemoOptions& options, model::ModelBundle bundle)
         : m_options(options)
         , m_bundle(std::move(bundle))
-        , m_out(stdout) {}
+        , m_out(stdout)
+        , m_delayedTracker(options.scoreDelaySec) {}
 
     Result<void> start() {
         if (!m_options.database.isEmpty()) {
@@ -71,16 +92,7 @@ public:
                 return recording;
             }
         }
-        SimulatedHeadsetConfig headsetConfig;
-        headsetConfig.seed = m_options.seed;
-        auto headset = std::make_unique<SimulatedHeadset>(headsetConfig);
-        m_headset = headset.get();
-        auto decoder = DecoderEngine::create(m_bundle.preprocess(), headset->info(),
-                                             makeBundleScorer(m_bundle), DecoderConfig{});
-        if (!decoder) {
-            return std::unexpected(decoder.error());
-        }
-        m_runner = std::make_unique<SessionRunner>(std::move(headset), std::move(*decoder));
+        m_phase = m_options.calibrateTrials > 0 ? Phase::Calibration : Phase::Therapy;
         m_exo = std::make_unique<ExoController>(std::make_unique<SimulatedExoLink>());
 
         connect(m_exo.get(), &ExoController::connected, this, [this](const exo::DeviceInfo& info) {
@@ -89,7 +101,11 @@ public:
             (void)m_exo->setMode(exo::DeviceMode::Active);
             line(QStringLiteral("exoskeleton connected (simulated), speed cap %1 °/s")
                      .arg(m_limits->speedCapDps));
-            m_runner->start();
+            if (auto started = startRunner(m_options.seed); !started) {
+                line(QStringLiteral("decoder failed: %1")
+                         .arg(QString::fromStdString(started.error().message())));
+                finish(kExitFailure);
+            }
         });
         connect(m_exo.get(), &ExoController::connectionFailed, this, [this](const Error& e) {
             line(QStringLiteral("exoskeleton failed: %1").arg(QString::fromStdString(e.message())));
@@ -109,24 +125,6 @@ public:
                     line(QStringLiteral("exoskeleton fault 0x%1")
                              .arg(newFaults, 4, 16, QLatin1Char('0')));
                 });
-        connect(m_runner.get(), &SessionRunner::started, this, [this](const SourceInfo& info) {
-            line(QStringLiteral("headset %1: %2 channels at %3 Hz; decoding with %4")
-                     .arg(QString::fromStdString(info.name))
-                     .arg(info.channelLabels.size())
-                     .arg(info.sampleRateHz)
-                     .arg(QString::fromStdString(m_bundle.info().classifierKind)));
-            m_clock.start();
-            m_sessionStartUtc = QDateTime::currentDateTimeUtc();
-            // The decoder's first window needs 2 s (filter warm-up + one window).
-            QTimer::singleShot(2000, this, [this] { nextCue(); });
-        });
-        connect(m_runner.get(), &SessionRunner::decisionReady, this,
-                [this](const WindowDecision& d) { onDecision(d); });
-        connect(m_runner.get(), &SessionRunner::sourceFailed, this, [this](const Error& e) {
-            line(QStringLiteral("headset failed: %1; hand relaxed")
-                     .arg(QString::fromStdString(e.message())));
-            finish(kExitFailure);
-        });
         m_watch.setInterval(100);
         connect(&m_watch, &QTimer::timeout, this, [this] {
             if (g_interrupted.load()) {
@@ -135,6 +133,11 @@ public:
             }
         });
         m_watch.start();
+        if (m_options.calibrateTrials > 0) {
+            line(QStringLiteral("NeuroHand demo: calibration first (%1 trials per class), then "
+                                "therapy")
+                     .arg(m_options.calibrateTrials));
+        }
         line(QStringLiteral("NeuroHand demo: simulated EPOC+ and exoskeleton, %1 min, cues "
                             "rest %2 s / move %3 s (Ctrl-C ends the session)")
                  .arg(m_options.minutes)
@@ -146,7 +149,244 @@ public:
     int exitCode() const noexcept { return m_exitCode; }
 
 private:
+    enum class Phase { Calibration, Computing, Therapy };
+
     double now() const { return static_cast<double>(m_clock.elapsed()) / 1000.0; }
+
+    // A fresh simulated headset (the same simulated patient, a new stretch of signal for each
+    // phase) with the online decoder of the current bundle.
+    Result<void> startRunner(std::uint64_t seed) {
+        SimulatedHeadsetConfig headsetConfig;
+        headsetConfig.seed = seed;
+        auto headset = std::make_unique<SimulatedHeadset>(headsetConfig);
+        m_headset = headset.get();
+        auto decoder = DecoderEngine::create(m_bundle.preprocess(), headset->info(),
+                                             makeBundleScorer(m_bundle), DecoderConfig{});
+        if (!decoder) {
+            return std::unexpected(decoder.error());
+        }
+        m_runner = std::make_unique<SessionRunner>(std::move(headset), std::move(*decoder));
+        connect(m_runner.get(), &SessionRunner::started, this, [this](const SourceInfo& info) {
+            if (!m_clock.isValid()) {
+                m_clock.start();
+                m_sessionStartUtc = QDateTime::currentDateTimeUtc();
+            }
+            line(QStringLiteral("headset %1: %2 channels at %3 Hz; %4 with %5")
+                     .arg(QString::fromStdString(info.name))
+                     .arg(info.channelLabels.size())
+                     .arg(info.sampleRateHz)
+                     .arg(m_phase == Phase::Calibration ? QStringLiteral("recording calibration")
+                                                        : QStringLiteral("decoding"))
+                     .arg(QString::fromStdString(m_bundle.info().classifierKind)));
+            // The decoder's first window needs 2 s (filter warm-up + one window).
+            QTimer::singleShot(2000, this, [this] { nextCue(); });
+        });
+        connect(m_runner.get(), &SessionRunner::decisionReady, this,
+                [this](const WindowDecision& d) { onDecision(d); });
+        connect(m_runner.get(), &SessionRunner::sourceFailed, this, [this](const Error& e) {
+            line(QStringLiteral("headset failed: %1; hand relaxed")
+                     .arg(QString::fromStdString(e.message())));
+            finish(kExitFailure);
+        });
+        if (m_phase == Phase::Calibration) {
+            m_calibrationSamples.clear();
+            m_calibrationSampleCount = 0;
+            connect(m_runner.get(), &SessionRunner::rawReady, this,
+                    [this](const SampleMatrix& samples, const std::vector<ContactQuality>&) {
+                        if (m_phase == Phase::Calibration && samples.cols() > 0) {
+                            m_calibrationSampleCount += samples.cols();
+                            m_calibrationSamples.push_back(samples);
+                        }
+                    });
+        }
+        m_runner->start();
+        return {};
+    }
+
+    // Calibration phase: the same alternating cue schedule as the therapy, the simulated patient
+    // following the cues, one Event per cue block on the headset's own sample clock.
+    void nextCalibrationCue() {
+        const double rateHz = m_headset->info().sampleRateHz;
+        const double atSec = static_cast<double>(m_headset->samplesGenerated()) / rateHz;
+        if (!m_calibrationEvents.empty()) {
+            auto& last = m_calibrationEvents.back();
+            last.durationSec = atSec - last.onsetSec;
+        }
+        const int total = 2 * m_options.calibrateTrials;
+        if (static_cast<int>(m_calibrationEvents.size()) >= total) {
+            runCalibration();
+            return;
+        }
+        const bool move = m_calibrationEvents.size() % 2 == 1; // rest, move, rest, ...
+        m_calibrationEvents.push_back(
+            Event{atSec, 0.0, move ? 1 : 0, move ? std::string("move") : std::string("rest")});
+        m_headset->setIntent(move);
+        line(QStringLiteral("calibration cue %1/%2: %3")
+                 .arg(m_calibrationEvents.size())
+                 .arg(total)
+                 .arg(move ? QStringLiteral("IMAGINE CLOSING THE HAND") : QStringLiteral("rest")));
+        QTimer::singleShot(static_cast<int>(1000 * (move ? m_options.moveSec : m_options.restSec)),
+                           this, [this] { nextCalibrationCue(); });
+    }
+
+    // Stops the recording and calibrates on a worker thread (the event loop keeps the hand's
+    // heartbeat going); the therapy phase starts when the calibrated bundle is loaded.
+    void runCalibration() {
+        m_phase = Phase::Computing;
+        const SourceInfo info = m_runner->sourceInfo();
+        m_runner->stop();
+        m_runner->disconnect(this);
+        m_runner.reset();
+        m_headset = nullptr;
+        Recording recording;
+        recording.path = "simulated-epoc-seed" + std::to_string(m_options.seed);
+        recording.format = "simulated EPOC+";
+        recording.channelLabels = info.channelLabels;
+        recording.sampleRateHz = info.sampleRateHz;
+        recording.samplesUv.resize(static_cast<Eigen::Index>(info.channelLabels.size()),
+                                   m_calibrationSampleCount);
+        Eigen::Index at = 0;
+        for (const auto& chunk : m_calibrationSamples) {
+            recording.samplesUv.middleCols(at, chunk.cols()) = chunk;
+            at += chunk.cols();
+        }
+        m_calibrationSamples.clear();
+        recording.events = m_calibrationEvents;
+        line(QStringLiteral("calibration recording: %1 s, %2 cue blocks; fitting ICA and %3")
+                 .arg(recording.durationSec(), 0, 'f', 1)
+                 .arg(recording.events.size())
+                 .arg(m_options.calibrationClassifier.isEmpty()
+                          ? QString::fromStdString(m_bundle.info().classifierKind)
+                          : m_options.calibrationClassifier));
+        if (auto path = calibratedBundlePath(); path) {
+            m_calibratedPath = *path;
+        } else {
+            line(QString::fromStdString(path.error().message()));
+            finish(kExitFailure);
+            return;
+        }
+        calibration::CalibrationOptions options;
+        options.windowSec = m_bundle.info().samples / m_bundle.preprocess().targetRateHz;
+        options.refitIca = m_options.calibrationIca;
+        options.classifierKind = m_options.calibrationClassifier.toStdString();
+        options.seed = m_options.seed;
+        options.overwrite = true;
+        // The bundle is not touched by this thread until the future is ready.
+        m_calibration =
+            std::async(std::launch::async, [this, options, recording = std::move(recording),
+                                            out = m_calibratedPath] {
+                const auto rule = data::LabelRule::parse("rest=rest,move=move");
+                return calibration::calibrateBundle(m_bundle, recording, *rule, options, out);
+            });
+        m_calibrationPoll.setInterval(100);
+        connect(&m_calibrationPoll, &QTimer::timeout, this, [this] {
+            if (m_calibration.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+                m_calibrationPoll.stop();
+                onCalibrated(m_calibration.get());
+            }
+        });
+        m_calibrationPoll.start();
+    }
+
+    // With --db the bundle is kept under the data folder (the calibration record names it),
+    // else in a temporary folder removed at exit.
+    Result<std::filesystem::path> calibratedBundlePath() {
+        const QString name =
+            QStringLiteral("demo-%1-seed%2")
+                .arg(QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMdd-HHmmss")))
+                .arg(m_options.seed);
+        if (m_recorder) {
+            const QString dir =
+                app::resolvePaths(QString(), QString()).dataDir + QStringLiteral("/calibrations");
+            if (!QDir().mkpath(dir)) {
+                return fail(ErrorCode::Io, "calibration: cannot create " + dir.toStdString());
+            }
+            return std::filesystem::path((dir + QLatin1Char('/') + name).toStdString());
+        }
+        m_tempDir = std::make_unique<QTemporaryDir>();
+        if (!m_tempDir->isValid()) {
+            return fail(ErrorCode::Io, "calibration: no temporary folder");
+        }
+        return std::filesystem::path(m_tempDir->filePath(name).toStdString());
+    }
+
+    void onCalibrated(const Result<calibration::CalibrationResult>& result) {
+        if (!result) {
+            line(QStringLiteral("calibration failed: %1")
+                     .arg(QString::fromStdString(result.error().message())));
+            finish(kExitFailure);
+            return;
+        }
+        const auto& r = *result;
+        const auto est = [](const model::Estimate& e) {
+            return QString::fromStdString(model::formatEstimate(e));
+        };
+        line(QStringLiteral("calibration: %1 rest + %2 move trials, %3 + %4 windows (%5 gated), "
+                            "%6 ICA components removed [%7]")
+                 .arg(r.trialsRest)
+                 .arg(r.trialsMove)
+                 .arg(r.windowsRest)
+                 .arg(r.windowsMove)
+                 .arg(r.windowsGated)
+                 .arg(r.icaComponentsRemoved.size())
+                 .arg(componentList(r.icaComponentsRemoved)));
+        for (const auto& reason : r.icaComponentReasons) {
+            line(QStringLiteral("  removed: %1").arg(QString::fromStdString(reason)));
+        }
+        line(QStringLiteral("calibration accuracy (window level, grouped %1-fold over trials, 95 % "
+                            "CI by trial bootstrap): calibrated %2, base model %3")
+                 .arg(r.folds)
+                 .arg(est(r.calibratedAccuracy), est(r.baseAccuracy)));
+        line(
+            QStringLiteral("calibration per-trial accuracy (majority vote): calibrated %1, base %2")
+                .arg(est(r.calibratedTrialAccuracy), est(r.baseTrialAccuracy)));
+        m_calibrationResult = r;
+        if (m_recorder) {
+            db::CalibrationRecord c;
+            c.createdAt = QDateTime::currentDateTimeUtc();
+            c.trials = r.trialsRest + r.trialsMove;
+            c.accuracy = r.calibratedAccuracy.value;
+            c.accuracyCiLow = r.calibratedAccuracy.low;
+            c.accuracyCiHigh = r.calibratedAccuracy.high;
+            c.icaComponentsRemoved = r.icaComponentsRemoved;
+            c.accepted = true; // the demo's therapist accepts every calibration
+            c.bundlePath = QString::fromStdString(m_calibratedPath.string());
+            c.baseAccuracy = r.baseAccuracy.value;
+            c.baseAccuracyCiLow = r.baseAccuracy.low;
+            c.baseAccuracyCiHigh = r.baseAccuracy.high;
+            auto stored = m_recorder->recordCalibration(c).get();
+            line(stored ? QStringLiteral("calibration stored (record %1)").arg(stored->id)
+                        : QStringLiteral("calibration NOT stored: %1")
+                              .arg(QString::fromStdString(stored.error().message())));
+        }
+        auto loaded = model::ModelBundle::load(m_calibratedPath);
+        if (!loaded) {
+            line(QStringLiteral("calibrated bundle %1 does not load: %2")
+                     .arg(QString::fromStdString(m_calibratedPath.string()),
+                          QString::fromStdString(loaded.error().message())));
+            finish(kExitFailure);
+            return;
+        }
+        m_bundle = std::move(*loaded);
+        line(QStringLiteral("therapy with the calibrated bundle %1")
+                 .arg(QString::fromStdString(m_calibratedPath.string())));
+        m_phase = Phase::Therapy;
+        m_therapyStartSec = now();
+        // A new stretch of the same simulated patient for the therapy phase.
+        if (auto started = startRunner(m_options.seed * 1000003ULL + 7ULL); !started) {
+            line(QStringLiteral("decoder failed: %1")
+                     .arg(QString::fromStdString(started.error().message())));
+            finish(kExitFailure);
+        }
+    }
+
+    static QString componentList(const std::vector<int>& components) {
+        QStringList parts;
+        for (const int c : components) {
+            parts << QString::number(c);
+        }
+        return parts.join(QLatin1Char(' '));
+    }
 
     // Records the demo like the GUI does: the demo patient, one session, every trial, and what
     // the exoskeleton did. A session left running by a crash is marked interrupted first.
@@ -204,30 +444,14 @@ private:
         return {};
     }
 
-    void recordTrial(const TrialResult& r) {
-        if (!m_recorder) {
+    /// Stores a trial as scored from scoreDelaySec after its cue (as the GUI does).
+    void recordTrial(const std::optional<TrialResult>& r) {
+        if (!m_recorder || !r) {
             return;
         }
-        db::TrialRecord t;
-        t.index = r.index - 1;
-        t.cue = r.cue == Cue::Move ? db::Intent::Move : db::Intent::Rest;
-        t.onsetAt = m_sessionStartUtc.addMSecs(static_cast<qint64>(r.onsetSec * 1000.0));
-        t.onsetSec = r.onsetSec;
-        t.decoded = r.usableDecisions == 0 ? db::Intent::None
-                                           : (r.decodedMove ? db::Intent::Move : db::Intent::Rest);
-        t.probabilityMean = r.meanProbability;
-        t.probabilityMin = r.minProbability;
-        t.probabilityMax = r.maxProbability;
-        t.windows = static_cast<int>(r.decisions);
-        t.latencyMs = r.firstMoveDelaySec ? *r.firstMoveDelaySec * 1000.0 : 0.0;
-        if (r.usableDecisions > 0) {
-            t.correct = r.correct;
-        }
-        for (const auto& [reason, count] : r.gateReasons) {
-            t.gateReasons << QString::fromStdString(reason);
-        }
         // Each trial is committed on its own; the future is kept only to report a failure.
-        m_pendingTrials.push_back(m_recorder->recordTrial(t));
+        m_pendingTrials.push_back(
+            m_recorder->recordTrial(app::toTrialRecord(*r, m_sessionStartUtc)));
     }
 
     void recordExo(const QString& kind, const QString& detail) {
@@ -278,20 +502,32 @@ private:
         if (m_finished) {
             return;
         }
-        const bool timeUp = now() >= m_options.minutes * 60.0;
-        const bool enough = m_options.trials > 0 &&
-                            static_cast<int>(m_tracker.results().size()) >= m_options.trials;
+        if (m_phase == Phase::Calibration) {
+            nextCalibrationCue();
+            return;
+        }
+        if (m_phase != Phase::Therapy || m_headset == nullptr) {
+            return;
+        }
+        const bool timeUp = now() - m_therapyStartSec >= m_options.minutes * 60.0;
+        // The running trial counts: it ends at this cue.
+        const bool enough = m_options.trials > 0 && static_cast<int>(m_tracker.results().size()) +
+                                                            (m_tracker.running() ? 1 : 0) >=
+                                                        m_options.trials;
         const Cue cue = m_nextCue;
         if (timeUp || enough) {
             if (auto done = m_tracker.end(now())) {
                 report(*done);
             }
+            recordTrial(m_delayedTracker.end(now()));
             finish(kExitOk);
             return;
         }
         if (auto done = m_tracker.begin(cue, now())) {
             report(*done);
         }
+        recordTrial(m_delayedTracker.begin(cue, now()));
+        m_cueOnsetSec = now();
         m_headset->setIntent(cue == Cue::Move); // the simulated patient follows the cue
         line(QStringLiteral("cue: %1").arg(cue == Cue::Move ? QStringLiteral("IMAGINE CLOSING "
                                                                              "THE HAND")
@@ -303,7 +539,11 @@ private:
     }
 
     void onDecision(const WindowDecision& d) {
+        if (m_phase != Phase::Therapy) {
+            return; // no hand movement and no scoring while calibrating
+        }
         m_tracker.add(d, now());
+        m_delayedTracker.add(d, now());
         if (d.changed || !d.decision.usable()) {
             if (d.changed) {
                 QString gates;
@@ -337,7 +577,6 @@ private:
     }
 
     void report(const TrialResult& r) {
-        recordTrial(r);
         QString delay;
         if (r.firstMoveDelaySec) {
             delay = QStringLiteral(", first movement decision +%1 s")
@@ -363,14 +602,24 @@ private:
             (void)m_exo->setMode(exo::DeviceMode::Idle);
             (void)m_exo->setTargets(exo::makeCommand(*m_limits, 0.0, m_limits->relaxSpeedDps));
         }
-        m_runner->stop();
+        if (m_runner) {
+            m_runner->stop();
+        }
         if (m_tracker.running()) {
             if (auto done = m_tracker.end(now())) {
                 report(*done);
             }
+            recordTrial(m_delayedTracker.end(now()));
         }
         closeRecords(code != kExitOk || g_interrupted.load());
         const auto& results = m_tracker.results();
+        if (!m_runner) {
+            QTimer::singleShot(300, this, [this] {
+                m_exo->stop();
+                QCoreApplication::exit(m_exitCode);
+            });
+            return;
+        }
         const auto latency = m_runner->stats().latency.summary();
         line(QStringLiteral("session ended: %1 trials, success %2 %, true positive rate %3, "
                             "false positive rate %4")
@@ -378,6 +627,30 @@ private:
                  .arg(100.0 * m_tracker.successRate(), 0, 'f', 1)
                  .arg(m_tracker.truePositiveRate(), 0, 'f', 2)
                  .arg(m_tracker.falsePositiveRate(), 0, 'f', 2));
+        const auto correct = static_cast<int>(std::count_if(
+            results.begin(), results.end(), [](const TrialResult& r) { return r.correct; }));
+        const auto wilson = wilsonInterval(correct, static_cast<int>(results.size()));
+        line(QStringLiteral("success %1/%2 trials = %3 % (95 % Wilson CI %4-%5 %)")
+                 .arg(correct)
+                 .arg(results.size())
+                 .arg(100.0 * m_tracker.successRate(), 0, 'f', 1)
+                 .arg(100.0 * wilson.first, 0, 'f', 1)
+                 .arg(100.0 * wilson.second, 0, 'f', 1));
+        const auto& delayed = m_delayedTracker.results();
+        const auto correctDelayed = static_cast<int>(std::count_if(
+            delayed.begin(), delayed.end(), [](const TrialResult& r) { return r.correct; }));
+        const auto wilsonDelayed = wilsonInterval(correctDelayed, static_cast<int>(delayed.size()));
+        line(QStringLiteral("scored from %1 s after each cue (the 1 s window no longer holds the "
+                            "previous cue): success %2/%3 = %4 % (95 % Wilson CI %5-%6 %), true "
+                            "positive rate %7, false positive rate %8")
+                 .arg(m_options.scoreDelaySec)
+                 .arg(correctDelayed)
+                 .arg(delayed.size())
+                 .arg(100.0 * m_delayedTracker.successRate(), 0, 'f', 1)
+                 .arg(100.0 * wilsonDelayed.first, 0, 'f', 1)
+                 .arg(100.0 * wilsonDelayed.second, 0, 'f', 1)
+                 .arg(m_delayedTracker.truePositiveRate(), 0, 'f', 2)
+                 .arg(m_delayedTracker.falsePositiveRate(), 0, 'f', 2));
         line(QStringLiteral("decisions %1, latency ms mean %2 P50 %3 P95 %4 max %5; ring "
                             "overruns %6")
                  .arg(m_runner->stats().windows)
@@ -415,6 +688,18 @@ private:
     std::optional<exo::HandLimits> m_limits;
     std::optional<exo::ActiveMode> m_active;
     TrialTracker m_tracker;
+    TrialTracker m_delayedTracker; ///< the same trials, decisions from onset + scoreDelaySec
+    double m_cueOnsetSec = 0.0;
+    double m_therapyStartSec = 0.0;
+    Phase m_phase = Phase::Therapy;
+    std::vector<SampleMatrix> m_calibrationSamples;
+    Eigen::Index m_calibrationSampleCount = 0;
+    std::vector<Event> m_calibrationEvents;
+    std::future<Result<calibration::CalibrationResult>> m_calibration;
+    QTimer m_calibrationPoll;
+    std::filesystem::path m_calibratedPath;
+    std::unique_ptr<QTemporaryDir> m_tempDir;
+    std::optional<calibration::CalibrationResult> m_calibrationResult;
     LatencyStats m_sampleToCommand;
     std::int64_t m_pendingCommandSampleNs = 0;
     Cue m_nextCue = Cue::Rest;
@@ -453,7 +738,25 @@ int runDemo(const QStringList& arguments) {
                                    QStringLiteral("Record the session and its trials in this "
                                                   "SQLite file or PostgreSQL URL."),
                                    QStringLiteral("PATH"));
-    parser.addOptions({minutesOpt, trialsOpt, restOpt, moveOpt, seedOpt, bundleOpt, dbOpt});
+    const QCommandLineOption calibrateOpt(
+        QStringLiteral("calibrate"),
+        QStringLiteral("First record N cue trials per class from the simulated patient, "
+                       "calibrate the bundle on them (ICA + classifier) and run the therapy "
+                       "with the calibrated bundle (default 0 = off)."),
+        QStringLiteral("N"), QStringLiteral("0"));
+    const QCommandLineOption classifierOpt(
+        QStringLiteral("classifier"),
+        QStringLiteral("Classifier kind the calibration fits (default: the bundle's)."),
+        QStringLiteral("KIND"));
+    const QCommandLineOption noIcaOpt(QStringLiteral("no-ica"),
+                                      QStringLiteral("Calibration keeps the bundle's ICA matrix."));
+    const QCommandLineOption scoreDelayOpt(
+        QStringLiteral("score-delay"),
+        QStringLiteral("Also score each trial on the decisions from SEC after its cue (default "
+                       "1.5)."),
+        QStringLiteral("SEC"), QStringLiteral("1.5"));
+    parser.addOptions({minutesOpt, trialsOpt, restOpt, moveOpt, seedOpt, bundleOpt, dbOpt,
+                       calibrateOpt, classifierOpt, noIcaOpt, scoreDelayOpt});
     if (!parser.parse(arguments)) {
         return usageError(parser.errorText());
     }
@@ -485,6 +788,19 @@ int runDemo(const QStringList& arguments) {
         return usageError(QStringLiteral("demo: --seed must be a whole number >= 0"));
     }
     options.database = parser.value(dbOpt);
+    bool ok6 = false;
+    bool ok7 = false;
+    options.calibrateTrials = parser.value(calibrateOpt).toInt(&ok6);
+    options.scoreDelaySec = parser.value(scoreDelayOpt).toDouble(&ok7);
+    if (!ok6 || options.calibrateTrials < 0 || options.calibrateTrials == 1 ||
+        options.calibrateTrials > 200) {
+        return usageError(QStringLiteral("demo: --calibrate must be 0 (off) or 2..200"));
+    }
+    if (!ok7 || !(options.scoreDelaySec >= 0.0)) {
+        return usageError(QStringLiteral("demo: --score-delay must be >= 0"));
+    }
+    options.calibrationClassifier = parser.value(classifierOpt);
+    options.calibrationIca = !parser.isSet(noIcaOpt);
     options.bundle = parser.isSet(bundleOpt) ? parser.value(bundleOpt) : app::defaultBundlePath();
     auto bundle = model::ModelBundle::load(options.bundle.toStdString());
     if (!bundle) {

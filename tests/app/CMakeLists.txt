@@ -6,6 +6,7 @@ neurohand_add_gtest(neurohand_app_test
     LIBRARIES neurohand::app_common Qt6::Core Qt6::Sql)
 target_compile_definitions(neurohand_app_test PRIVATE
     NEUROHAND_CLI_PATH="$<TARGET_FILE:neurohand-cli>"
+    NEUROHAND_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     $<$<TARGET_EXISTS:neurohand>:NEUROHAND_GUI_PATH="$<TARGET_FILE:neurohand>">)
 add_dependencies(neurohand_app_test neurohand-cli)
 if(TARGET neurohand)

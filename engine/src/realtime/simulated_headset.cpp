@@ -114,7 +114,8 @@ SimulatedHeadset::SimulatedHeadset(SimulatedHeadsetConfig config)
     , m_rng(config.seed)
     , m_channels(kEpocChannels.size())
     , m_disconnected(kEpocChannels.size(), false)
-    , m_flat(kEpocChannels.size(), false) {
+    , m_flat(kEpocChannels.size(), false)
+    , m_rhythmRng(config.seed ^ 0x9e3779b97f4a7c15ULL) {
     m_info.kind = "simulated";
     m_info.name = "Simulated EPOC+";
     m_info.channelLabels = kEpocChannels;
@@ -123,8 +124,10 @@ SimulatedHeadset::SimulatedHeadset(SimulatedHeadsetConfig config)
                           SourceCapability::GroundTruth;
     for (auto& channel : m_channels) {
         channel.alphaPhase = kTwoPi * m_uniform(m_rng);
-        channel.muPhase = kTwoPi * m_uniform(m_rng);
-        channel.betaPhase = kTwoPi * m_uniform(m_rng);
+        // Two more draws per electrode, unused since mu and beta come from one generator per
+        // hemisphere: they keep every other generator's signal for a seed as it was.
+        (void)m_uniform(m_rng);
+        (void)m_uniform(m_rng);
         channel.linePhase = 0.0;
     }
 }
@@ -314,6 +317,10 @@ void SimulatedHeadset::generate(std::size_t n, SampleBlock& out) {
         m_muscleState = muscleWhite;
         const double common = m_gauss(m_rng);
         const double lineStep = kTwoPi * m_config.lineFrequencyHz * dt;
+        for (int h = 0; h < 2; ++h) {
+            m_muPhase[h] += kTwoPi * 11.5 * dt + 0.02 * m_gauss(m_rhythmRng);
+            m_betaPhase[h] += kTwoPi * 21.0 * dt + 0.02 * m_gauss(m_rhythmRng);
+        }
 
         for (std::size_t c = 0; c < column.size(); ++c) {
             auto& s = m_channels[c];
@@ -326,15 +333,15 @@ void SimulatedHeadset::generate(std::size_t n, SampleBlock& out) {
 
             const double jitter = 0.02 * m_gauss(m_rng);
             s.alphaPhase += kTwoPi * 10.0 * dt + jitter;
-            s.muPhase += kTwoPi * 11.5 * dt + jitter;
-            s.betaPhase += kTwoPi * 21.0 * dt + jitter;
             s.linePhase += lineStep;
 
             const double sensorimotor = 1.0 - m_config.erdDepth * kContralateral[c] * m_erdLevel;
             double v = m_config.backgroundUv * pink;
             v += m_config.alphaUv * kAlphaW[c] * std::sin(s.alphaPhase);
+            const int hemisphere = kContralateral[c] == 1.0 ? 0 : 1;
             v += sensorimotor * kMuW[c] *
-                 (m_config.muUv * std::sin(s.muPhase) + m_config.betaUv * std::sin(s.betaPhase));
+                 (m_config.muUv * std::sin(m_muPhase[hemisphere]) +
+                  m_config.betaUv * std::sin(m_betaPhase[hemisphere]));
             v -= m_config.mrpUv * kMrpW[c] * m_mrpLevel;
             v += m_config.blinkUv * kBlinkW[c] * blink;
             v += m_config.muscleUv * kMuscleW[c] * muscle;

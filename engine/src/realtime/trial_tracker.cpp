@@ -26,6 +26,10 @@ void TrialTracker::add(const WindowDecision& decision, double timeSec) {
     auto& r = m_current->result;
     ++r.decisions;
     m_current->latencySum += decision.latencyMs;
+    if (timeSec < r.onsetSec + m_scoreDelaySec) {
+        ++r.settlingDecisions;
+        return;
+    }
     if (!decision.decision.usable()) {
         for (const auto& reason : decision.decision.gateReasons) {
             ++r.gateReasons[reason];

@@ -139,6 +139,26 @@ TEST(SimulatedHeadset, MovementIntentDesynchronisesMuOverFc5) {
     EXPECT_NEAR(moveAlpha / restAlpha, 1.0, 0.35);
 }
 
+TEST(SimulatedHeadset, MuIsOneSourcePerHemisphereSeenInPhaseByItsElectrodes) {
+    SimulatedHeadsetConfig config = unpaced();
+    config.backgroundUv = 0.0; // the rhythms alone
+    config.alphaUv = 0.0;
+    config.lineNoiseUv = 0.0;
+    config.mrpUv = 0.0;
+    SimulatedHeadset headset(config);
+    ASSERT_TRUE(headset.start().has_value());
+    const auto cap = capture(headset, 4.0);
+    const auto correlation = [&](const char* a, const char* b) {
+        const auto x = cap.samples.row(channel(a)).cast<double>();
+        const auto y = cap.samples.row(channel(b)).cast<double>();
+        return x.dot(y) / std::sqrt(x.squaredNorm() * y.squaredNorm());
+    };
+    // Volume conduction: FC5 and T7 (left) carry the same rhythm with zero lag, and so do FC6
+    // and T8 (right). (Independent phases per electrode, as before, give near 0.)
+    EXPECT_GT(correlation("FC5", "T7"), 0.99);
+    EXPECT_GT(correlation("FC6", "T8"), 0.99);
+}
+
 TEST(SimulatedHeadset, LineNoiseAppearsAtFiftyHertz) {
     auto config = unpaced();
     config.lineNoiseUv = 10.0;

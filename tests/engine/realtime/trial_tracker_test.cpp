@@ -90,3 +90,33 @@ TEST(TrialTracker, ADiscardedTrialLeavesNoResultAndKeepsTheNumbering) {
 
 } // namespace
 } // namespace neurohand::engine
+
+namespace neurohand::engine {
+namespace {
+
+TEST(TrialTracker, DecisionsBeforeTheScoreDelayAreCountedButNotScored) {
+    TrialTracker tracker(1.5);
+    (void)tracker.begin(Cue::Rest, 10.0);
+    tracker.add(decision(true, 0.9), 10.5); // carried over from the previous move cue
+    tracker.add(decision(true, 0.7), 11.4);
+    tracker.add(decision(false, 0.2), 12.0);
+    tracker.add(decision(false, 0.1), 13.0);
+    const auto rest = tracker.end(14.0);
+    ASSERT_TRUE(rest.has_value());
+    EXPECT_EQ(rest->decisions, 4u);
+    EXPECT_EQ(rest->settlingDecisions, 2u);
+    EXPECT_EQ(rest->usableDecisions, 2u);
+    EXPECT_FALSE(rest->decodedMove);
+    EXPECT_TRUE(rest->correct);
+    EXPECT_DOUBLE_EQ(rest->maxProbability, 0.2);
+
+    TrialTracker everything; // no delay: the carried-over move is a false positive
+    (void)everything.begin(Cue::Rest, 10.0);
+    everything.add(decision(true, 0.9), 10.5);
+    const auto scored = everything.end(14.0);
+    ASSERT_TRUE(scored.has_value());
+    EXPECT_FALSE(scored->correct);
+}
+
+} // namespace
+} // namespace neurohand::engine

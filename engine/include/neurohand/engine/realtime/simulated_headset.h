@@ -97,7 +97,7 @@ public:
 private:
     struct ChannelState {
         double pink[7] = {0, 0, 0, 0, 0, 0, 0};
-        double alphaPhase = 0, muPhase = 0, betaPhase = 0, linePhase = 0;
+        double alphaPhase = 0, linePhase = 0;
         double driftUv = 0;
     };
 
@@ -128,8 +128,14 @@ private:
     std::chrono::steady_clock::time_point m_startTime;
     std::uint64_t m_counter = 0;
     bool m_lastIntent = false;
-    double m_erdLevel = 0.0; // 0 = resting rhythm, 1 = fully desynchronised
-    double m_mrpLevel = 0.0; // 0..1 envelope of the movement-related potential
+    // One mu and one beta generator per hemisphere (left, right): a cortical source reaches
+    // its neighbouring electrodes through volume conduction with the same phase.
+    double m_muPhase[2] = {0.0, 1.3};
+    double m_betaPhase[2] = {0.0, 2.1};
+    std::mt19937_64 m_rhythmRng; ///< their phase jitter (apart from m_rng: the rest of the
+                                 ///< signal stays the same for a seed)
+    double m_erdLevel = 0.0;     // 0 = resting rhythm, 1 = fully desynchronised
+    double m_mrpLevel = 0.0;     // 0..1 envelope of the movement-related potential
     double m_blinkLeftSec = 0.0;
     double m_muscleLeftSec = 0.0;
     double m_muscleState = 0.0;

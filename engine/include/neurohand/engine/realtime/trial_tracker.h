@@ -29,6 +29,7 @@ struct TrialResult {
     std::optional<double> firstMoveDelaySec; ///< onset → first usable movement decision
     double meanLatencyMs = 0.0;              ///< decision latency, mean over the trial's decisions
     std::size_t decisions = 0;               ///< all decisions inside the trial
+    std::size_t settlingDecisions = 0;       ///< of those, before onset + score delay (unscored)
     std::size_t usableDecisions = 0;
     std::map<std::string, std::size_t> gateReasons; ///< gated decisions per reason
 };
@@ -38,6 +39,15 @@ struct TrialResult {
 /// One owner thread.
 class TrialTracker {
 public:
+    /// `scoreDelaySec`: decisions in the first seconds after a cue are counted (decisions,
+    /// latency) but not scored, because their 1-s window and the smoothing still hold the
+    /// previous cue's EEG (a "move" carried over into a rest trial is not a false positive of
+    /// that trial). 0 scores every decision of the trial.
+    explicit TrialTracker(double scoreDelaySec = 0.0)
+        : m_scoreDelaySec(scoreDelaySec) {}
+
+    [[nodiscard]] double scoreDelaySec() const noexcept { return m_scoreDelaySec; }
+
     /// Ends the running trial (if any) and starts a new one at `onsetSec`.
     std::optional<TrialResult> begin(Cue cue, double onsetSec);
     /// Adds a decision made at `timeSec` to the running trial (ignored when none runs).
@@ -65,6 +75,7 @@ private:
         double probabilitySum = 0.0;
         double latencySum = 0.0;
     };
+    double m_scoreDelaySec = 0.0;
     std::optional<Running> m_current;
     std::vector<TrialResult> m_results;
 };

@@ -1,0 +1,161 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// neurohand-cli calibrate: per-patient calibration of a model bundle on a cue-driven recording
+// (ICA and classifier re-fitted, the CAE encoder kept), with the calibrated and the base
+// accuracy on the same windows.
+#include "commands.h"
+
+#include <neurohand/engine/calibration/calibration.h>
+#include <neurohand/engine/data/label_rule.h>
+#include <neurohand/engine/data/reader.h>
+#include <neurohand/engine/model/bundle.h>
+#include <neurohand/engine/model/evaluation.h>
+
+#include <QCommandLineParser>
+#include <QFile>
+#include <QFileInfo>
+#include <QTextStream>
+
+namespace neurohand::cli {
+
+namespace {
+
+QString q(const std::string& s) {
+    return QString::fromStdString(s);
+}
+
+} // namespace
+
+int runCalibrate(const QStringList& arguments) {
+    namespace cal = engine::calibration;
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral(
+        "Calibrate a model bundle for one patient: fit the ICA and a fresh classifier on a "
+        "cue-driven recording (the CAE encoder stays as trained), measure it by grouped k-fold "
+        "over trials beside the base bundle on the same windows, and write the calibrated "
+        "bundle."));
+    parser.addHelpOption();
+    const QCommandLineOption bundleOpt(QStringLiteral("bundle"),
+                                       QStringLiteral("Base model bundle folder."),
+                                       QStringLiteral("BUNDLE"));
+    const QCommandLineOption dataOpt(QStringLiteral("data"),
+                                     QStringLiteral("Calibration recording (EDF/BDF/GDF/...)."),
+                                     QStringLiteral("FILE"));
+    const QCommandLineOption labelsOpt(QStringLiteral("labels"),
+                                       QStringLiteral("Label rule: eegmmidb, rest=rest,move=move, "
+                                                      "T0=rest,T1=move,..."),
+                                       QStringLiteral("RULE"));
+    const QCommandLineOption outOpt(QStringLiteral("out"),
+                                    QStringLiteral("Calibrated bundle folder to write."),
+                                    QStringLiteral("BUNDLE"));
+    const QCommandLineOption jsonOpt(QStringLiteral("json"),
+                                     QStringLiteral("Also write the result as JSON here."),
+                                     QStringLiteral("OUT"));
+    const QCommandLineOption noIcaOpt(QStringLiteral("no-ica"),
+                                      QStringLiteral("Keep the base bundle's ICA matrix."));
+    const QCommandLineOption classifierOpt(
+        QStringLiteral("classifier"),
+        QStringLiteral("Classifier kind (default: the base bundle's)."), QStringLiteral("KIND"));
+    const QCommandLineOption hopOpt(QStringLiteral("hop"),
+                                    QStringLiteral("Hop between windows in seconds (0.125)."),
+                                    QStringLiteral("SEC"), QStringLiteral("0.125"));
+    const QCommandLineOption foldsOpt(QStringLiteral("folds"),
+                                      QStringLiteral("Cross-validation folds (5)."),
+                                      QStringLiteral("K"), QStringLiteral("5"));
+    const QCommandLineOption seedOpt(QStringLiteral("seed"),
+                                     QStringLiteral("Fold and bootstrap seed (1)."),
+                                     QStringLiteral("S"), QStringLiteral("1"));
+    const QCommandLineOption overwriteOpt(QStringLiteral("overwrite"),
+                                          QStringLiteral("Replace an existing --out bundle."));
+    parser.addOptions({bundleOpt, dataOpt, labelsOpt, outOpt, jsonOpt, noIcaOpt, classifierOpt,
+                       hopOpt, foldsOpt, seedOpt, overwriteOpt});
+    if (!parser.parse(arguments)) {
+        return usageError(parser.errorText());
+    }
+    if (parser.isSet(QStringLiteral("help"))) {
+        QTextStream(stdout) << parser.helpText();
+        return kExitOk;
+    }
+    if (!parser.isSet(bundleOpt) || !parser.isSet(dataOpt) || !parser.isSet(labelsOpt) ||
+        !parser.isSet(outOpt)) {
+        return usageError(
+            QStringLiteral("calibrate: --bundle, --data, --labels and --out are required"));
+    }
+    cal::CalibrationOptions options;
+    bool ok1 = false;
+    bool ok2 = false;
+    bool ok3 = false;
+    options.hopSec = parser.value(hopOpt).toDouble(&ok1);
+    options.folds = parser.value(foldsOpt).toInt(&ok2);
+    options.seed = parser.value(seedOpt).toULongLong(&ok3);
+    if (!ok1 || !(options.hopSec > 0.0) || !ok2 || options.folds < 2 || !ok3) {
+        return usageError(QStringLiteral(
+            "calibrate: --hop must be > 0, --folds >= 2, --seed a whole number >= 0"));
+    }
+    options.refitIca = !parser.isSet(noIcaOpt);
+    options.classifierKind = parser.value(classifierOpt).toStdString();
+    options.overwrite = parser.isSet(overwriteOpt);
+
+    if (!options.overwrite && QFileInfo::exists(parser.value(outOpt))) {
+        return usageError(QStringLiteral("calibrate: %1 already exists (--overwrite replaces it)")
+                              .arg(parser.value(outOpt)));
+    }
+    auto rule = engine::data::LabelRule::parse(parser.value(labelsOpt).toStdString());
+    if (!rule) {
+        return usageError(QStringLiteral("calibrate: --labels: %1").arg(q(rule.error().detail)));
+    }
+    auto base = engine::model::ModelBundle::load(parser.value(bundleOpt).toStdString());
+    if (!base) {
+        return usageError(QStringLiteral("calibrate: %1: %2")
+                              .arg(parser.value(bundleOpt), q(base.error().detail)));
+    }
+    options.windowSec = base->info().samples / base->preprocess().targetRateHz;
+    auto recording = engine::data::readRecording(parser.value(dataOpt).toStdString());
+    if (!recording) {
+        return usageError(QStringLiteral("calibrate: %1").arg(q(recording.error().message())));
+    }
+    auto result =
+        cal::calibrateBundle(*base, *recording, *rule, options, parser.value(outOpt).toStdString());
+    if (!result) {
+        return reportError(QStringLiteral("calibrate: %1").arg(q(result.error().detail)),
+                           result.error().code == ErrorCode::InvalidInput ? kExitUsage
+                                                                          : kExitFailure);
+    }
+    QTextStream out(stdout);
+    const auto& r = *result;
+    out << "calibrated bundle " << parser.value(outOpt) << " (" << q(r.classifierKind)
+        << " on the base encoder's " << base->info().latentDims << "-d latent)\n"
+        << "recording " << q(r.recordingPath) << " (sha256 " << q(r.recordingSha256.substr(0, 16))
+        << "...), label rule " << q(r.labelRule) << '\n'
+        << "trials rest " << r.trialsRest << ", move " << r.trialsMove << "; windows rest "
+        << r.windowsRest << ", move " << r.windowsMove << ", gated " << r.windowsGated << " ("
+        << r.windowSec << " s, hop " << r.hopSec << " s)\n";
+    if (r.icaRefitted) {
+        out << "ICA refitted: " << r.icaComponentsRemoved.size() << " components removed\n";
+        for (std::size_t i = 0; i < r.icaComponentsRemoved.size(); ++i) {
+            out << "  IC" << r.icaComponentsRemoved[i] << ": " << q(r.icaComponentReasons[i])
+                << '\n';
+        }
+    } else {
+        out << "ICA: the base bundle's matrix kept\n";
+    }
+    out << "accuracy (window level, grouped " << r.folds
+        << "-fold over trials, 95 % bootstrap over trials)\n"
+        << "  calibrated " << q(engine::model::formatEstimate(r.calibratedAccuracy)) << '\n'
+        << "  base       " << q(engine::model::formatEstimate(r.baseAccuracy)) << '\n'
+        << "trial accuracy (majority vote per trial)\n"
+        << "  calibrated " << q(engine::model::formatEstimate(r.calibratedTrialAccuracy)) << '\n'
+        << "  base       " << q(engine::model::formatEstimate(r.baseTrialAccuracy)) << '\n'
+        << "took " << QString::number(r.seconds, 'f', 1) << " s\n";
+    if (parser.isSet(jsonOpt)) {
+        QFile file(parser.value(jsonOpt));
+        if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate) ||
+            file.write(QByteArray::fromStdString(r.toJson().dump(2) + '\n')) < 0) {
+            return reportError(
+                QStringLiteral("calibrate: cannot write %1").arg(parser.value(jsonOpt)),
+                kExitFailure);
+        }
+    }
+    return kExitOk;
+}
+
+} // namespace neurohand::cli

@@ -1,0 +1,405 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <neurohand/engine/calibration/calibration.h>
+#include <neurohand/engine/data/windows.h>
+#include <neurohand/engine/dsp/ica.h>
+#include <neurohand/engine/dsp/montage.h>
+#include <neurohand/engine/dsp/preprocessor.h>
+#include <neurohand/engine/model/classifier.h>
+#include <neurohand/engine/model/dataset.h>
+#include <neurohand/engine/model/evaluation.h>
+#include <neurohand/engine/model/sha256.h>
+#include <neurohand/engine/model/splits.h>
+#include <neurohand/engine/model/windows_io.h>
+#include <neurohand/engine/version.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <set>
+#include <utility>
+
+namespace neurohand::engine::calibration {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+constexpr const char* kAccuracyMethod =
+    "window level: every window predicted once by the model of the grouped k-fold whose test "
+    "side holds its trial (overlapping windows of a trial never straddle train and test); 95 % "
+    "percentile bootstrap resampling whole trials";
+
+std::string trimmed(const std::string& s) {
+    const auto a = s.find_first_not_of(" \t");
+    if (a == std::string::npos) {
+        return {};
+    }
+    const auto b = s.find_last_not_of(" \t");
+    return s.substr(a, b - a + 1);
+}
+
+std::string where(const Recording& recording) {
+    return "calibration: " + (recording.path.empty() ? std::string("recording") : recording.path);
+}
+
+Result<std::string> recordingHash(const Recording& recording) {
+    std::error_code ec;
+    if (!recording.path.empty() && fs::is_regular_file(recording.path, ec)) {
+        return model::sha256OfFile(recording.path);
+    }
+    const auto* bytes = reinterpret_cast<const std::uint8_t*>(recording.samplesUv.data());
+    return model::sha256Hex(std::span<const std::uint8_t>(
+        bytes, static_cast<std::size_t>(recording.samplesUv.size()) * sizeof(float)));
+}
+
+/// Cue blocks per class the rule finds among the events (before any window is cut).
+std::pair<int, int> cueBlocks(const Recording& recording, const data::LabelRule& rule) {
+    int rest = 0;
+    int move = 0;
+    if (rule.kind == data::LabelRule::Kind::WayEegGal) {
+        for (const Event& e : recording.events) {
+            move += e.label == "FirstDigitTouch" ? 1 : 0;
+            rest += e.label == "BothReleased" ? 1 : 0;
+        }
+        return {rest, move};
+    }
+    for (const Event& e : recording.events) {
+        const auto it = rule.classes.find(trimmed(e.label));
+        if (it != rule.classes.end()) {
+            (it->second == data::kLabelMove ? move : rest) += 1;
+        }
+    }
+    return {rest, move};
+}
+
+std::string countsText(int rest, int move) {
+    return std::to_string(rest) + " rest and " + std::to_string(move) + " move";
+}
+
+/// Rows of `features` at `indices`.
+model::FeatureMatrix rowsAt(const model::FeatureMatrix& features,
+                            const std::vector<std::size_t>& indices) {
+    model::FeatureMatrix out(static_cast<Eigen::Index>(indices.size()), features.cols());
+    for (std::size_t k = 0; k < indices.size(); ++k) {
+        out.row(static_cast<Eigen::Index>(k)) = features.row(static_cast<Eigen::Index>(indices[k]));
+    }
+    return out;
+}
+
+Result<std::unique_ptr<model::Classifier>> fitClassifier(const std::string& kind,
+                                                         const model::FeatureMatrix& features,
+                                                         const std::vector<int>& labels) {
+    auto classifier = model::makeClassifier(kind);
+    if (!classifier) {
+        return std::unexpected(classifier.error());
+    }
+    if (auto fitted = (*classifier)->fit(features, labels); !fitted) {
+        return std::unexpected(fitted.error());
+    }
+    return std::move(*classifier);
+}
+
+/// Windows of `processed` by `rule`, keyed by (trial, first sample) so that two chains over the
+/// same recording can be matched window for window.
+using WindowKey = std::pair<int, long long>;
+
+std::map<WindowKey, data::Window> keyed(data::WindowSet&& set, double rateHz) {
+    std::map<WindowKey, data::Window> out;
+    for (auto& w : set.windows) {
+        const WindowKey key{w.group, std::llround(w.onsetSec * rateHz)};
+        out.emplace(key, std::move(w));
+    }
+    return out;
+}
+
+} // namespace
+
+json CalibrationResult::toJson() const {
+    json removed = json::array();
+    for (std::size_t i = 0; i < icaComponentsRemoved.size(); ++i) {
+        removed.push_back(
+            {{"index", icaComponentsRemoved[i]},
+             {"reason", i < icaComponentReasons.size() ? icaComponentReasons[i] : std::string()}});
+    }
+    return {{"recording", recordingPath},
+            {"recording_sha256", recordingSha256},
+            {"label_rule", labelRule},
+            {"trials", {{"rest", trialsRest}, {"move", trialsMove}}},
+            {"windows", {{"rest", windowsRest}, {"move", windowsMove}, {"gated", windowsGated}}},
+            {"window_sec", windowSec},
+            {"hop_sec", hopSec},
+            {"folds", folds},
+            {"classifier", classifierKind},
+            {"ica", {{"refitted", icaRefitted}, {"components_removed", removed}}},
+            {"accuracy_method", kAccuracyMethod},
+            {"calibrated_accuracy", model::toJson(calibratedAccuracy)},
+            {"base_accuracy", model::toJson(baseAccuracy)},
+            {"calibrated_trial_accuracy", model::toJson(calibratedTrialAccuracy)},
+            {"base_trial_accuracy", model::toJson(baseTrialAccuracy)},
+            {"calibrated_window_metrics", model::toJson(calibratedWindow)},
+            {"base_window_metrics", model::toJson(baseWindow)},
+            {"base_model_json_sha256", baseModelJsonSha256},
+            {"created_utc", createdUtc},
+            {"seconds", seconds}};
+}
+
+Result<CalibrationResult> calibrateBundle(const model::ModelBundle& base,
+                                          const Recording& recording, const data::LabelRule& rule,
+                                          const CalibrationOptions& options,
+                                          const fs::path& outBundle) {
+    const auto started = std::chrono::steady_clock::now();
+    const std::string at = where(recording);
+    const dsp::PreprocessConfig& baseConfig = base.preprocess();
+    const double windowSec = base.info().samples / baseConfig.targetRateHz;
+    if (std::abs(options.windowSec - windowSec) > 1e-6) {
+        return fail(ErrorCode::InvalidInput, at + ": window " + std::to_string(options.windowSec) +
+                                                 " s differs from the bundle's " +
+                                                 std::to_string(windowSec) + " s");
+    }
+    if (!(options.hopSec > 0.0) || options.folds < 2 || options.bootstrap < 1) {
+        return fail(ErrorCode::InvalidInput,
+                    at + ": hop must be > 0 s, folds >= 2 and bootstrap >= 1");
+    }
+    if (base.info().decoder != model::kCaeDecoder) {
+        return fail(ErrorCode::InvalidInput,
+                    at + ": the base bundle's decoder is '" + base.info().decoder +
+                        "'; calibration re-fits the classifier on a CAE encoder's latent and "
+                        "needs a '" +
+                        model::kCaeDecoder + "' bundle");
+    }
+    const std::string kind =
+        options.classifierKind.empty() ? base.info().classifierKind : options.classifierKind;
+    if (auto probe = model::makeClassifier(kind); !probe) {
+        return fail(ErrorCode::InvalidInput, at + ": " + probe.error().detail);
+    }
+    // Cheap checks first: the montage, then the cue blocks.
+    auto montage = dsp::Montage::fromLabels(recording.channelLabels, baseConfig.channelLabels);
+    if (!montage) {
+        return fail(ErrorCode::InvalidInput, at + ": " + montage.error().detail);
+    }
+    const auto [blocksRest, blocksMove] = cueBlocks(recording, rule);
+    if (blocksRest < 2 || blocksMove < 2) {
+        return fail(ErrorCode::InvalidInput,
+                    at + ": " + countsText(blocksRest, blocksMove) + " cue blocks for label rule " +
+                        rule.name + "; calibration needs at least 2 trials of each class");
+    }
+
+    CalibrationResult result;
+    result.recordingPath = recording.path;
+    result.labelRule = rule.name;
+    result.windowSec = windowSec;
+    result.hopSec = options.hopSec;
+    result.classifierKind = kind;
+    result.createdUtc = model::utcNow();
+
+    // The calibrated chain: the base preprocessing, with this recording's ICA when asked.
+    dsp::PreprocessConfig baseRaw = baseConfig;
+    baseRaw.normMean.clear();
+    baseRaw.normStd.clear();
+    dsp::PreprocessConfig calibratedRaw = baseRaw;
+    if (options.refitIca) {
+        SampleMatrix montaged;
+        if (auto ok = montage->apply(recording.samplesUv, montaged); !ok) {
+            return fail(ErrorCode::InvalidInput, at + ": " + ok.error().detail);
+        }
+        auto ica = dsp::fitIca(montaged, baseConfig.channelLabels, recording.sampleRateHz);
+        if (!ica) {
+            return fail(ErrorCode::InvalidInput, at + ": ICA: " + ica.error().detail);
+        }
+        result.icaComponentsRemoved = ica->artifactComponents();
+        for (const int c : result.icaComponentsRemoved) {
+            result.icaComponentReasons.push_back(
+                ica->components[static_cast<std::size_t>(c)].reason);
+        }
+        calibratedRaw.icaCleaning = ica->cleaningMatrix(result.icaComponentsRemoved);
+        result.icaRefitted = true;
+    }
+
+    data::WindowOptions windowOptions;
+    windowOptions.windowSec = windowSec;
+    windowOptions.hopSec = options.hopSec;
+    const auto cut = [&](const dsp::PreprocessConfig& config) -> Result<data::WindowSet> {
+        auto pre =
+            dsp::Preprocessor::create(config, recording.channelLabels, recording.sampleRateHz);
+        if (!pre) {
+            return fail(ErrorCode::InvalidInput, at + ": " + pre.error().detail);
+        }
+        auto processed = pre->processRecording(recording);
+        if (!processed) {
+            return fail(ErrorCode::InvalidInput, at + ": " + processed.error().detail);
+        }
+        auto set = data::extractWindows(*processed, rule, windowOptions);
+        if (!set) {
+            return fail(ErrorCode::InvalidInput, at + ": " + set.error().detail);
+        }
+        return set;
+    };
+    auto calibratedSet = cut(calibratedRaw);
+    if (!calibratedSet) {
+        return std::unexpected(calibratedSet.error());
+    }
+    const std::size_t candidates = calibratedSet->candidates;
+    const double rate = baseConfig.targetRateHz;
+    auto calibratedWindows = keyed(std::move(*calibratedSet), rate);
+    std::map<WindowKey, data::Window> baseWindows;
+    if (options.refitIca) {
+        auto baseSet = cut(baseRaw);
+        if (!baseSet) {
+            return std::unexpected(baseSet.error());
+        }
+        baseWindows = keyed(std::move(*baseSet), rate);
+    }
+
+    // The same windows for both decoders: those that pass the gate in both chains.
+    const std::string file = recording.path.empty() ? std::string("calibration") : recording.path;
+    model::WindowDataset calibrated;
+    model::WindowDataset baseline;
+    for (auto& [key, w] : calibratedWindows) {
+        if (options.refitIca) {
+            const auto it = baseWindows.find(key);
+            if (it == baseWindows.end()) {
+                continue;
+            }
+            baseline.add(std::move(it->second.samples), w.label, w.group, file, w.onsetSec);
+        }
+        calibrated.add(std::move(w.samples), w.label, w.group, file, w.onsetSec);
+    }
+    if (!options.refitIca) {
+        baseline = calibrated;
+    }
+    result.windowsGated = candidates - calibrated.size();
+    std::set<int> restTrials;
+    std::set<int> moveTrials;
+    for (std::size_t i = 0; i < calibrated.size(); ++i) {
+        (calibrated.labels[i] == data::kLabelMove ? moveTrials : restTrials)
+            .insert(calibrated.groups[i]);
+        (calibrated.labels[i] == data::kLabelMove ? result.windowsMove : result.windowsRest) += 1;
+    }
+    result.trialsRest = static_cast<int>(restTrials.size());
+    result.trialsMove = static_cast<int>(moveTrials.size());
+    if (result.trialsRest < 2 || result.trialsMove < 2) {
+        return fail(ErrorCode::InvalidInput,
+                    at + ": " + countsText(result.trialsRest, result.trialsMove) +
+                        " trials with usable windows (of " + countsText(blocksRest, blocksMove) +
+                        " cue blocks; " + std::to_string(result.windowsGated) +
+                        " windows gated); calibration needs at least 2 trials of each class");
+    }
+
+    const model::Normalisation norm{baseConfig.normMean, baseConfig.normStd};
+    model::normalise(calibrated, norm);
+    model::normalise(baseline, norm);
+    auto latents = base.encoder().encodeAll(calibrated.samples);
+    if (!latents) {
+        return std::unexpected(latents.error());
+    }
+    auto baseLatents = options.refitIca ? base.encoder().encodeAll(baseline.samples)
+                                        : Result<model::FeatureMatrix>(*latents);
+    if (!baseLatents) {
+        return std::unexpected(baseLatents.error());
+    }
+
+    // Grouped k-fold over trials.
+    model::SplitOptions split;
+    split.protocol = model::Protocol::KFold;
+    split.folds = static_cast<std::size_t>(
+        std::max(2, std::min({options.folds, result.trialsRest, result.trialsMove})));
+    split.seed = options.seed;
+    split.validationFraction = 0.0;
+    split.minPerClass = 1;
+    auto folds = model::makeFolds(calibrated, split);
+    if (!folds) {
+        return fail(ErrorCode::InvalidInput, at + ": windows too few for " +
+                                                 std::to_string(split.folds) +
+                                                 " folds: " + folds.error().detail);
+    }
+    result.folds = static_cast<int>(split.folds);
+    std::vector<int> predicted(calibrated.size(), -1);
+    for (const model::Fold& fold : *folds) {
+        std::vector<std::size_t> train = fold.train;
+        train.insert(train.end(), fold.validation.begin(), fold.validation.end());
+        auto classifier =
+            fitClassifier(kind, rowsAt(*latents, train), model::labelsAt(calibrated, train));
+        if (!classifier) {
+            return fail(ErrorCode::InvalidInput,
+                        at + ": " + fold.name + ": " + classifier.error().detail);
+        }
+        const auto out = (*classifier)->predictAll(rowsAt(*latents, fold.test));
+        for (std::size_t k = 0; k < fold.test.size(); ++k) {
+            predicted[fold.test[k]] = out[k];
+        }
+    }
+    if (std::count(predicted.begin(), predicted.end(), -1) != 0) {
+        return fail(ErrorCode::InvalidInput, at + ": the folds left windows untested");
+    }
+    const std::vector<int> basePredicted = base.classifier().predictAll(*baseLatents);
+
+    std::vector<std::string> trials;
+    trials.reserve(calibrated.size());
+    for (std::size_t i = 0; i < calibrated.size(); ++i) {
+        trials.push_back(calibrated.blockKey(i));
+    }
+    const auto iterations = static_cast<std::size_t>(options.bootstrap);
+    result.calibratedWindow =
+        model::bootstrapMetrics(calibrated.labels, predicted, trials, iterations, options.seed);
+    result.baseWindow =
+        model::bootstrapMetrics(calibrated.labels, basePredicted, trials, iterations, options.seed);
+    result.calibratedAccuracy = result.calibratedWindow.accuracy;
+    result.baseAccuracy = result.baseWindow.accuracy;
+    const auto calTrials = model::trialLevel(calibrated.labels, predicted, trials);
+    const auto baseTrials = model::trialLevel(calibrated.labels, basePredicted, trials);
+    result.calibratedTrialAccuracy =
+        model::bootstrapMetrics(calTrials.truth, calTrials.predicted, {}, iterations, options.seed)
+            .accuracy;
+    result.baseTrialAccuracy = model::bootstrapMetrics(baseTrials.truth, baseTrials.predicted, {},
+                                                       iterations, options.seed)
+                                   .accuracy;
+
+    // The calibrated model: the same classifier kind fitted on every window.
+    auto classifier = fitClassifier(kind, *latents, calibrated.labels);
+    if (!classifier) {
+        return fail(ErrorCode::InvalidInput, at + ": " + classifier.error().detail);
+    }
+    auto hash = recordingHash(recording);
+    if (!hash) {
+        return std::unexpected(hash.error());
+    }
+    result.recordingSha256 = *hash;
+    if (auto baseHash = model::sha256OfFile(base.folder() / model::kModelFile)) {
+        result.baseModelJsonSha256 = *baseHash;
+    }
+    result.bundle = outBundle;
+
+    model::BundleParts parts;
+    parts.encoderOnnx = base.folder() / model::kEncoderFile;
+    std::error_code ec;
+    if (fs::is_regular_file(base.folder() / model::kEncoderFp16File, ec)) {
+        parts.encoderFp16Onnx = base.folder() / model::kEncoderFp16File;
+    }
+    parts.classifier = classifier->get();
+    parts.preprocess = baseConfig;
+    parts.preprocess.icaCleaning = calibratedRaw.icaCleaning;
+    parts.info = base.info();
+    parts.info.createdUtc = result.createdUtc;
+    parts.info.generator = "neurohand-calibrate " + std::string(versionString());
+    parts.info.classifierKind = kind;
+    parts.info.trainingFiles.push_back({file, result.recordingSha256, calibrated.size()});
+    parts.info.windowsPerClass = {{"rest", result.windowsRest}, {"move", result.windowsMove}};
+    result.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    json calibration = result.toJson();
+    calibration["base_windows_per_class"] = base.info().windowsPerClass;
+    calibration["base_classifier"] = base.info().classifierKind;
+    parts.info.training["calibration"] = calibration;
+    parts.info.metrics = {{"protocol", std::string("calibration: ") + kAccuracyMethod},
+                          {"calibrated_accuracy", model::toJson(result.calibratedAccuracy)},
+                          {"base_accuracy", model::toJson(result.baseAccuracy)},
+                          {"base_metrics", base.info().metrics}};
+    if (auto written = model::writeBundle(outBundle, parts, options.overwrite); !written) {
+        return std::unexpected(written.error());
+    }
+    return result;
+}
+
+} // namespace neurohand::engine::calibration
