@@ -29,10 +29,12 @@ add_subdirectory(engine)
 add_subdirectory(database)
 if(NEUROHAND_BUILD_GUI)
     add_subdirectory(ui)
-    add_subdirectory(translations)
 endif()
 add_subdirectory(resources)
 add_subdirectory(app)
+if(NEUROHAND_BUILD_GUI)
+    add_subdirectory(translations) # reads the sources of the ui and app targets
+endif()
 add_subdirectory(packaging)
 
 if(NEUROHAND_BUILD_TESTS)

@@ -1,7 +1,20 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Translations of the UI (English source). lupdate refreshes the .ts files from the sources:
+# Translations of the UI (English source). lupdate refreshes the .ts files from the sources of
+# the widgets (neurohand_ui) and of the GUI's composition (neurohand_gui_app):
 #   cmake --build <dir> --target update_translations
+# lrelease compiles them into the UI library as resources under :/i18n.
+set(_neurohand_tr_sources)
+foreach(_target IN ITEMS neurohand_ui neurohand_gui_app neurohand_app_devices)
+    get_target_property(_dir ${_target} SOURCE_DIR)
+    get_target_property(_sources ${_target} SOURCES)
+    foreach(_source IN LISTS _sources)
+        cmake_path(ABSOLUTE_PATH _source BASE_DIRECTORY "${_dir}")
+        list(APPEND _neurohand_tr_sources "${_source}")
+    endforeach()
+endforeach()
 qt_add_translations(neurohand_ui
     TS_FILES neurohand_ar.ts neurohand_de.ts
+    SOURCES ${_neurohand_tr_sources}
+    INCLUDE_DIRECTORIES "${PROJECT_SOURCE_DIR}/ui/include" "${PROJECT_SOURCE_DIR}/app/gui"
     RESOURCE_PREFIX /i18n
-    LUPDATE_OPTIONS -no-obsolete)
+    LUPDATE_OPTIONS -no-obsolete -locations none)

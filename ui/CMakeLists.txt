@@ -3,18 +3,40 @@ add_library(neurohand_ui STATIC)
 add_library(neurohand::ui ALIAS neurohand_ui)
 target_sources(neurohand_ui PRIVATE
     include/neurohand/ui/about_dialog.h
+    include/neurohand/ui/calibration_page.h
     include/neurohand/ui/eeg_trace_widget.h
+    include/neurohand/ui/electrode_check_page.h
     include/neurohand/ui/hand_widget.h
+    include/neurohand/ui/first_run_page.h
     include/neurohand/ui/head_map_widget.h
     include/neurohand/ui/live_session_page.h
+    include/neurohand/ui/login_page.h
     include/neurohand/ui/main_window.h
+    include/neurohand/ui/patients_page.h
+    include/neurohand/ui/records_page.h
+    include/neurohand/ui/reports_page.h
+    include/neurohand/ui/session_setup_page.h
+    include/neurohand/ui/session_summary_page.h
+    include/neurohand/ui/session_types.h
     include/neurohand/ui/settings_page.h
     src/about_dialog.cpp
+    src/calibration_page.cpp
     src/eeg_trace_widget.cpp
+    src/electrode_check_page.cpp
     src/hand_widget.cpp
+    src/first_run_page.cpp
     src/head_map_widget.cpp
     src/live_session_page.cpp
+    src/login_page.cpp
     src/main_window.cpp
+    src/patients_page.cpp
+    src/record_format.cpp
+    src/record_format.h
+    src/records_page.cpp
+    src/reports_page.cpp
+    src/session_setup_page.cpp
+    src/session_summary_page.cpp
+    src/session_types.cpp
     src/settings_page.cpp
     src/touch_style.cpp
     src/touch_style.h)
@@ -22,4 +44,4 @@ target_include_directories(neurohand_ui PUBLIC include PRIVATE src)
 set_target_properties(neurohand_ui PROPERTIES AUTOMOC ON)
 target_link_libraries(neurohand_ui
     PUBLIC Qt6::Widgets Qt6::PrintSupport QCustomPlotQt6::QCustomPlotQt6 neurohand::engine neurohand::db
-    PRIVATE neurohand::options neurohand::warnings)
+    PRIVATE neurohand::report neurohand::options neurohand::warnings)

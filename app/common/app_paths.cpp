@@ -36,7 +36,7 @@ AppPaths resolvePaths(const QString& dataDirOverride, const QString& databaseOve
     if (!databaseOverride.isEmpty()) {
         paths.database = databaseOverride;
     } else {
-        paths.database = settings.value(QStringLiteral("paths/database")).toString();
+        paths.database = settings.value(QStringLiteral("database/location")).toString();
     }
     if (paths.database.isEmpty()) {
         paths.database = QDir(paths.dataDir).filePath(QStringLiteral("neurohand.sqlite"));
@@ -60,6 +60,15 @@ QString defaultBundlePath() {
         return QDir::cleanPath(installed);
     }
     return QStringLiteral(NEUROHAND_SOURCE_BUNDLE_DIR);
+}
+
+QString userGuidePath() {
+    const QString installed = QDir(QCoreApplication::applicationDirPath())
+                                  .filePath(QStringLiteral("../share/doc/neurohand/user-guide.md"));
+    if (QFileInfo::exists(installed)) {
+        return QDir::cleanPath(installed);
+    }
+    return QStringLiteral(NEUROHAND_SOURCE_GUIDE);
 }
 
 void publishPaths(const AppPaths& paths) {

@@ -14,7 +14,7 @@ struct AppPaths {
 };
 
 /// Applies, in order of precedence: the command-line overrides (empty = none), the
-/// NEUROHAND_DATA_DIR environment variable, QSettings "paths/database", and the defaults.
+/// NEUROHAND_DATA_DIR environment variable, QSettings "database/location", and the defaults.
 /// Requires QCoreApplication with organisation and application names set.
 [[nodiscard]] AppPaths resolvePaths(const QString& dataDirOverride,
                                     const QString& databaseOverride);
@@ -23,6 +23,10 @@ struct AppPaths {
 /// the installed default (<prefix>/share/neurohand/models/default next to the executable's
 /// bin folder), else the source tree's resources/models/default. May not exist.
 [[nodiscard]] QString defaultBundlePath();
+
+/// The therapist's guide (Markdown): <prefix>/share/doc/neurohand/user-guide.md when installed,
+/// else the source tree's docs/user-guide.md.
+[[nodiscard]] QString userGuidePath();
 
 /// Sets the organisation/application names and version used by QSettings and paths.
 void setApplicationIdentity();

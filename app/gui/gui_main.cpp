@@ -1,19 +1,20 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // neurohand: the therapist's GUI. Composition root: paths, logging, settings, main window.
 #include "app_paths.h"
-#include "demo_controller.h"
 #include "file_logging.h"
+#include "workstation.h"
 
-#include <neurohand/db/worker.h>
 #include <neurohand/engine/version.h>
-#include <neurohand/ui/live_session_page.h>
 #include <neurohand/ui/main_window.h>
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QLoggingCategory>
 #include <QTextStream>
+#include <QTimer>
 
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -33,8 +34,20 @@ constexpr const char* kHelp =
     "  --data-dir DIR       Data folder (default: the per-user data folder).\n"
     "  --db PATH            SQLite database file or PostgreSQL URL\n"
     "                       (default: DATA-DIR/neurohand.sqlite).\n"
-    "  --demo               Demo mode: simulated EPOC+ headset and exoskeleton.\n"
+    "  --demo               Demo and training mode: the whole workflow with the simulated\n"
+    "                       EPOC+ headset and exoskeleton, a demo therapist and patient,\n"
+    "                       records kept apart in DATA-DIR/demo.sqlite.\n"
+    "  --kiosk              Full screen for the clinic's touchscreen; only an administrator\n"
+    "                       can leave the program.\n"
     "  --page NAME          Open on a page: patients, session, records, reports, settings.\n";
+
+// SIGTERM (systemd stopping the kiosk, a shutdown) and SIGINT end the program like the window's
+// close: the session is ended as interrupted with its trials stored and the hand relaxed.
+std::atomic<bool> g_stopRequested{false};
+
+extern "C" void onStopSignal(int) {
+    g_stopRequested.store(true);
+}
 
 // --help and --version must work without a display, so they are answered before QApplication.
 bool answerWithoutDisplay(int argc, char** argv, int& exitCode) {
@@ -73,6 +86,8 @@ int run(int argc, char** argv) {
     const QCommandLineOption database(QStringLiteral("db"), QStringLiteral("Database."),
                                       QStringLiteral("PATH"));
     const QCommandLineOption demo(QStringLiteral("demo"), QStringLiteral("Demo mode."));
+    const QCommandLineOption kiosk(QStringLiteral("kiosk"), QStringLiteral("Kiosk mode."));
+    parser.addOption(kiosk);
     parser.addOption(dataDir);
     parser.addOption(database);
     const QCommandLineOption page(QStringLiteral("page"), QStringLiteral("First page."),
@@ -104,39 +119,35 @@ int run(int argc, char** argv) {
         }
     }
 
-    neurohand::ui::MainWindow window;
-
-    // The records: opened (and migrated) on the database worker thread at start.
-    auto records = neurohand::db::DatabaseWorker::start(paths.database);
-    if (!records) {
-        qCWarning(lcApp) << "records unavailable:" << records.error().message().c_str();
-    }
-
-    std::unique_ptr<neurohand::app::DemoController> demoController;
-    if (parser.isSet(demo)) {
-        auto bundle = neurohand::engine::model::ModelBundle::load(
-            neurohand::app::defaultBundlePath().toStdString());
-        if (!bundle) {
-            qCWarning(lcApp) << "demo: no model:" << bundle.error().message().c_str();
-        } else {
-            auto* live = new neurohand::ui::LiveSessionPage;
-            window.setPageContent(neurohand::ui::MainWindow::Page::Session, live);
-            demoController =
-                std::make_unique<neurohand::app::DemoController>(std::move(*bundle), live);
-            if (auto started = demoController->start(); !started) {
-                qCWarning(lcApp) << "demo:" << started.error().message().c_str();
-            }
-            if (!firstPage) {
-                firstPage = neurohand::ui::MainWindow::Page::Session;
-            }
-        }
+    neurohand::app::WorkstationOptions options;
+    options.paths = paths;
+    options.demo = parser.isSet(demo);
+    options.kiosk = parser.isSet(kiosk);
+    options.guideFile = neurohand::app::userGuidePath();
+    auto workstation = std::make_unique<neurohand::app::Workstation>(options);
+    if (auto started = workstation->start(); !started) {
+        qCWarning(lcApp) << "records unavailable:" << started.error().message().c_str();
     }
     if (firstPage) {
-        window.showPage(*firstPage);
+        workstation->window().showPage(*firstPage);
     }
-    window.show();
+    if (options.kiosk) {
+        workstation->window().showFullScreen();
+    } else {
+        workstation->window().show();
+    }
+    std::signal(SIGTERM, onStopSignal);
+    std::signal(SIGINT, onStopSignal);
+    QTimer stopWatch;
+    QObject::connect(&stopWatch, &QTimer::timeout, &app, [] {
+        if (g_stopRequested.load()) {
+            qCWarning(lcApp) << "stop signal received: ending";
+            QCoreApplication::exit(0);
+        }
+    });
+    stopWatch.start(200);
     const int code = QApplication::exec();
-    demoController.reset(); // relax the hand and stop the engine thread before the window goes
+    workstation.reset(); // relax the hand and stop the engine thread before the window goes
     qCInfo(lcApp) << "NeuroHand exiting with code" << code;
     neurohand::app::uninstallFileLogging();
     return code;

@@ -274,6 +274,27 @@ Result<std::vector<Patient>> PatientRepository::list() const {
     return patients;
 }
 
+Result<void> AuditLogRepository::record(const Actor& actor, const QString& action,
+                                        const QString& entity, const QJsonObject& detail) {
+    const QString what = QStringLiteral("log '%1' on '%2'").arg(action, entity);
+    if (action.isEmpty() || action.size() > 64 || entity.isEmpty() || entity.size() > 64) {
+        return fail(ErrorCode::InvalidInput,
+                    (what + QStringLiteral(": fields 'action' and 'entity' must be 1..64 "
+                                           "characters"))
+                        .toStdString());
+    }
+    auto transaction = detail::Transaction::begin(m_connection, what);
+    if (!transaction) {
+        return std::unexpected(transaction.error());
+    }
+    if (auto ok = detail::writeAudit(m_connection, actor, action, entity, std::nullopt,
+                                     std::nullopt, detail);
+        !ok) {
+        return std::unexpected(ok.error());
+    }
+    return transaction->commit();
+}
+
 Result<std::vector<AuditEntry>> AuditLogRepository::recent(int limit, const QString& entity) const {
     const QString where = entity.isEmpty() ? QString() : QStringLiteral(" WHERE entity = ?");
     QVariantList values;

@@ -120,11 +120,11 @@ TEST(Gui, OffscreenKeepsRunningUntilKilledAndWritesItsLog) {
     ASSERT_TRUE(log.open(QIODevice::ReadOnly));
     const QString text = QString::fromUtf8(log.readAll());
     EXPECT_TRUE(text.contains(QStringLiteral("neurohand.app: NeuroHand"))) << text.toStdString();
-    // Demo mode runs the simulated headset through the bundled model and opens the records.
-    EXPECT_TRUE(text.contains(QStringLiteral("session source started: simulated")))
-        << text.toStdString();
+    // Demo mode logs the demo therapist in, with records of its own apart from the clinic's.
+    EXPECT_TRUE(text.contains(QStringLiteral("logged in: \"demo\""))) << text.toStdString();
     EXPECT_TRUE(text.contains(QStringLiteral("migrated to schema version"))) << text.toStdString();
-    EXPECT_TRUE(QFile::exists(dir.filePath(QStringLiteral("neurohand.sqlite"))));
+    EXPECT_TRUE(QFile::exists(dir.filePath(QStringLiteral("demo.sqlite"))));
+    EXPECT_FALSE(QFile::exists(dir.filePath(QStringLiteral("neurohand.sqlite"))));
 }
 #endif
 
@@ -224,6 +224,56 @@ TEST(CliReplay, ScoresARealRecordingAndWritesJson) {
     EXPECT_GE(accuracy, 0.0);
     EXPECT_LE(accuracy, 1.0);
     EXPECT_GT(doc.value(QStringLiteral("real_time_factor")).toDouble(), 1.0);
+}
+
+} // namespace
+} // namespace neurohand::test
+
+namespace neurohand::test {
+namespace {
+
+TEST(CliCalibrate, RecordingWithoutAModelChannelExitsTwoInOneLineNamingIt) {
+    NEUROHAND_REQUIRE_DATA("formats/MI128.gdf");
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    const auto r =
+        runProcess(kCli, {QStringLiteral("calibrate"), QStringLiteral("--bundle"),
+                          QStringLiteral(NEUROHAND_SOURCE_DIR "/resources/models/default"),
+                          QStringLiteral("--data"),
+                          QString::fromStdString(sharedDataFile("formats/MI128.gdf").string()),
+                          QStringLiteral("--labels"), QStringLiteral("eegmmidb"),
+                          QStringLiteral("--out"), dir.filePath(QStringLiteral("cal"))});
+    ASSERT_TRUE(r.finished);
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(r.err.count(QLatin1Char('\n')), 1) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains(QStringLiteral("F7"))) << r.err.toStdString();
+    EXPECT_FALSE(QFile::exists(dir.filePath(QStringLiteral("cal"))));
+}
+
+TEST(CliCalibrate, CalibratesOnARealRunAndPrintsBothAccuracies) {
+    NEUROHAND_REQUIRE_DATA("eegmmidb/S001/S001R04.edf");
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    const QString json = dir.filePath(QStringLiteral("cal.json"));
+    const auto r = runProcess(
+        kCli,
+        {QStringLiteral("calibrate"), QStringLiteral("--bundle"),
+         QStringLiteral(NEUROHAND_SOURCE_DIR "/resources/models/default"), QStringLiteral("--data"),
+         QString::fromStdString(sharedDataFile("eegmmidb/S001/S001R04.edf").string()),
+         QStringLiteral("--labels"), QStringLiteral("eegmmidb"), QStringLiteral("--out"),
+         dir.filePath(QStringLiteral("cal")), QStringLiteral("--json"), json});
+    ASSERT_TRUE(r.finished);
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_TRUE(r.out.contains(QStringLiteral("calibrated "))) << r.out.toStdString();
+    EXPECT_TRUE(r.out.contains(QStringLiteral("base "))) << r.out.toStdString();
+    EXPECT_TRUE(QFile::exists(dir.filePath(QStringLiteral("cal/model.json"))));
+    QFile file(json);
+    ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+    const auto doc = QJsonDocument::fromJson(file.readAll()).object();
+    EXPECT_EQ(doc.value(QStringLiteral("trials")).toObject().value(QStringLiteral("rest")).toInt(),
+              15);
+    EXPECT_EQ(doc.value(QStringLiteral("trials")).toObject().value(QStringLiteral("move")).toInt(),
+              15);
 }
 
 } // namespace

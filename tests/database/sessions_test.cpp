@@ -235,6 +235,22 @@ TEST_P(Sessions, SessionEventsGoToTheAuditLog) {
     EXPECT_TRUE(audit->front().afterJson.contains(QStringLiteral("gel drying, checked")));
 }
 
+TEST_P(Sessions, StationEventsGoToTheAuditLog) {
+    AuditLogRepository audit(m_connection);
+    const QJsonObject detail{{QStringLiteral("source"), QStringLiteral("epoc-hid:SN1")},
+                             {QStringLiteral("exo"), QStringLiteral("/dev/ttyACM0")}};
+    ASSERT_TRUE(
+        audit.record(actor, QStringLiteral("station-setup"), QStringLiteral("station"), detail)
+            .has_value());
+    EXPECT_EQ(audit.record(actor, QString(), QStringLiteral("station"), detail).error().code,
+              ErrorCode::InvalidInput);
+    auto rows = audit.recent(1, QStringLiteral("station"));
+    ASSERT_TRUE(rows.has_value() && !rows->empty());
+    EXPECT_EQ(rows->front().action, QStringLiteral("station-setup"));
+    EXPECT_EQ(rows->front().actor, actor.name);
+    EXPECT_TRUE(rows->front().afterJson.contains(QStringLiteral("/dev/ttyACM0")));
+}
+
 TEST_P(Sessions, SessionOfAnUnknownPatientIsRefused) {
     SessionRepository repo(m_connection, QStringLiteral("station-a"));
     SessionStart s = startOf();

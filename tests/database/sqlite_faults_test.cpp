@@ -4,6 +4,7 @@
 #include "records_fixture.h"
 
 #include <neurohand/db/repositories.h>
+#include <neurohand/db/schema.h>
 
 #include <QFile>
 #include <QProcess>
@@ -69,7 +70,8 @@ TEST(SqliteFaults, OutdatedReadOnlyFileIsNotMigrated) {
     ASSERT_TRUE(QFile::setPermissions(path, QFileDevice::ReadOwner));
     auto c = openRecords(path, QStringLiteral("old_open"));
     ASSERT_FALSE(c.has_value());
-    EXPECT_NE(c.error().detail.find("need an upgrade from schema version 1 to 2"),
+    EXPECT_NE(c.error().detail.find("need an upgrade from schema version 1 to " +
+                                    std::to_string(kSchemaVersion)),
               std::string::npos)
         << c.error().detail;
     QFile::setPermissions(path, QFileDevice::ReadOwner | QFileDevice::WriteOwner);

@@ -13,3 +13,15 @@ endfunction()
 
 neurohand_add_qtest(neurohand_ui_test main_window_test.cpp)
 neurohand_add_qtest(neurohand_ui_widgets_test widgets_test.cpp)
+neurohand_add_qtest(neurohand_ui_session_pages_test session_pages_test.cpp)
+neurohand_add_qtest(neurohand_ui_start_pages_test start_pages_test.cpp)
+neurohand_add_qtest(neurohand_ui_records_test records_reports_test.cpp)
+target_link_libraries(neurohand_ui_records_test PRIVATE
+    neurohand::db neurohand::report neurohand::app_devices)
+
+# The whole workflow through the program's composition root (app/gui), real time: ~1-2 minutes.
+neurohand_add_qtest(neurohand_ui_workflow_test workflow_test.cpp)
+target_link_libraries(neurohand_ui_workflow_test PRIVATE neurohand::gui_app neurohand::db)
+target_compile_definitions(neurohand_ui_workflow_test PRIVATE
+    NEUROHAND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_tests_properties(neurohand_ui_workflow_test PROPERTIES LABELS "ui;integration")

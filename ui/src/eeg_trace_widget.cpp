@@ -75,6 +75,13 @@ void EegTraceWidget::setChannelScaleUv(int channel, double microvolts) {
     }
 }
 
+double EegTraceWidget::channelScaleUv(int channel) const {
+    if (channel < 0 || channel >= static_cast<int>(m_scaleUv.size())) {
+        return 0.0;
+    }
+    return m_scaleUv[static_cast<std::size_t>(channel)];
+}
+
 void EegTraceWidget::setPaused(bool paused) {
     m_paused = paused;
     if (!paused) {
@@ -158,6 +165,7 @@ ProbabilityTraceWidget::ProbabilityTraceWidget(QWidget* parent)
     m_plot = makePlot(this, QStringLiteral("probabilityPlot"));
     m_plot->yAxis->setRange(0, 1);
     m_plot->yAxis->setLabel(tr("p(move)"));
+    m_plot->yAxis->ticker()->setTickCount(2); // 0, 0.5, 1: readable in a short plot
     auto* probability = m_plot->addGraph();
     probability->setPen(QPen(QColor(0x1f, 0x4e, 0x79), 2));
     auto* decided = m_plot->addGraph();

@@ -50,6 +50,7 @@ void HandWidget::setFingerAngles(const std::array<double, kFingers>& degrees) {
             std::isfinite(v) ? std::clamp(v, 0.0, m_maxAngleDeg) : 0.0;
     }
     if (!m_animation.isActive()) {
+        m_frameClock.start();
         m_animation.start();
     }
 }
@@ -73,7 +74,11 @@ double HandWidget::displayedClosure() const {
 }
 
 void HandWidget::step() {
-    const double alpha = 1.0 - std::exp(-(kFrameMs / 1000.0) / kTimeConstantSec);
+    // Exponential easing over the time that really passed, so a late frame (busy GUI thread)
+    // catches up instead of slowing the hand down; capped so a long stall does not jump.
+    const double dtSec = std::clamp(static_cast<double>(m_frameClock.restart()) / 1000.0, 0.001,
+                                    4.0 * kFrameMs / 1000.0);
+    const double alpha = 1.0 - std::exp(-dtSec / kTimeConstantSec);
     bool settled = true;
     for (std::size_t i = 0; i < m_shown.size(); ++i) {
         const double diff = m_target[i] - m_shown[i];

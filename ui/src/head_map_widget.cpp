@@ -5,6 +5,7 @@
 #include <QPainterPath>
 
 #include <algorithm>
+#include <array>
 
 namespace neurohand::ui {
 
@@ -67,12 +68,72 @@ QColor HeadMapWidget::colourFor(ContactQuality quality) {
     return {0x80, 0x80, 0x80};
 }
 
+namespace {
+// The compact grid: one row per symmetric pair, left hemisphere first (anatomical, not mirrored).
+constexpr std::array<std::array<const char*, 2>, 7> kChipRows = {{{"AF3", "AF4"},
+                                                                  {"F7", "F8"},
+                                                                  {"F3", "F4"},
+                                                                  {"FC5", "FC6"},
+                                                                  {"T7", "T8"},
+                                                                  {"P7", "P8"},
+                                                                  {"O1", "O2"}}};
+} // namespace
+
+void HeadMapWidget::setCompact(bool compact) {
+    m_compact = compact;
+    setMinimumSize(compact ? QSize(120, 180) : QSize(240, 260));
+    update();
+}
+
+QRectF HeadMapWidget::chipRect(const std::string& label) const {
+    const double cellW = width() / 2.0;
+    const double cellH = height() / static_cast<double>(kChipRows.size());
+    for (std::size_t r = 0; r < kChipRows.size(); ++r) {
+        for (std::size_t c = 0; c < 2; ++c) {
+            if (label == kChipRows[r][c]) {
+                return QRectF(static_cast<double>(c) * cellW, static_cast<double>(r) * cellH, cellW,
+                              cellH)
+                    .adjusted(3, 3, -3, -3);
+            }
+        }
+    }
+    return {};
+}
+
+void HeadMapWidget::paintChips(QPainter& p) {
+    const QColor outline = palette().windowText().color();
+    const double cellH = height() / static_cast<double>(kChipRows.size());
+    QFont font = p.font();
+    font.setBold(true);
+    font.setPixelSize(std::max(9, static_cast<int>(std::min(cellH * 0.42, width() / 2.0 * 0.22))));
+    p.setFont(font);
+    for (const auto& e : m_electrodes) {
+        const QRectF chip = chipRect(e.label);
+        if (chip.isEmpty()) {
+            continue;
+        }
+        if (e.model) {
+            p.setPen(QPen(outline, 3));
+        } else {
+            p.setPen(QPen(outline.lighter(180), 1, Qt::DashLine));
+        }
+        p.setBrush(colourFor(e.quality));
+        p.drawRoundedRect(chip.adjusted(1, 1, -1, -1), 6, 6);
+        p.setPen(e.quality == ContactQuality::Fair ? Qt::black : Qt::white);
+        p.drawText(chip, Qt::AlignCenter, QString::fromStdString(e.label));
+    }
+}
+
 QRectF HeadMapWidget::headRect() const {
     const double side = std::min(width(), height()) * 0.80;
     return {(width() - side) / 2.0, (height() - side) / 2.0 + side * 0.04, side, side};
 }
 
 QPointF HeadMapWidget::electrodeCentre(const std::string& label) const {
+    if (m_compact) {
+        const QRectF chip = chipRect(label);
+        return chip.isEmpty() ? QPointF(-1, -1) : chip.center();
+    }
     const QRectF head = headRect();
     for (const auto& e : m_electrodes) {
         if (e.label == label) {
@@ -86,6 +147,10 @@ QPointF HeadMapWidget::electrodeCentre(const std::string& label) const {
 void HeadMapWidget::paintEvent(QPaintEvent* /*event*/) {
     QPainter p(this);
     p.setRenderHint(QPainter::Antialiasing);
+    if (m_compact) {
+        paintChips(p);
+        return;
+    }
     const QRectF head = headRect();
     const QColor outline = palette().windowText().color();
 

@@ -5,65 +5,134 @@
 #include <neurohand/ui/hand_widget.h>
 #include <neurohand/ui/head_map_widget.h>
 #include <neurohand/ui/live_session_page.h>
+#include <neurohand/ui/session_summary_page.h>
 
-#include <QGridLayout>
+#include <QComboBox>
+#include <QGraphicsOpacityEffect>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLocale>
+#include <QPropertyAnimation>
 #include <QPushButton>
 #include <QVBoxLayout>
+#include <qcustomplot.h>
+
+#include <algorithm>
+#include <cmath>
 
 namespace neurohand::ui {
 
+namespace {
+
+constexpr int kStopHeightPx = 64;
+
+QLabel* headerLabel(QWidget* parent, const QString& objectName, bool bold) {
+    auto* label = new QLabel(parent);
+    label->setObjectName(objectName);
+    QFont font = label->font();
+    font.setPointSizeF(13);
+    font.setBold(bold);
+    label->setFont(font);
+    return label;
+}
+
+QPushButton* touchButton(QWidget* parent, const QString& text, const QString& objectName) {
+    auto* button = new QPushButton(text, parent);
+    button->setObjectName(objectName);
+    makeTouchFriendly(button);
+    return button;
+}
+
+} // namespace
+
 LiveSessionPage::LiveSessionPage(QWidget* parent)
     : QWidget(parent) {
-    auto* layout = new QHBoxLayout(this);
-    layout->setContentsMargins(8, 8, 8, 8);
+    setObjectName(QStringLiteral("liveSessionPage"));
+    auto* outer = new QVBoxLayout(this);
+    outer->setContentsMargins(8, 6, 8, 8);
+    outer->setSpacing(6);
+    outer->addWidget(makeHeader());
+
+    auto* layout = new QHBoxLayout;
     layout->setSpacing(8);
+    outer->addLayout(layout, 1);
 
     auto* left = new QVBoxLayout;
+    left->setSpacing(4);
     m_cue = new QLabel(this);
     m_cue->setObjectName(QStringLiteral("session.cue"));
     m_cue->setAlignment(Qt::AlignCenter);
     QFont cueFont = m_cue->font();
-    cueFont.setPointSizeF(18);
+    cueFont.setPointSizeF(20);
     cueFont.setBold(true);
     m_cue->setFont(cueFont);
-    m_cue->setMinimumHeight(44);
+    m_cue->setMinimumHeight(52);
     left->addWidget(m_cue);
+
+    // The feedback banner keeps its place when hidden so that nothing jumps when it appears.
+    m_feedback = new QLabel(this);
+    m_feedback->setObjectName(QStringLiteral("session.feedback"));
+    m_feedback->setAlignment(Qt::AlignCenter);
+    QFont feedbackFont = m_feedback->font();
+    feedbackFont.setPointSizeF(15);
+    feedbackFont.setBold(true);
+    m_feedback->setFont(feedbackFont);
+    m_feedback->setMinimumHeight(36);
+    QSizePolicy keepPlace = m_feedback->sizePolicy();
+    keepPlace.setRetainSizeWhenHidden(true);
+    m_feedback->setSizePolicy(keepPlace);
+    m_feedbackOpacity = new QGraphicsOpacityEffect(m_feedback);
+    m_feedbackOpacity->setOpacity(1.0);
+    m_feedback->setGraphicsEffect(m_feedbackOpacity);
+    m_feedbackFade = new QPropertyAnimation(m_feedbackOpacity, "opacity", this);
+    m_feedbackFade->setDuration(kFeedbackFadeMs);
+    m_feedbackFade->setStartValue(1.0);
+    m_feedbackFade->setEndValue(0.0);
+    connect(m_feedbackFade, &QPropertyAnimation::finished, m_feedback, &QWidget::hide);
+    m_feedbackHold.setSingleShot(true);
+    m_feedbackHold.setInterval(kFeedbackHoldMs);
+    connect(&m_feedbackHold, &QTimer::timeout, m_feedbackFade, [this] { m_feedbackFade->start(); });
+    m_feedback->hide();
+    left->addWidget(m_feedback);
+
+    left->addWidget(makeTraceControls());
     m_traces = new EegTraceWidget(this);
+    m_traces->setMinimumHeight(160);
+    // The p(move) plot below shares the time axis and names its unit.
+    m_traces->plot()->xAxis->setLabel(QString());
     left->addWidget(m_traces, 3);
     m_probability = new ProbabilityTraceWidget(this);
-    m_probability->setMinimumHeight(90);
+    m_probability->setMinimumHeight(84);
     left->addWidget(m_probability, 1);
     layout->addLayout(left, 3);
 
     auto* right = new QVBoxLayout;
+    right->setSpacing(6);
+    // The hand beside the electrode chips: side by side, both get the column's full height.
+    auto* views = new QHBoxLayout;
+    views->setSpacing(6);
     m_hand = new HandWidget(this);
-    m_hand->setMinimumSize(200, 200);
-    right->addWidget(m_hand, 3);
+    m_hand->setMinimumSize(170, 220);
+    views->addWidget(m_hand, 3);
     m_headMap = new HeadMapWidget(this);
-    m_headMap->setMinimumSize(150, 150);
-    right->addWidget(m_headMap, 2);
+    m_headMap->setCompact(true);
+    views->addWidget(m_headMap, 2);
+    right->addLayout(views, 1);
     m_status = new QLabel(this);
     m_status->setObjectName(QStringLiteral("session.status"));
     m_status->setWordWrap(true);
+    m_status->setMinimumHeight(m_status->fontMetrics().lineSpacing() * 2);
+    m_status->setAlignment(Qt::AlignLeading | Qt::AlignTop);
     right->addWidget(m_status);
-    m_trials = new QLabel(this);
-    m_trials->setObjectName(QStringLiteral("session.trials"));
-    right->addWidget(m_trials);
     auto* buttons = new QHBoxLayout;
-    m_start = new QPushButton(tr("Start"), this);
-    m_start->setObjectName(QStringLiteral("session.start"));
-    makeTouchFriendly(m_start);
-    m_start->setMinimumHeight(64);
+    m_start = touchButton(this, tr("Start"), QStringLiteral("session.start"));
+    m_start->setMinimumHeight(kStopHeightPx);
     m_start->setEnabled(false);
     buttons->addWidget(m_start, 1);
-    m_stop = new QPushButton(tr("STOP"), this);
-    m_stop->setObjectName(QStringLiteral("session.stop"));
-    makeTouchFriendly(m_stop);
-    m_stop->setMinimumHeight(64);
+    m_stop = touchButton(this, tr("STOP"), QStringLiteral("session.stop"));
+    m_stop->setMinimumHeight(kStopHeightPx);
     QFont stopFont = m_stop->font();
-    stopFont.setPointSizeF(20);
+    stopFont.setPointSizeF(22);
     stopFont.setBold(true);
     m_stop->setFont(stopFont);
     m_stop->setStyleSheet(
@@ -72,14 +141,156 @@ LiveSessionPage::LiveSessionPage(QWidget* parent)
     buttons->addWidget(m_stop, 2);
     right->addLayout(buttons);
     layout->addLayout(right, 2);
+    m_stop->raise(); // nothing drawn in this page may cover the e-stop
 
     connect(m_stop, &QPushButton::clicked, this, &LiveSessionPage::stopRequested);
     connect(m_start, &QPushButton::clicked, this, &LiveSessionPage::startRequested);
+    connect(m_pause, &QPushButton::clicked, this, [this] {
+        if (m_paused) {
+            Q_EMIT resumeRequested();
+        } else {
+            Q_EMIT pauseRequested();
+        }
+    });
+    connect(m_end, &QPushButton::clicked, this, &LiveSessionPage::endRequested);
+    setMode(TherapyMode::Active);
+    setElapsed(0.0);
+    setTrialProgress(0, 0);
     setTrialCount(0, 0);
+    setPaused(false);
+}
+
+QWidget* LiveSessionPage::makeHeader() {
+    auto* header = new QWidget(this);
+    header->setObjectName(QStringLiteral("session.header"));
+    auto* row = new QHBoxLayout(header);
+    row->setContentsMargins(0, 0, 0, 0);
+    row->setSpacing(10);
+    m_mode = headerLabel(header, QStringLiteral("session.mode"), true);
+    m_mode->setStyleSheet(QStringLiteral(
+        "background: #1f4e79; color: white; border-radius: 6px; padding: 4px 10px;"));
+    row->addWidget(m_mode);
+    m_elapsed = headerLabel(header, QStringLiteral("session.elapsed"), true);
+    row->addWidget(m_elapsed);
+    m_trialProgress = headerLabel(header, QStringLiteral("session.trialProgress"), true);
+    row->addWidget(m_trialProgress);
+    m_trials = headerLabel(header, QStringLiteral("session.trials"), false);
+    row->addWidget(m_trials);
+    row->addStretch(1);
+    m_pausedBadge = headerLabel(header, QStringLiteral("session.pausedBadge"), true);
+    m_pausedBadge->setText(tr("Paused"));
+    m_pausedBadge->setStyleSheet(QStringLiteral(
+        "background: #f0b429; color: #1b1b1b; border-radius: 6px; padding: 4px 10px;"));
+    row->addWidget(m_pausedBadge);
+    m_pause = touchButton(header, tr("Pause"), QStringLiteral("session.pause"));
+    m_pause->setMinimumWidth(m_pause->fontMetrics().horizontalAdvance(tr("Resume")) + 32);
+    row->addWidget(m_pause);
+    m_end = touchButton(header, tr("End session"), QStringLiteral("session.end"));
+    row->addWidget(m_end);
+    return header;
+}
+
+QWidget* LiveSessionPage::makeTraceControls() {
+    auto* bar = new QWidget(this);
+    bar->setObjectName(QStringLiteral("session.traceControls"));
+    auto* row = new QHBoxLayout(bar);
+    row->setContentsMargins(0, 0, 0, 0);
+    row->setSpacing(6);
+    auto* caption = new QLabel(tr("Scale"), bar);
+    caption->setObjectName(QStringLiteral("session.scaleCaption"));
+    row->addWidget(caption);
+    m_scaleChannel = new QComboBox(bar);
+    m_scaleChannel->setObjectName(QStringLiteral("session.scaleChannel"));
+    m_scaleChannel->setMinimumHeight(kMinTouchPx);
+    m_scaleChannel->setMinimumWidth(130);
+    m_scaleChannel->addItem(tr("All channels"));
+    row->addWidget(m_scaleChannel);
+    m_scaleDown = touchButton(bar, QStringLiteral("−"), QStringLiteral("session.scaleDown"));
+    m_scaleDown->setToolTip(tr("Smaller traces"));
+    m_scaleDown->setAccessibleName(tr("Smaller traces"));
+    m_scaleDown->setFixedWidth(56);
+    row->addWidget(m_scaleDown);
+    m_scaleValue = new QLabel(bar);
+    m_scaleValue->setObjectName(QStringLiteral("session.scaleValue"));
+    m_scaleValue->setAlignment(Qt::AlignCenter);
+    m_scaleValue->setMinimumWidth(
+        m_scaleValue->fontMetrics().horizontalAdvance(tr("%1 µV").arg(QLocale().toString(1000))) +
+        8);
+    row->addWidget(m_scaleValue);
+    m_scaleUp = touchButton(bar, QStringLiteral("+"), QStringLiteral("session.scaleUp"));
+    m_scaleUp->setToolTip(tr("Larger traces"));
+    m_scaleUp->setAccessibleName(tr("Larger traces"));
+    m_scaleUp->setFixedWidth(56);
+    row->addWidget(m_scaleUp);
+    row->addStretch(1);
+    m_freeze = touchButton(bar, tr("Freeze traces"), QStringLiteral("session.freezeTraces"));
+    m_freeze->setCheckable(true);
+    row->addWidget(m_freeze);
+
+    connect(m_scaleDown, &QPushButton::clicked, this, [this] { stepScale(+1); });
+    connect(m_scaleUp, &QPushButton::clicked, this, [this] { stepScale(-1); });
+    connect(m_scaleChannel, &QComboBox::currentIndexChanged, this, [this] { showScale(); });
+    // Freezing the display is the view's own business: the data keeps being buffered.
+    connect(m_freeze, &QPushButton::toggled, this, [this](bool frozen) {
+        m_traces->setPaused(frozen);
+        m_freeze->setText(frozen ? tr("Live traces") : tr("Freeze traces"));
+    });
+    return bar;
+}
+
+void LiveSessionPage::stepScale(int direction) {
+    const int selected = m_scaleChannel->currentIndex(); // 0 = all channels
+    const int channels = static_cast<int>(m_traces->channelLabels().size());
+    if (channels == 0) {
+        return;
+    }
+    const double current = m_traces->channelScaleUv(selected > 0 ? selected - 1 : 0);
+    double next = current;
+    if (direction > 0) {
+        const auto* it = std::upper_bound(kScaleStepsUv.begin(), kScaleStepsUv.end(), current);
+        next = it == kScaleStepsUv.end() ? kScaleStepsUv.back() : *it;
+    } else {
+        const auto* it = std::lower_bound(kScaleStepsUv.begin(), kScaleStepsUv.end(), current);
+        next = it == kScaleStepsUv.begin() ? kScaleStepsUv.front() : *(it - 1);
+    }
+    if (selected > 0) {
+        m_traces->setChannelScaleUv(selected - 1, next);
+    } else {
+        m_traces->setScaleUv(next);
+    }
+    showScale();
+}
+
+void LiveSessionPage::showScale() {
+    const int selected = m_scaleChannel->currentIndex();
+    const int channels = static_cast<int>(m_traces->channelLabels().size());
+    if (channels == 0) {
+        m_scaleValue->setText(QString());
+        return;
+    }
+    double shown = m_traces->channelScaleUv(selected > 0 ? selected - 1 : 0);
+    if (selected == 0) {
+        for (int c = 1; c < channels; ++c) {
+            if (m_traces->channelScaleUv(c) != shown) {
+                m_scaleValue->setText(tr("mixed"));
+                return;
+            }
+        }
+    }
+    m_scaleValue->setText(tr("%1 µV").arg(QLocale().toString(shown, 'f', 0)));
+    m_scaleDown->setEnabled(shown < kScaleStepsUv.back() || selected == 0);
+    m_scaleUp->setEnabled(shown > kScaleStepsUv.front() || selected == 0);
 }
 
 void LiveSessionPage::setChannels(const std::vector<std::string>& labels, double rateHz) {
     m_traces->setChannels(labels, rateHz);
+    const QSignalBlocker blocker(m_scaleChannel);
+    m_scaleChannel->clear();
+    m_scaleChannel->addItem(tr("All channels"));
+    for (const auto& label : labels) {
+        m_scaleChannel->addItem(QString::fromStdString(label));
+    }
+    showScale();
 }
 
 void LiveSessionPage::appendTraces(const engine::SampleMatrix& samplesUv) {
@@ -114,12 +325,59 @@ void LiveSessionPage::setStatus(const QString& text) {
 }
 
 void LiveSessionPage::setTrialCount(int trials, int correct) {
-    m_trials->setText(tr("Trials: %1, decoded correctly: %2").arg(trials).arg(correct));
+    if (trials <= 0) {
+        m_trials->setText(tr("Success: none yet"));
+        return;
+    }
+    const double rate = 100.0 * std::clamp(correct, 0, trials) / trials;
+    m_trials->setText(tr("Success: %1 of %2 (%3 %)")
+                          .arg(correct)
+                          .arg(trials)
+                          .arg(QLocale().toString(rate, 'f', 0)));
 }
 
 void LiveSessionPage::setStopped(bool stopped) {
+    m_stopped = stopped;
     m_hand->setOverlayText(stopped ? tr("STOPPED") : QString());
     m_start->setEnabled(stopped);
+    m_pause->setEnabled(!stopped);
+}
+
+void LiveSessionPage::setMode(TherapyMode mode) {
+    m_mode->setText(modeName(mode));
+}
+
+void LiveSessionPage::setElapsed(double seconds) {
+    m_elapsed->setText(formatDuration(seconds));
+}
+
+void LiveSessionPage::setTrialProgress(int done, int total) {
+    const int safeTotal = std::max(0, total);
+    if (safeTotal == 0) {
+        m_trialProgress->setText(tr("No trials yet"));
+        return;
+    }
+    const int current = std::min(std::clamp(done, 0, safeTotal) + 1, safeTotal);
+    m_trialProgress->setText(tr("Trial %1 of %2").arg(current).arg(safeTotal));
+}
+
+void LiveSessionPage::showTrialFeedback(bool success, const QString& text) {
+    m_feedbackHold.stop();
+    m_feedbackFade->stop();
+    m_feedback->setText(!text.isEmpty() ? text : success ? tr("Well done!") : tr("Not this time"));
+    m_feedback->setProperty("success", success);
+    m_feedback->setStyleSheet(
+        success ? QStringLiteral("background: #2e7d32; color: white; border-radius: 6px;")
+                : QStringLiteral("background: #f0b429; color: #1b1b1b; border-radius: 6px;"));
+    m_feedbackOpacity->setOpacity(1.0);
+    m_feedback->show();
+    m_feedbackHold.start();
+}
+
+void LiveSessionPage::setPaused(bool paused) {
+    m_paused = paused;
+    m_pausedBadge->setVisible(paused);
+    m_pause->setText(paused ? tr("Resume") : tr("Pause"));
 }
 
 } // namespace neurohand::ui

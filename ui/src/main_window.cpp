@@ -6,12 +6,17 @@
 #include <neurohand/ui/settings_page.h>
 
 #include <QButtonGroup>
+#include <QCloseEvent>
 #include <QCoreApplication>
+#include <QDialog>
 #include <QEvent>
+#include <QFile>
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
 #include <QStackedWidget>
+#include <QTextBrowser>
 #include <QToolButton>
 #include <QVBoxLayout>
 
@@ -86,6 +91,27 @@ MainWindow::MainWindow(QWidget* parent)
         "background: #f0b429; color: #1b1b1b; border-radius: 6px; padding: 4px 10px;"));
     m_demoBadge->setVisible(QCoreApplication::instance()->property("neurohandDemo").toBool());
     titleLayout->addWidget(m_demoBadge);
+    m_user = new QLabel(titleBar);
+    m_user->setObjectName(QStringLiteral("userName"));
+    m_user->setVisible(false);
+    titleLayout->addWidget(m_user);
+    m_logout = new QToolButton(titleBar);
+    m_logout->setObjectName(QStringLiteral("logoutButton"));
+    makeTouchFriendly(m_logout);
+    m_logout->setVisible(false);
+    connect(m_logout, &QToolButton::clicked, this, &MainWindow::logoutRequested);
+    titleLayout->addWidget(m_logout);
+    m_exit = new QToolButton(titleBar);
+    m_exit->setObjectName(QStringLiteral("exitButton"));
+    makeTouchFriendly(m_exit);
+    m_exit->setVisible(false);
+    connect(m_exit, &QToolButton::clicked, this, &QWidget::close);
+    titleLayout->addWidget(m_exit);
+    m_help = new QToolButton(titleBar);
+    m_help->setObjectName(QStringLiteral("helpButton"));
+    makeTouchFriendly(m_help);
+    connect(m_help, &QToolButton::clicked, this, &MainWindow::showHelp);
+    titleLayout->addWidget(m_help);
     auto* about = new QToolButton(titleBar);
     about->setObjectName(QStringLiteral("aboutButton"));
     about->setText(QStringLiteral("?"));
@@ -94,13 +120,24 @@ MainWindow::MainWindow(QWidget* parent)
     titleLayout->addWidget(about);
     outer->addWidget(titleBar);
 
-    auto* body = new QHBoxLayout;
+    m_shell = new QStackedWidget(central);
+    m_shell->setObjectName(QStringLiteral("shell"));
+    m_loginHolder = new QWidget(m_shell);
+    m_loginHolder->setObjectName(QStringLiteral("loginHolder"));
+    auto* loginLayout = new QVBoxLayout(m_loginHolder);
+    loginLayout->setContentsMargins(0, 0, 0, 0);
+    auto* bodyWidget = new QWidget(m_shell);
+    bodyWidget->setObjectName(QStringLiteral("body"));
+    m_shell->addWidget(m_loginHolder);
+    m_shell->addWidget(bodyWidget);
+    m_shell->setCurrentIndex(1);
+    outer->addWidget(m_shell, 1);
+    auto* body = new QHBoxLayout(bodyWidget);
     body->setContentsMargins(0, 0, 0, 0);
     body->setSpacing(0);
-    outer->addLayout(body, 1);
 
     // Navigation rail: one large checkable button per page.
-    auto* rail = new QWidget(central);
+    auto* rail = new QWidget(bodyWidget);
     rail->setObjectName(QStringLiteral("navigationRail"));
     rail->setStyleSheet(QStringLiteral(
         "#navigationRail { background: #e8eef4; }"
@@ -113,7 +150,7 @@ MainWindow::MainWindow(QWidget* parent)
     m_navigation = new QButtonGroup(this);
     m_navigation->setExclusive(true);
 
-    m_pages = new QStackedWidget(central);
+    m_pages = new QStackedWidget(bodyWidget);
     m_pages->setObjectName(QStringLiteral("pages"));
 
     for (int i = 0; i < kPageCount; ++i) {
@@ -222,6 +259,83 @@ void MainWindow::showPage(Page page) {
     }
 }
 
+void MainWindow::setLoginContent(QWidget* login) {
+    if (login == nullptr) {
+        return;
+    }
+    login->setParent(m_loginHolder);
+    m_loginHolder->layout()->addWidget(login);
+    setSignedOut();
+}
+
+void MainWindow::setSignedIn(const QString& userName) {
+    m_signedIn = true;
+    m_user->setText(userName);
+    m_user->setVisible(true);
+    m_logout->setVisible(true);
+    m_shell->setCurrentIndex(1);
+}
+
+void MainWindow::setSignedOut() {
+    m_signedIn = false;
+    m_user->clear();
+    m_user->setVisible(false);
+    m_logout->setVisible(false);
+    setExitAllowed(false);
+    m_shell->setCurrentIndex(0);
+    m_title->setText(tr("NeuroHand"));
+}
+
+void MainWindow::setKiosk(bool kiosk) {
+    m_kiosk = kiosk;
+    if (kiosk) {
+        setWindowFlag(Qt::FramelessWindowHint, true);
+        setWindowState(windowState() | Qt::WindowFullScreen);
+    }
+    m_exit->setVisible(kiosk && m_exitAllowed);
+}
+
+void MainWindow::setExitAllowed(bool allowed) {
+    m_exitAllowed = allowed;
+    m_exit->setVisible(m_kiosk && allowed);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (m_kiosk && !m_exitAllowed) {
+        // A kiosk station is left only by an administrator.
+        event->ignore();
+        return;
+    }
+    QMainWindow::closeEvent(event);
+}
+
+void MainWindow::setHelpFile(const QString& path) {
+    m_helpFile = path;
+}
+
+void MainWindow::showHelp() {
+    QDialog dialog(this);
+    dialog.setObjectName(QStringLiteral("helpDialog"));
+    dialog.setWindowTitle(tr("Therapist's guide"));
+    dialog.resize(size() * 0.95);
+    auto* layout = new QVBoxLayout(&dialog);
+    auto* text = new QTextBrowser(&dialog);
+    text->setObjectName(QStringLiteral("guide"));
+    QFile file(m_helpFile);
+    if (!m_helpFile.isEmpty() && file.open(QIODevice::ReadOnly)) {
+        text->setSearchPaths({QFileInfo(m_helpFile).absolutePath()});
+        text->setMarkdown(QString::fromUtf8(file.readAll()));
+    } else {
+        text->setPlainText(tr("The therapist's guide was not found (%1).").arg(m_helpFile));
+    }
+    layout->addWidget(text, 1);
+    auto* close = new QPushButton(tr("Close"), &dialog);
+    makeTouchFriendly(close);
+    connect(close, &QPushButton::clicked, &dialog, &QDialog::accept);
+    layout->addWidget(close);
+    dialog.exec();
+}
+
 void MainWindow::showAbout() {
     AboutDialog dialog(this);
     dialog.exec();
@@ -237,6 +351,9 @@ void MainWindow::changeEvent(QEvent* event) {
 void MainWindow::retranslate() {
     setWindowTitle(tr("NeuroHand"));
     m_demoBadge->setText(tr("DEMO: simulated headset and hand"));
+    m_logout->setText(tr("Log out"));
+    m_exit->setText(tr("Exit"));
+    m_help->setText(tr("Help"));
     for (int i = 0; i < kPageCount; ++i) {
         const auto page = static_cast<Page>(i);
         m_navigation->button(i)->setText(pageTitle(page));
@@ -247,7 +364,9 @@ void MainWindow::retranslate() {
             hint->setText(pageHint(page));
         }
     }
-    m_title->setText(tr("NeuroHand — %1").arg(pageTitle(currentPage())));
+    m_title->setText(m_signedIn || m_shell->currentIndex() == 1
+                         ? tr("NeuroHand — %1").arg(pageTitle(currentPage()))
+                         : tr("NeuroHand"));
 }
 
 } // namespace neurohand::ui

@@ -1,16 +1,36 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "touch_style.h"
+
+#include <neurohand/db/connection.h>
 #include <neurohand/ui/settings_page.h>
 
 #include <QComboBox>
 #include <QCoreApplication>
-#include <QFormLayout>
+#include <QDir>
+#include <QEvent>
+#include <QFileDialog>
+#include <QGridLayout>
+#include <QHBoxLayout>
 #include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QPushButton>
+#include <QRegularExpression>
+#include <QScroller>
 #include <QSettings>
+#include <QStackedWidget>
+#include <QTabWidget>
+#include <QUrl>
 #include <QVBoxLayout>
 
 namespace neurohand::ui {
 
 namespace {
+
+const QString kDatabaseKey = QStringLiteral("database/location");
+const QString kLanguageKey = QStringLiteral("ui/language");
+const QString kMessageSaved = QStringLiteral("saved");
+const QString kMessageInvalid = QStringLiteral("invalid");
 
 QString appProperty(const char* name) {
     return QCoreApplication::instance()->property(name).toString();
@@ -24,42 +44,196 @@ QLabel* makeValueLabel(QWidget* parent, const QString& objectName) {
     return label;
 }
 
+QLabel* makeTitleLabel(QWidget* parent) {
+    auto* label = new QLabel(parent);
+    QFont font = label->font();
+    font.setBold(true);
+    label->setFont(font);
+    return label;
+}
+
+QLabel* makeEmptyLabel(QWidget* parent, const QString& objectName) {
+    auto* label = new QLabel(parent);
+    label->setObjectName(objectName);
+    label->setWordWrap(true);
+    label->setAlignment(Qt::AlignCenter);
+    label->setStyleSheet(QStringLiteral("color: #555; border: 1px dashed #aaa; padding: 12px;"));
+    return label;
+}
+
+QListWidget* makeList(QWidget* parent, const QString& objectName) {
+    auto* list = new QListWidget(parent);
+    list->setObjectName(objectName);
+    list->setSelectionMode(QAbstractItemView::NoSelection);
+    list->setSpacing(2);
+    list->setUniformItemSizes(true);
+    QScroller::grabGesture(list->viewport(), QScroller::TouchGesture);
+    return list;
+}
+
+QWidget* pageWithLayout(QWidget* parent, QVBoxLayout*& layout) {
+    auto* page = new QWidget(parent);
+    layout = new QVBoxLayout(page);
+    layout->setContentsMargins(12, 12, 12, 12);
+    layout->setSpacing(8);
+    return page;
+}
+
 } // namespace
 
 SettingsPage::SettingsPage(QWidget* parent)
     : QWidget(parent) {
     auto* layout = new QVBoxLayout(this);
-    layout->setContentsMargins(24, 24, 24, 24);
-    auto* heading = new QLabel(tr("Settings"), this);
-    heading->setObjectName(QStringLiteral("heading"));
-    QFont font = heading->font();
+    layout->setContentsMargins(16, 12, 16, 12);
+    layout->setSpacing(8);
+    m_heading = new QLabel(this);
+    m_heading->setObjectName(QStringLiteral("heading"));
+    QFont font = m_heading->font();
     font.setPointSizeF(18);
     font.setBold(true);
-    heading->setFont(font);
-    layout->addWidget(heading);
+    m_heading->setFont(font);
+    layout->addWidget(m_heading);
 
-    auto* form = new QFormLayout;
-    form->setVerticalSpacing(14);
-    m_dataDir = makeValueLabel(this, QStringLiteral("settings.dataDir"));
-    m_database = makeValueLabel(this, QStringLiteral("settings.database"));
-    m_logFile = makeValueLabel(this, QStringLiteral("settings.logFile"));
-    m_language = new QComboBox(this);
-    m_language->setObjectName(QStringLiteral("settings.language"));
-    m_language->setMinimumHeight(48);
-    m_language->addItem(QStringLiteral("English"), QStringLiteral("en"));
-    m_language->addItem(QStringLiteral("العربية"), QStringLiteral("ar"));
-    m_language->addItem(QStringLiteral("Deutsch"), QStringLiteral("de"));
-    form->addRow(tr("Data folder"), m_dataDir);
-    form->addRow(tr("Database"), m_database);
-    form->addRow(tr("Log file"), m_logFile);
-    form->addRow(tr("Language"), m_language);
-    layout->addLayout(form);
-    layout->addStretch(1);
+    m_tabs = new QTabWidget(this);
+    m_tabs->setObjectName(QStringLiteral("settings.tabs"));
+    m_tabs->setStyleSheet(
+        QStringLiteral("QTabBar::tab { min-height: %1px; padding: 0 16px; }").arg(kMinTouchPx));
+    layout->addWidget(m_tabs, 1);
+
+    // Devices: headsets on one side, serial ports on the other, Refresh below.
+    {
+        QVBoxLayout* vbox = nullptr;
+        QWidget* page = pageWithLayout(m_tabs, vbox);
+        auto* columns = new QGridLayout;
+        columns->setHorizontalSpacing(16);
+        m_headsetsTitle = makeTitleLabel(page);
+        m_portsTitle = makeTitleLabel(page);
+        m_headsetStack = new QStackedWidget(page);
+        m_headsets = makeList(m_headsetStack, QStringLiteral("settings.headsets"));
+        m_noHeadset = makeEmptyLabel(m_headsetStack, QStringLiteral("settings.noHeadset"));
+        m_headsetStack->addWidget(m_noHeadset);
+        m_headsetStack->addWidget(m_headsets);
+        m_portStack = new QStackedWidget(page);
+        m_ports = makeList(m_portStack, QStringLiteral("settings.serialPorts"));
+        m_noPort = makeEmptyLabel(m_portStack, QStringLiteral("settings.noSerialPort"));
+        m_portStack->addWidget(m_noPort);
+        m_portStack->addWidget(m_ports);
+        columns->addWidget(m_headsetsTitle, 0, 0);
+        columns->addWidget(m_portsTitle, 0, 1);
+        columns->addWidget(m_headsetStack, 1, 0);
+        columns->addWidget(m_portStack, 1, 1);
+        columns->setColumnStretch(0, 3);
+        columns->setColumnStretch(1, 2);
+        columns->setRowStretch(1, 1);
+        vbox->addLayout(columns, 1);
+        auto* buttons = new QHBoxLayout;
+        m_refresh = new QPushButton(page);
+        m_refresh->setObjectName(QStringLiteral("settings.refreshDevices"));
+        makeTouchFriendly(m_refresh);
+        m_refresh->setMinimumWidth(160);
+        buttons->addWidget(m_refresh);
+        buttons->addStretch(1);
+        vbox->addLayout(buttons);
+        m_tabs->addTab(page, QString());
+        connect(m_refresh, &QPushButton::clicked, this, &SettingsPage::refreshDevicesRequested);
+    }
+
+    // Model bundle.
+    {
+        QVBoxLayout* vbox = nullptr;
+        QWidget* page = pageWithLayout(m_tabs, vbox);
+        m_bundleTitle = makeTitleLabel(page);
+        vbox->addWidget(m_bundleTitle);
+        auto* row = new QHBoxLayout;
+        m_bundlePath = makeValueLabel(page, QStringLiteral("settings.bundlePath"));
+        row->addWidget(m_bundlePath, 1);
+        m_chooseBundle = new QPushButton(page);
+        m_chooseBundle->setObjectName(QStringLiteral("settings.chooseBundle"));
+        makeTouchFriendly(m_chooseBundle);
+        m_chooseBundle->setMinimumWidth(140);
+        row->addWidget(m_chooseBundle);
+        vbox->addLayout(row);
+        m_bundleInfo = makeValueLabel(page, QStringLiteral("settings.bundleInfo"));
+        m_bundleInfo->setAlignment(Qt::AlignTop | Qt::AlignLeading);
+        vbox->addWidget(m_bundleInfo, 1);
+        m_tabs->addTab(page, QString());
+        connect(m_chooseBundle, &QPushButton::clicked, this, &SettingsPage::chooseBundle);
+    }
+
+    // Database location.
+    {
+        QVBoxLayout* vbox = nullptr;
+        QWidget* page = pageWithLayout(m_tabs, vbox);
+        m_databaseInUseTitle = makeTitleLabel(page);
+        vbox->addWidget(m_databaseInUseTitle);
+        m_database = makeValueLabel(page, QStringLiteral("settings.database"));
+        vbox->addWidget(m_database);
+        vbox->addSpacing(8);
+        m_databaseLocationTitle = makeTitleLabel(page);
+        vbox->addWidget(m_databaseLocationTitle);
+        auto* row = new QHBoxLayout;
+        m_databaseLocation = new QLineEdit(page);
+        m_databaseLocation->setObjectName(QStringLiteral("settings.databaseLocation"));
+        m_databaseLocation->setMinimumHeight(kMinTouchPx);
+        m_databaseLocation->setClearButtonEnabled(true);
+        row->addWidget(m_databaseLocation, 1);
+        m_applyDatabase = new QPushButton(page);
+        m_applyDatabase->setObjectName(QStringLiteral("settings.databaseApply"));
+        makeTouchFriendly(m_applyDatabase);
+        m_applyDatabase->setMinimumWidth(120);
+        row->addWidget(m_applyDatabase);
+        vbox->addLayout(row);
+        m_databaseNote = makeValueLabel(page, QStringLiteral("settings.databaseNote"));
+        m_databaseNote->setStyleSheet(QStringLiteral("color: #555;"));
+        vbox->addWidget(m_databaseNote);
+        m_databaseMessage = makeValueLabel(page, QStringLiteral("settings.databaseMessage"));
+        vbox->addWidget(m_databaseMessage);
+        vbox->addStretch(1);
+        m_tabs->addTab(page, QString());
+        connect(m_applyDatabase, &QPushButton::clicked, this, &SettingsPage::applyDatabaseLocation);
+        connect(m_databaseLocation, &QLineEdit::returnPressed, this,
+                &SettingsPage::applyDatabaseLocation);
+    }
+
+    // Language and the folders in force this run.
+    {
+        QVBoxLayout* vbox = nullptr;
+        QWidget* page = pageWithLayout(m_tabs, vbox);
+        auto* grid = new QGridLayout;
+        grid->setVerticalSpacing(14);
+        grid->setHorizontalSpacing(16);
+        m_languageTitle = makeTitleLabel(page);
+        m_language = new QComboBox(page);
+        m_language->setObjectName(QStringLiteral("settings.language"));
+        m_language->setMinimumHeight(kMinTouchPx);
+        m_language->setMinimumWidth(220);
+        // Each language in its own name, so that anyone can find theirs.
+        m_language->addItem(QStringLiteral("English"), QStringLiteral("en"));
+        m_language->addItem(QStringLiteral("العربية"), QStringLiteral("ar"));
+        m_language->addItem(QStringLiteral("Deutsch"), QStringLiteral("de"));
+        m_dataDirTitle = makeTitleLabel(page);
+        m_dataDir = makeValueLabel(page, QStringLiteral("settings.dataDir"));
+        m_logFileTitle = makeTitleLabel(page);
+        m_logFile = makeValueLabel(page, QStringLiteral("settings.logFile"));
+        grid->addWidget(m_languageTitle, 0, 0);
+        grid->addWidget(m_language, 0, 1, Qt::AlignLeading);
+        grid->addWidget(m_dataDirTitle, 1, 0);
+        grid->addWidget(m_dataDir, 1, 1);
+        grid->addWidget(m_logFileTitle, 2, 0);
+        grid->addWidget(m_logFile, 2, 1);
+        grid->setColumnStretch(1, 1);
+        vbox->addLayout(grid);
+        vbox->addStretch(1);
+        m_tabs->addTab(page, QString());
+    }
 
     load();
+    retranslate();
     connect(m_language, &QComboBox::currentIndexChanged, this, [this](int index) {
+        const QString code = m_language->itemData(index).toString();
         QSettings settings;
-        settings.setValue(QStringLiteral("ui/language"), m_language->itemData(index));
+        settings.setValue(kLanguageKey, code);
+        Q_EMIT languageChanged(code);
     });
 }
 
@@ -68,10 +242,138 @@ void SettingsPage::load() {
     m_database->setText(appProperty("neurohandDatabase"));
     m_logFile->setText(appProperty("neurohandLogFile"));
     const QSettings settings;
-    const QString language =
-        settings.value(QStringLiteral("ui/language"), QStringLiteral("en")).toString();
+    const QString stored = settings.value(kDatabaseKey).toString();
+    m_databaseLocation->setText(stored.isEmpty() ? appProperty("neurohandDatabase") : stored);
+    const QString language = settings.value(kLanguageKey, QStringLiteral("en")).toString();
     const int index = m_language->findData(language);
+    const QSignalBlocker blocker(m_language);
     m_language->setCurrentIndex(index < 0 ? 0 : index);
+}
+
+void SettingsPage::setDetectedHeadsets(const QList<SourceChoice>& headsets) {
+    m_headsetChoices = headsets;
+    showHeadsets();
+}
+
+void SettingsPage::showHeadsets() {
+    m_headsets->clear();
+    for (const SourceChoice& choice : m_headsetChoices) {
+        auto* item = new QListWidgetItem(choice.label, m_headsets);
+        item->setData(Qt::UserRole, choice.key);
+        item->setToolTip(choice.key);
+        item->setSizeHint(QSize(0, kMinTouchPx));
+    }
+    m_headsetStack->setCurrentWidget(m_headsetChoices.isEmpty() ? static_cast<QWidget*>(m_noHeadset)
+                                                                : m_headsets);
+}
+
+void SettingsPage::setSerialPorts(const QStringList& ports) {
+    m_ports->clear();
+    for (const QString& port : ports) {
+        auto* item = new QListWidgetItem(port, m_ports);
+        item->setSizeHint(QSize(0, kMinTouchPx));
+    }
+    m_portStack->setCurrentWidget(ports.isEmpty() ? static_cast<QWidget*>(m_noPort) : m_ports);
+}
+
+void SettingsPage::setBundlePath(const QString& path) {
+    m_bundlePath->setText(QDir::toNativeSeparators(path));
+}
+
+void SettingsPage::setBundleInfo(const QString& info) {
+    m_bundleInfo->setText(info);
+}
+
+void SettingsPage::chooseBundle() {
+    const QString start = m_bundlePath->text();
+    const QString folder = QFileDialog::getExistingDirectory(
+        this, tr("Choose the model bundle folder"), start,
+        QFileDialog::ShowDirsOnly | QFileDialog::DontUseNativeDialog);
+    if (folder.isEmpty()) {
+        return;
+    }
+    setBundlePath(folder);
+    Q_EMIT bundleChosen(folder);
+}
+
+QString SettingsPage::validateDatabaseLocation(const QString& location) {
+    const QString text = location.trimmed();
+    if (text.isEmpty()) {
+        return tr("Enter the path of a SQLite file or a PostgreSQL URL.");
+    }
+    static const QRegularExpression urlScheme(QStringLiteral("^[A-Za-z][A-Za-z0-9+.-]*://"));
+    if (urlScheme.match(text).hasMatch()) {
+        if (!db::isPostgresUrl(text)) {
+            return tr("A database URL must start with postgresql:// or postgres://.");
+        }
+        const QUrl url(text, QUrl::StrictMode);
+        if (!url.isValid() || url.host().isEmpty()) {
+            return tr("The PostgreSQL URL has no valid server name.");
+        }
+        if (url.path().size() <= 1) {
+            return tr("The PostgreSQL URL names no database (…/database at the end).");
+        }
+        return {};
+    }
+    if (!QDir::isAbsolutePath(text)) {
+        return tr("Give the full path of the SQLite file (starting with /).");
+    }
+    return {};
+}
+
+void SettingsPage::applyDatabaseLocation() {
+    const QString location = m_databaseLocation->text().trimmed();
+    const QString problem = validateDatabaseLocation(location);
+    if (!problem.isEmpty()) {
+        m_databaseMessageSource = kMessageInvalid;
+        m_databaseMessage->setStyleSheet(QStringLiteral("color: #a4262c;"));
+        m_databaseMessage->setText(problem);
+        return;
+    }
+    QSettings settings;
+    settings.setValue(kDatabaseKey, location);
+    m_databaseMessageSource = kMessageSaved;
+    m_databaseMessage->setStyleSheet(QStringLiteral("color: #107c10;"));
+    m_databaseMessage->setText(tr("Saved. NeuroHand uses it from the next start."));
+    Q_EMIT databaseLocationChanged(location);
+}
+
+void SettingsPage::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QWidget::changeEvent(event);
+}
+
+void SettingsPage::retranslate() {
+    m_heading->setText(tr("Settings"));
+    m_tabs->setTabText(0, tr("Devices"));
+    m_tabs->setTabText(1, tr("Model bundle"));
+    m_tabs->setTabText(2, tr("Database"));
+    m_tabs->setTabText(3, tr("Language and folders"));
+    m_headsetsTitle->setText(tr("Headsets found"));
+    m_portsTitle->setText(tr("Serial ports (exoskeleton)"));
+    m_noHeadset->setText(
+        tr("No headset found: plug in the EPOC+ dongle or use the simulated headset"));
+    m_noPort->setText(tr("No serial port found: connect the exoskeleton by USB, or use the "
+                         "simulated hand."));
+    m_refresh->setText(tr("Refresh"));
+    m_bundleTitle->setText(tr("Model bundle in use"));
+    m_chooseBundle->setText(tr("Choose…"));
+    m_databaseInUseTitle->setText(tr("Database in use"));
+    m_databaseLocationTitle->setText(tr("Database location (SQLite file or PostgreSQL URL)"));
+    m_databaseLocation->setPlaceholderText(
+        tr("/home/therapist/neurohand.sqlite or postgresql://user@server/neurohand"));
+    m_applyDatabase->setText(tr("Apply"));
+    m_databaseNote->setText(tr("A new location takes effect at the next start."));
+    if (m_databaseMessageSource == kMessageSaved) {
+        m_databaseMessage->setText(tr("Saved. NeuroHand uses it from the next start."));
+    } else if (m_databaseMessageSource == kMessageInvalid) {
+        m_databaseMessage->setText(validateDatabaseLocation(m_databaseLocation->text()));
+    }
+    m_languageTitle->setText(tr("Language"));
+    m_dataDirTitle->setText(tr("Data folder"));
+    m_logFileTitle->setText(tr("Log file"));
 }
 
 } // namespace neurohand::ui

@@ -100,6 +100,12 @@ public:
     [[nodiscard]] Result<std::vector<AuditEntry>> recent(int limit,
                                                          const QString& entity = {}) const;
 
+    /// Writes one row that no other repository writes, e.g. the station set-up of the first
+    /// run (action "station-setup", entity "station", `detail` as the after-JSON). InvalidInput
+    /// for an empty action or entity (1..64 characters each).
+    [[nodiscard]] Result<void> record(const Actor& actor, const QString& action,
+                                      const QString& entity, const QJsonObject& detail);
+
 private:
     Connection m_connection;
 };

@@ -34,6 +34,12 @@ public:
     void setScaleUv(double microvolts);
     /// Microvolts per channel spacing for one channel.
     void setChannelScaleUv(int channel, double microvolts);
+    /// Microvolts per channel spacing of `channel`; 0 when there is no such channel.
+    [[nodiscard]] double channelScaleUv(int channel) const;
+    /// The channels set by setChannels(), top to bottom.
+    [[nodiscard]] const std::vector<std::string>& channelLabels() const noexcept {
+        return m_labels;
+    }
     void setPaused(bool paused);
     [[nodiscard]] bool isPaused() const noexcept { return m_paused; }
 

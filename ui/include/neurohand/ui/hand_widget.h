@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <QElapsedTimer>
 #include <QTimer>
 #include <QWidget>
 
@@ -43,6 +44,7 @@ private:
     double m_maxAngleDeg = 120.0;
     QString m_overlay;
     QTimer m_animation;
+    QElapsedTimer m_frameClock; // time since the last frame: the easing follows real time
 };
 
 } // namespace neurohand::ui

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+class QPainter;
+
 namespace neurohand::ui {
 
 /// A top view of the head with the 14 EPOC+ electrodes coloured by contact quality
@@ -22,6 +24,11 @@ public:
                            const std::vector<engine::ContactQuality>& quality);
     /// The electrodes drawn with the "used by the model" ring.
     void setModelChannels(const std::vector<std::string>& labels);
+
+    /// Compact: instead of the head, a grid of 14 labelled chips in the EPOC's symmetric pairs
+    /// (left hemisphere in the first column, as on the head), readable in a small space.
+    void setCompact(bool compact);
+    [[nodiscard]] bool isCompact() const noexcept { return m_compact; }
 
     /// Quality shown for `label`, None when unknown.
     [[nodiscard]] engine::ContactQuality qualityOf(const std::string& label) const;
@@ -43,7 +50,10 @@ private:
         bool model = false;
     };
     [[nodiscard]] QRectF headRect() const;
+    [[nodiscard]] QRectF chipRect(const std::string& label) const;
+    void paintChips(QPainter& p);
     std::vector<Electrode> m_electrodes;
+    bool m_compact = false;
 };
 
 } // namespace neurohand::ui

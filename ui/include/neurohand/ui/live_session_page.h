@@ -2,14 +2,19 @@
 #pragma once
 
 #include <neurohand/engine/eeg_types.h>
+#include <neurohand/ui/session_types.h>
 
+#include <QTimer>
 #include <QWidget>
 
 #include <array>
 #include <string>
 #include <vector>
 
+class QComboBox;
+class QGraphicsOpacityEffect;
 class QLabel;
+class QPropertyAnimation;
 class QPushButton;
 
 namespace neurohand::ui {
@@ -19,12 +24,22 @@ class HandWidget;
 class HeadMapWidget;
 class ProbabilityTraceWidget;
 
-/// The therapy screen's live view: stacked EEG traces, p(move) with the thresholds, the virtual
-/// hand, the electrode contact map, the cue, counters, and a large STOP button that is always
-/// visible. A view only: the composition root feeds it and acts on its signals.
+/// The therapy screen: a header with the mode, session timer, trial counter, success rate,
+/// Pause/Resume and End session; the cue and a fading feedback banner; stacked EEG traces with
+/// a per-channel scale and a freeze; p(move) with the thresholds; the virtual hand; the
+/// electrode contact map; and a large red STOP button that is always visible. A view only: the
+/// composition root feeds it and acts on its signals (Pause, End and STOP change nothing here
+/// until the root calls setPaused()/setStopped()). Designed for ~910×550 px.
 class LiveSessionPage : public QWidget {
     Q_OBJECT
 public:
+    /// How long the trial feedback banner stays fully visible, then how long it fades.
+    static constexpr int kFeedbackHoldMs = 1200;
+    static constexpr int kFeedbackFadeMs = 800;
+    /// Channel spacings the scale buttons step through (µV between rows).
+    static constexpr std::array<double, 12> kScaleStepsUv = {10,  15,  25,  40,  60,  80,
+                                                             120, 160, 250, 400, 600, 1000};
+
     explicit LiveSessionPage(QWidget* parent = nullptr);
 
     void setChannels(const std::vector<std::string>& labels, double rateHz);
@@ -38,30 +53,73 @@ public:
     void setCue(const QString& text, bool move);
     /// One line of state: decision, latency, gates.
     void setStatus(const QString& text);
-    /// Trials done and how many were decoded correctly.
+    /// Trials done and how many succeeded: "Success: 4 of 5 (80 %)".
     void setTrialCount(int trials, int correct);
-    /// Shows the hand as stopped (e-stop latched) or running.
+    /// Shows the hand as stopped (e-stop latched) or running; Start is enabled and Pause
+    /// disabled while stopped.
     void setStopped(bool stopped);
+
+    /// The therapy mode shown in the header.
+    void setMode(TherapyMode mode);
+    /// Session time in seconds, shown as mm:ss (h:mm:ss from one hour).
+    void setElapsed(double seconds);
+    /// `done` of `total` trials are finished; the header names the one under way,
+    /// "Trial done + 1 of total" (at most total).
+    void setTrialProgress(int done, int total);
+    /// A green (success) or amber banner with `text` (a default word when empty) that stays
+    /// kFeedbackHoldMs, fades over kFeedbackFadeMs and disappears. A new one replaces it.
+    void showTrialFeedback(bool success, const QString& text);
+    /// Shows "Paused" and turns the toggle into "Resume" (or back).
+    void setPaused(bool paused);
+    [[nodiscard]] bool isPaused() const noexcept { return m_paused; }
 
     [[nodiscard]] HandWidget* hand() const noexcept { return m_hand; }
     [[nodiscard]] EegTraceWidget* traces() const noexcept { return m_traces; }
+    [[nodiscard]] HeadMapWidget* headMap() const noexcept { return m_headMap; }
 
 Q_SIGNALS:
     /// The therapist pressed STOP: e-stop the hand and stop the session.
     void stopRequested();
     /// The therapist wants the session (re)started after a stop.
     void startRequested();
+    /// The toggle was pressed while running / while paused.
+    void pauseRequested();
+    void resumeRequested();
+    /// The therapist wants to end the session now (the summary follows).
+    void endRequested();
 
 private:
+    QWidget* makeHeader();
+    QWidget* makeTraceControls();
+    void stepScale(int direction);
+    void showScale();
+
     EegTraceWidget* m_traces = nullptr;
     ProbabilityTraceWidget* m_probability = nullptr;
     HandWidget* m_hand = nullptr;
     HeadMapWidget* m_headMap = nullptr;
+    QLabel* m_mode = nullptr;
+    QLabel* m_elapsed = nullptr;
+    QLabel* m_trialProgress = nullptr;
+    QLabel* m_pausedBadge = nullptr;
     QLabel* m_cue = nullptr;
+    QLabel* m_feedback = nullptr;
+    QGraphicsOpacityEffect* m_feedbackOpacity = nullptr;
+    QPropertyAnimation* m_feedbackFade = nullptr;
+    QTimer m_feedbackHold;
     QLabel* m_status = nullptr;
     QLabel* m_trials = nullptr;
+    QComboBox* m_scaleChannel = nullptr;
+    QLabel* m_scaleValue = nullptr;
+    QPushButton* m_scaleUp = nullptr;
+    QPushButton* m_scaleDown = nullptr;
+    QPushButton* m_freeze = nullptr;
+    QPushButton* m_pause = nullptr;
+    QPushButton* m_end = nullptr;
     QPushButton* m_stop = nullptr;
     QPushButton* m_start = nullptr;
+    bool m_paused = false;
+    bool m_stopped = false;
 };
 
 } // namespace neurohand::ui

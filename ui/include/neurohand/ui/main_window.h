@@ -9,6 +9,7 @@
 class QButtonGroup;
 class QLabel;
 class QStackedWidget;
+class QToolButton;
 
 namespace neurohand::ui {
 
@@ -35,21 +36,52 @@ public:
     /// composition root uses it to put the live session view in place.
     void setPageContent(Page page, QWidget* content);
 
+    /// The login screen shown instead of the navigation and pages while nobody is logged in
+    /// (the window takes ownership). Without one, the pages are shown directly.
+    void setLoginContent(QWidget* login);
+    /// Shows the pages with `userName` and a "Log out" button in the title bar.
+    void setSignedIn(const QString& userName);
+    /// Back to the login screen.
+    void setSignedOut();
+    [[nodiscard]] bool signedIn() const noexcept { return m_signedIn; }
+
+    /// Kiosk mode: full screen without decorations; the window cannot be closed unless
+    /// setExitAllowed(true) (an administrator is logged in), which also shows an Exit button.
+    void setKiosk(bool kiosk);
+    void setExitAllowed(bool allowed);
+    [[nodiscard]] bool kiosk() const noexcept { return m_kiosk; }
+
+    /// The therapist's guide (Markdown) that the Help button shows.
+    void setHelpFile(const QString& path);
+
 public Q_SLOTS:
     void showPage(neurohand::ui::MainWindow::Page page);
     void showAbout();
+    void showHelp();
 
 Q_SIGNALS:
     void pageChanged(neurohand::ui::MainWindow::Page page);
+    void logoutRequested();
 
 protected:
     void changeEvent(QEvent* event) override;
+    void closeEvent(QCloseEvent* event) override;
 
 private:
     void retranslate();
     QWidget* makePlaceholderPage(const QString& objectName);
 
+    QStackedWidget* m_shell = nullptr; ///< 0: login, 1: navigation + pages
+    QWidget* m_loginHolder = nullptr;
     QStackedWidget* m_pages = nullptr;
+    QLabel* m_user = nullptr;
+    QToolButton* m_logout = nullptr;
+    QToolButton* m_exit = nullptr;
+    QToolButton* m_help = nullptr;
+    QString m_helpFile;
+    bool m_signedIn = false;
+    bool m_kiosk = false;
+    bool m_exitAllowed = false;
     QButtonGroup* m_navigation = nullptr;
     QLabel* m_title = nullptr;
     QLabel* m_demoBadge = nullptr;

@@ -1,26 +1,99 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <neurohand/ui/session_types.h>
+
+#include <QStringList>
 #include <QWidget>
 
-class QLabel;
 class QComboBox;
+class QLabel;
+class QLineEdit;
+class QListWidget;
+class QPushButton;
+class QStackedWidget;
+class QTabWidget;
 
 namespace neurohand::ui {
 
-/// Where NeuroHand keeps its data and which language it speaks. Values come from and go to
-/// QSettings; the data directory and database path shown are the ones in force this run.
+/// Settings, in tabs: the devices found (headsets, serial ports), the model bundle, where the
+/// records are kept (SQLite file or PostgreSQL URL, QSettings "database/location", used from the
+/// next start), the language (QSettings "ui/language"), and the folders in force this run.
+/// A view: the composition root supplies what was detected and acts on the signals (it installs
+/// the translator and sets the layout direction on languageChanged).
 class SettingsPage : public QWidget {
     Q_OBJECT
 public:
     explicit SettingsPage(QWidget* parent = nullptr);
 
+    /// The headsets found (SourceChoice::label shown); empty shows how to get one.
+    void setDetectedHeadsets(const QList<SourceChoice>& headsets);
+    /// Serial ports found (system locations, e.g. "/dev/ttyACM0").
+    void setSerialPorts(const QStringList& ports);
+    /// The model bundle in use (folder path).
+    void setBundlePath(const QString& path);
+    /// What the composition root found in the bundle (version, metrics) or why it is unusable.
+    void setBundleInfo(const QString& info);
+
+    /// Checks a database location: non-empty; a URL must be postgresql:// or postgres:// with
+    /// a host and a database name; a file path must be absolute. Empty when acceptable,
+    /// otherwise the translated reason.
+    [[nodiscard]] static QString validateDatabaseLocation(const QString& location);
+
+Q_SIGNALS:
+    /// The therapist asked to look for headsets and serial ports again.
+    void refreshDevicesRequested();
+    /// The therapist chose another model bundle folder.
+    void bundleChosen(const QString& path);
+    /// The database location was stored (effective at the next start).
+    void databaseLocationChanged(const QString& location);
+    /// The therapist chose a language ("en", "ar", "de"); it is stored already.
+    void languageChanged(const QString& code);
+
+protected:
+    void changeEvent(QEvent* event) override;
+
 private:
+    void retranslate();
     void load();
-    QLabel* m_dataDir = nullptr;
+    void applyDatabaseLocation();
+    void chooseBundle();
+    void showHeadsets();
+
+    QTabWidget* m_tabs = nullptr;
+    QLabel* m_heading = nullptr;
+    // Devices
+    QLabel* m_headsetsTitle = nullptr;
+    QStackedWidget* m_headsetStack = nullptr;
+    QListWidget* m_headsets = nullptr;
+    QLabel* m_noHeadset = nullptr;
+    QLabel* m_portsTitle = nullptr;
+    QStackedWidget* m_portStack = nullptr;
+    QListWidget* m_ports = nullptr;
+    QLabel* m_noPort = nullptr;
+    QPushButton* m_refresh = nullptr;
+    QList<SourceChoice> m_headsetChoices;
+    // Model bundle
+    QLabel* m_bundleTitle = nullptr;
+    QLabel* m_bundlePath = nullptr;
+    QLabel* m_bundleInfo = nullptr;
+    QPushButton* m_chooseBundle = nullptr;
+    // Database
+    QLabel* m_databaseInUseTitle = nullptr;
     QLabel* m_database = nullptr;
-    QLabel* m_logFile = nullptr;
+    QLabel* m_databaseLocationTitle = nullptr;
+    QLineEdit* m_databaseLocation = nullptr;
+    QPushButton* m_applyDatabase = nullptr;
+    QLabel* m_databaseNote = nullptr;
+    QLabel* m_databaseMessage = nullptr;
+    QString m_databaseMessageSource; ///< untranslated key of the message shown ("saved", ...)
+    // Language and folders
+    QLabel* m_languageTitle = nullptr;
     QComboBox* m_language = nullptr;
+    QLabel* m_dataDirTitle = nullptr;
+    QLabel* m_dataDir = nullptr;
+    QLabel* m_logFileTitle = nullptr;
+    QLabel* m_logFile = nullptr;
 };
 
 } // namespace neurohand::ui

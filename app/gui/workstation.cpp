@@ -1,0 +1,497 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "workstation.h"
+
+#include "device_discovery.h"
+#include "source_registry.h"
+
+#include <neurohand/db/repositories.h>
+#include <neurohand/engine/model/bundle.h>
+#include <neurohand/ui/calibration_page.h>
+#include <neurohand/ui/electrode_check_page.h>
+#include <neurohand/ui/first_run_page.h>
+#include <neurohand/ui/live_session_page.h>
+#include <neurohand/ui/login_page.h>
+#include <neurohand/ui/main_window.h>
+#include <neurohand/ui/patients_page.h>
+#include <neurohand/ui/records_page.h>
+#include <neurohand/ui/reports_page.h>
+#include <neurohand/ui/session_setup_page.h>
+#include <neurohand/ui/session_summary_page.h>
+#include <neurohand/ui/settings_page.h>
+
+#include <QApplication>
+#include <QDir>
+#include <QJsonObject>
+#include <QLabel>
+#include <QLibraryInfo>
+#include <QLocale>
+#include <QLoggingCategory>
+#include <QRandomGenerator>
+#include <QSettings>
+#include <QStackedWidget>
+#include <QTimer>
+#include <QVBoxLayout>
+
+Q_LOGGING_CATEGORY(lcWorkstation, "neurohand.workstation")
+
+namespace neurohand::app {
+
+namespace {
+
+enum FlowIndex { kNoPatient = 0, kSetup, kElectrodes, kCalibration, kLive, kSummary };
+
+constexpr const char* kDemoUser = "demo";
+constexpr const char* kDemoPatient = "DEMO-001";
+
+QString bundleSummary(const engine::model::ModelBundle& bundle) {
+    const auto& info = bundle.info();
+    QStringList files;
+    for (const auto& f : info.trainingFiles) {
+        files << QString::fromStdString(std::filesystem::path(f.path).filename().string());
+    }
+    return Workstation::tr("%1 on %2 channels, trained %3 on %4")
+        .arg(QString::fromStdString(info.classifierKind))
+        .arg(info.channels)
+        .arg(QString::fromStdString(info.createdUtc.substr(0, 10)))
+        .arg(files.join(QStringLiteral(", ")));
+}
+
+} // namespace
+
+Workstation::Workstation(WorkstationOptions options, QObject* parent)
+    : QObject(parent)
+    , m_options(std::move(options))
+    , m_sources(makeSourceRegistry()) {
+    if (m_options.session.modelsDir.isEmpty()) {
+        m_options.session.modelsDir =
+            QDir(m_options.paths.dataDir).filePath(QStringLiteral("models"));
+    }
+    m_window = std::make_unique<ui::MainWindow>();
+    m_window->setHelpFile(m_options.guideFile);
+    buildPages();
+    if (m_options.kiosk) {
+        m_window->setKiosk(true);
+    }
+    setLanguage(QSettings().value(QStringLiteral("ui/language"), QStringLiteral("en")).toString());
+}
+
+Workstation::~Workstation() {
+    m_session.reset(); // relaxes the hand and stops the engine thread before the pages go
+}
+
+void Workstation::buildPages() {
+    // Before the shell: the login, and on the very first start the station set-up.
+    m_entry = new QStackedWidget;
+    m_entry->setObjectName(QStringLiteral("entry"));
+    m_login = new ui::LoginPage;
+    m_login->setPasswordHashing(m_options.hashing);
+    m_firstRun = new ui::FirstRunPage;
+    m_entry->addWidget(m_login);
+    m_entry->addWidget(m_firstRun);
+    m_window->setLoginContent(m_entry);
+    connect(m_login, &ui::LoginPage::firstAdministratorCreated, this,
+            [this](const db::Therapist& admin) { m_firstRunAdmin = admin; });
+    connect(m_login, &ui::LoginPage::loggedIn, this, [this](const db::Therapist& therapist) {
+        if (m_firstRunAdmin && m_firstRunAdmin->id == therapist.id) {
+            m_firstRun->setAdministrator(therapist);
+            m_entry->setCurrentWidget(m_firstRun);
+            return;
+        }
+        onLoggedIn(therapist);
+    });
+    connect(m_firstRun, &ui::FirstRunPage::refreshDevicesRequested, this,
+            &Workstation::refreshDevices);
+    connect(m_firstRun, &ui::FirstRunPage::testHandRequested, this, &Workstation::testHand);
+    connect(m_firstRun, &ui::FirstRunPage::finished, this, &Workstation::finishFirstRun);
+    connect(m_window.get(), &ui::MainWindow::logoutRequested, this, &Workstation::logout);
+
+    m_patients = new ui::PatientsPage;
+    m_window->setPageContent(ui::MainWindow::Page::Patients, m_patients);
+    connect(m_patients, &ui::PatientsPage::patientSelected, this, &Workstation::choosePatient);
+    connect(m_patients, &ui::PatientsPage::patientSaved, this, &Workstation::choosePatient);
+    connect(m_patients, &ui::PatientsPage::sessionRequested, this, [this](const db::Patient& p) {
+        choosePatient(p);
+        showSetup();
+        m_window->showPage(ui::MainWindow::Page::Session);
+    });
+
+    // The Session page is a flow of its own.
+    m_flow = new QStackedWidget;
+    m_noPatient = new QLabel;
+    m_noPatient->setObjectName(QStringLiteral("noPatientHint"));
+    m_noPatient->setAlignment(Qt::AlignCenter);
+    m_noPatient->setWordWrap(true);
+    m_noPatient->setText(tr("Choose a patient on the Patients page first."));
+    m_setup = new ui::SessionSetupPage;
+    m_electrodes = new ui::ElectrodeCheckPage;
+    m_calibration = new ui::CalibrationPage;
+    m_live = new ui::LiveSessionPage;
+    m_summary = new ui::SessionSummaryPage;
+    m_flow->addWidget(m_noPatient);
+    m_flow->addWidget(m_setup);
+    m_flow->addWidget(m_electrodes);
+    m_flow->addWidget(m_calibration);
+    m_flow->addWidget(m_live);
+    m_flow->addWidget(m_summary);
+    m_window->setPageContent(ui::MainWindow::Page::Session, m_flow);
+    connect(m_setup, &ui::SessionSetupPage::setupConfirmed, this, &Workstation::startSession);
+    connect(m_setup, &ui::SessionSetupPage::bundleChosen, this, &Workstation::verifyBundle);
+    connect(m_setup, &ui::SessionSetupPage::refreshDevicesRequested, this,
+            &Workstation::refreshDevices);
+    connect(m_setup, &ui::SessionSetupPage::backRequested, this,
+            [this] { m_window->showPage(ui::MainWindow::Page::Patients); });
+    connect(m_summary, &ui::SessionSummaryPage::newSessionRequested, this, &Workstation::showSetup);
+    connect(m_summary, &ui::SessionSummaryPage::recordsRequested, this, [this] {
+        m_recordsPage->reload();
+        m_window->showPage(ui::MainWindow::Page::Records);
+    });
+
+    m_recordsPage = new ui::RecordsPage;
+    m_window->setPageContent(ui::MainWindow::Page::Records, m_recordsPage);
+    m_reports = new ui::ReportsPage;
+    m_reports->setExportFolder(QDir(m_options.paths.dataDir).filePath(QStringLiteral("reports")));
+    m_window->setPageContent(ui::MainWindow::Page::Reports, m_reports);
+    m_settings = new ui::SettingsPage;
+    m_window->setPageContent(ui::MainWindow::Page::Settings, m_settings);
+    connect(m_settings, &ui::SettingsPage::languageChanged, this, &Workstation::setLanguage);
+    connect(m_settings, &ui::SettingsPage::refreshDevicesRequested, this,
+            &Workstation::refreshDevices);
+    connect(m_settings, &ui::SettingsPage::bundleChosen, this, &Workstation::verifyBundle);
+
+    connect(m_window.get(), &ui::MainWindow::pageChanged, this, [this](ui::MainWindow::Page page) {
+        if (!m_patient) {
+            return;
+        }
+        if (page == ui::MainWindow::Page::Records) {
+            m_recordsPage->reload();
+        } else if (page == ui::MainWindow::Page::Reports) {
+            m_reports->reload();
+        }
+    });
+    refreshDevices();
+    m_flow->setCurrentIndex(kNoPatient);
+}
+
+Result<void> Workstation::start() {
+    QString location = m_options.paths.database;
+    if (m_options.demo &&
+        location == QDir(m_options.paths.dataDir).filePath(QStringLiteral("neurohand.sqlite"))) {
+        // Demo and training mode never touch the clinic's records.
+        location = QDir(m_options.paths.dataDir).filePath(QStringLiteral("demo.sqlite"));
+    }
+    auto worker = db::DatabaseWorker::start(location);
+    if (!worker) {
+        qCWarning(lcWorkstation) << "records unavailable:" << worker.error().message().c_str();
+        m_login->setDatabase(nullptr);
+        return std::unexpected(worker.error());
+    }
+    m_records = std::move(*worker);
+    // Sessions this station left running (power cut, crash) are marked interrupted first.
+    m_records->submit<int>(
+        [](const db::Connection& c) {
+            return db::SessionRepository(c).markInterrupted(
+                db::Actor::system(QStringLiteral("startup")));
+        },
+        this,
+        [](Result<int> marked) {
+            if (marked && *marked > 0) {
+                qCWarning(lcWorkstation) << *marked << "interrupted session(s) marked";
+            }
+        });
+    m_login->setDatabase(m_records.get());
+    m_patients->setDatabase(m_records.get());
+    m_recordsPage->setDatabase(m_records.get());
+    m_reports->setDatabase(m_records.get());
+    verifyBundle(ui::SessionSetupPage::rememberedBundlePath().isEmpty()
+                     ? defaultBundlePath()
+                     : ui::SessionSetupPage::rememberedBundlePath());
+    if (m_options.demo) {
+        prepareDemo();
+    } else {
+        m_login->refresh();
+    }
+    return {};
+}
+
+void Workstation::prepareDemo() {
+    // A demo therapist and patient in the demo records, logged in without a password: the
+    // whole workflow with the simulated headset and hand, for demonstrations and training.
+    m_records->submit<db::Therapist>(
+        [](const db::Connection& c) -> Result<db::Therapist> {
+            db::AccountService accounts(c, db::AccountPolicy{});
+            auto existing = accounts.find(QLatin1String(kDemoUser));
+            if (!existing) {
+                return std::unexpected(existing.error());
+            }
+            db::Therapist therapist;
+            if (*existing) {
+                therapist = **existing;
+            } else {
+                auto needsFirst = accounts.needsFirstAdministrator();
+                if (!needsFirst) {
+                    return std::unexpected(needsFirst.error());
+                }
+                // A random password nobody knows: the demo account is only logged in here.
+                QByteArray secret;
+                for (int i = 0; i < 4; ++i) {
+                    secret += QByteArray::number(QRandomGenerator::system()->generate64(), 36);
+                }
+                const auto hashing = db::PasswordHashing::minimal();
+                db::AccountPolicy policy;
+                policy.hashing = hashing;
+                db::AccountService quick(c, policy);
+                auto created =
+                    *needsFirst ? quick.createFirstAdministrator(QLatin1String(kDemoUser),
+                                                                 QStringLiteral("Demo therapist"),
+                                                                 QString::fromLatin1(secret))
+                                : Result<db::Therapist>(std::unexpected(Error{
+                                      ErrorCode::Safety, "demo records have other accounts"}));
+                if (!created) {
+                    return std::unexpected(created.error());
+                }
+                therapist = *created;
+            }
+            db::PatientRepository patients(c);
+            auto patient = patients.findByCode(QLatin1String(kDemoPatient));
+            if (patient && !*patient) {
+                db::PatientInput input;
+                input.code = QLatin1String(kDemoPatient);
+                input.name = QStringLiteral("Demo patient (simulated)");
+                input.birthYear = 1960;
+                input.affectedHand = db::AffectedHand::Right;
+                input.notes = QStringLiteral("Simulated patient of the demo and training mode.");
+                (void)patients.create(db::Actor::fromTherapist(therapist), input);
+            }
+            return therapist;
+        },
+        this,
+        [this](Result<db::Therapist> therapist) {
+            if (!therapist) {
+                qCWarning(lcWorkstation) << "demo:" << therapist.error().message().c_str();
+                m_login->refresh();
+                return;
+            }
+            onLoggedIn(*therapist);
+        });
+}
+
+void Workstation::setLanguage(const QString& code) {
+    QCoreApplication::removeTranslator(&m_translator);
+    QCoreApplication::removeTranslator(&m_qtTranslator);
+    if (code != QLatin1String("en") && !code.isEmpty()) {
+        if (m_translator.load(QStringLiteral("neurohand_%1").arg(code),
+                              m_options.translationsDir)) {
+            QCoreApplication::installTranslator(&m_translator);
+        } else {
+            qCWarning(lcWorkstation)
+                << "no translation for" << code << "in" << m_options.translationsDir;
+        }
+        if (m_qtTranslator.load(QStringLiteral("qtbase_%1").arg(code),
+                                QLibraryInfo::path(QLibraryInfo::TranslationsPath))) {
+            QCoreApplication::installTranslator(&m_qtTranslator);
+        }
+    }
+    QGuiApplication::setLayoutDirection(code == QLatin1String("ar") ? Qt::RightToLeft
+                                                                    : Qt::LeftToRight);
+    // Dates and numbers follow the language too.
+    QLocale::setDefault(code == QLatin1String("ar") ? QLocale(QLocale::Arabic, QLocale::Egypt)
+                        : code == QLatin1String("de")
+                            ? QLocale(QLocale::German, QLocale::Germany)
+                            : QLocale(QLocale::English, QLocale::UnitedKingdom));
+    m_noPatient->setText(tr("Choose a patient on the Patients page first."));
+}
+
+void Workstation::testHand(const QString& port) {
+    m_handTest = std::make_unique<HandTest>(port, HandTest::Options{});
+    connect(m_handTest.get(), &HandTest::finished, this,
+            [this, port](bool ok, const QString& text) {
+                m_firstRun->setTestResult(ok, text);
+                if (m_records && m_firstRunAdmin) {
+                    const db::Actor actor = db::Actor::fromTherapist(*m_firstRunAdmin);
+                    m_records->submit<void>(
+                        [actor, port, ok, text](const db::Connection& c) {
+                            return db::AuditLogRepository(c).record(
+                                actor, QStringLiteral("hand-test"), QStringLiteral("station"),
+                                QJsonObject{{QStringLiteral("port"), port},
+                                            {QStringLiteral("ok"), ok},
+                                            {QStringLiteral("result"), text}});
+                        },
+                        this, [](Result<void>) {});
+                }
+                QTimer::singleShot(0, this, [this] { m_handTest.reset(); });
+            });
+    m_handTest->start();
+}
+
+void Workstation::finishFirstRun(const QString& sourceKey, const QString& exoPort) {
+    QSettings settings;
+    settings.setValue(QStringLiteral("session/source"), sourceKey);
+    settings.setValue(QStringLiteral("session/exoPort"), exoPort);
+    qCInfo(lcWorkstation) << "station set up: headset" << sourceKey << "exoskeleton" << exoPort;
+    if (!m_firstRunAdmin) {
+        return;
+    }
+    const db::Therapist admin = *m_firstRunAdmin;
+    m_records->submit<void>(
+        [actor = db::Actor::fromTherapist(admin), sourceKey, exoPort,
+         data = m_options.paths.dataDir,
+         database = m_options.paths.database](const db::Connection& c) {
+            return db::AuditLogRepository(c).record(
+                actor, QStringLiteral("station-setup"), QStringLiteral("station"),
+                QJsonObject{{QStringLiteral("headset"), sourceKey},
+                            {QStringLiteral("exoskeleton"), exoPort},
+                            {QStringLiteral("data_dir"), data},
+                            {QStringLiteral("database"), database}});
+        },
+        this,
+        [](Result<void> done) {
+            if (!done) {
+                qCWarning(lcWorkstation)
+                    << "station set-up not recorded:" << done.error().message().c_str();
+            }
+        });
+    m_firstRunAdmin.reset();
+    m_entry->setCurrentWidget(m_login);
+    refreshDevices(); // the setup page preselects what was chosen
+    onLoggedIn(admin);
+}
+
+void Workstation::onLoggedIn(const db::Therapist& therapist) {
+    m_actor = db::Actor::fromTherapist(therapist);
+    qCInfo(lcWorkstation) << "logged in:" << therapist.username;
+    m_window->setSignedIn(therapist.displayName);
+    m_window->setExitAllowed(therapist.role == db::Role::Administrator);
+    m_patients->setActor(*m_actor);
+    m_patients->reload();
+    m_window->showPage(ui::MainWindow::Page::Patients);
+    if (m_options.demo) {
+        m_records->submit<std::optional<db::Patient>>(
+            [](const db::Connection& c) {
+                return db::PatientRepository(c).findByCode(QLatin1String(kDemoPatient));
+            },
+            this,
+            [this](Result<std::optional<db::Patient>> patient) {
+                if (patient && *patient) {
+                    choosePatient(**patient);
+                    showSetup();
+                    m_window->showPage(ui::MainWindow::Page::Session);
+                }
+            });
+    }
+}
+
+void Workstation::logout() {
+    if (m_session && m_session->step() != SessionController::Step::Summary) {
+        m_session->end(tr("the therapist logged out"));
+    }
+    m_session.reset();
+    qCInfo(lcWorkstation) << "logged out:" << (m_actor ? m_actor->name : QString());
+    m_actor.reset();
+    m_patient.reset();
+    m_flow->setCurrentIndex(kNoPatient);
+    m_window->setSignedOut();
+    m_login->refresh();
+}
+
+void Workstation::choosePatient(const db::Patient& patient) {
+    m_patient = patient;
+    m_recordsPage->setPatient(patient);
+    m_reports->setPatient(patient);
+    m_setup->setPatient(patient);
+    if (m_flow->currentIndex() == kNoPatient) {
+        m_flow->setCurrentIndex(kSetup);
+    }
+}
+
+void Workstation::showSetup() {
+    if (m_session && m_session->step() != SessionController::Step::Summary &&
+        m_session->step() != SessionController::Step::Idle) {
+        return; // a session runs: it must be ended first
+    }
+    m_session.reset();
+    m_flow->setCurrentIndex(m_patient ? kSetup : kNoPatient);
+}
+
+void Workstation::verifyBundle(const QString& path) {
+    auto bundle = engine::model::ModelBundle::load(path.toStdString());
+    if (!bundle) {
+        m_setup->setBundleError(QString::fromStdString(bundle.error().message()));
+        m_settings->setBundleInfo(QString::fromStdString(bundle.error().message()));
+        return;
+    }
+    const QString summary = bundleSummary(*bundle);
+    m_setup->setBundle(path, summary);
+    m_settings->setBundlePath(path);
+    m_settings->setBundleInfo(summary);
+}
+
+void Workstation::refreshDevices() {
+    const auto headsets = detectHeadsets();
+    const auto ports = detectSerialPorts();
+    m_firstRun->setSources(headsets);
+    m_firstRun->setExoPorts(ports);
+    m_setup->setSources(headsets);
+    m_setup->setExoPorts(ports);
+    m_settings->setDetectedHeadsets(headsets);
+    m_settings->setSerialPorts(ports);
+}
+
+void Workstation::startSession(const ui::SessionSetup& setup) {
+    if (!m_patient || !m_actor || !m_records) {
+        return;
+    }
+    if (m_session && m_session->step() != SessionController::Step::Summary &&
+        m_session->step() != SessionController::Step::Idle) {
+        return;
+    }
+    const db::Patient patient = *m_patient;
+    // The patient's calibration in force is read on the worker, then the session begins.
+    m_records->submit<std::vector<db::CalibrationRecord>>(
+        [id = patient.id](const db::Connection& c) {
+            return db::SessionRepository(c).acceptedCalibrationsOf(id);
+        },
+        this,
+        [this, patient, setup](Result<std::vector<db::CalibrationRecord>> accepted) {
+            std::optional<db::CalibrationRecord> inForce;
+            if (accepted && !accepted->empty()) {
+                inForce = accepted->front();
+            }
+            m_session.reset();
+            SessionController::Views views{m_electrodes, m_calibration, m_live, m_summary};
+            m_session = std::make_unique<SessionController>(views, m_records.get(), &m_sources,
+                                                            m_options.session);
+            connect(m_session.get(), &SessionController::stepChanged, this,
+                    &Workstation::onSessionStep);
+            connect(m_session.get(), &SessionController::sessionEnded, this,
+                    &Workstation::sessionEnded);
+            connect(m_session.get(), &SessionController::message, this,
+                    [](const QString& text) { qCInfo(lcWorkstation) << text; });
+            if (auto begun = m_session->begin(patient, *m_actor, setup, inForce); !begun) {
+                m_setup->setBundleError(QString::fromStdString(begun.error().message()));
+                m_session.reset();
+            }
+        });
+}
+
+void Workstation::onSessionStep(SessionController::Step step) {
+    switch (step) {
+    case SessionController::Step::Idle:
+    case SessionController::Step::Connecting:
+        break;
+    case SessionController::Step::ElectrodeCheck:
+        m_flow->setCurrentIndex(kElectrodes);
+        break;
+    case SessionController::Step::Calibration:
+        m_flow->setCurrentIndex(kCalibration);
+        break;
+    case SessionController::Step::Therapy:
+        m_flow->setCurrentIndex(kLive);
+        break;
+    case SessionController::Step::Summary:
+        m_flow->setCurrentIndex(kSummary);
+        break;
+    }
+    Q_EMIT sessionStepChanged(step);
+}
+
+} // namespace neurohand::app

@@ -1,0 +1,120 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "app_paths.h"
+#include "hand_test.h"
+#include "session_controller.h"
+
+#include <neurohand/db/accounts.h>
+#include <neurohand/db/records.h>
+#include <neurohand/db/worker.h>
+#include <neurohand/engine/eeg_source.h>
+
+#include <QObject>
+#include <QPointer>
+#include <QTranslator>
+
+#include <memory>
+#include <optional>
+
+class QStackedWidget;
+class QLabel;
+
+namespace neurohand::ui {
+class CalibrationPage;
+class ElectrodeCheckPage;
+class FirstRunPage;
+class LiveSessionPage;
+class LoginPage;
+class MainWindow;
+class PatientsPage;
+class RecordsPage;
+class ReportsPage;
+class SessionSetupPage;
+class SessionSummaryPage;
+class SettingsPage;
+} // namespace neurohand::ui
+
+namespace neurohand::app {
+
+/// How the GUI runs.
+struct WorkstationOptions {
+    AppPaths paths;
+    bool demo = false;  ///< simulated devices preselected; records in DATA-DIR/demo.sqlite
+    bool kiosk = false; ///< full screen; only an administrator may leave
+    db::PasswordHashing hashing = db::PasswordHashing::interactive();
+    SessionControllerOptions session;
+    QString translationsDir = QStringLiteral(":/i18n"); ///< neurohand_<lang>.qm (built into the UI)
+    QString guideFile;                                  ///< the therapist's guide (Markdown)
+};
+
+/// The GUI's composition root: the shell window with every page, the records worker, the login,
+/// the patient in work, the session flow (setup → electrode check → calibration → therapy →
+/// summary, driven by a SessionController per session), the settings and the language.
+class Workstation : public QObject {
+    Q_OBJECT
+public:
+    explicit Workstation(WorkstationOptions options, QObject* parent = nullptr);
+    ~Workstation() override;
+
+    /// Opens the records (on the worker thread) and shows the login. Database error when the
+    /// records cannot be opened: the login then shows the message.
+    [[nodiscard]] Result<void> start();
+
+    [[nodiscard]] ui::MainWindow& window() noexcept { return *m_window; }
+    [[nodiscard]] db::DatabaseWorker* records() noexcept { return m_records.get(); }
+    [[nodiscard]] SessionController* session() noexcept { return m_session.get(); }
+    [[nodiscard]] const std::optional<db::Patient>& patient() const noexcept { return m_patient; }
+
+    /// Installs the translation for `code` ("en", "ar", "de") and the matching layout direction.
+    void setLanguage(const QString& code);
+
+Q_SIGNALS:
+    /// A session's step changed (tests wait on it).
+    void sessionStepChanged(neurohand::app::SessionController::Step step);
+    void sessionEnded(const neurohand::ui::SessionSummaryData& summary);
+
+private:
+    void buildPages();
+    void onLoggedIn(const db::Therapist& therapist);
+    void logout();
+    void choosePatient(const db::Patient& patient);
+    void showSetup();
+    void verifyBundle(const QString& path);
+    void refreshDevices();
+    void startSession(const ui::SessionSetup& setup);
+    void onSessionStep(SessionController::Step step);
+    void prepareDemo();
+    void testHand(const QString& port);
+    void finishFirstRun(const QString& sourceKey, const QString& exoPort);
+
+    WorkstationOptions m_options;
+    engine::EegSourceRegistry m_sources;
+    std::unique_ptr<db::DatabaseWorker> m_records;
+    std::unique_ptr<ui::MainWindow> m_window;
+    std::unique_ptr<SessionController> m_session;
+    QTranslator m_translator;
+    QTranslator m_qtTranslator;
+
+    QStackedWidget* m_entry = nullptr; ///< login or first-run station set-up
+    ui::LoginPage* m_login = nullptr;
+    ui::FirstRunPage* m_firstRun = nullptr;
+    std::optional<db::Therapist> m_firstRunAdmin; ///< set between first-run account and set-up
+    std::unique_ptr<HandTest> m_handTest;
+    ui::PatientsPage* m_patients = nullptr;
+    ui::RecordsPage* m_recordsPage = nullptr;
+    ui::ReportsPage* m_reports = nullptr;
+    ui::SettingsPage* m_settings = nullptr;
+    QStackedWidget* m_flow = nullptr;
+    QLabel* m_noPatient = nullptr;
+    ui::SessionSetupPage* m_setup = nullptr;
+    ui::ElectrodeCheckPage* m_electrodes = nullptr;
+    ui::CalibrationPage* m_calibration = nullptr;
+    ui::LiveSessionPage* m_live = nullptr;
+    ui::SessionSummaryPage* m_summary = nullptr;
+
+    std::optional<db::Actor> m_actor;
+    std::optional<db::Patient> m_patient;
+};
+
+} // namespace neurohand::app

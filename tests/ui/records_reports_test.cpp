@@ -1,0 +1,815 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The Records, Reports and Settings pages against a real SQLite database filled through the
+// real repositories on the DatabaseWorker, and the device discovery the settings page lists.
+#include "device_discovery.h"
+
+#include <neurohand/db/repositories.h>
+#include <neurohand/db/worker.h>
+#include <neurohand/ui/main_window.h>
+#include <neurohand/ui/records_page.h>
+#include <neurohand/ui/reports_page.h>
+#include <neurohand/ui/settings_page.h>
+
+#include <QAbstractButton>
+#include <QApplication>
+#include <QComboBox>
+#include <QDir>
+#include <QFile>
+#include <QFileDialog>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QPushButton>
+#include <QRegularExpression>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QStackedWidget>
+#include <QTabBar>
+#include <QTabWidget>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimeZone>
+#include <QTimer>
+#include <qcustomplot.h>
+
+#include <memory>
+
+using neurohand::Result;
+using neurohand::db::Actor;
+using neurohand::db::CalibrationRecord;
+using neurohand::db::Connection;
+using neurohand::db::DatabaseWorker;
+using neurohand::db::Intent;
+using neurohand::db::Patient;
+using neurohand::db::PatientInput;
+using neurohand::db::PatientRepository;
+using neurohand::db::Session;
+using neurohand::db::SessionMode;
+using neurohand::db::SessionRepository;
+using neurohand::db::SessionStart;
+using neurohand::db::SessionStatus;
+using neurohand::db::TrialRecord;
+using neurohand::ui::MainWindow;
+using neurohand::ui::RecordsPage;
+using neurohand::ui::ReportsPage;
+using neurohand::ui::SettingsPage;
+
+namespace {
+
+// Item data roles documented in records_page.cpp.
+constexpr int kSessionIdRole = Qt::UserRole;
+constexpr int kStatusRole = Qt::UserRole + 1;
+constexpr int kCorrectRole = Qt::UserRole + 2;
+constexpr int kAcceptedRole = Qt::UserRole + 3;
+
+// With NEUROHAND_SCREENSHOT_DIR set, saves the window as laid out left-to-right and mirrored.
+void keepScreenshots(QWidget& window, const QString& name) {
+    const QString dir = qEnvironmentVariable("NEUROHAND_SCREENSHOT_DIR");
+    if (dir.isEmpty()) {
+        return;
+    }
+    window.grab().save(QDir(dir).filePath(name + QStringLiteral(".png")));
+    QApplication::setLayoutDirection(Qt::RightToLeft);
+    QApplication::processEvents();
+    window.grab().save(QDir(dir).filePath(name + QStringLiteral("_rtl.png")));
+    QApplication::setLayoutDirection(Qt::LeftToRight);
+    QApplication::processEvents();
+}
+
+// Every button, combo box and line edit shown must be at least 48 px high (touch), and so
+// must each tab.
+QStringList tooSmallForTouch(QWidget& root) {
+    QStringList small;
+    for (auto* widget : root.findChildren<QWidget*>()) {
+        if (!widget->isVisible()) {
+            continue;
+        }
+        const bool touchable = qobject_cast<QAbstractButton*>(widget) != nullptr ||
+                               qobject_cast<QComboBox*>(widget) != nullptr ||
+                               qobject_cast<QLineEdit*>(widget) != nullptr;
+        // Parts of another control (tab scroll arrows, a line edit's clear button) are
+        // reached through that control, which is checked itself.
+        QWidget* parent = widget->parentWidget();
+        const bool internal = widget->objectName().startsWith(QLatin1String("qt_")) ||
+                              qobject_cast<QTabBar*>(parent) != nullptr ||
+                              qobject_cast<QLineEdit*>(parent) != nullptr ||
+                              qobject_cast<QComboBox*>(parent) != nullptr;
+        if (touchable && !internal && widget->height() < 48) {
+            small << QStringLiteral("%1 (%2 px)").arg(widget->objectName()).arg(widget->height());
+        }
+        if (auto* tabs = qobject_cast<QTabBar*>(widget)) {
+            for (int i = 0; i < tabs->count(); ++i) {
+                if (tabs->tabRect(i).height() < 48) {
+                    small << QStringLiteral("tab %1 (%2 px)")
+                                 .arg(tabs->tabText(i))
+                                 .arg(tabs->tabRect(i).height());
+                }
+            }
+        }
+    }
+    return small;
+}
+
+QDateTime utc(int day, int hour, int minute, int second = 0) {
+    return QDateTime(QDate(2026, 12, day), QTime(hour, minute, second), QTimeZone::utc());
+}
+
+TrialRecord trial(int index, Intent cue, Intent decoded, const QDateTime& start) {
+    TrialRecord t;
+    t.index = index;
+    t.cue = cue;
+    t.decoded = decoded;
+    t.onsetAt = start.addSecs(20 * index);
+    t.onsetSec = 20.0 * index;
+    t.windows = 8;
+    t.probabilityMean = decoded == Intent::Move ? 0.81 : 0.22;
+    t.probabilityMin = 0.1;
+    t.probabilityMax = 0.9;
+    if (decoded != Intent::None) {
+        t.correct = decoded == cue;
+        t.latencyMs = 640.0 + index;
+    } else {
+        t.gateReasons = {QStringLiteral("artifact")};
+    }
+    return t;
+}
+
+int countOf(const QString& text, const QRegularExpression& pattern) {
+    int n = 0;
+    for (auto it = pattern.globalMatch(text); it.hasNext(); it.next()) {
+        ++n;
+    }
+    return n;
+}
+
+} // namespace
+
+class RecordsReportsTest : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void initTestCase();
+    void cleanupTestCase();
+    void recordsListSessionsNewestFirstAndMarkTheInterruptedOne();
+    void recordsShowTheTrialsAndCalibrationsOfTheSelectedSession();
+    void recordsSayWhenAPatientHasNoSessions();
+    void recordsAndReportsShowAFailedRead();
+    void reportsPlotEachSessionWithItsInterval();
+    void reportsExportAPdfWithPagesAndACsvWithOneLinePerSession();
+    void settingsStoreTheLanguageAndAnnounceIt();
+    void settingsRefuseAnInvalidDatabaseLocation();
+    void settingsListDetectedDevicesOrSayNoneWasFound();
+    void settingsMirrorUnderRightToLeft();
+    void detectionAlwaysOffersTheSimulatedHeadsetAndCortexButNoReplay();
+
+private:
+    QTemporaryDir m_dir;
+    std::unique_ptr<DatabaseWorker> m_worker;
+    Patient m_patient;
+    Patient m_newPatient;
+    Session m_completed;
+    Session m_interrupted;
+};
+
+void RecordsReportsTest::initTestCase() {
+    QVERIFY(m_dir.isValid());
+    QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));
+    auto worker = DatabaseWorker::start(m_dir.filePath(QStringLiteral("records.sqlite")), {},
+                                        QStringLiteral("ui-test"));
+    QVERIFY2(worker.has_value(), worker ? "" : worker.error().message().c_str());
+    m_worker = std::move(*worker);
+
+    struct Filled {
+        Patient patient;
+        Patient newPatient;
+        Session completed;
+        Session interrupted;
+    };
+    auto filled =
+        m_worker
+            ->submit<Filled>([](const Connection& c) -> Result<Filled> {
+                const Actor actor = Actor::system(QStringLiteral("ui-test"));
+                PatientRepository patients(c);
+                SessionRepository sessions(c, QStringLiteral("ui-test"));
+                Filled out;
+                PatientInput input;
+                input.code = QStringLiteral("P-001");
+                input.name = QStringLiteral("Amina Haddad");
+                input.birthYear = 1958;
+                auto patient = patients.create(actor, input);
+                if (!patient) {
+                    return std::unexpected(patient.error());
+                }
+                out.patient = *patient;
+                input.code = QStringLiteral("P-002");
+                input.name = QStringLiteral("Jonas Berg");
+                auto second = patients.create(actor, input);
+                if (!second) {
+                    return std::unexpected(second.error());
+                }
+                out.newPatient = *second;
+
+                // Session 1: active, completed, 6 trials: 4 correct, 1 incorrect
+                // (a false positive), 1 without decision; one accepted calibration.
+                SessionStart start;
+                start.patientId = patient->id;
+                start.mode = SessionMode::Active;
+                start.eegDevice = QStringLiteral("simulated");
+                start.exoDevice = QStringLiteral("simulated");
+                start.startedAt = utc(1, 9, 0);
+                auto first = sessions.begin(actor, start);
+                if (!first) {
+                    return std::unexpected(first.error());
+                }
+                const Intent m = Intent::Move;
+                const Intent r = Intent::Rest;
+                const Intent n = Intent::None;
+                const std::vector<std::pair<Intent, Intent>> firstTrials = {{m, m}, {r, r}, {m, m},
+                                                                            {r, m}, {m, n}, {r, r}};
+                for (int i = 0; i < static_cast<int>(firstTrials.size()); ++i) {
+                    TrialRecord t =
+                        trial(i, firstTrials[static_cast<std::size_t>(i)].first,
+                              firstTrials[static_cast<std::size_t>(i)].second, start.startedAt);
+                    t.sessionId = first->id;
+                    if (auto added = sessions.addTrial(actor, t); !added) {
+                        return std::unexpected(added.error());
+                    }
+                }
+                CalibrationRecord calibration;
+                calibration.sessionId = first->id;
+                calibration.createdAt = utc(1, 9, 2);
+                calibration.trials = 40;
+                calibration.accuracy = 0.8;
+                calibration.accuracyCiLow = 0.65;
+                calibration.accuracyCiHigh = 0.9;
+                calibration.icaComponentsRemoved = {1, 3};
+                calibration.accepted = true;
+                if (auto added = sessions.addCalibration(actor, calibration); !added) {
+                    return std::unexpected(added.error());
+                }
+                auto finished =
+                    sessions.finish(actor, first->id, SessionStatus::Completed, utc(1, 9, 12, 30));
+                if (!finished) {
+                    return std::unexpected(finished.error());
+                }
+                out.completed = *finished;
+
+                // Session 2: passive, interrupted (STOP) after 3 trials: 1 correct.
+                start.mode = SessionMode::Passive;
+                start.startedAt = utc(8, 10, 0);
+                auto second2 = sessions.begin(actor, start);
+                if (!second2) {
+                    return std::unexpected(second2.error());
+                }
+                const std::vector<std::pair<Intent, Intent>> secondTrials = {
+                    {m, m}, {r, m}, {m, r}};
+                for (int i = 0; i < static_cast<int>(secondTrials.size()); ++i) {
+                    TrialRecord t =
+                        trial(i, secondTrials[static_cast<std::size_t>(i)].first,
+                              secondTrials[static_cast<std::size_t>(i)].second, start.startedAt);
+                    t.sessionId = second2->id;
+                    if (auto added = sessions.addTrial(actor, t); !added) {
+                        return std::unexpected(added.error());
+                    }
+                }
+                auto stopped =
+                    sessions.finish(actor, second2->id, SessionStatus::Interrupted, utc(8, 10, 4));
+                if (!stopped) {
+                    return std::unexpected(stopped.error());
+                }
+                out.interrupted = *stopped;
+                return out;
+            })
+            .get();
+    QVERIFY2(filled.has_value(), filled ? "" : filled.error().message().c_str());
+    m_patient = filled->patient;
+    m_newPatient = filled->newPatient;
+    m_completed = filled->completed;
+    m_interrupted = filled->interrupted;
+}
+
+void RecordsReportsTest::cleanupTestCase() {
+    m_worker.reset();
+}
+
+void RecordsReportsTest::recordsListSessionsNewestFirstAndMarkTheInterruptedOne() {
+    MainWindow window;
+    auto* page = new RecordsPage;
+    window.setPageContent(MainWindow::Page::Records, page);
+    window.showPage(MainWindow::Page::Records);
+    window.resize(1024, 600);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QSignalSpy loaded(page, &RecordsPage::sessionsLoaded);
+    QSignalSpy details(page, &RecordsPage::sessionDetailsLoaded);
+    page->setDatabase(m_worker.get());
+    page->setPatient(m_patient);
+    QTRY_COMPARE(loaded.count(), 1);
+    QCOMPARE(loaded.first().at(0).toInt(), 2);
+
+    auto* table = page->findChild<QTableWidget*>(QStringLiteral("records.sessions"));
+    QVERIFY(table);
+    QVERIFY(table->isVisible());
+    QCOMPARE(table->rowCount(), 2);
+    // Newest first: the interrupted session of 8 December, then the completed one.
+    QCOMPARE(table->item(0, 0)->data(kSessionIdRole).toLongLong(), m_interrupted.id);
+    QCOMPARE(table->item(1, 0)->data(kSessionIdRole).toLongLong(), m_completed.id);
+    QCOMPARE(table->item(0, 2)->data(kStatusRole).toString(), QStringLiteral("interrupted"));
+    QCOMPARE(table->item(0, 2)->text(), QStringLiteral("Interrupted"));
+    QVERIFY(!table->item(0, 2)->icon().isNull());
+    QVERIFY(table->item(0, 2)->font().bold());
+    QVERIFY(table->item(0, 0)->background().style() != Qt::NoBrush);
+    QCOMPARE(table->item(1, 2)->data(kStatusRole).toString(), QStringLiteral("completed"));
+    QVERIFY(table->item(1, 2)->icon().isNull());
+    QVERIFY(table->item(1, 0)->background().style() == Qt::NoBrush);
+    QCOMPARE(table->item(1, 1)->text(), QStringLiteral("Active BCI"));
+    QCOMPARE(table->item(0, 1)->text(), QStringLiteral("Passive assist"));
+    QCOMPARE(table->item(1, 3)->text(), QStringLiteral("6"));
+    // 4 of 5 decided trials correct: Wilson 95 % interval 37.6–96.4 %.
+    QCOMPARE(table->item(1, 4)->text(), QStringLiteral("80 % (95 % CI 38–96 %)"));
+    QCOMPARE(table->item(1, 5)->text(), QStringLiteral("12 min 30 s"));
+    QCOMPARE(table->item(0, 5)->text(), QStringLiteral("4 min 0 s"));
+    // Start time shown in local time.
+    QCOMPARE(table->item(1, 0)->text(),
+             QLocale().toString(utc(1, 9, 0).toLocalTime(), QLocale::ShortFormat));
+
+    // The newest session is selected and its trials shown.
+    QTRY_VERIFY(!details.isEmpty());
+    QCOMPARE(details.last().at(0).toLongLong(), m_interrupted.id);
+    QCOMPARE(page->selectedSessionId(), std::optional<qint64>(m_interrupted.id));
+    keepScreenshots(window, QStringLiteral("records"));
+    const QStringList small = tooSmallForTouch(window);
+    QVERIFY2(small.isEmpty(), qPrintable(small.join(QStringLiteral(", "))));
+
+    // A language change redraws the rows from the data kept, without reading again.
+    QEvent change(QEvent::LanguageChange);
+    QApplication::sendEvent(page, &change);
+    QCOMPARE(table->rowCount(), 2);
+    QCOMPARE(table->item(0, 2)->data(kStatusRole).toString(), QStringLiteral("interrupted"));
+    QCOMPARE(page->selectedSessionId(), std::optional<qint64>(m_interrupted.id));
+    QCOMPARE(loaded.count(), 1);
+}
+
+void RecordsReportsTest::recordsShowTheTrialsAndCalibrationsOfTheSelectedSession() {
+    MainWindow window;
+    auto* page = new RecordsPage;
+    window.setPageContent(MainWindow::Page::Records, page);
+    window.showPage(MainWindow::Page::Records);
+    window.resize(1024, 600);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QSignalSpy details(page, &RecordsPage::sessionDetailsLoaded);
+    page->setDatabase(m_worker.get());
+    page->setPatient(m_patient);
+    QTRY_VERIFY(!details.isEmpty());
+    auto* trials = page->findChild<QTableWidget*>(QStringLiteral("records.trials"));
+    auto* calibrations = page->findChild<QTableWidget*>(QStringLiteral("records.calibrations"));
+    QVERIFY(trials && calibrations);
+
+    auto results = [trials] {
+        std::array<int, 3> counts{}; // correct, incorrect, no decision
+        for (int row = 0; row < trials->rowCount(); ++row) {
+            const int value = trials->item(row, 3)->data(kCorrectRole).toInt();
+            ++counts[value == 1 ? 0 : value == 0 ? 1 : 2];
+        }
+        return counts;
+    };
+    // The interrupted session: 3 trials, 1 correct, 2 incorrect; no calibration.
+    QCOMPARE(trials->rowCount(), 3);
+    QCOMPARE(results(), (std::array<int, 3>{1, 2, 0}));
+    QCOMPARE(calibrations->rowCount(), 0);
+    auto* noCalibration = page->findChild<QLabel*>(QStringLiteral("records.calibrationsEmpty"));
+    QVERIFY(noCalibration);
+    QCOMPARE(noCalibration->text(), QStringLiteral("No calibration was run in this session."));
+
+    // Touch the older session's row: its 6 trials (4 correct, 1 incorrect, 1 gated) load.
+    auto* sessions = page->findChild<QTableWidget*>(QStringLiteral("records.sessions"));
+    const QRect row1 = sessions->visualItemRect(sessions->item(1, 0));
+    QTest::mouseClick(sessions->viewport(), Qt::LeftButton, {}, row1.center());
+    QTRY_COMPARE(details.last().at(0).toLongLong(), m_completed.id);
+    QCOMPARE(trials->rowCount(), 6);
+    QCOMPARE(results(), (std::array<int, 3>{4, 1, 1}));
+    QCOMPARE(trials->item(0, 0)->text(), QStringLiteral("1"));
+    QCOMPARE(trials->item(3, 1)->text(), QStringLiteral("Rest"));
+    QCOMPARE(trials->item(3, 2)->text(), QStringLiteral("Move"));
+    QCOMPARE(trials->item(3, 3)->text(), QStringLiteral("Incorrect"));
+    QCOMPARE(trials->item(3, 4)->text(), QStringLiteral("0.81"));
+    QCOMPARE(trials->item(3, 5)->text(), QStringLiteral("643"));
+    QCOMPARE(trials->item(4, 2)->text(), QStringLiteral("No decision"));
+    QCOMPARE(trials->item(4, 5)->text(), QStringLiteral("—"));
+    QCOMPARE(trials->item(4, 6)->text(), QStringLiteral("artifact"));
+    QCOMPARE(calibrations->rowCount(), 1);
+    QCOMPARE(calibrations->item(0, 1)->text(), QStringLiteral("40"));
+    QCOMPARE(calibrations->item(0, 2)->text(), QStringLiteral("80 % (95 % CI 65–90 %)"));
+    QCOMPARE(calibrations->item(0, 3)->text(), QStringLiteral("1, 3"));
+    QVERIFY(calibrations->item(0, 4)->data(kAcceptedRole).toBool());
+    auto* title = page->findChild<QLabel*>(QStringLiteral("records.detailTitle"));
+    QVERIFY(title->text().contains(
+        QStringLiteral("6 trials, 4 correct, 1 incorrect, 1 without decision")));
+    keepScreenshots(window, QStringLiteral("records_trials"));
+    auto* tabs = page->findChild<QTabWidget*>(QStringLiteral("records.detailTabs"));
+    tabs->setCurrentIndex(1);
+    keepScreenshots(window, QStringLiteral("records_calibrations"));
+}
+
+void RecordsReportsTest::recordsSayWhenAPatientHasNoSessions() {
+    RecordsPage page;
+    page.resize(854, 550);
+    page.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&page));
+    QSignalSpy loaded(&page, &RecordsPage::sessionsLoaded);
+    page.setDatabase(m_worker.get());
+    page.setPatient(m_newPatient);
+    QTRY_COMPARE(loaded.count(), 1);
+    QCOMPARE(loaded.first().at(0).toInt(), 0);
+    auto* empty = page.findChild<QLabel*>(QStringLiteral("records.empty"));
+    QVERIFY(empty);
+    QVERIFY(empty->isVisible());
+    QCOMPARE(empty->text(), QStringLiteral("No sessions yet for P-002"));
+    QVERIFY(!page.findChild<QTableWidget*>(QStringLiteral("records.sessions"))->isVisible());
+    // Back to a patient with sessions: the table replaces the empty state.
+    page.setPatient(m_patient);
+    QTRY_COMPARE(loaded.count(), 2);
+    QCOMPARE(loaded.last().at(0).toInt(), 2);
+    QVERIFY(!empty->isVisible());
+}
+
+void RecordsReportsTest::recordsAndReportsShowAFailedRead() {
+    // A patient the database does not know (deleted meanwhile on another station).
+    Patient gone;
+    gone.id = 424242;
+    gone.fields.code = QStringLiteral("P-404");
+    gone.fields.name = QStringLiteral("Deleted");
+    RecordsPage records;
+    records.show();
+    QSignalSpy recordsFailed(&records, &RecordsPage::loadFailed);
+    records.setDatabase(m_worker.get());
+    records.setPatient(gone);
+    QTRY_COMPARE(recordsFailed.count(), 1);
+    auto* message = records.findChild<QLabel*>(QStringLiteral("records.message"));
+    QVERIFY(message->isVisible());
+    QVERIFY2(message->text().contains(QStringLiteral("P-404")), qPrintable(message->text()));
+
+    ReportsPage reports;
+    reports.show();
+    QSignalSpy reportsFailed(&reports, &ReportsPage::loadFailed);
+    reports.setDatabase(m_worker.get());
+    reports.setPatient(gone);
+    QTRY_COMPARE(reportsFailed.count(), 1);
+    QVERIFY(reportsFailed.first().at(0).toString().contains(QStringLiteral("P-404")));
+    QVERIFY(!reports.findChild<QPushButton*>(QStringLiteral("reports.exportPdf"))->isEnabled());
+    QVERIFY(reports.exportPdf().isEmpty());
+}
+
+void RecordsReportsTest::reportsPlotEachSessionWithItsInterval() {
+    MainWindow window;
+    auto* page = new ReportsPage;
+    window.setPageContent(MainWindow::Page::Reports, page);
+    window.showPage(MainWindow::Page::Reports);
+    window.resize(1024, 600);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QSignalSpy loaded(page, &ReportsPage::reportLoaded);
+    page->setDatabase(m_worker.get());
+    page->setPatient(m_patient);
+    QTRY_COMPARE(loaded.count(), 1);
+    auto* summary = page->findChild<QLabel*>(QStringLiteral("reports.summary"));
+    // 5 of 8 decided trials correct over both sessions: Wilson 95 % interval 30.6–86.3 %.
+    QCOMPARE(
+        summary->text(),
+        QStringLiteral("P-001: 2 sessions, 9 trials, overall accuracy 63 % (95 % CI 31–86 %)"));
+
+    auto* accuracy = page->findChild<QCustomPlot*>(QStringLiteral("reports.accuracyPlot"));
+    QVERIFY(accuracy && accuracy->isVisible());
+    QCOMPARE(accuracy->graphCount(), 1);
+    const auto* points = accuracy->graph(0)->data().data();
+    QCOMPARE(points->size(), 2);
+    QCOMPARE(points->at(0)->key, 1.0);
+    QCOMPARE(points->at(0)->value, 80.0);
+    QVERIFY(qAbs(points->at(1)->value - 100.0 / 3.0) < 1e-9);
+    QCPErrorBars* bars = nullptr;
+    for (int i = 0; i < accuracy->plottableCount(); ++i) {
+        if (auto* b = qobject_cast<QCPErrorBars*>(accuracy->plottable(i))) {
+            bars = b;
+        }
+    }
+    QVERIFY(bars);
+    QCOMPARE(bars->dataCount(), 2);
+    // Session 1: 80 % with the interval 37.55–96.38 % → −42.45 / +16.38 points.
+    QVERIFY2(qAbs(bars->data()->at(0).errorMinus - 42.45) < 0.05,
+             qPrintable(QString::number(bars->data()->at(0).errorMinus)));
+    QVERIFY2(qAbs(bars->data()->at(0).errorPlus - 16.38) < 0.05,
+             qPrintable(QString::number(bars->data()->at(0).errorPlus)));
+
+    auto* rates = page->findChild<QCustomPlot*>(QStringLiteral("reports.ratesPlot"));
+    QCOMPARE(rates->graphCount(), 2);
+    // True positives: 2/2 then 1/2; false positives: 1/3 then 1/1.
+    QCOMPARE(rates->graph(0)->data()->at(0)->value, 100.0);
+    QCOMPARE(rates->graph(0)->data()->at(1)->value, 50.0);
+    QVERIFY(qAbs(rates->graph(1)->data()->at(0)->value - 100.0 / 3.0) < 1e-9);
+    QCOMPARE(rates->graph(1)->data()->at(1)->value, 100.0);
+
+    auto* minutes = page->findChild<QCustomPlot*>(QStringLiteral("reports.minutesPlot"));
+    QCOMPARE(minutes->plottableCount(), 2);
+    auto* active = qobject_cast<QCPBars*>(minutes->plottable(0));
+    auto* passive = qobject_cast<QCPBars*>(minutes->plottable(1));
+    QVERIFY(active && passive);
+    QCOMPARE(active->data()->at(0)->value, 12.5);
+    QCOMPARE(active->data()->at(1)->value, 0.0);
+    QCOMPARE(passive->data()->at(1)->value, 4.0);
+    keepScreenshots(window, QStringLiteral("reports"));
+    const QStringList small = tooSmallForTouch(window);
+    QVERIFY2(small.isEmpty(), qPrintable(small.join(QStringLiteral(", "))));
+}
+
+void RecordsReportsTest::reportsExportAPdfWithPagesAndACsvWithOneLinePerSession() {
+    QCOMPARE(ReportsPage().exportFolder(),
+             QStringLiteral("/home/therapist/.local/share/NeuroHand/reports"));
+    QTemporaryDir out;
+    QVERIFY(out.isValid());
+    const QString folder = out.filePath(QStringLiteral("reports"));
+    ReportsPage page;
+    page.resize(854, 550);
+    page.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&page));
+    page.setExportFolder(folder);
+    QSignalSpy loaded(&page, &ReportsPage::reportLoaded);
+    QSignalSpy exported(&page, &ReportsPage::exported);
+    auto* pdfButton = page.findChild<QPushButton*>(QStringLiteral("reports.exportPdf"));
+    auto* csvButton = page.findChild<QPushButton*>(QStringLiteral("reports.exportCsv"));
+    QVERIFY(pdfButton && csvButton);
+    QVERIFY(!pdfButton->isEnabled()); // nothing loaded yet
+    page.setDatabase(m_worker.get());
+    page.setPatient(m_patient);
+    QTRY_COMPARE(loaded.count(), 1);
+    QVERIFY(pdfButton->isEnabled());
+
+    QTest::mouseClick(pdfButton, Qt::LeftButton);
+    QCOMPARE(exported.count(), 1);
+    const QString pdfPath = exported.last().at(0).toString();
+    QCOMPARE(QFileInfo(pdfPath).absolutePath(), QFileInfo(folder).absoluteFilePath());
+    QVERIFY2(QRegularExpression(QStringLiteral("^P-001-progress-\\d{8}-\\d{4}\\.pdf$"))
+                 .match(QFileInfo(pdfPath).fileName())
+                 .hasMatch(),
+             qPrintable(pdfPath));
+    QFile pdf(pdfPath);
+    QVERIFY(pdf.open(QIODevice::ReadOnly));
+    const QByteArray bytes = pdf.readAll();
+    QVERIFY(bytes.startsWith("%PDF"));
+    const int pages = countOf(QString::fromLatin1(bytes),
+                              QRegularExpression(QStringLiteral("/Type\\s*/Page(?!s)")));
+    QVERIFY2(pages >= 1, qPrintable(QString::number(pages)));
+    auto* message = page.findChild<QLabel*>(QStringLiteral("reports.message"));
+    QVERIFY(message->text().contains(QDir::toNativeSeparators(pdfPath)));
+
+    QTest::mouseClick(csvButton, Qt::LeftButton);
+    QCOMPARE(exported.count(), 2);
+    const QString csvPath = exported.last().at(0).toString();
+    QVERIFY(csvPath.endsWith(QStringLiteral(".csv")));
+    QFile csv(csvPath);
+    QVERIFY(csv.open(QIODevice::ReadOnly | QIODevice::Text));
+    const QStringList lines =
+        QString::fromUtf8(csv.readAll()).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+    QCOMPARE(lines.size(), 3); // header + 2 sessions
+    QVERIFY(message->text().contains(QDir::toNativeSeparators(csvPath)));
+
+    // An export folder that cannot be created is reported, not a crash.
+    QFile blocker(out.filePath(QStringLiteral("file")));
+    QVERIFY(blocker.open(QIODevice::WriteOnly));
+    blocker.close();
+    page.setExportFolder(out.filePath(QStringLiteral("file/reports")));
+    QVERIFY(page.exportPdf().isEmpty());
+    QCOMPARE(exported.count(), 2);
+    QVERIFY(message->text().contains(QStringLiteral("could not be created")));
+}
+
+void RecordsReportsTest::settingsStoreTheLanguageAndAnnounceIt() {
+    QSettings().remove(QStringLiteral("ui/language"));
+    MainWindow window;
+    auto* page = new SettingsPage;
+    window.setPageContent(MainWindow::Page::Settings, page);
+    window.showPage(MainWindow::Page::Settings);
+    window.resize(1024, 600);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    auto* language = page->findChild<QComboBox*>(QStringLiteral("settings.language"));
+    QVERIFY(language);
+    QCOMPARE(language->currentData().toString(), QStringLiteral("en"));
+    QSignalSpy changed(page, &SettingsPage::languageChanged);
+    language->setCurrentIndex(language->findData(QStringLiteral("ar")));
+    QCOMPARE(changed.count(), 1);
+    QCOMPARE(changed.first().at(0).toString(), QStringLiteral("ar"));
+    QCOMPARE(QSettings().value(QStringLiteral("ui/language")).toString(), QStringLiteral("ar"));
+    // A language change event re-translates without announcing the language again.
+    QEvent change(QEvent::LanguageChange);
+    QApplication::sendEvent(page, &change);
+    QCOMPARE(changed.count(), 1);
+    QCOMPARE(page->findChild<QPushButton*>(QStringLiteral("settings.refreshDevices"))->text(),
+             QStringLiteral("Refresh"));
+    // A new page reads the stored choice.
+    SettingsPage again;
+    QCOMPARE(again.findChild<QComboBox*>(QStringLiteral("settings.language"))->currentData(),
+             QVariant(QStringLiteral("ar")));
+
+    auto* tabs = page->findChild<QTabWidget*>(QStringLiteral("settings.tabs"));
+    for (int i = 0; i < tabs->count(); ++i) {
+        tabs->setCurrentIndex(i);
+        QApplication::processEvents();
+        const QStringList small = tooSmallForTouch(window);
+        QVERIFY2(small.isEmpty(), qPrintable(small.join(QStringLiteral(", "))));
+    }
+    tabs->setCurrentIndex(3);
+    keepScreenshots(window, QStringLiteral("settings_language"));
+}
+
+void RecordsReportsTest::settingsRefuseAnInvalidDatabaseLocation() {
+    QSettings().setValue(QStringLiteral("database/location"), QStringLiteral("/srv/nh.sqlite"));
+    MainWindow window;
+    auto* page = new SettingsPage;
+    window.setPageContent(MainWindow::Page::Settings, page);
+    window.showPage(MainWindow::Page::Settings);
+    window.resize(1024, 600);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    page->findChild<QTabWidget*>(QStringLiteral("settings.tabs"))->setCurrentIndex(2);
+    auto* edit = page->findChild<QLineEdit*>(QStringLiteral("settings.databaseLocation"));
+    auto* apply = page->findChild<QPushButton*>(QStringLiteral("settings.databaseApply"));
+    auto* message = page->findChild<QLabel*>(QStringLiteral("settings.databaseMessage"));
+    QVERIFY(edit && apply && message);
+    QCOMPARE(edit->text(), QStringLiteral("/srv/nh.sqlite"));
+    QSignalSpy changed(page, &SettingsPage::databaseLocationChanged);
+
+    const auto tryLocation = [&](const QString& text) {
+        edit->clear();
+        QTest::keyClicks(edit, text);
+        QTest::mouseClick(apply, Qt::LeftButton);
+    };
+    tryLocation(QStringLiteral("mysql://nh@db.clinic/neurohand"));
+    QCOMPARE(message->text(),
+             QStringLiteral("A database URL must start with postgresql:// or postgres://."));
+    keepScreenshots(window, QStringLiteral("settings_database_refused"));
+    tryLocation(QString());
+    QCOMPARE(message->text(),
+             QStringLiteral("Enter the path of a SQLite file or a PostgreSQL URL."));
+    tryLocation(QStringLiteral("records/nh.sqlite"));
+    QVERIFY(message->text().startsWith(QStringLiteral("Give the full path")));
+    tryLocation(QStringLiteral("postgresql://nh@/neurohand"));
+    QVERIFY(message->text().contains(QStringLiteral("server name")));
+    tryLocation(QStringLiteral("postgres://nh@db.clinic"));
+    QVERIFY(message->text().contains(QStringLiteral("names no database")));
+    QCOMPARE(changed.count(), 0);
+    QCOMPARE(QSettings().value(QStringLiteral("database/location")).toString(),
+             QStringLiteral("/srv/nh.sqlite"));
+
+    tryLocation(QStringLiteral("postgresql://nh@db.clinic:5432/neurohand"));
+    QCOMPARE(changed.count(), 1);
+    QCOMPARE(QSettings().value(QStringLiteral("database/location")).toString(),
+             QStringLiteral("postgresql://nh@db.clinic:5432/neurohand"));
+    QVERIFY(message->text().contains(QStringLiteral("next start")));
+    keepScreenshots(window, QStringLiteral("settings_database"));
+    tryLocation(QStringLiteral("/home/therapist/neurohand.sqlite"));
+    QCOMPARE(changed.count(), 2);
+    QCOMPARE(changed.last().at(0).toString(), QStringLiteral("/home/therapist/neurohand.sqlite"));
+}
+
+void RecordsReportsTest::settingsListDetectedDevicesOrSayNoneWasFound() {
+    MainWindow window;
+    auto* page = new SettingsPage;
+    window.setPageContent(MainWindow::Page::Settings, page);
+    window.showPage(MainWindow::Page::Settings);
+    window.resize(1024, 600);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    auto* noHeadset = page->findChild<QLabel*>(QStringLiteral("settings.noHeadset"));
+    auto* headsets = page->findChild<QListWidget*>(QStringLiteral("settings.headsets"));
+    auto* ports = page->findChild<QListWidget*>(QStringLiteral("settings.serialPorts"));
+    auto* noPort = page->findChild<QLabel*>(QStringLiteral("settings.noSerialPort"));
+    QVERIFY(noHeadset && headsets && ports && noPort);
+    page->setDetectedHeadsets({});
+    page->setSerialPorts({});
+    QVERIFY(noHeadset->isVisible());
+    QVERIFY(!headsets->isVisible());
+    QCOMPARE(noHeadset->text(), QStringLiteral("No headset found: plug in the EPOC+ dongle or use "
+                                               "the simulated headset"));
+    QVERIFY(noPort->isVisible());
+    keepScreenshots(window, QStringLiteral("settings_devices_none"));
+
+    QSignalSpy refresh(page, &SettingsPage::refreshDevicesRequested);
+    QTest::mouseClick(page->findChild<QPushButton*>(QStringLiteral("settings.refreshDevices")),
+                      Qt::LeftButton);
+    QCOMPARE(refresh.count(), 1);
+    page->setDetectedHeadsets(
+        {{QStringLiteral("simulated"), QStringLiteral("Simulated EPOC+ (demo)")},
+         {QStringLiteral("epoc-hid:SN20161234"),
+          QStringLiteral("EEG Signals (USB dongle SN20161234)")},
+         {QStringLiteral("cortex"), QStringLiteral("Emotiv Cortex service")}});
+    page->setSerialPorts({QStringLiteral("/dev/ttyACM0"), QStringLiteral("/dev/ttyUSB0")});
+    QVERIFY(!noHeadset->isVisible());
+    QVERIFY(headsets->isVisible());
+    QCOMPARE(headsets->count(), 3);
+    QCOMPARE(headsets->item(1)->text(), QStringLiteral("EEG Signals (USB dongle SN20161234)"));
+    QCOMPARE(headsets->item(1)->data(Qt::UserRole).toString(),
+             QStringLiteral("epoc-hid:SN20161234"));
+    QCOMPARE(ports->count(), 2);
+    QCOMPARE(ports->item(0)->text(), QStringLiteral("/dev/ttyACM0"));
+    QVERIFY(ports->isVisible());
+    page->setBundlePath(QStringLiteral("/usr/share/neurohand/models/default"));
+    page->setBundleInfo(QStringLiteral("NeuroHand CAE + AdaBoost 1.0, test accuracy 0.87"));
+    keepScreenshots(window, QStringLiteral("settings_devices"));
+    page->findChild<QTabWidget*>(QStringLiteral("settings.tabs"))->setCurrentIndex(1);
+    QCOMPARE(page->findChild<QLabel*>(QStringLiteral("settings.bundleInfo"))->text(),
+             QStringLiteral("NeuroHand CAE + AdaBoost 1.0, test accuracy 0.87"));
+    keepScreenshots(window, QStringLiteral("settings_bundle"));
+
+    // Choose…: the folder picked in the dialog is shown and announced.
+    QTemporaryDir bundle;
+    QVERIFY(bundle.isValid());
+    QSignalSpy chosen(page, &SettingsPage::bundleChosen);
+    QTimer picker;
+    picker.setInterval(20);
+    // The dialog may still be reading the folder when first seen, and then takes the first
+    // accept() as "open this folder": keep answering until it is gone.
+    connect(&picker, &QTimer::timeout, &picker, [&bundle] {
+        for (QWidget* top : QApplication::topLevelWidgets()) {
+            if (auto* dialog = qobject_cast<QFileDialog*>(top); dialog && dialog->isVisible()) {
+                dialog->setDirectory(bundle.path());
+                dialog->selectFile(bundle.path());
+                static_cast<QDialog*>(dialog)->accept(); // QFileDialog::accept, via QDialog
+                return;
+            }
+        }
+    });
+    picker.start();
+    QTest::mouseClick(page->findChild<QPushButton*>(QStringLiteral("settings.chooseBundle")),
+                      Qt::LeftButton);
+    picker.stop();
+    QCOMPARE(chosen.count(), 1);
+    QCOMPARE(QDir(chosen.first().at(0).toString()), QDir(bundle.path()));
+    QCOMPARE(QDir(page->findChild<QLabel*>(QStringLiteral("settings.bundlePath"))->text()),
+             QDir(bundle.path()));
+}
+
+void RecordsReportsTest::settingsMirrorUnderRightToLeft() {
+    SettingsPage page;
+    page.resize(854, 550);
+    page.setLayoutDirection(Qt::RightToLeft);
+    page.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&page));
+    auto* refresh = page.findChild<QPushButton*>(QStringLiteral("settings.refreshDevices"));
+    // The leading edge is on the right: the Refresh button sits in the right half.
+    const QPoint refreshAt = refresh->mapTo(&page, QPoint(0, 0));
+    QVERIFY2(refreshAt.x() > page.width() / 2, qPrintable(QString::number(refreshAt.x())));
+    page.setLayoutDirection(Qt::LeftToRight);
+    QApplication::processEvents();
+    QTRY_VERIFY(refresh->mapTo(&page, QPoint(0, 0)).x() < page.width() / 2);
+}
+
+void RecordsReportsTest::detectionAlwaysOffersTheSimulatedHeadsetAndCortexButNoReplay() {
+    const auto headsets = neurohand::app::detectHeadsets();
+    QVERIFY(headsets.size() >= 2);
+    QCOMPARE(headsets.first().key, QStringLiteral("simulated"));
+    QCOMPARE(headsets.first().label, QStringLiteral("Simulated EPOC+ (demo)"));
+    QCOMPARE(headsets.last().key, QStringLiteral("cortex"));
+    QVERIFY(headsets.last().label.contains(QStringLiteral("Emotiv app")));
+    QStringList keys;
+    for (int i = 0; i < headsets.size(); ++i) {
+        keys << headsets[i].key;
+        QVERIFY(!headsets[i].key.startsWith(QStringLiteral("replay")));
+        if (i > 0 && i + 1 < headsets.size()) {
+            QVERIFY2(headsets[i].key.startsWith(QStringLiteral("epoc-hid")),
+                     qPrintable(headsets[i].key));
+        }
+    }
+    QCOMPARE(keys.removeDuplicates(), 0);
+    // Serial ports: what Qt sees, as device paths, sorted and without duplicates.
+    const QStringList ports = neurohand::app::detectSerialPorts();
+    QStringList sorted = ports;
+    sorted.sort();
+    QCOMPARE(ports, sorted);
+    for (const QString& port : ports) {
+        QVERIFY2(port.startsWith(QStringLiteral("/dev/")), qPrintable(port));
+    }
+}
+
+int main(int argc, char** argv) {
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    }
+    QTemporaryDir settingsDir;
+    QApplication app(argc, argv);
+    QCoreApplication::setOrganizationName(QStringLiteral("NeuroHandTest"));
+    QCoreApplication::setApplicationName(QStringLiteral("records-reports-test"));
+    // Settings go to a throw-away folder, never the user's.
+    QSettings::setDefaultFormat(QSettings::IniFormat);
+    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir.path());
+    // What the composition root publishes (app_paths.h), as the settings page shows it.
+    app.setProperty("neurohandDataDir", QStringLiteral("/home/therapist/.local/share/NeuroHand"));
+    app.setProperty("neurohandDatabase",
+                    QStringLiteral("/home/therapist/.local/share/NeuroHand/neurohand.sqlite"));
+    app.setProperty("neurohandLogFile",
+                    QStringLiteral("/home/therapist/.local/share/NeuroHand/neurohand.log"));
+    RecordsReportsTest test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "records_reports_test.moc"

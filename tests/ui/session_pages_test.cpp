@@ -1,0 +1,892 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The session workflow's views: electrode check, calibration wizard, therapy screen, summary.
+#include <neurohand/ui/calibration_page.h>
+#include <neurohand/ui/eeg_trace_widget.h>
+#include <neurohand/ui/electrode_check_page.h>
+#include <neurohand/ui/hand_widget.h>
+#include <neurohand/ui/head_map_widget.h>
+#include <neurohand/ui/live_session_page.h>
+#include <neurohand/ui/session_summary_page.h>
+
+#include <QAbstractButton>
+#include <QApplication>
+#include <QComboBox>
+#include <QGraphicsOpacityEffect>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QStackedWidget>
+#include <QTest>
+
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <numbers>
+
+using neurohand::engine::ContactQuality;
+using neurohand::engine::SampleMatrix;
+using neurohand::ui::CalibrationPage;
+using neurohand::ui::CalibrationSummary;
+using neurohand::ui::ElectrodeCheckPage;
+using neurohand::ui::LiveSessionPage;
+using neurohand::ui::SessionSummaryData;
+using neurohand::ui::SessionSummaryPage;
+using neurohand::ui::TherapyMode;
+
+namespace {
+
+const std::vector<std::string> kEpoc = {"AF3", "F7", "F3", "FC5", "T7", "P7", "O1",
+                                        "O2",  "P8", "T8", "FC6", "F4", "F8", "AF4"};
+const std::vector<std::string> kModel = {"F7", "F3", "FC5", "T7",  "P7", "O1",
+                                         "O2", "P8", "T8",  "FC6", "F4", "F8"};
+
+std::vector<ContactQuality> allGoodExcept(const std::map<std::string, ContactQuality>& changes) {
+    std::vector<ContactQuality> quality;
+    for (const auto& label : kEpoc) {
+        const auto it = changes.find(label);
+        quality.push_back(it == changes.end() ? ContactQuality::Good : it->second);
+    }
+    return quality;
+}
+
+template <class T>
+T* child(const QWidget& parent, const char* name) {
+    auto* widget = parent.findChild<T*>(QLatin1String(name));
+    if (widget == nullptr) {
+        qWarning("no child %s", name);
+    }
+    return widget;
+}
+
+QString labelText(const QWidget& parent, const char* name) {
+    auto* label = child<QLabel>(parent, name);
+    return label ? label->text() : QStringLiteral("<missing %1>").arg(QLatin1String(name));
+}
+
+void keepScreenshot(const QImage& image, const QString& name) {
+    const QString dir = qEnvironmentVariable("NEUROHAND_SCREENSHOT_DIR");
+    if (!dir.isEmpty()) {
+        image.save(dir + QLatin1Char('/') + name + QStringLiteral(".png"));
+    }
+}
+
+// What would look wrong on the touchscreen: buttons under the touch size, text squeezed below
+// what it needs (cut off), widgets outside the page.
+QStringList layoutProblems(const QWidget& page) {
+    QStringList problems;
+    const QRect area = page.rect();
+    for (auto* widget : page.findChildren<QWidget*>()) {
+        if (!widget->isVisibleTo(&page) || widget->objectName().startsWith(QLatin1String("qt_"))) {
+            continue;
+        }
+        const QRect box(widget->mapTo(&page, QPoint(0, 0)), widget->size());
+        const QString name = widget->objectName().isEmpty()
+                                 ? QString::fromLatin1(widget->metaObject()->className())
+                                 : widget->objectName();
+        if (!area.contains(box)) {
+            problems << QStringLiteral("%1 outside the page").arg(name);
+        }
+        if (auto* button = qobject_cast<QAbstractButton*>(widget)) {
+            if (button->width() < 48 || button->height() < 48) {
+                problems << QStringLiteral("%1 is %2x%3")
+                                .arg(name)
+                                .arg(button->width())
+                                .arg(button->height());
+            }
+            const int needed = button->fontMetrics().horizontalAdvance(button->text()) + 6;
+            if (button->width() < needed) {
+                problems << QStringLiteral("%1 text cut (%2 < %3)")
+                                .arg(name)
+                                .arg(button->width())
+                                .arg(needed);
+            }
+        }
+        if (auto* label = qobject_cast<QLabel*>(widget); label && !label->text().isEmpty()) {
+            if (label->wordWrap()) {
+                if (label->height() < label->heightForWidth(label->width())) {
+                    problems << QStringLiteral("%1 wrapped text cut (%2 < %3)")
+                                    .arg(name)
+                                    .arg(label->height())
+                                    .arg(label->heightForWidth(label->width()));
+                }
+            } else if (label->width() < label->minimumSizeHint().width()) {
+                problems << QStringLiteral("%1 text cut (%2 < %3)")
+                                .arg(name)
+                                .arg(label->width())
+                                .arg(label->minimumSizeHint().width());
+            }
+        }
+    }
+    return problems;
+}
+
+// Twelve channels of 8 s of EEG-like signal at 128 Hz: alpha and beta sines plus a slow drift.
+SampleMatrix syntheticEeg(int channels, int samples, double rateHz) {
+    SampleMatrix m(channels, samples);
+    for (int c = 0; c < channels; ++c) {
+        for (int i = 0; i < samples; ++i) {
+            const double t = i / rateHz;
+            m(c, i) =
+                static_cast<float>(20.0 * std::sin(2 * std::numbers::pi * (9.0 + c * 0.3) * t + c) +
+                                   8.0 * std::sin(2 * std::numbers::pi * 21.0 * t + 2 * c) +
+                                   10.0 * std::sin(2 * std::numbers::pi * 0.4 * t));
+        }
+    }
+    return m;
+}
+
+void fillTherapyScreen(LiveSessionPage& page) {
+    page.setChannels(kModel, 128.0);
+    page.appendTraces(syntheticEeg(12, 8 * 128, 128.0));
+    page.setThresholds(0.6, 0.4);
+    for (int i = 0; i < 64; ++i) {
+        const double p = 0.5 + 0.4 * std::sin(i * 0.2);
+        page.appendProbability(i * 0.125, p, p > 0.6);
+    }
+    page.setContactQuality(
+        kEpoc, allGoodExcept({{"T7", ContactQuality::Fair}, {"AF4", ContactQuality::Bad}}));
+    page.setFingerAngles({60, 70, 70, 65, 60});
+    page.setMode(TherapyMode::AssistAsNeeded);
+    page.setElapsed(754.0);
+    page.setTrialProgress(11, 20);
+    page.setTrialCount(11, 8);
+    page.setCue(LiveSessionPage::tr("Imagine closing your hand"), true);
+    page.setStatus(LiveSessionPage::tr("Decision: move  p=0.82  latency 38.5 ms"));
+    page.showTrialFeedback(true, LiveSessionPage::tr("Well done! The hand closed."));
+}
+
+CalibrationSummary sampleCalibration(bool previous) {
+    CalibrationSummary s;
+    s.trials = 40;
+    s.accuracy = 0.78;
+    s.accuracyLow = 0.70;
+    s.accuracyHigh = 0.85;
+    s.baseAccuracy = 0.61;
+    s.baseAccuracyLow = 0.52;
+    s.baseAccuracyHigh = 0.69;
+    s.icaComponentsRemoved = {1, 4};
+    s.previousAvailable = previous;
+    return s;
+}
+
+SessionSummaryData sampleSummary(bool interrupted) {
+    SessionSummaryData s;
+    s.patientCode = QStringLiteral("P-0042");
+    s.mode = TherapyMode::Active;
+    s.interrupted = interrupted;
+    s.interruptReason = interrupted ? QStringLiteral("STOP pressed") : QString();
+    s.trials = 12;
+    s.correct = 9;
+    s.successRate = 0.75;
+    s.successLow = 0.47;
+    s.successHigh = 0.91;
+    s.truePositiveRate = 0.83;
+    s.falsePositiveRate = 0.33;
+    s.durationSec = 754.4;
+    s.medianLatencyMs = 41.6;
+    return s;
+}
+
+} // namespace
+
+class SessionPagesTest : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void cleanup() { QApplication::setLayoutDirection(Qt::LeftToRight); }
+
+    void electrodeCheckBlocksContinueAndNamesABadModelElectrode();
+    void electrodeCheckCountsAnUnreportedModelElectrodeAsNoContact();
+    void electrodeCheckContinuesWhenEveryModelElectrodeHasContact();
+    void electrodeCheckRefusesAnOverrideWithoutReason();
+    void electrodeCheckOverrideWithReasonReportsTheBadElectrodes();
+    void electrodeCheckLegendNamesTheColoursInWords();
+
+    void calibrationReadyExplainsTheTrialsAndStarts();
+    void calibrationRunningShowsCueCountdownAndProgress();
+    void calibrationFittingShowsABusyIndicator();
+    void calibrationResultComparesWithTheDefaultModel();
+    void calibrationErrorShowsTheMessageAndRetries();
+
+    void therapyHeaderShowsModeTimerTrialAndSuccess();
+    void therapyFeedbackBannerIsColouredAndFades();
+    void therapyPauseToggleAsksAndShowsPaused();
+    void therapyStopAndEndAreAlwaysThere();
+    void therapyScaleButtonsStepTheChannelSpacing();
+    void therapyFreezeHoldsTheTracesWhileDataKeepsComing();
+    void therapyHandPassesThroughInBetweenPositions();
+    void therapyScreenFitsBesideTheShell();
+    void therapyContactChipsAreColouredByQuality();
+
+    void summaryShowsTheFiguresAndTheInterruption();
+    void summaryWithoutTrialsShowsDashes();
+    void summaryButtonsAskForANewSessionOrTheRecords();
+
+    void everyPageFitsTheScreenInBothDirections();
+};
+
+// ---- Electrode check ----
+
+void SessionPagesTest::electrodeCheckBlocksContinueAndNamesABadModelElectrode() {
+    ElectrodeCheckPage page;
+    QSignalSpy proceed(&page, &ElectrodeCheckPage::proceed);
+    page.setContactQuality(kEpoc, allGoodExcept({{"F3", ContactQuality::Bad},
+                                                 {"AF3", ContactQuality::Bad}})); // AF3: unused
+    auto* next = child<QPushButton>(page, "electrodes.continue");
+    auto* list = child<QListWidget>(page, "electrodes.problems");
+    QVERIFY(next && list);
+    QVERIFY(!next->isEnabled());
+    QCOMPARE(list->count(), 1);
+    QCOMPARE(list->item(0)->text(), QStringLiteral("F3: bad contact — add saline"));
+    QCOMPARE(page.badModelElectrodes(), QStringList{QStringLiteral("F3")});
+    QCOMPARE(page.headMap()->qualityOf("F3"), ContactQuality::Bad);
+    QTest::mouseClick(next, Qt::LeftButton);
+    QCOMPARE(proceed.count(), 0);
+    QVERIFY(child<QPushButton>(page, "electrodes.override")->isEnabled());
+    // Live: fixing the electrode empties the list and enables Continue.
+    page.setContactQuality({"F3"}, {ContactQuality::Fair});
+    QCOMPARE(list->count(), 0);
+    QVERIFY(next->isEnabled());
+}
+
+void SessionPagesTest::electrodeCheckCountsAnUnreportedModelElectrodeAsNoContact() {
+    ElectrodeCheckPage page;
+    std::vector<std::string> labels = kEpoc;
+    std::vector<ContactQuality> quality = allGoodExcept({});
+    labels.erase(labels.begin() + 6); // O1 never reported
+    quality.erase(quality.begin() + 6);
+    page.setContactQuality(labels, quality);
+    auto* list = child<QListWidget>(page, "electrodes.problems");
+    QVERIFY(list);
+    QCOMPARE(list->count(), 1);
+    QVERIFY2(list->item(0)->text().startsWith(QStringLiteral("O1: no contact")),
+             qPrintable(list->item(0)->text()));
+    QVERIFY(!child<QPushButton>(page, "electrodes.continue")->isEnabled());
+}
+
+void SessionPagesTest::electrodeCheckContinuesWhenEveryModelElectrodeHasContact() {
+    ElectrodeCheckPage page;
+    QSignalSpy proceed(&page, &ElectrodeCheckPage::proceed);
+    QSignalSpy back(&page, &ElectrodeCheckPage::backRequested);
+    // Fair is enough; the unused AF4 may be bad.
+    page.setContactQuality(
+        kEpoc, allGoodExcept({{"FC5", ContactQuality::Fair}, {"AF4", ContactQuality::None}}));
+    auto* next = child<QPushButton>(page, "electrodes.continue");
+    QVERIFY(next);
+    QVERIFY(next->isEnabled());
+    QVERIFY(!child<QPushButton>(page, "electrodes.override")->isEnabled());
+    QVERIFY(page.badModelElectrodes().isEmpty());
+    QCOMPARE(labelText(page, "electrodes.summary"),
+             QStringLiteral("All model electrodes have contact. You can continue."));
+    QTest::mouseClick(next, Qt::LeftButton);
+    QCOMPARE(proceed.count(), 1);
+    QTest::mouseClick(child<QPushButton>(page, "electrodes.back"), Qt::LeftButton);
+    QCOMPARE(back.count(), 1);
+}
+
+void SessionPagesTest::electrodeCheckRefusesAnOverrideWithoutReason() {
+    ElectrodeCheckPage page;
+    page.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&page));
+    QSignalSpy overridden(&page, &ElectrodeCheckPage::overridden);
+    page.setContactQuality(kEpoc, allGoodExcept({{"F3", ContactQuality::Bad}}));
+    auto* panel = child<QWidget>(page, "electrodes.overridePanel");
+    auto* reason = child<QLineEdit>(page, "electrodes.reason");
+    auto* confirm = child<QPushButton>(page, "electrodes.overrideConfirm");
+    QVERIFY(panel && reason && confirm);
+    QVERIFY(!panel->isVisible());
+    QTest::mouseClick(child<QPushButton>(page, "electrodes.override"), Qt::LeftButton);
+    QVERIFY(panel->isVisible());
+    QVERIFY(!confirm->isEnabled());
+    QTest::keyClicks(reason, QStringLiteral("   "));
+    QVERIFY(!confirm->isEnabled()); // blanks are no reason
+    QTest::keyClick(reason, Qt::Key_Return);
+    QCOMPARE(overridden.count(), 0);
+    QVERIFY(child<QLabel>(page, "electrodes.reasonError")->isVisible());
+    QVERIFY(panel->isVisible());
+    QTest::mouseClick(child<QPushButton>(page, "electrodes.overrideCancel"), Qt::LeftButton);
+    QVERIFY(!panel->isVisible());
+    QCOMPARE(overridden.count(), 0);
+}
+
+void SessionPagesTest::electrodeCheckOverrideWithReasonReportsTheBadElectrodes() {
+    ElectrodeCheckPage page;
+    page.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&page));
+    QSignalSpy overridden(&page, &ElectrodeCheckPage::overridden);
+    QSignalSpy proceed(&page, &ElectrodeCheckPage::proceed);
+    page.setContactQuality(
+        kEpoc, allGoodExcept({{"O2", ContactQuality::None}, {"F3", ContactQuality::Bad}}));
+    QTest::mouseClick(child<QPushButton>(page, "electrodes.override"), Qt::LeftButton);
+    auto* reason = child<QLineEdit>(page, "electrodes.reason");
+    auto* confirm = child<QPushButton>(page, "electrodes.overrideConfirm");
+    QVERIFY(reason && confirm);
+    QTest::keyClicks(reason, QStringLiteral("  Patient tired; short session only "));
+    QVERIFY(confirm->isEnabled());
+    QTest::mouseClick(confirm, Qt::LeftButton);
+    QCOMPARE(overridden.count(), 1);
+    QCOMPARE(proceed.count(), 0);
+    QCOMPARE(overridden.at(0).at(0).toString(),
+             QStringLiteral("Patient tired; short session only"));
+    // In model order (F7 F3 … O1 O2 …).
+    QCOMPARE(overridden.at(0).at(1).toStringList(),
+             (QStringList{QStringLiteral("F3"), QStringLiteral("O2")}));
+    QVERIFY(!child<QWidget>(page, "electrodes.overridePanel")->isVisible());
+}
+
+void SessionPagesTest::electrodeCheckLegendNamesTheColoursInWords() {
+    ElectrodeCheckPage page;
+    QCOMPARE(labelText(page, "electrodes.legend.good"), QStringLiteral("Good contact"));
+    QCOMPARE(labelText(page, "electrodes.legend.fair"), QStringLiteral("Fair contact"));
+    QCOMPARE(labelText(page, "electrodes.legend.bad"), QStringLiteral("Bad contact"));
+    QCOMPARE(labelText(page, "electrodes.legend.none"), QStringLiteral("No contact"));
+    QVERIFY(labelText(page, "electrodes.legend.model").contains(QStringLiteral("model")));
+    // Nothing reported yet: every model electrode is listed as without contact.
+    QCOMPARE(child<QListWidget>(page, "electrodes.problems")->count(), 12);
+    page.setModelChannels({"F3", "F4"});
+    QCOMPARE(child<QListWidget>(page, "electrodes.problems")->count(), 2);
+    QCOMPARE(page.badModelElectrodes(), (QStringList{QStringLiteral("F3"), QStringLiteral("F4")}));
+}
+
+// ---- Calibration ----
+
+void SessionPagesTest::calibrationReadyExplainsTheTrialsAndStarts() {
+    CalibrationPage page;
+    QSignalSpy start(&page, &CalibrationPage::startRequested);
+    page.showReady(15);
+    QCOMPARE(page.state(), CalibrationPage::State::Ready);
+    auto* states = child<QStackedWidget>(page, "calibration.states");
+    QVERIFY(states);
+    QCOMPARE(states->currentWidget()->objectName(), QStringLiteral("calibration.state.ready"));
+    QCOMPARE(labelText(page, "calibration.explanation"),
+             QStringLiteral("15 trials of each: rest and imagine closing the hand."));
+    QTest::mouseClick(child<QPushButton>(page, "calibration.start"), Qt::LeftButton);
+    QCOMPARE(start.count(), 1);
+}
+
+void SessionPagesTest::calibrationRunningShowsCueCountdownAndProgress() {
+    CalibrationPage page;
+    QSignalSpy cancel(&page, &CalibrationPage::cancelRequested);
+    page.showReady(20);
+    page.showCue(QStringLiteral("Imagine closing your hand"), true, 3);
+    page.showProgress(6, 40);
+    QCOMPARE(page.state(), CalibrationPage::State::Running);
+    auto* cue = child<QLabel>(page, "calibration.cue");
+    QVERIFY(cue);
+    QCOMPARE(cue->text(), QStringLiteral("Imagine closing your hand"));
+    QVERIFY(cue->font().pointSizeF() >= 36);
+    QVERIFY(cue->styleSheet().contains(QStringLiteral("#2e7d32"))); // the move cue is green
+    QCOMPARE(labelText(page, "calibration.countdown"), QStringLiteral("3 s"));
+    QCOMPARE(labelText(page, "calibration.trial"), QStringLiteral("Trial 7 of 40"));
+    auto* progress = child<QProgressBar>(page, "calibration.progress");
+    QCOMPARE(progress->maximum(), 40);
+    QCOMPARE(progress->value(), 6);
+    page.showCue(QStringLiteral("Rest"), false, 1);
+    QCOMPARE(cue->text(), QStringLiteral("Rest"));
+    QVERIFY(!cue->styleSheet().contains(QStringLiteral("#2e7d32")));
+    QCOMPARE(labelText(page, "calibration.countdown"), QStringLiteral("1 s"));
+    page.showProgress(40, 40);
+    QCOMPARE(labelText(page, "calibration.trial"), QStringLiteral("Trial 40 of 40"));
+    QCOMPARE(progress->value(), 40);
+    QTest::mouseClick(child<QPushButton>(page, "calibration.cancel"), Qt::LeftButton);
+    QCOMPARE(cancel.count(), 1);
+}
+
+void SessionPagesTest::calibrationFittingShowsABusyIndicator() {
+    CalibrationPage page;
+    page.showFitting();
+    QCOMPARE(page.state(), CalibrationPage::State::Fitting);
+    QCOMPARE(labelText(page, "calibration.fittingText"),
+             QStringLiteral("Fitting the ICA and the classifier…"));
+    auto* busy = child<QProgressBar>(page, "calibration.busy");
+    QVERIFY(busy);
+    QCOMPARE(busy->minimum(), 0);
+    QCOMPARE(busy->maximum(), 0); // indeterminate
+    auto* states = child<QStackedWidget>(page, "calibration.states");
+    QVERIFY(states->currentWidget()->findChildren<QAbstractButton*>().isEmpty());
+}
+
+void SessionPagesTest::calibrationResultComparesWithTheDefaultModel() {
+    CalibrationPage page;
+    QSignalSpy accept(&page, &CalibrationPage::acceptRequested);
+    QSignalSpy reject(&page, &CalibrationPage::rejectRequested);
+    QSignalSpy rollback(&page, &CalibrationPage::rollbackRequested);
+    page.showResult(sampleCalibration(false));
+    QCOMPARE(page.state(), CalibrationPage::State::Result);
+    QCOMPARE(labelText(page, "calibration.calibratedAccuracy"), QStringLiteral("78 % [70, 85]"));
+    QCOMPARE(labelText(page, "calibration.baseAccuracy"), QStringLiteral("61 % [52, 69]"));
+    QCOMPARE(labelText(page, "calibration.trials"), QStringLiteral("Trials: 40"));
+    QCOMPARE(labelText(page, "calibration.ica"),
+             QStringLiteral("ICA components removed: 2 (1, 4)"));
+    QCOMPARE(labelText(page, "calibration.verdict"),
+             QStringLiteral("The calibration is clearly better than the default model."));
+    auto* back = child<QPushButton>(page, "calibration.rollback");
+    QVERIFY(back);
+    QVERIFY(!back->isEnabled());
+    QTest::mouseClick(back, Qt::LeftButton);
+    QCOMPARE(rollback.count(), 0);
+    QTest::mouseClick(child<QPushButton>(page, "calibration.accept"), Qt::LeftButton);
+    QTest::mouseClick(child<QPushButton>(page, "calibration.reject"), Qt::LeftButton);
+    QCOMPARE(accept.count(), 1);
+    QCOMPARE(reject.count(), 1);
+
+    CalibrationSummary overlapping = sampleCalibration(true);
+    overlapping.icaComponentsRemoved.clear();
+    overlapping.baseAccuracyHigh = 0.72; // the intervals overlap
+    page.showResult(overlapping);
+    QVERIFY(back->isEnabled());
+    QCOMPARE(labelText(page, "calibration.ica"), QStringLiteral("ICA components removed: none"));
+    QCOMPARE(labelText(page, "calibration.verdict"),
+             QStringLiteral("The difference is within the uncertainty of so few trials."));
+    QTest::mouseClick(back, Qt::LeftButton);
+    QCOMPARE(rollback.count(), 1);
+}
+
+void SessionPagesTest::calibrationErrorShowsTheMessageAndRetries() {
+    CalibrationPage page;
+    QSignalSpy retry(&page, &CalibrationPage::retryRequested);
+    page.showError(QStringLiteral("Only 7 of 40 trials were free of artefacts."));
+    QCOMPARE(page.state(), CalibrationPage::State::Error);
+    QCOMPARE(labelText(page, "calibration.errorMessage"),
+             QStringLiteral("Only 7 of 40 trials were free of artefacts."));
+    QTest::mouseClick(child<QPushButton>(page, "calibration.retry"), Qt::LeftButton);
+    QCOMPARE(retry.count(), 1);
+    page.showReady(20); // Retry leads back to Ready through the controller
+    QCOMPARE(page.state(), CalibrationPage::State::Ready);
+}
+
+// ---- Therapy screen ----
+
+void SessionPagesTest::therapyHeaderShowsModeTimerTrialAndSuccess() {
+    LiveSessionPage page;
+    QCOMPARE(labelText(page, "session.mode"), QStringLiteral("Active BCI"));
+    page.setMode(TherapyMode::AssistAsNeeded);
+    QCOMPARE(labelText(page, "session.mode"), QStringLiteral("Assist as needed"));
+    page.setMode(TherapyMode::Passive);
+    QCOMPARE(labelText(page, "session.mode"), QStringLiteral("Passive assist"));
+    QCOMPARE(labelText(page, "session.elapsed"), QStringLiteral("00:00"));
+    page.setElapsed(125.7);
+    QCOMPARE(labelText(page, "session.elapsed"), QStringLiteral("02:05"));
+    page.setElapsed(3725.0);
+    QCOMPARE(labelText(page, "session.elapsed"), QStringLiteral("1:02:05"));
+    page.setElapsed(std::nan(""));
+    QCOMPARE(labelText(page, "session.elapsed"), QStringLiteral("00:00"));
+    page.setTrialProgress(4, 20);
+    QCOMPARE(labelText(page, "session.trialProgress"), QStringLiteral("Trial 5 of 20"));
+    page.setTrialProgress(20, 20);
+    QCOMPARE(labelText(page, "session.trialProgress"), QStringLiteral("Trial 20 of 20"));
+    QCOMPARE(labelText(page, "session.trials"), QStringLiteral("Success: none yet"));
+    page.setTrialCount(5, 4);
+    QCOMPARE(labelText(page, "session.trials"), QStringLiteral("Success: 4 of 5 (80 %)"));
+    page.setTrialCount(3, 1);
+    QCOMPARE(labelText(page, "session.trials"), QStringLiteral("Success: 1 of 3 (33 %)"));
+}
+
+void SessionPagesTest::therapyFeedbackBannerIsColouredAndFades() {
+    LiveSessionPage page;
+    page.resize(910, 550);
+    page.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&page));
+    auto* banner = child<QLabel>(page, "session.feedback");
+    QVERIFY(banner);
+    QVERIFY(!banner->isVisible());
+    page.showTrialFeedback(true, QStringLiteral("Well done! The hand closed."));
+    QVERIFY(banner->isVisible());
+    QCOMPARE(banner->text(), QStringLiteral("Well done! The hand closed."));
+    auto* opacity = qobject_cast<QGraphicsOpacityEffect*>(banner->graphicsEffect());
+    QVERIFY(opacity);
+    QCOMPARE(opacity->opacity(), 1.0);
+    // The banner's colour as drawn: sample near its leading edge, away from the text.
+    const auto bannerColour = [&] {
+        const QImage image = page.grab(banner->geometry()).toImage();
+        return image.pixelColor(10, image.height() / 2);
+    };
+    QCOMPARE(bannerColour(), QColor(0x2e, 0x7d, 0x32));
+    // It fades, then goes.
+    QTRY_VERIFY_WITH_TIMEOUT(opacity->opacity() < 0.9, 3000);
+    QTRY_VERIFY_WITH_TIMEOUT(!banner->isVisible(), 3000);
+    page.showTrialFeedback(false, QString());
+    QVERIFY(banner->isVisible());
+    QCOMPARE(banner->text(), QStringLiteral("Not this time"));
+    QCOMPARE(opacity->opacity(), 1.0);
+    QCOMPARE(bannerColour(), QColor(0xf0, 0xb4, 0x29));
+}
+
+void SessionPagesTest::therapyPauseToggleAsksAndShowsPaused() {
+    LiveSessionPage page;
+    page.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&page));
+    QSignalSpy pause(&page, &LiveSessionPage::pauseRequested);
+    QSignalSpy resume(&page, &LiveSessionPage::resumeRequested);
+    auto* toggle = child<QPushButton>(page, "session.pause");
+    auto* badge = child<QLabel>(page, "session.pausedBadge");
+    QVERIFY(toggle && badge);
+    QCOMPARE(toggle->text(), QStringLiteral("Pause"));
+    QVERIFY(!badge->isVisible());
+    QTest::mouseClick(toggle, Qt::LeftButton);
+    QCOMPARE(pause.count(), 1);
+    QCOMPARE(resume.count(), 0);
+    QVERIFY(!page.isPaused()); // a view: only the controller pauses
+    page.setPaused(true);
+    QVERIFY(badge->isVisible());
+    QCOMPARE(badge->text(), QStringLiteral("Paused"));
+    QCOMPARE(toggle->text(), QStringLiteral("Resume"));
+    QTest::mouseClick(toggle, Qt::LeftButton);
+    QCOMPARE(resume.count(), 1);
+    QCOMPARE(pause.count(), 1);
+    page.setPaused(false);
+    QVERIFY(!badge->isVisible());
+    QCOMPARE(toggle->text(), QStringLiteral("Pause"));
+}
+
+void SessionPagesTest::therapyStopAndEndAreAlwaysThere() {
+    LiveSessionPage page;
+    page.resize(910, 550);
+    page.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&page));
+    QSignalSpy stop(&page, &LiveSessionPage::stopRequested);
+    QSignalSpy start(&page, &LiveSessionPage::startRequested);
+    QSignalSpy end(&page, &LiveSessionPage::endRequested);
+    auto* stopButton = child<QPushButton>(page, "session.stop");
+    auto* startButton = child<QPushButton>(page, "session.start");
+    QVERIFY(stopButton && startButton);
+    const auto checkStop = [&] {
+        QVERIFY(stopButton->isVisible());
+        QVERIFY(stopButton->isEnabled());
+        QVERIFY(stopButton->height() >= 64);
+        // Red where it is drawn, and nothing painted over it.
+        const QImage image = page.grab(stopButton->geometry()).toImage();
+        QCOMPARE(image.pixelColor(12, image.height() / 2), QColor(0xc6, 0x28, 0x28));
+    };
+    checkStop();
+    QVERIFY(!startButton->isEnabled());
+    page.setPaused(true);
+    checkStop();
+    page.showTrialFeedback(false, QStringLiteral("Try again"));
+    checkStop();
+    QTest::mouseClick(stopButton, Qt::LeftButton);
+    QCOMPARE(stop.count(), 1);
+    page.setStopped(true);
+    checkStop();
+    QVERIFY(startButton->isEnabled());
+    QVERIFY(!child<QPushButton>(page, "session.pause")->isEnabled());
+    QTest::mouseClick(startButton, Qt::LeftButton);
+    QCOMPARE(start.count(), 1);
+    page.setStopped(false);
+    QVERIFY(!startButton->isEnabled());
+    QVERIFY(child<QPushButton>(page, "session.pause")->isEnabled());
+    QTest::mouseClick(child<QPushButton>(page, "session.end"), Qt::LeftButton);
+    QCOMPARE(end.count(), 1);
+}
+
+void SessionPagesTest::therapyScaleButtonsStepTheChannelSpacing() {
+    LiveSessionPage page;
+    page.setChannels({"F7", "F3", "FC5"}, 128.0);
+    auto* up = child<QPushButton>(page, "session.scaleUp");
+    auto* down = child<QPushButton>(page, "session.scaleDown");
+    auto* channel = child<QComboBox>(page, "session.scaleChannel");
+    QVERIFY(up && down && channel);
+    QCOMPARE(channel->count(), 4); // all + 3
+    QCOMPARE(labelText(page, "session.scaleValue"), QStringLiteral("120 µV"));
+    QTest::mouseClick(up, Qt::LeftButton); // larger traces: fewer µV between rows
+    for (int c = 0; c < 3; ++c) {
+        QCOMPARE(page.traces()->channelScaleUv(c), 80.0);
+    }
+    QCOMPARE(labelText(page, "session.scaleValue"), QStringLiteral("80 µV"));
+    channel->setCurrentIndex(2); // F3 alone
+    QTest::mouseClick(down, Qt::LeftButton);
+    QTest::mouseClick(down, Qt::LeftButton);
+    QCOMPARE(page.traces()->channelScaleUv(1), 160.0);
+    QCOMPARE(page.traces()->channelScaleUv(0), 80.0);
+    QCOMPARE(page.traces()->channelScaleUv(2), 80.0);
+    QCOMPARE(labelText(page, "session.scaleValue"), QStringLiteral("160 µV"));
+    channel->setCurrentIndex(0);
+    QCOMPARE(labelText(page, "session.scaleValue"), QStringLiteral("mixed"));
+    for (int i = 0; i < 20; ++i) {
+        QTest::mouseClick(down, Qt::LeftButton);
+    }
+    QCOMPARE(page.traces()->channelScaleUv(1), 1000.0); // the ladder's end
+    QCOMPARE(page.traces()->channelScaleUv(0), 1000.0);
+}
+
+void SessionPagesTest::therapyFreezeHoldsTheTracesWhileDataKeepsComing() {
+    LiveSessionPage page;
+    page.resize(910, 550);
+    page.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&page));
+    page.setChannels({"F7", "F3"}, 128.0);
+    page.appendTraces(SampleMatrix::Random(2, 128));
+    QTRY_COMPARE(page.traces()->plottedSamples(0), 128);
+    auto* freeze = child<QPushButton>(page, "session.freezeTraces");
+    QVERIFY(freeze);
+    QTest::mouseClick(freeze, Qt::LeftButton);
+    QVERIFY(page.traces()->isPaused());
+    QCOMPARE(freeze->text(), QStringLiteral("Live traces"));
+    page.appendTraces(SampleMatrix::Random(2, 256));
+    QCOMPARE(page.traces()->bufferedSamples(), 384); // data keeps coming
+    // A check that nothing happens needs time to pass: three replot intervals.
+    QTest::qWait(3 * neurohand::ui::EegTraceWidget::kReplotIntervalMs);
+    QCOMPARE(page.traces()->plottedSamples(0), 128); // the display is frozen
+    QTest::mouseClick(freeze, Qt::LeftButton);
+    QVERIFY(!page.traces()->isPaused());
+    QCOMPARE(freeze->text(), QStringLiteral("Freeze traces"));
+    QTRY_COMPARE(page.traces()->plottedSamples(0), 384);
+}
+
+void SessionPagesTest::therapyHandPassesThroughInBetweenPositions() {
+    LiveSessionPage page;
+    page.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&page));
+    auto* hand = page.hand();
+    QCOMPARE(hand->displayedClosure(), 0.0);
+    page.setFingerAngles({120, 120, 120, 120, 120});
+    QCOMPARE(hand->displayedClosure(), 0.0); // nothing jumps
+    QTRY_VERIFY(hand->displayedClosure() > 0.05 && hand->displayedClosure() < 0.95);
+    QTRY_COMPARE(hand->displayedClosure(), 1.0);
+    page.setFingerAngles({60, 60, 60, 60, 60});
+    QTRY_VERIFY(hand->displayedClosure() < 0.95 && hand->displayedClosure() > 0.55);
+    QTRY_COMPARE(hand->displayedClosure(), 0.5); // and rests in between
+}
+
+void SessionPagesTest::therapyScreenFitsBesideTheShell() {
+    for (const auto direction : {Qt::LeftToRight, Qt::RightToLeft}) {
+        QApplication::setLayoutDirection(direction);
+        for (const QSize size : {QSize(910, 550), QSize(854, 552)}) {
+            LiveSessionPage page;
+            fillTherapyScreen(page);
+            page.setPaused(true); // the widest header
+            page.resize(size);
+            page.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&page));
+            QTRY_COMPARE(page.traces()->plottedSamples(0), 8 * 128);
+            QTRY_VERIFY(page.hand()->displayedClosure() > 0.5);
+            const QStringList problems = layoutProblems(page);
+            QVERIFY2(problems.isEmpty(), qPrintable(QStringLiteral("%1x%2: %3")
+                                                        .arg(size.width())
+                                                        .arg(size.height())
+                                                        .arg(problems.join(QStringLiteral("; ")))));
+            auto* stop = child<QPushButton>(page, "session.stop");
+            QVERIFY(stop->height() >= 64);
+            // Mirrored: the STOP button sits on the trailing side.
+            const int centreX = stop->mapTo(&page, stop->rect().center()).x();
+            QVERIFY(direction == Qt::LeftToRight ? centreX > size.width() / 2
+                                                 : centreX < size.width() / 2);
+            keepScreenshot(page.grab().toImage(),
+                           QStringLiteral("therapy_%1x%2_%3")
+                               .arg(size.width())
+                               .arg(size.height())
+                               .arg(direction == Qt::LeftToRight ? QStringLiteral("ltr")
+                                                                 : QStringLiteral("rtl")));
+        }
+    }
+}
+
+void SessionPagesTest::therapyContactChipsAreColouredByQuality() {
+    LiveSessionPage page;
+    page.resize(910, 550);
+    page.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&page));
+    auto* map = page.headMap();
+    QVERIFY(map->isCompact());
+    page.setContactQuality(kEpoc, allGoodExcept({{"FC5", ContactQuality::Bad},
+                                                 {"O2", ContactQuality::Fair},
+                                                 {"AF4", ContactQuality::None}}));
+    const QImage image = map->grab().toImage();
+    keepScreenshot(image, QStringLiteral("contact_chips"));
+    const auto colourAt = [&](const char* label) {
+        const QPointF c = map->electrodeCentre(label);
+        // Beside the label text, inside the chip.
+        return image.pixelColor(static_cast<int>(c.x()) - map->width() / 6,
+                                static_cast<int>(c.y()));
+    };
+    using neurohand::ui::HeadMapWidget;
+    QCOMPARE(colourAt("FC5"), HeadMapWidget::colourFor(ContactQuality::Bad));
+    QCOMPARE(colourAt("O2"), HeadMapWidget::colourFor(ContactQuality::Fair));
+    QCOMPARE(colourAt("AF4"), HeadMapWidget::colourFor(ContactQuality::None));
+    QCOMPARE(colourAt("F7"), HeadMapWidget::colourFor(ContactQuality::Good));
+    // Anatomical, as on the head: the left hemisphere's electrodes in the first column.
+    QVERIFY(map->electrodeCentre("FC5").x() < map->electrodeCentre("FC6").x());
+    QVERIFY(map->electrodeCentre("AF3").y() < map->electrodeCentre("O1").y());
+}
+
+// ---- Summary ----
+
+void SessionPagesTest::summaryShowsTheFiguresAndTheInterruption() {
+    SessionSummaryPage page;
+    page.setSummary(sampleSummary(true));
+    QCOMPARE(labelText(page, "summary.outcome"),
+             QStringLiteral("Session interrupted: STOP pressed"));
+    auto* outcome = child<QLabel>(page, "summary.outcome");
+    QVERIFY(outcome->styleSheet().contains(QStringLiteral("#b3261e")));
+    QVERIFY(outcome->font().bold());
+    QVERIFY(outcome->font().pointSizeF() >= 16);
+    QCOMPARE(labelText(page, "summary.trials"), QStringLiteral("12"));
+    QCOMPARE(labelText(page, "summary.correct"), QStringLiteral("9"));
+    QCOMPARE(labelText(page, "summary.successRate"), QStringLiteral("75 %"));
+    QCOMPARE(labelText(page, "summary.successInterval"),
+             QStringLiteral("95 % confidence interval 47–91 %"));
+    QCOMPARE(labelText(page, "summary.tpr"), QStringLiteral("83 %"));
+    QCOMPARE(labelText(page, "summary.fpr"), QStringLiteral("33 %"));
+    QCOMPARE(labelText(page, "summary.duration"), QStringLiteral("12:34"));
+    QCOMPARE(labelText(page, "summary.latency"), QStringLiteral("42 ms"));
+    QCOMPARE(labelText(page, "summary.patient"), QStringLiteral("Patient P-0042 · Active BCI"));
+    page.setSummary(sampleSummary(false));
+    QCOMPARE(labelText(page, "summary.outcome"), QStringLiteral("Session completed"));
+    QVERIFY(!outcome->styleSheet().contains(QStringLiteral("#b3261e")));
+}
+
+void SessionPagesTest::summaryWithoutTrialsShowsDashes() {
+    SessionSummaryPage page;
+    SessionSummaryData empty;
+    empty.interrupted = true;
+    empty.durationSec = 5.2;
+    page.setSummary(empty);
+    QCOMPARE(labelText(page, "summary.outcome"), QStringLiteral("Session interrupted"));
+    QCOMPARE(labelText(page, "summary.trials"), QStringLiteral("0"));
+    QCOMPARE(labelText(page, "summary.successRate"), QStringLiteral("—"));
+    QCOMPARE(labelText(page, "summary.successInterval"),
+             QStringLiteral("No trials were completed."));
+    QCOMPARE(labelText(page, "summary.tpr"), QStringLiteral("—"));
+    QCOMPARE(labelText(page, "summary.latency"), QStringLiteral("—"));
+    QCOMPARE(labelText(page, "summary.duration"), QStringLiteral("00:05"));
+}
+
+void SessionPagesTest::summaryButtonsAskForANewSessionOrTheRecords() {
+    SessionSummaryPage page;
+    QSignalSpy again(&page, &SessionSummaryPage::newSessionRequested);
+    QSignalSpy records(&page, &SessionSummaryPage::recordsRequested);
+    QTest::mouseClick(child<QPushButton>(page, "summary.newSession"), Qt::LeftButton);
+    QCOMPARE(again.count(), 1);
+    QCOMPARE(records.count(), 0);
+    QTest::mouseClick(child<QPushButton>(page, "summary.records"), Qt::LeftButton);
+    QCOMPARE(records.count(), 1);
+}
+
+// ---- Every page on the screen ----
+
+void SessionPagesTest::everyPageFitsTheScreenInBothDirections() {
+    using Maker = std::function<std::unique_ptr<QWidget>()>;
+    const std::vector<std::pair<QString, Maker>> pages = {
+        {QStringLiteral("electrodes_bad"),
+         [] {
+             auto page = std::make_unique<ElectrodeCheckPage>();
+             page->setContactQuality(kEpoc, allGoodExcept({{"F3", ContactQuality::Bad},
+                                                           {"O2", ContactQuality::None},
+                                                           {"T7", ContactQuality::Fair}}));
+             return page;
+         }},
+        {QStringLiteral("electrodes_override"),
+         [] {
+             auto page = std::make_unique<ElectrodeCheckPage>();
+             page->setContactQuality(kEpoc, allGoodExcept({{"F3", ContactQuality::Bad},
+                                                           {"O2", ContactQuality::None},
+                                                           {"P8", ContactQuality::Bad}}));
+             page->findChild<QPushButton*>(QStringLiteral("electrodes.override"))->click();
+             return page;
+         }},
+        {QStringLiteral("electrodes_good"),
+         [] {
+             auto page = std::make_unique<ElectrodeCheckPage>();
+             page->setContactQuality(kEpoc, allGoodExcept({{"AF3", ContactQuality::Fair}}));
+             return page;
+         }},
+        {QStringLiteral("calibration_ready"),
+         [] {
+             auto page = std::make_unique<CalibrationPage>();
+             page->showReady(20);
+             return page;
+         }},
+        {QStringLiteral("calibration_running"),
+         [] {
+             auto page = std::make_unique<CalibrationPage>();
+             page->showCue(CalibrationPage::tr("Imagine closing your hand"), true, 3);
+             page->showProgress(6, 40);
+             return page;
+         }},
+        {QStringLiteral("calibration_rest"),
+         [] {
+             auto page = std::make_unique<CalibrationPage>();
+             page->showCue(CalibrationPage::tr("Rest"), false, 4);
+             page->showProgress(7, 40);
+             return page;
+         }},
+        {QStringLiteral("calibration_fitting"),
+         [] {
+             auto page = std::make_unique<CalibrationPage>();
+             page->showFitting();
+             return page;
+         }},
+        {QStringLiteral("calibration_result"),
+         [] {
+             auto page = std::make_unique<CalibrationPage>();
+             page->showResult(sampleCalibration(true));
+             return page;
+         }},
+        {QStringLiteral("calibration_error"),
+         [] {
+             auto page = std::make_unique<CalibrationPage>();
+             page->showError(QStringLiteral(
+                 "Only 7 of 40 trials were free of artefacts: check the electrodes and retry."));
+             return page;
+         }},
+        {QStringLiteral("therapy"),
+         [] {
+             auto page = std::make_unique<LiveSessionPage>();
+             fillTherapyScreen(*page);
+             return page;
+         }},
+        {QStringLiteral("summary_interrupted"),
+         [] {
+             auto page = std::make_unique<SessionSummaryPage>();
+             page->setSummary(sampleSummary(true));
+             return page;
+         }},
+        {QStringLiteral("summary_completed"),
+         [] {
+             auto page = std::make_unique<SessionSummaryPage>();
+             page->setSummary(sampleSummary(false));
+             return page;
+         }},
+    };
+    for (const auto direction : {Qt::LeftToRight, Qt::RightToLeft}) {
+        QApplication::setLayoutDirection(direction);
+        const QString suffix =
+            direction == Qt::LeftToRight ? QStringLiteral("ltr") : QStringLiteral("rtl");
+        for (const auto& [name, make] : pages) {
+            auto page = make();
+            QCOMPARE(page->layoutDirection(), direction);
+            // The page area of the shell (1024×600 minus title bar and rail), then the screen.
+            for (const QSize size : {QSize(854, 552), QSize(1024, 600)}) {
+                page->resize(size);
+                page->show();
+                QVERIFY(QTest::qWaitForWindowExposed(page.get()));
+                if (auto* live = qobject_cast<LiveSessionPage*>(page.get())) {
+                    // Screenshots with the replotted traces and the hand where it was sent.
+                    QTRY_COMPARE(live->traces()->plottedSamples(0), 8 * 128);
+                    QTRY_VERIFY(live->hand()->displayedClosure() > 0.5);
+                }
+                const QStringList problems = layoutProblems(*page);
+                QVERIFY2(problems.isEmpty(),
+                         qPrintable(QStringLiteral("%1 %2 %3x%4: %5")
+                                        .arg(name, suffix)
+                                        .arg(size.width())
+                                        .arg(size.height())
+                                        .arg(problems.join(QStringLiteral("; ")))));
+            }
+            keepScreenshot(page->grab().toImage(), QStringLiteral("%1_%2").arg(name, suffix));
+        }
+    }
+}
+
+int main(int argc, char** argv) {
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    }
+    QApplication app(argc, argv);
+    SessionPagesTest test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "session_pages_test.moc"

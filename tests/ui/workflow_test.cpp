@@ -1,0 +1,405 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The whole therapist workflow, end to end, through the program's own composition root
+// (Workstation + SessionController) with the simulated EPOC+ headset and the simulated hand:
+// first-run administrator → new patient → session setup → electrode check → calibration
+// (shortened: 5 cues per class) → active BCI therapy of 4 trials → records → PDF report.
+// Real SQLite file, real engine thread, real calibration (ICA + classifier re-fit), real
+// widgets under the offscreen platform. Then the same screens once more in Arabic.
+#include "workstation.h"
+
+#include <neurohand/db/repositories.h>
+#include <neurohand/ui/calibration_page.h>
+#include <neurohand/ui/electrode_check_page.h>
+#include <neurohand/ui/login_page.h>
+#include <neurohand/ui/main_window.h>
+#include <neurohand/ui/patients_page.h>
+#include <neurohand/ui/reports_page.h>
+#include <neurohand/ui/session_setup_page.h>
+
+#include <QAbstractButton>
+#include <QApplication>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDir>
+#include <QFile>
+#include <QLabel>
+#include <QLineEdit>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QSpinBox>
+#include <QStandardPaths>
+#include <QTableView>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <memory>
+
+using neurohand::app::SessionController;
+using neurohand::app::Workstation;
+using neurohand::app::WorkstationOptions;
+
+namespace {
+
+constexpr auto kPassword = "correct horse battery";
+
+void keepScreenshot(QWidget& window, const QString& name) {
+    const QString dir = qEnvironmentVariable("NEUROHAND_SCREENSHOT_DIR");
+    if (!dir.isEmpty()) {
+        window.grab().save(QDir(dir).filePath(name + QStringLiteral(".png")));
+    }
+}
+
+template <class T>
+T* child(QWidget& parent, const char* name) {
+    auto* widget = parent.findChild<T*>(QLatin1String(name));
+    if (widget == nullptr) {
+        qWarning("no child %s", name);
+    }
+    return widget;
+}
+
+bool click(QAbstractButton* button) {
+    if (button == nullptr || !button->isEnabled() || !button->isVisible()) {
+        qWarning("cannot click %s", button ? qPrintable(button->objectName()) : "(null)");
+        return false;
+    }
+    QTest::mouseClick(button, Qt::LeftButton);
+    return true;
+}
+
+void typeInto(QLineEdit* edit, const QString& text) {
+    QVERIFY(edit != nullptr);
+    edit->clear();
+    QTest::keyClicks(edit, text);
+}
+
+int countPdfPages(const QByteArray& pdf) {
+    int pages = 0;
+    qsizetype at = 0;
+    while ((at = pdf.indexOf("/Type /Page", at)) >= 0) {
+        at += 11;
+        if (at < pdf.size() && pdf.at(at) != 's') {
+            ++pages;
+        }
+    }
+    return pages;
+}
+
+} // namespace
+
+class WorkflowTest : public QObject {
+    Q_OBJECT
+
+private Q_SLOTS:
+    void initTestCase();
+    void wholeSessionFromFirstRunToTheReport();
+    void arabicScreensAreRightToLeft();
+    void cleanupTestCase();
+
+private:
+    WorkstationOptions options() const;
+
+    QTemporaryDir m_dir;
+    std::unique_ptr<Workstation> m_station;
+};
+
+void WorkflowTest::initTestCase() {
+    QStandardPaths::setTestModeEnabled(true);
+    QSettings().clear();
+    QVERIFY(m_dir.isValid());
+}
+
+WorkstationOptions WorkflowTest::options() const {
+    WorkstationOptions o;
+    o.paths.dataDir = m_dir.path();
+    o.paths.database = m_dir.filePath(QStringLiteral("neurohand.sqlite"));
+    o.paths.logFile = m_dir.filePath(QStringLiteral("neurohand.log"));
+    o.hashing = neurohand::db::PasswordHashing::minimal();
+    o.session.getReadySec = 0.5;
+    o.session.cueSec = 2.5;
+    o.session.scoreDelaySec = 1.0;
+    o.session.calibrationCueSec = 3.0;
+    o.session.seed = 7;
+    o.guideFile = QStringLiteral(NEUROHAND_SOURCE_DIR "/docs/user-guide.md");
+    return o;
+}
+
+void WorkflowTest::wholeSessionFromFirstRunToTheReport() {
+    m_station = std::make_unique<Workstation>(options());
+    auto& window = m_station->window();
+    window.resize(1024, 600);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(m_station->start().has_value());
+
+    // First run: the administrator account.
+    auto* login = window.findChild<neurohand::ui::LoginPage*>();
+    QVERIFY(login != nullptr);
+    QTRY_COMPARE(login->mode(), neurohand::ui::LoginPage::Mode::FirstRun);
+    keepScreenshot(window, QStringLiteral("en_01_first_run"));
+    typeInto(child<QLineEdit>(window, "firstRun.username"), QStringLiteral("admin"));
+    typeInto(child<QLineEdit>(window, "firstRun.displayName"), QStringLiteral("Ada Admin"));
+    typeInto(child<QLineEdit>(window, "firstRun.password"), QLatin1String(kPassword));
+    typeInto(child<QLineEdit>(window, "firstRun.repeatPassword"), QLatin1String(kPassword));
+    QVERIFY(click(child<QAbstractButton>(window, "firstRun.create")));
+
+    // First run, second step: the station's headset and hand, with one slow test movement.
+    auto* testHand = child<QAbstractButton>(window, "firstRunDevices.testHand");
+    QTRY_VERIFY_WITH_TIMEOUT(testHand->isVisible(), 20000);
+    auto* firstSource = child<QComboBox>(window, "firstRunDevices.source");
+    firstSource->setCurrentIndex(firstSource->findData(QStringLiteral("simulated")));
+    auto* firstExo = child<QComboBox>(window, "firstRunDevices.exo");
+    firstExo->setCurrentIndex(firstExo->findData(QStringLiteral("simulated")));
+    QVERIFY(click(testHand));
+    auto* testResult = child<QLabel>(window, "firstRunDevices.testResult");
+    QTRY_VERIFY_WITH_TIMEOUT(!testResult->text().isEmpty() && testHand->isEnabled(), 30000);
+    keepScreenshot(window, QStringLiteral("en_01b_first_run_devices"));
+    QVERIFY2(testResult->text().contains(QStringLiteral("opened again")),
+             qPrintable(testResult->text()));
+    QVERIFY(click(child<QAbstractButton>(window, "firstRunDevices.finish")));
+    QTRY_VERIFY_WITH_TIMEOUT(window.signedIn(), 20000);
+    QCOMPARE(QSettings().value(QStringLiteral("session/exoPort")).toString(),
+             QStringLiteral("simulated"));
+    QCOMPARE(window.currentPage(), neurohand::ui::MainWindow::Page::Patients);
+    QCOMPARE(child<QLabel>(window, "userName")->text(), QStringLiteral("Ada Admin"));
+
+    // A new patient.
+    auto* patients = window.findChild<neurohand::ui::PatientsPage*>();
+    QVERIFY(click(child<QAbstractButton>(window, "patients.new")));
+    typeInto(child<QLineEdit>(window, "patientForm.code"), QStringLiteral("P-0007"));
+    typeInto(child<QLineEdit>(window, "patientForm.name"), QStringLiteral("Samira Nasser"));
+    typeInto(child<QLineEdit>(window, "patientForm.birthYear"), QStringLiteral("1961"));
+    keepScreenshot(window, QStringLiteral("en_02_patient_form"));
+    QVERIFY(click(child<QAbstractButton>(window, "patientForm.save")));
+    QTRY_COMPARE(patients->model()->rowCount(), 1);
+    QTRY_VERIFY(m_station->patient().has_value());
+    QCOMPARE(m_station->patient()->fields.code, QStringLiteral("P-0007"));
+    keepScreenshot(window, QStringLiteral("en_03_patients"));
+
+    // Session setup: simulated headset and hand, active BCI, 4 trials, calibration 5 per class.
+    QTRY_VERIFY(child<QAbstractButton>(window, "patients.startSession")->isEnabled());
+    QVERIFY(click(child<QAbstractButton>(window, "patients.startSession")));
+    QCOMPARE(window.currentPage(), neurohand::ui::MainWindow::Page::Session);
+    auto* source = child<QComboBox>(window, "setup.source");
+    source->setCurrentIndex(source->findData(QStringLiteral("simulated")));
+    QCOMPARE(source->currentData().toString(), QStringLiteral("simulated"));
+    auto* exo = child<QComboBox>(window, "setup.exo");
+    exo->setCurrentIndex(exo->findData(QStringLiteral("simulated")));
+    QVERIFY(click(child<QAbstractButton>(window, "setup.mode.active")));
+    child<QSpinBox>(window, "setup.trials")->setValue(4);
+    auto* calibrate = child<QCheckBox>(window, "setup.calibrate");
+    if (!calibrate->isChecked()) {
+        QVERIFY(click(calibrate));
+    }
+    child<QSpinBox>(window, "setup.calibrationTrials")->setValue(5);
+    keepScreenshot(window, QStringLiteral("en_04_setup"));
+    QSignalSpy steps(m_station.get(), &Workstation::sessionStepChanged);
+    QSignalSpy ended(m_station.get(), &Workstation::sessionEnded);
+    QTRY_VERIFY(child<QAbstractButton>(window, "setup.continue")->isEnabled());
+    QVERIFY(click(child<QAbstractButton>(window, "setup.continue")));
+
+    // Electrode check with the live contact of the simulated headset.
+    QTRY_VERIFY_WITH_TIMEOUT(m_station->session() != nullptr &&
+                                 m_station->session()->step() ==
+                                     SessionController::Step::ElectrodeCheck,
+                             15000);
+    QTest::qWait(1500); // the head map fills from the live contact quality
+    keepScreenshot(window, QStringLiteral("en_05_electrodes"));
+    auto* proceed = child<QAbstractButton>(window, "electrodes.continue");
+    QTRY_VERIFY_WITH_TIMEOUT(proceed->isEnabled(), 5000);
+    QVERIFY(click(proceed));
+
+    // Calibration: cues, then the fit, then the result with both accuracies.
+    auto* calibration = window.findChild<neurohand::ui::CalibrationPage*>();
+    QTRY_COMPARE(m_station->session()->step(), SessionController::Step::Calibration);
+    QCOMPARE(calibration->state(), neurohand::ui::CalibrationPage::State::Ready);
+    keepScreenshot(window, QStringLiteral("en_06_calibration_ready"));
+    QVERIFY(click(child<QAbstractButton>(window, "calibration.start")));
+    QTRY_COMPARE(calibration->state(), neurohand::ui::CalibrationPage::State::Running);
+    QTest::qWait(4000);
+    keepScreenshot(window, QStringLiteral("en_07_calibration_cue"));
+    QTRY_VERIFY_WITH_TIMEOUT(
+        calibration->state() == neurohand::ui::CalibrationPage::State::Result ||
+            calibration->state() == neurohand::ui::CalibrationPage::State::Error,
+        120000);
+    keepScreenshot(window, QStringLiteral("en_08_calibration_result"));
+    QVERIFY2(calibration->state() == neurohand::ui::CalibrationPage::State::Result,
+             qPrintable(child<QLabel>(window, "calibration.errorMessage")->text()));
+    QVERIFY(click(child<QAbstractButton>(window, "calibration.accept")));
+
+    // Therapy with the calibrated bundle, until the summary.
+    QTRY_COMPARE_WITH_TIMEOUT(m_station->session()->step(), SessionController::Step::Therapy,
+                              15000);
+    QVERIFY(m_station->session()->activeBundlePath().startsWith(
+        m_dir.filePath(QStringLiteral("models/P-0007/"))));
+    QTest::qWait(3000);
+    keepScreenshot(window, QStringLiteral("en_09_therapy"));
+    QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, 60000);
+    const auto summary = ended.at(0).at(0).value<neurohand::ui::SessionSummaryData>();
+    QCOMPARE(summary.trials, 4);
+    QVERIFY(!summary.interrupted);
+    QCOMPARE(summary.patientCode, QStringLiteral("P-0007"));
+    QCOMPARE(m_station->session()->step(), SessionController::Step::Summary);
+    keepScreenshot(window, QStringLiteral("en_10_summary"));
+
+    // What reached the records: one completed session, its 4 trials and the accepted calibration.
+    auto stored = m_station->records()
+                      ->submit<std::vector<neurohand::db::Session>>(
+                          [id = m_station->patient()->id](const neurohand::db::Connection& c) {
+                              return neurohand::db::SessionRepository(c).sessionsOf(id);
+                          })
+                      .get();
+    QVERIFY(stored.has_value());
+    QCOMPARE(stored->size(), std::size_t{1});
+    QTRY_COMPARE_WITH_TIMEOUT(m_station->records()
+                                  ->submit<neurohand::db::Session>(
+                                      [id = stored->front().id](const neurohand::db::Connection& c)
+                                          -> neurohand::Result<neurohand::db::Session> {
+                                          auto s = neurohand::db::SessionRepository(c).find(id);
+                                          if (!s) {
+                                              return std::unexpected(s.error());
+                                          }
+                                          return **s;
+                                      })
+                                  .get()
+                                  ->status,
+                              neurohand::db::SessionStatus::Completed, 5000);
+    const auto sessionId = stored->front().id;
+    auto trials = m_station->records()
+                      ->submit<std::vector<neurohand::db::TrialRecord>>(
+                          [sessionId](const neurohand::db::Connection& c) {
+                              return neurohand::db::SessionRepository(c).trialsOf(sessionId);
+                          })
+                      .get();
+    QVERIFY(trials.has_value());
+    QCOMPARE(trials->size(), std::size_t{4});
+    auto calibrations =
+        m_station->records()
+            ->submit<std::vector<neurohand::db::CalibrationRecord>>(
+                [sessionId](const neurohand::db::Connection& c) {
+                    return neurohand::db::SessionRepository(c).calibrationsOf(sessionId);
+                })
+            .get();
+    QVERIFY(calibrations.has_value());
+    QCOMPARE(calibrations->size(), std::size_t{1});
+    QVERIFY(calibrations->front().accepted);
+    QCOMPARE(calibrations->front().trials, 10);
+    QVERIFY(QFile::exists(calibrations->front().bundlePath + QStringLiteral("/model.json")));
+
+    // The records page lists the session with its trials.
+    QVERIFY(click(child<QAbstractButton>(window, "summary.records")));
+    QCOMPARE(window.currentPage(), neurohand::ui::MainWindow::Page::Records);
+    auto* sessionsTable = child<QTableView>(window, "records.sessions");
+    QVERIFY(sessionsTable != nullptr);
+    QTRY_COMPARE(sessionsTable->model()->rowCount(), 1);
+    auto* trialsTable = child<QTableView>(window, "records.trials");
+    QVERIFY(trialsTable != nullptr);
+    QTRY_COMPARE(trialsTable->model()->rowCount(), 4);
+    keepScreenshot(window, QStringLiteral("en_11_records"));
+
+    // The progress report as PDF.
+    window.showPage(neurohand::ui::MainWindow::Page::Reports);
+    auto* reports = window.findChild<neurohand::ui::ReportsPage*>();
+    QSignalSpy exported(reports, &neurohand::ui::ReportsPage::exported);
+    QTRY_VERIFY(child<QAbstractButton>(window, "reports.exportPdf")->isEnabled());
+    keepScreenshot(window, QStringLiteral("en_12_reports"));
+    QVERIFY(click(child<QAbstractButton>(window, "reports.exportPdf")));
+    QTRY_COMPARE_WITH_TIMEOUT(exported.count(), 1, 20000);
+    QFile pdf(exported.at(0).at(0).toString());
+    QVERIFY(pdf.open(QIODevice::ReadOnly));
+    const QByteArray bytes = pdf.readAll();
+    QVERIFY(bytes.startsWith("%PDF"));
+    QVERIFY(countPdfPages(bytes) >= 1);
+
+    window.showPage(neurohand::ui::MainWindow::Page::Settings);
+    keepScreenshot(window, QStringLiteral("en_13_settings"));
+
+    // The first-run set-up and the hand test are in the audit log.
+    auto station = m_station->records()
+                       ->submit<std::vector<neurohand::db::AuditEntry>>(
+                           [](const neurohand::db::Connection& c) {
+                               return neurohand::db::AuditLogRepository(c).recent(
+                                   10, QStringLiteral("station"));
+                           })
+                       .get();
+    QVERIFY(station.has_value());
+    QStringList actions;
+    for (const auto& entry : *station) {
+        actions << entry.action;
+    }
+    QVERIFY2(actions.contains(QStringLiteral("station-setup")), qPrintable(actions.join(u',')));
+    QVERIFY2(actions.contains(QStringLiteral("hand-test")), qPrintable(actions.join(u',')));
+}
+
+void WorkflowTest::arabicScreensAreRightToLeft() {
+    QVERIFY(m_station);
+    auto& window = m_station->window();
+    m_station->setLanguage(QStringLiteral("ar"));
+    QCOMPARE(QGuiApplication::layoutDirection(), Qt::RightToLeft);
+    QCoreApplication::processEvents();
+    // The navigation rail is on the right in Arabic.
+    auto* rail = child<QWidget>(window, "navigationRail");
+    QVERIFY(rail->mapTo(&window, QPoint(0, 0)).x() > window.width() / 2);
+    QVERIFY(child<QAbstractButton>(window, "nav.patients")->text() != QStringLiteral("Patients"));
+    for (const auto& [page, name] :
+         std::initializer_list<std::pair<neurohand::ui::MainWindow::Page, const char*>>{
+             {neurohand::ui::MainWindow::Page::Patients, "ar_03_patients"},
+             {neurohand::ui::MainWindow::Page::Records, "ar_11_records"},
+             {neurohand::ui::MainWindow::Page::Reports, "ar_12_reports"},
+             {neurohand::ui::MainWindow::Page::Settings, "ar_13_settings"},
+             {neurohand::ui::MainWindow::Page::Session, "ar_10_summary"}}) {
+        window.showPage(page);
+        QTest::qWait(200);
+        keepScreenshot(window, QLatin1String(name));
+    }
+    // A short session without calibration in Arabic: setup, electrode check, therapy.
+    QVERIFY(click(child<QAbstractButton>(window, "summary.newSession")));
+    auto* calibrate = child<QCheckBox>(window, "setup.calibrate");
+    if (calibrate->isChecked()) {
+        QVERIFY(click(calibrate));
+    }
+    child<QSpinBox>(window, "setup.trials")->setValue(2);
+    QVERIFY(click(child<QAbstractButton>(window, "setup.mode.assist")));
+    QTest::qWait(200);
+    keepScreenshot(window, QStringLiteral("ar_04_setup"));
+    QSignalSpy ended(m_station.get(), &Workstation::sessionEnded);
+    QVERIFY(click(child<QAbstractButton>(window, "setup.continue")));
+    QTRY_VERIFY_WITH_TIMEOUT(m_station->session() != nullptr &&
+                                 m_station->session()->step() ==
+                                     SessionController::Step::ElectrodeCheck,
+                             15000);
+    QTest::qWait(1500);
+    keepScreenshot(window, QStringLiteral("ar_05_electrodes"));
+    QTRY_VERIFY_WITH_TIMEOUT(child<QAbstractButton>(window, "electrodes.continue")->isEnabled(),
+                             5000);
+    QVERIFY(click(child<QAbstractButton>(window, "electrodes.continue")));
+    QTRY_COMPARE_WITH_TIMEOUT(m_station->session()->step(), SessionController::Step::Therapy,
+                              10000);
+    // Without a new calibration the patient's accepted one is in force.
+    QVERIFY(m_station->session()->activeBundlePath().startsWith(
+        m_dir.filePath(QStringLiteral("models/P-0007/"))));
+    QTest::qWait(2500);
+    keepScreenshot(window, QStringLiteral("ar_09_therapy"));
+    QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, 30000);
+    QCOMPARE(ended.at(0).at(0).value<neurohand::ui::SessionSummaryData>().trials, 2);
+    keepScreenshot(window, QStringLiteral("ar_10_summary"));
+    m_station->setLanguage(QStringLiteral("en"));
+}
+
+void WorkflowTest::cleanupTestCase() {
+    m_station.reset();
+    QSettings().clear();
+}
+
+int main(int argc, char** argv) {
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    }
+    QApplication app(argc, argv);
+    QCoreApplication::setOrganizationName(QStringLiteral("NeuroHandTest"));
+    QCoreApplication::setApplicationName(QStringLiteral("workflow"));
+    WorkflowTest test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "workflow_test.moc"

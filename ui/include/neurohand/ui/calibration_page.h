@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <neurohand/ui/session_types.h>
+
+#include <QWidget>
+
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QStackedWidget;
+
+namespace neurohand::ui {
+
+/// The calibration wizard's view. States: Ready (what will happen, Start) → Running (a very
+/// large cue, the seconds left in it, "Trial 7 of 40" and a progress bar, Cancel) → Fitting
+/// (busy) → Result (calibrated accuracy beside the default model's on the same trials; Accept,
+/// Reject, Roll back) and Error (message, Retry). Holds no logic: the composition root runs the
+/// trials and the fitting and calls the show… setters; the page only emits what was pressed.
+class CalibrationPage : public QWidget {
+    Q_OBJECT
+public:
+    enum class State { Ready, Running, Fitting, Result, Error };
+
+    explicit CalibrationPage(QWidget* parent = nullptr);
+
+    /// Ready: explains the `trialsPerClass` trials of each class, with a Start button.
+    void showReady(int trialsPerClass);
+    /// Running: the cue `text` (the move cue is coloured differently) and `secondsLeft` in it.
+    void showCue(const QString& text, bool move, int secondsLeft);
+    /// `done` of `total` trials are finished; the label names the one under way, done + 1
+    /// (at most `total`), and the bar shows done / total. Does not change the state.
+    void showProgress(int done, int total);
+    /// Fitting the ICA and the classifier: a busy indicator, no buttons.
+    void showFitting();
+    /// Result: the figures of `summary`; Roll back enabled when summary.previousAvailable.
+    void showResult(const CalibrationSummary& summary);
+    /// Error: `message` (already translated) and Retry.
+    void showError(const QString& message);
+
+    [[nodiscard]] State state() const noexcept { return m_state; }
+
+Q_SIGNALS:
+    void startRequested();
+    void cancelRequested();
+    void acceptRequested();
+    void rejectRequested();
+    void rollbackRequested();
+    void retryRequested();
+
+private:
+    QWidget* makeReady();
+    QWidget* makeRunning();
+    QWidget* makeFitting();
+    QWidget* makeResult();
+    QWidget* makeError();
+    void setState(State state);
+
+    State m_state = State::Ready;
+    QStackedWidget* m_states = nullptr;
+    QLabel* m_explanation = nullptr;
+    QLabel* m_cue = nullptr;
+    QLabel* m_countdown = nullptr;
+    QLabel* m_trial = nullptr;
+    QProgressBar* m_progress = nullptr;
+    QLabel* m_calibrated = nullptr;
+    QLabel* m_base = nullptr;
+    QLabel* m_verdict = nullptr;
+    QLabel* m_resultTrials = nullptr;
+    QLabel* m_ica = nullptr;
+    QPushButton* m_rollback = nullptr;
+    QLabel* m_error = nullptr;
+};
+
+} // namespace neurohand::ui

@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <neurohand/db/records.h>
+#include <neurohand/ui/session_types.h>
+
+#include <QWidget>
+
+class QButtonGroup;
+class QCheckBox;
+class QComboBox;
+class QLabel;
+class QPushButton;
+class QSpinBox;
+
+namespace neurohand::ui {
+
+/// Before a session: the headset source, the exoskeleton (simulated or a serial port), the
+/// model bundle, the mode, the number of therapy trials, and whether to calibrate first. A view
+/// only: the composition root lists the devices, verifies the bundle and acts on the signals.
+/// The last choices are kept in QSettings under "session/" and restored on the next run.
+class SessionSetupPage : public QWidget {
+    Q_OBJECT
+public:
+    /// SessionSetup::exoPort of the simulated hand.
+    static constexpr const char* kSimulatedExo = "simulated";
+
+    explicit SessionSetupPage(QWidget* parent = nullptr);
+
+    /// The patient the session is for (shown at the top).
+    void setPatient(const db::Patient& patient);
+    /// The EEG sources to choose from; the last used one is selected again when listed.
+    void setSources(const QList<SourceChoice>& sources);
+    /// Serial ports for the exoskeleton; "Simulated hand" is always offered first.
+    void setExoPorts(const QStringList& ports);
+    /// A verified model bundle: its folder and a one-line description (model, accuracy).
+    void setBundle(const QString& path, const QString& summary);
+    /// The bundle at the chosen folder cannot be used; Continue stays disabled meanwhile.
+    void setBundleError(const QString& message);
+
+    /// What the page shows now (what Continue would emit).
+    [[nodiscard]] SessionSetup currentSetup() const;
+    /// The bundle folder used last time (from QSettings), for the composition root to verify
+    /// and pass back with setBundle(); empty when none.
+    [[nodiscard]] static QString rememberedBundlePath();
+
+Q_SIGNALS:
+    void refreshDevicesRequested();
+    /// The therapist picked a bundle folder: verify it, then call setBundle or setBundleError.
+    void bundleChosen(const QString& path);
+    void setupConfirmed(const neurohand::ui::SessionSetup& setup);
+    void backRequested();
+
+protected:
+    void changeEvent(QEvent* event) override;
+
+private:
+    void retranslate();
+    void restoreSettings();
+    void saveSettings(const SessionSetup& setup) const;
+    void updateContinue();
+    void chooseBundle();
+
+    QString m_bundlePath;
+    QString m_bundleSummary;
+    QString m_bundleError;
+    QString m_wantedSource;  ///< from QSettings until setSources() lists it
+    QString m_wantedExoPort; ///< from QSettings until setExoPorts() lists it
+    db::Patient m_patient;
+    bool m_hasPatient = false;
+
+    QLabel* m_heading = nullptr;
+    QLabel* m_patientLine = nullptr;
+    QLabel* m_sourceLabel = nullptr;
+    QComboBox* m_source = nullptr;
+    QLabel* m_exoLabel = nullptr;
+    QComboBox* m_exo = nullptr;
+    QPushButton* m_refresh = nullptr;
+    QLabel* m_bundleLabel = nullptr;
+    QLabel* m_bundleText = nullptr;
+    QPushButton* m_chooseBundle = nullptr;
+    QLabel* m_modeLabel = nullptr;
+    QButtonGroup* m_modes = nullptr;
+    QLabel* m_trialsLabel = nullptr;
+    QSpinBox* m_trials = nullptr;
+    QCheckBox* m_calibrate = nullptr;
+    QLabel* m_calibrationTrialsLabel = nullptr;
+    QSpinBox* m_calibrationTrials = nullptr;
+    QPushButton* m_back = nullptr;
+    QPushButton* m_continue = nullptr;
+};
+
+} // namespace neurohand::ui

@@ -1,0 +1,302 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "touch_style.h"
+
+#include <neurohand/ui/calibration_page.h>
+
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLocale>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QStackedWidget>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+
+namespace neurohand::ui {
+
+namespace {
+
+QLabel* makeLabel(QWidget* parent, const QString& objectName, double points, bool bold = false) {
+    auto* label = new QLabel(parent);
+    label->setObjectName(objectName);
+    label->setWordWrap(true);
+    QFont font = label->font();
+    font.setPointSizeF(points);
+    font.setBold(bold);
+    label->setFont(font);
+    return label;
+}
+
+QPushButton* makeButton(QWidget* parent, const QString& text, const QString& objectName) {
+    auto* button = new QPushButton(text, parent);
+    button->setObjectName(objectName);
+    makeTouchFriendly(button);
+    button->setMinimumHeight(56);
+    return button;
+}
+
+QString percent(double fraction) {
+    return QLocale().toString(std::isfinite(fraction) ? fraction * 100.0 : 0.0, 'f', 0);
+}
+
+// "78 % [70, 85]": a proportion with its confidence interval.
+QString withInterval(double value, double low, double high) {
+    return CalibrationPage::tr("%1 % [%2, %3]").arg(percent(value), percent(low), percent(high));
+}
+
+} // namespace
+
+CalibrationPage::CalibrationPage(QWidget* parent)
+    : QWidget(parent) {
+    setObjectName(QStringLiteral("calibrationPage"));
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(12, 12, 12, 12);
+    m_states = new QStackedWidget(this);
+    m_states->setObjectName(QStringLiteral("calibration.states"));
+    m_states->addWidget(makeReady());
+    m_states->addWidget(makeRunning());
+    m_states->addWidget(makeFitting());
+    m_states->addWidget(makeResult());
+    m_states->addWidget(makeError());
+    layout->addWidget(m_states);
+    showReady(20);
+}
+
+QWidget* CalibrationPage::makeReady() {
+    auto* page = new QWidget(this);
+    page->setObjectName(QStringLiteral("calibration.state.ready"));
+    auto* layout = new QVBoxLayout(page);
+    layout->setSpacing(16);
+    auto* heading = makeLabel(page, QStringLiteral("calibration.readyHeading"), 20, true);
+    heading->setText(tr("Calibration for this patient"));
+    layout->addWidget(heading);
+    m_explanation = makeLabel(page, QStringLiteral("calibration.explanation"), 16);
+    layout->addWidget(m_explanation);
+    auto* hint = makeLabel(page, QStringLiteral("calibration.readyHint"), 13);
+    hint->setText(tr("Ask the patient to look at the screen and follow each cue without moving. "
+                     "Afterwards the ICA and the classifier are fitted to this patient's EEG; "
+                     "the encoder stays as trained."));
+    layout->addWidget(hint);
+    layout->addStretch(1);
+    auto* start = makeButton(page, tr("Start calibration"), QStringLiteral("calibration.start"));
+    start->setMinimumHeight(72);
+    QFont font = start->font();
+    font.setPointSizeF(18);
+    font.setBold(true);
+    start->setFont(font);
+    start->setStyleSheet(QStringLiteral(
+        "QPushButton { background: #1f4e79; color: white; border-radius: 8px; padding: 0 24px; }"
+        "QPushButton:pressed { background: #163a5a; }"));
+    layout->addWidget(start);
+    connect(start, &QPushButton::clicked, this, &CalibrationPage::startRequested);
+    return page;
+}
+
+QWidget* CalibrationPage::makeRunning() {
+    auto* page = new QWidget(this);
+    page->setObjectName(QStringLiteral("calibration.state.running"));
+    auto* layout = new QVBoxLayout(page);
+    layout->setSpacing(10);
+    m_cue = makeLabel(page, QStringLiteral("calibration.cue"), 40, true);
+    m_cue->setAlignment(Qt::AlignCenter);
+    m_cue->setMinimumHeight(200);
+    layout->addWidget(m_cue, 1);
+    m_countdown = makeLabel(page, QStringLiteral("calibration.countdown"), 28, true);
+    m_countdown->setAlignment(Qt::AlignCenter);
+    layout->addWidget(m_countdown);
+    auto* bottom = new QHBoxLayout;
+    bottom->setSpacing(12);
+    m_trial = makeLabel(page, QStringLiteral("calibration.trial"), 14, true);
+    m_trial->setWordWrap(false);
+    bottom->addWidget(m_trial);
+    m_progress = new QProgressBar(page);
+    m_progress->setObjectName(QStringLiteral("calibration.progress"));
+    m_progress->setMinimumHeight(28);
+    m_progress->setTextVisible(false);
+    bottom->addWidget(m_progress, 1);
+    auto* cancel = makeButton(page, tr("Cancel"), QStringLiteral("calibration.cancel"));
+    bottom->addWidget(cancel);
+    layout->addLayout(bottom);
+    connect(cancel, &QPushButton::clicked, this, &CalibrationPage::cancelRequested);
+    return page;
+}
+
+QWidget* CalibrationPage::makeFitting() {
+    auto* page = new QWidget(this);
+    page->setObjectName(QStringLiteral("calibration.state.fitting"));
+    auto* layout = new QVBoxLayout(page);
+    layout->addStretch(1);
+    auto* text = makeLabel(page, QStringLiteral("calibration.fittingText"), 20, true);
+    text->setText(tr("Fitting the ICA and the classifier…"));
+    text->setAlignment(Qt::AlignCenter);
+    layout->addWidget(text);
+    auto* busy = new QProgressBar(page);
+    busy->setObjectName(QStringLiteral("calibration.busy"));
+    busy->setRange(0, 0); // an indeterminate, animated bar
+    busy->setTextVisible(false);
+    busy->setMinimumHeight(28);
+    layout->addWidget(busy);
+    auto* wait = makeLabel(page, QStringLiteral("calibration.fittingHint"), 13);
+    wait->setText(tr("This takes a few seconds. The patient can relax."));
+    wait->setAlignment(Qt::AlignCenter);
+    layout->addWidget(wait);
+    layout->addStretch(1);
+    return page;
+}
+
+QWidget* CalibrationPage::makeResult() {
+    auto* page = new QWidget(this);
+    page->setObjectName(QStringLiteral("calibration.state.result"));
+    auto* layout = new QVBoxLayout(page);
+    layout->setSpacing(10);
+    auto* heading = makeLabel(page, QStringLiteral("calibration.resultHeading"), 20, true);
+    heading->setText(tr("Calibration result"));
+    layout->addWidget(heading);
+
+    // Two cards side by side: this patient's calibration and the default model, same trials.
+    auto* cards = new QHBoxLayout;
+    cards->setSpacing(12);
+    const auto card = [&](const QString& caption, const QString& name, const QString& colour,
+                          QLabel*& value) {
+        auto* frame = new QWidget(page);
+        frame->setObjectName(name + QStringLiteral("Card"));
+        frame->setAttribute(Qt::WA_StyledBackground);
+        frame->setStyleSheet(
+            QStringLiteral("#%1 { background: %2; border-radius: 8px; }")
+                .arg(QString(frame->objectName()).replace(QLatin1Char('.'), QStringLiteral("\\.")),
+                     colour));
+        auto* inner = new QVBoxLayout(frame);
+        inner->setContentsMargins(12, 10, 12, 10);
+        auto* title = makeLabel(frame, name + QStringLiteral("Caption"), 13);
+        title->setText(caption);
+        inner->addWidget(title);
+        value = makeLabel(frame, name, 30, true);
+        value->setWordWrap(false);
+        inner->addWidget(value);
+        cards->addWidget(frame, 1);
+    };
+    card(tr("Calibrated for this patient"), QStringLiteral("calibration.calibratedAccuracy"),
+         QStringLiteral("#e3f1e6"), m_calibrated);
+    card(tr("Default model, same trials"), QStringLiteral("calibration.baseAccuracy"),
+         QStringLiteral("#e8eef4"), m_base);
+    layout->addLayout(cards);
+    auto* ciNote = makeLabel(page, QStringLiteral("calibration.ciNote"), 11);
+    ciNote->setText(tr("Accuracy, cross-validated, with its 95 % confidence interval."));
+    layout->addWidget(ciNote);
+    m_verdict = makeLabel(page, QStringLiteral("calibration.verdict"), 13, true);
+    layout->addWidget(m_verdict);
+    m_resultTrials = makeLabel(page, QStringLiteral("calibration.trials"), 13);
+    layout->addWidget(m_resultTrials);
+    m_ica = makeLabel(page, QStringLiteral("calibration.ica"), 13);
+    layout->addWidget(m_ica);
+    layout->addStretch(1);
+
+    auto* buttons = new QHBoxLayout;
+    buttons->setSpacing(10);
+    m_rollback = makeButton(page, tr("Roll back to previous calibration"),
+                            QStringLiteral("calibration.rollback"));
+    buttons->addWidget(m_rollback);
+    buttons->addStretch(1);
+    auto* reject = makeButton(page, tr("Reject"), QStringLiteral("calibration.reject"));
+    buttons->addWidget(reject);
+    auto* accept = makeButton(page, tr("Accept"), QStringLiteral("calibration.accept"));
+    accept->setStyleSheet(QStringLiteral(
+        "QPushButton { background: #2e7d32; color: white; border-radius: 6px; padding: 0 24px; }"
+        "QPushButton:pressed { background: #1e5b22; }"));
+    buttons->addWidget(accept);
+    layout->addLayout(buttons);
+    connect(accept, &QPushButton::clicked, this, &CalibrationPage::acceptRequested);
+    connect(reject, &QPushButton::clicked, this, &CalibrationPage::rejectRequested);
+    connect(m_rollback, &QPushButton::clicked, this, &CalibrationPage::rollbackRequested);
+    return page;
+}
+
+QWidget* CalibrationPage::makeError() {
+    auto* page = new QWidget(this);
+    page->setObjectName(QStringLiteral("calibration.state.error"));
+    auto* layout = new QVBoxLayout(page);
+    layout->addStretch(1);
+    auto* heading = makeLabel(page, QStringLiteral("calibration.errorHeading"), 20, true);
+    heading->setText(tr("Calibration failed"));
+    heading->setStyleSheet(QStringLiteral("color: #b3261e;"));
+    layout->addWidget(heading);
+    m_error = makeLabel(page, QStringLiteral("calibration.errorMessage"), 14);
+    m_error->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    layout->addWidget(m_error);
+    layout->addStretch(1);
+    auto* retry = makeButton(page, tr("Retry"), QStringLiteral("calibration.retry"));
+    layout->addWidget(retry);
+    connect(retry, &QPushButton::clicked, this, &CalibrationPage::retryRequested);
+    return page;
+}
+
+void CalibrationPage::setState(State state) {
+    m_state = state;
+    m_states->setCurrentIndex(static_cast<int>(state));
+}
+
+void CalibrationPage::showReady(int trialsPerClass) {
+    m_explanation->setText(tr("%1 trials of each: rest and imagine closing the hand.")
+                               .arg(std::max(0, trialsPerClass)));
+    setState(State::Ready);
+}
+
+void CalibrationPage::showCue(const QString& text, bool move, int secondsLeft) {
+    m_cue->setText(text);
+    m_cue->setStyleSheet(
+        move ? QStringLiteral("background: #2e7d32; color: white; border-radius: 12px;")
+             : QStringLiteral("background: #e8eef4; color: #1b1b1b; border-radius: 12px;"));
+    m_countdown->setText(tr("%1 s").arg(std::max(0, secondsLeft)));
+    setState(State::Running);
+}
+
+void CalibrationPage::showProgress(int done, int total) {
+    const int safeTotal = std::max(0, total);
+    const int safeDone = std::clamp(done, 0, safeTotal);
+    m_trial->setText(
+        tr("Trial %1 of %2").arg(std::min(safeDone + 1, std::max(1, safeTotal))).arg(safeTotal));
+    m_progress->setRange(0, std::max(1, safeTotal));
+    m_progress->setValue(safeDone);
+}
+
+void CalibrationPage::showFitting() {
+    setState(State::Fitting);
+}
+
+void CalibrationPage::showResult(const CalibrationSummary& summary) {
+    m_calibrated->setText(
+        withInterval(summary.accuracy, summary.accuracyLow, summary.accuracyHigh));
+    m_base->setText(
+        withInterval(summary.baseAccuracy, summary.baseAccuracyLow, summary.baseAccuracyHigh));
+    if (summary.accuracyLow > summary.baseAccuracyHigh) {
+        m_verdict->setText(tr("The calibration is clearly better than the default model."));
+    } else if (summary.baseAccuracyLow > summary.accuracyHigh) {
+        m_verdict->setText(tr("The default model is clearly better on these trials."));
+    } else {
+        m_verdict->setText(tr("The difference is within the uncertainty of so few trials."));
+    }
+    m_resultTrials->setText(tr("Trials: %1").arg(summary.trials));
+    if (summary.icaComponentsRemoved.isEmpty()) {
+        m_ica->setText(tr("ICA components removed: none"));
+    } else {
+        QStringList numbers;
+        for (int c : summary.icaComponentsRemoved) {
+            numbers << QLocale().toString(c);
+        }
+        m_ica->setText(tr("ICA components removed: %1 (%2)")
+                           .arg(summary.icaComponentsRemoved.size())
+                           .arg(numbers.join(QStringLiteral(", "))));
+    }
+    m_rollback->setEnabled(summary.previousAvailable);
+    setState(State::Result);
+}
+
+void CalibrationPage::showError(const QString& message) {
+    m_error->setText(message);
+    setState(State::Error);
+}
+
+} // namespace neurohand::ui

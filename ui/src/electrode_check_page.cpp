@@ -1,0 +1,323 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "touch_style.h"
+
+#include <neurohand/ui/electrode_check_page.h>
+#include <neurohand/ui/head_map_widget.h>
+
+#include <QFrame>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QPainter>
+#include <QPixmap>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+#include <algorithm>
+
+namespace neurohand::ui {
+
+using engine::ContactQuality;
+
+namespace {
+
+constexpr int kSwatchPx = 22;
+
+// A small disc as drawn on the head map: filled with the quality colour, with the thick ring of a
+// model electrode or the thin dashed ring of an unused one.
+QPixmap swatch(const QColor& fill, bool modelRing, const QColor& outline) {
+    QPixmap pixmap(kSwatchPx, kSwatchPx);
+    pixmap.fill(Qt::transparent);
+    QPainter p(&pixmap);
+    p.setRenderHint(QPainter::Antialiasing);
+    if (modelRing) {
+        p.setPen(QPen(outline, 3));
+    } else {
+        p.setPen(QPen(outline.lighter(180), 1, Qt::DashLine));
+    }
+    p.setBrush(fill);
+    p.drawEllipse(QRectF(2, 2, kSwatchPx - 4, kSwatchPx - 4));
+    return pixmap;
+}
+
+void setPointSize(QWidget* widget, double points, bool bold = false) {
+    QFont font = widget->font();
+    font.setPointSizeF(points);
+    font.setBold(bold);
+    widget->setFont(font);
+}
+
+QLabel* legendIcon(QWidget* parent, const QPixmap& pixmap) {
+    auto* icon = new QLabel(parent);
+    icon->setPixmap(pixmap);
+    icon->setFixedSize(kSwatchPx, kSwatchPx);
+    return icon;
+}
+
+QLabel* legendText(QWidget* parent, const QString& text, const QString& objectName) {
+    auto* label = new QLabel(text, parent);
+    label->setObjectName(objectName);
+    setPointSize(label, 11);
+    return label;
+}
+
+} // namespace
+
+ElectrodeCheckPage::ElectrodeCheckPage(QWidget* parent)
+    : QWidget(parent) {
+    setObjectName(QStringLiteral("electrodeCheckPage"));
+    auto* layout = new QHBoxLayout(this);
+    layout->setContentsMargins(12, 12, 12, 12);
+    layout->setSpacing(16);
+
+    m_headMap = new HeadMapWidget(this);
+    m_headMap->setMinimumSize(300, 320);
+    layout->addWidget(m_headMap, 5);
+
+    auto* side = new QVBoxLayout;
+    side->setSpacing(8);
+    auto* heading = new QLabel(tr("Electrode check"), this);
+    heading->setObjectName(QStringLiteral("electrodes.heading"));
+    setPointSize(heading, 18, true);
+    side->addWidget(heading);
+
+    // Legend: the four colours in words, and what the rings mean.
+    auto* legend = new QGridLayout;
+    legend->setHorizontalSpacing(8);
+    legend->setVerticalSpacing(4);
+    const QColor outline = palette().windowText().color();
+    struct Entry {
+        ContactQuality quality;
+        QString text;
+        const char* name;
+    };
+    const Entry entries[] = {
+        {ContactQuality::Good, tr("Good contact"), "electrodes.legend.good"},
+        {ContactQuality::Fair, tr("Fair contact"), "electrodes.legend.fair"},
+        {ContactQuality::Bad, tr("Bad contact"), "electrodes.legend.bad"},
+        {ContactQuality::None, tr("No contact"), "electrodes.legend.none"},
+    };
+    int row = 0;
+    for (const auto& e : entries) {
+        legend->addWidget(
+            legendIcon(this, swatch(HeadMapWidget::colourFor(e.quality), true, outline)), row / 2,
+            (row % 2) * 2);
+        legend->addWidget(legendText(this, e.text, QLatin1String(e.name)), row / 2,
+                          (row % 2) * 2 + 1);
+        ++row;
+    }
+    legend->addWidget(legendIcon(this, swatch(palette().base().color(), true, outline)), 2, 0);
+    legend->addWidget(legendText(this, tr("Thick ring: used by the model"),
+                                 QStringLiteral("electrodes.legend.model")),
+                      2, 1, 1, 3);
+    legend->addWidget(legendIcon(this, swatch(palette().base().color(), false, outline)), 3, 0);
+    legend->addWidget(
+        legendText(this, tr("Dashed ring: not used"), QStringLiteral("electrodes.legend.unused")),
+        3, 1, 1, 3);
+    // Each text column only as wide as its words, so that icon and word stay together in both
+    // directions; the spare width goes to the empty last column.
+    legend->setColumnStretch(4, 1);
+    side->addLayout(legend);
+
+    m_summary = new QLabel(this);
+    m_summary->setObjectName(QStringLiteral("electrodes.summary"));
+    m_summary->setWordWrap(true);
+    setPointSize(m_summary, 13, true);
+    side->addWidget(m_summary);
+
+    m_problems = new QListWidget(this);
+    m_problems->setObjectName(QStringLiteral("electrodes.problems"));
+    m_problems->setSelectionMode(QAbstractItemView::NoSelection);
+    m_problems->setFocusPolicy(Qt::NoFocus);
+    m_problems->setWordWrap(true);
+    setPointSize(m_problems, 12);
+    QSizePolicy keepPlace = m_problems->sizePolicy();
+    keepPlace.setRetainSizeWhenHidden(true); // the page keeps its shape when all is well
+    m_problems->setSizePolicy(keepPlace);
+    side->addWidget(m_problems, 1);
+
+    // The override panel: a required reason, then Confirm or Cancel.
+    m_overridePanel = new QFrame(this);
+    m_overridePanel->setObjectName(QStringLiteral("electrodes.overridePanel"));
+    m_overridePanel->setFrameShape(QFrame::StyledPanel);
+    m_overridePanel->setStyleSheet(QStringLiteral(
+        "#electrodes\\.overridePanel { background: #fff4e0; border: 2px solid #f0b429;"
+        " border-radius: 6px; }"));
+    auto* panel = new QVBoxLayout(m_overridePanel);
+    panel->setContentsMargins(8, 8, 8, 8);
+    panel->setSpacing(6);
+    auto* prompt = new QLabel(
+        tr("Start although model electrodes have poor contact? The reason is stored with the "
+           "session."),
+        m_overridePanel);
+    prompt->setObjectName(QStringLiteral("electrodes.overridePrompt"));
+    prompt->setWordWrap(true);
+    panel->addWidget(prompt);
+    m_reason = new QLineEdit(m_overridePanel);
+    m_reason->setObjectName(QStringLiteral("electrodes.reason"));
+    m_reason->setPlaceholderText(tr("Reason (required)"));
+    m_reason->setMinimumHeight(kMinTouchPx);
+    setPointSize(m_reason, 12);
+    panel->addWidget(m_reason);
+    m_reasonError = new QLabel(tr("Enter a reason to start anyway."), m_overridePanel);
+    m_reasonError->setObjectName(QStringLiteral("electrodes.reasonError"));
+    m_reasonError->setStyleSheet(QStringLiteral("color: #b3261e;"));
+    m_reasonError->setWordWrap(true);
+    m_reasonError->hide();
+    panel->addWidget(m_reasonError);
+    auto* panelButtons = new QHBoxLayout;
+    m_cancel = new QPushButton(tr("Cancel"), m_overridePanel);
+    m_cancel->setObjectName(QStringLiteral("electrodes.overrideCancel"));
+    makeTouchFriendly(m_cancel);
+    panelButtons->addWidget(m_cancel, 1);
+    m_confirm = new QPushButton(tr("Confirm and start"), m_overridePanel);
+    m_confirm->setObjectName(QStringLiteral("electrodes.overrideConfirm"));
+    makeTouchFriendly(m_confirm);
+    panelButtons->addWidget(m_confirm, 1);
+    panel->addLayout(panelButtons);
+    m_overridePanel->hide();
+    side->addWidget(m_overridePanel);
+
+    auto* buttons = new QHBoxLayout;
+    m_back = new QPushButton(tr("Back"), this);
+    m_back->setObjectName(QStringLiteral("electrodes.back"));
+    makeTouchFriendly(m_back);
+    buttons->addWidget(m_back, 1);
+    m_override = new QPushButton(tr("Start anyway…"), this);
+    m_override->setObjectName(QStringLiteral("electrodes.override"));
+    makeTouchFriendly(m_override);
+    buttons->addWidget(m_override, 1);
+    m_continue = new QPushButton(tr("Continue"), this);
+    m_continue->setObjectName(QStringLiteral("electrodes.continue"));
+    makeTouchFriendly(m_continue);
+    m_continue->setStyleSheet(
+        QStringLiteral("QPushButton:enabled { background: #2e7d32; color: white; "
+                       "border-radius: 6px; padding: 4px 12px; }"));
+    buttons->addWidget(m_continue, 1);
+    side->addLayout(buttons);
+    layout->addLayout(side, 4);
+
+    connect(m_back, &QPushButton::clicked, this, &ElectrodeCheckPage::backRequested);
+    connect(m_continue, &QPushButton::clicked, this, [this] {
+        if (badModelElectrodes().isEmpty()) {
+            Q_EMIT proceed();
+        }
+    });
+    connect(m_override, &QPushButton::clicked, this, &ElectrodeCheckPage::openOverride);
+    connect(m_cancel, &QPushButton::clicked, this, &ElectrodeCheckPage::closeOverride);
+    connect(m_confirm, &QPushButton::clicked, this, &ElectrodeCheckPage::confirmOverride);
+    connect(m_reason, &QLineEdit::returnPressed, this, &ElectrodeCheckPage::confirmOverride);
+    connect(m_reason, &QLineEdit::textChanged, this, [this](const QString& text) {
+        m_confirm->setEnabled(!text.trimmed().isEmpty());
+        if (!text.trimmed().isEmpty()) {
+            m_reasonError->hide();
+        }
+    });
+
+    setModelChannels({"F7", "F3", "FC5", "T7", "P7", "O1", "O2", "P8", "T8", "FC6", "F4", "F8"});
+}
+
+void ElectrodeCheckPage::setModelChannels(const std::vector<std::string>& labels) {
+    m_modelChannels = labels;
+    m_headMap->setModelChannels(labels);
+    refresh();
+}
+
+void ElectrodeCheckPage::setContactQuality(const std::vector<std::string>& labels,
+                                           const std::vector<ContactQuality>& quality) {
+    for (std::size_t i = 0; i < labels.size() && i < quality.size(); ++i) {
+        auto it = std::find_if(m_quality.begin(), m_quality.end(),
+                               [&](const auto& entry) { return entry.first == labels[i]; });
+        if (it == m_quality.end()) {
+            m_quality.emplace_back(labels[i], quality[i]);
+        } else {
+            it->second = quality[i];
+        }
+    }
+    m_headMap->setContactQuality(labels, quality);
+    refresh();
+}
+
+QStringList ElectrodeCheckPage::badModelElectrodes() const {
+    QStringList bad;
+    for (const auto& label : m_modelChannels) {
+        auto it = std::find_if(m_quality.begin(), m_quality.end(),
+                               [&](const auto& entry) { return entry.first == label; });
+        const ContactQuality q = it == m_quality.end() ? ContactQuality::None : it->second;
+        if (q == ContactQuality::Bad || q == ContactQuality::None) {
+            bad << QString::fromStdString(label);
+        }
+    }
+    return bad;
+}
+
+void ElectrodeCheckPage::refresh() {
+    m_problems->clear();
+    for (const auto& label : m_modelChannels) {
+        auto it = std::find_if(m_quality.begin(), m_quality.end(),
+                               [&](const auto& entry) { return entry.first == label; });
+        const ContactQuality q = it == m_quality.end() ? ContactQuality::None : it->second;
+        const QString name = QString::fromStdString(label);
+        QString text;
+        if (q == ContactQuality::Bad) {
+            text = tr("%1: bad contact — add saline").arg(name);
+        } else if (q == ContactQuality::None) {
+            text = tr("%1: no contact — press the electrode onto the scalp").arg(name);
+        } else {
+            continue;
+        }
+        auto* item = new QListWidgetItem(text, m_problems);
+        item->setForeground(HeadMapWidget::colourFor(q).darker(130));
+    }
+    const int bad = m_problems->count();
+    if (bad == 0) {
+        m_summary->setText(tr("All model electrodes have contact. You can continue."));
+        m_summary->setStyleSheet(QStringLiteral("color: #1e6b34;"));
+    } else {
+        m_summary->setText(
+            tr("%1 of %2 model electrodes need attention:").arg(bad).arg(m_modelChannels.size()));
+        m_summary->setStyleSheet(QStringLiteral("color: #b3261e;"));
+    }
+    m_problems->setVisible(bad > 0);
+    m_continue->setEnabled(bad == 0);
+    m_override->setEnabled(bad > 0);
+    if (bad == 0) {
+        closeOverride();
+    }
+}
+
+void ElectrodeCheckPage::openOverride() {
+    if (badModelElectrodes().isEmpty()) {
+        return;
+    }
+    m_reason->clear();
+    m_confirm->setEnabled(false);
+    m_reasonError->hide();
+    m_overridePanel->show();
+    m_override->setEnabled(false);
+    m_reason->setFocus();
+}
+
+void ElectrodeCheckPage::closeOverride() {
+    m_overridePanel->hide();
+    m_reasonError->hide();
+    m_override->setEnabled(!badModelElectrodes().isEmpty());
+}
+
+void ElectrodeCheckPage::confirmOverride() {
+    if (m_overridePanel->isHidden()) {
+        return;
+    }
+    const QString reason = m_reason->text().trimmed();
+    if (reason.isEmpty()) {
+        m_reasonError->show();
+        return;
+    }
+    const QStringList bad = badModelElectrodes();
+    closeOverride();
+    Q_EMIT overridden(reason, bad);
+}
+
+} // namespace neurohand::ui

@@ -1,0 +1,130 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "record_format.h"
+
+#include <QCoreApplication>
+#include <QLocale>
+
+#include <cmath>
+
+namespace neurohand::ui {
+
+namespace {
+
+QString tr(const char* text) {
+    return QCoreApplication::translate("neurohand::ui::RecordFormat", text);
+}
+
+QString wholePercent(double fraction) {
+    return QLocale().toString(std::round(fraction * 100.0), 'f', 0);
+}
+
+} // namespace
+
+QString sessionModeText(db::SessionMode mode) {
+    switch (mode) {
+    case db::SessionMode::Active:
+        return tr("Active BCI");
+    case db::SessionMode::Passive:
+        return tr("Passive assist");
+    case db::SessionMode::Calibration:
+        return tr("Calibration");
+    }
+    return {};
+}
+
+QString sessionStatusText(db::SessionStatus status) {
+    switch (status) {
+    case db::SessionStatus::Running:
+        return tr("Running");
+    case db::SessionStatus::Completed:
+        return tr("Completed");
+    case db::SessionStatus::Interrupted:
+        return tr("Interrupted");
+    }
+    return {};
+}
+
+QString intentText(db::Intent intent) {
+    switch (intent) {
+    case db::Intent::Rest:
+        return tr("Rest");
+    case db::Intent::Move:
+        return tr("Move");
+    case db::Intent::None:
+        return tr("No decision");
+    }
+    return {};
+}
+
+QString gateReasonText(const QString& key) {
+    struct Known {
+        const char* key;
+        const char* text;
+    };
+    static constexpr Known kKnown[] = {
+        {"artifact", QT_TRANSLATE_NOOP("neurohand::ui::RecordFormat", "artifact")},
+        {"flat", QT_TRANSLATE_NOOP("neurohand::ui::RecordFormat", "flat channel")},
+        {"non-finite", QT_TRANSLATE_NOOP("neurohand::ui::RecordFormat", "invalid samples")},
+        {"contact", QT_TRANSLATE_NOOP("neurohand::ui::RecordFormat", "poor contact")},
+        {"dropped-packets", QT_TRANSLATE_NOOP("neurohand::ui::RecordFormat", "dropped packets")},
+        {"warm-up", QT_TRANSLATE_NOOP("neurohand::ui::RecordFormat", "warm-up")},
+        {"source-stalled", QT_TRANSLATE_NOOP("neurohand::ui::RecordFormat", "headset stalled")},
+        {"disconnected", QT_TRANSLATE_NOOP("neurohand::ui::RecordFormat", "disconnected")},
+        {"classifier-error", QT_TRANSLATE_NOOP("neurohand::ui::RecordFormat", "model error")},
+        {"confidence", QT_TRANSLATE_NOOP("neurohand::ui::RecordFormat", "low confidence")},
+    };
+    for (const auto& known : kKnown) {
+        if (key == QLatin1String(known.key)) {
+            return tr(known.text);
+        }
+    }
+    return key;
+}
+
+QString percentText(double fraction) {
+    //: A percentage; %1 is the number.
+    return tr("%1 %").arg(wholePercent(fraction));
+}
+
+QString proportionText(const db::Proportion& proportion) {
+    if (proportion.n == 0) {
+        return QStringLiteral("—");
+    }
+    //: Rate with its 95 % confidence interval, e.g. "72 % (95 % CI 61–81 %)".
+    return tr("%1 % (95 % CI %2–%3 %)")
+        .arg(wholePercent(proportion.value), wholePercent(proportion.low),
+             wholePercent(proportion.high));
+}
+
+QString durationText(double minutes) {
+    const auto totalSec = static_cast<long long>(std::llround(std::max(0.0, minutes) * 60.0));
+    const long long wholeMinutes = totalSec / 60;
+    const long long seconds = totalSec % 60;
+    if (wholeMinutes == 0) {
+        return tr("%1 s").arg(seconds);
+    }
+    return tr("%1 min %2 s").arg(wholeMinutes).arg(seconds);
+}
+
+QString localDateTimeText(const QDateTime& utc) {
+    if (!utc.isValid()) {
+        return QStringLiteral("—");
+    }
+    return QLocale().toString(utc.toLocalTime(), QLocale::ShortFormat);
+}
+
+QString errorText(const Error& error) {
+    const QString detail = QString::fromStdString(error.detail);
+    switch (error.code) {
+    case ErrorCode::Database:
+        return tr("The database could not be read: %1").arg(detail);
+    case ErrorCode::Io:
+        return tr("The file could not be written: %1").arg(detail);
+    case ErrorCode::InvalidInput:
+        return tr("Invalid input: %1").arg(detail);
+    default:
+        return tr("Failed: %1").arg(detail);
+    }
+}
+
+} // namespace neurohand::ui
