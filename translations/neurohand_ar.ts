@@ -1,4 +1,1507 @@
 <?xml version="1.0" encoding="utf-8"?>
 <!DOCTYPE TS>
-<TS version="2.1" language="ar">
+<TS version="2.1" language="ar" sourcelanguage="en">
+<context>
+    <name>neurohand::app</name>
+    <message>
+        <source>Emotiv EPOC dongle</source>
+        <translation>مستقبِل Emotiv EPOC</translation>
+    </message>
+    <message>
+        <source>Simulated EPOC+ (demo)</source>
+        <translation>جهاز EPOC+ مُحاكى (عرض تجريبي)</translation>
+    </message>
+    <message>
+        <source>%1 (USB dongle)</source>
+        <extracomment>%1 product name reported by the USB dongle, %2 its serial number</extracomment>
+        <translation>‏%1 (مستقبِل USB)</translation>
+    </message>
+    <message>
+        <source>%1 (USB dongle %2)</source>
+        <translation>‏%1 (مستقبِل USB %2)</translation>
+    </message>
+    <message>
+        <source>Emotiv Cortex service (needs the Emotiv app running on this computer)</source>
+        <translation>خدمة Emotiv Cortex (تتطلب تشغيل تطبيق Emotiv على هذا الحاسوب)</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::app::HandTest</name>
+    <message>
+        <source>The hand did not finish the movement within %1 s.</source>
+        <translation>لم تُكمل اليد الحركة خلال %1 ث.</translation>
+    </message>
+    <message>
+        <source>No exoskeleton answered on %1: %2</source>
+        <translation>لم يستجب أي هيكل خارجي على %1: %2</translation>
+    </message>
+    <message>
+        <source>The exoskeleton disconnected: %1</source>
+        <translation>انقطع اتصال الهيكل الخارجي: %1</translation>
+    </message>
+    <message>
+        <source>The exoskeleton reported a fault (0x%1).</source>
+        <translation>أبلغ الهيكل الخارجي عن عطل (0x%1).</translation>
+    </message>
+    <message>
+        <source>The hand closed to %1 % and opened again.</source>
+        <translation>انغلقت اليد حتى %1 % ثم انفتحت مجددًا.</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::app::SessionController</name>
+    <message>
+        <source>Imagine closing your hand</source>
+        <translation>تخيّل أنك تُغلق يدك</translation>
+    </message>
+    <message>
+        <source>Rest</source>
+        <translation>استرخِ</translation>
+    </message>
+    <message>
+        <source>cancelled at the electrode check</source>
+        <translation>أُلغيت عند فحص الأقطاب</translation>
+    </message>
+    <message>
+        <source>ended by the therapist</source>
+        <translation>أنهاها المعالج</translation>
+    </message>
+    <message>
+        <source>the program was closed</source>
+        <translation>أُغلق البرنامج</translation>
+    </message>
+    <message>
+        <source>The patient&apos;s calibration cannot be used (%1); decoding with the model bundle instead</source>
+        <translation>لا يمكن استخدام معايرة المريض (%1)؛ يجري فك الترميز بحزمة النموذج بدلًا منها</translation>
+    </message>
+    <message>
+        <source>Connecting the exoskeleton…</source>
+        <translation>جارٍ توصيل الهيكل الخارجي…</translation>
+    </message>
+    <message>
+        <source>Check the electrode contact</source>
+        <translation>افحص تلامس الأقطاب</translation>
+    </message>
+    <message>
+        <source>Decision: %1, p(move) %2, latency %3 ms%4</source>
+        <translation>القرار: %1، احتمال الحركة %2، زمن الاستجابة %3 ms%4</translation>
+    </message>
+    <message>
+        <source>move</source>
+        <translation>حركة</translation>
+    </message>
+    <message>
+        <source>rest</source>
+        <translation>راحة</translation>
+    </message>
+    <message>
+        <source>The headset stopped: %1</source>
+        <translation>توقف جهاز EEG: %1</translation>
+    </message>
+    <message>
+        <source>headset lost: %1</source>
+        <translation>فُقد الاتصال بجهاز EEG: %1</translation>
+    </message>
+    <message>
+        <source>exoskeleton lost: %1</source>
+        <translation>فُقد الاتصال بالهيكل الخارجي: %1</translation>
+    </message>
+    <message>
+        <source>Calibration</source>
+        <translation>المعايرة</translation>
+    </message>
+    <message>
+        <source>Get ready</source>
+        <translation>استعد</translation>
+    </message>
+    <message>
+        <source>Fitting the calibration…</source>
+        <translation>جارٍ حساب المعايرة…</translation>
+    </message>
+    <message>
+        <source>Therapy: %1</source>
+        <translation>العلاج: %1</translation>
+    </message>
+    <message>
+        <source>Get ready (%1 s)</source>
+        <translation>استعد (%1 ث)</translation>
+    </message>
+    <message>
+        <source>No decision (signal gated)</source>
+        <translation>لا قرار (الإشارة محجوبة)</translation>
+    </message>
+    <message>
+        <source>Well done: movement detected</source>
+        <translation>أحسنت: رُصدت الحركة</translation>
+    </message>
+    <message>
+        <source>Well done: relaxed</source>
+        <translation>أحسنت: استرخاء ناجح</translation>
+    </message>
+    <message>
+        <source>No movement detected</source>
+        <translation>لم تُرصد أي حركة</translation>
+    </message>
+    <message>
+        <source>Movement detected during rest</source>
+        <translation>رُصدت حركة أثناء الراحة</translation>
+    </message>
+    <message>
+        <source>Paused</source>
+        <translation>متوقف مؤقتًا</translation>
+    </message>
+    <message>
+        <source>STOP pressed</source>
+        <translation>ضُغط زر الإيقاف</translation>
+    </message>
+    <message>
+        <source>ended early</source>
+        <translation>انتهت مبكرًا</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::app::Workstation</name>
+    <message>
+        <source>%1 on %2 channels, trained %3 on %4</source>
+        <translation>‏%1، عدد القنوات %2، دُرِّب في %3 على %4</translation>
+    </message>
+    <message>
+        <source>Choose a patient on the Patients page first.</source>
+        <translation>اختر مريضًا في صفحة «المرضى» أولًا.</translation>
+    </message>
+    <message>
+        <source>the therapist logged out</source>
+        <translation>سجّل المعالج خروجه</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui</name>
+    <message>
+        <source>Active BCI</source>
+        <translation>وضع BCI النشط</translation>
+    </message>
+    <message>
+        <source>Passive assist</source>
+        <translation>مساعدة سلبية</translation>
+    </message>
+    <message>
+        <source>Calibration</source>
+        <translation>المعايرة</translation>
+    </message>
+    <message>
+        <source>Running</source>
+        <translation>جارية</translation>
+    </message>
+    <message>
+        <source>Completed</source>
+        <translation>مكتملة</translation>
+    </message>
+    <message>
+        <source>Interrupted</source>
+        <translation>منقطعة</translation>
+    </message>
+    <message>
+        <source>Rest</source>
+        <translation>راحة</translation>
+    </message>
+    <message>
+        <source>Move</source>
+        <translation>حركة</translation>
+    </message>
+    <message>
+        <source>No decision</source>
+        <translation>بلا قرار</translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <extracomment>A percentage; %1 is the number.</extracomment>
+        <translation>‏%1 %</translation>
+    </message>
+    <message>
+        <source>%1 % (95 % CI %2–%3 %)</source>
+        <extracomment>Rate with its 95 % confidence interval, e.g. &quot;72 % (95 % CI 61–81 %)&quot;.</extracomment>
+        <translation>‏%1 % (فاصل ثقة ٩٥ %: %2–%3 %)</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>‏%1 ث</translation>
+    </message>
+    <message>
+        <source>%1 min %2 s</source>
+        <translation>‏%1 د %2 ث</translation>
+    </message>
+    <message>
+        <source>The database could not be read: %1</source>
+        <translation>تعذّرت قراءة قاعدة البيانات: %1</translation>
+    </message>
+    <message>
+        <source>The file could not be written: %1</source>
+        <translation>تعذّرت كتابة الملف: %1</translation>
+    </message>
+    <message>
+        <source>Invalid input: %1</source>
+        <translation>إدخال غير صالح: %1</translation>
+    </message>
+    <message>
+        <source>Failed: %1</source>
+        <translation>فشل: %1</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::AboutDialog</name>
+    <message>
+        <source>&lt;h2&gt;NeuroHand %1&lt;/h2&gt;&lt;p&gt;Brain-computer interface for stroke hand rehabilitation: decodes the intention to close the hand from EEG and drives a hand exoskeleton.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Not a certified medical device.&lt;/b&gt; Use under the supervision of a therapist.&lt;/p&gt;&lt;h3&gt;Licence&lt;/h3&gt;&lt;p&gt;NeuroHand is free software: GNU General Public License, version 3 or any later version (GPL-3.0-or-later). It comes with ABSOLUTELY NO WARRANTY.&lt;/p&gt;&lt;p&gt;It uses Qt (LGPL-3.0), QCustomPlot by Emanuel Eichhammer (GPL-3.0), OpenCV (Apache-2.0), Eigen (MPL-2.0), BioSig (GPL-3.0), SQLite (public domain) and libsodium (ISC).&lt;/p&gt;&lt;h3&gt;Data sets&lt;/h3&gt;&lt;p&gt;Default model trained on the PhysioNet EEG Motor Movement/Imagery Dataset (ODC-By 1.0): G. Schalk, D. J. McFarland, T. Hinterberger, N. Birbaumer, J. R. Wolpaw, &amp;ldquo;BCI2000: A General-Purpose Brain-Computer Interface (BCI) System&amp;rdquo;, IEEE Trans. Biomed. Eng. 51(6):1034&amp;ndash;1043, 2004; and A. L. Goldberger et al., &amp;ldquo;PhysioBank, PhysioToolkit, and PhysioNet&amp;rdquo;, Circulation 101(23):e215&amp;ndash;e220, 2000.&lt;/p&gt;&lt;p&gt;Method and WAY-EEG-GAL support: M. D. Luciw, E. Jarocka, B. B. Edin, &amp;ldquo;Multi-channel EEG recordings during 3,936 grasp and lift trials with varying weight and friction&amp;rdquo;, Scientific Data 1:140047, 2014; F. M. Omar et al., &amp;ldquo;A Real-Time BCI for Stroke Hand Rehabilitation Using Latent EEG Features from Healthy Subjects&amp;rdquo;.&lt;/p&gt;</source>
+        <translation>&lt;h2&gt;NeuroHand %1&lt;/h2&gt;&lt;p&gt;واجهة الدماغ والحاسوب (BCI) لإعادة تأهيل اليد بعد السكتة الدماغية: تفك ترميز نية إغلاق اليد من تخطيط كهربية الدماغ (EEG) وتحرّك هيكلًا خارجيًا لليد.&lt;/p&gt;&lt;p&gt;&lt;b&gt;ليس جهازًا طبيًا معتمدًا.&lt;/b&gt; يُستخدم تحت إشراف معالج.&lt;/p&gt;&lt;h3&gt;الترخيص&lt;/h3&gt;&lt;p&gt;NeuroHand برنامج حر: رخصة جنو العمومية العامة (GNU General Public License)، الإصدار 3 أو أي إصدار لاحق (GPL-3.0-or-later). يأتي دون أي ضمان على الإطلاق.&lt;/p&gt;&lt;p&gt;يستخدم Qt (LGPL-3.0) وQCustomPlot من Emanuel Eichhammer (GPL-3.0) وOpenCV (Apache-2.0) وEigen (MPL-2.0) وBioSig (GPL-3.0) وSQLite (ملكية عامة) وlibsodium (ISC).&lt;/p&gt;&lt;h3&gt;مجموعات البيانات&lt;/h3&gt;&lt;p&gt;النموذج الافتراضي مدرَّب على مجموعة بيانات PhysioNet EEG Motor Movement/Imagery Dataset (ODC-By 1.0): G. Schalk, D. J. McFarland, T. Hinterberger, N. Birbaumer, J. R. Wolpaw, &amp;ldquo;BCI2000: A General-Purpose Brain-Computer Interface (BCI) System&amp;rdquo;, IEEE Trans. Biomed. Eng. 51(6):1034&amp;ndash;1043, 2004; and A. L. Goldberger et al., &amp;ldquo;PhysioBank, PhysioToolkit, and PhysioNet&amp;rdquo;, Circulation 101(23):e215&amp;ndash;e220, 2000.&lt;/p&gt;&lt;p&gt;المنهجية ودعم WAY-EEG-GAL: M. D. Luciw, E. Jarocka, B. B. Edin, &amp;ldquo;Multi-channel EEG recordings during 3,936 grasp and lift trials with varying weight and friction&amp;rdquo;, Scientific Data 1:140047, 2014; F. M. Omar et al., &amp;ldquo;A Real-Time BCI for Stroke Hand Rehabilitation Using Latent EEG Features from Healthy Subjects&amp;rdquo;.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>About NeuroHand</source>
+        <translation>حول NeuroHand</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::CalibrationPage</name>
+    <message>
+        <source>%1 % [%2, %3]</source>
+        <translation>‏%1 % [%2، %3]</translation>
+    </message>
+    <message>
+        <source>Calibration for this patient</source>
+        <translation>معايرة لهذا المريض</translation>
+    </message>
+    <message>
+        <source>Ask the patient to look at the screen and follow each cue without moving. Afterwards the ICA and the classifier are fitted to this patient&apos;s EEG; the encoder stays as trained.</source>
+        <translation>اطلب من المريض النظر إلى الشاشة واتباع كل تعليمة دون أن يتحرك. بعد ذلك تُضبَط ICA والمصنِّف على EEG هذا المريض، ويبقى المُرمِّز كما دُرِّب.</translation>
+    </message>
+    <message>
+        <source>Start calibration</source>
+        <translation>بدء المعايرة</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>إلغاء</translation>
+    </message>
+    <message>
+        <source>Fitting the ICA and the classifier…</source>
+        <translation>جارٍ ضبط ICA والمصنِّف…</translation>
+    </message>
+    <message>
+        <source>This takes a few seconds. The patient can relax.</source>
+        <translation>يستغرق ذلك بضع ثوانٍ. يمكن للمريض أن يسترخي.</translation>
+    </message>
+    <message>
+        <source>Calibration result</source>
+        <translation>نتيجة المعايرة</translation>
+    </message>
+    <message>
+        <source>Calibrated for this patient</source>
+        <translation>معايَر لهذا المريض</translation>
+    </message>
+    <message>
+        <source>Default model, same trials</source>
+        <translation>النموذج الافتراضي، المحاولات نفسها</translation>
+    </message>
+    <message>
+        <source>Accuracy, cross-validated, with its 95 % confidence interval.</source>
+        <translation>الدقة بالتحقق المتقاطع، مع فاصل الثقة ٩٥ %.</translation>
+    </message>
+    <message>
+        <source>Roll back to previous calibration</source>
+        <translation>العودة إلى المعايرة السابقة</translation>
+    </message>
+    <message>
+        <source>Reject</source>
+        <translation>رفض</translation>
+    </message>
+    <message>
+        <source>Accept</source>
+        <translation>قبول</translation>
+    </message>
+    <message>
+        <source>Calibration failed</source>
+        <translation>فشلت المعايرة</translation>
+    </message>
+    <message>
+        <source>Retry</source>
+        <translation>إعادة المحاولة</translation>
+    </message>
+    <message>
+        <source>%1 trials of each: rest and imagine closing the hand.</source>
+        <translation>عدد المحاولات لكلٍّ من الراحة وتخيّل إغلاق اليد: %1.</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>‏%1 ث</translation>
+    </message>
+    <message>
+        <source>Trial %1 of %2</source>
+        <translation>المحاولة %1 من %2</translation>
+    </message>
+    <message>
+        <source>The calibration is clearly better than the default model.</source>
+        <translation>المعايرة أفضل بوضوح من النموذج الافتراضي.</translation>
+    </message>
+    <message>
+        <source>The default model is clearly better on these trials.</source>
+        <translation>النموذج الافتراضي أفضل بوضوح في هذه المحاولات.</translation>
+    </message>
+    <message>
+        <source>The difference is within the uncertainty of so few trials.</source>
+        <translation>الفرق ضمن هامش عدم اليقين لهذا العدد القليل من المحاولات.</translation>
+    </message>
+    <message>
+        <source>Trials: %1</source>
+        <translation>المحاولات: %1</translation>
+    </message>
+    <message>
+        <source>ICA components removed: none</source>
+        <translation>مكوّنات ICA المحذوفة: لا شيء</translation>
+    </message>
+    <message>
+        <source>ICA components removed: %1 (%2)</source>
+        <translation>مكوّنات ICA المحذوفة: %1 (%2)</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::EegTraceWidget</name>
+    <message>
+        <source>seconds</source>
+        <translation>ثانية</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::ElectrodeCheckPage</name>
+    <message>
+        <source>Electrode check</source>
+        <translation>فحص الأقطاب</translation>
+    </message>
+    <message>
+        <source>Good contact</source>
+        <translation>تلامس جيد</translation>
+    </message>
+    <message>
+        <source>Fair contact</source>
+        <translation>تلامس مقبول</translation>
+    </message>
+    <message>
+        <source>Bad contact</source>
+        <translation>تلامس سيئ</translation>
+    </message>
+    <message>
+        <source>No contact</source>
+        <translation>لا تلامس</translation>
+    </message>
+    <message>
+        <source>Thick ring: used by the model</source>
+        <translation>حلقة سميكة: يستخدمه النموذج</translation>
+    </message>
+    <message>
+        <source>Dashed ring: not used</source>
+        <translation>حلقة متقطعة: غير مستخدم</translation>
+    </message>
+    <message>
+        <source>Start although model electrodes have poor contact? The reason is stored with the session.</source>
+        <translation>هل تريد البدء رغم ضعف تلامس أقطاب النموذج؟ يُحفظ السبب مع الجلسة.</translation>
+    </message>
+    <message>
+        <source>Reason (required)</source>
+        <translation>السبب (مطلوب)</translation>
+    </message>
+    <message>
+        <source>Enter a reason to start anyway.</source>
+        <translation>أدخل سببًا للبدء رغم ذلك.</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>إلغاء</translation>
+    </message>
+    <message>
+        <source>Confirm and start</source>
+        <translation>تأكيد وبدء</translation>
+    </message>
+    <message>
+        <source>Back</source>
+        <translation>رجوع</translation>
+    </message>
+    <message>
+        <source>Start anyway…</source>
+        <translation>البدء رغم ذلك…</translation>
+    </message>
+    <message>
+        <source>Continue</source>
+        <translation>متابعة</translation>
+    </message>
+    <message>
+        <source>%1: bad contact — add saline</source>
+        <translation>‏%1: تلامس سيئ — أضف محلولًا ملحيًا</translation>
+    </message>
+    <message>
+        <source>%1: no contact — press the electrode onto the scalp</source>
+        <translation>‏%1: لا تلامس — اضغط القطب على فروة الرأس</translation>
+    </message>
+    <message>
+        <source>All model electrodes have contact. You can continue.</source>
+        <translation>جميع أقطاب النموذج متلامسة. يمكنك المتابعة.</translation>
+    </message>
+    <message>
+        <source>%1 of %2 model electrodes need attention:</source>
+        <translation>يحتاج %1 من أصل %2 من أقطاب النموذج إلى مراجعة:</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::FirstRunPage</name>
+    <message>
+        <source>Set up this station</source>
+        <translation>إعداد محطة العمل هذه</translation>
+    </message>
+    <message>
+        <source>Choose the headset and the exoskeleton this station uses. You can change them later for each session.</source>
+        <translation>اختر جهاز EEG والهيكل الخارجي اللذين تستخدمهما محطة العمل هذه. يمكنك تغييرهما لاحقًا لكل جلسة.</translation>
+    </message>
+    <message>
+        <source>Welcome, %1. Choose the headset and the exoskeleton this station uses. You can change them later for each session.</source>
+        <translation>مرحبًا، %1. اختر جهاز EEG والهيكل الخارجي اللذين تستخدمهما محطة العمل هذه. يمكنك تغييرهما لاحقًا لكل جلسة.</translation>
+    </message>
+    <message>
+        <source>Headset</source>
+        <translation>جهاز EEG</translation>
+    </message>
+    <message>
+        <source>Exoskeleton</source>
+        <translation>الهيكل الخارجي</translation>
+    </message>
+    <message>
+        <source>Simulated hand</source>
+        <translation>يد مُحاكاة</translation>
+    </message>
+    <message>
+        <source>Refresh devices</source>
+        <translation>تحديث الأجهزة</translation>
+    </message>
+    <message>
+        <source>Test the hand</source>
+        <translation>اختبار اليد</translation>
+    </message>
+    <message>
+        <source>Not tested yet</source>
+        <translation>لم يُختبر بعد</translation>
+    </message>
+    <message>
+        <source>The hand closes and opens slowly once…</source>
+        <translation>تنغلق اليد وتنفتح ببطء مرة واحدة…</translation>
+    </message>
+    <message>
+        <source>The hand moved.</source>
+        <translation>تحركت اليد.</translation>
+    </message>
+    <message>
+        <source>The hand did not move.</source>
+        <translation>لم تتحرك اليد.</translation>
+    </message>
+    <message>
+        <source>Before the test, place the exoskeleton on a table or on a relaxed hand. The movement is slow and ends by itself.</source>
+        <translation>قبل الاختبار، ضع الهيكل الخارجي على طاولة أو على يد مسترخية. الحركة بطيئة وتتوقف من تلقاء نفسها.</translation>
+    </message>
+    <message>
+        <source>Finish</source>
+        <translation>إنهاء</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::LiveSessionPage</name>
+    <message>
+        <source>Start</source>
+        <translation>بدء</translation>
+    </message>
+    <message>
+        <source>STOP</source>
+        <translation>إيقاف</translation>
+    </message>
+    <message>
+        <source>Paused</source>
+        <translation>متوقف مؤقتًا</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>إيقاف مؤقت</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation>استئناف</translation>
+    </message>
+    <message>
+        <source>End session</source>
+        <translation>إنهاء الجلسة</translation>
+    </message>
+    <message>
+        <source>Scale</source>
+        <translation>المقياس</translation>
+    </message>
+    <message>
+        <source>All channels</source>
+        <translation>كل القنوات</translation>
+    </message>
+    <message>
+        <source>Smaller traces</source>
+        <translation>تصغير المنحنيات</translation>
+    </message>
+    <message>
+        <source>%1 µV</source>
+        <translation>‏%1 µV</translation>
+    </message>
+    <message>
+        <source>Larger traces</source>
+        <translation>تكبير المنحنيات</translation>
+    </message>
+    <message>
+        <source>Freeze traces</source>
+        <translation>تجميد المنحنيات</translation>
+    </message>
+    <message>
+        <source>Live traces</source>
+        <translation>منحنيات مباشرة</translation>
+    </message>
+    <message>
+        <source>mixed</source>
+        <translation>مختلط</translation>
+    </message>
+    <message>
+        <source>Success: none yet</source>
+        <translation>النجاح: لا شيء بعد</translation>
+    </message>
+    <message>
+        <source>Success: %1 of %2 (%3 %)</source>
+        <translation>النجاح: %1 من %2 (%3 %)</translation>
+    </message>
+    <message>
+        <source>STOPPED</source>
+        <translation>متوقف</translation>
+    </message>
+    <message>
+        <source>No trials yet</source>
+        <translation>لا محاولات بعد</translation>
+    </message>
+    <message>
+        <source>Trial %1 of %2</source>
+        <translation>المحاولة %1 من %2</translation>
+    </message>
+    <message>
+        <source>Well done!</source>
+        <translation>أحسنت!</translation>
+    </message>
+    <message>
+        <source>Not this time</source>
+        <translation>ليس هذه المرة</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::LoginPage</name>
+    <message>
+        <source>This account is deactivated. Ask an administrator.</source>
+        <translation>هذا الحساب معطَّل. راجع أحد المسؤولين.</translation>
+    </message>
+    <message>
+        <source>Wrong username or password. After too many failed attempts the account is locked until %1.</source>
+        <translation>اسم المستخدم أو كلمة المرور غير صحيحة. بعد محاولات فاشلة كثيرة يُقفَل الحساب حتى %1.</translation>
+    </message>
+    <message>
+        <source>The account is locked after too many failed logins until %1.</source>
+        <translation>الحساب مقفل بسبب كثرة محاولات الدخول الفاشلة حتى %1.</translation>
+    </message>
+    <message>
+        <source>Wrong username or password.</source>
+        <translation>اسم المستخدم أو كلمة المرور غير صحيحة.</translation>
+    </message>
+    <message>
+        <source>This username exists already.</source>
+        <translation>اسم المستخدم هذا موجود مسبقًا.</translation>
+    </message>
+    <message>
+        <source>The username may hold only letters, digits, &apos;.&apos;, &apos;-&apos; and &apos;_&apos; (at most 64).</source>
+        <translation>لا يجوز أن يحتوي اسم المستخدم إلا على الحروف والأرقام والرموز &apos;.&apos; و&apos;-&apos; و&apos;_&apos; (٦٤ على الأكثر).</translation>
+    </message>
+    <message>
+        <source>Enter the name to show (at most 200 characters).</source>
+        <translation>أدخل الاسم المعروض (٢٠٠ حرف على الأكثر).</translation>
+    </message>
+    <message>
+        <source>The password must differ from the username.</source>
+        <translation>يجب أن تختلف كلمة المرور عن اسم المستخدم.</translation>
+    </message>
+    <message>
+        <source>The password must have %1 to %2 characters.</source>
+        <translation>يجب أن يكون عدد أحرف كلمة المرور بين %1 و%2.</translation>
+    </message>
+    <message>
+        <source>The records database cannot be used: %1</source>
+        <translation>لا يمكن استخدام قاعدة بيانات السجلات: %1</translation>
+    </message>
+    <message>
+        <source>No records database is open.</source>
+        <translation>لا توجد قاعدة بيانات سجلات مفتوحة.</translation>
+    </message>
+    <message>
+        <source>Opening the records…</source>
+        <translation>جارٍ فتح السجلات…</translation>
+    </message>
+    <message>
+        <source>Enter your username and password.</source>
+        <translation>أدخل اسم المستخدم وكلمة المرور.</translation>
+    </message>
+    <message>
+        <source>Checking the password…</source>
+        <translation>جارٍ التحقق من كلمة المرور…</translation>
+    </message>
+    <message>
+        <source>Enter a username and the name to show.</source>
+        <translation>أدخل اسم مستخدم والاسم المعروض.</translation>
+    </message>
+    <message>
+        <source>The password must have at least %1 characters.</source>
+        <translation>يجب ألا يقل عدد أحرف كلمة المرور عن %1.</translation>
+    </message>
+    <message>
+        <source>The two passwords differ. Type the same password twice.</source>
+        <translation>كلمتا المرور مختلفتان. اكتب كلمة المرور نفسها مرتين.</translation>
+    </message>
+    <message>
+        <source>Creating the administrator account…</source>
+        <translation>جارٍ إنشاء حساب المسؤول…</translation>
+    </message>
+    <message>
+        <source>NeuroHand</source>
+        <translation>NeuroHand</translation>
+    </message>
+    <message>
+        <source>Log in to start working</source>
+        <translation>سجّل الدخول لبدء العمل</translation>
+    </message>
+    <message>
+        <source>Create the administrator account</source>
+        <translation>إنشاء حساب المسؤول</translation>
+    </message>
+    <message>
+        <source>Username</source>
+        <translation>اسم المستخدم</translation>
+    </message>
+    <message>
+        <source>Password</source>
+        <translation>كلمة المرور</translation>
+    </message>
+    <message>
+        <source>Log in</source>
+        <translation>تسجيل الدخول</translation>
+    </message>
+    <message>
+        <source>Try again</source>
+        <translation>حاول مجددًا</translation>
+    </message>
+    <message>
+        <source>This is the first start of NeuroHand on this station. The administrator manages the therapists&apos; accounts. Choose a password of at least %1 characters.</source>
+        <translation>هذا أول تشغيل لـ NeuroHand على محطة العمل هذه. يدير المسؤول حسابات المعالجين. اختر كلمة مرور لا يقل عدد أحرفها عن %1.</translation>
+    </message>
+    <message>
+        <source>Name to show</source>
+        <translation>الاسم المعروض</translation>
+    </message>
+    <message>
+        <source>Repeat the password</source>
+        <translation>أعد كتابة كلمة المرور</translation>
+    </message>
+    <message>
+        <source>e.g. admin</source>
+        <translation>مثال: admin</translation>
+    </message>
+    <message>
+        <source>e.g. Dr. Jane Doe</source>
+        <translation>مثال: د. سارة أحمد</translation>
+    </message>
+    <message>
+        <source>Create and log in</source>
+        <translation>إنشاء وتسجيل الدخول</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::MainWindow</name>
+    <message>
+        <source>Patients</source>
+        <translation>المرضى</translation>
+    </message>
+    <message>
+        <source>Session</source>
+        <translation>الجلسة</translation>
+    </message>
+    <message>
+        <source>Records</source>
+        <translation>السجلات</translation>
+    </message>
+    <message>
+        <source>Reports</source>
+        <translation>التقارير</translation>
+    </message>
+    <message>
+        <source>Settings</source>
+        <translation>الإعدادات</translation>
+    </message>
+    <message>
+        <source>Choose a patient, or create one, to start working.</source>
+        <translation>اختر مريضًا أو أنشئ مريضًا جديدًا لبدء العمل.</translation>
+    </message>
+    <message>
+        <source>Electrode check, calibration and therapy for the chosen patient.</source>
+        <translation>فحص الأقطاب والمعايرة والعلاج للمريض المختار.</translation>
+    </message>
+    <message>
+        <source>Every session and trial stored for the chosen patient.</source>
+        <translation>كل الجلسات والمحاولات المحفوظة للمريض المختار.</translation>
+    </message>
+    <message>
+        <source>The course of the therapy over time, as plots and PDF.</source>
+        <translation>مسار العلاج عبر الزمن، في رسوم بيانية وملف PDF.</translation>
+    </message>
+    <message>
+        <source>NeuroHand — %1</source>
+        <translation>‏NeuroHand — %1</translation>
+    </message>
+    <message>
+        <source>NeuroHand</source>
+        <translation>NeuroHand</translation>
+    </message>
+    <message>
+        <source>Therapist&apos;s guide</source>
+        <translation>دليل المعالج</translation>
+    </message>
+    <message>
+        <source>The therapist&apos;s guide was not found (%1).</source>
+        <translation>لم يُعثر على دليل المعالج (%1).</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>إغلاق</translation>
+    </message>
+    <message>
+        <source>DEMO: simulated headset and hand</source>
+        <translation>عرض تجريبي: جهاز EEG ويد مُحاكَيان</translation>
+    </message>
+    <message>
+        <source>Log out</source>
+        <translation>تسجيل الخروج</translation>
+    </message>
+    <message>
+        <source>Exit</source>
+        <translation>خروج</translation>
+    </message>
+    <message>
+        <source>Help</source>
+        <translation>مساعدة</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::PatientsPage</name>
+    <message>
+        <source>unknown</source>
+        <translation>غير معروف</translation>
+    </message>
+    <message>
+        <source>Left</source>
+        <translation>اليسرى</translation>
+    </message>
+    <message>
+        <source>Right</source>
+        <translation>اليمنى</translation>
+    </message>
+    <message>
+        <source>Both</source>
+        <translation>كلتاهما</translation>
+    </message>
+    <message>
+        <source>Code</source>
+        <translation>الرمز</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>الاسم</translation>
+    </message>
+    <message>
+        <source>Born</source>
+        <translation>سنة الميلاد</translation>
+    </message>
+    <message>
+        <source>Affected hand</source>
+        <translation>اليد المصابة</translation>
+    </message>
+    <message>
+        <source>Stroke</source>
+        <translation>السكتة</translation>
+    </message>
+    <message>
+        <source>No records database is open.</source>
+        <translation>لا توجد قاعدة بيانات سجلات مفتوحة.</translation>
+    </message>
+    <message>
+        <source>Loading the patients…</source>
+        <translation>جارٍ تحميل المرضى…</translation>
+    </message>
+    <message>
+        <source>The patients could not be read: %1</source>
+        <translation>تعذّرت قراءة بيانات المرضى: %1</translation>
+    </message>
+    <message>
+        <source>No patients yet. Create the first one with &quot;New patient&quot;.</source>
+        <translation>لا يوجد مرضى بعد. أنشئ أول مريض بزر «مريض جديد».</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>‏%1: %2</translation>
+    </message>
+    <message>
+        <source>Saving…</source>
+        <translation>جارٍ الحفظ…</translation>
+    </message>
+    <message>
+        <source>Patients</source>
+        <translation>المرضى</translation>
+    </message>
+    <message>
+        <source>Search by code or name</source>
+        <translation>ابحث بالرمز أو الاسم</translation>
+    </message>
+    <message>
+        <source>New patient</source>
+        <translation>مريض جديد</translation>
+    </message>
+    <message>
+        <source>Edit</source>
+        <translation>تعديل</translation>
+    </message>
+    <message>
+        <source>Start session</source>
+        <translation>بدء جلسة</translation>
+    </message>
+    <message>
+        <source>Edit patient %1</source>
+        <translation>تعديل المريض %1</translation>
+    </message>
+    <message>
+        <source>Birth year</source>
+        <translation>سنة الميلاد</translation>
+    </message>
+    <message>
+        <source>Stroke date</source>
+        <translation>تاريخ السكتة</translation>
+    </message>
+    <message>
+        <source>Notes</source>
+        <translation>ملاحظات</translation>
+    </message>
+    <message>
+        <source>Pseudonymous, e.g. P-0042</source>
+        <translation>رمز مستعار، مثال: P-0042</translation>
+    </message>
+    <message>
+        <source>e.g. 1956</source>
+        <translation>مثال: 1956</translation>
+    </message>
+    <message>
+        <source>known</source>
+        <translation>معروف</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>إلغاء</translation>
+    </message>
+    <message>
+        <source>Save</source>
+        <translation>حفظ</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::ProbabilityTraceWidget</name>
+    <message>
+        <source>p(move)</source>
+        <translation>احتمال الحركة</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::RecordFormat</name>
+    <message>
+        <source>artifact</source>
+        <translation>تشويش</translation>
+    </message>
+    <message>
+        <source>flat channel</source>
+        <translation>قناة مسطّحة</translation>
+    </message>
+    <message>
+        <source>invalid samples</source>
+        <translation>عينات غير صالحة</translation>
+    </message>
+    <message>
+        <source>poor contact</source>
+        <translation>تلامس ضعيف</translation>
+    </message>
+    <message>
+        <source>dropped packets</source>
+        <translation>حزم مفقودة</translation>
+    </message>
+    <message>
+        <source>warm-up</source>
+        <translation>فترة الإحماء</translation>
+    </message>
+    <message>
+        <source>headset stalled</source>
+        <translation>توقف بث جهاز EEG</translation>
+    </message>
+    <message>
+        <source>disconnected</source>
+        <translation>غير متصل</translation>
+    </message>
+    <message>
+        <source>model error</source>
+        <translation>خطأ في النموذج</translation>
+    </message>
+    <message>
+        <source>low confidence</source>
+        <translation>ثقة منخفضة</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::RecordsPage</name>
+    <message>
+        <source>No database is open.</source>
+        <translation>لا توجد قاعدة بيانات مفتوحة.</translation>
+    </message>
+    <message>
+        <source>Choose a patient on the Patients page to see their records.</source>
+        <translation>اختر مريضًا في صفحة «المرضى» لعرض سجلاته.</translation>
+    </message>
+    <message>
+        <source>Reading the records of %1…</source>
+        <translation>جارٍ قراءة سجلات %1…</translation>
+    </message>
+    <message>
+        <source>No sessions yet for %1</source>
+        <translation>لا توجد جلسات بعد للمريض %1</translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation>جارية</translation>
+    </message>
+    <message>
+        <source>Ended early: STOP, a device fault, or the program closed during the session.</source>
+        <translation>انتهت مبكرًا: زر الإيقاف، أو عطل في جهاز، أو أُغلق البرنامج أثناء الجلسة.</translation>
+    </message>
+    <message>
+        <source>Session of %1 (%2): %3 trials, %4 correct, %5 incorrect, %6 without decision</source>
+        <extracomment>%1 start time, %2 mode, %3 trials, %4 correct, %5 incorrect, %6 without decision</extracomment>
+        <translation>جلسة %1 (%2): المحاولات %3، الصحيحة %4، الخاطئة %5، بلا قرار %6</translation>
+    </message>
+    <message>
+        <source>Correct</source>
+        <translation>صحيحة</translation>
+    </message>
+    <message>
+        <source>Incorrect</source>
+        <translation>خاطئة</translation>
+    </message>
+    <message>
+        <source>No trials were recorded in this session.</source>
+        <translation>لم تُسجَّل أي محاولات في هذه الجلسة.</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>لا شيء</translation>
+    </message>
+    <message>
+        <source>Accepted</source>
+        <translation>مقبولة</translation>
+    </message>
+    <message>
+        <source>Not accepted</source>
+        <translation>غير مقبولة</translation>
+    </message>
+    <message>
+        <source>No calibration was run in this session.</source>
+        <translation>لم تُجرَ أي معايرة في هذه الجلسة.</translation>
+    </message>
+    <message>
+        <source>Trials (%1)</source>
+        <translation>المحاولات (%1)</translation>
+    </message>
+    <message>
+        <source>Calibrations (%1)</source>
+        <translation>المعايرات (%1)</translation>
+    </message>
+    <message>
+        <source>Records</source>
+        <translation>السجلات</translation>
+    </message>
+    <message>
+        <source>Sessions of %1 · %2</source>
+        <extracomment>%1 patient code, %2 patient name</extracomment>
+        <translation>جلسات %1 · %2</translation>
+    </message>
+    <message>
+        <source>No patient chosen</source>
+        <translation>لم يُختر أي مريض</translation>
+    </message>
+    <message>
+        <source>Reload</source>
+        <translation>إعادة التحميل</translation>
+    </message>
+    <message>
+        <source>Started</source>
+        <translation>البدء</translation>
+    </message>
+    <message>
+        <source>Mode</source>
+        <translation>الوضع</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>الحالة</translation>
+    </message>
+    <message>
+        <source>Trials</source>
+        <translation>المحاولات</translation>
+    </message>
+    <message>
+        <source>Accuracy</source>
+        <translation>الدقة</translation>
+    </message>
+    <message>
+        <source>Duration</source>
+        <translation>المدة</translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation>#</translation>
+    </message>
+    <message>
+        <source>Cue</source>
+        <translation>المهمة</translation>
+    </message>
+    <message>
+        <source>Decoded</source>
+        <translation>القرار</translation>
+    </message>
+    <message>
+        <source>Result</source>
+        <translation>النتيجة</translation>
+    </message>
+    <message>
+        <source>Mean p(move)</source>
+        <translation>متوسط احتمال الحركة</translation>
+    </message>
+    <message>
+        <source>Latency (ms)</source>
+        <translation>زمن الاستجابة (ms)</translation>
+    </message>
+    <message>
+        <source>Gates</source>
+        <translation>أسباب الحجب</translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation>الوقت</translation>
+    </message>
+    <message>
+        <source>ICA removed</source>
+        <translation>المحذوف بـ ICA</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::ReportsPage</name>
+    <message>
+        <source>No database is open.</source>
+        <translation>لا توجد قاعدة بيانات مفتوحة.</translation>
+    </message>
+    <message>
+        <source>The report has not been read yet.</source>
+        <translation>لم تُقرأ بيانات التقرير بعد.</translation>
+    </message>
+    <message>
+        <source>The folder %1 could not be created.</source>
+        <translation>تعذّر إنشاء المجلد %1.</translation>
+    </message>
+    <message>
+        <source>Saved: %1</source>
+        <translation>حُفظ: %1</translation>
+    </message>
+    <message>
+        <source>Choose a patient on the Patients page to see their progress.</source>
+        <translation>اختر مريضًا في صفحة «المرضى» لعرض تقدّمه.</translation>
+    </message>
+    <message>
+        <source>Progress of %1</source>
+        <translation>تقدّم %1</translation>
+    </message>
+    <message>
+        <source>Reading the progress of %1…</source>
+        <translation>جارٍ قراءة تقدّم %1…</translation>
+    </message>
+    <message>
+        <source>%1: %2 sessions, %3 trials, overall accuracy %4</source>
+        <extracomment>%1 patient code, %2 sessions, %3 trials, %4 accuracy with its interval</extracomment>
+        <translation>المريض %1: الجلسات %2، المحاولات %3، الدقة الإجمالية %4</translation>
+    </message>
+    <message>
+        <source>No sessions yet for %1</source>
+        <translation>لا توجد جلسات بعد للمريض %1</translation>
+    </message>
+    <message>
+        <source>accuracy</source>
+        <translation>الدقة</translation>
+    </message>
+    <message>
+        <source>95 % CI</source>
+        <translation>فاصل ثقة ٩٥ %</translation>
+    </message>
+    <message>
+        <source>session</source>
+        <translation>الجلسة</translation>
+    </message>
+    <message>
+        <source>trial accuracy (%)</source>
+        <translation>دقة المحاولات (%)</translation>
+    </message>
+    <message>
+        <source>true positive rate</source>
+        <translation>معدل الإيجابيات الصحيحة</translation>
+    </message>
+    <message>
+        <source>false positive rate</source>
+        <translation>معدل الإيجابيات الكاذبة</translation>
+    </message>
+    <message>
+        <source>%</source>
+        <translation>%</translation>
+    </message>
+    <message>
+        <source>active BCI: %1 min</source>
+        <extracomment>legend; %1 total minutes</extracomment>
+        <translation>وضع BCI النشط: %1 دقيقة</translation>
+    </message>
+    <message>
+        <source>passive assist: %1 min</source>
+        <translation>مساعدة سلبية: %1 دقيقة</translation>
+    </message>
+    <message>
+        <source>minutes</source>
+        <translation>دقائق</translation>
+    </message>
+    <message>
+        <source>Reports</source>
+        <translation>التقارير</translation>
+    </message>
+    <message>
+        <source>Trial accuracy per session (95 % CI)</source>
+        <translation>دقة المحاولات لكل جلسة (فاصل ثقة ٩٥ %)</translation>
+    </message>
+    <message>
+        <source>True and false positive rate per session</source>
+        <translation>معدل الإيجابيات الصحيحة والكاذبة لكل جلسة</translation>
+    </message>
+    <message>
+        <source>Minutes of practice per session</source>
+        <translation>دقائق التمرين لكل جلسة</translation>
+    </message>
+    <message>
+        <source>Export PDF</source>
+        <translation>تصدير PDF</translation>
+    </message>
+    <message>
+        <source>Export CSV</source>
+        <translation>تصدير CSV</translation>
+    </message>
+    <message>
+        <source>Reload</source>
+        <translation>إعادة التحميل</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::SessionSetupPage</name>
+    <message>
+        <source>Choose the model bundle folder</source>
+        <translation>اختر مجلد حزمة النموذج</translation>
+    </message>
+    <message>
+        <source>Session setup</source>
+        <translation>إعداد الجلسة</translation>
+    </message>
+    <message>
+        <source>Patient %1: %2, born %3, affected hand: %4</source>
+        <translation>المريض %1: %2، مواليد %3، اليد المصابة: %4</translation>
+    </message>
+    <message>
+        <source>No patient chosen</source>
+        <translation>لم يُختر أي مريض</translation>
+    </message>
+    <message>
+        <source>Headset</source>
+        <translation>جهاز EEG</translation>
+    </message>
+    <message>
+        <source>Exoskeleton</source>
+        <translation>الهيكل الخارجي</translation>
+    </message>
+    <message>
+        <source>Simulated hand</source>
+        <translation>يد مُحاكاة</translation>
+    </message>
+    <message>
+        <source>Refresh devices</source>
+        <translation>تحديث الأجهزة</translation>
+    </message>
+    <message>
+        <source>Model bundle</source>
+        <translation>حزمة النموذج</translation>
+    </message>
+    <message>
+        <source>Cannot use this bundle: %1</source>
+        <translation>لا يمكن استخدام هذه الحزمة: %1</translation>
+    </message>
+    <message>
+        <source>No model bundle chosen</source>
+        <translation>لم تُختر حزمة نموذج</translation>
+    </message>
+    <message>
+        <source>%1
+%2</source>
+        <translation>‏%1
+%2</translation>
+    </message>
+    <message>
+        <source>Choose…</source>
+        <translation>اختيار…</translation>
+    </message>
+    <message>
+        <source>Mode</source>
+        <translation>الوضع</translation>
+    </message>
+    <message>
+        <source>Therapy trials</source>
+        <translation>محاولات العلاج</translation>
+    </message>
+    <message>
+        <source>Calibrate first</source>
+        <translation>المعايرة أولًا</translation>
+    </message>
+    <message>
+        <source>Trials per class</source>
+        <translation>المحاولات لكل فئة</translation>
+    </message>
+    <message>
+        <source>Back</source>
+        <translation>رجوع</translation>
+    </message>
+    <message>
+        <source>Continue</source>
+        <translation>متابعة</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::SessionSummaryPage</name>
+    <message>
+        <source>Session summary</source>
+        <translation>ملخص الجلسة</translation>
+    </message>
+    <message>
+        <source>Success rate</source>
+        <translation>معدل النجاح</translation>
+    </message>
+    <message>
+        <source>Trials</source>
+        <translation>المحاولات</translation>
+    </message>
+    <message>
+        <source>Successful trials</source>
+        <translation>المحاولات الناجحة</translation>
+    </message>
+    <message>
+        <source>True positive rate (move cues decoded as move)</source>
+        <translation>معدل الإيجابيات الصحيحة (مهام حركة فُكّت كحركة)</translation>
+    </message>
+    <message>
+        <source>False positive rate (rest cues decoded as move)</source>
+        <translation>معدل الإيجابيات الكاذبة (مهام راحة فُكّت كحركة)</translation>
+    </message>
+    <message>
+        <source>Duration</source>
+        <translation>المدة</translation>
+    </message>
+    <message>
+        <source>Median decision latency</source>
+        <translation>وسيط زمن القرار</translation>
+    </message>
+    <message>
+        <source>Records</source>
+        <translation>السجلات</translation>
+    </message>
+    <message>
+        <source>New session</source>
+        <translation>جلسة جديدة</translation>
+    </message>
+    <message>
+        <source>Patient %1 · %2</source>
+        <translation>المريض %1 · %2</translation>
+    </message>
+    <message>
+        <source>Session interrupted</source>
+        <translation>انقطعت الجلسة</translation>
+    </message>
+    <message>
+        <source>Session interrupted: %1</source>
+        <translation>انقطعت الجلسة: %1</translation>
+    </message>
+    <message>
+        <source>Session completed</source>
+        <translation>اكتملت الجلسة</translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation>‏%1 %</translation>
+    </message>
+    <message>
+        <source>95 % confidence interval %1–%2 %</source>
+        <translation>فاصل الثقة ٩٥ %: %1–%2 %</translation>
+    </message>
+    <message>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message>
+        <source>No trials were completed.</source>
+        <translation>لم تكتمل أي محاولة.</translation>
+    </message>
+    <message>
+        <source>%1 ms</source>
+        <translation>‏%1 ms</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::SessionTypes</name>
+    <message>
+        <source>Active BCI</source>
+        <translation>وضع BCI النشط</translation>
+    </message>
+    <message>
+        <source>Passive assist</source>
+        <translation>مساعدة سلبية</translation>
+    </message>
+    <message>
+        <source>Assist as needed</source>
+        <translation>مساعدة حسب الحاجة</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::SettingsPage</name>
+    <message>
+        <source>Choose the model bundle folder</source>
+        <translation>اختر مجلد حزمة النموذج</translation>
+    </message>
+    <message>
+        <source>Enter the path of a SQLite file or a PostgreSQL URL.</source>
+        <translation>أدخل مسار ملف SQLite أو عنوان URL لـ PostgreSQL.</translation>
+    </message>
+    <message>
+        <source>A database URL must start with postgresql:// or postgres://.</source>
+        <translation>يجب أن يبدأ عنوان URL لقاعدة البيانات بـ postgresql:// أو postgres://.</translation>
+    </message>
+    <message>
+        <source>The PostgreSQL URL has no valid server name.</source>
+        <translation>لا يحتوي عنوان URL لـ PostgreSQL على اسم خادم صالح.</translation>
+    </message>
+    <message>
+        <source>The PostgreSQL URL names no database (…/database at the end).</source>
+        <translation>لا يحدد عنوان URL لـ PostgreSQL أي قاعدة بيانات (…/database في النهاية).</translation>
+    </message>
+    <message>
+        <source>Give the full path of the SQLite file (starting with /).</source>
+        <translation>أدخل المسار الكامل لملف SQLite (يبدأ بـ /).</translation>
+    </message>
+    <message>
+        <source>Saved. NeuroHand uses it from the next start.</source>
+        <translation>حُفظ. يستخدمه NeuroHand بدءًا من التشغيل التالي.</translation>
+    </message>
+    <message>
+        <source>Settings</source>
+        <translation>الإعدادات</translation>
+    </message>
+    <message>
+        <source>Devices</source>
+        <translation>الأجهزة</translation>
+    </message>
+    <message>
+        <source>Model bundle</source>
+        <translation>حزمة النموذج</translation>
+    </message>
+    <message>
+        <source>Database</source>
+        <translation>قاعدة البيانات</translation>
+    </message>
+    <message>
+        <source>Language and folders</source>
+        <translation>اللغة والمجلدات</translation>
+    </message>
+    <message>
+        <source>Headsets found</source>
+        <translation>أجهزة EEG المكتشفة</translation>
+    </message>
+    <message>
+        <source>Serial ports (exoskeleton)</source>
+        <translation>المنافذ التسلسلية (الهيكل الخارجي)</translation>
+    </message>
+    <message>
+        <source>No headset found: plug in the EPOC+ dongle or use the simulated headset</source>
+        <translation>لم يُعثر على جهاز EEG: صِل مستقبِل EPOC+ أو استخدم جهاز EEG المُحاكى</translation>
+    </message>
+    <message>
+        <source>No serial port found: connect the exoskeleton by USB, or use the simulated hand.</source>
+        <translation>لم يُعثر على منفذ تسلسلي: صِل الهيكل الخارجي عبر USB، أو استخدم اليد المُحاكاة.</translation>
+    </message>
+    <message>
+        <source>Refresh</source>
+        <translation>تحديث</translation>
+    </message>
+    <message>
+        <source>Model bundle in use</source>
+        <translation>حزمة النموذج المستخدمة</translation>
+    </message>
+    <message>
+        <source>Choose…</source>
+        <translation>اختيار…</translation>
+    </message>
+    <message>
+        <source>Database in use</source>
+        <translation>قاعدة البيانات المستخدمة</translation>
+    </message>
+    <message>
+        <source>Database location (SQLite file or PostgreSQL URL)</source>
+        <translation>موقع قاعدة البيانات (ملف SQLite أو عنوان URL لـ PostgreSQL)</translation>
+    </message>
+    <message>
+        <source>/home/therapist/neurohand.sqlite or postgresql://user@server/neurohand</source>
+        <translation>/home/therapist/neurohand.sqlite أو postgresql://user@server/neurohand</translation>
+    </message>
+    <message>
+        <source>Apply</source>
+        <translation>تطبيق</translation>
+    </message>
+    <message>
+        <source>A new location takes effect at the next start.</source>
+        <translation>يسري الموقع الجديد عند التشغيل التالي.</translation>
+    </message>
+    <message>
+        <source>Language</source>
+        <translation>اللغة</translation>
+    </message>
+    <message>
+        <source>Data folder</source>
+        <translation>مجلد البيانات</translation>
+    </message>
+    <message>
+        <source>Log file</source>
+        <translation>ملف سجل الأحداث</translation>
+    </message>
+</context>
 </TS>

@@ -1,4 +1,1507 @@
 <?xml version="1.0" encoding="utf-8"?>
 <!DOCTYPE TS>
-<TS version="2.1" language="de">
+<TS version="2.1" language="de" sourcelanguage="en">
+<context>
+    <name>neurohand::app</name>
+    <message>
+        <source>Emotiv EPOC dongle</source>
+        <translation>Emotiv-EPOC-USB-Empfänger</translation>
+    </message>
+    <message>
+        <source>Simulated EPOC+ (demo)</source>
+        <translation>Simuliertes EPOC+ (Demo)</translation>
+    </message>
+    <message>
+        <source>%1 (USB dongle)</source>
+        <extracomment>%1 product name reported by the USB dongle, %2 its serial number</extracomment>
+        <translation>%1 (USB-Empfänger)</translation>
+    </message>
+    <message>
+        <source>%1 (USB dongle %2)</source>
+        <translation>%1 (USB-Empfänger %2)</translation>
+    </message>
+    <message>
+        <source>Emotiv Cortex service (needs the Emotiv app running on this computer)</source>
+        <translation>Emotiv-Cortex-Dienst (die Emotiv-App muss auf diesem Computer laufen)</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::app::HandTest</name>
+    <message>
+        <source>The hand did not finish the movement within %1 s.</source>
+        <translation>Die Hand hat die Bewegung nicht innerhalb von %1 s abgeschlossen.</translation>
+    </message>
+    <message>
+        <source>No exoskeleton answered on %1: %2</source>
+        <translation>Auf %1 hat kein Exoskelett geantwortet: %2</translation>
+    </message>
+    <message>
+        <source>The exoskeleton disconnected: %1</source>
+        <translation>Die Verbindung zum Exoskelett wurde getrennt: %1</translation>
+    </message>
+    <message>
+        <source>The exoskeleton reported a fault (0x%1).</source>
+        <translation>Das Exoskelett hat einen Fehler gemeldet (0x%1).</translation>
+    </message>
+    <message>
+        <source>The hand closed to %1 % and opened again.</source>
+        <translation>Die Hand hat sich bis %1 % geschlossen und wieder geöffnet.</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::app::SessionController</name>
+    <message>
+        <source>Imagine closing your hand</source>
+        <translation>Stellen Sie sich vor, die Hand zu schließen</translation>
+    </message>
+    <message>
+        <source>Rest</source>
+        <translation>Entspannen Sie sich</translation>
+    </message>
+    <message>
+        <source>cancelled at the electrode check</source>
+        <translation>bei der Elektrodenprüfung abgebrochen</translation>
+    </message>
+    <message>
+        <source>ended by the therapist</source>
+        <translation>vom Therapeuten beendet</translation>
+    </message>
+    <message>
+        <source>the program was closed</source>
+        <translation>das Programm wurde geschlossen</translation>
+    </message>
+    <message>
+        <source>The patient&apos;s calibration cannot be used (%1); decoding with the model bundle instead</source>
+        <translation>Die Kalibrierung des Patienten ist nicht verwendbar (%1); stattdessen wird mit dem Modellpaket dekodiert</translation>
+    </message>
+    <message>
+        <source>Connecting the exoskeleton…</source>
+        <translation>Exoskelett wird verbunden…</translation>
+    </message>
+    <message>
+        <source>Check the electrode contact</source>
+        <translation>Prüfen Sie den Elektrodenkontakt</translation>
+    </message>
+    <message>
+        <source>Decision: %1, p(move) %2, latency %3 ms%4</source>
+        <translation>Entscheidung: %1, p(Bewegung) %2, Latenz %3 ms%4</translation>
+    </message>
+    <message>
+        <source>move</source>
+        <translation>Bewegung</translation>
+    </message>
+    <message>
+        <source>rest</source>
+        <translation>Ruhe</translation>
+    </message>
+    <message>
+        <source>The headset stopped: %1</source>
+        <translation>Das Headset hat die Übertragung beendet: %1</translation>
+    </message>
+    <message>
+        <source>headset lost: %1</source>
+        <translation>Verbindung zum Headset verloren: %1</translation>
+    </message>
+    <message>
+        <source>exoskeleton lost: %1</source>
+        <translation>Verbindung zum Exoskelett verloren: %1</translation>
+    </message>
+    <message>
+        <source>Calibration</source>
+        <translation>Kalibrierung</translation>
+    </message>
+    <message>
+        <source>Get ready</source>
+        <translation>Machen Sie sich bereit</translation>
+    </message>
+    <message>
+        <source>Fitting the calibration…</source>
+        <translation>Kalibrierung wird berechnet…</translation>
+    </message>
+    <message>
+        <source>Therapy: %1</source>
+        <translation>Therapie: %1</translation>
+    </message>
+    <message>
+        <source>Get ready (%1 s)</source>
+        <translation>Machen Sie sich bereit (%1 s)</translation>
+    </message>
+    <message>
+        <source>No decision (signal gated)</source>
+        <translation>Keine Entscheidung (Signal gesperrt)</translation>
+    </message>
+    <message>
+        <source>Well done: movement detected</source>
+        <translation>Gut gemacht: Bewegung erkannt</translation>
+    </message>
+    <message>
+        <source>Well done: relaxed</source>
+        <translation>Gut gemacht: entspannt</translation>
+    </message>
+    <message>
+        <source>No movement detected</source>
+        <translation>Keine Bewegung erkannt</translation>
+    </message>
+    <message>
+        <source>Movement detected during rest</source>
+        <translation>Bewegung während der Ruhephase erkannt</translation>
+    </message>
+    <message>
+        <source>Paused</source>
+        <translation>Pausiert</translation>
+    </message>
+    <message>
+        <source>STOP pressed</source>
+        <translation>STOPP gedrückt</translation>
+    </message>
+    <message>
+        <source>ended early</source>
+        <translation>vorzeitig beendet</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::app::Workstation</name>
+    <message>
+        <source>%1 on %2 channels, trained %3 on %4</source>
+        <translation>%1 mit %2 Kanälen, trainiert am %3 mit %4</translation>
+    </message>
+    <message>
+        <source>Choose a patient on the Patients page first.</source>
+        <translation>Wählen Sie zuerst auf der Seite „Patienten“ einen Patienten.</translation>
+    </message>
+    <message>
+        <source>the therapist logged out</source>
+        <translation>der Therapeut hat sich abgemeldet</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui</name>
+    <message>
+        <source>Active BCI</source>
+        <translation>Aktives BCI</translation>
+    </message>
+    <message>
+        <source>Passive assist</source>
+        <translation>Passive Hilfe</translation>
+    </message>
+    <message>
+        <source>Calibration</source>
+        <translation>Kalibrierung</translation>
+    </message>
+    <message>
+        <source>Running</source>
+        <translation>Läuft</translation>
+    </message>
+    <message>
+        <source>Completed</source>
+        <translation>Abgeschlossen</translation>
+    </message>
+    <message>
+        <source>Interrupted</source>
+        <translation>Unterbrochen</translation>
+    </message>
+    <message>
+        <source>Rest</source>
+        <translation>Ruhe</translation>
+    </message>
+    <message>
+        <source>Move</source>
+        <translation>Bewegung</translation>
+    </message>
+    <message>
+        <source>No decision</source>
+        <translation>Keine Entscheidung</translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <extracomment>A percentage; %1 is the number.</extracomment>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <source>%1 % (95 % CI %2–%3 %)</source>
+        <extracomment>Rate with its 95 % confidence interval, e.g. &quot;72 % (95 % CI 61–81 %)&quot;.</extracomment>
+        <translation>%1 % (95-%-KI %2–%3 %)</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>%1 min %2 s</source>
+        <translation>%1 min %2 s</translation>
+    </message>
+    <message>
+        <source>The database could not be read: %1</source>
+        <translation>Die Datenbank konnte nicht gelesen werden: %1</translation>
+    </message>
+    <message>
+        <source>The file could not be written: %1</source>
+        <translation>Die Datei konnte nicht geschrieben werden: %1</translation>
+    </message>
+    <message>
+        <source>Invalid input: %1</source>
+        <translation>Ungültige Eingabe: %1</translation>
+    </message>
+    <message>
+        <source>Failed: %1</source>
+        <translation>Fehlgeschlagen: %1</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::AboutDialog</name>
+    <message>
+        <source>&lt;h2&gt;NeuroHand %1&lt;/h2&gt;&lt;p&gt;Brain-computer interface for stroke hand rehabilitation: decodes the intention to close the hand from EEG and drives a hand exoskeleton.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Not a certified medical device.&lt;/b&gt; Use under the supervision of a therapist.&lt;/p&gt;&lt;h3&gt;Licence&lt;/h3&gt;&lt;p&gt;NeuroHand is free software: GNU General Public License, version 3 or any later version (GPL-3.0-or-later). It comes with ABSOLUTELY NO WARRANTY.&lt;/p&gt;&lt;p&gt;It uses Qt (LGPL-3.0), QCustomPlot by Emanuel Eichhammer (GPL-3.0), OpenCV (Apache-2.0), Eigen (MPL-2.0), BioSig (GPL-3.0), SQLite (public domain) and libsodium (ISC).&lt;/p&gt;&lt;h3&gt;Data sets&lt;/h3&gt;&lt;p&gt;Default model trained on the PhysioNet EEG Motor Movement/Imagery Dataset (ODC-By 1.0): G. Schalk, D. J. McFarland, T. Hinterberger, N. Birbaumer, J. R. Wolpaw, &amp;ldquo;BCI2000: A General-Purpose Brain-Computer Interface (BCI) System&amp;rdquo;, IEEE Trans. Biomed. Eng. 51(6):1034&amp;ndash;1043, 2004; and A. L. Goldberger et al., &amp;ldquo;PhysioBank, PhysioToolkit, and PhysioNet&amp;rdquo;, Circulation 101(23):e215&amp;ndash;e220, 2000.&lt;/p&gt;&lt;p&gt;Method and WAY-EEG-GAL support: M. D. Luciw, E. Jarocka, B. B. Edin, &amp;ldquo;Multi-channel EEG recordings during 3,936 grasp and lift trials with varying weight and friction&amp;rdquo;, Scientific Data 1:140047, 2014; F. M. Omar et al., &amp;ldquo;A Real-Time BCI for Stroke Hand Rehabilitation Using Latent EEG Features from Healthy Subjects&amp;rdquo;.&lt;/p&gt;</source>
+        <translation>&lt;h2&gt;NeuroHand %1&lt;/h2&gt;&lt;p&gt;Gehirn-Computer-Schnittstelle (BCI) für die Handrehabilitation nach Schlaganfall: dekodiert aus dem EEG die Absicht, die Hand zu schließen, und steuert ein Hand-Exoskelett.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Kein zertifiziertes Medizinprodukt.&lt;/b&gt; Nur unter therapeutischer Aufsicht verwenden.&lt;/p&gt;&lt;h3&gt;Lizenz&lt;/h3&gt;&lt;p&gt;NeuroHand ist freie Software: GNU General Public License, Version 3 oder jede spätere Version (GPL-3.0-or-later). Es wird OHNE JEDE GEWÄHRLEISTUNG bereitgestellt.&lt;/p&gt;&lt;p&gt;Verwendet werden Qt (LGPL-3.0), QCustomPlot von Emanuel Eichhammer (GPL-3.0), OpenCV (Apache-2.0), Eigen (MPL-2.0), BioSig (GPL-3.0), SQLite (gemeinfrei) und libsodium (ISC).&lt;/p&gt;&lt;h3&gt;Datensätze&lt;/h3&gt;&lt;p&gt;Das Standardmodell wurde mit dem PhysioNet EEG Motor Movement/Imagery Dataset (ODC-By 1.0) trainiert: G. Schalk, D. J. McFarland, T. Hinterberger, N. Birbaumer, J. R. Wolpaw, &amp;ldquo;BCI2000: A General-Purpose Brain-Computer Interface (BCI) System&amp;rdquo;, IEEE Trans. Biomed. Eng. 51(6):1034&amp;ndash;1043, 2004; und A. L. Goldberger et al., &amp;ldquo;PhysioBank, PhysioToolkit, and PhysioNet&amp;rdquo;, Circulation 101(23):e215&amp;ndash;e220, 2000.&lt;/p&gt;&lt;p&gt;Methode und Unterstützung für WAY-EEG-GAL: M. D. Luciw, E. Jarocka, B. B. Edin, &amp;ldquo;Multi-channel EEG recordings during 3,936 grasp and lift trials with varying weight and friction&amp;rdquo;, Scientific Data 1:140047, 2014; F. M. Omar et al., &amp;ldquo;A Real-Time BCI for Stroke Hand Rehabilitation Using Latent EEG Features from Healthy Subjects&amp;rdquo;.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>About NeuroHand</source>
+        <translation>Über NeuroHand</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::CalibrationPage</name>
+    <message>
+        <source>%1 % [%2, %3]</source>
+        <translation>%1 % [%2; %3]</translation>
+    </message>
+    <message>
+        <source>Calibration for this patient</source>
+        <translation>Kalibrierung für diesen Patienten</translation>
+    </message>
+    <message>
+        <source>Ask the patient to look at the screen and follow each cue without moving. Afterwards the ICA and the classifier are fitted to this patient&apos;s EEG; the encoder stays as trained.</source>
+        <translation>Bitten Sie den Patienten, auf den Bildschirm zu schauen und jeder Aufforderung zu folgen, ohne sich zu bewegen. Danach werden ICA und Klassifikator an das EEG dieses Patienten angepasst; der Encoder bleibt wie trainiert.</translation>
+    </message>
+    <message>
+        <source>Start calibration</source>
+        <translation>Kalibrierung starten</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Fitting the ICA and the classifier…</source>
+        <translation>ICA und Klassifikator werden angepasst…</translation>
+    </message>
+    <message>
+        <source>This takes a few seconds. The patient can relax.</source>
+        <translation>Das dauert einige Sekunden. Der Patient kann sich entspannen.</translation>
+    </message>
+    <message>
+        <source>Calibration result</source>
+        <translation>Ergebnis der Kalibrierung</translation>
+    </message>
+    <message>
+        <source>Calibrated for this patient</source>
+        <translation>Für diesen Patienten kalibriert</translation>
+    </message>
+    <message>
+        <source>Default model, same trials</source>
+        <translation>Standardmodell, gleiche Durchgänge</translation>
+    </message>
+    <message>
+        <source>Accuracy, cross-validated, with its 95 % confidence interval.</source>
+        <translation>Genauigkeit, kreuzvalidiert, mit 95-%-Konfidenzintervall.</translation>
+    </message>
+    <message>
+        <source>Roll back to previous calibration</source>
+        <translation>Zurück zur vorherigen Kalibrierung</translation>
+    </message>
+    <message>
+        <source>Reject</source>
+        <translation>Verwerfen</translation>
+    </message>
+    <message>
+        <source>Accept</source>
+        <translation>Übernehmen</translation>
+    </message>
+    <message>
+        <source>Calibration failed</source>
+        <translation>Kalibrierung fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>Retry</source>
+        <translation>Wiederholen</translation>
+    </message>
+    <message>
+        <source>%1 trials of each: rest and imagine closing the hand.</source>
+        <translation>Je %1 Durchgänge: Entspannen und Vorstellen, die Hand zu schließen.</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>Trial %1 of %2</source>
+        <translation>Durchgang %1 von %2</translation>
+    </message>
+    <message>
+        <source>The calibration is clearly better than the default model.</source>
+        <translation>Die Kalibrierung ist deutlich besser als das Standardmodell.</translation>
+    </message>
+    <message>
+        <source>The default model is clearly better on these trials.</source>
+        <translation>Das Standardmodell ist bei diesen Durchgängen deutlich besser.</translation>
+    </message>
+    <message>
+        <source>The difference is within the uncertainty of so few trials.</source>
+        <translation>Der Unterschied liegt bei so wenigen Durchgängen innerhalb der Unsicherheit.</translation>
+    </message>
+    <message>
+        <source>Trials: %1</source>
+        <translation>Durchgänge: %1</translation>
+    </message>
+    <message>
+        <source>ICA components removed: none</source>
+        <translation>Entfernte ICA-Komponenten: keine</translation>
+    </message>
+    <message>
+        <source>ICA components removed: %1 (%2)</source>
+        <translation>Entfernte ICA-Komponenten: %1 (%2)</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::EegTraceWidget</name>
+    <message>
+        <source>seconds</source>
+        <translation>Sekunden</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::ElectrodeCheckPage</name>
+    <message>
+        <source>Electrode check</source>
+        <translation>Elektrodenprüfung</translation>
+    </message>
+    <message>
+        <source>Good contact</source>
+        <translation>Guter Kontakt</translation>
+    </message>
+    <message>
+        <source>Fair contact</source>
+        <translation>Mäßiger Kontakt</translation>
+    </message>
+    <message>
+        <source>Bad contact</source>
+        <translation>Schlechter Kontakt</translation>
+    </message>
+    <message>
+        <source>No contact</source>
+        <translation>Kein Kontakt</translation>
+    </message>
+    <message>
+        <source>Thick ring: used by the model</source>
+        <translation>Dicker Ring: vom Modell genutzt</translation>
+    </message>
+    <message>
+        <source>Dashed ring: not used</source>
+        <translation>Gestrichelter Ring: nicht genutzt</translation>
+    </message>
+    <message>
+        <source>Start although model electrodes have poor contact? The reason is stored with the session.</source>
+        <translation>Trotz schlechten Kontakts der Modellelektroden starten? Der Grund wird mit der Sitzung gespeichert.</translation>
+    </message>
+    <message>
+        <source>Reason (required)</source>
+        <translation>Grund (erforderlich)</translation>
+    </message>
+    <message>
+        <source>Enter a reason to start anyway.</source>
+        <translation>Geben Sie einen Grund an, um trotzdem zu starten.</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Confirm and start</source>
+        <translation>Bestätigen und starten</translation>
+    </message>
+    <message>
+        <source>Back</source>
+        <translation>Zurück</translation>
+    </message>
+    <message>
+        <source>Start anyway…</source>
+        <translation>Trotzdem starten…</translation>
+    </message>
+    <message>
+        <source>Continue</source>
+        <translation>Weiter</translation>
+    </message>
+    <message>
+        <source>%1: bad contact — add saline</source>
+        <translation>%1: schlechter Kontakt – Kochsalzlösung nachgeben</translation>
+    </message>
+    <message>
+        <source>%1: no contact — press the electrode onto the scalp</source>
+        <translation>%1: kein Kontakt – Elektrode auf die Kopfhaut drücken</translation>
+    </message>
+    <message>
+        <source>All model electrodes have contact. You can continue.</source>
+        <translation>Alle Modellelektroden haben Kontakt. Sie können fortfahren.</translation>
+    </message>
+    <message>
+        <source>%1 of %2 model electrodes need attention:</source>
+        <translation>Bei %1 von %2 Modellelektroden besteht Handlungsbedarf:</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::FirstRunPage</name>
+    <message>
+        <source>Set up this station</source>
+        <translation>Diesen Arbeitsplatz einrichten</translation>
+    </message>
+    <message>
+        <source>Choose the headset and the exoskeleton this station uses. You can change them later for each session.</source>
+        <translation>Wählen Sie das Headset und das Exoskelett dieses Arbeitsplatzes. Sie können beide später für jede Sitzung ändern.</translation>
+    </message>
+    <message>
+        <source>Welcome, %1. Choose the headset and the exoskeleton this station uses. You can change them later for each session.</source>
+        <translation>Willkommen, %1. Wählen Sie das Headset und das Exoskelett dieses Arbeitsplatzes. Sie können beide später für jede Sitzung ändern.</translation>
+    </message>
+    <message>
+        <source>Headset</source>
+        <translation>Headset</translation>
+    </message>
+    <message>
+        <source>Exoskeleton</source>
+        <translation>Exoskelett</translation>
+    </message>
+    <message>
+        <source>Simulated hand</source>
+        <translation>Simulierte Hand</translation>
+    </message>
+    <message>
+        <source>Refresh devices</source>
+        <translation>Geräte aktualisieren</translation>
+    </message>
+    <message>
+        <source>Test the hand</source>
+        <translation>Hand testen</translation>
+    </message>
+    <message>
+        <source>Not tested yet</source>
+        <translation>Noch nicht getestet</translation>
+    </message>
+    <message>
+        <source>The hand closes and opens slowly once…</source>
+        <translation>Die Hand schließt und öffnet sich einmal langsam…</translation>
+    </message>
+    <message>
+        <source>The hand moved.</source>
+        <translation>Die Hand hat sich bewegt.</translation>
+    </message>
+    <message>
+        <source>The hand did not move.</source>
+        <translation>Die Hand hat sich nicht bewegt.</translation>
+    </message>
+    <message>
+        <source>Before the test, place the exoskeleton on a table or on a relaxed hand. The movement is slow and ends by itself.</source>
+        <translation>Legen Sie das Exoskelett vor dem Test auf einen Tisch oder an eine entspannte Hand. Die Bewegung ist langsam und endet von selbst.</translation>
+    </message>
+    <message>
+        <source>Finish</source>
+        <translation>Abschließen</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::LiveSessionPage</name>
+    <message>
+        <source>Start</source>
+        <translation>Starten</translation>
+    </message>
+    <message>
+        <source>STOP</source>
+        <translation>STOPP</translation>
+    </message>
+    <message>
+        <source>Paused</source>
+        <translation>Pausiert</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation>Fortsetzen</translation>
+    </message>
+    <message>
+        <source>End session</source>
+        <translation>Sitzung beenden</translation>
+    </message>
+    <message>
+        <source>Scale</source>
+        <translation>Skalierung</translation>
+    </message>
+    <message>
+        <source>All channels</source>
+        <translation>Alle Kanäle</translation>
+    </message>
+    <message>
+        <source>Smaller traces</source>
+        <translation>Kurven verkleinern</translation>
+    </message>
+    <message>
+        <source>%1 µV</source>
+        <translation>%1 µV</translation>
+    </message>
+    <message>
+        <source>Larger traces</source>
+        <translation>Kurven vergrößern</translation>
+    </message>
+    <message>
+        <source>Freeze traces</source>
+        <translation>Kurven anhalten</translation>
+    </message>
+    <message>
+        <source>Live traces</source>
+        <translation>Live-Kurven</translation>
+    </message>
+    <message>
+        <source>mixed</source>
+        <translation>gemischt</translation>
+    </message>
+    <message>
+        <source>Success: none yet</source>
+        <translation>Erfolg: noch keiner</translation>
+    </message>
+    <message>
+        <source>Success: %1 of %2 (%3 %)</source>
+        <translation>Erfolg: %1 von %2 (%3 %)</translation>
+    </message>
+    <message>
+        <source>STOPPED</source>
+        <translation>GESTOPPT</translation>
+    </message>
+    <message>
+        <source>No trials yet</source>
+        <translation>Noch keine Durchgänge</translation>
+    </message>
+    <message>
+        <source>Trial %1 of %2</source>
+        <translation>Durchgang %1 von %2</translation>
+    </message>
+    <message>
+        <source>Well done!</source>
+        <translation>Gut gemacht!</translation>
+    </message>
+    <message>
+        <source>Not this time</source>
+        <translation>Diesmal nicht</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::LoginPage</name>
+    <message>
+        <source>This account is deactivated. Ask an administrator.</source>
+        <translation>Dieses Konto ist deaktiviert. Wenden Sie sich an einen Administrator.</translation>
+    </message>
+    <message>
+        <source>Wrong username or password. After too many failed attempts the account is locked until %1.</source>
+        <translation>Falscher Benutzername oder falsches Passwort. Nach zu vielen Fehlversuchen wird das Konto bis %1 gesperrt.</translation>
+    </message>
+    <message>
+        <source>The account is locked after too many failed logins until %1.</source>
+        <translation>Das Konto ist nach zu vielen fehlgeschlagenen Anmeldungen bis %1 gesperrt.</translation>
+    </message>
+    <message>
+        <source>Wrong username or password.</source>
+        <translation>Falscher Benutzername oder falsches Passwort.</translation>
+    </message>
+    <message>
+        <source>This username exists already.</source>
+        <translation>Dieser Benutzername existiert bereits.</translation>
+    </message>
+    <message>
+        <source>The username may hold only letters, digits, &apos;.&apos;, &apos;-&apos; and &apos;_&apos; (at most 64).</source>
+        <translation>Der Benutzername darf nur Buchstaben, Ziffern, &apos;.&apos;, &apos;-&apos; und &apos;_&apos; enthalten (höchstens 64).</translation>
+    </message>
+    <message>
+        <source>Enter the name to show (at most 200 characters).</source>
+        <translation>Geben Sie den Anzeigenamen ein (höchstens 200 Zeichen).</translation>
+    </message>
+    <message>
+        <source>The password must differ from the username.</source>
+        <translation>Das Passwort muss sich vom Benutzernamen unterscheiden.</translation>
+    </message>
+    <message>
+        <source>The password must have %1 to %2 characters.</source>
+        <translation>Das Passwort muss %1 bis %2 Zeichen lang sein.</translation>
+    </message>
+    <message>
+        <source>The records database cannot be used: %1</source>
+        <translation>Die Datenbank der Aufzeichnungen kann nicht verwendet werden: %1</translation>
+    </message>
+    <message>
+        <source>No records database is open.</source>
+        <translation>Es ist keine Datenbank der Aufzeichnungen geöffnet.</translation>
+    </message>
+    <message>
+        <source>Opening the records…</source>
+        <translation>Aufzeichnungen werden geöffnet…</translation>
+    </message>
+    <message>
+        <source>Enter your username and password.</source>
+        <translation>Geben Sie Ihren Benutzernamen und Ihr Passwort ein.</translation>
+    </message>
+    <message>
+        <source>Checking the password…</source>
+        <translation>Passwort wird geprüft…</translation>
+    </message>
+    <message>
+        <source>Enter a username and the name to show.</source>
+        <translation>Geben Sie einen Benutzernamen und den Anzeigenamen ein.</translation>
+    </message>
+    <message>
+        <source>The password must have at least %1 characters.</source>
+        <translation>Das Passwort muss mindestens %1 Zeichen lang sein.</translation>
+    </message>
+    <message>
+        <source>The two passwords differ. Type the same password twice.</source>
+        <translation>Die beiden Passwörter stimmen nicht überein. Geben Sie zweimal dasselbe Passwort ein.</translation>
+    </message>
+    <message>
+        <source>Creating the administrator account…</source>
+        <translation>Administratorkonto wird angelegt…</translation>
+    </message>
+    <message>
+        <source>NeuroHand</source>
+        <translation>NeuroHand</translation>
+    </message>
+    <message>
+        <source>Log in to start working</source>
+        <translation>Melden Sie sich an, um zu beginnen</translation>
+    </message>
+    <message>
+        <source>Create the administrator account</source>
+        <translation>Administratorkonto anlegen</translation>
+    </message>
+    <message>
+        <source>Username</source>
+        <translation>Benutzername</translation>
+    </message>
+    <message>
+        <source>Password</source>
+        <translation>Passwort</translation>
+    </message>
+    <message>
+        <source>Log in</source>
+        <translation>Anmelden</translation>
+    </message>
+    <message>
+        <source>Try again</source>
+        <translation>Erneut versuchen</translation>
+    </message>
+    <message>
+        <source>This is the first start of NeuroHand on this station. The administrator manages the therapists&apos; accounts. Choose a password of at least %1 characters.</source>
+        <translation>NeuroHand wird an diesem Arbeitsplatz zum ersten Mal gestartet. Der Administrator verwaltet die Konten der Therapeuten. Wählen Sie ein Passwort mit mindestens %1 Zeichen.</translation>
+    </message>
+    <message>
+        <source>Name to show</source>
+        <translation>Anzeigename</translation>
+    </message>
+    <message>
+        <source>Repeat the password</source>
+        <translation>Passwort wiederholen</translation>
+    </message>
+    <message>
+        <source>e.g. admin</source>
+        <translation>z. B. admin</translation>
+    </message>
+    <message>
+        <source>e.g. Dr. Jane Doe</source>
+        <translation>z. B. Dr. Erika Mustermann</translation>
+    </message>
+    <message>
+        <source>Create and log in</source>
+        <translation>Anlegen und anmelden</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::MainWindow</name>
+    <message>
+        <source>Patients</source>
+        <translation>Patienten</translation>
+    </message>
+    <message>
+        <source>Session</source>
+        <translation>Sitzung</translation>
+    </message>
+    <message>
+        <source>Records</source>
+        <translation>Aufzeichnungen</translation>
+    </message>
+    <message>
+        <source>Reports</source>
+        <translation>Berichte</translation>
+    </message>
+    <message>
+        <source>Settings</source>
+        <translation>Einstellungen</translation>
+    </message>
+    <message>
+        <source>Choose a patient, or create one, to start working.</source>
+        <translation>Wählen Sie einen Patienten aus oder legen Sie einen an, um zu beginnen.</translation>
+    </message>
+    <message>
+        <source>Electrode check, calibration and therapy for the chosen patient.</source>
+        <translation>Elektrodenprüfung, Kalibrierung und Therapie für den gewählten Patienten.</translation>
+    </message>
+    <message>
+        <source>Every session and trial stored for the chosen patient.</source>
+        <translation>Alle gespeicherten Sitzungen und Durchgänge des gewählten Patienten.</translation>
+    </message>
+    <message>
+        <source>The course of the therapy over time, as plots and PDF.</source>
+        <translation>Der Therapieverlauf über die Zeit, als Diagramme und PDF.</translation>
+    </message>
+    <message>
+        <source>NeuroHand — %1</source>
+        <translation>NeuroHand — %1</translation>
+    </message>
+    <message>
+        <source>NeuroHand</source>
+        <translation>NeuroHand</translation>
+    </message>
+    <message>
+        <source>Therapist&apos;s guide</source>
+        <translation>Handbuch für Therapeuten</translation>
+    </message>
+    <message>
+        <source>The therapist&apos;s guide was not found (%1).</source>
+        <translation>Das Handbuch für Therapeuten wurde nicht gefunden (%1).</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Schließen</translation>
+    </message>
+    <message>
+        <source>DEMO: simulated headset and hand</source>
+        <translation>DEMO: simuliertes Headset und simulierte Hand</translation>
+    </message>
+    <message>
+        <source>Log out</source>
+        <translation>Abmelden</translation>
+    </message>
+    <message>
+        <source>Exit</source>
+        <translation>Beenden</translation>
+    </message>
+    <message>
+        <source>Help</source>
+        <translation>Hilfe</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::PatientsPage</name>
+    <message>
+        <source>unknown</source>
+        <translation>unbekannt</translation>
+    </message>
+    <message>
+        <source>Left</source>
+        <translation>Links</translation>
+    </message>
+    <message>
+        <source>Right</source>
+        <translation>Rechts</translation>
+    </message>
+    <message>
+        <source>Both</source>
+        <translation>Beide</translation>
+    </message>
+    <message>
+        <source>Code</source>
+        <translation>Kennung</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <source>Born</source>
+        <translation>Geboren</translation>
+    </message>
+    <message>
+        <source>Affected hand</source>
+        <translation>Betroffene Hand</translation>
+    </message>
+    <message>
+        <source>Stroke</source>
+        <translation>Schlaganfall</translation>
+    </message>
+    <message>
+        <source>No records database is open.</source>
+        <translation>Es ist keine Datenbank der Aufzeichnungen geöffnet.</translation>
+    </message>
+    <message>
+        <source>Loading the patients…</source>
+        <translation>Patienten werden geladen…</translation>
+    </message>
+    <message>
+        <source>The patients could not be read: %1</source>
+        <translation>Die Patienten konnten nicht gelesen werden: %1</translation>
+    </message>
+    <message>
+        <source>No patients yet. Create the first one with &quot;New patient&quot;.</source>
+        <translation>Noch keine Patienten. Legen Sie den ersten mit „Neuer Patient“ an.</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Saving…</source>
+        <translation>Wird gespeichert…</translation>
+    </message>
+    <message>
+        <source>Patients</source>
+        <translation>Patienten</translation>
+    </message>
+    <message>
+        <source>Search by code or name</source>
+        <translation>Nach Kennung oder Name suchen</translation>
+    </message>
+    <message>
+        <source>New patient</source>
+        <translation>Neuer Patient</translation>
+    </message>
+    <message>
+        <source>Edit</source>
+        <translation>Bearbeiten</translation>
+    </message>
+    <message>
+        <source>Start session</source>
+        <translation>Sitzung starten</translation>
+    </message>
+    <message>
+        <source>Edit patient %1</source>
+        <translation>Patient %1 bearbeiten</translation>
+    </message>
+    <message>
+        <source>Birth year</source>
+        <translation>Geburtsjahr</translation>
+    </message>
+    <message>
+        <source>Stroke date</source>
+        <translation>Datum des Schlaganfalls</translation>
+    </message>
+    <message>
+        <source>Notes</source>
+        <translation>Notizen</translation>
+    </message>
+    <message>
+        <source>Pseudonymous, e.g. P-0042</source>
+        <translation>Pseudonym, z. B. P-0042</translation>
+    </message>
+    <message>
+        <source>e.g. 1956</source>
+        <translation>z. B. 1956</translation>
+    </message>
+    <message>
+        <source>known</source>
+        <translation>bekannt</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Save</source>
+        <translation>Speichern</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::ProbabilityTraceWidget</name>
+    <message>
+        <source>p(move)</source>
+        <translation>p(Bewegung)</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::RecordFormat</name>
+    <message>
+        <source>artifact</source>
+        <translation>Artefakt</translation>
+    </message>
+    <message>
+        <source>flat channel</source>
+        <translation>flacher Kanal</translation>
+    </message>
+    <message>
+        <source>invalid samples</source>
+        <translation>ungültige Abtastwerte</translation>
+    </message>
+    <message>
+        <source>poor contact</source>
+        <translation>schlechter Kontakt</translation>
+    </message>
+    <message>
+        <source>dropped packets</source>
+        <translation>verlorene Pakete</translation>
+    </message>
+    <message>
+        <source>warm-up</source>
+        <translation>Aufwärmphase</translation>
+    </message>
+    <message>
+        <source>headset stalled</source>
+        <translation>Headset hängt</translation>
+    </message>
+    <message>
+        <source>disconnected</source>
+        <translation>getrennt</translation>
+    </message>
+    <message>
+        <source>model error</source>
+        <translation>Modellfehler</translation>
+    </message>
+    <message>
+        <source>low confidence</source>
+        <translation>geringe Konfidenz</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::RecordsPage</name>
+    <message>
+        <source>No database is open.</source>
+        <translation>Es ist keine Datenbank geöffnet.</translation>
+    </message>
+    <message>
+        <source>Choose a patient on the Patients page to see their records.</source>
+        <translation>Wählen Sie auf der Seite „Patienten“ einen Patienten, um seine Aufzeichnungen zu sehen.</translation>
+    </message>
+    <message>
+        <source>Reading the records of %1…</source>
+        <translation>Aufzeichnungen von %1 werden gelesen…</translation>
+    </message>
+    <message>
+        <source>No sessions yet for %1</source>
+        <translation>Noch keine Sitzungen für %1</translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation>läuft</translation>
+    </message>
+    <message>
+        <source>Ended early: STOP, a device fault, or the program closed during the session.</source>
+        <translation>Vorzeitig beendet: STOPP, ein Gerätefehler oder das Programm wurde während der Sitzung geschlossen.</translation>
+    </message>
+    <message>
+        <source>Session of %1 (%2): %3 trials, %4 correct, %5 incorrect, %6 without decision</source>
+        <extracomment>%1 start time, %2 mode, %3 trials, %4 correct, %5 incorrect, %6 without decision</extracomment>
+        <translation>Sitzung vom %1 (%2): %3 Durchgänge, %4 richtig, %5 falsch, %6 ohne Entscheidung</translation>
+    </message>
+    <message>
+        <source>Correct</source>
+        <translation>Richtig</translation>
+    </message>
+    <message>
+        <source>Incorrect</source>
+        <translation>Falsch</translation>
+    </message>
+    <message>
+        <source>No trials were recorded in this session.</source>
+        <translation>In dieser Sitzung wurden keine Durchgänge aufgezeichnet.</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>keine</translation>
+    </message>
+    <message>
+        <source>Accepted</source>
+        <translation>Übernommen</translation>
+    </message>
+    <message>
+        <source>Not accepted</source>
+        <translation>Nicht übernommen</translation>
+    </message>
+    <message>
+        <source>No calibration was run in this session.</source>
+        <translation>In dieser Sitzung wurde keine Kalibrierung durchgeführt.</translation>
+    </message>
+    <message>
+        <source>Trials (%1)</source>
+        <translation>Durchgänge (%1)</translation>
+    </message>
+    <message>
+        <source>Calibrations (%1)</source>
+        <translation>Kalibrierungen (%1)</translation>
+    </message>
+    <message>
+        <source>Records</source>
+        <translation>Aufzeichnungen</translation>
+    </message>
+    <message>
+        <source>Sessions of %1 · %2</source>
+        <extracomment>%1 patient code, %2 patient name</extracomment>
+        <translation>Sitzungen von %1 · %2</translation>
+    </message>
+    <message>
+        <source>No patient chosen</source>
+        <translation>Kein Patient gewählt</translation>
+    </message>
+    <message>
+        <source>Reload</source>
+        <translation>Neu laden</translation>
+    </message>
+    <message>
+        <source>Started</source>
+        <translation>Beginn</translation>
+    </message>
+    <message>
+        <source>Mode</source>
+        <translation>Modus</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Status</translation>
+    </message>
+    <message>
+        <source>Trials</source>
+        <translation>Durchgänge</translation>
+    </message>
+    <message>
+        <source>Accuracy</source>
+        <translation>Genauigkeit</translation>
+    </message>
+    <message>
+        <source>Duration</source>
+        <translation>Dauer</translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation>Nr.</translation>
+    </message>
+    <message>
+        <source>Cue</source>
+        <translation>Aufgabe</translation>
+    </message>
+    <message>
+        <source>Decoded</source>
+        <translation>Dekodiert</translation>
+    </message>
+    <message>
+        <source>Result</source>
+        <translation>Ergebnis</translation>
+    </message>
+    <message>
+        <source>Mean p(move)</source>
+        <translation>Mittlere p(Bewegung)</translation>
+    </message>
+    <message>
+        <source>Latency (ms)</source>
+        <translation>Latenz (ms)</translation>
+    </message>
+    <message>
+        <source>Gates</source>
+        <translation>Sperrgründe</translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation>Zeit</translation>
+    </message>
+    <message>
+        <source>ICA removed</source>
+        <translation>ICA entfernt</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::ReportsPage</name>
+    <message>
+        <source>No database is open.</source>
+        <translation>Es ist keine Datenbank geöffnet.</translation>
+    </message>
+    <message>
+        <source>The report has not been read yet.</source>
+        <translation>Der Bericht ist noch nicht geladen.</translation>
+    </message>
+    <message>
+        <source>The folder %1 could not be created.</source>
+        <translation>Der Ordner %1 konnte nicht angelegt werden.</translation>
+    </message>
+    <message>
+        <source>Saved: %1</source>
+        <translation>Gespeichert: %1</translation>
+    </message>
+    <message>
+        <source>Choose a patient on the Patients page to see their progress.</source>
+        <translation>Wählen Sie auf der Seite „Patienten“ einen Patienten, um seinen Verlauf zu sehen.</translation>
+    </message>
+    <message>
+        <source>Progress of %1</source>
+        <translation>Verlauf von %1</translation>
+    </message>
+    <message>
+        <source>Reading the progress of %1…</source>
+        <translation>Verlauf von %1 wird gelesen…</translation>
+    </message>
+    <message>
+        <source>%1: %2 sessions, %3 trials, overall accuracy %4</source>
+        <extracomment>%1 patient code, %2 sessions, %3 trials, %4 accuracy with its interval</extracomment>
+        <translation>%1: %2 Sitzungen, %3 Durchgänge, Gesamtgenauigkeit %4</translation>
+    </message>
+    <message>
+        <source>No sessions yet for %1</source>
+        <translation>Noch keine Sitzungen für %1</translation>
+    </message>
+    <message>
+        <source>accuracy</source>
+        <translation>Genauigkeit</translation>
+    </message>
+    <message>
+        <source>95 % CI</source>
+        <translation>95-%-KI</translation>
+    </message>
+    <message>
+        <source>session</source>
+        <translation>Sitzung</translation>
+    </message>
+    <message>
+        <source>trial accuracy (%)</source>
+        <translation>Genauigkeit der Durchgänge (%)</translation>
+    </message>
+    <message>
+        <source>true positive rate</source>
+        <translation>Richtig-positiv-Rate</translation>
+    </message>
+    <message>
+        <source>false positive rate</source>
+        <translation>Falsch-positiv-Rate</translation>
+    </message>
+    <message>
+        <source>%</source>
+        <translation>%</translation>
+    </message>
+    <message>
+        <source>active BCI: %1 min</source>
+        <extracomment>legend; %1 total minutes</extracomment>
+        <translation>aktives BCI: %1 min</translation>
+    </message>
+    <message>
+        <source>passive assist: %1 min</source>
+        <translation>passive Hilfe: %1 min</translation>
+    </message>
+    <message>
+        <source>minutes</source>
+        <translation>Minuten</translation>
+    </message>
+    <message>
+        <source>Reports</source>
+        <translation>Berichte</translation>
+    </message>
+    <message>
+        <source>Trial accuracy per session (95 % CI)</source>
+        <translation>Genauigkeit der Durchgänge je Sitzung (95-%-KI)</translation>
+    </message>
+    <message>
+        <source>True and false positive rate per session</source>
+        <translation>Richtig- und Falsch-positiv-Rate je Sitzung</translation>
+    </message>
+    <message>
+        <source>Minutes of practice per session</source>
+        <translation>Übungsminuten je Sitzung</translation>
+    </message>
+    <message>
+        <source>Export PDF</source>
+        <translation>PDF exportieren</translation>
+    </message>
+    <message>
+        <source>Export CSV</source>
+        <translation>CSV exportieren</translation>
+    </message>
+    <message>
+        <source>Reload</source>
+        <translation>Neu laden</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::SessionSetupPage</name>
+    <message>
+        <source>Choose the model bundle folder</source>
+        <translation>Ordner des Modellpakets wählen</translation>
+    </message>
+    <message>
+        <source>Session setup</source>
+        <translation>Sitzung einrichten</translation>
+    </message>
+    <message>
+        <source>Patient %1: %2, born %3, affected hand: %4</source>
+        <translation>Patient %1: %2, geboren %3, betroffene Hand: %4</translation>
+    </message>
+    <message>
+        <source>No patient chosen</source>
+        <translation>Kein Patient gewählt</translation>
+    </message>
+    <message>
+        <source>Headset</source>
+        <translation>Headset</translation>
+    </message>
+    <message>
+        <source>Exoskeleton</source>
+        <translation>Exoskelett</translation>
+    </message>
+    <message>
+        <source>Simulated hand</source>
+        <translation>Simulierte Hand</translation>
+    </message>
+    <message>
+        <source>Refresh devices</source>
+        <translation>Geräte aktualisieren</translation>
+    </message>
+    <message>
+        <source>Model bundle</source>
+        <translation>Modellpaket</translation>
+    </message>
+    <message>
+        <source>Cannot use this bundle: %1</source>
+        <translation>Dieses Paket ist nicht verwendbar: %1</translation>
+    </message>
+    <message>
+        <source>No model bundle chosen</source>
+        <translation>Kein Modellpaket gewählt</translation>
+    </message>
+    <message>
+        <source>%1
+%2</source>
+        <translation>%1
+%2</translation>
+    </message>
+    <message>
+        <source>Choose…</source>
+        <translation>Auswählen…</translation>
+    </message>
+    <message>
+        <source>Mode</source>
+        <translation>Modus</translation>
+    </message>
+    <message>
+        <source>Therapy trials</source>
+        <translation>Therapie-Durchgänge</translation>
+    </message>
+    <message>
+        <source>Calibrate first</source>
+        <translation>Zuerst kalibrieren</translation>
+    </message>
+    <message>
+        <source>Trials per class</source>
+        <translation>Durchgänge je Klasse</translation>
+    </message>
+    <message>
+        <source>Back</source>
+        <translation>Zurück</translation>
+    </message>
+    <message>
+        <source>Continue</source>
+        <translation>Weiter</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::SessionSummaryPage</name>
+    <message>
+        <source>Session summary</source>
+        <translation>Zusammenfassung der Sitzung</translation>
+    </message>
+    <message>
+        <source>Success rate</source>
+        <translation>Erfolgsquote</translation>
+    </message>
+    <message>
+        <source>Trials</source>
+        <translation>Durchgänge</translation>
+    </message>
+    <message>
+        <source>Successful trials</source>
+        <translation>Erfolgreiche Durchgänge</translation>
+    </message>
+    <message>
+        <source>True positive rate (move cues decoded as move)</source>
+        <translation>Richtig-positiv-Rate (Bewegungsaufgaben als Bewegung dekodiert)</translation>
+    </message>
+    <message>
+        <source>False positive rate (rest cues decoded as move)</source>
+        <translation>Falsch-positiv-Rate (Ruheaufgaben als Bewegung dekodiert)</translation>
+    </message>
+    <message>
+        <source>Duration</source>
+        <translation>Dauer</translation>
+    </message>
+    <message>
+        <source>Median decision latency</source>
+        <translation>Median der Entscheidungslatenz</translation>
+    </message>
+    <message>
+        <source>Records</source>
+        <translation>Aufzeichnungen</translation>
+    </message>
+    <message>
+        <source>New session</source>
+        <translation>Neue Sitzung</translation>
+    </message>
+    <message>
+        <source>Patient %1 · %2</source>
+        <translation>Patient %1 · %2</translation>
+    </message>
+    <message>
+        <source>Session interrupted</source>
+        <translation>Sitzung unterbrochen</translation>
+    </message>
+    <message>
+        <source>Session interrupted: %1</source>
+        <translation>Sitzung unterbrochen: %1</translation>
+    </message>
+    <message>
+        <source>Session completed</source>
+        <translation>Sitzung abgeschlossen</translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <source>95 % confidence interval %1–%2 %</source>
+        <translation>95-%-Konfidenzintervall %1–%2 %</translation>
+    </message>
+    <message>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message>
+        <source>No trials were completed.</source>
+        <translation>Es wurden keine Durchgänge abgeschlossen.</translation>
+    </message>
+    <message>
+        <source>%1 ms</source>
+        <translation>%1 ms</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::SessionTypes</name>
+    <message>
+        <source>Active BCI</source>
+        <translation>Aktives BCI</translation>
+    </message>
+    <message>
+        <source>Passive assist</source>
+        <translation>Passive Hilfe</translation>
+    </message>
+    <message>
+        <source>Assist as needed</source>
+        <translation>Hilfe bei Bedarf</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::SettingsPage</name>
+    <message>
+        <source>Choose the model bundle folder</source>
+        <translation>Ordner des Modellpakets wählen</translation>
+    </message>
+    <message>
+        <source>Enter the path of a SQLite file or a PostgreSQL URL.</source>
+        <translation>Geben Sie den Pfad einer SQLite-Datei oder eine PostgreSQL-URL ein.</translation>
+    </message>
+    <message>
+        <source>A database URL must start with postgresql:// or postgres://.</source>
+        <translation>Eine Datenbank-URL muss mit postgresql:// oder postgres:// beginnen.</translation>
+    </message>
+    <message>
+        <source>The PostgreSQL URL has no valid server name.</source>
+        <translation>Die PostgreSQL-URL enthält keinen gültigen Servernamen.</translation>
+    </message>
+    <message>
+        <source>The PostgreSQL URL names no database (…/database at the end).</source>
+        <translation>Die PostgreSQL-URL nennt keine Datenbank (…/database am Ende).</translation>
+    </message>
+    <message>
+        <source>Give the full path of the SQLite file (starting with /).</source>
+        <translation>Geben Sie den vollständigen Pfad der SQLite-Datei an (beginnend mit /).</translation>
+    </message>
+    <message>
+        <source>Saved. NeuroHand uses it from the next start.</source>
+        <translation>Gespeichert. NeuroHand verwendet die Einstellung ab dem nächsten Start.</translation>
+    </message>
+    <message>
+        <source>Settings</source>
+        <translation>Einstellungen</translation>
+    </message>
+    <message>
+        <source>Devices</source>
+        <translation>Geräte</translation>
+    </message>
+    <message>
+        <source>Model bundle</source>
+        <translation>Modellpaket</translation>
+    </message>
+    <message>
+        <source>Database</source>
+        <translation>Datenbank</translation>
+    </message>
+    <message>
+        <source>Language and folders</source>
+        <translation>Sprache und Ordner</translation>
+    </message>
+    <message>
+        <source>Headsets found</source>
+        <translation>Gefundene Headsets</translation>
+    </message>
+    <message>
+        <source>Serial ports (exoskeleton)</source>
+        <translation>Serielle Schnittstellen (Exoskelett)</translation>
+    </message>
+    <message>
+        <source>No headset found: plug in the EPOC+ dongle or use the simulated headset</source>
+        <translation>Kein Headset gefunden: Stecken Sie den EPOC+-Empfänger ein oder verwenden Sie das simulierte Headset</translation>
+    </message>
+    <message>
+        <source>No serial port found: connect the exoskeleton by USB, or use the simulated hand.</source>
+        <translation>Keine serielle Schnittstelle gefunden: Schließen Sie das Exoskelett per USB an oder verwenden Sie die simulierte Hand.</translation>
+    </message>
+    <message>
+        <source>Refresh</source>
+        <translation>Aktualisieren</translation>
+    </message>
+    <message>
+        <source>Model bundle in use</source>
+        <translation>Verwendetes Modellpaket</translation>
+    </message>
+    <message>
+        <source>Choose…</source>
+        <translation>Auswählen…</translation>
+    </message>
+    <message>
+        <source>Database in use</source>
+        <translation>Verwendete Datenbank</translation>
+    </message>
+    <message>
+        <source>Database location (SQLite file or PostgreSQL URL)</source>
+        <translation>Speicherort der Datenbank (SQLite-Datei oder PostgreSQL-URL)</translation>
+    </message>
+    <message>
+        <source>/home/therapist/neurohand.sqlite or postgresql://user@server/neurohand</source>
+        <translation>/home/therapist/neurohand.sqlite oder postgresql://user@server/neurohand</translation>
+    </message>
+    <message>
+        <source>Apply</source>
+        <translation>Übernehmen</translation>
+    </message>
+    <message>
+        <source>A new location takes effect at the next start.</source>
+        <translation>Ein neuer Speicherort gilt ab dem nächsten Start.</translation>
+    </message>
+    <message>
+        <source>Language</source>
+        <translation>Sprache</translation>
+    </message>
+    <message>
+        <source>Data folder</source>
+        <translation>Datenordner</translation>
+    </message>
+    <message>
+        <source>Log file</source>
+        <translation>Protokolldatei</translation>
+    </message>
+</context>
 </TS>
