@@ -43,3 +43,4 @@ if(NEUROHAND_BUILD_TESTS)
 endif()
 
 neurohand_check_engine_is_headless()
+include(NeurohandPackaging) # CPack DEB; last, after every install() rule

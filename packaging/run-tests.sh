@@ -29,3 +29,8 @@ fi
 cmake --preset dev
 cmake --build --preset dev -j "$jobs"
 ctest --preset dev "$@"
+
+# 3. The Debian packages, made from the dev tree just built (no compiling): extracted with
+#    dpkg -x and their programs run against the system libraries; lintian errors fail.
+bash packaging/build-deb.sh --tree build/dev
+bash packaging/test-deb.sh --lintian build/dev/packages/*.deb

@@ -31,8 +31,8 @@ packages=(
     libsodium-dev libhidapi-dev libssl-dev
     # headless display for UI checks
     xvfb xauth x11-apps imagemagick fonts-dejavu-core fonts-noto-core
-    # packaging checks
-    lintian file
+    # packaging checks (cpack -G DEB, packaging/test-deb.sh)
+    lintian file dpkg-dev desktop-file-utils man-db bsdextrautils
 )
 
 missing=()

@@ -18,4 +18,4 @@ target_sources(neurohand-train PRIVATE train_main.cpp)
 target_link_libraries(neurohand-train PRIVATE neurohand::trainer neurohand::options neurohand::warnings)
 # Next to neurohand-cli, which runs it for `neurohand-cli train`.
 set_target_properties(neurohand-train PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/app")
-install(TARGETS neurohand-train RUNTIME DESTINATION bin)
+install(TARGETS neurohand-train RUNTIME DESTINATION bin COMPONENT trainer)
