@@ -124,12 +124,12 @@ int run(int argc, char** argv) {
     options.demo = parser.isSet(demo);
     options.kiosk = parser.isSet(kiosk);
     options.guideFile = neurohand::app::userGuidePath();
+    if (firstPage) {
+        options.startPage = static_cast<int>(*firstPage);
+    }
     auto workstation = std::make_unique<neurohand::app::Workstation>(options);
     if (auto started = workstation->start(); !started) {
         qCWarning(lcApp) << "records unavailable:" << started.error().message().c_str();
-    }
-    if (firstPage) {
-        workstation->window().showPage(*firstPage);
     }
     if (options.kiosk) {
         workstation->window().showFullScreen();

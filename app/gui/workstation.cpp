@@ -363,7 +363,8 @@ void Workstation::onLoggedIn(const db::Therapist& therapist) {
     m_window->setExitAllowed(therapist.role == db::Role::Administrator);
     m_patients->setActor(*m_actor);
     m_patients->reload();
-    m_window->showPage(ui::MainWindow::Page::Patients);
+    m_window->showPage(m_options.startPage ? static_cast<ui::MainWindow::Page>(*m_options.startPage)
+                                           : ui::MainWindow::Page::Patients);
     if (m_options.demo) {
         m_records->submit<std::optional<db::Patient>>(
             [](const db::Connection& c) {
@@ -374,7 +375,9 @@ void Workstation::onLoggedIn(const db::Therapist& therapist) {
                 if (patient && *patient) {
                     choosePatient(**patient);
                     showSetup();
-                    m_window->showPage(ui::MainWindow::Page::Session);
+                    if (!m_options.startPage) {
+                        m_window->showPage(ui::MainWindow::Page::Session);
+                    }
                 }
             });
     }

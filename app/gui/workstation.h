@@ -46,6 +46,9 @@ struct WorkstationOptions {
     SessionControllerOptions session;
     QString translationsDir = QStringLiteral(":/i18n"); ///< neurohand_<lang>.qm (built into the UI)
     QString guideFile;                                  ///< the therapist's guide (Markdown)
+    /// The page shown after the login (none: Patients; in demo mode the demo patient's
+    /// session setup). A page index of ui::MainWindow::Page.
+    std::optional<int> startPage;
 };
 
 /// The GUI's composition root: the shell window with every page, the records worker, the login,

@@ -298,9 +298,13 @@ void WorkflowTest::wholeSessionFromFirstRunToTheReport() {
     keepScreenshot(window, QStringLiteral("en_11_records"));
 
     // The progress report as PDF.
-    window.showPage(neurohand::ui::MainWindow::Page::Reports);
     auto* reports = window.findChild<neurohand::ui::ReportsPage*>();
+    QSignalSpy loaded(reports, &neurohand::ui::ReportsPage::reportLoaded);
     QSignalSpy exported(reports, &neurohand::ui::ReportsPage::exported);
+    window.showPage(neurohand::ui::MainWindow::Page::Reports);
+    QTRY_VERIFY(loaded.count() >= 1);
+    QVERIFY2(child<QLabel>(window, "reports.summary")->text().contains(QStringLiteral("1 session")),
+             qPrintable(child<QLabel>(window, "reports.summary")->text()));
     QTRY_VERIFY(child<QAbstractButton>(window, "reports.exportPdf")->isEnabled());
     keepScreenshot(window, QStringLiteral("en_12_reports"));
     QVERIFY(click(child<QAbstractButton>(window, "reports.exportPdf")));

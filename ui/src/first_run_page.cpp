@@ -13,31 +13,6 @@
 
 namespace neurohand::ui {
 
-namespace {
-
-QFont withPointSize(QFont font, double points, bool bold = false) {
-    font.setPointSizeF(points);
-    font.setBold(bold);
-    return font;
-}
-
-/// A port name stays left-to-right inside right-to-left text ("/dev/ttyACM0").
-QString leftToRight(const QString& text) {
-    return QChar(0x202A) + text + QChar(0x202C);
-}
-
-QComboBox* makeCombo(QWidget* parent, const QString& objectName) {
-    auto* combo = new QComboBox(parent);
-    combo->setObjectName(objectName);
-    combo->setMinimumHeight(kMinTouchPx);
-    combo->setFont(withPointSize(combo->font(), 13));
-    combo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-    combo->setMinimumContentsLength(24);
-    return combo;
-}
-
-} // namespace
-
 FirstRunPage::FirstRunPage(QWidget* parent)
     : QWidget(parent) {
     setObjectName(QStringLiteral("firstRunPage"));
@@ -64,13 +39,13 @@ FirstRunPage::FirstRunPage(QWidget* parent)
     m_sourceLabel = new QLabel(this);
     m_sourceLabel->setFont(labelFont);
     grid->addWidget(m_sourceLabel, 0, 0);
-    m_source = makeCombo(this, QStringLiteral("firstRunDevices.source"));
+    m_source = makeTouchCombo(this, QStringLiteral("firstRunDevices.source"));
     grid->addWidget(m_source, 0, 1);
 
     m_exoLabel = new QLabel(this);
     m_exoLabel->setFont(labelFont);
     grid->addWidget(m_exoLabel, 1, 0);
-    m_exo = makeCombo(this, QStringLiteral("firstRunDevices.exo"));
+    m_exo = makeTouchCombo(this, QStringLiteral("firstRunDevices.exo"));
     m_exo->addItem(QString(), QString::fromLatin1(kSimulatedExo));
     grid->addWidget(m_exo, 1, 1);
     m_refresh = new QPushButton(this);

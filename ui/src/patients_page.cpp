@@ -36,12 +36,6 @@ namespace {
 constexpr int kRowHeightPx = 52;
 constexpr int kSortRole = Qt::UserRole + 3;
 
-QFont withPointSize(QFont font, double points, bool bold = false) {
-    font.setPointSizeF(points);
-    font.setBold(bold);
-    return font;
-}
-
 QString strokeDateText(const QDate& date) {
     return date.isValid() ? QLocale().toString(date, QLocale::ShortFormat)
                           : PatientsPage::tr("unknown");

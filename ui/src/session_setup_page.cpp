@@ -51,17 +51,6 @@ QString modeKey(TherapyMode mode) {
     return {};
 }
 
-/// A path or port name stays left-to-right inside right-to-left text ("/dev/ttyACM0").
-QString leftToRight(const QString& text) {
-    return QChar(0x202A) + text + QChar(0x202C);
-}
-
-QFont withPointSize(QFont font, double points, bool bold = false) {
-    font.setPointSizeF(points);
-    font.setBold(bold);
-    return font;
-}
-
 /// A spin box without the tiny arrows, between large "−" and "+" buttons for fingers.
 QWidget* makeStepper(QWidget* parent, QSpinBox*& spin, const QString& objectName, int minimum,
                      int maximum, int step) {
@@ -98,16 +87,6 @@ QWidget* makeStepper(QWidget* parent, QSpinBox*& spin, const QString& objectName
     return row;
 }
 
-QComboBox* makeCombo(QWidget* parent, const QString& objectName) {
-    auto* combo = new QComboBox(parent);
-    combo->setObjectName(objectName);
-    combo->setMinimumHeight(kMinTouchPx);
-    combo->setFont(withPointSize(combo->font(), 13));
-    combo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-    combo->setMinimumContentsLength(24);
-    return combo;
-}
-
 } // namespace
 
 SessionSetupPage::SessionSetupPage(QWidget* parent)
@@ -142,12 +121,12 @@ SessionSetupPage::SessionSetupPage(QWidget* parent)
 
     // Headset.
     m_sourceLabel = rowLabel(0);
-    m_source = makeCombo(this, QStringLiteral("setup.source"));
+    m_source = makeTouchCombo(this, QStringLiteral("setup.source"));
     grid->addWidget(m_source, 0, 1);
 
     // Exoskeleton + refresh.
     m_exoLabel = rowLabel(1);
-    m_exo = makeCombo(this, QStringLiteral("setup.exo"));
+    m_exo = makeTouchCombo(this, QStringLiteral("setup.exo"));
     m_exo->addItem(QString(), QString::fromLatin1(kSimulatedExo));
     grid->addWidget(m_exo, 1, 1);
     m_refresh = new QPushButton(this);
