@@ -2,7 +2,7 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="ar" sourcelanguage="en">
 <context>
-    <name>neurohand::app</name>
+    <name>neurohand::app::DeviceDiscovery</name>
     <message>
         <source>Emotiv EPOC dongle</source>
         <translation>مستقبِل Emotiv EPOC</translation>
@@ -172,79 +172,6 @@
     <message>
         <source>the therapist logged out</source>
         <translation>سجّل المعالج خروجه</translation>
-    </message>
-</context>
-<context>
-    <name>neurohand::ui</name>
-    <message>
-        <source>Active BCI</source>
-        <translation>وضع BCI النشط</translation>
-    </message>
-    <message>
-        <source>Passive assist</source>
-        <translation>مساعدة سلبية</translation>
-    </message>
-    <message>
-        <source>Calibration</source>
-        <translation>المعايرة</translation>
-    </message>
-    <message>
-        <source>Running</source>
-        <translation>جارية</translation>
-    </message>
-    <message>
-        <source>Completed</source>
-        <translation>مكتملة</translation>
-    </message>
-    <message>
-        <source>Interrupted</source>
-        <translation>منقطعة</translation>
-    </message>
-    <message>
-        <source>Rest</source>
-        <translation>راحة</translation>
-    </message>
-    <message>
-        <source>Move</source>
-        <translation>حركة</translation>
-    </message>
-    <message>
-        <source>No decision</source>
-        <translation>بلا قرار</translation>
-    </message>
-    <message>
-        <source>%1 %</source>
-        <extracomment>A percentage; %1 is the number.</extracomment>
-        <translation>‏%1 %</translation>
-    </message>
-    <message>
-        <source>%1 % (95 % CI %2–%3 %)</source>
-        <extracomment>Rate with its 95 % confidence interval, e.g. &quot;72 % (95 % CI 61–81 %)&quot;.</extracomment>
-        <translation>‏%1 % (فاصل ثقة ٩٥ %: %2–%3 %)</translation>
-    </message>
-    <message>
-        <source>%1 s</source>
-        <translation>‏%1 ث</translation>
-    </message>
-    <message>
-        <source>%1 min %2 s</source>
-        <translation>‏%1 د %2 ث</translation>
-    </message>
-    <message>
-        <source>The database could not be read: %1</source>
-        <translation>تعذّرت قراءة قاعدة البيانات: %1</translation>
-    </message>
-    <message>
-        <source>The file could not be written: %1</source>
-        <translation>تعذّرت كتابة الملف: %1</translation>
-    </message>
-    <message>
-        <source>Invalid input: %1</source>
-        <translation>إدخال غير صالح: %1</translation>
-    </message>
-    <message>
-        <source>Failed: %1</source>
-        <translation>فشل: %1</translation>
     </message>
 </context>
 <context>
@@ -918,7 +845,7 @@
     <name>neurohand::ui::ProbabilityTraceWidget</name>
     <message>
         <source>p(move)</source>
-        <translation>احتمال الحركة</translation>
+        <translation>p(حركة)</translation>
     </message>
 </context>
 <context>
@@ -962,6 +889,76 @@
     <message>
         <source>low confidence</source>
         <translation>ثقة منخفضة</translation>
+    </message>
+    <message>
+        <source>Active BCI</source>
+        <translation>وضع BCI النشط</translation>
+    </message>
+    <message>
+        <source>Passive assist</source>
+        <translation>مساعدة سلبية</translation>
+    </message>
+    <message>
+        <source>Calibration</source>
+        <translation>المعايرة</translation>
+    </message>
+    <message>
+        <source>Running</source>
+        <translation>جارية</translation>
+    </message>
+    <message>
+        <source>Completed</source>
+        <translation>مكتملة</translation>
+    </message>
+    <message>
+        <source>Interrupted</source>
+        <translation>منقطعة</translation>
+    </message>
+    <message>
+        <source>Rest</source>
+        <translation>راحة</translation>
+    </message>
+    <message>
+        <source>Move</source>
+        <translation>حركة</translation>
+    </message>
+    <message>
+        <source>No decision</source>
+        <translation>بلا قرار</translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <extracomment>A percentage; %1 is the number.</extracomment>
+        <translation>‏%1 %</translation>
+    </message>
+    <message>
+        <source>%1 % (95 % CI %2–%3 %)</source>
+        <extracomment>Rate with its 95 % confidence interval, e.g. &quot;72 % (95 % CI 61–81 %)&quot;.</extracomment>
+        <translation>‏%1 % (فاصل ثقة ٩٥ %: %2–%3 %)</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>‏%1 ث</translation>
+    </message>
+    <message>
+        <source>%1 min %2 s</source>
+        <translation>‏%1 د %2 ث</translation>
+    </message>
+    <message>
+        <source>The database could not be read: %1</source>
+        <translation>تعذّرت قراءة قاعدة البيانات: %1</translation>
+    </message>
+    <message>
+        <source>The file could not be written: %1</source>
+        <translation>تعذّرت كتابة الملف: %1</translation>
+    </message>
+    <message>
+        <source>Invalid input: %1</source>
+        <translation>إدخال غير صالح: %1</translation>
+    </message>
+    <message>
+        <source>Failed: %1</source>
+        <translation>فشل: %1</translation>
     </message>
 </context>
 <context>

@@ -2,7 +2,7 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de" sourcelanguage="en">
 <context>
-    <name>neurohand::app</name>
+    <name>neurohand::app::DeviceDiscovery</name>
     <message>
         <source>Emotiv EPOC dongle</source>
         <translation>Emotiv-EPOC-USB-Empfänger</translation>
@@ -172,79 +172,6 @@
     <message>
         <source>the therapist logged out</source>
         <translation>der Therapeut hat sich abgemeldet</translation>
-    </message>
-</context>
-<context>
-    <name>neurohand::ui</name>
-    <message>
-        <source>Active BCI</source>
-        <translation>Aktives BCI</translation>
-    </message>
-    <message>
-        <source>Passive assist</source>
-        <translation>Passive Hilfe</translation>
-    </message>
-    <message>
-        <source>Calibration</source>
-        <translation>Kalibrierung</translation>
-    </message>
-    <message>
-        <source>Running</source>
-        <translation>Läuft</translation>
-    </message>
-    <message>
-        <source>Completed</source>
-        <translation>Abgeschlossen</translation>
-    </message>
-    <message>
-        <source>Interrupted</source>
-        <translation>Unterbrochen</translation>
-    </message>
-    <message>
-        <source>Rest</source>
-        <translation>Ruhe</translation>
-    </message>
-    <message>
-        <source>Move</source>
-        <translation>Bewegung</translation>
-    </message>
-    <message>
-        <source>No decision</source>
-        <translation>Keine Entscheidung</translation>
-    </message>
-    <message>
-        <source>%1 %</source>
-        <extracomment>A percentage; %1 is the number.</extracomment>
-        <translation>%1 %</translation>
-    </message>
-    <message>
-        <source>%1 % (95 % CI %2–%3 %)</source>
-        <extracomment>Rate with its 95 % confidence interval, e.g. &quot;72 % (95 % CI 61–81 %)&quot;.</extracomment>
-        <translation>%1 % (95-%-KI %2–%3 %)</translation>
-    </message>
-    <message>
-        <source>%1 s</source>
-        <translation>%1 s</translation>
-    </message>
-    <message>
-        <source>%1 min %2 s</source>
-        <translation>%1 min %2 s</translation>
-    </message>
-    <message>
-        <source>The database could not be read: %1</source>
-        <translation>Die Datenbank konnte nicht gelesen werden: %1</translation>
-    </message>
-    <message>
-        <source>The file could not be written: %1</source>
-        <translation>Die Datei konnte nicht geschrieben werden: %1</translation>
-    </message>
-    <message>
-        <source>Invalid input: %1</source>
-        <translation>Ungültige Eingabe: %1</translation>
-    </message>
-    <message>
-        <source>Failed: %1</source>
-        <translation>Fehlgeschlagen: %1</translation>
     </message>
 </context>
 <context>
@@ -962,6 +889,76 @@
     <message>
         <source>low confidence</source>
         <translation>geringe Konfidenz</translation>
+    </message>
+    <message>
+        <source>Active BCI</source>
+        <translation>Aktives BCI</translation>
+    </message>
+    <message>
+        <source>Passive assist</source>
+        <translation>Passive Hilfe</translation>
+    </message>
+    <message>
+        <source>Calibration</source>
+        <translation>Kalibrierung</translation>
+    </message>
+    <message>
+        <source>Running</source>
+        <translation>Läuft</translation>
+    </message>
+    <message>
+        <source>Completed</source>
+        <translation>Abgeschlossen</translation>
+    </message>
+    <message>
+        <source>Interrupted</source>
+        <translation>Unterbrochen</translation>
+    </message>
+    <message>
+        <source>Rest</source>
+        <translation>Ruhe</translation>
+    </message>
+    <message>
+        <source>Move</source>
+        <translation>Bewegung</translation>
+    </message>
+    <message>
+        <source>No decision</source>
+        <translation>Keine Entscheidung</translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <extracomment>A percentage; %1 is the number.</extracomment>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <source>%1 % (95 % CI %2–%3 %)</source>
+        <extracomment>Rate with its 95 % confidence interval, e.g. &quot;72 % (95 % CI 61–81 %)&quot;.</extracomment>
+        <translation>%1 % (95-%-KI %2–%3 %)</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>%1 min %2 s</source>
+        <translation>%1 min %2 s</translation>
+    </message>
+    <message>
+        <source>The database could not be read: %1</source>
+        <translation>Die Datenbank konnte nicht gelesen werden: %1</translation>
+    </message>
+    <message>
+        <source>The file could not be written: %1</source>
+        <translation>Die Datei konnte nicht geschrieben werden: %1</translation>
+    </message>
+    <message>
+        <source>Invalid input: %1</source>
+        <translation>Ungültige Eingabe: %1</translation>
+    </message>
+    <message>
+        <source>Failed: %1</source>
+        <translation>Fehlgeschlagen: %1</translation>
     </message>
 </context>
 <context>

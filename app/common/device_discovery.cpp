@@ -10,22 +10,24 @@
 
 namespace neurohand::app {
 
-namespace {
+// The translation context "neurohand::app::DeviceDiscovery", the same for lupdate and at run
+// time.
+struct DeviceDiscovery {
+    Q_DECLARE_TR_FUNCTIONS(neurohand::app::DeviceDiscovery)
+};
 
-QString tr(const char* text) {
-    return QCoreApplication::translate("neurohand::app::DeviceDiscovery", text);
-}
+namespace {
 
 QString dongleName(const engine::emotiv::EpocDongleInfo& dongle) {
     const QString product = QString::fromStdString(dongle.product).trimmed();
-    return product.isEmpty() ? tr("Emotiv EPOC dongle") : product;
+    return product.isEmpty() ? DeviceDiscovery::tr("Emotiv EPOC dongle") : product;
 }
 
 } // namespace
 
 QList<ui::SourceChoice> detectHeadsets() {
     QList<ui::SourceChoice> out;
-    out.append({QStringLiteral("simulated"), tr("Simulated EPOC+ (demo)")});
+    out.append({QStringLiteral("simulated"), DeviceDiscovery::tr("Simulated EPOC+ (demo)")});
     QStringList seen;
     for (const auto& dongle : engine::emotiv::listEpocDongles()) {
         const QString serial = QString::fromStdString(dongle.serial).trimmed();
@@ -37,13 +39,15 @@ QList<ui::SourceChoice> detectHeadsets() {
         }
         seen << key;
         //: %1 product name reported by the USB dongle, %2 its serial number
-        const QString label = serial.isEmpty()
-                                  ? tr("%1 (USB dongle)").arg(dongleName(dongle))
-                                  : tr("%1 (USB dongle %2)").arg(dongleName(dongle), serial);
+        const QString label =
+            serial.isEmpty()
+                ? DeviceDiscovery::tr("%1 (USB dongle)").arg(dongleName(dongle))
+                : DeviceDiscovery::tr("%1 (USB dongle %2)").arg(dongleName(dongle), serial);
         out.append({key, label});
     }
     out.append({QStringLiteral("cortex"),
-                tr("Emotiv Cortex service (needs the Emotiv app running on this computer)")});
+                DeviceDiscovery::tr(
+                    "Emotiv Cortex service (needs the Emotiv app running on this computer)")});
     return out;
 }
 

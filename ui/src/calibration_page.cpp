@@ -3,6 +3,7 @@
 
 #include <neurohand/ui/calibration_page.h>
 
+#include <QEvent>
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -30,8 +31,8 @@ QLabel* makeLabel(QWidget* parent, const QString& objectName, double points, boo
     return label;
 }
 
-QPushButton* makeButton(QWidget* parent, const QString& text, const QString& objectName) {
-    auto* button = new QPushButton(text, parent);
+QPushButton* makeButton(QWidget* parent, const QString& objectName) {
+    auto* button = new QPushButton(parent);
     button->setObjectName(objectName);
     makeTouchFriendly(button);
     button->setMinimumHeight(56);
@@ -62,7 +63,90 @@ CalibrationPage::CalibrationPage(QWidget* parent)
     m_states->addWidget(makeResult());
     m_states->addWidget(makeError());
     layout->addWidget(m_states);
+    retranslate();
     showReady(20);
+}
+
+void CalibrationPage::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QWidget::changeEvent(event);
+}
+
+void CalibrationPage::retranslate() {
+    const auto label = [this](const char* name, const QString& text) {
+        if (auto* widget = findChild<QLabel*>(QLatin1String(name))) {
+            widget->setText(text);
+        }
+    };
+    const auto button = [this](const char* name, const QString& text) {
+        if (auto* widget = findChild<QPushButton*>(QLatin1String(name))) {
+            widget->setText(text);
+        }
+    };
+    label("calibration.readyHeading", tr("Calibration for this patient"));
+    label("calibration.readyHint",
+          tr("Ask the patient to look at the screen and follow each cue without moving. "
+             "Afterwards the ICA and the classifier are fitted to this patient's EEG; "
+             "the encoder stays as trained."));
+    button("calibration.start", tr("Start calibration"));
+    button("calibration.cancel", tr("Cancel"));
+    label("calibration.fittingText", tr("Fitting the ICA and the classifier…"));
+    label("calibration.fittingHint", tr("This takes a few seconds. The patient can relax."));
+    label("calibration.resultHeading", tr("Calibration result"));
+    label("calibration.calibratedAccuracyCaption", tr("Calibrated for this patient"));
+    label("calibration.baseAccuracyCaption", tr("Default model, same trials"));
+    label("calibration.ciNote",
+          tr("Accuracy, cross-validated, with its 95 % confidence interval."));
+    button("calibration.rollback", tr("Roll back to previous calibration"));
+    button("calibration.reject", tr("Reject"));
+    button("calibration.accept", tr("Accept"));
+    label("calibration.errorHeading", tr("Calibration failed"));
+    button("calibration.retry", tr("Retry"));
+    showStateTexts();
+}
+
+void CalibrationPage::showStateTexts() {
+    m_explanation->setText(tr("%1 trials of each: rest and imagine closing the hand.")
+                               .arg(QLocale().toString(m_trialsPerClass)));
+    if (m_secondsLeft >= 0) {
+        m_countdown->setText(tr("%1 s").arg(QLocale().toString(m_secondsLeft)));
+    }
+    if (m_progressTotal >= 0) {
+        m_trial->setText(
+            tr("Trial %1 of %2")
+                .arg(QLocale().toString(std::min(m_progressDone + 1, std::max(1, m_progressTotal))),
+                     QLocale().toString(m_progressTotal)));
+    }
+    if (!m_result) {
+        return;
+    }
+    const CalibrationSummary& summary = *m_result;
+    m_calibrated->setText(
+        withInterval(summary.accuracy, summary.accuracyLow, summary.accuracyHigh));
+    m_base->setText(
+        withInterval(summary.baseAccuracy, summary.baseAccuracyLow, summary.baseAccuracyHigh));
+    if (summary.accuracyLow > summary.baseAccuracyHigh) {
+        m_verdict->setText(tr("The calibration is clearly better than the default model."));
+    } else if (summary.baseAccuracyLow > summary.accuracyHigh) {
+        m_verdict->setText(tr("The default model is clearly better on these trials."));
+    } else {
+        m_verdict->setText(tr("The difference is within the uncertainty of so few trials."));
+    }
+    m_resultTrials->setText(tr("Trials: %1").arg(QLocale().toString(summary.trials)));
+    if (summary.icaComponentsRemoved.isEmpty()) {
+        m_ica->setText(tr("ICA components removed: none"));
+    } else {
+        QStringList numbers;
+        for (int c : summary.icaComponentsRemoved) {
+            numbers << QLocale().toString(c);
+        }
+        m_ica->setText(tr("ICA components removed: %1 (%2)")
+                           .arg(QLocale().toString(
+                                    static_cast<qlonglong>(summary.icaComponentsRemoved.size())),
+                                numbers.join(QStringLiteral(", "))));
+    }
 }
 
 QWidget* CalibrationPage::makeReady() {
@@ -71,17 +155,13 @@ QWidget* CalibrationPage::makeReady() {
     auto* layout = new QVBoxLayout(page);
     layout->setSpacing(16);
     auto* heading = makeLabel(page, QStringLiteral("calibration.readyHeading"), 20, true);
-    heading->setText(tr("Calibration for this patient"));
     layout->addWidget(heading);
     m_explanation = makeLabel(page, QStringLiteral("calibration.explanation"), 16);
     layout->addWidget(m_explanation);
     auto* hint = makeLabel(page, QStringLiteral("calibration.readyHint"), 13);
-    hint->setText(tr("Ask the patient to look at the screen and follow each cue without moving. "
-                     "Afterwards the ICA and the classifier are fitted to this patient's EEG; "
-                     "the encoder stays as trained."));
     layout->addWidget(hint);
     layout->addStretch(1);
-    auto* start = makeButton(page, tr("Start calibration"), QStringLiteral("calibration.start"));
+    auto* start = makeButton(page, QStringLiteral("calibration.start"));
     start->setMinimumHeight(72);
     QFont font = start->font();
     font.setPointSizeF(18);
@@ -117,7 +197,7 @@ QWidget* CalibrationPage::makeRunning() {
     m_progress->setMinimumHeight(28);
     m_progress->setTextVisible(false);
     bottom->addWidget(m_progress, 1);
-    auto* cancel = makeButton(page, tr("Cancel"), QStringLiteral("calibration.cancel"));
+    auto* cancel = makeButton(page, QStringLiteral("calibration.cancel"));
     bottom->addWidget(cancel);
     layout->addLayout(bottom);
     connect(cancel, &QPushButton::clicked, this, &CalibrationPage::cancelRequested);
@@ -130,7 +210,6 @@ QWidget* CalibrationPage::makeFitting() {
     auto* layout = new QVBoxLayout(page);
     layout->addStretch(1);
     auto* text = makeLabel(page, QStringLiteral("calibration.fittingText"), 20, true);
-    text->setText(tr("Fitting the ICA and the classifier…"));
     text->setAlignment(Qt::AlignCenter);
     layout->addWidget(text);
     auto* busy = new QProgressBar(page);
@@ -140,7 +219,6 @@ QWidget* CalibrationPage::makeFitting() {
     busy->setMinimumHeight(28);
     layout->addWidget(busy);
     auto* wait = makeLabel(page, QStringLiteral("calibration.fittingHint"), 13);
-    wait->setText(tr("This takes a few seconds. The patient can relax."));
     wait->setAlignment(Qt::AlignCenter);
     layout->addWidget(wait);
     layout->addStretch(1);
@@ -153,14 +231,12 @@ QWidget* CalibrationPage::makeResult() {
     auto* layout = new QVBoxLayout(page);
     layout->setSpacing(10);
     auto* heading = makeLabel(page, QStringLiteral("calibration.resultHeading"), 20, true);
-    heading->setText(tr("Calibration result"));
     layout->addWidget(heading);
 
     // Two cards side by side: this patient's calibration and the default model, same trials.
     auto* cards = new QHBoxLayout;
     cards->setSpacing(12);
-    const auto card = [&](const QString& caption, const QString& name, const QString& colour,
-                          QLabel*& value) {
+    const auto card = [&](const QString& name, const QString& colour, QLabel*& value) {
         auto* frame = new QWidget(page);
         frame->setObjectName(name + QStringLiteral("Card"));
         frame->setAttribute(Qt::WA_StyledBackground);
@@ -171,20 +247,16 @@ QWidget* CalibrationPage::makeResult() {
         auto* inner = new QVBoxLayout(frame);
         inner->setContentsMargins(12, 10, 12, 10);
         auto* title = makeLabel(frame, name + QStringLiteral("Caption"), 13);
-        title->setText(caption);
         inner->addWidget(title);
         value = makeLabel(frame, name, 30, true);
         value->setWordWrap(false);
         inner->addWidget(value);
         cards->addWidget(frame, 1);
     };
-    card(tr("Calibrated for this patient"), QStringLiteral("calibration.calibratedAccuracy"),
-         QStringLiteral("#e3f1e6"), m_calibrated);
-    card(tr("Default model, same trials"), QStringLiteral("calibration.baseAccuracy"),
-         QStringLiteral("#e8eef4"), m_base);
+    card(QStringLiteral("calibration.calibratedAccuracy"), QStringLiteral("#e3f1e6"), m_calibrated);
+    card(QStringLiteral("calibration.baseAccuracy"), QStringLiteral("#e8eef4"), m_base);
     layout->addLayout(cards);
     auto* ciNote = makeLabel(page, QStringLiteral("calibration.ciNote"), 11);
-    ciNote->setText(tr("Accuracy, cross-validated, with its 95 % confidence interval."));
     layout->addWidget(ciNote);
     m_verdict = makeLabel(page, QStringLiteral("calibration.verdict"), 13, true);
     layout->addWidget(m_verdict);
@@ -196,13 +268,12 @@ QWidget* CalibrationPage::makeResult() {
 
     auto* buttons = new QHBoxLayout;
     buttons->setSpacing(10);
-    m_rollback = makeButton(page, tr("Roll back to previous calibration"),
-                            QStringLiteral("calibration.rollback"));
+    m_rollback = makeButton(page, QStringLiteral("calibration.rollback"));
     buttons->addWidget(m_rollback);
     buttons->addStretch(1);
-    auto* reject = makeButton(page, tr("Reject"), QStringLiteral("calibration.reject"));
+    auto* reject = makeButton(page, QStringLiteral("calibration.reject"));
     buttons->addWidget(reject);
-    auto* accept = makeButton(page, tr("Accept"), QStringLiteral("calibration.accept"));
+    auto* accept = makeButton(page, QStringLiteral("calibration.accept"));
     accept->setStyleSheet(QStringLiteral(
         "QPushButton { background: #2e7d32; color: white; border-radius: 6px; padding: 0 24px; }"
         "QPushButton:pressed { background: #1e5b22; }"));
@@ -220,14 +291,13 @@ QWidget* CalibrationPage::makeError() {
     auto* layout = new QVBoxLayout(page);
     layout->addStretch(1);
     auto* heading = makeLabel(page, QStringLiteral("calibration.errorHeading"), 20, true);
-    heading->setText(tr("Calibration failed"));
     heading->setStyleSheet(QStringLiteral("color: #b3261e;"));
     layout->addWidget(heading);
     m_error = makeLabel(page, QStringLiteral("calibration.errorMessage"), 14);
     m_error->setTextInteractionFlags(Qt::TextSelectableByMouse);
     layout->addWidget(m_error);
     layout->addStretch(1);
-    auto* retry = makeButton(page, tr("Retry"), QStringLiteral("calibration.retry"));
+    auto* retry = makeButton(page, QStringLiteral("calibration.retry"));
     layout->addWidget(retry);
     connect(retry, &QPushButton::clicked, this, &CalibrationPage::retryRequested);
     return page;
@@ -239,8 +309,8 @@ void CalibrationPage::setState(State state) {
 }
 
 void CalibrationPage::showReady(int trialsPerClass) {
-    m_explanation->setText(tr("%1 trials of each: rest and imagine closing the hand.")
-                               .arg(std::max(0, trialsPerClass)));
+    m_trialsPerClass = std::max(0, trialsPerClass);
+    showStateTexts();
     setState(State::Ready);
 }
 
@@ -249,15 +319,17 @@ void CalibrationPage::showCue(const QString& text, bool move, int secondsLeft) {
     m_cue->setStyleSheet(
         move ? QStringLiteral("background: #2e7d32; color: white; border-radius: 12px;")
              : QStringLiteral("background: #e8eef4; color: #1b1b1b; border-radius: 12px;"));
-    m_countdown->setText(tr("%1 s").arg(std::max(0, secondsLeft)));
+    m_secondsLeft = std::max(0, secondsLeft);
+    m_countdown->setText(tr("%1 s").arg(QLocale().toString(m_secondsLeft)));
     setState(State::Running);
 }
 
 void CalibrationPage::showProgress(int done, int total) {
     const int safeTotal = std::max(0, total);
     const int safeDone = std::clamp(done, 0, safeTotal);
-    m_trial->setText(
-        tr("Trial %1 of %2").arg(std::min(safeDone + 1, std::max(1, safeTotal))).arg(safeTotal));
+    m_progressDone = safeDone;
+    m_progressTotal = safeTotal;
+    showStateTexts();
     m_progress->setRange(0, std::max(1, safeTotal));
     m_progress->setValue(safeDone);
 }
@@ -267,29 +339,8 @@ void CalibrationPage::showFitting() {
 }
 
 void CalibrationPage::showResult(const CalibrationSummary& summary) {
-    m_calibrated->setText(
-        withInterval(summary.accuracy, summary.accuracyLow, summary.accuracyHigh));
-    m_base->setText(
-        withInterval(summary.baseAccuracy, summary.baseAccuracyLow, summary.baseAccuracyHigh));
-    if (summary.accuracyLow > summary.baseAccuracyHigh) {
-        m_verdict->setText(tr("The calibration is clearly better than the default model."));
-    } else if (summary.baseAccuracyLow > summary.accuracyHigh) {
-        m_verdict->setText(tr("The default model is clearly better on these trials."));
-    } else {
-        m_verdict->setText(tr("The difference is within the uncertainty of so few trials."));
-    }
-    m_resultTrials->setText(tr("Trials: %1").arg(summary.trials));
-    if (summary.icaComponentsRemoved.isEmpty()) {
-        m_ica->setText(tr("ICA components removed: none"));
-    } else {
-        QStringList numbers;
-        for (int c : summary.icaComponentsRemoved) {
-            numbers << QLocale().toString(c);
-        }
-        m_ica->setText(tr("ICA components removed: %1 (%2)")
-                           .arg(summary.icaComponentsRemoved.size())
-                           .arg(numbers.join(QStringLiteral(", "))));
-    }
+    m_result = summary;
+    showStateTexts();
     m_rollback->setEnabled(summary.previousAvailable);
     setState(State::Result);
 }

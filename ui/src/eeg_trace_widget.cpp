@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <neurohand/ui/eeg_trace_widget.h>
 
+#include <QEvent>
 #include <QVBoxLayout>
 #include <qcustomplot.h>
 
@@ -24,6 +25,14 @@ QCustomPlot* makePlot(QWidget* parent, const QString& objectName) {
     return plot;
 }
 
+// The time axis label in the current language, unless the owner removed it (an empty label
+// stays empty).
+void retranslateTimeAxis(QCustomPlot* plot) {
+    if (!plot->xAxis->label().isEmpty()) {
+        plot->xAxis->setLabel(EegTraceWidget::tr("seconds"));
+    }
+}
+
 } // namespace
 
 EegTraceWidget::EegTraceWidget(QWidget* parent)
@@ -36,6 +45,14 @@ EegTraceWidget::EegTraceWidget(QWidget* parent)
     m_refreshTimer.setSingleShot(true);
     m_refreshTimer.setInterval(kReplotIntervalMs);
     connect(&m_refreshTimer, &QTimer::timeout, this, &EegTraceWidget::refresh);
+}
+
+void EegTraceWidget::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslateTimeAxis(m_plot);
+        m_plot->replot(QCustomPlot::rpQueuedReplot);
+    }
+    QWidget::changeEvent(event);
 }
 
 void EegTraceWidget::setChannels(const std::vector<std::string>& labels, double sampleRateHz) {
@@ -181,6 +198,15 @@ ProbabilityTraceWidget::ProbabilityTraceWidget(QWidget* parent)
     m_refreshTimer.setSingleShot(true);
     m_refreshTimer.setInterval(EegTraceWidget::kReplotIntervalMs);
     connect(&m_refreshTimer, &QTimer::timeout, this, &ProbabilityTraceWidget::refresh);
+}
+
+void ProbabilityTraceWidget::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslateTimeAxis(m_plot);
+        m_plot->yAxis->setLabel(tr("p(move)"));
+        m_plot->replot(QCustomPlot::rpQueuedReplot);
+    }
+    QWidget::changeEvent(event);
 }
 
 void ProbabilityTraceWidget::setThresholds(double on, double off) {

@@ -4,12 +4,14 @@
 #include <neurohand/ui/electrode_check_page.h>
 #include <neurohand/ui/head_map_widget.h>
 
+#include <QEvent>
 #include <QFrame>
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QLocale>
 #include <QPainter>
 #include <QPixmap>
 #include <QPushButton>
@@ -56,8 +58,8 @@ QLabel* legendIcon(QWidget* parent, const QPixmap& pixmap) {
     return icon;
 }
 
-QLabel* legendText(QWidget* parent, const QString& text, const QString& objectName) {
-    auto* label = new QLabel(text, parent);
+QLabel* legendText(QWidget* parent, const QString& objectName) {
+    auto* label = new QLabel(parent);
     label->setObjectName(objectName);
     setPointSize(label, 11);
     return label;
@@ -78,10 +80,10 @@ ElectrodeCheckPage::ElectrodeCheckPage(QWidget* parent)
 
     auto* side = new QVBoxLayout;
     side->setSpacing(8);
-    auto* heading = new QLabel(tr("Electrode check"), this);
-    heading->setObjectName(QStringLiteral("electrodes.heading"));
-    setPointSize(heading, 18, true);
-    side->addWidget(heading);
+    m_heading = new QLabel(this);
+    m_heading->setObjectName(QStringLiteral("electrodes.heading"));
+    setPointSize(m_heading, 18, true);
+    side->addWidget(m_heading);
 
     // Legend: the four colours in words, and what the rings mean.
     auto* legend = new QGridLayout;
@@ -90,32 +92,29 @@ ElectrodeCheckPage::ElectrodeCheckPage(QWidget* parent)
     const QColor outline = palette().windowText().color();
     struct Entry {
         ContactQuality quality;
-        QString text;
         const char* name;
     };
     const Entry entries[] = {
-        {ContactQuality::Good, tr("Good contact"), "electrodes.legend.good"},
-        {ContactQuality::Fair, tr("Fair contact"), "electrodes.legend.fair"},
-        {ContactQuality::Bad, tr("Bad contact"), "electrodes.legend.bad"},
-        {ContactQuality::None, tr("No contact"), "electrodes.legend.none"},
+        {ContactQuality::Good, "electrodes.legend.good"},
+        {ContactQuality::Fair, "electrodes.legend.fair"},
+        {ContactQuality::Bad, "electrodes.legend.bad"},
+        {ContactQuality::None, "electrodes.legend.none"},
     };
     int row = 0;
     for (const auto& e : entries) {
         legend->addWidget(
             legendIcon(this, swatch(HeadMapWidget::colourFor(e.quality), true, outline)), row / 2,
             (row % 2) * 2);
-        legend->addWidget(legendText(this, e.text, QLatin1String(e.name)), row / 2,
-                          (row % 2) * 2 + 1);
+        m_legend[static_cast<std::size_t>(row)] = legendText(this, QLatin1String(e.name));
+        legend->addWidget(m_legend[static_cast<std::size_t>(row)], row / 2, (row % 2) * 2 + 1);
         ++row;
     }
     legend->addWidget(legendIcon(this, swatch(palette().base().color(), true, outline)), 2, 0);
-    legend->addWidget(legendText(this, tr("Thick ring: used by the model"),
-                                 QStringLiteral("electrodes.legend.model")),
-                      2, 1, 1, 3);
+    m_legendModel = legendText(this, QStringLiteral("electrodes.legend.model"));
+    legend->addWidget(m_legendModel, 2, 1, 1, 3);
     legend->addWidget(legendIcon(this, swatch(palette().base().color(), false, outline)), 3, 0);
-    legend->addWidget(
-        legendText(this, tr("Dashed ring: not used"), QStringLiteral("electrodes.legend.unused")),
-        3, 1, 1, 3);
+    m_legendUnused = legendText(this, QStringLiteral("electrodes.legend.unused"));
+    legend->addWidget(m_legendUnused, 3, 1, 1, 3);
     // Each text column only as wide as its words, so that icon and word stay together in both
     // directions; the spare width goes to the empty last column.
     legend->setColumnStretch(4, 1);
@@ -148,31 +147,27 @@ ElectrodeCheckPage::ElectrodeCheckPage(QWidget* parent)
     auto* panel = new QVBoxLayout(m_overridePanel);
     panel->setContentsMargins(8, 8, 8, 8);
     panel->setSpacing(6);
-    auto* prompt = new QLabel(
-        tr("Start although model electrodes have poor contact? The reason is stored with the "
-           "session."),
-        m_overridePanel);
-    prompt->setObjectName(QStringLiteral("electrodes.overridePrompt"));
-    prompt->setWordWrap(true);
-    panel->addWidget(prompt);
+    m_prompt = new QLabel(m_overridePanel);
+    m_prompt->setObjectName(QStringLiteral("electrodes.overridePrompt"));
+    m_prompt->setWordWrap(true);
+    panel->addWidget(m_prompt);
     m_reason = new QLineEdit(m_overridePanel);
     m_reason->setObjectName(QStringLiteral("electrodes.reason"));
-    m_reason->setPlaceholderText(tr("Reason (required)"));
     m_reason->setMinimumHeight(kMinTouchPx);
     setPointSize(m_reason, 12);
     panel->addWidget(m_reason);
-    m_reasonError = new QLabel(tr("Enter a reason to start anyway."), m_overridePanel);
+    m_reasonError = new QLabel(m_overridePanel);
     m_reasonError->setObjectName(QStringLiteral("electrodes.reasonError"));
     m_reasonError->setStyleSheet(QStringLiteral("color: #b3261e;"));
     m_reasonError->setWordWrap(true);
     m_reasonError->hide();
     panel->addWidget(m_reasonError);
     auto* panelButtons = new QHBoxLayout;
-    m_cancel = new QPushButton(tr("Cancel"), m_overridePanel);
+    m_cancel = new QPushButton(m_overridePanel);
     m_cancel->setObjectName(QStringLiteral("electrodes.overrideCancel"));
     makeTouchFriendly(m_cancel);
     panelButtons->addWidget(m_cancel, 1);
-    m_confirm = new QPushButton(tr("Confirm and start"), m_overridePanel);
+    m_confirm = new QPushButton(m_overridePanel);
     m_confirm->setObjectName(QStringLiteral("electrodes.overrideConfirm"));
     makeTouchFriendly(m_confirm);
     panelButtons->addWidget(m_confirm, 1);
@@ -181,15 +176,15 @@ ElectrodeCheckPage::ElectrodeCheckPage(QWidget* parent)
     side->addWidget(m_overridePanel);
 
     auto* buttons = new QHBoxLayout;
-    m_back = new QPushButton(tr("Back"), this);
+    m_back = new QPushButton(this);
     m_back->setObjectName(QStringLiteral("electrodes.back"));
     makeTouchFriendly(m_back);
     buttons->addWidget(m_back, 1);
-    m_override = new QPushButton(tr("Start anyway…"), this);
+    m_override = new QPushButton(this);
     m_override->setObjectName(QStringLiteral("electrodes.override"));
     makeTouchFriendly(m_override);
     buttons->addWidget(m_override, 1);
-    m_continue = new QPushButton(tr("Continue"), this);
+    m_continue = new QPushButton(this);
     m_continue->setObjectName(QStringLiteral("electrodes.continue"));
     makeTouchFriendly(m_continue);
     m_continue->setStyleSheet(
@@ -216,6 +211,7 @@ ElectrodeCheckPage::ElectrodeCheckPage(QWidget* parent)
         }
     });
 
+    retranslate();
     setModelChannels({"F7", "F3", "FC5", "T7", "P7", "O1", "O2", "P8", "T8", "FC6", "F4", "F8"});
 }
 
@@ -253,7 +249,35 @@ QStringList ElectrodeCheckPage::badModelElectrodes() const {
     return bad;
 }
 
-void ElectrodeCheckPage::refresh() {
+void ElectrodeCheckPage::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QWidget::changeEvent(event);
+}
+
+void ElectrodeCheckPage::retranslate() {
+    m_heading->setText(tr("Electrode check"));
+    m_legend[0]->setText(tr("Good contact"));
+    m_legend[1]->setText(tr("Fair contact"));
+    m_legend[2]->setText(tr("Bad contact"));
+    m_legend[3]->setText(tr("No contact"));
+    m_legendModel->setText(tr("Thick ring: used by the model"));
+    m_legendUnused->setText(tr("Dashed ring: not used"));
+    m_prompt->setText(
+        tr("Start although model electrodes have poor contact? The reason is stored with the "
+           "session."));
+    m_reason->setPlaceholderText(tr("Reason (required)"));
+    m_reasonError->setText(tr("Enter a reason to start anyway."));
+    m_cancel->setText(tr("Cancel"));
+    m_confirm->setText(tr("Confirm and start"));
+    m_back->setText(tr("Back"));
+    m_override->setText(tr("Start anyway…"));
+    m_continue->setText(tr("Continue"));
+    showProblems();
+}
+
+int ElectrodeCheckPage::showProblems() {
     m_problems->clear();
     for (const auto& label : m_modelChannels) {
         auto it = std::find_if(m_quality.begin(), m_quality.end(),
@@ -277,9 +301,16 @@ void ElectrodeCheckPage::refresh() {
         m_summary->setStyleSheet(QStringLiteral("color: #1e6b34;"));
     } else {
         m_summary->setText(
-            tr("%1 of %2 model electrodes need attention:").arg(bad).arg(m_modelChannels.size()));
+            tr("%1 of %2 model electrodes need attention:")
+                .arg(QLocale().toString(bad),
+                     QLocale().toString(static_cast<qlonglong>(m_modelChannels.size()))));
         m_summary->setStyleSheet(QStringLiteral("color: #b3261e;"));
     }
+    return bad;
+}
+
+void ElectrodeCheckPage::refresh() {
+    const int bad = showProblems();
     m_problems->setVisible(bad > 0);
     m_continue->setEnabled(bad == 0);
     m_override->setEnabled(bad > 0);

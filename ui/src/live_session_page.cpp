@@ -8,6 +8,7 @@
 #include <neurohand/ui/session_summary_page.h>
 
 #include <QComboBox>
+#include <QEvent>
 #include <QGraphicsOpacityEffect>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -36,8 +37,8 @@ QLabel* headerLabel(QWidget* parent, const QString& objectName, bool bold) {
     return label;
 }
 
-QPushButton* touchButton(QWidget* parent, const QString& text, const QString& objectName) {
-    auto* button = new QPushButton(text, parent);
+QPushButton* touchButton(QWidget* parent, const QString& objectName) {
+    auto* button = new QPushButton(parent);
     button->setObjectName(objectName);
     makeTouchFriendly(button);
     return button;
@@ -125,11 +126,11 @@ LiveSessionPage::LiveSessionPage(QWidget* parent)
     m_status->setAlignment(Qt::AlignLeading | Qt::AlignTop);
     right->addWidget(m_status);
     auto* buttons = new QHBoxLayout;
-    m_start = touchButton(this, tr("Start"), QStringLiteral("session.start"));
+    m_start = touchButton(this, QStringLiteral("session.start"));
     m_start->setMinimumHeight(kStopHeightPx);
     m_start->setEnabled(false);
     buttons->addWidget(m_start, 1);
-    m_stop = touchButton(this, tr("STOP"), QStringLiteral("session.stop"));
+    m_stop = touchButton(this, QStringLiteral("session.stop"));
     m_stop->setMinimumHeight(kStopHeightPx);
     QFont stopFont = m_stop->font();
     stopFont.setPointSizeF(22);
@@ -153,6 +154,7 @@ LiveSessionPage::LiveSessionPage(QWidget* parent)
         }
     });
     connect(m_end, &QPushButton::clicked, this, &LiveSessionPage::endRequested);
+    retranslate();
     setMode(TherapyMode::Active);
     setElapsed(0.0);
     setTrialProgress(0, 0);
@@ -178,14 +180,12 @@ QWidget* LiveSessionPage::makeHeader() {
     row->addWidget(m_trials);
     row->addStretch(1);
     m_pausedBadge = headerLabel(header, QStringLiteral("session.pausedBadge"), true);
-    m_pausedBadge->setText(tr("Paused"));
     m_pausedBadge->setStyleSheet(QStringLiteral(
         "background: #f0b429; color: #1b1b1b; border-radius: 6px; padding: 4px 10px;"));
     row->addWidget(m_pausedBadge);
-    m_pause = touchButton(header, tr("Pause"), QStringLiteral("session.pause"));
-    m_pause->setMinimumWidth(m_pause->fontMetrics().horizontalAdvance(tr("Resume")) + 32);
+    m_pause = touchButton(header, QStringLiteral("session.pause"));
     row->addWidget(m_pause);
-    m_end = touchButton(header, tr("End session"), QStringLiteral("session.end"));
+    m_end = touchButton(header, QStringLiteral("session.end"));
     row->addWidget(m_end);
     return header;
 }
@@ -196,34 +196,29 @@ QWidget* LiveSessionPage::makeTraceControls() {
     auto* row = new QHBoxLayout(bar);
     row->setContentsMargins(0, 0, 0, 0);
     row->setSpacing(6);
-    auto* caption = new QLabel(tr("Scale"), bar);
+    auto* caption = new QLabel(bar);
     caption->setObjectName(QStringLiteral("session.scaleCaption"));
     row->addWidget(caption);
     m_scaleChannel = new QComboBox(bar);
     m_scaleChannel->setObjectName(QStringLiteral("session.scaleChannel"));
     m_scaleChannel->setMinimumHeight(kMinTouchPx);
     m_scaleChannel->setMinimumWidth(130);
-    m_scaleChannel->addItem(tr("All channels"));
+    m_scaleChannel->addItem(QString());
     row->addWidget(m_scaleChannel);
-    m_scaleDown = touchButton(bar, QStringLiteral("−"), QStringLiteral("session.scaleDown"));
-    m_scaleDown->setToolTip(tr("Smaller traces"));
-    m_scaleDown->setAccessibleName(tr("Smaller traces"));
+    m_scaleDown = touchButton(bar, QStringLiteral("session.scaleDown"));
+    m_scaleDown->setText(QStringLiteral("−"));
     m_scaleDown->setFixedWidth(56);
     row->addWidget(m_scaleDown);
     m_scaleValue = new QLabel(bar);
     m_scaleValue->setObjectName(QStringLiteral("session.scaleValue"));
     m_scaleValue->setAlignment(Qt::AlignCenter);
-    m_scaleValue->setMinimumWidth(
-        m_scaleValue->fontMetrics().horizontalAdvance(tr("%1 µV").arg(QLocale().toString(1000))) +
-        8);
     row->addWidget(m_scaleValue);
-    m_scaleUp = touchButton(bar, QStringLiteral("+"), QStringLiteral("session.scaleUp"));
-    m_scaleUp->setToolTip(tr("Larger traces"));
-    m_scaleUp->setAccessibleName(tr("Larger traces"));
+    m_scaleUp = touchButton(bar, QStringLiteral("session.scaleUp"));
+    m_scaleUp->setText(QStringLiteral("+"));
     m_scaleUp->setFixedWidth(56);
     row->addWidget(m_scaleUp);
     row->addStretch(1);
-    m_freeze = touchButton(bar, tr("Freeze traces"), QStringLiteral("session.freezeTraces"));
+    m_freeze = touchButton(bar, QStringLiteral("session.freezeTraces"));
     m_freeze->setCheckable(true);
     row->addWidget(m_freeze);
 
@@ -236,6 +231,65 @@ QWidget* LiveSessionPage::makeTraceControls() {
         m_freeze->setText(frozen ? tr("Live traces") : tr("Freeze traces"));
     });
     return bar;
+}
+
+void LiveSessionPage::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QWidget::changeEvent(event);
+}
+
+void LiveSessionPage::retranslate() {
+    if (auto* caption = findChild<QLabel*>(QStringLiteral("session.scaleCaption"))) {
+        caption->setText(tr("Scale"));
+    }
+    m_scaleChannel->setItemText(0, tr("All channels"));
+    m_scaleDown->setToolTip(tr("Smaller traces"));
+    m_scaleDown->setAccessibleName(tr("Smaller traces"));
+    m_scaleUp->setToolTip(tr("Larger traces"));
+    m_scaleUp->setAccessibleName(tr("Larger traces"));
+    m_scaleValue->setMinimumWidth(
+        m_scaleValue->fontMetrics().horizontalAdvance(tr("%1 µV").arg(QLocale().toString(1000))) +
+        8);
+    m_freeze->setText(m_freeze->isChecked() ? tr("Live traces") : tr("Freeze traces"));
+    m_pausedBadge->setText(tr("Paused"));
+    m_pause->setMinimumWidth(std::max(m_pause->fontMetrics().horizontalAdvance(tr("Resume")),
+                                      m_pause->fontMetrics().horizontalAdvance(tr("Pause"))) +
+                             32);
+    m_pause->setText(m_paused ? tr("Resume") : tr("Pause"));
+    m_end->setText(tr("End session"));
+    m_start->setText(tr("Start"));
+    m_stop->setText(tr("STOP"));
+    m_hand->setOverlayText(m_stopped ? tr("STOPPED") : QString());
+    m_mode->setText(modeName(m_modeValue));
+    m_elapsed->setText(formatDuration(m_elapsedSec));
+    showScale();
+    showTrialTexts();
+    if (m_feedbackDefault) {
+        m_feedback->setText(m_feedbackSuccess ? tr("Well done!") : tr("Not this time"));
+    }
+}
+
+void LiveSessionPage::showTrialTexts() {
+    if (m_trialsDone <= 0) {
+        m_trials->setText(tr("Success: none yet"));
+    } else {
+        const int correct = std::clamp(m_trialsCorrect, 0, m_trialsDone);
+        const double rate = 100.0 * correct / m_trialsDone;
+        m_trials->setText(tr("Success: %1 of %2 (%3 %)")
+                              .arg(QLocale().toString(correct), QLocale().toString(m_trialsDone),
+                                   QLocale().toString(rate, 'f', 0)));
+    }
+    if (m_progressTotal == 0) {
+        m_trialProgress->setText(tr("No trials yet"));
+    } else {
+        const int current =
+            std::min(std::clamp(m_progressDone, 0, m_progressTotal) + 1, m_progressTotal);
+        m_trialProgress->setText(
+            tr("Trial %1 of %2")
+                .arg(QLocale().toString(current), QLocale().toString(m_progressTotal)));
+    }
 }
 
 void LiveSessionPage::stepScale(int direction) {
@@ -325,15 +379,9 @@ void LiveSessionPage::setStatus(const QString& text) {
 }
 
 void LiveSessionPage::setTrialCount(int trials, int correct) {
-    if (trials <= 0) {
-        m_trials->setText(tr("Success: none yet"));
-        return;
-    }
-    const double rate = 100.0 * std::clamp(correct, 0, trials) / trials;
-    m_trials->setText(tr("Success: %1 of %2 (%3 %)")
-                          .arg(correct)
-                          .arg(trials)
-                          .arg(QLocale().toString(rate, 'f', 0)));
+    m_trialsDone = std::max(0, trials);
+    m_trialsCorrect = correct;
+    showTrialTexts();
 }
 
 void LiveSessionPage::setStopped(bool stopped) {
@@ -344,26 +392,26 @@ void LiveSessionPage::setStopped(bool stopped) {
 }
 
 void LiveSessionPage::setMode(TherapyMode mode) {
+    m_modeValue = mode;
     m_mode->setText(modeName(mode));
 }
 
 void LiveSessionPage::setElapsed(double seconds) {
+    m_elapsedSec = seconds;
     m_elapsed->setText(formatDuration(seconds));
 }
 
 void LiveSessionPage::setTrialProgress(int done, int total) {
-    const int safeTotal = std::max(0, total);
-    if (safeTotal == 0) {
-        m_trialProgress->setText(tr("No trials yet"));
-        return;
-    }
-    const int current = std::min(std::clamp(done, 0, safeTotal) + 1, safeTotal);
-    m_trialProgress->setText(tr("Trial %1 of %2").arg(current).arg(safeTotal));
+    m_progressTotal = std::max(0, total);
+    m_progressDone = done;
+    showTrialTexts();
 }
 
 void LiveSessionPage::showTrialFeedback(bool success, const QString& text) {
     m_feedbackHold.stop();
     m_feedbackFade->stop();
+    m_feedbackDefault = text.isEmpty();
+    m_feedbackSuccess = success;
     m_feedback->setText(!text.isEmpty() ? text : success ? tr("Well done!") : tr("Not this time"));
     m_feedback->setProperty("success", success);
     m_feedback->setStyleSheet(

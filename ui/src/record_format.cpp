@@ -8,11 +8,12 @@
 
 namespace neurohand::ui {
 
-namespace {
+// The translation context "neurohand::ui::RecordFormat", the same for lupdate and at run time.
+struct RecordFormat {
+    Q_DECLARE_TR_FUNCTIONS(neurohand::ui::RecordFormat)
+};
 
-QString tr(const char* text) {
-    return QCoreApplication::translate("neurohand::ui::RecordFormat", text);
-}
+namespace {
 
 QString wholePercent(double fraction) {
     return QLocale().toString(std::round(fraction * 100.0), 'f', 0);
@@ -23,11 +24,11 @@ QString wholePercent(double fraction) {
 QString sessionModeText(db::SessionMode mode) {
     switch (mode) {
     case db::SessionMode::Active:
-        return tr("Active BCI");
+        return RecordFormat::tr("Active BCI");
     case db::SessionMode::Passive:
-        return tr("Passive assist");
+        return RecordFormat::tr("Passive assist");
     case db::SessionMode::Calibration:
-        return tr("Calibration");
+        return RecordFormat::tr("Calibration");
     }
     return {};
 }
@@ -35,11 +36,11 @@ QString sessionModeText(db::SessionMode mode) {
 QString sessionStatusText(db::SessionStatus status) {
     switch (status) {
     case db::SessionStatus::Running:
-        return tr("Running");
+        return RecordFormat::tr("Running");
     case db::SessionStatus::Completed:
-        return tr("Completed");
+        return RecordFormat::tr("Completed");
     case db::SessionStatus::Interrupted:
-        return tr("Interrupted");
+        return RecordFormat::tr("Interrupted");
     }
     return {};
 }
@@ -47,11 +48,11 @@ QString sessionStatusText(db::SessionStatus status) {
 QString intentText(db::Intent intent) {
     switch (intent) {
     case db::Intent::Rest:
-        return tr("Rest");
+        return RecordFormat::tr("Rest");
     case db::Intent::Move:
-        return tr("Move");
+        return RecordFormat::tr("Move");
     case db::Intent::None:
-        return tr("No decision");
+        return RecordFormat::tr("No decision");
     }
     return {};
 }
@@ -75,7 +76,7 @@ QString gateReasonText(const QString& key) {
     };
     for (const auto& known : kKnown) {
         if (key == QLatin1String(known.key)) {
-            return tr(known.text);
+            return RecordFormat::tr(known.text);
         }
     }
     return key;
@@ -83,7 +84,7 @@ QString gateReasonText(const QString& key) {
 
 QString percentText(double fraction) {
     //: A percentage; %1 is the number.
-    return tr("%1 %").arg(wholePercent(fraction));
+    return RecordFormat::tr("%1 %").arg(wholePercent(fraction));
 }
 
 QString proportionText(const db::Proportion& proportion) {
@@ -91,7 +92,7 @@ QString proportionText(const db::Proportion& proportion) {
         return QStringLiteral("—");
     }
     //: Rate with its 95 % confidence interval, e.g. "72 % (95 % CI 61–81 %)".
-    return tr("%1 % (95 % CI %2–%3 %)")
+    return RecordFormat::tr("%1 % (95 % CI %2–%3 %)")
         .arg(wholePercent(proportion.value), wholePercent(proportion.low),
              wholePercent(proportion.high));
 }
@@ -101,9 +102,10 @@ QString durationText(double minutes) {
     const long long wholeMinutes = totalSec / 60;
     const long long seconds = totalSec % 60;
     if (wholeMinutes == 0) {
-        return tr("%1 s").arg(seconds);
+        return RecordFormat::tr("%1 s").arg(QLocale().toString(seconds));
     }
-    return tr("%1 min %2 s").arg(wholeMinutes).arg(seconds);
+    return RecordFormat::tr("%1 min %2 s")
+        .arg(QLocale().toString(wholeMinutes), QLocale().toString(seconds));
 }
 
 QString localDateTimeText(const QDateTime& utc) {
@@ -117,13 +119,13 @@ QString errorText(const Error& error) {
     const QString detail = QString::fromStdString(error.detail);
     switch (error.code) {
     case ErrorCode::Database:
-        return tr("The database could not be read: %1").arg(detail);
+        return RecordFormat::tr("The database could not be read: %1").arg(detail);
     case ErrorCode::Io:
-        return tr("The file could not be written: %1").arg(detail);
+        return RecordFormat::tr("The file could not be written: %1").arg(detail);
     case ErrorCode::InvalidInput:
-        return tr("Invalid input: %1").arg(detail);
+        return RecordFormat::tr("Invalid input: %1").arg(detail);
     default:
-        return tr("Failed: %1").arg(detail);
+        return RecordFormat::tr("Failed: %1").arg(detail);
     }
 }
 

@@ -3,6 +3,7 @@
 
 #include <neurohand/ui/session_summary_page.h>
 
+#include <QEvent>
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -38,15 +39,17 @@ QString formatDuration(double seconds) {
     const long long hours = total / 3600;
     const long long minutes = (total / 60) % 60;
     const long long secs = total % 60;
+    // Digits of the current locale (Arabic-Indic in Arabic), two per field after the first.
+    const QLocale locale;
+    const auto twoDigits = [&locale](long long value) {
+        const QString digits = locale.toString(value);
+        return value < 10 ? locale.zeroDigit() + digits : digits;
+    };
     if (hours > 0) {
         return QStringLiteral("%1:%2:%3")
-            .arg(hours)
-            .arg(minutes, 2, 10, QLatin1Char('0'))
-            .arg(secs, 2, 10, QLatin1Char('0'));
+            .arg(locale.toString(hours), twoDigits(minutes), twoDigits(secs));
     }
-    return QStringLiteral("%1:%2")
-        .arg(minutes, 2, 10, QLatin1Char('0'))
-        .arg(secs, 2, 10, QLatin1Char('0'));
+    return QStringLiteral("%1:%2").arg(twoDigits(minutes), twoDigits(secs));
 }
 
 SessionSummaryPage::SessionSummaryPage(QWidget* parent)
@@ -58,7 +61,6 @@ SessionSummaryPage::SessionSummaryPage(QWidget* parent)
 
     auto* top = new QHBoxLayout;
     m_heading = makeLabel(this, QStringLiteral("summary.heading"), 20, true);
-    m_heading->setText(tr("Session summary"));
     top->addWidget(m_heading, 1);
     m_patient = makeLabel(this, QStringLiteral("summary.patient"), 13);
     top->addWidget(m_patient);
@@ -73,8 +75,7 @@ SessionSummaryPage::SessionSummaryPage(QWidget* parent)
     // Tiles: a large value over a caption. The success rate gets the widest tile.
     auto* grid = new QGridLayout;
     grid->setSpacing(10);
-    const auto tile = [&](const QString& caption, const QString& name, int row, int column,
-                          int columnSpan, double points) {
+    const auto tile = [&](const QString& name, int row, int column, int columnSpan, double points) {
         auto* frame = new QWidget(this);
         frame->setObjectName(name + QStringLiteral("Tile"));
         frame->setAttribute(Qt::WA_StyledBackground);
@@ -88,25 +89,22 @@ SessionSummaryPage::SessionSummaryPage(QWidget* parent)
         auto* value = makeLabel(frame, name, points, true);
         inner->addWidget(value);
         auto* text = makeLabel(frame, name + QStringLiteral("Caption"), 11);
-        text->setText(caption);
         text->setWordWrap(true);
         inner->addWidget(text);
         grid->addWidget(frame, row, column, 1, columnSpan);
         return value;
     };
-    m_successRate = tile(tr("Success rate"), QStringLiteral("summary.successRate"), 0, 0, 2, 30);
+    m_successRate = tile(QStringLiteral("summary.successRate"), 0, 0, 2, 30);
     m_successInterval = makeLabel(this, QStringLiteral("summary.successInterval"), 12);
     findChild<QWidget*>(QStringLiteral("summary.successRateTile"))
         ->layout()
         ->addWidget(m_successInterval);
-    m_trials = tile(tr("Trials"), QStringLiteral("summary.trials"), 0, 2, 1, 24);
-    m_correct = tile(tr("Successful trials"), QStringLiteral("summary.correct"), 0, 3, 1, 24);
-    m_tpr = tile(tr("True positive rate (move cues decoded as move)"),
-                 QStringLiteral("summary.tpr"), 1, 0, 1, 20);
-    m_fpr = tile(tr("False positive rate (rest cues decoded as move)"),
-                 QStringLiteral("summary.fpr"), 1, 1, 1, 20);
-    m_duration = tile(tr("Duration"), QStringLiteral("summary.duration"), 1, 2, 1, 20);
-    m_latency = tile(tr("Median decision latency"), QStringLiteral("summary.latency"), 1, 3, 1, 20);
+    m_trials = tile(QStringLiteral("summary.trials"), 0, 2, 1, 24);
+    m_correct = tile(QStringLiteral("summary.correct"), 0, 3, 1, 24);
+    m_tpr = tile(QStringLiteral("summary.tpr"), 1, 0, 1, 20);
+    m_fpr = tile(QStringLiteral("summary.fpr"), 1, 1, 1, 20);
+    m_duration = tile(QStringLiteral("summary.duration"), 1, 2, 1, 20);
+    m_latency = tile(QStringLiteral("summary.latency"), 1, 3, 1, 20);
     for (int c = 0; c < 4; ++c) {
         grid->setColumnStretch(c, 1);
     }
@@ -115,12 +113,12 @@ SessionSummaryPage::SessionSummaryPage(QWidget* parent)
 
     auto* buttons = new QHBoxLayout;
     buttons->setSpacing(12);
-    auto* records = new QPushButton(tr("Records"), this);
+    auto* records = new QPushButton(this);
     records->setObjectName(QStringLiteral("summary.records"));
     makeTouchFriendly(records);
     records->setMinimumHeight(56);
     buttons->addWidget(records, 1);
-    auto* again = new QPushButton(tr("New session"), this);
+    auto* again = new QPushButton(this);
     again->setObjectName(QStringLiteral("summary.newSession"));
     makeTouchFriendly(again);
     again->setMinimumHeight(56);
@@ -132,10 +130,46 @@ SessionSummaryPage::SessionSummaryPage(QWidget* parent)
     connect(records, &QPushButton::clicked, this, &SessionSummaryPage::recordsRequested);
     connect(again, &QPushButton::clicked, this, &SessionSummaryPage::newSessionRequested);
 
-    setSummary({});
+    retranslate();
+}
+
+void SessionSummaryPage::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QWidget::changeEvent(event);
+}
+
+void SessionSummaryPage::retranslate() {
+    const auto caption = [this](const char* name, const QString& text) {
+        if (auto* label = findChild<QLabel*>(QLatin1String(name))) {
+            label->setText(text);
+        }
+    };
+    m_heading->setText(tr("Session summary"));
+    caption("summary.successRateCaption", tr("Success rate"));
+    caption("summary.trialsCaption", tr("Trials"));
+    caption("summary.correctCaption", tr("Successful trials"));
+    caption("summary.tprCaption", tr("True positive rate (move cues decoded as move)"));
+    caption("summary.fprCaption", tr("False positive rate (rest cues decoded as move)"));
+    caption("summary.durationCaption", tr("Duration"));
+    caption("summary.latencyCaption", tr("Median decision latency"));
+    if (auto* records = findChild<QPushButton*>(QStringLiteral("summary.records"))) {
+        records->setText(tr("Records"));
+    }
+    if (auto* again = findChild<QPushButton*>(QStringLiteral("summary.newSession"))) {
+        again->setText(tr("New session"));
+    }
+    showSummary();
 }
 
 void SessionSummaryPage::setSummary(const SessionSummaryData& summary) {
+    m_summary = summary;
+    showSummary();
+}
+
+void SessionSummaryPage::showSummary() {
+    const SessionSummaryData& summary = m_summary;
     m_patient->setText(
         summary.patientCode.isEmpty()
             ? modeName(summary.mode)

@@ -5,6 +5,8 @@
 
 #include <QWidget>
 
+#include <optional>
+
 class QLabel;
 class QProgressBar;
 class QPushButton;
@@ -48,7 +50,13 @@ Q_SIGNALS:
     void rollbackRequested();
     void retryRequested();
 
+protected:
+    void changeEvent(QEvent* event) override;
+
 private:
+    void retranslate();
+    /// The texts that depend on the last values shown (trial counts, countdown, result).
+    void showStateTexts();
     QWidget* makeReady();
     QWidget* makeRunning();
     QWidget* makeFitting();
@@ -70,6 +78,11 @@ private:
     QLabel* m_ica = nullptr;
     QPushButton* m_rollback = nullptr;
     QLabel* m_error = nullptr;
+    int m_trialsPerClass = 0;
+    int m_secondsLeft = -1; ///< -1 until the first cue
+    int m_progressDone = 0;
+    int m_progressTotal = -1; ///< -1 until the first progress
+    std::optional<CalibrationSummary> m_result;
 };
 
 } // namespace neurohand::ui

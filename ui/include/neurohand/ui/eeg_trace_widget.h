@@ -55,6 +55,9 @@ public:
     [[nodiscard]] int refreshCount() const noexcept { return m_refreshes; }
     [[nodiscard]] QCustomPlot* plot() const noexcept { return m_plot; }
 
+protected:
+    void changeEvent(QEvent* event) override;
+
 private:
     void scheduleRefresh();
     void refresh();
@@ -84,6 +87,9 @@ public:
     [[nodiscard]] int plottedPoints() const;
     [[nodiscard]] int refreshCount() const noexcept { return m_refreshes; }
     [[nodiscard]] QCustomPlot* plot() const noexcept { return m_plot; }
+
+protected:
+    void changeEvent(QEvent* event) override;
 
 private:
     void refresh();

@@ -6,6 +6,7 @@
 #include <QStringList>
 #include <QWidget>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -48,13 +49,25 @@ Q_SIGNALS:
     void overridden(const QString& reason, const QStringList& badElectrodes);
     void backRequested();
 
+protected:
+    void changeEvent(QEvent* event) override;
+
 private:
+    void retranslate();
+    /// Fills the problem list and the summary line; returns how many model electrodes need
+    /// attention.
+    int showProblems();
     void refresh();
     void openOverride();
     void closeOverride();
     void confirmOverride();
 
     HeadMapWidget* m_headMap = nullptr;
+    QLabel* m_heading = nullptr;
+    std::array<QLabel*, 4> m_legend{};
+    QLabel* m_legendModel = nullptr;
+    QLabel* m_legendUnused = nullptr;
+    QLabel* m_prompt = nullptr;
     QLabel* m_summary = nullptr;
     QListWidget* m_problems = nullptr;
     QPushButton* m_back = nullptr;

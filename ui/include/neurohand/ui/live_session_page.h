@@ -88,7 +88,13 @@ Q_SIGNALS:
     /// The therapist wants to end the session now (the summary follows).
     void endRequested();
 
+protected:
+    void changeEvent(QEvent* event) override;
+
 private:
+    void retranslate();
+    /// "Success: …" and "Trial … of …" from the last counts set.
+    void showTrialTexts();
     QWidget* makeHeader();
     QWidget* makeTraceControls();
     void stepScale(int direction);
@@ -120,6 +126,14 @@ private:
     QPushButton* m_start = nullptr;
     bool m_paused = false;
     bool m_stopped = false;
+    TherapyMode m_modeValue = TherapyMode::Active;
+    double m_elapsedSec = 0.0;
+    int m_trialsDone = 0;
+    int m_trialsCorrect = 0;
+    int m_progressDone = 0;
+    int m_progressTotal = 0;
+    bool m_feedbackDefault = false; ///< the banner shows the page's own "Well done!"/"Not…"
+    bool m_feedbackSuccess = false;
 };
 
 } // namespace neurohand::ui

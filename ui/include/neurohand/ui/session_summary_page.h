@@ -23,7 +23,15 @@ Q_SIGNALS:
     void newSessionRequested();
     void recordsRequested();
 
+protected:
+    void changeEvent(QEvent* event) override;
+
 private:
+    void retranslate();
+    /// Shows the figures of the last summary set.
+    void showSummary();
+
+    SessionSummaryData m_summary;
     QLabel* m_heading = nullptr;
     QLabel* m_patient = nullptr;
     QLabel* m_outcome = nullptr;
