@@ -160,8 +160,10 @@ private:
         headsetConfig.seed = seed;
         auto headset = std::make_unique<SimulatedHeadset>(headsetConfig);
         m_headset = headset.get();
+        // The calibrated bundle carries the patient's decision thresholds (the base: defaults).
+        const DecoderConfig decoderConfig = decoderConfigFor(m_bundle);
         auto decoder = DecoderEngine::create(m_bundle.preprocess(), headset->info(),
-                                             makeBundleScorer(m_bundle), DecoderConfig{});
+                                             makeBundleScorer(m_bundle), decoderConfig);
         if (!decoder) {
             return std::unexpected(decoder.error());
         }
@@ -340,6 +342,18 @@ private:
         line(
             QStringLiteral("calibration per-trial accuracy (majority vote): calibrated %1, base %2")
                 .arg(est(r.calibratedTrialAccuracy), est(r.baseTrialAccuracy)));
+        line(QStringLiteral("calibration decision thresholds on %1 / off %2 (%3 objective): "
+                            "out-of-fold trial balanced accuracy %4 (default 0.6 / 0.4: %5), "
+                            "trial TPR %6, FPR %7; window balanced accuracy %8 (at 0.5: %9)")
+                 .arg(r.decision.onThreshold, 0, 'f', 2)
+                 .arg(r.decision.offThreshold, 0, 'f', 2)
+                 .arg(QString::fromStdString(r.decision.objective))
+                 .arg(r.decision.trialBalancedAccuracyCv, 0, 'f', 3)
+                 .arg(r.decision.trialBalancedAccuracyAtDefault, 0, 'f', 3)
+                 .arg(r.decision.trialTruePositiveRateCv, 0, 'f', 2)
+                 .arg(r.decision.trialFalsePositiveRateCv, 0, 'f', 2)
+                 .arg(r.decision.balancedAccuracyCv, 0, 'f', 3)
+                 .arg(r.decision.balancedAccuracyAtHalf, 0, 'f', 3));
         m_calibrationResult = r;
         if (m_recorder) {
             db::CalibrationRecord c;

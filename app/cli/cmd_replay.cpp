@@ -110,7 +110,7 @@ int runReplay(const QStringList& arguments) {
         return usageError(
             QStringLiteral("replay: %1").arg(QString::fromStdString(source.error().message())));
     }
-    engine::DecoderConfig config;
+    engine::DecoderConfig config = engine::decoderConfigFor(*bundle);
     config.hopSec = hop;
     auto decoder = engine::DecoderEngine::create(bundle->preprocess(), (*source)->info(),
                                                  engine::makeBundleScorer(*bundle), config);

@@ -21,6 +21,7 @@
 #include <QDir>
 #include <QJsonArray>
 #include <QJsonObject>
+#include <QLocale>
 #include <QLoggingCategory>
 
 #include <algorithm>
@@ -297,8 +298,13 @@ Result<void> SessionController::startRunner() {
     }
     m_source = source->get();
     const SourceInfo info = (*source)->info();
-    auto decoder = DecoderEngine::create(m_activeBundle->preprocess(), info,
-                                         makeBundleScorer(*m_activeBundle), DecoderConfig{});
+    auto decoder =
+        DecoderEngine::create(m_activeBundle->preprocess(), info, makeBundleScorer(*m_activeBundle),
+                              decoderConfigFor(*m_activeBundle));
+    if (m_views.live != nullptr) {
+        const DecisionPolicyConfig policy = decoderConfigFor(*m_activeBundle).policy;
+        m_views.live->setThresholds(policy.onThreshold, policy.offThreshold);
+    }
     if (!decoder) {
         m_source = nullptr;
         return std::unexpected(decoder.error());
@@ -391,8 +397,8 @@ void SessionController::onDecision(const WindowDecision& d) {
         m_views.live->setStatus(
             tr("Decision: %1, p(move) %2, latency %3 ms%4")
                 .arg(d.decision.move ? tr("move") : tr("rest"))
-                .arg(d.decision.probability, 0, 'f', 2)
-                .arg(d.latencyMs, 0, 'f', 1)
+                .arg(QLocale().toString(d.decision.probability, 'f', 2))
+                .arg(QLocale().toString(d.latencyMs, 'f', 1))
                 .arg(gates.isEmpty() ? QString() : QStringLiteral(" [%1]").arg(gates.join(u", "))));
     }
     if (!m_exo || !m_exo->isConnected() || (m_schedule && m_schedule->paused())) {
@@ -727,7 +733,10 @@ void SessionController::therapyTick() {
     if (step.phase == CueStep::Phase::Cue && step.trial != m_trial) {
         beginTrial(step);
     } else if (step.phase == CueStep::Phase::GetReady && m_views.live != nullptr) {
-        m_views.live->setCue(tr("Get ready (%1 s)").arg(std::ceil(step.secondsLeft)), false);
+        m_views.live->setCue(
+            tr("Get ready (%1 s)")
+                .arg(QLocale().toString(static_cast<int>(std::ceil(step.secondsLeft)))),
+            false);
     } else if (step.phase == CueStep::Phase::Finished) {
         finishTrial(now);
         relaxHand();

@@ -26,6 +26,12 @@ using nlohmann::json;
 
 namespace {
 
+/// DecisionPolicyConfig's default hysteresis band (engine/realtime, not linked here).
+struct DecisionPolicyDefaults {
+    double on = 0.6;
+    double off = 0.4;
+};
+
 constexpr const char* kAccuracyMethod =
     "window level: every window predicted once by the model of the grouped k-fold whose test "
     "side holds its trial (overlapping windows of a trial never straddle train and test); 95 % "
@@ -114,7 +120,263 @@ std::map<WindowKey, data::Window> keyed(data::WindowSet&& set, double rateHz) {
     return out;
 }
 
+double balancedAccuracyAt(const std::vector<double>& p, const std::vector<int>& labels, double t,
+                          double* tpr = nullptr, double* tnr = nullptr) {
+    std::size_t pos = 0;
+    std::size_t neg = 0;
+    std::size_t tp = 0;
+    std::size_t tn = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const bool move = p[i] >= t;
+        if (labels[i] == data::kLabelMove) {
+            ++pos;
+            tp += move ? 1 : 0;
+        } else {
+            ++neg;
+            tn += move ? 0 : 1;
+        }
+    }
+    const double a = pos > 0 ? static_cast<double>(tp) / static_cast<double>(pos) : 0.0;
+    const double b = neg > 0 ? static_cast<double>(tn) / static_cast<double>(neg) : 0.0;
+    if (tpr != nullptr) {
+        *tpr = a;
+    }
+    if (tnr != nullptr) {
+        *tnr = b;
+    }
+    return 0.5 * (a + b);
+}
+
+/// The out-of-fold p(move) smoothed per trial in onset order with the policy's exponential
+/// moving average (the first window of a trial starts the average, like the policy after a
+/// reset); `hopSec` apart within a trial.
+std::vector<double> smoothedPerTrial(const std::vector<double>& p, const model::WindowDataset& set,
+                                     double smoothingSec) {
+    if (!(smoothingSec > 0.0)) {
+        return p;
+    }
+    std::map<std::string, std::vector<std::size_t>> byTrial;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        byTrial[set.blockKey(i)].push_back(i);
+    }
+    std::vector<double> out(p.size(), 0.0);
+    for (auto& [trial, indices] : byTrial) {
+        std::sort(indices.begin(), indices.end(), [&set](std::size_t a, std::size_t b) {
+            return set.onsetSec[a] < set.onsetSec[b];
+        });
+        double smoothed = p[indices.front()];
+        double last = set.onsetSec[indices.front()];
+        for (const std::size_t i : indices) {
+            const double dt = std::max(0.0, set.onsetSec[i] - last);
+            smoothed += (p[i] - smoothed) * (1.0 - std::exp(-dt / smoothingSec));
+            last = set.onsetSec[i];
+            out[i] = smoothed;
+        }
+    }
+    return out;
+}
+
+/// Exponential smoothing of one trial's sequence, like DecisionPolicy after a reset.
+std::vector<double> smoothedSequence(const TrialSequence& trial, double smoothingSec) {
+    std::vector<double> out(trial.probability.size(), 0.0);
+    double smoothed = 0.0;
+    double last = 0.0;
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        const double p = std::clamp(trial.probability[i], 0.0, 1.0);
+        if (i == 0) {
+            smoothed = p;
+        } else {
+            const double dt = std::max(0.0, trial.timeSec[i] - last);
+            smoothed +=
+                (p - smoothed) * (smoothingSec > 0.0 ? 1.0 - std::exp(-dt / smoothingSec) : 1.0);
+        }
+        last = trial.timeSec[i];
+        out[i] = smoothed;
+    }
+    return out;
+}
+
+/// DecisionPolicy (no gates) replayed over `order` of `trials` without a reset; fired[k] when a
+/// move decision falls in trial k at or after its onset + scoreDelaySec, as TrialTracker scores.
+std::vector<bool> replayPolicy(const std::vector<TrialSequence>& trials,
+                               const std::vector<std::size_t>& order, double on, double off,
+                               const PolicyReplay& r) {
+    std::vector<bool> fired(trials.size(), false);
+    bool move = false;
+    bool has = false;
+    double smoothed = 0.0;
+    double last = 0.0;
+    bool candidate = false;
+    double since = 0.0;
+    double lastMoveEnd = -1e300;
+    for (const std::size_t k : order) {
+        const TrialSequence& trial = trials[k];
+        for (std::size_t i = 0; i < trial.probability.size(); ++i) {
+            const double time = trial.timeSec[i];
+            const double p = std::clamp(trial.probability[i], 0.0, 1.0);
+            if (!has) {
+                smoothed = p;
+                has = true;
+            } else {
+                const double dt = std::max(0.0, time - last);
+                smoothed += (p - smoothed) *
+                            (r.smoothingSec > 0.0 ? 1.0 - std::exp(-dt / r.smoothingSec) : 1.0);
+            }
+            last = time;
+            bool wanted = move;
+            if (!move && smoothed >= on) {
+                wanted = true;
+            } else if (move && smoothed <= off) {
+                wanted = false;
+            }
+            if (wanted != move) {
+                if (!candidate) {
+                    candidate = true;
+                    since = time;
+                }
+                if (time - since + 1e-9 >= r.dwellSec &&
+                    !(wanted && time - lastMoveEnd < r.refractorySec)) {
+                    move = wanted;
+                    candidate = false;
+                    if (!wanted) {
+                        lastMoveEnd = time;
+                    }
+                }
+            } else {
+                candidate = false;
+            }
+            if (move && time + 1e-9 >= trial.onsetSec + r.scoreDelaySec) {
+                fired[k] = true;
+            }
+        }
+    }
+    return fired;
+}
+
 } // namespace
+
+DecisionThresholds chooseTrialDecisionThreshold(const std::vector<TrialSequence>& trials,
+                                                const PolicyReplay& replay) {
+    std::vector<std::size_t> order(trials.size());
+    for (std::size_t k = 0; k < order.size(); ++k) {
+        order[k] = k;
+    }
+    std::sort(order.begin(), order.end(), [&trials](std::size_t a, std::size_t b) {
+        return trials[a].onsetSec < trials[b].onsetSec;
+    });
+    std::vector<double> flat;
+    std::vector<int> flatLabels;
+    int moveTrials = 0;
+    int restTrials = 0;
+    for (const std::size_t k : order) {
+        const auto s = smoothedSequence(trials[k], replay.smoothingSec);
+        flat.insert(flat.end(), s.begin(), s.end());
+        flatLabels.insert(flatLabels.end(), s.size(), trials[k].label);
+        (trials[k].label == data::kLabelMove ? moveTrials : restTrials) += 1;
+    }
+    struct Score {
+        double ba = 0.0;
+        double tpr = 0.0;
+        double fpr = 0.0;
+    };
+    const auto trialScore = [&](double on, double off) {
+        const std::vector<bool> fired = replayPolicy(trials, order, on, off, replay);
+        int tp = 0;
+        int fp = 0;
+        for (std::size_t k = 0; k < trials.size(); ++k) {
+            (trials[k].label == data::kLabelMove ? tp : fp) += fired[k] ? 1 : 0;
+        }
+        Score s;
+        s.tpr = moveTrials > 0 ? static_cast<double>(tp) / moveTrials : 0.0;
+        s.fpr = restTrials > 0 ? static_cast<double>(fp) / restTrials : 0.0;
+        s.ba = 0.5 * (s.tpr + 1.0 - s.fpr);
+        return s;
+    };
+    const DecisionPolicyDefaults defaults;
+    double bestOn = defaults.on;
+    double bestOff = defaults.off;
+    if (moveTrials > 0 && restTrials > 0) {
+        Score bestScore = trialScore(bestOn, bestOff);
+        const auto distance = [&defaults](double on, double off) {
+            return std::hypot(on - defaults.on, off - defaults.off);
+        };
+        for (int i = 0; i <= 90; ++i) {
+            const double on = (5 + i) / 100.0;
+            for (int j = 0; j <= i; ++j) {
+                const double off = (5 + j) / 100.0;
+                if (off > on - replay.minBand + 1e-9) {
+                    continue;
+                }
+                const Score s = trialScore(on, off);
+                const bool better = s.ba > bestScore.ba + 1e-12 ||
+                                    (std::abs(s.ba - bestScore.ba) <= 1e-12 &&
+                                     distance(on, off) < distance(bestOn, bestOff) - 1e-12);
+                if (better) {
+                    bestOn = on;
+                    bestOff = off;
+                    bestScore = s;
+                }
+            }
+        }
+    }
+    DecisionThresholds out;
+    out.objective = "trial";
+    out.smoothingSec = replay.smoothingSec;
+    out.onThreshold = bestOn;
+    out.offThreshold = bestOff;
+    out.threshold = 0.5 * (bestOn + bestOff);
+    out.margin = 0.5 * (bestOn - bestOff);
+    if (!flat.empty()) {
+        out.balancedAccuracyCv = balancedAccuracyAt(
+            flat, flatLabels, out.threshold, &out.truePositiveRateCv, &out.trueNegativeRateCv);
+        out.balancedAccuracyAtHalf = balancedAccuracyAt(flat, flatLabels, 0.5);
+    }
+    if (moveTrials > 0 && restTrials > 0) {
+        const Score at = trialScore(out.onThreshold, out.offThreshold);
+        out.trialBalancedAccuracyCv = at.ba;
+        out.trialTruePositiveRateCv = at.tpr;
+        out.trialFalsePositiveRateCv = at.fpr;
+        out.trialBalancedAccuracyAtDefault = trialScore(defaults.on, defaults.off).ba;
+    }
+    return out;
+}
+
+DecisionThresholds chooseDecisionThreshold(const std::vector<double>& probabilities,
+                                           const std::vector<int>& labels, double margin) {
+    DecisionThresholds out;
+    out.margin = margin;
+    const auto clampP = [](double v) { return std::clamp(v, 0.01, 0.99); };
+    const auto finish = [&](double t) {
+        out.threshold = t;
+        out.onThreshold = clampP(t + margin);
+        out.offThreshold = clampP(t - margin);
+        if (probabilities.size() == labels.size() && !probabilities.empty()) {
+            out.balancedAccuracyCv = balancedAccuracyAt(
+                probabilities, labels, t, &out.truePositiveRateCv, &out.trueNegativeRateCv);
+            out.balancedAccuracyAtHalf = balancedAccuracyAt(probabilities, labels, 0.5);
+        }
+        return out;
+    };
+    const bool usable = probabilities.size() == labels.size() &&
+                        std::count(labels.begin(), labels.end(), data::kLabelMove) > 0 &&
+                        std::count(labels.begin(), labels.end(), data::kLabelMove) <
+                            static_cast<std::ptrdiff_t>(labels.size());
+    if (!usable) {
+        return finish(0.5);
+    }
+    double best = 0.5;
+    double bestBa = balancedAccuracyAt(probabilities, labels, 0.5);
+    for (int k = 0; k <= 180; ++k) {
+        const double t = 0.05 + 0.005 * k;
+        const double ba = balancedAccuracyAt(probabilities, labels, t);
+        if (ba > bestBa + 1e-12 ||
+            (std::abs(ba - bestBa) <= 1e-12 && std::abs(t - 0.5) < std::abs(best - 0.5))) {
+            best = t;
+            bestBa = ba;
+        }
+    }
+    return finish(best);
+}
 
 json CalibrationResult::toJson() const {
     json removed = json::array();
@@ -140,6 +402,33 @@ json CalibrationResult::toJson() const {
             {"base_trial_accuracy", model::toJson(baseTrialAccuracy)},
             {"calibrated_window_metrics", model::toJson(calibratedWindow)},
             {"base_window_metrics", model::toJson(baseWindow)},
+            {"decision",
+             {{"threshold", decision.threshold},
+              {"on_threshold", decision.onThreshold},
+              {"off_threshold", decision.offThreshold},
+              {"balanced_accuracy_cv", decision.balancedAccuracyCv},
+              {"balanced_accuracy_at_0_5_cv", decision.balancedAccuracyAtHalf},
+              {"true_positive_rate_cv", decision.truePositiveRateCv},
+              {"true_negative_rate_cv", decision.trueNegativeRateCv},
+              {"smoothing_sec", decision.smoothingSec},
+              {"margin", decision.margin},
+              {"objective", decision.objective},
+              {"trial_balanced_accuracy_cv", decision.trialBalancedAccuracyCv},
+              {"trial_balanced_accuracy_at_default_cv", decision.trialBalancedAccuracyAtDefault},
+              {"trial_true_positive_rate_cv", decision.trialTruePositiveRateCv},
+              {"trial_false_positive_rate_cv", decision.trialFalsePositiveRateCv},
+              {"method",
+               decision.objective == "trial"
+                   ? "out-of-fold p(move) of every window; the online policy (smoothing_sec, "
+                     "on/off hysteresis, dwell, refractory) replayed over all calibration trials "
+                     "in order without a reset; a trial fires on a move decision from onset + "
+                     "score delay; on and off searched on the grid 0.05..0.95 step 0.01 "
+                     "(off <= on - 0.05) maximising the balanced accuracy of firing vs cue (ties: "
+                     "closest to the default 0.6/0.4); threshold = (on+off)/2, margin = (on-off)/2"
+                   : "out-of-fold p(move) of every window, exponentially smoothed per trial "
+                     "with smoothing_sec; threshold maximising window balanced accuracy on the "
+                     "grid 0.05..0.95 step 0.005 (ties: closest to 0.5); on/off = threshold "
+                     "+/- margin"}}},
             {"base_model_json_sha256", baseModelJsonSha256},
             {"created_utc", createdUtc},
             {"seconds", seconds}};
@@ -161,6 +450,11 @@ Result<CalibrationResult> calibrateBundle(const model::ModelBundle& base,
     if (!(options.hopSec > 0.0) || options.folds < 2 || options.bootstrap < 1) {
         return fail(ErrorCode::InvalidInput,
                     at + ": hop must be > 0 s, folds >= 2 and bootstrap >= 1");
+    }
+    if (!(options.decisionMargin >= 0.0 && options.decisionMargin < 0.5) ||
+        !(options.decisionSmoothingSec >= 0.0 && std::isfinite(options.decisionSmoothingSec))) {
+        return fail(ErrorCode::InvalidInput,
+                    at + ": decision margin must be in [0, 0.5) and smoothing >= 0 s");
     }
     if (base.info().decoder != model::kCaeDecoder) {
         return fail(ErrorCode::InvalidInput,
@@ -316,6 +610,7 @@ Result<CalibrationResult> calibrateBundle(const model::ModelBundle& base,
     }
     result.folds = static_cast<int>(split.folds);
     std::vector<int> predicted(calibrated.size(), -1);
+    std::vector<double> outOfFold(calibrated.size(), 0.5);
     for (const model::Fold& fold : *folds) {
         std::vector<std::size_t> train = fold.train;
         train.insert(train.end(), fold.validation.begin(), fold.validation.end());
@@ -325,15 +620,50 @@ Result<CalibrationResult> calibrateBundle(const model::ModelBundle& base,
             return fail(ErrorCode::InvalidInput,
                         at + ": " + fold.name + ": " + classifier.error().detail);
         }
-        const auto out = (*classifier)->predictAll(rowsAt(*latents, fold.test));
+        const model::FeatureMatrix testRows = rowsAt(*latents, fold.test);
+        const auto out = (*classifier)->predictAll(testRows);
+        const auto prob = (*classifier)->probabilityAll(testRows);
         for (std::size_t k = 0; k < fold.test.size(); ++k) {
             predicted[fold.test[k]] = out[k];
+            outOfFold[fold.test[k]] = prob[k];
         }
     }
     if (std::count(predicted.begin(), predicted.end(), -1) != 0) {
         return fail(ErrorCode::InvalidInput, at + ": the folds left windows untested");
     }
     const std::vector<int> basePredicted = base.classifier().predictAll(*baseLatents);
+    if (options.decisionObjective == CalibrationOptions::DecisionObjective::Trial) {
+        std::map<std::string, std::vector<std::size_t>> byTrial;
+        for (std::size_t i = 0; i < calibrated.size(); ++i) {
+            byTrial[calibrated.blockKey(i)].push_back(i);
+        }
+        std::vector<TrialSequence> sequences;
+        for (auto& [trial, indices] : byTrial) {
+            std::sort(indices.begin(), indices.end(), [&calibrated](std::size_t a, std::size_t b) {
+                return calibrated.onsetSec[a] < calibrated.onsetSec[b];
+            });
+            TrialSequence seq;
+            seq.label = calibrated.labels[indices.front()];
+            // Windows start at the block onset (if gated ones are missing: the first kept one).
+            seq.onsetSec = calibrated.onsetSec[indices.front()];
+            for (const std::size_t i : indices) {
+                seq.timeSec.push_back(calibrated.onsetSec[i] + windowSec);
+                seq.probability.push_back(outOfFold[i]);
+            }
+            sequences.push_back(std::move(seq));
+        }
+        PolicyReplay replay;
+        replay.smoothingSec = options.decisionSmoothingSec;
+        replay.dwellSec = options.decisionDwellSec;
+        replay.refractorySec = options.decisionRefractorySec;
+        replay.scoreDelaySec = options.decisionScoreDelaySec;
+        result.decision = chooseTrialDecisionThreshold(sequences, replay);
+    } else {
+        result.decision = chooseDecisionThreshold(
+            smoothedPerTrial(outOfFold, calibrated, options.decisionSmoothingSec),
+            calibrated.labels, options.decisionMargin);
+        result.decision.smoothingSec = std::max(0.0, options.decisionSmoothingSec);
+    }
 
     std::vector<std::string> trials;
     trials.reserve(calibrated.size());

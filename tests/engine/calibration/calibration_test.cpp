@@ -5,10 +5,12 @@
 #include <neurohand/engine/calibration/calibration.h>
 #include <neurohand/engine/data/reader.h>
 #include <neurohand/engine/model/sha256.h>
+#include <neurohand/engine/realtime/bundle_scorer.h>
 #include <neurohand/engine/realtime/simulated_headset.h>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -228,6 +230,143 @@ TEST(Calibration, SimulatedHeadsetCalibratesAboveTheBaseModel) {
     // the base on every seed; seed 11 (fixed, so the result is deterministic) gives 0.73 vs 0.59.
     EXPECT_GT(result->calibratedAccuracy.value, result->baseAccuracy.value);
     EXPECT_GT(result->calibratedTrialAccuracy.value, 0.8);
+
+    // The per-patient decision threshold (default: the Trial objective): the online policy
+    // replayed over the calibration trials' out-of-fold p(move); the chosen pair's trial
+    // balanced accuracy is at least that of the default 0.6 / 0.4 (the search starts there).
+    const DecisionThresholds& d = result->decision;
+    std::printf("decision threshold %.3f (on %.3f, off %.3f), objective %s: trial balanced "
+                "accuracy %.3f (default band %.3f), trial TPR %.3f FPR %.3f; window balanced "
+                "accuracy %.3f (at 0.5 %.3f)\n",
+                d.threshold, d.onThreshold, d.offThreshold, d.objective.c_str(),
+                d.trialBalancedAccuracyCv, d.trialBalancedAccuracyAtDefault,
+                d.trialTruePositiveRateCv, d.trialFalsePositiveRateCv, d.balancedAccuracyCv,
+                d.balancedAccuracyAtHalf);
+    EXPECT_EQ(d.objective, "trial");
+    EXPECT_GE(d.trialBalancedAccuracyCv, d.trialBalancedAccuracyAtDefault);
+    EXPECT_GT(d.trialBalancedAccuracyCv, 0.5);
+    EXPECT_NEAR(d.trialBalancedAccuracyCv,
+                0.5 * (d.trialTruePositiveRateCv + 1.0 - d.trialFalsePositiveRateCv), 1e-12);
+    EXPECT_GE(d.threshold, 0.05);
+    EXPECT_LE(d.threshold, 0.95);
+    EXPECT_GE(d.onThreshold - d.offThreshold, 0.05 - 1e-9);
+    EXPECT_GE(d.offThreshold, 0.05 - 1e-9);
+    EXPECT_LE(d.onThreshold, 0.95 + 1e-9);
+    EXPECT_NEAR(d.threshold, 0.5 * (d.onThreshold + d.offThreshold), 1e-12);
+    EXPECT_DOUBLE_EQ(d.smoothingSec, 0.375);
+
+    // Stored in model.json and read back into the online decoder's policy; the rest of the
+    // configuration is the caller's.
+    auto loaded = model::ModelBundle::load(dir.path() / "sim");
+    ASSERT_TRUE(loaded) << loaded.error().message();
+    const auto& stored = loaded->info().training.at("calibration").at("decision");
+    EXPECT_DOUBLE_EQ(stored.at("threshold").get<double>(), d.threshold);
+    EXPECT_DOUBLE_EQ(stored.at("balanced_accuracy_cv").get<double>(), d.balancedAccuracyCv);
+    DecoderConfig custom;
+    custom.hopSec = 0.25;
+    custom.policy.minDwellSec = 0.5;
+    const DecoderConfig config = decoderConfigFor(*loaded, custom);
+    EXPECT_DOUBLE_EQ(config.policy.onThreshold, d.onThreshold);
+    EXPECT_DOUBLE_EQ(config.policy.offThreshold, d.offThreshold);
+    EXPECT_DOUBLE_EQ(config.hopSec, 0.25);
+    EXPECT_DOUBLE_EQ(config.policy.minDwellSec, 0.5);
+    EXPECT_DOUBLE_EQ(config.policy.smoothingSec, DecisionPolicyConfig{}.smoothingSec);
+
+    // The Window objective on the same recording: the smoothed out-of-fold p(move) of every
+    // window; its balanced accuracy at the chosen t is at least the one at the fixed 0.5.
+    CalibrationOptions windowOptions = quickOptions();
+    windowOptions.decisionObjective = CalibrationOptions::DecisionObjective::Window;
+    auto windowResult =
+        calibrateBundle(base, recording, cueRule(), windowOptions, dir.path() / "sim-window");
+    ASSERT_TRUE(windowResult) << windowResult.error().message();
+    const DecisionThresholds& w = windowResult->decision;
+    std::printf("window objective: threshold %.3f, balanced accuracy %.3f (at 0.5 %.3f), TPR "
+                "%.3f, TNR %.3f\n",
+                w.threshold, w.balancedAccuracyCv, w.balancedAccuracyAtHalf, w.truePositiveRateCv,
+                w.trueNegativeRateCv);
+    EXPECT_EQ(w.objective, "window");
+    EXPECT_GE(w.balancedAccuracyCv, w.balancedAccuracyAtHalf);
+    EXPECT_GT(w.balancedAccuracyCv, 0.5);
+    EXPECT_NEAR(w.balancedAccuracyCv, 0.5 * (w.truePositiveRateCv + w.trueNegativeRateCv), 1e-12);
+    // Same folds and windows as the Trial run: the same calibrated accuracy.
+    EXPECT_DOUBLE_EQ(windowResult->calibratedAccuracy.value, result->calibratedAccuracy.value);
+}
+
+TEST(Calibration, TrialObjectiveReleasesACarriedOverMoveBeforeTheScoredPart) {
+    // Alternating rest (p = 0.65) and move (p = 0.8) trials, 4 s each, windows ending 1.0 ..
+    // 4.0 s after onset. With the default 0.6 / 0.4 every rest trial fires (0.65 >= on), so the
+    // trial balanced accuracy is 0.5. Replayed without a reset, a move from a move trial carries
+    // into the next rest trial: its smoothed p is 0.65 + 0.0104 e^(-n/3) at 1.0 + 0.125 n s
+    // (0.6604, 0.6575, 0.6553, ...), so off must be >= 0.66 to start releasing by 1.25 s and,
+    // after the 0.25 s dwell, be at rest by the scored part (1.5 s); on must be > 0.65 (rest
+    // never fires) and below the move trials' 0.79; on - off >= 0.05. The pair closest to
+    // (0.6, 0.4) on the 0.01 grid: 0.71 / 0.66.
+    std::vector<TrialSequence> trials;
+    for (int k = 0; k < 6; ++k) {
+        TrialSequence t;
+        t.label = k % 2;
+        t.onsetSec = 4.0 * k;
+        for (int i = 0; i < 25; ++i) {
+            t.timeSec.push_back(t.onsetSec + 1.0 + 0.125 * i);
+            t.probability.push_back(t.label == 1 ? 0.8 : 0.65);
+        }
+        trials.push_back(std::move(t));
+    }
+    const DecisionThresholds d = chooseTrialDecisionThreshold(trials);
+    EXPECT_EQ(d.objective, "trial");
+    EXPECT_NEAR(d.onThreshold, 0.71, 1e-9);
+    EXPECT_NEAR(d.offThreshold, 0.66, 1e-9);
+    EXPECT_NEAR(d.threshold, 0.685, 1e-9);
+    EXPECT_NEAR(d.margin, 0.025, 1e-9);
+    EXPECT_DOUBLE_EQ(d.trialBalancedAccuracyCv, 1.0);
+    EXPECT_DOUBLE_EQ(d.trialTruePositiveRateCv, 1.0);
+    EXPECT_DOUBLE_EQ(d.trialFalsePositiveRateCv, 0.0);
+    EXPECT_DOUBLE_EQ(d.trialBalancedAccuracyAtDefault, 0.5);
+    // Given in any order, the trials are replayed by onset: the same choice.
+    std::vector<TrialSequence> shuffled(trials.rbegin(), trials.rend());
+    const DecisionThresholds again = chooseTrialDecisionThreshold(shuffled);
+    EXPECT_DOUBLE_EQ(again.onThreshold, d.onThreshold);
+    EXPECT_DOUBLE_EQ(again.offThreshold, d.offThreshold);
+}
+
+TEST(Calibration, BundleWithoutDecisionThresholdsKeepsTheBaseConfig) {
+    const auto base = loadBase(); // the shipped default bundle: no calibration in model.json
+    DecoderConfig custom;
+    custom.hopSec = 0.25;
+    custom.policy.onThreshold = 0.7;
+    custom.policy.offThreshold = 0.2;
+    const DecoderConfig config = decoderConfigFor(base, custom);
+    EXPECT_DOUBLE_EQ(config.hopSec, 0.25);
+    EXPECT_DOUBLE_EQ(config.policy.onThreshold, 0.7);
+    EXPECT_DOUBLE_EQ(config.policy.offThreshold, 0.2);
+    const DecoderConfig defaults = decoderConfigFor(base);
+    EXPECT_DOUBLE_EQ(defaults.policy.onThreshold, 0.6);
+    EXPECT_DOUBLE_EQ(defaults.policy.offThreshold, 0.4);
+}
+
+TEST(Calibration, DecisionThresholdMaximisesBalancedAccuracyClosestToHalf) {
+    // Move 0.7 0.8 0.9, rest 0.2 0.6 0.65: at 0.5 TPR 1, TNR 1/3; every t in (0.65, 0.7]
+    // separates them, the grid point of that interval closest to 0.5 is 0.655.
+    const DecisionThresholds d =
+        chooseDecisionThreshold({0.7, 0.8, 0.9, 0.2, 0.6, 0.65}, {1, 1, 1, 0, 0, 0});
+    EXPECT_EQ(d.objective, "window");
+    EXPECT_NEAR(d.threshold, 0.655, 1e-9);
+    EXPECT_NEAR(d.onThreshold, 0.755, 1e-9);
+    EXPECT_NEAR(d.offThreshold, 0.555, 1e-9);
+    EXPECT_DOUBLE_EQ(d.balancedAccuracyCv, 1.0);
+    EXPECT_NEAR(d.balancedAccuracyAtHalf, 2.0 / 3.0, 1e-12);
+    // Separable at 0.5 already: the tie goes to 0.5 itself.
+    const DecisionThresholds half = chooseDecisionThreshold({0.9, 0.1}, {1, 0});
+    EXPECT_DOUBLE_EQ(half.threshold, 0.5);
+    EXPECT_NEAR(half.onThreshold, 0.6, 1e-12);
+    EXPECT_NEAR(half.offThreshold, 0.4, 1e-12);
+    // Separable only in (0.02, 0.052]: the lowest grid point 0.05, off clamped to 0.01.
+    // One class only keeps 0.5.
+    const DecisionThresholds low =
+        chooseDecisionThreshold({0.052, 0.054, 0.01, 0.02}, {1, 1, 0, 0});
+    EXPECT_NEAR(low.threshold, 0.05, 1e-9);
+    EXPECT_NEAR(low.offThreshold, 0.01, 1e-12);
+    EXPECT_DOUBLE_EQ(chooseDecisionThreshold({0.2, 0.9}, {1, 1}).threshold, 0.5);
 }
 
 } // namespace

@@ -30,7 +30,94 @@ struct CalibrationOptions {
     std::uint64_t seed = 1;     ///< folds and bootstrap
     int bootstrap = 2000;       ///< bootstrap resamples for the 95 % intervals
     bool overwrite = false;     ///< replace an existing output bundle
+    /// Time constant (s) of the exponential smoothing applied, per trial and in window order, to
+    /// the out-of-fold p(move) before the decision threshold is chosen; the online policy's
+    /// default (DecisionPolicyConfig::smoothingSec) so the choice sees what the policy sees.
+    /// 0 = choose on the raw per-window probabilities.
+    double decisionSmoothingSec = 0.375;
+    /// Window objective only: half-width of the hysteresis band around the chosen threshold,
+    /// on = t + margin, off = t - margin (the policy's default band, 0.6 / 0.4 around 0.5).
+    /// The Trial objective searches on and off separately.
+    double decisionMargin = 0.1;
+    /// What the on/off thresholds maximise.
+    enum class DecisionObjective {
+        /// Balanced accuracy of the smoothed out-of-fold p(move) per window
+        /// (chooseDecisionThreshold). Measured on the simulated EPOC+: it does not lower the
+        /// online false-positive rate, which comes from moves carried over into rest trials.
+        Window,
+        /// Balanced accuracy of trial outcomes of the online policy replayed over the
+        /// calibration trials without a reset (chooseTrialDecisionThreshold). The default.
+        Trial,
+    };
+    DecisionObjective decisionObjective = DecisionObjective::Trial;
+    double decisionDwellSec = 0.25;     ///< the policy's minimum dwell (Trial objective)
+    double decisionRefractorySec = 1.5; ///< the policy's refractory period (Trial objective)
+    double decisionScoreDelaySec = 1.5; ///< trials scored from block onset + this (Trial)
 };
+
+/// The per-patient decision thresholds learned from the cross-validated out-of-fold p(move) of
+/// every calibration window (each predicted by the fold that did not train on its trial),
+/// smoothed like the online policy does (CalibrationOptions::decisionSmoothingSec).
+/// Window objective: t maximises window balanced accuracy (mean of TPR and TNR, move iff
+/// smoothed p >= t) over the grid 0.05, 0.055, ..., 0.95, ties to the t closest to 0.5, and
+/// on/off = t -/+ margin. Trial objective: see chooseTrialDecisionThreshold().
+struct DecisionThresholds {
+    double threshold = 0.5;              ///< the chosen t (Trial: (on + off) / 2)
+    double onThreshold = 0.6;            ///< what DecisionPolicyConfig::onThreshold becomes
+    double offThreshold = 0.4;           ///< what DecisionPolicyConfig::offThreshold becomes
+    double balancedAccuracyCv = 0.0;     ///< out-of-fold balanced accuracy at t
+    double balancedAccuracyAtHalf = 0.0; ///< out-of-fold balanced accuracy at the fixed 0.5
+    double truePositiveRateCv = 0.0;     ///< out-of-fold TPR at t
+    double trueNegativeRateCv = 0.0;     ///< out-of-fold TNR at t
+    double smoothingSec = 0.0;           ///< smoothing applied before the choice
+    double margin = 0.0;                 ///< half-width of the hysteresis band
+    std::string objective = "window";    ///< "window" or "trial" (CalibrationOptions)
+    /// Trial objective (chooseTrialDecisionThreshold): the policy replayed over the calibration
+    /// trials' out-of-fold sequences; balanced accuracy of trials firing vs their cue at the
+    /// chosen on/off and at the policy's default 0.6 / 0.4; TPR and FPR at the chosen pair.
+    /// -1 when not computed (Window objective).
+    double trialBalancedAccuracyCv = -1.0;
+    double trialBalancedAccuracyAtDefault = -1.0;
+    double trialTruePositiveRateCv = -1.0;
+    double trialFalsePositiveRateCv = -1.0;
+};
+
+/// One calibration trial's out-of-fold sequence for chooseTrialDecisionThreshold().
+struct TrialSequence {
+    int label = 0;                   ///< 0 rest, 1 move
+    double onsetSec = 0.0;           ///< block onset
+    std::vector<double> timeSec;     ///< decision time (window end), increasing
+    std::vector<double> probability; ///< raw out-of-fold p(move) per window
+};
+
+/// How the Trial objective replays the online policy.
+struct PolicyReplay {
+    double smoothingSec = 0.375; ///< DecisionPolicyConfig::smoothingSec
+    double dwellSec = 0.25;      ///< DecisionPolicyConfig::minDwellSec
+    double refractorySec = 1.5;  ///< DecisionPolicyConfig::refractorySec
+    double scoreDelaySec = 1.5;  ///< a trial is scored from onset + this (TrialTracker)
+    double minBand = 0.05;       ///< on - off of every candidate (some hysteresis is kept)
+};
+
+/// The Trial objective: replays the online policy (exponential smoothing, on/off hysteresis,
+/// minimum dwell, refractory period) over all `trials` in onset order WITHOUT a reset between
+/// them, as the live session runs (a movement decided in a move trial carries into the next
+/// rest trial until p falls below `off`), and scores each trial like TrialTracker: it fires
+/// when a move decision falls at or after onset + scoreDelaySec. Searches on and off
+/// independently on the grid 0.05, 0.06, ..., 0.95 with off <= on - minBand and maximises the
+/// balanced accuracy of firing vs the cue; ties go to the pair closest (Euclidean) to the
+/// policy's default 0.6 / 0.4. threshold = (on + off) / 2 and margin = (on - off) / 2 are
+/// reported. Needs a trial of each class (else the default band). Pure, any thread.
+[[nodiscard]] DecisionThresholds
+chooseTrialDecisionThreshold(const std::vector<TrialSequence>& trials,
+                             const PolicyReplay& replay = {});
+
+/// Chooses the threshold (see DecisionThresholds) from `probabilities` (p(move) per window) and
+/// `labels` (0 rest, 1 move), both the same length with at least one window of each class;
+/// otherwise the result keeps t = 0.5 with the margin around it. Pure, any thread.
+[[nodiscard]] DecisionThresholds chooseDecisionThreshold(const std::vector<double>& probabilities,
+                                                         const std::vector<int>& labels,
+                                                         double margin = 0.1);
 
 /// What calibration found. Accuracies are WINDOW-level over every window of the recording
 /// (each predicted once, by the model of the fold whose test side holds its trial), with a 95 %
@@ -62,6 +149,11 @@ struct CalibrationResult {
     std::filesystem::path bundle;    ///< the calibrated bundle written
     std::string createdUtc;          ///< ISO 8601
     double seconds = 0.0;            ///< wall time of calibrateBundle() up to the write
+    /// The per-patient online thresholds, stored in model.json as
+    /// training.calibration.decision {"threshold", "on_threshold", "off_threshold",
+    /// "balanced_accuracy_cv", "balanced_accuracy_at_0_5_cv", ...}; read back by
+    /// engine::decoderConfigFor().
+    DecisionThresholds decision;
 
     /// The "calibration" object stored in the calibrated bundle's model.json.
     [[nodiscard]] nlohmann::json toJson() const;

@@ -12,4 +12,12 @@ namespace neurohand::engine {
 /// `bundle` must outlive the scorer; the scorer is for one thread (the decoder's).
 [[nodiscard]] WindowScorer makeBundleScorer(const model::ModelBundle& bundle);
 
+/// `base` with the decision policy's hysteresis thresholds (policy.onThreshold / offThreshold)
+/// replaced by the per-patient ones a calibration stored in the bundle's model.json
+/// (training.calibration.decision.on_threshold / off_threshold, see
+/// calibration::DecisionThresholds). A bundle without them, or with values that are not finite
+/// numbers with 0 < off <= on < 1, gives `base` unchanged. Pure, any thread.
+[[nodiscard]] DecoderConfig decoderConfigFor(const model::ModelBundle& bundle,
+                                             DecoderConfig base = {});
+
 } // namespace neurohand::engine
