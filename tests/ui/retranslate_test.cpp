@@ -116,7 +116,7 @@ void RetranslateTest::pagesFollowALanguageSwitchAndBack() {
     QCOMPARE(text(summary, "summary.trials"), QStringLiteral("٨"));
     QCOMPARE(text(summary, "summary.duration"), QStringLiteral("٠٠:٠٧"));
     QCOMPARE(text(live, "session.elapsed"), QStringLiteral("٠١:٠٥"));
-    QTRY_COMPARE(probability->plot()->yAxis->label(), QStringLiteral("احتمال الحركة"));
+    QTRY_COMPARE(probability->plot()->yAxis->label(), QStringLiteral("p(حركة)"));
     QCOMPARE(probability->plot()->xAxis->label(), QStringLiteral("ثانية"));
     // The therapy page removed the EEG plot's time label (the p(move) plot below names it).
     QCOMPARE(traces->plot()->xAxis->label(), QString());
