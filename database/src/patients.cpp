@@ -283,16 +283,7 @@ Result<void> AuditLogRepository::record(const Actor& actor, const QString& actio
                                            "characters"))
                         .toStdString());
     }
-    auto transaction = detail::Transaction::begin(m_connection, what);
-    if (!transaction) {
-        return std::unexpected(transaction.error());
-    }
-    if (auto ok = detail::writeAudit(m_connection, actor, action, entity, std::nullopt,
-                                     std::nullopt, detail);
-        !ok) {
-        return std::unexpected(ok.error());
-    }
-    return transaction->commit();
+    return detail::writeAuditEntry(m_connection, actor, action, entity, std::nullopt, detail, what);
 }
 
 Result<std::vector<AuditEntry>> AuditLogRepository::recent(int limit, const QString& entity) const {

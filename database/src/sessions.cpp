@@ -575,16 +575,8 @@ Result<void> SessionRepository::logSessionEvent(const Actor& actor, RowId sessio
         return std::unexpected(invalid(what, QStringLiteral("field 'action' must be 1..64 "
                                                             "characters")));
     }
-    auto transaction = detail::Transaction::begin(m_connection, what);
-    if (!transaction) {
-        return std::unexpected(transaction.error());
-    }
-    if (auto ok = detail::writeAudit(m_connection, actor, action, QStringLiteral("sessions"),
-                                     sessionId, std::nullopt, detail);
-        !ok) {
-        return std::unexpected(ok.error());
-    }
-    return transaction->commit();
+    return detail::writeAuditEntry(m_connection, actor, action, QStringLiteral("sessions"),
+                                   sessionId, detail, what);
 }
 
 Result<std::vector<ExoEvent>> SessionRepository::exoEventsOf(RowId sessionId) const {

@@ -193,6 +193,21 @@ Result<void> writeAudit(const Connection& connection, const Actor& actor, const 
     return {};
 }
 
+Result<void> writeAuditEntry(const Connection& connection, const Actor& actor,
+                             const QString& action, const QString& entity,
+                             std::optional<RowId> entityId, const QJsonObject& after,
+                             const QString& what) {
+    auto transaction = Transaction::begin(connection, what);
+    if (!transaction) {
+        return std::unexpected(transaction.error());
+    }
+    if (auto ok = writeAudit(connection, actor, action, entity, entityId, std::nullopt, after);
+        !ok) {
+        return std::unexpected(ok.error());
+    }
+    return transaction->commit();
+}
+
 Result<RowId> insertReturningId(const Connection& connection, const QString& sql,
                                 const QVariantList& values, const QString& what) {
     auto query = run(connection, sql + QStringLiteral(" RETURNING id"), values, what);

@@ -74,6 +74,13 @@ private:
                                       const std::optional<QJsonObject>& before,
                                       const std::optional<QJsonObject>& after);
 
+/// One audit_log row in a transaction of its own (an event no other table records), for
+/// `what` (the operation's description in errors).
+[[nodiscard]] Result<void> writeAuditEntry(const Connection& connection, const Actor& actor,
+                                           const QString& action, const QString& entity,
+                                           std::optional<RowId> entityId, const QJsonObject& after,
+                                           const QString& what);
+
 /// Runs an INSERT ... RETURNING id and returns the id.
 [[nodiscard]] Result<RowId> insertReturningId(const Connection& connection, const QString& sql,
                                               const QVariantList& values, const QString& what);
