@@ -5,6 +5,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <opencv2/core.hpp>
+#include <opencv2/core/eigen.hpp>
 #include <vector>
 
 namespace neurohand::engine::model {
@@ -28,25 +29,16 @@ Result<Eigen::Index> commonChannels(const WindowDataset& dataset,
     return channels;
 }
 
+// OpenCV's own Eigen bridge (opencv2/core/eigen.hpp) copies the values; CV_64F.
 cv::Mat toMat(const Eigen::MatrixXd& m) {
-    cv::Mat out(static_cast<int>(m.rows()), static_cast<int>(m.cols()), CV_64F);
-    for (Eigen::Index r = 0; r < m.rows(); ++r) {
-        for (Eigen::Index c = 0; c < m.cols(); ++c) {
-            out.at<double>(static_cast<int>(r), static_cast<int>(c)) = m(r, c);
-        }
-    }
+    cv::Mat out;
+    cv::eigen2cv(m, out);
     return out;
 }
 
 Eigen::MatrixXd fromMat(const cv::Mat& m) {
-    cv::Mat d;
-    m.convertTo(d, CV_64F);
-    Eigen::MatrixXd out(d.rows, d.cols);
-    for (int r = 0; r < d.rows; ++r) {
-        for (int c = 0; c < d.cols; ++c) {
-            out(r, c) = d.at<double>(r, c);
-        }
-    }
+    Eigen::MatrixXd out;
+    cv::cv2eigen(m, out); // converts any depth to double
     return out;
 }
 
