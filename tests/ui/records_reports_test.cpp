@@ -2,6 +2,7 @@
 // The Records, Reports and Settings pages against a real SQLite database filled through the
 // real repositories on the DatabaseWorker, and the device discovery the settings page lists.
 #include "device_discovery.h"
+#include "page_test_support.h"
 
 #include <neurohand/db/repositories.h>
 #include <neurohand/db/worker.h>
@@ -15,7 +16,6 @@
 #include <QComboBox>
 #include <QDir>
 #include <QFile>
-#include <QFileDialog>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
@@ -30,7 +30,6 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimeZone>
-#include <QTimer>
 #include <qcustomplot.h>
 
 #include <memory>
@@ -725,24 +724,12 @@ void RecordsReportsTest::settingsListDetectedDevicesOrSayNoneWasFound() {
     QTemporaryDir bundle;
     QVERIFY(bundle.isValid());
     QSignalSpy chosen(page, &SettingsPage::bundleChosen);
-    QTimer picker;
-    picker.setInterval(20);
-    // The dialog may still be reading the folder when first seen, and then takes the first
-    // accept() as "open this folder": keep answering until it is gone.
-    connect(&picker, &QTimer::timeout, &picker, [&bundle] {
-        for (QWidget* top : QApplication::topLevelWidgets()) {
-            if (auto* dialog = qobject_cast<QFileDialog*>(top); dialog && dialog->isVisible()) {
-                dialog->setDirectory(bundle.path());
-                dialog->selectFile(bundle.path());
-                static_cast<QDialog*>(dialog)->accept(); // QFileDialog::accept, via QDialog
-                return;
-            }
-        }
-    });
-    picker.start();
     QTest::mouseClick(page->findChild<QPushButton*>(QStringLiteral("settings.chooseBundle")),
                       Qt::LeftButton);
-    picker.stop();
+    // The picker does not block: the page keeps its event loop while it is open.
+    QCOMPARE(chosen.count(), 0);
+    const QString problem = neurohand::test::chooseFolderInPicker(*page, bundle.path());
+    QVERIFY2(problem.isEmpty(), qPrintable(problem));
     QCOMPARE(chosen.count(), 1);
     QCOMPARE(QDir(chosen.first().at(0).toString()), QDir(bundle.path()));
     QCOMPARE(QDir(page->findChild<QLabel*>(QStringLiteral("settings.bundlePath"))->text()),

@@ -3,6 +3,8 @@
 // real SQLite file in a temporary folder through DatabaseWorker, drives the real widgets with
 // QTest and checks what reached the database. main() runs every test twice: left-to-right and
 // right-to-left.
+#include "page_test_support.h"
+
 #include <neurohand/db/accounts.h>
 #include <neurohand/db/repositories.h>
 #include <neurohand/db/worker.h>
@@ -16,6 +18,8 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDateEdit>
+#include <QDir>
+#include <QFileDialog>
 #include <QLabel>
 #include <QLineEdit>
 #include <QLocale>
@@ -211,6 +215,7 @@ private Q_SLOTS:
     void setupPageEmitsTheChosenValues();
     void setupPageBlocksContinueOnABundleError();
     void setupPageRestoresTheLastChoices();
+    void setupPageChoosesABundleFolderWithoutBlocking();
     void firstRunDevicesTestTheHandAndFinish();
     void everyPageHasTouchSizedTargets();
 };
@@ -744,6 +749,40 @@ void StartPagesTest::setupPageBlocksContinueOnABundleError() {
     QCOMPARE(confirmed.count(), 0);
     page.setBundle(QStringLiteral("/opt/neurohand/model2"), QStringLiteral("EEGNet"));
     QVERIFY(continueButton->isEnabled());
+}
+
+void StartPagesTest::setupPageChoosesABundleFolderWithoutBlocking() {
+    SessionSetupPage page;
+    page.resize(1024, 600);
+    page.setSources({{QStringLiteral("simulated"), QStringLiteral("Simulated EPOC+ (demo)")}});
+    page.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&page));
+    QTemporaryDir bundle;
+    QVERIFY(bundle.isValid());
+    QSignalSpy chosen(&page, &SessionSetupPage::bundleChosen);
+
+    // Cancel: nothing is announced and the picker is gone.
+    click(child<QPushButton>(page, "setup.chooseBundle"));
+    QTRY_VERIFY(page.findChild<QFileDialog*>(QStringLiteral("folderPicker")) != nullptr);
+    auto* picker = page.findChild<QFileDialog*>(QStringLiteral("folderPicker"));
+    QTRY_VERIFY(picker->isVisible());
+    picker->reject();
+    QTRY_VERIFY(page.findChild<QFileDialog*>(QStringLiteral("folderPicker")) == nullptr);
+    QCOMPARE(chosen.count(), 0);
+
+    // A folder typed into the picker is announced once, as an absolute path.
+    click(child<QPushButton>(page, "setup.chooseBundle"));
+    const QString problem = neurohand::test::chooseFolderInPicker(page, bundle.path());
+    QVERIFY2(problem.isEmpty(), qPrintable(problem));
+    QCOMPARE(chosen.count(), 1);
+    QCOMPARE(QDir(chosen.first().at(0).toString()), QDir(bundle.path()));
+
+    // A folder that does not exist is refused by the picker and not announced.
+    click(child<QPushButton>(page, "setup.chooseBundle"));
+    const QString refused =
+        neurohand::test::chooseFolderInPicker(page, bundle.filePath(QStringLiteral("missing")));
+    QVERIFY2(refused.contains(QLatin1String("refused")), qPrintable(refused));
+    QCOMPARE(chosen.count(), 1);
 }
 
 void StartPagesTest::setupPageRestoresTheLastChoices() {

@@ -9,7 +9,6 @@
 #include <QComboBox>
 #include <QDir>
 #include <QEvent>
-#include <QFileDialog>
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -352,11 +351,8 @@ void SessionSetupPage::updateContinue() {
 
 void SessionSetupPage::chooseBundle() {
     const QString start = m_bundlePath.isEmpty() ? QDir::homePath() : m_bundlePath;
-    const QString path =
-        QFileDialog::getExistingDirectory(this, tr("Choose the model bundle folder"), start);
-    if (!path.isEmpty()) {
-        Q_EMIT bundleChosen(path);
-    }
+    openFolderPicker(this, tr("Choose the model bundle folder"), start,
+                     [this](const QString& folder) { Q_EMIT bundleChosen(folder); });
 }
 
 void SessionSetupPage::changeEvent(QEvent* event) {

@@ -8,7 +8,6 @@
 #include <QCoreApplication>
 #include <QDir>
 #include <QEvent>
-#include <QFileDialog>
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -285,15 +284,11 @@ void SettingsPage::setBundleInfo(const QString& info) {
 }
 
 void SettingsPage::chooseBundle() {
-    const QString start = m_bundlePath->text();
-    const QString folder = QFileDialog::getExistingDirectory(
-        this, tr("Choose the model bundle folder"), start,
-        QFileDialog::ShowDirsOnly | QFileDialog::DontUseNativeDialog);
-    if (folder.isEmpty()) {
-        return;
-    }
-    setBundlePath(folder);
-    Q_EMIT bundleChosen(folder);
+    openFolderPicker(this, tr("Choose the model bundle folder"), m_bundlePath->text(),
+                     [this](const QString& folder) {
+                         setBundlePath(folder);
+                         Q_EMIT bundleChosen(folder);
+                     });
 }
 
 QString SettingsPage::validateDatabaseLocation(const QString& location) {

@@ -4,6 +4,7 @@
 #include <QAbstractButton>
 #include <QChar>
 #include <QComboBox>
+#include <QFileDialog>
 
 namespace neurohand::ui {
 
@@ -32,6 +33,28 @@ QComboBox* makeTouchCombo(QWidget* parent, const QString& objectName) {
 
 QString leftToRight(const QString& text) {
     return QChar(0x202A) + text + QChar(0x202C); // LRE … PDF
+}
+
+void openFolderPicker(QWidget* parent, const QString& title, const QString& startFolder,
+                      std::function<void(const QString&)> chosen) {
+    auto* dialog = new QFileDialog(parent, title, startFolder);
+    dialog->setObjectName(QStringLiteral("folderPicker"));
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    // Qt's own dialog: the same on every station, and large enough to use with a finger.
+    dialog->setOption(QFileDialog::DontUseNativeDialog);
+    dialog->setOption(QFileDialog::ShowDirsOnly);
+    dialog->setFileMode(QFileDialog::Directory);
+    dialog->setFont(withPointSize(dialog->font(), 13));
+    if (parent != nullptr) {
+        dialog->resize(parent->window()->size() * 0.9);
+    }
+    QObject::connect(dialog, &QFileDialog::fileSelected, dialog,
+                     [chosen = std::move(chosen)](const QString& folder) {
+                         if (!folder.isEmpty()) {
+                             chosen(folder);
+                         }
+                     });
+    dialog->open();
 }
 
 } // namespace neurohand::ui

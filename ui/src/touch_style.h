@@ -4,6 +4,8 @@
 #include <QFont>
 #include <QString>
 
+#include <functional>
+
 class QAbstractButton;
 class QComboBox;
 class QWidget;
@@ -25,5 +27,13 @@ void makeTouchFriendly(QAbstractButton* button);
 /// `text` wrapped in a left-to-right embedding, so that paths and port names stay readable
 /// inside right-to-left layouts.
 [[nodiscard]] QString leftToRight(const QString& text);
+
+/// Opens Qt's own folder dialog (object name "folderPicker") over `parent`, sized for the
+/// touchscreen and window-modal, and returns at once: the caller's event loop keeps running
+/// (no nested exec(), so a kiosk's timers and the engine's queued signals are not held up).
+/// `chosen` is called with the absolute folder path when the therapist confirms one; nothing
+/// is called on Cancel. The dialog deletes itself when it closes.
+void openFolderPicker(QWidget* parent, const QString& title, const QString& startFolder,
+                      std::function<void(const QString&)> chosen);
 
 } // namespace neurohand::ui

@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Small helpers the offscreen UI tests share.
+#pragma once
+
+#include <QApplication>
+#include <QDeadlineTimer>
+#include <QFileDialog>
+#include <QLineEdit>
+#include <QMessageBox>
+#include <QPointer>
+#include <QString>
+#include <QTest>
+#include <QTimer>
+#include <QWidget>
+
+namespace neurohand::test {
+
+/// Answers the folder picker that `owner` opened (ui::openFolderPicker) with `folder`, typed
+/// into the dialog's file-name box as an absolute path, as a therapist would. Returns an empty
+/// string when the dialog accepted it and closed, otherwise what went wrong. A message box the
+/// dialog raises (for a folder it cannot find) is closed and its text returned, so a test fails
+/// with the reason instead of waiting on a modal box.
+[[nodiscard]] inline QString chooseFolderInPicker(QWidget& owner, const QString& folder,
+                                                  int timeoutMs = 10000) {
+    QDeadlineTimer deadline(timeoutMs);
+    QFileDialog* dialog = nullptr;
+    while (dialog == nullptr || !dialog->isVisible()) {
+        if (deadline.hasExpired()) {
+            return QStringLiteral("no visible folder picker was opened");
+        }
+        QTest::qWait(10);
+        dialog = owner.findChild<QFileDialog*>(QStringLiteral("folderPicker"));
+    }
+    if (dialog->fileMode() != QFileDialog::Directory) {
+        return QStringLiteral("the picker does not choose folders");
+    }
+    auto* name = dialog->findChild<QLineEdit*>(QStringLiteral("fileNameEdit"));
+    if (name == nullptr) {
+        return QStringLiteral("the picker has no file-name box");
+    }
+    name->setText(folder);
+    // accept() of a folder it cannot find opens a modal message box inside accept(); a timer
+    // still fires in that box's event loop, so it is what answers the box.
+    QString refusal;
+    QTimer boxWatcher;
+    boxWatcher.setInterval(20);
+    QObject::connect(&boxWatcher, &QTimer::timeout, &boxWatcher, [&refusal] {
+        for (QWidget* top : QApplication::topLevelWidgets()) {
+            if (auto* box = qobject_cast<QMessageBox*>(top); box && box->isVisible()) {
+                refusal = box->text();
+                box->reject();
+            }
+        }
+    });
+    boxWatcher.start();
+    QMetaObject::invokeMethod(dialog, "accept", Qt::QueuedConnection);
+    const QPointer<QFileDialog> watched(dialog);
+    for (QFileDialog* open = watched.data(); open != nullptr && open->isVisible();
+         open = watched.data()) {
+        if (!refusal.isEmpty()) {
+            open->reject();
+            return QStringLiteral("the picker refused the folder: %1").arg(refusal);
+        }
+        if (deadline.hasExpired()) {
+            open->reject();
+            return QStringLiteral("the picker did not close after accept");
+        }
+        QTest::qWait(10);
+    }
+    return {};
+}
+
+} // namespace neurohand::test
