@@ -701,6 +701,8 @@ void SessionController::startTherapy() {
     m_trial = -1;
     if (auto* live = m_views.live) {
         live->setMode(m_setup.mode);
+        // The exoskeleton is on the treated hand; "both" is treated on the right first.
+        live->setLeftHand(m_patient.fields.affectedHand == db::AffectedHand::Left);
         live->setTrialProgress(0, m_schedule->trialCount());
         live->setTrialCount(0, 0);
         live->setStopped(false);

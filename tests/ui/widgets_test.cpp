@@ -8,6 +8,8 @@
 #include <QTest>
 #include <qcustomplot.h>
 
+#include <cmath>
+
 using neurohand::engine::ContactQuality;
 
 namespace {
@@ -27,6 +29,7 @@ class WidgetsTest : public QObject {
 private Q_SLOTS:
     void handAnimatesToTheTargetAnglesAndClampsThem();
     void closedHandLooksDifferentFromOpenHand();
+    void leftHandIsTheMirrorImageOfTheRightHand();
     void headMapColoursEachElectrodeByItsQuality();
     void tracesCoalesceManyBlocksIntoOneReplot();
     void tracesKeepOnlyTheVisibleWindow();
@@ -78,6 +81,44 @@ void WidgetsTest::closedHandLooksDifferentFromOpenHand() {
     QVERIFY2(openSkin > 500, qPrintable(QString::number(openSkin)));
     QVERIFY2(closedSkin < openSkin / 4,
              qPrintable(QStringLiteral("open %1 closed %2").arg(openSkin).arg(closedSkin)));
+}
+
+void WidgetsTest::leftHandIsTheMirrorImageOfTheRightHand() {
+    neurohand::ui::HandWidget hand;
+    hand.resize(320, 360);
+    hand.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&hand));
+    hand.setFingerAngles({30, 90, 60, 20, 110}); // asymmetric, so a mirror shows
+    QTRY_COMPARE(hand.displayedAngles()[4], 110.0);
+    QCOMPARE(hand.side(), neurohand::ui::HandWidget::Side::Right);
+    const QImage right = hand.grab().toImage().convertToFormat(QImage::Format_RGB32);
+    hand.setSide(neurohand::ui::HandWidget::Side::Left);
+    const QImage left = hand.grab().toImage().convertToFormat(QImage::Format_RGB32);
+    keepScreenshot(left, QStringLiteral("hand_left"));
+    // Pixels that differ clearly (more than antialiasing noise) between two images.
+    auto differing = [](const QImage& a, const QImage& b) {
+        int count = 0;
+        for (int y = 0; y < a.height(); ++y) {
+            for (int x = 0; x < a.width(); ++x) {
+                const QColor ca = a.pixelColor(x, y);
+                const QColor cb = b.pixelColor(x, y);
+                if (std::abs(ca.red() - cb.red()) + std::abs(ca.green() - cb.green()) +
+                        std::abs(ca.blue() - cb.blue()) >
+                    60) {
+                    ++count;
+                }
+            }
+        }
+        return count;
+    };
+    const int total = right.width() * right.height();
+    const int asDrawn = differing(right, left);
+    const int mirrored = differing(right.mirrored(true, false), left);
+    // The left hand is not the right one (the thumb changes side) ...
+    QVERIFY2(asDrawn > total / 50, qPrintable(QString::number(asDrawn)));
+    // ... but is its mirror image, up to the odd antialiased edge pixel.
+    QVERIFY2(mirrored < total / 500,
+             qPrintable(QStringLiteral("%1 of %2 pixels differ").arg(mirrored).arg(total)));
 }
 
 void WidgetsTest::headMapColoursEachElectrodeByItsQuality() {

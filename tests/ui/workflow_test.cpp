@@ -10,6 +10,7 @@
 #include <neurohand/db/repositories.h>
 #include <neurohand/ui/calibration_page.h>
 #include <neurohand/ui/electrode_check_page.h>
+#include <neurohand/ui/hand_widget.h>
 #include <neurohand/ui/login_page.h>
 #include <neurohand/ui/main_window.h>
 #include <neurohand/ui/patients_page.h>
@@ -169,11 +170,15 @@ void WorkflowTest::wholeSessionFromFirstRunToTheReport() {
     typeInto(child<QLineEdit>(window, "patientForm.code"), QStringLiteral("P-0007"));
     typeInto(child<QLineEdit>(window, "patientForm.name"), QStringLiteral("Samira Nasser"));
     typeInto(child<QLineEdit>(window, "patientForm.birthYear"), QStringLiteral("1961"));
+    auto* affected = child<QComboBox>(window, "patientForm.affectedHand");
+    affected->setCurrentIndex(
+        affected->findData(static_cast<int>(neurohand::db::AffectedHand::Left)));
     keepScreenshot(window, QStringLiteral("en_02_patient_form"));
     QVERIFY(click(child<QAbstractButton>(window, "patientForm.save")));
     QTRY_COMPARE(patients->model()->rowCount(), 1);
     QTRY_VERIFY(m_station->patient().has_value());
     QCOMPARE(m_station->patient()->fields.code, QStringLiteral("P-0007"));
+    QCOMPARE(m_station->patient()->fields.affectedHand, neurohand::db::AffectedHand::Left);
     keepScreenshot(window, QStringLiteral("en_03_patients"));
 
     // Session setup: simulated headset and hand, active BCI, 4 trials, calibration 5 per class.
@@ -232,6 +237,9 @@ void WorkflowTest::wholeSessionFromFirstRunToTheReport() {
                               15000);
     QVERIFY(m_station->session()->activeBundlePath().startsWith(
         m_dir.filePath(QStringLiteral("models/P-0007/"))));
+    // The virtual hand is the patient's treated (left) hand.
+    QCOMPARE(child<neurohand::ui::HandWidget>(window, "live.hand")->side(),
+             neurohand::ui::HandWidget::Side::Left);
     QTest::qWait(3000);
     keepScreenshot(window, QStringLiteral("en_09_therapy"));
     QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, 60000);

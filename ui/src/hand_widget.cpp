@@ -95,10 +95,22 @@ void HandWidget::step() {
     update();
 }
 
+void HandWidget::setSide(Side side) {
+    if (side != m_side) {
+        m_side = side;
+        update();
+    }
+}
+
 void HandWidget::paintEvent(QPaintEvent* /*event*/) {
     QPainter p(this);
     p.setRenderHint(QPainter::Antialiasing);
     p.fillRect(rect(), palette().window());
+    if (m_side == Side::Left) {
+        // The geometry below is a right hand; its mirror image is the left hand.
+        p.translate(width(), 0);
+        p.scale(-1, 1);
+    }
 
     const double side = std::min(width() / 1.45, height() / 2.05);
     const double palmW = side * 0.80;
@@ -160,6 +172,7 @@ void HandWidget::paintEvent(QPaintEvent* /*event*/) {
                       8, 8);
 
     if (!m_overlay.isEmpty()) {
+        p.resetTransform(); // the word reads the same over either hand
         QFont font = p.font();
         font.setPointSizeF(std::max(14.0, side * 0.12));
         font.setBold(true);

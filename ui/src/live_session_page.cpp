@@ -113,6 +113,7 @@ LiveSessionPage::LiveSessionPage(QWidget* parent)
     auto* views = new QHBoxLayout;
     views->setSpacing(6);
     m_hand = new HandWidget(this);
+    m_hand->setObjectName(QStringLiteral("live.hand"));
     m_hand->setMinimumSize(170, 220);
     views->addWidget(m_hand, 3);
     m_headMap = new HeadMapWidget(this);
@@ -389,6 +390,10 @@ void LiveSessionPage::setStopped(bool stopped) {
     m_hand->setOverlayText(stopped ? tr("STOPPED") : QString());
     m_start->setEnabled(stopped);
     m_pause->setEnabled(!stopped);
+}
+
+void LiveSessionPage::setLeftHand(bool left) {
+    m_hand->setSide(left ? HandWidget::Side::Left : HandWidget::Side::Right);
 }
 
 void LiveSessionPage::setMode(TherapyMode mode) {

@@ -9,13 +9,17 @@
 
 namespace neurohand::ui {
 
-/// The virtual hand: a dorsal view of a right hand whose five fingers flex from the
-/// exoskeleton's finger angles (0° = open, `maxAngleDeg` = closed), animated smoothly towards
-/// the latest angles. Drawn with QPainter; purely a view.
+/// The virtual hand: a dorsal view of the hand that wears the exoskeleton (right by default,
+/// mirrored for a left hand) whose five fingers flex from the exoskeleton's finger angles (0° =
+/// open, `maxAngleDeg` = closed), animated smoothly towards the latest angles. Drawn with QPainter;
+/// purely a view.
 class HandWidget : public QWidget {
     Q_OBJECT
 public:
     static constexpr int kFingers = 5; ///< thumb, index, middle, ring, little
+
+    /// Which hand is drawn: the patient's treated hand.
+    enum class Side { Right, Left };
 
     explicit HandWidget(QWidget* parent = nullptr);
 
@@ -23,6 +27,10 @@ public:
     void setFingerAngles(const std::array<double, kFingers>& degrees);
     /// Angle that draws as a fully closed finger (the exoskeleton's range; default 120°).
     void setMaxAngle(double degrees);
+    /// Draws a right or a left hand (the left is the right one mirrored: thumb on the right
+    /// when seen from the back). Independent of the layout direction.
+    void setSide(Side side);
+    [[nodiscard]] Side side() const { return m_side; }
     /// Shows an overlay word (e.g. "STOP", "Relaxed") across the hand; empty hides it.
     void setOverlayText(const QString& text);
 
@@ -42,6 +50,7 @@ private:
     std::array<double, kFingers> m_target{};
     std::array<double, kFingers> m_shown{};
     double m_maxAngleDeg = 120.0;
+    Side m_side = Side::Right;
     QString m_overlay;
     QTimer m_animation;
     QElapsedTimer m_frameClock; // time since the last frame: the easing follows real time

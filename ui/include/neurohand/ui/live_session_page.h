@@ -49,6 +49,8 @@ public:
     void setContactQuality(const std::vector<std::string>& labels,
                            const std::vector<engine::ContactQuality>& quality);
     void setFingerAngles(const std::array<double, 5>& degrees);
+    /// The virtual hand is the patient's treated hand: a left hand when `left`, else a right.
+    void setLeftHand(bool left);
     /// The instruction shown to the patient ("Rest", "Imagine closing your hand").
     void setCue(const QString& text, bool move);
     /// One line of state: decision, latency, gates.
