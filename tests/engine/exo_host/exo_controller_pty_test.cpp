@@ -13,6 +13,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
+#include <thread>
 
 namespace neurohand::test {
 namespace {
@@ -290,6 +292,35 @@ TEST(ExoControllerPty, ASilentDeviceIsDisconnectedAndReconnectedWhenItAnswersAga
     ASSERT_TRUE(sendAndWait(*c, [&] { return c->setMode(exo::DeviceMode::Active); }));
     ASSERT_TRUE(sendAndWait(*c, [&] { return c->setTargets(allFingers(100, 60)); }));
     ASSERT_TRUE(handReaches(device, 100, 3000));
+}
+
+TEST(ExoControllerPty, AHostThatStallsLongerThanTheLinkTimeoutKeepsTheLink) {
+    PtyDevice device({}, 31);
+    ExoControllerOptions options;
+    options.linkTimeoutMs = 1000;
+    auto c = makeController(device, options);
+    ASSERT_TRUE(connectTo(*c));
+    QSignalSpy disconnected(c.get(), &ExoController::disconnected);
+    // This thread does not run for 1.6 s (an overloaded station): no heartbeat goes out. The
+    // device sends nothing unasked meanwhile (its outbound frames are dropped, so none can be
+    // waiting to be read when the thread wakes); it answers again as soon as it is asked.
+    LinkFaults mute;
+    mute.dropOutbound = 1.0;
+    device.setFaults(mute);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1600));
+    device.setFaults({});
+    QTest::qWait(300);
+    EXPECT_EQ(disconnected.count(), 0);
+    EXPECT_TRUE(c->isConnected());
+    EXPECT_GE(c->stats().hostStalls, 1U);
+    // The link works at once, and a device that really goes silent afterwards is still found.
+    ASSERT_TRUE(sendAndWait(*c, [&] { return c->setMode(exo::DeviceMode::Active); }));
+    LinkFaults silent;
+    silent.deafen = true;
+    silent.dropOutbound = 1.0;
+    device.setFaults(silent);
+    ASSERT_TRUE(QTest::qWaitFor([&] { return disconnected.count() > 0; }, 3000));
+    EXPECT_FALSE(c->isConnected());
 }
 
 } // namespace

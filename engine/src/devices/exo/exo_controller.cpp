@@ -130,6 +130,7 @@ void ExoController::beginHandshake() {
     m_info.reset();
     m_helloAttempts = 0;
     m_sinceLastFrame.start();
+    m_hostStalledMs = 0;
     sendHello();
 }
 
@@ -305,9 +306,21 @@ void ExoController::onHeartbeat() {
     if (m_state != State::Connected) {
         return;
     }
-    if (m_sinceLastFrame.elapsed() > m_options.linkTimeoutMs) {
-        dropConnection(QStringLiteral("no reply from the exoskeleton for %1 ms")
-                           .arg(m_sinceLastFrame.elapsed()));
+    const qint64 sinceTick = m_sinceHeartbeatTick.isValid() ? m_sinceHeartbeatTick.restart() : 0;
+    if (!m_sinceHeartbeatTick.isValid()) {
+        m_sinceHeartbeatTick.start();
+    }
+    if (sinceTick > 2 * static_cast<qint64>(m_options.heartbeatIntervalMs)) {
+        // This thread did not run: no heartbeat went out and no reply could be read, so the
+        // silence is the host's own (the device's watchdog relaxed the hand meanwhile). The
+        // device gets linkTimeoutMs of listening from now on before it counts as lost.
+        ++m_stats.hostStalls;
+        m_hostStalledMs += sinceTick - m_options.heartbeatIntervalMs;
+        qCInfo(lcExo) << "host stalled for" << sinceTick << "ms; heartbeat resumed";
+    }
+    if (const qint64 silentMs = m_sinceLastFrame.elapsed() - m_hostStalledMs;
+        silentMs > m_options.linkTimeoutMs) {
+        dropConnection(QStringLiteral("no reply from the exoskeleton for %1 ms").arg(silentMs));
         return;
     }
     ++m_stats.heartbeatsSent;
@@ -351,6 +364,7 @@ void ExoController::onBytes(const QByteArray& bytes) {
                        if (status == exo::ParseStatus::Frame) {
                            ++m_stats.framesReceived;
                            m_sinceLastFrame.restart();
+                           m_hostStalledMs = 0;
                            onFrame(frame);
                        } else if (status == exo::ParseStatus::BadCrc) {
                            ++m_stats.crcErrors;
@@ -382,6 +396,7 @@ void ExoController::onFrame(const exo::Frame& frame) {
             m_info = info;
             m_state = State::Connected;
             m_heartbeatTimer.start();
+            m_sinceHeartbeatTick.invalidate();
             onHeartbeat(); // feed the watchdog at once
             Q_EMIT connected(info);
             sendNext();

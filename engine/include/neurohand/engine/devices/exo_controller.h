@@ -39,6 +39,9 @@ struct ExoLinkStats {
     std::uint32_t crcErrors = 0; ///< corrupted frames from the device
     std::uint32_t heartbeatsSent = 0;
     std::uint32_t reconnects = 0;
+    /// Heartbeat ticks that came more than two periods late: this thread did not run (an
+    /// overloaded host). That silence is not counted against the device's link timeout.
+    std::uint32_t hostStalls = 0;
 };
 
 /// Host controller of the exoskeleton (docs/exo-protocol.md): opens the link, checks the HELLO
@@ -146,6 +149,8 @@ private:
     QTimer m_heartbeatTimer;
     QTimer m_reconnectTimer;
     QElapsedTimer m_sinceLastFrame;
+    QElapsedTimer m_sinceHeartbeatTick; ///< the heartbeat timer's last tick
+    qint64 m_hostStalledMs = 0;         ///< this thread's own stalls since the last frame
     ExoLinkStats m_stats;
 };
 
