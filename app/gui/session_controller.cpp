@@ -36,6 +36,9 @@ using namespace neurohand::engine;
 namespace {
 
 constexpr int kTickMs = 50;
+// A therapy tick later than this means the GUI thread did not run (an overloaded station): the
+// patient saw no cue in that span, so the schedule's clock is held for it.
+constexpr double kStallSec = 1.0;
 
 std::int64_t steadyNowNs() {
     return std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -479,6 +482,7 @@ void SessionController::startCalibration() {
     m_calibrationTrial = -1;
     m_fitted.reset();
     m_calibrationStartSec = sessionSeconds();
+    m_lastCalibrationTickSec = -1.0;
     setSimulatedIntent(false);
     m_calibrationTimer.start();
     calibrationTick();
@@ -497,7 +501,16 @@ void SessionController::calibrationTick() {
     if (!m_calibrationSchedule) {
         return;
     }
-    const CueStep step = m_calibrationSchedule->at(sessionSeconds() - m_calibrationStartSec);
+    const double now = sessionSeconds();
+    if (holdOverStall(*m_calibrationSchedule, m_calibrationStartSec, m_lastCalibrationTickSec, now,
+                      "calibration") &&
+        m_calibrationTrial >= 0 && !m_calibrationEvents.empty()) {
+        // The cue shown when the screen froze is repeated with a new onset; its first part
+        // is not used.
+        m_calibrationEvents.pop_back();
+        m_calibrationTrial = -1;
+    }
+    const CueStep step = m_calibrationSchedule->at(now - m_calibrationStartSec);
     auto* page = m_views.calibration;
     const int total = m_calibrationSchedule->trialCount();
     if (step.phase == CueStep::Phase::Cue && step.trial != m_calibrationTrial) {
@@ -698,6 +711,7 @@ void SessionController::startTherapy() {
         m_assist.emplace(*m_limits, m_options.assist);
     }
     m_therapyStartSec = sessionSeconds();
+    m_lastTherapyTickSec = -1.0;
     m_trial = -1;
     if (auto* live = m_views.live) {
         live->setMode(m_setup.mode);
@@ -719,6 +733,10 @@ void SessionController::therapyTick() {
         return;
     }
     const double now = sessionSeconds();
+    if (holdOverStall(*m_schedule, m_therapyStartSec, m_lastTherapyTickSec, now, "therapy")) {
+        m_tracker.discard();
+        m_trial = -1;
+    }
     const CueStep step = m_schedule->at(now - m_therapyStartSec);
     if (m_setup.mode == ui::TherapyMode::AssistAsNeeded && m_assist && m_exo &&
         m_exo->isConnected() && !m_schedule->paused()) {
@@ -744,6 +762,25 @@ void SessionController::therapyTick() {
         relaxHand();
         finishSession(db::SessionStatus::Completed, {});
     }
+}
+
+bool SessionController::holdOverStall(CueSchedule& schedule, double startSec, double& lastTickSec,
+                                      double now, const char* phase) {
+    const double last = lastTickSec;
+    lastTickSec = now;
+    if (last < 0.0 || schedule.paused() || now - last <= kStallSec) {
+        return false;
+    }
+    // As after a pause: the clock stops over the gap and the cue under way is repeated.
+    schedule.pause(last - startSec);
+    schedule.resume(now - startSec);
+    qCWarning(lcController) << phase << "clock held for" << now - last
+                            << "s: the screen was not updated";
+    if (m_recorder) {
+        (void)m_recorder->logEvent(QStringLiteral("%1-stall").arg(QLatin1String(phase)),
+                                   QJsonObject{{QStringLiteral("seconds"), now - last}});
+    }
+    return true;
 }
 
 void SessionController::beginTrial(const CueStep& step) {

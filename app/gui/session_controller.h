@@ -132,6 +132,10 @@ private:
     void startTherapy();
     void therapyTick();
     void beginTrial(const engine::CueStep& step);
+    /// Holds `schedule` over a gap between two ticks longer than a second (the GUI thread did
+    /// not run, so no cue was seen) and logs it; true when it did.
+    bool holdOverStall(engine::CueSchedule& schedule, double startSec, double& lastTickSec,
+                       double now, const char* phase);
     void finishTrial(double endSec);
     void pauseTherapy();
     void resumeTherapy();
@@ -183,6 +187,8 @@ private:
     // Therapy.
     std::optional<engine::CueSchedule> m_schedule;
     double m_therapyStartSec = 0.0;
+    double m_lastTherapyTickSec = -1.0; ///< session time of the last therapy tick; < 0: none yet
+    double m_lastCalibrationTickSec = -1.0;
     int m_trial = -1;
     engine::TrialTracker m_tracker;
     QTimer m_therapyTimer;

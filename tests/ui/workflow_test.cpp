@@ -32,6 +32,7 @@
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QThread>
 
 #include <memory>
 
@@ -223,6 +224,12 @@ void WorkflowTest::wholeSessionFromFirstRunToTheReport() {
     QTRY_COMPARE(calibration->state(), neurohand::ui::CalibrationPage::State::Running);
     QTest::qWait(4000);
     keepScreenshot(window, QStringLiteral("en_07_calibration_cue"));
+    // The screen freezes for 4.2 s from 2 s into the second cue (cues of 3 s): without a held
+    // clock the third cue would pass unseen. The cue under way is repeated instead, and all
+    // 10 calibration trials are recorded (checked with the stored calibration below). The
+    // freeze stays under the exoskeleton's 5 s reply watchdog, which would end the session.
+    QTest::qWait(1500);
+    QThread::msleep(4200);
     QTRY_VERIFY_WITH_TIMEOUT(
         calibration->state() == neurohand::ui::CalibrationPage::State::Result ||
             calibration->state() == neurohand::ui::CalibrationPage::State::Error,
@@ -240,7 +247,11 @@ void WorkflowTest::wholeSessionFromFirstRunToTheReport() {
     // The virtual hand is the patient's treated (left) hand.
     QCOMPARE(child<neurohand::ui::HandWidget>(window, "live.hand")->side(),
              neurohand::ui::HandWidget::Side::Left);
-    QTest::qWait(3000);
+    QTest::qWait(1500);
+    // An overloaded station: the GUI thread does not run for 4.2 s from 1 s into the first
+    // trial (cues of 2.5 s), so without a held clock the second trial would pass unseen.
+    QThread::msleep(4200);
+    QTest::qWait(1500);
     keepScreenshot(window, QStringLiteral("en_09_therapy"));
     QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, 60000);
     const auto summary = ended.at(0).at(0).value<neurohand::ui::SessionSummaryData>();
