@@ -2,7 +2,9 @@
 # Translations of the UI (English source). lupdate refreshes the .ts files from the sources of
 # the widgets (neurohand_ui) and of the GUI's composition (neurohand_gui_app):
 #   cmake --build <dir> --target update_translations
-# lrelease compiles them into the UI library as resources under :/i18n.
+# lrelease compiles them into the UI library as resources under :/i18n. neurohand_en.ts holds
+# only the English plural forms ("1 session", "2 sessions"); its other messages stay empty, and
+# lrelease leaves empty messages out, so English falls back to the source text.
 set(_neurohand_tr_sources)
 foreach(_target IN ITEMS neurohand_ui neurohand_gui_app neurohand_app_devices)
     get_target_property(_dir ${_target} SOURCE_DIR)
@@ -13,7 +15,7 @@ foreach(_target IN ITEMS neurohand_ui neurohand_gui_app neurohand_app_devices)
     endforeach()
 endforeach()
 qt_add_translations(neurohand_ui
-    TS_FILES neurohand_ar.ts neurohand_de.ts
+    TS_FILES neurohand_ar.ts neurohand_de.ts neurohand_en.ts
     SOURCES ${_neurohand_tr_sources}
     INCLUDE_DIRECTORIES "${PROJECT_SOURCE_DIR}/ui/include" "${PROJECT_SOURCE_DIR}/app/gui"
     RESOURCE_PREFIX /i18n

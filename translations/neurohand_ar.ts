@@ -252,10 +252,6 @@
         <translation>إعادة المحاولة</translation>
     </message>
     <message>
-        <source>%1 trials of each: rest and imagine closing the hand.</source>
-        <translation>عدد المحاولات لكلٍّ من الراحة وتخيّل إغلاق اليد: %1.</translation>
-    </message>
-    <message>
         <source>%1 s</source>
         <translation>‏%1 ث</translation>
     </message>
@@ -286,6 +282,17 @@
     <message>
         <source>ICA components removed: %1 (%2)</source>
         <translation>مكوّنات ICA المحذوفة: %1 (%2)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%Ln trial(s) of each: rest and imagine closing the hand.</source>
+        <translation>
+            <numerusform>عدد المحاولات لكلٍّ من الراحة وتخيّل إغلاق اليد: %Ln.</numerusform>
+            <numerusform>محاولة واحدة لكلٍّ من الراحة وتخيّل إغلاق اليد.</numerusform>
+            <numerusform>محاولتان لكلٍّ من الراحة وتخيّل إغلاق اليد.</numerusform>
+            <numerusform>%Ln محاولات لكلٍّ من الراحة وتخيّل إغلاق اليد.</numerusform>
+            <numerusform>%Ln محاولة لكلٍّ من الراحة وتخيّل إغلاق اليد.</numerusform>
+            <numerusform>%Ln محاولة لكلٍّ من الراحة وتخيّل إغلاق اليد.</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -988,11 +995,6 @@
         <translation>انتهت مبكرًا: زر الإيقاف، أو عطل في جهاز، أو أُغلق البرنامج أثناء الجلسة.</translation>
     </message>
     <message>
-        <source>Session of %1 (%2): %3 trials, %4 correct, %5 incorrect, %6 without decision</source>
-        <extracomment>%1 start time, %2 mode, %3 trials, %4 correct, %5 incorrect, %6 without decision</extracomment>
-        <translation>جلسة %1 (%2): المحاولات %3، الصحيحة %4، الخاطئة %5، بلا قرار %6</translation>
-    </message>
-    <message>
         <source>Correct</source>
         <translation>صحيحة</translation>
     </message>
@@ -1105,6 +1107,22 @@
         <source>ICA removed</source>
         <translation>المحذوف بـ ICA</translation>
     </message>
+    <message>
+        <source>Session of %1 (%2): %3, %4 correct, %5 incorrect, %6 without decision</source>
+        <extracomment>%1 start time, %2 mode, %3 &quot;N trials&quot;, %4 correct, %5 incorrect, %6 without decision</extracomment>
+        <translation>جلسة %1 (%2): %3، الصحيحة %4، الخاطئة %5، بلا قرار %6</translation>
+    </message>
+    <message numerus="yes">
+        <source>%Ln trial(s)</source>
+        <translation>
+            <numerusform>لا محاولات</numerusform>
+            <numerusform>محاولة واحدة</numerusform>
+            <numerusform>محاولتان</numerusform>
+            <numerusform>%Ln محاولات</numerusform>
+            <numerusform>%Ln محاولة</numerusform>
+            <numerusform>%Ln محاولة</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::ReportsPage</name>
@@ -1135,11 +1153,6 @@
     <message>
         <source>Reading the progress of %1…</source>
         <translation>جارٍ قراءة تقدّم %1…</translation>
-    </message>
-    <message>
-        <source>%1: %2 sessions, %3 trials, overall accuracy %4</source>
-        <extracomment>%1 patient code, %2 sessions, %3 trials, %4 accuracy with its interval</extracomment>
-        <translation>المريض %1: الجلسات %2، المحاولات %3، الدقة الإجمالية %4</translation>
     </message>
     <message>
         <source>No sessions yet for %1</source>
@@ -1213,6 +1226,33 @@
     <message>
         <source>Reload</source>
         <translation>إعادة التحميل</translation>
+    </message>
+    <message>
+        <source>%1: %2, %3, overall accuracy %4</source>
+        <extracomment>%1 patient code, %2 &quot;N sessions&quot;, %3 &quot;N trials&quot;, %4 accuracy with its interval</extracomment>
+        <translation>المريض %1: %2، %3، الدقة الإجمالية %4</translation>
+    </message>
+    <message numerus="yes">
+        <source>%Ln session(s)</source>
+        <translation>
+            <numerusform>لا جلسات</numerusform>
+            <numerusform>جلسة واحدة</numerusform>
+            <numerusform>جلستان</numerusform>
+            <numerusform>%Ln جلسات</numerusform>
+            <numerusform>%Ln جلسة</numerusform>
+            <numerusform>%Ln جلسة</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%Ln trial(s)</source>
+        <translation>
+            <numerusform>لا محاولات</numerusform>
+            <numerusform>محاولة واحدة</numerusform>
+            <numerusform>محاولتان</numerusform>
+            <numerusform>%Ln محاولات</numerusform>
+            <numerusform>%Ln محاولة</numerusform>
+            <numerusform>%Ln محاولة</numerusform>
+        </translation>
     </message>
 </context>
 <context>

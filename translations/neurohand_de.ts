@@ -252,10 +252,6 @@
         <translation>Wiederholen</translation>
     </message>
     <message>
-        <source>%1 trials of each: rest and imagine closing the hand.</source>
-        <translation>Je %1 Durchgänge: Entspannen und Vorstellen, die Hand zu schließen.</translation>
-    </message>
-    <message>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
@@ -286,6 +282,13 @@
     <message>
         <source>ICA components removed: %1 (%2)</source>
         <translation>Entfernte ICA-Komponenten: %1 (%2)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%Ln trial(s) of each: rest and imagine closing the hand.</source>
+        <translation>
+            <numerusform>Je %Ln Durchgang: Entspannen und Vorstellen, die Hand zu schließen.</numerusform>
+            <numerusform>Je %Ln Durchgänge: Entspannen und Vorstellen, die Hand zu schließen.</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -988,11 +991,6 @@
         <translation>Vorzeitig beendet: STOPP, ein Gerätefehler oder das Programm wurde während der Sitzung geschlossen.</translation>
     </message>
     <message>
-        <source>Session of %1 (%2): %3 trials, %4 correct, %5 incorrect, %6 without decision</source>
-        <extracomment>%1 start time, %2 mode, %3 trials, %4 correct, %5 incorrect, %6 without decision</extracomment>
-        <translation>Sitzung vom %1 (%2): %3 Durchgänge, %4 richtig, %5 falsch, %6 ohne Entscheidung</translation>
-    </message>
-    <message>
         <source>Correct</source>
         <translation>Richtig</translation>
     </message>
@@ -1105,6 +1103,18 @@
         <source>ICA removed</source>
         <translation>ICA entfernt</translation>
     </message>
+    <message>
+        <source>Session of %1 (%2): %3, %4 correct, %5 incorrect, %6 without decision</source>
+        <extracomment>%1 start time, %2 mode, %3 &quot;N trials&quot;, %4 correct, %5 incorrect, %6 without decision</extracomment>
+        <translation>Sitzung vom %1 (%2): %3, %4 richtig, %5 falsch, %6 ohne Entscheidung</translation>
+    </message>
+    <message numerus="yes">
+        <source>%Ln trial(s)</source>
+        <translation>
+            <numerusform>%Ln Durchgang</numerusform>
+            <numerusform>%Ln Durchgänge</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::ReportsPage</name>
@@ -1135,11 +1145,6 @@
     <message>
         <source>Reading the progress of %1…</source>
         <translation>Verlauf von %1 wird gelesen…</translation>
-    </message>
-    <message>
-        <source>%1: %2 sessions, %3 trials, overall accuracy %4</source>
-        <extracomment>%1 patient code, %2 sessions, %3 trials, %4 accuracy with its interval</extracomment>
-        <translation>%1: %2 Sitzungen, %3 Durchgänge, Gesamtgenauigkeit %4</translation>
     </message>
     <message>
         <source>No sessions yet for %1</source>
@@ -1213,6 +1218,25 @@
     <message>
         <source>Reload</source>
         <translation>Neu laden</translation>
+    </message>
+    <message>
+        <source>%1: %2, %3, overall accuracy %4</source>
+        <extracomment>%1 patient code, %2 &quot;N sessions&quot;, %3 &quot;N trials&quot;, %4 accuracy with its interval</extracomment>
+        <translation>%1: %2, %3, Gesamtgenauigkeit %4</translation>
+    </message>
+    <message numerus="yes">
+        <source>%Ln session(s)</source>
+        <translation>
+            <numerusform>%Ln Sitzung</numerusform>
+            <numerusform>%Ln Sitzungen</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%Ln trial(s)</source>
+        <translation>
+            <numerusform>%Ln Durchgang</numerusform>
+            <numerusform>%Ln Durchgänge</numerusform>
+        </translation>
     </message>
 </context>
 <context>

@@ -278,18 +278,19 @@ void Workstation::prepareDemo() {
 void Workstation::setLanguage(const QString& code) {
     QCoreApplication::removeTranslator(&m_translator);
     QCoreApplication::removeTranslator(&m_qtTranslator);
-    if (code != QLatin1String("en") && !code.isEmpty()) {
-        if (m_translator.load(QStringLiteral("neurohand_%1").arg(code),
-                              m_options.translationsDir)) {
-            QCoreApplication::installTranslator(&m_translator);
-        } else {
-            qCWarning(lcWorkstation)
-                << "no translation for" << code << "in" << m_options.translationsDir;
-        }
-        if (m_qtTranslator.load(QStringLiteral("qtbase_%1").arg(code),
-                                QLibraryInfo::path(QLibraryInfo::TranslationsPath))) {
-            QCoreApplication::installTranslator(&m_qtTranslator);
-        }
+    const QString language = code.isEmpty() ? QStringLiteral("en") : code;
+    // English has a catalogue too: it holds the plural forms ("1 session", "2 sessions").
+    if (m_translator.load(QStringLiteral("neurohand_%1").arg(language),
+                          m_options.translationsDir)) {
+        QCoreApplication::installTranslator(&m_translator);
+    } else {
+        qCWarning(lcWorkstation) << "no translation for" << language << "in"
+                                 << m_options.translationsDir;
+    }
+    if (language != QLatin1String("en") &&
+        m_qtTranslator.load(QStringLiteral("qtbase_%1").arg(language),
+                            QLibraryInfo::path(QLibraryInfo::TranslationsPath))) {
+        QCoreApplication::installTranslator(&m_qtTranslator);
     }
     QGuiApplication::setLayoutDirection(code == QLatin1String("ar") ? Qt::RightToLeft
                                                                     : Qt::LeftToRight);

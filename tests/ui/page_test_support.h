@@ -11,9 +11,20 @@
 #include <QString>
 #include <QTest>
 #include <QTimer>
+#include <QTranslator>
 #include <QWidget>
 
 namespace neurohand::test {
+
+/// Installs the program's English catalogue (its plural forms: "1 trial", "2 trials") as the
+/// program does for English; false when it is missing from the UI library's resources.
+[[nodiscard]] inline bool installEnglishCatalogue(QTranslator& translator) {
+    if (!translator.load(QStringLiteral("neurohand_en"), QStringLiteral(":/i18n"))) {
+        return false;
+    }
+    QCoreApplication::installTranslator(&translator);
+    return true;
+}
 
 /// Answers the folder picker that `owner` opened (ui::openFolderPicker) with `folder`, typed
 /// into the dialog's file-name box as an absolute path, as a therapist would. Returns an empty

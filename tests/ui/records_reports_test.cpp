@@ -30,6 +30,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimeZone>
+#include <QTranslator>
 #include <qcustomplot.h>
 
 #include <memory>
@@ -160,6 +161,7 @@ private Q_SLOTS:
     void settingsListDetectedDevicesOrSayNoneWasFound();
     void settingsMirrorUnderRightToLeft();
     void detectionAlwaysOffersTheSimulatedHeadsetAndCortexButNoReplay();
+    void countsUseTheLanguagesPluralForms();
 
 private:
     QTemporaryDir m_dir;
@@ -778,6 +780,30 @@ void RecordsReportsTest::detectionAlwaysOffersTheSimulatedHeadsetAndCortexButNoR
     }
 }
 
+void RecordsReportsTest::countsUseTheLanguagesPluralForms() {
+    using neurohand::ui::ReportsPage;
+    // English (installed in main): singular and plural.
+    QCOMPARE(ReportsPage::tr("%Ln session(s)", nullptr, 1), QStringLiteral("1 session"));
+    QCOMPARE(ReportsPage::tr("%Ln session(s)", nullptr, 2), QStringLiteral("2 sessions"));
+    QCOMPARE(ReportsPage::tr("%Ln trial(s)", nullptr, 1), QStringLiteral("1 trial"));
+    // Arabic has a dual and a form for 3 to 10; German has two forms.
+    QTranslator arabic;
+    QVERIFY(arabic.load(QStringLiteral("neurohand_ar"), QStringLiteral(":/i18n")));
+    QCoreApplication::installTranslator(&arabic);
+    QCOMPARE(ReportsPage::tr("%Ln session(s)", nullptr, 1), QStringLiteral("جلسة واحدة"));
+    QCOMPARE(ReportsPage::tr("%Ln session(s)", nullptr, 2), QStringLiteral("جلستان"));
+    QVERIFY(ReportsPage::tr("%Ln session(s)", nullptr, 5).endsWith(QStringLiteral(" جلسات")));
+    QVERIFY(ReportsPage::tr("%Ln session(s)", nullptr, 12).endsWith(QStringLiteral(" جلسة")));
+    QCoreApplication::removeTranslator(&arabic);
+    QTranslator german;
+    QVERIFY(german.load(QStringLiteral("neurohand_de"), QStringLiteral(":/i18n")));
+    QCoreApplication::installTranslator(&german);
+    QCOMPARE(ReportsPage::tr("%Ln trial(s)", nullptr, 1), QStringLiteral("1 Durchgang"));
+    QCOMPARE(ReportsPage::tr("%Ln trial(s)", nullptr, 3), QStringLiteral("3 Durchgänge"));
+    QCoreApplication::removeTranslator(&german);
+    QCOMPARE(ReportsPage::tr("%Ln trial(s)", nullptr, 3), QStringLiteral("3 trials"));
+}
+
 int main(int argc, char** argv) {
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
         qputenv("QT_QPA_PLATFORM", "offscreen");
@@ -785,6 +811,11 @@ int main(int argc, char** argv) {
     QTemporaryDir settingsDir;
     QApplication app(argc, argv);
     QCoreApplication::setOrganizationName(QStringLiteral("NeuroHandTest"));
+    QTranslator english;
+    if (!neurohand::test::installEnglishCatalogue(english)) {
+        qCritical("the English catalogue :/i18n/neurohand_en.qm is missing");
+        return 1;
+    }
     QCoreApplication::setApplicationName(QStringLiteral("records-reports-test"));
     // Settings go to a throw-away folder, never the user's.
     QSettings::setDefaultFormat(QSettings::IniFormat);

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The session workflow's views: electrode check, calibration wizard, therapy screen, summary.
+#include "page_test_support.h"
+
 #include <neurohand/ui/calibration_page.h>
 #include <neurohand/ui/eeg_trace_widget.h>
 #include <neurohand/ui/electrode_check_page.h>
@@ -885,6 +887,11 @@ int main(int argc, char** argv) {
         qputenv("QT_QPA_PLATFORM", "offscreen");
     }
     QApplication app(argc, argv);
+    QTranslator english;
+    if (!neurohand::test::installEnglishCatalogue(english)) {
+        qCritical("the English catalogue :/i18n/neurohand_en.qm is missing");
+        return 1;
+    }
     SessionPagesTest test;
     return QTest::qExec(&test, argc, argv);
 }

@@ -108,8 +108,8 @@ void CalibrationPage::retranslate() {
 }
 
 void CalibrationPage::showStateTexts() {
-    m_explanation->setText(tr("%1 trials of each: rest and imagine closing the hand.")
-                               .arg(QLocale().toString(m_trialsPerClass)));
+    m_explanation->setText(
+        tr("%Ln trial(s) of each: rest and imagine closing the hand.", nullptr, m_trialsPerClass));
     if (m_secondsLeft >= 0) {
         m_countdown->setText(tr("%1 s").arg(QLocale().toString(m_secondsLeft)));
     }

@@ -421,17 +421,15 @@ void RecordsPage::showDetails() {
             ++incorrect;
         }
     }
-    //: %1 start time, %2 mode, %3 trials, %4 correct, %5 incorrect, %6 without decision
-    m_detailTitle->setText(tr("Session of %1 (%2): %3 trials, %4 correct, %5 incorrect, "
-                              "%6 without decision")
-                               .arg(localDateTimeText(found->session.start.startedAt),
-                                    sessionModeText(found->session.start.mode))
-                               .arg(m_trials.size())
-                               .arg(correct)
-                               .arg(incorrect)
-                               .arg(undecided));
-
     const QLocale locale;
+    //: %1 start time, %2 mode, %3 "N trials", %4 correct, %5 incorrect, %6 without decision
+    m_detailTitle->setText(
+        tr("Session of %1 (%2): %3, %4 correct, %5 incorrect, %6 without decision")
+            .arg(localDateTimeText(found->session.start.startedAt),
+                 sessionModeText(found->session.start.mode),
+                 tr("%Ln trial(s)", nullptr, static_cast<int>(m_trials.size())),
+                 locale.toString(correct), locale.toString(incorrect), locale.toString(undecided)));
+
     m_trialTable->clearContents();
     m_trialTable->setRowCount(static_cast<int>(m_trials.size()));
     for (int row = 0; row < static_cast<int>(m_trials.size()); ++row) {

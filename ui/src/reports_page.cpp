@@ -273,12 +273,13 @@ void ReportsPage::showReport() {
         return;
     }
     const QLocale locale;
-    //: %1 patient code, %2 sessions, %3 trials, %4 accuracy with its interval
-    m_summary->setText(tr("%1: %2 sessions, %3 trials, overall accuracy %4")
-                           .arg(code)
-                           .arg(m_report->sessions.size())
-                           .arg(m_report->totalTrials)
-                           .arg(proportionText(m_report->overallAccuracy)));
+    const int sessionCount = static_cast<int>(m_report->sessions.size());
+    const int trialCount = static_cast<int>(m_report->totalTrials);
+    //: %1 patient code, %2 "N sessions", %3 "N trials", %4 accuracy with its interval
+    m_summary->setText(tr("%1: %2, %3, overall accuracy %4")
+                           .arg(code, tr("%Ln session(s)", nullptr, sessionCount),
+                                tr("%Ln trial(s)", nullptr, trialCount),
+                                proportionText(m_report->overallAccuracy)));
     if (m_report->sessions.empty()) {
         m_empty->setText(tr("No sessions yet for %1").arg(code));
         m_body->setCurrentWidget(m_empty);

@@ -36,6 +36,11 @@ QString number(double value, int decimals = 4) {
     return QString::number(value, 'f', decimals);
 }
 
+// "1 session", "2 sessions": the report is written in English.
+QString counted(qsizetype n, const char* one, const char* many) {
+    return QStringLiteral("%1 %2").arg(n).arg(QLatin1String(n == 1 ? one : many));
+}
+
 QString percent(const db::Proportion& p) {
     if (p.n == 0) {
         return QStringLiteral("–");
@@ -264,9 +269,9 @@ Result<void> writeProgressPdf(const ProgressReport& report, const QString& path)
                 .arg(db::toDbString(f.affectedHand), f.strokeDate.isValid()
                                                          ? f.strokeDate.toString(Qt::ISODate)
                                                          : QStringLiteral("unknown")),
-            QStringLiteral("%1 sessions · %2 trials · active (BCI) %3 min · passive %4 min")
-                .arg(report.sessions.size())
-                .arg(report.totalTrials)
+            QStringLiteral("%1 · %2 · active (BCI) %3 min · passive %4 min")
+                .arg(counted(static_cast<qsizetype>(report.sessions.size()), "session", "sessions"),
+                     counted(report.totalTrials, "trial", "trials"))
                 .arg(report.activeMinutes, 0, 'f', 1)
                 .arg(report.passiveMinutes, 0, 'f', 1),
             QStringLiteral(

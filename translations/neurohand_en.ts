@@ -1,0 +1,1527 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="en_US">
+<context>
+    <name>neurohand::app::DeviceDiscovery</name>
+    <message>
+        <source>Emotiv EPOC dongle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulated EPOC+ (demo)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (USB dongle)</source>
+        <extracomment>%1 product name reported by the USB dongle, %2 its serial number</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (USB dongle %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Emotiv Cortex service (needs the Emotiv app running on this computer)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::app::HandTest</name>
+    <message>
+        <source>The hand did not finish the movement within %1 s.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No exoskeleton answered on %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The exoskeleton disconnected: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The exoskeleton reported a fault (0x%1).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The hand closed to %1 % and opened again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::app::SessionController</name>
+    <message>
+        <source>Imagine closing your hand</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rest</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cancelled at the electrode check</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ended by the therapist</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the program was closed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The patient&apos;s calibration cannot be used (%1); decoding with the model bundle instead</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Connecting the exoskeleton…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Check the electrode contact</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Decision: %1, p(move) %2, latency %3 ms%4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>move</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rest</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The headset stopped: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>headset lost: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>exoskeleton lost: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Get ready</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fitting the calibration…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Therapy: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Get ready (%1 s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No decision (signal gated)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Well done: movement detected</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Well done: relaxed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No movement detected</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Movement detected during rest</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Paused</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>STOP pressed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ended early</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::app::Workstation</name>
+    <message>
+        <source>%1 on %2 channels, trained %3 on %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a patient on the Patients page first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the therapist logged out</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::AboutDialog</name>
+    <message>
+        <source>&lt;h2&gt;NeuroHand %1&lt;/h2&gt;&lt;p&gt;Brain-computer interface for stroke hand rehabilitation: decodes the intention to close the hand from EEG and drives a hand exoskeleton.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Not a certified medical device.&lt;/b&gt; Use under the supervision of a therapist.&lt;/p&gt;&lt;h3&gt;Licence&lt;/h3&gt;&lt;p&gt;NeuroHand is free software: GNU General Public License, version 3 or any later version (GPL-3.0-or-later). It comes with ABSOLUTELY NO WARRANTY.&lt;/p&gt;&lt;p&gt;It uses Qt (LGPL-3.0), QCustomPlot by Emanuel Eichhammer (GPL-3.0), OpenCV (Apache-2.0), Eigen (MPL-2.0), BioSig (GPL-3.0), SQLite (public domain) and libsodium (ISC).&lt;/p&gt;&lt;h3&gt;Data sets&lt;/h3&gt;&lt;p&gt;Default model trained on the PhysioNet EEG Motor Movement/Imagery Dataset (ODC-By 1.0): G. Schalk, D. J. McFarland, T. Hinterberger, N. Birbaumer, J. R. Wolpaw, &amp;ldquo;BCI2000: A General-Purpose Brain-Computer Interface (BCI) System&amp;rdquo;, IEEE Trans. Biomed. Eng. 51(6):1034&amp;ndash;1043, 2004; and A. L. Goldberger et al., &amp;ldquo;PhysioBank, PhysioToolkit, and PhysioNet&amp;rdquo;, Circulation 101(23):e215&amp;ndash;e220, 2000.&lt;/p&gt;&lt;p&gt;Method and WAY-EEG-GAL support: M. D. Luciw, E. Jarocka, B. B. Edin, &amp;ldquo;Multi-channel EEG recordings during 3,936 grasp and lift trials with varying weight and friction&amp;rdquo;, Scientific Data 1:140047, 2014; F. M. Omar et al., &amp;ldquo;A Real-Time BCI for Stroke Hand Rehabilitation Using Latent EEG Features from Healthy Subjects&amp;rdquo;.&lt;/p&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>About NeuroHand</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::CalibrationPage</name>
+    <message>
+        <source>%1 % [%2, %3]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibration for this patient</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ask the patient to look at the screen and follow each cue without moving. Afterwards the ICA and the classifier are fitted to this patient&apos;s EEG; the encoder stays as trained.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fitting the ICA and the classifier…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This takes a few seconds. The patient can relax.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibration result</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibrated for this patient</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Default model, same trials</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Accuracy, cross-validated, with its 95 % confidence interval.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Roll back to previous calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reject</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Accept</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibration failed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Retry</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%Ln trial(s) of each: rest and imagine closing the hand.</source>
+        <translation>
+            <numerusform>%Ln trial of each: rest and imagine closing the hand.</numerusform>
+            <numerusform>%Ln trials of each: rest and imagine closing the hand.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trial %1 of %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The calibration is clearly better than the default model.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The default model is clearly better on these trials.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The difference is within the uncertainty of so few trials.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trials: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ICA components removed: none</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ICA components removed: %1 (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::EegTraceWidget</name>
+    <message>
+        <source>seconds</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::ElectrodeCheckPage</name>
+    <message>
+        <source>Electrode check</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Good contact</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fair contact</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bad contact</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No contact</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Thick ring: used by the model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Dashed ring: not used</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start although model electrodes have poor contact? The reason is stored with the session.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reason (required)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Enter a reason to start anyway.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Confirm and start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Back</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start anyway…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Continue</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: bad contact — add saline</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no contact — press the electrode onto the scalp</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>All model electrodes have contact. You can continue.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 of %2 model electrodes need attention:</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::FirstRunPage</name>
+    <message>
+        <source>Set up this station</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose the headset and the exoskeleton this station uses. You can change them later for each session.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Welcome, %1. Choose the headset and the exoskeleton this station uses. You can change them later for each session.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Headset</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exoskeleton</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulated hand</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Refresh devices</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Test the hand</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not tested yet</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The hand closes and opens slowly once…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The hand moved.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The hand did not move.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Before the test, place the exoskeleton on a table or on a relaxed hand. The movement is slow and ends by itself.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Finish</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::LiveSessionPage</name>
+    <message>
+        <source>Live traces</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Freeze traces</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scale</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>All channels</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Smaller traces</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Larger traces</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 µV</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Paused</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>End session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>STOP</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>STOPPED</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Well done!</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not this time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Success: none yet</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Success: %1 of %2 (%3 %)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No trials yet</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trial %1 of %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mixed</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::LoginPage</name>
+    <message>
+        <source>This account is deactivated. Ask an administrator.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Wrong username or password. After too many failed attempts the account is locked until %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The account is locked after too many failed logins until %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Wrong username or password.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This username exists already.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The username may hold only letters, digits, &apos;.&apos;, &apos;-&apos; and &apos;_&apos; (at most 64).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Enter the name to show (at most 200 characters).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The password must differ from the username.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The password must have %1 to %2 characters.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The records database cannot be used: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No records database is open.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Opening the records…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Enter your username and password.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Checking the password…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Enter a username and the name to show.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The password must have at least %1 characters.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The two passwords differ. Type the same password twice.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Creating the administrator account…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>NeuroHand</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Log in to start working</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Create the administrator account</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Username</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Password</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Log in</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Try again</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This is the first start of NeuroHand on this station. The administrator manages the therapists&apos; accounts. Choose a password of at least %1 characters.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Name to show</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Repeat the password</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>e.g. admin</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>e.g. Dr. Jane Doe</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Create and log in</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::MainWindow</name>
+    <message>
+        <source>Patients</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Records</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reports</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Settings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a patient, or create one, to start working.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Electrode check, calibration and therapy for the chosen patient.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Every session and trial stored for the chosen patient.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The course of the therapy over time, as plots and PDF.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>NeuroHand — %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>NeuroHand</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Therapist&apos;s guide</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The therapist&apos;s guide was not found (%1).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>DEMO: simulated headset and hand</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Log out</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Help</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::PatientsPage</name>
+    <message>
+        <source>unknown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Both</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Code</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Born</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Affected hand</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stroke</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No records database is open.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Loading the patients…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The patients could not be read: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No patients yet. Create the first one with &quot;New patient&quot;.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Saving…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Patients</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Search by code or name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>New patient</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Edit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Edit patient %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Birth year</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stroke date</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Notes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pseudonymous, e.g. P-0042</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>e.g. 1956</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>known</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::ProbabilityTraceWidget</name>
+    <message>
+        <source>p(move)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::RecordFormat</name>
+    <message>
+        <source>Active BCI</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Passive assist</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Running</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Completed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Interrupted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rest</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No decision</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>artifact</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>flat channel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>invalid samples</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>poor contact</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>dropped packets</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>warm-up</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>headset stalled</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>disconnected</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>model error</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>low confidence</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <extracomment>A percentage; %1 is the number.</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 % (95 % CI %2–%3 %)</source>
+        <extracomment>Rate with its 95 % confidence interval, e.g. &quot;72 % (95 % CI 61–81 %)&quot;.</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 min %2 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The database could not be read: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The file could not be written: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Invalid input: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Failed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::RecordsPage</name>
+    <message>
+        <source>No database is open.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a patient on the Patients page to see their records.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reading the records of %1…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No sessions yet for %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ended early: STOP, a device fault, or the program closed during the session.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Session of %1 (%2): %3, %4 correct, %5 incorrect, %6 without decision</source>
+        <extracomment>%1 start time, %2 mode, %3 &quot;N trials&quot;, %4 correct, %5 incorrect, %6 without decision</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%Ln trial(s)</source>
+        <translation>
+            <numerusform>%Ln trial</numerusform>
+            <numerusform>%Ln trials</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Correct</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Incorrect</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No trials were recorded in this session.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Accepted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not accepted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No calibration was run in this session.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trials (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibrations (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Records</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sessions of %1 · %2</source>
+        <extracomment>%1 patient code, %2 patient name</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No patient chosen</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reload</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Started</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mode</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trials</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Accuracy</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Duration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cue</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Decoded</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Result</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mean p(move)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Latency (ms)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gates</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ICA removed</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::ReportsPage</name>
+    <message>
+        <source>No database is open.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The report has not been read yet.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The folder %1 could not be created.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Saved: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a patient on the Patients page to see their progress.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Progress of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reading the progress of %1…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2, %3, overall accuracy %4</source>
+        <extracomment>%1 patient code, %2 &quot;N sessions&quot;, %3 &quot;N trials&quot;, %4 accuracy with its interval</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%Ln session(s)</source>
+        <translation>
+            <numerusform>%Ln session</numerusform>
+            <numerusform>%Ln sessions</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%Ln trial(s)</source>
+        <translation>
+            <numerusform>%Ln trial</numerusform>
+            <numerusform>%Ln trials</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No sessions yet for %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>accuracy</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>95 % CI</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>trial accuracy (%)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>true positive rate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>false positive rate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>active BCI: %1 min</source>
+        <extracomment>legend; %1 total minutes</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>passive assist: %1 min</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>minutes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reports</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trial accuracy per session (95 % CI)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>True and false positive rate per session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Minutes of practice per session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export PDF</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export CSV</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reload</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::SessionSetupPage</name>
+    <message>
+        <source>Choose the model bundle folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Session setup</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Patient %1: %2, born %3, affected hand: %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No patient chosen</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Headset</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exoskeleton</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulated hand</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Refresh devices</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Model bundle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot use this bundle: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No model bundle chosen</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1
+%2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mode</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Therapy trials</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibrate first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trials per class</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Back</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Continue</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::SessionSummaryPage</name>
+    <message>
+        <source>Session summary</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Success rate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trials</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Successful trials</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>True positive rate (move cues decoded as move)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>False positive rate (rest cues decoded as move)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Duration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Median decision latency</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Records</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>New session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Patient %1 · %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Session interrupted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Session interrupted: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Session completed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>95 % confidence interval %1–%2 %</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>—</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No trials were completed.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 ms</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::SessionTypes</name>
+    <message>
+        <source>Active BCI</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Passive assist</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Assist as needed</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::SettingsPage</name>
+    <message>
+        <source>Choose the model bundle folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Enter the path of a SQLite file or a PostgreSQL URL.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A database URL must start with postgresql:// or postgres://.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The PostgreSQL URL has no valid server name.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The PostgreSQL URL names no database (…/database at the end).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Give the full path of the SQLite file (starting with /).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Saved. NeuroHand uses it from the next start.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Settings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Devices</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Model bundle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Database</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Language and folders</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Headsets found</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Serial ports (exoskeleton)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No headset found: plug in the EPOC+ dongle or use the simulated headset</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No serial port found: connect the exoskeleton by USB, or use the simulated hand.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Refresh</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Model bundle in use</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Database in use</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Database location (SQLite file or PostgreSQL URL)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>/home/therapist/neurohand.sqlite or postgresql://user@server/neurohand</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Apply</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A new location takes effect at the next start.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Language</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Data folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Log file</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+</TS>
