@@ -118,6 +118,12 @@ void RetranslateTest::pagesFollowALanguageSwitchAndBack() {
     QCOMPARE(text(live, "session.elapsed"), QStringLiteral("٠١:٠٥"));
     QTRY_COMPARE(probability->plot()->yAxis->label(), QStringLiteral("p(حركة)"));
     QCOMPARE(probability->plot()->xAxis->label(), QStringLiteral("ثانية"));
+    // Tick labels in Arabic-Indic digits too (p(move) runs from 0 to 1).
+    auto tickText = [probability] {
+        return probability->plot()->yAxis->tickVectorLabels().join(QLatin1Char(' '));
+    };
+    QTRY_VERIFY2(tickText().contains(QChar(0x0660)) && !tickText().contains(QLatin1Char('0')),
+                 qPrintable(tickText()));
     // The therapy page removed the EEG plot's time label (the p(move) plot below names it).
     QCOMPARE(traces->plot()->xAxis->label(), QString());
 
@@ -134,6 +140,8 @@ void RetranslateTest::pagesFollowALanguageSwitchAndBack() {
     QTRY_COMPARE(text(summary, "summary.heading"), QStringLiteral("Session summary"));
     QTRY_COMPARE(probability->plot()->yAxis->label(), QStringLiteral("p(move)"));
     QCOMPARE(probability->plot()->xAxis->label(), QStringLiteral("seconds"));
+    QTRY_VERIFY2(tickText().contains(QLatin1Char('0')) && !tickText().contains(QChar(0x0660)),
+                 qPrintable(tickText()));
 }
 
 int main(int argc, char** argv) {

@@ -1,4 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "touch_style.h"
+
 #include <neurohand/ui/eeg_trace_widget.h>
 
 #include <QEvent>
@@ -28,6 +30,7 @@ QCustomPlot* makePlot(QWidget* parent, const QString& objectName) {
 // The time axis label in the current language, unless the owner removed it (an empty label
 // stays empty).
 void retranslateTimeAxis(QCustomPlot* plot) {
+    plot->setLocale(plotLocale()); // tick labels in the language's digits
     if (!plot->xAxis->label().isEmpty()) {
         plot->xAxis->setLabel(EegTraceWidget::tr("seconds"));
     }

@@ -394,6 +394,9 @@ void ReportsPage::changeEvent(QEvent* event) {
 }
 
 void ReportsPage::retranslate() {
+    for (QCustomPlot* plot : {m_accuracyPlot, m_ratesPlot, m_minutesPlot}) {
+        plot->setLocale(plotLocale()); // tick labels in the language's digits
+    }
     m_heading->setText(tr("Reports"));
     m_plotTitles[0]->setText(tr("Trial accuracy per session (95 % CI)"));
     m_plotTitles[1]->setText(tr("True and false positive rate per session"));

@@ -5,6 +5,7 @@
 #include <QChar>
 #include <QComboBox>
 #include <QFileDialog>
+#include <QLocale>
 
 namespace neurohand::ui {
 
@@ -33,6 +34,12 @@ QComboBox* makeTouchCombo(QWidget* parent, const QString& objectName) {
 
 QString leftToRight(const QString& text) {
     return QChar(0x202A) + text + QChar(0x202C); // LRE … PDF
+}
+
+QLocale plotLocale() {
+    QLocale locale;
+    locale.setNumberOptions(QLocale::OmitGroupSeparator);
+    return locale;
 }
 
 void openFolderPicker(QWidget* parent, const QString& title, const QString& startFolder,

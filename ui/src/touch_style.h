@@ -7,6 +7,7 @@
 #include <functional>
 
 class QAbstractButton;
+class QLocale;
 class QComboBox;
 class QWidget;
 
@@ -27,6 +28,10 @@ void makeTouchFriendly(QAbstractButton* button);
 /// `text` wrapped in a left-to-right embedding, so that paths and port names stay readable
 /// inside right-to-left layouts.
 [[nodiscard]] QString leftToRight(const QString& text);
+
+/// The default locale (the program's language) for plot tick labels, without group separators:
+/// QCustomPlot keeps the locale it was created with unless told (Arabic-Indic digits in Arabic).
+[[nodiscard]] QLocale plotLocale();
 
 /// Opens Qt's own folder dialog (object name "folderPicker") over `parent`, sized for the
 /// touchscreen and window-modal, and returns at once: the caller's event loop keeps running
