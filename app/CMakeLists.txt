@@ -34,6 +34,7 @@ target_sources(neurohand-cli PRIVATE
     cli/cmd_calibrate.cpp
     cli/cmd_demo.cpp
     cli/cmd_replay.cpp
+    cli/cmd_simprofile.cpp
     cli/commands.cpp
     cli/commands.h)
 target_link_libraries(neurohand-cli PRIVATE

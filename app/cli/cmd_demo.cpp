@@ -158,6 +158,8 @@ private:
     Result<void> startRunner(std::uint64_t seed) {
         SimulatedHeadsetConfig headsetConfig;
         headsetConfig.seed = seed;
+        // Background EEG from measured real EEG (docs/realtime-simulator.md).
+        headsetConfig.background = SimulatedBackground::Measured;
         auto headset = std::make_unique<SimulatedHeadset>(headsetConfig);
         m_headset = headset.get();
         // The calibrated bundle carries the patient's decision thresholds (the base: defaults).
@@ -167,6 +169,8 @@ private:
         if (!decoder) {
             return std::unexpected(decoder.error());
         }
+        // Each therapy cue restarts the decision policy (the runner owns the engine from here).
+        m_cueSignal = decoder->cueSignal();
         m_runner = std::make_unique<SessionRunner>(std::move(headset), std::move(*decoder));
         connect(m_runner.get(), &SessionRunner::started, this, [this](const SourceInfo& info) {
             if (!m_clock.isValid()) {
@@ -543,6 +547,10 @@ private:
         recordTrial(m_delayedTracker.begin(cue, now()));
         m_cueOnsetSec = now();
         m_headset->setIntent(cue == Cue::Move); // the simulated patient follows the cue
+        // A new trial: the previous trial's latched decision must not carry into this one.
+        if (m_cueSignal) {
+            m_cueSignal->notify();
+        }
         line(QStringLiteral("cue: %1").arg(cue == Cue::Move ? QStringLiteral("IMAGINE CLOSING "
                                                                              "THE HAND")
                                                             : QStringLiteral("rest")));
@@ -698,6 +706,7 @@ private:
     QTextStream m_out;
     SimulatedHeadset* m_headset = nullptr;
     std::unique_ptr<SessionRunner> m_runner;
+    std::optional<CueSignal> m_cueSignal; ///< restarts the runner's decision policy at a cue
     std::unique_ptr<ExoController> m_exo;
     std::optional<exo::HandLimits> m_limits;
     std::optional<exo::ActiveMode> m_active;

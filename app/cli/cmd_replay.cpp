@@ -4,11 +4,13 @@
 #include "app_paths.h"
 #include "commands.h"
 
+#include <neurohand/db/progress.h>
 #include <neurohand/engine/data/label_rule.h>
 #include <neurohand/engine/model/bundle.h>
 #include <neurohand/engine/model/evaluation.h>
 #include <neurohand/engine/realtime/bundle_scorer.h>
 #include <neurohand/engine/realtime/replay_session.h>
+#include <neurohand/engine/realtime/simulated_headset.h>
 
 #include <QCommandLineParser>
 #include <QFile>
@@ -66,7 +68,34 @@ int runReplay(const QStringList& arguments) {
     const QCommandLineOption jsonOpt(QStringLiteral("json"),
                                      QStringLiteral("Also write the report as JSON to OUT."),
                                      QStringLiteral("OUT"));
-    parser.addOptions({bundleOpt, inputOpt, speedOpt, labelsOpt, hopOpt, jsonOpt});
+    const QCommandLineOption simulateOpt(
+        QStringLiteral("simulate"),
+        QStringLiteral("Instead of --input: SEC seconds of the simulated EPOC+ with alternating "
+                       "rest / move cues (the simulated patient follows them), labels "
+                       "rest=rest,move=move."),
+        QStringLiteral("SEC"));
+    const QCommandLineOption seedOpt(QStringLiteral("seed"),
+                                     QStringLiteral("Simulated headset seed (default 1)."),
+                                     QStringLiteral("S"), QStringLiteral("1"));
+    const QCommandLineOption cueSecOpt(QStringLiteral("cue-sec"),
+                                       QStringLiteral("Simulated cue length (default 4)."),
+                                       QStringLiteral("SEC"), QStringLiteral("4"));
+    const QCommandLineOption simErdOpt(
+        QStringLiteral("sim-erd"),
+        QStringLiteral("Simulated mu-band power decrease at FC5 while moving (default 0.30; beta "
+                       "gets two thirds of it)."),
+        QStringLiteral("F"), QStringLiteral("0.30"));
+    const QCommandLineOption cueResetOpt(
+        QStringLiteral("cue-reset"),
+        QStringLiteral("Restart the decision policy at every labelled block onset, as a "
+                       "therapy session does at each cue."));
+    const QCommandLineOption scoreDelayOpt(
+        QStringLiteral("score-delay"),
+        QStringLiteral("Trials are scored on the decisions from SEC after their onset "
+                       "(default 1.5, as the demo)."),
+        QStringLiteral("SEC"), QStringLiteral("1.5"));
+    parser.addOptions({bundleOpt, inputOpt, speedOpt, labelsOpt, hopOpt, jsonOpt, simulateOpt,
+                       seedOpt, cueSecOpt, simErdOpt, cueResetOpt, scoreDelayOpt});
     if (!parser.parse(arguments)) {
         return usageError(parser.errorText());
     }
@@ -74,8 +103,35 @@ int runReplay(const QStringList& arguments) {
         QTextStream(stdout) << parser.helpText();
         return kExitOk;
     }
-    if (!parser.isSet(inputOpt)) {
-        return usageError(QStringLiteral("replay: --input FILE is required"));
+    if (parser.isSet(inputOpt) == parser.isSet(simulateOpt)) {
+        return usageError(QStringLiteral("replay: give either --input FILE or --simulate SEC"));
+    }
+    const bool simulate = parser.isSet(simulateOpt);
+    bool simOk = true;
+    double simulateSec = 0.0;
+    double cueSec = 4.0;
+    double simErd = 0.3;
+    std::uint64_t seed = 1;
+    if (simulate) {
+        bool a = false;
+        bool b = false;
+        bool c = false;
+        simulateSec = parser.value(simulateOpt).toDouble(&a);
+        cueSec = parser.value(cueSecOpt).toDouble(&b);
+        seed = parser.value(seedOpt).toULongLong(&c);
+        bool d = false;
+        simErd = parser.value(simErdOpt).toDouble(&d);
+        simOk = a && b && c && d && simulateSec >= 10.0 && simulateSec <= 36000.0 &&
+                cueSec >= 1.0 && simErd >= 0.0 && simErd <= 0.9;
+    }
+    if (!simOk) {
+        return usageError(QStringLiteral("replay: --simulate must be 10..36000 s, --cue-sec >= 1, "
+                                         "--sim-erd 0..0.9, --seed a whole number"));
+    }
+    bool delayOk = false;
+    const double scoreDelay = parser.value(scoreDelayOpt).toDouble(&delayOk);
+    if (!delayOk || !(scoreDelay >= 0.0)) {
+        return usageError(QStringLiteral("replay: --score-delay must be >= 0"));
     }
     double speed = 0.0;
     if (parser.value(speedOpt) != QLatin1String("max")) {
@@ -98,14 +154,32 @@ int runReplay(const QStringList& arguments) {
         return usageError(QStringLiteral("replay: %1: %2")
                               .arg(bundlePath, QString::fromStdString(bundle.error().message())));
     }
-    const std::string ruleText =
-        parser.isSet(labelsOpt) ? parser.value(labelsOpt).toStdString() : bundle->info().labelRule;
+    const std::string ruleText = parser.isSet(labelsOpt) ? parser.value(labelsOpt).toStdString()
+                                 : simulate              ? std::string("rest=rest,move=move")
+                                                         : bundle->info().labelRule;
     auto rule = engine::data::LabelRule::parse(ruleText.empty() ? "eegmmidb" : ruleText);
     if (!rule) {
         return usageError(
             QStringLiteral("replay: %1").arg(QString::fromStdString(rule.error().message())));
     }
-    auto source = engine::ReplaySource::open(parser.value(inputOpt).toStdString(), speed);
+    Result<std::unique_ptr<engine::ReplaySource>> source =
+        fail(ErrorCode::InvalidInput, "no source");
+    QString inputName = parser.value(inputOpt);
+    if (simulate) {
+        engine::SimulatedHeadsetConfig config;
+        config.seed = seed;
+        config.script = engine::IntentScript::Alternate;
+        config.background = engine::SimulatedBackground::Measured;
+        config.restSec = cueSec;
+        config.moveSec = cueSec;
+        config.muErdPower = simErd;
+        config.betaErdPower = simErd * 2.0 / 3.0;
+        auto recording = engine::simulatedRecording(config, simulateSec);
+        inputName = QString::fromStdString(recording.path);
+        source = std::make_unique<engine::ReplaySource>(std::move(recording), speed, 0);
+    } else {
+        source = engine::ReplaySource::open(parser.value(inputOpt).toStdString(), speed);
+    }
     if (!source) {
         return usageError(
             QStringLiteral("replay: %1").arg(QString::fromStdString(source.error().message())));
@@ -118,7 +192,10 @@ int runReplay(const QStringList& arguments) {
         return usageError(
             QStringLiteral("replay: %1").arg(QString::fromStdString(decoder.error().message())));
     }
-    auto report = engine::runReplay(**source, *decoder, *rule);
+    engine::ReplayOptions replayOptions;
+    replayOptions.cueReset = parser.isSet(cueResetOpt);
+    replayOptions.trialScoreDelaySec = scoreDelay;
+    auto report = engine::runReplay(**source, *decoder, *rule, replayOptions);
     if (!report) {
         return reportError(
             QStringLiteral("replay: %1").arg(QString::fromStdString(report.error().message())),
@@ -132,7 +209,7 @@ int runReplay(const QStringList& arguments) {
         gatedTotal += count;
     }
     QTextStream out(stdout);
-    out << "replay " << parser.value(inputOpt) << "\n"
+    out << "replay " << inputName << "\n"
         << "  bundle            " << bundlePath << " ("
         << QString::fromStdString(bundle->info().classifierKind) << ")\n"
         << "  recording         " << QString::number(report->recordingSec, 'f', 1) << " s, "
@@ -158,6 +235,36 @@ int runReplay(const QStringList& arguments) {
     } else {
         out << "  no labelled, ungated decision to score\n";
     }
+    const auto& trials = report->trials;
+    int trialsCorrect = 0;
+    int moveTrials = 0;
+    int moveDetected = 0;
+    int restTrials = 0;
+    int restMoved = 0;
+    for (const auto& t : trials) {
+        trialsCorrect += t.correct ? 1 : 0;
+        if (t.cue == engine::Cue::Move) {
+            ++moveTrials;
+            moveDetected += t.decodedMove ? 1 : 0;
+        } else {
+            ++restTrials;
+            restMoved += t.decodedMove ? 1 : 0;
+        }
+    }
+    const db::Proportion trialCi =
+        db::wilsonInterval(trialsCorrect, static_cast<int>(trials.size()));
+    if (!trials.empty()) {
+        out << "  trials (from " << scoreDelay << " s after onset"
+            << (replayOptions.cueReset ? ", policy reset at each onset" : "") << ")  success "
+            << trialsCorrect << "/" << trials.size() << " = "
+            << QString::number(100.0 * trialsCorrect / static_cast<double>(trials.size()), 'f', 1)
+            << " % (95 % Wilson CI " << QString::number(100.0 * trialCi.low, 'f', 1) << "-"
+            << QString::number(100.0 * trialCi.high, 'f', 1) << " %), TPR "
+            << QString::number(moveTrials > 0 ? double(moveDetected) / moveTrials : 0.0, 'f', 2)
+            << ", FPR "
+            << QString::number(restTrials > 0 ? double(restMoved) / restTrials : 0.0, 'f', 2)
+            << "\n";
+    }
     out << "  movement blocks   " << report->detectedBlocks << " of " << report->moveBlocks
         << " detected; onset → first movement decision median "
         << QString::number(median(report->detectionDelaySec), 'f', 2) << " s\n"
@@ -171,7 +278,16 @@ int runReplay(const QStringList& arguments) {
 
     if (parser.isSet(jsonOpt)) {
         nlohmann::json j;
-        j["input"] = parser.value(inputOpt).toStdString();
+        j["input"] = inputName.toStdString();
+        j["cue_reset"] = replayOptions.cueReset;
+        j["trials"] = {{"n", trials.size()},
+                       {"correct", trialsCorrect},
+                       {"ci95", {trialCi.low, trialCi.high}},
+                       {"move_trials", moveTrials},
+                       {"move_detected", moveDetected},
+                       {"rest_trials", restTrials},
+                       {"rest_moved", restMoved},
+                       {"score_delay_sec", scoreDelay}};
         j["bundle"] = bundlePath.toStdString();
         j["labels"] = rule->name;
         j["hop_sec"] = hop;

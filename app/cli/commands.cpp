@@ -28,6 +28,8 @@ constexpr std::array kCommands = {
             runDemo},
     Command{"replay", "run the online decoder on a recording; accuracy, delay and latency",
             runReplay},
+    Command{"sim-profile", "measure the resting-EEG profile the simulated headset uses",
+            runSimProfile},
     Command{"exo", "exoskeleton: status, e-stop, clear faults, one slow test movement", runExo},
     Command{"report", "progress report of a patient as PDF (plots) and CSV", runReport},
     Command{"backup", "copy the SQLite records with the online backup API", runBackup},

@@ -43,6 +43,7 @@ int runRestore(const QStringList& arguments); // cmd_backup.cpp
 int runInfo(const QStringList& arguments);    // cmd_info.cpp
 int runReplay(const QStringList& arguments);  // cmd_replay.cpp
 int runDemo(const QStringList& arguments);    // cmd_demo.cpp
+int runSimProfile(const QStringList& arguments); // cmd_simprofile.cpp
 int runCalibrate(const QStringList& arguments); // cmd_calibrate.cpp
 
 /// The application object for this run: a QGuiApplication (offscreen when there is no

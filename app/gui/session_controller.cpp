@@ -312,6 +312,9 @@ Result<void> SessionController::startRunner() {
         m_source = nullptr;
         return std::unexpected(decoder.error());
     }
+    // Each therapy cue restarts the decision policy (a "move" latched at the end of one cue
+    // must not carry into the next); the handle works from this thread.
+    m_cueSignal = decoder->cueSignal();
     m_engineThread.reset(new QThread);
     m_engineThread->setObjectName(QStringLiteral("engine"));
     m_runner = new SessionRunner(std::move(*source), std::move(*decoder));
@@ -788,6 +791,9 @@ void SessionController::beginTrial(const CueStep& step) {
     finishTrial(now);
     m_trial = step.trial;
     (void)m_tracker.begin(step.cue, now);
+    if (m_cueSignal) {
+        m_cueSignal->notify();
+    }
     const bool move = step.cue == Cue::Move;
     setSimulatedIntent(move);
     if (auto* live = m_views.live) {

@@ -9,6 +9,7 @@
 #include <neurohand/engine/exo/modes.h>
 #include <neurohand/engine/model/bundle.h>
 #include <neurohand/engine/realtime/cue_schedule.h>
+#include <neurohand/engine/realtime/decoder_engine.h>
 #include <neurohand/engine/realtime/trial_tracker.h>
 #include <neurohand/ui/session_types.h>
 
@@ -164,8 +165,9 @@ private:
     QElapsedTimer m_clock; ///< session clock (monotonic)
 
     std::unique_ptr<QThread, ThreadStopper> m_engineThread;
-    engine::SessionRunner* m_runner = nullptr; ///< lives on m_engineThread
-    engine::EegSource* m_source = nullptr;     ///< owned by m_runner
+    engine::SessionRunner* m_runner = nullptr;    ///< lives on m_engineThread
+    std::optional<engine::CueSignal> m_cueSignal; ///< restarts the runner's decision policy
+    engine::EegSource* m_source = nullptr;        ///< owned by m_runner
     std::vector<std::string> m_sourceLabels;
     double m_sourceRateHz = 0.0;
     std::unique_ptr<engine::ExoController> m_exo;

@@ -15,6 +15,12 @@ void DecisionPolicy::reset() {
     m_smoothed = 0.0;
     m_candidate = false;
     m_lastMoveEndSec = -1e300;
+    m_holdUntilSec = -1e300;
+}
+
+void DecisionPolicy::resetAtCue(double timeSec) {
+    reset();
+    m_holdUntilSec = timeSec + std::max(0.0, m_config.cueHoldSec);
 }
 
 PolicyOutput DecisionPolicy::update(double probabilityMove, double timeSec, bool gated) {
@@ -61,6 +67,8 @@ PolicyOutput DecisionPolicy::update(double probabilityMove, double timeSec, bool
         if (timeSec - m_candidateSinceSec + 1e-9 >= m_config.minDwellSec) {
             if (wanted && timeSec - m_lastMoveEndSec < m_config.refractorySec) {
                 out.refractory = true;
+            } else if (wanted && timeSec + 1e-9 < m_holdUntilSec) {
+                out.cueHold = true;
             } else {
                 m_move = wanted;
                 m_candidate = false;

@@ -196,6 +196,13 @@ WindowDecision DecoderEngine::decide(std::int64_t endSample, std::int64_t newest
     }
 
     const double timeSec = static_cast<double>(endSample) / m_pre.outputRateHz();
+    const bool wasMoving = m_policy.moving();
+    const std::uint64_t cue = m_cueGeneration->load(std::memory_order_relaxed);
+    const bool cueReset = cue != m_cueSeen;
+    if (cueReset) {
+        m_cueSeen = cue;
+        m_policy.resetAtCue(timeSec);
+    }
     const auto policy = m_policy.update(raw, timeSec, !reasons.empty());
     WindowDecision d;
     d.decision.move = policy.move;
@@ -205,7 +212,8 @@ WindowDecision DecoderEngine::decide(std::int64_t endSample, std::int64_t newest
     d.rawProbability = raw;
     d.streamTimeSec = timeSec;
     d.windowEndSample = endSample;
-    d.changed = policy.changed;
+    d.changed = policy.move != wasMoving;
+    d.cueReset = cueReset;
     d.latencyMs = static_cast<double>(steadyNowNs() - newestNs) / 1e6;
     m_stats.latency.add(d.latencyMs);
     ++m_stats.windows;

@@ -72,6 +72,14 @@ int windowTruth(const std::vector<Event>& events, const data::LabelRule& rule, d
 
 Result<ReplayReport> runReplay(ReplaySource& source, DecoderEngine& engine,
                                const data::LabelRule& rule, std::uint64_t bootstrapSeed) {
+    ReplayOptions options;
+    options.bootstrapSeed = bootstrapSeed;
+    return runReplay(source, engine, rule, options);
+}
+
+Result<ReplayReport> runReplay(ReplaySource& source, DecoderEngine& engine,
+                               const data::LabelRule& rule, const ReplayOptions& options) {
+    const std::uint64_t bootstrapSeed = options.bootstrapSeed;
     ReplayReport report;
     if (auto started = source.start(); !started) {
         return std::unexpected(started.error());
@@ -87,6 +95,14 @@ Result<ReplayReport> runReplay(ReplaySource& source, DecoderEngine& engine,
                 break;
             }
             return std::unexpected(n.error());
+        }
+        if (options.cueReset && rule.kind == data::LabelRule::Kind::Blocks) {
+            for (const auto& e : block.events) {
+                if (blockClass(rule, e) >= 0) {
+                    engine.resetPolicyAtCue(); // a new cue: the next window restarts the policy
+                    break;
+                }
+            }
         }
         if (auto processed = engine.process(block, {}, report.decisions); !processed) {
             return std::unexpected(processed.error());
@@ -136,6 +152,25 @@ Result<ReplayReport> runReplay(ReplaySource& source, DecoderEngine& engine,
                                                  bootstrapSeed);
         report.windows = model::bootstrapMetrics(truthWindows, predWindows, clustersWindows, 1000,
                                                  bootstrapSeed);
+    }
+
+    // Trial-level scoring, block by block, as the therapy session scores its cue trials.
+    if (rule.kind == data::LabelRule::Kind::Blocks) {
+        TrialTracker tracker(options.trialScoreDelaySec);
+        for (const auto& e : recording.events) {
+            const int cls = blockClass(rule, e);
+            if (cls < 0 || e.durationSec <= 0.0) {
+                continue;
+            }
+            (void)tracker.begin(cls == data::kLabelMove ? Cue::Move : Cue::Rest, e.onsetSec);
+            for (const auto& d : report.decisions) {
+                if (d.streamTimeSec >= e.onsetSec && d.streamTimeSec < e.onsetSec + e.durationSec) {
+                    tracker.add(d, d.streamTimeSec);
+                }
+            }
+            (void)tracker.end(e.onsetSec + e.durationSec);
+        }
+        report.trials = tracker.results();
     }
 
     // Detection delay per movement block.

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include <neurohand/engine/dsp/montage.h>
 #include <neurohand/engine/realtime/simulated_headset.h>
 
 #include <algorithm>
@@ -25,6 +26,14 @@ constexpr double kBlinkW[14] = {1.0, 0.5, 0.4, 0.1, 0.0, 0.0, 0.0,
                                 0.0, 0.0, 0.0, 0.1, 0.4, 0.5, 1.0};
 constexpr double kMuscleW[14] = {0.2, 0.6, 0.1, 0.3, 1.0, 0.2, 0.0,
                                  0.0, 0.2, 1.0, 0.3, 0.1, 0.6, 0.2};
+// Measured background: share of the mu/beta power decrease (muErdPower at FC5) per electrode for
+// a right-hand movement: largest at FC5 (nearest to C3, the left hand area), falling off with
+// distance; the ipsilateral hemisphere about half (hand-movement ERD is contralateral-dominant
+// but bilateral: Pfurtscheller & Lopes da Silva, Clin Neurophysiol 110:1842, 1999).
+//                                AF3   F7   F3   FC5  T7   P7   O1    O2    P8    T8    FC6
+//                                F4    F8   AF4
+constexpr double kErdSpread[14] = {0.1,  0.3,  0.5,  1.0, 0.7,  0.3,  0.1,
+                                   0.05, 0.15, 0.35, 0.5, 0.25, 0.15, 0.05};
 // Left hemisphere (contralateral to the right hand) desynchronises fully, the right one half.
 constexpr double kContralateral[14] = {1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.5,
                                        0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5};
@@ -48,8 +57,10 @@ Result<double> parseNumber(const SourceOptions& options, const std::string& key,
 
 Result<SimulatedHeadsetConfig> SimulatedHeadsetConfig::fromOptions(const SourceOptions& options) {
     SimulatedHeadsetConfig config;
-    static const std::vector<std::string> kKnown = {"rate", "seed", "speed", "script",
-                                                    "rest", "move", "line",  "dc"};
+    config.background = SimulatedBackground::Measured; // a session's simulated patient
+    static const std::vector<std::string> kKnown = {"rate",       "seed",   "speed",   "script",
+                                                    "rest",       "move",   "line",    "dc",
+                                                    "background", "mu-erd", "beta-erd"};
     for (const auto& [key, value] : options) {
         if (std::find(kKnown.begin(), kKnown.end(), key) == kKnown.end()) {
             return fail(ErrorCode::InvalidInput, "simulated headset: unknown option '" + key + "'");
@@ -102,6 +113,29 @@ Result<SimulatedHeadsetConfig> SimulatedHeadsetConfig::fromOptions(const SourceO
     if (*line != 50.0 && *line != 60.0) {
         return fail(ErrorCode::InvalidInput, "simulated headset option line must be 50 or 60");
     }
+    if (const auto it = options.find("background"); it != options.end()) {
+        if (it->second == "measured") {
+            config.background = SimulatedBackground::Measured;
+        } else if (it->second == "parametric") {
+            config.background = SimulatedBackground::Parametric;
+        } else {
+            return fail(ErrorCode::InvalidInput,
+                        "simulated headset option background must be measured or parametric");
+        }
+    }
+    auto muErd = parseNumber(options, "mu-erd", config.muErdPower);
+    auto betaErd = parseNumber(options, "beta-erd", config.betaErdPower);
+    for (const auto* r : {&muErd, &betaErd}) {
+        if (!*r) {
+            return std::unexpected(r->error());
+        }
+        if (!(**r >= 0.0 && **r <= 0.9)) {
+            return fail(ErrorCode::InvalidInput,
+                        "simulated headset options mu-erd and beta-erd must be in 0..0.9");
+        }
+    }
+    config.muErdPower = *muErd;
+    config.betaErdPower = *betaErd;
     config.restSec = *rest;
     config.moveSec = *move;
     config.lineFrequencyHz = *line;
@@ -129,6 +163,108 @@ SimulatedHeadset::SimulatedHeadset(SimulatedHeadsetConfig config)
         (void)m_uniform(m_rng);
         (void)m_uniform(m_rng);
         channel.linePhase = 0.0;
+    }
+    if (m_config.background == SimulatedBackground::Measured) {
+        m_bandRng.seed(config.seed ^ 0x5851f42d4c957f2dULL);
+        const auto profile = m_config.profile ? m_config.profile : defaultEegProfile();
+        if (profile) {
+            setUpMeasured(*profile);
+        }
+    }
+}
+
+void SimulatedHeadset::setUpMeasured(const EegProfile& profile) {
+    // The profile's rows in EPOC order (labels matched like a montage).
+    auto montage = dsp::Montage::fromLabels(profile.channels, kEpocChannels);
+    if (!montage) {
+        return;
+    }
+    const auto& rows = montage->sourceIndices();
+    const auto channels = static_cast<Eigen::Index>(kEpocChannels.size());
+    const double rate = m_config.sampleRateHz;
+    std::vector<dsp::SosCascade> filters;
+    std::vector<const EegBandProfile*> used;
+    for (const auto& band : profile.bands) {
+        const double high = std::min(band.highHz, 0.45 * rate);
+        if (!(band.lowHz < high)) {
+            continue; // above this rate's Nyquist band
+        }
+        auto design = dsp::designButterworthBandPass(band.lowHz, high, profile.filterOrder, rate);
+        if (!design) {
+            return;
+        }
+        filters.push_back(*design);
+        used.push_back(&band);
+    }
+    const auto bandCount = static_cast<Eigen::Index>(used.size());
+    if (bandCount == 0) {
+        return;
+    }
+    // The band-passes overlap: generator k (white noise of covariance S_k through filter k)
+    // also shows up in band b when measured with filter b, by
+    //   T(b, k) = (2 / rate) ∫ |H_b(f)|² |H_k(f)|² df   (0 … rate/2).
+    // The measured covariances M_b = Σ_k T(b, k) S_k are solved for S (element by element), so
+    // that the simulated signal, measured like the real one, gives the profile back.
+    const int steps = 4000;
+    const double df = 0.5 * rate / steps;
+    Eigen::MatrixXd response(bandCount, steps);
+    for (Eigen::Index b = 0; b < bandCount; ++b) {
+        for (int i = 0; i < steps; ++i) {
+            response(b, i) = std::norm(filters[static_cast<std::size_t>(b)].response(
+                (static_cast<double>(i) + 0.5) * df, rate));
+        }
+    }
+    const Eigen::MatrixXd transfer = (response * response.transpose()) * (2.0 / rate) * df;
+    const Eigen::PartialPivLU<Eigen::MatrixXd> solver(transfer);
+    std::vector<Eigen::MatrixXd> white(used.size(), Eigen::MatrixXd::Zero(channels, channels));
+    Eigen::VectorXd measured(bandCount);
+    for (Eigen::Index r = 0; r < channels; ++r) {
+        for (Eigen::Index c = 0; c < channels; ++c) {
+            for (Eigen::Index b = 0; b < bandCount; ++b) {
+                measured(b) = used[static_cast<std::size_t>(b)]->covarianceUv2(
+                    rows[static_cast<std::size_t>(r)], rows[static_cast<std::size_t>(c)]);
+            }
+            const Eigen::VectorXd s = solver.solve(measured);
+            for (Eigen::Index b = 0; b < bandCount; ++b) {
+                white[static_cast<std::size_t>(b)](r, c) = s(b);
+            }
+        }
+    }
+    std::vector<BandGenerator> bands;
+    for (std::size_t b = 0; b < used.size(); ++b) {
+        // A covariance square root; eigenvalues the deconvolution pushed below zero are clipped.
+        const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 *
+                                                                 (white[b] + white[b].transpose()));
+        if (eig.info() != Eigen::Success) {
+            return;
+        }
+        const Eigen::VectorXd root = eig.eigenvalues().cwiseMax(0.0).cwiseSqrt();
+        BandGenerator g;
+        g.mixing = eig.eigenvectors() * root.asDiagonal();
+        g.filter = dsp::SosFilter(filters[b], static_cast<int>(channels));
+        const double high = std::min(used[b]->highHz, 0.45 * rate);
+        const double centre = std::sqrt(used[b]->lowHz * high);
+        g.rhythm = centre >= 8.0 && centre < 13.0 ? 1 : (centre >= 13.0 && centre < 30.0 ? 2 : 0);
+        bands.push_back(std::move(g));
+    }
+    m_bands = std::move(bands);
+    m_background = SimulatedBackground::Measured;
+    // Let the band filters reach their steady state before the first sample is delivered.
+    generateMeasured(static_cast<std::size_t>(4.0 * rate));
+}
+
+void SimulatedHeadset::generateMeasured(std::size_t n) {
+    const auto channels = static_cast<Eigen::Index>(kEpocChannels.size());
+    const auto cols = static_cast<Eigen::Index>(n);
+    Eigen::MatrixXd white(channels, cols);
+    for (auto& band : m_bands) {
+        for (Eigen::Index k = 0; k < cols; ++k) {
+            for (Eigen::Index c = 0; c < channels; ++c) {
+                white(c, k) = m_bandGauss(m_bandRng);
+            }
+        }
+        band.block = (band.mixing * white).cast<float>();
+        band.filter.process(band.block);
     }
 }
 
@@ -272,6 +408,10 @@ void SimulatedHeadset::generate(std::size_t n, SampleBlock& out) {
         flat = m_flat;
     }
 
+    const bool measured = m_background == SimulatedBackground::Measured;
+    if (measured) {
+        generateMeasured(n);
+    }
     std::vector<double> column(kEpocChannels.size());
     std::vector<std::vector<double>> kept;
     kept.reserve(n);
@@ -335,13 +475,29 @@ void SimulatedHeadset::generate(std::size_t n, SampleBlock& out) {
             s.alphaPhase += kTwoPi * 10.0 * dt + jitter;
             s.linePhase += lineStep;
 
-            const double sensorimotor = 1.0 - m_config.erdDepth * kContralateral[c] * m_erdLevel;
-            double v = m_config.backgroundUv * pink;
-            v += m_config.alphaUv * kAlphaW[c] * std::sin(s.alphaPhase);
-            const int hemisphere = kContralateral[c] == 1.0 ? 0 : 1;
-            v += sensorimotor * kMuW[c] *
-                 (m_config.muUv * std::sin(m_muPhase[hemisphere]) +
-                  m_config.betaUv * std::sin(m_betaPhase[hemisphere]));
+            double v = 0.0;
+            if (measured) {
+                // Band power falls by muErdPower / betaErdPower × spread × intent level.
+                const double mu = std::sqrt(
+                    std::max(0.0, 1.0 - m_config.muErdPower * kErdSpread[c] * m_erdLevel));
+                const double beta = std::sqrt(
+                    std::max(0.0, 1.0 - m_config.betaErdPower * kErdSpread[c] * m_erdLevel));
+                const auto row = static_cast<Eigen::Index>(c);
+                const auto col = static_cast<Eigen::Index>(i);
+                for (const auto& band : m_bands) {
+                    const double scale = band.rhythm == 1 ? mu : (band.rhythm == 2 ? beta : 1.0);
+                    v += scale * static_cast<double>(band.block(row, col));
+                }
+            } else {
+                const double sensorimotor =
+                    1.0 - m_config.erdDepth * kContralateral[c] * m_erdLevel;
+                v = m_config.backgroundUv * pink;
+                v += m_config.alphaUv * kAlphaW[c] * std::sin(s.alphaPhase);
+                const int hemisphere = kContralateral[c] == 1.0 ? 0 : 1;
+                v += sensorimotor * kMuW[c] *
+                     (m_config.muUv * std::sin(m_muPhase[hemisphere]) +
+                      m_config.betaUv * std::sin(m_betaPhase[hemisphere]));
+            }
             v -= m_config.mrpUv * kMrpW[c] * m_mrpLevel;
             v += m_config.blinkUv * kBlinkW[c] * blink;
             v += m_config.muscleUv * kMuscleW[c] * muscle;
@@ -385,6 +541,43 @@ void SimulatedHeadset::generate(std::size_t n, SampleBlock& out) {
     }
     out.counter = std::move(counters);
     out.timestampNs = std::move(stamps);
+}
+
+Recording simulatedRecording(SimulatedHeadsetConfig config, double seconds) {
+    config.paced = false;
+    SimulatedHeadset headset(config);
+    Recording r;
+    r.path = "simulated-epoc-seed" + std::to_string(config.seed);
+    r.format = "simulated EPOC+";
+    r.channelLabels = headset.info().channelLabels;
+    r.sampleRateHz = config.sampleRateHz;
+    const auto total = static_cast<Eigen::Index>(std::max(0.0, seconds) * config.sampleRateHz);
+    r.samplesUv.resize(static_cast<Eigen::Index>(r.channelLabels.size()), total);
+    if (!headset.start()) {
+        return r;
+    }
+    Eigen::Index at = 0;
+    SampleBlock block;
+    while (at < total) {
+        if (!headset.read(block, std::chrono::milliseconds(10))) {
+            break;
+        }
+        const Eigen::Index take = std::min<Eigen::Index>(block.sampleCount(), total - at);
+        r.samplesUv.middleCols(at, take) = block.samplesUv.leftCols(take);
+        for (const Event& e : block.events) {
+            if (e.onsetSec < static_cast<double>(total) / config.sampleRateHz) {
+                r.events.push_back(e);
+            }
+        }
+        at += take;
+    }
+    r.samplesUv.conservativeResize(Eigen::NoChange, at);
+    for (std::size_t i = 0; i < r.events.size(); ++i) {
+        const double end = i + 1 < r.events.size() ? r.events[i + 1].onsetSec : r.durationSec();
+        r.events[i].durationSec = end - r.events[i].onsetSec;
+    }
+    headset.stop();
+    return r;
 }
 
 } // namespace neurohand::engine

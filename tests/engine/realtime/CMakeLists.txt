@@ -6,6 +6,7 @@ neurohand_add_gtest(neurohand_realtime_test
         decision_policy_test.cpp
         decoder_engine_test.cpp
         latency_stats_test.cpp
+        replay_trials_test.cpp
         simulated_headset_test.cpp
         spsc_ring_test.cpp
         trial_tracker_test.cpp

@@ -105,5 +105,47 @@ TEST(DecisionPolicy, NonFiniteProbabilityIsTreatedAsGated) {
     EXPECT_FALSE(out.move);
 }
 
+TEST(DecisionPolicy, ResetAtCueDropsALatchedMoveAndHoldsRest) {
+    DecisionPolicyConfig c = noSmoothing();
+    c.cueHoldSec = 1.0;
+    DecisionPolicy policy(c);
+    double t = 0.0;
+    for (int i = 0; i < 3; ++i, t += kHop) {
+        policy.update(0.9, t, false);
+    }
+    ASSERT_TRUE(policy.moving());
+    // Between the thresholds the latched move would be held (hysteresis) without the reset.
+    policy.resetAtCue(t);
+    EXPECT_FALSE(policy.moving());
+    const double cueAt = t;
+    double movedAt = -1.0;
+    bool sawHold = false;
+    for (int i = 0; i < 20 && movedAt < 0; ++i, t += kHop) {
+        const auto out = policy.update(0.9, t, false);
+        sawHold = sawHold || out.cueHold;
+        EXPECT_FALSE(out.refractory); // the reset clears the refractory period too
+        if (out.move) {
+            movedAt = t;
+        }
+    }
+    EXPECT_TRUE(sawHold);
+    ASSERT_GT(movedAt, 0.0);
+    // Not before the hold ends; at the first window after it (dwell already served).
+    EXPECT_GE(movedAt - cueAt, 1.0 - 1e-9);
+    EXPECT_LT(movedAt - cueAt, 1.0 + kHop + 1e-9);
+}
+
+TEST(DecisionPolicy, WithoutAResetAMoveHeldAcrossTheCueStays) {
+    DecisionPolicy policy(noSmoothing());
+    double t = 0.0;
+    for (int i = 0; i < 3; ++i, t += kHop) {
+        policy.update(0.9, t, false);
+    }
+    // 0.5 is between off and on: nothing ends the movement (the bug the cue reset fixes).
+    for (int i = 0; i < 16; ++i, t += kHop) {
+        EXPECT_TRUE(policy.update(0.5, t, false).move);
+    }
+}
+
 } // namespace
 } // namespace neurohand::engine

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <thread>
 
 namespace neurohand::engine {
 namespace {
@@ -15,6 +16,7 @@ SimulatedHeadsetConfig quietUnpaced(IntentScript script = IntentScript::External
     c.paced = false;
     c.samplesPerReadUnpaced = 32;
     c.script = script;
+    c.background = SimulatedBackground::Parametric; // the sinusoidal rhythms set below
     c.blinksPerMinute = 0.0;
     c.muscleBurstsPerMinute = 0.0;
     // A clear rhythm over a quiet background, so that the band-power rule below has an answer.
@@ -236,6 +238,45 @@ TEST(DecoderEngine, RefusesASourceWithoutTheModelChannels) {
     ASSERT_FALSE(engine.has_value());
     EXPECT_EQ(engine.error().code, ErrorCode::InvalidInput);
     EXPECT_NE(engine.error().detail.find("F7"), std::string::npos) << engine.error().detail;
+}
+
+// The demo and the GUI signal each new cue: a movement latched at the end of a movement trial
+// must not be held into the following rest trial.
+TEST(DecoderEngine, CueSignalRestartsThePolicyFromRest) {
+    SimulatedHeadset headset(quietUnpaced());
+    ASSERT_TRUE(headset.start().has_value());
+    // p(move) 0.9 for the first 6 s of windows, then 0.5: between the hysteresis thresholds,
+    // so without a reset the latched movement is held for ever.
+    double clockSec = 0.0;
+    WindowScorer scorer = [&clockSec](const SampleMatrix&) -> Result<double> {
+        return clockSec < 6.0 ? 0.9 : 0.5;
+    };
+    auto engine = makeEngine(headset, scorer);
+    const CueSignal cue = engine.cueSignal();
+    std::vector<WindowDecision> decisions;
+    SampleBlock block;
+    bool signalled = false;
+    std::size_t firstAfterCue = 0;
+    while (clockSec < 12.0) {
+        ASSERT_TRUE(headset.read(block, std::chrono::milliseconds(10)).has_value());
+        clockSec = static_cast<double>(headset.samplesGenerated()) / headset.info().sampleRateHz;
+        if (!signalled && clockSec >= 7.0) {
+            ASSERT_TRUE(decisions.back().decision.move);  // latched, held at p = 0.5
+            std::thread([&cue] { cue.notify(); }).join(); // from another thread
+            signalled = true;
+            firstAfterCue = decisions.size();
+        }
+        ASSERT_TRUE(engine.process(block, {}, decisions).has_value());
+    }
+    ASSERT_GT(decisions.size(), firstAfterCue + 8);
+    const auto& reset = decisions[firstAfterCue];
+    EXPECT_TRUE(reset.cueReset);
+    EXPECT_FALSE(reset.decision.move);
+    EXPECT_TRUE(reset.changed); // the hand opens
+    for (std::size_t i = firstAfterCue; i < decisions.size(); ++i) {
+        EXPECT_FALSE(decisions[i].decision.move) << "window " << i;
+        EXPECT_EQ(decisions[i].cueReset, i == firstAfterCue);
+    }
 }
 
 } // namespace

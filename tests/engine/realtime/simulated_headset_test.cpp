@@ -1,4 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include <neurohand/engine/dsp/iir_filter.h>
+#include <neurohand/engine/realtime/eeg_profile.h>
 #include <neurohand/engine/realtime/simulated_headset.h>
 
 #include <gtest/gtest.h>
@@ -26,6 +28,13 @@ SimulatedHeadsetConfig unpaced(IntentScript script = IntentScript::External) {
     config.script = script;
     config.blinksPerMinute = 0.0;
     config.muscleBurstsPerMinute = 0.0;
+    return config;
+}
+
+// The parametric background (sinusoidal alpha / mu / beta generators over 1/f noise).
+SimulatedHeadsetConfig parametric(IntentScript script = IntentScript::External) {
+    SimulatedHeadsetConfig config = unpaced(script);
+    config.background = SimulatedBackground::Parametric;
     return config;
 }
 
@@ -113,7 +122,7 @@ TEST(SimulatedHeadset, SameSeedGivesTheSameSignal) {
 }
 
 TEST(SimulatedHeadset, OccipitalAlphaDominatesFrontalAlpha) {
-    SimulatedHeadset headset(unpaced());
+    SimulatedHeadset headset(parametric());
     ASSERT_TRUE(headset.start().has_value());
     const auto cap = capture(headset, 8.0);
     const double o1 = bandPower(cap.samples, channel("O1"), 128.0, 8, 12);
@@ -122,8 +131,8 @@ TEST(SimulatedHeadset, OccipitalAlphaDominatesFrontalAlpha) {
 }
 
 TEST(SimulatedHeadset, MovementIntentDesynchronisesMuOverFc5) {
-    SimulatedHeadset rest(unpaced());
-    SimulatedHeadset move(unpaced());
+    SimulatedHeadset rest(parametric());
+    SimulatedHeadset move(parametric());
     move.setIntent(true);
     ASSERT_TRUE(rest.start().has_value());
     ASSERT_TRUE(move.start().has_value());
@@ -140,7 +149,7 @@ TEST(SimulatedHeadset, MovementIntentDesynchronisesMuOverFc5) {
 }
 
 TEST(SimulatedHeadset, MuIsOneSourcePerHemisphereSeenInPhaseByItsElectrodes) {
-    SimulatedHeadsetConfig config = unpaced();
+    SimulatedHeadsetConfig config = parametric();
     config.backgroundUv = 0.0; // the rhythms alone
     config.alphaUv = 0.0;
     config.lineNoiseUv = 0.0;
@@ -308,6 +317,168 @@ TEST(SimulatedHeadsetConfig, ParsesOptionsAndRejectsBadValues) {
     ASSERT_FALSE(unknown.has_value());
     EXPECT_NE(unknown.error().detail.find("colour"), std::string::npos);
     EXPECT_FALSE(SimulatedHeadsetConfig::fromOptions({{"rest", "abc"}}).has_value());
+    EXPECT_EQ(ok->background, SimulatedBackground::Measured); // the default for sessions
+    const auto param = SimulatedHeadsetConfig::fromOptions({{"background", "parametric"}});
+    ASSERT_TRUE(param.has_value());
+    EXPECT_EQ(param->background, SimulatedBackground::Parametric);
+    const auto badBackground = SimulatedHeadsetConfig::fromOptions({{"background", "pink"}});
+    ASSERT_FALSE(badBackground.has_value());
+    EXPECT_NE(badBackground.error().detail.find("background"), std::string::npos);
+    const auto erd = SimulatedHeadsetConfig::fromOptions({{"mu-erd", "0.5"}, {"beta-erd", "0"}});
+    ASSERT_TRUE(erd.has_value());
+    EXPECT_DOUBLE_EQ(erd->muErdPower, 0.5);
+    EXPECT_DOUBLE_EQ(erd->betaErdPower, 0.0);
+    EXPECT_FALSE(SimulatedHeadsetConfig::fromOptions({{"mu-erd", "1.5"}}).has_value());
+}
+
+// Covariance of `samples` after the same band-pass the profile was measured with, skipping the
+// first two seconds (filter transient).
+Eigen::MatrixXd bandCovariance(const SampleMatrix& samples, double rateHz, double lowHz,
+                               double highHz) {
+    auto design = dsp::designButterworthBandPass(lowHz, highHz, 2, rateHz);
+    EXPECT_TRUE(design.has_value());
+    SampleMatrix x = samples;
+    dsp::SosFilter(*design, static_cast<int>(x.rows())).process(x);
+    const auto skip = static_cast<Eigen::Index>(2.0 * rateHz);
+    const Eigen::MatrixXd y = x.rightCols(x.cols() - skip).cast<double>();
+    return y * y.transpose() / static_cast<double>(y.cols());
+}
+
+TEST(SimulatedHeadset, MeasuredBackgroundReproducesTheProfilesBandPowerAndCoupling) {
+    const auto profile = defaultEegProfile();
+    ASSERT_TRUE(profile);
+    ASSERT_EQ(profile->channels, kEpocChannels);
+    auto config = unpaced();
+    config.background = SimulatedBackground::Measured;
+    config.lineNoiseUv = 0.0;
+    config.mrpUv = 0.0;
+    SimulatedHeadset headset(config);
+    ASSERT_EQ(headset.background(), SimulatedBackground::Measured);
+    ASSERT_TRUE(headset.start().has_value());
+    const auto cap = capture(headset, 120.0);
+    for (const auto& band : profile->bands) {
+        if (band.lowHz < 8.0 || band.highHz > 30.0) {
+            continue; // the bands the model's 8–40 Hz input is made of
+        }
+        const Eigen::MatrixXd sim = bandCovariance(cap.samples, 128.0, band.lowHz, band.highHz);
+        const Eigen::MatrixXd& real = band.covarianceUv2;
+        for (const char* label : {"F7", "FC5", "T7", "O1", "FC6", "T8"}) {
+            const int c = channel(label);
+            // Band power within 25 % of the measured one (leakage from the neighbouring bands).
+            EXPECT_NEAR(sim(c, c) / real(c, c), 1.0, 0.25)
+                << label << " " << band.lowHz << "-" << band.highHz << " Hz";
+        }
+        const auto corr = [](const Eigen::MatrixXd& m, int a, int b) {
+            return m(a, b) / std::sqrt(m(a, a) * m(b, b));
+        };
+        for (const auto& [a, b] : {std::pair{"FC5", "T7"}, std::pair{"O1", "O2"},
+                                   std::pair{"F3", "FC5"}, std::pair{"FC5", "FC6"}}) {
+            EXPECT_NEAR(corr(sim, channel(a), channel(b)), corr(real, channel(a), channel(b)), 0.1)
+                << a << "-" << b << " " << band.lowHz << "-" << band.highHz << " Hz";
+        }
+    }
+}
+
+TEST(SimulatedHeadset, MeasuredBackgroundIsReproducibleForASeedAndDiffersAcrossSeeds) {
+    auto config = unpaced();
+    config.background = SimulatedBackground::Measured;
+    SimulatedHeadset a(config);
+    SimulatedHeadset b(config);
+    config.seed = 2;
+    SimulatedHeadset c(config);
+    ASSERT_TRUE(a.start().has_value());
+    ASSERT_TRUE(b.start().has_value());
+    ASSERT_TRUE(c.start().has_value());
+    const auto x = capture(a, 3.0).samples;
+    EXPECT_EQ(x, capture(b, 3.0).samples);
+    EXPECT_GT((x - capture(c, 3.0).samples).cwiseAbs().maxCoeff(), 1.0F);
+}
+
+TEST(SimulatedHeadset, MeasuredBackgroundIntentLowersMuPowerByTheConfiguredFraction) {
+    // Same seed: the same background noise, only the desynchronisation differs.
+    auto config = unpaced();
+    config.background = SimulatedBackground::Measured;
+    config.lineNoiseUv = 0.0;
+    config.mrpUv = 0.0;
+    SimulatedHeadset rest(config);
+    SimulatedHeadset move(config);
+    move.setIntent(true);
+    ASSERT_TRUE(rest.start().has_value());
+    ASSERT_TRUE(move.start().has_value());
+    const auto r = capture(rest, 30.0);
+    const auto m = capture(move, 30.0);
+    const Eigen::MatrixXd restMu = bandCovariance(r.samples, 128.0, 10.0, 13.0);
+    const Eigen::MatrixXd moveMu = bandCovariance(m.samples, 128.0, 10.0, 13.0);
+    const int fc5 = channel("FC5");
+    const int o2 = channel("O2");
+    EXPECT_NEAR(moveMu(fc5, fc5) / restMu(fc5, fc5), 1.0 - config.muErdPower, 0.05);
+    // Far from the hand area the rhythm hardly changes (spread 0.05 at O2).
+    EXPECT_NEAR(moveMu(o2, o2) / restMu(o2, o2), 1.0, 0.03);
+    const Eigen::MatrixXd restBeta = bandCovariance(r.samples, 128.0, 14.0, 19.0);
+    const Eigen::MatrixXd moveBeta = bandCovariance(m.samples, 128.0, 14.0, 19.0);
+    EXPECT_NEAR(moveBeta(fc5, fc5) / restBeta(fc5, fc5), 1.0 - config.betaErdPower, 0.05);
+}
+
+TEST(EegProfile, EstimatesBandPowerAndCouplingOfAKnownSignal) {
+    // Two channels: a 11.5 Hz sine of 10 µV amplitude, and the same at half size; a third
+    // channel of 24 Hz. Band 10–13 Hz: power 50 µV² (times the filter's gain at 11.5 Hz) on
+    // the first, a quarter of it on the second, correlation 1; nothing on the third.
+    Recording rec;
+    rec.path = "synthetic";
+    rec.channelLabels = {"A", "B", "C"};
+    rec.sampleRateHz = 160.0;
+    const Eigen::Index n = 160 * 30;
+    rec.samplesUv.resize(3, n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+        const double t = static_cast<double>(i) / 160.0;
+        const double s = 10.0 * std::sin(2.0 * std::numbers::pi * 11.5 * t);
+        rec.samplesUv(0, i) = static_cast<float>(s);
+        rec.samplesUv(1, i) = static_cast<float>(0.5 * s);
+        rec.samplesUv(2, i) =
+            static_cast<float>(10.0 * std::sin(2.0 * std::numbers::pi * 24.0 * t));
+    }
+    EegProfileOptions options;
+    options.channels = {"A", "B", "C"};
+    options.bands = {{10.0, 13.0}, {20.0, 30.0}};
+    const std::vector<Recording> recordings{rec};
+    auto profile = estimateEegProfile(recordings, options);
+    ASSERT_TRUE(profile.has_value()) << profile.error().message();
+    auto design = dsp::designButterworthBandPass(10.0, 13.0, 2, 160.0);
+    const double gain = std::norm(design->response(11.5, 160.0));
+    const auto& mu = profile->bands[0].covarianceUv2;
+    EXPECT_NEAR(mu(0, 0), 50.0 * gain, 1.0);
+    EXPECT_NEAR(mu(1, 1), 12.5 * gain, 0.3);
+    EXPECT_NEAR(mu(0, 1) / std::sqrt(mu(0, 0) * mu(1, 1)), 1.0, 1e-3);
+    EXPECT_LT(mu(2, 2), 0.05 * mu(0, 0));
+    EXPECT_NEAR(profile->seconds, 28.0, 0.01); // 30 s minus the 2 s skipped
+    // JSON round trip.
+    auto back = eegProfileFromJson(eegProfileToJson(*profile));
+    ASSERT_TRUE(back.has_value()) << back.error().message();
+    EXPECT_NEAR(back->bands[0].covarianceUv2(0, 1), mu(0, 1), 1e-3);
+    EXPECT_EQ(back->channels, options.channels);
+    // A missing electrode is named.
+    options.channels = {"A", "Cz"};
+    auto missing = estimateEegProfile(recordings, options);
+    ASSERT_FALSE(missing.has_value());
+    EXPECT_NE(missing.error().detail.find("Cz"), std::string::npos);
+}
+
+TEST(EegProfile, RejectsMalformedProfilesNamingTheField) {
+    EXPECT_FALSE(eegProfileFromJson("not json").has_value());
+    const auto notSymmetric = eegProfileFromJson(
+        R"({"format":"neurohand-eeg-profile","version":1,"channels":["A","B"],)"
+        R"("bands":[{"low_hz":8,"high_hz":13,"covariance_uv2":[[1,0.5],[0,1]]}]})");
+    ASSERT_FALSE(notSymmetric.has_value());
+    EXPECT_NE(notSymmetric.error().detail.find("bands[0].covariance_uv2"), std::string::npos);
+    const auto wrongSize =
+        eegProfileFromJson(R"({"format":"neurohand-eeg-profile","version":1,"channels":["A","B"],)"
+                           R"("bands":[{"low_hz":8,"high_hz":13,"covariance_uv2":[[1,0]]}]})");
+    ASSERT_FALSE(wrongSize.has_value());
+    EXPECT_NE(wrongSize.error().detail.find("not 2 rows"), std::string::npos);
+    const auto wrongFormat = eegProfileFromJson(R"({"format":"x","version":1})");
+    ASSERT_FALSE(wrongFormat.has_value());
+    EXPECT_NE(wrongFormat.error().detail.find("format"), std::string::npos);
+    EXPECT_EQ(loadEegProfile("/nonexistent/profile.json").error().code, ErrorCode::Io);
 }
 
 } // namespace

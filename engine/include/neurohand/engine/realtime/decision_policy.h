@@ -14,6 +14,9 @@ struct DecisionPolicyConfig {
     double offThreshold = 0.4;   ///< smoothed p(move) at or below this may switch to rest
     double minDwellSec = 0.25;   ///< a candidate state must hold this long before it is taken
     double refractorySec = 1.5;  ///< after a movement ends, no new movement for this long
+    /// After a cue reset (resetAtCue), no movement for this long: the window and the smoothing
+    /// still hold the previous cue's EEG. 1 s = one model window.
+    double cueHoldSec = 1.0;
 };
 
 /// What the policy says after one window.
@@ -23,6 +26,7 @@ struct PolicyOutput {
     double smoothedProbability = 0; ///< p(move) after smoothing (reset to 0 while gated)
     bool gated = false;             ///< this window was refused by a gate
     bool refractory = false;        ///< a move was suppressed by the refractory period
+    bool cueHold = false;           ///< a move was suppressed by the hold after a cue reset
 };
 
 /// Smoothing, hysteresis, minimum dwell, gates and refractory period, in that order.
@@ -39,6 +43,15 @@ public:
     /// Back to rest with no history (new session or after a device fault).
     void reset();
 
+    /// A new cue begins at `timeSec`: back to rest with no history (smoothing, hysteresis
+    /// state, dwell candidate and refractory period all cleared), so the previous trial's
+    /// latched decision does not carry into this one; then no movement before
+    /// timeSec + config().cueHoldSec (the smoothing runs meanwhile).
+    void resetAtCue(double timeSec);
+
+    /// The currently decided state (true = move).
+    [[nodiscard]] bool moving() const noexcept { return m_move; }
+
     [[nodiscard]] const DecisionPolicyConfig& config() const noexcept { return m_config; }
 
 private:
@@ -50,6 +63,7 @@ private:
     bool m_candidate = false;
     double m_candidateSinceSec = 0.0;
     double m_lastMoveEndSec = -1e300;
+    double m_holdUntilSec = -1e300;
 };
 
 } // namespace neurohand::engine

@@ -9,9 +9,11 @@
 #include <neurohand/engine/realtime/decision_policy.h>
 #include <neurohand/engine/realtime/latency_stats.h>
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -50,6 +52,28 @@ struct WindowDecision {
     std::int64_t windowEndSample = 0; ///< output-rate index one past the newest sample
     bool changed = false;             ///< the decided state differs from the previous one
     double latencyMs = 0.0;           ///< newest sample's arrival → decision made
+    bool cueReset = false;            ///< the policy restarted at a new cue with this window
+};
+
+/// Tells a decoder, from any thread, that a new cue (trial) has begun: its next window restarts
+/// the decision policy from rest (DecisionPolicy::resetAtCue), so that a movement latched in
+/// the previous trial is not held into this one. A cheap copyable handle sharing one atomic
+/// counter with its DecoderEngine; it stays valid when the engine is moved (e.g. into a
+/// SessionRunner on another thread) and after the engine is destroyed (then it does nothing).
+class CueSignal {
+public:
+    /// Any thread, lock-free. Several calls before the next window count as one.
+    void notify() const noexcept {
+        if (m_generation) {
+            m_generation->fetch_add(1, std::memory_order_relaxed);
+        }
+    }
+
+private:
+    friend class DecoderEngine;
+    explicit CueSignal(std::shared_ptr<std::atomic<std::uint64_t>> generation)
+        : m_generation(std::move(generation)) {}
+    std::shared_ptr<std::atomic<std::uint64_t>> m_generation;
 };
 
 /// Counters of one decoding session; nothing is dropped silently.
@@ -87,6 +111,13 @@ public:
     /// gated, and the policy reset so that the hand relaxes. `nowNs` = steady clock.
     [[nodiscard]] WindowDecision fault(const std::string& reason, std::int64_t nowNs);
 
+    /// The handle that restarts the policy at the next window when a new cue begins. Take it
+    /// before moving the engine to its thread; call notify() from the thread that shows cues.
+    [[nodiscard]] CueSignal cueSignal() const { return CueSignal(m_cueGeneration); }
+
+    /// Owner thread: the same as a CueSignal notification, applied at the next window.
+    void resetPolicyAtCue() noexcept { m_cueGeneration->fetch_add(1, std::memory_order_relaxed); }
+
     [[nodiscard]] const DecoderStats& stats() const noexcept { return m_stats; }
     [[nodiscard]] const DecoderConfig& config() const noexcept { return m_config; }
     [[nodiscard]] double outputRateHz() const noexcept { return m_pre.outputRateHz(); }
@@ -107,6 +138,9 @@ private:
     WindowScorer m_scorer;
     DecoderConfig m_config;
     DecisionPolicy m_policy;
+    std::shared_ptr<std::atomic<std::uint64_t>> m_cueGeneration =
+        std::make_shared<std::atomic<std::uint64_t>>(0);
+    std::uint64_t m_cueSeen = 0; ///< generation the policy was last reset for
     int m_windowSamples = 250;
     double m_hopSamples = 31.25;
     std::int64_t m_firstEnd = 500;

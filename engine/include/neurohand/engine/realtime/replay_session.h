@@ -5,6 +5,7 @@
 #include <neurohand/engine/model/metrics.h>
 #include <neurohand/engine/realtime/decoder_engine.h>
 #include <neurohand/engine/realtime/replay_source.h>
+#include <neurohand/engine/realtime/trial_tracker.h>
 
 #include <optional>
 #include <vector>
@@ -21,9 +22,21 @@ struct ReplayReport {
     std::size_t moveBlocks = 0;     ///< movement blocks in the file
     std::size_t detectedBlocks = 0; ///< of which at least one movement decision fell inside
     std::vector<double> detectionDelaySec; ///< onset → first movement decision, per detection
+    /// One per labelled block (Blocks rules), scored like a therapy trial: "move" when a usable
+    /// movement decision falls in [onset + trialScoreDelaySec, end] (TrialTracker).
+    std::vector<TrialResult> trials;
     double recordingSec = 0.0;
     double wallSec = 0.0; ///< time the replay took
     DecoderStats stats;
+};
+
+/// How a replay is run and scored.
+struct ReplayOptions {
+    std::uint64_t bootstrapSeed = 7;
+    /// Restart the decision policy at every labelled block onset, as the therapy session does
+    /// at each cue (DecoderEngine::resetPolicyAtCue, applied from the block holding the onset).
+    bool cueReset = false;
+    double trialScoreDelaySec = 1.5; ///< see ReplayReport::trials
 };
 
 /// Truth of a window ending at `endSec` and lasting `windowSec` under `rule`: the class of the
@@ -36,6 +49,10 @@ struct ReplayReport {
 /// Reads every block of `source` (started here) through `engine` and scores the decisions.
 /// The block count bound protects against a source that never ends. Errors from the engine or
 /// the source other than the end of the recording are returned.
+[[nodiscard]] Result<ReplayReport> runReplay(ReplaySource& source, DecoderEngine& engine,
+                                             const data::LabelRule& rule,
+                                             const ReplayOptions& options);
+/// The same with default options and this bootstrap seed.
 [[nodiscard]] Result<ReplayReport> runReplay(ReplaySource& source, DecoderEngine& engine,
                                              const data::LabelRule& rule,
                                              std::uint64_t bootstrapSeed = 7);

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <neurohand/engine/dsp/iir_filter.h>
 #include <neurohand/engine/eeg_source.h>
+#include <neurohand/engine/realtime/eeg_profile.h>
 
 #include <atomic>
 #include <chrono>
@@ -24,6 +26,17 @@ enum class IntentScript {
     Alternate, ///< rest `restSec`, then move `moveSec`, repeated (ground truth in events)
 };
 
+/// Where the simulated background EEG and its rhythms come from.
+enum class SimulatedBackground {
+    /// Synthesised band by band from a measured EegProfile (per-band power and spatial
+    /// covariance of real resting EEG); the movement intent lowers the mu (8–13 Hz) and beta
+    /// (13–30 Hz) band power over the sensorimotor electrodes (muErdPower, betaErdPower).
+    Measured,
+    /// The parametric model: 1/f noise (backgroundUv), sinusoidal alpha / mu / beta generators
+    /// (alphaUv, muUv, betaUv) and the erdDepth amplitude suppression.
+    Parametric,
+};
+
 /// Settings of the simulated EPOC+. Every amplitude is in µV at the scalp.
 struct SimulatedHeadsetConfig {
     double sampleRateHz = 128.0; ///< 128 or 256, as the real headset
@@ -31,8 +44,21 @@ struct SimulatedHeadsetConfig {
     bool paced = true;           ///< true: samples appear in real time; false: as fast as read
     std::size_t samplesPerReadUnpaced = 16; ///< block size when not paced
     IntentScript script = IntentScript::External;
-    double restSec = 4.0;       ///< Alternate script: rest period
-    double moveSec = 4.0;       ///< Alternate script: movement-intent period
+    double restSec = 4.0; ///< Alternate script: rest period
+    double moveSec = 4.0; ///< Alternate script: movement-intent period
+    /// Parametric here for existing callers that rely on its strong, clean rhythms (tests);
+    /// fromOptions() (the source registry: the GUI's demo and training mode), `neurohand-cli
+    /// demo` and `replay --simulate` use Measured, the realistic one.
+    SimulatedBackground background = SimulatedBackground::Parametric;
+    /// Measured background: the profile (channels must be the 14 EPOC+ electrodes); null =
+    /// defaultEegProfile(). Unusable or absent → the parametric model (see background()).
+    std::shared_ptr<const EegProfile> profile;
+    /// Measured background: fraction of the 8–13 Hz (mu) band power that the intent to move
+    /// removes (event-related desynchronisation) at FC5, the EPOC+ electrode nearest the left
+    /// hand area (the simulated patient moves the right hand); the other electrodes get a share
+    /// of it by distance (kErdSpread in the source), the ipsilateral side about half.
+    double muErdPower = 0.30;
+    double betaErdPower = 0.20; ///< the same for 13–30 Hz (beta)
     double backgroundUv = 30.0; ///< RMS of the 1/f background (about 15 µV in 8–40 Hz)
     double alphaUv = 25.0;      ///< occipital alpha (O1/O2) amplitude
     double muUv = 20.0;         ///< sensorimotor mu (~11 Hz) over FC5/FC6/T7/T8
@@ -48,7 +74,9 @@ struct SimulatedHeadsetConfig {
     double dcOffsetUv = 0.0; ///< EPOC raw values sit near 4200 µV; 0 keeps traces centred
 
     /// Parses SourceOptions: rate=128|256, seed=N, speed=1|max, script=external|alternate,
-    /// rest=SEC, move=SEC, line=50|60, dc=UV. InvalidInput naming the key on a bad value.
+    /// rest=SEC, move=SEC, line=50|60, dc=UV, background=measured|parametric,
+    /// mu-erd=F, beta-erd=F (0..0.9); background defaults to measured here. InvalidInput
+    /// naming the key on a bad value.
     [[nodiscard]] static Result<SimulatedHeadsetConfig> fromOptions(const SourceOptions& options);
 };
 
@@ -91,6 +119,10 @@ public:
     /// Undoes electrode faults (contact restored).
     void clearElectrodeFaults();
 
+    /// The background model in use (Parametric when Measured was asked for without a usable
+    /// profile).
+    [[nodiscard]] SimulatedBackground background() const noexcept { return m_background; }
+
     /// Samples generated so far (including dropped ones).
     [[nodiscard]] std::uint64_t samplesGenerated() const noexcept { return m_generated.load(); }
 
@@ -105,7 +137,22 @@ private:
     void generate(std::size_t n, SampleBlock& out);
     [[nodiscard]] int channelIndex(const std::string& label) const;
 
+    /// One band of the measured background: white noise mixed by the Cholesky factor of the
+    /// band's covariance (scaled by the filter's noise gain), then band-pass filtered.
+    struct BandGenerator {
+        Eigen::MatrixXd mixing; ///< 14 × 14 lower triangular
+        dsp::SosFilter filter;  ///< 14 channels
+        int rhythm = 0;         ///< 0 none, 1 mu, 2 beta (desynchronised by the intent)
+        SampleMatrix block;     ///< scratch: this band's samples of the current block
+    };
+    void setUpMeasured(const EegProfile& profile);
+    void generateMeasured(std::size_t n);
+
     SimulatedHeadsetConfig m_config;
+    SimulatedBackground m_background = SimulatedBackground::Parametric;
+    std::vector<BandGenerator> m_bands;
+    std::mt19937_64 m_bandRng; ///< the measured background's own draws
+    std::normal_distribution<double> m_bandGauss{0.0, 1.0};
     SourceInfo m_info;
     std::mt19937_64 m_rng;
     std::normal_distribution<double> m_gauss{0.0, 1.0};
@@ -140,5 +187,10 @@ private:
     double m_muscleLeftSec = 0.0;
     double m_muscleState = 0.0;
 };
+
+/// `seconds` of a simulated headset with `config` (made unpaced here) as a Recording: samples,
+/// the intent events with their durations (each lasts until the next one; use the Alternate
+/// script for a labelled recording), path "simulated-epoc-seed<N>". Plain value; any thread.
+[[nodiscard]] Recording simulatedRecording(SimulatedHeadsetConfig config, double seconds);
 
 } // namespace neurohand::engine
