@@ -5,6 +5,7 @@
 #include <QApplication>
 #include <QDeadlineTimer>
 #include <QFileDialog>
+#include <QImage>
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QPointer>
@@ -15,6 +16,31 @@
 #include <QWidget>
 
 namespace neurohand::test {
+
+/// The child of `parent` called `name`, or nullptr with a warning naming it.
+template <class T>
+[[nodiscard]] T* child(const QWidget& parent, const char* name) {
+    auto* widget = parent.findChild<T*>(QLatin1String(name));
+    if (widget == nullptr) {
+        qWarning("no child %s", name);
+    }
+    return widget;
+}
+
+/// Replaces the text of `edit` by typing `text` key by key, as on the on-screen keyboard.
+inline void typeInto(QLineEdit* edit, const QString& text) {
+    QVERIFY(edit != nullptr);
+    edit->clear();
+    QTest::keyClicks(edit, text);
+}
+
+/// With NEUROHAND_SCREENSHOT_DIR set, saves `image` there as <name>.png, for people to look at.
+inline void keepScreenshot(const QImage& image, const QString& name) {
+    const QString dir = qEnvironmentVariable("NEUROHAND_SCREENSHOT_DIR");
+    if (!dir.isEmpty()) {
+        image.save(dir + QLatin1Char('/') + name + QStringLiteral(".png"));
+    }
+}
 
 /// Installs the program's English catalogue (its plural forms: "1 trial", "2 trials") as the
 /// program does for English; false when it is missing from the UI library's resources.

@@ -38,6 +38,9 @@ using neurohand::ui::SessionSummaryData;
 using neurohand::ui::SessionSummaryPage;
 using neurohand::ui::TherapyMode;
 
+using neurohand::test::child;
+using neurohand::test::keepScreenshot;
+
 namespace {
 
 const std::vector<std::string> kEpoc = {"AF3", "F7", "F3", "FC5", "T7", "P7", "O1",
@@ -54,25 +57,9 @@ std::vector<ContactQuality> allGoodExcept(const std::map<std::string, ContactQua
     return quality;
 }
 
-template <class T>
-T* child(const QWidget& parent, const char* name) {
-    auto* widget = parent.findChild<T*>(QLatin1String(name));
-    if (widget == nullptr) {
-        qWarning("no child %s", name);
-    }
-    return widget;
-}
-
 QString labelText(const QWidget& parent, const char* name) {
     auto* label = child<QLabel>(parent, name);
     return label ? label->text() : QStringLiteral("<missing %1>").arg(QLatin1String(name));
-}
-
-void keepScreenshot(const QImage& image, const QString& name) {
-    const QString dir = qEnvironmentVariable("NEUROHAND_SCREENSHOT_DIR");
-    if (!dir.isEmpty()) {
-        image.save(dir + QLatin1Char('/') + name + QStringLiteral(".png"));
-    }
 }
 
 // What would look wrong on the touchscreen: buttons under the touch size, text squeezed below

@@ -57,6 +57,9 @@ using neurohand::ui::SessionSetupPage;
 using neurohand::ui::SourceChoice;
 using neurohand::ui::TherapyMode;
 
+using neurohand::test::child;
+using neurohand::test::typeInto;
+
 namespace {
 
 const QString kAdminPassword = QStringLiteral("correct-horse-7");
@@ -86,25 +89,10 @@ void keepScreenshot(QWidget& page, const QString& name) {
     page.resize(original);
 }
 
-template <class T>
-T* child(const QWidget& parent, const char* name) {
-    auto* widget = parent.findChild<T*>(QLatin1String(name));
-    if (widget == nullptr) {
-        qWarning("no child %s", name);
-    }
-    return widget;
-}
-
 void click(QAbstractButton* button) {
     QVERIFY(button != nullptr);
     QVERIFY2(button->isEnabled(), qPrintable(button->objectName()));
     QTest::mouseClick(button, Qt::LeftButton);
-}
-
-void typeInto(QLineEdit* edit, const QString& text) {
-    QVERIFY(edit != nullptr);
-    edit->clear();
-    QTest::keyClicks(edit, text);
 }
 
 /// One database per test: a SQLite file in a temporary folder, opened by the worker thread.

@@ -1,4 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "page_test_support.h"
+
 #include <neurohand/ui/eeg_trace_widget.h>
 #include <neurohand/ui/hand_widget.h>
 #include <neurohand/ui/head_map_widget.h>
@@ -11,18 +13,8 @@
 #include <cmath>
 
 using neurohand::engine::ContactQuality;
-
-namespace {
-// With NEUROHAND_SCREENSHOT_DIR set, the tests also save what they drew, for people to look at.
-void keepScreenshot(const QImage& image, const QString& name) {
-    const QString dir = qEnvironmentVariable("NEUROHAND_SCREENSHOT_DIR");
-    if (!dir.isEmpty()) {
-        image.save(dir + QLatin1Char('/') + name + QStringLiteral(".png"));
-    }
-}
-} // namespace
-
 using neurohand::engine::SampleMatrix;
+using neurohand::test::keepScreenshot;
 
 class WidgetsTest : public QObject {
     Q_OBJECT

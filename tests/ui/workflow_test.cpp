@@ -5,6 +5,7 @@
 // (shortened: 5 cues per class) → active BCI therapy of 4 trials → records → PDF report.
 // Real SQLite file, real engine thread, real calibration (ICA + classifier re-fit), real
 // widgets under the offscreen platform. Then the same screens once more in Arabic.
+#include "page_test_support.h"
 #include "workstation.h"
 
 #include <neurohand/db/repositories.h>
@@ -40,6 +41,9 @@ using neurohand::app::SessionController;
 using neurohand::app::Workstation;
 using neurohand::app::WorkstationOptions;
 
+using neurohand::test::child;
+using neurohand::test::typeInto;
+
 namespace {
 
 constexpr auto kPassword = "correct horse battery";
@@ -51,15 +55,6 @@ void keepScreenshot(QWidget& window, const QString& name) {
     }
 }
 
-template <class T>
-T* child(QWidget& parent, const char* name) {
-    auto* widget = parent.findChild<T*>(QLatin1String(name));
-    if (widget == nullptr) {
-        qWarning("no child %s", name);
-    }
-    return widget;
-}
-
 bool click(QAbstractButton* button) {
     if (button == nullptr || !button->isEnabled() || !button->isVisible()) {
         qWarning("cannot click %s", button ? qPrintable(button->objectName()) : "(null)");
@@ -67,12 +62,6 @@ bool click(QAbstractButton* button) {
     }
     QTest::mouseClick(button, Qt::LeftButton);
     return true;
-}
-
-void typeInto(QLineEdit* edit, const QString& text) {
-    QVERIFY(edit != nullptr);
-    edit->clear();
-    QTest::keyClicks(edit, text);
 }
 
 int countPdfPages(const QByteArray& pdf) {
