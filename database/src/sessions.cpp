@@ -124,6 +124,28 @@ Result<void> validateTrial(const TrialRecord& t, const QString& what) {
     return {};
 }
 
+// How every row of this file is added: the INSERT, the audit entry of the new row (with its
+// id), the commit of `transaction`. Returns `stored` with its id.
+template <class Row>
+Result<Row> insertAudited(const Connection& connection, detail::Transaction& transaction,
+                          const Actor& actor, const QString& table, const QString& sql,
+                          const QVariantList& values, Row stored, const QString& what) {
+    auto id = detail::insertReturningId(connection, sql, values, what);
+    if (!id) {
+        return std::unexpected(id.error());
+    }
+    stored.id = *id;
+    if (auto ok = detail::writeAudit(connection, actor, QStringLiteral("create"), table, stored.id,
+                                     std::nullopt, toJson(stored));
+        !ok) {
+        return std::unexpected(ok.error());
+    }
+    if (auto ok = transaction.commit(); !ok) {
+        return std::unexpected(ok.error());
+    }
+    return stored;
+}
+
 } // namespace
 
 SessionRepository::SessionRepository(Connection connection, QString station)
@@ -155,33 +177,19 @@ Result<Session> SessionRepository::begin(const Actor& actor, const SessionStart&
     }
     session.station = m_station;
     session.status = SessionStatus::Running;
-    auto id = detail::insertReturningId(
-        m_connection,
+    if (session.start.exoDevice.isEmpty()) {
+        session.start.exoDevice = QStringLiteral("none");
+    }
+    return insertAudited(
+        m_connection, *transaction, actor, QStringLiteral("sessions"),
         QStringLiteral("INSERT INTO sessions (patient_id, therapist_id, mode, eeg_device, "
                        "exo_device, model_bundle_hash, station, started_at, status, notes) "
                        "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
         {idValue(start.patientId), detail::optionalId(start.therapistId), toDbString(start.mode),
-         start.eegDevice, start.exoDevice.isEmpty() ? QStringLiteral("none") : start.exoDevice,
-         start.modelBundleHash, m_station, detail::timeToDb(session.start.startedAt),
-         toDbString(SessionStatus::Running), start.notes},
-        what);
-    if (!id) {
-        return std::unexpected(id.error());
-    }
-    session.id = *id;
-    if (session.start.exoDevice.isEmpty()) {
-        session.start.exoDevice = QStringLiteral("none");
-    }
-    if (auto ok = detail::writeAudit(m_connection, actor, QStringLiteral("create"),
-                                     QStringLiteral("sessions"), session.id, std::nullopt,
-                                     toJson(session));
-        !ok) {
-        return std::unexpected(ok.error());
-    }
-    if (auto ok = transaction->commit(); !ok) {
-        return std::unexpected(ok.error());
-    }
-    return session;
+         start.eegDevice, session.start.exoDevice, start.modelBundleHash, m_station,
+         detail::timeToDb(session.start.startedAt), toDbString(SessionStatus::Running),
+         start.notes},
+        session, what);
 }
 
 Result<TrialRecord> SessionRepository::addTrial(const Actor& actor, const TrialRecord& trial) {
@@ -222,8 +230,8 @@ Result<TrialRecord> SessionRepository::addTrial(const Actor& actor, const TrialR
     if (!stored.onsetAt.isValid()) {
         stored.onsetAt = detail::nowUtc();
     }
-    auto id = detail::insertReturningId(
-        m_connection,
+    return insertAudited(
+        m_connection, *transaction, actor, QStringLiteral("trials"),
         QStringLiteral("INSERT INTO trials (session_id, trial_index, cue, onset_at, onset_sec, "
                        "decoded, probability_mean, probability_min, probability_max, windows, "
                        "latency_ms, correct, gate_reasons) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
@@ -234,21 +242,7 @@ Result<TrialRecord> SessionRepository::addTrial(const Actor& actor, const TrialR
          trial.latencyMs,
          trial.correct ? QVariant(*trial.correct ? 1 : 0) : QVariant(QMetaType::fromType<int>()),
          trial.gateReasons.join(QLatin1Char(','))},
-        what);
-    if (!id) {
-        return std::unexpected(id.error());
-    }
-    stored.id = *id;
-    if (auto ok =
-            detail::writeAudit(m_connection, actor, QStringLiteral("create"),
-                               QStringLiteral("trials"), stored.id, std::nullopt, toJson(stored));
-        !ok) {
-        return std::unexpected(ok.error());
-    }
-    if (auto ok = transaction->commit(); !ok) {
-        return std::unexpected(ok.error());
-    }
-    return stored;
+        stored, what);
 }
 
 Result<CalibrationRecord> SessionRepository::addCalibration(const Actor& actor,
@@ -277,8 +271,8 @@ Result<CalibrationRecord> SessionRepository::addCalibration(const Actor& actor,
     for (int component : calibration.icaComponentsRemoved) {
         removed << QString::number(component);
     }
-    auto id = detail::insertReturningId(
-        m_connection,
+    return insertAudited(
+        m_connection, *transaction, actor, QStringLiteral("calibrations"),
         QStringLiteral("INSERT INTO calibrations (session_id, created_at, trials, accuracy, "
                        "accuracy_ci_low, accuracy_ci_high, ica_components_removed, accepted, "
                        "bundle_path, base_accuracy, base_accuracy_ci_low, base_accuracy_ci_high) "
@@ -287,21 +281,7 @@ Result<CalibrationRecord> SessionRepository::addCalibration(const Actor& actor,
          calibration.accuracy, calibration.accuracyCiLow, calibration.accuracyCiHigh,
          removed.join(QLatin1Char(',')), calibration.accepted ? 1 : 0, calibration.bundlePath,
          calibration.baseAccuracy, calibration.baseAccuracyCiLow, calibration.baseAccuracyCiHigh},
-        what);
-    if (!id) {
-        return std::unexpected(id.error());
-    }
-    stored.id = *id;
-    if (auto ok = detail::writeAudit(m_connection, actor, QStringLiteral("create"),
-                                     QStringLiteral("calibrations"), stored.id, std::nullopt,
-                                     toJson(stored));
-        !ok) {
-        return std::unexpected(ok.error());
-    }
-    if (auto ok = transaction->commit(); !ok) {
-        return std::unexpected(ok.error());
-    }
-    return stored;
+        stored, what);
 }
 
 Result<ExoEvent> SessionRepository::addExoEvent(const Actor& actor, const ExoEvent& event) {
@@ -319,27 +299,13 @@ Result<ExoEvent> SessionRepository::addExoEvent(const Actor& actor, const ExoEve
     if (!stored.at.isValid()) {
         stored.at = detail::nowUtc();
     }
-    auto id = detail::insertReturningId(
-        m_connection,
+    return insertAudited(
+        m_connection, *transaction, actor, QStringLiteral("exo_events"),
         QStringLiteral("INSERT INTO exo_events (session_id, trial_id, at, kind, detail) VALUES "
                        "(?, ?, ?, ?, ?)"),
         {idValue(event.sessionId), detail::optionalId(event.trialId), detail::timeToDb(stored.at),
          event.kind, event.detail},
-        what);
-    if (!id) {
-        return std::unexpected(id.error());
-    }
-    stored.id = *id;
-    if (auto ok = detail::writeAudit(m_connection, actor, QStringLiteral("create"),
-                                     QStringLiteral("exo_events"), stored.id, std::nullopt,
-                                     toJson(stored));
-        !ok) {
-        return std::unexpected(ok.error());
-    }
-    if (auto ok = transaction->commit(); !ok) {
-        return std::unexpected(ok.error());
-    }
-    return stored;
+        stored, what);
 }
 
 Result<Session> SessionRepository::finish(const Actor& actor, RowId sessionId, SessionStatus status,
