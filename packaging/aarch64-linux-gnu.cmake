@@ -31,9 +31,13 @@ set(QT_HOST_PATH_CMAKE_DIR /usr/lib/x86_64-linux-gnu/cmake CACHE PATH "Qt host t
 # the modules NeuroHand uses from those.
 set(OpenCV_DIR "${CMAKE_CURRENT_LIST_DIR}/cross/opencv4" CACHE PATH "OpenCV config for arm64")
 
-# Run target programs (gtest discovery, tests) through qemu-user.
+# Run target programs (gtest discovery, tests) through qemu-user, WITHOUT `-L
+# /usr/aarch64-linux-gnu`: that prefix makes qemu load the cross toolchain's ld.so
+# (libc6-arm64-cross) next to the multiarch libc.so.6 (libc6:arm64), a mismatched pair under
+# which a program's first pthread_create never returns. Without it the program's
+# /lib/ld-linux-aarch64.so.1 and all its libraries come from the :arm64 packages.
+# A plain variable (not a cache entry), so that a tree configured with the old value picks it up.
 find_program(NEUROHAND_QEMU_AARCH64 NAMES qemu-aarch64-static qemu-aarch64)
 if(NEUROHAND_QEMU_AARCH64)
-    set(CMAKE_CROSSCOMPILING_EMULATOR "${NEUROHAND_QEMU_AARCH64};-L;/usr/aarch64-linux-gnu"
-        CACHE STRING "Runs arm64 programs on the build machine")
+    set(CMAKE_CROSSCOMPILING_EMULATOR "${NEUROHAND_QEMU_AARCH64}")
 endif()

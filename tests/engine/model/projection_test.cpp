@@ -43,7 +43,9 @@ TEST(Projection, TsneKeepsSeparatedClustersApart) {
     }
     auto y = tsne2d(x, 10.0, 400, 1);
     ASSERT_TRUE(y) << y.error().detail;
-    // (Almost) every point's nearest neighbour in the embedding is from its own cluster.
+    // Nearly every point's nearest neighbour in the embedding is from its own cluster (a random
+    // embedding gives about 49 of 100). t-SNE amplifies rounding: with aarch64's fused
+    // multiply-add the count was 94-98 over seeds 1-5 (amd64: 97-100), hence 90, not 97.
     int agree = 0;
     for (int i = 0; i < 100; ++i) {
         double best = 1e300;
@@ -57,7 +59,7 @@ TEST(Projection, TsneKeepsSeparatedClustersApart) {
         }
         agree += labels[static_cast<std::size_t>(nearest)] == labels[static_cast<std::size_t>(i)];
     }
-    EXPECT_GE(agree, 97);
+    EXPECT_GE(agree, 90);
     EXPECT_FALSE(tsne2d(x.topRows(20), 10.0, 10, 1)); // fewer than 3·perplexity + 1 points
 }
 
