@@ -20,9 +20,7 @@ FirstRunPage::FirstRunPage(QWidget* parent)
     layout->setContentsMargins(24, 16, 24, 16);
     layout->setSpacing(8);
 
-    m_heading = new QLabel(this);
-    m_heading->setObjectName(QStringLiteral("firstRunDevices.heading"));
-    m_heading->setFont(withPointSize(m_heading->font(), 18, true));
+    m_heading = makeHeading(this, QStringLiteral("firstRunDevices.heading"));
     layout->addWidget(m_heading);
     m_intro = new QLabel(this);
     m_intro->setObjectName(QStringLiteral("firstRunDevices.intro"));

@@ -158,9 +158,7 @@ void PatientsPage::buildList() {
     layout->setSpacing(8);
 
     auto* top = new QHBoxLayout;
-    m_heading = new QLabel(list);
-    m_heading->setObjectName(QStringLiteral("patients.heading"));
-    m_heading->setFont(withPointSize(m_heading->font(), 18, true));
+    m_heading = makeHeading(list, QStringLiteral("patients.heading"));
     top->addWidget(m_heading);
     top->addSpacing(12);
     m_search = new QLineEdit(list);
@@ -261,9 +259,7 @@ void PatientsPage::buildForm() {
     auto* pageLayout = new QVBoxLayout(page);
     pageLayout->setContentsMargins(16, 12, 16, 12);
     pageLayout->setSpacing(8);
-    m_formHeading = new QLabel(page);
-    m_formHeading->setObjectName(QStringLiteral("patientForm.heading"));
-    m_formHeading->setFont(withPointSize(m_formHeading->font(), 18, true));
+    m_formHeading = makeHeading(page, QStringLiteral("patientForm.heading"));
     pageLayout->addWidget(m_formHeading);
 
     auto* scroll = new QScrollArea(page);

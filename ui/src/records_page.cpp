@@ -102,12 +102,7 @@ RecordsPage::RecordsPage(QWidget* parent)
     auto* top = new QHBoxLayout;
     auto* titles = new QVBoxLayout;
     titles->setSpacing(2);
-    m_heading = new QLabel(this);
-    m_heading->setObjectName(QStringLiteral("heading"));
-    QFont headingFont = m_heading->font();
-    headingFont.setPointSizeF(18);
-    headingFont.setBold(true);
-    m_heading->setFont(headingFont);
+    m_heading = makeHeading(this, QStringLiteral("heading"));
     titles->addWidget(m_heading);
     m_subtitle = new QLabel(this);
     m_subtitle->setObjectName(QStringLiteral("records.patient"));

@@ -82,12 +82,7 @@ ReportsPage::ReportsPage(QWidget* parent)
     layout->setContentsMargins(16, 12, 16, 12);
     layout->setSpacing(6);
 
-    m_heading = new QLabel(this);
-    m_heading->setObjectName(QStringLiteral("heading"));
-    QFont headingFont = m_heading->font();
-    headingFont.setPointSizeF(18);
-    headingFont.setBold(true);
-    m_heading->setFont(headingFont);
+    m_heading = makeHeading(this, QStringLiteral("heading"));
     layout->addWidget(m_heading);
     m_summary = new QLabel(this);
     m_summary->setObjectName(QStringLiteral("reports.summary"));

@@ -95,9 +95,7 @@ SessionSetupPage::SessionSetupPage(QWidget* parent)
     layout->setContentsMargins(16, 12, 16, 12);
     layout->setSpacing(6);
 
-    m_heading = new QLabel(this);
-    m_heading->setObjectName(QStringLiteral("setup.heading"));
-    m_heading->setFont(withPointSize(m_heading->font(), 18, true));
+    m_heading = makeHeading(this, QStringLiteral("setup.heading"));
     layout->addWidget(m_heading);
     m_patientLine = new QLabel(this);
     m_patientLine->setObjectName(QStringLiteral("setup.patient"));

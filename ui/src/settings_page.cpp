@@ -85,12 +85,7 @@ SettingsPage::SettingsPage(QWidget* parent)
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(16, 12, 16, 12);
     layout->setSpacing(8);
-    m_heading = new QLabel(this);
-    m_heading->setObjectName(QStringLiteral("heading"));
-    QFont font = m_heading->font();
-    font.setPointSizeF(18);
-    font.setBold(true);
-    m_heading->setFont(font);
+    m_heading = makeHeading(this, QStringLiteral("heading"));
     layout->addWidget(m_heading);
 
     m_tabs = new QTabWidget(this);

@@ -5,6 +5,7 @@
 #include <QChar>
 #include <QComboBox>
 #include <QFileDialog>
+#include <QLabel>
 #include <QLocale>
 
 namespace neurohand::ui {
@@ -20,6 +21,13 @@ QFont withPointSize(QFont font, double points, bool bold) {
     font.setPointSizeF(points);
     font.setBold(bold);
     return font;
+}
+
+QLabel* makeHeading(QWidget* parent, const QString& objectName) {
+    auto* heading = new QLabel(parent);
+    heading->setObjectName(objectName);
+    heading->setFont(withPointSize(heading->font(), 18, true));
+    return heading;
 }
 
 QComboBox* makeTouchCombo(QWidget* parent, const QString& objectName) {

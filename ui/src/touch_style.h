@@ -9,6 +9,7 @@
 class QAbstractButton;
 class QLocale;
 class QComboBox;
+class QLabel;
 class QWidget;
 
 namespace neurohand::ui {
@@ -21,6 +22,9 @@ void makeTouchFriendly(QAbstractButton* button);
 
 /// `font` at `points` (and bold when asked).
 [[nodiscard]] QFont withPointSize(QFont font, double points, bool bold = false);
+
+/// A page heading: 18 pt bold, called `objectName`.
+[[nodiscard]] QLabel* makeHeading(QWidget* parent, const QString& objectName);
 
 /// A combo box a finger can open (at least kMinTouchPx high, 13 pt, room for 24 characters).
 [[nodiscard]] QComboBox* makeTouchCombo(QWidget* parent, const QString& objectName);
