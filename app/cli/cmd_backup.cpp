@@ -44,12 +44,8 @@ int runBackup(const QStringList& arguments) {
     const QCommandLineOption out(QStringLiteral("out"), QStringLiteral("Backup file to write."),
                                  QStringLiteral("FILE"));
     parser.addOptions({database, out});
-    if (!parser.parse(arguments)) {
-        return usageError(parser.errorText());
-    }
-    if (parser.isSet(QStringLiteral("help"))) {
-        QTextStream(stdout) << parser.helpText();
-        return kExitOk;
+    if (const auto exit = parseCommandLine(parser, arguments)) {
+        return *exit;
     }
     if (!parser.positionalArguments().isEmpty()) {
         return usageError(QStringLiteral("backup: unexpected argument '%1'")
@@ -100,12 +96,8 @@ int runRestore(const QStringList& arguments) {
     const QCommandLineOption force(QStringLiteral("force"),
                                    QStringLiteral("Replace an existing database."));
     parser.addOptions({database, from, force});
-    if (!parser.parse(arguments)) {
-        return usageError(parser.errorText());
-    }
-    if (parser.isSet(QStringLiteral("help"))) {
-        QTextStream(stdout) << parser.helpText();
-        return kExitOk;
+    if (const auto exit = parseCommandLine(parser, arguments)) {
+        return *exit;
     }
     if (!parser.positionalArguments().isEmpty()) {
         return usageError(QStringLiteral("restore: unexpected argument '%1'")

@@ -114,12 +114,8 @@ int runCompare(const QStringList& arguments) {
     parser.addOptions({dataOpt, labelsOpt, protocolOpt, trainOpt, testOpt, foldsOpt, groupOpt,
                        seedOpt, hopOpt, bundleOpt, noCaeOpt, trainerArgsOpt, classifiersOpt,
                        jsonOpt, projectionOpt, bootstrapOpt});
-    if (!parser.parse(arguments)) {
-        return usageError(parser.errorText());
-    }
-    if (parser.isSet(QStringLiteral("help"))) {
-        QTextStream(stdout) << parser.helpText();
-        return kExitOk;
+    if (const auto exit = parseCommandLine(parser, arguments)) {
+        return *exit;
     }
     QTextStream out(stdout);
     auto protocol = model::parseProtocol(parser.value(protocolOpt).toStdString());

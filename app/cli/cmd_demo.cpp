@@ -780,12 +780,8 @@ int runDemo(const QStringList& arguments) {
         QStringLiteral("SEC"), QStringLiteral("1.5"));
     parser.addOptions({minutesOpt, trialsOpt, restOpt, moveOpt, seedOpt, bundleOpt, dbOpt,
                        calibrateOpt, classifierOpt, noIcaOpt, scoreDelayOpt});
-    if (!parser.parse(arguments)) {
-        return usageError(parser.errorText());
-    }
-    if (parser.isSet(QStringLiteral("help"))) {
-        QTextStream(stdout) << parser.helpText();
-        return kExitOk;
+    if (const auto exit = parseCommandLine(parser, arguments)) {
+        return *exit;
     }
     DemoOptions options;
     bool ok1 = false;

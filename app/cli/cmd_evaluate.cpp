@@ -46,12 +46,8 @@ int runEvaluate(const QStringList& arguments) {
     const QCommandLineOption seedOpt(QStringLiteral("seed"), QStringLiteral("Bootstrap seed."),
                                      QStringLiteral("S"), QStringLiteral("1"));
     parser.addOptions({bundleOpt, dataOpt, labelsOpt, jsonOpt, hopOpt, seedOpt});
-    if (!parser.parse(arguments)) {
-        return usageError(parser.errorText());
-    }
-    if (parser.isSet(QStringLiteral("help"))) {
-        QTextStream(stdout) << parser.helpText();
-        return kExitOk;
+    if (const auto exit = parseCommandLine(parser, arguments)) {
+        return *exit;
     }
     QStringList files = parser.values(dataOpt) + parser.positionalArguments();
     if (!parser.isSet(bundleOpt) || files.isEmpty() || !parser.isSet(labelsOpt)) {

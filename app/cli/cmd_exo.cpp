@@ -226,12 +226,8 @@ int runExo(const QStringList& arguments) {
     parser.addPositionalArgument(
         QStringLiteral("action"),
         QStringLiteral("status | estop | clear-estop | clear-faults | test-move"));
-    if (!parser.parse(arguments)) {
-        return usageError(parser.errorText());
-    }
-    if (parser.isSet(QStringLiteral("help"))) {
-        QTextStream(stdout) << parser.helpText();
-        return kExitOk;
+    if (const auto exit = parseCommandLine(parser, arguments)) {
+        return *exit;
     }
     const QStringList positional = parser.positionalArguments();
     if (positional.size() != 1) {

@@ -96,12 +96,8 @@ int runReplay(const QStringList& arguments) {
         QStringLiteral("SEC"), QStringLiteral("1.5"));
     parser.addOptions({bundleOpt, inputOpt, speedOpt, labelsOpt, hopOpt, jsonOpt, simulateOpt,
                        seedOpt, cueSecOpt, simErdOpt, cueResetOpt, scoreDelayOpt});
-    if (!parser.parse(arguments)) {
-        return usageError(parser.errorText());
-    }
-    if (parser.isSet(QStringLiteral("help"))) {
-        QTextStream(stdout) << parser.helpText();
-        return kExitOk;
+    if (const auto exit = parseCommandLine(parser, arguments)) {
+        return *exit;
     }
     if (parser.isSet(inputOpt) == parser.isSet(simulateOpt)) {
         return usageError(QStringLiteral("replay: give either --input FILE or --simulate SEC"));

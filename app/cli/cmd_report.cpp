@@ -75,12 +75,8 @@ int runReport(const QStringList& arguments) {
                                  QStringLiteral("Also write the per-session table as CSV."),
                                  QStringLiteral("FILE"));
     parser.addOptions({database, patient, out, csv});
-    if (!parser.parse(arguments)) {
-        return usageError(parser.errorText());
-    }
-    if (parser.isSet(QStringLiteral("help"))) {
-        QTextStream(stdout) << parser.helpText();
-        return kExitOk;
+    if (const auto exit = parseCommandLine(parser, arguments)) {
+        return *exit;
     }
     if (!parser.positionalArguments().isEmpty()) {
         return usageError(QStringLiteral("report: unexpected argument '%1'")

@@ -32,12 +32,8 @@ int runSimProfile(const QStringList& arguments) {
     parser.addOptions({outOpt, restOpt});
     parser.addPositionalArgument(QStringLiteral("recordings"),
                                  QStringLiteral("EEG files (EDF, BDF, GDF, ...)."));
-    if (!parser.parse(arguments)) {
-        return usageError(parser.errorText());
-    }
-    if (parser.isSet(QStringLiteral("help"))) {
-        QTextStream(stdout) << parser.helpText();
-        return kExitOk;
+    if (const auto exit = parseCommandLine(parser, arguments)) {
+        return *exit;
     }
     const QStringList files = parser.positionalArguments();
     if (!parser.isSet(outOpt) || files.isEmpty()) {

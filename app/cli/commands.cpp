@@ -54,6 +54,17 @@ int usageError(const QString& message) {
     return reportError(message, kExitUsage);
 }
 
+std::optional<int> parseCommandLine(QCommandLineParser& parser, const QStringList& arguments) {
+    if (!parser.parse(arguments)) {
+        return usageError(parser.errorText());
+    }
+    if (parser.isSet(QStringLiteral("help"))) {
+        QTextStream(stdout) << parser.helpText();
+        return kExitOk;
+    }
+    return std::nullopt;
+}
+
 int runPaths(const QStringList& arguments) {
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral("Print the paths this run would use."));
@@ -66,12 +77,8 @@ int runPaths(const QStringList& arguments) {
                                       QStringLiteral("PATH"));
     parser.addOption(dataDir);
     parser.addOption(database);
-    if (!parser.parse(arguments)) {
-        return usageError(parser.errorText());
-    }
-    if (parser.isSet(QStringLiteral("help"))) {
-        QTextStream(stdout) << parser.helpText();
-        return kExitOk;
+    if (const auto exit = parseCommandLine(parser, arguments)) {
+        return *exit;
     }
     if (!parser.positionalArguments().isEmpty()) {
         return usageError(QStringLiteral("paths: unexpected argument '%1'")

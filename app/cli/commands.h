@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <QCommandLineParser>
 #include <QCoreApplication>
 #include <QStringList>
 
 #include <memory>
+#include <optional>
 #include <span>
 
 namespace neurohand::cli {
@@ -27,6 +29,11 @@ struct Command {
 
 /// Writes "neurohand-cli: <message>" as one line to stderr and returns kExitUsage.
 int usageError(const QString& message);
+/// Parses `arguments` with `parser`. Returns the exit code when the command ends here: a usage
+/// error (one line on stderr, kExitUsage) or --help (the help on stdout, kExitOk); nothing when
+/// the command goes on.
+[[nodiscard]] std::optional<int> parseCommandLine(QCommandLineParser& parser,
+                                                  const QStringList& arguments);
 
 /// Writes "neurohand-cli: <message>" as one line to stderr and returns `exitCode`.
 int reportError(const QString& message, int exitCode);
@@ -37,14 +44,14 @@ int runTrain(const QStringList& arguments);
 int runEvaluate(const QStringList& arguments);
 int runCompare(const QStringList& arguments);
 int runExo(const QStringList& arguments);
-int runReport(const QStringList& arguments);  // cmd_report.cpp
-int runBackup(const QStringList& arguments);  // cmd_backup.cpp
-int runRestore(const QStringList& arguments); // cmd_backup.cpp
-int runInfo(const QStringList& arguments);    // cmd_info.cpp
-int runReplay(const QStringList& arguments);  // cmd_replay.cpp
-int runDemo(const QStringList& arguments);    // cmd_demo.cpp
+int runReport(const QStringList& arguments);     // cmd_report.cpp
+int runBackup(const QStringList& arguments);     // cmd_backup.cpp
+int runRestore(const QStringList& arguments);    // cmd_backup.cpp
+int runInfo(const QStringList& arguments);       // cmd_info.cpp
+int runReplay(const QStringList& arguments);     // cmd_replay.cpp
+int runDemo(const QStringList& arguments);       // cmd_demo.cpp
 int runSimProfile(const QStringList& arguments); // cmd_simprofile.cpp
-int runCalibrate(const QStringList& arguments); // cmd_calibrate.cpp
+int runCalibrate(const QStringList& arguments);  // cmd_calibrate.cpp
 
 /// The application object for this run: a QGuiApplication (offscreen when there is no
 /// display) for `report`, which paints PDF pages, a QCoreApplication otherwise. cmd_report.cpp.
