@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // neurohand-cli calibrate: per-patient calibration of a model bundle on a cue-driven recording
-// (ICA and classifier re-fitted, the CAE encoder kept), with the calibrated and the base
-// accuracy on the same windows.
+// (ICA re-fitted; the decoder chosen among candidates by grouped CV: the CAE encoder kept with a
+// re-fitted classifier, or a window decoder), with the calibrated and the base accuracy on the
+// same windows.
 #include "commands.h"
 
 #include <neurohand/engine/calibration/calibration.h>
@@ -29,10 +30,11 @@ int runCalibrate(const QStringList& arguments) {
     namespace cal = engine::calibration;
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral(
-        "Calibrate a model bundle for one patient: fit the ICA and a fresh classifier on a "
-        "cue-driven recording (the CAE encoder stays as trained), measure it by grouped k-fold "
-        "over trials beside the base bundle on the same windows, and write the calibrated "
-        "bundle."));
+        "Calibrate a model bundle for one patient: fit the ICA on a cue-driven recording, "
+        "cross-validate the decoder candidates (grouped k-fold over trials, the same folds for "
+        "each: the CAE encoder with a fresh classifier, tangent space + logistic regression, "
+        "MDM, ...), keep the best, measure it beside the base bundle on the same windows, and "
+        "write the calibrated bundle."));
     parser.addHelpOption();
     const QCommandLineOption bundleOpt(QStringLiteral("bundle"),
                                        QStringLiteral("Base model bundle folder."),
@@ -54,7 +56,14 @@ int runCalibrate(const QStringList& arguments) {
                                       QStringLiteral("Keep the base bundle's ICA matrix."));
     const QCommandLineOption classifierOpt(
         QStringLiteral("classifier"),
-        QStringLiteral("Classifier kind (default: the base bundle's)."), QStringLiteral("KIND"));
+        QStringLiteral("Classifier kind of the \"base\" candidate (default: the base bundle's)."),
+        QStringLiteral("KIND"));
+    const QCommandLineOption decodersOpt(
+        QStringLiteral("decoders"),
+        QStringLiteral("Comma-separated decoder candidates: auto (= base,ts+logreg,mdm), base "
+                       "(the CAE encoder, classifier re-fitted), mdm, ts+<classifier>, "
+                       "csp+<classifier> (auto)."),
+        QStringLiteral("LIST"), QStringLiteral("auto"));
     const QCommandLineOption hopOpt(QStringLiteral("hop"),
                                     QStringLiteral("Hop between windows in seconds (0.125)."),
                                     QStringLiteral("SEC"), QStringLiteral("0.125"));
@@ -67,13 +76,9 @@ int runCalibrate(const QStringList& arguments) {
     const QCommandLineOption overwriteOpt(QStringLiteral("overwrite"),
                                           QStringLiteral("Replace an existing --out bundle."));
     parser.addOptions({bundleOpt, dataOpt, labelsOpt, outOpt, jsonOpt, noIcaOpt, classifierOpt,
-                       hopOpt, foldsOpt, seedOpt, overwriteOpt});
-    if (!parser.parse(arguments)) {
-        return usageError(parser.errorText());
-    }
-    if (parser.isSet(QStringLiteral("help"))) {
-        QTextStream(stdout) << parser.helpText();
-        return kExitOk;
+                       decodersOpt, hopOpt, foldsOpt, seedOpt, overwriteOpt});
+    if (const auto exit = parseCommandLine(parser, arguments)) {
+        return *exit;
     }
     if (!parser.isSet(bundleOpt) || !parser.isSet(dataOpt) || !parser.isSet(labelsOpt) ||
         !parser.isSet(outOpt)) {
@@ -94,6 +99,14 @@ int runCalibrate(const QStringList& arguments) {
     options.refitIca = !parser.isSet(noIcaOpt);
     options.classifierKind = parser.value(classifierOpt).toStdString();
     options.overwrite = parser.isSet(overwriteOpt);
+    options.decoders.clear();
+    for (const QString& name : parser.value(decodersOpt).split(QLatin1Char(','))) {
+        options.decoders.push_back(name.trimmed().toStdString());
+    }
+    if (auto resolved = cal::resolveCandidates(options.decoders); !resolved) {
+        return usageError(
+            QStringLiteral("calibrate: --decoders: %1").arg(q(resolved.error().detail)));
+    }
 
     if (!options.overwrite && QFileInfo::exists(parser.value(outOpt))) {
         return usageError(QStringLiteral("calibrate: %1 already exists (--overwrite replaces it)")
@@ -122,8 +135,8 @@ int runCalibrate(const QStringList& arguments) {
     }
     QTextStream out(stdout);
     const auto& r = *result;
-    out << "calibrated bundle " << parser.value(outOpt) << " (" << q(r.classifierKind)
-        << " on the base encoder's " << base->info().latentDims << "-d latent)\n"
+    out << "calibrated bundle " << parser.value(outOpt) << ": decoder " << q(r.chosen) << " ("
+        << q(r.decoder) << ", " << q(r.classifierKind) << ")\n"
         << "recording " << q(r.recordingPath) << " (sha256 " << q(r.recordingSha256.substr(0, 16))
         << "...), label rule " << q(r.labelRule) << '\n'
         << "trials rest " << r.trialsRest << ", move " << r.trialsMove << "; windows rest "
@@ -137,6 +150,14 @@ int runCalibrate(const QStringList& arguments) {
         }
     } else {
         out << "ICA: the base bundle's matrix kept\n";
+    }
+    out << "decoder candidates (window level, grouped " << r.folds
+        << "-fold over trials, the same folds; 95 % bootstrap over trials)\n";
+    for (const auto& c : r.candidates) {
+        out << "  " << q(c.name).leftJustified(12) << ' '
+            << q(engine::model::formatEstimate(c.accuracy)) << "  trial "
+            << q(engine::model::formatEstimate(c.trialAccuracy))
+            << (c.name == r.chosen ? QStringLiteral("  <- chosen") : QString()) << '\n';
     }
     out << "accuracy (window level, grouped " << r.folds
         << "-fold over trials, 95 % bootstrap over trials)\n"

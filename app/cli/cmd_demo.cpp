@@ -59,6 +59,7 @@ struct DemoOptions {
     QString database;              ///< empty = do not record
     int calibrateTrials = 0;       ///< cue trials per class in the calibration phase; 0 = none
     QString calibrationClassifier; ///< empty = the base bundle's kind
+    std::vector<std::string> calibrationDecoders{"auto"}; ///< candidates calibration compares
     bool calibrationIca = true;
     double scoreDelaySec = 1.5; ///< second success figure: decisions from onset + this
 };
@@ -275,6 +276,7 @@ private:
         options.windowSec = m_bundle.info().samples / m_bundle.preprocess().targetRateHz;
         options.refitIca = m_options.calibrationIca;
         options.classifierKind = m_options.calibrationClassifier.toStdString();
+        options.decoders = m_options.calibrationDecoders;
         options.seed = m_options.seed;
         options.overwrite = true;
         // The bundle is not touched by this thread until the future is ready.
@@ -339,6 +341,8 @@ private:
         for (const auto& reason : r.icaComponentReasons) {
             line(QStringLiteral("  removed: %1").arg(QString::fromStdString(reason)));
         }
+        line(QString::fromStdString("calibration decoder selection: " +
+                                    r.toJson().at("decoder_selection").dump()));
         line(QStringLiteral("calibration accuracy (window level, grouped %1-fold over trials, 95 % "
                             "CI by trial bootstrap): calibrated %2, base model %3")
                  .arg(r.folds)
@@ -773,13 +777,19 @@ int runDemo(const QStringList& arguments) {
         QStringLiteral("KIND"));
     const QCommandLineOption noIcaOpt(QStringLiteral("no-ica"),
                                       QStringLiteral("Calibration keeps the bundle's ICA matrix."));
+    const QCommandLineOption decodersOpt(
+        QStringLiteral("calibration-decoders"),
+        QStringLiteral("Decoder candidates calibration cross-validates, comma-separated: auto "
+                       "(= base,ts+logreg,mdm), base, mdm, ts+<classifier>, csp+<classifier> "
+                       "(default auto)."),
+        QStringLiteral("LIST"), QStringLiteral("auto"));
     const QCommandLineOption scoreDelayOpt(
         QStringLiteral("score-delay"),
         QStringLiteral("Also score each trial on the decisions from SEC after its cue (default "
                        "1.5)."),
         QStringLiteral("SEC"), QStringLiteral("1.5"));
     parser.addOptions({minutesOpt, trialsOpt, restOpt, moveOpt, seedOpt, bundleOpt, dbOpt,
-                       calibrateOpt, classifierOpt, noIcaOpt, scoreDelayOpt});
+                       calibrateOpt, classifierOpt, noIcaOpt, decodersOpt, scoreDelayOpt});
     if (const auto exit = parseCommandLine(parser, arguments)) {
         return *exit;
     }
@@ -820,6 +830,14 @@ int runDemo(const QStringList& arguments) {
     }
     options.calibrationClassifier = parser.value(classifierOpt);
     options.calibrationIca = !parser.isSet(noIcaOpt);
+    options.calibrationDecoders.clear();
+    for (const QString& name : parser.value(decodersOpt).split(QLatin1Char(','))) {
+        options.calibrationDecoders.push_back(name.trimmed().toStdString());
+    }
+    if (auto resolved = calibration::resolveCandidates(options.calibrationDecoders); !resolved) {
+        return usageError(QStringLiteral("demo: --calibration-decoders: %1")
+                              .arg(QString::fromStdString(resolved.error().detail)));
+    }
     options.bundle = parser.isSet(bundleOpt) ? parser.value(bundleOpt) : app::defaultBundlePath();
     auto bundle = model::ModelBundle::load(options.bundle.toStdString());
     if (!bundle) {

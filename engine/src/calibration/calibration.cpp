@@ -9,6 +9,7 @@
 #include <neurohand/engine/model/evaluation.h>
 #include <neurohand/engine/model/sha256.h>
 #include <neurohand/engine/model/splits.h>
+#include <neurohand/engine/model/window_decoder.h>
 #include <neurohand/engine/model/windows_io.h>
 #include <neurohand/engine/version.h>
 
@@ -105,6 +106,64 @@ Result<std::unique_ptr<model::Classifier>> fitClassifier(const std::string& kind
         return std::unexpected(fitted.error());
     }
     return std::move(*classifier);
+}
+
+/// A decoder candidate resolved: the CAE latents (featureKind empty) or a window decoder.
+struct Candidate {
+    std::string name;
+    std::string decoder;
+    std::string classifierKind;
+    std::string featureKind;
+};
+
+/// What the candidates are fitted on, the same windows in the same order: the CAE latents of
+/// the normalised windows, and the µV windows for the window decoders.
+struct CandidateData {
+    const model::FeatureMatrix* latents = nullptr;
+    const model::WindowDataset* microvolts = nullptr;
+    const model::WindowDataset* normalised = nullptr;
+};
+
+struct FittedDecoder {
+    std::unique_ptr<model::FeatureExtractor> features; ///< nullptr: the CAE latents
+    std::unique_ptr<model::Classifier> classifier;
+};
+
+/// Classifier input of `rows` for `fitted`.
+Result<model::FeatureMatrix> featuresOf(const FittedDecoder& fitted, const CandidateData& data,
+                                        const std::vector<std::size_t>& rows) {
+    if (!fitted.features) {
+        return rowsAt(*data.latents, rows);
+    }
+    return fitted.features->transform(*data.microvolts, rows);
+}
+
+/// `candidate` fitted on the windows at `train` (extractor, then classifier with its default
+/// parameters).
+Result<FittedDecoder> fitCandidate(const Candidate& candidate, const CandidateData& data,
+                                   const std::vector<std::size_t>& train) {
+    FittedDecoder out;
+    if (!candidate.featureKind.empty()) {
+        auto extractor = model::makeFeatureExtractor(candidate.featureKind);
+        if (!extractor) {
+            return std::unexpected(extractor.error());
+        }
+        if (auto ok = (*extractor)->fit(*data.microvolts, train); !ok) {
+            return fail(ErrorCode::InvalidInput, candidate.featureKind + ": " + ok.error().detail);
+        }
+        out.features = std::move(*extractor);
+    }
+    auto rows = featuresOf(out, data, train);
+    if (!rows) {
+        return fail(ErrorCode::InvalidInput, candidate.featureKind + ": " + rows.error().detail);
+    }
+    auto classifier =
+        fitClassifier(candidate.classifierKind, *rows, model::labelsAt(*data.normalised, train));
+    if (!classifier) {
+        return std::unexpected(classifier.error());
+    }
+    out.classifier = std::move(*classifier);
+    return out;
 }
 
 /// Windows of `processed` by `rule`, keyed by (trial, first sample) so that two chains over the
@@ -378,6 +437,53 @@ DecisionThresholds chooseDecisionThreshold(const std::vector<double>& probabilit
     return finish(best);
 }
 
+std::vector<std::string> autoCandidates() {
+    return {kBaseCandidate, "ts+logreg", "mdm"};
+}
+
+Result<std::vector<std::string>> resolveCandidates(const std::vector<std::string>& decoders) {
+    if (decoders.empty()) {
+        return fail(ErrorCode::InvalidInput,
+                    "calibration: no decoder candidate (use \"base\", \"auto\" or window "
+                    "decoders such as \"mdm\", \"ts+logreg\")");
+    }
+    std::vector<std::string> out;
+    const auto add = [&out](const std::string& name) {
+        if (std::find(out.begin(), out.end(), name) == out.end()) {
+            out.push_back(name);
+        }
+    };
+    for (const std::string& raw : decoders) {
+        const std::string name = trimmed(raw);
+        if (name == kAutoCandidate) {
+            for (const std::string& c : autoCandidates()) {
+                add(c);
+            }
+            continue;
+        }
+        if (name == kBaseCandidate) {
+            add(name);
+            continue;
+        }
+        auto spec = model::parseWindowDecoder(name);
+        if (!spec) {
+            return fail(ErrorCode::InvalidInput,
+                        "calibration: decoder candidate: " + spec.error().detail);
+        }
+        if (!spec->has_value()) {
+            return fail(ErrorCode::InvalidInput,
+                        "calibration: decoder candidate '" + name +
+                            "' is not one of base, auto, mdm, ts+<classifier>, csp+<classifier>");
+        }
+        add(name);
+    }
+    const auto base = std::find(out.begin(), out.end(), std::string(kBaseCandidate));
+    if (base != out.end()) {
+        std::rotate(out.begin(), base, base + 1);
+    }
+    return out;
+}
+
 json CalibrationResult::toJson() const {
     json removed = json::array();
     for (std::size_t i = 0; i < icaComponentsRemoved.size(); ++i) {
@@ -385,8 +491,24 @@ json CalibrationResult::toJson() const {
             {{"index", icaComponentsRemoved[i]},
              {"reason", i < icaComponentReasons.size() ? icaComponentReasons[i] : std::string()}});
     }
+    json scored = json::array();
+    for (const CandidateScore& c : candidates) {
+        scored.push_back({{"name", c.name},
+                          {"decoder", c.decoder},
+                          {"classifier", c.classifierKind},
+                          {"accuracy", model::toJson(c.accuracy)},
+                          {"trial_accuracy", model::toJson(c.trialAccuracy)},
+                          {"macro_f1", model::toJson(c.window.macroF1)}});
+    }
     return {{"recording", recordingPath},
             {"recording_sha256", recordingSha256},
+            {"decoder", decoder},
+            {"decoder_selection",
+             {{"candidates", scored},
+              {"chosen", chosen},
+              {"criterion", "highest window-level grouped k-fold CV accuracy, the same folds and "
+                            "windows for every candidate; ties to the earlier candidate (base "
+                            "first); window decoders use their default classifier parameters"}}},
             {"label_rule", labelRule},
             {"trials", {{"rest", trialsRest}, {"move", trialsMove}}},
             {"windows", {{"rest", windowsRest}, {"move", windowsMove}, {"gated", windowsGated}}},
@@ -467,6 +589,10 @@ Result<CalibrationResult> calibrateBundle(const model::ModelBundle& base,
         options.classifierKind.empty() ? base.info().classifierKind : options.classifierKind;
     if (auto probe = model::makeClassifier(kind); !probe) {
         return fail(ErrorCode::InvalidInput, at + ": " + probe.error().detail);
+    }
+    auto candidateNames = resolveCandidates(options.decoders);
+    if (!candidateNames) {
+        return fail(ErrorCode::InvalidInput, at + ": " + candidateNames.error().detail);
     }
     // Cheap checks first: the montage, then the cue blocks.
     auto montage = dsp::Montage::fromLabels(recording.channelLabels, baseConfig.channelLabels);
@@ -581,6 +707,14 @@ Result<CalibrationResult> calibrateBundle(const model::ModelBundle& base,
                         " windows gated); calibration needs at least 2 trials of each class");
     }
 
+    // Window decoders see the µV windows (identity normalisation), the CAE the base's.
+    const bool anyWindowDecoder =
+        std::any_of(candidateNames->begin(), candidateNames->end(),
+                    [](const std::string& n) { return n != kBaseCandidate; });
+    model::WindowDataset microvolts;
+    if (anyWindowDecoder) {
+        microvolts = calibrated;
+    }
     const model::Normalisation norm{baseConfig.normMean, baseConfig.normStd};
     model::normalise(calibrated, norm);
     model::normalise(baseline, norm);
@@ -594,7 +728,7 @@ Result<CalibrationResult> calibrateBundle(const model::ModelBundle& base,
         return std::unexpected(baseLatents.error());
     }
 
-    // Grouped k-fold over trials.
+    // Grouped k-fold over trials: the same folds for every candidate.
     model::SplitOptions split;
     split.protocol = model::Protocol::KFold;
     split.folds = static_cast<std::size_t>(
@@ -609,28 +743,91 @@ Result<CalibrationResult> calibrateBundle(const model::ModelBundle& base,
                                                  " folds: " + folds.error().detail);
     }
     result.folds = static_cast<int>(split.folds);
-    std::vector<int> predicted(calibrated.size(), -1);
-    std::vector<double> outOfFold(calibrated.size(), 0.5);
-    for (const model::Fold& fold : *folds) {
-        std::vector<std::size_t> train = fold.train;
-        train.insert(train.end(), fold.validation.begin(), fold.validation.end());
-        auto classifier =
-            fitClassifier(kind, rowsAt(*latents, train), model::labelsAt(calibrated, train));
-        if (!classifier) {
-            return fail(ErrorCode::InvalidInput,
-                        at + ": " + fold.name + ": " + classifier.error().detail);
+
+    std::vector<Candidate> resolved;
+    for (const std::string& name : *candidateNames) {
+        Candidate c;
+        c.name = name;
+        if (name == kBaseCandidate) {
+            c.decoder = model::kCaeDecoder;
+            c.classifierKind = kind;
+        } else {
+            auto spec = model::parseWindowDecoder(name);
+            if (!spec || !spec->has_value()) {
+                return fail(ErrorCode::InvalidInput, at + ": decoder candidate '" + name + "'");
+            }
+            c.featureKind = (*spec)->featureKind;
+            c.classifierKind = (*spec)->classifier;
+            c.decoder = model::kFeaturesDecoderPrefix + c.featureKind;
         }
-        const model::FeatureMatrix testRows = rowsAt(*latents, fold.test);
-        const auto out = (*classifier)->predictAll(testRows);
-        const auto prob = (*classifier)->probabilityAll(testRows);
-        for (std::size_t k = 0; k < fold.test.size(); ++k) {
-            predicted[fold.test[k]] = out[k];
-            outOfFold[fold.test[k]] = prob[k];
+        resolved.push_back(std::move(c));
+    }
+    const CandidateData data{&*latents, &microvolts, &calibrated};
+
+    std::vector<std::string> trials;
+    trials.reserve(calibrated.size());
+    for (std::size_t i = 0; i < calibrated.size(); ++i) {
+        trials.push_back(calibrated.blockKey(i));
+    }
+    const auto iterations = static_cast<std::size_t>(options.bootstrap);
+
+    std::size_t best = 0;
+    std::vector<std::vector<int>> predictedBy(resolved.size());
+    std::vector<std::vector<double>> outOfFoldBy(resolved.size());
+    for (std::size_t c = 0; c < resolved.size(); ++c) {
+        std::vector<int>& predicted = predictedBy[c];
+        std::vector<double>& outOfFold = outOfFoldBy[c];
+        predicted.assign(calibrated.size(), -1);
+        outOfFold.assign(calibrated.size(), 0.5);
+        const std::string label = resolved[c].name == kBaseCandidate
+                                      ? std::string()
+                                      : "candidate " + resolved[c].name + ": ";
+        for (const model::Fold& fold : *folds) {
+            std::vector<std::size_t> train = fold.train;
+            train.insert(train.end(), fold.validation.begin(), fold.validation.end());
+            auto fitted = fitCandidate(resolved[c], data, train);
+            if (!fitted) {
+                return fail(ErrorCode::InvalidInput,
+                            at + ": " + label + fold.name + ": " + fitted.error().detail);
+            }
+            auto testRows = featuresOf(*fitted, data, fold.test);
+            if (!testRows) {
+                return fail(ErrorCode::InvalidInput,
+                            at + ": " + label + fold.name + ": " + testRows.error().detail);
+            }
+            const auto out = fitted->classifier->predictAll(*testRows);
+            const auto prob = fitted->classifier->probabilityAll(*testRows);
+            for (std::size_t k = 0; k < fold.test.size(); ++k) {
+                predicted[fold.test[k]] = out[k];
+                outOfFold[fold.test[k]] = prob[k];
+            }
         }
+        if (std::count(predicted.begin(), predicted.end(), -1) != 0) {
+            return fail(ErrorCode::InvalidInput, at + ": the folds left windows untested");
+        }
+        CandidateScore score;
+        score.name = resolved[c].name;
+        score.decoder = resolved[c].decoder;
+        score.classifierKind = resolved[c].classifierKind;
+        score.window =
+            model::bootstrapMetrics(calibrated.labels, predicted, trials, iterations, options.seed);
+        score.accuracy = score.window.accuracy;
+        const auto votes = model::trialLevel(calibrated.labels, predicted, trials);
+        score.trialAccuracy =
+            model::bootstrapMetrics(votes.truth, votes.predicted, {}, iterations, options.seed)
+                .accuracy;
+        // Strictly better to replace an earlier candidate: ties go to the earlier (base first).
+        if (c > 0 && score.accuracy.value > result.candidates[best].accuracy.value + 1e-12) {
+            best = c;
+        }
+        result.candidates.push_back(std::move(score));
     }
-    if (std::count(predicted.begin(), predicted.end(), -1) != 0) {
-        return fail(ErrorCode::InvalidInput, at + ": the folds left windows untested");
-    }
+    const Candidate& winner = resolved[best];
+    const std::vector<double>& outOfFold = outOfFoldBy[best];
+    result.chosen = winner.name;
+    result.decoder = winner.decoder;
+    result.classifierKind = winner.classifierKind;
+
     const std::vector<int> basePredicted = base.classifier().predictAll(*baseLatents);
     if (options.decisionObjective == CalibrationOptions::DecisionObjective::Trial) {
         std::map<std::string, std::vector<std::size_t>> byTrial;
@@ -665,31 +862,35 @@ Result<CalibrationResult> calibrateBundle(const model::ModelBundle& base,
         result.decision.smoothingSec = std::max(0.0, options.decisionSmoothingSec);
     }
 
-    std::vector<std::string> trials;
-    trials.reserve(calibrated.size());
-    for (std::size_t i = 0; i < calibrated.size(); ++i) {
-        trials.push_back(calibrated.blockKey(i));
-    }
-    const auto iterations = static_cast<std::size_t>(options.bootstrap);
-    result.calibratedWindow =
-        model::bootstrapMetrics(calibrated.labels, predicted, trials, iterations, options.seed);
+    result.calibratedWindow = result.candidates[best].window;
     result.baseWindow =
         model::bootstrapMetrics(calibrated.labels, basePredicted, trials, iterations, options.seed);
     result.calibratedAccuracy = result.calibratedWindow.accuracy;
     result.baseAccuracy = result.baseWindow.accuracy;
-    const auto calTrials = model::trialLevel(calibrated.labels, predicted, trials);
+    result.calibratedTrialAccuracy = result.candidates[best].trialAccuracy;
     const auto baseTrials = model::trialLevel(calibrated.labels, basePredicted, trials);
-    result.calibratedTrialAccuracy =
-        model::bootstrapMetrics(calTrials.truth, calTrials.predicted, {}, iterations, options.seed)
-            .accuracy;
     result.baseTrialAccuracy = model::bootstrapMetrics(baseTrials.truth, baseTrials.predicted, {},
                                                        iterations, options.seed)
                                    .accuracy;
 
-    // The calibrated model: the same classifier kind fitted on every window.
-    auto classifier = fitClassifier(kind, *latents, calibrated.labels);
-    if (!classifier) {
-        return fail(ErrorCode::InvalidInput, at + ": " + classifier.error().detail);
+    // The calibrated model: the winner fitted on every window.
+    std::vector<std::size_t> all(calibrated.size());
+    for (std::size_t i = 0; i < all.size(); ++i) {
+        all[i] = i;
+    }
+    auto fitted = fitCandidate(winner, data, all);
+    if (!fitted) {
+        return fail(ErrorCode::InvalidInput, at + ": " + fitted.error().detail);
+    }
+    auto allRows = featuresOf(*fitted, data, all);
+    if (!allRows) {
+        return fail(ErrorCode::InvalidInput, at + ": " + allRows.error().detail);
+    }
+    const std::vector<double> fittedP = fitted->classifier->probabilityAll(*allRows);
+    result.windows.reserve(calibrated.size());
+    for (std::size_t i = 0; i < calibrated.size(); ++i) {
+        result.windows.push_back({calibrated.groups[i], calibrated.onsetSec[i],
+                                  calibrated.labels[i], outOfFold[i], fittedP[i]});
     }
     auto hash = recordingHash(recording);
     if (!hash) {
@@ -702,18 +903,32 @@ Result<CalibrationResult> calibrateBundle(const model::ModelBundle& base,
     result.bundle = outBundle;
 
     model::BundleParts parts;
-    parts.encoderOnnx = base.folder() / model::kEncoderFile;
-    std::error_code ec;
-    if (fs::is_regular_file(base.folder() / model::kEncoderFp16File, ec)) {
-        parts.encoderFp16Onnx = base.folder() / model::kEncoderFp16File;
-    }
-    parts.classifier = classifier->get();
+    parts.classifier = fitted->classifier.get();
     parts.preprocess = baseConfig;
     parts.preprocess.icaCleaning = calibratedRaw.icaCleaning;
     parts.info = base.info();
+    if (fitted->features) {
+        // A window decoder, written like neurohand-cli train writes one.
+        parts.features = fitted->features.get();
+        parts.preprocess.normMean.assign(baseConfig.channelLabels.size(), 0.0F);
+        parts.preprocess.normStd.assign(baseConfig.channelLabels.size(), 1.0F);
+        parts.info.decoder = winner.decoder;
+        parts.info.channels = fitted->features->channels();
+        parts.info.latentDims = fitted->features->dims();
+        parts.info.training = {{"decoder", winner.name},
+                               {"normalisation", "identity: features of band-passed µV windows"},
+                               {"classifier_params", model::toString(fitted->classifier->params())},
+                               {"base_training", base.info().training}};
+    } else {
+        parts.encoderOnnx = base.folder() / model::kEncoderFile;
+        std::error_code ec;
+        if (fs::is_regular_file(base.folder() / model::kEncoderFp16File, ec)) {
+            parts.encoderFp16Onnx = base.folder() / model::kEncoderFp16File;
+        }
+    }
     parts.info.createdUtc = result.createdUtc;
     parts.info.generator = "neurohand-calibrate " + std::string(versionString());
-    parts.info.classifierKind = kind;
+    parts.info.classifierKind = winner.classifierKind;
     parts.info.trainingFiles.push_back({file, result.recordingSha256, calibrated.size()});
     parts.info.windowsPerClass = {{"rest", result.windowsRest}, {"move", result.windowsMove}};
     result.seconds =
@@ -721,6 +936,7 @@ Result<CalibrationResult> calibrateBundle(const model::ModelBundle& base,
     json calibration = result.toJson();
     calibration["base_windows_per_class"] = base.info().windowsPerClass;
     calibration["base_classifier"] = base.info().classifierKind;
+    calibration["base_decoder"] = base.info().decoder;
     parts.info.training["calibration"] = calibration;
     parts.info.metrics = {{"protocol", std::string("calibration: ") + kAccuracyMethod},
                           {"calibrated_accuracy", model::toJson(result.calibratedAccuracy)},

@@ -4,6 +4,8 @@
 
 #include <neurohand/engine/calibration/calibration.h>
 #include <neurohand/engine/data/reader.h>
+#include <neurohand/engine/data/windows.h>
+#include <neurohand/engine/dsp/preprocessor.h>
 #include <neurohand/engine/model/sha256.h>
 #include <neurohand/engine/realtime/bundle_scorer.h>
 #include <neurohand/engine/realtime/simulated_headset.h>
@@ -14,6 +16,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <utility>
 
 namespace neurohand::engine::calibration {
 namespace {
@@ -109,7 +113,11 @@ TEST(Calibration, RealEegmmidbRunWritesALoadableCalibratedBundle) {
     ASSERT_TRUE(rule);
     const TempDir dir;
     const fs::path out = dir.path() / "calibrated";
-    auto result = calibrateBundle(base, *recording, *rule, quickOptions(), out);
+    // "base": the CAE kept, only its classifier re-fitted (the behaviour before decoder
+    // selection).
+    CalibrationOptions options = quickOptions();
+    options.decoders = {kBaseCandidate};
+    auto result = calibrateBundle(base, *recording, *rule, options, out);
     ASSERT_TRUE(result) << result.error().message();
     std::printf("R04 calibration: trials %d/%d, windows %zu/%zu, gated %zu, ICA removed %zu; "
                 "calibrated %.3f [%.3f, %.3f], base %.3f [%.3f, %.3f]\n",
@@ -125,6 +133,16 @@ TEST(Calibration, RealEegmmidbRunWritesALoadableCalibratedBundle) {
     EXPECT_GT(result->windowsMove, 300U);
     EXPECT_EQ(result->folds, 5);
     EXPECT_TRUE(result->icaRefitted);
+    // The numbers of the calibration before decoder selection (same seed, folds, bootstrap):
+    // 0.505 [0.463, 0.546] calibrated, 0.567 [0.504, 0.626] base.
+    EXPECT_NEAR(result->calibratedAccuracy.value, 0.505, 0.0005);
+    EXPECT_NEAR(result->calibratedAccuracy.low, 0.463, 0.0005);
+    EXPECT_NEAR(result->calibratedAccuracy.high, 0.546, 0.0005);
+    EXPECT_NEAR(result->baseAccuracy.value, 0.567, 0.0005);
+    ASSERT_EQ(result->candidates.size(), 1U);
+    EXPECT_EQ(result->chosen, "base");
+    EXPECT_EQ(result->decoder, "cae");
+    EXPECT_EQ(result->classifierKind, base.info().classifierKind);
     EXPECT_LE(result->calibratedAccuracy.low, result->calibratedAccuracy.value);
     EXPECT_GE(result->calibratedAccuracy.high, result->calibratedAccuracy.value);
 
@@ -150,9 +168,196 @@ TEST(Calibration, RealEegmmidbRunWritesALoadableCalibratedBundle) {
                      result->calibratedAccuracy.value);
     EXPECT_DOUBLE_EQ(cal.at("base_accuracy").at("value").get<double>(), result->baseAccuracy.value);
     EXPECT_EQ(loaded->info().trainingFiles.back().sha256, result->recordingSha256);
+    EXPECT_EQ(loaded->info().decoder, "cae");
+    EXPECT_EQ(cal.at("decoder_selection").at("chosen").get<std::string>(), "base");
     // Writing again over it is refused unless asked.
-    auto again = calibrateBundle(base, *recording, *rule, quickOptions(), out);
+    auto again = calibrateBundle(base, *recording, *rule, options, out);
     ASSERT_FALSE(again);
+}
+
+/// Fraction of windows whose p(move) is on the side of their label (>= 0.5 is move).
+double accuracyOf(const std::vector<CalibrationWindow>& windows) {
+    std::size_t right = 0;
+    for (const CalibrationWindow& w : windows) {
+        right += (w.outOfFold >= 0.5 ? 1 : 0) == w.label ? 1U : 0U;
+    }
+    return static_cast<double>(right) / static_cast<double>(windows.size());
+}
+
+TEST(Calibration, AutoChoosesTheCandidateWithTheBestCrossValidation) {
+    NEUROHAND_REQUIRE_DATA("eegmmidb/S001/S001R04.edf");
+    const auto base = loadBase();
+    auto recording = data::readRecording(test::sharedDataFile("eegmmidb/S001/S001R04.edf"));
+    ASSERT_TRUE(recording) << recording.error().message();
+    auto rule = data::LabelRule::parse("eegmmidb");
+    ASSERT_TRUE(rule);
+    const TempDir dir;
+    CalibrationOptions options = quickOptions();
+    ASSERT_EQ(options.decoders, std::vector<std::string>{kAutoCandidate}); // the product default
+    auto result = calibrateBundle(base, *recording, *rule, options, dir.path() / "auto");
+    ASSERT_TRUE(result) << result.error().message();
+    ASSERT_EQ(result->candidates.size(), 3U);
+    EXPECT_EQ(result->candidates[0].name, "base");
+    EXPECT_EQ(result->candidates[1].name, "ts+logreg");
+    EXPECT_EQ(result->candidates[2].name, "mdm");
+    for (const CandidateScore& c : result->candidates) {
+        std::printf("R04 candidate %-10s (%s, %s): window CV %.3f [%.3f, %.3f], trial %.3f "
+                    "[%.3f, %.3f]\n",
+                    c.name.c_str(), c.decoder.c_str(), c.classifierKind.c_str(), c.accuracy.value,
+                    c.accuracy.low, c.accuracy.high, c.trialAccuracy.value, c.trialAccuracy.low,
+                    c.trialAccuracy.high);
+        EXPECT_LE(c.accuracy.low, c.accuracy.value);
+        EXPECT_GE(c.accuracy.high, c.accuracy.value);
+    }
+    std::printf("R04 auto chose %s\n", result->chosen.c_str());
+
+    // Each candidate alone, on the same folds: the same CV accuracy as inside the auto run, and
+    // that accuracy is the one its own out-of-fold p(move) gives.
+    std::size_t best = 0;
+    for (std::size_t c = 0; c < result->candidates.size(); ++c) {
+        CalibrationOptions alone = options;
+        alone.decoders = {result->candidates[c].name};
+        auto single = calibrateBundle(base, *recording, *rule, alone,
+                                      dir.path() / ("alone-" + std::to_string(c)));
+        ASSERT_TRUE(single) << single.error().message();
+        ASSERT_EQ(single->candidates.size(), 1U);
+        EXPECT_DOUBLE_EQ(single->calibratedAccuracy.value, result->candidates[c].accuracy.value);
+        EXPECT_NEAR(accuracyOf(single->windows), single->calibratedAccuracy.value, 1e-12);
+        if (result->candidates[c].accuracy.value > result->candidates[best].accuracy.value) {
+            best = c;
+        }
+    }
+    EXPECT_EQ(result->chosen, result->candidates[best].name);
+    EXPECT_DOUBLE_EQ(result->calibratedAccuracy.value, result->candidates[best].accuracy.value);
+    EXPECT_NEAR(accuracyOf(result->windows), result->calibratedAccuracy.value, 1e-12);
+    EXPECT_EQ(result->decoder, result->candidates[best].decoder);
+    EXPECT_EQ(result->classifierKind, result->candidates[best].classifierKind);
+    // Measured: on R04 the base CAE is near chance (0.505) and a window decoder wins.
+    EXPECT_NE(result->chosen, "base");
+
+    // The decision thresholds come from the winner's out-of-fold p(move).
+    std::map<int, TrialSequence> byTrial;
+    for (const CalibrationWindow& w : result->windows) {
+        TrialSequence& t = byTrial[w.trial];
+        if (t.timeSec.empty()) {
+            t.label = w.label;
+            t.onsetSec = w.onsetSec;
+        }
+        t.timeSec.push_back(w.onsetSec + 1.0);
+        t.probability.push_back(w.outOfFold);
+    }
+    std::vector<TrialSequence> sequences;
+    for (auto& [trial, t] : byTrial) {
+        sequences.push_back(std::move(t));
+    }
+    const DecisionThresholds d = chooseTrialDecisionThreshold(sequences);
+    EXPECT_DOUBLE_EQ(result->decision.onThreshold, d.onThreshold);
+    EXPECT_DOUBLE_EQ(result->decision.offThreshold, d.offThreshold);
+    EXPECT_DOUBLE_EQ(result->decision.trialBalancedAccuracyCv, d.trialBalancedAccuracyCv);
+
+    // model.json records every candidate and the choice.
+    auto loaded = model::ModelBundle::load(dir.path() / "auto");
+    ASSERT_TRUE(loaded) << loaded.error().message();
+    const auto& selection = loaded->info().training.at("calibration").at("decoder_selection");
+    EXPECT_EQ(selection.at("chosen").get<std::string>(), result->chosen);
+    ASSERT_EQ(selection.at("candidates").size(), 3U);
+    for (std::size_t c = 0; c < 3; ++c) {
+        const auto& stored = selection.at("candidates")[c];
+        EXPECT_EQ(stored.at("name").get<std::string>(), result->candidates[c].name);
+        EXPECT_DOUBLE_EQ(stored.at("accuracy").at("value").get<double>(),
+                         result->candidates[c].accuracy.value);
+        EXPECT_DOUBLE_EQ(stored.at("accuracy").at("ci95")[0].get<double>(),
+                         result->candidates[c].accuracy.low);
+    }
+}
+
+TEST(Calibration, WindowDecoderWinnerBundleDecodesLikeTheInMemoryFit) {
+    NEUROHAND_REQUIRE_DATA("eegmmidb/S001/S001R04.edf");
+    const auto base = loadBase();
+    auto recording = data::readRecording(test::sharedDataFile("eegmmidb/S001/S001R04.edf"));
+    ASSERT_TRUE(recording) << recording.error().message();
+    auto rule = data::LabelRule::parse("eegmmidb");
+    ASSERT_TRUE(rule);
+    const TempDir dir;
+    for (const std::string name : {"mdm", "ts+logreg"}) {
+        CalibrationOptions options = quickOptions();
+        options.decoders = {name};
+        const fs::path out = dir.path() / name;
+        auto result = calibrateBundle(base, *recording, *rule, options, out);
+        ASSERT_TRUE(result) << result.error().message();
+        EXPECT_EQ(result->chosen, name);
+        auto loaded = model::ModelBundle::load(out);
+        ASSERT_TRUE(loaded) << loaded.error().message();
+        EXPECT_EQ(loaded->info().decoder,
+                  name == "mdm" ? "features:covariance" : "features:tangent-space");
+        EXPECT_EQ(loaded->info().classifierKind, name == "mdm" ? "mdm" : "logreg");
+        EXPECT_FALSE(loaded->hasEncoder());
+        EXPECT_FALSE(fs::exists(out / model::kEncoderFile));
+        EXPECT_TRUE(fs::exists(out / model::kFeaturesFile));
+        // The patient's ICA, identity normalisation (as neurohand-cli train writes them).
+        EXPECT_EQ(loaded->preprocess().icaCleaning.rows(), 12);
+        EXPECT_EQ(loaded->preprocess().normMean, std::vector<float>(12, 0.0F));
+        EXPECT_EQ(loaded->preprocess().normStd, std::vector<float>(12, 1.0F));
+
+        // The bundle's own chain over the recording gives the in-memory fit's p(move).
+        auto pre = dsp::Preprocessor::create(loaded->preprocess(), recording->channelLabels,
+                                             recording->sampleRateHz);
+        ASSERT_TRUE(pre) << pre.error().message();
+        auto processed = pre->processRecording(*recording);
+        ASSERT_TRUE(processed) << processed.error().message();
+        data::WindowOptions windowOptions;
+        windowOptions.windowSec = options.windowSec;
+        windowOptions.hopSec = options.hopSec;
+        auto set = data::extractWindows(*processed, *rule, windowOptions);
+        ASSERT_TRUE(set) << set.error().message();
+        std::map<std::pair<int, long long>, const data::Window*> byKey;
+        for (const data::Window& w : set->windows) {
+            byKey[{w.group, std::llround(w.onsetSec * 250.0)}] = &w;
+        }
+        std::size_t compared = 0;
+        double worst = 0.0;
+        for (const CalibrationWindow& w : result->windows) {
+            const auto it = byKey.find({w.trial, std::llround(w.onsetSec * 250.0)});
+            ASSERT_NE(it, byKey.end()) << "window at " << w.onsetSec << " s";
+            auto p = loaded->probability(it->second->samples);
+            ASSERT_TRUE(p) << p.error().message();
+            worst = std::max(worst, std::abs(*p - w.fitted));
+            ++compared;
+        }
+        EXPECT_EQ(compared, result->windowsRest + result->windowsMove);
+        EXPECT_LT(worst, 1e-4) << name;
+        std::printf("%s bundle: %zu windows, max |p(bundle) - p(in memory)| = %.2e\n", name.c_str(),
+                    compared, worst);
+    }
+}
+
+TEST(Calibration, UnknownDecoderCandidatesAreRefusedNamingThem) {
+    auto resolved = resolveCandidates({"mdm", "auto", "base", "mdm"});
+    ASSERT_TRUE(resolved) << resolved.error().message();
+    EXPECT_EQ(*resolved, (std::vector<std::string>{"base", "mdm", "ts+logreg"}));
+    auto unknown = resolveCandidates({"base", "riemann"});
+    ASSERT_FALSE(unknown);
+    EXPECT_EQ(unknown.error().code, ErrorCode::InvalidInput);
+    EXPECT_NE(unknown.error().detail.find("'riemann'"), std::string::npos)
+        << unknown.error().detail;
+    auto badClassifier = resolveCandidates({"ts+forest"});
+    ASSERT_FALSE(badClassifier);
+    EXPECT_NE(badClassifier.error().detail.find("forest"), std::string::npos)
+        << badClassifier.error().detail;
+    EXPECT_FALSE(resolveCandidates({}));
+
+    // calibrateBundle refuses them before any work and writes nothing.
+    const auto base = loadBase();
+    const Recording recording = simulatedRecording(30.0, 2);
+    CalibrationOptions options = quickOptions();
+    options.decoders = {"auto", "csp+nothing"};
+    const TempDir dir;
+    auto result = calibrateBundle(base, recording, cueRule(), options, dir.path() / "x");
+    ASSERT_FALSE(result);
+    EXPECT_EQ(result.error().code, ErrorCode::InvalidInput);
+    EXPECT_NE(result.error().detail.find("csp+nothing"), std::string::npos)
+        << result.error().detail;
+    EXPECT_FALSE(fs::exists(dir.path() / "x"));
 }
 
 TEST(Calibration, WithoutIcaKeepsTheBaseMatrixAndScoresTheBaseIdentically) {
@@ -225,9 +430,16 @@ TEST(Calibration, SimulatedHeadsetCalibratesAboveTheBaseModel) {
     for (const auto& reason : result->icaComponentReasons) {
         std::printf("  removed: %s\n", reason.c_str());
     }
+    for (const CandidateScore& c : result->candidates) {
+        std::printf("  candidate %-10s window CV %.3f [%.3f, %.3f]%s\n", c.name.c_str(),
+                    c.accuracy.value, c.accuracy.low, c.accuracy.high,
+                    c.name == result->chosen ? "  <- chosen" : "");
+    }
     EXPECT_EQ(result->trialsMove, 11);
-    // Measured over seeds 1-8 and 11: calibrated 0.60-0.79, base 0.50-0.64, calibrated above
-    // the base on every seed; seed 11 (fixed, so the result is deterministic) gives 0.73 vs 0.59.
+    // Measured before decoder selection ("base" only) over seeds 1-8 and 11: calibrated
+    // 0.60-0.79, base 0.50-0.64; seed 11 (fixed, so the result is deterministic) gives 0.73 vs
+    // 0.59. With the default "auto" the best candidate of seed 11 reaches 0.91.
+    EXPECT_GE(result->calibratedAccuracy.value, result->candidates.front().accuracy.value);
     EXPECT_GT(result->calibratedAccuracy.value, result->baseAccuracy.value);
     EXPECT_GT(result->calibratedTrialAccuracy.value, 0.8);
 

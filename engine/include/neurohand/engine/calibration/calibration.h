@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Per-patient calibration: from a short cue-driven recording, re-fit the ICA cleaning matrix and
-// the classifier on the latents of the bundle's (unchanged) CAE encoder, measure both the
-// calibrated and the base decoder on the same windows, and write a calibrated bundle.
+// Per-patient calibration: from a short cue-driven recording, re-fit the ICA cleaning matrix,
+// cross-validate candidate decoders (a classifier on the latents of the bundle's unchanged CAE
+// encoder, and window decoders such as tangent space + logistic regression or MDM) on the same
+// windows and folds, keep the best, measure it beside the base decoder, and write a calibrated
+// bundle with the winner.
 #pragma once
 
 #include <neurohand/engine/data/label_rule.h>
@@ -19,6 +21,23 @@
 
 namespace neurohand::engine::calibration {
 
+/// CalibrationOptions::decoders entry: the base bundle's CAE encoder with a fresh classifier of
+/// CalibrationOptions::classifierKind (empty = the base's kind) fitted on its latents.
+inline constexpr const char* kBaseCandidate = "base";
+/// CalibrationOptions::decoders entry expanding to autoCandidates().
+inline constexpr const char* kAutoCandidate = "auto";
+
+/// What "auto" expands to, in tie-break order: the CAE latents + classifier, Riemannian tangent
+/// space + logistic regression, minimum distance to the Riemannian mean.
+[[nodiscard]] std::vector<std::string> autoCandidates();
+
+/// Expands and checks CalibrationOptions::decoders: "auto" → autoCandidates(); "base"; window
+/// decoders by model::parseWindowDecoder() name ("mdm", "ts+<classifier>", "csp+<classifier>").
+/// Duplicates are dropped; "base" (when present) moves to the front, the rest keep their order.
+/// InvalidInput naming the entry for an empty list or an unknown name. Pure, any thread.
+[[nodiscard]] Result<std::vector<std::string>>
+resolveCandidates(const std::vector<std::string>& decoders);
+
 /// How calibration cuts windows, fits and measures.
 struct CalibrationOptions {
     double windowSec = 1.0;     ///< must equal the bundle's window (samples / target rate)
@@ -26,10 +45,17 @@ struct CalibrationOptions {
     int folds = 5;              ///< grouped k-fold over trials (lowered to the trials of the
                                 ///< smaller class when there are fewer, never below 2)
     bool refitIca = true;       ///< fit FastICA on this recording; false = keep the base matrix
-    std::string classifierKind; ///< empty = the base bundle's kind (see model::classifierKinds)
-    std::uint64_t seed = 1;     ///< folds and bootstrap
-    int bootstrap = 2000;       ///< bootstrap resamples for the 95 % intervals
-    bool overwrite = false;     ///< replace an existing output bundle
+    std::string classifierKind; ///< "base" candidate's kind; empty = the base bundle's kind
+    /// Decoder candidates (see resolveCandidates()). Each is cross-validated with the same
+    /// grouped folds on the same windows (same preprocessing and ICA); the one with the highest
+    /// window CV accuracy wins (ties: the earlier in resolved order, "base" first), is fitted on
+    /// all windows and written. {"base"} alone is the pre-selection behaviour: the CAE kept,
+    /// only its classifier re-fitted. Window decoders see the band-passed µV windows (identity
+    /// normalisation, as neurohand-cli train writes them), the CAE the base normalisation.
+    std::vector<std::string> decoders = {kAutoCandidate};
+    std::uint64_t seed = 1; ///< folds and bootstrap
+    int bootstrap = 2000;   ///< bootstrap resamples for the 95 % intervals
+    bool overwrite = false; ///< replace an existing output bundle
     /// Time constant (s) of the exponential smoothing applied, per trial and in window order, to
     /// the out-of-fold p(move) before the decision threshold is chosen; the online policy's
     /// default (DecisionPolicyConfig::smoothingSec) so the choice sees what the policy sees.
@@ -119,6 +145,25 @@ chooseTrialDecisionThreshold(const std::vector<TrialSequence>& trials,
                                                          const std::vector<int>& labels,
                                                          double margin = 0.1);
 
+/// One decoder candidate's cross-validation (same windows and folds for every candidate).
+struct CandidateScore {
+    std::string name;              ///< "base", "ts+logreg", "mdm", ...
+    std::string decoder;           ///< model.json "decoder" it writes: "cae" or "features:<kind>"
+    std::string classifierKind;    ///< the classifier fitted on its features / latents
+    model::Estimate accuracy;      ///< window-level grouped k-fold CV, 95 % trial bootstrap
+    model::Estimate trialAccuracy; ///< majority vote per trial
+    model::MetricsWithCi window;   ///< full window-level metrics
+};
+
+/// One calibration window as the chosen decoder scored it.
+struct CalibrationWindow {
+    int trial = 0;          ///< WindowDataset group (cue block)
+    double onsetSec = 0.0;  ///< window start in the recording
+    int label = 0;          ///< 0 rest, 1 move
+    double outOfFold = 0.5; ///< p(move) of the fold model that did not train on its trial
+    double fitted = 0.5;    ///< p(move) of the written model (fitted on every window)
+};
+
 /// What calibration found. Accuracies are WINDOW-level over every window of the recording
 /// (each predicted once, by the model of the fold whose test side holds its trial), with a 95 %
 /// percentile-bootstrap interval that resamples whole trials (overlapping windows of a trial are
@@ -132,10 +177,15 @@ struct CalibrationResult {
     int trialsMove = 0;
     std::size_t windowsRest = 0; ///< usable windows (passed the artifact gate)
     std::size_t windowsMove = 0;
-    std::size_t windowsGated = 0; ///< rejected by the artifact gate (either chain)
-    int folds = 0;                ///< folds actually used
-    std::string classifierKind;
-    model::Estimate calibratedAccuracy;      ///< grouped k-fold CV, window level
+    std::size_t windowsGated = 0;           ///< rejected by the artifact gate (either chain)
+    int folds = 0;                          ///< folds actually used
+    std::string classifierKind;             ///< the chosen candidate's classifier
+    std::string decoder;                    ///< the chosen candidate's model.json decoder
+    std::string chosen;                     ///< the chosen candidate's name
+    std::vector<CandidateScore> candidates; ///< every candidate, in resolved order
+    /// Every usable window in dataset order, scored by the chosen decoder (not in toJson()).
+    std::vector<CalibrationWindow> windows;
+    model::Estimate calibratedAccuracy;      ///< the chosen candidate's CV, window level
     model::Estimate baseAccuracy;            ///< the base bundle unchanged, same windows
     model::Estimate calibratedTrialAccuracy; ///< majority vote per trial
     model::Estimate baseTrialAccuracy;
@@ -149,7 +199,8 @@ struct CalibrationResult {
     std::filesystem::path bundle;    ///< the calibrated bundle written
     std::string createdUtc;          ///< ISO 8601
     double seconds = 0.0;            ///< wall time of calibrateBundle() up to the write
-    /// The per-patient online thresholds, stored in model.json as
+    /// The per-patient online thresholds (from the chosen candidate's out-of-fold p(move)),
+    /// stored in model.json as
     /// training.calibration.decision {"threshold", "on_threshold", "off_threshold",
     /// "balanced_accuracy_cv", "balanced_accuracy_at_0_5_cv", ...}; read back by
     /// engine::decoderConfigFor().
@@ -164,18 +215,24 @@ struct CalibrationResult {
 /// "rest=rest,move=move" for the simulated headset, "eegmmidb" for a PhysioNet file):
 /// the bundle's montage / resampling / band-pass → (refitIca) FastICA on this recording's
 /// montaged channels with automatic eye/muscle/flat labelling → windows per cue block, gated →
-/// the base normalisation → the base encoder's latents → grouped k-fold CV of a fresh classifier
-/// of the kind, and the base classifier on the same windows → a classifier fitted on all windows
-/// → writeBundle() at `outBundle` (same encoder.onnx and fp16 copy, the new classifier, the new
-/// preprocess.json, model.json = the base's plus `training.calibration`, the calibration CV in
-/// `metrics`, and the recording appended to `training_files`). Written atomically.
+/// grouped k-fold CV of every decoder candidate (options.decoders) on the same folds: "base" =
+/// the base normalisation → the base encoder's latents → a fresh classifier of the kind; a
+/// window decoder = its feature extractor and classifier fitted on each fold's training side of
+/// the µV windows → the best candidate fitted on all windows (the base classifier is also scored
+/// unchanged on the same windows) → writeBundle() at `outBundle`. A CAE winner: the same
+/// encoder.onnx and fp16 copy, the new classifier, the new preprocess.json, model.json = the
+/// base's; a window-decoder winner: features.xml + classifier.xml, decoder "features:<kind>",
+/// preprocess.json = the base's chain with this ICA and identity normalisation (like
+/// neurohand-cli train). Either way `training.calibration` (every candidate's CV and the
+/// choice), the calibration CV in `metrics`, and the recording appended to `training_files`.
+/// Written atomically.
 ///
 /// Errors: InvalidInput with a clear detail for fewer than 2 usable trials of a class (the counts
 /// per class found), a recording lacking a model channel (named), windows too few for the folds,
 /// an ICA that cannot be fitted (e.g. under 20 s of data), a window length that is not the
-/// bundle's, an unknown classifier kind; Io when the bundle cannot be written. Pure apart from
-/// the output folder; any thread (one call per bundle object at a time). Cost: seconds (ICA +
-/// encoding every window once + folds+1 classifier fits).
+/// bundle's, an unknown classifier kind or decoder candidate; Io when the bundle cannot be written.
+/// Pure apart from the output folder; any thread (one call per bundle object at a time). Cost:
+/// seconds (ICA + encoding every window once + (folds+1) fits per candidate).
 [[nodiscard]] Result<CalibrationResult> calibrateBundle(const model::ModelBundle& base,
                                                         const Recording& recording,
                                                         const data::LabelRule& rule,
