@@ -208,10 +208,6 @@
         <translation>إلغاء</translation>
     </message>
     <message>
-        <source>Fitting the ICA and the classifier…</source>
-        <translation>جارٍ ضبط ICA والمصنِّف…</translation>
-    </message>
-    <message>
         <source>This takes a few seconds. The patient can relax.</source>
         <translation>يستغرق ذلك بضع ثوانٍ. يمكن للمريض أن يسترخي.</translation>
     </message>
@@ -293,6 +289,41 @@
             <numerusform>%Ln محاولة لكلٍّ من الراحة وتخيّل إغلاق اليد.</numerusform>
             <numerusform>%Ln محاولة لكلٍّ من الراحة وتخيّل إغلاق اليد.</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Fitting the ICA and choosing the decoder…</source>
+        <translation>جارٍ ملاءمة ICA واختيار أداة فك الترميز…</translation>
+    </message>
+    <message numerus="yes">
+        <source>Decoder: %1, the best of %Ln compared on these trials</source>
+        <translation>
+            <numerusform>أداة فك الترميز: %1</numerusform>
+            <numerusform>أداة فك الترميز: %1، الوحيدة التي جُرّبت على هذه المحاولات</numerusform>
+            <numerusform>أداة فك الترميز: %1، الأفضل من اثنتين قورنتا على هذه المحاولات</numerusform>
+            <numerusform>أداة فك الترميز: %1، الأفضل من %Ln أدوات قورنت على هذه المحاولات</numerusform>
+            <numerusform>أداة فك الترميز: %1، الأفضل من %Ln أداة قورنت على هذه المحاولات</numerusform>
+            <numerusform>أداة فك الترميز: %1، الأفضل من %Ln أداة قورنت على هذه المحاولات</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Decoder: %1</source>
+        <translation>أداة فك الترميز: %1</translation>
+    </message>
+    <message>
+        <source>the CAE encoder with a classifier fitted to this patient</source>
+        <translation>مُرمِّز CAE مع مصنِّف مُلاءَم لهذا المريض</translation>
+    </message>
+    <message>
+        <source>Riemannian minimum distance to mean (MDM)</source>
+        <translation>أدنى مسافة ريمانية إلى المتوسط (MDM)</translation>
+    </message>
+    <message>
+        <source>Riemannian tangent space + %1</source>
+        <translation>الفضاء المماسي الريماني + %1</translation>
+    </message>
+    <message>
+        <source>CSP + %1</source>
+        <translation>CSP + %1</translation>
     </message>
 </context>
 <context>

@@ -208,10 +208,6 @@
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <source>Fitting the ICA and the classifier…</source>
-        <translation>ICA und Klassifikator werden angepasst…</translation>
-    </message>
-    <message>
         <source>This takes a few seconds. The patient can relax.</source>
         <translation>Das dauert einige Sekunden. Der Patient kann sich entspannen.</translation>
     </message>
@@ -289,6 +285,37 @@
             <numerusform>Je %Ln Durchgang: Entspannen und Vorstellen, die Hand zu schließen.</numerusform>
             <numerusform>Je %Ln Durchgänge: Entspannen und Vorstellen, die Hand zu schließen.</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Fitting the ICA and choosing the decoder…</source>
+        <translation>ICA wird angepasst und der Decoder gewählt…</translation>
+    </message>
+    <message numerus="yes">
+        <source>Decoder: %1, the best of %Ln compared on these trials</source>
+        <translation>
+            <numerusform>Decoder: %1, der beste von %Ln, verglichen an diesen Durchgängen</numerusform>
+            <numerusform>Decoder: %1, der beste von %Ln, verglichen an diesen Durchgängen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Decoder: %1</source>
+        <translation>Decoder: %1</translation>
+    </message>
+    <message>
+        <source>the CAE encoder with a classifier fitted to this patient</source>
+        <translation>der CAE-Encoder mit einem für diesen Patienten angepassten Klassifikator</translation>
+    </message>
+    <message>
+        <source>Riemannian minimum distance to mean (MDM)</source>
+        <translation>Riemannscher minimaler Abstand zum Mittelwert (MDM)</translation>
+    </message>
+    <message>
+        <source>Riemannian tangent space + %1</source>
+        <translation>Riemannscher Tangentialraum + %1</translation>
+    </message>
+    <message>
+        <source>CSP + %1</source>
+        <translation>CSP + %1</translation>
     </message>
 </context>
 <context>

@@ -208,10 +208,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Fitting the ICA and the classifier…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>This takes a few seconds. The patient can relax.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -288,6 +284,37 @@
     </message>
     <message>
         <source>ICA components removed: %1 (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fitting the ICA and choosing the decoder…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Decoder: %1, the best of %Ln compared on these trials</source>
+        <translation>
+            <numerusform>Decoder: %1, the only one tried on these trials</numerusform>
+            <numerusform>Decoder: %1, the best of %Ln compared on these trials</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Decoder: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the CAE encoder with a classifier fitted to this patient</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Riemannian minimum distance to mean (MDM)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Riemannian tangent space + %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CSP + %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -626,6 +626,8 @@ void SessionController::onCalibrationFitted(Result<calibration::CalibrationResul
     m_fitted = std::move(*result);
     ui::CalibrationSummary summary;
     summary.trials = m_fitted->trialsRest + m_fitted->trialsMove;
+    summary.decoder = QString::fromStdString(m_fitted->chosen);
+    summary.decodersCompared = static_cast<int>(m_fitted->candidates.size());
     summary.accuracy = m_fitted->calibratedAccuracy.value;
     summary.accuracyLow = m_fitted->calibratedAccuracy.low;
     summary.accuracyHigh = m_fitted->calibratedAccuracy.high;

@@ -157,6 +157,8 @@ CalibrationSummary sampleCalibration(bool previous) {
     s.baseAccuracyLow = 0.52;
     s.baseAccuracyHigh = 0.69;
     s.icaComponentsRemoved = {1, 4};
+    s.decoder = QStringLiteral("mdm");
+    s.decodersCompared = 3;
     s.previousAvailable = previous;
     return s;
 }
@@ -388,7 +390,7 @@ void SessionPagesTest::calibrationFittingShowsABusyIndicator() {
     page.showFitting();
     QCOMPARE(page.state(), CalibrationPage::State::Fitting);
     QCOMPARE(labelText(page, "calibration.fittingText"),
-             QStringLiteral("Fitting the ICA and the classifier…"));
+             QStringLiteral("Fitting the ICA and choosing the decoder…"));
     auto* busy = child<QProgressBar>(page, "calibration.busy");
     QVERIFY(busy);
     QCOMPARE(busy->minimum(), 0);
@@ -409,6 +411,9 @@ void SessionPagesTest::calibrationResultComparesWithTheDefaultModel() {
     QCOMPARE(labelText(page, "calibration.trials"), QStringLiteral("Trials: 40"));
     QCOMPARE(labelText(page, "calibration.ica"),
              QStringLiteral("ICA components removed: 2 (1, 4)"));
+    QCOMPARE(labelText(page, "calibration.decoder"),
+             QStringLiteral("Decoder: Riemannian minimum distance to mean (MDM), the best of 3 "
+                            "compared on these trials"));
     QCOMPARE(labelText(page, "calibration.verdict"),
              QStringLiteral("The calibration is clearly better than the default model."));
     auto* back = child<QPushButton>(page, "calibration.rollback");
@@ -423,10 +428,14 @@ void SessionPagesTest::calibrationResultComparesWithTheDefaultModel() {
 
     CalibrationSummary overlapping = sampleCalibration(true);
     overlapping.icaComponentsRemoved.clear();
+    overlapping.decoder = QStringLiteral("base");
+    overlapping.decodersCompared = 1;
     overlapping.baseAccuracyHigh = 0.72; // the intervals overlap
     page.showResult(overlapping);
     QVERIFY(back->isEnabled());
     QCOMPARE(labelText(page, "calibration.ica"), QStringLiteral("ICA components removed: none"));
+    QCOMPARE(labelText(page, "calibration.decoder"),
+             QStringLiteral("Decoder: the CAE encoder with a classifier fitted to this patient"));
     QCOMPARE(labelText(page, "calibration.verdict"),
              QStringLiteral("The difference is within the uncertainty of so few trials."));
     QTest::mouseClick(back, Qt::LeftButton);

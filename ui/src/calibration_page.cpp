@@ -92,7 +92,7 @@ void CalibrationPage::retranslate() {
              "the encoder stays as trained."));
     button("calibration.start", tr("Start calibration"));
     button("calibration.cancel", tr("Cancel"));
-    label("calibration.fittingText", tr("Fitting the ICA and the classifier…"));
+    label("calibration.fittingText", tr("Fitting the ICA and choosing the decoder…"));
     label("calibration.fittingHint", tr("This takes a few seconds. The patient can relax."));
     label("calibration.resultHeading", tr("Calibration result"));
     label("calibration.calibratedAccuracyCaption", tr("Calibrated for this patient"));
@@ -135,6 +135,12 @@ void CalibrationPage::showStateTexts() {
         m_verdict->setText(tr("The difference is within the uncertainty of so few trials."));
     }
     m_resultTrials->setText(tr("Trials: %1").arg(QLocale().toString(summary.trials)));
+    m_decoder->setVisible(!summary.decoder.isEmpty());
+    m_decoder->setText(summary.decodersCompared > 1
+                           ? tr("Decoder: %1, the best of %Ln compared on these trials", nullptr,
+                                summary.decodersCompared)
+                                 .arg(decoderName(summary.decoder))
+                           : tr("Decoder: %1").arg(decoderName(summary.decoder)));
     if (summary.icaComponentsRemoved.isEmpty()) {
         m_ica->setText(tr("ICA components removed: none"));
     } else {
@@ -147,6 +153,22 @@ void CalibrationPage::showStateTexts() {
                                     static_cast<qlonglong>(summary.icaComponentsRemoved.size())),
                                 numbers.join(QStringLiteral(", "))));
     }
+}
+
+QString CalibrationPage::decoderName(const QString& key) {
+    if (key == QLatin1String("base")) {
+        return tr("the CAE encoder with a classifier fitted to this patient");
+    }
+    if (key == QLatin1String("mdm")) {
+        return tr("Riemannian minimum distance to mean (MDM)");
+    }
+    if (key.startsWith(QLatin1String("ts+"))) {
+        return tr("Riemannian tangent space + %1").arg(key.mid(3));
+    }
+    if (key.startsWith(QLatin1String("csp+"))) {
+        return tr("CSP + %1").arg(key.mid(4));
+    }
+    return key;
 }
 
 QWidget* CalibrationPage::makeReady() {
@@ -262,6 +284,8 @@ QWidget* CalibrationPage::makeResult() {
     layout->addWidget(m_verdict);
     m_resultTrials = makeLabel(page, QStringLiteral("calibration.trials"), 13);
     layout->addWidget(m_resultTrials);
+    m_decoder = makeLabel(page, QStringLiteral("calibration.decoder"), 13);
+    layout->addWidget(m_decoder);
     m_ica = makeLabel(page, QStringLiteral("calibration.ica"), 13);
     layout->addWidget(m_ica);
     layout->addStretch(1);

@@ -54,6 +54,8 @@ protected:
     void changeEvent(QEvent* event) override;
 
 private:
+    /// The therapist-facing name of a calibration decoder candidate ("mdm", "ts+logreg", ...).
+    [[nodiscard]] static QString decoderName(const QString& key);
     void retranslate();
     /// The texts that depend on the last values shown (trial counts, countdown, result).
     void showStateTexts();
@@ -76,6 +78,7 @@ private:
     QLabel* m_verdict = nullptr;
     QLabel* m_resultTrials = nullptr;
     QLabel* m_ica = nullptr;
+    QLabel* m_decoder = nullptr;
     QPushButton* m_rollback = nullptr;
     QLabel* m_error = nullptr;
     int m_trialsPerClass = 0;

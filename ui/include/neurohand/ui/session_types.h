@@ -43,6 +43,10 @@ struct CalibrationSummary {
     double baseAccuracyLow = 0.0;
     double baseAccuracyHigh = 0.0;
     QList<int> icaComponentsRemoved;
+    /// The decoder calibration kept: "base" (the CAE encoder, classifier re-fitted), "mdm",
+    /// "ts+logreg", ...; empty when not reported.
+    QString decoder;
+    int decodersCompared = 0;       ///< how many decoders its cross-validation compared
     bool previousAvailable = false; ///< an earlier accepted calibration exists (roll back)
 };
 
