@@ -772,12 +772,11 @@ Result<CalibrationResult> calibrateBundle(const model::ModelBundle& base,
     const auto iterations = static_cast<std::size_t>(options.bootstrap);
 
     std::size_t best = 0;
-    std::vector<std::vector<int>> predictedBy(resolved.size());
+    // Each candidate's out-of-fold p(move); the winner's feeds the decision thresholds.
     std::vector<std::vector<double>> outOfFoldBy(resolved.size());
     for (std::size_t c = 0; c < resolved.size(); ++c) {
-        std::vector<int>& predicted = predictedBy[c];
+        std::vector<int> predicted(calibrated.size(), -1);
         std::vector<double>& outOfFold = outOfFoldBy[c];
-        predicted.assign(calibrated.size(), -1);
         outOfFold.assign(calibrated.size(), 0.5);
         const std::string label = resolved[c].name == kBaseCandidate
                                       ? std::string()
