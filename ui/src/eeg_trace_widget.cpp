@@ -185,6 +185,8 @@ ProbabilityTraceWidget::ProbabilityTraceWidget(QWidget* parent)
     m_plot = makePlot(this, QStringLiteral("probabilityPlot"));
     m_plot->yAxis->setRange(0, 1);
     m_plot->yAxis->setLabel(tr("p(move)"));
+    // The plot is short: a smaller axis label still fits its height when rotated.
+    m_plot->yAxis->setLabelFont(withPointSize(m_plot->yAxis->labelFont(), 7.5));
     m_plot->yAxis->ticker()->setTickCount(2); // 0, 0.5, 1: readable in a short plot
     auto* probability = m_plot->addGraph();
     probability->setPen(QPen(QColor(0x1f, 0x4e, 0x79), 2));

@@ -103,7 +103,7 @@ LiveSessionPage::LiveSessionPage(QWidget* parent)
     m_traces->plot()->xAxis->setLabel(QString());
     left->addWidget(m_traces, 3);
     m_probability = new ProbabilityTraceWidget(this);
-    m_probability->setMinimumHeight(84);
+    m_probability->setMinimumHeight(96);
     left->addWidget(m_probability, 1);
     layout->addLayout(left, 3);
 
