@@ -119,6 +119,12 @@ const std::array kMigrations = {
                   "ALTER TABLE calibrations ADD COLUMN base_accuracy_ci_high {real} NOT NULL "
                   "DEFAULT 0",
               }},
+    // Version 4: the decoder a calibration kept ("base", "mdm", "ts+logreg", ...; empty for
+    // calibrations stored before calibration chose the decoder).
+    Migration{4,
+              {
+                  "ALTER TABLE calibrations ADD COLUMN decoder TEXT NOT NULL DEFAULT ''",
+              }},
 };
 
 QString dialect(const Connection& connection, const char* statement) {

@@ -67,7 +67,8 @@ QJsonObject toJson(const CalibrationRecord& c) {
                        {QStringLiteral("bundle_path"), c.bundlePath},
                        {QStringLiteral("base_accuracy"), c.baseAccuracy},
                        {QStringLiteral("base_accuracy_ci_low"), c.baseAccuracyCiLow},
-                       {QStringLiteral("base_accuracy_ci_high"), c.baseAccuracyCiHigh}};
+                       {QStringLiteral("base_accuracy_ci_high"), c.baseAccuracyCiHigh},
+                       {QStringLiteral("decoder"), c.decoder}};
 }
 
 QJsonObject toJson(const ExoEvent& e) {
@@ -259,6 +260,10 @@ Result<CalibrationRecord> SessionRepository::addCalibration(const Actor& actor,
             what, QStringLiteral("fields 'accuracy*' must lie in 0..1 with low <= accuracy <= "
                                  "high, 'trials' >= 0")));
     }
+    if (calibration.decoder.size() > 64) {
+        return std::unexpected(
+            invalid(what, QStringLiteral("field 'decoder' must be at most 64 characters")));
+    }
     auto transaction = detail::Transaction::begin(m_connection, what);
     if (!transaction) {
         return std::unexpected(transaction.error());
@@ -275,12 +280,14 @@ Result<CalibrationRecord> SessionRepository::addCalibration(const Actor& actor,
         m_connection, *transaction, actor, QStringLiteral("calibrations"),
         QStringLiteral("INSERT INTO calibrations (session_id, created_at, trials, accuracy, "
                        "accuracy_ci_low, accuracy_ci_high, ica_components_removed, accepted, "
-                       "bundle_path, base_accuracy, base_accuracy_ci_low, base_accuracy_ci_high) "
-                       "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
+                       "bundle_path, base_accuracy, base_accuracy_ci_low, base_accuracy_ci_high, "
+                       "decoder) "
+                       "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
         {idValue(calibration.sessionId), detail::timeToDb(stored.createdAt), calibration.trials,
          calibration.accuracy, calibration.accuracyCiLow, calibration.accuracyCiHigh,
          removed.join(QLatin1Char(',')), calibration.accepted ? 1 : 0, calibration.bundlePath,
-         calibration.baseAccuracy, calibration.baseAccuracyCiLow, calibration.baseAccuracyCiHigh},
+         calibration.baseAccuracy, calibration.baseAccuracyCiLow, calibration.baseAccuracyCiHigh,
+         calibration.decoder},
         stored, what);
 }
 
@@ -476,7 +483,7 @@ namespace {
 constexpr const char* kCalibrationColumns =
     "c.id, c.session_id, c.created_at, c.trials, c.accuracy, c.accuracy_ci_low, "
     "c.accuracy_ci_high, c.ica_components_removed, c.accepted, c.bundle_path, c.base_accuracy, "
-    "c.base_accuracy_ci_low, c.base_accuracy_ci_high";
+    "c.base_accuracy_ci_low, c.base_accuracy_ci_high, c.decoder";
 
 std::vector<CalibrationRecord> readCalibrations(QSqlQuery& q) {
     std::vector<CalibrationRecord> calibrations;
@@ -500,6 +507,7 @@ std::vector<CalibrationRecord> readCalibrations(QSqlQuery& q) {
         c.baseAccuracy = q.value(10).toDouble();
         c.baseAccuracyCiLow = q.value(11).toDouble();
         c.baseAccuracyCiHigh = q.value(12).toDouble();
+        c.decoder = q.value(13).toString();
         calibrations.push_back(std::move(c));
     }
     return calibrations;

@@ -3,6 +3,9 @@
 
 #include <neurohand/db/repositories.h>
 
+#include <QSqlError>
+#include <QSqlQuery>
+
 namespace neurohand::db::test {
 namespace {
 
@@ -68,6 +71,53 @@ TEST_P(Schema, MigrationFromVersionOneKeepsTheRecords) {
     auto found = patients.findByCode(QStringLiteral("P-1"));
     ASSERT_TRUE(found.has_value() && found->has_value());
     EXPECT_EQ((*found)->fields.name, QStringLiteral("Alex Example"));
+    m_connection = *old;
+}
+
+TEST_P(Schema, MigrationFromVersionThreeKeepsCalibrationsWithAnEmptyDecoder) {
+    m_connection = Connection();
+    closeConnection(m_connectionName);
+    if (isPostgres()) {
+        auto c = openDatabase(m_location, m_connectionName);
+        ASSERT_TRUE(c.has_value());
+        QSqlQuery q(c->sql());
+        ASSERT_TRUE(q.exec(QStringLiteral("DROP SCHEMA %1 CASCADE").arg(m_schema)));
+        *c = Connection();
+        closeConnection(m_connectionName);
+    } else {
+        ASSERT_TRUE(QFile::remove(m_location));
+    }
+    auto old = openDatabase(m_location, m_connectionName);
+    ASSERT_TRUE(old.has_value()) << old.error().message();
+    ASSERT_TRUE(migrate(*old, 3).has_value());
+    const Actor actor = Actor::system(QStringLiteral("test"));
+    auto patient = PatientRepository(*old).create(actor, samplePatient(QStringLiteral("P-3")));
+    ASSERT_TRUE(patient.has_value()) << patient.error().message();
+    SessionStart start;
+    start.patientId = patient->id;
+    start.mode = SessionMode::Calibration;
+    start.eegDevice = QStringLiteral("simulated");
+    SessionRepository sessions(*old, QStringLiteral("station-a"));
+    auto session = sessions.begin(actor, start);
+    ASSERT_TRUE(session.has_value()) << session.error().message();
+    // A calibration as version 3 stored it (no decoder column yet).
+    QSqlQuery insert(old->sql());
+    ASSERT_TRUE(insert.prepare(QStringLiteral(
+        "INSERT INTO calibrations (session_id, created_at, trials, accuracy, accuracy_ci_low, "
+        "accuracy_ci_high, ica_components_removed, accepted, bundle_path) VALUES (?, "
+        "'2026-12-01T10:00:00.000Z', 20, 0.7, 0.5, 0.85, '1,4', 1, '/data/models/P-3/a')")));
+    insert.addBindValue(static_cast<qlonglong>(session->id));
+    ASSERT_TRUE(insert.exec()) << insert.lastError().text().toStdString();
+
+    auto upgraded = migrate(*old);
+    ASSERT_TRUE(upgraded.has_value()) << upgraded.error().message();
+    EXPECT_EQ(schemaVersion(*old).value_or(-1), kSchemaVersion);
+    auto calibrations = sessions.calibrationsOf(session->id);
+    ASSERT_TRUE(calibrations.has_value()) << calibrations.error().message();
+    ASSERT_EQ(calibrations->size(), 1u);
+    EXPECT_EQ(calibrations->front().bundlePath, QStringLiteral("/data/models/P-3/a"));
+    EXPECT_EQ(calibrations->front().icaComponentsRemoved, (std::vector<int>{1, 4}));
+    EXPECT_TRUE(calibrations->front().decoder.isEmpty());
     m_connection = *old;
 }
 

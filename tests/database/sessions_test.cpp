@@ -200,14 +200,19 @@ TEST_P(Sessions, AcceptedCalibrationsOfAPatientNewestFirstWithTheirBundles) {
     c.sessionId = first->id;
     c.createdAt = QDateTime(QDate(2026, 12, 1), QTime(10, 0), Qt::UTC);
     c.bundlePath = QStringLiteral("/data/models/P-1/older");
+    c.decoder = QStringLiteral("base");
     ASSERT_TRUE(repo.addCalibration(actor, c).has_value());
     c.sessionId = second->id;
+    c.decoder = QStringLiteral("mdm");
     c.createdAt = QDateTime(QDate(2026, 12, 8), QTime(10, 0), Qt::UTC);
     c.bundlePath = QStringLiteral("/data/models/P-1/newer");
     ASSERT_TRUE(repo.addCalibration(actor, c).has_value());
     c.accepted = false; // rejected: never offered for roll-back
     c.bundlePath = QStringLiteral("/data/models/P-1/rejected");
     ASSERT_TRUE(repo.addCalibration(actor, c).has_value());
+    c.decoder = QString(65, QLatin1Char('x')); // longer than a decoder name can be: refused
+    EXPECT_EQ(repo.addCalibration(actor, c).error().code, ErrorCode::InvalidInput);
+    c.decoder = QStringLiteral("mdm");
     c.baseAccuracyCiHigh = 1.5; // not a fraction: refused
     EXPECT_EQ(repo.addCalibration(actor, c).error().code, ErrorCode::InvalidInput);
 
@@ -217,6 +222,8 @@ TEST_P(Sessions, AcceptedCalibrationsOfAPatientNewestFirstWithTheirBundles) {
     EXPECT_EQ(accepted->at(0).bundlePath, QStringLiteral("/data/models/P-1/newer"));
     EXPECT_EQ(accepted->at(1).bundlePath, QStringLiteral("/data/models/P-1/older"));
     EXPECT_DOUBLE_EQ(accepted->at(0).baseAccuracyCiLow, 0.35);
+    EXPECT_EQ(accepted->at(0).decoder, QStringLiteral("mdm"));
+    EXPECT_EQ(accepted->at(1).decoder, QStringLiteral("base"));
 }
 
 TEST_P(Sessions, SessionEventsGoToTheAuditLog) {

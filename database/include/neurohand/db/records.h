@@ -128,6 +128,10 @@ struct CalibrationRecord {
     double baseAccuracy = 0.0;       ///< the uncalibrated model on the same trials, fraction
     double baseAccuracyCiLow = 0.0;  ///< 95 % confidence interval, fraction
     double baseAccuracyCiHigh = 0.0; ///< 95 % confidence interval, fraction
+    /// The decoder calibration kept ("base" = the CAE encoder with a re-fitted classifier,
+    /// "mdm", "ts+logreg", ...; at most 64 characters). Empty for calibrations stored before
+    /// schema version 4.
+    QString decoder;
 };
 
 /// Table `trials`: one cue and what the decoder made of it.

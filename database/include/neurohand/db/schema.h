@@ -8,7 +8,7 @@ namespace neurohand::db {
 /// Schema version this program writes. SQLite keeps it in `PRAGMA user_version`, PostgreSQL in
 /// the one-row table `neurohand_schema`. Migrations only go forward: 1 creates the tables,
 /// 2 adds the indexes the progress report needs.
-inline constexpr int kSchemaVersion = 3;
+inline constexpr int kSchemaVersion = 4;
 
 /// The schema version of the open database (0 for an empty one).
 [[nodiscard]] Result<int> schemaVersion(const Connection& connection);
