@@ -309,22 +309,6 @@
         <source>Decoder: %1</source>
         <translation>أداة فك الترميز: %1</translation>
     </message>
-    <message>
-        <source>the CAE encoder with a classifier fitted to this patient</source>
-        <translation>مُرمِّز CAE مع مصنِّف مُلاءَم لهذا المريض</translation>
-    </message>
-    <message>
-        <source>Riemannian minimum distance to mean (MDM)</source>
-        <translation>أدنى مسافة ريمانية إلى المتوسط (MDM)</translation>
-    </message>
-    <message>
-        <source>Riemannian tangent space + %1</source>
-        <translation>الفضاء المماسي الريماني + %1</translation>
-    </message>
-    <message>
-        <source>CSP + %1</source>
-        <translation>CSP + %1</translation>
-    </message>
 </context>
 <context>
     <name>neurohand::ui::EegTraceWidget</name>
@@ -998,6 +982,22 @@
         <source>Failed: %1</source>
         <translation>فشل: %1</translation>
     </message>
+    <message>
+        <source>the CAE encoder with a classifier fitted to this patient</source>
+        <translation>مُرمِّز CAE مع مصنِّف مُلاءَم لهذا المريض</translation>
+    </message>
+    <message>
+        <source>Riemannian minimum distance to mean (MDM)</source>
+        <translation>أدنى مسافة ريمانية إلى المتوسط (MDM)</translation>
+    </message>
+    <message>
+        <source>Riemannian tangent space + %1</source>
+        <translation>الفضاء المماسي الريماني + %1</translation>
+    </message>
+    <message>
+        <source>CSP + %1</source>
+        <translation>CSP + %1</translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::RecordsPage</name>
@@ -1153,6 +1153,10 @@
             <numerusform>%Ln محاولة</numerusform>
             <numerusform>%Ln محاولة</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Decoder</source>
+        <translation>أداة فك الترميز</translation>
     </message>
 </context>
 <context>

@@ -301,22 +301,6 @@
         <source>Decoder: %1</source>
         <translation>Decoder: %1</translation>
     </message>
-    <message>
-        <source>the CAE encoder with a classifier fitted to this patient</source>
-        <translation>der CAE-Encoder mit einem für diesen Patienten angepassten Klassifikator</translation>
-    </message>
-    <message>
-        <source>Riemannian minimum distance to mean (MDM)</source>
-        <translation>Riemannscher minimaler Abstand zum Mittelwert (MDM)</translation>
-    </message>
-    <message>
-        <source>Riemannian tangent space + %1</source>
-        <translation>Riemannscher Tangentialraum + %1</translation>
-    </message>
-    <message>
-        <source>CSP + %1</source>
-        <translation>CSP + %1</translation>
-    </message>
 </context>
 <context>
     <name>neurohand::ui::EegTraceWidget</name>
@@ -990,6 +974,22 @@
         <source>Failed: %1</source>
         <translation>Fehlgeschlagen: %1</translation>
     </message>
+    <message>
+        <source>the CAE encoder with a classifier fitted to this patient</source>
+        <translation>der CAE-Encoder mit einem für diesen Patienten angepassten Klassifikator</translation>
+    </message>
+    <message>
+        <source>Riemannian minimum distance to mean (MDM)</source>
+        <translation>Riemannscher minimaler Abstand zum Mittelwert (MDM)</translation>
+    </message>
+    <message>
+        <source>Riemannian tangent space + %1</source>
+        <translation>Riemannscher Tangentialraum + %1</translation>
+    </message>
+    <message>
+        <source>CSP + %1</source>
+        <translation>CSP + %1</translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::RecordsPage</name>
@@ -1141,6 +1141,10 @@
             <numerusform>%Ln Durchgang</numerusform>
             <numerusform>%Ln Durchgänge</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Decoder</source>
+        <translation>Decoder</translation>
     </message>
 </context>
 <context>

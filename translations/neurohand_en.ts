@@ -301,22 +301,6 @@
         <source>Decoder: %1</source>
         <translation type="unfinished"></translation>
     </message>
-    <message>
-        <source>the CAE encoder with a classifier fitted to this patient</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Riemannian minimum distance to mean (MDM)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Riemannian tangent space + %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>CSP + %1</source>
-        <translation type="unfinished"></translation>
-    </message>
 </context>
 <context>
     <name>neurohand::ui::EegTraceWidget</name>
@@ -990,6 +974,22 @@
         <source>Failed: %1</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>the CAE encoder with a classifier fitted to this patient</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Riemannian minimum distance to mean (MDM)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Riemannian tangent space + %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CSP + %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::RecordsPage</name>
@@ -1140,6 +1140,10 @@
     </message>
     <message>
         <source>ICA removed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Decoder</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -376,6 +376,7 @@ private:
             c.baseAccuracy = r.baseAccuracy.value;
             c.baseAccuracyCiLow = r.baseAccuracy.low;
             c.baseAccuracyCiHigh = r.baseAccuracy.high;
+            c.decoder = QString::fromStdString(r.chosen);
             auto stored = m_recorder->recordCalibration(c).get();
             line(stored ? QStringLiteral("calibration stored (record %1)").arg(stored->id)
                         : QStringLiteral("calibration NOT stored: %1")

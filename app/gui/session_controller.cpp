@@ -662,6 +662,7 @@ void SessionController::finishCalibration(bool accept, bool rollback) {
         record.icaComponentsRemoved = m_fitted->icaComponentsRemoved;
         record.accepted = accept;
         record.bundlePath = bundlePath;
+        record.decoder = QString::fromStdString(m_fitted->chosen);
         (void)m_recorder->recordCalibration(record);
     }
     QString chosen;

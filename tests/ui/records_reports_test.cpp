@@ -245,6 +245,7 @@ void RecordsReportsTest::initTestCase() {
                 calibration.accuracyCiHigh = 0.9;
                 calibration.icaComponentsRemoved = {1, 3};
                 calibration.accepted = true;
+                calibration.decoder = QStringLiteral("mdm");
                 if (auto added = sessions.addCalibration(actor, calibration); !added) {
                     return std::unexpected(added.error());
                 }
@@ -402,8 +403,10 @@ void RecordsReportsTest::recordsShowTheTrialsAndCalibrationsOfTheSelectedSession
     QCOMPARE(calibrations->rowCount(), 1);
     QCOMPARE(calibrations->item(0, 1)->text(), QStringLiteral("40"));
     QCOMPARE(calibrations->item(0, 2)->text(), QStringLiteral("80 % (95 % CI 65–90 %)"));
-    QCOMPARE(calibrations->item(0, 3)->text(), QStringLiteral("1, 3"));
-    QVERIFY(calibrations->item(0, 4)->data(kAcceptedRole).toBool());
+    QCOMPARE(calibrations->item(0, 3)->text(),
+             QStringLiteral("Riemannian minimum distance to mean (MDM)"));
+    QCOMPARE(calibrations->item(0, 4)->text(), QStringLiteral("1, 3"));
+    QVERIFY(calibrations->item(0, 5)->data(kAcceptedRole).toBool());
     auto* title = page->findChild<QLabel*>(QStringLiteral("records.detailTitle"));
     QVERIFY(title->text().contains(
         QStringLiteral("6 trials, 4 correct, 1 incorrect, 1 without decision")));

@@ -292,6 +292,11 @@ void WorkflowTest::wholeSessionFromFirstRunToTheReport() {
     QCOMPARE(calibrations->size(), std::size_t{1});
     QVERIFY(calibrations->front().accepted);
     QCOMPARE(calibrations->front().trials, 10);
+    // The decoder the calibration kept is one of the three it compared.
+    QVERIFY2(
+        (QStringList{QStringLiteral("base"), QStringLiteral("ts+logreg"), QStringLiteral("mdm")}
+             .contains(calibrations->front().decoder)),
+        qPrintable(calibrations->front().decoder));
     QVERIFY(QFile::exists(calibrations->front().bundlePath + QStringLiteral("/model.json")));
 
     // The records page lists the session with its trials.

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "record_format.h"
 #include "touch_style.h"
 
 #include <neurohand/ui/calibration_page.h>
@@ -139,8 +140,8 @@ void CalibrationPage::showStateTexts() {
     m_decoder->setText(summary.decodersCompared > 1
                            ? tr("Decoder: %1, the best of %Ln compared on these trials", nullptr,
                                 summary.decodersCompared)
-                                 .arg(decoderName(summary.decoder))
-                           : tr("Decoder: %1").arg(decoderName(summary.decoder)));
+                                 .arg(decoderText(summary.decoder))
+                           : tr("Decoder: %1").arg(decoderText(summary.decoder)));
     if (summary.icaComponentsRemoved.isEmpty()) {
         m_ica->setText(tr("ICA components removed: none"));
     } else {
@@ -153,22 +154,6 @@ void CalibrationPage::showStateTexts() {
                                     static_cast<qlonglong>(summary.icaComponentsRemoved.size())),
                                 numbers.join(QStringLiteral(", "))));
     }
-}
-
-QString CalibrationPage::decoderName(const QString& key) {
-    if (key == QLatin1String("base")) {
-        return tr("the CAE encoder with a classifier fitted to this patient");
-    }
-    if (key == QLatin1String("mdm")) {
-        return tr("Riemannian minimum distance to mean (MDM)");
-    }
-    if (key.startsWith(QLatin1String("ts+"))) {
-        return tr("Riemannian tangent space + %1").arg(key.mid(3));
-    }
-    if (key.startsWith(QLatin1String("csp+"))) {
-        return tr("CSP + %1").arg(key.mid(4));
-    }
-    return key;
 }
 
 QWidget* CalibrationPage::makeReady() {

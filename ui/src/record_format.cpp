@@ -21,6 +21,25 @@ QString wholePercent(double fraction) {
 
 } // namespace
 
+QString decoderText(const QString& key) {
+    if (key.isEmpty()) {
+        return QStringLiteral("—");
+    }
+    if (key == QLatin1String("base")) {
+        return RecordFormat::tr("the CAE encoder with a classifier fitted to this patient");
+    }
+    if (key == QLatin1String("mdm")) {
+        return RecordFormat::tr("Riemannian minimum distance to mean (MDM)");
+    }
+    if (key.startsWith(QLatin1String("ts+"))) {
+        return RecordFormat::tr("Riemannian tangent space + %1").arg(key.mid(3));
+    }
+    if (key.startsWith(QLatin1String("csp+"))) {
+        return RecordFormat::tr("CSP + %1").arg(key.mid(4));
+    }
+    return key;
+}
+
 QString sessionModeText(db::SessionMode mode) {
     switch (mode) {
     case db::SessionMode::Active:

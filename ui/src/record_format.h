@@ -20,6 +20,9 @@ namespace neurohand::ui {
 [[nodiscard]] QString intentText(db::Intent intent);
 /// A gate reason key from the decoder ("artifact", "contact", ...) as text; unknown keys as is.
 [[nodiscard]] QString gateReasonText(const QString& key);
+/// A calibration decoder candidate ("base", "mdm", "ts+logreg", ...) as the therapist reads it;
+/// "—" for an empty key (calibrations stored before the decoder was recorded).
+[[nodiscard]] QString decoderText(const QString& key);
 /// A fraction as a whole percentage in the current locale, e.g. "72 %".
 [[nodiscard]] QString percentText(double fraction);
 /// "72 % (95 % CI 61–81 %)", or "—" when nothing was decided (n = 0).

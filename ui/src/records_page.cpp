@@ -47,7 +47,7 @@ constexpr int kAcceptedRole = Qt::UserRole + 3; // calibrations table, accepted 
 
 enum SessionColumn { SStart, SMode, SStatus, STrials, SAccuracy, SDuration, SColumnCount };
 enum TrialColumn { TIndex, TCue, TDecoded, TResult, TProbability, TLatency, TGates, TColumnCount };
-enum CalibrationColumn { CTime, CTrials, CAccuracy, CIca, CAccepted, CColumnCount };
+enum CalibrationColumn { CTime, CTrials, CAccuracy, CDecoder, CIca, CAccepted, CColumnCount };
 
 QTableWidget* makeTable(QWidget* parent, const QString& objectName, int columns, int rowHeight) {
     auto* table = new QTableWidget(0, columns, parent);
@@ -477,6 +477,7 @@ void RecordsPage::showDetails() {
         accuracy.low = calibration.accuracyCiLow;
         accuracy.high = calibration.accuracyCiHigh;
         m_calibrationTable->setItem(row, CAccuracy, makeItem(proportionText(accuracy)));
+        m_calibrationTable->setItem(row, CDecoder, makeItem(decoderText(calibration.decoder)));
         QStringList ica;
         for (const int component : calibration.icaComponentsRemoved) {
             ica << locale.toString(component);
@@ -515,8 +516,9 @@ void RecordsPage::retranslate() {
         {tr("Started"), tr("Mode"), tr("Status"), tr("Trials"), tr("Accuracy"), tr("Duration")});
     m_trialTable->setHorizontalHeaderLabels({tr("#"), tr("Cue"), tr("Decoded"), tr("Result"),
                                              tr("Mean p(move)"), tr("Latency (ms)"), tr("Gates")});
-    m_calibrationTable->setHorizontalHeaderLabels(
-        {tr("Time"), tr("Trials"), tr("Accuracy"), tr("ICA removed"), tr("Accepted")});
+    m_calibrationTable->setHorizontalHeaderLabels({tr("Time"), tr("Trials"), tr("Accuracy"),
+                                                   tr("Decoder"), tr("ICA removed"),
+                                                   tr("Accepted")});
     m_detailTabs->setTabText(0, tr("Trials (%1)").arg(m_trials.size()));
     m_detailTabs->setTabText(1, tr("Calibrations (%1)").arg(m_calibrations.size()));
     // Rows carry translated text and locale formats; redraw them from the data kept.

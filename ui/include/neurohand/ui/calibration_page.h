@@ -54,8 +54,6 @@ protected:
     void changeEvent(QEvent* event) override;
 
 private:
-    /// The therapist-facing name of a calibration decoder candidate ("mdm", "ts+logreg", ...).
-    [[nodiscard]] static QString decoderName(const QString& key);
     void retranslate();
     /// The texts that depend on the last values shown (trial counts, countdown, result).
     void showStateTexts();
