@@ -111,6 +111,15 @@ QStringList tooSmallForTouch(QWidget& root) {
     return small;
 }
 
+// `page` as the main window's `which` page, shown at the touchscreen's size (1024×600).
+bool showInWindow(MainWindow& window, MainWindow::Page which, QWidget* page) {
+    window.setPageContent(which, page);
+    window.showPage(which);
+    window.resize(1024, 600);
+    window.show();
+    return QTest::qWaitForWindowExposed(&window);
+}
+
 QDateTime utc(int day, int hour, int minute, int second = 0) {
     return QDateTime(QDate(2026, 12, day), QTime(hour, minute, second), QTimeZone::utc());
 }
@@ -297,11 +306,7 @@ void RecordsReportsTest::cleanupTestCase() {
 void RecordsReportsTest::recordsListSessionsNewestFirstAndMarkTheInterruptedOne() {
     MainWindow window;
     auto* page = new RecordsPage;
-    window.setPageContent(MainWindow::Page::Records, page);
-    window.showPage(MainWindow::Page::Records);
-    window.resize(1024, 600);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(showInWindow(window, MainWindow::Page::Records, page));
     QSignalSpy loaded(page, &RecordsPage::sessionsLoaded);
     QSignalSpy details(page, &RecordsPage::sessionDetailsLoaded);
     page->setDatabase(m_worker.get());
@@ -355,11 +360,7 @@ void RecordsReportsTest::recordsListSessionsNewestFirstAndMarkTheInterruptedOne(
 void RecordsReportsTest::recordsShowTheTrialsAndCalibrationsOfTheSelectedSession() {
     MainWindow window;
     auto* page = new RecordsPage;
-    window.setPageContent(MainWindow::Page::Records, page);
-    window.showPage(MainWindow::Page::Records);
-    window.resize(1024, 600);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(showInWindow(window, MainWindow::Page::Records, page));
     QSignalSpy details(page, &RecordsPage::sessionDetailsLoaded);
     page->setDatabase(m_worker.get());
     page->setPatient(m_patient);
@@ -468,11 +469,7 @@ void RecordsReportsTest::recordsAndReportsShowAFailedRead() {
 void RecordsReportsTest::reportsPlotEachSessionWithItsInterval() {
     MainWindow window;
     auto* page = new ReportsPage;
-    window.setPageContent(MainWindow::Page::Reports, page);
-    window.showPage(MainWindow::Page::Reports);
-    window.resize(1024, 600);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(showInWindow(window, MainWindow::Page::Reports, page));
     QSignalSpy loaded(page, &ReportsPage::reportLoaded);
     page->setDatabase(m_worker.get());
     page->setPatient(m_patient);
@@ -591,11 +588,7 @@ void RecordsReportsTest::settingsStoreTheLanguageAndAnnounceIt() {
     QSettings().remove(QStringLiteral("ui/language"));
     MainWindow window;
     auto* page = new SettingsPage;
-    window.setPageContent(MainWindow::Page::Settings, page);
-    window.showPage(MainWindow::Page::Settings);
-    window.resize(1024, 600);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(showInWindow(window, MainWindow::Page::Settings, page));
     auto* language = page->findChild<QComboBox*>(QStringLiteral("settings.language"));
     QVERIFY(language);
     QCOMPARE(language->currentData().toString(), QStringLiteral("en"));
@@ -630,11 +623,7 @@ void RecordsReportsTest::settingsRefuseAnInvalidDatabaseLocation() {
     QSettings().setValue(QStringLiteral("database/location"), QStringLiteral("/srv/nh.sqlite"));
     MainWindow window;
     auto* page = new SettingsPage;
-    window.setPageContent(MainWindow::Page::Settings, page);
-    window.showPage(MainWindow::Page::Settings);
-    window.resize(1024, 600);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(showInWindow(window, MainWindow::Page::Settings, page));
     page->findChild<QTabWidget*>(QStringLiteral("settings.tabs"))->setCurrentIndex(2);
     auto* edit = page->findChild<QLineEdit*>(QStringLiteral("settings.databaseLocation"));
     auto* apply = page->findChild<QPushButton*>(QStringLiteral("settings.databaseApply"));
@@ -679,11 +668,7 @@ void RecordsReportsTest::settingsRefuseAnInvalidDatabaseLocation() {
 void RecordsReportsTest::settingsListDetectedDevicesOrSayNoneWasFound() {
     MainWindow window;
     auto* page = new SettingsPage;
-    window.setPageContent(MainWindow::Page::Settings, page);
-    window.showPage(MainWindow::Page::Settings);
-    window.resize(1024, 600);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(showInWindow(window, MainWindow::Page::Settings, page));
     auto* noHeadset = page->findChild<QLabel*>(QStringLiteral("settings.noHeadset"));
     auto* headsets = page->findChild<QListWidget*>(QStringLiteral("settings.headsets"));
     auto* ports = page->findChild<QListWidget*>(QStringLiteral("settings.serialPorts"));
