@@ -125,6 +125,14 @@ const std::array kMigrations = {
               {
                   "ALTER TABLE calibrations ADD COLUMN decoder TEXT NOT NULL DEFAULT ''",
               }},
+    // Version 5: the lease of a running session (one live session per database): who holds
+    // it and the server time of its last renewal. NULL in sessions stored before; those have
+    // no lease, and recovery treats them by station as before.
+    Migration{5,
+              {
+                  "ALTER TABLE sessions ADD COLUMN lease_holder TEXT",
+                  "ALTER TABLE sessions ADD COLUMN lease_renewed_at TEXT",
+              }},
 };
 
 QString dialect(const Connection& connection, const char* statement) {

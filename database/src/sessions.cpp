@@ -3,8 +3,11 @@
 
 #include <neurohand/db/repositories.h>
 
+#include <QCoreApplication>
 #include <QJsonArray>
+#include <QJsonDocument>
 #include <QJsonObject>
+#include <QRandomGenerator>
 #include <QSysInfo>
 
 #include <cmath>
@@ -37,7 +40,8 @@ QJsonObject toJson(const Session& s) {
         {QStringLiteral("station"), s.station},
         {QStringLiteral("started_at"), detail::timeToDb(s.start.startedAt).toString()},
         {QStringLiteral("ended_at"), detail::timeToDb(s.endedAt).toString()},
-        {QStringLiteral("status"), toDbString(s.status)}};
+        {QStringLiteral("status"), toDbString(s.status)},
+        {QStringLiteral("lease_holder"), s.start.leaseHolder}};
 }
 
 QJsonObject toJson(const TrialRecord& t) {
@@ -82,7 +86,7 @@ QJsonObject toJson(const ExoEvent& e) {
 
 const QString kSessionColumns = QStringLiteral(
     "id, patient_id, therapist_id, mode, eeg_device, exo_device, model_bundle_hash, station, "
-    "started_at, ended_at, status, notes");
+    "started_at, ended_at, status, notes, lease_holder, lease_renewed_at");
 
 Session sessionFrom(const QSqlQuery& q) {
     Session s;
@@ -98,7 +102,22 @@ Session sessionFrom(const QSqlQuery& q) {
     s.endedAt = detail::timeFromDb(q.value(9));
     s.status = sessionStatusFromDb(q.value(10).toString()).value_or(SessionStatus::Interrupted);
     s.start.notes = q.value(11).toString();
+    s.start.leaseHolder = q.value(12).toString();
+    s.leaseRenewedAt = detail::timeFromDb(q.value(13));
     return s;
+}
+
+constexpr qsizetype kMaxLeaseHolderLength = 200;
+
+QDateTime leaseCutoff(const QDateTime& serverNow) {
+    return serverNow.addSecs(-kLeaseStaleAfter.count());
+}
+
+QString describeLease(const QString& station, const QString& holder, const QDateTime& renewedAt,
+                      const QDateTime& serverNow) {
+    return QStringLiteral("station %1 (lease holder %2, renewed %3 s ago)")
+        .arg(station, holder)
+        .arg(static_cast<double>(renewedAt.msecsTo(serverNow)) / 1000.0, 0, 'f', 1);
 }
 
 bool isProbability(double p) {
@@ -149,6 +168,14 @@ Result<Row> insertAudited(const Connection& connection, detail::Transaction& tra
 
 } // namespace
 
+QString makeLeaseHolder(const QString& station) {
+    const quint64 token = QRandomGenerator::system()->generate64();
+    return QStringLiteral("%1:%2:%3")
+        .arg(station)
+        .arg(QCoreApplication::applicationPid())
+        .arg(token, 16, 16, QLatin1Char('0'));
+}
+
 SessionRepository::SessionRepository(Connection connection, QString station)
     : m_connection(std::move(connection))
     , m_station(station.isEmpty() ? QSysInfo::machineHostName() : std::move(station)) {}
@@ -158,9 +185,50 @@ Result<Session> SessionRepository::begin(const Actor& actor, const SessionStart&
     if (start.eegDevice.isEmpty()) {
         return std::unexpected(invalid(what, QStringLiteral("field 'eeg_device' is empty")));
     }
+    if (start.leaseHolder.size() > kMaxLeaseHolderLength) {
+        return std::unexpected(
+            invalid(what, QStringLiteral("field 'lease_holder' is longer than %1 characters")
+                              .arg(kMaxLeaseHolderLength)));
+    }
     auto transaction = detail::Transaction::begin(m_connection, what);
     if (!transaction) {
         return std::unexpected(transaction.error());
+    }
+    if (m_connection.backend() == Backend::Postgres) {
+        // Serialises begin() between stations (SQLite: BEGIN IMMEDIATE already does): two
+        // programs starting at once cannot both see "no live lease". The mode conflicts with
+        // itself and with row writes to sessions, not with reads or with trial inserts.
+        if (auto ok = detail::runPlain(
+                m_connection, QStringLiteral("LOCK TABLE sessions IN SHARE ROW EXCLUSIVE MODE"),
+                what);
+            !ok) {
+            return std::unexpected(ok.error());
+        }
+    }
+    auto serverNow = detail::serverNow(m_connection);
+    if (!serverNow) {
+        return std::unexpected(serverNow.error());
+    }
+    auto live =
+        run(m_connection,
+            QStringLiteral("SELECT id, station, lease_holder, lease_renewed_at FROM "
+                           "sessions WHERE status = ? AND lease_renewed_at >= ? "
+                           "ORDER BY lease_renewed_at DESC, id DESC"),
+            {toDbString(SessionStatus::Running), detail::timeToDb(leaseCutoff(*serverNow))}, what);
+    if (!live) {
+        return std::unexpected(live.error());
+    }
+    if (live->next()) {
+        return fail(ErrorCode::Database,
+                    QStringLiteral("%1: %2: another session is live on these records: session "
+                                   "%3 on %4; one session at a time: end it there, or wait %5 s "
+                                   "after that program stopped")
+                        .arg(m_connection.location(), what,
+                             QString::number(live->value(0).toLongLong()),
+                             describeLease(live->value(1).toString(), live->value(2).toString(),
+                                           detail::timeFromDb(live->value(3)), *serverNow),
+                             QString::number(kLeaseStaleAfter.count()))
+                        .toStdString());
     }
     auto patient = run(m_connection, QStringLiteral("SELECT id FROM patients WHERE id = ?"),
                        {idValue(start.patientId)}, what);
@@ -181,15 +249,20 @@ Result<Session> SessionRepository::begin(const Actor& actor, const SessionStart&
     if (session.start.exoDevice.isEmpty()) {
         session.start.exoDevice = QStringLiteral("none");
     }
+    if (session.start.leaseHolder.isEmpty()) {
+        session.start.leaseHolder = makeLeaseHolder(m_station);
+    }
+    session.leaseRenewedAt = *serverNow;
     return insertAudited(
         m_connection, *transaction, actor, QStringLiteral("sessions"),
         QStringLiteral("INSERT INTO sessions (patient_id, therapist_id, mode, eeg_device, "
-                       "exo_device, model_bundle_hash, station, started_at, status, notes) "
-                       "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
+                       "exo_device, model_bundle_hash, station, started_at, status, notes, "
+                       "lease_holder, lease_renewed_at) "
+                       "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
         {idValue(start.patientId), detail::optionalId(start.therapistId), toDbString(start.mode),
          start.eegDevice, session.start.exoDevice, start.modelBundleHash, m_station,
-         detail::timeToDb(session.start.startedAt), toDbString(SessionStatus::Running),
-         start.notes},
+         detail::timeToDb(session.start.startedAt), toDbString(SessionStatus::Running), start.notes,
+         session.start.leaseHolder, detail::timeToDb(session.leaseRenewedAt)},
         session, what);
 }
 
@@ -357,23 +430,125 @@ Result<Session> SessionRepository::finish(const Actor& actor, RowId sessionId, S
     return after;
 }
 
+Result<void> SessionRepository::renewLease(RowId sessionId, const QString& holder) {
+    const QString what = QStringLiteral("renew the lease of session %1").arg(sessionId);
+    auto serverNow = detail::serverNow(m_connection);
+    if (!serverNow) {
+        return std::unexpected(serverNow.error());
+    }
+    // One statement, atomic on its own: it renews only while the session is running under
+    // `holder`, so a renewal racing with a recovery either comes first (and the recovery then
+    // sees a live lease) or finds the session interrupted.
+    auto renewed =
+        run(m_connection,
+            QStringLiteral("UPDATE sessions SET lease_renewed_at = ? WHERE id = ? AND status = ? "
+                           "AND lease_holder = ?"),
+            {detail::timeToDb(*serverNow), idValue(sessionId), toDbString(SessionStatus::Running),
+             holder},
+            what);
+    if (!renewed) {
+        return std::unexpected(renewed.error());
+    }
+    if (renewed->numRowsAffected() == 1) {
+        return {};
+    }
+    auto session = find(sessionId);
+    if (!session) {
+        return std::unexpected(session.error());
+    }
+    if (!*session) {
+        return std::unexpected(invalid(what, QStringLiteral("no such session")));
+    }
+    const Session& s = **session;
+    const auto lost = [&](const QString& why) {
+        return fail(ErrorCode::Database, QStringLiteral("%1: %2: the session's lease was %3; "
+                                                        "its trials can no longer be stored")
+                                             .arg(m_connection.location(), what, why)
+                                             .toStdString());
+    };
+    if (s.start.leaseHolder != holder) {
+        return lost(
+            QStringLiteral("taken over by %1 (station %2)")
+                .arg(s.start.leaseHolder.isEmpty() ? QStringLiteral("nobody") : s.start.leaseHolder,
+                     s.station));
+    }
+    // Ended: say by whom, from the audit entry of the last change to the session.
+    QString by = QStringLiteral("another program");
+    auto audit = run(m_connection,
+                     QStringLiteral("SELECT actor, after_json FROM audit_log WHERE entity = ? AND "
+                                    "entity_id = ? AND action IN ('interrupted', 'update') "
+                                    "ORDER BY id DESC"),
+                     {QStringLiteral("sessions"), idValue(sessionId)}, what);
+    if (!audit) {
+        return std::unexpected(audit.error());
+    }
+    if (audit->next()) {
+        by = audit->value(0).toString();
+        const QString station = QJsonDocument::fromJson(audit->value(1).toString().toUtf8())
+                                    .object()
+                                    .value(QStringLiteral("recovered_by_station"))
+                                    .toString();
+        if (!station.isEmpty()) {
+            by += QStringLiteral(" on station %1").arg(station);
+        }
+    }
+    return lost(QStringLiteral("ended by %1 (the session is %2)").arg(by, toDbString(s.status)));
+}
+
+Result<std::optional<LiveSessionInfo>> SessionRepository::liveSession() const {
+    const QString what = QStringLiteral("read the live session");
+    auto serverNow = detail::serverNow(m_connection);
+    if (!serverNow) {
+        return std::unexpected(serverNow.error());
+    }
+    auto q =
+        run(m_connection,
+            QStringLiteral("SELECT id, patient_id, station, lease_holder, started_at, "
+                           "lease_renewed_at FROM sessions WHERE status = ? AND "
+                           "lease_renewed_at >= ? ORDER BY lease_renewed_at DESC, id DESC"),
+            {toDbString(SessionStatus::Running), detail::timeToDb(leaseCutoff(*serverNow))}, what);
+    if (!q) {
+        return std::unexpected(q.error());
+    }
+    if (!q->next()) {
+        return std::optional<LiveSessionInfo>();
+    }
+    LiveSessionInfo info;
+    info.sessionId = q->value(0).toLongLong();
+    info.patientId = q->value(1).toLongLong();
+    info.station = q->value(2).toString();
+    info.holder = q->value(3).toString();
+    info.startedAt = detail::timeFromDb(q->value(4));
+    info.leaseRenewedAt = detail::timeFromDb(q->value(5));
+    return std::optional<LiveSessionInfo>(std::move(info));
+}
+
 Result<int> SessionRepository::markInterrupted(const Actor& actor) {
-    const QString what = QStringLiteral("mark interrupted sessions of station %1").arg(m_station);
+    const QString what = QStringLiteral("recover interrupted sessions (station %1)").arg(m_station);
     auto transaction = detail::Transaction::begin(m_connection, what);
     if (!transaction) {
         return std::unexpected(transaction.error());
     }
-    auto running = run(m_connection,
-                       QStringLiteral("SELECT %1 FROM sessions WHERE status = ? AND station = ?")
-                           .arg(kSessionColumns),
-                       {toDbString(SessionStatus::Running), m_station}, what);
-    if (!running) {
-        return std::unexpected(running.error());
+    auto serverNow = detail::serverNow(m_connection);
+    if (!serverNow) {
+        return std::unexpected(serverNow.error());
+    }
+    const QVariant cutoff = detail::timeToDb(leaseCutoff(*serverNow));
+    const QString running = toDbString(SessionStatus::Running);
+    auto stale = run(m_connection,
+                     QStringLiteral("SELECT %1 FROM sessions WHERE status = ? AND "
+                                    "((lease_renewed_at IS NULL AND station = ?) OR "
+                                    "lease_renewed_at < ?)")
+                         .arg(kSessionColumns),
+                     {running, m_station, cutoff}, what);
+    if (!stale) {
+        return std::unexpected(stale.error());
     }
     std::vector<Session> sessions;
-    while (running->next()) {
-        sessions.push_back(sessionFrom(*running));
+    while (stale->next()) {
+        sessions.push_back(sessionFrom(*stale));
     }
+    int marked = 0;
     for (const auto& before : sessions) {
         auto last = run(m_connection,
                         QStringLiteral("SELECT max(onset_at) FROM trials WHERE session_id = ?"),
@@ -387,29 +562,41 @@ Result<int> SessionRepository::markInterrupted(const Actor& actor) {
         if (last->next() && !last->value(0).isNull()) {
             after.endedAt = detail::timeFromDb(last->value(0));
         }
+        // Re-checks staleness in the UPDATE itself: on PostgreSQL (READ COMMITTED) a renewal
+        // committed after the SELECT above is seen here, and the live session is left alone.
         auto q = run(m_connection,
-                     QStringLiteral("UPDATE sessions SET status = ?, ended_at = ? WHERE id = ?"),
+                     QStringLiteral("UPDATE sessions SET status = ?, ended_at = ? WHERE id = ? AND "
+                                    "status = ? AND (lease_renewed_at IS NULL OR "
+                                    "lease_renewed_at < ?)"),
                      {toDbString(SessionStatus::Interrupted), detail::timeToDb(after.endedAt),
-                      idValue(before.id)},
+                      idValue(before.id), running, cutoff},
                      what);
         if (!q) {
             return std::unexpected(q.error());
         }
+        if (q->numRowsAffected() != 1) {
+            continue;
+        }
+        QJsonObject afterJson = toJson(after);
+        afterJson.insert(QStringLiteral("recovered_by_station"), m_station);
+        afterJson.insert(QStringLiteral("lease_renewed_at"),
+                         detail::timeToDb(before.leaseRenewedAt).toString());
         if (auto ok = detail::writeAudit(m_connection, actor, QStringLiteral("interrupted"),
                                          QStringLiteral("sessions"), before.id, toJson(before),
-                                         toJson(after));
+                                         afterJson);
             !ok) {
             return std::unexpected(ok.error());
         }
+        ++marked;
     }
     if (auto ok = transaction->commit(); !ok) {
         return std::unexpected(ok.error());
     }
-    if (!sessions.empty()) {
-        qCWarning(lcDb) << m_connection.location() << "marked" << sessions.size() << "session(s) of"
-                        << m_station << "as interrupted";
+    if (marked > 0) {
+        qCWarning(lcDb) << m_connection.location() << m_station << "marked" << marked
+                        << "session(s) with a stale or no lease as interrupted";
     }
-    return static_cast<int>(sessions.size());
+    return marked;
 }
 
 Result<std::optional<Session>> SessionRepository::find(RowId sessionId) const {

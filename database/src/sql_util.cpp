@@ -170,6 +170,26 @@ QDateTime nowUtc() {
     return QDateTime::fromMSecsSinceEpoch(now.toMSecsSinceEpoch(), QTimeZone::utc());
 }
 
+Result<QDateTime> serverNow(const Connection& connection) {
+    if (connection.backend() == Backend::Sqlite) {
+        return nowUtc();
+    }
+    auto query =
+        runPlain(connection,
+                 QStringLiteral(
+                     "SELECT CAST(floor(extract(epoch FROM clock_timestamp()) * 1000) AS BIGINT)"),
+                 QStringLiteral("read the server's clock"));
+    if (!query) {
+        return std::unexpected(query.error());
+    }
+    if (!query->next()) {
+        return fail(ErrorCode::Database, QStringLiteral("%1: read the server's clock: no row")
+                                             .arg(connection.location())
+                                             .toStdString());
+    }
+    return QDateTime::fromMSecsSinceEpoch(query->value(0).toLongLong(), QTimeZone::utc());
+}
+
 Result<void> writeAudit(const Connection& connection, const Actor& actor, const QString& action,
                         const QString& entity, std::optional<RowId> entityId,
                         const std::optional<QJsonObject>& before,

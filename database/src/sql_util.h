@@ -66,6 +66,10 @@ private:
 [[nodiscard]] std::optional<RowId> optionalIdFromDb(const QVariant& value);
 /// Current UTC time with millisecond precision (what the database stores).
 [[nodiscard]] QDateTime nowUtc();
+/// The database server's current UTC time, millisecond precision: PostgreSQL's
+/// clock_timestamp() (one clock for every station sharing the server), the local clock for
+/// SQLite (the file is on this machine).
+[[nodiscard]] Result<QDateTime> serverNow(const Connection& connection);
 
 /// Appends one row to audit_log inside the caller's transaction.
 [[nodiscard]] Result<void> writeAudit(const Connection& connection, const Actor& actor,

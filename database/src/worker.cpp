@@ -93,9 +93,15 @@ void DatabaseWorker::run(std::stop_token stop, std::promise<Result<void>> opened
 
 SessionRecorder::SessionRecorder(DatabaseWorker& worker, Actor actor)
     : m_worker(worker)
-    , m_actor(std::move(actor)) {}
+    , m_actor(std::move(actor))
+    , m_leaseHolder(makeLeaseHolder(worker.station())) {}
 
 std::future<Result<Session>> SessionRecorder::begin(SessionStart start) {
+    if (start.leaseHolder.isEmpty()) {
+        start.leaseHolder = m_leaseHolder;
+    } else {
+        m_leaseHolder = start.leaseHolder;
+    }
     return m_worker.submit<Session>(
         [state = m_state, actor = m_actor, start = std::move(start),
          station = m_worker.station()](const Connection& c) -> Result<Session> {
@@ -155,6 +161,17 @@ std::future<Result<ExoEvent>> SessionRecorder::recordExoEvent(ExoEvent event) {
             }
             event.sessionId = *state->sessionId;
             return SessionRepository(c, station).addExoEvent(actor, event);
+        });
+}
+
+std::future<Result<void>> SessionRecorder::renewLease() {
+    return m_worker.submit<void>(
+        [state = m_state, holder = m_leaseHolder,
+         station = m_worker.station()](const Connection& c) -> Result<void> {
+            if (!state->sessionId) {
+                return std::unexpected(state->beginError);
+            }
+            return SessionRepository(c, station).renewLease(*state->sessionId, holder);
         });
 }
 

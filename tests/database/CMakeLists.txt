@@ -6,12 +6,18 @@ target_sources(neurohand_db_crash_writer PRIVATE crash_writer.cpp)
 target_link_libraries(neurohand_db_crash_writer PRIVATE neurohand::db
                       neurohand::options neurohand::warnings)
 
+add_executable(neurohand_db_session_holder)
+target_sources(neurohand_db_session_holder PRIVATE session_holder.cpp)
+target_link_libraries(neurohand_db_session_holder PRIVATE neurohand::db
+                      neurohand::options neurohand::warnings)
+
 neurohand_add_gtest(neurohand_db_test
     LABELS unit
     SOURCES
         accounts_test.cpp
         backup_test.cpp
         connection_test.cpp
+        lease_test.cpp
         patients_test.cpp
         progress_test.cpp
         records_fixture.h
@@ -21,8 +27,9 @@ neurohand_add_gtest(neurohand_db_test
         worker_test.cpp
     LIBRARIES neurohand::db Qt6::Core Qt6::Sql)
 target_compile_definitions(neurohand_db_test PRIVATE
-    NEUROHAND_CRASH_WRITER_PATH="$<TARGET_FILE:neurohand_db_crash_writer>")
-add_dependencies(neurohand_db_test neurohand_db_crash_writer)
+    NEUROHAND_CRASH_WRITER_PATH="$<TARGET_FILE:neurohand_db_crash_writer>"
+    NEUROHAND_SESSION_HOLDER_PATH="$<TARGET_FILE:neurohand_db_session_holder>")
+add_dependencies(neurohand_db_test neurohand_db_crash_writer neurohand_db_session_holder)
 
 # The PDF/CSV renderer (QtGui, offscreen) and the records commands of neurohand-cli.
 neurohand_add_gtest(neurohand_report_test

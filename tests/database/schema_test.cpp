@@ -93,31 +93,82 @@ TEST_P(Schema, MigrationFromVersionThreeKeepsCalibrationsWithAnEmptyDecoder) {
     const Actor actor = Actor::system(QStringLiteral("test"));
     auto patient = PatientRepository(*old).create(actor, samplePatient(QStringLiteral("P-3")));
     ASSERT_TRUE(patient.has_value()) << patient.error().message();
-    SessionStart start;
-    start.patientId = patient->id;
-    start.mode = SessionMode::Calibration;
-    start.eegDevice = QStringLiteral("simulated");
+    // A session and a calibration as version 3 stored them (no lease, no decoder column yet).
+    QSqlQuery session(old->sql());
+    ASSERT_TRUE(session.prepare(QStringLiteral(
+        "INSERT INTO sessions (patient_id, mode, eeg_device, exo_device, model_bundle_hash, "
+        "station, started_at, ended_at, status) VALUES (?, 'calibration', 'simulated', 'none', "
+        "'', 'station-a', '2026-12-01T09:00:00.000Z', '2026-12-01T09:30:00.000Z', 'completed') "
+        "RETURNING id")));
+    session.addBindValue(static_cast<qlonglong>(patient->id));
+    ASSERT_TRUE(session.exec() && session.next()) << session.lastError().text().toStdString();
+    const RowId sessionId = session.value(0).toLongLong();
+    session.finish();
     SessionRepository sessions(*old, QStringLiteral("station-a"));
-    auto session = sessions.begin(actor, start);
-    ASSERT_TRUE(session.has_value()) << session.error().message();
-    // A calibration as version 3 stored it (no decoder column yet).
     QSqlQuery insert(old->sql());
     ASSERT_TRUE(insert.prepare(QStringLiteral(
         "INSERT INTO calibrations (session_id, created_at, trials, accuracy, accuracy_ci_low, "
         "accuracy_ci_high, ica_components_removed, accepted, bundle_path) VALUES (?, "
         "'2026-12-01T10:00:00.000Z', 20, 0.7, 0.5, 0.85, '1,4', 1, '/data/models/P-3/a')")));
-    insert.addBindValue(static_cast<qlonglong>(session->id));
+    insert.addBindValue(static_cast<qlonglong>(sessionId));
     ASSERT_TRUE(insert.exec()) << insert.lastError().text().toStdString();
 
     auto upgraded = migrate(*old);
     ASSERT_TRUE(upgraded.has_value()) << upgraded.error().message();
     EXPECT_EQ(schemaVersion(*old).value_or(-1), kSchemaVersion);
-    auto calibrations = sessions.calibrationsOf(session->id);
+    auto calibrations = sessions.calibrationsOf(sessionId);
     ASSERT_TRUE(calibrations.has_value()) << calibrations.error().message();
     ASSERT_EQ(calibrations->size(), 1u);
     EXPECT_EQ(calibrations->front().bundlePath, QStringLiteral("/data/models/P-3/a"));
     EXPECT_EQ(calibrations->front().icaComponentsRemoved, (std::vector<int>{1, 4}));
     EXPECT_TRUE(calibrations->front().decoder.isEmpty());
+    m_connection = *old;
+}
+
+TEST_P(Schema, MigrationFromVersionFourKeepsSessionsWithoutALease) {
+    m_connection = Connection();
+    closeConnection(m_connectionName);
+    if (isPostgres()) {
+        auto c = openDatabase(m_location, m_connectionName);
+        ASSERT_TRUE(c.has_value());
+        QSqlQuery q(c->sql());
+        ASSERT_TRUE(q.exec(QStringLiteral("DROP SCHEMA %1 CASCADE").arg(m_schema)));
+        *c = Connection();
+        closeConnection(m_connectionName);
+    } else {
+        ASSERT_TRUE(QFile::remove(m_location));
+    }
+    auto old = openDatabase(m_location, m_connectionName);
+    ASSERT_TRUE(old.has_value()) << old.error().message();
+    ASSERT_TRUE(migrate(*old, 4).has_value());
+    const Actor actor = Actor::system(QStringLiteral("test"));
+    auto patient = PatientRepository(*old).create(actor, samplePatient(QStringLiteral("P-4")));
+    ASSERT_TRUE(patient.has_value()) << patient.error().message();
+    // A session as version 4 stored it, still running (its program crashed): no lease columns.
+    QSqlQuery insert(old->sql());
+    ASSERT_TRUE(insert.prepare(QStringLiteral(
+        "INSERT INTO sessions (patient_id, mode, eeg_device, exo_device, model_bundle_hash, "
+        "station, started_at, status) VALUES (?, 'active', 'simulated', 'none', 'ab', "
+        "'station-a', '2026-12-01T09:00:00.000Z', 'running')")));
+    insert.addBindValue(static_cast<qlonglong>(patient->id));
+    ASSERT_TRUE(insert.exec()) << insert.lastError().text().toStdString();
+
+    auto upgraded = migrate(*old);
+    ASSERT_TRUE(upgraded.has_value()) << upgraded.error().message();
+    EXPECT_EQ(schemaVersion(*old).value_or(-1), kSchemaVersion);
+    SessionRepository sessions(*old, QStringLiteral("station-a"));
+    auto kept = sessions.sessionsOf(patient->id);
+    ASSERT_TRUE(kept.has_value()) << kept.error().message();
+    ASSERT_EQ(kept->size(), 1u);
+    const Session& s = kept->front();
+    EXPECT_EQ(s.status, SessionStatus::Running);
+    EXPECT_EQ(s.station, QStringLiteral("station-a"));
+    EXPECT_EQ(s.start.modelBundleHash, QStringLiteral("ab"));
+    EXPECT_TRUE(s.start.leaseHolder.isEmpty());
+    EXPECT_FALSE(s.leaseRenewedAt.isValid());
+    // No lease is no live lease: a new session may begin, and the old one is recovered.
+    EXPECT_FALSE(sessions.liveSession().value().has_value());
+    EXPECT_EQ(sessions.markInterrupted(actor).value_or(-1), 1);
     m_connection = *old;
 }
 

@@ -4,6 +4,7 @@
 #include <neurohand/db/repositories.h>
 
 #include <QJsonObject>
+#include <QSqlQuery>
 
 namespace neurohand::db::test {
 namespace {
@@ -121,16 +122,22 @@ TEST_P(Sessions, FinishedSessionTakesNoMoreTrials) {
               QDateTime(QDate(2026, 12, 1), QTime(9, 30, 0), QTimeZone::utc()));
 }
 
-TEST_P(Sessions, RunningSessionsOfThisStationAreMarkedInterrupted) {
+TEST_P(Sessions, RunningSessionsWithAStaleLeaseAreMarkedInterrupted) {
     SessionRepository here(m_connection, QStringLiteral("station-a"));
-    SessionRepository there(m_connection, QStringLiteral("station-b"));
-    auto mine = here.begin(actor, startOf());
-    auto theirs = there.begin(actor, startOf());
     auto done = here.begin(actor, startOf());
-    ASSERT_TRUE(mine && theirs && done);
+    ASSERT_TRUE(done.has_value()) << done.error().message();
+    ASSERT_TRUE(here.finish(actor, done->id, SessionStatus::Completed).has_value());
+    auto mine = here.begin(actor, startOf());
+    ASSERT_TRUE(mine.has_value()) << mine.error().message();
     ASSERT_TRUE(here.addTrial(actor, sampleTrial(mine->id, 0)).has_value());
     ASSERT_TRUE(here.addTrial(actor, sampleTrial(mine->id, 7)).has_value());
-    ASSERT_TRUE(here.finish(actor, done->id, SessionStatus::Completed).has_value());
+    EXPECT_EQ(here.markInterrupted(actor).value_or(-1), 0); // its lease is live
+    {
+        // The program holding it crashed long ago: the lease is stale.
+        QSqlQuery q(m_connection.sql());
+        ASSERT_TRUE(q.exec(
+            QStringLiteral("UPDATE sessions SET lease_renewed_at = '2000-01-01T00:00:00.000Z'")));
+    }
 
     auto marked = here.markInterrupted(actor);
     ASSERT_TRUE(marked.has_value()) << marked.error().message();
@@ -138,7 +145,6 @@ TEST_P(Sessions, RunningSessionsOfThisStationAreMarkedInterrupted) {
     const auto after = here.find(mine->id).value().value();
     EXPECT_EQ(after.status, SessionStatus::Interrupted);
     EXPECT_EQ(after.endedAt, sampleTrial(mine->id, 7).onsetAt); // the last stored trial
-    EXPECT_EQ(there.find(theirs->id).value()->status, SessionStatus::Running);
     EXPECT_EQ(here.find(done->id).value()->status, SessionStatus::Completed);
     EXPECT_EQ(here.markInterrupted(actor).value_or(-1), 0);
     auto audit = AuditLogRepository(m_connection).recent(1, QStringLiteral("sessions"));
@@ -186,8 +192,10 @@ TEST_P(Sessions, CalibrationsAndExoskeletonEventsRoundTrip) {
 TEST_P(Sessions, AcceptedCalibrationsOfAPatientNewestFirstWithTheirBundles) {
     SessionRepository repo(m_connection, QStringLiteral("station-a"));
     auto first = repo.begin(actor, startOf(SessionMode::Calibration));
+    ASSERT_TRUE(first.has_value());
+    ASSERT_TRUE(repo.finish(actor, first->id, SessionStatus::Completed).has_value());
     auto second = repo.begin(actor, startOf(SessionMode::Calibration));
-    ASSERT_TRUE(first.has_value() && second.has_value());
+    ASSERT_TRUE(second.has_value());
     CalibrationRecord c;
     c.trials = 20;
     c.accuracy = 0.7;

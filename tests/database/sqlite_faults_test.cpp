@@ -185,7 +185,14 @@ TEST(CrashSafety, KilledWriterLosesNoCommittedTrialAndTheSessionIsMarkedInterrup
     EXPECT_LE(stored.size(), committed.size() + 1);
     EXPECT_EQ(sessions.find(sessionId).value()->status, SessionStatus::Running);
 
-    // The next start marks the session interrupted.
+    // The next start leaves the session alone while its lease is live (nothing tells a crash
+    // from a busy writer), and marks it interrupted once the lease is stale.
+    EXPECT_EQ(sessions.markInterrupted(Actor::system(QStringLiteral("startup"))).value_or(-1), 0);
+    {
+        QSqlQuery stale(c->sql());
+        ASSERT_TRUE(stale.exec(
+            QStringLiteral("UPDATE sessions SET lease_renewed_at = '2000-01-01T00:00:00.000Z'")));
+    }
     auto marked = sessions.markInterrupted(Actor::system(QStringLiteral("startup")));
     ASSERT_TRUE(marked.has_value()) << marked.error().message();
     EXPECT_EQ(*marked, 1);

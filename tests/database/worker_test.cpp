@@ -117,12 +117,13 @@ TEST(WorkerStart, NewerSchemaFailsTheStart) {
         auto c = openRecords(path, QStringLiteral("worker_start_newer"));
         ASSERT_TRUE(c.has_value());
         QSqlQuery q(c->sql());
-        ASSERT_TRUE(q.exec(QStringLiteral("PRAGMA user_version = 5")));
+        ASSERT_TRUE(q.exec(QStringLiteral("PRAGMA user_version = %1").arg(kSchemaVersion + 1)));
     }
     closeConnection(QStringLiteral("worker_start_newer"));
     auto worker = DatabaseWorker::start(path);
     ASSERT_FALSE(worker.has_value());
-    EXPECT_NE(worker.error().detail.find("schema version 5"), std::string::npos);
+    EXPECT_NE(worker.error().detail.find("schema version " + std::to_string(kSchemaVersion + 1)),
+              std::string::npos);
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, Worker,

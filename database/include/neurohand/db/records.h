@@ -102,6 +102,10 @@ struct SessionStart {
     QString modelBundleHash; ///< SHA-256 of the model bundle, hex
     QDateTime startedAt;     ///< UTC; invalid means "now"
     QString notes;
+    /// Who holds the session's lease (makeLeaseHolder() in repositories.h: station, process id
+    /// and a random token; at most 200 characters). Empty: SessionRepository::begin makes one
+    /// for its station; SessionRecorder fills in its own.
+    QString leaseHolder;
 };
 
 /// Table `sessions`.
@@ -111,6 +115,21 @@ struct Session {
     QString station;   ///< host name of the station that ran it
     QDateTime endedAt; ///< UTC; invalid while running
     SessionStatus status = SessionStatus::Running;
+    /// The database server's UTC time of the last lease renewal (begin or renewLease); invalid
+    /// for sessions stored before schema version 5, which have no lease (and an empty
+    /// start.leaseHolder).
+    QDateTime leaseRenewedAt;
+};
+
+/// A running session whose lease is live (renewed within kLeaseStaleAfter): what a second
+/// program shows instead of starting a session ("a session is running on station X").
+struct LiveSessionInfo {
+    RowId sessionId = 0;
+    RowId patientId = 0;
+    QString station;          ///< host name of the station running it
+    QString holder;           ///< the lease holder (station, process id, token)
+    QDateTime startedAt;      ///< UTC
+    QDateTime leaseRenewedAt; ///< server UTC time of the last renewal
 };
 
 /// Table `calibrations`: the result of one calibration run within a session.

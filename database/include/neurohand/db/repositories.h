@@ -6,6 +6,7 @@
 
 #include <QJsonObject>
 
+#include <chrono>
 #include <optional>
 #include <vector>
 
@@ -43,16 +44,50 @@ private:
     Connection m_connection;
 };
 
+/// A running session's lease is live while its holder renewed it within this time, measured
+/// on the database server's clock (PostgreSQL's clock_timestamp(); the local clock for SQLite),
+/// so that the stations' clocks need not agree. After it, the lease is stale: the holder is
+/// taken to have crashed, and markInterrupted() may recover the session as interrupted.
+inline constexpr std::chrono::seconds kLeaseStaleAfter{15};
+/// How often a lease holder calls renewLease(): 7 renewals in a row may be lost or delayed
+/// (a busy database, a paused process) before the lease goes stale.
+inline constexpr std::chrono::seconds kLeaseRenewInterval{2};
+
+/// A new lease holder identity: "<station>:<process id>:<16 random hex digits>", unique per
+/// call, so that two programs on one station (or one program's two sessions) never share one.
+[[nodiscard]] QString makeLeaseHolder(const QString& station);
+
 /// Tables `sessions`, `calibrations`, `trials`, `exo_events`: what a running session writes.
 /// This is the trial writer the GUI and `neurohand-cli demo` use (through SessionRecorder).
+///
+/// One live session per database at a time: every running session holds a lease (holder
+/// identity + the server time of its last renewal, columns of `sessions` since schema
+/// version 5). begin() refuses while another running session's lease is live; the holder keeps
+/// it live with renewLease() every kLeaseRenewInterval; a program that starts while another
+/// one's session is live leaves that session alone (markInterrupted() only recovers stale
+/// leases).
 class SessionRepository {
 public:
-    /// `station` names this computer (default: the host name); interrupted-session recovery
-    /// only touches sessions of the same station, so PostgreSQL stations never interfere.
+    /// `station` names this computer (default: the host name): recorded in the sessions it
+    /// begins, and the station whose lease-less (pre-version-5) running sessions
+    /// markInterrupted() recovers.
     explicit SessionRepository(Connection connection, QString station = {});
 
-    /// Starts a session (status running). InvalidInput for an unknown patient or empty device.
+    /// Starts a session (status running) holding its lease: `start.leaseHolder`, or a new
+    /// makeLeaseHolder(station()) when empty (returned in the Session). InvalidInput for an
+    /// unknown patient, an empty device or a holder longer than 200 characters; Database,
+    /// naming the other session's station, holder and last renewal, when another running
+    /// session's lease is live (nothing is written). Stale leases do not block.
     [[nodiscard]] Result<Session> begin(const Actor& actor, const SessionStart& start);
+    /// Renews the lease of running session `sessionId` held by `holder` (server time; no audit
+    /// row). A stale lease that was not yet recovered is renewed too. Database, saying by whom
+    /// and how, when the session is no longer running under `holder` ("the session's lease was
+    /// ended by ... (marked interrupted)" or "taken over by ..."); InvalidInput for an unknown
+    /// session.
+    [[nodiscard]] Result<void> renewLease(RowId sessionId, const QString& holder);
+    /// The running session whose lease is live (the most recently renewed if, after a stale
+    /// lease, there are several), or empty.
+    [[nodiscard]] Result<std::optional<LiveSessionInfo>> liveSession() const;
     /// Stores one trial in its own transaction; when this returns success the trial is on disk.
     /// The session must be running; `index` must be new for the session.
     [[nodiscard]] Result<TrialRecord> addTrial(const Actor& actor, const TrialRecord& trial);
@@ -62,9 +97,13 @@ public:
     /// Ends a running session as Completed or Interrupted at `endedAt` (invalid: now).
     [[nodiscard]] Result<Session> finish(const Actor& actor, RowId sessionId, SessionStatus status,
                                          QDateTime endedAt = {});
-    /// Marks every session of this station still "running" as interrupted (call once at
-    /// program start, before any new session begins). The end time is the last trial's onset
-    /// (or the start). Returns how many sessions were marked.
+    /// Recovers crashed sessions (call at program start): marks interrupted every running
+    /// session whose lease is stale (any station: the lease says its holder stopped renewing)
+    /// and every running session of this station without a lease (stored before schema
+    /// version 5). Live leases, of this station or another, are left alone, so a second
+    /// program on the same records never ends a session that is still running. The end time
+    /// is the last trial's onset (or the start); the audit entry ("interrupted") names the
+    /// recovering station. Returns how many sessions were marked.
     [[nodiscard]] Result<int> markInterrupted(const Actor& actor);
 
     [[nodiscard]] Result<std::optional<Session>> find(RowId sessionId) const;

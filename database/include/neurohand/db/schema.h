@@ -7,8 +7,9 @@ namespace neurohand::db {
 
 /// Schema version this program writes. SQLite keeps it in `PRAGMA user_version`, PostgreSQL in
 /// the one-row table `neurohand_schema`. Migrations only go forward: 1 creates the tables,
-/// 2 adds the indexes the progress report needs.
-inline constexpr int kSchemaVersion = 4;
+/// 2 adds the indexes the progress report needs, 3 and 4 the calibration's bundle and decoder,
+/// 5 the lease of a running session (SessionRepository).
+inline constexpr int kSchemaVersion = 5;
 
 /// The schema version of the open database (0 for an empty one).
 [[nodiscard]] Result<int> schemaVersion(const Connection& connection);

@@ -84,12 +84,24 @@ private:
 /// on the DatabaseWorker in order, so trials can be recorded right after begin() without
 /// waiting for the session id. Each trial is its own transaction; its future becomes ready
 /// when the trial is on disk. Threading: call from one thread (the session's controller).
+///
+/// Lease: the recorder holds its session's lease (SessionRepository) under leaseHolder(); the
+/// owner calls renewLease() every kLeaseRenewInterval while the session runs, otherwise after
+/// kLeaseStaleAfter another program may recover the session as interrupted.
 class SessionRecorder {
 public:
+    /// The lease holder is a new makeLeaseHolder(worker.station()).
     SessionRecorder(DatabaseWorker& worker, Actor actor);
 
-    /// Starts the session (status running).
+    /// Starts the session (status running) and takes its lease, under `start.leaseHolder` if
+    /// set (it then becomes leaseHolder()), else under leaseHolder(). Fails (Database, naming
+    /// the other station) while another session's lease is live.
     std::future<Result<Session>> begin(SessionStart start);
+    /// Renews the session's lease (SessionRepository::renewLease). Fails if begin() failed, or
+    /// with Database when the session was ended or taken over by another program meanwhile.
+    std::future<Result<void>> renewLease();
+    /// Who holds (or will hold) this recorder's lease.
+    [[nodiscard]] const QString& leaseHolder() const noexcept { return m_leaseHolder; }
     /// Stores one trial; `sessionId` is filled in. Fails if begin() failed.
     std::future<Result<TrialRecord>> recordTrial(TrialRecord trial);
     std::future<Result<CalibrationRecord>> recordCalibration(CalibrationRecord calibration);
@@ -106,6 +118,7 @@ private:
     };
     DatabaseWorker& m_worker;
     Actor m_actor;
+    QString m_leaseHolder;
     std::shared_ptr<State> m_state = std::make_shared<State>();
 };
 
