@@ -10,6 +10,7 @@ target_sources(neurohand_db PRIVATE
     src/patients.cpp
     src/progress.cpp
     src/records.cpp
+    src/recording_sink.cpp
     src/schema.cpp
     src/sessions.cpp
     src/sql_util.cpp
@@ -20,12 +21,13 @@ target_sources(neurohand_db PRIVATE
     include/neurohand/db/connection.h
     include/neurohand/db/progress.h
     include/neurohand/db/records.h
+    include/neurohand/db/recording_sink.h
     include/neurohand/db/repositories.h
     include/neurohand/db/schema.h
     include/neurohand/db/worker.h)
 target_include_directories(neurohand_db PUBLIC include PRIVATE src)
 target_link_libraries(neurohand_db
-    PUBLIC Qt6::Core Qt6::Sql neurohand::engine
+    PUBLIC Qt6::Core Qt6::Sql neurohand::engine_core neurohand::session_records
     PRIVATE SQLite::SQLite3 PkgConfig::SODIUM Threads::Threads
             neurohand::options neurohand::warnings)
 

@@ -16,6 +16,7 @@ add_subdirectory(src/devices/exo)
 add_subdirectory(src/devices/emotiv)
 add_subdirectory(src/realtime)
 add_subdirectory(src/devices/session)
+add_subdirectory(src/session)
 
 add_library(neurohand_engine INTERFACE)
 add_library(neurohand::engine ALIAS neurohand_engine)
@@ -29,5 +30,6 @@ target_link_libraries(neurohand_engine INTERFACE
     neurohand::exo
     neurohand::exo_host
     neurohand::realtime
-    neurohand::session)
+    neurohand::session
+    neurohand::therapy)
 neurohand_engine_library(neurohand_engine)

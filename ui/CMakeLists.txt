@@ -9,6 +9,7 @@ target_sources(neurohand_ui PRIVATE
     include/neurohand/ui/hand_widget.h
     include/neurohand/ui/first_run_page.h
     include/neurohand/ui/head_map_widget.h
+    include/neurohand/ui/hand_safety_bar.h
     include/neurohand/ui/live_session_page.h
     include/neurohand/ui/login_page.h
     include/neurohand/ui/main_window.h
@@ -26,6 +27,7 @@ target_sources(neurohand_ui PRIVATE
     src/hand_widget.cpp
     src/first_run_page.cpp
     src/head_map_widget.cpp
+    src/hand_safety_bar.cpp
     src/live_session_page.cpp
     src/login_page.cpp
     src/main_window.cpp
@@ -43,5 +45,6 @@ target_sources(neurohand_ui PRIVATE
 target_include_directories(neurohand_ui PUBLIC include PRIVATE src)
 set_target_properties(neurohand_ui PROPERTIES AUTOMOC ON)
 target_link_libraries(neurohand_ui
-    PUBLIC Qt6::Widgets Qt6::PrintSupport QCustomPlotQt6::QCustomPlotQt6 neurohand::engine neurohand::db
+    PUBLIC Qt6::Widgets Qt6::PrintSupport QCustomPlotQt6::QCustomPlotQt6 neurohand::engine_core
+           neurohand::db
     PRIVATE neurohand::report neurohand::options neurohand::warnings)

@@ -1,28 +1,23 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// neurohand-cli demo: a headless therapy session with the simulated EPOC+ headset and the
-// simulated exoskeleton: cue-driven trials, the online decoder, the active BCI mode, and the
-// decisions printed as they happen. With --calibrate N, a calibration phase comes first: N cue
-// trials per class recorded from the simulated headset, the ICA and classifier re-fitted on them
-// (engine/calibration), and the therapy phase decoded with the calibrated bundle.
+// neurohand-cli demo: a headless therapy session run by the same TherapySession as the GUI:
+// cue-driven trials, the online decoder, the chosen mode, and what happens printed as it
+// happens. The hand is the simulated exoskeleton or a real one on a serial port (--exo), the
+// headset the simulated EPOC+, a recording, or an Emotiv headset (--headset). With
+// --calibrate N, a calibration phase comes first (N cue trials per class; ICA and decoder
+// re-fitted; the therapy decodes with the calibrated bundle).
 #include "app_paths.h"
 #include "commands.h"
-#include "trial_records.h"
+#include "source_registry.h"
 
 #include <neurohand/db/progress.h>
+#include <neurohand/db/recording_sink.h>
 #include <neurohand/db/repositories.h>
 #include <neurohand/db/worker.h>
 #include <neurohand/engine/calibration/calibration.h>
-#include <neurohand/engine/data/label_rule.h>
-#include <neurohand/engine/devices/exo_controller.h>
-#include <neurohand/engine/devices/session_runner.h>
-#include <neurohand/engine/devices/simulated_exo.h>
-#include <neurohand/engine/exo/modes.h>
+#include <neurohand/engine/devices/exo_link.h>
 #include <neurohand/engine/model/bundle.h>
 #include <neurohand/engine/model/evaluation.h>
-#include <neurohand/engine/model/sha256.h>
-#include <neurohand/engine/realtime/bundle_scorer.h>
-#include <neurohand/engine/realtime/simulated_headset.h>
-#include <neurohand/engine/realtime/trial_tracker.h>
+#include <neurohand/engine/session/therapy_session.h>
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
@@ -33,8 +28,8 @@
 #include <QTextStream>
 #include <QTimer>
 
+#include <atomic>
 #include <csignal>
-#include <future>
 #include <memory>
 
 namespace neurohand::cli {
@@ -42,6 +37,7 @@ namespace neurohand::cli {
 namespace {
 
 using namespace neurohand::engine;
+using namespace neurohand::engine::session;
 
 std::atomic<bool> g_interrupted{false};
 
@@ -61,365 +57,191 @@ struct DemoOptions {
     QString calibrationClassifier; ///< empty = the base bundle's kind
     std::vector<std::string> calibrationDecoders{"auto"}; ///< candidates calibration compares
     bool calibrationIca = true;
-    double scoreDelaySec = 1.5; ///< second success figure: decisions from onset + this
+    double scoreDelaySec = 1.5;
+    QString exo = QStringLiteral("simulated");     ///< "simulated" or a serial port
+    QString headset = QStringLiteral("simulated"); ///< a source key (source_registry.h)
+    TherapyMode mode = TherapyMode::Active;
+    bool clearEstopConfirmed = false; ///< the operator confirmed the hand is open: clear latches
 };
 
 /// The patient the headless demo records its sessions under.
 const QString kDemoPatientCode = QStringLiteral("DEMO-001");
 
-/// 95 % Wilson score interval of `k` successes in `n` trials, as fractions.
-std::pair<double, double> wilsonInterval(int k, int n) {
-    const db::Proportion p = db::wilsonInterval(k, n);
-    return {p.low, p.high};
+QString estimate(const model::Estimate& e) {
+    return QString::fromStdString(model::formatEstimate(e));
 }
 
-std::int64_t steadyNowNs() {
-    return std::chrono::duration_cast<std::chrono::nanoseconds>(
-               std::chrono::steady_clock::now().time_since_epoch())
-        .count();
+QString faultList(std::uint16_t faults) {
+    QStringList names;
+    const std::pair<std::uint16_t, const char*> bits[] = {{exo::kFaultEStop, "e-stop"},
+                                                          {exo::kFaultWatchdog, "watchdog"},
+                                                          {exo::kFaultStall, "stall"},
+                                                          {exo::kFaultBrownOut, "brown-out"},
+                                                          {exo::kFaultRangeLimit, "range-limit"}};
+    for (const auto& [bit, name] : bits) {
+        if ((faults & bit) != 0) {
+            names << QLatin1String(name);
+        }
+    }
+    return names.join(u", ");
 }
 
-class DemoSession : public QObject {
+/// Prints what the session does and plays the operator's part: proceeds past the electrode
+/// check, starts and accepts the calibration, confirms the open hand at power-on (starting the
+/// demo is that confirmation) and clears a latched fault only with --clear-estop-confirmed.
+class DemoRun : public QObject {
 public:
-    DemoSession(const DemoOptions& options, model::ModelBundle bundle)
-        : m_options(options)
-        , m_bundle(std::move(bundle))
-        , m_out(stdout)
-        , m_delayedTracker(options.scoreDelaySec) {}
+    explicit DemoRun(DemoOptions options)
+        : m_options(std::move(options))
+        , m_out(stdout) {}
+
+    ~DemoRun() override { m_thread.reset(); }
 
     Result<void> start() {
+        std::shared_ptr<RecordingSink> sink;
+        SessionPlan plan;
         if (!m_options.database.isEmpty()) {
-            if (auto recording = openRecords(); !recording) {
-                return recording;
+            auto opened = openRecords(plan);
+            if (!opened) {
+                return opened;
             }
+            sink = std::make_shared<db::DatabaseRecordingSink>(*m_db, m_actor);
         }
-        m_phase = m_options.calibrateTrials > 0 ? Phase::Calibration : Phase::Therapy;
-        m_exo = std::make_unique<ExoController>(std::make_unique<SimulatedExoLink>());
+        plan.patientCode = kDemoPatientCode;
+        plan.mode = m_options.mode;
+        plan.alternateCues = true; // rest, move, rest, ...
+        plan.baseBundle = m_options.bundle.toStdString();
+        plan.calibrationTrialsPerClass = m_options.calibrateTrials;
+        plan.getReadySec = 2.0; // the decoder's first window needs 2 s (filters + one window)
+        plan.cueSec = m_options.moveSec;
+        plan.restCueSec = m_options.restSec;
+        plan.calibrationCueSec = m_options.moveSec;
+        plan.scoreDelaySec = m_options.scoreDelaySec;
+        plan.seed = m_options.seed;
+        const double meanCueSec = (m_options.restSec + m_options.moveSec) / 2.0;
+        plan.trials = m_options.trials > 0
+                          ? m_options.trials
+                          : std::max(2, static_cast<int>(m_options.minutes * 60.0 / meanCueSec));
+        plan.calibration.refitIca = m_options.calibrationIca;
+        plan.calibration.classifierKind = m_options.calibrationClassifier.toStdString();
+        plan.calibration.decoders = m_options.calibrationDecoders;
+        plan.calibration.seed = m_options.seed;
+        if (auto dir = calibrationDir(); dir) {
+            plan.calibrationDir = *dir;
+        } else {
+            return std::unexpected(dir.error());
+        }
+        plan.record.eegDevice = m_options.headset;
+        plan.record.exoDevice = m_options.exo == QLatin1String("simulated")
+                                    ? QStringLiteral("simulated")
+                                    : QStringLiteral("serial:%1").arg(m_options.exo);
+        plan.record.notes = QStringLiteral("headless demo, seed %1, mode %2")
+                                .arg(m_options.seed)
+                                .arg(QLatin1String(modeKey(m_options.mode)));
 
-        connect(m_exo.get(), &ExoController::connected, this, [this](const exo::DeviceInfo& info) {
-            m_limits = exo::HandLimits::fromDeviceInfo(info);
-            m_active.emplace(*m_limits, exo::ActiveMode::Config{});
-            (void)m_exo->setMode(exo::DeviceMode::Active);
-            line(QStringLiteral("exoskeleton connected (simulated), speed cap %1 °/s")
-                     .arg(m_limits->speedCapDps));
-            if (auto started = startRunner(m_options.seed); !started) {
-                line(QStringLiteral("decoder failed: %1")
-                         .arg(QString::fromStdString(started.error().message())));
-                finish(kExitFailure);
+        SessionDevices devices;
+        const bool simulated = m_options.headset.startsWith(QLatin1String("simulated"));
+        devices.simulatedPatient = simulated;
+        devices.makeSource =
+            [this, simulated,
+             calls = std::make_shared<int>(0)]() -> Result<std::unique_ptr<EegSource>> {
+            QString key = m_options.headset;
+            if (simulated) {
+                // A new stretch of the same simulated patient for each phase.
+                const std::uint64_t seed =
+                    *calls == 0 ? m_options.seed : m_options.seed * 1000003ULL + 7ULL;
+                key = QStringLiteral("simulated:%1").arg(seed);
             }
-        });
-        connect(m_exo.get(), &ExoController::connectionFailed, this, [this](const Error& e) {
-            line(QStringLiteral("exoskeleton failed: %1").arg(QString::fromStdString(e.message())));
-            finish(kExitFailure);
-        });
-        // Newest EEG sample → hand command on the wire, for every command a decision caused.
-        connect(m_exo.get(), &ExoController::commandWritten, this,
-                [this](exo::Command command, std::int64_t writtenNs) {
-                    if (command == exo::Command::SetTargets && m_pendingCommandSampleNs != 0) {
-                        m_sampleToCommand.add(
-                            static_cast<double>(writtenNs - m_pendingCommandSampleNs) / 1e6);
-                        m_pendingCommandSampleNs = 0;
-                    }
+            ++*calls;
+            return app::createSource(m_registry, key);
+        };
+        devices.makeExoLink = [port = m_options.exo] { return makeExoLink(port); };
+
+        m_thread = std::make_unique<TherapySessionThread>(std::move(plan), std::move(devices),
+                                                          std::move(sink));
+        TherapySession* s = m_thread->session();
+        connect(s, &TherapySession::logLine, this, [this](const QString& text) { line(text); });
+        connect(s, &TherapySession::phaseChanged, this, &DemoRun::onPhase);
+        connect(s, &TherapySession::handChanged, this, &DemoRun::onHand);
+        connect(s, &TherapySession::notice, this, &DemoRun::onNotice);
+        connect(s, &TherapySession::decisionReady, this,
+                [this](const WindowDecision& d, double) { onDecision(d); });
+        connect(s, &TherapySession::calibrationFitted, this,
+                [this](std::shared_ptr<const calibration::CalibrationResult> r, bool) {
+                    onCalibrated(*r);
                 });
-        connect(m_exo.get(), &ExoController::faultsRaised, this,
-                [this](std::uint16_t newFaults, std::uint16_t) {
-                    line(QStringLiteral("exoskeleton fault 0x%1")
-                             .arg(newFaults, 4, 16, QLatin1Char('0')));
+        connect(s, &TherapySession::calibrationFailed, this, [this](const Error& e) {
+            line(QStringLiteral("calibration failed: %1").arg(QString::fromStdString(e.message())));
+            m_exitCode = kExitFailure;
+            m_thread->session()->end(QStringLiteral("calibration failed"));
+        });
+        connect(s, &TherapySession::decodingWith, this,
+                [this](const QString& path, const QString& why) {
+                    line(QStringLiteral("decoding with %1 (%2)").arg(path, why));
                 });
+        connect(s, &TherapySession::ended, this, &DemoRun::onEnded);
+
         m_watch.setInterval(100);
         connect(&m_watch, &QTimer::timeout, this, [this] {
-            if (g_interrupted.load()) {
-                line(QStringLiteral("interrupted"));
-                finish(kExitOk);
+            if (g_interrupted.load() && !m_interruptSeen) {
+                m_interruptSeen = true;
+                line(QStringLiteral("interrupted: ending the session (hand relaxed, device idle)"));
+                m_thread->session()->end(QStringLiteral("interrupted by a signal"));
             }
         });
         m_watch.start();
+        m_clock.start();
         if (m_options.calibrateTrials > 0) {
             line(QStringLiteral("NeuroHand demo: calibration first (%1 trials per class), then "
                                 "therapy")
                      .arg(m_options.calibrateTrials));
         }
-        line(QStringLiteral("NeuroHand demo: simulated EPOC+ and exoskeleton, %1 min, cues "
-                            "rest %2 s / move %3 s (Ctrl-C ends the session)")
-                 .arg(m_options.minutes)
+        line(QStringLiteral("NeuroHand demo: headset %1, exoskeleton %2, %3 trials, cues rest %4 "
+                            "s / move %5 s (Ctrl-C ends the session)")
+                 .arg(m_options.headset, m_options.exo)
+                 .arg(m_options.trials > 0
+                          ? m_options.trials
+                          : std::max(2, static_cast<int>(m_options.minutes * 60.0 / meanCueSec)))
                  .arg(m_options.restSec)
                  .arg(m_options.moveSec));
-        return m_exo->start();
-    }
-
-    int exitCode() const noexcept { return m_exitCode; }
-
-private:
-    enum class Phase { Calibration, Computing, Therapy };
-
-    double now() const { return static_cast<double>(m_clock.elapsed()) / 1000.0; }
-
-    // A fresh simulated headset (the same simulated patient, a new stretch of signal for each
-    // phase) with the online decoder of the current bundle.
-    Result<void> startRunner(std::uint64_t seed) {
-        SimulatedHeadsetConfig headsetConfig;
-        headsetConfig.seed = seed;
-        // Background EEG from measured real EEG (docs/realtime-simulator.md).
-        headsetConfig.background = SimulatedBackground::Measured;
-        auto headset = std::make_unique<SimulatedHeadset>(headsetConfig);
-        m_headset = headset.get();
-        // The calibrated bundle carries the patient's decision thresholds (the base: defaults).
-        const DecoderConfig decoderConfig = decoderConfigFor(m_bundle);
-        auto decoder = DecoderEngine::create(m_bundle.preprocess(), headset->info(),
-                                             makeBundleScorer(m_bundle), decoderConfig);
-        if (!decoder) {
-            return std::unexpected(decoder.error());
-        }
-        // Each therapy cue restarts the decision policy (the runner owns the engine from here).
-        m_cueSignal = decoder->cueSignal();
-        m_runner = std::make_unique<SessionRunner>(std::move(headset), std::move(*decoder));
-        connect(m_runner.get(), &SessionRunner::started, this, [this](const SourceInfo& info) {
-            if (!m_clock.isValid()) {
-                m_clock.start();
-                m_sessionStartUtc = QDateTime::currentDateTimeUtc();
-            }
-            line(QStringLiteral("headset %1: %2 channels at %3 Hz; %4 with %5")
-                     .arg(QString::fromStdString(info.name))
-                     .arg(info.channelLabels.size())
-                     .arg(info.sampleRateHz)
-                     .arg(m_phase == Phase::Calibration ? QStringLiteral("recording calibration")
-                                                        : QStringLiteral("decoding"))
-                     .arg(QString::fromStdString(m_bundle.info().classifierKind)));
-            // The decoder's first window needs 2 s (filter warm-up + one window).
-            QTimer::singleShot(2000, this, [this] { nextCue(); });
-        });
-        connect(m_runner.get(), &SessionRunner::decisionReady, this,
-                [this](const WindowDecision& d) { onDecision(d); });
-        connect(m_runner.get(), &SessionRunner::sourceFailed, this, [this](const Error& e) {
-            line(QStringLiteral("headset failed: %1; hand relaxed")
-                     .arg(QString::fromStdString(e.message())));
-            finish(kExitFailure);
-        });
-        if (m_phase == Phase::Calibration) {
-            m_calibrationSamples.clear();
-            m_calibrationSampleCount = 0;
-            connect(m_runner.get(), &SessionRunner::rawReady, this,
-                    [this](const SampleMatrix& samples, const std::vector<ContactQuality>&) {
-                        if (m_phase == Phase::Calibration && samples.cols() > 0) {
-                            m_calibrationSampleCount += samples.cols();
-                            m_calibrationSamples.push_back(samples);
-                        }
-                    });
-        }
-        m_runner->start();
+        s->start();
         return {};
     }
 
-    // Calibration phase: the same alternating cue schedule as the therapy, the simulated patient
-    // following the cues, one Event per cue block on the headset's own sample clock.
-    void nextCalibrationCue() {
-        const double rateHz = m_headset->info().sampleRateHz;
-        const double atSec = static_cast<double>(m_headset->samplesGenerated()) / rateHz;
-        if (!m_calibrationEvents.empty()) {
-            auto& last = m_calibrationEvents.back();
-            last.durationSec = atSec - last.onsetSec;
-        }
-        const int total = 2 * m_options.calibrateTrials;
-        if (static_cast<int>(m_calibrationEvents.size()) >= total) {
-            runCalibration();
-            return;
-        }
-        const bool move = m_calibrationEvents.size() % 2 == 1; // rest, move, rest, ...
-        m_calibrationEvents.push_back(
-            Event{atSec, 0.0, move ? 1 : 0, move ? std::string("move") : std::string("rest")});
-        m_headset->setIntent(move);
-        line(QStringLiteral("calibration cue %1/%2: %3")
-                 .arg(m_calibrationEvents.size())
-                 .arg(total)
-                 .arg(move ? QStringLiteral("IMAGINE CLOSING THE HAND") : QStringLiteral("rest")));
-        QTimer::singleShot(static_cast<int>(1000 * (move ? m_options.moveSec : m_options.restSec)),
-                           this, [this] { nextCalibrationCue(); });
+private:
+    void line(const QString& text) {
+        m_out << QString::number(static_cast<double>(m_clock.elapsed()) / 1000.0, 'f', 2)
+                     .rightJustified(8)
+              << " s  " << text << '\n';
+        m_out.flush();
     }
 
-    // Stops the recording and calibrates on a worker thread (the event loop keeps the hand's
-    // heartbeat going); the therapy phase starts when the calibrated bundle is loaded.
-    void runCalibration() {
-        m_phase = Phase::Computing;
-        const SourceInfo info = m_runner->sourceInfo();
-        m_runner->stop();
-        m_runner->disconnect(this);
-        m_runner.reset();
-        m_headset = nullptr;
-        Recording recording;
-        recording.path = "simulated-epoc-seed" + std::to_string(m_options.seed);
-        recording.format = "simulated EPOC+";
-        recording.channelLabels = info.channelLabels;
-        recording.sampleRateHz = info.sampleRateHz;
-        recording.samplesUv.resize(static_cast<Eigen::Index>(info.channelLabels.size()),
-                                   m_calibrationSampleCount);
-        Eigen::Index at = 0;
-        for (const auto& chunk : m_calibrationSamples) {
-            recording.samplesUv.middleCols(at, chunk.cols()) = chunk;
-            at += chunk.cols();
-        }
-        m_calibrationSamples.clear();
-        recording.events = m_calibrationEvents;
-        line(QStringLiteral("calibration recording: %1 s, %2 cue blocks; fitting ICA and %3")
-                 .arg(recording.durationSec(), 0, 'f', 1)
-                 .arg(recording.events.size())
-                 .arg(m_options.calibrationClassifier.isEmpty()
-                          ? QString::fromStdString(m_bundle.info().classifierKind)
-                          : m_options.calibrationClassifier));
-        if (auto path = calibratedBundlePath(); path) {
-            m_calibratedPath = *path;
-        } else {
-            line(QString::fromStdString(path.error().message()));
-            finish(kExitFailure);
-            return;
-        }
-        calibration::CalibrationOptions options;
-        options.windowSec = m_bundle.info().samples / m_bundle.preprocess().targetRateHz;
-        options.refitIca = m_options.calibrationIca;
-        options.classifierKind = m_options.calibrationClassifier.toStdString();
-        options.decoders = m_options.calibrationDecoders;
-        options.seed = m_options.seed;
-        options.overwrite = true;
-        // The bundle is not touched by this thread until the future is ready.
-        m_calibration =
-            std::async(std::launch::async, [this, options, recording = std::move(recording),
-                                            out = m_calibratedPath] {
-                const auto rule = data::LabelRule::parse("rest=rest,move=move");
-                return calibration::calibrateBundle(m_bundle, recording, *rule, options, out);
-            });
-        m_calibrationPoll.setInterval(100);
-        connect(&m_calibrationPoll, &QTimer::timeout, this, [this] {
-            if (m_calibration.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
-                m_calibrationPoll.stop();
-                onCalibrated(m_calibration.get());
-            }
-        });
-        m_calibrationPoll.start();
-    }
-
-    // With --db the bundle is kept under the data folder (the calibration record names it),
-    // else in a temporary folder removed at exit.
-    Result<std::filesystem::path> calibratedBundlePath() {
-        const QString name =
-            QStringLiteral("demo-%1-seed%2")
-                .arg(QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMdd-HHmmss")))
-                .arg(m_options.seed);
-        if (m_recorder) {
+    Result<std::filesystem::path> calibrationDir() {
+        if (m_db) {
             const QString dir =
                 app::resolvePaths(QString(), QString()).dataDir + QStringLiteral("/calibrations");
             if (!QDir().mkpath(dir)) {
                 return fail(ErrorCode::Io, "calibration: cannot create " + dir.toStdString());
             }
-            return std::filesystem::path((dir + QLatin1Char('/') + name).toStdString());
+            return std::filesystem::path(dir.toStdString());
         }
         m_tempDir = std::make_unique<QTemporaryDir>();
         if (!m_tempDir->isValid()) {
             return fail(ErrorCode::Io, "calibration: no temporary folder");
         }
-        return std::filesystem::path(m_tempDir->filePath(name).toStdString());
-    }
-
-    void onCalibrated(const Result<calibration::CalibrationResult>& result) {
-        if (!result) {
-            line(QStringLiteral("calibration failed: %1")
-                     .arg(QString::fromStdString(result.error().message())));
-            finish(kExitFailure);
-            return;
-        }
-        const auto& r = *result;
-        const auto est = [](const model::Estimate& e) {
-            return QString::fromStdString(model::formatEstimate(e));
-        };
-        line(QStringLiteral("calibration: %1 rest + %2 move trials, %3 + %4 windows (%5 gated), "
-                            "%6 ICA components removed [%7]")
-                 .arg(r.trialsRest)
-                 .arg(r.trialsMove)
-                 .arg(r.windowsRest)
-                 .arg(r.windowsMove)
-                 .arg(r.windowsGated)
-                 .arg(r.icaComponentsRemoved.size())
-                 .arg(componentList(r.icaComponentsRemoved)));
-        for (const auto& reason : r.icaComponentReasons) {
-            line(QStringLiteral("  removed: %1").arg(QString::fromStdString(reason)));
-        }
-        line(QString::fromStdString("calibration decoder selection: " +
-                                    r.toJson().at("decoder_selection").dump()));
-        line(QStringLiteral("calibration accuracy (window level, grouped %1-fold over trials, 95 % "
-                            "CI by trial bootstrap): calibrated %2, base model %3")
-                 .arg(r.folds)
-                 .arg(est(r.calibratedAccuracy), est(r.baseAccuracy)));
-        line(
-            QStringLiteral("calibration per-trial accuracy (majority vote): calibrated %1, base %2")
-                .arg(est(r.calibratedTrialAccuracy), est(r.baseTrialAccuracy)));
-        line(QStringLiteral("calibration decision thresholds on %1 / off %2 (%3 objective): "
-                            "out-of-fold trial balanced accuracy %4 (default 0.6 / 0.4: %5), "
-                            "trial TPR %6, FPR %7; window balanced accuracy %8 (at 0.5: %9)")
-                 .arg(r.decision.onThreshold, 0, 'f', 2)
-                 .arg(r.decision.offThreshold, 0, 'f', 2)
-                 .arg(QString::fromStdString(r.decision.objective))
-                 .arg(r.decision.trialBalancedAccuracyCv, 0, 'f', 3)
-                 .arg(r.decision.trialBalancedAccuracyAtDefault, 0, 'f', 3)
-                 .arg(r.decision.trialTruePositiveRateCv, 0, 'f', 2)
-                 .arg(r.decision.trialFalsePositiveRateCv, 0, 'f', 2)
-                 .arg(r.decision.balancedAccuracyCv, 0, 'f', 3)
-                 .arg(r.decision.balancedAccuracyAtHalf, 0, 'f', 3));
-        m_calibrationResult = r;
-        if (m_recorder) {
-            db::CalibrationRecord c;
-            c.createdAt = QDateTime::currentDateTimeUtc();
-            c.trials = r.trialsRest + r.trialsMove;
-            c.accuracy = r.calibratedAccuracy.value;
-            c.accuracyCiLow = r.calibratedAccuracy.low;
-            c.accuracyCiHigh = r.calibratedAccuracy.high;
-            c.icaComponentsRemoved = r.icaComponentsRemoved;
-            c.accepted = true; // the demo's therapist accepts every calibration
-            c.bundlePath = QString::fromStdString(m_calibratedPath.string());
-            c.baseAccuracy = r.baseAccuracy.value;
-            c.baseAccuracyCiLow = r.baseAccuracy.low;
-            c.baseAccuracyCiHigh = r.baseAccuracy.high;
-            c.decoder = QString::fromStdString(r.chosen);
-            auto stored = m_recorder->recordCalibration(c).get();
-            line(stored ? QStringLiteral("calibration stored (record %1)").arg(stored->id)
-                        : QStringLiteral("calibration NOT stored: %1")
-                              .arg(QString::fromStdString(stored.error().message())));
-        }
-        auto loaded = model::ModelBundle::load(m_calibratedPath);
-        if (!loaded) {
-            line(QStringLiteral("calibrated bundle %1 does not load: %2")
-                     .arg(QString::fromStdString(m_calibratedPath.string()),
-                          QString::fromStdString(loaded.error().message())));
-            finish(kExitFailure);
-            return;
-        }
-        m_bundle = std::move(*loaded);
-        line(QStringLiteral("therapy with the calibrated bundle %1")
-                 .arg(QString::fromStdString(m_calibratedPath.string())));
-        m_phase = Phase::Therapy;
-        m_therapyStartSec = now();
-        // A new stretch of the same simulated patient for the therapy phase.
-        if (auto started = startRunner(m_options.seed * 1000003ULL + 7ULL); !started) {
-            line(QStringLiteral("decoder failed: %1")
-                     .arg(QString::fromStdString(started.error().message())));
-            finish(kExitFailure);
-        }
-    }
-
-    static QString componentList(const std::vector<int>& components) {
-        QStringList parts;
-        for (const int c : components) {
-            parts << QString::number(c);
-        }
-        return parts.join(QLatin1Char(' '));
+        return std::filesystem::path(m_tempDir->path().toStdString());
     }
 
     // Records the demo like the GUI does: the demo patient, one session, every trial, and what
-    // the exoskeleton did. A session left running by a crash is marked interrupted first.
-    Result<void> openRecords() {
+    // the hand did. A session whose lease went stale (a crashed program) is marked interrupted
+    // first; a live one is left alone.
+    Result<void> openRecords(SessionPlan& plan) {
         auto worker = db::DatabaseWorker::start(m_options.database);
         if (!worker) {
             return std::unexpected(worker.error());
         }
         m_db = std::move(*worker);
-        const auto actor = db::Actor::system(QStringLiteral("demo"));
+        const auto actor = m_actor;
         auto interrupted = m_db->submit<int>([actor](const db::Connection& c) {
                                    return db::SessionRepository(c).markInterrupted(actor);
                                })
@@ -448,292 +270,177 @@ private:
         if (!patient) {
             return std::unexpected(patient.error());
         }
-        m_recorder.emplace(*m_db, actor);
-        db::SessionStart start;
-        start.patientId = patient->id;
-        start.mode = db::SessionMode::Active;
-        start.eegDevice = QStringLiteral("simulated");
-        start.exoDevice = QStringLiteral("simulated");
-        auto hash = model::sha256OfFile(m_bundle.folder() / model::kModelFile);
-        start.modelBundleHash = hash ? QString::fromStdString(*hash) : QString();
-        start.startedAt = QDateTime::currentDateTimeUtc();
-        start.notes = QStringLiteral("headless demo, seed %1").arg(m_options.seed);
-        auto session = m_recorder->begin(start).get();
-        if (!session) {
-            return std::unexpected(session.error());
-        }
-        m_out << "recording to " << m_options.database << " (patient " << kDemoPatientCode
-              << ", session " << session->id << ")\n";
+        plan.record.patientId = patient->id;
+        m_out << "recording to " << m_options.database << " (patient " << kDemoPatientCode << ")\n";
         return {};
     }
 
-    /// Stores a trial as scored from scoreDelaySec after its cue (as the GUI does).
-    void recordTrial(const std::optional<TrialResult>& r) {
-        if (!m_recorder || !r) {
-            return;
+    void onPhase(SessionPhase phase) {
+        if (phase == SessionPhase::ElectrodeCheck) {
+            line(QStringLiteral("electrode check: not shown headless; continuing"));
+            m_thread->session()->proceedFromElectrodes();
+        } else if (phase == SessionPhase::Calibration) {
+            m_thread->session()->startCalibration();
         }
-        // Each trial is committed on its own; the future is kept only to report a failure.
-        m_pendingTrials.push_back(
-            m_recorder->recordTrial(app::toTrialRecord(*r, m_sessionStartUtc)));
     }
 
-    void recordExo(const QString& kind, const QString& detail) {
-        if (!m_recorder) {
+    void onHand(const HandState& hand) {
+        if (hand.readiness == m_readiness) {
             return;
         }
-        db::ExoEvent e;
-        e.at = QDateTime::currentDateTimeUtc();
-        e.kind = kind;
-        e.detail = detail;
-        m_pendingExo.push_back(m_recorder->recordExoEvent(e));
-    }
-
-    void closeRecords(bool interrupted) {
-        if (!m_recorder) {
-            return;
-        }
-        std::size_t failed = 0;
-        for (auto& f : m_pendingTrials) {
-            failed += f.get().has_value() ? 0 : 1;
-        }
-        for (auto& f : m_pendingExo) {
-            failed += f.get().has_value() ? 0 : 1;
-        }
-        auto finished = m_recorder
-                            ->finish(interrupted ? db::SessionStatus::Interrupted
-                                                 : db::SessionStatus::Completed)
-                            .get();
-        line(QStringLiteral("records: %1 trials stored%2; session %3")
-                 .arg(m_pendingTrials.size() - failed)
-                 .arg(failed > 0 ? QStringLiteral(", %1 writes FAILED").arg(failed) : QString())
-                 .arg(finished ? (interrupted ? QStringLiteral("marked interrupted")
-                                              : QStringLiteral("completed"))
-                               : QString::fromStdString(finished.error().message())));
-    }
-
-    void line(const QString& text) {
-        if (m_clock.isValid()) {
-            m_out << QString::number(now(), 'f', 2).rightJustified(8) << " s  ";
-        } else {
-            m_out << "           ";
-        }
-        m_out << text << '\n';
-        m_out.flush();
-    }
-
-    void nextCue() {
-        if (m_finished) {
-            return;
-        }
-        if (m_phase == Phase::Calibration) {
-            nextCalibrationCue();
-            return;
-        }
-        if (m_phase != Phase::Therapy || m_headset == nullptr) {
-            return;
-        }
-        const bool timeUp = now() - m_therapyStartSec >= m_options.minutes * 60.0;
-        // The running trial counts: it ends at this cue.
-        const bool enough = m_options.trials > 0 && static_cast<int>(m_tracker.results().size()) +
-                                                            (m_tracker.running() ? 1 : 0) >=
-                                                        m_options.trials;
-        const Cue cue = m_nextCue;
-        if (timeUp || enough) {
-            if (auto done = m_tracker.end(now())) {
-                report(*done);
+        m_readiness = hand.readiness;
+        if (hand.readiness == HandReadiness::Unpowered) {
+            line(QStringLiteral("hand unpowered: starting the demo is the operator's confirmation "
+                                "that the hand is open and relaxed; powering on at the open "
+                                "angle"));
+            m_thread->session()->confirmHandOpen();
+        } else if (hand.readiness == HandReadiness::Latched) {
+            if (m_options.clearEstopConfirmed && !m_clearUsed) {
+                m_clearUsed = true;
+                line(QStringLiteral("exoskeleton reports a latched fault (%1): clearing it, as "
+                                    "--clear-estop-confirmed says the hand is open and relaxed")
+                         .arg(faultList(hand.faults)));
+                m_thread->session()->clearLatchedFaults(
+                    QStringLiteral("neurohand-cli demo --clear-estop-confirmed"));
+            } else {
+                line(QStringLiteral("exoskeleton reports a latched fault (%1); check that the "
+                                    "hand is open and relaxed and run again with "
+                                    "--clear-estop-confirmed to clear it")
+                         .arg(faultList(hand.faults)));
+                m_exitCode = kExitFailure;
+                m_thread->session()->end(
+                    QStringLiteral("latched fault at connect: %1").arg(faultList(hand.faults)));
             }
-            recordTrial(m_delayedTracker.end(now()));
-            finish(kExitOk);
-            return;
         }
-        if (auto done = m_tracker.begin(cue, now())) {
-            report(*done);
+    }
+
+    void onNotice(const SessionNotice& n) {
+        if (n.paused && m_thread && !m_thread->session()->hasEnded()) {
+            // Headless, nobody can resolve a fault: the session ends as interrupted.
+            m_exitCode = kExitFailure;
+            m_thread->session()->end(n.detail);
         }
-        recordTrial(m_delayedTracker.begin(cue, now()));
-        m_cueOnsetSec = now();
-        m_headset->setIntent(cue == Cue::Move); // the simulated patient follows the cue
-        // A new trial: the previous trial's latched decision must not carry into this one.
-        if (m_cueSignal) {
-            m_cueSignal->notify();
-        }
-        line(QStringLiteral("cue: %1").arg(cue == Cue::Move ? QStringLiteral("IMAGINE CLOSING "
-                                                                             "THE HAND")
-                                                            : QStringLiteral("rest")));
-        m_nextCue = cue == Cue::Move ? Cue::Rest : Cue::Move;
-        QTimer::singleShot(
-            static_cast<int>(1000 * (cue == Cue::Move ? m_options.moveSec : m_options.restSec)),
-            this, [this] { nextCue(); });
     }
 
     void onDecision(const WindowDecision& d) {
-        if (m_phase != Phase::Therapy) {
-            return; // no hand movement and no scoring while calibrating
-        }
-        m_tracker.add(d, now());
-        m_delayedTracker.add(d, now());
-        if (d.changed || !d.decision.usable()) {
-            if (d.changed) {
-                QString gates;
-                for (const auto& g : d.decision.gateReasons) {
-                    gates += QStringLiteral(" [%1]").arg(QString::fromStdString(g));
-                }
-                line(QStringLiteral("decision %1  p=%2  latency %3 ms%4")
-                         .arg(d.decision.move ? QStringLiteral("MOVE") : QStringLiteral("rest"))
-                         .arg(d.decision.probability, 0, 'f', 2)
-                         .arg(d.latencyMs, 0, 'f', 2)
-                         .arg(gates));
-            }
-        }
-        if (m_active && m_exo->isConnected()) {
-            if (auto command = m_active->onDecision(d.decision, steadyNowNs())) {
-                // Set before the call: the controller may write the frame inside it.
-                m_pendingCommandSampleNs = d.decision.newestSampleNs;
-                if (auto sent = m_exo->setTargets(*command); sent) {
-                    const bool closing = m_active->pose() == exo::HandPose::Closed;
-                    line(closing ? QStringLiteral("hand closing") : QStringLiteral("hand opening"));
-                    recordExo(
-                        closing ? QStringLiteral("close") : QStringLiteral("open"),
-                        QStringLiteral("active mode, p=%1").arg(d.decision.probability, 0, 'f', 2));
-                } else {
-                    m_pendingCommandSampleNs = 0;
-                    line(QStringLiteral("hand command refused: %1")
-                             .arg(QString::fromStdString(sent.error().message())));
-                }
-            }
-        }
-    }
-
-    void report(const TrialResult& r) {
-        QString delay;
-        if (r.firstMoveDelaySec) {
-            delay = QStringLiteral(", first movement decision +%1 s")
-                        .arg(*r.firstMoveDelaySec, 0, 'f', 2);
-        }
-        line(QStringLiteral("trial %1 (%2): decoded %3 %4, mean p=%5%6")
-                 .arg(r.index)
-                 .arg(QLatin1String(toString(r.cue)))
-                 .arg(r.decodedMove ? QStringLiteral("move") : QStringLiteral("rest"))
-                 .arg(r.correct ? QStringLiteral("correct") : QStringLiteral("wrong"))
-                 .arg(r.meanProbability, 0, 'f', 2)
-                 .arg(delay));
-    }
-
-    void finish(int code) {
-        if (m_finished) {
+        if (!d.changed) {
             return;
         }
-        m_finished = true;
-        m_exitCode = code;
+        QString gates;
+        for (const auto& g : d.decision.gateReasons) {
+            gates += QStringLiteral(" [%1]").arg(QString::fromStdString(g));
+        }
+        line(QStringLiteral("decision %1  p=%2  latency %3 ms%4")
+                 .arg(d.decision.move ? QStringLiteral("MOVE") : QStringLiteral("rest"))
+                 .arg(d.decision.probability, 0, 'f', 2)
+                 .arg(d.latencyMs, 0, 'f', 2)
+                 .arg(gates));
+    }
+
+    void onCalibrated(const calibration::CalibrationResult& r) {
+        QStringList removed;
+        for (const int c : r.icaComponentsRemoved) {
+            removed << QString::number(c);
+        }
+        line(QStringLiteral("calibration: %1 rest + %2 move cues, %3 + %4 windows (%5 gated), "
+                            "%6 ICA components removed [%7]")
+                 .arg(r.trialsRest)
+                 .arg(r.trialsMove)
+                 .arg(r.windowsRest)
+                 .arg(r.windowsMove)
+                 .arg(r.windowsGated)
+                 .arg(r.icaComponentsRemoved.size())
+                 .arg(removed.join(QLatin1Char(' '))));
+        for (const auto& reason : r.icaComponentReasons) {
+            line(QStringLiteral("  removed: %1").arg(QString::fromStdString(reason)));
+        }
+        line(QString::fromStdString("calibration decoder selection: " +
+                                    r.toJson().at("decoder_selection").dump()));
+        line(QStringLiteral("calibration accuracy (window level, grouped %1-fold over trials, 95 % "
+                            "CI by trial bootstrap): calibrated %2, base model %3")
+                 .arg(r.folds)
+                 .arg(estimate(r.calibratedAccuracy), estimate(r.baseAccuracy)));
+        line(QStringLiteral("calibration decision thresholds on %1 / off %2 (%3 objective)")
+                 .arg(r.decision.onThreshold, 0, 'f', 2)
+                 .arg(r.decision.offThreshold, 0, 'f', 2)
+                 .arg(QString::fromStdString(r.decision.objective)));
+        // The demo's operator accepts every calibration.
+        m_thread->session()->finishCalibration(CalibrationChoice::Accept);
+    }
+
+    void onEnded(const SessionOutcome& o) {
         m_watch.stop();
-        if (m_exo->isConnected() && m_limits) {
-            (void)m_exo->setMode(exo::DeviceMode::Idle);
-            (void)m_exo->setTargets(exo::makeCommand(*m_limits, 0.0, m_limits->relaxSpeedDps));
+        if (o.cause == NoticeKind::StartFailed) {
+            line(QStringLiteral("session did not start: %1").arg(o.reason));
+            m_exitCode = kExitFailure;
         }
-        if (m_runner) {
-            m_runner->stop();
-        }
-        if (m_tracker.running()) {
-            if (auto done = m_tracker.end(now())) {
-                report(*done);
-            }
-            recordTrial(m_delayedTracker.end(now()));
-        }
-        closeRecords(code != kExitOk || g_interrupted.load());
-        const auto& results = m_tracker.results();
-        if (!m_runner) {
-            QTimer::singleShot(300, this, [this] {
-                m_exo->stop();
-                QCoreApplication::exit(m_exitCode);
-            });
-            return;
-        }
-        const auto latency = m_runner->stats().latency.summary();
-        line(QStringLiteral("session ended: %1 trials, success %2 %, true positive rate %3, "
-                            "false positive rate %4")
-                 .arg(results.size())
-                 .arg(100.0 * m_tracker.successRate(), 0, 'f', 1)
-                 .arg(m_tracker.truePositiveRate(), 0, 'f', 2)
-                 .arg(m_tracker.falsePositiveRate(), 0, 'f', 2));
+        const auto& results = o.results;
         const auto correct = static_cast<int>(std::count_if(
             results.begin(), results.end(), [](const TrialResult& r) { return r.correct; }));
-        const auto wilson = wilsonInterval(correct, static_cast<int>(results.size()));
-        line(QStringLiteral("success %1/%2 trials = %3 % (95 % Wilson CI %4-%5 %)")
-                 .arg(correct)
-                 .arg(results.size())
-                 .arg(100.0 * m_tracker.successRate(), 0, 'f', 1)
-                 .arg(100.0 * wilson.first, 0, 'f', 1)
-                 .arg(100.0 * wilson.second, 0, 'f', 1));
-        const auto& delayed = m_delayedTracker.results();
-        const auto correctDelayed = static_cast<int>(std::count_if(
-            delayed.begin(), delayed.end(), [](const TrialResult& r) { return r.correct; }));
-        const auto wilsonDelayed = wilsonInterval(correctDelayed, static_cast<int>(delayed.size()));
-        line(QStringLiteral("scored from %1 s after each cue (the 1 s window no longer holds the "
-                            "previous cue): success %2/%3 = %4 % (95 % Wilson CI %5-%6 %), true "
-                            "positive rate %7, false positive rate %8")
-                 .arg(m_options.scoreDelaySec)
-                 .arg(correctDelayed)
-                 .arg(delayed.size())
-                 .arg(100.0 * m_delayedTracker.successRate(), 0, 'f', 1)
-                 .arg(100.0 * wilsonDelayed.first, 0, 'f', 1)
-                 .arg(100.0 * wilsonDelayed.second, 0, 'f', 1)
-                 .arg(m_delayedTracker.truePositiveRate(), 0, 'f', 2)
-                 .arg(m_delayedTracker.falsePositiveRate(), 0, 'f', 2));
+        const auto n = static_cast<int>(results.size());
+        const db::Proportion wilson = db::wilsonInterval(correct, n);
+        line(
+            QStringLiteral("session ended%1: %2 trials, success %3/%4 = %5 % (95 % Wilson CI "
+                           "%6-%7 %), scored from %8 s after each cue; true positive rate %9, "
+                           "false positive rate %10")
+                .arg(o.interrupted ? QStringLiteral(" (interrupted: %1)").arg(o.reason) : QString())
+                .arg(n)
+                .arg(correct)
+                .arg(n)
+                .arg(n > 0 ? 100.0 * correct / n : 0.0, 0, 'f', 1)
+                .arg(100.0 * wilson.low, 0, 'f', 1)
+                .arg(100.0 * wilson.high, 0, 'f', 1)
+                .arg(m_options.scoreDelaySec)
+                .arg(o.truePositiveRate, 0, 'f', 2)
+                .arg(o.falsePositiveRate, 0, 'f', 2));
         line(QStringLiteral("decisions %1, latency ms mean %2 P50 %3 P95 %4 max %5; ring "
-                            "overruns %6")
-                 .arg(m_runner->stats().windows)
-                 .arg(latency.meanMs, 0, 'f', 3)
-                 .arg(latency.p50Ms, 0, 'f', 3)
-                 .arg(latency.p95Ms, 0, 'f', 3)
-                 .arg(latency.maxMs, 0, 'f', 3)
-                 .arg(m_runner->overruns()));
-        const auto toCommand = m_sampleToCommand.summary();
+                            "overruns %6; decisions too old for the hand %7")
+                 .arg(o.decisions)
+                 .arg(o.latency.meanMs, 0, 'f', 3)
+                 .arg(o.latency.p50Ms, 0, 'f', 3)
+                 .arg(o.latency.p95Ms, 0, 'f', 3)
+                 .arg(o.latency.maxMs, 0, 'f', 3)
+                 .arg(o.ringOverruns)
+                 .arg(o.staleDecisions));
         line(QStringLiteral("newest sample → hand command written: %1 commands, ms mean %2 P50 %3 "
                             "P95 %4 max %5")
-                 .arg(toCommand.count)
-                 .arg(toCommand.meanMs, 0, 'f', 3)
-                 .arg(toCommand.p50Ms, 0, 'f', 3)
-                 .arg(toCommand.p95Ms, 0, 'f', 3)
-                 .arg(toCommand.maxMs, 0, 'f', 3));
-        // Give the relax command time to reach the simulated firmware before the link closes.
-        QTimer::singleShot(300, this, [this] {
-            m_exo->stop();
-            QCoreApplication::exit(m_exitCode);
-        });
+                 .arg(o.sampleToCommand.count)
+                 .arg(o.sampleToCommand.meanMs, 0, 'f', 3)
+                 .arg(o.sampleToCommand.p50Ms, 0, 'f', 3)
+                 .arg(o.sampleToCommand.p95Ms, 0, 'f', 3)
+                 .arg(o.sampleToCommand.maxMs, 0, 'f', 3));
+        if (m_db) {
+            line(QStringLiteral("records: %1 trials stored%2; session %3")
+                     .arg(o.trialsStored)
+                     .arg(o.trialsNotStored > 0 || o.failedWrites > 0
+                              ? QStringLiteral(", %1 trials NOT stored, %2 writes failed")
+                                    .arg(o.trialsNotStored)
+                                    .arg(o.failedWrites)
+                              : QString())
+                     .arg(o.interrupted ? QStringLiteral("interrupted")
+                                        : QStringLiteral("completed")));
+            if (o.trialsNotStored > 0 || o.failedWrites > 0) {
+                m_exitCode = kExitFailure;
+            }
+        }
+        if (o.interrupted && !m_interruptSeen && m_exitCode == kExitOk) {
+            m_exitCode = kExitFailure;
+        }
+        QCoreApplication::exit(m_exitCode);
     }
 
     DemoOptions m_options;
-    model::ModelBundle m_bundle;
-    std::unique_ptr<db::DatabaseWorker> m_db;
-    std::optional<db::SessionRecorder> m_recorder;
-    std::vector<std::future<Result<db::TrialRecord>>> m_pendingTrials;
-    std::vector<std::future<Result<db::ExoEvent>>> m_pendingExo;
-    QDateTime m_sessionStartUtc = QDateTime::currentDateTimeUtc();
     QTextStream m_out;
-    SimulatedHeadset* m_headset = nullptr;
-    std::unique_ptr<SessionRunner> m_runner;
-    std::optional<CueSignal> m_cueSignal; ///< restarts the runner's decision policy at a cue
-    std::unique_ptr<ExoController> m_exo;
-    std::optional<exo::HandLimits> m_limits;
-    std::optional<exo::ActiveMode> m_active;
-    TrialTracker m_tracker;
-    TrialTracker m_delayedTracker; ///< the same trials, decisions from onset + scoreDelaySec
-    double m_cueOnsetSec = 0.0;
-    double m_therapyStartSec = 0.0;
-    Phase m_phase = Phase::Therapy;
-    std::vector<SampleMatrix> m_calibrationSamples;
-    Eigen::Index m_calibrationSampleCount = 0;
-    std::vector<Event> m_calibrationEvents;
-    std::future<Result<calibration::CalibrationResult>> m_calibration;
-    QTimer m_calibrationPoll;
-    std::filesystem::path m_calibratedPath;
+    engine::EegSourceRegistry m_registry = app::makeSourceRegistry();
+    db::Actor m_actor = db::Actor::system(QStringLiteral("demo"));
+    std::unique_ptr<db::DatabaseWorker> m_db;
     std::unique_ptr<QTemporaryDir> m_tempDir;
-    std::optional<calibration::CalibrationResult> m_calibrationResult;
-    LatencyStats m_sampleToCommand;
-    std::int64_t m_pendingCommandSampleNs = 0;
-    Cue m_nextCue = Cue::Rest;
+    std::unique_ptr<TherapySessionThread> m_thread;
+    HandReadiness m_readiness = HandReadiness::Disconnected;
+    bool m_clearUsed = false;
+    bool m_interruptSeen = false;
     QElapsedTimer m_clock;
     QTimer m_watch;
-    bool m_finished = false;
     int m_exitCode = kExitOk;
 };
 
@@ -742,9 +449,10 @@ private:
 int runDemo(const QStringList& arguments) {
     QCommandLineParser parser;
     parser.setApplicationDescription(
-        QStringLiteral("A headless therapy session with the simulated EPOC+ headset and the "
-                       "simulated exoskeleton: cue-driven trials decoded online in the active "
-                       "BCI mode, decisions printed as they happen."));
+        QStringLiteral("A headless therapy session, run by the same session core as the GUI: "
+                       "cue-driven trials decoded online, the hand driven in the chosen mode, "
+                       "what happens printed as it happens. SIGINT/SIGTERM end it cleanly (hand "
+                       "relaxed, device idle, session recorded)."));
     parser.addHelpOption();
     const QCommandLineOption minutesOpt(QStringLiteral("minutes"),
                                         QStringLiteral("Session length (default 1)."),
@@ -786,11 +494,31 @@ int runDemo(const QStringList& arguments) {
         QStringLiteral("LIST"), QStringLiteral("auto"));
     const QCommandLineOption scoreDelayOpt(
         QStringLiteral("score-delay"),
-        QStringLiteral("Also score each trial on the decisions from SEC after its cue (default "
+        QStringLiteral("Score each trial on the decisions from SEC after its cue (default "
                        "1.5)."),
         QStringLiteral("SEC"), QStringLiteral("1.5"));
+    const QCommandLineOption exoOpt(
+        QStringLiteral("exo"),
+        QStringLiteral("The exoskeleton: simulated (default) or a serial port, e.g. "
+                       "/dev/neurohand-exo (protocol: docs/exo-protocol.md)."),
+        QStringLiteral("PORT"), QStringLiteral("simulated"));
+    const QCommandLineOption headsetOpt(
+        QStringLiteral("headset"),
+        QStringLiteral("The EEG source: simulated (default), replay:FILE, epoc-hid[:SERIAL] or "
+                       "cortex."),
+        QStringLiteral("SOURCE"), QStringLiteral("simulated"));
+    const QCommandLineOption modeOpt(
+        QStringLiteral("mode"),
+        QStringLiteral("Therapy mode: active (default), passive or assist-as-needed."),
+        QStringLiteral("MODE"), QStringLiteral("active"));
+    const QCommandLineOption clearOpt(
+        QStringLiteral("clear-estop-confirmed"),
+        QStringLiteral("The operator has checked that the hand is open and relaxed: a latched "
+                       "e-stop or fault found at connect is cleared (written to the audit log "
+                       "with --db). Without it such a hand makes the demo exit 1."));
     parser.addOptions({minutesOpt, trialsOpt, restOpt, moveOpt, seedOpt, bundleOpt, dbOpt,
-                       calibrateOpt, classifierOpt, noIcaOpt, decodersOpt, scoreDelayOpt});
+                       calibrateOpt, classifierOpt, noIcaOpt, decodersOpt, scoreDelayOpt, exoOpt,
+                       headsetOpt, modeOpt, clearOpt});
     if (const auto exit = parseCommandLine(parser, arguments)) {
         return *exit;
     }
@@ -839,6 +567,26 @@ int runDemo(const QStringList& arguments) {
         return usageError(QStringLiteral("demo: --calibration-decoders: %1")
                               .arg(QString::fromStdString(resolved.error().detail)));
     }
+    options.exo = parser.value(exoOpt).trimmed();
+    options.headset = parser.value(headsetOpt).trimmed();
+    options.clearEstopConfirmed = parser.isSet(clearOpt);
+    if (options.exo.isEmpty()) {
+        return usageError(QStringLiteral("demo: --exo must be simulated or a serial port"));
+    }
+    if (options.headset.isEmpty()) {
+        return usageError(QStringLiteral("demo: --headset must name a source"));
+    }
+    const QString mode = parser.value(modeOpt);
+    if (mode == QLatin1String("active")) {
+        options.mode = TherapyMode::Active;
+    } else if (mode == QLatin1String("passive")) {
+        options.mode = TherapyMode::Passive;
+    } else if (mode == QLatin1String("assist-as-needed")) {
+        options.mode = TherapyMode::AssistAsNeeded;
+    } else {
+        return usageError(
+            QStringLiteral("demo: --mode must be active, passive or assist-as-needed"));
+    }
     options.bundle = parser.isSet(bundleOpt) ? parser.value(bundleOpt) : app::defaultBundlePath();
     auto bundle = model::ModelBundle::load(options.bundle.toStdString());
     if (!bundle) {
@@ -848,7 +596,7 @@ int runDemo(const QStringList& arguments) {
     }
     std::signal(SIGINT, onSigint);
     std::signal(SIGTERM, onSigint);
-    DemoSession session(options, std::move(*bundle));
+    DemoRun session(options);
     if (auto started = session.start(); !started) {
         return reportError(
             QStringLiteral("demo: %1").arg(QString::fromStdString(started.error().message())),

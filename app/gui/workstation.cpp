@@ -9,6 +9,7 @@
 #include <neurohand/ui/calibration_page.h>
 #include <neurohand/ui/electrode_check_page.h>
 #include <neurohand/ui/first_run_page.h>
+#include <neurohand/ui/hand_safety_bar.h>
 #include <neurohand/ui/live_session_page.h>
 #include <neurohand/ui/login_page.h>
 #include <neurohand/ui/main_window.h>
@@ -133,7 +134,21 @@ void Workstation::buildPages() {
     m_flow->addWidget(m_calibration);
     m_flow->addWidget(m_live);
     m_flow->addWidget(m_summary);
-    m_window->setPageContent(ui::MainWindow::Page::Session, m_flow);
+    // The hand's safety bar (power-on and release prompts, faults) sits above every step.
+    m_handBar = new ui::HandSafetyBar;
+    auto* sessionArea = new QWidget;
+    sessionArea->setObjectName(QStringLiteral("sessionArea"));
+    auto* sessionLayout = new QVBoxLayout(sessionArea);
+    sessionLayout->setContentsMargins(0, 0, 0, 0);
+    sessionLayout->setSpacing(4);
+    sessionLayout->addWidget(m_handBar);
+    sessionLayout->addWidget(m_flow, 1);
+    m_window->setPageContent(ui::MainWindow::Page::Session, sessionArea);
+    connect(m_window.get(), &ui::MainWindow::stopRequested, this, [this] {
+        if (m_session) {
+            m_session->emergencyStop();
+        }
+    });
     connect(m_setup, &ui::SessionSetupPage::setupConfirmed, this, &Workstation::startSession);
     connect(m_setup, &ui::SessionSetupPage::bundleChosen, this, &Workstation::verifyBundle);
     connect(m_setup, &ui::SessionSetupPage::refreshDevicesRequested, this,
@@ -304,6 +319,11 @@ void Workstation::setLanguage(const QString& code) {
 
 void Workstation::testHand(const QString& port) {
     m_handTest = std::make_unique<HandTest>(port, HandTest::Options{});
+    // The motors are switched on only after the therapist said the hand is open and relaxed.
+    connect(m_handTest.get(), &HandTest::handOpenConfirmationNeeded, m_firstRun,
+            &ui::FirstRunPage::askHandOpen);
+    connect(m_firstRun, &ui::FirstRunPage::handOpenConfirmed, m_handTest.get(),
+            &HandTest::confirmHandOpen, Qt::UniqueConnection);
     connect(m_handTest.get(), &HandTest::finished, this,
             [this, port](bool ok, const QString& text) {
                 m_firstRun->setTestResult(ok, text);
@@ -461,7 +481,8 @@ void Workstation::startSession(const ui::SessionSetup& setup) {
                 inForce = accepted->front();
             }
             m_session.reset();
-            SessionController::Views views{m_electrodes, m_calibration, m_live, m_summary};
+            SessionController::Views views{m_electrodes, m_calibration, m_live, m_summary,
+                                           m_handBar};
             m_session = std::make_unique<SessionController>(views, m_records.get(), &m_sources,
                                                             m_options.session);
             connect(m_session.get(), &SessionController::stepChanged, this,
@@ -470,6 +491,8 @@ void Workstation::startSession(const ui::SessionSetup& setup) {
                     &Workstation::sessionEnded);
             connect(m_session.get(), &SessionController::message, this,
                     [](const QString& text) { qCInfo(lcWorkstation) << text; });
+            connect(m_session.get(), &SessionController::armedChanged, m_window.get(),
+                    &ui::MainWindow::setSessionArmed);
             if (auto begun = m_session->begin(patient, *m_actor, setup, inForce); !begun) {
                 m_setup->setBundleError(QString::fromStdString(begun.error().message()));
                 m_session.reset();

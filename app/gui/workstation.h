@@ -24,6 +24,7 @@ namespace neurohand::ui {
 class CalibrationPage;
 class ElectrodeCheckPage;
 class FirstRunPage;
+class HandSafetyBar;
 class LiveSessionPage;
 class LoginPage;
 class MainWindow;
@@ -114,6 +115,7 @@ private:
     ui::ElectrodeCheckPage* m_electrodes = nullptr;
     ui::CalibrationPage* m_calibration = nullptr;
     ui::LiveSessionPage* m_live = nullptr;
+    ui::HandSafetyBar* m_handBar = nullptr;
     ui::SessionSummaryPage* m_summary = nullptr;
 
     std::optional<db::Actor> m_actor;

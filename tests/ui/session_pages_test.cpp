@@ -575,8 +575,13 @@ void SessionPagesTest::therapyStopAndEndAreAlwaysThere() {
     page.setStopped(false);
     QVERIFY(!startButton->isEnabled());
     QVERIFY(child<QPushButton>(page, "session.pause")->isEnabled());
+    // End session asks for a second tap: one tap alone ends nothing.
+    QTest::mouseClick(child<QPushButton>(page, "session.end"), Qt::LeftButton);
+    QCOMPARE(end.count(), 0);
+    QCOMPARE(child<QPushButton>(page, "session.end")->text(), QStringLiteral("Tap again to end"));
     QTest::mouseClick(child<QPushButton>(page, "session.end"), Qt::LeftButton);
     QCOMPARE(end.count(), 1);
+    QCOMPARE(child<QPushButton>(page, "session.end")->text(), QStringLiteral("End session"));
 }
 
 void SessionPagesTest::therapyScaleButtonsStepTheChannelSpacing() {

@@ -142,6 +142,10 @@ void WorkflowTest::wholeSessionFromFirstRunToTheReport() {
     auto* firstExo = child<QComboBox>(window, "firstRunDevices.exo");
     firstExo->setCurrentIndex(firstExo->findData(QStringLiteral("simulated")));
     QVERIFY(click(testHand));
+    // The hand test does not switch the motors on before the therapist confirms the open hand.
+    auto* handOpen = child<QAbstractButton>(window, "firstRunDevices.hand.confirm");
+    QTRY_VERIFY_WITH_TIMEOUT(handOpen->isVisible(), 20000);
+    QVERIFY(click(handOpen));
     auto* testResult = child<QLabel>(window, "firstRunDevices.testResult");
     QTRY_VERIFY_WITH_TIMEOUT(!testResult->text().isEmpty() && testHand->isEnabled(), 30000);
     keepScreenshot(window, QStringLiteral("en_01b_first_run_devices"));
@@ -193,6 +197,16 @@ void WorkflowTest::wholeSessionFromFirstRunToTheReport() {
     QTRY_VERIFY(child<QAbstractButton>(window, "setup.continue")->isEnabled());
     QVERIFY(click(child<QAbstractButton>(window, "setup.continue")));
 
+    // The hand's motors start off: nothing moves until the therapist confirms that the
+    // patient's hand is open and relaxed. Meanwhile only the session page and STOP are there.
+    auto* handConfirm = child<QAbstractButton>(window, "handSafety.confirm");
+    QTRY_VERIFY_WITH_TIMEOUT(handConfirm->isVisible(), 15000);
+    QVERIFY(child<QAbstractButton>(window, "main.stop")->isVisible());
+    QVERIFY(!child<QAbstractButton>(window, "nav.records")->isEnabled());
+    QVERIFY(!child<QAbstractButton>(window, "logoutButton")->isEnabled());
+    keepScreenshot(window, QStringLiteral("en_04b_hand_power_on"));
+    QVERIFY(click(handConfirm));
+
     // Electrode check with the live contact of the simulated headset.
     QTRY_VERIFY_WITH_TIMEOUT(m_station->session() != nullptr &&
                                  m_station->session()->step() ==
@@ -216,7 +230,7 @@ void WorkflowTest::wholeSessionFromFirstRunToTheReport() {
     // The screen freezes for 4.2 s from 2 s into the second cue (cues of 3 s): without a held
     // clock the third cue would pass unseen. The cue under way is repeated instead, and all
     // 10 calibration trials are recorded (checked with the stored calibration below). The
-    // freeze stays under the exoskeleton's 5 s reply watchdog, which would end the session.
+    // hand and the session run on their own thread: the freeze does not reach them.
     QTest::qWait(1500);
     QThread::msleep(4200);
     QTRY_VERIFY_WITH_TIMEOUT(
@@ -248,6 +262,9 @@ void WorkflowTest::wholeSessionFromFirstRunToTheReport() {
     QVERIFY(!summary.interrupted);
     QCOMPARE(summary.patientCode, QStringLiteral("P-0007"));
     QCOMPARE(m_station->session()->step(), SessionController::Step::Summary);
+    // The session is over: the hand is idle, the other pages are open again.
+    QTRY_VERIFY(child<QAbstractButton>(window, "nav.records")->isEnabled());
+    QVERIFY(!child<QAbstractButton>(window, "main.stop")->isVisible());
     keepScreenshot(window, QStringLiteral("en_10_summary"));
 
     // What reached the records: one completed session, its 4 trials and the accepted calibration.
@@ -381,6 +398,10 @@ void WorkflowTest::arabicScreensAreRightToLeft() {
     keepScreenshot(window, QStringLiteral("ar_04_setup"));
     QSignalSpy ended(m_station.get(), &Workstation::sessionEnded);
     QVERIFY(click(child<QAbstractButton>(window, "setup.continue")));
+    auto* handConfirm = child<QAbstractButton>(window, "handSafety.confirm");
+    QTRY_VERIFY_WITH_TIMEOUT(handConfirm->isVisible(), 15000);
+    keepScreenshot(window, QStringLiteral("ar_04b_hand_power_on"));
+    QVERIFY(click(handConfirm));
     QTRY_VERIFY_WITH_TIMEOUT(m_station->session() != nullptr &&
                                  m_station->session()->step() ==
                                      SessionController::Step::ElectrodeCheck,

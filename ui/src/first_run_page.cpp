@@ -2,6 +2,7 @@
 #include "touch_style.h"
 
 #include <neurohand/ui/first_run_page.h>
+#include <neurohand/ui/hand_safety_bar.h>
 
 #include <QComboBox>
 #include <QEvent>
@@ -67,6 +68,12 @@ FirstRunPage::FirstRunPage(QWidget* parent)
     testRow->addWidget(m_testResult, 1);
     grid->addLayout(testRow, 2, 1, 1, 2);
     layout->addLayout(grid);
+    m_handBar = new HandSafetyBar(QStringLiteral("firstRunDevices.hand"), this);
+    layout->addWidget(m_handBar);
+    connect(m_handBar, &HandSafetyBar::confirmed, this, [this] {
+        m_handBar->clear();
+        Q_EMIT handOpenConfirmed();
+    });
 
     m_hint = new QLabel(this);
     m_hint->setObjectName(QStringLiteral("firstRunDevices.hint"));
@@ -155,6 +162,7 @@ void FirstRunPage::setExoPorts(const QStringList& ports) {
 }
 
 void FirstRunPage::setTestResult(bool ok, const QString& text) {
+    m_handBar->clear();
     m_testing = false;
     m_testState = ok ? TestState::Passed : TestState::Failed;
     m_testText = text;
@@ -218,6 +226,13 @@ void FirstRunPage::retranslate() {
     m_hint->setText(tr("Before the test, place the exoskeleton on a table or on a relaxed hand. "
                        "The movement is slow and ends by itself."));
     m_finish->setText(tr("Finish"));
+}
+
+void FirstRunPage::askHandOpen() {
+    m_handBar->showPrompt(
+        tr("The hand's motors are off. Check that the hand (or the patient's hand "
+           "in it) is open and relaxed before they are switched on."),
+        tr("Hand is open: switch on"), false);
 }
 
 } // namespace neurohand::ui

@@ -154,7 +154,21 @@ LiveSessionPage::LiveSessionPage(QWidget* parent)
             Q_EMIT pauseRequested();
         }
     });
-    connect(m_end, &QPushButton::clicked, this, &LiveSessionPage::endRequested);
+    // Ending early is one of the few actions that cannot be undone: the first tap asks, a
+    // second tap within a few seconds ends the session.
+    m_endConfirm.setSingleShot(true);
+    m_endConfirm.setInterval(4000);
+    connect(&m_endConfirm, &QTimer::timeout, this, [this] { showEndText(); });
+    connect(m_end, &QPushButton::clicked, this, [this] {
+        if (m_endConfirm.isActive()) {
+            m_endConfirm.stop();
+            showEndText();
+            Q_EMIT endRequested();
+            return;
+        }
+        m_endConfirm.start();
+        showEndText();
+    });
     retranslate();
     setMode(TherapyMode::Active);
     setElapsed(0.0);
@@ -259,7 +273,7 @@ void LiveSessionPage::retranslate() {
                                       m_pause->fontMetrics().horizontalAdvance(tr("Pause"))) +
                              32);
     m_pause->setText(m_paused ? tr("Resume") : tr("Pause"));
-    m_end->setText(tr("End session"));
+    showEndText();
     m_start->setText(tr("Start"));
     m_stop->setText(tr("STOP"));
     m_hand->setOverlayText(m_stopped ? tr("STOPPED") : QString());
@@ -431,6 +445,17 @@ void LiveSessionPage::setPaused(bool paused) {
     m_paused = paused;
     m_pausedBadge->setVisible(paused);
     m_pause->setText(paused ? tr("Resume") : tr("Pause"));
+}
+
+void LiveSessionPage::showEndText() {
+    if (m_endConfirm.isActive()) {
+        m_end->setText(tr("Tap again to end"));
+        m_end->setStyleSheet(
+            QStringLiteral("background: #b3261e; color: white; font-weight: bold;"));
+    } else {
+        m_end->setText(tr("End session"));
+        m_end->setStyleSheet({});
+    }
 }
 
 } // namespace neurohand::ui

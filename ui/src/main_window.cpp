@@ -95,6 +95,15 @@ MainWindow::MainWindow(QWidget* parent)
     m_user->setObjectName(QStringLiteral("userName"));
     m_user->setVisible(false);
     titleLayout->addWidget(m_user);
+    m_stop = new QPushButton(titleBar);
+    m_stop->setObjectName(QStringLiteral("main.stop"));
+    m_stop->setMinimumSize(140, 64);
+    m_stop->setStyleSheet(QStringLiteral(
+        "QPushButton { background: #c62828; color: white; font-weight: bold; font-size: 20pt; "
+        "border-radius: 8px; } QPushButton:pressed { background: #8e0000; }"));
+    m_stop->setVisible(false);
+    connect(m_stop, &QPushButton::clicked, this, &MainWindow::stopRequested);
+    titleLayout->addWidget(m_stop);
     m_logout = new QToolButton(titleBar);
     m_logout->setObjectName(QStringLiteral("logoutButton"));
     makeTouchFriendly(m_logout);
@@ -286,6 +295,23 @@ void MainWindow::setSignedOut() {
     m_title->setText(tr("NeuroHand"));
 }
 
+void MainWindow::setSessionArmed(bool armed) {
+    m_armed = armed;
+    // While the hand may move, the therapist stays with the session: the other pages, Log out
+    // and Help (a dialog over the screen) are locked, and STOP is in the title bar on every page.
+    for (int i = 0; i < kPageCount; ++i) {
+        if (auto* button = m_navigation->button(i)) {
+            button->setEnabled(!armed || static_cast<Page>(i) == Page::Session);
+        }
+    }
+    m_logout->setEnabled(!armed);
+    m_help->setEnabled(!armed);
+    m_stop->setVisible(armed);
+    if (armed) {
+        showPage(Page::Session);
+    }
+}
+
 void MainWindow::setKiosk(bool kiosk) {
     m_kiosk = kiosk;
     if (kiosk) {
@@ -352,6 +378,7 @@ void MainWindow::retranslate() {
     setWindowTitle(tr("NeuroHand"));
     m_demoBadge->setText(tr("DEMO: simulated headset and hand"));
     m_logout->setText(tr("Log out"));
+    m_stop->setText(tr("STOP"));
     m_exit->setText(tr("Exit"));
     m_help->setText(tr("Help"));
     for (int i = 0; i < kPageCount; ++i) {

@@ -185,6 +185,16 @@ void SessionSummaryPage::showSummary() {
         m_outcome->setStyleSheet(QStringLiteral(
             "background: #e3f1e6; color: #1e6b34; border: 2px solid #2e9d4c; border-radius: 6px;"));
     }
+    if (summary.trialsNotSaved > 0 || summary.writesFailed > 0) {
+        // Unsaved work is never presented as saved.
+        m_outcome->setText(
+            m_outcome->text() + QLatin1Char('\n') +
+            tr("NOT SAVED: %n trial(s) missing from the records", nullptr, summary.trialsNotSaved) +
+            QStringLiteral(" (") + tr("%n write(s) failed", nullptr, summary.writesFailed) +
+            QLatin1Char(')'));
+        m_outcome->setStyleSheet(QStringLiteral(
+            "background: #fdecea; color: #b3261e; border: 2px solid #d63b2f; border-radius: 6px;"));
+    }
     m_trials->setText(QLocale().toString(summary.trials));
     m_correct->setText(QLocale().toString(summary.correct));
     if (summary.trials > 0) {

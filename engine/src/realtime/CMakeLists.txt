@@ -24,7 +24,7 @@ configure_file(default_eeg_profile.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/default_e
 target_sources(neurohand_realtime PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/default_eeg_profile.cpp")
 target_include_directories(neurohand_realtime PRIVATE "${PROJECT_SOURCE_DIR}/engine/src")
 target_link_libraries(neurohand_realtime
-    PUBLIC neurohand::engine_core neurohand::dsp neurohand::data neurohand::model neurohand::exo Threads::Threads
+    PUBLIC neurohand::engine_core neurohand::dsp neurohand::data neurohand::model Threads::Threads
     PRIVATE nlohmann_json::nlohmann_json
     PRIVATE neurohand::options neurohand::warnings)
 neurohand_engine_library(neurohand_realtime)

@@ -64,10 +64,10 @@ Result<CueSchedule> CueSchedule::create(const CueScheduleConfig& config) {
                         std::to_string(config.restTrials) + ", move " +
                         std::to_string(config.moveTrials) + ")");
     }
-    if (!(config.cueSec > 0.0) || !(config.getReadySec >= 0.0) || !(config.breakSec >= 0.0) ||
-        config.maxRepeats < 2) {
-        return fail(ErrorCode::InvalidInput, "cue schedule: cueSec must be > 0, getReadySec and "
-                                             "breakSec >= 0, maxRepeats >= 2");
+    if (!(config.cueSec > 0.0) || !(config.restCueSec >= 0.0) || !(config.getReadySec >= 0.0) ||
+        !(config.breakSec >= 0.0) || config.maxRepeats < 2) {
+        return fail(ErrorCode::InvalidInput, "cue schedule: cueSec must be > 0, restCueSec, "
+                                             "getReadySec and breakSec >= 0, maxRepeats >= 2");
     }
     std::vector<Cue> cues;
     if (config.alternate) {
@@ -92,11 +92,25 @@ Result<CueSchedule> CueSchedule::create(const CueScheduleConfig& config) {
 
 CueSchedule::CueSchedule(CueScheduleConfig config, std::vector<Cue> cues)
     : m_config(config)
-    , m_cues(std::move(cues)) {}
+    , m_cues(std::move(cues)) {
+    double at = m_config.getReadySec;
+    m_onsets.reserve(m_cues.size());
+    for (std::size_t i = 0; i < m_cues.size(); ++i) {
+        m_onsets.push_back(at);
+        at += cueLength(i) + m_config.breakSec;
+    }
+}
+
+double CueSchedule::cueLength(std::size_t trial) const noexcept {
+    return m_cues[trial] == Cue::Rest && m_config.restCueSec > 0.0 ? m_config.restCueSec
+                                                                   : m_config.cueSec;
+}
 
 double CueSchedule::totalSeconds() const noexcept {
-    const auto n = static_cast<double>(m_cues.size());
-    return m_config.getReadySec + n * m_config.cueSec + (n - 1.0) * m_config.breakSec;
+    if (m_cues.empty()) {
+        return m_config.getReadySec;
+    }
+    return m_onsets.back() + cueLength(m_cues.size() - 1);
 }
 
 double CueSchedule::activeSeconds(double nowSec) const {
@@ -111,28 +125,23 @@ CueStep CueSchedule::stepAtActive(double activeSec) const {
         step.secondsLeft = m_config.getReadySec - activeSec;
         return step;
     }
-    const double period = m_config.cueSec + m_config.breakSec;
-    const double sinceFirst = activeSec - m_config.getReadySec;
-    const int index = static_cast<int>(std::floor(sinceFirst / period));
-    if (index >= trialCount()) {
-        step.phase = CueStep::Phase::Finished;
-        step.trial = trialCount() - 1;
-        step.cue = m_cues.back();
-        step.cueOnsetSec = m_config.getReadySec + (trialCount() - 1) * period;
-        return step;
-    }
-    const double within = sinceFirst - index * period;
+    // The last cue that has begun.
+    const auto next = std::upper_bound(m_onsets.begin(), m_onsets.end(), activeSec);
+    const auto index = static_cast<int>(next - m_onsets.begin()) - 1;
+    const auto last = static_cast<std::size_t>(index);
     step.trial = index;
-    step.cue = m_cues[static_cast<std::size_t>(index)];
-    step.cueOnsetSec = m_config.getReadySec + index * period;
-    if (within < m_config.cueSec) {
+    step.cue = m_cues[last];
+    step.cueOnsetSec = m_onsets[last];
+    const double within = activeSec - m_onsets[last];
+    const double length = cueLength(last);
+    if (within < length) {
         step.phase = CueStep::Phase::Cue;
-        step.secondsLeft = m_config.cueSec - within;
+        step.secondsLeft = length - within;
     } else if (index + 1 >= trialCount()) {
         step.phase = CueStep::Phase::Finished;
     } else {
         step.phase = CueStep::Phase::Break;
-        step.secondsLeft = period - within;
+        step.secondsLeft = m_onsets[last + 1] - activeSec;
     }
     return step;
 }

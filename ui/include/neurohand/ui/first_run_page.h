@@ -12,6 +12,8 @@ class QPushButton;
 
 namespace neurohand::ui {
 
+class HandSafetyBar;
+
 /// First run, after the administrator account: the station's headset source and exoskeleton
 /// port, with a "Test the hand" button (the composition root runs one slow passive movement and
 /// reports back with setTestResult()). A view only: "Finish" hands the choices to the
@@ -33,6 +35,9 @@ public:
     void setExoPorts(const QStringList& ports);
     /// The result of the movement asked for by testHandRequested(); ends the busy state.
     void setTestResult(bool ok, const QString& text);
+    /// The hand test needs the therapist's word that the hand is open and relaxed before it
+    /// powers the motors: shows the question with its confirming button (handOpenConfirmed()).
+    void askHandOpen();
 
     [[nodiscard]] QString sourceKey() const;
     [[nodiscard]] QString exoPort() const;
@@ -43,6 +48,8 @@ Q_SIGNALS:
     void refreshDevicesRequested();
     /// Run one slow passive movement on `port` ("simulated" or a serial port).
     void testHandRequested(const QString& port);
+    /// The therapist confirmed, after askHandOpen(), that the hand is open and relaxed.
+    void handOpenConfirmed();
     void finished(const QString& sourceKey, const QString& exoPort);
 
 protected:
@@ -67,6 +74,7 @@ private:
     QComboBox* m_exo = nullptr;
     QPushButton* m_refresh = nullptr;
     QPushButton* m_test = nullptr;
+    HandSafetyBar* m_handBar = nullptr;
     QLabel* m_testResult = nullptr;
     QLabel* m_hint = nullptr;
     QPushButton* m_finish = nullptr;

@@ -95,6 +95,7 @@ protected:
 
 private:
     void retranslate();
+    void showEndText();
     /// "Success: …" and "Trial … of …" from the last counts set.
     void showTrialTexts();
     QWidget* makeHeader();
@@ -115,6 +116,7 @@ private:
     QGraphicsOpacityEffect* m_feedbackOpacity = nullptr;
     QPropertyAnimation* m_feedbackFade = nullptr;
     QTimer m_feedbackHold;
+    QTimer m_endConfirm; ///< runs while End session waits for its confirming second tap
     QLabel* m_status = nullptr;
     QLabel* m_trials = nullptr;
     QComboBox* m_scaleChannel = nullptr;

@@ -8,6 +8,7 @@
 
 class QButtonGroup;
 class QLabel;
+class QPushButton;
 class QStackedWidget;
 class QToolButton;
 
@@ -49,6 +50,10 @@ public:
     /// setExitAllowed(true) (an administrator is logged in), which also shows an Exit button.
     void setKiosk(bool kiosk);
     void setExitAllowed(bool allowed);
+    /// While a session's hand is armed: only the Session page, no Log out or Help, and a STOP
+    /// button (stopRequested) in the title bar on every page.
+    void setSessionArmed(bool armed);
+    [[nodiscard]] bool sessionArmed() const noexcept { return m_armed; }
     [[nodiscard]] bool kiosk() const noexcept { return m_kiosk; }
 
     /// The therapist's guide (Markdown) that the Help button shows.
@@ -62,6 +67,8 @@ public Q_SLOTS:
 Q_SIGNALS:
     void pageChanged(neurohand::ui::MainWindow::Page page);
     void logoutRequested();
+    /// The title bar's STOP (shown while a session's hand is armed).
+    void stopRequested();
 
 protected:
     void changeEvent(QEvent* event) override;
@@ -76,6 +83,8 @@ private:
     QStackedWidget* m_pages = nullptr;
     QLabel* m_user = nullptr;
     QToolButton* m_logout = nullptr;
+    QPushButton* m_stop = nullptr;
+    bool m_armed = false;
     QToolButton* m_exit = nullptr;
     QToolButton* m_help = nullptr;
     QString m_helpFile;

@@ -65,6 +65,8 @@ struct SessionSummaryData {
     double falsePositiveRate = 0.0;
     double durationSec = 0.0;
     double medianLatencyMs = 0.0;
+    int trialsNotSaved = 0; ///< trials the records did not confirm
+    int writesFailed = 0;   ///< every write to the records that failed
 };
 
 /// Translated name of a mode ("Active BCI", "Passive assist", "Assist as needed").

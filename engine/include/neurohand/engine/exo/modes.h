@@ -6,7 +6,7 @@
 // mode returns is already inside the hand's limits and speed cap (makeCommand() clamps).
 // Times are steady-clock nanoseconds. Not thread-safe: one owner each.
 
-#include <neurohand/engine/exo/decision.h>
+#include <neurohand/engine/decision.h>
 #include <neurohand/engine/exo/protocol.h>
 
 #include <cstdint>

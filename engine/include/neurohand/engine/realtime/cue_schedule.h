@@ -16,6 +16,7 @@ struct CueScheduleConfig {
     int moveTrials = 20;      ///< trials with the cue "imagine closing your hand"
     double getReadySec = 3.0; ///< "get ready" before the first cue
     double cueSec = 4.0;      ///< length of each cue
+    double restCueSec = 0.0;  ///< length of a rest cue; 0 = cueSec
     double breakSec = 0.0;    ///< blank between cues (0: cues follow each other)
     bool alternate = false;   ///< rest, move, rest, ... instead of a shuffled order
     std::uint64_t seed = 1;   ///< order of the shuffled cues
@@ -65,9 +66,11 @@ public:
 private:
     CueSchedule(CueScheduleConfig config, std::vector<Cue> cues);
     CueStep stepAtActive(double activeSec) const;
+    [[nodiscard]] double cueLength(std::size_t trial) const noexcept;
 
     CueScheduleConfig m_config;
     std::vector<Cue> m_cues;
+    std::vector<double> m_onsets; ///< active time at which each cue begins
     double m_pausedTotalSec = 0.0;
     double m_pausedAtSec = -1.0; ///< wall time the current pause began; < 0 while running
     int m_restartedTrial = -1;

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <neurohand/engine/decision.h>
 #include <neurohand/engine/dsp/artifact_gate.h>
 #include <neurohand/engine/dsp/preprocess_config.h>
 #include <neurohand/engine/dsp/preprocessor.h>
 #include <neurohand/engine/eeg_source.h>
-#include <neurohand/engine/exo/decision.h>
 #include <neurohand/engine/realtime/decision_policy.h>
 #include <neurohand/engine/realtime/latency_stats.h>
 

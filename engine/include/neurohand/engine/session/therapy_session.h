@@ -1,0 +1,434 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <neurohand/engine/calibration/calibration.h>
+#include <neurohand/engine/devices/exo_controller.h>
+#include <neurohand/engine/devices/session_runner.h>
+#include <neurohand/engine/exo/modes.h>
+#include <neurohand/engine/model/bundle.h>
+#include <neurohand/engine/realtime/cue_schedule.h>
+#include <neurohand/engine/realtime/trial_tracker.h>
+#include <neurohand/engine/session/recording_sink.h>
+
+#include <QDateTime>
+#include <QElapsedTimer>
+#include <QObject>
+#include <QThread>
+#include <QTimer>
+
+#include <array>
+#include <atomic>
+#include <filesystem>
+#include <functional>
+#include <future>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace neurohand::engine::session {
+
+/// What one session does, chosen before it starts.
+struct SessionPlan {
+    SessionStartRecord record; ///< patient, therapist, devices and notes for the records
+    QString patientCode;       ///< names the calibrated bundles' folder
+    TherapyMode mode = TherapyMode::Active;
+    int trials = 20;                   ///< therapy trials (half move, half rest)
+    int calibrationTrialsPerClass = 0; ///< 0: no calibration, therapy at once
+    bool alternateCues = false;        ///< rest, move, rest, ... instead of a shuffled order
+    std::filesystem::path baseBundle;
+    /// The patient's accepted calibration in force: decodes when no new calibration is made,
+    /// and is where "roll back" goes.
+    std::optional<std::filesystem::path> calibrationInForce;
+    std::filesystem::path calibrationDir; ///< calibrated bundles go to <dir>/<code>/<UTC stamp>
+    calibration::CalibrationOptions calibration;
+    double getReadySec = 3.0;
+    double cueSec = 4.0;     ///< therapy move cue (and rest cue when restCueSec is 0)
+    double restCueSec = 0.0; ///< therapy rest cue; 0 = cueSec
+    double calibrationCueSec = 4.0;
+    /// A trial is scored on decisions from this long after its cue (TrialTracker).
+    double scoreDelaySec = 1.5;
+    std::uint64_t seed = 0; ///< cue order; 0 = from the clock
+    exo::ActiveMode::Config active;
+    exo::AssistAsNeededMode::Config assist;
+    double passiveGripPercent = 60.0;
+    double passiveSpeedDps = 20.0;
+    /// A decision whose newest sample is older than this never reaches the hand.
+    double maxDecisionAgeMs = 300.0;
+    /// Active and assist-as-needed: a closed hand opens after this long without a usable
+    /// decision (gated windows, a lost electrode, EMG while straining).
+    double openWithoutDecisionSec = 2.0;
+    /// A session paused by a fault (hand, headset, records) ends as interrupted after this long.
+    double faultPauseTimeoutSec = 300.0;
+    int leaseRenewMs = 2000; ///< the records lease is renewed this often
+    /// With a display (the GUI): when displayAlive() was not called for this long, the patient
+    /// is not seeing the cues: the cue schedule stops at the last sign of life, and the cue
+    /// under way is repeated when the display is back. 0: no display (the CLI).
+    double displayWatchdogSec = 0.0;
+};
+
+/// How the session reaches its devices. The factories are called on the session's thread.
+struct SessionDevices {
+    std::function<Result<std::unique_ptr<EegSource>>()> makeSource;
+    std::function<std::unique_ptr<ExoLink>()> makeExoLink;
+    ExoControllerOptions exoOptions;
+    /// The source is the simulated headset: its simulated patient follows the cues.
+    bool simulatedPatient = false;
+};
+
+/// The steps a session goes through.
+enum class SessionPhase {
+    Idle,
+    Connecting,     ///< opening the exoskeleton link
+    HandCheck,      ///< the hand waits for the therapist (unpowered, or a latched fault)
+    ElectrodeCheck, ///< headset running, contact shown
+    Calibration,    ///< calibration wizard (ready, recording, fitting, result)
+    Therapy,        ///< cue-driven trials (possibly paused)
+    Ended
+};
+
+/// Whether the hand can move, as the device reports it.
+enum class HandReadiness {
+    Disconnected, ///< no link, or the handshake is under way
+    Latched,      ///< an e-stop or fault is latched: an operator must clear it
+    Unpowered,    ///< servos unpowered: the therapist must confirm the hand is open
+    PoweringOn,   ///< POWER_ON / SET_MODE under way
+    Ready         ///< powered, armed, no blocking fault
+};
+
+/// The hand as the session last saw it.
+struct HandState {
+    HandReadiness readiness = HandReadiness::Disconnected;
+    std::uint16_t faults = 0;
+    std::array<double, exo::kFingerCount> anglesDeg{};
+    double maxAngleDeg = 120.0;
+};
+
+/// Why the therapist is told something. The UI words each kind in the session's language.
+enum class NoticeKind {
+    HandLatchedAtConnect, ///< e-stop or fault latched when the hand connected
+    HandFault,            ///< a fault latched during the session (faults says which)
+    HandRestarted,        ///< the hand controller restarted
+    HandCommandRefused,   ///< the device refused a command or did not answer
+    HandLost,             ///< the exoskeleton link was lost
+    HandReconnected,      ///< the link is back (latched faults still need clearing)
+    HandCleared,          ///< the operator cleared a latched fault and powered the hand
+    HeadsetLost,          ///< the headset stopped or disappeared
+    RecordsFailed,        ///< a write to the records failed
+    LeaseLost,            ///< another program took over this session's records
+    StaleDecisions,       ///< decisions arrived too late to drive the hand (count in detail)
+    DisplayStall,         ///< the screen froze; the trial under way is repeated
+    PauseTimeout,         ///< paused by a fault too long: the session ended
+    StartFailed           ///< the session could not start (detail says why)
+};
+
+/// Something the therapist must be told, with a developer-level detail for the log.
+struct SessionNotice {
+    NoticeKind kind = NoticeKind::StartFailed;
+    std::uint16_t faults = 0;
+    QString detail;
+    bool paused = false; ///< the session paused because of it
+};
+
+/// Where the cues stand (for the calibration or therapy page).
+struct CueView {
+    enum class Stage { GetReady, Cue, Break, Paused, Finished };
+    bool calibration = false;
+    Stage stage = Stage::GetReady;
+    int trial = -1; ///< 0-based
+    int total = 0;  ///< trials in the schedule
+    bool move = false;
+    double secondsLeft = 0.0;
+};
+
+/// How a calibration ends.
+enum class CalibrationChoice { Accept, Reject, RollBack };
+
+/// The end of a session.
+struct SessionOutcome {
+    bool interrupted = false;
+    QString reason; ///< English, for logs; the UI words the cause from `cause`
+    std::optional<NoticeKind> cause;
+    bool stopPressed = false;
+    std::vector<TrialResult> results;
+    int trialsStored = 0;    ///< confirmed by the records
+    int trialsNotStored = 0; ///< failed or never confirmed
+    int failedWrites = 0;    ///< every kind of write
+    double durationSec = 0.0;
+    double truePositiveRate = 0.0;
+    double falsePositiveRate = 0.0;
+    std::uint64_t staleDecisions = 0; ///< dropped by the age check
+    LatencySummary latency;           ///< decision latency
+    LatencySummary sampleToCommand;   ///< newest sample → targets written
+    std::uint64_t decisions = 0;
+    std::size_t ringOverruns = 0;
+};
+
+/// The one implementation of a therapy session (GUI and `neurohand-cli demo`): exoskeleton
+/// controller, acquisition runner and decoder, cue schedule on the headset's sample clock,
+/// calibration capture, trial tracker, the three modes and the records. It lives on its own
+/// thread (TherapySessionThread); every command may be called from any thread and runs on the
+/// session's thread; events are signals (queued to other threads).
+///
+/// Safety: latched faults are cleared only by clearLatchedFaults() (the operator confirmed the
+/// hand is open); the servos are powered only after confirmHandOpen() or clearLatchedFaults();
+/// emergencyStop() reaches the wire from the session's thread without any other thread's event
+/// loop; a device fault, refused command, lost hand, lost headset or failed write pauses the
+/// session with the hand relaxed; ending sets the device idle and stops its heartbeat for good.
+class TherapySession : public QObject {
+    Q_OBJECT
+public:
+    /// Steady-clock nanoseconds; injected by tests. Default: std::chrono::steady_clock.
+    using Clock = std::function<std::int64_t()>;
+
+    TherapySession(SessionPlan plan, SessionDevices devices, std::shared_ptr<RecordingSink> sink,
+                   Clock clock = {}, QObject* parent = nullptr);
+    ~TherapySession() override;
+
+    // Commands: any thread. Each is applied on the session's thread, in call order.
+    /// Loads the bundles, begins the records, connects the hand.
+    void start();
+    /// STOP: ESTOP on the wire at once, then the session ends as interrupted.
+    void emergencyStop();
+    /// The therapist confirmed that the hand is open and relaxed: power the servos at the open
+    /// angle (POWER_ON), arm the mode.
+    void confirmHandOpen();
+    /// The operator confirmed the hand is open and relaxed: CLEAR_ESTOP / CLEAR_FAULTS, then
+    /// POWER_ON at the open angle. Written to the audit log with `who`.
+    void clearLatchedFaults(const QString& who);
+    /// Leaves the electrode check (an override reason and the bad electrodes are audited).
+    void proceedFromElectrodes(const QString& overrideReason = {},
+                               const QStringList& badElectrodes = {});
+    void startCalibration();
+    void cancelCalibration();
+    void finishCalibration(CalibrationChoice choice);
+    void pause();
+    void resume();
+    /// The display is showing the session (the GUI calls it from its own thread every frame
+    /// tick). Lock-free.
+    void displayAlive() noexcept;
+    /// Ends the session (completed when every trial is done, else interrupted).
+    void end(const QString& reason);
+
+    // Any thread.
+    [[nodiscard]] bool hasEnded() const noexcept { return m_endedFlag.load(); }
+
+Q_SIGNALS:
+    void phaseChanged(neurohand::engine::session::SessionPhase phase);
+    void handChanged(const neurohand::engine::session::HandState& hand);
+    void notice(const neurohand::engine::session::SessionNotice& notice);
+    void pausedChanged(bool paused);
+    void cueChanged(const neurohand::engine::session::CueView& cue);
+    /// The headset started: its labels and rate, and the model's channels and rate.
+    void sourceStarted(const std::vector<std::string>& sourceLabels, double sourceRateHz,
+                       const std::vector<std::string>& modelLabels, double modelRateHz,
+                       double onThreshold, double offThreshold);
+    void tracesReady(const neurohand::engine::SampleMatrix& samplesUv, double rateHz);
+    void contactReady(const std::vector<neurohand::engine::ContactQuality>& contact);
+    /// A decision and the session time (s) it belongs to.
+    void decisionReady(const neurohand::engine::WindowDecision& decision, double sessionSec);
+    void trialFinished(const neurohand::engine::TrialResult& result, int done, int total);
+    /// Calibration recorded; fitting on a worker thread.
+    void calibrationFitting();
+    void calibrationFitted(
+        std::shared_ptr<const neurohand::engine::calibration::CalibrationResult> result,
+        bool previousAvailable);
+    void calibrationFailed(const neurohand::Error& error);
+    /// The bundle therapy decodes with (after a calibration choice or at start).
+    void decodingWith(const QString& bundlePath, const QString& why);
+    void ended(const neurohand::engine::session::SessionOutcome& outcome);
+    /// A line for the log (CLI prints it).
+    void logLine(const QString& text);
+
+private:
+    struct PendingWrite {
+        std::future<Result<void>> future;
+        QString what;
+        bool trial = false;
+    };
+
+    void doStart();
+    void doEmergencyStop();
+    void doConfirmHandOpen();
+    void doClearLatched(const QString& who);
+    void doProceed(const QString& overrideReason, const QStringList& bad);
+    void doStartCalibration();
+    void doCancelCalibration();
+    void doFinishCalibration(CalibrationChoice choice);
+    void doPause(std::optional<NoticeKind> cause);
+    void doResume();
+    void holdCues(double fromStreamSec, const QString& why);
+    [[nodiscard]] bool watchDisplay(std::int64_t nowNs);
+    void finishSession(bool interrupted, const QString& reason, std::optional<NoticeKind> cause);
+
+    void onExoConnected(const exo::DeviceInfo& info);
+    void onExoStatus(const exo::DeviceStatus& status);
+    void onExoFaults(std::uint16_t previous, std::uint16_t current);
+    void onExoRestarted(const QString& reason);
+    void onExoLost(const QString& reason);
+    void onExoCommandFailed(exo::Command command, const Error& error);
+    void onExoAcknowledged(exo::Command command);
+    void onTargetsAcknowledged(const exo::TargetsCommand& command);
+    /// Runs `call` on the link's thread; a refusal before the wire comes back to
+    /// onLocalRefusal() (after `onRefused`) on the session's thread.
+    void exoCall(std::function<Result<void>(ExoController&)> call, const QString& what,
+                 std::function<void()> onRefused = {});
+    void onLocalRefusal(const QString& what, const Error& error);
+    void stopHandLink();
+    void publishHand();
+    void setReadiness(HandReadiness readiness);
+
+    [[nodiscard]] Result<void> startRunner();
+    void stopRunner();
+    void onRaw(const SampleMatrix& samples, const std::vector<ContactQuality>& contact);
+    void onDecision(const WindowDecision& decision);
+    void onSourceFailed(const Error& error);
+    void setSimulatedIntent(bool move);
+
+    void tick();
+    void calibrationTick();
+    void therapyTick();
+    /// Active and assist-as-needed: a closed hand opens after openWithoutDecisionSec without a
+    /// usable decision.
+    void openWithoutDecision();
+    void beginTrial(const CueStep& step);
+    void finishTrial();
+    void fitCalibration();
+    void onCalibrationDone(Result<calibration::CalibrationResult> result);
+    void startTherapy();
+    void relaxHand(const QString& why);
+    void sendTargets(const exo::TargetsCommand& command, const QString& kind,
+                     std::int64_t newestSampleNs = 0);
+    void record(std::future<Result<void>> future, const QString& what, bool trial = false);
+    void recordExo(const QString& kind, const QString& detail);
+    void pollWrites();
+    void raise(NoticeKind kind, const QString& detail, std::uint16_t faults = 0,
+               bool pauses = false);
+    void setPhase(SessionPhase phase);
+    void emitCue(const CueStep& step, bool calibration, int total);
+
+    [[nodiscard]] std::int64_t nowNs() const { return m_clock(); }
+    /// Seconds of EEG the headset has delivered in this session (the session's time base).
+    [[nodiscard]] double streamSec() const;
+    [[nodiscard]] bool armedMode() const noexcept;
+    [[nodiscard]] exo::DeviceMode deviceMode() const noexcept;
+
+    SessionPlan m_plan;
+    SessionDevices m_devices;
+    std::shared_ptr<RecordingSink> m_sink;
+    Clock m_clock;
+    SessionPhase m_phase = SessionPhase::Idle;
+    std::atomic<bool> m_endedFlag{false};
+    bool m_ended = false;
+    QDateTime m_startedUtc;
+    std::int64_t m_startedNs = 0;
+
+    // Hand.
+    /// Lives on m_linkThread; guarded by m_exoMutex for emergencyStop() from other threads.
+    ExoController* m_exo = nullptr;
+    std::mutex m_exoMutex;
+    std::unique_ptr<QThread> m_linkThread;
+    QString m_linkDescription;
+    bool m_connected = false;
+    std::optional<exo::DeviceStatus> m_lastStatus;
+    std::optional<exo::HandLimits> m_limits;
+    HandState m_hand;
+    bool m_connectedOnce = false;
+    bool m_powerOnPending = false;
+    bool m_modePending = false;
+    bool m_stopPressed = false;
+    std::optional<exo::ActiveMode> m_active;
+    std::optional<exo::AssistAsNeededMode> m_assist;
+    exo::HandPose m_commandedPose = exo::HandPose::Open;
+    std::vector<std::pair<exo::TargetsCommand, QString>> m_sentTargets; ///< awaiting an ACK
+    std::int64_t m_pendingCommandSampleNs = 0;
+    LatencyStats m_sampleToCommand;
+
+    // Headset and decoder.
+    std::unique_ptr<model::ModelBundle> m_baseBundle;
+    std::unique_ptr<model::ModelBundle> m_activeBundle;
+    std::unique_ptr<SessionRunner> m_runner;
+    std::optional<CueSignal> m_cueSignal;
+    EegSource* m_source = nullptr; ///< owned by m_runner
+    std::vector<std::string> m_sourceLabels;
+    double m_sourceRateHz = 0.0;
+    std::int64_t m_streamSamples = 0; ///< samples delivered since the session began
+    std::int64_t m_runnerSamples = 0; ///< samples delivered by the current runner
+    bool m_headsetLost = false;
+    std::uint64_t m_decisionsTotal = 0;
+    LatencyStats m_decisionLatency;
+    std::size_t m_overruns = 0;
+
+    // Calibration.
+    std::optional<CueSchedule> m_calibrationSchedule;
+    double m_calibrationStartSec = 0.0;
+    int m_calibrationTrial = -1;
+    std::int64_t m_calibrationFirstSample = 0; ///< runner sample index the recording starts at
+    std::vector<SampleMatrix> m_calibrationChunks;
+    std::vector<Event> m_calibrationEvents;
+    std::unique_ptr<QThread> m_fitThread;
+    std::optional<calibration::CalibrationResult> m_fitted;
+    std::filesystem::path m_fittedFolder;
+
+    // Therapy.
+    std::optional<CueSchedule> m_schedule;
+    double m_therapyStartSec = 0.0;
+    int m_trial = -1;
+    bool m_trialIsMove = false;
+    TrialTracker m_tracker;
+    bool m_paused = false;
+    std::optional<NoticeKind> m_pauseCause;
+    std::int64_t m_pausedAtNs = 0;
+    double m_lastUsableSec = 0.0; ///< session time of the last usable decision
+    std::uint64_t m_staleDecisions = 0;
+    std::uint64_t m_staleReported = 0;
+    std::int64_t m_lastTickNs = 0;
+    std::atomic<std::int64_t> m_displayAliveNs{0};
+    bool m_displayStalled = false;
+    double m_displayStallFromSec = 0.0;
+    QDateTime m_streamStartUtc; ///< wall-clock time of the first sample
+    std::int64_t m_clearPendingUntilNs = 0;
+
+    // Records.
+    std::vector<PendingWrite> m_writes;
+    int m_trialsStored = 0;
+    int m_trialsFailed = 0;
+    int m_failedWrites = 0;
+    bool m_recordsBegun = false;
+    std::int64_t m_lastLeaseNs = 0;
+
+    QTimer m_tick;
+};
+
+/// Runs a TherapySession on its own thread: made on the caller's thread, moved there, and
+/// destroyed on it (the session ends as interrupted if still running). The caller connects to
+/// session()'s signals (queued) and calls its commands.
+class TherapySessionThread {
+public:
+    TherapySessionThread(SessionPlan plan, SessionDevices devices,
+                         std::shared_ptr<RecordingSink> sink, TherapySession::Clock clock = {});
+    ~TherapySessionThread();
+    TherapySessionThread(const TherapySessionThread&) = delete;
+    TherapySessionThread& operator=(const TherapySessionThread&) = delete;
+
+    [[nodiscard]] TherapySession* session() const noexcept { return m_session; }
+    [[nodiscard]] QThread* thread() const noexcept { return m_thread.get(); }
+
+private:
+    std::unique_ptr<QThread> m_thread;
+    TherapySession* m_session = nullptr;
+};
+
+/// Registers the session's value types for queued signals (called by TherapySession).
+void registerSessionMetaTypes();
+
+} // namespace neurohand::engine::session
+
+Q_DECLARE_METATYPE(neurohand::engine::session::SessionPhase)
+Q_DECLARE_METATYPE(neurohand::engine::session::HandState)
+Q_DECLARE_METATYPE(neurohand::engine::session::SessionNotice)
+Q_DECLARE_METATYPE(neurohand::engine::session::CueView)
+Q_DECLARE_METATYPE(neurohand::engine::session::SessionOutcome)
+Q_DECLARE_METATYPE(neurohand::engine::TrialResult)
+Q_DECLARE_METATYPE(std::shared_ptr<const neurohand::engine::calibration::CalibrationResult>)

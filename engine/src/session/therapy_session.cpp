@@ -1,0 +1,1553 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <neurohand/engine/data/label_rule.h>
+#include <neurohand/engine/data/writer.h>
+#include <neurohand/engine/model/sha256.h>
+#include <neurohand/engine/realtime/bundle_scorer.h>
+#include <neurohand/engine/realtime/simulated_headset.h>
+#include <neurohand/engine/session/therapy_session.h>
+
+#include <QDir>
+#include <QJsonArray>
+#include <QLoggingCategory>
+#include <QPointer>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+Q_LOGGING_CATEGORY(lcTherapy, "neurohand.engine.therapy")
+
+namespace neurohand::engine::session {
+
+namespace {
+
+constexpr int kTickMs = 50;
+/// A gap between two ticks longer than this means the session thread did not run: no cue was
+/// shown in that span, so the schedule's clock is held over it.
+constexpr double kStallSec = 1.0;
+/// Pending writes are waited for this long at the end of a session.
+constexpr auto kFinalWriteWait = std::chrono::seconds(10);
+
+std::int64_t steadyNs() {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(
+               std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+}
+
+QString hex16(std::uint16_t value) {
+    return QStringLiteral("0x%1").arg(value, 4, 16, QLatin1Char('0'));
+}
+
+QString faultNames(std::uint16_t faults) {
+    QStringList names;
+    if ((faults & exo::kFaultEStop) != 0) {
+        names << QStringLiteral("e-stop");
+    }
+    if ((faults & exo::kFaultWatchdog) != 0) {
+        names << QStringLiteral("watchdog");
+    }
+    if ((faults & exo::kFaultStall) != 0) {
+        names << QStringLiteral("stall");
+    }
+    if ((faults & exo::kFaultBrownOut) != 0) {
+        names << QStringLiteral("brown-out");
+    }
+    if ((faults & exo::kFaultRangeLimit) != 0) {
+        names << QStringLiteral("range-limit");
+    }
+    return names.isEmpty() ? QStringLiteral("none") : names.join(u", ");
+}
+
+const char* readinessName(HandReadiness readiness) {
+    switch (readiness) {
+    case HandReadiness::Disconnected:
+        return "disconnected";
+    case HandReadiness::Latched:
+        return "latched fault";
+    case HandReadiness::Unpowered:
+        return "unpowered";
+    case HandReadiness::PoweringOn:
+        return "powering on";
+    case HandReadiness::Ready:
+        return "ready";
+    }
+    return "unknown";
+}
+
+constexpr std::uint8_t kAllPowered = (1U << exo::kFingerCount) - 1U;
+
+bool sameTargets(const exo::TargetsCommand& a, const exo::TargetsCommand& b) {
+    return a.targetsDeci == b.targetsDeci && a.speedDps == b.speedDps;
+}
+
+TrialRecordData toRecord(const TrialResult& r, const QDateTime& startedUtc) {
+    TrialRecordData t;
+    t.index = r.index - 1;
+    t.moveCue = r.cue == Cue::Move;
+    t.onsetAt = startedUtc.addMSecs(static_cast<qint64>(r.onsetSec * 1000.0));
+    t.onsetSec = r.onsetSec;
+    if (r.usableDecisions > 0) {
+        t.decodedMove = r.decodedMove;
+        t.correct = r.correct;
+    }
+    t.probabilityMean = r.meanProbability;
+    t.probabilityMin = r.minProbability;
+    t.probabilityMax = r.maxProbability;
+    t.windows = static_cast<int>(r.decisions);
+    t.latencyMs = r.firstMoveDelaySec ? *r.firstMoveDelaySec * 1000.0 : 0.0;
+    for (const auto& [reason, count] : r.gateReasons) {
+        t.gateReasons << QString::fromStdString(reason);
+    }
+    return t;
+}
+
+/// Holds `schedule` over [fromSec, toSec]: as after a pause, the cue under way is repeated.
+void holdSchedule(CueSchedule& schedule, double fromSec, double toSec) {
+    schedule.pause(fromSec);
+    schedule.resume(toSec);
+}
+
+} // namespace
+
+const char* modeKey(TherapyMode mode) noexcept {
+    switch (mode) {
+    case TherapyMode::Active:
+        return "active";
+    case TherapyMode::Passive:
+        return "passive";
+    case TherapyMode::AssistAsNeeded:
+        return "assist-as-needed";
+    }
+    return "active";
+}
+
+void registerSessionMetaTypes() {
+    qRegisterMetaType<SessionPhase>();
+    qRegisterMetaType<HandState>();
+    qRegisterMetaType<SessionNotice>();
+    qRegisterMetaType<CueView>();
+    qRegisterMetaType<SessionOutcome>();
+    qRegisterMetaType<TrialResult>();
+    qRegisterMetaType<std::shared_ptr<const calibration::CalibrationResult>>();
+    qRegisterMetaType<WindowDecision>();
+    qRegisterMetaType<SampleMatrix>();
+    qRegisterMetaType<neurohand::Error>();
+    qRegisterMetaType<std::vector<std::string>>();
+    qRegisterMetaType<std::vector<ContactQuality>>();
+}
+
+TherapySession::TherapySession(SessionPlan plan, SessionDevices devices,
+                               std::shared_ptr<RecordingSink> sink, Clock clock, QObject* parent)
+    : QObject(parent)
+    , m_plan(std::move(plan))
+    , m_devices(std::move(devices))
+    , m_sink(std::move(sink))
+    , m_clock(clock ? std::move(clock) : Clock(&steadyNs))
+    , m_tracker(m_plan.scoreDelaySec)
+    , m_tick(this) {
+    registerSessionMetaTypes();
+    m_tick.setInterval(kTickMs);
+    connect(&m_tick, &QTimer::timeout, this, &TherapySession::tick);
+}
+
+TherapySession::~TherapySession() {
+    if (!m_ended && m_phase != SessionPhase::Idle) {
+        finishSession(true, QStringLiteral("the program was closed"), std::nullopt);
+    }
+    if (m_fitThread) {
+        m_fitThread->wait();
+    }
+}
+
+// ---- Commands (any thread) ----------------------------------------------------------------
+
+namespace {
+template <class F>
+void onOwnThread(QObject* self, F&& f) {
+    if (QThread::currentThread() == self->thread()) {
+        f();
+    } else {
+        QMetaObject::invokeMethod(self, std::forward<F>(f), Qt::QueuedConnection);
+    }
+}
+} // namespace
+
+void TherapySession::start() {
+    onOwnThread(this, [this] { doStart(); });
+}
+void TherapySession::emergencyStop() {
+    {
+        // Straight to the link's thread: ESTOP is written without this session's event loop.
+        std::lock_guard lock(m_exoMutex);
+        if (m_exo != nullptr) {
+            m_exo->requestEmergencyStop();
+        }
+    }
+    onOwnThread(this, [this] { doEmergencyStop(); });
+}
+void TherapySession::confirmHandOpen() {
+    onOwnThread(this, [this] { doConfirmHandOpen(); });
+}
+void TherapySession::clearLatchedFaults(const QString& who) {
+    onOwnThread(this, [this, who] { doClearLatched(who); });
+}
+void TherapySession::proceedFromElectrodes(const QString& overrideReason,
+                                           const QStringList& badElectrodes) {
+    onOwnThread(
+        this, [this, overrideReason, badElectrodes] { doProceed(overrideReason, badElectrodes); });
+}
+void TherapySession::startCalibration() {
+    onOwnThread(this, [this] { doStartCalibration(); });
+}
+void TherapySession::cancelCalibration() {
+    onOwnThread(this, [this] { doCancelCalibration(); });
+}
+void TherapySession::finishCalibration(CalibrationChoice choice) {
+    onOwnThread(this, [this, choice] { doFinishCalibration(choice); });
+}
+void TherapySession::pause() {
+    onOwnThread(this, [this] { doPause(std::nullopt); });
+}
+void TherapySession::resume() {
+    onOwnThread(this, [this] { doResume(); });
+}
+void TherapySession::displayAlive() noexcept {
+    m_displayAliveNs.store(m_clock(), std::memory_order_relaxed);
+}
+void TherapySession::end(const QString& reason) {
+    onOwnThread(this, [this, reason] {
+        if (m_ended || m_phase == SessionPhase::Idle) {
+            return;
+        }
+        finishSession(true, reason.isEmpty() ? QStringLiteral("ended early") : reason,
+                      std::nullopt);
+    });
+}
+
+// ---- Start ------------------------------------------------------------------------------------
+
+void TherapySession::setPhase(SessionPhase phase) {
+    if (m_phase == phase) {
+        return;
+    }
+    m_phase = phase;
+    Q_EMIT phaseChanged(phase);
+}
+
+void TherapySession::raise(NoticeKind kind, const QString& detail, std::uint16_t faults,
+                           bool pauses) {
+    qCWarning(lcTherapy) << "notice" << static_cast<int>(kind) << detail;
+    SessionNotice n;
+    n.kind = kind;
+    n.faults = faults;
+    n.detail = detail;
+    const bool pausing = pauses && m_phase == SessionPhase::Therapy && !m_paused && !m_ended;
+    n.paused = pausing || (pauses && m_paused);
+    Q_EMIT notice(n);
+    Q_EMIT logLine(QStringLiteral("notice: %1").arg(detail));
+    if (pausing) {
+        doPause(kind);
+    }
+}
+
+void TherapySession::doStart() {
+    if (m_phase != SessionPhase::Idle) {
+        return;
+    }
+    m_startedNs = nowNs();
+    m_lastTickNs = m_startedNs;
+    m_startedUtc = QDateTime::currentDateTimeUtc();
+    auto base = model::ModelBundle::load(m_plan.baseBundle);
+    if (!base) {
+        finishSession(true, QString::fromStdString(base.error().message()),
+                      NoticeKind::StartFailed);
+        return;
+    }
+    m_baseBundle = std::make_unique<model::ModelBundle>(std::move(*base));
+    QString why = QStringLiteral("the model bundle");
+    if (m_plan.calibrationInForce && m_plan.calibrationTrialsPerClass == 0) {
+        auto calibrated = model::ModelBundle::load(*m_plan.calibrationInForce);
+        if (calibrated) {
+            m_activeBundle = std::make_unique<model::ModelBundle>(std::move(*calibrated));
+            why = QStringLiteral("the patient's calibration in force");
+        } else {
+            Q_EMIT logLine(QStringLiteral("the patient's calibration cannot be used (%1); "
+                                          "decoding with the model bundle")
+                               .arg(QString::fromStdString(calibrated.error().message())));
+        }
+    }
+    if (!m_activeBundle) {
+        auto again = model::ModelBundle::load(m_plan.baseBundle);
+        if (!again) {
+            finishSession(true, QString::fromStdString(again.error().message()),
+                          NoticeKind::StartFailed);
+            return;
+        }
+        m_activeBundle = std::make_unique<model::ModelBundle>(std::move(*again));
+    }
+    Q_EMIT decodingWith(QString::fromStdString(m_activeBundle->folder().string()), why);
+
+    if (m_sink) {
+        SessionStartRecord start = m_plan.record;
+        start.mode = m_plan.mode;
+        start.startedAt = m_startedUtc;
+        if (auto hash = model::sha256OfFile(m_activeBundle->folder() / model::kModelFile)) {
+            start.modelBundleHash = QString::fromStdString(*hash);
+        }
+        // Nothing moves before the records are open: a second program on a live session's
+        // database stops here.
+        auto begun = m_sink->begin(start).get();
+        if (!begun) {
+            ++m_failedWrites;
+            finishSession(true, QString::fromStdString(begun.error().message()),
+                          NoticeKind::StartFailed);
+            return;
+        }
+        m_recordsBegun = true;
+        m_lastLeaseNs = nowNs();
+    }
+
+    // The hand's controller has a thread of its own: its heartbeat and STOP never wait for
+    // decoding, calibration or the records.
+    auto controller =
+        std::make_unique<ExoController>(m_devices.makeExoLink(), m_devices.exoOptions);
+    m_linkDescription = controller->link().description();
+    m_linkThread = std::make_unique<QThread>();
+    m_linkThread->setObjectName(QStringLiteral("exo-link"));
+    controller->moveToThread(m_linkThread.get());
+    auto* exo = controller.get();
+    {
+        std::lock_guard lock(m_exoMutex);
+        m_exo = controller.release();
+    }
+    connect(exo, &ExoController::connected, this, &TherapySession::onExoConnected);
+    connect(exo, &ExoController::connectionFailed, this,
+            [this](const Error& e) { onExoLost(QString::fromStdString(e.message())); });
+    connect(exo, &ExoController::disconnected, this, &TherapySession::onExoLost);
+    connect(exo, &ExoController::statusReceived, this, [this](const exo::DeviceStatus& status) {
+        m_lastStatus = status;
+        onExoStatus(status);
+    });
+    connect(exo, &ExoController::faultsChanged, this, &TherapySession::onExoFaults);
+    connect(exo, &ExoController::deviceRestarted, this, &TherapySession::onExoRestarted);
+    connect(exo, &ExoController::commandFailed, this, &TherapySession::onExoCommandFailed);
+    connect(exo, &ExoController::commandAcknowledged, this,
+            [this](exo::Command command, std::uint8_t) { onExoAcknowledged(command); });
+    connect(exo, &ExoController::targetsAcknowledged, this, &TherapySession::onTargetsAcknowledged);
+    connect(exo, &ExoController::commandWritten, this,
+            [this](exo::Command command, std::int64_t writtenNs) {
+                if (command == exo::Command::SetTargets && m_pendingCommandSampleNs != 0) {
+                    m_sampleToCommand.add(
+                        static_cast<double>(writtenNs - m_pendingCommandSampleNs) / 1e6);
+                    m_pendingCommandSampleNs = 0;
+                }
+            });
+    m_linkThread->start();
+    setPhase(SessionPhase::Connecting);
+    m_tick.start();
+    Q_EMIT logLine(QStringLiteral("connecting the exoskeleton (%1)").arg(m_linkDescription));
+    // With auto-reconnect the controller keeps trying; the therapist sees the hand missing.
+    exoCall([](ExoController& c) { return c.start(); }, QStringLiteral("connect"));
+}
+
+void TherapySession::exoCall(std::function<Result<void>(ExoController&)> call, const QString& what,
+                             std::function<void()> onRefused) {
+    ExoController* exo = m_exo;
+    if (exo == nullptr) {
+        return;
+    }
+    QPointer<TherapySession> self(this);
+    QMetaObject::invokeMethod(
+        exo,
+        [exo, self, call = std::move(call), what, onRefused = std::move(onRefused)] {
+            auto done = call(*exo);
+            if (!done && self) {
+                // Refused before the wire (not connected, outside the limits): the session
+                // hears of it on its own thread.
+                QMetaObject::invokeMethod(
+                    self.data(),
+                    [self, what, error = done.error(), onRefused] {
+                        if (self) {
+                            if (onRefused) {
+                                onRefused();
+                            }
+                            self->onLocalRefusal(what, error);
+                        }
+                    },
+                    Qt::QueuedConnection);
+            }
+        },
+        Qt::QueuedConnection);
+}
+
+void TherapySession::onLocalRefusal(const QString& what, const Error& error) {
+    if (m_ended) {
+        return;
+    }
+    const QString text =
+        QStringLiteral("%1: %2").arg(what, QString::fromStdString(error.message()));
+    if (what == QLatin1String("connect")) {
+        raise(NoticeKind::HandLost, text);
+        return;
+    }
+    recordExo(QStringLiteral("refused"), text);
+    raise(NoticeKind::HandCommandRefused, text, m_hand.faults, true);
+}
+
+// ---- Hand ------------------------------------------------------------------------------------
+
+bool TherapySession::armedMode() const noexcept {
+    return m_plan.mode == TherapyMode::Active || m_plan.mode == TherapyMode::AssistAsNeeded;
+}
+
+exo::DeviceMode TherapySession::deviceMode() const noexcept {
+    switch (m_plan.mode) {
+    case TherapyMode::Active:
+        return exo::DeviceMode::Active;
+    case TherapyMode::Passive:
+        return exo::DeviceMode::PassiveAssist;
+    case TherapyMode::AssistAsNeeded:
+        return exo::DeviceMode::AssistAsNeeded;
+    }
+    return exo::DeviceMode::Active;
+}
+
+void TherapySession::onExoConnected(const exo::DeviceInfo& info) {
+    if (m_ended) {
+        return;
+    }
+    m_limits = exo::HandLimits::fromDeviceInfo(info);
+    double maxDeg = 0.0;
+    for (const auto& finger : m_limits->fingers) {
+        maxDeg = std::max(maxDeg, finger.maxDeci / 10.0);
+    }
+    m_hand.maxAngleDeg = maxDeg;
+    m_powerOnPending = false;
+    m_modePending = false;
+    const QString firmware = QStringLiteral("firmware %1.%2.%3")
+                                 .arg(info.firmwareVersion[0])
+                                 .arg(info.firmwareVersion[1])
+                                 .arg(info.firmwareVersion[2]);
+    recordExo(m_connectedOnce ? QStringLiteral("reconnected") : QStringLiteral("connected"),
+              firmware);
+    Q_EMIT logLine(QStringLiteral("exoskeleton connected (%1), %2, speed cap %3 °/s")
+                       .arg(m_linkDescription, firmware)
+                       .arg(info.speedCapDps));
+    m_connected = true;
+    const std::uint16_t faults = m_lastStatus ? m_lastStatus->faults : 0;
+    if ((faults & exo::kBlockingFaults) != 0) {
+        raise(m_connectedOnce ? NoticeKind::HandReconnected : NoticeKind::HandLatchedAtConnect,
+              QStringLiteral("the hand reports latched faults (%1); an operator must confirm the "
+                             "hand is open and relaxed and clear them")
+                  .arg(faultNames(faults)),
+              faults, true);
+    } else if (m_connectedOnce) {
+        raise(NoticeKind::HandReconnected, QStringLiteral("the exoskeleton is connected again"));
+    }
+    m_connectedOnce = true;
+    if (m_phase == SessionPhase::Connecting) {
+        setPhase(SessionPhase::HandCheck);
+    }
+    if (m_lastStatus) {
+        onExoStatus(*m_lastStatus);
+    }
+}
+
+void TherapySession::onExoStatus(const exo::DeviceStatus& status) {
+    if (m_ended || !m_exo) {
+        return;
+    }
+    for (std::size_t i = 0; i < exo::kFingerCount; ++i) {
+        m_hand.anglesDeg[i] = status.anglesDeci[i] / 10.0;
+    }
+    m_hand.faults = status.faults;
+    HandReadiness readiness = HandReadiness::Ready;
+    if (!m_connected || !m_limits) {
+        readiness = HandReadiness::Disconnected;
+    } else if ((status.faults & exo::kBlockingFaults) != 0) {
+        readiness = HandReadiness::Latched;
+    } else if (status.powerMask != kAllPowered) {
+        readiness = m_powerOnPending ? HandReadiness::PoweringOn : HandReadiness::Unpowered;
+        if (m_clearPendingUntilNs != 0 && nowNs() <= m_clearPendingUntilNs && !m_powerOnPending) {
+            // The operator's confirmation that cleared the latch covers the power-on at the
+            // open angle (only right after that clear).
+            m_clearPendingUntilNs = 0;
+            m_powerOnPending = true;
+            readiness = HandReadiness::PoweringOn;
+            exoCall([](ExoController& c) { return c.powerOnOpen(); }, QStringLiteral("power-on"),
+                    [this] { m_powerOnPending = false; });
+            recordExo(QStringLiteral("power-on"),
+                      QStringLiteral("open angle, after the operator cleared the latch"));
+        }
+    } else if (status.mode != deviceMode()) {
+        m_clearPendingUntilNs = 0; // powered: nothing left for the clear's confirmation to cover
+        readiness = HandReadiness::PoweringOn;
+        if (!m_modePending) {
+            m_modePending = true;
+            exoCall([mode = deviceMode()](ExoController& c) { return c.setMode(mode); },
+                    QStringLiteral("set-mode"), [this] { m_modePending = false; });
+        }
+    }
+    if (readiness == HandReadiness::Ready) {
+        m_clearPendingUntilNs = 0;
+    }
+    setReadiness(readiness);
+    Q_EMIT handChanged(m_hand);
+}
+
+void TherapySession::setReadiness(HandReadiness readiness) {
+    if (m_hand.readiness == readiness) {
+        return;
+    }
+    const HandReadiness before = m_hand.readiness;
+    m_hand.readiness = readiness;
+    Q_EMIT logLine(QStringLiteral("hand: %1").arg(QLatin1String(readinessName(readiness))));
+    if (readiness == HandReadiness::Ready) {
+        if (m_phase == SessionPhase::HandCheck) {
+            if (auto started = startRunner(); !started) {
+                finishSession(true, QString::fromStdString(started.error().message()),
+                              NoticeKind::HeadsetLost);
+                return;
+            }
+            setPhase(SessionPhase::ElectrodeCheck);
+        }
+        return;
+    }
+    if (before == HandReadiness::Ready && m_phase == SessionPhase::Therapy && !m_paused) {
+        // Whatever made the hand unusable: the therapy waits for the therapist.
+        doPause(readiness == HandReadiness::Disconnected ? NoticeKind::HandLost
+                                                         : NoticeKind::HandFault);
+    }
+}
+
+void TherapySession::onExoFaults(std::uint16_t previous, std::uint16_t current) {
+    const auto fresh = static_cast<std::uint16_t>(current & ~previous);
+    const auto gone = static_cast<std::uint16_t>(previous & ~current);
+    if (fresh != 0) {
+        recordExo(QStringLiteral("fault"),
+                  QStringLiteral("%1 (%2)").arg(hex16(fresh), faultNames(fresh)));
+        if ((fresh & exo::kBlockingFaults) != 0) {
+            raise(NoticeKind::HandFault,
+                  QStringLiteral("the hand reports %1; it stopped and waits for the therapist")
+                      .arg(faultNames(fresh)),
+                  current, true);
+        }
+    }
+    if (gone != 0) {
+        recordExo(QStringLiteral("fault-cleared"),
+                  QStringLiteral("%1 (%2)").arg(hex16(gone), faultNames(gone)));
+    }
+}
+
+void TherapySession::onExoRestarted(const QString& reason) {
+    recordExo(QStringLiteral("restart"), reason);
+    m_powerOnPending = false;
+    m_modePending = false;
+    raise(NoticeKind::HandRestarted,
+          QStringLiteral("the hand controller restarted (%1)").arg(reason), m_hand.faults, true);
+}
+
+void TherapySession::onExoLost(const QString& reason) {
+    if (m_ended) {
+        return;
+    }
+    m_connected = false;
+    m_lastStatus.reset();
+    m_powerOnPending = false;
+    m_modePending = false;
+    m_sentTargets.clear();
+    setReadiness(HandReadiness::Disconnected);
+    Q_EMIT handChanged(m_hand);
+    recordExo(QStringLiteral("disconnected"), reason);
+    // The firmware relaxes the hand by itself when the heartbeat stops.
+    raise(NoticeKind::HandLost, QStringLiteral("exoskeleton lost: %1").arg(reason), 0, true);
+}
+
+void TherapySession::onExoCommandFailed(exo::Command command, const Error& error) {
+    if (m_ended) {
+        return;
+    }
+    const QString what = QString::fromStdString(error.message());
+    if (command == exo::Command::SetTargets && !m_sentTargets.empty()) {
+        const QString kind = m_sentTargets.front().second;
+        m_sentTargets.erase(m_sentTargets.begin());
+        recordExo(QStringLiteral("refused"), QStringLiteral("%1: %2").arg(kind, what));
+    } else {
+        recordExo(QStringLiteral("refused"), what);
+    }
+    if (command == exo::Command::PowerOn) {
+        m_powerOnPending = false;
+    }
+    if (command == exo::Command::SetMode) {
+        m_modePending = false;
+    }
+    if (command == exo::Command::EStop) {
+        return; // the session is ending; the device's own e-stop path stays
+    }
+    raise(NoticeKind::HandCommandRefused, what, m_hand.faults, true);
+}
+
+void TherapySession::onExoAcknowledged(exo::Command command) {
+    if (command == exo::Command::PowerOn) {
+        m_powerOnPending = false;
+    } else if (command == exo::Command::SetMode) {
+        m_modePending = false;
+    }
+}
+
+void TherapySession::onTargetsAcknowledged(const exo::TargetsCommand& command) {
+    // A newer SET_TARGETS replaces a queued one, so the acknowledged one may not be the oldest.
+    for (auto it = m_sentTargets.begin(); it != m_sentTargets.end(); ++it) {
+        if (sameTargets(it->first, command)) {
+            recordExo(it->second, QStringLiteral("acknowledged"));
+            m_sentTargets.erase(m_sentTargets.begin(), it + 1);
+            return;
+        }
+    }
+}
+
+void TherapySession::doConfirmHandOpen() {
+    if (m_ended || !m_exo || m_hand.readiness != HandReadiness::Unpowered) {
+        return;
+    }
+    exoCall([](ExoController& c) { return c.powerOnOpen(); }, QStringLiteral("power-on"),
+            [this] { m_powerOnPending = false; });
+    m_powerOnPending = true;
+    setReadiness(HandReadiness::PoweringOn);
+    recordExo(QStringLiteral("power-on"), QStringLiteral("open angle, confirmed by the therapist"));
+    if (m_sink && m_recordsBegun) {
+        record(m_sink->event(QStringLiteral("hand-power-on"),
+                             QJsonObject{{QStringLiteral("angle"), QStringLiteral("open")}}),
+               QStringLiteral("audit: hand power-on"));
+    }
+}
+
+void TherapySession::doClearLatched(const QString& who) {
+    if (m_ended || !m_exo || !m_connected || m_hand.readiness != HandReadiness::Latched) {
+        return;
+    }
+    const std::uint16_t faults = m_hand.faults;
+    if (m_sink && m_recordsBegun) {
+        record(m_sink->event(QStringLiteral("clear-latched-faults"),
+                             QJsonObject{{QStringLiteral("by"), who},
+                                         {QStringLiteral("faults"), hex16(faults)},
+                                         {QStringLiteral("confirmed"),
+                                          QStringLiteral("hand open and relaxed")}}),
+               QStringLiteral("audit: clear latched faults"));
+    }
+    if ((faults & exo::kFaultEStop) != 0) {
+        exoCall([](ExoController& c) { return c.clearEmergencyStop(); },
+                QStringLiteral("clear-estop"));
+    }
+    if ((faults & (exo::kBlockingFaults & ~exo::kFaultEStop)) != 0) {
+        exoCall([](ExoController& c) { return c.clearFaults(); }, QStringLiteral("clear-faults"));
+    }
+    m_clearPendingUntilNs = nowNs() + 3'000'000'000LL;
+    recordExo(QStringLiteral("clear"), QStringLiteral("%1 by %2").arg(faultNames(faults), who));
+    raise(NoticeKind::HandCleared,
+          QStringLiteral("%1 cleared by %2 (hand confirmed open)").arg(faultNames(faults), who));
+}
+
+void TherapySession::relaxHand(const QString& why) {
+    if (!m_exo || !m_limits || m_hand.readiness != HandReadiness::Ready) {
+        return;
+    }
+    m_commandedPose = exo::HandPose::Open;
+    sendTargets(exo::makeCommand(*m_limits, 0.0, m_limits->relaxSpeedDps), QStringLiteral("open"));
+    Q_UNUSED(why);
+}
+
+void TherapySession::sendTargets(const exo::TargetsCommand& command, const QString& kind,
+                                 std::int64_t newestSampleNs) {
+    if (!m_exo || m_hand.readiness != HandReadiness::Ready) {
+        return;
+    }
+    m_pendingCommandSampleNs = newestSampleNs;
+    exoCall([command](ExoController& c) { return c.setTargets(command); }, kind,
+            [this, command] {
+                m_pendingCommandSampleNs = 0;
+                std::erase_if(m_sentTargets, [&command](const auto& sent) {
+                    return sameTargets(sent.first, command);
+                });
+            });
+    m_sentTargets.emplace_back(command, kind);
+    if (m_sentTargets.size() > 16) {
+        m_sentTargets.erase(m_sentTargets.begin());
+    }
+    Q_EMIT logLine(QStringLiteral("hand command: %1").arg(kind));
+}
+
+// ---- Headset ---------------------------------------------------------------------------------
+
+double TherapySession::streamSec() const {
+    return m_sourceRateHz > 0.0 ? static_cast<double>(m_streamSamples) / m_sourceRateHz : 0.0;
+}
+
+Result<void> TherapySession::startRunner() {
+    auto source = m_devices.makeSource();
+    if (!source) {
+        return std::unexpected(source.error());
+    }
+    m_source = source->get();
+    const SourceInfo info = (*source)->info();
+    const DecoderConfig config = decoderConfigFor(*m_activeBundle);
+    auto decoder = DecoderEngine::create(m_activeBundle->preprocess(), info,
+                                         makeBundleScorer(*m_activeBundle), config);
+    if (!decoder) {
+        m_source = nullptr;
+        return std::unexpected(decoder.error());
+    }
+    m_cueSignal = decoder->cueSignal();
+    m_sourceLabels = info.channelLabels;
+    m_sourceRateHz = info.sampleRateHz;
+    m_runnerSamples = 0;
+    m_headsetLost = false;
+    m_runner = std::make_unique<SessionRunner>(std::move(*source), std::move(*decoder));
+    connect(m_runner.get(), &SessionRunner::rawReady, this, &TherapySession::onRaw);
+    connect(m_runner.get(), &SessionRunner::tracesReady, this, &TherapySession::tracesReady);
+    connect(m_runner.get(), &SessionRunner::decisionReady, this, &TherapySession::onDecision);
+    connect(m_runner.get(), &SessionRunner::sourceFailed, this, &TherapySession::onSourceFailed);
+    connect(m_runner.get(), &SessionRunner::started, this, [this](const SourceInfo& started) {
+        Q_EMIT logLine(QStringLiteral("headset %1: %2 channels at %3 Hz; decoding with %4")
+                           .arg(QString::fromStdString(started.name))
+                           .arg(started.channelLabels.size())
+                           .arg(started.sampleRateHz)
+                           .arg(QString::fromStdString(m_activeBundle->info().classifierKind)));
+    });
+    Q_EMIT sourceStarted(m_sourceLabels, m_sourceRateHz, m_activeBundle->preprocess().channelLabels,
+                         m_activeBundle->preprocess().targetRateHz, config.policy.onThreshold,
+                         config.policy.offThreshold);
+    m_runner->start();
+    return {};
+}
+
+void TherapySession::stopRunner() {
+    if (m_runner) {
+        m_overruns += m_runner->overruns();
+        m_runner->stop();
+        m_runner->disconnect(this);
+        m_runner.reset();
+        m_source = nullptr;
+        m_cueSignal.reset();
+    }
+}
+
+void TherapySession::setSimulatedIntent(bool move) {
+    // The simulated patient follows the cues (demo and training mode).
+    if (m_devices.simulatedPatient && m_source != nullptr) {
+        static_cast<SimulatedHeadset*>(m_source)->setIntent(move);
+    }
+}
+
+void TherapySession::onRaw(const SampleMatrix& samples,
+                           const std::vector<ContactQuality>& contact) {
+    if (m_streamSamples == 0 && samples.cols() > 0) {
+        m_streamStartUtc = QDateTime::currentDateTimeUtc();
+    }
+    m_streamSamples += samples.cols();
+    m_runnerSamples += samples.cols();
+    Q_EMIT contactReady(contact);
+    if (m_calibrationSchedule && !m_fitThread && samples.cols() > 0) {
+        m_calibrationChunks.push_back(samples);
+    }
+}
+
+void TherapySession::onDecision(const WindowDecision& d) {
+    ++m_decisionsTotal;
+    m_decisionLatency.add(d.latencyMs);
+    const double now = streamSec();
+    Q_EMIT decisionReady(d, now);
+    if (m_phase != SessionPhase::Therapy || m_paused || m_ended || !m_schedule) {
+        return;
+    }
+    m_tracker.add(d, now);
+    if (d.decision.usable()) {
+        m_lastUsableSec = now;
+    }
+    if (!armedMode()) {
+        return;
+    }
+    const double ageMs = static_cast<double>(nowNs() - d.decision.newestSampleNs) / 1e6;
+    if (ageMs > m_plan.maxDecisionAgeMs) {
+        // Old EEG (the session thread fell behind): it never drives the hand.
+        ++m_staleDecisions;
+        return;
+    }
+    if (m_hand.readiness != HandReadiness::Ready || !m_limits) {
+        return;
+    }
+    const std::int64_t eegNs = d.decision.newestSampleNs;
+    if (m_plan.mode == TherapyMode::Active && m_active) {
+        if (auto command = m_active->onDecision(d.decision, eegNs)) {
+            const bool closing = m_active->pose() == exo::HandPose::Closed;
+            m_commandedPose = m_active->pose();
+            if (closing) {
+                m_lastUsableSec = now;
+            }
+            sendTargets(*command, closing ? QStringLiteral("close") : QStringLiteral("open"),
+                        eegNs);
+        }
+    } else if (m_plan.mode == TherapyMode::AssistAsNeeded && m_assist) {
+        if (auto command = m_assist->onDecision(d.decision, eegNs)) {
+            m_commandedPose = exo::HandPose::Closed;
+            m_lastUsableSec = now;
+            sendTargets(*command, QStringLiteral("close"), eegNs);
+        }
+    }
+}
+
+void TherapySession::onSourceFailed(const Error& error) {
+    if (m_ended || m_headsetLost) {
+        return;
+    }
+    m_headsetLost = true;
+    const QString what = QString::fromStdString(error.message());
+    if (m_phase == SessionPhase::Calibration && m_calibrationSchedule) {
+        m_calibrationSchedule.reset();
+        m_calibrationChunks.clear();
+        m_calibrationEvents.clear();
+        Q_EMIT calibrationFailed(Error{error.code, "the headset stopped: " + error.message()});
+    }
+    relaxHand(QStringLiteral("headset lost"));
+    record(m_sink && m_recordsBegun ? m_sink->event(QStringLiteral("headset-lost"),
+                                                    QJsonObject{{QStringLiteral("detail"), what}})
+                                    : std::future<Result<void>>{},
+           QStringLiteral("audit: headset lost"));
+    raise(NoticeKind::HeadsetLost, QStringLiteral("headset lost: %1").arg(what), 0, true);
+}
+
+// ---- Electrode check and calibration ---------------------------------------------------------
+
+void TherapySession::doProceed(const QString& overrideReason, const QStringList& bad) {
+    if (m_phase != SessionPhase::ElectrodeCheck) {
+        return;
+    }
+    if (!overrideReason.isEmpty() && m_sink && m_recordsBegun) {
+        record(m_sink->event(
+                   QStringLiteral("contact-override"),
+                   QJsonObject{{QStringLiteral("reason"), overrideReason},
+                               {QStringLiteral("electrodes"), QJsonArray::fromStringList(bad)}}),
+               QStringLiteral("audit: contact override"));
+    }
+    if (m_plan.calibrationTrialsPerClass > 0) {
+        setPhase(SessionPhase::Calibration);
+    } else {
+        startTherapy();
+    }
+}
+
+void TherapySession::doStartCalibration() {
+    if (m_phase != SessionPhase::Calibration || m_fitThread || m_calibrationSchedule || !m_runner) {
+        return;
+    }
+    CueScheduleConfig config;
+    config.restTrials = m_plan.calibrationTrialsPerClass;
+    config.moveTrials = m_plan.calibrationTrialsPerClass;
+    config.getReadySec = m_plan.getReadySec;
+    config.cueSec = m_plan.calibrationCueSec;
+    config.alternate = m_plan.alternateCues;
+    config.seed = m_plan.seed != 0
+                      ? m_plan.seed
+                      : static_cast<std::uint64_t>(QDateTime::currentMSecsSinceEpoch());
+    auto schedule = CueSchedule::create(config);
+    if (!schedule) {
+        Q_EMIT calibrationFailed(schedule.error());
+        return;
+    }
+    m_calibrationSchedule = std::move(*schedule);
+    m_calibrationChunks.clear();
+    m_calibrationEvents.clear();
+    m_calibrationTrial = -1;
+    m_fitted.reset();
+    m_calibrationFirstSample = m_runnerSamples;
+    m_calibrationStartSec = streamSec();
+    setSimulatedIntent(false);
+    calibrationTick();
+}
+
+void TherapySession::doCancelCalibration() {
+    if (!m_calibrationSchedule) {
+        return;
+    }
+    m_calibrationSchedule.reset();
+    m_calibrationChunks.clear();
+    m_calibrationEvents.clear();
+    setSimulatedIntent(false);
+}
+
+void TherapySession::emitCue(const CueStep& step, bool calibration, int total) {
+    CueView view;
+    view.calibration = calibration;
+    view.trial = step.trial;
+    view.total = total;
+    view.move = step.cue == Cue::Move;
+    view.secondsLeft = step.secondsLeft;
+    switch (step.phase) {
+    case CueStep::Phase::GetReady:
+        view.stage = CueView::Stage::GetReady;
+        break;
+    case CueStep::Phase::Cue:
+        view.stage = CueView::Stage::Cue;
+        break;
+    case CueStep::Phase::Break:
+        view.stage = CueView::Stage::Break;
+        break;
+    case CueStep::Phase::Finished:
+        view.stage = CueView::Stage::Finished;
+        break;
+    }
+    if (!calibration && m_paused) {
+        view.stage = CueView::Stage::Paused;
+    }
+    Q_EMIT cueChanged(view);
+}
+
+void TherapySession::calibrationTick() {
+    if (!m_calibrationSchedule) {
+        return;
+    }
+    const double now = streamSec();
+    const CueStep step = m_calibrationSchedule->at(now - m_calibrationStartSec);
+    const int total = m_calibrationSchedule->trialCount();
+    if (step.phase == CueStep::Phase::Cue && step.trial != m_calibrationTrial) {
+        m_calibrationTrial = step.trial;
+        setSimulatedIntent(step.cue == Cue::Move);
+        // The cue's onset on the headset's own sample clock: the samples delivered so far.
+        Event event;
+        event.onsetSec =
+            static_cast<double>(m_runnerSamples - m_calibrationFirstSample) / m_sourceRateHz;
+        event.durationSec = step.cue == Cue::Move || m_calibrationSchedule->config().restCueSec <= 0
+                                ? m_calibrationSchedule->config().cueSec
+                                : m_calibrationSchedule->config().restCueSec;
+        event.label = step.cue == Cue::Move ? "move" : "rest";
+        event.code = step.cue == Cue::Move ? 1 : 0;
+        m_calibrationEvents.push_back(event);
+        Q_EMIT logLine(QStringLiteral("calibration cue %1/%2: %3")
+                           .arg(step.trial + 1)
+                           .arg(total)
+                           .arg(step.cue == Cue::Move ? QStringLiteral("IMAGINE CLOSING THE HAND")
+                                                      : QStringLiteral("rest")));
+    }
+    emitCue(step, true, total);
+    if (step.phase == CueStep::Phase::Finished) {
+        setSimulatedIntent(false);
+        fitCalibration();
+    }
+}
+
+void TherapySession::fitCalibration() {
+    Recording recording;
+    recording.path = "calibration";
+    recording.format = "live";
+    recording.channelLabels = m_sourceLabels;
+    recording.sampleRateHz = m_sourceRateHz;
+    Eigen::Index n = 0;
+    for (const auto& chunk : m_calibrationChunks) {
+        n += chunk.cols();
+    }
+    recording.samplesUv.resize(static_cast<Eigen::Index>(m_sourceLabels.size()), n);
+    Eigen::Index at = 0;
+    for (const auto& chunk : m_calibrationChunks) {
+        recording.samplesUv.middleCols(at, chunk.cols()) = chunk;
+        at += chunk.cols();
+    }
+    m_calibrationChunks.clear();
+    recording.events = m_calibrationEvents;
+    m_calibrationSchedule.reset();
+
+    const QString stamp =
+        QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz"));
+    const QString folder = QDir(QString::fromStdString(m_plan.calibrationDir.string()))
+                               .filePath(QStringLiteral("%1/%2").arg(m_plan.patientCode, stamp));
+    QDir().mkpath(folder);
+    // The raw calibration EEG is kept beside the calibrated bundle (GDF 2, with the cues).
+    const QString eegFile = folder + QStringLiteral("-calibration.gdf");
+    if (auto written = data::writeRecording(recording, eegFile.toStdString()); !written) {
+        Q_EMIT logLine(QStringLiteral("calibration EEG not saved: %1")
+                           .arg(QString::fromStdString(written.error().message())));
+    }
+    QDir(folder).removeRecursively(); // writeBundle creates it atomically
+    m_fittedFolder = folder.toStdString();
+    Q_EMIT logLine(QStringLiteral("calibration recording: %1 s, %2 cues; fitting")
+                       .arg(recording.durationSec(), 0, 'f', 1)
+                       .arg(recording.events.size()));
+    Q_EMIT calibrationFitting();
+    calibration::CalibrationOptions options = m_plan.calibration;
+    options.windowSec = m_baseBundle->info().samples / m_baseBundle->preprocess().targetRateHz;
+    options.overwrite = true;
+    const model::ModelBundle* base = m_baseBundle.get();
+    QPointer<TherapySession> self(this);
+    m_fitThread.reset(QThread::create([self, base, options, recording = std::move(recording),
+                                       out = m_fittedFolder]() {
+        const auto rule = data::LabelRule::parse("rest=rest,move=move");
+        auto result = calibration::calibrateBundle(*base, recording, *rule, options, out);
+        auto shared = std::make_shared<Result<calibration::CalibrationResult>>(std::move(result));
+        QMetaObject::invokeMethod(
+            self.data(),
+            [self, shared] {
+                if (self) {
+                    self->onCalibrationDone(std::move(*shared));
+                }
+            },
+            Qt::QueuedConnection);
+    }));
+    m_fitThread->start();
+}
+
+void TherapySession::onCalibrationDone(Result<calibration::CalibrationResult> result) {
+    if (m_fitThread) {
+        m_fitThread->wait();
+        m_fitThread.reset();
+    }
+    if (m_ended) {
+        return;
+    }
+    if (!result) {
+        Q_EMIT calibrationFailed(result.error());
+        return;
+    }
+    m_fitted = std::move(*result);
+    Q_EMIT calibrationFitted(std::make_shared<const calibration::CalibrationResult>(*m_fitted),
+                             m_plan.calibrationInForce.has_value());
+}
+
+void TherapySession::doFinishCalibration(CalibrationChoice choice) {
+    if (m_phase != SessionPhase::Calibration || !m_fitted) {
+        return;
+    }
+    const QString bundlePath = QString::fromStdString(m_fitted->bundle.string());
+    if (m_sink && m_recordsBegun) {
+        CalibrationRecordData c;
+        c.trials = m_fitted->trialsRest + m_fitted->trialsMove;
+        c.accuracy = m_fitted->calibratedAccuracy.value;
+        c.accuracyLow = m_fitted->calibratedAccuracy.low;
+        c.accuracyHigh = m_fitted->calibratedAccuracy.high;
+        c.baseAccuracy = m_fitted->baseAccuracy.value;
+        c.baseAccuracyLow = m_fitted->baseAccuracy.low;
+        c.baseAccuracyHigh = m_fitted->baseAccuracy.high;
+        c.icaComponentsRemoved = m_fitted->icaComponentsRemoved;
+        c.accepted = choice == CalibrationChoice::Accept;
+        c.bundlePath = bundlePath;
+        c.decoder = QString::fromStdString(m_fitted->chosen);
+        record(m_sink->calibration(c), QStringLiteral("calibration"));
+    }
+    std::filesystem::path chosen = m_plan.baseBundle;
+    QString why = QStringLiteral("calibration rejected: the model bundle");
+    if (choice == CalibrationChoice::Accept) {
+        chosen = m_fitted->bundle;
+        why = QStringLiteral("calibration accepted");
+    } else if (choice == CalibrationChoice::RollBack && m_plan.calibrationInForce) {
+        chosen = *m_plan.calibrationInForce;
+        why = QStringLiteral("rolled back to the previous calibration");
+    }
+    auto bundle = model::ModelBundle::load(chosen);
+    if (!bundle) {
+        Q_EMIT calibrationFailed(bundle.error());
+        return;
+    }
+    m_fitted.reset();
+    // The decoder's preprocessing (ICA) and classifier change: a new runner on the new bundle.
+    stopRunner();
+    m_activeBundle = std::make_unique<model::ModelBundle>(std::move(*bundle));
+    Q_EMIT decodingWith(QString::fromStdString(chosen.string()), why);
+    if (auto started = startRunner(); !started) {
+        finishSession(true, QString::fromStdString(started.error().message()),
+                      NoticeKind::HeadsetLost);
+        return;
+    }
+    startTherapy();
+}
+
+// ---- Therapy ---------------------------------------------------------------------------------
+
+void TherapySession::startTherapy() {
+    CueScheduleConfig config;
+    const int trials = std::max(1, m_plan.trials);
+    config.moveTrials = (trials + 1) / 2;
+    config.restTrials = trials / 2;
+    config.getReadySec = m_plan.getReadySec;
+    config.cueSec = m_plan.cueSec;
+    config.restCueSec = m_plan.restCueSec;
+    // Passive assist alternates: the device closes, then opens, the hand.
+    config.alternate = m_plan.alternateCues || m_plan.mode == TherapyMode::Passive;
+    config.seed = m_plan.seed != 0
+                      ? m_plan.seed + 1
+                      : static_cast<std::uint64_t>(QDateTime::currentMSecsSinceEpoch());
+    auto schedule = CueSchedule::create(config);
+    if (!schedule) {
+        finishSession(true, QString::fromStdString(schedule.error().message()), std::nullopt);
+        return;
+    }
+    m_schedule = std::move(*schedule);
+    if (m_limits) {
+        m_active.emplace(*m_limits, m_plan.active);
+        m_assist.emplace(*m_limits, m_plan.assist);
+    }
+    m_therapyStartSec = streamSec();
+    m_lastUsableSec = m_therapyStartSec;
+    m_trial = -1;
+    m_paused = false;
+    setPhase(SessionPhase::Therapy);
+    Q_EMIT logLine(QStringLiteral("therapy: %1, %2 trials")
+                       .arg(QLatin1String(modeKey(m_plan.mode)))
+                       .arg(m_schedule->trialCount()));
+    if (m_hand.readiness != HandReadiness::Ready) {
+        doPause(m_hand.readiness == HandReadiness::Disconnected ? NoticeKind::HandLost
+                                                                : NoticeKind::HandFault);
+    }
+    therapyTick();
+}
+
+void TherapySession::beginTrial(const CueStep& step) {
+    const double now = streamSec();
+    finishTrial();
+    m_trial = step.trial;
+    m_trialIsMove = step.cue == Cue::Move;
+    (void)m_tracker.begin(step.cue, now); // the previous trial was ended by finishTrial()
+    if (m_cueSignal) {
+        m_cueSignal->notify();
+    }
+    setSimulatedIntent(m_trialIsMove);
+    m_lastUsableSec = now;
+    Q_EMIT logLine(QStringLiteral("cue %1/%2: %3")
+                       .arg(step.trial + 1)
+                       .arg(m_schedule->trialCount())
+                       .arg(m_trialIsMove ? QStringLiteral("IMAGINE CLOSING THE HAND")
+                                          : QStringLiteral("rest")));
+    if (!m_limits || m_hand.readiness != HandReadiness::Ready) {
+        return;
+    }
+    if (m_plan.mode == TherapyMode::Passive) {
+        // Passive assist: the device moves the hand with the cue, slowly.
+        const double grip = m_trialIsMove ? m_plan.passiveGripPercent : 0.0;
+        m_commandedPose = m_trialIsMove ? exo::HandPose::Closed : exo::HandPose::Open;
+        sendTargets(exo::makeCommand(*m_limits, grip, m_plan.passiveSpeedDps),
+                    m_trialIsMove ? QStringLiteral("passive-close")
+                                  : QStringLiteral("passive-open"));
+        return;
+    }
+    if (!m_trialIsMove) {
+        // Every rest cue starts with an open hand.
+        if (m_commandedPose == exo::HandPose::Closed) {
+            relaxHand(QStringLiteral("rest cue"));
+        }
+        m_active.emplace(*m_limits, m_plan.active);
+        m_assist.emplace(*m_limits, m_plan.assist);
+        return;
+    }
+    if (m_plan.mode == TherapyMode::AssistAsNeeded && m_assist) {
+        m_assist->cue(static_cast<std::int64_t>(now * 1e9));
+    }
+}
+
+void TherapySession::finishTrial() {
+    auto result = m_tracker.end(streamSec());
+    if (!result) {
+        return;
+    }
+    if (m_sink && m_recordsBegun) {
+        record(m_sink->trial(
+                   toRecord(*result, m_streamStartUtc.isValid() ? m_streamStartUtc : m_startedUtc)),
+               QStringLiteral("trial %1").arg(result->index), true);
+    }
+    Q_EMIT logLine(
+        QStringLiteral("trial %1 (%2): decoded %3 %4, mean p=%5")
+            .arg(result->index)
+            .arg(QLatin1String(toString(result->cue)))
+            .arg(result->decodedMove ? QStringLiteral("move") : QStringLiteral("rest"))
+            .arg(result->usableDecisions == 0
+                     ? QStringLiteral("no usable decision")
+                     : (result->correct ? QStringLiteral("correct") : QStringLiteral("wrong")))
+            .arg(result->meanProbability, 0, 'f', 2));
+    Q_EMIT trialFinished(*result, static_cast<int>(m_tracker.results().size()),
+                         m_schedule ? m_schedule->trialCount() : 0);
+}
+
+void TherapySession::therapyTick() {
+    if (!m_schedule || m_ended) {
+        return;
+    }
+    const double now = streamSec();
+    const CueStep step = m_schedule->at(now - m_therapyStartSec);
+    if (!m_paused && m_plan.mode == TherapyMode::AssistAsNeeded && m_assist &&
+        m_hand.readiness == HandReadiness::Ready) {
+        if (auto command = m_assist->update(static_cast<std::int64_t>(now * 1e9))) {
+            const bool opening = m_assist->phase() == exo::AssistAsNeededMode::Phase::Opening;
+            const bool assisted =
+                !opening && m_assist->lastOutcome() == exo::AssistAsNeededMode::Outcome::Assisted;
+            m_commandedPose = opening ? exo::HandPose::Open : exo::HandPose::Closed;
+            if (!opening) {
+                m_lastUsableSec = now;
+            }
+            sendTargets(*command, opening ? QStringLiteral("open")
+                                          : (assisted ? QStringLiteral("assisted-close")
+                                                      : QStringLiteral("close")));
+        }
+    }
+    openWithoutDecision();
+    if (m_paused) {
+        return;
+    }
+    if (step.phase == CueStep::Phase::Cue && step.trial != m_trial) {
+        beginTrial(step);
+    }
+    emitCue(step, false, m_schedule->trialCount());
+    if (step.phase == CueStep::Phase::Finished) {
+        finishTrial();
+        finishSession(false, {}, std::nullopt);
+    }
+}
+
+void TherapySession::openWithoutDecision() {
+    const double now = streamSec();
+    if (!m_paused && armedMode() && m_commandedPose == exo::HandPose::Closed &&
+        now - m_lastUsableSec > m_plan.openWithoutDecisionSec) {
+        // No usable decision (gated windows: EMG, a lost electrode): the hand does not stay
+        // closed on a signal nobody can read.
+        relaxHand(QStringLiteral("no usable decision"));
+        recordExo(
+            QStringLiteral("open-no-decision"),
+            QStringLiteral("%1 s without a usable decision").arg(now - m_lastUsableSec, 0, 'f', 1));
+        if (m_limits) {
+            m_active.emplace(*m_limits, m_plan.active);
+            m_assist.emplace(*m_limits, m_plan.assist);
+        }
+        m_lastUsableSec = now;
+    }
+}
+
+void TherapySession::doPause(std::optional<NoticeKind> cause) {
+    if (m_phase != SessionPhase::Therapy || !m_schedule || m_ended) {
+        return;
+    }
+    if (m_paused) {
+        if (cause && !m_pauseCause) {
+            m_pauseCause = cause; // a fault during a therapist's pause: the timeout applies
+            m_pausedAtNs = nowNs();
+        }
+        return;
+    }
+    m_schedule->pause(streamSec() - m_therapyStartSec);
+    m_tracker.discard(); // the interrupted trial is repeated from its start
+    m_trial = -1;
+    setSimulatedIntent(false);
+    relaxHand(QStringLiteral("pause"));
+    if (m_limits) {
+        m_active.emplace(*m_limits, m_plan.active);
+        m_assist.emplace(*m_limits, m_plan.assist);
+    }
+    m_paused = true;
+    m_pauseCause = cause;
+    m_pausedAtNs = nowNs();
+    recordExo(QStringLiteral("pause"),
+              cause ? QStringLiteral("fault") : QStringLiteral("therapist"));
+    Q_EMIT pausedChanged(true);
+    CueStep step;
+    step.phase = CueStep::Phase::GetReady;
+    emitCue(step, false, m_schedule->trialCount());
+}
+
+void TherapySession::doResume() {
+    if (m_phase != SessionPhase::Therapy || !m_schedule || !m_paused || m_ended) {
+        return;
+    }
+    if (m_hand.readiness != HandReadiness::Ready) {
+        raise(m_hand.readiness == HandReadiness::Disconnected ? NoticeKind::HandLost
+                                                              : NoticeKind::HandFault,
+              QStringLiteral("the hand is not ready (%1): it cannot resume")
+                  .arg(faultNames(m_hand.faults)),
+              m_hand.faults, true);
+        return;
+    }
+    if (m_headsetLost || !m_runner) {
+        stopRunner();
+        if (auto started = startRunner(); !started) {
+            raise(NoticeKind::HeadsetLost, QString::fromStdString(started.error().message()), 0,
+                  true);
+            return;
+        }
+    }
+    m_schedule->resume(streamSec() - m_therapyStartSec);
+    m_paused = false;
+    m_pauseCause.reset();
+    m_lastUsableSec = streamSec();
+    recordExo(QStringLiteral("resume"), {});
+    Q_EMIT pausedChanged(false);
+    therapyTick();
+}
+
+void TherapySession::holdCues(double fromStreamSec, const QString& why) {
+    const double now = streamSec();
+    bool held = false;
+    if (m_calibrationSchedule && !m_fitThread) {
+        const double from = std::max(m_calibrationStartSec, fromStreamSec);
+        holdSchedule(*m_calibrationSchedule, from - m_calibrationStartSec,
+                     now - m_calibrationStartSec);
+        // Cues not seen to their end are repeated with a new onset: their events go. (The
+        // recording's clock and the schedule's start at the same sample.)
+        const double fromRecordingSec = from - m_calibrationStartSec;
+        while (!m_calibrationEvents.empty() &&
+               m_calibrationEvents.back().onsetSec + m_calibrationEvents.back().durationSec >
+                   fromRecordingSec) {
+            m_calibrationEvents.pop_back();
+        }
+        m_calibrationTrial = -1;
+        held = true;
+    }
+    if (m_phase == SessionPhase::Therapy && m_schedule && !m_paused) {
+        holdSchedule(*m_schedule, std::max(m_therapyStartSec, fromStreamSec) - m_therapyStartSec,
+                     now - m_therapyStartSec);
+        m_tracker.discard();
+        m_trial = -1;
+        held = true;
+    }
+    if (held) {
+        const double seconds = now - fromStreamSec;
+        if (m_sink && m_recordsBegun) {
+            record(m_sink->event(QStringLiteral("display-stall"),
+                                 QJsonObject{{QStringLiteral("seconds"), seconds},
+                                             {QStringLiteral("why"), why}}),
+                   QStringLiteral("audit: display stall"));
+        }
+        raise(NoticeKind::DisplayStall, QStringLiteral("%1 for %2 s; the cue under way is repeated")
+                                            .arg(why)
+                                            .arg(seconds, 0, 'f', 1));
+    }
+}
+
+bool TherapySession::watchDisplay(std::int64_t now) {
+    if (!(m_plan.displayWatchdogSec > 0.0)) {
+        return false;
+    }
+    const bool cueing = (m_calibrationSchedule && !m_fitThread) ||
+                        (m_phase == SessionPhase::Therapy && m_schedule && !m_paused);
+    std::int64_t last = m_displayAliveNs.load(std::memory_order_relaxed);
+    if (last == 0) {
+        last = now;
+        m_displayAliveNs.store(now, std::memory_order_relaxed);
+    }
+    const double silentSec = static_cast<double>(now - last) / 1e9;
+    if (!m_displayStalled) {
+        if (cueing && silentSec > m_plan.displayWatchdogSec) {
+            // The patient has not seen the screen change since `last`: no cue advances.
+            m_displayStalled = true;
+            m_displayStallFromSec = std::max(0.0, streamSec() - silentSec);
+            Q_EMIT logLine(QStringLiteral("the display did not update for %1 s: cues held")
+                               .arg(silentSec, 0, 'f', 1));
+        }
+        return m_displayStalled;
+    }
+    if (silentSec <= m_plan.displayWatchdogSec) {
+        m_displayStalled = false;
+        holdCues(m_displayStallFromSec, QStringLiteral("the screen did not update"));
+        return false;
+    }
+    return true;
+}
+
+// ---- Tick, records, end ----------------------------------------------------------------------
+
+void TherapySession::tick() {
+    if (m_ended) {
+        return;
+    }
+    const std::int64_t now = nowNs();
+    const double gapSec = static_cast<double>(now - m_lastTickNs) / 1e9;
+    m_lastTickNs = now;
+    if (gapSec > kStallSec) {
+        // This thread did not run: no cue was shown in that span.
+        holdCues(streamSec() - gapSec, QStringLiteral("the session did not run"));
+    }
+    pollWrites();
+    if (m_sink && m_recordsBegun &&
+        now - m_lastLeaseNs >= static_cast<std::int64_t>(m_plan.leaseRenewMs) * 1'000'000) {
+        m_lastLeaseNs = now;
+        record(m_sink->renewLease(), QStringLiteral("lease"));
+    }
+    if (m_staleDecisions > m_staleReported) {
+        const auto fresh = m_staleDecisions - m_staleReported;
+        m_staleReported = m_staleDecisions;
+        recordExo(QStringLiteral("stale-decisions"),
+                  QStringLiteral("%1 decisions older than %2 ms dropped")
+                      .arg(fresh)
+                      .arg(m_plan.maxDecisionAgeMs));
+        Q_EMIT logLine(QStringLiteral("%1 decisions older than %2 ms did not reach the hand")
+                           .arg(fresh)
+                           .arg(m_plan.maxDecisionAgeMs));
+    }
+    if (m_paused && m_pauseCause &&
+        static_cast<double>(now - m_pausedAtNs) / 1e9 > m_plan.faultPauseTimeoutSec) {
+        finishSession(true,
+                      QStringLiteral("paused by a fault for longer than %1 s")
+                          .arg(m_plan.faultPauseTimeoutSec),
+                      NoticeKind::PauseTimeout);
+        return;
+    }
+    if (watchDisplay(now)) {
+        // The screen is frozen: the cues wait for it; the hand's own rules do not.
+        if (m_phase == SessionPhase::Therapy && m_schedule) {
+            openWithoutDecision();
+        }
+        return;
+    }
+    if (m_phase == SessionPhase::Calibration) {
+        calibrationTick();
+    } else if (m_phase == SessionPhase::Therapy) {
+        therapyTick();
+    }
+}
+
+void TherapySession::record(std::future<Result<void>> future, const QString& what, bool trial) {
+    if (!future.valid()) {
+        return;
+    }
+    m_writes.push_back(PendingWrite{std::move(future), what, trial});
+}
+
+void TherapySession::recordExo(const QString& kind, const QString& detail) {
+    if (!m_sink || !m_recordsBegun) {
+        return;
+    }
+    record(m_sink->exoEvent(kind, detail, QDateTime::currentDateTimeUtc()),
+           QStringLiteral("hand event %1").arg(kind));
+}
+
+void TherapySession::pollWrites() {
+    std::vector<QString> failures;
+    bool leaseLost = false;
+    for (auto it = m_writes.begin(); it != m_writes.end();) {
+        if (it->future.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+            ++it;
+            continue;
+        }
+        auto result = it->future.get();
+        if (result) {
+            m_trialsStored += it->trial ? 1 : 0;
+        } else {
+            ++m_failedWrites;
+            m_trialsFailed += it->trial ? 1 : 0;
+            leaseLost = leaseLost || it->what == QLatin1String("lease");
+            failures.push_back(QStringLiteral("%1: %2").arg(
+                it->what, QString::fromStdString(result.error().message())));
+        }
+        it = m_writes.erase(it);
+    }
+    if (!failures.empty()) {
+        raise(leaseLost ? NoticeKind::LeaseLost : NoticeKind::RecordsFailed,
+              QStringLiteral("not saved: %1").arg(failures.front()), 0, true);
+    }
+}
+
+void TherapySession::doEmergencyStop() {
+    if (m_ended) {
+        return;
+    }
+    recordExo(QStringLiteral("estop"), QStringLiteral("STOP pressed"));
+    m_stopPressed = true;
+    finishSession(true, QStringLiteral("STOP pressed"), std::nullopt);
+}
+
+void TherapySession::finishSession(bool interrupted, const QString& reason,
+                                   std::optional<NoticeKind> cause) {
+    if (m_ended) {
+        return;
+    }
+    m_ended = true;
+    m_endedFlag.store(true);
+    m_tick.stop();
+    m_calibrationSchedule.reset();
+    if (interrupted) {
+        m_tracker.discard(); // the running trial is incomplete and not stored
+    }
+    setSimulatedIntent(false);
+    stopHandLink();
+    stopRunner();
+    if (m_fitThread) {
+        m_fitThread->wait();
+        m_fitThread.reset();
+    }
+    if (m_sink && m_recordsBegun) {
+        record(m_sink->finish(interrupted), QStringLiteral("session end"));
+    }
+    // Every write is waited for, so that the summary says what was not saved.
+    const auto deadline = std::chrono::steady_clock::now() + kFinalWriteWait;
+    for (auto& write : m_writes) {
+        if (write.future.wait_until(deadline) != std::future_status::ready) {
+            continue;
+        }
+    }
+    pollWrites();
+    SessionOutcome outcome;
+    outcome.interrupted = interrupted;
+    outcome.reason = reason;
+    outcome.cause = cause;
+    outcome.stopPressed = m_stopPressed;
+    outcome.results = m_tracker.results();
+    outcome.trialsStored = m_trialsStored;
+    outcome.trialsNotStored = m_sink ? static_cast<int>(outcome.results.size()) - m_trialsStored
+                                     : static_cast<int>(outcome.results.size());
+    outcome.failedWrites = m_failedWrites + static_cast<int>(m_writes.size());
+    outcome.durationSec = static_cast<double>(nowNs() - m_startedNs) / 1e9;
+    outcome.truePositiveRate = m_tracker.truePositiveRate();
+    outcome.falsePositiveRate = m_tracker.falsePositiveRate();
+    outcome.staleDecisions = m_staleDecisions;
+    outcome.latency = m_decisionLatency.summary();
+    outcome.sampleToCommand = m_sampleToCommand.summary();
+    outcome.decisions = m_decisionsTotal;
+    outcome.ringOverruns = m_overruns;
+    m_writes.clear();
+    qCInfo(lcTherapy) << "session ended" << (interrupted ? "(interrupted:" : "(completed") << reason
+                      << ")" << outcome.results.size() << "trials";
+    setPhase(SessionPhase::Ended);
+    Q_EMIT ended(outcome);
+}
+
+void TherapySession::stopHandLink() {
+    ExoController* exo = nullptr;
+    {
+        std::lock_guard lock(m_exoMutex);
+        exo = m_exo;
+        m_exo = nullptr;
+    }
+    if (exo == nullptr) {
+        return;
+    }
+    // Idle relaxes the hand (or it stays e-stopped); heartbeats stop; no reconnect revives the
+    // session: the controller is gone. Whatever was posted to it before (an ESTOP) runs first.
+    exo->disconnect(this);
+    QMetaObject::invokeMethod(
+        exo,
+        [exo] {
+            exo->stop();
+            delete exo;
+        },
+        Qt::BlockingQueuedConnection);
+    m_linkThread->quit();
+    m_linkThread->wait();
+    m_linkThread.reset();
+    m_connected = false;
+}
+
+// ---- Thread ----------------------------------------------------------------------------------
+
+TherapySessionThread::TherapySessionThread(SessionPlan plan, SessionDevices devices,
+                                           std::shared_ptr<RecordingSink> sink,
+                                           TherapySession::Clock clock)
+    : m_thread(std::make_unique<QThread>()) {
+    m_thread->setObjectName(QStringLiteral("session"));
+    m_session =
+        new TherapySession(std::move(plan), std::move(devices), std::move(sink), std::move(clock));
+    m_session->moveToThread(m_thread.get());
+    m_thread->start();
+}
+
+TherapySessionThread::~TherapySessionThread() {
+    // The session ends (hand idle, records closed) and is destroyed on its own thread.
+    TherapySession* session = m_session;
+    QMetaObject::invokeMethod(
+        session, [session] { delete session; }, Qt::BlockingQueuedConnection);
+    m_thread->quit();
+    m_thread->wait();
+}
+
+} // namespace neurohand::engine::session

@@ -1,0 +1,562 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The one therapy session core against real parts: the firmware core on the far end of a real
+// pseudo-terminal (serial bytes), the simulated EPOC+ headset, the bundled model, and a real
+// SQLite file through the database worker.
+#include "pty_device.h"
+
+#include <neurohand/db/recording_sink.h>
+#include <neurohand/db/repositories.h>
+#include <neurohand/db/worker.h>
+#include <neurohand/engine/devices/serial_exo_link.h>
+#include <neurohand/engine/realtime/simulated_headset.h>
+#include <neurohand/engine/session/therapy_session.h>
+
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QProcess>
+#include <QSignalSpy>
+#include <QSqlDatabase>
+#include <QSqlError>
+#include <QSqlQuery>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QThread>
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <thread>
+
+namespace neurohand::test {
+namespace {
+
+using namespace neurohand::engine;
+using namespace neurohand::engine::session;
+
+/// Runs the event loop until `done()` holds or `timeoutMs` passed; true when it holds.
+bool waitUntil(const std::function<bool()>& done, int timeoutMs) {
+    QElapsedTimer waited;
+    waited.start();
+    while (!done()) {
+        if (waited.elapsed() > timeoutMs) {
+            return false;
+        }
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+        QThread::msleep(5);
+    }
+    return true;
+}
+
+std::int64_t steadyNowNs() {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(
+               std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+}
+
+/// A session on the pty hand with short cues, recorded in a fresh SQLite file.
+struct Rig {
+    explicit Rig(TherapyMode mode = TherapyMode::Active, bool records = true) {
+        EXPECT_TRUE(dir.isValid());
+        plan.mode = mode;
+        plan.patientCode = QStringLiteral("T-001");
+        plan.trials = 4;
+        plan.getReadySec = 2.0;
+        plan.cueSec = 2.0;
+        plan.scoreDelaySec = 0.5;
+        plan.seed = 3;
+        plan.baseBundle = NEUROHAND_DEFAULT_BUNDLE_DIR;
+        plan.calibrationDir = dir.filePath(QStringLiteral("models")).toStdString();
+        plan.record.eegDevice = QStringLiteral("simulated");
+        plan.record.exoDevice = QStringLiteral("serial:pty");
+        devices.simulatedPatient = true;
+        devices.makeSource = [this]() -> Result<std::unique_ptr<EegSource>> {
+            SimulatedHeadsetConfig config;
+            config.seed = 11;
+            auto headset = std::make_unique<SimulatedHeadset>(config);
+            headset_.store(headset.get());
+            return headset;
+        };
+        devices.makeExoLink = [path = device.slavePath()] {
+            return std::make_unique<SerialExoLink>(QString::fromStdString(path));
+        };
+        if (records) {
+            openRecords();
+        }
+    }
+
+    void openRecords() {
+        auto started = db::DatabaseWorker::start(dir.filePath(QStringLiteral("records.sqlite")));
+        ASSERT_TRUE(started.has_value()) << started.error().message();
+        worker = std::move(*started);
+        auto patient = worker
+                           ->submit<db::Patient>([](const db::Connection& c) {
+                               db::PatientInput input;
+                               input.code = QStringLiteral("T-001");
+                               input.name = QStringLiteral("Test patient");
+                               input.birthYear = 1955;
+                               return db::PatientRepository(c).create(
+                                   db::Actor::system(QStringLiteral("test")), input);
+                           })
+                           .get();
+        ASSERT_TRUE(patient.has_value()) << patient.error().message();
+        plan.record.patientId = patient->id;
+        sink = std::make_shared<db::DatabaseRecordingSink>(
+            *worker, db::Actor::system(QStringLiteral("test")));
+    }
+
+    TherapySession* start(TherapySession::Clock clock = {}) {
+        thread = std::make_unique<TherapySessionThread>(plan, devices, sink, std::move(clock));
+        TherapySession* s = thread->session();
+        QObject::connect(s, &TherapySession::handChanged, s, [this](const HandState& hand) {
+            readiness.store(static_cast<int>(hand.readiness));
+        });
+        QObject::connect(s, &TherapySession::notice, s, [this](const SessionNotice& n) {
+            std::lock_guard lock(mutex);
+            notices.push_back(n);
+        });
+        QObject::connect(s, &TherapySession::phaseChanged, s,
+                         [this](SessionPhase p) { phase.store(static_cast<int>(p)); });
+        QObject::connect(s, &TherapySession::pausedChanged, s, [this](bool p) { paused.store(p); });
+        QObject::connect(s, &TherapySession::ended, s, [this](const SessionOutcome& o) {
+            std::lock_guard lock(mutex);
+            outcome = o;
+            endedFlag.store(true);
+        });
+        s->start();
+        return s;
+    }
+
+    /// Runs the session to the electrode check with the therapist's confirmations.
+    void reachElectrodeCheck() {
+        ASSERT_TRUE(waitUntil(
+            [&] { return readiness.load() == static_cast<int>(HandReadiness::Unpowered); }, 5000));
+        thread->session()->confirmHandOpen();
+        ASSERT_TRUE(waitUntil(
+            [&] { return phase.load() == static_cast<int>(SessionPhase::ElectrodeCheck); }, 5000));
+    }
+
+    bool hasNotice(NoticeKind kind) {
+        std::lock_guard lock(mutex);
+        return std::any_of(notices.begin(), notices.end(),
+                           [kind](const SessionNotice& n) { return n.kind == kind; });
+    }
+
+    std::vector<QString> exoEventKinds() {
+        const QString name = QStringLiteral("therapy_session_test_check");
+        std::vector<QString> kinds;
+        {
+            QSqlDatabase check = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
+            check.setDatabaseName(dir.filePath(QStringLiteral("records.sqlite")));
+            EXPECT_TRUE(check.open());
+            QSqlQuery q(check);
+            EXPECT_TRUE(q.exec(QStringLiteral("SELECT kind FROM exo_events ORDER BY id")));
+            while (q.next()) {
+                kinds.push_back(q.value(0).toString());
+            }
+        }
+        QSqlDatabase::removeDatabase(name);
+        return kinds;
+    }
+
+    int storedTrials() {
+        const QString name = QStringLiteral("therapy_session_test_trials");
+        int n = -1;
+        {
+            QSqlDatabase check = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
+            check.setDatabaseName(dir.filePath(QStringLiteral("records.sqlite")));
+            EXPECT_TRUE(check.open());
+            QSqlQuery q(check);
+            EXPECT_TRUE(q.exec(QStringLiteral("SELECT COUNT(*) FROM trials")));
+            if (q.next()) {
+                n = q.value(0).toInt();
+            }
+        }
+        QSqlDatabase::removeDatabase(name);
+        return n;
+    }
+
+    int framesReceived(exo::Command command) {
+        int n = 0;
+        for (const auto& frame : device.received()) {
+            n += frame.command == command ? 1 : 0;
+        }
+        return n;
+    }
+
+    QTemporaryDir dir;
+    PtyDevice device;
+    SessionPlan plan;
+    SessionDevices devices;
+    std::unique_ptr<db::DatabaseWorker> worker;
+    std::shared_ptr<RecordingSink> sink;
+    std::unique_ptr<TherapySessionThread> thread;
+    std::atomic<SimulatedHeadset*> headset_{nullptr};
+    std::atomic<int> readiness{static_cast<int>(HandReadiness::Disconnected)};
+    std::atomic<int> phase{static_cast<int>(SessionPhase::Idle)};
+    std::atomic<bool> paused{false};
+    std::atomic<bool> endedFlag{false};
+    std::mutex mutex;
+    std::vector<SessionNotice> notices;
+    SessionOutcome outcome;
+};
+
+TEST(TherapySession, EStopLatchedAtConnectStaysLatchedUntilTheOperatorClearsIt) {
+    Rig rig;
+    rig.device.pressEStopButton(); // latched before the host ever connects
+    TherapySession* s = rig.start();
+    ASSERT_TRUE(waitUntil(
+        [&] { return rig.readiness.load() == static_cast<int>(HandReadiness::Latched); }, 5000));
+    ASSERT_TRUE(waitUntil([&] { return rig.hasNotice(NoticeKind::HandLatchedAtConnect); }, 5000));
+    EXPECT_EQ(rig.phase.load(), static_cast<int>(SessionPhase::HandCheck));
+    // Nothing clears it by itself: not the connect, not the session start, not time.
+    QTest::qWait(800);
+    EXPECT_NE(rig.device.status().faults & exo::kFaultEStop, 0);
+    EXPECT_EQ(rig.framesReceived(exo::Command::ClearEStop), 0);
+    EXPECT_EQ(rig.framesReceived(exo::Command::ClearFaults), 0);
+    EXPECT_EQ(rig.framesReceived(exo::Command::PowerOn), 0);
+    EXPECT_EQ(rig.phase.load(), static_cast<int>(SessionPhase::HandCheck)); // not started
+    // The operator's confirmation clears it, powers the hand at the open angle and goes on.
+    s->clearLatchedFaults(QStringLiteral("therapist A"));
+    ASSERT_TRUE(waitUntil(
+        [&] { return rig.phase.load() == static_cast<int>(SessionPhase::ElectrodeCheck); }, 5000));
+    EXPECT_EQ(rig.device.status().faults & exo::kFaultEStop, 0);
+    EXPECT_EQ(rig.framesReceived(exo::Command::ClearEStop), 1);
+    EXPECT_EQ(rig.framesReceived(exo::Command::PowerOn), 1);
+    s->end(QStringLiteral("test done"));
+    ASSERT_TRUE(waitUntil([&] { return rig.endedFlag.load(); }, 10000));
+    const auto kinds = rig.exoEventKinds();
+    EXPECT_NE(std::find(kinds.begin(), kinds.end(), QStringLiteral("clear")), kinds.end());
+}
+
+TEST(TherapySession, StopReachesTheWireWithinFiftyMillisecondsWhileTheCallerBlocks) {
+    Rig rig(TherapyMode::Active, false);
+    TherapySession* s = rig.start();
+    rig.reachElectrodeCheck();
+    const std::int64_t pressedNs = steadyNowNs();
+    s->emergencyStop();
+    // The caller (the GUI thread) blocks for 2 s: the e-stop must not wait for it.
+    std::this_thread::sleep_for(std::chrono::seconds(2));
+    std::int64_t estopNs = 0;
+    for (const auto& frame : rig.device.received()) {
+        if (frame.command == exo::Command::EStop) {
+            estopNs =
+                std::chrono::duration_cast<std::chrono::nanoseconds>(frame.at.time_since_epoch())
+                    .count();
+            break;
+        }
+    }
+    ASSERT_NE(estopNs, 0) << "no ESTOP frame reached the device";
+    EXPECT_LE(estopNs - pressedNs, 50'000'000) << (estopNs - pressedNs) / 1e6 << " ms";
+    EXPECT_NE(rig.device.status().faults & exo::kFaultEStop, 0);
+    ASSERT_TRUE(waitUntil([&] { return rig.endedFlag.load(); }, 10000));
+    std::lock_guard lock(rig.mutex);
+    EXPECT_TRUE(rig.outcome.interrupted);
+    EXPECT_TRUE(rig.outcome.stopPressed);
+}
+
+TEST(TherapySession, WatchdogTripMidTherapyPausesTellsAndRecords) {
+    Rig rig(TherapyMode::Active);
+    rig.plan.trials = 20;
+    TherapySession* s = rig.start();
+    rig.reachElectrodeCheck();
+    s->proceedFromElectrodes();
+    ASSERT_TRUE(waitUntil(
+        [&] { return rig.phase.load() == static_cast<int>(SessionPhase::Therapy); }, 5000));
+    LinkFaults deaf;
+    deaf.deafen = true; // heartbeats no longer arrive: the device's watchdog trips
+    rig.device.setFaults(deaf);
+    ASSERT_TRUE(waitUntil([&] { return rig.paused.load(); }, 5000));
+    ASSERT_TRUE(waitUntil(
+        [&] { return rig.hasNotice(NoticeKind::HandFault) || rig.hasNotice(NoticeKind::HandLost); },
+        5000));
+    EXPECT_NE(rig.device.status().faults & exo::kFaultWatchdog, 0);
+    s->end(QStringLiteral("test done"));
+    ASSERT_TRUE(waitUntil([&] { return rig.endedFlag.load(); }, 10000));
+    const auto kinds = rig.exoEventKinds();
+    EXPECT_NE(std::find(kinds.begin(), kinds.end(), QStringLiteral("pause")), kinds.end());
+    EXPECT_TRUE(std::find(kinds.begin(), kinds.end(), QStringLiteral("fault")) != kinds.end() ||
+                std::find(kinds.begin(), kinds.end(), QStringLiteral("disconnected")) !=
+                    kinds.end());
+}
+
+TEST(TherapySession, RefusedTargetsAreNotRecordedAsMovementsAndPauseTheSession) {
+    Rig rig(TherapyMode::Passive); // passive: the first move cue closes the hand, always
+    rig.plan.trials = 6;
+    TherapySession* s = rig.start();
+    rig.reachElectrodeCheck();
+    LinkFaults refuse;
+    refuse.refuseSetTargets = true;
+    rig.device.setFaults(refuse);
+    s->proceedFromElectrodes();
+    ASSERT_TRUE(waitUntil([&] { return rig.hasNotice(NoticeKind::HandCommandRefused); }, 15000));
+    ASSERT_TRUE(waitUntil([&] { return rig.paused.load(); }, 5000));
+    s->end(QStringLiteral("test done"));
+    ASSERT_TRUE(waitUntil([&] { return rig.endedFlag.load(); }, 10000));
+    const auto kinds = rig.exoEventKinds();
+    EXPECT_EQ(std::count(kinds.begin(), kinds.end(), QStringLiteral("passive-close")), 0);
+    EXPECT_GE(std::count(kinds.begin(), kinds.end(), QStringLiteral("refused")), 1);
+}
+
+TEST(TherapySession, AcknowledgedTargetsAreRecordedWhenTheDeviceAcceptedThem) {
+    Rig rig(TherapyMode::Passive);
+    rig.plan.trials = 2; // rest, move (alternating)
+    TherapySession* s = rig.start();
+    rig.reachElectrodeCheck();
+    s->proceedFromElectrodes();
+    ASSERT_TRUE(waitUntil([&] { return rig.endedFlag.load(); }, 20000));
+    const auto kinds = rig.exoEventKinds();
+    EXPECT_EQ(std::count(kinds.begin(), kinds.end(), QStringLiteral("passive-close")), 1);
+    EXPECT_EQ(std::count(kinds.begin(), kinds.end(), QStringLiteral("passive-open")), 1);
+    std::lock_guard lock(rig.mutex);
+    EXPECT_FALSE(rig.outcome.interrupted) << rig.outcome.reason.toStdString();
+    EXPECT_EQ(rig.outcome.trialsStored, 2);
+    EXPECT_EQ(rig.outcome.trialsNotStored, 0);
+}
+
+TEST(TherapySession, DecisionsOlderThan300MsNeverReachTheHand) {
+    Rig rig(TherapyMode::Active, false);
+    rig.plan.trials = 4;
+    // The session's clock runs 400 ms ahead of the samples' time stamps: every decision is old.
+    TherapySession* s = rig.start([] { return steadyNowNs() + 400'000'000; });
+    rig.reachElectrodeCheck();
+    s->proceedFromElectrodes();
+    ASSERT_TRUE(waitUntil([&] { return rig.endedFlag.load(); }, 30000));
+    std::lock_guard lock(rig.mutex);
+    EXPECT_FALSE(rig.outcome.interrupted) << rig.outcome.reason.toStdString();
+    EXPECT_GT(rig.outcome.staleDecisions, 40U);
+    EXPECT_EQ(rig.framesReceived(exo::Command::SetTargets), 0);
+}
+
+TEST(TherapySession, GatedWindowsOpenAClosedHandWithinTwoSeconds) {
+    Rig rig(TherapyMode::AssistAsNeeded, false);
+    rig.plan.trials = 2;
+    rig.plan.restCueSec = 2.0;
+    rig.plan.cueSec = 8.0;
+    rig.plan.assist.timeoutSec = 0.5; // the device completes the movement at once
+    rig.plan.assist.holdSec = 10.0;   // and would hold the hand closed for long
+    rig.plan.alternateCues = true;    // rest, then move
+    TherapySession* s = rig.start();
+    rig.reachElectrodeCheck();
+    s->proceedFromElectrodes();
+    // Let the hand close in the move cue, then lose an electrode: every window is gated.
+    ASSERT_TRUE(
+        waitUntil([&] { return rig.framesReceived(exo::Command::SetTargets) >= 1; }, 15000));
+    ASSERT_TRUE(waitUntil([&] { return rig.device.status().targetsDeci[1] > 0; }, 5000));
+    ASSERT_TRUE(rig.headset_.load()->injectDisconnectedElectrode("FC5").has_value());
+    const auto lostAt = std::chrono::steady_clock::now();
+    ASSERT_TRUE(waitUntil([&] { return rig.device.status().targetsDeci[1] == 0; }, 5000));
+    const auto openedAfter = std::chrono::steady_clock::now() - lostAt;
+    // The 1-s window holding the fault plus the 2-s rule.
+    EXPECT_LE(std::chrono::duration_cast<std::chrono::milliseconds>(openedAfter).count(), 3500);
+    s->end(QStringLiteral("test done"));
+    ASSERT_TRUE(waitUntil([&] { return rig.endedFlag.load(); }, 10000));
+}
+
+TEST(TherapySession, AfterTheEndTheDeviceOnlyEverSeesIdleAndNoClears) {
+    Rig rig(TherapyMode::Active, false);
+    rig.plan.trials = 2;
+    TherapySession* s = rig.start();
+    rig.reachElectrodeCheck();
+    s->proceedFromElectrodes();
+    ASSERT_TRUE(waitUntil([&] { return rig.endedFlag.load(); }, 20000));
+    const auto endFrames = rig.device.received().size();
+    // Long enough for several reconnect attempts (500 ms each) and the device's watchdog.
+    QTest::qWait(1500);
+    const auto frames = rig.device.received();
+    EXPECT_EQ(frames.size(), endFrames) << "frames after the end of the session";
+    ASSERT_FALSE(frames.empty());
+    EXPECT_EQ(frames.back().command, exo::Command::SetMode);
+    EXPECT_EQ(rig.device.status().mode, exo::DeviceMode::Idle);
+    EXPECT_EQ(rig.framesReceived(exo::Command::ClearEStop), 0);
+    EXPECT_EQ(rig.framesReceived(exo::Command::ClearFaults), 0);
+    EXPECT_FALSE(rig.device.status().heartbeatLive);
+}
+
+TEST(TherapySession, RecordsThatStopAcceptingWritesPauseTheSessionAndTheSummarySaysSo) {
+    Rig rig(TherapyMode::Active);
+    rig.plan.trials = 20;
+    TherapySession* s = rig.start();
+    rig.reachElectrodeCheck();
+    s->proceedFromElectrodes();
+    ASSERT_TRUE(waitUntil(
+        [&] { return rig.phase.load() == static_cast<int>(SessionPhase::Therapy); }, 5000));
+    // Another program locks the database file exclusively: from now on no write succeeds.
+    const QString name = QStringLiteral("therapy_session_test_locker");
+    {
+        QSqlDatabase locker = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
+        locker.setDatabaseName(rig.dir.filePath(QStringLiteral("records.sqlite")));
+        ASSERT_TRUE(locker.open());
+        QSqlQuery q(locker);
+        ASSERT_TRUE(q.exec(QStringLiteral("BEGIN EXCLUSIVE")))
+            << q.lastError().text().toStdString();
+        ASSERT_TRUE(waitUntil([&] { return rig.hasNotice(NoticeKind::RecordsFailed); }, 20000));
+        EXPECT_TRUE(rig.paused.load());
+        s->end(QStringLiteral("test done"));
+        ASSERT_TRUE(waitUntil([&] { return rig.endedFlag.load(); }, 30000));
+        ASSERT_TRUE(q.exec(QStringLiteral("ROLLBACK")));
+    }
+    QSqlDatabase::removeDatabase(name);
+    std::lock_guard lock(rig.mutex);
+    EXPECT_GT(rig.outcome.failedWrites, 0);
+    EXPECT_EQ(rig.outcome.trialsStored + rig.outcome.trialsNotStored,
+              static_cast<int>(rig.outcome.results.size()));
+}
+
+TEST(TherapySession, ASecondSessionOnTheSameRecordsLeavesTheLiveOneAlone) {
+    Rig rig(TherapyMode::Passive);
+    rig.plan.trials = 4;
+    TherapySession* s = rig.start();
+    rig.reachElectrodeCheck();
+    s->proceedFromElectrodes();
+    ASSERT_TRUE(waitUntil(
+        [&] { return rig.phase.load() == static_cast<int>(SessionPhase::Therapy); }, 5000));
+    // A second program (its own worker and connection) starts up on the same file: it marks
+    // stale sessions interrupted and tries to begin one of its own.
+    {
+        auto second = db::DatabaseWorker::start(rig.dir.filePath(QStringLiteral("records.sqlite")));
+        ASSERT_TRUE(second.has_value());
+        const auto actor = db::Actor::system(QStringLiteral("second"));
+        auto marked = (*second)
+                          ->submit<int>([actor](const db::Connection& c) {
+                              return db::SessionRepository(c).markInterrupted(actor);
+                          })
+                          .get();
+        ASSERT_TRUE(marked.has_value());
+        EXPECT_EQ(*marked, 0); // the live session's lease is fresh
+        db::DatabaseRecordingSink other(**second, actor);
+        SessionStartRecord start = rig.plan.record;
+        start.startedAt = QDateTime::currentDateTimeUtc();
+        EXPECT_FALSE(other.begin(start).get().has_value());
+    }
+    ASSERT_TRUE(waitUntil([&] { return rig.endedFlag.load(); }, 30000));
+    std::lock_guard lock(rig.mutex);
+    EXPECT_FALSE(rig.outcome.interrupted) << rig.outcome.reason.toStdString();
+    EXPECT_EQ(rig.outcome.trialsStored, 4);
+    EXPECT_EQ(rig.storedTrials(), 4);
+}
+
+// ---- neurohand-cli demo on a real serial port (the pty), the same core ----------------------
+
+struct CliRun {
+    int exitCode = -1;
+    QString out;
+};
+
+CliRun runDemo(PtyDevice& device, QStringList extra, int timeoutMs = 60000,
+               int terminateAfterMs = 0) {
+    QProcess process;
+    QStringList args{QStringLiteral("demo"),
+                     QStringLiteral("--exo"),
+                     QString::fromStdString(device.slavePath()),
+                     QStringLiteral("--rest"),
+                     QStringLiteral("1.5"),
+                     QStringLiteral("--move"),
+                     QStringLiteral("1.5")};
+    args << extra;
+    process.setProcessChannelMode(QProcess::MergedChannels);
+    process.start(QString::fromUtf8(NEUROHAND_CLI_PATH), args);
+    EXPECT_TRUE(process.waitForStarted(10000));
+    if (terminateAfterMs > 0) {
+        // Wait for the therapy to run, then end it as a lab's script would.
+        QElapsedTimer waited;
+        waited.start();
+        QString seen;
+        while (waited.elapsed() < timeoutMs && !seen.contains(QStringLiteral("cue 1/"))) {
+            process.waitForReadyRead(200);
+            seen += QString::fromUtf8(process.readAll());
+        }
+        QTest::qWait(terminateAfterMs);
+        process.terminate(); // SIGTERM
+        CliRun run;
+        EXPECT_TRUE(process.waitForFinished(timeoutMs));
+        run.exitCode = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1;
+        run.out = seen + QString::fromUtf8(process.readAll());
+        return run;
+    }
+    CliRun run;
+    if (!process.waitForFinished(timeoutMs)) {
+        process.kill();
+        process.waitForFinished();
+    }
+    run.exitCode = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1;
+    run.out = QString::fromUtf8(process.readAll());
+    return run;
+}
+
+int count(const std::vector<ReceivedFrame>& frames, exo::Command command) {
+    return static_cast<int>(std::count_if(
+        frames.begin(), frames.end(), [command](const auto& f) { return f.command == command; }));
+}
+
+TEST(TherapySessionCli, DemoDrivesARealSerialHandWithTheProtocolsOrder) {
+    PtyDevice device;
+    const auto run = runDemo(device, {QStringLiteral("--trials"), QStringLiteral("2")});
+    ASSERT_EQ(run.exitCode, 0) << run.out.toStdString();
+    EXPECT_TRUE(run.out.contains(QStringLiteral("exoskeleton connected"))) << run.out.toStdString();
+    const auto frames = device.received();
+    ASSERT_FALSE(frames.empty());
+    EXPECT_EQ(frames.front().command, exo::Command::Hello);
+    EXPECT_EQ(count(frames, exo::Command::PowerOn), 1);
+    EXPECT_EQ(count(frames, exo::Command::ClearEStop), 0);
+    EXPECT_EQ(count(frames, exo::Command::ClearFaults), 0);
+    EXPECT_GE(count(frames, exo::Command::Heartbeat), 20);
+    EXPECT_EQ(frames.back().command, exo::Command::SetMode);
+    EXPECT_EQ(device.status().mode, exo::DeviceMode::Idle);
+}
+
+TEST(TherapySessionCli, DemoRefusesAHandWithALatchedEStopUnlessTheOperatorConfirmed) {
+    PtyDevice device;
+    device.pressEStopButton();
+    const auto refused = runDemo(device, {QStringLiteral("--trials"), QStringLiteral("2")});
+    EXPECT_EQ(refused.exitCode, 1) << refused.out.toStdString();
+    EXPECT_TRUE(refused.out.contains(QStringLiteral("e-stop"))) << refused.out.toStdString();
+    EXPECT_TRUE(refused.out.contains(QStringLiteral("--clear-estop-confirmed")));
+    EXPECT_EQ(count(device.received(), exo::Command::ClearEStop), 0);
+    EXPECT_EQ(count(device.received(), exo::Command::PowerOn), 0);
+    EXPECT_NE(device.status().faults & exo::kFaultEStop, 0);
+
+    const auto cleared = runDemo(device, {QStringLiteral("--trials"), QStringLiteral("2"),
+                                          QStringLiteral("--clear-estop-confirmed")});
+    EXPECT_EQ(cleared.exitCode, 0) << cleared.out.toStdString();
+    EXPECT_EQ(count(device.received(), exo::Command::ClearEStop), 1);
+    EXPECT_EQ(device.status().faults & exo::kFaultEStop, 0);
+}
+
+TEST(TherapySessionCli, SigtermEndsTheSessionWithTheHandIdleAndTheRecordsClosed) {
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    PtyDevice device;
+    const QString db = dir.filePath(QStringLiteral("demo.sqlite"));
+    qputenv("XDG_DATA_HOME", dir.filePath(QStringLiteral("data")).toUtf8());
+    const auto run = runDemo(
+        device, {QStringLiteral("--trials"), QStringLiteral("40"), QStringLiteral("--db"), db},
+        60000, 2500);
+    EXPECT_EQ(run.exitCode, 0) << run.out.toStdString();
+    EXPECT_TRUE(run.out.contains(QStringLiteral("interrupted"))) << run.out.toStdString();
+    EXPECT_EQ(device.status().mode, exo::DeviceMode::Idle);
+    QTest::qWait(400);
+    EXPECT_FALSE(device.status().heartbeatLive);
+    const QString name = QStringLiteral("therapy_session_cli_check");
+    {
+        QSqlDatabase check = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
+        check.setDatabaseName(db);
+        ASSERT_TRUE(check.open());
+        QSqlQuery q(check);
+        ASSERT_TRUE(q.exec(QStringLiteral("SELECT status FROM sessions")));
+        ASSERT_TRUE(q.next());
+        EXPECT_EQ(q.value(0).toString(), QStringLiteral("interrupted"));
+    }
+    QSqlDatabase::removeDatabase(name);
+}
+
+} // namespace
+} // namespace neurohand::test
+
+int main(int argc, char** argv) {
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+    QCoreApplication app(argc, argv);
+    ::testing::InitGoogleTest(&argc, argv);
+    return RUN_ALL_TESTS();
+}

@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <QFrame>
+
+class QLabel;
+class QPushButton;
+
+namespace neurohand::ui {
+
+/// The bar above the session pages that tells the therapist what the hand needs: a prompt with
+/// one confirmation button (power-on after the therapist checked the hand is open, clearing a
+/// latched e-stop or fault), or a message (the hand controller restarted, a write failed).
+/// Hidden while there is nothing to say. GUI thread.
+class HandSafetyBar : public QFrame {
+    Q_OBJECT
+public:
+    /// `name` is the bar's objectName; its text and button are `name`.text and `name`.confirm.
+    explicit HandSafetyBar(const QString& name = QStringLiteral("handSafety"),
+                           QWidget* parent = nullptr);
+
+    /// Shows `text` with a button labelled `confirmText` (the confirmation itself); an alert
+    /// is drawn in red, otherwise in amber.
+    void showPrompt(const QString& text, const QString& confirmText, bool alert);
+    /// Shows `text` without a button.
+    void showMessage(const QString& text, bool alert);
+    void clear();
+
+    [[nodiscard]] bool prompting() const;
+
+Q_SIGNALS:
+    void confirmed();
+
+private:
+    QLabel* m_text = nullptr;
+    QPushButton* m_confirm = nullptr;
+};
+
+} // namespace neurohand::ui
