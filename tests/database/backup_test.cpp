@@ -4,7 +4,9 @@
 #include <neurohand/db/backup.h>
 #include <neurohand/db/repositories.h>
 
+#include <QDir>
 #include <QFile>
+#include <QSqlError>
 
 namespace neurohand::db::test {
 namespace {
@@ -13,7 +15,9 @@ const Actor kActor = Actor::system(QStringLiteral("test"));
 
 class Backup : public RecordsTest {
 protected:
-    void fill(int trials) {
+    /// A patient and a session with `trials` trials; the session stays running (with a live
+    /// lease) only with `keepRunning`.
+    void fill(int trials, bool keepRunning = false) {
         auto patient =
             PatientRepository(m_connection).create(kActor, samplePatient(QStringLiteral("P-B")));
         ASSERT_TRUE(patient.has_value());
@@ -29,6 +33,9 @@ protected:
             t.index = i;
             t.cue = Intent::Move;
             ASSERT_TRUE(sessions.addTrial(kActor, t).has_value());
+        }
+        if (!keepRunning) {
+            ASSERT_TRUE(sessions.finish(kActor, session->id, SessionStatus::Completed).has_value());
         }
     }
 };
@@ -116,6 +123,144 @@ TEST_P(Backup, BackupOfTheDatabaseOntoItselfIsRefused) {
     ASSERT_FALSE(self.has_value());
     EXPECT_EQ(self.error().code, ErrorCode::InvalidInput);
     EXPECT_EQ(integrityCheck(m_connection).value_or(QString()), QStringLiteral("ok"));
+}
+
+QByteArray fileHash(const QString& path) {
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) {
+        return {};
+    }
+    return QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha256);
+}
+
+TEST_P(Backup, BackupInterruptedMidWriteLeavesThePreviousBackupIntact) {
+    fill(3);
+    const QString out = m_dir.filePath(QStringLiteral("backup.sqlite"));
+    ASSERT_TRUE(backupDatabase(m_connection, out).has_value());
+    const QByteArray previous = fileHash(out);
+    {
+        // Several megabytes more, so that the next backup takes several steps.
+        QSqlQuery q(m_connection.sql());
+        ASSERT_TRUE(q.exec(QStringLiteral(
+            "WITH RECURSIVE n(i) AS (SELECT 1 UNION ALL SELECT i + 1 FROM n WHERE i < 20000) "
+            "INSERT INTO exo_events (session_id, at, kind, detail) SELECT (SELECT min(id) FROM "
+            "sessions), '2026-12-01T09:00:00.000Z', 'close', printf('%0200d', i) FROM n")))
+            << q.lastError().text().toStdString();
+    }
+    int calls = 0;
+    int lastDone = 0;
+    int lastTotal = 0;
+    auto interrupted = backupDatabase(m_connection, out, [&](int done, int total) {
+        ++calls;
+        lastDone = done;
+        lastTotal = total;
+        return false; // the power goes after the first step
+    });
+    ASSERT_FALSE(interrupted.has_value());
+    EXPECT_EQ(interrupted.error().code, ErrorCode::Io);
+    EXPECT_EQ(calls, 1);
+    EXPECT_LT(lastDone, lastTotal) << "cancelled mid-write, not after the last page";
+    EXPECT_EQ(fileHash(out), previous);
+    EXPECT_FALSE(QFile::exists(out + QStringLiteral(".partial")));
+    auto kept = inspectBackup(out);
+    ASSERT_TRUE(kept.has_value()) << kept.error().message();
+    EXPECT_EQ(kept->trials, 3);
+
+    // A full backup then replaces it in one step.
+    int steps = 0;
+    auto full = backupDatabase(m_connection, out, [&](int, int) { return ++steps > 0; });
+    ASSERT_TRUE(full.has_value()) << full.error().message();
+    EXPECT_GT(steps, 1);
+    EXPECT_NE(fileHash(out), previous);
+}
+
+TEST_P(Backup, RestoreWhileASessionLeaseIsLiveIsRefusedAndNothingChanges) {
+    fill(2, true); // its session stays running, with a live lease
+    const QString out = m_dir.filePath(QStringLiteral("backup.sqlite"));
+    ASSERT_TRUE(backupDatabase(m_connection, out).has_value());
+    // The session's program is on another station: this one has the file closed.
+    m_connection = Connection();
+    closeConnection(m_connectionName);
+    const QByteArray before = fileHash(m_location);
+    const auto filesBefore = QDir(m_dir.path()).entryList(QDir::Files);
+
+    auto refused = restoreDatabase(out, m_location, true);
+    ASSERT_FALSE(refused.has_value());
+    EXPECT_EQ(refused.error().code, ErrorCode::Database);
+    EXPECT_NE(refused.error().detail.find("a session is running on these records"),
+              std::string::npos)
+        << refused.error().detail;
+    EXPECT_NE(refused.error().detail.find("station s"), std::string::npos);
+    EXPECT_EQ(fileHash(m_location), before);
+    EXPECT_EQ(QDir(m_dir.path()).entryList(QDir::Files), filesBefore);
+
+    // Once the lease is stale (its program gone), the restore goes ahead.
+    {
+        auto c = openDatabase(m_location, m_connectionName);
+        ASSERT_TRUE(c.has_value());
+        QSqlQuery q(c->sql());
+        ASSERT_TRUE(q.exec(
+            QStringLiteral("UPDATE sessions SET lease_renewed_at = '2000-01-01T00:00:00.000Z'")));
+    }
+    closeConnection(m_connectionName);
+    QString saved;
+    auto restored = restoreDatabase(out, m_location, true, &saved);
+    ASSERT_TRUE(restored.has_value()) << restored.error().message();
+    EXPECT_FALSE(saved.isEmpty());
+    auto reopened = openRecords(m_location, m_connectionName);
+    ASSERT_TRUE(reopened.has_value());
+    m_connection = *reopened;
+}
+
+TEST_P(Backup, RestoreWhileAnotherProgramHasTheRecordsOpenIsRefused) {
+    fill(1);
+    const QString out = m_dir.filePath(QStringLiteral("backup.sqlite"));
+    ASSERT_TRUE(backupDatabase(m_connection, out).has_value());
+    // No live lease: only the file open in this program stands in the way.
+    ASSERT_TRUE(PatientRepository(m_connection)
+                    .create(kActor, samplePatient(QStringLiteral("P-OPEN")))
+                    .has_value());
+    auto refused = restoreDatabase(out, m_location, true);
+    ASSERT_FALSE(refused.has_value());
+    EXPECT_EQ(refused.error().code, ErrorCode::Database);
+    EXPECT_NE(refused.error().detail.find("another program has the records open"),
+              std::string::npos)
+        << refused.error().detail;
+    // The open connection still works, and nothing was replaced.
+    EXPECT_TRUE(
+        PatientRepository(m_connection).findByCode(QStringLiteral("P-OPEN")).value().has_value());
+    EXPECT_TRUE(PatientRepository(m_connection)
+                    .create(kActor, samplePatient(QStringLiteral("P-MORE")))
+                    .has_value());
+    EXPECT_TRUE(QDir(m_dir.path())
+                    .entryList({QStringLiteral("*.before-restore-*")}, QDir::Files)
+                    .isEmpty());
+}
+
+TEST_P(Backup, RestoreIsAuditedInTheRestoredRecords) {
+    fill(2);
+    const QString out = m_dir.filePath(QStringLiteral("backup.sqlite"));
+    ASSERT_TRUE(backupDatabase(m_connection, out).has_value());
+    m_connection = Connection();
+    closeConnection(m_connectionName);
+    const QString target = m_dir.filePath(QStringLiteral("restored.sqlite"));
+    const Actor admin{std::nullopt, QStringLiteral("system:cli"), Role::Administrator};
+    auto restored = restoreDatabase(out, target, false, nullptr, admin);
+    ASSERT_TRUE(restored.has_value()) << restored.error().message();
+    EXPECT_FALSE(QFile::exists(target + QStringLiteral(".restore-partial")));
+    auto c = openRecords(target, QStringLiteral("backup_audited"));
+    ASSERT_TRUE(c.has_value()) << c.error().message();
+    auto audit = AuditLogRepository(*c).recent(1, QStringLiteral("database"));
+    ASSERT_TRUE(audit.has_value() && !audit->empty());
+    EXPECT_EQ(audit->front().action, QStringLiteral("restore"));
+    EXPECT_EQ(audit->front().actor, QStringLiteral("system:cli"));
+    EXPECT_TRUE(audit->front().afterJson.contains(QStringLiteral("backup.sqlite")))
+        << audit->front().afterJson.toStdString();
+    *c = Connection();
+    closeConnection(QStringLiteral("backup_audited"));
+    auto reopened = openRecords(m_location, m_connectionName);
+    ASSERT_TRUE(reopened.has_value());
+    m_connection = *reopened;
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, Backup, ::testing::Values(TestBackend::Sqlite), backendName);
