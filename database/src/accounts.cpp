@@ -9,6 +9,9 @@
 #include <sodium.h>
 
 #include <array>
+#include <map>
+#include <mutex>
+#include <utility>
 
 namespace neurohand::db {
 
@@ -56,11 +59,18 @@ struct StoredAccount {
     QByteArray passwordHash;
 };
 
+/// Reads one account. `forUpdate`: inside a write transaction, the row stays locked until it
+/// ends (PostgreSQL FOR UPDATE; SQLite's BEGIN IMMEDIATE holds the whole database already), so
+/// what is written next is computed from the row as it is, not as another station saw it.
 Result<std::optional<StoredAccount>> load(const Connection& connection, const QString& where,
-                                          const QVariant& key) {
-    auto q = run(connection,
-                 QStringLiteral("SELECT %1 FROM therapists WHERE %2 = ?").arg(kColumns, where),
-                 {key}, QStringLiteral("read account"));
+                                          const QVariant& key, bool forUpdate = false) {
+    const QString lock = forUpdate && connection.backend() == Backend::Postgres
+                             ? QStringLiteral(" FOR UPDATE")
+                             : QString();
+    auto q =
+        run(connection,
+            QStringLiteral("SELECT %1 FROM therapists WHERE %2 = ?%3").arg(kColumns, where, lock),
+            {key}, QStringLiteral("read account"));
     if (!q) {
         return std::unexpected(q.error());
     }
@@ -69,14 +79,6 @@ Result<std::optional<StoredAccount>> load(const Connection& connection, const QS
     }
     return std::optional<StoredAccount>(
         StoredAccount{therapistFrom(*q), q->value(9).toString().toLatin1()});
-}
-
-Error denied(const QString& what, const Actor& actor) {
-    return Error{ErrorCode::Safety,
-                 QStringLiteral("%1: permission denied: only administrators manage accounts (%2 "
-                                "is a therapist)")
-                     .arg(what, actor.name)
-                     .toStdString()};
 }
 
 Result<void> validatePassword(const QString& password, const QString& username, int minLength) {
@@ -98,6 +100,31 @@ bool verifyPassword(const QByteArray& hash, const QString& password) {
     // crypto_pwhash_str_verify needs a NUL-terminated string; QByteArray guarantees one.
     return crypto_pwhash_str_verify(hash.constData(), utf8.constData(),
                                     static_cast<unsigned long long>(utf8.size())) == 0;
+}
+
+/// An Argon2id hash of a random secret at the cost `hashing`, made once per process and cost.
+/// A login with an unknown username verifies against it, so that it takes as long as one with
+/// a known username (hashes made with the same policy) and the time does not tell which
+/// usernames exist. Empty only when hashing ran out of memory.
+QByteArray dummyHash(const PasswordHashing& hashing) {
+    static std::mutex mutex;
+    static std::map<std::pair<unsigned long long, std::size_t>, QByteArray> cache;
+    const std::lock_guard lock(mutex);
+    QByteArray& hash = cache[{hashing.opsLimit, hashing.memLimitBytes}];
+    if (hash.isEmpty()) {
+        std::array<char, 32> secret{};
+        randombytes_buf(secret.data(), secret.size());
+        std::array<char, crypto_pwhash_STRBYTES> out{};
+        if (crypto_pwhash_str_alg(out.data(), secret.data(), secret.size(), hashing.opsLimit,
+                                  hashing.memLimitBytes, crypto_pwhash_ALG_ARGON2ID13) == 0) {
+            hash = QByteArray(out.data());
+        }
+    }
+    return hash;
+}
+
+QString utcText(const QDateTime& time) {
+    return time.toString(QStringLiteral("yyyy-MM-dd HH:mm:ss"));
 }
 
 } // namespace
@@ -174,6 +201,11 @@ Result<Therapist> AccountService::insert(const Actor& actor, const QString& user
     if (!transaction) {
         return std::unexpected(transaction.error());
     }
+    if (!firstRun) {
+        if (auto ok = detail::checkActor(m_connection, actor, true, what); !ok) {
+            return std::unexpected(ok.error());
+        }
+    }
     if (firstRun) {
         auto needed = needsFirstAdministrator();
         if (!needed) {
@@ -236,10 +268,44 @@ Result<Therapist> AccountService::createFirstAdministrator(const QString& userna
 Result<Therapist> AccountService::createAccount(const Actor& admin, const QString& username,
                                                 const QString& displayName, Role role,
                                                 const QString& password) {
-    if (!admin.isAdministrator()) {
-        return std::unexpected(denied(QStringLiteral("create account %1").arg(username), admin));
-    }
+    // The administrator's role is checked in insert()'s transaction, as it is now.
     return insert(admin, username, displayName, role, password, false);
+}
+
+Result<Therapist> AccountService::countFailure(const Therapist& before, const QDateTime& at,
+                                               const QString& what) {
+    // Atomic in the database: +1 on the stored count (1 when an old lock has expired), inside
+    // the transaction that locked the row, so parallel wrong passwords from several stations
+    // each count.
+    auto counted = run(
+        m_connection,
+        QStringLiteral("UPDATE therapists SET failed_logins = CASE WHEN locked_until IS NOT NULL "
+                       "AND locked_until <= ? THEN 1 ELSE failed_logins + 1 END, locked_until = "
+                       "CASE WHEN locked_until IS NOT NULL AND locked_until <= ? THEN NULL ELSE "
+                       "locked_until END WHERE id = ? RETURNING failed_logins, locked_until"),
+        {detail::timeToDb(at), detail::timeToDb(at), idValue(before.id)}, what);
+    if (!counted) {
+        return std::unexpected(counted.error());
+    }
+    if (!counted->next()) {
+        return fail(ErrorCode::Database, QStringLiteral("%1: %2: the account vanished")
+                                             .arg(m_connection.location(), what)
+                                             .toStdString());
+    }
+    Therapist after = before;
+    after.failedLogins = counted->value(0).toInt();
+    after.lockedUntil = detail::timeFromDb(counted->value(1));
+    counted->finish();
+    if (after.failedLogins >= m_policy.maxFailedLogins && !after.lockedUntil.isValid()) {
+        after.lockedUntil = at.addSecs(m_policy.lockout.count());
+        auto lock =
+            run(m_connection, QStringLiteral("UPDATE therapists SET locked_until = ? WHERE id = ?"),
+                {detail::timeToDb(after.lockedUntil), idValue(before.id)}, what);
+        if (!lock) {
+            return std::unexpected(lock.error());
+        }
+    }
+    return after;
 }
 
 Result<Therapist> AccountService::login(const QString& username, const QString& password) {
@@ -250,12 +316,10 @@ Result<Therapist> AccountService::login(const QString& username, const QString& 
     if (!stored) {
         return std::unexpected(stored.error());
     }
-    const QDateTime at = now();
-    const bool locked = *stored && (*stored)->therapist.lockedUntil.isValid() &&
-                        (*stored)->therapist.lockedUntil > at;
-    // Verify outside the transaction: Argon2id takes a while and must not hold the write lock.
-    const bool verified = *stored && !locked && (*stored)->therapist.active &&
-                          verifyPassword((*stored)->passwordHash, password);
+    // Verify outside the transaction (Argon2id takes a while and must not hold the write lock),
+    // and always once: against a dummy hash of the same cost for an unknown username.
+    const QByteArray checkedHash = *stored ? (*stored)->passwordHash : dummyHash(m_policy.hashing);
+    bool verified = verifyPassword(checkedHash, password) && stored->has_value();
 
     auto transaction = detail::Transaction::begin(m_connection, what);
     if (!transaction) {
@@ -267,7 +331,17 @@ Result<Therapist> AccountService::login(const QString& username, const QString& 
         return detail::writeAudit(m_connection, who, action, QStringLiteral("therapists"), id,
                                   before, after);
     };
-    if (!*stored) {
+    // The row as it is now, locked until commit: every decision below is made on it.
+    std::optional<StoredAccount> fresh;
+    if (*stored) {
+        auto reread =
+            load(m_connection, QStringLiteral("id"), idValue((*stored)->therapist.id), true);
+        if (!reread) {
+            return std::unexpected(reread.error());
+        }
+        fresh = std::move(*reread);
+    }
+    if (!fresh) {
         const Actor unknown{std::nullopt, username, Role::Therapist};
         if (auto ok = audit(unknown, QStringLiteral("login-failed"), std::nullopt, std::nullopt,
                             std::nullopt);
@@ -279,9 +353,24 @@ Result<Therapist> AccountService::login(const QString& username, const QString& 
         }
         return std::unexpected(wrong);
     }
-    Therapist before = (*stored)->therapist;
+    if (fresh->passwordHash != checkedHash) {
+        // The password changed between the first read and the lock (rare): check the new one.
+        verified = verifyPassword(fresh->passwordHash, password);
+    }
+    const Therapist before = fresh->therapist;
     const Actor self = Actor::fromTherapist(before);
-    if (!before.active || locked) {
+    const QDateTime at = now();
+    const bool locked = before.lockedUntil.isValid() && before.lockedUntil > at;
+    const auto lockedError = [&](const Therapist& t) {
+        return fail(ErrorCode::Safety,
+                    QStringLiteral("%1: the account is locked after %2 failed logins until %3 UTC")
+                        .arg(what)
+                        .arg(m_policy.maxFailedLogins)
+                        .arg(utcText(t.lockedUntil))
+                        .toStdString());
+    };
+    if (!before.active || (locked && verified)) {
+        // Refused whatever the password; a right password is not a failure to count.
         if (auto ok =
                 audit(self, QStringLiteral("login-refused"), before.id, std::nullopt, std::nullopt);
             !ok) {
@@ -294,38 +383,54 @@ Result<Therapist> AccountService::login(const QString& username, const QString& 
             return fail(ErrorCode::Safety,
                         QStringLiteral("%1: the account is deactivated").arg(what).toStdString());
         }
-        return fail(ErrorCode::Safety,
-                    QStringLiteral("%1: the account is locked after %2 failed logins until %3 UTC")
-                        .arg(what)
-                        .arg(m_policy.maxFailedLogins)
-                        .arg(before.lockedUntil.toString(QStringLiteral("yyyy-MM-dd HH:mm:ss")))
-                        .toStdString());
+        return lockedError(before);
+    }
+    if (!verified) {
+        // Every wrong password counts, also while the account is locked.
+        auto after = countFailure(before, at, what);
+        if (!after) {
+            return std::unexpected(after.error());
+        }
+        if (auto ok = audit(self, QStringLiteral("login-failed"), before.id, toJson(before),
+                            toJson(*after));
+            !ok) {
+            return std::unexpected(ok.error());
+        }
+        const bool lockedNow = !locked && after->lockedUntil.isValid();
+        if (lockedNow) {
+            if (auto ok = audit(Actor::system(QStringLiteral("lock-out")), QStringLiteral("lock"),
+                                before.id, toJson(before), toJson(*after));
+                !ok) {
+                return std::unexpected(ok.error());
+            }
+        }
+        if (auto ok = transaction->commit(); !ok) {
+            return std::unexpected(ok.error());
+        }
+        if (locked) {
+            return lockedError(*after);
+        }
+        if (lockedNow) {
+            return fail(ErrorCode::Safety,
+                        QStringLiteral("%1: wrong username or password; the account is now locked "
+                                       "until %2 UTC")
+                            .arg(what, utcText(after->lockedUntil))
+                            .toStdString());
+        }
+        return std::unexpected(wrong);
     }
     Therapist after = before;
-    if (before.lockedUntil.isValid()) {
-        // The lock expired: start counting afresh.
-        after.failedLogins = 0;
-        after.lockedUntil = QDateTime();
-    }
-    if (verified) {
-        after.failedLogins = 0;
-        after.lockedUntil = QDateTime();
-    } else {
-        after.failedLogins += 1;
-        if (after.failedLogins >= m_policy.maxFailedLogins) {
-            after.lockedUntil = at.addSecs(m_policy.lockout.count());
-        }
-    }
-    auto q = run(
-        m_connection,
-        QStringLiteral("UPDATE therapists SET failed_logins = ?, locked_until = ? WHERE id = ?"),
-        {after.failedLogins, detail::timeToDb(after.lockedUntil), idValue(before.id)}, what);
+    after.failedLogins = 0;
+    after.lockedUntil = QDateTime();
+    auto q = run(m_connection,
+                 QStringLiteral("UPDATE therapists SET failed_logins = 0, locked_until = NULL "
+                                "WHERE id = ?"),
+                 {idValue(before.id)}, what);
     if (!q) {
         return std::unexpected(q.error());
     }
-    if (verified && crypto_pwhash_str_needs_rehash((*stored)->passwordHash.constData(),
-                                                   m_policy.hashing.opsLimit,
-                                                   m_policy.hashing.memLimitBytes) != 0) {
+    if (crypto_pwhash_str_needs_rehash(fresh->passwordHash.constData(), m_policy.hashing.opsLimit,
+                                       m_policy.hashing.memLimitBytes) != 0) {
         // Stronger limits than when the password was set: upgrade the hash now we know it.
         if (auto rehashed = hash(password); rehashed) {
             auto up = run(m_connection,
@@ -336,32 +441,12 @@ Result<Therapist> AccountService::login(const QString& username, const QString& 
             }
         }
     }
-    if (auto ok = audit(self, verified ? QStringLiteral("login") : QStringLiteral("login-failed"),
-                        before.id, toJson(before), toJson(after));
+    if (auto ok = audit(self, QStringLiteral("login"), before.id, toJson(before), toJson(after));
         !ok) {
         return std::unexpected(ok.error());
     }
-    const bool lockedNow = !verified && after.lockedUntil.isValid();
-    if (lockedNow) {
-        if (auto ok = audit(Actor::system(QStringLiteral("lock-out")), QStringLiteral("lock"),
-                            before.id, toJson(before), toJson(after));
-            !ok) {
-            return std::unexpected(ok.error());
-        }
-    }
     if (auto ok = transaction->commit(); !ok) {
         return std::unexpected(ok.error());
-    }
-    if (!verified) {
-        if (lockedNow) {
-            return fail(
-                ErrorCode::Safety,
-                QStringLiteral("%1: wrong username or password; the account is now locked "
-                               "until %2 UTC")
-                    .arg(what, after.lockedUntil.toString(QStringLiteral("yyyy-MM-dd HH:mm:ss")))
-                    .toStdString());
-        }
-        return std::unexpected(wrong);
     }
     return after;
 }
@@ -371,58 +456,136 @@ Result<void> AccountService::changePassword(const Actor& self, const QString& cu
     if (!self.therapistId) {
         return fail(ErrorCode::InvalidInput, "change password: no account is logged in");
     }
-    auto stored = load(m_connection, QStringLiteral("id"), idValue(*self.therapistId));
+    const RowId id = *self.therapistId;
+    auto stored = load(m_connection, QStringLiteral("id"), idValue(id));
     if (!stored) {
         return std::unexpected(stored.error());
     }
     if (!*stored) {
-        return fail(ErrorCode::InvalidInput, "change password: the account no longer exists");
+        return fail(ErrorCode::Safety,
+                    QStringLiteral("change password of %1: the account no longer exists; its "
+                                   "login has ended")
+                        .arg(self.name)
+                        .toStdString());
     }
     const QString what = QStringLiteral("change password of %1").arg((*stored)->therapist.username);
-    if (!verifyPassword((*stored)->passwordHash, currentPassword)) {
+    // As in login(): the Argon2id work outside the transaction.
+    bool verified = verifyPassword((*stored)->passwordHash, currentPassword);
+    if (auto ok = validatePassword(newPassword, (*stored)->therapist.username,
+                                   m_policy.minPasswordLength);
+        verified && !ok) {
+        return ok;
+    }
+    std::optional<QString> hashed;
+    if (verified && newPassword != currentPassword) {
+        auto h = hash(newPassword);
+        if (!h) {
+            return std::unexpected(h.error());
+        }
+        hashed = *h;
+    }
+
+    auto transaction = detail::Transaction::begin(m_connection, what);
+    if (!transaction) {
+        return std::unexpected(transaction.error());
+    }
+    if (auto ok = detail::checkActor(m_connection, self, false, what); !ok) {
+        return std::unexpected(ok.error());
+    }
+    auto fresh = load(m_connection, QStringLiteral("id"), idValue(id), true);
+    if (!fresh) {
+        return std::unexpected(fresh.error());
+    }
+    if (!*fresh) {
+        return fail(ErrorCode::Safety,
+                    QStringLiteral("%1: the account no longer exists").arg(what).toStdString());
+    }
+    if ((*fresh)->passwordHash != (*stored)->passwordHash) {
+        return fail(ErrorCode::InvalidInput,
+                    QStringLiteral("%1: the password was changed meanwhile (another station); "
+                                   "nothing was changed, try again")
+                        .arg(what)
+                        .toStdString());
+    }
+    const Therapist before = (*fresh)->therapist;
+    const QDateTime at = now();
+    const bool locked = before.lockedUntil.isValid() && before.lockedUntil > at;
+    if (!verified || locked) {
+        // Like a wrong login password: counted (locking the account at the limit) and audited,
+        // so that the current password cannot be guessed from an open session.
+        Therapist after = before;
+        if (!verified) {
+            auto counted = countFailure(before, at, what);
+            if (!counted) {
+                return std::unexpected(counted.error());
+            }
+            after = *counted;
+        }
+        if (auto ok = detail::writeAudit(m_connection, self,
+                                         verified ? QStringLiteral("password-change-refused")
+                                                  : QStringLiteral("password-change-failed"),
+                                         QStringLiteral("therapists"), before.id, toJson(before),
+                                         toJson(after));
+            !ok) {
+            return std::unexpected(ok.error());
+        }
+        const bool lockedNow = !locked && after.lockedUntil.isValid();
+        if (lockedNow) {
+            if (auto ok = detail::writeAudit(
+                    m_connection, Actor::system(QStringLiteral("lock-out")), QStringLiteral("lock"),
+                    QStringLiteral("therapists"), before.id, toJson(before), toJson(after));
+                !ok) {
+                return std::unexpected(ok.error());
+            }
+        }
+        if (auto ok = transaction->commit(); !ok) {
+            return std::unexpected(ok.error());
+        }
+        if (locked || lockedNow) {
+            return fail(ErrorCode::Safety,
+                        QStringLiteral("%1: %2the account is locked after %3 failed attempts "
+                                       "until %4 UTC")
+                            .arg(what, verified ? QString()
+                                                : QStringLiteral("the current password is wrong; "))
+                            .arg(m_policy.maxFailedLogins)
+                            .arg(utcText(after.lockedUntil))
+                            .toStdString());
+        }
         return fail(ErrorCode::InvalidInput,
                     QStringLiteral("%1: the current password is wrong").arg(what).toStdString());
     }
-    if (auto ok = validatePassword(newPassword, (*stored)->therapist.username,
-                                   m_policy.minPasswordLength);
-        !ok) {
-        return ok;
-    }
-    if (newPassword == currentPassword) {
+    if (!hashed) {
         return fail(ErrorCode::InvalidInput,
                     QStringLiteral("%1: field 'password': the new password equals the current one")
                         .arg(what)
                         .toStdString());
     }
-    auto hashed = hash(newPassword);
-    if (!hashed) {
-        return std::unexpected(hashed.error());
+    Therapist after = before;
+    after.failedLogins = 0;
+    after.lockedUntil = QDateTime();
+    auto q = run(m_connection,
+                 QStringLiteral("UPDATE therapists SET password_hash = ?, password_changed_at = ?, "
+                                "failed_logins = 0, locked_until = NULL WHERE id = ?"),
+                 {*hashed, detail::timeToDb(at), idValue(id)}, what);
+    if (!q) {
+        return std::unexpected(q.error());
     }
-    const RowId id = *self.therapistId;
-    auto modified = modify(
-        self, id, QStringLiteral("password"), [](Therapist&) {},
-        [&]() -> Result<void> {
-            auto q = run(
-                m_connection,
-                QStringLiteral("UPDATE therapists SET password_hash = ?, password_changed_at = ? "
-                               "WHERE id = ?"),
-                {*hashed, detail::timeToDb(now()), idValue(id)}, what);
-            if (!q) {
-                return std::unexpected(q.error());
-            }
-            return {};
-        });
-    if (!modified) {
-        return std::unexpected(modified.error());
+    if (auto ok =
+            detail::writeAudit(m_connection, self, QStringLiteral("password"),
+                               QStringLiteral("therapists"), id, toJson(before), toJson(after));
+        !ok) {
+        return std::unexpected(ok.error());
     }
-    return {};
+    return transaction->commit();
 }
 
 Result<void> AccountService::resetPassword(const Actor& admin, RowId therapistId,
                                            const QString& newPassword) {
     const QString what = QStringLiteral("reset password of account %1").arg(therapistId);
-    if (!admin.isAdministrator()) {
-        return std::unexpected(denied(what, admin));
+    // A cheap look first, so that a therapist's attempt costs no hashing; modify() checks again
+    // in its transaction.
+    if (auto ok = detail::checkActor(m_connection, admin, true, what); !ok) {
+        return std::unexpected(ok.error());
     }
     auto stored = findById(therapistId);
     if (!stored) {
@@ -465,13 +628,35 @@ Result<void> AccountService::resetPassword(const Actor& admin, RowId therapistId
 Result<Therapist> AccountService::modify(const Actor& actor, RowId therapistId,
                                          const QString& action,
                                          const std::function<void(Therapist&)>& change,
-                                         const std::function<Result<void>()>& alsoInTransaction) {
+                                         const std::function<Result<void>()>& alsoInTransaction,
+                                         bool needsAdministrator) {
     const QString what = QStringLiteral("%1 of account %2").arg(action).arg(therapistId);
     auto transaction = detail::Transaction::begin(m_connection, what);
     if (!transaction) {
         return std::unexpected(transaction.error());
     }
-    auto stored = findById(therapistId);
+    // The last-administrator rule under concurrency. SQLite: BEGIN IMMEDIATE serialises the
+    // writers. PostgreSQL (READ COMMITTED): lock the active administrators' rows first, always
+    // in id order (no deadlock between two of these), so that a second concurrent demotion
+    // waits for the first and then counts without the row the first one demoted.
+    auto admins =
+        run(m_connection,
+            QStringLiteral("SELECT id FROM therapists WHERE role = 'admin' AND "
+                           "active = 1 ORDER BY id%1")
+                .arg(m_connection.backend() == Backend::Postgres ? QStringLiteral(" FOR UPDATE")
+                                                                 : QString()),
+            {}, what);
+    if (!admins) {
+        return std::unexpected(admins.error());
+    }
+    long long activeAdmins = 0;
+    while (admins->next()) {
+        ++activeAdmins;
+    }
+    if (auto ok = detail::checkActor(m_connection, actor, needsAdministrator, what); !ok) {
+        return std::unexpected(ok.error());
+    }
+    auto stored = load(m_connection, QStringLiteral("id"), idValue(therapistId), true);
     if (!stored) {
         return std::unexpected(stored.error());
     }
@@ -479,20 +664,13 @@ Result<Therapist> AccountService::modify(const Actor& actor, RowId therapistId,
         return fail(ErrorCode::InvalidInput,
                     QStringLiteral("%1: no such account").arg(what).toStdString());
     }
-    const Therapist before = **stored;
+    const Therapist before = (*stored)->therapist;
     Therapist after = before;
     change(after);
     const bool losesAdmin = before.role == Role::Administrator && before.active &&
                             (after.role != Role::Administrator || !after.active);
     if (losesAdmin) {
-        auto admins = run(m_connection,
-                          QStringLiteral("SELECT count(*) FROM therapists WHERE role = 'admin' AND "
-                                         "active = 1"),
-                          {}, what);
-        if (!admins) {
-            return std::unexpected(admins.error());
-        }
-        if (!admins->next() || admins->value(0).toLongLong() <= 1) {
+        if (activeAdmins <= 1) {
             return fail(ErrorCode::Safety, QStringLiteral("%1: %2 is the last active administrator")
                                                .arg(what, before.username)
                                                .toStdString());
@@ -523,29 +701,20 @@ Result<Therapist> AccountService::modify(const Actor& actor, RowId therapistId,
     return after;
 }
 
+// The administrator's current role is checked in modify()'s transaction (not the Actor's
+// cached one): a demoted or deactivated administrator is refused at the next change.
 Result<Therapist> AccountService::setRole(const Actor& admin, RowId therapistId, Role role) {
-    if (!admin.isAdministrator()) {
-        return std::unexpected(
-            denied(QStringLiteral("set role of account %1").arg(therapistId), admin));
-    }
     return modify(admin, therapistId, QStringLiteral("role"),
                   [role](Therapist& t) { t.role = role; });
 }
 
 Result<Therapist> AccountService::setActive(const Actor& admin, RowId therapistId, bool active) {
-    if (!admin.isAdministrator()) {
-        return std::unexpected(
-            denied(QStringLiteral("(de)activate account %1").arg(therapistId), admin));
-    }
     return modify(admin, therapistId,
                   active ? QStringLiteral("activate") : QStringLiteral("deactivate"),
                   [active](Therapist& t) { t.active = active; });
 }
 
 Result<Therapist> AccountService::unlock(const Actor& admin, RowId therapistId) {
-    if (!admin.isAdministrator()) {
-        return std::unexpected(denied(QStringLiteral("unlock account %1").arg(therapistId), admin));
-    }
     return modify(admin, therapistId, QStringLiteral("unlock"), [](Therapist& t) {
         t.failedLogins = 0;
         t.lockedUntil = QDateTime();

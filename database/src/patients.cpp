@@ -110,6 +110,9 @@ Result<Patient> PatientRepository::create(const Actor& actor, const PatientInput
     if (!transaction) {
         return std::unexpected(transaction.error());
     }
+    if (auto ok = detail::checkActor(m_connection, actor, false, what); !ok) {
+        return std::unexpected(ok.error());
+    }
     auto taken = codeTaken(m_connection, input.code, 0);
     if (!taken) {
         return std::unexpected(taken.error());
@@ -154,6 +157,9 @@ Result<Patient> PatientRepository::update(const Actor& actor, RowId id, const Pa
     auto transaction = detail::Transaction::begin(m_connection, what);
     if (!transaction) {
         return std::unexpected(transaction.error());
+    }
+    if (auto ok = detail::checkActor(m_connection, actor, false, what); !ok) {
+        return std::unexpected(ok.error());
     }
     auto before = findById(id);
     if (!before) {
@@ -201,16 +207,13 @@ Result<Patient> PatientRepository::update(const Actor& actor, RowId id, const Pa
 
 Result<void> PatientRepository::remove(const Actor& actor, RowId id) {
     const QString what = QStringLiteral("delete patient %1").arg(id);
-    if (!actor.isAdministrator()) {
-        return fail(ErrorCode::Safety,
-                    QStringLiteral("%1: permission denied: only administrators may delete "
-                                   "patients (%2 is a therapist)")
-                        .arg(what, actor.name)
-                        .toStdString());
-    }
     auto transaction = detail::Transaction::begin(m_connection, what);
     if (!transaction) {
         return std::unexpected(transaction.error());
+    }
+    // The actor's role as it is now (not as cached at login): administrators only.
+    if (auto ok = detail::checkActor(m_connection, actor, true, what); !ok) {
+        return std::unexpected(ok.error());
     }
     auto before = findById(id);
     if (!before) {

@@ -205,6 +205,11 @@ Result<Session> SessionRepository::begin(const Actor& actor, const SessionStart&
             return std::unexpected(ok.error());
         }
     }
+    // A deactivated therapist's login ends here, not at the next trial: a running session's
+    // trials are always kept.
+    if (auto ok = detail::checkActor(m_connection, actor, false, what); !ok) {
+        return std::unexpected(ok.error());
+    }
     auto serverNow = detail::serverNow(m_connection);
     if (!serverNow) {
         return std::unexpected(serverNow.error());

@@ -190,6 +190,42 @@ Result<QDateTime> serverNow(const Connection& connection) {
     return QDateTime::fromMSecsSinceEpoch(query->value(0).toLongLong(), QTimeZone::utc());
 }
 
+Result<void> checkActor(const Connection& connection, const Actor& actor, bool needsAdministrator,
+                        const QString& what) {
+    if (!actor.therapistId) {
+        if (needsAdministrator && !actor.isAdministrator()) {
+            return fail(ErrorCode::Safety,
+                        QStringLiteral("%1: permission denied: only administrators may do this")
+                            .arg(what)
+                            .toStdString());
+        }
+        return {};
+    }
+    auto q = run(connection,
+                 QStringLiteral("SELECT role, active FROM therapists WHERE id = ?%1")
+                     .arg(connection.backend() == Backend::Postgres ? QStringLiteral(" FOR SHARE")
+                                                                    : QString()),
+                 {optionalId(actor.therapistId)}, what);
+    if (!q) {
+        return std::unexpected(q.error());
+    }
+    if (!q->next() || q->value(1).toInt() == 0) {
+        return fail(ErrorCode::Safety,
+                    QStringLiteral("%1: the account %2 is deactivated; its login has ended (log "
+                                   "in again with an active account); nothing was changed")
+                        .arg(what, actor.name)
+                        .toStdString());
+    }
+    if (needsAdministrator && q->value(0).toString() != toDbString(Role::Administrator)) {
+        return fail(ErrorCode::Safety,
+                    QStringLiteral("%1: permission denied: only administrators may do this (%2 "
+                                   "is a therapist now)")
+                        .arg(what, actor.name)
+                        .toStdString());
+    }
+    return {};
+}
+
 Result<void> writeAudit(const Connection& connection, const Actor& actor, const QString& action,
                         const QString& entity, std::optional<RowId> entityId,
                         const std::optional<QJsonObject>& before,
@@ -220,6 +256,9 @@ Result<void> writeAuditEntry(const Connection& connection, const Actor& actor,
     auto transaction = Transaction::begin(connection, what);
     if (!transaction) {
         return std::unexpected(transaction.error());
+    }
+    if (auto ok = checkActor(connection, actor, false, what); !ok) {
+        return ok;
     }
     if (auto ok = writeAudit(connection, actor, action, entity, entityId, std::nullopt, after);
         !ok) {

@@ -71,6 +71,15 @@ private:
 /// SQLite (the file is on this machine).
 [[nodiscard]] Result<QDateTime> serverNow(const Connection& connection);
 
+/// The role check of a write, made against the database inside the caller's transaction (not
+/// the Actor cached at login): the program itself (no therapist id) passes; a therapist passes
+/// if the account still exists and is active and, with `needsAdministrator`, is an
+/// administrator now. PostgreSQL: the actor's row is read FOR SHARE, so a concurrent demotion
+/// waits until this write is done. Safety otherwise: "<what>: the account <name> is
+/// deactivated; its login has ended" or "<what>: permission denied: only administrators ...".
+[[nodiscard]] Result<void> checkActor(const Connection& connection, const Actor& actor,
+                                      bool needsAdministrator, const QString& what);
+
 /// Appends one row to audit_log inside the caller's transaction.
 [[nodiscard]] Result<void> writeAudit(const Connection& connection, const Actor& actor,
                                       const QString& action, const QString& entity,

@@ -117,6 +117,42 @@ void BM_Argon2idHashInteractive(benchmark::State& state) {
     }
 }
 
+// Username enumeration by timing: a wrong password for an existing account against a login
+// with a username that does not exist, both at production Argon2id limits. The unknown username
+// is verified against a dummy hash of the same cost, so the medians should agree within 10 %.
+// (No lock-out here: the policy allows unlimited failures so that every iteration is the same.)
+void login(benchmark::State& state, const char* username) {
+    Bench bench(QStringLiteral("bench.login.") + QString::fromLatin1(username), "FULL");
+    AccountPolicy policy;
+    policy.maxFailedLogins = 1 << 30;
+    AccountService accounts(bench.connection, policy);
+    auto admin = accounts.createFirstAdministrator(QStringLiteral("admin"), QStringLiteral("A"),
+                                                   QStringLiteral("a long enough password"));
+    if (!admin) {
+        state.SkipWithError(admin.error().message().c_str());
+        return;
+    }
+    // The dummy hash is made on the first unknown username: not part of the measurement.
+    auto warmUp = accounts.login(QStringLiteral("warm-up"), QStringLiteral("x"));
+    benchmark::DoNotOptimize(warmUp);
+    for (auto _ : state) {
+        auto refused = accounts.login(QString::fromLatin1(username),
+                                      QStringLiteral("not the password at all"));
+        if (refused) {
+            state.SkipWithError("a wrong password was accepted");
+            return;
+        }
+        benchmark::DoNotOptimize(refused);
+    }
+}
+
+void BM_LoginKnownUsernameWrongPassword(benchmark::State& state) {
+    login(state, "admin");
+}
+void BM_LoginUnknownUsername(benchmark::State& state) {
+    login(state, "nobody");
+}
+
 BENCHMARK(BM_AddTrialSynchronousFull)
     ->Repetitions(5)
     ->ReportAggregatesOnly(true)
@@ -132,6 +168,17 @@ BENCHMARK(BM_RecordTrialThroughWorker)
 BENCHMARK(BM_Argon2idHashInteractive)
     ->Repetitions(3)
     ->Iterations(5)
+    ->ReportAggregatesOnly(true)
+    ->Unit(benchmark::kMillisecond);
+
+BENCHMARK(BM_LoginKnownUsernameWrongPassword)
+    ->Repetitions(9)
+    ->Iterations(3)
+    ->ReportAggregatesOnly(true)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LoginUnknownUsername)
+    ->Repetitions(9)
+    ->Iterations(3)
     ->ReportAggregatesOnly(true)
     ->Unit(benchmark::kMillisecond);
 

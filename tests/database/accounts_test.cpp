@@ -4,6 +4,12 @@
 #include <neurohand/db/accounts.h>
 #include <neurohand/db/repositories.h>
 
+#include <atomic>
+#include <functional>
+#include <latch>
+#include <thread>
+#include <vector>
+
 namespace neurohand::db::test {
 namespace {
 
@@ -191,6 +197,242 @@ TEST_P(Accounts, OnlyAdministratorsManageAccountsAndTheLastOneStays) {
                                       Role::Therapist, QStringLiteral("tina's password"));
     ASSERT_FALSE(dup.has_value());
     EXPECT_NE(dup.error().detail.find("already exists"), std::string::npos);
+}
+
+/// Runs `work(connection, i)` on `threads` threads at once, each on a connection of its own
+/// (another station or process), and waits for all of them.
+void onParallelConnections(const QString& location, const QString& prefix, int threads,
+                           const std::function<void(const Connection&, int)>& work) {
+    std::latch ready(threads);
+    std::vector<std::thread> workers;
+    std::atomic<int> opened{0};
+    for (int i = 0; i < threads; ++i) {
+        workers.emplace_back([&, i] {
+            const QString name = prefix + QString::number(i);
+            {
+                auto c = openRecords(location, name);
+                if (c) {
+                    ++opened;
+                }
+                ready.arrive_and_wait();
+                if (c) {
+                    work(*c, i);
+                }
+            }
+            closeConnection(name);
+        });
+    }
+    for (auto& w : workers) {
+        w.join();
+    }
+    ASSERT_EQ(opened.load(), threads);
+}
+
+TEST_P(Accounts, ParallelWrongLoginsFromFourConnectionsEachCountAndLock) {
+    auto accounts = service();
+    const auto admin = firstAdmin(accounts);
+    ASSERT_TRUE(accounts
+                    .createAccount(Actor::fromTherapist(admin), QStringLiteral("tina"),
+                                   QStringLiteral("Tina"), Role::Therapist,
+                                   QStringLiteral("tina's password"))
+                    .has_value());
+    AccountPolicy five = policy();
+    five.maxFailedLogins = 5;
+    std::atomic<int> refused{0};
+    onParallelConnections(
+        m_location, m_connectionName + QStringLiteral(":login"), 4, [&](const Connection& c, int) {
+            AccountService station(c, five);
+            for (int k = 0; k < 5; ++k) {
+                auto r = station.login(QStringLiteral("tina"), QStringLiteral("guess number one"));
+                refused += r.has_value() ? 0 : 1;
+            }
+        });
+    EXPECT_EQ(refused.load(), 20);
+    const auto tina = accounts.find(QStringLiteral("tina")).value().value();
+    EXPECT_EQ(tina.failedLogins, 20);
+    EXPECT_TRUE(tina.lockedUntil.isValid());
+    int failures = 0;
+    int locks = 0;
+    auto audit = AuditLogRepository(m_connection).recent(100, QStringLiteral("therapists"));
+    ASSERT_TRUE(audit.has_value());
+    for (const auto& e : *audit) {
+        if (e.entityId == tina.id) {
+            failures += e.action == QStringLiteral("login-failed") ? 1 : 0;
+            locks += e.action == QStringLiteral("lock") ? 1 : 0;
+        }
+    }
+    EXPECT_EQ(failures, 20);
+    EXPECT_EQ(locks, 1);
+    // The newest failure says 20: no two attempts read the same count.
+    for (const auto& e : *audit) {
+        if (e.action == QStringLiteral("login-failed")) {
+            EXPECT_TRUE(e.afterJson.contains(QStringLiteral("\"failed_logins\":20")))
+                << e.afterJson.toStdString();
+            break;
+        }
+    }
+    // Locked: the right password is refused too.
+    EXPECT_EQ(AccountService(m_connection, five)
+                  .login(QStringLiteral("tina"), QStringLiteral("tina's password"))
+                  .error()
+                  .code,
+              ErrorCode::Safety);
+}
+
+TEST_P(Accounts, UnknownUsernameIsRefusedLikeAWrongPassword) {
+    auto accounts = service();
+    firstAdmin(accounts);
+    auto unknown = accounts.login(QStringLiteral("nobody"), QStringLiteral("whatever12345"));
+    auto wrong = accounts.login(QStringLiteral("admin"), QStringLiteral("whatever12345"));
+    ASSERT_FALSE(unknown.has_value());
+    ASSERT_FALSE(wrong.has_value());
+    EXPECT_EQ(unknown.error().code, wrong.error().code);
+    // Same words apart from the name typed.
+    auto text = [](const Error& e, const char* name) {
+        return QString::fromStdString(e.detail).replace(QString::fromLatin1(name), QString());
+    };
+    EXPECT_EQ(text(unknown.error(), "nobody"), text(wrong.error(), "admin"));
+}
+
+TEST_P(Accounts, DemotedAdministratorsNextAdministrativeWriteIsRefused) {
+    auto accounts = service();
+    const auto admin = firstAdmin(accounts);
+    const Actor adminActor = Actor::fromTherapist(admin); // cached at login as administrator
+    auto boss = accounts.createAccount(adminActor, QStringLiteral("boss"), QStringLiteral("Boss"),
+                                       Role::Administrator, QStringLiteral("boss's password"));
+    ASSERT_TRUE(boss.has_value()) << boss.error().message();
+    auto patient =
+        PatientRepository(m_connection).create(adminActor, samplePatient(QStringLiteral("P-D")));
+    ASSERT_TRUE(patient.has_value());
+    ASSERT_TRUE(
+        accounts.setRole(Actor::fromTherapist(*boss), admin.id, Role::Therapist).has_value());
+
+    const auto accountsBefore = count(QStringLiteral("therapists"));
+    auto create = accounts.createAccount(adminActor, QStringLiteral("eve"), QStringLiteral("Eve"),
+                                         Role::Administrator, QStringLiteral("eve's password"));
+    ASSERT_FALSE(create.has_value());
+    EXPECT_EQ(create.error().code, ErrorCode::Safety);
+    EXPECT_NE(create.error().detail.find("permission denied"), std::string::npos)
+        << create.error().detail;
+    EXPECT_EQ(accounts.setRole(adminActor, boss->id, Role::Therapist).error().code,
+              ErrorCode::Safety);
+    EXPECT_EQ(accounts.unlock(adminActor, boss->id).error().code, ErrorCode::Safety);
+    auto remove = PatientRepository(m_connection).remove(adminActor, patient->id);
+    ASSERT_FALSE(remove.has_value());
+    EXPECT_EQ(remove.error().code, ErrorCode::Safety);
+    EXPECT_EQ(count(QStringLiteral("therapists")), accountsBefore);
+    EXPECT_EQ(count(QStringLiteral("patients")), 1);
+    EXPECT_EQ(accounts.findById(boss->id).value()->role, Role::Administrator);
+    // A therapist may still do what a therapist may.
+    EXPECT_TRUE(PatientRepository(m_connection)
+                    .create(adminActor, samplePatient(QStringLiteral("P-E")))
+                    .has_value());
+}
+
+TEST_P(Accounts, DeactivatedAccountsOpenLoginEndsAtItsNextWrite) {
+    auto accounts = service();
+    const auto admin = firstAdmin(accounts);
+    auto tina = accounts.createAccount(Actor::fromTherapist(admin), QStringLiteral("tina"),
+                                       QStringLiteral("Tina"), Role::Therapist,
+                                       QStringLiteral("tina's password"));
+    ASSERT_TRUE(tina.has_value());
+    auto session = accounts.login(QStringLiteral("tina"), QStringLiteral("tina's password"));
+    ASSERT_TRUE(session.has_value());
+    const Actor tinaActor = Actor::fromTherapist(*session);
+    ASSERT_TRUE(accounts.setActive(Actor::fromTherapist(admin), tina->id, false).has_value());
+
+    auto create =
+        PatientRepository(m_connection).create(tinaActor, samplePatient(QStringLiteral("P-X")));
+    ASSERT_FALSE(create.has_value());
+    EXPECT_EQ(create.error().code, ErrorCode::Safety);
+    EXPECT_NE(create.error().detail.find("the account tina is deactivated; its login has ended"),
+              std::string::npos)
+        << create.error().detail;
+    EXPECT_EQ(count(QStringLiteral("patients")), 0);
+    auto change = accounts.changePassword(tinaActor, QStringLiteral("tina's password"),
+                                          QStringLiteral("a brand new password"));
+    ASSERT_FALSE(change.has_value());
+    EXPECT_EQ(change.error().code, ErrorCode::Safety);
+}
+
+TEST_P(Accounts, TwoConcurrentDemotionsLeaveOneAdministrator) {
+    auto accounts = service();
+    const auto first = firstAdmin(accounts);
+    auto second = accounts.createAccount(Actor::fromTherapist(first), QStringLiteral("boss"),
+                                         QStringLiteral("Boss"), Role::Administrator,
+                                         QStringLiteral("boss's password"));
+    ASSERT_TRUE(second.has_value());
+    const std::array<RowId, 2> admins = {first.id, second->id};
+    for (int round = 0; round < 5; ++round) {
+        std::array<std::optional<Result<Therapist>>, 2> results;
+        // Two stations, each demoting one of the two administrators at the same moment.
+        onParallelConnections(
+            m_location, m_connectionName + QStringLiteral(":demote%1:").arg(round), 2,
+            [&](const Connection& c, int i) {
+                results[static_cast<std::size_t>(i)] =
+                    AccountService(c, policy())
+                        .setRole(Actor::system(QStringLiteral("station")),
+                                 admins[static_cast<std::size_t>(i)], Role::Therapist);
+            });
+        ASSERT_TRUE(results[0] && results[1]);
+        const int succeeded = (results[0]->has_value() ? 1 : 0) + (results[1]->has_value() ? 1 : 0);
+        EXPECT_EQ(succeeded, 1) << "round " << round;
+        for (const auto& r : results) {
+            if (!r->has_value()) {
+                EXPECT_EQ(r->error().code, ErrorCode::Safety);
+                EXPECT_NE(r->error().detail.find("last active administrator"), std::string::npos)
+                    << r->error().detail;
+            }
+        }
+        QSqlQuery q(m_connection.sql());
+        ASSERT_TRUE(q.exec(QStringLiteral(
+                        "SELECT count(*) FROM therapists WHERE role = 'admin' AND active = 1")) &&
+                    q.next());
+        EXPECT_EQ(q.value(0).toInt(), 1) << "round " << round;
+        // Both administrators again for the next round.
+        for (RowId id : admins) {
+            ASSERT_TRUE(
+                accounts.setRole(Actor::system(QStringLiteral("test")), id, Role::Administrator)
+                    .has_value());
+        }
+    }
+}
+
+TEST_P(Accounts, WrongCurrentPasswordsCountAndLockLikeLogins) {
+    auto accounts = service(); // 3 failures lock
+    const auto admin = firstAdmin(accounts);
+    const Actor self = Actor::fromTherapist(admin);
+    for (int i = 0; i < 2; ++i) {
+        auto wrong = accounts.changePassword(self, QStringLiteral("a guess at it"),
+                                             QStringLiteral("a new long password"));
+        ASSERT_FALSE(wrong.has_value());
+        EXPECT_EQ(wrong.error().code, ErrorCode::InvalidInput);
+    }
+    EXPECT_EQ(accounts.findById(admin.id).value()->failedLogins, 2);
+    auto third = accounts.changePassword(self, QStringLiteral("a guess at it"),
+                                         QStringLiteral("a new long password"));
+    ASSERT_FALSE(third.has_value());
+    EXPECT_EQ(third.error().code, ErrorCode::Safety);
+    EXPECT_NE(third.error().detail.find("locked"), std::string::npos) << third.error().detail;
+    // Locked: the right current password no longer helps, and the login is locked too.
+    EXPECT_EQ(accounts
+                  .changePassword(self, QStringLiteral("correct horse battery"),
+                                  QStringLiteral("a new long password"))
+                  .error()
+                  .code,
+              ErrorCode::Safety);
+    EXPECT_EQ(accounts.login(QStringLiteral("admin"), QStringLiteral("correct horse battery"))
+                  .error()
+                  .code,
+              ErrorCode::Safety);
+    EXPECT_EQ(accounts.findById(admin.id).value()->failedLogins, 3);
+    auto audit = AuditLogRepository(m_connection).recent(50, QStringLiteral("therapists"));
+    ASSERT_TRUE(audit.has_value());
+    int changeFailures = 0;
+    for (const auto& e : *audit) {
+        changeFailures += e.action == QStringLiteral("password-change-failed") ? 1 : 0;
+    }
+    EXPECT_EQ(changeFailures, 3);
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, Accounts,

@@ -38,6 +38,13 @@ struct AccountPolicy {
 /// connection; hashing takes ~0.1-0.5 s with production limits, so the GUI calls it through
 /// DatabaseWorker. Errors: InvalidInput (bad field, wrong username or password: the same text
 /// for both), Safety (locked, deactivated, permission denied, last administrator), Database.
+///
+/// Several stations on one PostgreSQL server: the failure count is incremented in the database
+/// on the locked row (SELECT ... FOR UPDATE; SQLite: BEGIN IMMEDIATE), so every wrong password
+/// counts wherever it comes from. Roles are not taken from the Actor cached at login: every
+/// change that needs one re-reads the actor's role and active flag in its own transaction
+/// (detail::checkActor); a deactivated account's next write fails with Safety ("... is
+/// deactivated; its login has ended").
 class AccountService {
 public:
     /// `clock` returns the current UTC time (tests pass a fake one); default the system clock.
@@ -52,18 +59,25 @@ public:
                                                              const QString& password);
     /// Checks the password. After `maxFailedLogins` consecutive failures the account is locked
     /// for `lockout`; while locked, even the right password is refused (Safety, with the time).
+    /// Every wrong password counts (also while locked; audit action "login-failed" with the
+    /// count before and after). An unknown username costs one Argon2id verification too
+    /// (against a dummy hash of the policy's cost, made once per process), so that its answer
+    /// takes as long as a known one's.
     [[nodiscard]] Result<Therapist> login(const QString& username, const QString& password);
-    /// The logged-in user changes their own password (needs the current one).
+    /// The logged-in user changes their own password (needs the current one). A wrong current
+    /// password counts as a failed login ("password-change-failed") and locks the account at
+    /// the limit; a locked or deactivated account is refused (Safety).
     [[nodiscard]] Result<void> changePassword(const Actor& self, const QString& currentPassword,
                                               const QString& newPassword);
 
-    // Administrators only (Safety otherwise):
+    // Administrators only (Safety otherwise), checked against the database, not the Actor:
     [[nodiscard]] Result<Therapist> createAccount(const Actor& admin, const QString& username,
                                                   const QString& displayName, Role role,
                                                   const QString& password);
     [[nodiscard]] Result<void> resetPassword(const Actor& admin, RowId therapistId,
                                              const QString& newPassword);
-    /// Refuses to demote or deactivate the last active administrator.
+    /// Refuses to demote or deactivate the last active administrator, also when two stations
+    /// demote two administrators at once (one of them then gets Safety).
     [[nodiscard]] Result<Therapist> setRole(const Actor& admin, RowId therapistId, Role role);
     [[nodiscard]] Result<Therapist> setActive(const Actor& admin, RowId therapistId, bool active);
     [[nodiscard]] Result<Therapist> unlock(const Actor& admin, RowId therapistId);
@@ -81,7 +95,12 @@ private:
     [[nodiscard]] Result<Therapist>
     modify(const Actor& admin, RowId therapistId, const QString& action,
            const std::function<void(Therapist&)>& change,
-           const std::function<Result<void>()>& alsoInTransaction = {});
+           const std::function<Result<void>()>& alsoInTransaction = {},
+           bool needsAdministrator = true);
+    /// Counts one failed password check of `before` (locked in the caller's transaction);
+    /// locks the account at the limit. Returns the row after.
+    [[nodiscard]] Result<Therapist> countFailure(const Therapist& before, const QDateTime& at,
+                                                 const QString& what);
 
     Connection m_connection;
     AccountPolicy m_policy;
