@@ -159,6 +159,21 @@ bool isPostgresUrl(const QString& location) {
            location.startsWith(QLatin1String("postgres://"));
 }
 
+QString locationWithoutPassword(const QString& location) {
+    if (!isPostgresUrl(location)) {
+        return location;
+    }
+    const QUrl url(location, QUrl::TolerantMode);
+    if (url.isValid() && !url.host().isEmpty()) {
+        return url.toString(QUrl::RemovePassword);
+    }
+    // Malformed: drop whatever stands between "user:" and "@" without parsing further.
+    static const QRegularExpression kPassword(QStringLiteral("^([a-z]+://[^:/@]*):[^@]*@"));
+    QString shown = location;
+    shown.replace(kPassword, QStringLiteral("\\1@"));
+    return shown;
+}
+
 Result<Connection> openDatabase(const QString& location, const QString& connectionName,
                                 const OpenOptions& options) {
     if (QSqlDatabase::contains(connectionName)) {

@@ -289,6 +289,27 @@ Result<void> AuditLogRepository::record(const Actor& actor, const QString& actio
     return detail::writeAuditEntry(m_connection, actor, action, entity, std::nullopt, detail, what);
 }
 
+Result<void> AuditLogRepository::recordDatabaseLocationChange(const Actor& actor,
+                                                              const QString& from,
+                                                              const QString& to) {
+    const QString what = QStringLiteral("change the database location");
+    auto transaction = detail::Transaction::begin(m_connection, what);
+    if (!transaction) {
+        return std::unexpected(transaction.error());
+    }
+    if (auto ok = detail::checkActor(m_connection, actor, true, what); !ok) {
+        return ok;
+    }
+    if (auto ok = detail::writeAudit(
+            m_connection, actor, QStringLiteral("database-location"), QStringLiteral("settings"),
+            std::nullopt, QJsonObject{{QStringLiteral("location"), locationWithoutPassword(from)}},
+            QJsonObject{{QStringLiteral("location"), locationWithoutPassword(to)}});
+        !ok) {
+        return ok;
+    }
+    return transaction->commit();
+}
+
 Result<std::vector<AuditEntry>> AuditLogRepository::recent(int limit, const QString& entity) const {
     const QString where = entity.isEmpty() ? QString() : QStringLiteral(" WHERE entity = ?");
     QVariantList values;

@@ -435,6 +435,47 @@ TEST_P(Accounts, WrongCurrentPasswordsCountAndLockLikeLogins) {
     EXPECT_EQ(changeFailures, 3);
 }
 
+TEST_P(Accounts, OnlyAnAdministratorChangesTheDatabaseLocationAndItIsAuditedWithoutPasswords) {
+    auto accounts = service();
+    const auto admin = firstAdmin(accounts);
+    auto tina = accounts.createAccount(Actor::fromTherapist(admin), QStringLiteral("tina"),
+                                       QStringLiteral("Tina"), Role::Therapist,
+                                       QStringLiteral("tina's password"));
+    ASSERT_TRUE(tina.has_value());
+    AuditLogRepository audit(m_connection);
+    const QString from = QStringLiteral("/var/lib/neurohand/neurohand.sqlite");
+    const QString to = QStringLiteral("postgresql://clinic:s3cr3t-pw@db.ward4:5432/records");
+    const auto rowsBefore = count(QStringLiteral("audit_log"));
+    auto refused = audit.recordDatabaseLocationChange(Actor::fromTherapist(*tina), from, to);
+    ASSERT_FALSE(refused.has_value());
+    EXPECT_EQ(refused.error().code, ErrorCode::Safety);
+    EXPECT_EQ(count(QStringLiteral("audit_log")), rowsBefore);
+    // An administrator demoted meanwhile is refused too (the role is read now).
+    auto boss = accounts.createAccount(Actor::fromTherapist(admin), QStringLiteral("boss"),
+                                       QStringLiteral("Boss"), Role::Administrator,
+                                       QStringLiteral("boss's password"));
+    ASSERT_TRUE(boss.has_value());
+    ASSERT_TRUE(
+        accounts.setRole(Actor::fromTherapist(admin), boss->id, Role::Therapist).has_value());
+    EXPECT_EQ(
+        audit.recordDatabaseLocationChange(Actor::fromTherapist(*boss), from, to).error().code,
+        ErrorCode::Safety);
+
+    ASSERT_TRUE(
+        audit.recordDatabaseLocationChange(Actor::fromTherapist(admin), from, to).has_value());
+    auto rows = audit.recent(1, QStringLiteral("settings"));
+    ASSERT_TRUE(rows.has_value() && !rows->empty());
+    const auto& row = rows->front();
+    EXPECT_EQ(row.action, QStringLiteral("database-location"));
+    EXPECT_EQ(row.actor, QStringLiteral("admin"));
+    EXPECT_TRUE(row.beforeJson.contains(from)) << row.beforeJson.toStdString();
+    EXPECT_TRUE(row.afterJson.contains(QStringLiteral("postgresql://clinic@db.ward4:5432/records")))
+        << row.afterJson.toStdString();
+    EXPECT_FALSE(row.afterJson.contains(QStringLiteral("s3cr3t"))) << row.afterJson.toStdString();
+    EXPECT_EQ(locationWithoutPassword(QStringLiteral("postgres://u:pw@/broken")),
+              QStringLiteral("postgres://u@/broken"));
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, Accounts,
                          ::testing::Values(TestBackend::Sqlite, TestBackend::Postgres),
                          backendName);

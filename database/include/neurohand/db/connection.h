@@ -51,6 +51,10 @@ private:
 /// True when `location` is a PostgreSQL URL (postgresql:// or postgres://).
 [[nodiscard]] bool isPostgresUrl(const QString& location);
 
+/// `location` as messages and the audit log show it: a PostgreSQL URL without its password
+/// (also when the URL is malformed), a file path unchanged.
+[[nodiscard]] QString locationWithoutPassword(const QString& location);
+
 /// Opens the database at `location` as the named connection `connectionName`:
 /// - a SQLite file path (created if missing): foreign keys on, WAL, synchronous=FULL (every
 ///   committed trial survives a power cut, not only a crash; at ≤ a few commits per second

@@ -145,6 +145,14 @@ public:
     [[nodiscard]] Result<void> record(const Actor& actor, const QString& action,
                                       const QString& entity, const QJsonObject& detail);
 
+    /// Records that `actor` changed where this station keeps its records (action
+    /// "database-location", entity "settings", before/after {"location": ...}); passwords in
+    /// URLs are never written (locationWithoutPassword()). Administrators only, checked against
+    /// the database in the same transaction: Safety otherwise, and nothing is written. Call it
+    /// before storing the new location; written to the records in use (the old location).
+    [[nodiscard]] Result<void> recordDatabaseLocationChange(const Actor& actor, const QString& from,
+                                                            const QString& to);
+
 private:
     Connection m_connection;
 };
