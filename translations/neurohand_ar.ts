@@ -1492,6 +1492,18 @@
         <translation>أدخل المسار الكامل لملف SQLite (يبدأ بـ /).</translation>
     </message>
     <message>
+        <source>Checking…</source>
+        <translation>جارٍ التحقق…</translation>
+    </message>
+    <message>
+        <source>Not saved: only an administrator can change where the records are kept.</source>
+        <translation>لم يُحفظ: لا يغيّر مكان حفظ السجلات إلا المسؤول.</translation>
+    </message>
+    <message>
+        <source>Not saved: the change could not be recorded in the records (%1).</source>
+        <translation>لم يُحفظ: تعذّر تسجيل التغيير في السجلات (%1).</translation>
+    </message>
+    <message>
         <source>Saved. NeuroHand uses it from the next start.</source>
         <translation>حُفظ. يستخدمه NeuroHand بدءًا من التشغيل التالي.</translation>
     </message>

@@ -1472,6 +1472,18 @@
         <translation>Geben Sie den vollständigen Pfad der SQLite-Datei an (beginnend mit /).</translation>
     </message>
     <message>
+        <source>Checking…</source>
+        <translation>Wird geprüft…</translation>
+    </message>
+    <message>
+        <source>Not saved: only an administrator can change where the records are kept.</source>
+        <translation>Nicht gespeichert: Nur eine Administratorin oder ein Administrator kann ändern, wo die Daten liegen.</translation>
+    </message>
+    <message>
+        <source>Not saved: the change could not be recorded in the records (%1).</source>
+        <translation>Nicht gespeichert: Die Änderung konnte nicht in den Daten vermerkt werden (%1).</translation>
+    </message>
+    <message>
         <source>Saved. NeuroHand uses it from the next start.</source>
         <translation>Gespeichert. NeuroHand verwendet die Einstellung ab dem nächsten Start.</translation>
     </message>

@@ -1471,6 +1471,18 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Checking…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not saved: only an administrator can change where the records are kept.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not saved: the change could not be recorded in the records (%1).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Saved. NeuroHand uses it from the next start.</source>
         <translation type="unfinished"></translation>
     </message>

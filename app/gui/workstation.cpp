@@ -157,6 +157,22 @@ void Workstation::buildPages() {
     connect(m_settings, &ui::SettingsPage::refreshDevicesRequested, this,
             &Workstation::refreshDevices);
     connect(m_settings, &ui::SettingsPage::bundleChosen, this, &Workstation::verifyBundle);
+    // Where the records are kept: an administrator only, checked in the records now (not the
+    // role cached at login), and audited there (old and new location, no password) before
+    // the page stores it.
+    m_settings->setDatabaseLocationApprover(
+        [this](const QString& from, const QString& to, std::function<void(Result<void>)> reply) {
+            if (!m_records || !m_actor) {
+                reply(std::unexpected(
+                    Error{ErrorCode::Safety, "change the database location: nobody is logged in"}));
+                return;
+            }
+            m_records->submit<void>(
+                [actor = *m_actor, from, to](const db::Connection& c) {
+                    return db::AuditLogRepository(c).recordDatabaseLocationChange(actor, from, to);
+                },
+                this, std::move(reply));
+        });
 
     connect(m_window.get(), &ui::MainWindow::pageChanged, this, [this](ui::MainWindow::Page page) {
         if (!m_patient) {

@@ -30,11 +30,16 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimeZone>
+#include <QTimer>
 #include <QTranslator>
 #include <qcustomplot.h>
 
+#include <functional>
 #include <memory>
+#include <optional>
 
+using neurohand::Error;
+using neurohand::ErrorCode;
 using neurohand::Result;
 using neurohand::db::Actor;
 using neurohand::db::CalibrationRecord;
@@ -167,6 +172,7 @@ private Q_SLOTS:
     void reportsExportAPdfWithPagesAndACsvWithOneLinePerSession();
     void settingsStoreTheLanguageAndAnnounceIt();
     void settingsRefuseAnInvalidDatabaseLocation();
+    void settingsStoreADatabaseLocationOnlyWhenTheApproverAgrees();
     void settingsListDetectedDevicesOrSayNoneWasFound();
     void settingsMirrorUnderRightToLeft();
     void detectionAlwaysOffersTheSimulatedHeadsetAndCortexButNoReplay();
@@ -663,6 +669,46 @@ void RecordsReportsTest::settingsRefuseAnInvalidDatabaseLocation() {
     tryLocation(QStringLiteral("/home/therapist/neurohand.sqlite"));
     QCOMPARE(changed.count(), 2);
     QCOMPARE(changed.last().at(0).toString(), QStringLiteral("/home/therapist/neurohand.sqlite"));
+}
+
+void RecordsReportsTest::settingsStoreADatabaseLocationOnlyWhenTheApproverAgrees() {
+    QSettings().setValue(QStringLiteral("database/location"), QStringLiteral("/srv/nh.sqlite"));
+    MainWindow window;
+    auto* page = new SettingsPage;
+    QVERIFY(showInWindow(window, MainWindow::Page::Settings, page));
+    page->findChild<QTabWidget*>(QStringLiteral("settings.tabs"))->setCurrentIndex(2);
+    auto* edit = page->findChild<QLineEdit*>(QStringLiteral("settings.databaseLocation"));
+    auto* apply = page->findChild<QPushButton*>(QStringLiteral("settings.databaseApply"));
+    auto* message = page->findChild<QLabel*>(QStringLiteral("settings.databaseMessage"));
+    QVERIFY(edit && apply && message);
+    QSignalSpy changed(page, &SettingsPage::databaseLocationChanged);
+    // The composition root answers later, from the database worker: here, from the event loop.
+    QStringList asked;
+    std::optional<Result<void>> answer;
+    page->setDatabaseLocationApprover(
+        [&](const QString& from, const QString& to, std::function<void(Result<void>)> reply) {
+            asked << from << to;
+            QTimer::singleShot(0, page, [reply, result = *answer] { reply(result); });
+        });
+
+    answer = std::unexpected(Error{ErrorCode::Safety, "permission denied"});
+    edit->clear();
+    QTest::keyClicks(edit, QStringLiteral("/home/therapist/neurohand.sqlite"));
+    QTest::mouseClick(apply, Qt::LeftButton);
+    QCOMPARE(asked, (QStringList{QStringLiteral("/srv/nh.sqlite"),
+                                 QStringLiteral("/home/therapist/neurohand.sqlite")}));
+    QTRY_VERIFY(message->text().contains(QStringLiteral("only an administrator")));
+    QVERIFY(apply->isEnabled());
+    QCOMPARE(changed.count(), 0);
+    QCOMPARE(QSettings().value(QStringLiteral("database/location")).toString(),
+             QStringLiteral("/srv/nh.sqlite"));
+
+    answer = Result<void>{};
+    QTest::mouseClick(apply, Qt::LeftButton);
+    QTRY_COMPARE(changed.count(), 1);
+    QCOMPARE(QSettings().value(QStringLiteral("database/location")).toString(),
+             QStringLiteral("/home/therapist/neurohand.sqlite"));
+    QVERIFY(message->text().contains(QStringLiteral("next start")));
 }
 
 void RecordsReportsTest::settingsListDetectedDevicesOrSayNoneWasFound() {

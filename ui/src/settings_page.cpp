@@ -13,6 +13,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QPointer>
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QScroller>
@@ -30,6 +31,8 @@ const QString kDatabaseKey = QStringLiteral("database/location");
 const QString kLanguageKey = QStringLiteral("ui/language");
 const QString kMessageSaved = QStringLiteral("saved");
 const QString kMessageInvalid = QStringLiteral("invalid");
+const QString kMessagePending = QStringLiteral("pending");
+const QString kMessageRefused = QStringLiteral("refused");
 
 QString appProperty(const char* name) {
     return QCoreApplication::instance()->property(name).toString();
@@ -320,12 +323,50 @@ void SettingsPage::applyDatabaseLocation() {
         m_databaseMessage->setText(problem);
         return;
     }
+    if (!m_databaseApprover) {
+        storeDatabaseLocation(location);
+        return;
+    }
+    QString from = QSettings().value(kDatabaseKey).toString();
+    if (from.isEmpty()) {
+        from = appProperty("neurohandDatabase");
+    }
+    m_applyDatabase->setEnabled(false);
+    m_databaseMessageSource = kMessagePending;
+    m_databaseMessage->setStyleSheet(QStringLiteral("color: #555;"));
+    m_databaseMessage->setText(tr("Checking…"));
+    m_databaseApprover(from, location,
+                       [page = QPointer<SettingsPage>(this), location](Result<void> approved) {
+                           if (!page) {
+                               return;
+                           }
+                           page->m_applyDatabase->setEnabled(true);
+                           if (approved) {
+                               page->storeDatabaseLocation(location);
+                           } else {
+                               page->showDatabaseRefusal(approved.error());
+                           }
+                       });
+}
+
+void SettingsPage::setDatabaseLocationApprover(DatabaseLocationApprover approver) {
+    m_databaseApprover = std::move(approver);
+}
+
+void SettingsPage::storeDatabaseLocation(const QString& location) {
     QSettings settings;
     settings.setValue(kDatabaseKey, location);
     m_databaseMessageSource = kMessageSaved;
     m_databaseMessage->setStyleSheet(QStringLiteral("color: #107c10;"));
     m_databaseMessage->setText(tr("Saved. NeuroHand uses it from the next start."));
     Q_EMIT databaseLocationChanged(location);
+}
+
+void SettingsPage::showDatabaseRefusal(const Error& error) {
+    m_databaseRefusal = error;
+    m_databaseMessageSource = kMessageRefused;
+    m_databaseMessage->setStyleSheet(QStringLiteral("color: #a4262c;"));
+    retranslate();
 }
 
 void SettingsPage::changeEvent(QEvent* event) {
@@ -360,6 +401,14 @@ void SettingsPage::retranslate() {
         m_databaseMessage->setText(tr("Saved. NeuroHand uses it from the next start."));
     } else if (m_databaseMessageSource == kMessageInvalid) {
         m_databaseMessage->setText(validateDatabaseLocation(m_databaseLocation->text()));
+    } else if (m_databaseMessageSource == kMessagePending) {
+        m_databaseMessage->setText(tr("Checking…"));
+    } else if (m_databaseMessageSource == kMessageRefused && m_databaseRefusal) {
+        m_databaseMessage->setText(
+            m_databaseRefusal->code == ErrorCode::Safety
+                ? tr("Not saved: only an administrator can change where the records are kept.")
+                : tr("Not saved: the change could not be recorded in the records (%1).")
+                      .arg(QString::fromStdString(m_databaseRefusal->detail)));
     }
     m_languageTitle->setText(tr("Language"));
     m_dataDirTitle->setText(tr("Data folder"));

@@ -1,10 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <neurohand/engine/error.h>
 #include <neurohand/ui/session_types.h>
 
 #include <QStringList>
 #include <QWidget>
+
+#include <functional>
+#include <optional>
 
 class QComboBox;
 class QLabel;
@@ -35,6 +39,16 @@ public:
     /// What the composition root found in the bundle (version, metrics) or why it is unusable.
     void setBundleInfo(const QString& info);
 
+    /// Decides a database location change before it is stored: called with the location in
+    /// force (stored, or the one in use) and the new one; calls `reply` once, on the GUI
+    /// thread, with success to store it, or the error that refused it (Safety: "only an
+    /// administrator"; anything else: it could not be recorded).
+    using DatabaseLocationApprover = std::function<void(const QString& from, const QString& to,
+                                                        std::function<void(Result<void>)> reply)>;
+    /// Installs the approver (the composition root: administrator check and audit entry in
+    /// the records). Without one, a valid location is stored at once.
+    void setDatabaseLocationApprover(DatabaseLocationApprover approver);
+
     /// Checks a database location: non-empty; a URL must be postgresql:// or postgres:// with
     /// a host and a database name; a file path must be absolute. Empty when acceptable,
     /// otherwise the translated reason.
@@ -57,6 +71,8 @@ private:
     void retranslate();
     void load();
     void applyDatabaseLocation();
+    void storeDatabaseLocation(const QString& location);
+    void showDatabaseRefusal(const Error& error);
     void chooseBundle();
     void showHeadsets();
 
@@ -87,6 +103,8 @@ private:
     QLabel* m_databaseNote = nullptr;
     QLabel* m_databaseMessage = nullptr;
     QString m_databaseMessageSource; ///< untranslated key of the message shown ("saved", ...)
+    DatabaseLocationApprover m_databaseApprover;
+    std::optional<Error> m_databaseRefusal; ///< why the last change was refused
     // Language and folders
     QLabel* m_languageTitle = nullptr;
     QComboBox* m_language = nullptr;
