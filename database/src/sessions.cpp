@@ -443,13 +443,18 @@ Result<void> SessionRepository::renewLease(RowId sessionId, const QString& holde
     }
     // One statement, atomic on its own: it renews only while the session is running under
     // `holder`, so a renewal racing with a recovery either comes first (and the recovery then
-    // sees a live lease) or finds the session interrupted.
+    // sees a live lease) or finds the session interrupted. A stale lease is renewed only while
+    // no other session has begun meanwhile (one live session per database).
+    const QVariant cutoff = detail::timeToDb(leaseCutoff(*serverNow));
+    const QString running = toDbString(SessionStatus::Running);
     auto renewed =
         run(m_connection,
             QStringLiteral("UPDATE sessions SET lease_renewed_at = ? WHERE id = ? AND status = ? "
-                           "AND lease_holder = ?"),
-            {detail::timeToDb(*serverNow), idValue(sessionId), toDbString(SessionStatus::Running),
-             holder},
+                           "AND lease_holder = ? AND (lease_renewed_at >= ? OR NOT EXISTS "
+                           "(SELECT 1 FROM sessions AS other WHERE other.id <> ? AND "
+                           "other.status = ? AND other.lease_renewed_at >= ?))"),
+            {detail::timeToDb(*serverNow), idValue(sessionId), running, holder, cutoff,
+             idValue(sessionId), running, cutoff},
             what);
     if (!renewed) {
         return std::unexpected(renewed.error());
@@ -466,11 +471,21 @@ Result<void> SessionRepository::renewLease(RowId sessionId, const QString& holde
     }
     const Session& s = **session;
     const auto lost = [&](const QString& why) {
-        return fail(ErrorCode::Database, QStringLiteral("%1: %2: the session's lease was %3; "
-                                                        "its trials can no longer be stored")
+        return fail(ErrorCode::Database, QStringLiteral("%1: %2: the session's lease was %3")
                                              .arg(m_connection.location(), what, why)
                                              .toStdString());
     };
+    if (s.status == SessionStatus::Running && s.start.leaseHolder == holder) {
+        // Stale, and another session began meanwhile: that one holds the database now.
+        auto live = liveSession();
+        if (!live) {
+            return std::unexpected(live.error());
+        }
+        return lost(QStringLiteral("taken over by %1 (station %2, session %3) while it was stale")
+                        .arg(*live ? (*live)->holder : QStringLiteral("another program"),
+                             *live ? (*live)->station : QStringLiteral("?"),
+                             *live ? QString::number((*live)->sessionId) : QStringLiteral("?")));
+    }
     if (s.start.leaseHolder != holder) {
         return lost(
             QStringLiteral("taken over by %1 (station %2)")

@@ -224,6 +224,13 @@ TEST_P(Leases, StaleLeaseDoesNotBlockBeginAndRenewAfterTakeoverFails) {
     SessionRepository next(*other, QStringLiteral("station-b"));
     auto fresh = next.begin(kActor, startOf(QStringLiteral("station-b:2:new")));
     ASSERT_TRUE(fresh.has_value()) << fresh.error().message();
+    // The old holder wakes up before anyone recovered its session: the database is taken.
+    auto late = crashed.renewLease(old->id, QStringLiteral("station-a:1:old"));
+    ASSERT_FALSE(late.has_value());
+    EXPECT_NE(late.error().detail.find("taken over by station-b:2:new (station station-b, session"),
+              std::string::npos)
+        << late.error().detail;
+    ASSERT_EQ(SessionRepository(m_connection).liveSession().value().value().sessionId, fresh->id);
     auto marked = next.markInterrupted(Actor::system(QStringLiteral("gui")));
     ASSERT_TRUE(marked.has_value()) << marked.error().message();
     EXPECT_EQ(*marked, 1);

@@ -80,9 +80,10 @@ public:
     /// session's lease is live (nothing is written). Stale leases do not block.
     [[nodiscard]] Result<Session> begin(const Actor& actor, const SessionStart& start);
     /// Renews the lease of running session `sessionId` held by `holder` (server time; no audit
-    /// row). A stale lease that was not yet recovered is renewed too. Database, saying by whom
-    /// and how, when the session is no longer running under `holder` ("the session's lease was
-    /// ended by ... (marked interrupted)" or "taken over by ..."); InvalidInput for an unknown
+    /// row). A stale lease that was not yet recovered is renewed too, unless another session
+    /// began meanwhile. Database, saying by whom and how, when the session is no longer running
+    /// under `holder` ("the session's lease was ended by ... (the session is interrupted)") or
+    /// another session holds the database ("taken over by ..."); InvalidInput for an unknown
     /// session.
     [[nodiscard]] Result<void> renewLease(RowId sessionId, const QString& holder);
     /// The running session whose lease is live (the most recently renewed if, after a stale
