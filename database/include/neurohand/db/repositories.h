@@ -80,9 +80,10 @@ public:
     /// session's lease is live (nothing is written). Stale leases do not block.
     [[nodiscard]] Result<Session> begin(const Actor& actor, const SessionStart& start);
     /// Renews the lease of running session `sessionId` held by `holder` (server time; no audit
-    /// row). A stale lease that was not yet recovered is renewed too. Database, saying by whom
-    /// and how, when the session is no longer running under `holder` ("the session's lease was
-    /// ended by ... (marked interrupted)" or "taken over by ..."); InvalidInput for an unknown
+    /// row). A stale lease that was not yet recovered is renewed too, unless another session
+    /// began meanwhile. Database, saying by whom and how, when the session is no longer running
+    /// under `holder` ("the session's lease was ended by ... (the session is interrupted)") or
+    /// another session holds the database ("taken over by ..."); InvalidInput for an unknown
     /// session.
     [[nodiscard]] Result<void> renewLease(RowId sessionId, const QString& holder);
     /// The running session whose lease is live (the most recently renewed if, after a stale
@@ -144,6 +145,14 @@ public:
     /// for an empty action or entity (1..64 characters each).
     [[nodiscard]] Result<void> record(const Actor& actor, const QString& action,
                                       const QString& entity, const QJsonObject& detail);
+
+    /// Records that `actor` changed where this station keeps its records (action
+    /// "database-location", entity "settings", before/after {"location": ...}); passwords in
+    /// URLs are never written (locationWithoutPassword()). Administrators only, checked against
+    /// the database in the same transaction: Safety otherwise, and nothing is written. Call it
+    /// before storing the new location; written to the records in use (the old location).
+    [[nodiscard]] Result<void> recordDatabaseLocationChange(const Actor& actor, const QString& from,
+                                                            const QString& to);
 
 private:
     Connection m_connection;
