@@ -217,6 +217,22 @@ TEST(TherapySession, EStopLatchedAtConnectStaysLatchedUntilTheOperatorClearsIt) 
     EXPECT_EQ(rig.framesReceived(exo::Command::ClearFaults), 0);
     EXPECT_EQ(rig.framesReceived(exo::Command::PowerOn), 0);
     EXPECT_EQ(rig.phase.load(), static_cast<int>(SessionPhase::HandCheck)); // not started
+    // Nor a reconnect: the device goes silent (the link times out), then answers again.
+    LinkFaults deaf;
+    deaf.deafen = true;
+    rig.device.setFaults(deaf);
+    ASSERT_TRUE(waitUntil(
+        [&] { return rig.readiness.load() == static_cast<int>(HandReadiness::Disconnected); },
+        5000));
+    rig.device.setFaults({});
+    ASSERT_TRUE(waitUntil([&] { return rig.hasNotice(NoticeKind::HandReconnected); }, 10000));
+    ASSERT_TRUE(waitUntil(
+        [&] { return rig.readiness.load() == static_cast<int>(HandReadiness::Latched); }, 5000));
+    EXPECT_GE(rig.framesReceived(exo::Command::Hello), 2);
+    EXPECT_NE(rig.device.status().faults & exo::kFaultEStop, 0);
+    EXPECT_EQ(rig.framesReceived(exo::Command::ClearEStop), 0);
+    EXPECT_EQ(rig.framesReceived(exo::Command::ClearFaults), 0);
+    EXPECT_EQ(rig.framesReceived(exo::Command::PowerOn), 0);
     // The operator's confirmation clears it, powers the hand at the open angle and goes on.
     s->clearLatchedFaults(QStringLiteral("therapist A"));
     ASSERT_TRUE(waitUntil(
@@ -430,6 +446,17 @@ TEST(TherapySession, ASecondSessionOnTheSameRecordsLeavesTheLiveOneAlone) {
         start.startedAt = QDateTime::currentDateTimeUtc();
         EXPECT_FALSE(other.begin(start).get().has_value());
     }
+    // And a real second program: the headless demo on the same records does not start.
+    QProcess demo;
+    demo.setProcessChannelMode(QProcess::MergedChannels);
+    demo.start(QString::fromUtf8(NEUROHAND_CLI_PATH),
+               {QStringLiteral("demo"), QStringLiteral("--trials"), QStringLiteral("2"),
+                QStringLiteral("--db"), rig.dir.filePath(QStringLiteral("records.sqlite"))});
+    ASSERT_TRUE(demo.waitForFinished(60000));
+    const QString demoOut = QString::fromUtf8(demo.readAll());
+    EXPECT_EQ(demo.exitCode(), 1) << demoOut.toStdString();
+    EXPECT_TRUE(demoOut.contains(QStringLiteral("another session is live")))
+        << demoOut.toStdString();
     ASSERT_TRUE(waitUntil([&] { return rig.endedFlag.load(); }, 30000));
     std::lock_guard lock(rig.mutex);
     EXPECT_FALSE(rig.outcome.interrupted) << rig.outcome.reason.toStdString();
