@@ -190,7 +190,8 @@ void BM_FrameParseSetTargets(benchmark::State& state) {
 BENCHMARK(BM_FrameParseSetTargets)->Repetitions(5)->ReportAggregatesOnly(true);
 
 void BM_FirmwareTickFiveMovingFingers(benchmark::State& state) {
-    exo::FirmwareCore core(exo::FirmwareConfig{}, 0);
+    exo::MemoryFirmwareStorage storage;
+    exo::FirmwareCore core(exo::FirmwareConfig{}, storage, {}, 0);
     std::uint32_t now = 0;
     std::uint8_t bytes[exo::kMaxFrameSize];
     std::uint8_t sink[512];
@@ -202,11 +203,16 @@ void BM_FirmwareTickFiveMovingFingers(benchmark::State& state) {
         }
     };
     const std::uint8_t active = 1;
-    send(1, exo::Command::Heartbeat, nullptr, 0);
-    send(2, exo::Command::SetMode, &active, 1);
+    const std::uint8_t version = exo::kProtocolVersion;
+    std::uint8_t open[exo::kPowerOnSize];
+    exo::encodePowerOn({}, open);
+    send(1, exo::Command::Hello, &version, 1);
+    send(2, exo::Command::Heartbeat, nullptr, 0);
+    send(3, exo::Command::PowerOn, open, sizeof open);
+    send(4, exo::Command::SetMode, &active, 1);
     exo::TargetsCommand cmd;
     std::uint8_t payload[exo::kSetTargetsSize];
-    std::uint8_t seq = 3;
+    std::uint8_t seq = 5;
     for (auto _ : state) {
         // Every 100 ticks (1 s) a heartbeat and a new target keep all five fingers moving.
         if (now % 1000 == 0) {

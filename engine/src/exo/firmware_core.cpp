@@ -25,23 +25,53 @@ bool isValidConfig(const FirmwareConfig& config) noexcept {
     return config.speedCapDps > 0 && config.speedCapDps <= kMaxSpeedCapDps &&
            config.relaxSpeedDps > 0 && config.relaxSpeedDps <= config.speedCapDps &&
            config.accelerationDps2 > 0 && config.heartbeatTimeoutMs >= 50 &&
-           config.heartbeatTimeoutMs <= 1000;
+           config.heartbeatTimeoutMs <= 1000 && config.brownOutMv >= kMinBrownOutMv &&
+           config.brownOutMv <= kMaxBrownOutMv && (config.feedbackMask >> kFingerCount) == 0;
 }
 
-FirmwareCore::FirmwareCore(const FirmwareConfig& config, std::uint32_t nowMs) noexcept
+FirmwareCore::FirmwareCore(const FirmwareConfig& config, FirmwareStorage& storage,
+                           const BootInfo& boot, std::uint32_t nowMs) noexcept
     : m_config(config)
     , m_configValid(isValidConfig(config))
+    , m_storage(storage)
+    , m_resetCause(boot.resetCause)
     , m_lastTickMs(nowMs)
     , m_nowMs(nowMs) {
     if (!m_configValid) {
+        // The wiring (which fingers have feedback) is not calibration: keep it when it is sane.
+        const std::uint8_t feedback = config.feedbackMask;
         m_config = FirmwareConfig{};
+        m_config.feedbackMask = (feedback >> kFingerCount) == 0 ? feedback : 0;
     }
-    // A hobby servo has no position feedback: at power-on it goes to the commanded open position.
+    // A hobby servo has no position feedback: powering it drives it to the commanded pulse at its
+    // native speed from wherever the finger is. So nothing is powered until POWER_ON says where.
     for (std::size_t i = 0; i < kFingerCount; ++i) {
         m_fingers[i].posDeg = minDeg(i);
         m_fingers[i].targetDeg = minDeg(i);
         m_fingers[i].speedDps = m_config.relaxSpeedDps;
     }
+    switch (m_storage.load(m_persist)) {
+    case StorageLoad::Ok:
+        break;
+    case StorageLoad::Blank:
+        m_persist = PersistentState{};
+        break;
+    case StorageLoad::Error:
+        m_persist = PersistentState{};
+        m_persist.eStopLatched = true; // cannot know: fail safe
+        break;
+    }
+    ++m_persist.bootCounter;
+    m_boot = BootId{m_persist.bootCounter, boot.nonce};
+    if (m_persist.eStopLatched) {
+        m_faults = kFaultEStop;
+        m_latchEvents = 1;
+    }
+    persist();
+}
+
+void FirmwareCore::persist() noexcept {
+    m_storageDirty = !m_storage.save(m_persist);
 }
 
 float FirmwareCore::minDeg(std::size_t finger) const noexcept {
@@ -50,6 +80,16 @@ float FirmwareCore::minDeg(std::size_t finger) const noexcept {
 
 float FirmwareCore::maxDeg(std::size_t finger) const noexcept {
     return static_cast<float>(m_config.limits[finger].maxDeci) / 10.0F;
+}
+
+bool FirmwareCore::hasFeedback(std::size_t finger) const noexcept {
+    return (m_config.feedbackMask & (1U << finger)) != 0;
+}
+
+bool FirmwareCore::measurementFresh(std::size_t finger, std::uint32_t nowMs) const noexcept {
+    const auto& f = m_fingers[finger];
+    return f.measuredDeci != kNoMeasurement &&
+           static_cast<std::uint32_t>(nowMs - f.measuredAtMs) <= kMeasurementMaxAgeMs;
 }
 
 bool FirmwareCore::heartbeatLive(std::uint32_t nowMs) const noexcept {
@@ -81,6 +121,15 @@ void FirmwareCore::handleFrame(const Frame& frame, std::uint32_t nowMs) noexcept
         }
         return true;
     };
+    // Rule 6: after a boot only HELLO, ESTOP and STATUS_REQUEST are served until a HELLO, so a
+    // host that missed a reset learns it from its next frame.
+    const auto needHello = [&]() {
+        if (!m_helloSeen) {
+            nack(frame.seq, frame.command, NackCode::HelloRequired);
+            return false;
+        }
+        return true;
+    };
     switch (command) {
     case Command::Hello: {
         if (frame.length != kHelloSize) {
@@ -91,25 +140,32 @@ void FirmwareCore::handleFrame(const Frame& frame, std::uint32_t nowMs) noexcept
             nack(frame.seq, frame.command, NackCode::VersionMismatch);
             return;
         }
+        m_helloSeen = true;
         std::uint8_t payload[kDeviceInfoSize];
         encodeDeviceInfo(info(), payload);
         send(frame.seq, Command::HelloReply, payload, sizeof payload);
         return;
     }
     case Command::Heartbeat:
-        if (!expectEmpty()) {
+        if (!expectEmpty() || !needHello()) {
             return;
         }
         m_heartbeatSeen = true;
+        m_heartbeatSinceLatch = true;
         m_lastHeartbeatMs = nowMs;
         sendStatus(frame.seq, nowMs);
         return;
     case Command::SetTargets:
-        handleSetTargets(frame, nowMs);
+        if (needHello()) {
+            handleSetTargets(frame, nowMs);
+        }
         return;
     case Command::SetMode:
         if (frame.length != kSetModeSize) {
             nack(frame.seq, frame.command, NackCode::BadLength);
+            return;
+        }
+        if (!needHello()) {
             return;
         }
         if (!isValidMode(frame.payload[0])) {
@@ -130,41 +186,25 @@ void FirmwareCore::handleFrame(const Frame& frame, std::uint32_t nowMs) noexcept
         ack(frame);
         return;
     case Command::ClearEStop:
-        if (!expectEmpty()) {
-            return;
-        }
-        if ((m_faults & kFaultEStop) != 0) {
-            m_faults = static_cast<std::uint16_t>(m_faults & ~kFaultEStop);
-            const bool supplyOk = (m_faults & kFaultBrownOut) == 0;
-            for (auto& finger : m_fingers) {
-                finger.targetDeg = finger.posDeg;
-                finger.velDps = 0.0F;
-                finger.powered = supplyOk && !finger.stalled;
-            }
-        }
-        ack(frame);
-        return;
     case Command::ClearFaults:
-        if (!expectEmpty()) {
-            return;
+        if (expectEmpty() && needHello()) {
+            handleClear(frame, nowMs);
         }
-        if ((m_faults & ~kFaultEStop) != 0) {
-            m_faults = static_cast<std::uint16_t>(m_faults & kFaultEStop);
-            m_relaxing = false;
-            for (auto& finger : m_fingers) {
-                finger.targetDeg = finger.posDeg;
-                finger.velDps = 0.0F;
-                finger.stalled = false;
-                finger.powered = (m_faults & kFaultEStop) == 0;
-            }
-        }
-        ack(frame);
         return;
     case Command::StatusRequest:
         if (!expectEmpty()) {
             return;
         }
         sendStatus(frame.seq, nowMs);
+        return;
+    case Command::PowerOn:
+        if (frame.length != kPowerOnSize) {
+            nack(frame.seq, frame.command, NackCode::BadLength);
+            return;
+        }
+        if (needHello()) {
+            handlePowerOn(frame, nowMs);
+        }
         return;
     case Command::Ack:
     case Command::HelloReply:
@@ -173,6 +213,100 @@ void FirmwareCore::handleFrame(const Frame& frame, std::uint32_t nowMs) noexcept
         break;
     }
     nack(frame.seq, frame.command, NackCode::UnknownCommand);
+}
+
+void FirmwareCore::handleClear(const Frame& frame, std::uint32_t nowMs) noexcept {
+    const bool clearEStop = static_cast<Command>(frame.command) == Command::ClearEStop;
+    auto& last = m_lastClear[clearEStop ? 0 : 1];
+    const bool retransmission = last.valid && last.seq == frame.seq &&
+                                static_cast<std::uint32_t>(nowMs - last.atMs) < kDuplicateWindowMs;
+    if (retransmission && last.latchEvents != m_latchEvents) {
+        // A copy of a clear sent before the newest latch (e.g. the e-stop button): never
+        // applied. The original stays the reference for further copies.
+        nack(frame.seq, frame.command, NackCode::StaleClear);
+        return;
+    }
+    if (!retransmission) {
+        last = ClearRecord{true, frame.seq, nowMs, m_latchEvents};
+    }
+    if (!heartbeatLive(nowMs) || !m_heartbeatSinceLatch) {
+        nack(frame.seq, frame.command, NackCode::NoHeartbeat);
+        return;
+    }
+    if (clearEStop) {
+        if ((m_faults & kFaultEStop) != 0) {
+            // The servos stay unpowered (the finger may have been moved meanwhile): only POWER_ON
+            // powers them, at an angle the host confirms.
+            m_faults = static_cast<std::uint16_t>(m_faults & ~kFaultEStop);
+            m_persist.eStopLatched = false;
+            persist();
+        }
+    } else if ((m_faults & ~kFaultEStop) != 0) {
+        // Powered servos stay powered and keep their targets (a watchdog relax goes on to open);
+        // those a stall or brown-out unpowered stay unpowered until POWER_ON.
+        m_faults = static_cast<std::uint16_t>(m_faults & kFaultEStop);
+        for (auto& finger : m_fingers) {
+            finger.stalled = false;
+            finger.stallTiming = false;
+        }
+    }
+    ack(frame);
+}
+
+void FirmwareCore::handlePowerOn(const Frame& frame, std::uint32_t nowMs) noexcept {
+    std::array<std::uint16_t, kFingerCount> angles{};
+    if (!decodePowerOn(frame.payload.data(), frame.length, angles)) {
+        nack(frame.seq, frame.command, NackCode::BadLength);
+        return;
+    }
+    if ((m_faults & kFaultEStop) != 0) {
+        nack(frame.seq, frame.command, NackCode::EStopLatched);
+        return;
+    }
+    if ((m_faults & kBlockingFaults) != 0) {
+        nack(frame.seq, frame.command, NackCode::Faulted);
+        return;
+    }
+    if (!heartbeatLive(nowMs)) {
+        nack(frame.seq, frame.command, NackCode::NoHeartbeat);
+        return;
+    }
+    for (std::size_t i = 0; i < kFingerCount; ++i) {
+        if (angles[i] < m_config.limits[i].minDeci || angles[i] > m_config.limits[i].maxDeci) {
+            nack(frame.seq, frame.command, NackCode::OutOfRange);
+            return;
+        }
+    }
+    for (std::size_t i = 0; i < kFingerCount; ++i) {
+        if (m_fingers[i].powered || !hasFeedback(i)) {
+            continue;
+        }
+        const int diff = static_cast<int>(angles[i]) - static_cast<int>(m_fingers[i].measuredDeci);
+        if (!measurementFresh(i, nowMs) || diff > kPowerOnToleranceDeci ||
+            diff < -static_cast<int>(kPowerOnToleranceDeci)) {
+            nack(frame.seq, frame.command, NackCode::PositionMismatch);
+            return;
+        }
+    }
+    for (std::size_t i = 0; i < kFingerCount; ++i) {
+        auto& f = m_fingers[i];
+        if (f.powered) {
+            continue; // a powered servo is where its output says: nothing to do
+        }
+        std::uint16_t at = angles[i];
+        if (hasFeedback(i)) {
+            at = f.measuredDeci < m_config.limits[i].minDeci   ? m_config.limits[i].minDeci
+                 : f.measuredDeci > m_config.limits[i].maxDeci ? m_config.limits[i].maxDeci
+                                                               : f.measuredDeci;
+        }
+        f.posDeg = static_cast<float>(at) / 10.0F;
+        f.targetDeg = f.posDeg;
+        f.velDps = 0.0F;
+        f.speedDps = static_cast<float>(m_config.relaxSpeedDps);
+        f.stallTiming = false;
+        f.powered = true;
+    }
+    ack(frame);
 }
 
 void FirmwareCore::handleSetTargets(const Frame& frame, std::uint32_t nowMs) noexcept {
@@ -196,6 +330,12 @@ void FirmwareCore::handleSetTargets(const Frame& frame, std::uint32_t nowMs) noe
     if (m_mode == DeviceMode::Idle) {
         nack(frame.seq, frame.command, NackCode::WrongMode);
         return;
+    }
+    for (const auto& finger : m_fingers) {
+        if (!finger.powered) {
+            nack(frame.seq, frame.command, NackCode::NotPowered);
+            return;
+        }
     }
     for (std::size_t i = 0; i < kFingerCount; ++i) {
         if (cmd.targetsDeci[i] < m_config.limits[i].minDeci ||
@@ -228,6 +368,7 @@ void FirmwareCore::checkWatchdog(std::uint32_t nowMs) noexcept {
         // A host that leaves while idle (a CLI status query) is not a fault; losing it while a
         // therapy mode is armed is.
         if (armed) {
+            latchEvent();
             raiseFault(kFaultWatchdog);
         }
     }
@@ -257,10 +398,53 @@ void FirmwareCore::freezeAll(bool unpower) noexcept {
     }
 }
 
+void FirmwareCore::latchEvent() noexcept {
+    ++m_latchEvents;
+    m_heartbeatSinceLatch = false;
+}
+
 void FirmwareCore::emergencyStop() noexcept {
     freezeAll(true);
     m_mode = DeviceMode::Idle;
+    latchEvent();
+    if (!m_persist.eStopLatched) {
+        // Outputs are frozen and unpowered above, before the (slow) write to flash.
+        m_persist.eStopLatched = true;
+        persist();
+    }
     raiseFault(kFaultEStop);
+}
+
+void FirmwareCore::reportMeasuredDeci(std::size_t finger, std::uint16_t angleDeci,
+                                      std::uint32_t nowMs) noexcept {
+    if (finger >= kFingerCount || !hasFeedback(finger) || angleDeci == kNoMeasurement) {
+        return;
+    }
+    m_fingers[finger].measuredDeci = angleDeci;
+    m_fingers[finger].measuredAtMs = nowMs;
+}
+
+void FirmwareCore::checkStalls(std::uint32_t nowMs) noexcept {
+    for (std::size_t i = 0; i < kFingerCount; ++i) {
+        auto& f = m_fingers[i];
+        if (!hasFeedback(i) || !f.powered) {
+            f.stallTiming = false;
+            continue;
+        }
+        bool off = !measurementFresh(i, nowMs);
+        if (!off) {
+            const int diff = static_cast<int>(f.measuredDeci) - static_cast<int>(outputDeci(i));
+            off = diff > kStallErrorDeci || diff < -static_cast<int>(kStallErrorDeci);
+        }
+        if (!off) {
+            f.stallTiming = false;
+        } else if (!f.stallTiming) {
+            f.stallTiming = true;
+            f.stallSinceMs = nowMs;
+        } else if (static_cast<std::uint32_t>(nowMs - f.stallSinceMs) >= kStallMs) {
+            reportStall(i);
+        }
+    }
 }
 
 void FirmwareCore::reportSupplyMv(std::uint16_t supplyMv) noexcept {
@@ -268,19 +452,22 @@ void FirmwareCore::reportSupplyMv(std::uint16_t supplyMv) noexcept {
     if (supplyMv < m_config.brownOutMv) {
         freezeAll(true);
         m_mode = DeviceMode::Idle;
+        latchEvent();
         raiseFault(kFaultBrownOut);
     }
 }
 
 void FirmwareCore::reportStall(std::size_t finger) noexcept {
-    if (finger >= kFingerCount) {
-        return;
+    if (finger >= kFingerCount || !hasFeedback(finger)) {
+        return; // without feedback nothing can tell a stall: the bit is never claimed
     }
     auto& f = m_fingers[finger];
     f.velDps = 0.0F;
     f.targetDeg = f.posDeg;
     f.powered = false;
     f.stalled = true;
+    f.stallTiming = false;
+    latchEvent();
     raiseFault(kFaultStall);
 }
 
@@ -295,6 +482,10 @@ void FirmwareCore::raiseFault(std::uint16_t bit) noexcept {
 void FirmwareCore::tick(std::uint32_t nowMs) noexcept {
     m_nowMs = nowMs;
     checkWatchdog(nowMs);
+    checkStalls(nowMs);
+    if (m_storageDirty) {
+        persist();
+    }
     std::uint32_t stepMs = nowMs - m_lastTickMs;
     m_lastTickMs = nowMs;
     if (stepMs > kMaxTickStepMs) {
@@ -402,8 +593,19 @@ DeviceStatus FirmwareCore::status(std::uint32_t nowMs) const noexcept {
     s.faults = m_faults;
     s.supplyMv = m_supplyMv;
     s.heartbeatLive = heartbeatLive(nowMs);
+    s.boot = m_boot;
+    s.resetCause = m_resetCause;
+    s.helloSeen = m_helloSeen;
+    for (std::size_t i = 0; i < kFingerCount; ++i) {
+        if (hasFeedback(i)) {
+            s.measuredDeci[i] =
+                measurementFresh(i, nowMs) ? m_fingers[i].measuredDeci : kMeasurementMissing;
+        }
+    }
     if ((m_faults & (kFaultEStop | kFaultBrownOut)) != 0) {
         s.motion = MotionState::Stopped;
+    } else if (s.powerMask == 0) {
+        s.motion = MotionState::Unpowered;
     } else if (moving) {
         s.motion = m_relaxing ? MotionState::Relaxing : MotionState::Moving;
     } else {
@@ -415,13 +617,17 @@ DeviceStatus FirmwareCore::status(std::uint32_t nowMs) const noexcept {
 DeviceInfo FirmwareCore::info() const noexcept {
     DeviceInfo d;
     d.protocolVersion = kProtocolVersion;
-    d.firmwareVersion = m_config.firmwareVersion;
+    d.firmwareVersion = kFirmwareVersion;
     d.fingerCount = kFingerCount;
     d.limits = m_config.limits;
     d.speedCapDps = m_config.speedCapDps;
     d.relaxSpeedDps = m_config.relaxSpeedDps;
     d.accelerationDps2 = m_config.accelerationDps2;
     d.heartbeatTimeoutMs = m_config.heartbeatTimeoutMs;
+    d.boot = m_boot;
+    d.resetCause = m_resetCause;
+    d.feedbackMask = m_config.feedbackMask;
+    d.brownOutMv = m_config.brownOutMv;
     return d;
 }
 

@@ -22,6 +22,25 @@ bool decodeTargets(const std::uint8_t* in, std::size_t size, TargetsCommand& out
     return true;
 }
 
+std::size_t encodePowerOn(const std::array<std::uint16_t, kFingerCount>& anglesDeci,
+                          std::uint8_t* out) noexcept {
+    for (std::size_t i = 0; i < kFingerCount; ++i) {
+        putU16(out + 2 * i, anglesDeci[i]);
+    }
+    return kPowerOnSize;
+}
+
+bool decodePowerOn(const std::uint8_t* in, std::size_t size,
+                   std::array<std::uint16_t, kFingerCount>& out) noexcept {
+    if (size != kPowerOnSize) {
+        return false;
+    }
+    for (std::size_t i = 0; i < kFingerCount; ++i) {
+        out[i] = getU16(in + 2 * i);
+    }
+    return true;
+}
+
 std::size_t encodeDeviceInfo(const DeviceInfo& in, std::uint8_t* out) noexcept {
     out[0] = in.protocolVersion;
     out[1] = in.firmwareVersion[0];
@@ -36,11 +55,23 @@ std::size_t encodeDeviceInfo(const DeviceInfo& in, std::uint8_t* out) noexcept {
     putU16(out + 27, in.relaxSpeedDps);
     putU16(out + 29, in.accelerationDps2);
     putU16(out + 31, in.heartbeatTimeoutMs);
+    putU32(out + 33, in.boot.counter);
+    putU32(out + 37, in.boot.nonce);
+    out[41] = static_cast<std::uint8_t>(in.resetCause);
+    out[42] = in.feedbackMask;
+    putU16(out + 43, in.brownOutMv);
     return kDeviceInfoSize;
 }
 
 bool decodeDeviceInfo(const std::uint8_t* in, std::size_t size, DeviceInfo& out) noexcept {
-    if (size != kDeviceInfoSize) {
+    // A version-1 reply (33 bytes) decodes its common part, so that the host can name the
+    // version it refuses.
+    if (size == kDeviceInfoSizeV1 && in[0] == 1) {
+        out = DeviceInfo{};
+        out.protocolVersion = 1;
+        return true;
+    }
+    if (size != kDeviceInfoSize || in[41] > static_cast<std::uint8_t>(ResetCause::BrownOut)) {
         return false;
     }
     out.protocolVersion = in[0];
@@ -54,6 +85,11 @@ bool decodeDeviceInfo(const std::uint8_t* in, std::size_t size, DeviceInfo& out)
     out.relaxSpeedDps = getU16(in + 27);
     out.accelerationDps2 = getU16(in + 29);
     out.heartbeatTimeoutMs = getU16(in + 31);
+    out.boot.counter = getU32(in + 33);
+    out.boot.nonce = getU32(in + 37);
+    out.resetCause = static_cast<ResetCause>(in[41]);
+    out.feedbackMask = in[42];
+    out.brownOutMv = getU16(in + 43);
     return true;
 }
 
@@ -69,11 +105,20 @@ std::size_t encodeStatus(const DeviceStatus& in, std::uint8_t* out) noexcept {
     putU16(out + 25, in.faults);
     putU16(out + 27, in.supplyMv);
     out[29] = in.heartbeatLive ? 1 : 0;
+    putU32(out + 30, in.boot.counter);
+    putU32(out + 34, in.boot.nonce);
+    out[38] = static_cast<std::uint8_t>(in.resetCause);
+    out[39] = in.helloSeen ? 1 : 0;
+    for (std::size_t i = 0; i < kFingerCount; ++i) {
+        putU16(out + 40 + 2 * i, in.measuredDeci[i]);
+    }
     return kStatusSize;
 }
 
 bool decodeStatus(const std::uint8_t* in, std::size_t size, DeviceStatus& out) noexcept {
-    if (size != kStatusSize || !isValidMode(in[22]) || in[23] > 3 || in[29] > 1) {
+    if (size != kStatusSize || !isValidMode(in[22]) ||
+        in[23] > static_cast<std::uint8_t>(MotionState::Unpowered) || in[29] > 1 ||
+        in[38] > static_cast<std::uint8_t>(ResetCause::BrownOut) || in[39] > 1) {
         return false;
     }
     for (std::size_t i = 0; i < kFingerCount; ++i) {
@@ -87,6 +132,13 @@ bool decodeStatus(const std::uint8_t* in, std::size_t size, DeviceStatus& out) n
     out.faults = getU16(in + 25);
     out.supplyMv = getU16(in + 27);
     out.heartbeatLive = in[29] == 1;
+    out.boot.counter = getU32(in + 30);
+    out.boot.nonce = getU32(in + 34);
+    out.resetCause = static_cast<ResetCause>(in[38]);
+    out.helloSeen = in[39] == 1;
+    for (std::size_t i = 0; i < kFingerCount; ++i) {
+        out.measuredDeci[i] = getU16(in + 40 + 2 * i);
+    }
     return true;
 }
 
@@ -112,6 +164,8 @@ const char* commandName(std::uint8_t command) noexcept {
         return "clear-faults";
     case Command::StatusRequest:
         return "status-request";
+    case Command::PowerOn:
+        return "power-on";
     case Command::Ack:
         return "ack";
     case Command::HelloReply:
@@ -148,6 +202,14 @@ const char* nackName(std::uint8_t code) noexcept {
         return "wrong-mode";
     case NackCode::BadValue:
         return "bad-value";
+    case NackCode::HelloRequired:
+        return "hello-required";
+    case NackCode::NotPowered:
+        return "not-powered";
+    case NackCode::StaleClear:
+        return "stale-clear";
+    case NackCode::PositionMismatch:
+        return "position-mismatch";
     }
     return "unknown";
 }
@@ -176,6 +238,28 @@ const char* motionName(MotionState motion) noexcept {
         return "relaxing";
     case MotionState::Stopped:
         return "stopped";
+    case MotionState::Unpowered:
+        return "unpowered";
+    }
+    return "unknown";
+}
+
+const char* resetCauseName(ResetCause cause) noexcept {
+    switch (cause) {
+    case ResetCause::Unknown:
+        return "unknown";
+    case ResetCause::PowerOn:
+        return "power-on";
+    case ResetCause::External:
+        return "reset-pin";
+    case ResetCause::Software:
+        return "software";
+    case ResetCause::Panic:
+        return "crash";
+    case ResetCause::Watchdog:
+        return "watchdog";
+    case ResetCause::BrownOut:
+        return "brown-out";
     }
     return "unknown";
 }

@@ -5,6 +5,7 @@
 #include <neurohand/engine/exo/frame.h>
 #include <neurohand/engine/exo/protocol.h>
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -19,6 +20,14 @@ inline std::vector<std::uint8_t> frameBytes(std::uint8_t seq, exo::Command comma
     const std::size_t n = exo::encodeFrame(seq, static_cast<std::uint8_t>(command), payload.data(),
                                            payload.size(), out.data(), out.size());
     out.resize(n);
+    return out;
+}
+
+inline std::vector<std::uint8_t> powerOnPayload(std::uint16_t allDeci) {
+    std::array<std::uint16_t, exo::kFingerCount> angles{};
+    angles.fill(allDeci);
+    std::vector<std::uint8_t> out(exo::kPowerOnSize);
+    exo::encodePowerOn(angles, out.data());
     return out;
 }
 

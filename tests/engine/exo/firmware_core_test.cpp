@@ -11,9 +11,12 @@ namespace {
 using exo::Command;
 using exo::NackCode;
 
-/// A firmware core with a hand-driven millisecond clock.
+/// A firmware core with a hand-driven millisecond clock and in-memory non-volatile storage.
 struct Board {
-    exo::FirmwareCore core{exo::FirmwareConfig{}, 0};
+    explicit Board(const exo::FirmwareConfig& config = {})
+        : core(config, storage, {exo::ResetCause::PowerOn, 1234}, 0) {}
+    exo::MemoryFirmwareStorage storage;
+    exo::FirmwareCore core;
     exo::FrameParser replies;
     std::uint32_t nowMs = 0;
     std::uint8_t seq = 0;
@@ -35,10 +38,14 @@ struct Board {
         }
         drainFrames(core, replies);
     }
+    /// HELLO, heartbeat, POWER_ON at the open angle, mode active: ready for targets.
     void arm() {
+        send(Command::Hello, {exo::kProtocolVersion});
         send(Command::Heartbeat);
+        send(Command::PowerOn, powerOnPayload(0));
         send(Command::SetMode, {static_cast<std::uint8_t>(exo::DeviceMode::Active)});
     }
+    [[nodiscard]] exo::DeviceStatus status() const { return core.status(nowMs); }
 };
 
 /// The NACK code of a reply, or 0 for an ACK.
@@ -67,6 +74,12 @@ TEST(FirmwareCore, HelloReportsVersionAndLimits) {
     EXPECT_EQ(info.speedCapDps, 60);
     EXPECT_EQ(info.relaxSpeedDps, 30);
     EXPECT_EQ(info.heartbeatTimeoutMs, 250);
+    EXPECT_EQ(info.firmwareVersion, exo::kFirmwareVersion); // compiled in
+    EXPECT_EQ(info.boot.counter, 1U);
+    EXPECT_EQ(info.boot.nonce, 1234U);
+    EXPECT_EQ(info.resetCause, exo::ResetCause::PowerOn);
+    EXPECT_EQ(info.brownOutMv, 4300);
+    EXPECT_EQ(info.feedbackMask, 0);
 }
 
 TEST(FirmwareCore, HelloWithAnotherVersionIsRefused) {
@@ -75,15 +88,99 @@ TEST(FirmwareCore, HelloWithAnotherVersionIsRefused) {
               static_cast<int>(NackCode::VersionMismatch));
 }
 
-TEST(FirmwareCore, TargetsNeedHeartbeatAndANonIdleMode) {
+TEST(FirmwareCore, TargetsNeedHelloHeartbeatPowerAndANonIdleMode) {
     Board b;
+    EXPECT_EQ(replyCode(b.send(Command::SetTargets, targetsPayload(600, 30))),
+              static_cast<int>(NackCode::HelloRequired));
+    b.send(Command::Hello, {exo::kProtocolVersion});
     EXPECT_EQ(replyCode(b.send(Command::SetTargets, targetsPayload(600, 30))),
               static_cast<int>(NackCode::NoHeartbeat));
     b.send(Command::Heartbeat);
     EXPECT_EQ(replyCode(b.send(Command::SetTargets, targetsPayload(600, 30))),
               static_cast<int>(NackCode::WrongMode));
     b.send(Command::SetMode, {static_cast<std::uint8_t>(exo::DeviceMode::Active)});
+    EXPECT_EQ(replyCode(b.send(Command::SetTargets, targetsPayload(600, 30))),
+              static_cast<int>(NackCode::NotPowered));
+    EXPECT_EQ(b.status().targetsDeci[0], 0); // a refused SET_TARGETS changes nothing
+    EXPECT_EQ(replyCode(b.send(Command::PowerOn, powerOnPayload(0))), 0);
     EXPECT_EQ(replyCode(b.send(Command::SetTargets, targetsPayload(600, 30))), 0);
+}
+
+TEST(FirmwareCore, BootsUnpoweredAndMotionless) {
+    Board b;
+    auto s = b.status();
+    EXPECT_EQ(s.powerMask, 0);
+    EXPECT_EQ(s.motion, exo::MotionState::Unpowered);
+    EXPECT_FALSE(s.helloSeen);
+    EXPECT_EQ(s.boot.counter, 1U);
+    b.send(Command::Hello, {exo::kProtocolVersion});
+    b.run(2000, true); // HELLO and heartbeats alone never power a servo
+    s = b.status();
+    EXPECT_EQ(s.powerMask, 0);
+    EXPECT_TRUE(s.helloSeen);
+    for (std::size_t i = 0; i < exo::kFingerCount; ++i) {
+        EXPECT_FALSE(b.core.servoPowered(i));
+    }
+}
+
+TEST(FirmwareCore, OnlyHelloEStopAndStatusRequestAreServedBeforeHello) {
+    Board b;
+    const std::pair<Command, std::vector<std::uint8_t>> refused[] = {
+        {Command::Heartbeat, {}},
+        {Command::SetMode, {1}},
+        {Command::ClearEStop, {}},
+        {Command::ClearFaults, {}},
+        {Command::PowerOn, powerOnPayload(0)},
+        {Command::SetTargets, targetsPayload(0, 30)}};
+    for (const auto& [command, payload] : refused) {
+        EXPECT_EQ(replyCode(b.send(command, payload)), static_cast<int>(NackCode::HelloRequired))
+            << exo::commandName(static_cast<std::uint8_t>(command));
+    }
+    EXPECT_FALSE(b.core.heartbeatLive(b.nowMs)); // a refused heartbeat does not feed the watchdog
+    const auto status = b.send(Command::StatusRequest);
+    ASSERT_EQ(status.size(), 1U);
+    EXPECT_EQ(status[0].command, static_cast<std::uint8_t>(Command::Status));
+    EXPECT_EQ(replyCode(b.send(Command::EStop)), 0);
+    EXPECT_NE(b.status().faults & exo::kFaultEStop, 0);
+}
+
+TEST(FirmwareCore, PowerOnPowersAtTheCommandedAngleAndThenRampsWithinTheCap) {
+    Board b;
+    b.send(Command::Hello, {exo::kProtocolVersion});
+    b.send(Command::Heartbeat);
+    EXPECT_EQ(replyCode(b.send(Command::PowerOn, powerOnPayload(1201))),
+              static_cast<int>(NackCode::OutOfRange));
+    EXPECT_EQ(b.status().powerMask, 0);
+    ASSERT_EQ(replyCode(b.send(Command::PowerOn, powerOnPayload(450))), 0);
+    auto s = b.status();
+    EXPECT_EQ(s.powerMask, 0x1F);
+    EXPECT_EQ(s.anglesDeci[3], 450);
+    EXPECT_EQ(s.targetsDeci[3], 450);
+    EXPECT_EQ(s.motion, exo::MotionState::Holding);
+    b.run(500, true);
+    EXPECT_EQ(b.core.outputDeci(3), 450); // held, not moved towards a stored angle
+    b.send(Command::SetMode, {static_cast<std::uint8_t>(exo::DeviceMode::Active)});
+    ASSERT_EQ(replyCode(b.send(Command::SetTargets, targetsPayload(0, 60))), 0);
+    float before = b.core.outputDeg(3);
+    for (int t = 0; t < 100; ++t) {
+        b.run(10, true);
+        EXPECT_LE(std::fabs(b.core.outputDeg(3) - before), 60.0F * 0.010F + 1e-3F);
+        before = b.core.outputDeg(3);
+    }
+    EXPECT_EQ(b.core.outputDeci(3), 0);
+}
+
+TEST(FirmwareCore, PowerOnNeedsAHeartbeatAndNoLatch) {
+    Board b;
+    b.send(Command::Hello, {exo::kProtocolVersion});
+    EXPECT_EQ(replyCode(b.send(Command::PowerOn, powerOnPayload(0))),
+              static_cast<int>(NackCode::NoHeartbeat));
+    b.send(Command::Heartbeat);
+    b.send(Command::EStop);
+    EXPECT_EQ(replyCode(b.send(Command::PowerOn, powerOnPayload(0))),
+              static_cast<int>(NackCode::EStopLatched));
+    EXPECT_EQ(replyCode(b.send(Command::PowerOn, {1, 2})), static_cast<int>(NackCode::BadLength));
+    EXPECT_EQ(b.status().powerMask, 0);
 }
 
 TEST(FirmwareCore, OutOfRangeTargetsAndExcessiveSpeedsAreRefused) {
@@ -140,12 +237,15 @@ TEST(FirmwareCore, HeartbeatLossRelaxesTheHandAndLatchesAFault) {
     EXPECT_EQ(replyCode(b.send(Command::SetTargets, targetsPayload(600, 30))),
               static_cast<int>(NackCode::Faulted));
     EXPECT_EQ(replyCode(b.send(Command::ClearFaults)), 0);
+    EXPECT_EQ(b.status().powerMask, 0x1F); // the watchdog never unpowered them
     EXPECT_EQ(replyCode(b.send(Command::SetTargets, targetsPayload(600, 30))), 0);
 }
 
 TEST(FirmwareCore, HeartbeatLossWhileIdleRelaxesWithoutAFault) {
     Board b;
+    b.send(Command::Hello, {exo::kProtocolVersion});
     b.send(Command::Heartbeat);
+    ASSERT_TRUE(b.core.heartbeatLive(b.nowMs));
     b.run(300, false);
     const auto s = b.core.status(b.nowMs);
     EXPECT_FALSE(s.heartbeatLive);
@@ -191,40 +291,228 @@ TEST(FirmwareCore, EStopFreezesAtOnceAndLatchesUntilCleared) {
     EXPECT_EQ(replyCode(b.send(Command::ClearEStop)), 0);
     s = b.core.status(b.nowMs);
     EXPECT_EQ(s.faults & exo::kFaultEStop, 0);
-    EXPECT_EQ(s.powerMask, 0x1F);
+    EXPECT_EQ(s.powerMask, 0); // re-powering needs POWER_ON
+    EXPECT_EQ(s.motion, exo::MotionState::Unpowered);
+    b.run(500, true);
     EXPECT_FLOAT_EQ(b.core.outputDeg(1), at); // clearing does not move the hand
     b.send(Command::SetMode, {static_cast<std::uint8_t>(exo::DeviceMode::Active)});
+    EXPECT_EQ(replyCode(b.send(Command::SetTargets, targetsPayload(0, 30))),
+              static_cast<int>(NackCode::NotPowered));
+    EXPECT_EQ(replyCode(b.send(Command::PowerOn, powerOnPayload(0))), 0);
     EXPECT_EQ(replyCode(b.send(Command::SetTargets, targetsPayload(0, 30))), 0);
 }
 
+exo::FirmwareConfig withFeedback(std::uint8_t mask) {
+    exo::FirmwareConfig config;
+    config.feedbackMask = mask;
+    return config;
+}
+
+/// Feeds the measured angles of the feedback fingers (a servo that follows its output).
+void feedMeasured(Board& b, std::uint16_t deci) {
+    for (std::size_t i = 0; i < exo::kFingerCount; ++i) {
+        b.core.reportMeasuredDeci(i, deci, b.nowMs);
+    }
+}
+
 TEST(FirmwareCore, BrownOutAndStallUnpowerAndLatch) {
-    Board b;
+    Board b(withFeedback(1U << 3));
+    feedMeasured(b, 0);
     b.arm();
     b.core.reportSupplyMv(5000);
-    EXPECT_EQ(b.core.status(b.nowMs).faults, 0);
+    EXPECT_EQ(b.status().faults, 0);
+    b.core.reportStall(2); // no feedback on finger 2: nothing can tell a stall there
+    EXPECT_EQ(b.status().faults, 0);
     b.core.reportStall(3);
-    auto s = b.core.status(b.nowMs);
+    auto s = b.status();
     EXPECT_NE(s.faults & exo::kFaultStall, 0);
     EXPECT_EQ(s.powerMask, 0x1F & ~(1U << 3));
     b.core.reportSupplyMv(3900);
-    s = b.core.status(b.nowMs);
+    s = b.status();
     EXPECT_NE(s.faults & exo::kFaultBrownOut, 0);
     EXPECT_EQ(s.powerMask, 0);
     EXPECT_EQ(s.supplyMv, 3900);
     EXPECT_EQ(s.motion, exo::MotionState::Stopped);
     b.core.reportSupplyMv(5000);
+    EXPECT_EQ(replyCode(b.send(Command::ClearFaults)), static_cast<int>(NackCode::NoHeartbeat));
+    b.send(Command::Heartbeat); // a heartbeat after the newest latch
     EXPECT_EQ(replyCode(b.send(Command::ClearFaults)), 0);
-    EXPECT_EQ(b.core.status(b.nowMs).powerMask, 0x1F);
+    EXPECT_EQ(b.status().faults, 0);
+    EXPECT_EQ(b.status().powerMask, 0); // cleared, still unpowered until POWER_ON
+    feedMeasured(b, 0);
+    EXPECT_EQ(replyCode(b.send(Command::PowerOn, powerOnPayload(0))), 0);
+    EXPECT_EQ(b.status().powerMask, 0x1F);
+}
+
+TEST(FirmwareCore, AFeedbackFingerPowersAtItsMeasuredAngleAndStallsWhenItCannotFollow) {
+    Board b(withFeedback(1U << 1));
+    b.send(Command::Hello, {exo::kProtocolVersion});
+    b.send(Command::Heartbeat);
+    // No reading yet: POWER_ON refused.
+    EXPECT_EQ(replyCode(b.send(Command::PowerOn, powerOnPayload(0))),
+              static_cast<int>(NackCode::PositionMismatch));
+    EXPECT_EQ(b.status().measuredDeci[1], exo::kMeasurementMissing);
+    EXPECT_EQ(b.status().measuredDeci[0], exo::kNoMeasurement);
+    b.core.reportMeasuredDeci(1, 420, b.nowMs);
+    EXPECT_EQ(b.status().measuredDeci[1], 420);
+    // The therapist says "open" but the finger is at 42°: refused.
+    EXPECT_EQ(replyCode(b.send(Command::PowerOn, powerOnPayload(0))),
+              static_cast<int>(NackCode::PositionMismatch));
+    EXPECT_EQ(b.status().powerMask, 0);
+    std::vector<std::uint8_t> payload(exo::kPowerOnSize);
+    exo::encodePowerOn({0, 400, 0, 0, 0}, payload.data());
+    ASSERT_EQ(replyCode(b.send(Command::PowerOn, payload)), 0);
+    EXPECT_EQ(b.core.outputDeci(1), 420); // the measured angle, not the commanded 40°
+    EXPECT_EQ(b.core.outputDeci(0), 0);
+    // The finger follows (reading = output) for a while: no stall.
+    for (int t = 0; t < 50; ++t) {
+        b.core.reportMeasuredDeci(1, b.core.outputDeci(1), b.nowMs);
+        b.run(10, true);
+    }
+    EXPECT_EQ(b.status().faults, 0);
+    // Then the reading sticks 20° away: a stall after 300 ms, that finger unpowered.
+    for (int t = 0; t < 29; ++t) {
+        b.core.reportMeasuredDeci(1, 220, b.nowMs);
+        b.run(10, true);
+    }
+    EXPECT_EQ(b.status().faults, 0);
+    for (int t = 0; t < 3; ++t) {
+        b.core.reportMeasuredDeci(1, 220, b.nowMs);
+        b.run(10, true);
+    }
+    EXPECT_NE(b.status().faults & exo::kFaultStall, 0);
+    EXPECT_EQ(b.status().powerMask, 0x1F & ~(1U << 1));
+}
+
+TEST(FirmwareCore, ClearEStopNeedsALiveHeartbeatNewerThanTheEStop) {
+    Board b;
+    b.arm();
+    b.run(100, true);
+    b.core.emergencyStop(); // the button
+    EXPECT_EQ(replyCode(b.send(Command::ClearEStop)), static_cast<int>(NackCode::NoHeartbeat));
+    EXPECT_NE(b.status().faults & exo::kFaultEStop, 0);
+    b.send(Command::Heartbeat);
+    EXPECT_EQ(replyCode(b.send(Command::ClearEStop)), 0);
+    EXPECT_EQ(b.status().faults & exo::kFaultEStop, 0);
+    // Without a live heartbeat at all.
+    b.core.emergencyStop();
+    b.run(400, false);
+    EXPECT_EQ(replyCode(b.send(Command::ClearEStop)), static_cast<int>(NackCode::NoHeartbeat));
+    EXPECT_NE(b.status().faults & exo::kFaultEStop, 0);
+}
+
+TEST(FirmwareCore, ClearFaultsWithoutHeartbeatDoesNotStopTheWatchdogRelax) {
+    Board b;
+    b.arm();
+    ASSERT_EQ(replyCode(b.send(Command::SetTargets, targetsPayload(1200, 60))), 0);
+    b.run(1500, true);
+    b.run(300, false); // watchdog trips, the hand relaxes
+    ASSERT_NE(b.status().faults & exo::kFaultWatchdog, 0);
+    const float relaxingFrom = b.core.outputDeg(0);
+    EXPECT_EQ(replyCode(b.send(Command::ClearFaults)), static_cast<int>(NackCode::NoHeartbeat));
+    EXPECT_NE(b.status().faults & exo::kFaultWatchdog, 0);
+    b.run(500, false);
+    EXPECT_LT(b.core.outputDeg(0), relaxingFrom - 5.0F); // still relaxing
+    EXPECT_EQ(b.status().powerMask, 0x1F);               // powered, at relax speed
+}
+
+TEST(FirmwareCore, ARetransmittedClearEStopAcrossANewerEStopIsNotApplied) {
+    Board b;
+    b.arm();
+    b.send(Command::EStop);
+    b.send(Command::Heartbeat);
+    // The host's CLEAR_ESTOP (seq 40) is applied, its ACK is lost.
+    auto clear = frameBytes(40, Command::ClearEStop);
+    b.core.receive(clear.data(), clear.size(), b.nowMs);
+    drainFrames(b.core, b.replies);
+    ASSERT_EQ(b.status().faults & exo::kFaultEStop, 0);
+    // The patient presses the button; heartbeats keep coming; the retransmission arrives.
+    b.nowMs += 30;
+    b.core.emergencyStop();
+    b.send(Command::Heartbeat);
+    b.nowMs += 70;
+    b.core.receive(clear.data(), clear.size(), b.nowMs);
+    EXPECT_EQ(replyCode(drainFrames(b.core, b.replies)), static_cast<int>(NackCode::StaleClear));
+    EXPECT_NE(b.status().faults & exo::kFaultEStop, 0);
+    // A copy without a latch in between is idempotent (ACK); a new clear works.
+    b.send(Command::Heartbeat);
+    EXPECT_EQ(replyCode(b.send(Command::ClearEStop)), 0);
+    EXPECT_EQ(b.status().faults & exo::kFaultEStop, 0);
+    auto again = frameBytes(b.seq, Command::ClearEStop);
+    b.core.receive(again.data(), again.size(), b.nowMs + 10);
+    EXPECT_EQ(replyCode(drainFrames(b.core, b.replies)), 0);
+}
+
+TEST(FirmwareCore, AResetKeepsTheEStopLatchAndBootsUnpowered) {
+    exo::MemoryFirmwareStorage storage;
+    std::uint32_t now = 4000;
+    exo::BootId firstBoot;
+    {
+        exo::FirmwareCore core({}, storage, {exo::ResetCause::PowerOn, 7}, now);
+        firstBoot = core.bootId();
+        EXPECT_EQ(storage.state().bootCounter, 1U);
+        core.emergencyStop();
+        EXPECT_TRUE(storage.state().eStopLatched);
+    }
+    exo::FirmwareCore rebooted({}, storage, {exo::ResetCause::Watchdog, 99}, now + 2000);
+    const auto s = rebooted.status(now + 2000);
+    EXPECT_NE(s.faults & exo::kFaultEStop, 0);
+    EXPECT_EQ(s.powerMask, 0);
+    EXPECT_EQ(s.boot.counter, 2U);
+    EXPECT_NE(s.boot, firstBoot);
+    EXPECT_EQ(s.resetCause, exo::ResetCause::Watchdog);
+    EXPECT_EQ(rebooted.info().resetCause, exo::ResetCause::Watchdog);
+}
+
+TEST(FirmwareCore, ClearingTheLatchIsPersistedAndAFailedWriteIsRetried) {
+    Board b;
+    b.arm();
+    b.send(Command::EStop);
+    b.send(Command::Heartbeat);
+    b.storage.failWrites = true;
+    EXPECT_EQ(replyCode(b.send(Command::ClearEStop)), 0);
+    EXPECT_FALSE(b.core.storageInSync());
+    EXPECT_TRUE(b.storage.state().eStopLatched);
+    b.storage.failWrites = false;
+    b.run(10, true);
+    EXPECT_TRUE(b.core.storageInSync());
+    EXPECT_FALSE(b.storage.state().eStopLatched);
+}
+
+TEST(FirmwareCore, UnreadableStorageBootsLatched) {
+    struct Broken final : exo::FirmwareStorage {
+        exo::StorageLoad load(exo::PersistentState&) noexcept override {
+            return exo::StorageLoad::Error;
+        }
+        bool save(const exo::PersistentState&) noexcept override { return false; }
+    } broken;
+    exo::FirmwareCore core({}, broken, {}, 0);
+    EXPECT_NE(core.status(0).faults & exo::kFaultEStop, 0);
+    EXPECT_FALSE(core.storageInSync());
 }
 
 TEST(FirmwareCore, InvalidConfigFallsBackToDefaults) {
     exo::FirmwareConfig bad;
     bad.limits[1] = {900, 800};
     bad.speedCapDps = 500;
-    exo::FirmwareCore core(bad, 0);
+    exo::MemoryFirmwareStorage storage;
+    exo::FirmwareCore core(bad, storage, {}, 0);
     EXPECT_FALSE(core.configValid());
     EXPECT_EQ(core.config().speedCapDps, exo::kDefaultSpeedCapDps);
     EXPECT_EQ(core.config().limits[1].maxDeci, 1200);
+}
+
+TEST(FirmwareCore, BrownOutThresholdIsValidated) {
+    exo::FirmwareConfig config;
+    EXPECT_TRUE(exo::isValidConfig(config));
+    config.brownOutMv = 0;
+    EXPECT_FALSE(exo::isValidConfig(config));
+    config.brownOutMv = 6000;
+    EXPECT_FALSE(exo::isValidConfig(config));
+    config.brownOutMv = exo::kMinBrownOutMv;
+    EXPECT_TRUE(exo::isValidConfig(config));
+    config.feedbackMask = 0x20;
+    EXPECT_FALSE(exo::isValidConfig(config));
 }
 
 TEST(FirmwareCore, CorruptedFrameIsNackedWithItsSequenceNumber) {

@@ -36,9 +36,16 @@ TEST(Frame, HeartbeatEncodesToTheDocumentedBytes) {
     const auto bytes = frameBytes(1, exo::Command::Heartbeat);
     const std::vector<std::uint8_t> expected = {0xA5, 0x00, 0x01, 0x02, 0xEF, 0xDF};
     EXPECT_EQ(bytes, expected);
-    const auto hello = frameBytes(7, exo::Command::Hello, {1});
-    const std::vector<std::uint8_t> expectedHello = {0xA5, 0x01, 0x07, 0x01, 0x01, 0xF4, 0x54};
+    const auto hello = frameBytes(7, exo::Command::Hello, {exo::kProtocolVersion});
+    const std::vector<std::uint8_t> expectedHello = {0xA5, 0x01, 0x07, 0x01, 0x02, 0x97, 0x64};
     EXPECT_EQ(hello, expectedHello);
+    const auto powerOn = frameBytes(9, exo::Command::PowerOn, powerOnPayload(0));
+    const std::vector<std::uint8_t> expectedPowerOn = {0xA5, 0x0A, 0x09, 0x09, 0, 0, 0,    0,
+                                                       0,    0,    0,    0,    0, 0, 0x8A, 0xCB};
+    EXPECT_EQ(powerOn, expectedPowerOn);
+    const auto helloRequired = frameBytes(9, exo::Command::Nack, {0x03, 0x0C});
+    const std::vector<std::uint8_t> expectedNack = {0xA5, 0x02, 0x09, 0xFF, 0x03, 0x0C, 0x44, 0xFD};
+    EXPECT_EQ(helloRequired, expectedNack);
 }
 
 TEST(Frame, EncodeRefusesOversizedPayloadsAndSmallBuffers) {
@@ -157,6 +164,10 @@ TEST(Protocol, StatusRoundTripsAndRejectsUnknownEnums) {
     s.faults = exo::kFaultWatchdog | exo::kFaultStall;
     s.supplyMv = 5012;
     s.heartbeatLive = true;
+    s.boot = {70000, 0xDEADBEEF};
+    s.resetCause = exo::ResetCause::Watchdog;
+    s.helloSeen = true;
+    s.measuredDeci = {exo::kNoMeasurement, 420, exo::kMeasurementMissing, 0, 1800};
     std::uint8_t buffer[exo::kStatusSize];
     ASSERT_EQ(exo::encodeStatus(s, buffer), exo::kStatusSize);
     exo::DeviceStatus d;
@@ -169,6 +180,19 @@ TEST(Protocol, StatusRoundTripsAndRejectsUnknownEnums) {
     EXPECT_EQ(d.faults, s.faults);
     EXPECT_EQ(d.supplyMv, 5012);
     EXPECT_TRUE(d.heartbeatLive);
+    EXPECT_EQ(d.boot, s.boot);
+    EXPECT_EQ(d.resetCause, exo::ResetCause::Watchdog);
+    EXPECT_TRUE(d.helloSeen);
+    EXPECT_EQ(d.measuredDeci, s.measuredDeci);
+    EXPECT_EQ(buffer[38], 5); // documented offsets
+    EXPECT_EQ(exo::getU32(buffer + 30), 70000U);
+    EXPECT_EQ(exo::getU16(buffer + 42), 420);
+    buffer[38] = 7; // unknown reset cause
+    EXPECT_FALSE(exo::decodeStatus(buffer, sizeof buffer, d));
+    buffer[38] = 5;
+    buffer[23] = 5; // unknown motion
+    EXPECT_FALSE(exo::decodeStatus(buffer, sizeof buffer, d));
+    buffer[23] = 4;
     buffer[22] = 9; // unknown mode
     EXPECT_FALSE(exo::decodeStatus(buffer, sizeof buffer, d));
     EXPECT_FALSE(exo::decodeStatus(buffer, sizeof buffer - 1, d));
@@ -179,6 +203,10 @@ TEST(Protocol, DeviceInfoRoundTrips) {
     info.firmwareVersion = {1, 2, 3};
     info.limits[2] = {100, 1100};
     info.speedCapDps = 50;
+    info.boot = {3, 0x01020304};
+    info.resetCause = exo::ResetCause::PowerOn;
+    info.feedbackMask = 0x12;
+    info.brownOutMv = 4100;
     std::uint8_t buffer[exo::kDeviceInfoSize];
     ASSERT_EQ(exo::encodeDeviceInfo(info, buffer), exo::kDeviceInfoSize);
     exo::DeviceInfo d;
@@ -188,6 +216,18 @@ TEST(Protocol, DeviceInfoRoundTrips) {
     EXPECT_EQ(d.limits[2].maxDeci, 1100);
     EXPECT_EQ(d.speedCapDps, 50);
     EXPECT_EQ(d.heartbeatTimeoutMs, 250);
+    EXPECT_EQ(d.boot, info.boot);
+    EXPECT_EQ(d.resetCause, exo::ResetCause::PowerOn);
+    EXPECT_EQ(d.feedbackMask, 0x12);
+    EXPECT_EQ(d.brownOutMv, 4100);
+    EXPECT_EQ(buffer[33], 3); // documented offsets
+    EXPECT_EQ(buffer[41], 1);
+    EXPECT_EQ(buffer[42], 0x12);
+    // A version-1 reply (33 bytes) decodes only as "version 1", so the host can name it.
+    std::uint8_t v1[exo::kDeviceInfoSizeV1] = {1, 1, 0, 0, 5};
+    ASSERT_TRUE(exo::decodeDeviceInfo(v1, sizeof v1, d));
+    EXPECT_EQ(d.protocolVersion, 1);
+    EXPECT_FALSE(exo::decodeDeviceInfo(buffer, sizeof buffer - 1, d));
 }
 
 } // namespace

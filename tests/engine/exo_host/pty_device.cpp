@@ -7,15 +7,18 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace neurohand::test {
 
 PtyDevice::PtyDevice(const exo::FirmwareConfig& config, std::uint32_t seed)
     : m_start(std::chrono::steady_clock::now())
-    , m_core(config, 0)
+    , m_config(config)
     , m_rng(seed) {
+    m_core.emplace(m_config, m_storage, exo::BootInfo{exo::ResetCause::PowerOn, seed}, 0);
     char name[128] = {};
     if (openpty(&m_master, &m_slave, name, nullptr, nullptr) != 0) {
         throw std::runtime_error("openpty failed");
@@ -75,9 +78,67 @@ void PtyDevice::closeMaster() {
     }
 }
 
+void PtyDevice::simulateReset(exo::ResetCause cause) {
+    std::lock_guard lock(m_mutex);
+    m_core.emplace(m_config, m_storage, exo::BootInfo{cause, static_cast<std::uint32_t>(m_rng())},
+                   nowMs());
+    m_wasPowered.fill(false);
+}
+
+void PtyDevice::moveFingerByHand(std::size_t finger, std::uint16_t angleDeci) {
+    std::lock_guard lock(m_mutex);
+    if (finger < exo::kFingerCount && !m_core->servoPowered(finger)) {
+        m_handDeci[finger] = angleDeci;
+    }
+}
+
+std::uint16_t PtyDevice::handAngleDeci(std::size_t finger) {
+    std::lock_guard lock(m_mutex);
+    return m_handDeci.at(finger);
+}
+
+std::uint16_t PtyDevice::maxPowerOnJumpDeci() {
+    std::lock_guard lock(m_mutex);
+    return m_maxJumpDeci;
+}
+
+std::vector<ReceivedFrame> PtyDevice::received() {
+    std::lock_guard lock(m_mutex);
+    return m_received;
+}
+
+void PtyDevice::deliverToCore(const std::uint8_t* data, std::size_t size, std::uint32_t now) {
+    // Called with m_mutex held.
+    const auto at = std::chrono::steady_clock::now();
+    m_inboundLog.parse(data, size, [&](exo::ParseStatus s, const exo::Frame& f) {
+        if (s == exo::ParseStatus::Frame) {
+            m_received.push_back({static_cast<exo::Command>(f.command), f.seq, at});
+        }
+    });
+    m_core->receive(data, size, now);
+    followServos();
+}
+
+void PtyDevice::followServos() {
+    // Called with m_mutex held.
+    for (std::size_t i = 0; i < exo::kFingerCount; ++i) {
+        const bool powered = m_core->servoPowered(i);
+        if (powered) {
+            const auto out = m_core->outputDeci(i);
+            if (!m_wasPowered[i]) {
+                const auto jump = static_cast<std::uint16_t>(
+                    std::abs(static_cast<int>(out) - static_cast<int>(m_handDeci[i])));
+                m_maxJumpDeci = std::max(m_maxJumpDeci, jump);
+            }
+            m_handDeci[i] = out;
+        }
+        m_wasPowered[i] = powered;
+    }
+}
+
 exo::DeviceStatus PtyDevice::status() {
     std::lock_guard lock(m_mutex);
-    return m_core.status(nowMs());
+    return m_core->status(nowMs());
 }
 
 std::vector<TickRecord> PtyDevice::history() {
@@ -87,7 +148,7 @@ std::vector<TickRecord> PtyDevice::history() {
 
 exo::FrameParser::Stats PtyDevice::parserStats() {
     std::lock_guard lock(m_mutex);
-    return m_core.parserStats();
+    return m_core->parserStats();
 }
 
 void PtyDevice::writeToHost(std::vector<std::uint8_t> bytes) {
@@ -124,7 +185,7 @@ void PtyDevice::run(const std::stop_token& stop) {
         std::lock_guard lock(m_mutex);
         const std::uint32_t now = nowMs();
         if (!m_pendingGarbageIn.empty()) {
-            m_core.receive(m_pendingGarbageIn.data(), m_pendingGarbageIn.size(), now);
+            deliverToCore(m_pendingGarbageIn.data(), m_pendingGarbageIn.size(), now);
             m_pendingGarbageIn.clear();
         }
         if (!m_masterClosed) {
@@ -138,23 +199,28 @@ void PtyDevice::run(const std::stop_token& stop) {
                         chunk[m_rng() % chunk.size()] ^=
                             static_cast<std::uint8_t>(1U << (m_rng() % 8));
                     }
-                    m_core.receive(chunk.data(), chunk.size(), now);
+                    deliverToCore(chunk.data(), chunk.size(), now);
                 }
             }
         }
         if (now >= nextTickMs) {
-            m_core.tick(now);
+            for (std::size_t i = 0; i < exo::kFingerCount; ++i) {
+                m_core->reportMeasuredDeci(i, m_handDeci[i], now); // feedback fingers only
+            }
+            m_core->tick(now);
+            followServos();
             nextTickMs = now + 10;
             TickRecord record;
             record.nowMs = now;
-            record.heartbeatLive = m_core.heartbeatLive(now);
+            record.heartbeatLive = m_core->heartbeatLive(now);
+            record.powerMask = m_core->status(now).powerMask;
             for (std::size_t i = 0; i < exo::kFingerCount; ++i) {
-                record.outputsDeg[i] = m_core.outputDeg(i);
+                record.outputsDeg[i] = m_core->outputDeg(i);
             }
             m_history.push_back(record);
         }
-        std::vector<std::uint8_t> out(m_core.pendingOutput());
-        out.resize(m_core.takeOutput(out.data(), out.size()));
+        std::vector<std::uint8_t> out(m_core->pendingOutput());
+        out.resize(m_core->takeOutput(out.data(), out.size()));
         if (!out.empty() && !m_masterClosed) {
             std::uniform_real_distribution<double> u(0.0, 1.0);
             if (u(m_rng) >= m_faults.dropOutbound) {

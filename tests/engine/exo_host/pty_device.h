@@ -9,8 +9,10 @@
 
 #include <array>
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <mutex>
+#include <optional>
 #include <random>
 #include <stop_token>
 #include <string>
@@ -35,6 +37,14 @@ struct TickRecord {
     std::uint32_t nowMs = 0;
     bool heartbeatLive = false;
     std::array<float, exo::kFingerCount> outputsDeg{};
+    std::uint8_t powerMask = 0;
+};
+
+/// A valid frame the firmware received, with its arrival time (steady clock).
+struct ReceivedFrame {
+    exo::Command command{};
+    std::uint8_t seq = 0;
+    std::chrono::steady_clock::time_point at;
 };
 
 class PtyDevice {
@@ -53,6 +63,16 @@ public:
     /// Closes the master side (the cable is pulled); the board keeps running without I/O.
     void closeMaster();
 
+    /// A reset of the board: a new firmware core over the same (in-memory) non-volatile storage.
+    void simulateReset(exo::ResetCause cause);
+    /// The patient or therapist moves an unpowered finger (ignored while powered).
+    void moveFingerByHand(std::size_t finger, std::uint16_t angleDeci);
+    /// Where the finger physically is (a powered servo takes it along), 0.1°.
+    [[nodiscard]] std::uint16_t handAngleDeci(std::size_t finger);
+    /// Largest |servo output − finger position| at a power-on so far, 0.1°.
+    [[nodiscard]] std::uint16_t maxPowerOnJumpDeci();
+    [[nodiscard]] std::vector<ReceivedFrame> received();
+
     [[nodiscard]] exo::DeviceStatus status();
     [[nodiscard]] std::vector<TickRecord> history();
     [[nodiscard]] exo::FrameParser::Stats parserStats();
@@ -61,16 +81,25 @@ public:
 private:
     void run(const std::stop_token& stop);
     void writeToHost(std::vector<std::uint8_t> bytes);
+    void deliverToCore(const std::uint8_t* data, std::size_t size, std::uint32_t now);
+    void followServos();
 
     int m_master = -1;
     int m_slave = -1;
     std::string m_slavePath;
     std::chrono::steady_clock::time_point m_start;
     std::mutex m_mutex; // guards everything below
-    exo::FirmwareCore m_core;
+    exo::MemoryFirmwareStorage m_storage;
+    exo::FirmwareConfig m_config;
+    std::optional<exo::FirmwareCore> m_core;
     LinkFaults m_faults;
     std::mt19937 m_rng;
     std::vector<TickRecord> m_history;
+    exo::FrameParser m_inboundLog;
+    std::vector<ReceivedFrame> m_received;
+    std::array<std::uint16_t, exo::kFingerCount> m_handDeci{};
+    std::array<bool, exo::kFingerCount> m_wasPowered{};
+    std::uint16_t m_maxJumpDeci = 0;
     std::vector<std::uint8_t> m_pendingGarbageIn;
     bool m_masterClosed = false;
     std::jthread m_thread; // last: starts after everything it uses exists

@@ -4,6 +4,7 @@
 // Portable firmware core (C++17, no heap, no exceptions, no Arduino or Qt headers). The host tests,
 // the simulated exoskeleton and the Arduino sketch in packaging/firmware/ all run this one class.
 
+#include <neurohand/engine/exo/firmware_storage.h>
 #include <neurohand/engine/exo/frame.h>
 #include <neurohand/engine/exo/protocol.h>
 
@@ -23,6 +24,28 @@ inline constexpr std::uint16_t kDefaultAccelerationDps2 = 240;
 inline constexpr std::uint16_t kDefaultHeartbeatTimeoutMs = 250;
 /// Longest time step a tick integrates, ms: a late tick moves less, never further.
 inline constexpr std::uint32_t kMaxTickStepMs = 50;
+/// Firmware version reported in HELLO_REPLY: compiled in, never read from EEPROM.
+inline constexpr std::array<std::uint8_t, 3> kFirmwareVersion{{2, 0, 0}};
+/// A CLEAR_* with the seq of the previous CLEAR_* of the same command, arriving less than this
+/// after it, is a retransmission (docs/exo-protocol.md, "Duplicates and stale clears"), ms.
+inline constexpr std::uint32_t kDuplicateWindowMs = 1000;
+/// Position feedback: a reading older than this is missing, ms.
+inline constexpr std::uint32_t kMeasurementMaxAgeMs = 100;
+/// Position feedback: POWER_ON refuses an angle further than this from the measured one, 0.1°.
+inline constexpr std::uint16_t kPowerOnToleranceDeci = 100;
+/// Position feedback: measured and commanded angle apart by more than this (0.1°) for
+/// kStallMs, or no reading for kStallMs, while powered → stall.
+inline constexpr std::uint16_t kStallErrorDeci = 150;
+inline constexpr std::uint32_t kStallMs = 300;
+/// Allowed servo brown-out thresholds, mV (5 V servo rail).
+inline constexpr std::uint16_t kMinBrownOutMv = 3000;
+inline constexpr std::uint16_t kMaxBrownOutMv = 5000;
+
+/// What the board tells the core at boot.
+struct BootInfo {
+    ResetCause resetCause = ResetCause::Unknown;
+    std::uint32_t nonce = 0; ///< random number drawn at this boot (esp_random() on the board)
+};
 
 /// Calibration and limits, kept in EEPROM on the board.
 struct FirmwareConfig {
@@ -33,31 +56,40 @@ struct FirmwareConfig {
     std::uint16_t accelerationDps2 = kDefaultAccelerationDps2;
     std::uint16_t heartbeatTimeoutMs = kDefaultHeartbeatTimeoutMs;
     std::uint16_t brownOutMv = 4300; ///< servo rail below this → brown-out fault
-    std::array<std::uint8_t, 3> firmwareVersion{{1, 0, 0}};
+    /// Bit i: finger i has position feedback (wiring, set by the sketch from its pin table).
+    std::uint8_t feedbackMask = 0;
 };
 
 /// True when `config` is safe to run: every limit inside 0..kServoTravelDeci with min < max,
-/// 0 < relax ≤ cap ≤ kMaxSpeedCapDps, acceleration > 0, 50 ≤ heartbeat timeout ≤ 1000 ms.
+/// 0 < relax ≤ cap ≤ kMaxSpeedCapDps, acceleration > 0, 50 ≤ heartbeat timeout ≤ 1000 ms,
+/// kMinBrownOutMv ≤ brownOutMv ≤ kMaxBrownOutMv, feedbackMask within the five fingers.
 [[nodiscard]] bool isValidConfig(const FirmwareConfig& config) noexcept;
 
 /// The firmware: protocol handling, targets, limits, speed ramp, heartbeat watchdog, e-stop,
 /// fault hooks. Time is a millisecond counter supplied by the caller (millis() on the board, a
 /// steady clock on the host); it may wrap.
 ///
-/// Safety contract (tested in tests/engine/exo):
+/// Safety contract (docs/exo-protocol.md "Safety rules", tested in tests/engine/exo):
 /// - no output angle ever leaves the configured limits; no finger moves faster than the speed cap;
-/// - targets are accepted only with a live heartbeat, no latched fault and a non-Idle mode;
+/// - the servos boot unpowered; a servo is powered only by POWER_ON (after HELLO, with a live
+///   heartbeat), at the commanded (or measured) angle; nothing else ever powers one;
+/// - an unpowered servo's output never changes; targets are accepted only with a live heartbeat,
+///   no latched fault, a non-Idle mode and every servo powered;
 /// - when no heartbeat arrived for heartbeatTimeoutMs, tick() stops every flexing finger at once
 ///   and relaxes the hand to open (minimum angle) at the relax speed, and the mode becomes Idle;
 ///   when a mode other than Idle was set, kFaultWatchdog latches;
-/// - e-stop freezes every output in the same call and unpowers the servos until ClearEStop.
+/// - e-stop freezes every output in the same call and unpowers the servos; the latch is kept in
+///   `storage`, so a reset while latched stays latched.
 ///
 /// Not thread-safe: call every method from one thread (the board's loop, or a test thread).
 class FirmwareCore {
 public:
-    /// Starts relaxed at the open position, Idle, without heartbeat. An invalid `config` is
-    /// replaced by the defaults (and configValid() reports false).
-    explicit FirmwareCore(const FirmwareConfig& config, std::uint32_t nowMs) noexcept;
+    /// Boots: every servo unpowered (outputs nominally at the open angle), Idle, no HELLO, no
+    /// heartbeat; increments the boot counter in `storage` and restores the e-stop latch from
+    /// it. An invalid `config` is replaced by the defaults (and configValid() reports false).
+    /// `storage` must outlive the core.
+    FirmwareCore(const FirmwareConfig& config, FirmwareStorage& storage, const BootInfo& boot,
+                 std::uint32_t nowMs) noexcept;
 
     /// Parses received bytes and handles every complete frame; replies go to the output buffer.
     void receive(const std::uint8_t* data, std::size_t size, std::uint32_t nowMs) noexcept;
@@ -70,11 +102,18 @@ public:
     [[nodiscard]] std::size_t pendingOutput() const noexcept { return m_txSize; }
 
     /// Hardware hooks. A supply under config().brownOutMv latches kFaultBrownOut and unpowers
-    /// every servo; a stall latches kFaultStall and unpowers that finger. A local e-stop button
-    /// behaves like the EStop command. Each new fault is reported with an unsolicited Status.
+    /// every servo; a stall latches kFaultStall and unpowers that finger (only a finger with
+    /// position feedback can stall: reportStall() of another finger is ignored). A local e-stop
+    /// button behaves like the EStop command (call it as long as the button is pressed). Each new
+    /// fault is reported with an unsolicited Status.
     void reportSupplyMv(std::uint16_t supplyMv) noexcept;
     void reportStall(std::size_t finger) noexcept;
     void emergencyStop() noexcept;
+    /// Position feedback of a finger in config().feedbackMask (0.1° of finger angle, after the
+    /// calibration of the sketch); call every tick. Ignored for other fingers. POWER_ON powers a
+    /// feedback finger at this angle, and tick() detects a stall from it.
+    void reportMeasuredDeci(std::size_t finger, std::uint16_t angleDeci,
+                            std::uint32_t nowMs) noexcept;
 
     /// Servo outputs for the driver: the commanded angle (°, 0.1° on the wire) and power.
     [[nodiscard]] float outputDeg(std::size_t finger) const noexcept;
@@ -86,6 +125,10 @@ public:
     [[nodiscard]] const FirmwareConfig& config() const noexcept { return m_config; }
     [[nodiscard]] bool configValid() const noexcept { return m_configValid; }
     [[nodiscard]] bool heartbeatLive(std::uint32_t nowMs) const noexcept;
+    [[nodiscard]] bool helloSeen() const noexcept { return m_helloSeen; }
+    [[nodiscard]] const BootId& bootId() const noexcept { return m_boot; }
+    /// False while a state change could not be written to the storage yet (retried every tick).
+    [[nodiscard]] bool storageInSync() const noexcept { return !m_storageDirty; }
     [[nodiscard]] const FrameParser::Stats& parserStats() const noexcept {
         return m_parser.stats();
     }
@@ -98,12 +141,29 @@ private:
         float velDps = 0.0F;
         float targetDeg = 0.0F;
         float speedDps = 0.0F;
-        bool powered = true;
+        bool powered = false;
         bool stalled = false;
+        std::uint16_t measuredDeci = kNoMeasurement;
+        std::uint32_t measuredAtMs = 0;
+        std::uint32_t stallSinceMs = 0;
+        bool stallTiming = false;
+    };
+    struct ClearRecord {
+        bool valid = false;
+        std::uint8_t seq = 0;
+        std::uint32_t atMs = 0;
+        std::uint32_t latchEvents = 0;
     };
 
     void handleFrame(const Frame& frame, std::uint32_t nowMs) noexcept;
     void handleSetTargets(const Frame& frame, std::uint32_t nowMs) noexcept;
+    void handlePowerOn(const Frame& frame, std::uint32_t nowMs) noexcept;
+    void handleClear(const Frame& frame, std::uint32_t nowMs) noexcept;
+    [[nodiscard]] bool hasFeedback(std::size_t finger) const noexcept;
+    [[nodiscard]] bool measurementFresh(std::size_t finger, std::uint32_t nowMs) const noexcept;
+    void checkStalls(std::uint32_t nowMs) noexcept;
+    void latchEvent() noexcept;
+    void persist() noexcept;
     void send(std::uint8_t seq, Command command, const std::uint8_t* payload,
               std::size_t size) noexcept;
     void ack(const Frame& frame) noexcept;
@@ -118,6 +178,17 @@ private:
 
     FirmwareConfig m_config;
     bool m_configValid = true;
+    FirmwareStorage& m_storage;
+    PersistentState m_persist;
+    bool m_storageDirty = false;
+    BootId m_boot;
+    ResetCause m_resetCause = ResetCause::Unknown;
+    bool m_helloSeen = false;
+    /// Latch events (e-stop, blocking fault) since boot, and whether a heartbeat arrived after
+    /// the newest one: a CLEAR_* needs it.
+    std::uint32_t m_latchEvents = 0;
+    bool m_heartbeatSinceLatch = false;
+    std::array<ClearRecord, 2> m_lastClear{}; ///< [0] CLEAR_ESTOP, [1] CLEAR_FAULTS
     std::array<Finger, kFingerCount> m_fingers{};
     FrameParser m_parser;
     DeviceMode m_mode = DeviceMode::Idle;
@@ -128,7 +199,9 @@ private:
     std::uint32_t m_lastHeartbeatMs = 0;
     std::uint32_t m_lastTickMs = 0;
     std::uint32_t m_nowMs = 0;
-    std::array<std::uint8_t, 512> m_tx{};
+    // Room for a reply to every frame the parser can hold at once (140 bytes: 23 frames) as a
+    // STATUS, plus unsolicited reports.
+    std::array<std::uint8_t, 1536> m_tx{};
     std::size_t m_txSize = 0;
     std::uint32_t m_txDropped = 0;
 };

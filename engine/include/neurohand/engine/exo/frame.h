@@ -12,7 +12,7 @@ namespace neurohand::engine::exo {
 /// First byte of every frame.
 inline constexpr std::uint8_t kStartByte = 0xA5;
 /// Largest payload a frame may carry, in bytes. A longer length field is a framing error.
-inline constexpr std::size_t kMaxPayload = 48;
+inline constexpr std::size_t kMaxPayload = 64;
 /// Bytes around the payload: start, length, sequence, command, CRC low, CRC high.
 inline constexpr std::size_t kFrameOverhead = 6;
 /// Largest encoded frame, in bytes.

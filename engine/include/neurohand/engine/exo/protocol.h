@@ -10,8 +10,10 @@
 
 namespace neurohand::engine::exo {
 
-/// Version of the wire protocol; HELLO carries it and the device refuses any other.
-inline constexpr std::uint8_t kProtocolVersion = 1;
+/// Version of the wire protocol; HELLO carries it and the device refuses any other. Version 2
+/// (docs/exo-protocol.md, "Versions") adds the boot identity, POWER_ON and the HELLO rule; the
+/// host refuses version-1 devices.
+inline constexpr std::uint8_t kProtocolVersion = 2;
 /// Fingers (servos) per hand: thumb, index, middle, ring, little.
 inline constexpr std::size_t kFingerCount = 5;
 /// Mechanical range of an FS90MG servo, in 0.1°. No limit may lie outside it.
@@ -32,6 +34,7 @@ enum class Command : std::uint8_t {
     ClearEStop = 0x06,    ///< host → device: empty; reply Ack
     ClearFaults = 0x07,   ///< host → device: empty; reply Ack (watchdog, stall, brown-out, range)
     StatusRequest = 0x08, ///< host → device: empty; reply Status
+    PowerOn = 0x09,       ///< host → device: 5 × u16 angle (0.1°) to power at; reply Ack
     Ack = 0x80,           ///< device → host: u8 acknowledged command
     HelloReply = 0x81,    ///< device → host: DeviceInfo
     Status = 0x82,        ///< device → host: DeviceStatus
@@ -40,17 +43,21 @@ enum class Command : std::uint8_t {
 
 /// Why the device refused a frame (NACK payload byte 1).
 enum class NackCode : std::uint8_t {
-    BadCrc = 0x01,          ///< frame arrived corrupted: the host retransmits
-    BadLength = 0x02,       ///< payload length wrong for the command
-    UnknownCommand = 0x03,  ///< command byte not in this protocol version
-    VersionMismatch = 0x04, ///< HELLO with another protocol version
-    OutOfRange = 0x05,      ///< a target outside the calibrated limits
-    SpeedLimit = 0x06,      ///< speed 0 or above the speed cap
-    EStopLatched = 0x07,    ///< motion refused until ClearEStop
-    Faulted = 0x08,         ///< motion refused until ClearFaults (watchdog, stall, brown-out)
-    NoHeartbeat = 0x09,     ///< motion refused: no live heartbeat
-    WrongMode = 0x0A,       ///< motion refused in Idle mode
-    BadValue = 0x0B,        ///< a field holds an unknown value (mode byte)
+    BadCrc = 0x01,           ///< frame arrived corrupted: the host retransmits
+    BadLength = 0x02,        ///< payload length wrong for the command
+    UnknownCommand = 0x03,   ///< command byte not in this protocol version
+    VersionMismatch = 0x04,  ///< HELLO with another protocol version
+    OutOfRange = 0x05,       ///< a target outside the calibrated limits
+    SpeedLimit = 0x06,       ///< speed 0 or above the speed cap
+    EStopLatched = 0x07,     ///< motion refused until ClearEStop
+    Faulted = 0x08,          ///< motion refused until ClearFaults (watchdog, stall, brown-out)
+    NoHeartbeat = 0x09,      ///< motion refused: no live heartbeat
+    WrongMode = 0x0A,        ///< motion refused in Idle mode
+    BadValue = 0x0B,         ///< a field holds an unknown value (mode byte)
+    HelloRequired = 0x0C,    ///< no HELLO since this boot: the device restarted (v2)
+    NotPowered = 0x0D,       ///< motion refused: a servo is unpowered, POWER_ON first (v2)
+    StaleClear = 0x0E,       ///< a CLEAR_* retransmitted across a newer latch (v2)
+    PositionMismatch = 0x0F, ///< POWER_ON angle ≠ measured angle of a feedback finger (v2)
 };
 
 /// Operating mode reported by the device. Idle relaxes the hand and refuses targets.
@@ -75,11 +82,39 @@ inline constexpr std::uint16_t kBlockingFaults =
 
 /// What the fingers are doing (DeviceStatus::motion).
 enum class MotionState : std::uint8_t {
-    Holding = 0,  ///< every finger at its target
-    Moving = 1,   ///< moving towards host targets
-    Relaxing = 2, ///< watchdog or Idle: moving to open at the relax speed
-    Stopped = 3,  ///< e-stop or brown-out: frozen and unpowered
+    Holding = 0,   ///< every finger at its target
+    Moving = 1,    ///< moving towards host targets
+    Relaxing = 2,  ///< watchdog or Idle: moving to open at the relax speed
+    Stopped = 3,   ///< e-stop or brown-out: frozen and unpowered
+    Unpowered = 4, ///< no fault, but no servo powered: waiting for POWER_ON (v2)
 };
+
+/// Why the device last started (DeviceInfo/DeviceStatus::resetCause).
+enum class ResetCause : std::uint8_t {
+    Unknown = 0,
+    PowerOn = 1,  ///< supply switched on (on an ESP32 also the EN pin, i.e. DTR/RTS auto-reset)
+    External = 2, ///< reset pin, where the chip can tell it apart from power-on
+    Software = 3, ///< firmware restart (after an update, or on request)
+    Panic = 4,    ///< crash / exception
+    Watchdog = 5, ///< the board's task or interrupt watchdog (a hung loop)
+    BrownOut = 6, ///< the MCU's own supply dipped
+};
+
+/// Identity of one boot of the device: a counter kept in non-volatile storage (incremented at
+/// every boot) and a random number drawn at boot. Equal identities mean the same boot.
+struct BootId {
+    std::uint32_t counter = 0;
+    std::uint32_t nonce = 0;
+    friend bool operator==(const BootId& a, const BootId& b) noexcept {
+        return a.counter == b.counter && a.nonce == b.nonce;
+    }
+    friend bool operator!=(const BootId& a, const BootId& b) noexcept { return !(a == b); }
+};
+
+/// DeviceStatus::measuredDeci of a finger without position feedback.
+inline constexpr std::uint16_t kNoMeasurement = 0xFFFF;
+/// DeviceStatus::measuredDeci of a feedback finger whose reading is missing or stale.
+inline constexpr std::uint16_t kMeasurementMissing = 0xFFFE;
 
 /// Calibrated range of one finger in 0.1°; 0 is fully open (extension), larger is flexion.
 struct FingerLimit {
@@ -97,7 +132,17 @@ struct DeviceInfo {
     std::uint16_t relaxSpeedDps = 30;     ///< speed of the watchdog relax, °/s
     std::uint16_t accelerationDps2 = 240; ///< ramp, °/s²
     std::uint16_t heartbeatTimeoutMs = 250;
+    BootId boot;                                 ///< this boot of the device (v2)
+    ResetCause resetCause = ResetCause::Unknown; ///< why it booted (v2)
+    std::uint8_t feedbackMask = 0;               ///< bit i: finger i has position feedback (v2)
+    std::uint16_t brownOutMv = 4300;             ///< servo supply threshold (v2)
 };
+
+/// True when the device can detect a stalled servo (some finger has position feedback). Without
+/// it the STALL bit never appears and a UI must not claim stall protection.
+[[nodiscard]] inline bool stallDetectionAvailable(const DeviceInfo& info) noexcept {
+    return info.feedbackMask != 0;
+}
 
 /// SET_TARGETS payload.
 struct TargetsCommand {
@@ -116,7 +161,22 @@ struct DeviceStatus {
     std::uint16_t faults = 0;   ///< FaultBits
     std::uint16_t supplyMv = 0; ///< last reported servo supply, 0 = not measured
     bool heartbeatLive = false;
+    BootId boot;                                 ///< same as in the HELLO reply of this boot (v2)
+    ResetCause resetCause = ResetCause::Unknown; ///< (v2)
+    bool helloSeen = false;                      ///< a HELLO arrived since this boot (v2)
+    /// Measured finger angle (position feedback), kNoMeasurement when the finger has none,
+    /// kMeasurementMissing when its reading is stale (v2).
+    std::array<std::uint16_t, kFingerCount> measuredDeci{
+        {kNoMeasurement, kNoMeasurement, kNoMeasurement, kNoMeasurement, kNoMeasurement}};
 };
+
+/// Every servo powered / at least one powered (DeviceStatus::powerMask).
+[[nodiscard]] inline bool allPowered(const DeviceStatus& s) noexcept {
+    return (s.powerMask & ((1U << kFingerCount) - 1U)) == ((1U << kFingerCount) - 1U);
+}
+[[nodiscard]] inline bool anyPowered(const DeviceStatus& s) noexcept {
+    return (s.powerMask & ((1U << kFingerCount) - 1U)) != 0;
+}
 
 /// Payload sizes, in bytes.
 inline constexpr std::size_t kHelloSize = 1;
@@ -124,8 +184,12 @@ inline constexpr std::size_t kSetTargetsSize = 12;
 inline constexpr std::size_t kSetModeSize = 1;
 inline constexpr std::size_t kAckSize = 1;
 inline constexpr std::size_t kNackSize = 2;
-inline constexpr std::size_t kDeviceInfoSize = 33;
-inline constexpr std::size_t kStatusSize = 30;
+inline constexpr std::size_t kPowerOnSize = 10;
+inline constexpr std::size_t kDeviceInfoSize = 45;
+/// Size of a version-1 HELLO reply: decodeDeviceInfo() accepts it (only protocolVersion = 1 is
+/// filled in) so that a host can tell the user to update the firmware.
+inline constexpr std::size_t kDeviceInfoSizeV1 = 33;
+inline constexpr std::size_t kStatusSize = 50;
 
 /// Little-endian helpers.
 inline void putU16(std::uint8_t* out, std::uint16_t v) noexcept {
@@ -135,12 +199,24 @@ inline void putU16(std::uint8_t* out, std::uint16_t v) noexcept {
 [[nodiscard]] inline std::uint16_t getU16(const std::uint8_t* in) noexcept {
     return static_cast<std::uint16_t>(in[0] | (in[1] << 8U));
 }
+inline void putU32(std::uint8_t* out, std::uint32_t v) noexcept {
+    putU16(out, static_cast<std::uint16_t>(v & 0xFFFFU));
+    putU16(out + 2, static_cast<std::uint16_t>(v >> 16U));
+}
+[[nodiscard]] inline std::uint32_t getU32(const std::uint8_t* in) noexcept {
+    return static_cast<std::uint32_t>(getU16(in)) |
+           (static_cast<std::uint32_t>(getU16(in + 2)) << 16U);
+}
 
 /// Payload codecs. encode* write exactly k*Size bytes and return that size; decode* return false
 /// when `size` is wrong or a field holds an unknown value. Pure functions, any thread.
 std::size_t encodeTargets(const TargetsCommand& in, std::uint8_t* out) noexcept;
 [[nodiscard]] bool decodeTargets(const std::uint8_t* in, std::size_t size,
                                  TargetsCommand& out) noexcept;
+std::size_t encodePowerOn(const std::array<std::uint16_t, kFingerCount>& anglesDeci,
+                          std::uint8_t* out) noexcept;
+[[nodiscard]] bool decodePowerOn(const std::uint8_t* in, std::size_t size,
+                                 std::array<std::uint16_t, kFingerCount>& out) noexcept;
 std::size_t encodeDeviceInfo(const DeviceInfo& in, std::uint8_t* out) noexcept;
 [[nodiscard]] bool decodeDeviceInfo(const std::uint8_t* in, std::size_t size,
                                     DeviceInfo& out) noexcept;
@@ -156,5 +232,6 @@ std::size_t encodeStatus(const DeviceStatus& in, std::uint8_t* out) noexcept;
 [[nodiscard]] const char* nackName(std::uint8_t code) noexcept;
 [[nodiscard]] const char* modeName(DeviceMode mode) noexcept;
 [[nodiscard]] const char* motionName(MotionState motion) noexcept;
+[[nodiscard]] const char* resetCauseName(ResetCause cause) noexcept;
 
 } // namespace neurohand::engine::exo
