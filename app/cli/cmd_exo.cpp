@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// neurohand-cli exo: talk to the exoskeleton (or the simulated one): status, e-stop, clear, and a
-// single slow passive flexion/extension to check a fitted device.
+// neurohand-cli exo: talk to the exoskeleton (or the simulated one): status, e-stop, clear,
+// power-on at the open angle, and a single slow passive flexion/extension to check a fitted
+// device. Powering the servos is always the operator's explicit request (docs/exo-protocol.md).
 #include "commands.h"
 
 #include <neurohand/engine/devices/exo_controller.h>
@@ -55,8 +56,14 @@ QString anglesText(const std::array<std::uint16_t, exo::kFingerCount>& deci) {
 void printStatus(QTextStream& out, const exo::DeviceInfo& info, const exo::DeviceStatus& s,
                  const QString& link) {
     out << "link " << link << '\n'
-        << "firmware " << info.firmwareVersion[0] << '.' << info.firmwareVersion[1] << '.'
-        << info.firmwareVersion[2] << " protocol " << info.protocolVersion << '\n';
+        << "firmware " << int{info.firmwareVersion[0]} << '.' << int{info.firmwareVersion[1]}
+        << '.' << int{info.firmwareVersion[2]} << " protocol " << int{info.protocolVersion}
+        << '\n'
+        << "boot " << info.boot.counter << ' ' << QString::number(info.boot.nonce, 16)
+        << " reset-cause " << exo::resetCauseName(info.resetCause) << '\n'
+        << "stall-detection "
+        << (exo::stallDetectionAvailable(info) ? QStringLiteral("on") : QStringLiteral("off"))
+        << '\n';
     QStringList limits;
     for (const auto& l : info.limits) {
         limits << QStringLiteral("%1-%2")
@@ -122,11 +129,23 @@ std::optional<QString> command(ExoController& c, Send&& send, int timeoutMs) {
 }
 
 int testMove(ExoController& c, double rangePercent, double speedDps, int timeoutMs,
-             QTextStream& out) {
+             bool handOpenConfirmed, QTextStream& out) {
     if (c.lastStatus() && (c.lastStatus()->faults & exo::kBlockingFaults) != 0) {
         return reportError(QStringLiteral("exo: device reports faults (%1); clear them first")
                                .arg(faultText(c.lastStatus()->faults)),
                            kExitFailure);
+    }
+    if (c.lastStatus() && !exo::allPowered(*c.lastStatus())) {
+        if (!handOpenConfirmed) {
+            return reportError(
+                QStringLiteral("exo: servos unpowered; check that the hand is open and relaxed, "
+                               "then run power-on or add --hand-open-confirmed"),
+                kExitFailure);
+        }
+        if (auto e = command(
+                c, [&] { return c.powerOnOpen(); }, timeoutMs)) {
+            return reportError(QStringLiteral("exo: power-on: %1").arg(*e), kExitFailure);
+        }
     }
     if (auto e = command(
             c, [&] { return c.setMode(exo::DeviceMode::PassiveAssist); }, timeoutMs)) {
@@ -206,13 +225,19 @@ int runExo(const QStringList& arguments) {
                        "  estop         latch the emergency stop (servos unpowered)\n"
                        "  clear-estop   release the emergency stop (the hand does not move)\n"
                        "  clear-faults  clear latched watchdog, stall and brown-out faults\n"
+                       "  power-on      power the servos at the open angle (only when the hand\n"
+                       "                is open and relaxed: nothing else powers them)\n"
                        "  test-move     one slow passive flexion and extension"));
     parser.addHelpOption();
     const QCommandLineOption port(QStringLiteral("port"),
                                   QStringLiteral("Serial port path, or 'simulated'."),
                                   QStringLiteral("PATH"));
-    const QCommandLineOption baud(QStringLiteral("baud"), QStringLiteral("Baud rate (115200)."),
-                                  QStringLiteral("N"), QStringLiteral("115200"));
+    const QCommandLineOption baud(
+        QStringLiteral("baud"), QStringLiteral("Baud rate (%1).").arg(engine::kExoDefaultBaudRate),
+        QStringLiteral("N"), QString::number(engine::kExoDefaultBaudRate));
+    const QCommandLineOption handOpen(
+        QStringLiteral("hand-open-confirmed"),
+        QStringLiteral("test-move: the hand is open and relaxed; power unpowered servos there."));
     const QCommandLineOption timeout(QStringLiteral("timeout-ms"),
                                      QStringLiteral("Connect/acknowledge timeout (3000)."),
                                      QStringLiteral("MS"), QStringLiteral("3000"));
@@ -222,10 +247,10 @@ int runExo(const QStringList& arguments) {
     const QCommandLineOption speed(QStringLiteral("speed"),
                                    QStringLiteral("test-move: speed in deg/s (20)."),
                                    QStringLiteral("DPS"), QStringLiteral("20"));
-    parser.addOptions({port, baud, timeout, range, speed});
+    parser.addOptions({port, baud, timeout, range, speed, handOpen});
     parser.addPositionalArgument(
         QStringLiteral("action"),
-        QStringLiteral("status | estop | clear-estop | clear-faults | test-move"));
+        QStringLiteral("status | estop | clear-estop | clear-faults | power-on | test-move"));
     if (const auto exit = parseCommandLine(parser, arguments)) {
         return *exit;
     }
@@ -237,9 +262,9 @@ int runExo(const QStringList& arguments) {
                 : QStringLiteral("exo: unexpected argument '%1'").arg(positional.at(1)));
     }
     const QString action = positional.constFirst();
-    const QStringList actions = {QStringLiteral("status"), QStringLiteral("estop"),
+    const QStringList actions = {QStringLiteral("status"),      QStringLiteral("estop"),
                                  QStringLiteral("clear-estop"), QStringLiteral("clear-faults"),
-                                 QStringLiteral("test-move")};
+                                 QStringLiteral("power-on"),    QStringLiteral("test-move")};
     if (!actions.contains(action)) {
         return usageError(QStringLiteral("exo: unknown action '%1' (see exo --help)").arg(action));
     }
@@ -305,7 +330,7 @@ int runExo(const QStringList& arguments) {
                 controller, [&] { return controller.clearEmergencyStop(); }, timeoutMs)) {
             rc = reportError(QStringLiteral("exo: clear-estop: %1").arg(*e), kExitFailure);
         } else {
-            out << "e-stop cleared\n";
+            out << "e-stop cleared (servos stay unpowered until power-on)\n";
         }
     } else if (action == QLatin1String("clear-faults")) {
         if (auto e = command(
@@ -314,8 +339,15 @@ int runExo(const QStringList& arguments) {
         } else {
             out << "faults cleared\n";
         }
+    } else if (action == QLatin1String("power-on")) {
+        if (auto e = command(
+                controller, [&] { return controller.powerOnOpen(); }, timeoutMs)) {
+            rc = reportError(QStringLiteral("exo: power-on: %1").arg(*e), kExitFailure);
+        } else {
+            out << "servos powered at the open angle\n";
+        }
     } else {
-        rc = testMove(controller, rangePercent, speedDps, timeoutMs, out);
+        rc = testMove(controller, rangePercent, speedDps, timeoutMs, parser.isSet(handOpen), out);
     }
     out.flush();
     controller.stop();

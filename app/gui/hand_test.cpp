@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "hand_test.h"
 
-#include <neurohand/engine/devices/serial_exo_link.h>
-#include <neurohand/engine/devices/simulated_exo.h>
+#include <neurohand/engine/devices/exo_link.h>
+
+#include <QMetaMethod>
 
 #include <algorithm>
 #include <cstdlib>
@@ -40,13 +41,7 @@ HandTest::~HandTest() {
 }
 
 void HandTest::start() {
-    std::unique_ptr<ExoLink> link;
-    if (m_port.isEmpty() || m_port == QLatin1String("simulated")) {
-        link = std::make_unique<SimulatedExoLink>();
-    } else {
-        link = std::make_unique<SerialExoLink>(m_port, 115200);
-    }
-    m_exo = std::make_unique<ExoController>(std::move(link));
+    m_exo = std::make_unique<ExoController>(makeExoLink(m_port));
     connect(m_exo.get(), &ExoController::connected, this, &HandTest::onConnected);
     connect(m_exo.get(), &ExoController::statusReceived, this, &HandTest::onStatus);
     connect(m_exo.get(), &ExoController::connectionFailed, this, [this](const Error& e) {
@@ -59,10 +54,26 @@ void HandTest::start() {
     connect(
         m_exo.get(), &ExoController::faultsRaised, this,
         [this](std::uint16_t fresh, std::uint16_t) {
+            if (m_phase == Phase::Connecting || m_phase == Phase::AwaitingConfirmation) {
+                return; // latched before the test: the confirmation clears it
+            }
             finish(
                 false,
                 tr("The exoskeleton reported a fault (0x%1).").arg(fresh, 4, 16, QLatin1Char('0')));
         });
+    connect(m_exo.get(), &ExoController::deviceRestarted, this, [this](const QString& reason) {
+        finish(false, tr("The hand controller restarted during the test (%1).").arg(reason));
+    });
+    connect(m_exo.get(), &ExoController::commandFailed, this, [this](exo::Command, const Error& e) {
+        finish(
+            false,
+            tr("The exoskeleton refused a command: %1").arg(QString::fromStdString(e.message())));
+    });
+    connect(m_exo.get(), &ExoController::commandAcknowledged, this, [this](exo::Command c) {
+        if (m_phase == Phase::PoweringOn && c == exo::Command::PowerOn) {
+            move();
+        }
+    });
     m_timeout.start();
     if (auto started = m_exo->start(); !started) {
         finish(false, QString::fromStdString(started.error().message()));
@@ -70,9 +81,66 @@ void HandTest::start() {
 }
 
 void HandTest::onConnected(const exo::DeviceInfo& info) {
+    if (m_phase != Phase::Connecting) {
+        return;
+    }
     m_limits = exo::HandLimits::fromDeviceInfo(info);
-    (void)m_exo->clearEmergencyStop();
-    (void)m_exo->setMode(exo::DeviceMode::Active);
+    const auto& status = *m_exo->lastStatus();
+    if (exo::allPowered(status) && (status.faults & exo::kBlockingFaults) == 0) {
+        move(); // already powered where the firmware says the fingers are
+        return;
+    }
+    if (m_options.handOpenConfirmed) {
+        powerAndMove();
+        return;
+    }
+    if (!isSignalConnected(QMetaMethod::fromSignal(&HandTest::handOpenConfirmationNeeded))) {
+        finish(false, tr("The exoskeleton's servos are unpowered. Check that the hand is open and "
+                         "relaxed and confirm it to power them."));
+        return;
+    }
+    m_phase = Phase::AwaitingConfirmation;
+    Q_EMIT handOpenConfirmationNeeded();
+}
+
+void HandTest::confirmHandOpen() {
+    if (m_phase == Phase::AwaitingConfirmation) {
+        powerAndMove();
+    }
+}
+
+void HandTest::cancel() {
+    finish(false, tr("The test was cancelled."));
+}
+
+void HandTest::powerAndMove() {
+    // The therapist's confirmation covers the latches too: clearing never moves the hand, and
+    // the servos are powered at the open angle the therapist confirmed.
+    const std::uint16_t faults = m_exo->lastStatus() ? m_exo->lastStatus()->faults : 0;
+    if ((faults & exo::kFaultEStop) != 0) {
+        if (auto r = m_exo->clearEmergencyStop(); !r) {
+            finish(false, QString::fromStdString(r.error().message()));
+            return;
+        }
+    }
+    if ((faults & ~exo::kFaultEStop) != 0) {
+        if (auto r = m_exo->clearFaults(); !r) {
+            finish(false, QString::fromStdString(r.error().message()));
+            return;
+        }
+    }
+    if (auto r = m_exo->powerOnOpen(); !r) {
+        finish(false, QString::fromStdString(r.error().message()));
+        return;
+    }
+    m_phase = Phase::PoweringOn;
+}
+
+void HandTest::move() {
+    if (auto r = m_exo->setMode(exo::DeviceMode::Active); !r) {
+        finish(false, QString::fromStdString(r.error().message()));
+        return;
+    }
     const auto command = exo::makeCommand(*m_limits, m_options.gripPercent, m_options.speedDps);
     m_closedTargetDeci = command.targetsDeci[1];
     if (auto sent = m_exo->setTargets(command); !sent) {

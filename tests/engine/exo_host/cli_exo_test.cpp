@@ -40,6 +40,21 @@ TEST(CliExo, StatusOverAPtyPrintsTheDeviceLimits) {
     EXPECT_TRUE(r.out.contains(QStringLiteral("limits-deg 0.0-120.0 0.0-120.0")))
         << r.out.toStdString();
     EXPECT_TRUE(r.out.contains(QStringLiteral("faults none"))) << r.out.toStdString();
+    EXPECT_TRUE(r.out.contains(QStringLiteral("power 00000"))) << r.out.toStdString();
+    EXPECT_TRUE(r.out.contains(QStringLiteral("protocol 2"))) << r.out.toStdString();
+    EXPECT_TRUE(r.out.contains(QStringLiteral("stall-detection off"))) << r.out.toStdString();
+    EXPECT_EQ(device.status().powerMask, 0); // a status query powers nothing
+}
+
+TEST(CliExo, TestMoveRefusesUnpoweredServosWithoutTheOperatorsConfirmation) {
+    PtyDevice device;
+    const auto r =
+        runCli({QStringLiteral("exo"), QStringLiteral("--port"),
+                QString::fromStdString(device.slavePath()), QStringLiteral("test-move")});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(r.err.contains(QStringLiteral("open and relaxed"))) << r.err.toStdString();
+    EXPECT_EQ(device.status().powerMask, 0);
+    EXPECT_EQ(device.status().anglesDeci[0], 0);
 }
 
 TEST(CliExo, TestMoveFlexesToTheRangeAndReturnsOpen) {
@@ -47,7 +62,7 @@ TEST(CliExo, TestMoveFlexesToTheRangeAndReturnsOpen) {
     const auto r = runCli({QStringLiteral("exo"), QStringLiteral("--port"),
                            QString::fromStdString(device.slavePath()), QStringLiteral("--range"),
                            QStringLiteral("25"), QStringLiteral("--speed"), QStringLiteral("40"),
-                           QStringLiteral("test-move")});
+                           QStringLiteral("--hand-open-confirmed"), QStringLiteral("test-move")});
     ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
     float peak = 0.0F;
     for (const auto& tick : device.history()) {
@@ -73,6 +88,11 @@ TEST(CliExo, EStopThenClearOverAPty) {
         {QStringLiteral("exo"), QStringLiteral("--port"), port, QStringLiteral("clear-estop")});
     ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
     EXPECT_EQ(device.status().faults & engine::exo::kFaultEStop, 0);
+    EXPECT_EQ(device.status().powerMask, 0); // cleared, not re-powered
+    r = runCli({QStringLiteral("exo"), QStringLiteral("--port"), port, QStringLiteral("power-on")});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_EQ(device.status().powerMask, 0x1F);
+    EXPECT_EQ(device.maxPowerOnJumpDeci(), 0);
 }
 
 TEST(CliExo, MissingPortIsAUsageError) {

@@ -9,11 +9,15 @@
 #include <QCoreApplication>
 #include <QSignalSpy>
 #include <QTest>
+#include <QThread>
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <thread>
 
 namespace neurohand::test {
@@ -71,6 +75,20 @@ bool connectTo(ExoController& c) {
     return QTest::qWaitFor([&] { return connected.count() > 0; }, kConnectMs);
 }
 
+/// Waits until heartbeats newer than now have been answered: a CLEAR_* needs a heartbeat that
+/// arrived after the latest latch (docs/exo-protocol.md, CLEAR_ESTOP and CLEAR_FAULTS).
+bool heartbeatAnswered(ExoController& c) {
+    const auto before = c.stats().heartbeatsSent;
+    QSignalSpy statuses(&c, &ExoController::statusReceived);
+    return QTest::qWaitFor(
+        [&] { return c.stats().heartbeatsSent >= before + 2 && statuses.count() >= 2; }, 2000);
+}
+
+/// Connects and powers the servos at the open angle (as after the therapist's confirmation).
+bool connectAndPowerOn(ExoController& c) {
+    return connectTo(c) && sendAndWait(c, [&] { return c.powerOnOpen(); });
+}
+
 bool handReaches(PtyDevice& device, std::uint16_t deci, int timeoutMs) {
     return QTest::qWaitFor(
         [&] {
@@ -94,12 +112,35 @@ void expectNoFlexionWithoutHeartbeat(const std::vector<TickRecord>& history) {
     }
 }
 
+/// Checks the recorded ticks: an unpowered servo's output never changed.
+void expectNoOutputChangeWhileUnpowered(const std::vector<TickRecord>& history) {
+    for (std::size_t k = 1; k < history.size(); ++k) {
+        for (std::size_t i = 0; i < exo::kFingerCount; ++i) {
+            const auto bit = static_cast<std::uint8_t>(1U << i);
+            if ((history[k].powerMask & bit) == 0 && (history[k - 1].powerMask & bit) == 0) {
+                ASSERT_EQ(history[k].outputsDeg[i], history[k - 1].outputsDeg[i])
+                    << "finger " << i << " output changed while unpowered at " << history[k].nowMs
+                    << " ms";
+            }
+        }
+    }
+}
+
+/// Commands of `frames` received at or after `from`.
+int countReceived(const std::vector<ReceivedFrame>& frames, Command command,
+                  std::chrono::steady_clock::time_point from = {}) {
+    return static_cast<int>(std::count_if(frames.begin(), frames.end(), [&](const auto& f) {
+        return f.command == command && f.at >= from;
+    }));
+}
+
 TEST(ExoControllerPty, NormalOperationConnectsMovesAndReportsStatus) {
     PtyDevice device;
     auto c = makeController(device);
-    ASSERT_TRUE(connectTo(*c));
+    ASSERT_TRUE(connectAndPowerOn(*c));
     ASSERT_TRUE(c->deviceInfo());
     EXPECT_EQ(c->deviceInfo()->protocolVersion, exo::kProtocolVersion);
+    EXPECT_EQ(c->deviceInfo()->firmwareVersion, exo::kFirmwareVersion);
     EXPECT_EQ(c->deviceInfo()->limits[4].maxDeci, 1200);
     EXPECT_EQ(c->deviceInfo()->speedCapDps, 60);
     ASSERT_TRUE(sendAndWait(*c, [&] { return c->setMode(exo::DeviceMode::Active); }));
@@ -128,9 +169,13 @@ TEST(ExoControllerPty, NormalOperationConnectsMovesAndReportsStatus) {
     const auto stopped = device.status();
     EXPECT_NE(stopped.faults & exo::kFaultEStop, 0);
     EXPECT_EQ(stopped.powerMask, 0);
+    // Too early (no heartbeat since the e-stop yet) or not, the clear only succeeds after one.
+    ASSERT_TRUE(heartbeatAnswered(*c));
     ASSERT_TRUE(sendAndWait(*c, [&] { return c->clearEmergencyStop(); }));
     EXPECT_EQ(device.status().faults & exo::kFaultEStop, 0);
+    EXPECT_EQ(device.status().powerMask, 0); // cleared, not re-powered
     expectNoFlexionWithoutHeartbeat(device.history());
+    expectNoOutputChangeWhileUnpowered(device.history());
 }
 
 TEST(ExoControllerPty, CorruptedBytesAreRetransmitted) {
@@ -139,7 +184,7 @@ TEST(ExoControllerPty, CorruptedBytesAreRetransmitted) {
     options.heartbeatIntervalMs = 25;
     options.maxRetransmissions = 8;
     auto c = makeController(device, options);
-    ASSERT_TRUE(connectTo(*c));
+    ASSERT_TRUE(connectAndPowerOn(*c));
     ASSERT_TRUE(sendAndWait(*c, [&] { return c->setMode(exo::DeviceMode::Active); }));
     device.setFaults({0.15, 0.15, 0.0, 0.0, false});
     QSignalSpy disconnected(c.get(), &ExoController::disconnected);
@@ -164,7 +209,7 @@ TEST(ExoControllerPty, DroppedFramesAreRetransmittedAfterTimeout) {
     // 100 ms ACK timeout) also ride out a device thread starved by a loaded machine.
     options.maxRetransmissions = 20;
     auto c = makeController(device, options);
-    ASSERT_TRUE(connectTo(*c));
+    ASSERT_TRUE(connectAndPowerOn(*c));
     ASSERT_TRUE(sendAndWait(*c, [&] { return c->setMode(exo::DeviceMode::Active); }));
     device.setFaults({0.0, 0.0, 0.25, 0.25, false});
     for (int i = 0; i < 12; ++i) {
@@ -182,7 +227,7 @@ TEST(ExoControllerPty, DroppedFramesAreRetransmittedAfterTimeout) {
 TEST(ExoControllerPty, AGarbageBurstDoesNotBreakTheLink) {
     PtyDevice device({}, 13);
     auto c = makeController(device);
-    ASSERT_TRUE(connectTo(*c));
+    ASSERT_TRUE(connectAndPowerOn(*c));
     QSignalSpy disconnected(c.get(), &ExoController::disconnected);
     device.injectGarbage(2000);
     ASSERT_TRUE(sendAndWait(*c, [&] { return c->setMode(exo::DeviceMode::PassiveAssist); }));
@@ -199,7 +244,7 @@ TEST(ExoControllerPty, PortClosedMidMovementRelaxesTheHandAndReportsTheDisconnec
     ExoControllerOptions options;
     options.autoReconnect = false;
     auto c = makeController(device, options);
-    ASSERT_TRUE(connectTo(*c));
+    ASSERT_TRUE(connectAndPowerOn(*c));
     ASSERT_TRUE(sendAndWait(*c, [&] { return c->setMode(exo::DeviceMode::Active); }));
     ASSERT_TRUE(sendAndWait(*c, [&] { return c->setTargets(allFingers(1200, 30)); }));
     ASSERT_TRUE(QTest::qWaitFor([&] { return device.status().anglesDeci[0] > 200; }, 3000));
@@ -221,7 +266,7 @@ TEST(ExoControllerPty, PortClosedMidMovementRelaxesTheHandAndReportsTheDisconnec
 TEST(ExoControllerPty, HostClosingThePortMidMovementRelaxesTheHand) {
     PtyDevice device({}, 19);
     auto c = makeController(device);
-    ASSERT_TRUE(connectTo(*c));
+    ASSERT_TRUE(connectAndPowerOn(*c));
     ASSERT_TRUE(sendAndWait(*c, [&] { return c->setMode(exo::DeviceMode::Active); }));
     ASSERT_TRUE(sendAndWait(*c, [&] { return c->setTargets(allFingers(1200, 30)); }));
     ASSERT_TRUE(QTest::qWaitFor([&] { return device.status().anglesDeci[0] > 200; }, 3000));
@@ -239,7 +284,7 @@ TEST(ExoControllerPty, HostClosingThePortMidMovementRelaxesTheHand) {
 TEST(ExoControllerPty, HeartbeatLossTripsTheWatchdogAndTheHostSeesTheFault) {
     PtyDevice device({}, 23);
     auto c = makeController(device);
-    ASSERT_TRUE(connectTo(*c));
+    ASSERT_TRUE(connectAndPowerOn(*c));
     ASSERT_TRUE(sendAndWait(*c, [&] { return c->setMode(exo::DeviceMode::Active); }));
     ASSERT_TRUE(sendAndWait(*c, [&] { return c->setTargets(allFingers(600, 60)); }));
     ASSERT_TRUE(QTest::qWaitFor([&] { return device.status().anglesDeci[0] > 200; }, 3000));
@@ -275,7 +320,7 @@ TEST(ExoControllerPty, ASilentDeviceIsDisconnectedAndReconnectedWhenItAnswersAga
     options.linkTimeoutMs = 500;
     options.reconnectIntervalMs = 200;
     auto c = makeController(device, options);
-    ASSERT_TRUE(connectTo(*c));
+    ASSERT_TRUE(connectAndPowerOn(*c));
     QSignalSpy disconnected(c.get(), &ExoController::disconnected);
     QSignalSpy connected(c.get(), &ExoController::connected);
     LinkFaults silent;
@@ -323,6 +368,203 @@ TEST(ExoControllerPty, AHostThatStallsLongerThanTheLinkTimeoutKeepsTheLink) {
     EXPECT_FALSE(c->isConnected());
 }
 
+TEST(ExoControllerPty, ConnectedFollowsTheFirstStatusAndTheControllerNeverPowersOrClears) {
+    PtyDevice device({}, 37);
+    auto c = makeController(device);
+    bool statusInSlot = false;
+    std::uint32_t bootInSlot = 0;
+    QObject::connect(c.get(), &ExoController::connected, c.get(), [&] {
+        statusInSlot = c->lastStatus().has_value();
+        bootInSlot = c->lastStatus() ? c->lastStatus()->boot.counter : 0;
+    });
+    ASSERT_TRUE(connectTo(*c));
+    EXPECT_TRUE(statusInSlot);
+    EXPECT_EQ(bootInSlot, c->deviceInfo()->boot.counter);
+    EXPECT_EQ(c->lastStatus()->powerMask, 0); // boots unpowered
+    EXPECT_EQ(c->lastStatus()->motion, exo::MotionState::Unpowered);
+    QTest::qWait(300); // heartbeats run; nothing else may go out by itself
+    const auto frames = device.received();
+    EXPECT_EQ(countReceived(frames, Command::PowerOn), 0);
+    EXPECT_EQ(countReceived(frames, Command::ClearEStop), 0);
+    EXPECT_EQ(countReceived(frames, Command::ClearFaults), 0);
+    EXPECT_GT(countReceived(frames, Command::Heartbeat), 3);
+    EXPECT_EQ(device.status().powerMask, 0);
+    // Targets before POWER_ON: refused by the device as a safety error, nothing moves.
+    ASSERT_TRUE(sendAndWait(*c, [&] { return c->setMode(exo::DeviceMode::Active); }));
+    QSignalSpy failed(c.get(), &ExoController::commandFailed);
+    ASSERT_TRUE(c->setTargets(allFingers(300, 60)));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return failed.count() > 0; }, 2000));
+    EXPECT_EQ(failed.first().at(0).value<Command>(), Command::SetTargets);
+    EXPECT_EQ(failed.first().at(1).value<Error>().code, ErrorCode::Safety);
+    // A power-on angle outside the limits never reaches the wire.
+    std::array<std::uint16_t, exo::kFingerCount> bad{};
+    bad.fill(1300);
+    const auto refused = c->powerOn(bad);
+    ASSERT_FALSE(refused);
+    EXPECT_EQ(refused.error().code, ErrorCode::Safety);
+    // After POWER_ON the accepted targets are reported.
+    ASSERT_TRUE(sendAndWait(*c, [&] { return c->powerOnOpen(); }));
+    QSignalSpy targets(c.get(), &ExoController::targetsAcknowledged);
+    ASSERT_TRUE(sendAndWait(*c, [&] { return c->setTargets(allFingers(300, 60)); }));
+    ASSERT_EQ(targets.count(), 1);
+    EXPECT_EQ(targets.first().at(0).value<exo::TargetsCommand>().targetsDeci[2], 300);
+    ASSERT_TRUE(handReaches(device, 300, 3000));
+    EXPECT_EQ(device.maxPowerOnJumpDeci(), 0);
+}
+
+TEST(ExoControllerPty, EStopThenTheFingerMovedByHandThenClearDoesNotJump) {
+    PtyDevice device({}, 41);
+    auto c = makeController(device);
+    ASSERT_TRUE(connectAndPowerOn(*c));
+    ASSERT_TRUE(sendAndWait(*c, [&] { return c->setMode(exo::DeviceMode::Active); }));
+    ASSERT_TRUE(sendAndWait(*c, [&] { return c->setTargets(allFingers(300, 60)); }));
+    ASSERT_TRUE(handReaches(device, 300, 3000));
+    QSignalSpy faults(c.get(), &ExoController::faultsChanged);
+    ASSERT_TRUE(sendAndWait(*c, [&] { return c->emergencyStop(); }));
+    ASSERT_EQ(device.status().powerMask, 0);
+    // The limp fingers are moved by hand while unpowered.
+    for (std::size_t i = 0; i < exo::kFingerCount; ++i) {
+        device.moveFingerByHand(i, static_cast<std::uint16_t>(50 + 50 * i));
+    }
+    ASSERT_TRUE(heartbeatAnswered(*c));
+    ASSERT_TRUE(sendAndWait(*c, [&] { return c->clearEmergencyStop(); }));
+    QTest::qWait(200);
+    auto s = device.status();
+    EXPECT_EQ(s.faults & exo::kFaultEStop, 0);
+    EXPECT_EQ(s.powerMask, 0);
+    for (std::size_t i = 0; i < exo::kFingerCount; ++i) {
+        EXPECT_EQ(s.anglesDeci[i], 300) << "output changed by the clear, finger " << i;
+    }
+    // The host saw the e-stop bit appear and vanish.
+    ASSERT_TRUE(QTest::qWaitFor(
+        [&] {
+            for (const auto& args : faults) {
+                if ((args.at(0).value<std::uint16_t>() & exo::kFaultEStop) != 0 &&
+                    (args.at(1).value<std::uint16_t>() & exo::kFaultEStop) == 0) {
+                    return true;
+                }
+            }
+            return false;
+        },
+        1000));
+    // Re-powered where the fingers are (the therapist confirmed): no jump, then a normal ramp.
+    std::array<std::uint16_t, exo::kFingerCount> at{};
+    for (std::size_t i = 0; i < exo::kFingerCount; ++i) {
+        at[i] = device.handAngleDeci(i);
+    }
+    ASSERT_TRUE(sendAndWait(*c, [&] { return c->powerOn(at); }));
+    EXPECT_EQ(device.maxPowerOnJumpDeci(), 0);
+    s = device.status();
+    EXPECT_EQ(s.powerMask, 0x1F);
+    EXPECT_EQ(s.anglesDeci[4], 250);
+    ASSERT_TRUE(sendAndWait(*c, [&] { return c->setMode(exo::DeviceMode::Active); }));
+    ASSERT_TRUE(sendAndWait(*c, [&] { return c->setTargets(allFingers(0, 60)); }));
+    ASSERT_TRUE(handReaches(device, 0, 3000));
+    expectNoOutputChangeWhileUnpowered(device.history());
+    // No tick moved a finger faster than the cap (60 °/s; 10 ms ticks, late ones at most 50 ms).
+    const auto h = device.history();
+    for (std::size_t k = 1; k < h.size(); ++k) {
+        const float dtS = static_cast<float>(std::min<std::uint32_t>(h[k].nowMs - h[k - 1].nowMs,
+                                                                     exo::kMaxTickStepMs)) /
+                          1000.0F;
+        for (std::size_t i = 0; i < exo::kFingerCount; ++i) {
+            if ((h[k - 1].powerMask & (1U << i)) != 0) {
+                ASSERT_LE(std::fabs(h[k].outputsDeg[i] - h[k - 1].outputsDeg[i]),
+                          60.0F * dtS + 0.01F)
+                    << "finger " << i << " at " << h[k].nowMs << " ms";
+            }
+        }
+    }
+}
+
+TEST(ExoControllerPty, AResetMidSessionIsReportedAsARestartAndLeavesTheHandUnpowered) {
+    PtyDevice device({}, 43);
+    auto c = makeController(device);
+    ASSERT_TRUE(connectAndPowerOn(*c));
+    ASSERT_TRUE(sendAndWait(*c, [&] { return c->setMode(exo::DeviceMode::Active); }));
+    ASSERT_TRUE(sendAndWait(*c, [&] { return c->setTargets(allFingers(450, 60)); }));
+    ASSERT_TRUE(handReaches(device, 450, 3000));
+    const auto bootBefore = c->deviceInfo()->boot;
+    QSignalSpy restarted(c.get(), &ExoController::deviceRestarted);
+    QSignalSpy connected(c.get(), &ExoController::connected);
+    QSignalSpy disconnected(c.get(), &ExoController::disconnected);
+    const auto resetAt = std::chrono::steady_clock::now();
+    device.simulateReset(exo::ResetCause::Watchdog); // the task watchdog mid-flexion
+    ASSERT_TRUE(QTest::qWaitFor([&] { return restarted.count() > 0; }, 2000));
+    EXPECT_TRUE(restarted.first().at(0).toString().contains(QStringLiteral("restarted")));
+    EXPECT_TRUE(restarted.first().at(0).toString().contains(QStringLiteral("watchdog")))
+        << restarted.first().at(0).toString().toStdString();
+    // The controller re-handshakes by itself and reports the new boot at connect.
+    ASSERT_TRUE(QTest::qWaitFor([&] { return connected.count() > 0; }, 2000));
+    EXPECT_EQ(restarted.count(), 1);
+    EXPECT_EQ(disconnected.count(), 0);
+    EXPECT_NE(c->deviceInfo()->boot, bootBefore);
+    EXPECT_EQ(c->deviceInfo()->boot.counter, bootBefore.counter + 1);
+    EXPECT_EQ(c->deviceInfo()->resetCause, exo::ResetCause::Watchdog);
+    EXPECT_EQ(c->lastStatus()->powerMask, 0);
+    // The hand was not snapped open: unpowered, it stays where the reset left it.
+    QTest::qWait(300);
+    EXPECT_EQ(device.status().powerMask, 0);
+    for (std::size_t i = 0; i < exo::kFingerCount; ++i) {
+        EXPECT_EQ(device.handAngleDeci(i), 450);
+    }
+    const auto after = device.received();
+    EXPECT_EQ(countReceived(after, Command::PowerOn, resetAt), 0);
+    EXPECT_EQ(countReceived(after, Command::ClearEStop, resetAt), 0);
+    EXPECT_EQ(countReceived(after, Command::ClearFaults, resetAt), 0);
+    EXPECT_GE(countReceived(after, Command::Hello, resetAt), 1);
+}
+
+TEST(ExoControllerPty, AResetWhileLatchedStaysLatchedAndTheNextConnectionSeesIt) {
+    PtyDevice device({}, 47);
+    ExoControllerOptions options;
+    options.autoReconnect = false;
+    auto c = makeController(device, options);
+    ASSERT_TRUE(connectAndPowerOn(*c));
+    ASSERT_TRUE(sendAndWait(*c, [&] { return c->emergencyStop(); }));
+    c->stop();
+    device.simulateReset(exo::ResetCause::PowerOn);
+    QSignalSpy restarted(c.get(), &ExoController::deviceRestarted);
+    std::uint16_t faultsAtConnect = 0;
+    QObject::connect(c.get(), &ExoController::connected, c.get(),
+                     [&] { faultsAtConnect = c->lastStatus()->faults; });
+    ASSERT_TRUE(connectTo(*c));
+    EXPECT_NE(faultsAtConnect & exo::kFaultEStop, 0);
+    EXPECT_EQ(c->lastStatus()->powerMask, 0);
+    // Between two connections of this controller: reported too.
+    ASSERT_EQ(restarted.count(), 1);
+    EXPECT_TRUE(restarted.first().at(0).toString().contains(QStringLiteral("power-on")));
+}
+
+TEST(ExoControllerPty, AnEStopRequestedWhileTheCallerBlocksReachesTheWireAtOnce) {
+    PtyDevice device({}, 53);
+    QThread worker;
+    worker.setObjectName(QStringLiteral("exo"));
+    auto* c = makeController(device).release();
+    c->moveToThread(&worker);
+    QObject::connect(&worker, &QThread::finished, c, &QObject::deleteLater);
+    QObject context;
+    std::atomic<bool> connected{false};
+    QObject::connect(c, &ExoController::connected, &context, [&] { connected = true; });
+    worker.start();
+    QMetaObject::invokeMethod(
+        c, [c] { (void)c->start(); }, Qt::QueuedConnection);
+    ASSERT_TRUE(QTest::qWaitFor([&] { return connected.load(); }, kConnectMs));
+    const auto requested = std::chrono::steady_clock::now();
+    c->requestEmergencyStop(); // from the main thread, which now blocks
+    std::this_thread::sleep_for(std::chrono::seconds(2));
+    const auto frames = device.received();
+    const auto it = std::find_if(frames.begin(), frames.end(), [&](const ReceivedFrame& f) {
+        return f.command == Command::EStop && f.at >= requested;
+    });
+    ASSERT_NE(it, frames.end()) << "no ESTOP frame reached the device";
+    const auto latencyMs = std::chrono::duration<double, std::milli>(it->at - requested).count();
+    std::printf("e-stop request to far end: %.2f ms\n", latencyMs);
+    EXPECT_LT(latencyMs, 50.0);
+    EXPECT_NE(device.status().faults & exo::kFaultEStop, 0);
+    worker.quit();
+    worker.wait();
+}
 } // namespace
 } // namespace neurohand::test
 

@@ -42,8 +42,11 @@ TEST(SimulatedExo, ActiveModeDecisionsCloseAndOpenTheSimulatedHand) {
     ASSERT_TRUE(c.start());
     ASSERT_TRUE(QTest::qWaitFor([&] { return connected.count() > 0; }, 2000));
     QSignalSpy acked(&c, &ExoController::commandAcknowledged);
+    EXPECT_EQ(c.lastStatus()->powerMask, 0); // like the real device: boots unpowered
+    ASSERT_TRUE(c.powerOnOpen());
     ASSERT_TRUE(c.setMode(exo::DeviceMode::Active));
-    ASSERT_TRUE(QTest::qWaitFor([&] { return acked.count() == 1; }, 1000));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return acked.count() == 2; }, 1000));
+    EXPECT_EQ(sim->maxPowerOnJumpDeci(), 0);
 
     exo::ActiveMode mode(exo::HandLimits::fromDeviceInfo(*c.deviceInfo()),
                          {100'000'000, 50.0, 60.0});
@@ -71,6 +74,7 @@ TEST(SimulatedExo, StoppingTheControllerRelaxesTheSimulatedHand) {
     QSignalSpy connected(&c, &ExoController::connected);
     ASSERT_TRUE(c.start());
     ASSERT_TRUE(QTest::qWaitFor([&] { return connected.count() > 0; }, 2000));
+    ASSERT_TRUE(c.powerOnOpen());
     ASSERT_TRUE(c.setMode(exo::DeviceMode::PassiveAssist));
     exo::TargetsCommand cmd;
     cmd.targetsDeci.fill(900);
@@ -83,17 +87,51 @@ TEST(SimulatedExo, StoppingTheControllerRelaxesTheSimulatedHand) {
 }
 
 TEST(SimulatedExo, AStallReportReachesTheHostAsAFault) {
+    exo::FirmwareConfig config;
+    config.feedbackMask = 0x1F; // stall detection needs position feedback
+    auto link = std::make_unique<engine::SimulatedExoLink>(config);
+    auto* sim = link.get();
+    ExoController c(std::move(link));
+    QSignalSpy connected(&c, &ExoController::connected);
+    ASSERT_TRUE(c.start());
+    ASSERT_TRUE(QTest::qWaitFor([&] { return connected.count() > 0; }, 2000));
+    EXPECT_TRUE(exo::stallDetectionAvailable(*c.deviceInfo()));
+    QSignalSpy acked(&c, &ExoController::commandAcknowledged);
+    ASSERT_TRUE(c.powerOnOpen());
+    ASSERT_TRUE(QTest::qWaitFor([&] { return acked.count() == 1; }, 1000));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return c.lastStatus()->powerMask == 0x1F; }, 1000));
+    QSignalSpy faults(&c, &ExoController::faultsRaised);
+    sim->reportStall(2);
+    ASSERT_TRUE(QTest::qWaitFor([&] { return faults.count() > 0; }, 1000));
+    EXPECT_EQ(faults.first().at(0).value<std::uint16_t>(), exo::kFaultStall);
+    EXPECT_EQ(c.lastStatus()->powerMask, 0x1F & ~(1U << 2));
+}
+
+TEST(SimulatedExo, AResetOfTheSimulatedBoardIsReportedAndKeepsTheHandUnpowered) {
     auto link = std::make_unique<engine::SimulatedExoLink>();
     auto* sim = link.get();
     ExoController c(std::move(link));
     QSignalSpy connected(&c, &ExoController::connected);
     ASSERT_TRUE(c.start());
     ASSERT_TRUE(QTest::qWaitFor([&] { return connected.count() > 0; }, 2000));
-    QSignalSpy faults(&c, &ExoController::faultsRaised);
-    sim->reportStall(2);
-    ASSERT_TRUE(QTest::qWaitFor([&] { return faults.count() > 0; }, 1000));
-    EXPECT_EQ(faults.first().at(0).value<std::uint16_t>(), exo::kFaultStall);
-    EXPECT_EQ(c.lastStatus()->powerMask, 0x1F & ~(1U << 2));
+    EXPECT_FALSE(exo::stallDetectionAvailable(*c.deviceInfo()));
+    QSignalSpy acked(&c, &ExoController::commandAcknowledged);
+    ASSERT_TRUE(c.powerOnOpen());
+    ASSERT_TRUE(QTest::qWaitFor([&] { return acked.count() == 1; }, 1000));
+    QSignalSpy restarted(&c, &ExoController::deviceRestarted);
+    sim->simulateReset(exo::ResetCause::BrownOut);
+    ASSERT_TRUE(QTest::qWaitFor([&] { return restarted.count() > 0; }, 1000));
+    EXPECT_TRUE(restarted.first().at(0).toString().contains(QStringLiteral("brown-out")));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return connected.count() == 2; }, 2000));
+    EXPECT_EQ(c.lastStatus()->powerMask, 0);
+    EXPECT_EQ(sim->core().status(0).powerMask, 0);
+    // Moved by hand while unpowered, then powered where it is: no jump.
+    sim->moveFingerByHand(0, 350);
+    EXPECT_EQ(sim->handAngleDeci(0), 350);
+    ASSERT_TRUE(c.powerOn({350, 0, 0, 0, 0}));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return acked.count() == 2; }, 1000));
+    EXPECT_EQ(sim->core().outputDeci(0), 350);
+    EXPECT_EQ(sim->maxPowerOnJumpDeci(), 0);
 }
 
 } // namespace

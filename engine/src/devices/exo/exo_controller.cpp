@@ -2,6 +2,8 @@
 #include <neurohand/engine/devices/exo_controller.h>
 
 #include <QLoggingCategory>
+#include <QMetaObject>
+#include <QThread>
 
 #include <chrono>
 #include <string>
@@ -32,11 +34,43 @@ Error nackError(std::uint8_t command, std::uint8_t code) {
     const auto nack = static_cast<exo::NackCode>(code);
     const bool safety = nack == exo::NackCode::OutOfRange || nack == exo::NackCode::SpeedLimit ||
                         nack == exo::NackCode::EStopLatched || nack == exo::NackCode::Faulted ||
-                        nack == exo::NackCode::NoHeartbeat || nack == exo::NackCode::WrongMode;
+                        nack == exo::NackCode::NoHeartbeat || nack == exo::NackCode::WrongMode ||
+                        nack == exo::NackCode::NotPowered || nack == exo::NackCode::StaleClear ||
+                        nack == exo::NackCode::PositionMismatch ||
+                        nack == exo::NackCode::HelloRequired;
     return Error{safety ? ErrorCode::Safety : ErrorCode::InvalidInput,
                  std::string("device refused ") + exo::commandName(command) + ": " +
                      exo::nackName(code)};
 }
+
+QString restartReason(std::optional<exo::ResetCause> cause) {
+    const QString head = QStringLiteral("the hand controller restarted");
+    if (!cause) {
+        return head + QStringLiteral(" (reset cause unknown)");
+    }
+    switch (*cause) {
+    case exo::ResetCause::PowerOn:
+        return head +
+               QStringLiteral(" (power-on: its supply was switched on or dipped, or its "
+                              "reset line was pulsed, e.g. by the USB-serial DTR/RTS lines)");
+    case exo::ResetCause::External:
+        return head + QStringLiteral(" (its reset pin was pulled)");
+    case exo::ResetCause::Software:
+        return head + QStringLiteral(" (software restart)");
+    case exo::ResetCause::Panic:
+        return head + QStringLiteral(" (its firmware crashed)");
+    case exo::ResetCause::Watchdog:
+        return head + QStringLiteral(" (its watchdog reset it after a hang)");
+    case exo::ResetCause::BrownOut:
+        return head + QStringLiteral(" (its own supply voltage dipped: brown-out)");
+    case exo::ResetCause::Unknown:
+        break;
+    }
+    return head + QStringLiteral(" (reset cause unknown)");
+}
+
+const std::string kUpdateFirmware =
+    "update the exoskeleton firmware to protocol version 2 (packaging/firmware/README.md)";
 
 } // namespace
 
@@ -105,6 +139,8 @@ void ExoController::stop() {
     m_link->close();
     m_parser.reset();
     m_state = State::Stopped;
+    m_handshakeDone = false;
+    m_restartPending = false;
     if (wasActive) {
         Q_EMIT disconnected(QStringLiteral("stopped by the host"));
     }
@@ -128,6 +164,7 @@ void ExoController::beginHandshake() {
     m_state = State::Connecting;
     m_parser.reset();
     m_info.reset();
+    m_status.reset();
     m_helloAttempts = 0;
     m_sinceLastFrame.start();
     m_hostStalledMs = 0;
@@ -135,6 +172,8 @@ void ExoController::beginHandshake() {
 }
 
 void ExoController::sendHello() {
+    m_handshakeDone = false;
+    m_heartbeatTimer.stop();
     ++m_helloAttempts;
     m_helloSeq = nextSeq();
     const std::uint8_t version = exo::kProtocolVersion;
@@ -207,6 +246,56 @@ Result<void> ExoController::setTargets(const exo::TargetsCommand& command) {
     return enqueue(Command::SetTargets, bytesOf(payload, sizeof payload));
 }
 
+Result<void>
+ExoController::powerOn(const std::array<std::uint16_t, exo::kFingerCount>& anglesDeci) {
+    if (!m_info || m_state != State::Connected) {
+        return fail(ErrorCode::DeviceNotFound, "exoskeleton not connected (power-on)");
+    }
+    for (std::size_t i = 0; i < exo::kFingerCount; ++i) {
+        const auto& limit = m_info->limits[i];
+        if (anglesDeci[i] < limit.minDeci || anglesDeci[i] > limit.maxDeci) {
+            return fail(ErrorCode::Safety,
+                        "power-on: finger " + std::to_string(i) + " angle " +
+                            std::to_string(anglesDeci[i]) + " (0.1 deg) outside " +
+                            std::to_string(limit.minDeci) + ".." + std::to_string(limit.maxDeci));
+        }
+    }
+    std::uint8_t payload[exo::kPowerOnSize];
+    exo::encodePowerOn(anglesDeci, payload);
+    return enqueue(Command::PowerOn, bytesOf(payload, sizeof payload));
+}
+
+Result<void> ExoController::powerOnOpen() {
+    if (!m_info) {
+        return fail(ErrorCode::DeviceNotFound, "exoskeleton not connected (power-on)");
+    }
+    std::array<std::uint16_t, exo::kFingerCount> open{};
+    for (std::size_t i = 0; i < exo::kFingerCount; ++i) {
+        open[i] = m_info->limits[i].minDeci;
+    }
+    return powerOn(open);
+}
+
+void ExoController::requestEmergencyStop() noexcept {
+    try {
+        if (QThread::currentThread() == thread()) {
+            runEmergencyStop();
+        } else {
+            QMetaObject::invokeMethod(this, &ExoController::runEmergencyStop, Qt::QueuedConnection);
+        }
+    } catch (const std::exception& e) {
+        qCCritical(lcExo) << "e-stop request failed:" << e.what();
+    } catch (...) {
+        qCCritical(lcExo) << "e-stop request failed";
+    }
+}
+
+void ExoController::runEmergencyStop() {
+    if (auto stopped = emergencyStop(); !stopped) {
+        Q_EMIT commandFailed(Command::EStop, stopped.error());
+    }
+}
+
 Result<void> ExoController::setMode(exo::DeviceMode mode) {
     const auto byte = static_cast<std::uint8_t>(mode);
     return enqueue(Command::SetMode, bytesOf(&byte, 1));
@@ -272,6 +361,7 @@ void ExoController::completeInFlight() {
 void ExoController::onAckTimeout() {
     ++m_stats.timeouts;
     if (m_state == State::Connecting) {
+        // No HELLO reply, or no first status after it: say HELLO again.
         if (m_helloAttempts <= m_options.maxRetransmissions) {
             ++m_stats.retransmissions;
             sendHello();
@@ -303,7 +393,7 @@ void ExoController::onAckTimeout() {
 }
 
 void ExoController::onHeartbeat() {
-    if (m_state != State::Connected) {
+    if (m_state != State::Connected && !(m_state == State::Connecting && m_handshakeDone)) {
         return;
     }
     const qint64 sinceTick = m_sinceHeartbeatTick.isValid() ? m_sinceHeartbeatTick.restart() : 0;
@@ -337,6 +427,11 @@ void ExoController::onLinkLost(const QString& reason) {
 void ExoController::dropConnection(const QString& reason) {
     m_heartbeatTimer.stop();
     m_ackTimer.stop();
+    m_handshakeDone = false;
+    if (m_restartPending) {
+        m_restartPending = false;
+        Q_EMIT deviceRestarted(restartReason(std::nullopt));
+    }
     const bool wasConnected = m_state == State::Connected;
     if (m_inFlight) {
         Q_EMIT commandFailed(m_inFlight->command,
@@ -372,42 +467,115 @@ void ExoController::onBytes(const QByteArray& bytes) {
                    });
 }
 
+void ExoController::onHelloReply(const exo::Frame& frame) {
+    exo::DeviceInfo info;
+    if (!exo::decodeDeviceInfo(frame.payload.data(), frame.length, info) ||
+        info.protocolVersion != exo::kProtocolVersion || info.fingerCount != exo::kFingerCount) {
+        m_ackTimer.stop();
+        Q_EMIT connectionFailed(Error{
+            ErrorCode::InvalidInput,
+            "exoskeleton speaks protocol version " + std::to_string(info.protocolVersion) +
+                " with " + std::to_string(info.fingerCount) + " fingers; this NeuroHand needs " +
+                std::to_string(exo::kProtocolVersion) + ": " + kUpdateFirmware});
+        dropConnection(QStringLiteral("protocol version mismatch"));
+        return;
+    }
+    if (m_restartPending || (m_lastBoot && *m_lastBoot != info.boot)) {
+        m_restartPending = false;
+        Q_EMIT deviceRestarted(restartReason(info.resetCause));
+    }
+    m_lastBoot = info.boot;
+    m_info = info;
+    m_handshakeDone = true;
+    // Connected once the first status arrives (the reply to this heartbeat): the caller then
+    // sees the latched faults, the power mask and the boot identity at once.
+    m_heartbeatTimer.start();
+    m_sinceHeartbeatTick.invalidate();
+    onHeartbeat(); // feed the watchdog at once
+    m_ackTimer.start(m_options.helloTimeoutMs);
+}
+
+void ExoController::failAllCommands(const Error& error) {
+    m_ackTimer.stop();
+    std::deque<Pending> queued;
+    queued.swap(m_queue);
+    if (m_inFlight) {
+        const Command command = m_inFlight->command;
+        m_inFlight.reset();
+        Q_EMIT commandFailed(command, error);
+    }
+    for (const auto& pending : queued) {
+        Q_EMIT commandFailed(pending.command, error);
+    }
+}
+
+void ExoController::onDeviceRestart(std::optional<exo::ResetCause> cause) {
+    qCWarning(lcExo) << "exoskeleton restarted; handshaking again";
+    failAllCommands(Error{ErrorCode::Safety, "cancelled: the hand controller restarted"});
+    if (cause) {
+        Q_EMIT deviceRestarted(restartReason(cause));
+    } else {
+        m_restartPending = true; // reported with the cause from the HELLO reply
+    }
+    if (m_state == State::Stopped || !m_link->isOpen()) {
+        return; // a slot above stopped the controller
+    }
+    beginHandshake();
+}
+
 void ExoController::onFrame(const exo::Frame& frame) {
     const auto command = static_cast<Command>(frame.command);
+    const bool helloRequired =
+        command == Command::Nack && frame.length == exo::kNackSize &&
+        frame.payload[1] == static_cast<std::uint8_t>(exo::NackCode::HelloRequired);
     if (m_state == State::Connecting) {
-        if (frame.seq != m_helloSeq) {
-            return;
-        }
-        if (command == Command::HelloReply) {
-            exo::DeviceInfo info;
-            if (!exo::decodeDeviceInfo(frame.payload.data(), frame.length, info) ||
-                info.protocolVersion != exo::kProtocolVersion ||
-                info.fingerCount != exo::kFingerCount) {
-                m_ackTimer.stop();
-                Q_EMIT connectionFailed(Error{ErrorCode::InvalidInput,
-                                              "HELLO reply: unsupported protocol version " +
-                                                  std::to_string(info.protocolVersion) +
-                                                  " (expected " +
-                                                  std::to_string(exo::kProtocolVersion) + ")"});
-                dropConnection(QStringLiteral("protocol version mismatch"));
+        if (!m_handshakeDone) {
+            if (frame.seq != m_helloSeq) {
                 return;
             }
-            m_ackTimer.stop();
-            m_info = info;
-            m_state = State::Connected;
-            m_heartbeatTimer.start();
-            m_sinceHeartbeatTick.invalidate();
-            onHeartbeat(); // feed the watchdog at once
-            Q_EMIT connected(info);
-            sendNext();
-        } else if (command == Command::Nack && frame.length == exo::kNackSize &&
-                   frame.payload[1] == static_cast<std::uint8_t>(exo::NackCode::VersionMismatch)) {
-            m_ackTimer.stop();
-            Q_EMIT connectionFailed(
-                Error{ErrorCode::InvalidInput,
-                      "device refused protocol version " + std::to_string(exo::kProtocolVersion)});
-            dropConnection(QStringLiteral("protocol version mismatch"));
+            if (command == Command::HelloReply) {
+                onHelloReply(frame);
+            } else if (command == Command::Nack && frame.length == exo::kNackSize &&
+                       frame.payload[1] ==
+                           static_cast<std::uint8_t>(exo::NackCode::VersionMismatch)) {
+                m_ackTimer.stop();
+                Q_EMIT connectionFailed(
+                    Error{ErrorCode::InvalidInput, "exoskeleton refused protocol version " +
+                                                       std::to_string(exo::kProtocolVersion) +
+                                                       ": " + kUpdateFirmware});
+                dropConnection(QStringLiteral("protocol version mismatch"));
+            }
+            return;
         }
+        // HELLO answered; waiting for the first status.
+        if (helloRequired) {
+            onDeviceRestart(std::nullopt); // it reset right after the HELLO
+            return;
+        }
+        if (command != Command::Status) {
+            return;
+        }
+        exo::DeviceStatus status;
+        if (!exo::decodeStatus(frame.payload.data(), frame.length, status)) {
+            return;
+        }
+        if (status.boot != m_info->boot) {
+            onDeviceRestart(status.resetCause);
+            return;
+        }
+        m_ackTimer.stop();
+        onStatus(status);
+        if (m_state != State::Connecting || !m_handshakeDone) {
+            return; // a slot reacted (stop, e-stop during the handshake)
+        }
+        m_state = State::Connected;
+        Q_EMIT connected(*m_info);
+        sendNext();
+        return;
+    }
+    if (helloRequired) {
+        ++m_stats.nacks;
+        onDeviceRestart(std::nullopt);
         return;
     }
     switch (command) {
@@ -415,6 +583,11 @@ void ExoController::onFrame(const exo::Frame& frame) {
         exo::DeviceStatus status;
         if (!exo::decodeStatus(frame.payload.data(), frame.length, status)) {
             qCWarning(lcExo) << "malformed status frame, length" << frame.length;
+            return;
+        }
+        if (m_info && status.boot != m_info->boot) {
+            m_lastBoot = status.boot; // reported now, with its cause; not again after HELLO
+            onDeviceRestart(status.resetCause);
             return;
         }
         onStatus(status);
@@ -429,8 +602,20 @@ void ExoController::onFrame(const exo::Frame& frame) {
             frame.payload[0] == static_cast<std::uint8_t>(m_inFlight->command)) {
             const Command done = m_inFlight->command;
             const std::uint8_t seq = m_inFlight->seq;
+            std::optional<exo::TargetsCommand> targets;
+            if (done == Command::SetTargets) {
+                exo::TargetsCommand accepted;
+                if (exo::decodeTargets(udata(m_inFlight->payload),
+                                       static_cast<std::size_t>(m_inFlight->payload.size()),
+                                       accepted)) {
+                    targets = accepted;
+                }
+            }
             completeInFlight();
             Q_EMIT commandAcknowledged(done, seq);
+            if (targets) {
+                Q_EMIT targetsAcknowledged(*targets);
+            }
         }
         return;
     case Command::Nack: {
@@ -459,12 +644,16 @@ void ExoController::onFrame(const exo::Frame& frame) {
 }
 
 void ExoController::onStatus(const exo::DeviceStatus& status) {
-    const std::uint16_t before = m_status ? m_status->faults : 0;
+    const std::uint16_t before = m_lastFaults;
     m_status = status;
+    m_lastFaults = status.faults;
     Q_EMIT statusReceived(status);
-    const auto fresh = static_cast<std::uint16_t>(status.faults & ~before);
-    if (fresh != 0) {
-        Q_EMIT faultsRaised(fresh, status.faults);
+    if (status.faults != before) {
+        Q_EMIT faultsChanged(before, status.faults);
+        const auto fresh = static_cast<std::uint16_t>(status.faults & ~before);
+        if (fresh != 0) {
+            Q_EMIT faultsRaised(fresh, status.faults);
+        }
     }
 }
 

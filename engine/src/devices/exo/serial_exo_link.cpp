@@ -3,13 +3,19 @@
 #include <neurohand/engine/devices/simulated_exo.h>
 
 #include <QFileInfo>
+#include <QLoggingCategory>
 
 #include <string>
 
 namespace neurohand::engine {
 
+namespace {
+// Warnings only by default: a pseudo-terminal refusing the modem-line ioctls is not news.
+Q_LOGGING_CATEGORY(lcSerial, "neurohand.engine.exo.serial", QtWarningMsg)
+} // namespace
+
 std::unique_ptr<ExoLink> makeExoLink(const QString& port, qint32 baudRate) {
-    if (port == QLatin1String("simulated")) {
+    if (port.isEmpty() || port == QLatin1String("simulated")) {
         return std::make_unique<SimulatedExoLink>();
     }
     return std::make_unique<SerialExoLink>(port, baudRate);
@@ -51,6 +57,16 @@ Result<void> SerialExoLink::open() {
         return fail(ErrorCode::Io, "serial port " + m_portName.toStdString() +
                                        ": cannot set 8N1 at " + std::to_string(m_baudRate) +
                                        " baud: " + why);
+    }
+    // RTS first: on an ESP32 DevKit, RTS asserted without DTR pulls EN low (reset). Linux raised
+    // both on open; dropping DTR first would pass through exactly that state. On a
+    // pseudo-terminal these calls are not supported and fail harmlessly.
+    const bool rtsOff = m_port.setRequestToSend(false);
+    const bool dtrOff = m_port.setDataTerminalReady(false);
+    if (!rtsOff || !dtrOff) {
+        qCDebug(lcSerial) << "cannot de-assert RTS/DTR on" << m_portName << ":"
+                          << m_port.errorString();
+        m_port.clearError();
     }
     m_port.clear(); // stale bytes from before the open
     return {};

@@ -11,6 +11,7 @@
 #include <QObject>
 #include <QTimer>
 
+#include <array>
 #include <cstdint>
 #include <deque>
 #include <memory>
@@ -44,14 +45,22 @@ struct ExoLinkStats {
     std::uint32_t hostStalls = 0;
 };
 
-/// Host controller of the exoskeleton (docs/exo-protocol.md): opens the link, checks the HELLO
-/// version, sends a heartbeat every heartbeatIntervalMs while connected, sends commands one at a
-/// time with retransmission on NACK(bad-crc) or timeout, tracks the device status, and reconnects
-/// after the link breaks. Heartbeats stop when the controller stops, so the device relaxes.
+/// Host controller of the exoskeleton (docs/exo-protocol.md, protocol version 2): opens the link,
+/// checks the HELLO version, sends a heartbeat every heartbeatIntervalMs while connected, sends
+/// commands one at a time with retransmission on NACK(bad-crc) or timeout, tracks the device
+/// status and boot identity, and reconnects after the link breaks. Heartbeats stop when the
+/// controller stops, so the device relaxes.
 ///
-/// Threading: a QObject of one thread (the engine's exoskeleton thread or the GUI thread in
-/// simple tools); call every method from that thread. Commands are validated against the limits
-/// of the HELLO reply before they are queued: a bad target never reaches the wire.
+/// The controller never sends CLEAR_ESTOP, CLEAR_FAULTS or POWER_ON by itself — not on connect,
+/// not on reconnect, not after a device restart: each is an operator action (the therapist
+/// confirms the hand is open and relaxed) that the caller makes through clearEmergencyStop(),
+/// clearFaults() and powerOn(). A version-1 device is refused (connectionFailed: update the
+/// firmware), because its CLEAR_* re-power the servos at a stored angle.
+///
+/// Threading: a QObject of one thread (a dedicated exoskeleton thread in a session, or the GUI
+/// thread in simple tools); call every method from that thread, except requestEmergencyStop(),
+/// which any thread may call. Commands are validated against the limits of the HELLO reply before
+/// they are queued: a bad target never reaches the wire.
 class ExoController : public QObject {
     Q_OBJECT
 public:
@@ -65,35 +74,55 @@ public:
     /// (with autoReconnect, a failed open is retried). Error: the first open failure.
     [[nodiscard]] Result<void> start();
     /// Sends SET_MODE idle (the device relaxes the hand to open), stops heartbeats and closes the
-    /// link. Should that last frame be lost, the device watchdog relaxes the hand after 250 ms.
+    /// link; no reconnect. Should that last frame be lost, the device watchdog relaxes the hand
+    /// after 250 ms.
     void stop();
 
     [[nodiscard]] State state() const noexcept { return m_state; }
     [[nodiscard]] bool isConnected() const noexcept { return m_state == State::Connected; }
-    /// From the HELLO reply of the current connection.
+    /// From the HELLO reply of the current connection (limits, boot identity, reset cause,
+    /// feedback wiring).
     [[nodiscard]] const std::optional<exo::DeviceInfo>& deviceInfo() const noexcept {
         return m_info;
     }
-    /// Latest status frame (reply to a heartbeat or status request, or a fault report).
+    /// Latest status frame (reply to a heartbeat or status request, or a fault report). Valid
+    /// inside a slot of connected(): that signal follows the first status of the connection.
     [[nodiscard]] const std::optional<exo::DeviceStatus>& lastStatus() const noexcept {
         return m_status;
     }
     [[nodiscard]] const ExoLinkStats& stats() const noexcept { return m_stats; }
     [[nodiscard]] ExoLink& link() noexcept { return *m_link; }
 
-    /// Queues new finger targets. A newer setTargets replaces a queued (not yet sent) one.
+    /// Queues new finger targets. A newer setTargets replaces a queued (not yet sent) one. The
+    /// device refuses them (commandFailed, Safety) unless every servo is powered (powerOn()).
     /// Errors: DeviceNotFound when not connected; Safety when a target lies outside the device
     /// limits or the speed is 0 or above the device cap.
     [[nodiscard]] Result<void> setTargets(const exo::TargetsCommand& command);
     [[nodiscard]] Result<void> setMode(exo::DeviceMode mode);
-    /// Sends an e-stop at once, ahead of and instead of everything queued. Also valid while
-    /// connecting (it is then sent as soon as the port is open). Error: DeviceNotFound.
+    /// Sends an e-stop at once, ahead of and instead of everything queued (those commands fail
+    /// with Safety). Also valid while connecting. Error: DeviceNotFound when the link is closed.
     [[nodiscard]] Result<void> emergencyStop();
+    /// emergencyStop() from any thread, without waiting: at once on the controller's thread,
+    /// otherwise posted to it (queued). A failure is reported as commandFailed(EStop, error).
+    void requestEmergencyStop() noexcept;
+    /// CLEAR_ESTOP / CLEAR_FAULTS: release latches; the servos stay as they are (an e-stop left
+    /// them unpowered: powerOn() next). Refused by the device without a live heartbeat.
     [[nodiscard]] Result<void> clearEmergencyStop();
     [[nodiscard]] Result<void> clearFaults();
+    /// POWER_ON: powers every unpowered servo at `anglesDeci` (0.1°), where the therapist has
+    /// confirmed the fingers are (or, for a finger with position feedback, its measured angle,
+    /// which the device then checks). Powered servos are left alone. Errors: DeviceNotFound when
+    /// not connected; Safety when an angle lies outside the device limits.
+    [[nodiscard]] Result<void>
+    powerOn(const std::array<std::uint16_t, exo::kFingerCount>& anglesDeci);
+    /// powerOn() with every finger at its open (minimum) limit: only after the therapist has
+    /// confirmed that the hand is open and relaxed.
+    [[nodiscard]] Result<void> powerOnOpen();
     [[nodiscard]] Result<void> requestStatus();
 
 Q_SIGNALS:
+    /// Handshake done and the first status of this connection received (lastStatus() is set).
+    /// Emitted again after the controller re-handshakes a restarted device.
     void connected(const neurohand::engine::exo::DeviceInfo& info);
     /// Handshake failed (wrong protocol version, no reply, open error).
     void connectionFailed(const neurohand::Error& error);
@@ -102,6 +131,16 @@ Q_SIGNALS:
     void statusReceived(const neurohand::engine::exo::DeviceStatus& status);
     /// New fault bits appeared in a status.
     void faultsRaised(std::uint16_t newFaults, std::uint16_t allFaults);
+    /// The fault bits differ from the previous status (across connections too): bits that
+    /// appear and bits that vanish (a vanished e-stop bit means the latch was released).
+    void faultsChanged(std::uint16_t previous, std::uint16_t current);
+    /// The device restarted unexpectedly: its boot identity changed within a connection or
+    /// between two connections of this controller, or it answered HELLO_REQUIRED (the controller
+    /// then re-handshakes by itself; connected() follows). `reason`: plain English, naming the
+    /// reset cause when known. The restarted device has every servo unpowered.
+    void deviceRestarted(const QString& reason);
+    /// The device acknowledged a SET_TARGETS: the targets it accepted.
+    void targetsAcknowledged(const neurohand::engine::exo::TargetsCommand& command);
     /// The device acknowledged a command (not heartbeats).
     void commandAcknowledged(neurohand::engine::exo::Command command, std::uint8_t seq);
     /// The device refused a command, or it stayed unanswered after every retransmission.
@@ -132,6 +171,10 @@ private:
     void onStatus(const exo::DeviceStatus& status);
     void completeInFlight();
     void dropConnection(const QString& reason);
+    void runEmergencyStop();
+    void onHelloReply(const exo::Frame& frame);
+    void onDeviceRestart(std::optional<exo::ResetCause> cause);
+    void failAllCommands(const Error& error);
     std::uint8_t nextSeq();
 
     std::unique_ptr<ExoLink> m_link;
@@ -140,6 +183,10 @@ private:
     exo::FrameParser m_parser;
     std::optional<exo::DeviceInfo> m_info;
     std::optional<exo::DeviceStatus> m_status;
+    std::optional<exo::BootId> m_lastBoot; ///< the device boot this controller last talked to
+    std::uint16_t m_lastFaults = 0;        ///< fault bits of the last status (any connection)
+    bool m_handshakeDone = false;          ///< HELLO reply of this connection received
+    bool m_restartPending = false;         ///< HELLO_REQUIRED seen: report with the reset cause
     std::deque<Pending> m_queue;
     std::optional<Pending> m_inFlight;
     std::uint8_t m_seq = 0;

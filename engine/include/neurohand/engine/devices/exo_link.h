@@ -36,8 +36,13 @@ Q_SIGNALS:
     void linkLost(const QString& reason);
 };
 
-/// Opens nothing yet: "simulated" gives the in-process simulated exoskeleton, anything else a
-/// serial port path at `baudRate`.
-[[nodiscard]] std::unique_ptr<ExoLink> makeExoLink(const QString& port, qint32 baudRate = 115200);
+/// Baud rate of the exoskeleton's serial line (docs/exo-protocol.md, "Physical layer").
+inline constexpr qint32 kExoDefaultBaudRate = 115200;
+
+/// The one place that picks an exoskeleton link. Opens nothing yet: "simulated" (or an empty
+/// name) gives the in-process simulated exoskeleton, anything else a serial port path at
+/// `baudRate`.
+[[nodiscard]] std::unique_ptr<ExoLink> makeExoLink(const QString& port,
+                                                   qint32 baudRate = kExoDefaultBaudRate);
 
 } // namespace neurohand::engine
