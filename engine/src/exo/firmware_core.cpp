@@ -156,6 +156,10 @@ void FirmwareCore::handleFrame(const Frame& frame, std::uint32_t nowMs) noexcept
         sendStatus(frame.seq, nowMs);
         return;
     case Command::SetTargets:
+        if (frame.length != kSetTargetsSize) {
+            nack(frame.seq, frame.command, NackCode::BadLength);
+            return;
+        }
         if (needHello()) {
             handleSetTargets(frame, nowMs);
         }

@@ -137,6 +137,10 @@ TEST(FirmwareCore, OnlyHelloEStopAndStatusRequestAreServedBeforeHello) {
             << exo::commandName(static_cast<std::uint8_t>(command));
     }
     EXPECT_FALSE(b.core.heartbeatLive(b.nowMs)); // a refused heartbeat does not feed the watchdog
+    // The length is checked first, as documented.
+    EXPECT_EQ(replyCode(b.send(Command::SetTargets, {1, 2})),
+              static_cast<int>(NackCode::BadLength));
+    EXPECT_EQ(replyCode(b.send(Command::Heartbeat, {1})), static_cast<int>(NackCode::BadLength));
     const auto status = b.send(Command::StatusRequest);
     ASSERT_EQ(status.size(), 1U);
     EXPECT_EQ(status[0].command, static_cast<std::uint8_t>(Command::Status));
