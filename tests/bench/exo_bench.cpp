@@ -71,6 +71,11 @@ struct Rig {
         if (!controller->start() || !spinUntil([&] { return connected; })) {
             return false;
         }
+        // The pty hand is a test rig: powering it at the open angle needs no confirmation.
+        if (!controller->powerOnOpen() || !spinUntil([&] { return acked; })) {
+            return false;
+        }
+        acked = false;
         if (!controller->setMode(exo::DeviceMode::Active) || !spinUntil([&] { return acked; })) {
             return false;
         }
