@@ -2,6 +2,7 @@
 // ExoController against the in-process simulated exoskeleton (the same firmware core).
 #include <neurohand/engine/devices/exo_controller.h>
 #include <neurohand/engine/devices/simulated_exo.h>
+#include <neurohand/engine/exo/frame.h>
 #include <neurohand/engine/exo/modes.h>
 
 #include <QSignalSpy>
@@ -23,6 +24,60 @@ std::int64_t nowNs() {
     return std::chrono::duration_cast<std::chrono::nanoseconds>(
                std::chrono::steady_clock::now().time_since_epoch())
         .count();
+}
+
+/// A device with version-1 firmware: answers any HELLO with a 33-byte version-1 HELLO_REPLY.
+class VersionOneLink final : public engine::ExoLink {
+public:
+    Result<void> open() override {
+        m_open = true;
+        return {};
+    }
+    void close() override { m_open = false; }
+    [[nodiscard]] bool isOpen() const override { return m_open; }
+    Result<void> write(const QByteArray& bytes) override {
+        m_parser.parse(
+            reinterpret_cast<const std::uint8_t*>(bytes.constData()),
+            static_cast<std::size_t>(bytes.size()),
+            [this](exo::ParseStatus s, const exo::Frame& f) {
+                if (s != exo::ParseStatus::Frame ||
+                    f.command != static_cast<std::uint8_t>(exo::Command::Hello)) {
+                    return;
+                }
+                std::uint8_t reply[exo::kDeviceInfoSizeV1] = {1, 1, 0, 0, 5};
+                std::uint8_t frame[exo::kMaxFrameSize];
+                const auto n =
+                    exo::encodeFrame(f.seq, static_cast<std::uint8_t>(exo::Command::HelloReply),
+                                     reply, sizeof reply, frame, sizeof frame);
+                const QByteArray out(reinterpret_cast<const char*>(frame),
+                                     static_cast<qsizetype>(n));
+                QMetaObject::invokeMethod(
+                    this, [this, out] { Q_EMIT bytesReceived(out); }, Qt::QueuedConnection);
+            });
+        return {};
+    }
+    [[nodiscard]] QString description() const override { return QStringLiteral("v1 device"); }
+
+private:
+    exo::FrameParser m_parser;
+    bool m_open = false;
+};
+
+TEST(SimulatedExo, AVersionOneDeviceIsRefusedWithAnUpdateMessage) {
+    engine::ExoControllerOptions options;
+    options.autoReconnect = false;
+    ExoController c(std::make_unique<VersionOneLink>(), options);
+    QSignalSpy failed(&c, &ExoController::connectionFailed);
+    QSignalSpy connected(&c, &ExoController::connected);
+    ASSERT_TRUE(c.start());
+    ASSERT_TRUE(QTest::qWaitFor([&] { return failed.count() > 0; }, 2000));
+    const auto error = failed.first().at(0).value<Error>();
+    EXPECT_EQ(error.code, ErrorCode::InvalidInput);
+    EXPECT_NE(error.detail.find("version 1"), std::string::npos) << error.detail;
+    EXPECT_NE(error.detail.find("update the exoskeleton firmware"), std::string::npos)
+        << error.detail;
+    EXPECT_EQ(connected.count(), 0);
+    EXPECT_FALSE(c.isConnected());
 }
 
 TEST(SimulatedExo, MakeExoLinkGivesTheSimulatedHandForTheNameSimulated) {
