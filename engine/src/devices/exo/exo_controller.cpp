@@ -482,7 +482,11 @@ void ExoController::onHelloReply(const exo::Frame& frame) {
     }
     if (m_restartPending || (m_lastBoot && *m_lastBoot != info.boot)) {
         m_restartPending = false;
+        m_lastBoot = info.boot;
         Q_EMIT deviceRestarted(restartReason(info.resetCause));
+        if (m_state != State::Connecting || !m_link->isOpen()) {
+            return; // a slot stopped the controller
+        }
     }
     m_lastBoot = info.boot;
     m_info = info;
