@@ -2,7 +2,7 @@
 neurohand_add_gtest(neurohand_exo_test
     LABELS unit
     SOURCES frame_test.cpp firmware_core_test.cpp safety_invariants_test.cpp modes_test.cpp
-            exo_test_util.h
+            exo_test_util.h exo_invariants.h
     LIBRARIES neurohand::exo)
 
 # The Arduino sketch compiles the core through packaging/firmware/neurohand_exo/neurohand_core.cpp

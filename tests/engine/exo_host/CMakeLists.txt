@@ -28,4 +28,7 @@ gtest_discover_tests(neurohand_exo_host_test
     PROPERTIES
         LABELS integration
         TIMEOUT 120
+        # Real-time tests against a 250 ms device watchdog: two of them side by side on a loaded
+        # 2-core machine starve each other's heartbeat threads (seen: a watchdog trip mid-move).
+        RUN_SERIAL TRUE
         ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
