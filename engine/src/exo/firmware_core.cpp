@@ -237,6 +237,10 @@ void FirmwareCore::handleClear(const Frame& frame, std::uint32_t nowMs) noexcept
         nack(frame.seq, frame.command, NackCode::NoHeartbeat);
         return;
     }
+    if (clearEStop && m_eStopButton) {
+        nack(frame.seq, frame.command, NackCode::EStopLatched); // the button is still pressed
+        return;
+    }
     if (clearEStop) {
         if ((m_faults & kFaultEStop) != 0) {
             // The servos stay unpowered (the finger may have been moved meanwhile): only POWER_ON
@@ -417,6 +421,13 @@ void FirmwareCore::emergencyStop() noexcept {
         persist();
     }
     raiseFault(kFaultEStop);
+}
+
+void FirmwareCore::setEStopButton(bool pressed) noexcept {
+    m_eStopButton = pressed;
+    if (pressed) {
+        emergencyStop();
+    }
 }
 
 void FirmwareCore::reportMeasuredDeci(std::size_t finger, std::uint16_t angleDeci,

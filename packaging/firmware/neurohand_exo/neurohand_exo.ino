@@ -248,9 +248,8 @@ void loop() {
         const size_t n = Serial.readBytes(rx, min(static_cast<int>(sizeof rx), Serial.available()));
         g_core->receive(rx, n, now);
     }
-    if (digitalRead(kEStopPin) == HIGH) {
-        g_core->emergencyStop(); // as long as it is pressed: a clear cannot win against it
-    }
+    // Pressed (or its wire cut) latches, and no CLEAR_ESTOP is accepted until it is released.
+    g_core->setEStopButton(digitalRead(kEStopPin) == HIGH);
     if (now - g_lastSupplyMs >= kSupplyPeriodMs) {
         g_lastSupplyMs = now;
         g_core->reportSupplyMv(static_cast<uint16_t>(analogReadMilliVolts(kSupplyAdcPin) * 2));

@@ -405,6 +405,21 @@ TEST(FirmwareCore, ClearEStopNeedsALiveHeartbeatNewerThanTheEStop) {
     EXPECT_NE(b.status().faults & exo::kFaultEStop, 0);
 }
 
+TEST(FirmwareCore, ClearEStopIsRefusedWhileTheButtonIsStillPressed) {
+    Board b;
+    b.arm();
+    b.core.setEStopButton(true);
+    b.send(Command::Heartbeat);
+    EXPECT_EQ(replyCode(b.send(Command::ClearEStop)), static_cast<int>(NackCode::EStopLatched));
+    EXPECT_NE(b.status().faults & exo::kFaultEStop, 0);
+    b.core.setEStopButton(false); // released: still latched until cleared
+    EXPECT_NE(b.status().faults & exo::kFaultEStop, 0);
+    b.send(Command::Heartbeat);
+    EXPECT_EQ(replyCode(b.send(Command::ClearEStop)), 0);
+    EXPECT_EQ(b.status().faults & exo::kFaultEStop, 0);
+    EXPECT_EQ(b.status().powerMask, 0);
+}
+
 TEST(FirmwareCore, ClearFaultsWithoutHeartbeatDoesNotStopTheWatchdogRelax) {
     Board b;
     b.arm();

@@ -54,6 +54,7 @@ struct Fuzzer {
     int resets = 0;
     int powerOns = 0;
     int estopClears = 0;
+    bool buttonPressed = false;
 
     Fuzzer(std::uint32_t seed, const exo::FirmwareConfig& cfg)
         : rng(seed)
@@ -179,6 +180,12 @@ struct Fuzzer {
             } else if (rng() % 80 == 0) {
                 hook([](Fuzzer& f) { f.core->emergencyStop(); });
                 checker.onLocalEStop();
+            } else if (rng() % (buttonPressed ? 2U : 600U) == 0) {
+                buttonPressed = !buttonPressed; // the button as a level, held for a while
+                hook([](Fuzzer& f) { f.core->setEStopButton(f.buttonPressed); });
+                if (buttonPressed) {
+                    checker.onLocalEStop();
+                }
             }
             break;
         case 11:

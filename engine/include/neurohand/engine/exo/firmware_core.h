@@ -109,6 +109,10 @@ public:
     void reportSupplyMv(std::uint16_t supplyMv) noexcept;
     void reportStall(std::size_t finger) noexcept;
     void emergencyStop() noexcept;
+    /// The board's e-stop button as a level (call every loop): pressed latches like
+    /// emergencyStop(), and while it stays pressed (or its wire is cut) CLEAR_ESTOP is refused
+    /// with ESTOP_LATCHED.
+    void setEStopButton(bool pressed) noexcept;
     /// Position feedback of a finger in config().feedbackMask (0.1° of finger angle, after the
     /// calibration of the sketch); call every tick. Ignored for other fingers. POWER_ON powers a
     /// feedback finger at this angle, and tick() detects a stall from it.
@@ -184,6 +188,7 @@ private:
     BootId m_boot;
     ResetCause m_resetCause = ResetCause::Unknown;
     bool m_helloSeen = false;
+    bool m_eStopButton = false;
     /// Latch events (e-stop, blocking fault) since boot, and whether a heartbeat arrived after
     /// the newest one: a CLEAR_* needs it.
     std::uint32_t m_latchEvents = 0;
