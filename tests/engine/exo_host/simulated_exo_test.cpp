@@ -2,6 +2,7 @@
 // ExoController against the in-process simulated exoskeleton (the same firmware core).
 #include <neurohand/engine/devices/exo_controller.h>
 #include <neurohand/engine/devices/simulated_exo.h>
+#include <neurohand/engine/exo/frame.h>
 #include <neurohand/engine/exo/modes.h>
 
 #include <QSignalSpy>
@@ -25,6 +26,60 @@ std::int64_t nowNs() {
         .count();
 }
 
+/// A device with version-1 firmware: answers any HELLO with a 33-byte version-1 HELLO_REPLY.
+class VersionOneLink final : public engine::ExoLink {
+public:
+    Result<void> open() override {
+        m_open = true;
+        return {};
+    }
+    void close() override { m_open = false; }
+    [[nodiscard]] bool isOpen() const override { return m_open; }
+    Result<void> write(const QByteArray& bytes) override {
+        m_parser.parse(
+            reinterpret_cast<const std::uint8_t*>(bytes.constData()),
+            static_cast<std::size_t>(bytes.size()),
+            [this](exo::ParseStatus s, const exo::Frame& f) {
+                if (s != exo::ParseStatus::Frame ||
+                    f.command != static_cast<std::uint8_t>(exo::Command::Hello)) {
+                    return;
+                }
+                std::uint8_t reply[exo::kDeviceInfoSizeV1] = {1, 1, 0, 0, 5};
+                std::uint8_t frame[exo::kMaxFrameSize];
+                const auto n =
+                    exo::encodeFrame(f.seq, static_cast<std::uint8_t>(exo::Command::HelloReply),
+                                     reply, sizeof reply, frame, sizeof frame);
+                const QByteArray out(reinterpret_cast<const char*>(frame),
+                                     static_cast<qsizetype>(n));
+                QMetaObject::invokeMethod(
+                    this, [this, out] { Q_EMIT bytesReceived(out); }, Qt::QueuedConnection);
+            });
+        return {};
+    }
+    [[nodiscard]] QString description() const override { return QStringLiteral("v1 device"); }
+
+private:
+    exo::FrameParser m_parser;
+    bool m_open = false;
+};
+
+TEST(SimulatedExo, AVersionOneDeviceIsRefusedWithAnUpdateMessage) {
+    engine::ExoControllerOptions options;
+    options.autoReconnect = false;
+    ExoController c(std::make_unique<VersionOneLink>(), options);
+    QSignalSpy failed(&c, &ExoController::connectionFailed);
+    QSignalSpy connected(&c, &ExoController::connected);
+    ASSERT_TRUE(c.start());
+    ASSERT_TRUE(QTest::qWaitFor([&] { return failed.count() > 0; }, 2000));
+    const auto error = failed.first().at(0).value<Error>();
+    EXPECT_EQ(error.code, ErrorCode::InvalidInput);
+    EXPECT_NE(error.detail.find("version 1"), std::string::npos) << error.detail;
+    EXPECT_NE(error.detail.find("update the exoskeleton firmware"), std::string::npos)
+        << error.detail;
+    EXPECT_EQ(connected.count(), 0);
+    EXPECT_FALSE(c.isConnected());
+}
+
 TEST(SimulatedExo, MakeExoLinkGivesTheSimulatedHandForTheNameSimulated) {
     const auto link = engine::makeExoLink(QStringLiteral("simulated"));
     EXPECT_EQ(link->description(), QStringLiteral("simulated"));
@@ -42,8 +97,11 @@ TEST(SimulatedExo, ActiveModeDecisionsCloseAndOpenTheSimulatedHand) {
     ASSERT_TRUE(c.start());
     ASSERT_TRUE(QTest::qWaitFor([&] { return connected.count() > 0; }, 2000));
     QSignalSpy acked(&c, &ExoController::commandAcknowledged);
+    EXPECT_EQ(c.lastStatus()->powerMask, 0); // like the real device: boots unpowered
+    ASSERT_TRUE(c.powerOnOpen());
     ASSERT_TRUE(c.setMode(exo::DeviceMode::Active));
-    ASSERT_TRUE(QTest::qWaitFor([&] { return acked.count() == 1; }, 1000));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return acked.count() == 2; }, 1000));
+    EXPECT_EQ(sim->maxPowerOnJumpDeci(), 0);
 
     exo::ActiveMode mode(exo::HandLimits::fromDeviceInfo(*c.deviceInfo()),
                          {100'000'000, 50.0, 60.0});
@@ -71,6 +129,7 @@ TEST(SimulatedExo, StoppingTheControllerRelaxesTheSimulatedHand) {
     QSignalSpy connected(&c, &ExoController::connected);
     ASSERT_TRUE(c.start());
     ASSERT_TRUE(QTest::qWaitFor([&] { return connected.count() > 0; }, 2000));
+    ASSERT_TRUE(c.powerOnOpen());
     ASSERT_TRUE(c.setMode(exo::DeviceMode::PassiveAssist));
     exo::TargetsCommand cmd;
     cmd.targetsDeci.fill(900);
@@ -83,17 +142,51 @@ TEST(SimulatedExo, StoppingTheControllerRelaxesTheSimulatedHand) {
 }
 
 TEST(SimulatedExo, AStallReportReachesTheHostAsAFault) {
+    exo::FirmwareConfig config;
+    config.feedbackMask = 0x1F; // stall detection needs position feedback
+    auto link = std::make_unique<engine::SimulatedExoLink>(config);
+    auto* sim = link.get();
+    ExoController c(std::move(link));
+    QSignalSpy connected(&c, &ExoController::connected);
+    ASSERT_TRUE(c.start());
+    ASSERT_TRUE(QTest::qWaitFor([&] { return connected.count() > 0; }, 2000));
+    EXPECT_TRUE(exo::stallDetectionAvailable(*c.deviceInfo()));
+    QSignalSpy acked(&c, &ExoController::commandAcknowledged);
+    ASSERT_TRUE(c.powerOnOpen());
+    ASSERT_TRUE(QTest::qWaitFor([&] { return acked.count() == 1; }, 1000));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return c.lastStatus()->powerMask == 0x1F; }, 1000));
+    QSignalSpy faults(&c, &ExoController::faultsRaised);
+    sim->reportStall(2);
+    ASSERT_TRUE(QTest::qWaitFor([&] { return faults.count() > 0; }, 1000));
+    EXPECT_EQ(faults.first().at(0).value<std::uint16_t>(), exo::kFaultStall);
+    EXPECT_EQ(c.lastStatus()->powerMask, 0x1F & ~(1U << 2));
+}
+
+TEST(SimulatedExo, AResetOfTheSimulatedBoardIsReportedAndKeepsTheHandUnpowered) {
     auto link = std::make_unique<engine::SimulatedExoLink>();
     auto* sim = link.get();
     ExoController c(std::move(link));
     QSignalSpy connected(&c, &ExoController::connected);
     ASSERT_TRUE(c.start());
     ASSERT_TRUE(QTest::qWaitFor([&] { return connected.count() > 0; }, 2000));
-    QSignalSpy faults(&c, &ExoController::faultsRaised);
-    sim->reportStall(2);
-    ASSERT_TRUE(QTest::qWaitFor([&] { return faults.count() > 0; }, 1000));
-    EXPECT_EQ(faults.first().at(0).value<std::uint16_t>(), exo::kFaultStall);
-    EXPECT_EQ(c.lastStatus()->powerMask, 0x1F & ~(1U << 2));
+    EXPECT_FALSE(exo::stallDetectionAvailable(*c.deviceInfo()));
+    QSignalSpy acked(&c, &ExoController::commandAcknowledged);
+    ASSERT_TRUE(c.powerOnOpen());
+    ASSERT_TRUE(QTest::qWaitFor([&] { return acked.count() == 1; }, 1000));
+    QSignalSpy restarted(&c, &ExoController::deviceRestarted);
+    sim->simulateReset(exo::ResetCause::BrownOut);
+    ASSERT_TRUE(QTest::qWaitFor([&] { return restarted.count() > 0; }, 1000));
+    EXPECT_TRUE(restarted.first().at(0).toString().contains(QStringLiteral("brown-out")));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return connected.count() == 2; }, 2000));
+    EXPECT_EQ(c.lastStatus()->powerMask, 0);
+    EXPECT_EQ(sim->core().status(0).powerMask, 0);
+    // Moved by hand while unpowered, then powered where it is: no jump.
+    sim->moveFingerByHand(0, 350);
+    EXPECT_EQ(sim->handAngleDeci(0), 350);
+    ASSERT_TRUE(c.powerOn({350, 0, 0, 0, 0}));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return acked.count() == 2; }, 1000));
+    EXPECT_EQ(sim->core().outputDeci(0), 350);
+    EXPECT_EQ(sim->maxPowerOnJumpDeci(), 0);
 }
 
 } // namespace
