@@ -115,8 +115,37 @@ void PtyDevice::deliverToCore(const std::uint8_t* data, std::size_t size, std::u
             m_received.push_back({static_cast<exo::Command>(f.command), f.seq, at});
         }
     });
+    if (m_faults.refuseSetTargets) {
+        m_refuseFilter.parse(data, size, [&](exo::ParseStatus s, const exo::Frame& f) {
+            if (s != exo::ParseStatus::Frame) {
+                return;
+            }
+            std::uint8_t frame[exo::kMaxFrameSize];
+            if (f.command == static_cast<std::uint8_t>(exo::Command::SetTargets)) {
+                const std::uint8_t nack[2] = {f.command,
+                                              static_cast<std::uint8_t>(exo::NackCode::Faulted)};
+                const std::size_t n =
+                    exo::encodeFrame(f.seq, static_cast<std::uint8_t>(exo::Command::Nack), nack, 2,
+                                     frame, sizeof frame);
+                if (!m_masterClosed) {
+                    writeToHost(std::vector<std::uint8_t>(frame, frame + n));
+                }
+                return;
+            }
+            const std::size_t n =
+                exo::encodeFrame(f.seq, f.command, f.payload.data(), f.length, frame, sizeof frame);
+            m_core->receive(frame, n, now);
+        });
+        followServos();
+        return;
+    }
     m_core->receive(data, size, now);
     followServos();
+}
+
+void PtyDevice::pressEStopButton() {
+    std::lock_guard lock(m_mutex);
+    m_core->emergencyStop();
 }
 
 void PtyDevice::followServos() {

@@ -30,6 +30,9 @@ struct LinkFaults {
     double dropInbound = 0.0;     ///< discard a chunk from the host
     double dropOutbound = 0.0;    ///< discard a reply to the host
     bool deafen = false;          ///< discard everything from the host (heartbeat loss)
+    /// The device answers every SET_TARGETS with NACK FAULTED instead of moving (a board that
+    /// refuses motion); everything else reaches the firmware.
+    bool refuseSetTargets = false;
 };
 
 /// One control tick as seen by the device.
@@ -72,6 +75,8 @@ public:
     /// Largest |servo output − finger position| at a power-on so far, 0.1°.
     [[nodiscard]] std::uint16_t maxPowerOnJumpDeci();
     [[nodiscard]] std::vector<ReceivedFrame> received();
+    /// The board's own e-stop button is pressed (FirmwareCore::emergencyStop).
+    void pressEStopButton();
 
     [[nodiscard]] exo::DeviceStatus status();
     [[nodiscard]] std::vector<TickRecord> history();
@@ -96,6 +101,7 @@ private:
     std::mt19937 m_rng;
     std::vector<TickRecord> m_history;
     exo::FrameParser m_inboundLog;
+    exo::FrameParser m_refuseFilter; ///< splits frames while refuseSetTargets is on
     std::vector<ReceivedFrame> m_received;
     std::array<std::uint16_t, exo::kFingerCount> m_handDeci{};
     std::array<bool, exo::kFingerCount> m_wasPowered{};

@@ -9,7 +9,8 @@ gtest_discover_tests(neurohand_session_test
     PROPERTIES LABELS integration TIMEOUT 120 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 
 # The therapy session core: the firmware core on a real pseudo-terminal, the simulated headset,
-# the bundled model and a real SQLite file.
+# the bundled model and a real SQLite file. Real time against the device's 250 ms watchdog, so
+# serial (a second real-time test beside it on 2 cores could starve the heartbeat).
 add_executable(neurohand_therapy_session_test)
 target_sources(neurohand_therapy_session_test PRIVATE therapy_session_test.cpp)
 target_compile_definitions(neurohand_therapy_session_test PRIVATE
@@ -21,4 +22,5 @@ target_link_libraries(neurohand_therapy_session_test PRIVATE
     GTest::gtest neurohand::options neurohand::warnings)
 gtest_discover_tests(neurohand_therapy_session_test
     DISCOVERY_MODE PRE_TEST
-    PROPERTIES LABELS integration TIMEOUT 120 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+    PROPERTIES LABELS integration TIMEOUT 180 RUN_SERIAL TRUE
+               ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
