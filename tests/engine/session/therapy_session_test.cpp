@@ -137,44 +137,55 @@ struct Rig {
             [&] { return phase.load() == static_cast<int>(SessionPhase::ElectrodeCheck); }, 5000));
     }
 
+    /// ... and on into the therapy.
+    void reachTherapy() {
+        reachElectrodeCheck();
+        thread->session()->proceedFromElectrodes();
+        ASSERT_TRUE(waitUntil(
+            [&] { return phase.load() == static_cast<int>(SessionPhase::Therapy); }, 5000));
+    }
+
+    /// Ends the session and waits for its outcome.
+    void endAndWait() {
+        thread->session()->end(QStringLiteral("test done"));
+        ASSERT_TRUE(waitUntil([&] { return endedFlag.load(); }, 10000));
+    }
+
     bool hasNotice(NoticeKind kind) {
         std::lock_guard lock(mutex);
         return std::any_of(notices.begin(), notices.end(),
                            [kind](const SessionNotice& n) { return n.kind == kind; });
     }
 
-    std::vector<QString> exoEventKinds() {
+    /// The first column of every row `sql` returns from the records file (its own connection).
+    std::vector<QVariant> column(const QString& sql) {
         const QString name = QStringLiteral("therapy_session_test_check");
-        std::vector<QString> kinds;
+        std::vector<QVariant> values;
         {
             QSqlDatabase check = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
             check.setDatabaseName(dir.filePath(QStringLiteral("records.sqlite")));
             EXPECT_TRUE(check.open());
             QSqlQuery q(check);
-            EXPECT_TRUE(q.exec(QStringLiteral("SELECT kind FROM exo_events ORDER BY id")));
+            EXPECT_TRUE(q.exec(sql)) << q.lastError().text().toStdString();
             while (q.next()) {
-                kinds.push_back(q.value(0).toString());
+                values.push_back(q.value(0));
             }
         }
         QSqlDatabase::removeDatabase(name);
+        return values;
+    }
+
+    std::vector<QString> exoEventKinds() {
+        std::vector<QString> kinds;
+        for (const auto& v : column(QStringLiteral("SELECT kind FROM exo_events ORDER BY id"))) {
+            kinds.push_back(v.toString());
+        }
         return kinds;
     }
 
     int storedTrials() {
-        const QString name = QStringLiteral("therapy_session_test_trials");
-        int n = -1;
-        {
-            QSqlDatabase check = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
-            check.setDatabaseName(dir.filePath(QStringLiteral("records.sqlite")));
-            EXPECT_TRUE(check.open());
-            QSqlQuery q(check);
-            EXPECT_TRUE(q.exec(QStringLiteral("SELECT COUNT(*) FROM trials")));
-            if (q.next()) {
-                n = q.value(0).toInt();
-            }
-        }
-        QSqlDatabase::removeDatabase(name);
-        return n;
+        const auto n = column(QStringLiteral("SELECT COUNT(*) FROM trials"));
+        return n.empty() ? -1 : n.front().toInt();
     }
 
     int framesReceived(exo::Command command) {
@@ -240,8 +251,7 @@ TEST(TherapySession, EStopLatchedAtConnectStaysLatchedUntilTheOperatorClearsIt) 
     EXPECT_EQ(rig.device.status().faults & exo::kFaultEStop, 0);
     EXPECT_EQ(rig.framesReceived(exo::Command::ClearEStop), 1);
     EXPECT_EQ(rig.framesReceived(exo::Command::PowerOn), 1);
-    s->end(QStringLiteral("test done"));
-    ASSERT_TRUE(waitUntil([&] { return rig.endedFlag.load(); }, 10000));
+    rig.endAndWait();
     const auto kinds = rig.exoEventKinds();
     EXPECT_NE(std::find(kinds.begin(), kinds.end(), QStringLiteral("clear")), kinds.end());
 }
@@ -275,11 +285,8 @@ TEST(TherapySession, StopReachesTheWireWithinFiftyMillisecondsWhileTheCallerBloc
 TEST(TherapySession, WatchdogTripMidTherapyPausesTellsAndRecords) {
     Rig rig(TherapyMode::Active);
     rig.plan.trials = 20;
-    TherapySession* s = rig.start();
-    rig.reachElectrodeCheck();
-    s->proceedFromElectrodes();
-    ASSERT_TRUE(waitUntil(
-        [&] { return rig.phase.load() == static_cast<int>(SessionPhase::Therapy); }, 5000));
+    rig.start();
+    rig.reachTherapy();
     LinkFaults deaf;
     deaf.deafen = true; // heartbeats no longer arrive: the device's watchdog trips
     rig.device.setFaults(deaf);
@@ -288,13 +295,41 @@ TEST(TherapySession, WatchdogTripMidTherapyPausesTellsAndRecords) {
         [&] { return rig.hasNotice(NoticeKind::HandFault) || rig.hasNotice(NoticeKind::HandLost); },
         5000));
     EXPECT_NE(rig.device.status().faults & exo::kFaultWatchdog, 0);
-    s->end(QStringLiteral("test done"));
-    ASSERT_TRUE(waitUntil([&] { return rig.endedFlag.load(); }, 10000));
+    rig.endAndWait();
     const auto kinds = rig.exoEventKinds();
     EXPECT_NE(std::find(kinds.begin(), kinds.end(), QStringLiteral("pause")), kinds.end());
     EXPECT_TRUE(std::find(kinds.begin(), kinds.end(), QStringLiteral("fault")) != kinds.end() ||
                 std::find(kinds.begin(), kinds.end(), QStringLiteral("disconnected")) !=
                     kinds.end());
+}
+
+TEST(TherapySession, AControllerResetMidSessionIsARestartThatPausesUntilTheHandIsConfirmed) {
+    Rig rig(TherapyMode::Passive);
+    rig.plan.trials = 20;
+    TherapySession* s = rig.start();
+    rig.reachTherapy();
+    // The MCU resets mid-session (its task watchdog after a hang): it comes back unpowered.
+    rig.device.simulateReset(exo::ResetCause::Watchdog);
+    ASSERT_TRUE(waitUntil([&] { return rig.hasNotice(NoticeKind::HandRestarted); }, 5000));
+    ASSERT_TRUE(waitUntil([&] { return rig.paused.load(); }, 5000));
+    ASSERT_TRUE(waitUntil(
+        [&] { return rig.readiness.load() == static_cast<int>(HandReadiness::Unpowered); }, 5000));
+    // Nothing powers the hand or resumes the therapy by itself.
+    QTest::qWait(600);
+    EXPECT_EQ(rig.device.status().powerMask, 0);
+    EXPECT_EQ(rig.framesReceived(exo::Command::PowerOn), 1); // the one at the session's start
+    s->resume();
+    QTest::qWait(300);
+    EXPECT_TRUE(rig.paused.load()); // refused: the hand is not ready
+    s->confirmHandOpen();
+    ASSERT_TRUE(waitUntil(
+        [&] { return rig.readiness.load() == static_cast<int>(HandReadiness::Ready); }, 5000));
+    EXPECT_EQ(rig.framesReceived(exo::Command::PowerOn), 2);
+    s->resume();
+    ASSERT_TRUE(waitUntil([&] { return !rig.paused.load(); }, 5000));
+    rig.endAndWait();
+    const auto kinds = rig.exoEventKinds();
+    EXPECT_NE(std::find(kinds.begin(), kinds.end(), QStringLiteral("restart")), kinds.end());
 }
 
 TEST(TherapySession, RefusedTargetsAreNotRecordedAsMovementsAndPauseTheSession) {
@@ -308,8 +343,7 @@ TEST(TherapySession, RefusedTargetsAreNotRecordedAsMovementsAndPauseTheSession) 
     s->proceedFromElectrodes();
     ASSERT_TRUE(waitUntil([&] { return rig.hasNotice(NoticeKind::HandCommandRefused); }, 15000));
     ASSERT_TRUE(waitUntil([&] { return rig.paused.load(); }, 5000));
-    s->end(QStringLiteral("test done"));
-    ASSERT_TRUE(waitUntil([&] { return rig.endedFlag.load(); }, 10000));
+    rig.endAndWait();
     const auto kinds = rig.exoEventKinds();
     EXPECT_EQ(std::count(kinds.begin(), kinds.end(), QStringLiteral("passive-close")), 0);
     EXPECT_GE(std::count(kinds.begin(), kinds.end(), QStringLiteral("refused")), 1);
@@ -366,8 +400,7 @@ TEST(TherapySession, GatedWindowsOpenAClosedHandWithinTwoSeconds) {
     const auto openedAfter = std::chrono::steady_clock::now() - lostAt;
     // The 1-s window holding the fault plus the 2-s rule.
     EXPECT_LE(std::chrono::duration_cast<std::chrono::milliseconds>(openedAfter).count(), 3500);
-    s->end(QStringLiteral("test done"));
-    ASSERT_TRUE(waitUntil([&] { return rig.endedFlag.load(); }, 10000));
+    rig.endAndWait();
 }
 
 TEST(TherapySession, AfterTheEndTheDeviceOnlyEverSeesIdleAndNoClears) {
@@ -394,10 +427,7 @@ TEST(TherapySession, RecordsThatStopAcceptingWritesPauseTheSessionAndTheSummaryS
     Rig rig(TherapyMode::Active);
     rig.plan.trials = 20;
     TherapySession* s = rig.start();
-    rig.reachElectrodeCheck();
-    s->proceedFromElectrodes();
-    ASSERT_TRUE(waitUntil(
-        [&] { return rig.phase.load() == static_cast<int>(SessionPhase::Therapy); }, 5000));
+    rig.reachTherapy();
     // Another program locks the database file exclusively: from now on no write succeeds.
     const QString name = QStringLiteral("therapy_session_test_locker");
     {
@@ -422,12 +452,11 @@ TEST(TherapySession, RecordsThatStopAcceptingWritesPauseTheSessionAndTheSummaryS
 
 TEST(TherapySession, ASecondSessionOnTheSameRecordsLeavesTheLiveOneAlone) {
     Rig rig(TherapyMode::Passive);
-    rig.plan.trials = 4;
-    TherapySession* s = rig.start();
-    rig.reachElectrodeCheck();
-    s->proceedFromElectrodes();
-    ASSERT_TRUE(waitUntil(
-        [&] { return rig.phase.load() == static_cast<int>(SessionPhase::Therapy); }, 5000));
+    rig.plan.trials = 10; // 22 s: longer than a lease lives without renewal (15 s)
+    rig.start();
+    rig.reachTherapy();
+    // Past the 15 s a lease lives without renewal: the session renews it every 2 s.
+    QTest::qWait(16000);
     // A second program (its own worker and connection) starts up on the same file: it marks
     // stale sessions interrupted and tries to begin one of its own.
     {
@@ -460,8 +489,9 @@ TEST(TherapySession, ASecondSessionOnTheSameRecordsLeavesTheLiveOneAlone) {
     ASSERT_TRUE(waitUntil([&] { return rig.endedFlag.load(); }, 30000));
     std::lock_guard lock(rig.mutex);
     EXPECT_FALSE(rig.outcome.interrupted) << rig.outcome.reason.toStdString();
-    EXPECT_EQ(rig.outcome.trialsStored, 4);
-    EXPECT_EQ(rig.storedTrials(), 4);
+    EXPECT_EQ(rig.outcome.trialsStored, 10);
+    EXPECT_EQ(rig.outcome.failedWrites, 0);
+    EXPECT_EQ(rig.storedTrials(), 10);
 }
 
 // ---- neurohand-cli demo on a real serial port (the pty), the same core ----------------------
