@@ -31,6 +31,8 @@ namespace {
 constexpr int kDisplayTickMs = 50;
 /// A display tick later than this means the GUI thread did not run: the patient saw no cue.
 constexpr qint64 kDisplayStallMs = 1000;
+/// A notice that did not pause the session is shown this long.
+constexpr int kNoticeShownMs = 6000;
 /// The virtual hand is redrawn at most this often.
 constexpr qint64 kHandFrameMs = 40;
 
@@ -277,6 +279,9 @@ Result<void> SessionController::begin(const db::Patient& patient, const db::Acto
         }
     });
     connect(s, &es::TherapySession::pausedChanged, this, [this](bool paused) {
+        if (!paused && m_views.hand != nullptr && !m_views.hand->prompting()) {
+            m_views.hand->clear(); // what paused it is over
+        }
         if (m_views.live != nullptr) {
             m_views.live->setPaused(paused);
             if (paused) {
@@ -450,9 +455,9 @@ void SessionController::onNotice(const es::SessionNotice& n) {
     }
     const bool handPrompt = m_hand.readiness == es::HandReadiness::Unpowered ||
                             m_hand.readiness == es::HandReadiness::Latched;
-    if (m_views.hand != nullptr && !handPrompt && n.kind != es::NoticeKind::HandCleared &&
-        n.kind != es::NoticeKind::HandReconnected) {
-        m_views.hand->showMessage(text, n.paused);
+    if (m_views.hand != nullptr && !handPrompt) {
+        // What paused the session stays until it resumes; the rest is said for a few seconds.
+        m_views.hand->showMessage(text, n.paused, n.paused ? 0 : kNoticeShownMs);
     } else if (handPrompt) {
         showHandPrompt();
     }

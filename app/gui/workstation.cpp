@@ -134,15 +134,15 @@ void Workstation::buildPages() {
     m_flow->addWidget(m_calibration);
     m_flow->addWidget(m_live);
     m_flow->addWidget(m_summary);
-    // The hand's safety bar (power-on and release prompts, faults) sits above every step.
-    m_handBar = new ui::HandSafetyBar;
+    // The hand's safety bar (power-on and release prompts, faults) lies over the top of every
+    // step, so that it never makes a page taller than the 1024x600 touchscreen.
     auto* sessionArea = new QWidget;
     sessionArea->setObjectName(QStringLiteral("sessionArea"));
     auto* sessionLayout = new QVBoxLayout(sessionArea);
     sessionLayout->setContentsMargins(0, 0, 0, 0);
-    sessionLayout->setSpacing(4);
-    sessionLayout->addWidget(m_handBar);
     sessionLayout->addWidget(m_flow, 1);
+    m_handBar = new ui::HandSafetyBar(QStringLiteral("handSafety"), sessionArea);
+    m_handBar->setOverlayOf(sessionArea);
     m_window->setPageContent(ui::MainWindow::Page::Session, sessionArea);
     connect(m_window.get(), &ui::MainWindow::stopRequested, this, [this] {
         if (m_session) {

@@ -2,11 +2,16 @@
 #include "page_test_support.h"
 
 #include <neurohand/ui/eeg_trace_widget.h>
+#include <neurohand/ui/hand_safety_bar.h>
 #include <neurohand/ui/hand_widget.h>
 #include <neurohand/ui/head_map_widget.h>
 
 #include <QApplication>
 #include <QImage>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QVBoxLayout>
 #include <QTest>
 #include <qcustomplot.h>
 
@@ -27,6 +32,7 @@ private Q_SLOTS:
     void tracesKeepOnlyTheVisibleWindow();
     void pausedTracesDoNotReplot();
     void probabilityTraceShowsThresholdLines();
+    void handSafetyBarAsksOnceAndLiesOverItsHostWithoutResizingIt();
 };
 
 void WidgetsTest::handAnimatesToTheTargetAnglesAndClampsThem() {
@@ -193,6 +199,39 @@ void WidgetsTest::probabilityTraceShowsThresholdLines() {
     QTRY_COMPARE(trace.plottedPoints(), 40);
     QCOMPARE(trace.plot()->graph(2)->data()->at(0)->value, 0.7);
     QCOMPARE(trace.plot()->graph(3)->data()->at(0)->value, 0.3);
+}
+
+void WidgetsTest::handSafetyBarAsksOnceAndLiesOverItsHostWithoutResizingIt() {
+    QWidget host;
+    auto* layout = new QVBoxLayout(&host);
+    auto* page = new QLabel(QStringLiteral("page"));
+    layout->addWidget(page);
+    host.resize(854, 528); // the session area at 1024x600
+    auto* bar = new neurohand::ui::HandSafetyBar(QStringLiteral("bar"), &host);
+    bar->setOverlayOf(&host);
+    host.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&host));
+    QVERIFY(!bar->isVisible());
+    QSignalSpy confirmed(bar, &neurohand::ui::HandSafetyBar::confirmed);
+    bar->showPrompt(QStringLiteral("The hand's motors are off."),
+                    QStringLiteral("Hand is open: switch on"), false);
+    auto* button = host.findChild<QPushButton*>(QStringLiteral("bar.confirm"));
+    QVERIFY(button != nullptr && button->isVisible());
+    QVERIFY(button->height() >= 64); // a primary action on the touchscreen
+    QVERIFY(bar->prompting());
+    QCOMPARE(bar->geometry().top(), 0);
+    QCOMPARE(bar->width(), host.width());
+    QCOMPARE(host.size(), QSize(854, 528)); // over the page, not taking room from it
+    QTest::mouseClick(button, Qt::LeftButton);
+    QCOMPARE(confirmed.count(), 1);
+    // A message has no button, and a passing one goes by itself.
+    bar->showMessage(QStringLiteral("The exoskeleton is connected again."), false, 200);
+    QVERIFY(!button->isVisible());
+    QVERIFY(!bar->prompting());
+    QTRY_VERIFY(!bar->isVisible());
+    host.resize(1000, 528);
+    bar->showMessage(QStringLiteral("Paused"), true);
+    QTRY_COMPARE(bar->width(), 1000);
 }
 
 int main(int argc, char** argv) {

@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <neurohand/ui/hand_safety_bar.h>
 
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
+
+#include <algorithm>
 
 namespace neurohand::ui {
 
@@ -31,10 +34,13 @@ HandSafetyBar::HandSafetyBar(const QString& name, QWidget* parent)
     m_confirm->setMinimumWidth(220);
     layout->addWidget(m_confirm);
     connect(m_confirm, &QPushButton::clicked, this, &HandSafetyBar::confirmed);
+    m_hide.setSingleShot(true);
+    connect(&m_hide, &QTimer::timeout, this, &HandSafetyBar::clear);
     clear();
 }
 
 void HandSafetyBar::showPrompt(const QString& text, const QString& confirmText, bool alert) {
+    m_hide.stop();
     m_text->setText(text);
     m_confirm->setText(confirmText);
     m_confirm->setVisible(true);
@@ -48,14 +54,19 @@ void HandSafetyBar::showPrompt(const QString& text, const QString& confirmText, 
                                          "%1 QLabel { color: #5c3700; border: none; }")
                               .arg(id));
     setVisible(true);
+    followHost();
 }
 
-void HandSafetyBar::showMessage(const QString& text, bool alert) {
+void HandSafetyBar::showMessage(const QString& text, bool alert, int hideAfterMs) {
     showPrompt(text, {}, alert);
     m_confirm->setVisible(false);
+    if (hideAfterMs > 0) {
+        m_hide.start(hideAfterMs);
+    }
 }
 
 void HandSafetyBar::clear() {
+    m_hide.stop();
     m_text->clear();
     m_confirm->setVisible(false);
     setVisible(false);
@@ -63,6 +74,27 @@ void HandSafetyBar::clear() {
 
 bool HandSafetyBar::prompting() const {
     return isVisible() && m_confirm->isVisible();
+}
+
+void HandSafetyBar::setOverlayOf(QWidget* host) {
+    m_host = host;
+    host->installEventFilter(this);
+    followHost();
+}
+
+bool HandSafetyBar::eventFilter(QObject* watched, QEvent* event) {
+    if (watched == m_host && event->type() == QEvent::Resize) {
+        followHost();
+    }
+    return QFrame::eventFilter(watched, event);
+}
+
+void HandSafetyBar::followHost() {
+    if (m_host == nullptr) {
+        return;
+    }
+    setGeometry(0, 0, m_host->width(), std::max(sizeHint().height(), kTouchHeightPx + 12));
+    raise();
 }
 
 } // namespace neurohand::ui

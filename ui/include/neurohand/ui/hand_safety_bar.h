@@ -2,6 +2,7 @@
 #pragma once
 
 #include <QFrame>
+#include <QTimer>
 
 class QLabel;
 class QPushButton;
@@ -22,11 +23,18 @@ public:
     /// Shows `text` with a button labelled `confirmText` (the confirmation itself); an alert
     /// is drawn in red, otherwise in amber.
     void showPrompt(const QString& text, const QString& confirmText, bool alert);
-    /// Shows `text` without a button.
-    void showMessage(const QString& text, bool alert);
+    /// Shows `text` without a button; with `hideAfterMs` > 0 it goes by itself after that long
+    /// (unless something else was shown meanwhile).
+    void showMessage(const QString& text, bool alert, int hideAfterMs = 0);
     void clear();
 
     [[nodiscard]] bool prompting() const;
+    /// Lies over the top edge of `host` (its parent) instead of taking room in a layout: it
+    /// follows the host's width and stays above its other children.
+    void setOverlayOf(QWidget* host);
+
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
 
 Q_SIGNALS:
     void confirmed();
@@ -34,6 +42,10 @@ Q_SIGNALS:
 private:
     QLabel* m_text = nullptr;
     QPushButton* m_confirm = nullptr;
+    QWidget* m_host = nullptr;
+    QTimer m_hide;
+
+    void followHost();
 };
 
 } // namespace neurohand::ui
