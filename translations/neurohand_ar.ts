@@ -47,6 +47,22 @@
         <source>The hand closed to %1 % and opened again.</source>
         <translation>انغلقت اليد حتى %1 % ثم انفتحت مجددًا.</translation>
     </message>
+    <message>
+        <source>The hand controller restarted during the test (%1).</source>
+        <translation>أُعيد تشغيل وحدة التحكم في اليد أثناء الاختبار (%1).</translation>
+    </message>
+    <message>
+        <source>The exoskeleton refused a command: %1</source>
+        <translation>رفض الهيكل الخارجي أمرًا: %1</translation>
+    </message>
+    <message>
+        <source>The exoskeleton&apos;s servos are unpowered. Check that the hand is open and relaxed and confirm it to power them.</source>
+        <translation>محركات الهيكل الخارجي غير مشغّلة. تحقّق من أن اليد مفتوحة ومسترخية ثم أكّد ذلك لتشغيلها.</translation>
+    </message>
+    <message>
+        <source>The test was cancelled.</source>
+        <translation>أُلغي الاختبار.</translation>
+    </message>
 </context>
 <context>
     <name>neurohand::app::SessionController</name>
@@ -67,14 +83,6 @@
         <translation>أنهاها المعالج</translation>
     </message>
     <message>
-        <source>the program was closed</source>
-        <translation>أُغلق البرنامج</translation>
-    </message>
-    <message>
-        <source>The patient&apos;s calibration cannot be used (%1); decoding with the model bundle instead</source>
-        <translation>لا يمكن استخدام معايرة المريض (%1)؛ يجري فك الترميز بحزمة النموذج بدلًا منها</translation>
-    </message>
-    <message>
         <source>Connecting the exoskeleton…</source>
         <translation>جارٍ توصيل الهيكل الخارجي…</translation>
     </message>
@@ -83,28 +91,12 @@
         <translation>افحص تلامس الأقطاب</translation>
     </message>
     <message>
-        <source>Decision: %1, p(move) %2, latency %3 ms%4</source>
-        <translation>القرار: %1، احتمال الحركة %2، زمن الاستجابة %3 ms%4</translation>
-    </message>
-    <message>
         <source>move</source>
         <translation>حركة</translation>
     </message>
     <message>
         <source>rest</source>
         <translation>راحة</translation>
-    </message>
-    <message>
-        <source>The headset stopped: %1</source>
-        <translation>توقف جهاز EEG: %1</translation>
-    </message>
-    <message>
-        <source>headset lost: %1</source>
-        <translation>فُقد الاتصال بجهاز EEG: %1</translation>
-    </message>
-    <message>
-        <source>exoskeleton lost: %1</source>
-        <translation>فُقد الاتصال بالهيكل الخارجي: %1</translation>
     </message>
     <message>
         <source>Calibration</source>
@@ -151,12 +143,100 @@
         <translation>متوقف مؤقتًا</translation>
     </message>
     <message>
-        <source>STOP pressed</source>
-        <translation>ضُغط زر الإيقاف</translation>
-    </message>
-    <message>
         <source>ended early</source>
         <translation>انتهت مبكرًا</translation>
+    </message>
+    <message>
+        <source>The hand&apos;s motors are off. Check that the patient&apos;s hand is open and relaxed in the exoskeleton, then switch them on.</source>
+        <translation>محركات اليد متوقفة. تحقّق من أن يد المريض مفتوحة ومسترخية داخل الهيكل الخارجي، ثم شغّلها.</translation>
+    </message>
+    <message>
+        <source>Hand is open: switch on</source>
+        <translation>اليد مفتوحة: تشغيل</translation>
+    </message>
+    <message>
+        <source>The hand was stopped (STOP). It stays stopped until you check that the patient&apos;s hand is open and relaxed and release it.</source>
+        <translation>أُوقفت اليد (STOP). تبقى متوقفة حتى تتحقق من أن يد المريض مفتوحة ومسترخية وتحرّرها.</translation>
+    </message>
+    <message>
+        <source>The hand stopped because of a fault. Check that the patient&apos;s hand is open and relaxed, then release it.</source>
+        <translation>توقفت اليد بسبب عطل. تحقّق من أن يد المريض مفتوحة ومسترخية، ثم حرّرها.</translation>
+    </message>
+    <message>
+        <source>Hand is open: release</source>
+        <translation>اليد مفتوحة: تحرير</translation>
+    </message>
+    <message>
+        <source>Switching the hand on…</source>
+        <translation>جارٍ تشغيل اليد…</translation>
+    </message>
+    <message>
+        <source>The exoskeleton is not connected. Check its cable and power.</source>
+        <translation>الهيكل الخارجي غير متصل. افحص الكابل والتغذية الكهربائية.</translation>
+    </message>
+    <message>
+        <source>The hand reports an earlier stop or fault. It must be released before the session can start.</source>
+        <translation>تُبلغ اليد عن توقف أو عطل سابق. يجب تحريرها قبل أن تبدأ الجلسة.</translation>
+    </message>
+    <message>
+        <source>The hand&apos;s stop button was pressed. The session is paused.</source>
+        <translation>ضُغط زر التوقف في اليد. الجلسة متوقفة مؤقتًا.</translation>
+    </message>
+    <message>
+        <source>The hand stopped because of a fault. The session is paused.</source>
+        <translation>توقفت اليد بسبب عطل. الجلسة متوقفة مؤقتًا.</translation>
+    </message>
+    <message>
+        <source>The hand controller restarted. The session is paused.</source>
+        <translation>أُعيد تشغيل وحدة التحكم في اليد. الجلسة متوقفة مؤقتًا.</translation>
+    </message>
+    <message>
+        <source>The hand refused a command. The session is paused.</source>
+        <translation>رفضت اليد أمرًا. الجلسة متوقفة مؤقتًا.</translation>
+    </message>
+    <message>
+        <source>The exoskeleton was disconnected. The session is paused; the hand relaxes.</source>
+        <translation>انقطع اتصال الهيكل الخارجي. الجلسة متوقفة مؤقتًا، واليد تسترخي.</translation>
+    </message>
+    <message>
+        <source>The exoskeleton is connected again.</source>
+        <translation>عاد اتصال الهيكل الخارجي.</translation>
+    </message>
+    <message>
+        <source>The hand was released.</source>
+        <translation>حُرّرت اليد.</translation>
+    </message>
+    <message>
+        <source>The headset stopped. The session is paused; the hand relaxes.</source>
+        <translation>توقف جهاز EEG. الجلسة متوقفة مؤقتًا، واليد تسترخي.</translation>
+    </message>
+    <message>
+        <source>The records could not be saved. The session is paused.</source>
+        <translation>تعذّر حفظ السجلات. الجلسة متوقفة مؤقتًا.</translation>
+    </message>
+    <message>
+        <source>Another program took over this session&apos;s records. The session is paused.</source>
+        <translation>استولى برنامج آخر على سجلات هذه الجلسة. الجلسة متوقفة مؤقتًا.</translation>
+    </message>
+    <message>
+        <source>Some decisions came too late to move the hand.</source>
+        <translation>وصلت بعض القرارات متأخرة جدًا لتحريك اليد.</translation>
+    </message>
+    <message>
+        <source>The screen froze; the cue is repeated.</source>
+        <translation>تجمّدت الشاشة؛ تُعاد التعليمة.</translation>
+    </message>
+    <message>
+        <source>The session was paused by a fault for too long and has ended.</source>
+        <translation>توقفت الجلسة مؤقتًا بسبب عطل لمدة طويلة جدًا وانتهت.</translation>
+    </message>
+    <message>
+        <source>The session could not start.</source>
+        <translation>تعذّر بدء الجلسة.</translation>
+    </message>
+    <message>
+        <source>Decision: %1, p(move) %2</source>
+        <translation>القرار: %1، p(حركة) %2</translation>
     </message>
 </context>
 <context>
@@ -454,6 +534,14 @@
         <source>Finish</source>
         <translation>إنهاء</translation>
     </message>
+    <message>
+        <source>The hand&apos;s motors are off. Check that the hand (or the patient&apos;s hand in it) is open and relaxed before they are switched on.</source>
+        <translation>محركات اليد متوقفة. تحقّق من أن اليد (أو يد المريض داخلها) مفتوحة ومسترخية قبل تشغيلها.</translation>
+    </message>
+    <message>
+        <source>Hand is open: switch on</source>
+        <translation>اليد مفتوحة: تشغيل</translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::LiveSessionPage</name>
@@ -540,6 +628,10 @@
     <message>
         <source>Not this time</source>
         <translation>ليس هذه المرة</translation>
+    </message>
+    <message>
+        <source>Tap again to end</source>
+        <translation>انقر مرة أخرى للإنهاء</translation>
     </message>
 </context>
 <context>
@@ -742,6 +834,10 @@
     <message>
         <source>Help</source>
         <translation>مساعدة</translation>
+    </message>
+    <message>
+        <source>STOP</source>
+        <translation>إيقاف</translation>
     </message>
 </context>
 <context>
@@ -1448,6 +1544,28 @@
     <message>
         <source>%1 ms</source>
         <translation>‏%1 ms</translation>
+    </message>
+    <message numerus="yes">
+        <source>NOT SAVED: %n trial(s) missing from the records</source>
+        <translation>
+            <numerusform>غير محفوظ: لا محاولات مفقودة من السجلات</numerusform>
+            <numerusform>غير محفوظ: محاولة واحدة مفقودة من السجلات</numerusform>
+            <numerusform>غير محفوظ: محاولتان مفقودتان من السجلات</numerusform>
+            <numerusform>غير محفوظ: %n محاولات مفقودة من السجلات</numerusform>
+            <numerusform>غير محفوظ: %n محاولة مفقودة من السجلات</numerusform>
+            <numerusform>غير محفوظ: %n محاولة مفقودة من السجلات</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n write(s) failed</source>
+        <translation>
+            <numerusform>لم تفشل أي كتابة</numerusform>
+            <numerusform>فشلت كتابة واحدة</numerusform>
+            <numerusform>فشلت كتابتان</numerusform>
+            <numerusform>فشلت %n كتابات</numerusform>
+            <numerusform>فشلت %n كتابة</numerusform>
+            <numerusform>فشلت %n كتابة</numerusform>
+        </translation>
     </message>
 </context>
 <context>

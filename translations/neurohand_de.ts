@@ -47,6 +47,22 @@
         <source>The hand closed to %1 % and opened again.</source>
         <translation>Die Hand hat sich bis %1 % geschlossen und wieder geöffnet.</translation>
     </message>
+    <message>
+        <source>The hand controller restarted during the test (%1).</source>
+        <translation>Die Handsteuerung wurde während des Tests neu gestartet (%1).</translation>
+    </message>
+    <message>
+        <source>The exoskeleton refused a command: %1</source>
+        <translation>Das Exoskelett hat einen Befehl abgelehnt: %1</translation>
+    </message>
+    <message>
+        <source>The exoskeleton&apos;s servos are unpowered. Check that the hand is open and relaxed and confirm it to power them.</source>
+        <translation>Die Servos des Exoskeletts sind ausgeschaltet. Prüfen Sie, dass die Hand offen und entspannt ist, und bestätigen Sie es, um sie einzuschalten.</translation>
+    </message>
+    <message>
+        <source>The test was cancelled.</source>
+        <translation>Der Test wurde abgebrochen.</translation>
+    </message>
 </context>
 <context>
     <name>neurohand::app::SessionController</name>
@@ -67,14 +83,6 @@
         <translation>vom Therapeuten beendet</translation>
     </message>
     <message>
-        <source>the program was closed</source>
-        <translation>das Programm wurde geschlossen</translation>
-    </message>
-    <message>
-        <source>The patient&apos;s calibration cannot be used (%1); decoding with the model bundle instead</source>
-        <translation>Die Kalibrierung des Patienten ist nicht verwendbar (%1); stattdessen wird mit dem Modellpaket dekodiert</translation>
-    </message>
-    <message>
         <source>Connecting the exoskeleton…</source>
         <translation>Exoskelett wird verbunden…</translation>
     </message>
@@ -83,28 +91,12 @@
         <translation>Prüfen Sie den Elektrodenkontakt</translation>
     </message>
     <message>
-        <source>Decision: %1, p(move) %2, latency %3 ms%4</source>
-        <translation>Entscheidung: %1, p(Bewegung) %2, Latenz %3 ms%4</translation>
-    </message>
-    <message>
         <source>move</source>
         <translation>Bewegung</translation>
     </message>
     <message>
         <source>rest</source>
         <translation>Ruhe</translation>
-    </message>
-    <message>
-        <source>The headset stopped: %1</source>
-        <translation>Das Headset hat die Übertragung beendet: %1</translation>
-    </message>
-    <message>
-        <source>headset lost: %1</source>
-        <translation>Verbindung zum Headset verloren: %1</translation>
-    </message>
-    <message>
-        <source>exoskeleton lost: %1</source>
-        <translation>Verbindung zum Exoskelett verloren: %1</translation>
     </message>
     <message>
         <source>Calibration</source>
@@ -151,12 +143,100 @@
         <translation>Pausiert</translation>
     </message>
     <message>
-        <source>STOP pressed</source>
-        <translation>STOPP gedrückt</translation>
-    </message>
-    <message>
         <source>ended early</source>
         <translation>vorzeitig beendet</translation>
+    </message>
+    <message>
+        <source>The hand&apos;s motors are off. Check that the patient&apos;s hand is open and relaxed in the exoskeleton, then switch them on.</source>
+        <translation>Die Motoren der Hand sind aus. Prüfen Sie, dass die Hand des Patienten im Exoskelett offen und entspannt ist, und schalten Sie sie dann ein.</translation>
+    </message>
+    <message>
+        <source>Hand is open: switch on</source>
+        <translation>Hand ist offen: einschalten</translation>
+    </message>
+    <message>
+        <source>The hand was stopped (STOP). It stays stopped until you check that the patient&apos;s hand is open and relaxed and release it.</source>
+        <translation>Die Hand wurde gestoppt (STOPP). Sie bleibt gestoppt, bis Sie prüfen, dass die Hand des Patienten offen und entspannt ist, und sie freigeben.</translation>
+    </message>
+    <message>
+        <source>The hand stopped because of a fault. Check that the patient&apos;s hand is open and relaxed, then release it.</source>
+        <translation>Die Hand hat wegen eines Fehlers angehalten. Prüfen Sie, dass die Hand des Patienten offen und entspannt ist, und geben Sie sie dann frei.</translation>
+    </message>
+    <message>
+        <source>Hand is open: release</source>
+        <translation>Hand ist offen: freigeben</translation>
+    </message>
+    <message>
+        <source>Switching the hand on…</source>
+        <translation>Die Hand wird eingeschaltet…</translation>
+    </message>
+    <message>
+        <source>The exoskeleton is not connected. Check its cable and power.</source>
+        <translation>Das Exoskelett ist nicht verbunden. Prüfen Sie Kabel und Stromversorgung.</translation>
+    </message>
+    <message>
+        <source>The hand reports an earlier stop or fault. It must be released before the session can start.</source>
+        <translation>Die Hand meldet einen früheren Stopp oder Fehler. Sie muss freigegeben werden, bevor die Sitzung beginnen kann.</translation>
+    </message>
+    <message>
+        <source>The hand&apos;s stop button was pressed. The session is paused.</source>
+        <translation>Der Stopp-Taster der Hand wurde gedrückt. Die Sitzung ist pausiert.</translation>
+    </message>
+    <message>
+        <source>The hand stopped because of a fault. The session is paused.</source>
+        <translation>Die Hand hat wegen eines Fehlers angehalten. Die Sitzung ist pausiert.</translation>
+    </message>
+    <message>
+        <source>The hand controller restarted. The session is paused.</source>
+        <translation>Die Handsteuerung wurde neu gestartet. Die Sitzung ist pausiert.</translation>
+    </message>
+    <message>
+        <source>The hand refused a command. The session is paused.</source>
+        <translation>Die Hand hat einen Befehl abgelehnt. Die Sitzung ist pausiert.</translation>
+    </message>
+    <message>
+        <source>The exoskeleton was disconnected. The session is paused; the hand relaxes.</source>
+        <translation>Die Verbindung zum Exoskelett ist getrennt. Die Sitzung ist pausiert; die Hand entspannt sich.</translation>
+    </message>
+    <message>
+        <source>The exoskeleton is connected again.</source>
+        <translation>Das Exoskelett ist wieder verbunden.</translation>
+    </message>
+    <message>
+        <source>The hand was released.</source>
+        <translation>Die Hand wurde freigegeben.</translation>
+    </message>
+    <message>
+        <source>The headset stopped. The session is paused; the hand relaxes.</source>
+        <translation>Das EEG-Headset hat aufgehört. Die Sitzung ist pausiert; die Hand entspannt sich.</translation>
+    </message>
+    <message>
+        <source>The records could not be saved. The session is paused.</source>
+        <translation>Die Daten konnten nicht gespeichert werden. Die Sitzung ist pausiert.</translation>
+    </message>
+    <message>
+        <source>Another program took over this session&apos;s records. The session is paused.</source>
+        <translation>Ein anderes Programm hat die Daten dieser Sitzung übernommen. Die Sitzung ist pausiert.</translation>
+    </message>
+    <message>
+        <source>Some decisions came too late to move the hand.</source>
+        <translation>Einige Entscheidungen kamen zu spät, um die Hand zu bewegen.</translation>
+    </message>
+    <message>
+        <source>The screen froze; the cue is repeated.</source>
+        <translation>Der Bildschirm war eingefroren; die Aufgabe wird wiederholt.</translation>
+    </message>
+    <message>
+        <source>The session was paused by a fault for too long and has ended.</source>
+        <translation>Die Sitzung war zu lange wegen eines Fehlers pausiert und wurde beendet.</translation>
+    </message>
+    <message>
+        <source>The session could not start.</source>
+        <translation>Die Sitzung konnte nicht beginnen.</translation>
+    </message>
+    <message>
+        <source>Decision: %1, p(move) %2</source>
+        <translation>Entscheidung: %1, p(Bewegung) %2</translation>
     </message>
 </context>
 <context>
@@ -446,6 +526,14 @@
         <source>Finish</source>
         <translation>Abschließen</translation>
     </message>
+    <message>
+        <source>The hand&apos;s motors are off. Check that the hand (or the patient&apos;s hand in it) is open and relaxed before they are switched on.</source>
+        <translation>Die Motoren der Hand sind aus. Prüfen Sie, dass die Hand (oder die Hand des Patienten darin) offen und entspannt ist, bevor sie eingeschaltet werden.</translation>
+    </message>
+    <message>
+        <source>Hand is open: switch on</source>
+        <translation>Hand ist offen: einschalten</translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::LiveSessionPage</name>
@@ -532,6 +620,10 @@
     <message>
         <source>Not this time</source>
         <translation>Diesmal nicht</translation>
+    </message>
+    <message>
+        <source>Tap again to end</source>
+        <translation>Zum Beenden erneut tippen</translation>
     </message>
 </context>
 <context>
@@ -734,6 +826,10 @@
     <message>
         <source>Help</source>
         <translation>Hilfe</translation>
+    </message>
+    <message>
+        <source>STOP</source>
+        <translation>STOPP</translation>
     </message>
 </context>
 <context>
@@ -1428,6 +1524,20 @@
     <message>
         <source>%1 ms</source>
         <translation>%1 ms</translation>
+    </message>
+    <message numerus="yes">
+        <source>NOT SAVED: %n trial(s) missing from the records</source>
+        <translation>
+            <numerusform>NICHT GESPEICHERT: %n Durchgang fehlt in den Daten</numerusform>
+            <numerusform>NICHT GESPEICHERT: %n Durchgänge fehlen in den Daten</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n write(s) failed</source>
+        <translation>
+            <numerusform>%n Schreibvorgang fehlgeschlagen</numerusform>
+            <numerusform>%n Schreibvorgänge fehlgeschlagen</numerusform>
+        </translation>
     </message>
 </context>
 <context>

@@ -47,6 +47,22 @@
         <source>The hand closed to %1 % and opened again.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>The hand controller restarted during the test (%1).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The exoskeleton refused a command: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The exoskeleton&apos;s servos are unpowered. Check that the hand is open and relaxed and confirm it to power them.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The test was cancelled.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>neurohand::app::SessionController</name>
@@ -67,14 +83,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>the program was closed</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The patient&apos;s calibration cannot be used (%1); decoding with the model bundle instead</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Connecting the exoskeleton…</source>
         <translation type="unfinished"></translation>
     </message>
@@ -83,27 +91,11 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Decision: %1, p(move) %2, latency %3 ms%4</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>move</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>rest</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The headset stopped: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>headset lost: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>exoskeleton lost: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -151,11 +143,99 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>STOP pressed</source>
+        <source>ended early</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>ended early</source>
+        <source>The hand&apos;s motors are off. Check that the patient&apos;s hand is open and relaxed in the exoskeleton, then switch them on.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hand is open: switch on</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The hand was stopped (STOP). It stays stopped until you check that the patient&apos;s hand is open and relaxed and release it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The hand stopped because of a fault. Check that the patient&apos;s hand is open and relaxed, then release it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hand is open: release</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Switching the hand on…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The exoskeleton is not connected. Check its cable and power.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The hand reports an earlier stop or fault. It must be released before the session can start.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The hand&apos;s stop button was pressed. The session is paused.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The hand stopped because of a fault. The session is paused.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The hand controller restarted. The session is paused.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The hand refused a command. The session is paused.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The exoskeleton was disconnected. The session is paused; the hand relaxes.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The exoskeleton is connected again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The hand was released.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The headset stopped. The session is paused; the hand relaxes.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The records could not be saved. The session is paused.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Another program took over this session&apos;s records. The session is paused.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Some decisions came too late to move the hand.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The screen froze; the cue is repeated.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The session was paused by a fault for too long and has ended.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The session could not start.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Decision: %1, p(move) %2</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -446,6 +526,14 @@
         <source>Finish</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>The hand&apos;s motors are off. Check that the hand (or the patient&apos;s hand in it) is open and relaxed before they are switched on.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hand is open: switch on</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::LiveSessionPage</name>
@@ -531,6 +619,10 @@
     </message>
     <message>
         <source>mixed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tap again to end</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -733,6 +825,10 @@
     </message>
     <message>
         <source>Help</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>STOP</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1427,6 +1523,20 @@
     <message>
         <source>%1 ms</source>
         <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>NOT SAVED: %n trial(s) missing from the records</source>
+        <translation>
+            <numerusform>NOT SAVED: %n trial missing from the records</numerusform>
+            <numerusform>NOT SAVED: %n trials missing from the records</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n write(s) failed</source>
+        <translation>
+            <numerusform>%n write failed</numerusform>
+            <numerusform>%n writes failed</numerusform>
+        </translation>
     </message>
 </context>
 <context>
