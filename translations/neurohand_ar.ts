@@ -253,6 +253,10 @@
         <source>the therapist logged out</source>
         <translation>سجّل المعالج خروجه</translation>
     </message>
+    <message>
+        <source>Your account was deactivated by an administrator, so you have been logged out.</source>
+        <translation>عُطّل حسابك من قِبل مسؤول، لذا سُجّل خروجك.</translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::AboutDialog</name>

@@ -253,6 +253,10 @@
         <source>the therapist logged out</source>
         <translation>der Therapeut hat sich abgemeldet</translation>
     </message>
+    <message>
+        <source>Your account was deactivated by an administrator, so you have been logged out.</source>
+        <translation>Ihr Konto wurde von einem Administrator deaktiviert; Sie wurden abgemeldet.</translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::AboutDialog</name>

@@ -4,6 +4,7 @@
 #include "device_discovery.h"
 #include "source_registry.h"
 
+#include <neurohand/db/accounts.h>
 #include <neurohand/db/repositories.h>
 #include <neurohand/engine/model/bundle.h>
 #include <neurohand/ui/calibration_page.h>
@@ -190,6 +191,7 @@ void Workstation::buildPages() {
         });
 
     connect(m_window.get(), &ui::MainWindow::pageChanged, this, [this](ui::MainWindow::Page page) {
+        checkAccount();
         if (!m_patient) {
             return;
         }
@@ -433,6 +435,36 @@ void Workstation::logout() {
     m_login->refresh();
 }
 
+void Workstation::checkAccount() {
+    if (!m_actor || !m_actor->therapistId || !m_records) {
+        return;
+    }
+    const db::RowId id = *m_actor->therapistId;
+    m_records->submit<std::optional<db::Therapist>>(
+        [id](const db::Connection& c) { return db::AccountService(c).findById(id); }, this,
+        [this, id](Result<std::optional<db::Therapist>> account) {
+            if (!account || !m_actor || m_actor->therapistId != id) {
+                return; // unreadable now: the next write checks the account itself
+            }
+            if (!*account || !(*account)->active) {
+                if (m_session && m_session->armed()) {
+                    return; // never while the hand is armed: the session ends first
+                }
+                qCWarning(lcWorkstation) << "account deactivated, logged out:" << m_actor->name;
+                logout();
+                m_login->showNotice(tr("Your account was deactivated by an administrator, so "
+                                       "you have been logged out."));
+                return;
+            }
+            if ((*account)->role != m_actor->role) {
+                qCInfo(lcWorkstation) << "role of" << m_actor->name << "changed";
+                m_actor->role = (*account)->role;
+                m_window->setExitAllowed(m_actor->isAdministrator());
+                m_patients->setActor(*m_actor);
+            }
+        });
+}
+
 void Workstation::choosePatient(const db::Patient& patient) {
     m_patient = patient;
     m_recordsPage->setPatient(patient);
@@ -480,6 +512,7 @@ void Workstation::startSession(const ui::SessionSetup& setup) {
     if (!m_patient || !m_actor || !m_records) {
         return;
     }
+    checkAccount(); // answered before the session's own records are read (one worker, in order)
     if (m_session && m_session->step() != SessionController::Step::Summary &&
         m_session->step() != SessionController::Step::Idle) {
         return;
@@ -492,6 +525,9 @@ void Workstation::startSession(const ui::SessionSetup& setup) {
         },
         this,
         [this, patient, setup](Result<std::vector<db::CalibrationRecord>> accepted) {
+            if (!m_actor) {
+                return; // logged out meanwhile (a deactivated account)
+            }
             std::optional<db::CalibrationRecord> inForce;
             if (accepted && !accepted->empty()) {
                 inForce = accepted->front();

@@ -82,6 +82,9 @@ private:
     void buildPages();
     void onLoggedIn(const db::Therapist& therapist);
     void logout();
+    /// Re-reads the logged-in account (every navigation is an action): a deactivated account is
+    /// logged out with a message; a changed role takes effect at once.
+    void checkAccount();
     void choosePatient(const db::Patient& patient);
     void showSetup();
     void verifyBundle(const QString& path);

@@ -8,6 +8,7 @@
 #include "page_test_support.h"
 #include "workstation.h"
 
+#include <neurohand/db/accounts.h>
 #include <neurohand/db/repositories.h>
 #include <neurohand/ui/calibration_page.h>
 #include <neurohand/ui/electrode_check_page.h>
@@ -85,6 +86,7 @@ private Q_SLOTS:
     void initTestCase();
     void wholeSessionFromFirstRunToTheReport();
     void arabicScreensAreRightToLeft();
+    void aDeactivatedAccountIsLoggedOutAtItsNextAction();
     void cleanupTestCase();
 
 private:
@@ -422,6 +424,60 @@ void WorkflowTest::arabicScreensAreRightToLeft() {
     QCOMPARE(ended.at(0).at(0).value<neurohand::ui::SessionSummaryData>().trials, 2);
     keepScreenshot(window, QStringLiteral("ar_10_summary"));
     m_station->setLanguage(QStringLiteral("en"));
+}
+
+void WorkflowTest::aDeactivatedAccountIsLoggedOutAtItsNextAction() {
+    auto& window = m_station->window();
+    namespace db = neurohand::db;
+    db::AccountPolicy policy;
+    policy.hashing = db::PasswordHashing::minimal();
+    // The administrator gives a therapist an account; the therapist logs in.
+    auto created =
+        m_station->records()
+            ->submit<db::Therapist>(
+                [policy](const db::Connection& c) -> neurohand::Result<db::Therapist> {
+                    db::AccountService accounts(c, policy);
+                    auto admin = accounts.find(QStringLiteral("admin"));
+                    if (!admin || !*admin) {
+                        return std::unexpected(
+                            neurohand::Error{neurohand::ErrorCode::Database, "no administrator"});
+                    }
+                    return accounts.createAccount(db::Actor::fromTherapist(**admin),
+                                                  QStringLiteral("tina"),
+                                                  QStringLiteral("Tina Therapist"),
+                                                  db::Role::Therapist, QLatin1String(kPassword));
+                })
+            .get();
+    QVERIFY2(created.has_value(), created ? "" : created.error().message().c_str());
+    QVERIFY(click(child<QAbstractButton>(window, "logoutButton")));
+    QTRY_VERIFY(!window.signedIn());
+    auto* submit = child<QAbstractButton>(window, "login.submit");
+    QTRY_VERIFY_WITH_TIMEOUT(submit->isVisible() && submit->isEnabled(), 10000);
+    typeInto(child<QLineEdit>(window, "login.username"), QStringLiteral("tina"));
+    typeInto(child<QLineEdit>(window, "login.password"), QLatin1String(kPassword));
+    QVERIFY(click(submit));
+    QTRY_VERIFY_WITH_TIMEOUT(window.signedIn(), 10000);
+    // Meanwhile the administrator (another station) deactivates the account.
+    auto deactivated =
+        m_station->records()
+            ->submit<db::Therapist>(
+                [policy,
+                 id = created->id](const db::Connection& c) -> neurohand::Result<db::Therapist> {
+                    db::AccountService accounts(c, policy);
+                    auto admin = accounts.find(QStringLiteral("admin"));
+                    if (!admin || !*admin) {
+                        return std::unexpected(
+                            neurohand::Error{neurohand::ErrorCode::Database, "no administrator"});
+                    }
+                    return accounts.setActive(db::Actor::fromTherapist(**admin), id, false);
+                })
+            .get();
+    QVERIFY(deactivated.has_value());
+    QVERIFY(window.signedIn()); // nothing happens until the therapist's next action
+    QVERIFY(click(child<QAbstractButton>(window, "nav.records")));
+    QTRY_VERIFY_WITH_TIMEOUT(!window.signedIn(), 10000);
+    QVERIFY2(child<QLabel>(window, "login.error")->text().contains(QStringLiteral("deactivated")),
+             qPrintable(child<QLabel>(window, "login.error")->text()));
 }
 
 void WorkflowTest::cleanupTestCase() {

@@ -470,6 +470,10 @@ void LoginPage::showError(const QString& text) {
     m_error->setText(text);
 }
 
+void LoginPage::showNotice(const QString& text) {
+    showError(text);
+}
+
 void LoginPage::changeEvent(QEvent* event) {
     if (event->type() == QEvent::LanguageChange) {
         retranslate();

@@ -49,6 +49,8 @@ public Q_SLOTS:
     /// Asks the worker whether the first administrator must be created, then shows that form
     /// or the login form. Clears the password fields.
     void refresh();
+    /// Shows `text` where login errors go (e.g. why the last user was logged out).
+    void showNotice(const QString& text);
 
 Q_SIGNALS:
     /// First run only: the administrator account was created (emitted just before loggedIn),
