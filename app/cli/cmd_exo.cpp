@@ -56,9 +56,8 @@ QString anglesText(const std::array<std::uint16_t, exo::kFingerCount>& deci) {
 void printStatus(QTextStream& out, const exo::DeviceInfo& info, const exo::DeviceStatus& s,
                  const QString& link) {
     out << "link " << link << '\n'
-        << "firmware " << int{info.firmwareVersion[0]} << '.' << int{info.firmwareVersion[1]}
-        << '.' << int{info.firmwareVersion[2]} << " protocol " << int{info.protocolVersion}
-        << '\n'
+        << "firmware " << int{info.firmwareVersion[0]} << '.' << int{info.firmwareVersion[1]} << '.'
+        << int{info.firmwareVersion[2]} << " protocol " << int{info.protocolVersion} << '\n'
         << "boot " << info.boot.counter << ' ' << QString::number(info.boot.nonce, 16)
         << " reset-cause " << exo::resetCauseName(info.resetCause) << '\n'
         << "stall-detection "
@@ -200,14 +199,23 @@ int testMove(ExoController& c, double rangePercent, double speedDps, int timeout
     QObject::disconnect(d);
     QObject::disconnect(p);
     if (failure || !finished) {
-        (void)c.emergencyStop();
-        return reportError(QStringLiteral("exo: test-move aborted (e-stop sent): %1")
-                               .arg(failure.value_or(QStringLiteral("timed out"))),
-                           kExitFailure);
+        const auto stopped = c.emergencyStop();
+        return reportError(
+            QStringLiteral("exo: test-move aborted (%1): %2")
+                .arg(stopped ? QStringLiteral("e-stop sent")
+                             : QStringLiteral("e-stop NOT sent: %1")
+                                   .arg(QString::fromStdString(stopped.error().message())),
+                     failure.value_or(QStringLiteral("timed out"))),
+            kExitFailure);
     }
     // Let the final status arrive, then leave the device idle (relaxed).
-    (void)command(
-        c, [&] { return c.setMode(exo::DeviceMode::Idle); }, timeoutMs);
+    if (auto e = command(
+            c, [&] { return c.setMode(exo::DeviceMode::Idle); }, timeoutMs)) {
+        return reportError(QStringLiteral("exo: test-move done, but idle was refused (the "
+                                          "device's watchdog relaxes the hand): %1")
+                               .arg(*e),
+                           kExitFailure);
+    }
     out << "test-move: done, peak-deg " << QString::number(peakDeci / 10.0, 'f', 1)
         << ", angles-deg "
         << (c.lastStatus() ? anglesText(c.lastStatus()->anglesDeci) : QStringLiteral("?")) << '\n';

@@ -29,7 +29,10 @@ HandTest::HandTest(QString port, Options options, QObject* parent)
     m_poll.setInterval(100);
     connect(&m_poll, &QTimer::timeout, this, [this] {
         if (m_exo && m_exo->isConnected()) {
-            (void)m_exo->requestStatus();
+            if (auto asked = m_exo->requestStatus(); !asked) {
+                finish(false, tr("The exoskeleton refused a command: %1")
+                                  .arg(QString::fromStdString(asked.error().message())));
+            }
         }
     });
 }

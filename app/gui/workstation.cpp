@@ -293,7 +293,11 @@ void Workstation::prepareDemo() {
                 input.birthYear = 1960;
                 input.affectedHand = db::AffectedHand::Right;
                 input.notes = QStringLiteral("Simulated patient of the demo and training mode.");
-                (void)patients.create(db::Actor::fromTherapist(therapist), input);
+                // Without the demo patient the demo is not what it says: the login stays.
+                if (auto made = patients.create(db::Actor::fromTherapist(therapist), input);
+                    !made) {
+                    return std::unexpected(made.error());
+                }
             }
             return therapist;
         },
