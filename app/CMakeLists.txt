@@ -9,9 +9,7 @@ target_sources(neurohand_app_common PRIVATE
     common/file_logging.cpp
     common/file_logging.h
     common/source_registry.cpp
-    common/source_registry.h
-    common/trial_records.cpp
-    common/trial_records.h)
+    common/source_registry.h)
 target_include_directories(neurohand_app_common PUBLIC common)
 target_compile_definitions(neurohand_app_common PRIVATE
     NEUROHAND_SOURCE_BUNDLE_DIR="${PROJECT_SOURCE_DIR}/resources/models/default"

@@ -648,13 +648,12 @@ void TherapySession::doClearLatched(const QString& who) {
           QStringLiteral("%1 cleared by %2 (hand confirmed open)").arg(faultNames(faults), who));
 }
 
-void TherapySession::relaxHand(const QString& why) {
+void TherapySession::relaxHand() {
     if (!m_exo || !m_limits || m_hand.readiness != HandReadiness::Ready) {
         return;
     }
     m_commandedPose = exo::HandPose::Open;
     sendTargets(exo::makeCommand(*m_limits, 0.0, m_limits->relaxSpeedDps), QStringLiteral("open"));
-    Q_UNUSED(why);
 }
 
 void TherapySession::sendTargets(const exo::TargetsCommand& command, const QString& kind,
@@ -808,7 +807,7 @@ void TherapySession::onSourceFailed(const Error& error) {
         m_calibrationEvents.clear();
         Q_EMIT calibrationFailed(Error{error.code, "the headset stopped: " + error.message()});
     }
-    relaxHand(QStringLiteral("headset lost"));
+    relaxHand();
     record(m_sink && m_recordsBegun ? m_sink->event(QStringLiteral("headset-lost"),
                                                     QJsonObject{{QStringLiteral("detail"), what}})
                                     : std::future<Result<void>>{},
@@ -1100,10 +1099,9 @@ void TherapySession::startTherapy() {
 
 void TherapySession::beginTrial(const CueStep& step) {
     const double now = streamSec();
-    finishTrial();
     m_trial = step.trial;
     m_trialIsMove = step.cue == Cue::Move;
-    (void)m_tracker.begin(step.cue, now); // the previous trial was ended by finishTrial()
+    storeTrial(m_tracker.begin(step.cue, now)); // ends the previous trial at this onset
     if (m_cueSignal) {
         m_cueSignal->notify();
     }
@@ -1129,7 +1127,7 @@ void TherapySession::beginTrial(const CueStep& step) {
     if (!m_trialIsMove) {
         // Every rest cue starts with an open hand.
         if (m_commandedPose == exo::HandPose::Closed) {
-            relaxHand(QStringLiteral("rest cue"));
+            relaxHand();
         }
         m_active.emplace(*m_limits, m_plan.active);
         m_assist.emplace(*m_limits, m_plan.assist);
@@ -1141,7 +1139,10 @@ void TherapySession::beginTrial(const CueStep& step) {
 }
 
 void TherapySession::finishTrial() {
-    auto result = m_tracker.end(streamSec());
+    storeTrial(m_tracker.end(streamSec()));
+}
+
+void TherapySession::storeTrial(const std::optional<TrialResult>& result) {
     if (!result) {
         return;
     }
@@ -1204,7 +1205,7 @@ void TherapySession::openWithoutDecision() {
         now - m_lastUsableSec > m_plan.openWithoutDecisionSec) {
         // No usable decision (gated windows: EMG, a lost electrode): the hand does not stay
         // closed on a signal nobody can read.
-        relaxHand(QStringLiteral("no usable decision"));
+        relaxHand();
         recordExo(
             QStringLiteral("open-no-decision"),
             QStringLiteral("%1 s without a usable decision").arg(now - m_lastUsableSec, 0, 'f', 1));
@@ -1231,7 +1232,7 @@ void TherapySession::doPause(std::optional<NoticeKind> cause) {
     m_tracker.discard(); // the interrupted trial is repeated from its start
     m_trial = -1;
     setSimulatedIntent(false);
-    relaxHand(QStringLiteral("pause"));
+    relaxHand();
     if (m_limits) {
         m_active.emplace(*m_limits, m_plan.active);
         m_assist.emplace(*m_limits, m_plan.assist);
@@ -1472,9 +1473,7 @@ void TherapySession::finishSession(bool interrupted, const QString& reason,
     // Every write is waited for, so that the summary says what was not saved.
     const auto deadline = std::chrono::steady_clock::now() + kFinalWriteWait;
     for (auto& write : m_writes) {
-        if (write.future.wait_until(deadline) != std::future_status::ready) {
-            continue;
-        }
+        write.future.wait_until(deadline); // not ready by then: counted as not saved below
     }
     pollWrites();
     SessionOutcome outcome;

@@ -294,10 +294,12 @@ private:
     void openWithoutDecision();
     void beginTrial(const CueStep& step);
     void finishTrial();
+    /// Records and reports a trial the tracker ended (nothing when none was running).
+    void storeTrial(const std::optional<TrialResult>& result);
     void fitCalibration();
     void onCalibrationDone(Result<calibration::CalibrationResult> result);
     void startTherapy();
-    void relaxHand(const QString& why);
+    void relaxHand();
     void sendTargets(const exo::TargetsCommand& command, const QString& kind,
                      std::int64_t newestSampleNs = 0);
     void record(std::future<Result<void>> future, const QString& what, bool trial = false);
