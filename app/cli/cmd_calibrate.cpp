@@ -60,9 +60,11 @@ int runCalibrate(const QStringList& arguments) {
         QStringLiteral("KIND"));
     const QCommandLineOption decodersOpt(
         QStringLiteral("decoders"),
-        QStringLiteral("Comma-separated decoder candidates: auto (= base,ts+logreg,mdm), base "
-                       "(the CAE encoder, classifier re-fitted), mdm, ts+<classifier>, "
-                       "csp+<classifier> (auto)."),
+        QStringLiteral("Comma-separated decoder candidates: auto (= base,base-no-ica,ts+logreg,"
+                       "mdm,fbcsp+lda-shrinkage,fbts+logreg), base (the base decoder re-fitted on "
+                       "this recording's ICA chain), base-no-ica (on the base's own chain), mdm, "
+                       "ts+<classifier>, csp+<classifier>, fbcsp+<classifier>, "
+                       "fbts+<classifier> (auto)."),
         QStringLiteral("LIST"), QStringLiteral("auto"));
     const QCommandLineOption hopOpt(QStringLiteral("hop"),
                                     QStringLiteral("Hop between windows in seconds (0.125)."),
@@ -152,20 +154,34 @@ int runCalibrate(const QStringList& arguments) {
         out << "ICA: the base bundle's matrix kept\n";
     }
     out << "decoder candidates (window level, grouped " << r.folds
-        << "-fold over trials, the same folds; 95 % bootstrap over trials)\n";
+        << "-fold over trials, the same folds; 95 % bootstrap over trials; each candidate's "
+           "own CV, not corrected for the choice)\n";
     for (const auto& c : r.candidates) {
         out << "  " << q(c.name).leftJustified(12) << ' '
             << q(engine::model::formatEstimate(c.accuracy)) << "  trial "
             << q(engine::model::formatEstimate(c.trialAccuracy))
             << (c.name == r.chosen ? QStringLiteral("  <- chosen") : QString()) << '\n';
     }
-    out << "accuracy (window level, grouped " << r.folds
-        << "-fold over trials, 95 % bootstrap over trials)\n"
+    out << "chosen in the outer folds of the nested CV:";
+    for (const auto& [name, count] : r.nestedChoices) {
+        out << ' ' << q(name) << " x" << count;
+    }
+    out << "\naccuracy (NESTED: window level, outer grouped " << r.folds
+        << "-fold over trials, decoder and thresholds chosen on inner folds; 95 % bootstrap "
+           "over trials)\n"
         << "  calibrated " << q(engine::model::formatEstimate(r.calibratedAccuracy)) << '\n'
         << "  base       " << q(engine::model::formatEstimate(r.baseAccuracy)) << '\n'
         << "trial accuracy (majority vote per trial)\n"
         << "  calibrated " << q(engine::model::formatEstimate(r.calibratedTrialAccuracy)) << '\n'
         << "  base       " << q(engine::model::formatEstimate(r.baseTrialAccuracy)) << '\n'
+        << "online policy (nested: thresholds from inner folds, replayed with the cue reset on "
+           "held-out trials): trial balanced accuracy "
+        << QString::number(r.decision.trialBalancedAccuracyCv, 'f', 3) << " (TPR "
+        << QString::number(r.decision.trialTruePositiveRateCv, 'f', 3) << ", FPR "
+        << QString::number(r.decision.trialFalsePositiveRateCv, 'f', 3) << "; at 0.6/0.4 "
+        << QString::number(r.decision.trialBalancedAccuracyAtDefault, 'f', 3)
+        << "); written on/off " << QString::number(r.decision.onThreshold, 'f', 2) << '/'
+        << QString::number(r.decision.offThreshold, 'f', 2) << '\n'
         << "took " << QString::number(r.seconds, 'f', 1) << " s\n";
     if (parser.isSet(jsonOpt)) {
         QFile file(parser.value(jsonOpt));

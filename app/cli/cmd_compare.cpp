@@ -59,7 +59,8 @@ int runCompare(const QStringList& arguments) {
         "CSP+LDA, Riemannian tangent space (+LR, +LDA) and MDM.\n"
         "Protocols: a = random stratified 70/15/15 window split (LEAKS across overlapping "
         "windows of one block), b = stratified k-fold over blocks, c = leave one file/run/subject "
-        "out, d = train on --train-files, test on --test-files.\n"
+        "out, d = train on --train-files, test on --test-files, e = pooled runs: train on all "
+        "runs but one, test on the left-out run, for every run.\n"
         "By default a CAE is trained per fold by neurohand-train on that fold's training side."));
     parser.addHelpOption();
     const QCommandLineOption dataOpt(
@@ -68,7 +69,7 @@ int runCompare(const QStringList& arguments) {
     const QCommandLineOption labelsOpt(QStringLiteral("labels"), QStringLiteral("Label rule."),
                                        QStringLiteral("RULE"));
     const QCommandLineOption protocolOpt(QStringLiteral("protocol"),
-                                         QStringLiteral("a, b, c or d."), QStringLiteral("P"),
+                                         QStringLiteral("a, b, c, d or e."), QStringLiteral("P"),
                                          QStringLiteral("d"));
     const QCommandLineOption trainOpt(
         QStringLiteral("train-files"),
@@ -89,6 +90,16 @@ int runCompare(const QStringList& arguments) {
     const QCommandLineOption hopOpt(
         QStringLiteral("hop"), QStringLiteral("Hop between windows in seconds (default 0.25)."),
         QStringLiteral("SEC"), QStringLiteral("0.25"));
+    const QCommandLineOption cueOffsetOpt(
+        QStringLiteral("cue-offset"),
+        QStringLiteral("Windows start from block onset + SEC (default 0.5; the online trial "
+                       "scorer's rule)."),
+        QStringLiteral("SEC"), QStringLiteral("0.5"));
+    const QCommandLineOption recentreOpt(
+        QStringLiteral("recentre"),
+        QStringLiteral("on|off: re-centre each recording by its own unlabelled reference "
+                       "covariance (Euclidean alignment; default on)."),
+        QStringLiteral("on|off"), QStringLiteral("on"));
     const QCommandLineOption bundleOpt(
         QStringLiteral("bundle"),
         QStringLiteral("Use this bundle's encoder for every fold (no per-fold training)."),
@@ -112,8 +123,8 @@ int runCompare(const QStringList& arguments) {
                                           QStringLiteral("Bootstrap resamples (default 1000)."),
                                           QStringLiteral("N"), QStringLiteral("1000"));
     parser.addOptions({dataOpt, labelsOpt, protocolOpt, trainOpt, testOpt, foldsOpt, groupOpt,
-                       seedOpt, hopOpt, bundleOpt, noCaeOpt, trainerArgsOpt, classifiersOpt,
-                       jsonOpt, projectionOpt, bootstrapOpt});
+                       seedOpt, hopOpt, cueOffsetOpt, recentreOpt, bundleOpt, noCaeOpt,
+                       trainerArgsOpt, classifiersOpt, jsonOpt, projectionOpt, bootstrapOpt});
     if (const auto exit = parseCommandLine(parser, arguments)) {
         return *exit;
     }
@@ -142,6 +153,14 @@ int runCompare(const QStringList& arguments) {
     const auto seed = parser.value(seedOpt).toULongLong(&ok);
     if (!ok) {
         return usageError(QStringLiteral("compare: --seed must be a whole number"));
+    }
+    const double cueOffset = parser.value(cueOffsetOpt).toDouble(&ok);
+    if (!ok || cueOffset < 0.0) {
+        return usageError(QStringLiteral("compare: --cue-offset must be a number >= 0"));
+    }
+    const QString recentreText = parser.value(recentreOpt);
+    if (recentreText != QStringLiteral("on") && recentreText != QStringLiteral("off")) {
+        return usageError(QStringLiteral("compare: --recentre must be on or off"));
     }
     const int folds = parser.value(foldsOpt).toInt(&ok);
     if (!ok || folds < 2) {
@@ -186,12 +205,23 @@ int runCompare(const QStringList& arguments) {
     }
     config.normMean.clear();
     config.normStd.clear();
+    if (!fixedBundle) {
+        config.recentre.enabled = recentreText == QStringLiteral("on");
+    } else if (config.recentre.enabled != (recentreText == QStringLiteral("on")) &&
+               parser.isSet(recentreOpt)) {
+        return usageError(
+            QStringLiteral("compare: --recentre %1 contradicts %2, whose "
+                           "preprocess.json has re-centring %3")
+                .arg(recentreText, parser.value(bundleOpt),
+                     config.recentre.enabled ? QStringLiteral("on") : QStringLiteral("off")));
+    }
     std::vector<std::filesystem::path> paths;
     for (const QString& f : files) {
         paths.emplace_back(f.toStdString());
     }
     engine::data::WindowOptions windowOptions;
     windowOptions.hopSec = hop;
+    windowOptions.cueOffsetSec = cueOffset;
     auto windows = model::loadLabelledWindows(paths, *rule, config, windowOptions);
     if (!windows) {
         return usageError(QStringLiteral("compare: %1").arg(q(windows.error().detail)));
@@ -218,8 +248,10 @@ int runCompare(const QStringList& arguments) {
                 : "  (grouped: no block straddles train and test)")
         << '\n'
         << "windows " << windows->size() << " (rest " << (counts.empty() ? 0 : counts[0])
-        << ", move " << (counts.size() > 1 ? counts[1] : 0) << "), hop " << hop << " s, "
-        << foldList->size() << " fold(s)\n";
+        << ", move " << (counts.size() > 1 ? counts[1] : 0) << "), hop " << hop << " s, from cue + "
+        << cueOffset << " s, re-centring "
+        << (config.recentre.enabled ? "on (each recording by its own unlabelled reference)" : "off")
+        << ", " << foldList->size() << " fold(s)\n";
     for (const model::Fold& f : *foldList) {
         out << "  " << q(f.name) << ": train " << f.train.size() << ", validation "
             << f.validation.size() << ", test " << f.test.size() << '\n';
@@ -285,10 +317,12 @@ int runCompare(const QStringList& arguments) {
                 args << QStringLiteral("--data") << files << QStringLiteral("--labels")
                      << parser.value(labelsOpt) << QStringLiteral("--out") << outDir
                      << QStringLiteral("--seed") << QString::number(seed) << QStringLiteral("--hop")
-                     << QString::number(hop, 'g', 10) << QStringLiteral("--protocol")
-                     << parser.value(protocolOpt) << QStringLiteral("--fold") << QString::number(k)
-                     << QStringLiteral("--folds") << QString::number(folds)
-                     << QStringLiteral("--group-by") << parser.value(groupOpt);
+                     << QString::number(hop, 'g', 10) << QStringLiteral("--cue-offset")
+                     << QString::number(cueOffset, 'g', 10) << QStringLiteral("--recentre")
+                     << recentreText << QStringLiteral("--protocol") << parser.value(protocolOpt)
+                     << QStringLiteral("--fold") << QString::number(k) << QStringLiteral("--folds")
+                     << QString::number(folds) << QStringLiteral("--group-by")
+                     << parser.value(groupOpt);
                 if (!trainFiles.isEmpty()) {
                     args << QStringLiteral("--train-files") << trainFiles;
                 }
@@ -385,6 +419,22 @@ int runCompare(const QStringList& arguments) {
                    .arg(r.microsecondsPerWindow, 8, 'f', 1)
                    .arg(static_cast<qulonglong>(r.modelBytes), 9);
     }
+    if (foldList->size() > 1) {
+        out << "\nper fold (window accuracy [95% CI], trial accuracy):\n";
+        for (const model::DecoderReport& r : *reports) {
+            if (!r.error.empty()) {
+                continue;
+            }
+            out << QStringLiteral("%1 mean %2")
+                       .arg(q(r.name), -24)
+                       .arg(r.meanFoldAccuracy, 0, 'f', 3);
+            for (const model::FoldReport& f : r.perFold) {
+                out << " | " << q(f.name) << ' ' << q(model::formatEstimate(f.window.accuracy))
+                    << ' ' << QString::number(f.trial.accuracy.value, 'f', 3);
+            }
+            out << '\n';
+        }
+    }
     out << "\nwindow-level intervals resample whole blocks; trial = majority vote per block."
         << (model::protocolLeaks(*protocol) ? " Protocol a LEAKS: do not read it as generalisation."
                                             : "")
@@ -432,13 +482,23 @@ int runCompare(const QStringList& arguments) {
         j["leaks"] = model::protocolLeaks(*protocol);
         j["windows"] = windows->size();
         j["hop_sec"] = hop;
+        j["cue_offset_sec"] = cueOffset;
+        j["recentre"] = config.recentre.enabled
+                            ? "euclidean: each recording by its own unlabelled reference"
+                            : "off";
         j["cae"] = caeNote.toStdString();
         j["folds"] = nlohmann::json::array();
         for (const model::Fold& f : *foldList) {
-            j["folds"].push_back({{"name", f.name},
-                                  {"train", f.train.size()},
-                                  {"validation", f.validation.size()},
-                                  {"test", f.test.size()}});
+            std::set<std::string> tasks;
+            for (const std::size_t i : f.test) {
+                tasks.insert(model::runTask(windows->files[i]));
+            }
+            j["folds"].push_back(
+                {{"name", f.name},
+                 {"test_tasks", std::vector<std::string>(tasks.begin(), tasks.end())},
+                 {"train", f.train.size()},
+                 {"validation", f.validation.size()},
+                 {"test", f.test.size()}});
         }
         j["decoders"] = nlohmann::json::array();
         for (const model::DecoderReport& r : *reports) {

@@ -63,15 +63,23 @@ int trainWindowDecoder(const QStringList& arguments, const model::WindowDecoderS
         QStringLiteral("validation"),
         QStringLiteral("Share of blocks held out to choose parameters (default 0.15)."),
         QStringLiteral("F"), QStringLiteral("0.15"));
-    const QCommandLineOption classifierOpt(QStringLiteral("classifier"),
-                                           QStringLiteral("mdm, csp+KIND or ts+KIND."),
-                                           QStringLiteral("KIND"));
+    const QCommandLineOption classifierOpt(
+        QStringLiteral("classifier"),
+        QStringLiteral("mdm, csp+KIND, ts+KIND, fbcsp+KIND or fbts+KIND."), QStringLiteral("KIND"));
+    const QCommandLineOption cueOffsetOpt(
+        QStringLiteral("cue-offset"),
+        QStringLiteral("Windows start from block onset + SEC (default 0.5)."),
+        QStringLiteral("SEC"), QStringLiteral("0.5"));
+    const QCommandLineOption recentreOpt(
+        QStringLiteral("recentre"),
+        QStringLiteral("on|off: re-centre each recording by its own reference (default on)."),
+        QStringLiteral("on|off"), QStringLiteral("on"));
     parser.addOptions({dataOpt, labelsOpt, outOpt, overwriteOpt, seedOpt, hopOpt, notchOpt,
-                       validationOpt, classifierOpt});
+                       validationOpt, classifierOpt, cueOffsetOpt, recentreOpt});
     if (!parser.parse(arguments)) {
         return usageError(QStringLiteral("train: %1 (window decoder %2 takes --data, --labels, "
                                          "--out, --overwrite, --seed, --hop, --notch, "
-                                         "--validation)")
+                                         "--validation, --cue-offset, --recentre)")
                               .arg(parser.errorText(), QString::fromStdString(spec.name)));
     }
     if (parser.isSet(QStringLiteral("help"))) {
@@ -102,6 +110,15 @@ int trainWindowDecoder(const QStringList& arguments, const model::WindowDecoderS
     if (!ok || !(training.hopSec >= 0.01) || training.hopSec > 10.0) {
         return usageError(QStringLiteral("train: --hop must be in [0.01, 10] seconds"));
     }
+    training.cueOffsetSec = parser.value(cueOffsetOpt).toDouble(&ok);
+    if (!ok || training.cueOffsetSec < 0.0 || training.cueOffsetSec > 10.0) {
+        return usageError(QStringLiteral("train: --cue-offset must be in [0, 10] seconds"));
+    }
+    if (parser.value(recentreOpt) != QStringLiteral("on") &&
+        parser.value(recentreOpt) != QStringLiteral("off")) {
+        return usageError(QStringLiteral("train: --recentre must be on or off"));
+    }
+    training.recentre = parser.value(recentreOpt) == QStringLiteral("on");
     training.notchHz = parser.value(notchOpt).toDouble(&ok);
     if (!ok || training.notchHz < 0.0) {
         return usageError(QStringLiteral("train: --notch must be 0 (none) or a frequency"));

@@ -7,16 +7,19 @@
 #include <neurohand/engine/model/classifier.h>
 #include <neurohand/engine/model/dataset.h>
 #include <neurohand/engine/model/evaluation.h>
+#include <neurohand/engine/model/recentre.h>
 #include <neurohand/engine/model/sha256.h>
 #include <neurohand/engine/model/splits.h>
 #include <neurohand/engine/model/window_decoder.h>
 #include <neurohand/engine/model/windows_io.h>
+#include <neurohand/engine/realtime/decision_policy.h>
 #include <neurohand/engine/version.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <numeric>
 #include <set>
 #include <utility>
 
@@ -27,16 +30,12 @@ using nlohmann::json;
 
 namespace {
 
-/// DecisionPolicyConfig's default hysteresis band (engine/realtime, not linked here).
-struct DecisionPolicyDefaults {
-    double on = 0.6;
-    double off = 0.4;
-};
-
 constexpr const char* kAccuracyMethod =
-    "window level: every window predicted once by the model of the grouped k-fold whose test "
-    "side holds its trial (overlapping windows of a trial never straddle train and test); 95 % "
-    "percentile bootstrap resampling whole trials";
+    "nested cross-validation, window level: every window predicted once by the model of the "
+    "outer grouped k-fold whose test side holds its trial (overlapping windows of a trial never "
+    "straddle train and test); in each outer fold the decoder and the decision thresholds were "
+    "chosen on inner grouped folds of its training side only; 95 % percentile bootstrap "
+    "resampling whole trials";
 
 std::string trimmed(const std::string& s) {
     const auto a = s.find_first_not_of(" \t");
@@ -108,20 +107,27 @@ Result<std::unique_ptr<model::Classifier>> fitClassifier(const std::string& kind
     return std::move(*classifier);
 }
 
-/// A decoder candidate resolved: the CAE latents (featureKind empty) or a window decoder.
+/// A decoder candidate resolved: the CAE latents (featureKind empty) or a window decoder, on
+/// the calibrated chain (this recording's ICA) or, for "base-no-ica", the base bundle's chain.
 struct Candidate {
     std::string name;
     std::string decoder;
     std::string classifierKind;
     std::string featureKind;
+    bool baseChain = false;
 };
 
-/// What the candidates are fitted on, the same windows in the same order: the CAE latents of
-/// the normalised windows, and the µV windows for the window decoders.
-struct CandidateData {
+/// One preprocessing chain's inputs, the same windows in the same order: the CAE latents of
+/// the normalised windows (empty without an encoder), and the re-centred µV windows.
+struct ChainData {
     const model::FeatureMatrix* latents = nullptr;
     const model::WindowDataset* microvolts = nullptr;
-    const model::WindowDataset* normalised = nullptr;
+};
+
+struct CandidateData {
+    ChainData calibrated;
+    ChainData base;
+    const model::WindowDataset* labelled = nullptr;
 };
 
 struct FittedDecoder {
@@ -129,13 +135,23 @@ struct FittedDecoder {
     std::unique_ptr<model::Classifier> classifier;
 };
 
+const ChainData& chainOf(const Candidate& c, const CandidateData& data) {
+    return c.baseChain ? data.base : data.calibrated;
+}
+
 /// Classifier input of `rows` for `fitted`.
-Result<model::FeatureMatrix> featuresOf(const FittedDecoder& fitted, const CandidateData& data,
+Result<model::FeatureMatrix> featuresOf(const FittedDecoder& fitted, const Candidate& candidate,
+                                        const CandidateData& data,
                                         const std::vector<std::size_t>& rows) {
+    const ChainData& chain = chainOf(candidate, data);
     if (!fitted.features) {
-        return rowsAt(*data.latents, rows);
+        if (chain.latents == nullptr || chain.latents->rows() == 0) {
+            return fail(ErrorCode::InvalidInput,
+                        candidate.name + ": the base bundle has no encoder");
+        }
+        return rowsAt(*chain.latents, rows);
     }
-    return fitted.features->transform(*data.microvolts, rows);
+    return fitted.features->transform(*chain.microvolts, rows);
 }
 
 /// `candidate` fitted on the windows at `train` (extractor, then classifier with its default
@@ -148,22 +164,244 @@ Result<FittedDecoder> fitCandidate(const Candidate& candidate, const CandidateDa
         if (!extractor) {
             return std::unexpected(extractor.error());
         }
-        if (auto ok = (*extractor)->fit(*data.microvolts, train); !ok) {
+        if (auto ok = (*extractor)->fit(*chainOf(candidate, data).microvolts, train); !ok) {
             return fail(ErrorCode::InvalidInput, candidate.featureKind + ": " + ok.error().detail);
         }
         out.features = std::move(*extractor);
     }
-    auto rows = featuresOf(out, data, train);
+    auto rows = featuresOf(out, candidate, data, train);
     if (!rows) {
         return fail(ErrorCode::InvalidInput, candidate.featureKind + ": " + rows.error().detail);
     }
     auto classifier =
-        fitClassifier(candidate.classifierKind, *rows, model::labelsAt(*data.normalised, train));
+        fitClassifier(candidate.classifierKind, *rows, model::labelsAt(*data.labelled, train));
     if (!classifier) {
         return std::unexpected(classifier.error());
     }
     out.classifier = std::move(*classifier);
     return out;
+}
+
+/// A candidate's cross-validated predictions, indexed by dataset row (rows outside the folds'
+/// test sides keep predicted -1, probability 0.5).
+struct OutOfFold {
+    std::vector<int> predicted;
+    std::vector<double> probability;
+};
+
+Result<OutOfFold> crossValidate(const Candidate& candidate, const CandidateData& data,
+                                const std::vector<model::Fold>& folds, std::size_t size) {
+    OutOfFold out;
+    out.predicted.assign(size, -1);
+    out.probability.assign(size, 0.5);
+    const std::string label =
+        candidate.name == kBaseCandidate ? std::string() : "candidate " + candidate.name + ": ";
+    for (const model::Fold& fold : folds) {
+        std::vector<std::size_t> train = fold.train;
+        train.insert(train.end(), fold.validation.begin(), fold.validation.end());
+        auto fitted = fitCandidate(candidate, data, train);
+        if (!fitted) {
+            return fail(ErrorCode::InvalidInput, label + fold.name + ": " + fitted.error().detail);
+        }
+        auto testRows = featuresOf(*fitted, candidate, data, fold.test);
+        if (!testRows) {
+            return fail(ErrorCode::InvalidInput,
+                        label + fold.name + ": " + testRows.error().detail);
+        }
+        const auto predicted = fitted->classifier->predictAll(*testRows);
+        const auto probability = fitted->classifier->probabilityAll(*testRows);
+        for (std::size_t k = 0; k < fold.test.size(); ++k) {
+            out.predicted[fold.test[k]] = predicted[k];
+            out.probability[fold.test[k]] = probability[k];
+        }
+    }
+    return out;
+}
+
+/// The candidate with the highest window accuracy over `rows`; ties to the earlier one (base
+/// first).
+std::size_t bestCandidate(const std::vector<OutOfFold>& scored, const std::vector<int>& labels,
+                          const std::vector<std::size_t>& rows) {
+    std::size_t best = 0;
+    double bestAccuracy = -1.0;
+    for (std::size_t c = 0; c < scored.size(); ++c) {
+        std::size_t correct = 0;
+        for (const std::size_t i : rows) {
+            correct += scored[c].predicted[i] == labels[i] ? 1U : 0U;
+        }
+        const double accuracy = static_cast<double>(correct) /
+                                static_cast<double>(std::max<std::size_t>(1, rows.size()));
+        if (accuracy > bestAccuracy + 1e-12) {
+            best = c;
+            bestAccuracy = accuracy;
+        }
+    }
+    return best;
+}
+
+/// Grouped k-fold over the trials of `rows` only (k lowered to the trials of the smaller class
+/// there, never below 2), as indices into the whole dataset.
+Result<std::vector<model::Fold>> innerFolds(const model::WindowDataset& dataset,
+                                            const std::vector<std::size_t>& rows, int folds,
+                                            std::uint64_t seed) {
+    const model::WindowDataset side = dataset.subset(rows);
+    std::set<int> rest;
+    std::set<int> move;
+    for (std::size_t i = 0; i < side.size(); ++i) {
+        (side.labels[i] == data::kLabelMove ? move : rest).insert(side.groups[i]);
+    }
+    const int k = std::min({folds, static_cast<int>(rest.size()), static_cast<int>(move.size())});
+    if (k < 2) {
+        return fail(ErrorCode::InvalidInput,
+                    "the training side of a fold has fewer than 2 trials of a class (" +
+                        countsText(static_cast<int>(rest.size()), static_cast<int>(move.size())) +
+                        "); record more calibration trials");
+    }
+    model::SplitOptions split;
+    split.protocol = model::Protocol::KFold;
+    split.folds = static_cast<std::size_t>(k);
+    split.seed = seed + 7919;
+    split.validationFraction = 0.0;
+    split.minPerClass = 1;
+    auto local = model::makeFolds(side, split);
+    if (!local) {
+        return std::unexpected(local.error());
+    }
+    for (model::Fold& f : *local) {
+        for (auto* list : {&f.train, &f.validation, &f.test}) {
+            for (std::size_t& i : *list) {
+                i = rows[i];
+            }
+        }
+    }
+    return local;
+}
+
+/// The trials of `rows` in onset order, each with its windows' decision times (window end) and
+/// p(move) from `probability` (indexed by dataset row).
+std::vector<TrialSequence> trialSequences(const model::WindowDataset& dataset,
+                                          const std::vector<std::size_t>& rows,
+                                          const std::vector<double>& probability,
+                                          double windowSec) {
+    std::map<std::string, std::vector<std::size_t>> byTrial;
+    for (const std::size_t i : rows) {
+        byTrial[dataset.blockKey(i)].push_back(i);
+    }
+    std::vector<TrialSequence> out;
+    for (auto& [trial, indices] : byTrial) {
+        std::sort(indices.begin(), indices.end(), [&dataset](std::size_t a, std::size_t b) {
+            return dataset.onsetSec[a] < dataset.onsetSec[b];
+        });
+        TrialSequence seq;
+        seq.label = dataset.labels[indices.front()];
+        seq.onsetSec = dataset.onsetSec[indices.front()];
+        for (const std::size_t i : indices) {
+            seq.timeSec.push_back(dataset.onsetSec[i] + windowSec);
+            seq.probability.push_back(probability[i]);
+        }
+        out.push_back(std::move(seq));
+    }
+    std::sort(out.begin(), out.end(), [](const TrialSequence& a, const TrialSequence& b) {
+        return a.onsetSec < b.onsetSec;
+    });
+    return out;
+}
+
+/// The realtime DecisionPolicy itself, replayed over `trials` in onset order with the live
+/// session's cue reset at every trial (DecisionPolicy::resetAtCue at the trial's onset, taken as
+/// its first window's start minus the cue offset); fired[k] when a move decision falls in trial
+/// k at or after onset + scoreDelaySec, as TrialTracker scores.
+std::vector<bool> replayPolicy(const std::vector<TrialSequence>& trials, double on, double off,
+                               const PolicyReplay& r) {
+    DecisionPolicyConfig config;
+    config.smoothingSec = r.smoothingSec;
+    config.onThreshold = on;
+    config.offThreshold = off;
+    config.minDwellSec = r.dwellSec;
+    config.refractorySec = r.refractorySec;
+    config.cueHoldSec = r.cueHoldSec;
+    DecisionPolicy policy(config);
+    std::vector<bool> fired(trials.size(), false);
+    for (std::size_t k = 0; k < trials.size(); ++k) {
+        const TrialSequence& trial = trials[k];
+        const double cue = trial.onsetSec - r.cueOffsetSec;
+        policy.resetAtCue(cue);
+        for (std::size_t i = 0; i < trial.probability.size(); ++i) {
+            const double p = std::clamp(trial.probability[i], 0.0, 1.0);
+            const PolicyOutput o = policy.update(p, trial.timeSec[i], false);
+            if (o.move && trial.timeSec[i] + 1e-9 >= cue + r.scoreDelaySec) {
+                fired[k] = true;
+            }
+        }
+    }
+    return fired;
+}
+
+/// Trial outcomes of a replay, added over folds.
+struct TrialTally {
+    int moveTrials = 0;
+    int restTrials = 0;
+    int truePositives = 0;
+    int falsePositives = 0;
+
+    void add(const std::vector<TrialSequence>& trials, const std::vector<bool>& fired) {
+        for (std::size_t k = 0; k < trials.size(); ++k) {
+            if (trials[k].label == data::kLabelMove) {
+                ++moveTrials;
+                truePositives += fired[k] ? 1 : 0;
+            } else {
+                ++restTrials;
+                falsePositives += fired[k] ? 1 : 0;
+            }
+        }
+    }
+    [[nodiscard]] double truePositiveRate() const {
+        return moveTrials > 0 ? static_cast<double>(truePositives) / moveTrials : 0.0;
+    }
+    [[nodiscard]] double falsePositiveRate() const {
+        return restTrials > 0 ? static_cast<double>(falsePositives) / restTrials : 0.0;
+    }
+    [[nodiscard]] double balancedAccuracy() const {
+        return 0.5 * (truePositiveRate() + 1.0 - falsePositiveRate());
+    }
+};
+
+PolicyReplay replayOf(const CalibrationOptions& options) {
+    PolicyReplay replay;
+    replay.smoothingSec = options.decisionSmoothingSec;
+    replay.dwellSec = options.decisionDwellSec;
+    replay.refractorySec = options.decisionRefractorySec;
+    replay.scoreDelaySec = options.decisionScoreDelaySec;
+    replay.cueOffsetSec = options.cueOffsetSec;
+    return replay;
+}
+
+/// Resolves one candidate name against the base bundle.
+Result<Candidate> resolveCandidate(const std::string& name, const model::ModelBundle& base,
+                                   const std::string& kind, bool refitIca) {
+    Candidate c;
+    c.name = name;
+    if (name == kBaseCandidate || name == kBaseNoIcaCandidate) {
+        c.baseChain = name == kBaseNoIcaCandidate;
+        if (name == kBaseNoIcaCandidate && !refitIca) {
+            c.baseChain = false;
+        }
+        c.decoder = base.info().decoder;
+        c.classifierKind = kind;
+        if (!base.hasEncoder()) {
+            c.featureKind =
+                base.info().decoder.substr(std::string(model::kFeaturesDecoderPrefix).size());
+        }
+        return c;
+    }
+    auto spec = model::parseWindowDecoder(name);
+    if (!spec || !spec->has_value()) {
+        return fail(ErrorCode::InvalidInput, "decoder candidate '" + name + "'");
+    }
+    c.featureKind = (*spec)->featureKind;
+    c.classifierKind = (*spec)->classifier;
+    c.decoder = model::kFeaturesDecoderPrefix + c.featureKind;
+    return c;
 }
 
 /// Windows of `processed` by `rule`, keyed by (trial, first sample) so that two chains over the
@@ -255,83 +493,23 @@ std::vector<double> smoothedSequence(const TrialSequence& trial, double smoothin
     return out;
 }
 
-/// DecisionPolicy (no gates) replayed over `order` of `trials` without a reset; fired[k] when a
-/// move decision falls in trial k at or after its onset + scoreDelaySec, as TrialTracker scores.
-std::vector<bool> replayPolicy(const std::vector<TrialSequence>& trials,
-                               const std::vector<std::size_t>& order, double on, double off,
-                               const PolicyReplay& r) {
-    std::vector<bool> fired(trials.size(), false);
-    bool move = false;
-    bool has = false;
-    double smoothed = 0.0;
-    double last = 0.0;
-    bool candidate = false;
-    double since = 0.0;
-    double lastMoveEnd = -1e300;
-    for (const std::size_t k : order) {
-        const TrialSequence& trial = trials[k];
-        for (std::size_t i = 0; i < trial.probability.size(); ++i) {
-            const double time = trial.timeSec[i];
-            const double p = std::clamp(trial.probability[i], 0.0, 1.0);
-            if (!has) {
-                smoothed = p;
-                has = true;
-            } else {
-                const double dt = std::max(0.0, time - last);
-                smoothed += (p - smoothed) *
-                            (r.smoothingSec > 0.0 ? 1.0 - std::exp(-dt / r.smoothingSec) : 1.0);
-            }
-            last = time;
-            bool wanted = move;
-            if (!move && smoothed >= on) {
-                wanted = true;
-            } else if (move && smoothed <= off) {
-                wanted = false;
-            }
-            if (wanted != move) {
-                if (!candidate) {
-                    candidate = true;
-                    since = time;
-                }
-                if (time - since + 1e-9 >= r.dwellSec &&
-                    !(wanted && time - lastMoveEnd < r.refractorySec)) {
-                    move = wanted;
-                    candidate = false;
-                    if (!wanted) {
-                        lastMoveEnd = time;
-                    }
-                }
-            } else {
-                candidate = false;
-            }
-            if (move && time + 1e-9 >= trial.onsetSec + r.scoreDelaySec) {
-                fired[k] = true;
-            }
-        }
-    }
-    return fired;
-}
-
 } // namespace
 
 DecisionThresholds chooseTrialDecisionThreshold(const std::vector<TrialSequence>& trials,
                                                 const PolicyReplay& replay) {
-    std::vector<std::size_t> order(trials.size());
-    for (std::size_t k = 0; k < order.size(); ++k) {
-        order[k] = k;
-    }
-    std::sort(order.begin(), order.end(), [&trials](std::size_t a, std::size_t b) {
-        return trials[a].onsetSec < trials[b].onsetSec;
-    });
+    std::vector<TrialSequence> sorted = trials;
+    std::stable_sort(
+        sorted.begin(), sorted.end(),
+        [](const TrialSequence& a, const TrialSequence& b) { return a.onsetSec < b.onsetSec; });
     std::vector<double> flat;
     std::vector<int> flatLabels;
     int moveTrials = 0;
     int restTrials = 0;
-    for (const std::size_t k : order) {
-        const auto s = smoothedSequence(trials[k], replay.smoothingSec);
+    for (const TrialSequence& trial : sorted) {
+        const auto s = smoothedSequence(trial, replay.smoothingSec);
         flat.insert(flat.end(), s.begin(), s.end());
-        flatLabels.insert(flatLabels.end(), s.size(), trials[k].label);
-        (trials[k].label == data::kLabelMove ? moveTrials : restTrials) += 1;
+        flatLabels.insert(flatLabels.end(), s.size(), trial.label);
+        (trial.label == data::kLabelMove ? moveTrials : restTrials) += 1;
     }
     struct Score {
         double ba = 0.0;
@@ -339,11 +517,11 @@ DecisionThresholds chooseTrialDecisionThreshold(const std::vector<TrialSequence>
         double fpr = 0.0;
     };
     const auto trialScore = [&](double on, double off) {
-        const std::vector<bool> fired = replayPolicy(trials, order, on, off, replay);
+        const std::vector<bool> fired = replayPolicy(sorted, on, off, replay);
         int tp = 0;
         int fp = 0;
-        for (std::size_t k = 0; k < trials.size(); ++k) {
-            (trials[k].label == data::kLabelMove ? tp : fp) += fired[k] ? 1 : 0;
+        for (std::size_t k = 0; k < sorted.size(); ++k) {
+            (sorted[k].label == data::kLabelMove ? tp : fp) += fired[k] ? 1 : 0;
         }
         Score s;
         s.tpr = moveTrials > 0 ? static_cast<double>(tp) / moveTrials : 0.0;
@@ -351,13 +529,13 @@ DecisionThresholds chooseTrialDecisionThreshold(const std::vector<TrialSequence>
         s.ba = 0.5 * (s.tpr + 1.0 - s.fpr);
         return s;
     };
-    const DecisionPolicyDefaults defaults;
-    double bestOn = defaults.on;
-    double bestOff = defaults.off;
+    const DecisionPolicyConfig defaults;
+    double bestOn = defaults.onThreshold;
+    double bestOff = defaults.offThreshold;
     if (moveTrials > 0 && restTrials > 0) {
         Score bestScore = trialScore(bestOn, bestOff);
         const auto distance = [&defaults](double on, double off) {
-            return std::hypot(on - defaults.on, off - defaults.off);
+            return std::hypot(on - defaults.onThreshold, off - defaults.offThreshold);
         };
         for (int i = 0; i <= 90; ++i) {
             const double on = (5 + i) / 100.0;
@@ -395,7 +573,8 @@ DecisionThresholds chooseTrialDecisionThreshold(const std::vector<TrialSequence>
         out.trialBalancedAccuracyCv = at.ba;
         out.trialTruePositiveRateCv = at.tpr;
         out.trialFalsePositiveRateCv = at.fpr;
-        out.trialBalancedAccuracyAtDefault = trialScore(defaults.on, defaults.off).ba;
+        out.trialBalancedAccuracyAtDefault =
+            trialScore(defaults.onThreshold, defaults.offThreshold).ba;
     }
     return out;
 }
@@ -438,7 +617,8 @@ DecisionThresholds chooseDecisionThreshold(const std::vector<double>& probabilit
 }
 
 std::vector<std::string> autoCandidates() {
-    return {kBaseCandidate, "ts+logreg", "mdm"};
+    return {kBaseCandidate, kBaseNoIcaCandidate,   "ts+logreg",
+            "mdm",          "fbcsp+lda-shrinkage", "fbts+logreg"};
 }
 
 Result<std::vector<std::string>> resolveCandidates(const std::vector<std::string>& decoders) {
@@ -461,7 +641,7 @@ Result<std::vector<std::string>> resolveCandidates(const std::vector<std::string
             }
             continue;
         }
-        if (name == kBaseCandidate) {
+        if (name == kBaseCandidate || name == kBaseNoIcaCandidate) {
             add(name);
             continue;
         }
@@ -473,7 +653,8 @@ Result<std::vector<std::string>> resolveCandidates(const std::vector<std::string
         if (!spec->has_value()) {
             return fail(ErrorCode::InvalidInput,
                         "calibration: decoder candidate '" + name +
-                            "' is not one of base, auto, mdm, ts+<classifier>, csp+<classifier>");
+                            "' is not one of base, base-no-ica, auto, mdm, ts+<classifier>, "
+                            "csp+<classifier>, fbcsp+<classifier>, fbts+<classifier>");
         }
         add(name);
     }
@@ -508,7 +689,10 @@ json CalibrationResult::toJson() const {
               {"chosen", chosen},
               {"criterion", "highest window-level grouped k-fold CV accuracy, the same folds and "
                             "windows for every candidate; ties to the earlier candidate (base "
-                            "first); window decoders use their default classifier parameters"}}},
+                            "first); window decoders use their default classifier parameters"},
+              {"candidate_figures", "each candidate's plain grouped k-fold CV: not corrected "
+                                    "for the choice among them"},
+              {"nested_choices", nestedChoices}}},
             {"label_rule", labelRule},
             {"trials", {{"rest", trialsRest}, {"move", trialsMove}}},
             {"windows", {{"rest", windowsRest}, {"move", windowsMove}, {"gated", windowsGated}}},
@@ -541,12 +725,14 @@ json CalibrationResult::toJson() const {
               {"trial_false_positive_rate_cv", decision.trialFalsePositiveRateCv},
               {"method",
                decision.objective == "trial"
-                   ? "out-of-fold p(move) of every window; the online policy (smoothing_sec, "
-                     "on/off hysteresis, dwell, refractory) replayed over all calibration trials "
-                     "in order without a reset; a trial fires on a move decision from onset + "
-                     "score delay; on and off searched on the grid 0.05..0.95 step 0.01 "
-                     "(off <= on - 0.05) maximising the balanced accuracy of firing vs cue (ties: "
-                     "closest to the default 0.6/0.4); threshold = (on+off)/2, margin = (on-off)/2"
+                   ? "the realtime DecisionPolicy (smoothing_sec, on/off hysteresis, dwell, "
+                     "refractory, cue hold) replayed with its reset at every cue over out-of-fold "
+                     "p(move); a trial fires on a move decision from cue + score delay; on and off "
+                     "searched on the grid 0.05..0.95 step 0.01 (off <= on - 0.05) maximising the "
+                     "balanced accuracy of firing vs cue (ties: closest to the default 0.6/0.4); "
+                     "threshold = (on+off)/2, margin = (on-off)/2. The written thresholds are "
+                     "chosen on all trials; trial_*_cv are NESTED: thresholds chosen on the inner "
+                     "folds of each outer fold, scored on its held-out trials"
                    : "out-of-fold p(move) of every window, exponentially smoothed per trial "
                      "with smoothing_sec; threshold maximising window balanced accuracy on the "
                      "grid 0.05..0.95 step 0.005 (ties: closest to 0.5); on/off = threshold "
@@ -555,6 +741,32 @@ json CalibrationResult::toJson() const {
             {"created_utc", createdUtc},
             {"seconds", seconds}};
 }
+
+namespace {
+
+/// The on/off thresholds from out-of-fold p(move) of the windows at `rows`, by the objective
+/// of `options`.
+DecisionThresholds chooseThresholds(const CalibrationOptions& options,
+                                    const model::WindowDataset& dataset,
+                                    const std::vector<std::size_t>& rows,
+                                    const std::vector<double>& probability, double windowSec) {
+    if (options.decisionObjective == CalibrationOptions::DecisionObjective::Trial) {
+        return chooseTrialDecisionThreshold(trialSequences(dataset, rows, probability, windowSec),
+                                            replayOf(options));
+    }
+    const model::WindowDataset side = dataset.subset(rows);
+    std::vector<double> p;
+    for (const std::size_t i : rows) {
+        p.push_back(probability[i]);
+    }
+    DecisionThresholds out =
+        chooseDecisionThreshold(smoothedPerTrial(p, side, options.decisionSmoothingSec),
+                                side.labels, options.decisionMargin);
+    out.smoothingSec = std::max(0.0, options.decisionSmoothingSec);
+    return out;
+}
+
+} // namespace
 
 Result<CalibrationResult> calibrateBundle(const model::ModelBundle& base,
                                           const Recording& recording, const data::LabelRule& rule,
@@ -577,13 +789,6 @@ Result<CalibrationResult> calibrateBundle(const model::ModelBundle& base,
         !(options.decisionSmoothingSec >= 0.0 && std::isfinite(options.decisionSmoothingSec))) {
         return fail(ErrorCode::InvalidInput,
                     at + ": decision margin must be in [0, 0.5) and smoothing >= 0 s");
-    }
-    if (base.info().decoder != model::kCaeDecoder) {
-        return fail(ErrorCode::InvalidInput,
-                    at + ": the base bundle's decoder is '" + base.info().decoder +
-                        "'; calibration re-fits the classifier on a CAE encoder's latent and "
-                        "needs a '" +
-                        model::kCaeDecoder + "' bundle");
     }
     const std::string kind =
         options.classifierKind.empty() ? base.info().classifierKind : options.classifierKind;
@@ -640,7 +845,12 @@ Result<CalibrationResult> calibrateBundle(const model::ModelBundle& base,
     data::WindowOptions windowOptions;
     windowOptions.windowSec = windowSec;
     windowOptions.hopSec = options.hopSec;
-    const auto cut = [&](const dsp::PreprocessConfig& config) -> Result<data::WindowSet> {
+    windowOptions.cueOffsetSec = options.cueOffsetSec;
+    const bool recentre = baseConfig.recentre.enabled;
+    // Each chain's windows, re-centred (when the bundle re-centres) by that chain's own
+    // unlabelled reference of this recording, which `reference` receives.
+    const auto cut = [&](const dsp::PreprocessConfig& config,
+                         Eigen::MatrixXd& reference) -> Result<data::WindowSet> {
         auto pre =
             dsp::Preprocessor::create(config, recording.channelLabels, recording.sampleRateHz);
         if (!pre) {
@@ -654,9 +864,24 @@ Result<CalibrationResult> calibrateBundle(const model::ModelBundle& base,
         if (!set) {
             return fail(ErrorCode::InvalidInput, at + ": " + set.error().detail);
         }
+        if (recentre) {
+            auto r = model::recordingReference(processed->samplesUv, processed->sampleRateHz,
+                                               windowSec, windowOptions.skipStartSec,
+                                               windowOptions.gate, baseConfig.recentre.shrinkage);
+            if (!r) {
+                return fail(ErrorCode::InvalidInput, at + ": " + r.error().detail);
+            }
+            reference = std::move(*r);
+            const Eigen::MatrixXf m = model::recentringMatrix(reference);
+            for (auto& w : set->windows) {
+                model::applyRecentring(w.samples, m);
+            }
+        }
         return set;
     };
-    auto calibratedSet = cut(calibratedRaw);
+    Eigen::MatrixXd calibratedReference;
+    Eigen::MatrixXd baseReference;
+    auto calibratedSet = cut(calibratedRaw, calibratedReference);
     if (!calibratedSet) {
         return std::unexpected(calibratedSet.error());
     }
@@ -665,7 +890,7 @@ Result<CalibrationResult> calibrateBundle(const model::ModelBundle& base,
     auto calibratedWindows = keyed(std::move(*calibratedSet), rate);
     std::map<WindowKey, data::Window> baseWindows;
     if (options.refitIca) {
-        auto baseSet = cut(baseRaw);
+        auto baseSet = cut(baseRaw, baseReference);
         if (!baseSet) {
             return std::unexpected(baseSet.error());
         }
@@ -707,28 +932,33 @@ Result<CalibrationResult> calibrateBundle(const model::ModelBundle& base,
                         " windows gated); calibration needs at least 2 trials of each class");
     }
 
-    // Window decoders see the µV windows (identity normalisation), the CAE the base's.
-    const bool anyWindowDecoder =
-        std::any_of(candidateNames->begin(), candidateNames->end(),
-                    [](const std::string& n) { return n != kBaseCandidate; });
-    model::WindowDataset microvolts;
-    if (anyWindowDecoder) {
-        microvolts = calibrated;
-    }
+    // Window decoders see the (re-centred) µV windows with identity normalisation, the CAE the
+    // base's normalisation; each chain keeps both forms.
+    model::WindowDataset microvolts = calibrated;
+    model::WindowDataset baselineMicrovolts = baseline;
     const model::Normalisation norm{baseConfig.normMean, baseConfig.normStd};
     model::normalise(calibrated, norm);
     model::normalise(baseline, norm);
-    auto latents = base.encoder().encodeAll(calibrated.samples);
-    if (!latents) {
-        return std::unexpected(latents.error());
-    }
-    auto baseLatents = options.refitIca ? base.encoder().encodeAll(baseline.samples)
-                                        : Result<model::FeatureMatrix>(*latents);
-    if (!baseLatents) {
-        return std::unexpected(baseLatents.error());
+    model::FeatureMatrix latents;
+    model::FeatureMatrix baseLatents;
+    if (base.hasEncoder()) {
+        auto l = base.encoder().encodeAll(calibrated.samples);
+        if (!l) {
+            return std::unexpected(l.error());
+        }
+        latents = std::move(*l);
+        if (options.refitIca) {
+            auto bl = base.encoder().encodeAll(baseline.samples);
+            if (!bl) {
+                return std::unexpected(bl.error());
+            }
+            baseLatents = std::move(*bl);
+        } else {
+            baseLatents = latents;
+        }
     }
 
-    // Grouped k-fold over trials: the same folds for every candidate.
+    // Grouped k-fold over trials: the same outer folds for every candidate.
     model::SplitOptions split;
     split.protocol = model::Protocol::KFold;
     split.folds = static_cast<std::size_t>(
@@ -746,142 +976,148 @@ Result<CalibrationResult> calibrateBundle(const model::ModelBundle& base,
 
     std::vector<Candidate> resolved;
     for (const std::string& name : *candidateNames) {
-        Candidate c;
-        c.name = name;
-        if (name == kBaseCandidate) {
-            c.decoder = model::kCaeDecoder;
-            c.classifierKind = kind;
-        } else {
-            auto spec = model::parseWindowDecoder(name);
-            if (!spec || !spec->has_value()) {
-                return fail(ErrorCode::InvalidInput, at + ": decoder candidate '" + name + "'");
-            }
-            c.featureKind = (*spec)->featureKind;
-            c.classifierKind = (*spec)->classifier;
-            c.decoder = model::kFeaturesDecoderPrefix + c.featureKind;
+        auto c = resolveCandidate(name, base, kind, options.refitIca);
+        if (!c) {
+            return fail(ErrorCode::InvalidInput, at + ": " + c.error().detail);
         }
-        resolved.push_back(std::move(c));
+        resolved.push_back(std::move(*c));
     }
-    const CandidateData data{&*latents, &microvolts, &calibrated};
-
+    const CandidateData data{
+        {&latents, &microvolts}, {&baseLatents, &baselineMicrovolts}, &calibrated};
     std::vector<std::string> trials;
     trials.reserve(calibrated.size());
     for (std::size_t i = 0; i < calibrated.size(); ++i) {
         trials.push_back(calibrated.blockKey(i));
     }
     const auto iterations = static_cast<std::size_t>(options.bootstrap);
+    std::vector<std::size_t> all(calibrated.size());
+    std::iota(all.begin(), all.end(), std::size_t{0});
 
-    std::size_t best = 0;
-    // Each candidate's out-of-fold p(move); the winner's feeds the decision thresholds.
-    std::vector<std::vector<double>> outOfFoldBy(resolved.size());
-    for (std::size_t c = 0; c < resolved.size(); ++c) {
-        std::vector<int> predicted(calibrated.size(), -1);
-        std::vector<double>& outOfFold = outOfFoldBy[c];
-        outOfFold.assign(calibrated.size(), 0.5);
-        const std::string label = resolved[c].name == kBaseCandidate
-                                      ? std::string()
-                                      : "candidate " + resolved[c].name + ": ";
-        for (const model::Fold& fold : *folds) {
-            std::vector<std::size_t> train = fold.train;
-            train.insert(train.end(), fold.validation.begin(), fold.validation.end());
-            auto fitted = fitCandidate(resolved[c], data, train);
-            if (!fitted) {
-                return fail(ErrorCode::InvalidInput,
-                            at + ": " + label + fold.name + ": " + fitted.error().detail);
-            }
-            auto testRows = featuresOf(*fitted, data, fold.test);
-            if (!testRows) {
-                return fail(ErrorCode::InvalidInput,
-                            at + ": " + label + fold.name + ": " + testRows.error().detail);
-            }
-            const auto out = fitted->classifier->predictAll(*testRows);
-            const auto prob = fitted->classifier->probabilityAll(*testRows);
-            for (std::size_t k = 0; k < fold.test.size(); ++k) {
-                predicted[fold.test[k]] = out[k];
-                outOfFold[fold.test[k]] = prob[k];
-            }
-        }
-        if (std::count(predicted.begin(), predicted.end(), -1) != 0) {
-            return fail(ErrorCode::InvalidInput, at + ": the folds left windows untested");
+    // 1. Every candidate cross-validated on the outer folds (per-candidate figures, not corrected
+    //    for the choice) — the choice and the thresholds of the model that is written.
+    std::vector<OutOfFold> fullOof;
+    for (const Candidate& c : resolved) {
+        auto oof = crossValidate(c, data, *folds, calibrated.size());
+        if (!oof) {
+            return fail(ErrorCode::InvalidInput, at + ": " + oof.error().detail);
         }
         CandidateScore score;
-        score.name = resolved[c].name;
-        score.decoder = resolved[c].decoder;
-        score.classifierKind = resolved[c].classifierKind;
-        score.window =
-            model::bootstrapMetrics(calibrated.labels, predicted, trials, iterations, options.seed);
+        score.name = c.name;
+        score.decoder = c.decoder;
+        score.classifierKind = c.classifierKind;
+        score.window = model::bootstrapMetrics(calibrated.labels, oof->predicted, trials,
+                                               iterations, options.seed);
         score.accuracy = score.window.accuracy;
-        const auto votes = model::trialLevel(calibrated.labels, predicted, trials);
+        const auto votes = model::trialLevel(calibrated.labels, oof->predicted, trials);
         score.trialAccuracy =
             model::bootstrapMetrics(votes.truth, votes.predicted, {}, iterations, options.seed)
                 .accuracy;
-        // Strictly better to replace an earlier candidate: ties go to the earlier (base first).
-        if (c > 0 && score.accuracy.value > result.candidates[best].accuracy.value + 1e-12) {
-            best = c;
-        }
         result.candidates.push_back(std::move(score));
+        fullOof.push_back(std::move(*oof));
     }
+    const std::size_t best = bestCandidate(fullOof, calibrated.labels, all);
     const Candidate& winner = resolved[best];
-    const std::vector<double>& outOfFold = outOfFoldBy[best];
+    const std::vector<double>& outOfFold = fullOof[best].probability;
     result.chosen = winner.name;
     result.decoder = winner.decoder;
     result.classifierKind = winner.classifierKind;
+    result.decision = chooseThresholds(options, calibrated, all, outOfFold, windowSec);
 
-    const std::vector<int> basePredicted = base.classifier().predictAll(*baseLatents);
-    if (options.decisionObjective == CalibrationOptions::DecisionObjective::Trial) {
-        std::map<std::string, std::vector<std::size_t>> byTrial;
-        for (std::size_t i = 0; i < calibrated.size(); ++i) {
-            byTrial[calibrated.blockKey(i)].push_back(i);
+    // 2. The reported figures: nested cross-validation of the whole procedure. In each outer
+    //    fold the candidate and the thresholds are chosen on inner folds of its training side
+    //    only; the chosen candidate, fitted on that training side, predicts the outer test
+    //    trials, and the policy with those thresholds is replayed over them.
+    std::vector<int> nestedPredicted(calibrated.size(), -1);
+    TrialTally nestedTrials;
+    TrialTally nestedTrialsAtDefault;
+    for (const model::Fold& outer : *folds) {
+        std::vector<std::size_t> trainSide = outer.train;
+        trainSide.insert(trainSide.end(), outer.validation.begin(), outer.validation.end());
+        std::sort(trainSide.begin(), trainSide.end());
+        auto inner = innerFolds(calibrated, trainSide, options.folds, options.seed);
+        if (!inner) {
+            return fail(ErrorCode::InvalidInput,
+                        at + ": " + outer.name + ": " + inner.error().detail);
         }
-        std::vector<TrialSequence> sequences;
-        for (auto& [trial, indices] : byTrial) {
-            std::sort(indices.begin(), indices.end(), [&calibrated](std::size_t a, std::size_t b) {
-                return calibrated.onsetSec[a] < calibrated.onsetSec[b];
-            });
-            TrialSequence seq;
-            seq.label = calibrated.labels[indices.front()];
-            // Windows start at the block onset (if gated ones are missing: the first kept one).
-            seq.onsetSec = calibrated.onsetSec[indices.front()];
-            for (const std::size_t i : indices) {
-                seq.timeSec.push_back(calibrated.onsetSec[i] + windowSec);
-                seq.probability.push_back(outOfFold[i]);
+        std::vector<OutOfFold> innerOof;
+        for (const Candidate& c : resolved) {
+            auto oof = crossValidate(c, data, *inner, calibrated.size());
+            if (!oof) {
+                return fail(ErrorCode::InvalidInput,
+                            at + ": " + outer.name + ": " + oof.error().detail);
             }
-            sequences.push_back(std::move(seq));
+            innerOof.push_back(std::move(*oof));
         }
-        PolicyReplay replay;
-        replay.smoothingSec = options.decisionSmoothingSec;
-        replay.dwellSec = options.decisionDwellSec;
-        replay.refractorySec = options.decisionRefractorySec;
-        replay.scoreDelaySec = options.decisionScoreDelaySec;
-        result.decision = chooseTrialDecisionThreshold(sequences, replay);
-    } else {
-        result.decision = chooseDecisionThreshold(
-            smoothedPerTrial(outOfFold, calibrated, options.decisionSmoothingSec),
-            calibrated.labels, options.decisionMargin);
-        result.decision.smoothingSec = std::max(0.0, options.decisionSmoothingSec);
+        const std::size_t chosen = bestCandidate(innerOof, calibrated.labels, trainSide);
+        result.nestedChoices[resolved[chosen].name] += 1;
+        const DecisionThresholds thresholds = chooseThresholds(
+            options, calibrated, trainSide, innerOof[chosen].probability, windowSec);
+        auto fitted = fitCandidate(resolved[chosen], data, trainSide);
+        if (!fitted) {
+            return fail(ErrorCode::InvalidInput,
+                        at + ": " + outer.name + ": " + fitted.error().detail);
+        }
+        auto rows = featuresOf(*fitted, resolved[chosen], data, outer.test);
+        if (!rows) {
+            return fail(ErrorCode::InvalidInput,
+                        at + ": " + outer.name + ": " + rows.error().detail);
+        }
+        const auto predicted = fitted->classifier->predictAll(*rows);
+        const auto probability = fitted->classifier->probabilityAll(*rows);
+        std::vector<double> testP(calibrated.size(), 0.5);
+        for (std::size_t k = 0; k < outer.test.size(); ++k) {
+            nestedPredicted[outer.test[k]] = predicted[k];
+            testP[outer.test[k]] = probability[k];
+        }
+        const auto sequences = trialSequences(calibrated, outer.test, testP, windowSec);
+        const PolicyReplay replay = replayOf(options);
+        nestedTrials.add(sequences, replayPolicy(sequences, thresholds.onThreshold,
+                                                 thresholds.offThreshold, replay));
+        nestedTrialsAtDefault.add(sequences,
+                                  replayPolicy(sequences, DecisionPolicyConfig{}.onThreshold,
+                                               DecisionPolicyConfig{}.offThreshold, replay));
     }
+    if (std::count(nestedPredicted.begin(), nestedPredicted.end(), -1) != 0) {
+        return fail(ErrorCode::InvalidInput, at + ": the folds left windows untested");
+    }
+    result.calibratedWindow = model::bootstrapMetrics(calibrated.labels, nestedPredicted, trials,
+                                                      iterations, options.seed);
+    result.calibratedAccuracy = result.calibratedWindow.accuracy;
+    const auto nestedVotes = model::trialLevel(calibrated.labels, nestedPredicted, trials);
+    result.calibratedTrialAccuracy =
+        model::bootstrapMetrics(nestedVotes.truth, nestedVotes.predicted, {}, iterations,
+                                options.seed)
+            .accuracy;
+    result.decision.trialBalancedAccuracyCv = nestedTrials.balancedAccuracy();
+    result.decision.trialTruePositiveRateCv = nestedTrials.truePositiveRate();
+    result.decision.trialFalsePositiveRateCv = nestedTrials.falsePositiveRate();
+    result.decision.trialBalancedAccuracyAtDefault = nestedTrialsAtDefault.balancedAccuracy();
 
-    result.calibratedWindow = result.candidates[best].window;
+    // The base bundle unchanged on the same windows (its own chain).
+    std::vector<int> basePredicted;
+    if (base.hasEncoder()) {
+        basePredicted = base.classifier().predictAll(baseLatents);
+    } else {
+        auto baseRows = base.features()->transform(baselineMicrovolts, all);
+        if (!baseRows) {
+            return fail(ErrorCode::InvalidInput, at + ": base: " + baseRows.error().detail);
+        }
+        basePredicted = base.classifier().predictAll(*baseRows);
+    }
     result.baseWindow =
         model::bootstrapMetrics(calibrated.labels, basePredicted, trials, iterations, options.seed);
-    result.calibratedAccuracy = result.calibratedWindow.accuracy;
     result.baseAccuracy = result.baseWindow.accuracy;
-    result.calibratedTrialAccuracy = result.candidates[best].trialAccuracy;
     const auto baseTrials = model::trialLevel(calibrated.labels, basePredicted, trials);
     result.baseTrialAccuracy = model::bootstrapMetrics(baseTrials.truth, baseTrials.predicted, {},
                                                        iterations, options.seed)
                                    .accuracy;
 
     // The calibrated model: the winner fitted on every window.
-    std::vector<std::size_t> all(calibrated.size());
-    for (std::size_t i = 0; i < all.size(); ++i) {
-        all[i] = i;
-    }
     auto fitted = fitCandidate(winner, data, all);
     if (!fitted) {
         return fail(ErrorCode::InvalidInput, at + ": " + fitted.error().detail);
     }
-    auto allRows = featuresOf(*fitted, data, all);
+    auto allRows = featuresOf(*fitted, winner, data, all);
     if (!allRows) {
         return fail(ErrorCode::InvalidInput, at + ": " + allRows.error().detail);
     }
@@ -904,7 +1140,13 @@ Result<CalibrationResult> calibrateBundle(const model::ModelBundle& base,
     model::BundleParts parts;
     parts.classifier = fitted->classifier.get();
     parts.preprocess = baseConfig;
-    parts.preprocess.icaCleaning = calibratedRaw.icaCleaning;
+    parts.preprocess.icaCleaning =
+        winner.baseChain ? baseConfig.icaCleaning : calibratedRaw.icaCleaning;
+    if (recentre) {
+        // The online decoder starts from this recording's reference and follows the session.
+        parts.preprocess.recentre.reference =
+            winner.baseChain && options.refitIca ? baseReference : calibratedReference;
+    }
     parts.info = base.info();
     if (fitted->features) {
         // A window decoder, written like neurohand-cli train writes one.
@@ -914,10 +1156,12 @@ Result<CalibrationResult> calibrateBundle(const model::ModelBundle& base,
         parts.info.decoder = winner.decoder;
         parts.info.channels = fitted->features->channels();
         parts.info.latentDims = fitted->features->dims();
-        parts.info.training = {{"decoder", winner.name},
-                               {"normalisation", "identity: features of band-passed µV windows"},
-                               {"classifier_params", model::toString(fitted->classifier->params())},
-                               {"base_training", base.info().training}};
+        parts.info.training = {
+            {"decoder", winner.name},
+            {"normalisation", recentre ? "identity: features of re-centred band-passed windows"
+                                       : "identity: features of band-passed µV windows"},
+            {"classifier_params", model::toString(fitted->classifier->params())},
+            {"base_training", base.info().training}};
     } else {
         parts.encoderOnnx = base.folder() / model::kEncoderFile;
         std::error_code ec;

@@ -48,7 +48,9 @@ void blocks(const Recording& rec, const LabelRule& rule, const WindowOptions& o,
             continue;
         }
         if (e.durationSec + kEps >= o.windowSec) {
-            slide(e.onsetSec, e.onsetSec + e.durationSec, o, it->second, group, out);
+            const double offset = std::min(o.cueOffsetSec, e.durationSec - o.windowSec);
+            slide(e.onsetSec + std::max(0.0, offset), e.onsetSec + e.durationSec, o, it->second,
+                  group, out);
         } else {
             out.push_back({e.onsetSec, it->second, group});
         }
@@ -113,9 +115,9 @@ Result<WindowSet> extractWindows(const Recording& processed, const LabelRule& ru
                     "windows: " + processed.path + " has sample rate " + std::to_string(rate));
     }
     if (!(options.windowSec > 0.0) || !(options.hopSec > 0.0) || !(options.guardSec >= 0.0) ||
-        !(options.skipStartSec >= 0.0)) {
-        return fail(ErrorCode::InvalidInput,
-                    "windows: windowSec and hopSec must be > 0, guardSec and skipStartSec >= 0");
+        !(options.skipStartSec >= 0.0) || !(options.cueOffsetSec >= 0.0)) {
+        return fail(ErrorCode::InvalidInput, "windows: windowSec and hopSec must be > 0, guardSec, "
+                                             "skipStartSec and cueOffsetSec >= 0");
     }
     const auto width = static_cast<Eigen::Index>(std::lround(options.windowSec * rate));
     if (width < 1) {

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "neurohand/engine/dsp/preprocess_config.h"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 
 namespace neurohand::engine::dsp {
 
@@ -28,6 +30,95 @@ Result<double> number(const nlohmann::json& j, std::string_view key) {
         return fail(ErrorCode::InvalidInput, where(key) + " is not finite");
     }
     return v;
+}
+
+nlohmann::json matrixJson(const auto& m) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (Eigen::Index r = 0; r < m.rows(); ++r) {
+        nlohmann::json row = nlohmann::json::array();
+        for (Eigen::Index c = 0; c < m.cols(); ++c) {
+            row.push_back(m(r, c));
+        }
+        rows.push_back(std::move(row));
+    }
+    return rows;
+}
+
+/// A square matrix of finite numbers from an array of rows.
+template <class Matrix>
+Result<Matrix> squareMatrix(const nlohmann::json& value, std::string_view field) {
+    if (!value.is_array() || value.empty()) {
+        return fail(ErrorCode::InvalidInput, where(field) + " must be a non-empty array of rows");
+    }
+    const auto n = static_cast<Eigen::Index>(value.size());
+    Matrix m(n, n);
+    for (Eigen::Index r = 0; r < n; ++r) {
+        const auto& row = value[static_cast<std::size_t>(r)];
+        if (!row.is_array() || static_cast<Eigen::Index>(row.size()) != n) {
+            return fail(ErrorCode::InvalidInput, where(field) + " row " + std::to_string(r) +
+                                                     " must have " + std::to_string(n) +
+                                                     " numbers");
+        }
+        for (Eigen::Index col = 0; col < n; ++col) {
+            const auto& v = row[static_cast<std::size_t>(col)];
+            if (!v.is_number() || !std::isfinite(v.get<double>())) {
+                return fail(ErrorCode::InvalidInput, where(field) + " [" + std::to_string(r) +
+                                                         "][" + std::to_string(col) +
+                                                         "] is not a finite number");
+            }
+            m(r, col) = v.get<typename Matrix::Scalar>();
+        }
+    }
+    return m;
+}
+
+Result<RecentreSpec> recentreFromJson(const nlohmann::json& j) {
+    RecentreSpec spec;
+    const auto it = j.find("recentre");
+    if (it == j.end() || it->is_null()) {
+        return spec;
+    }
+    if (!it->is_object()) {
+        return fail(ErrorCode::InvalidInput, where("recentre") + " must be null or an object");
+    }
+    if (it->value("method", std::string()) != "euclidean") {
+        return fail(ErrorCode::InvalidInput, where("recentre.method") + " must be \"euclidean\"");
+    }
+    spec.enabled = true;
+    const auto ref = it->find("reference");
+    if (ref == it->end()) {
+        return fail(ErrorCode::InvalidInput, where("recentre.reference") + " missing");
+    }
+    auto reference = squareMatrix<Eigen::MatrixXd>(*ref, "recentre.reference");
+    if (!reference) {
+        return std::unexpected(reference.error());
+    }
+    spec.reference = std::move(*reference);
+    for (const auto& [key, target] : {std::pair{"shrinkage", &spec.shrinkage},
+                                      std::pair{"time_constant_sec", &spec.timeConstantSec}}) {
+        if (it->contains(key)) {
+            auto v = number(*it, key);
+            if (!v) {
+                return fail(ErrorCode::InvalidInput, "recentre: " + v.error().detail);
+            }
+            *target = *v;
+        }
+    }
+    if (it->contains("prior_windows")) {
+        const auto& v = (*it)["prior_windows"];
+        if (!v.is_number_integer()) {
+            return fail(ErrorCode::InvalidInput,
+                        where("recentre.prior_windows") + " is not a whole number");
+        }
+        spec.priorWindows = v.get<int>();
+    }
+    if (it->contains("frozen")) {
+        if (!(*it)["frozen"].is_boolean()) {
+            return fail(ErrorCode::InvalidInput, where("recentre.frozen") + " is not true/false");
+        }
+        spec.frozen = (*it)["frozen"].get<bool>();
+    }
+    return spec;
 }
 
 Result<std::vector<float>> floatArray(const nlohmann::json& j, std::string_view key) {
@@ -62,21 +153,19 @@ nlohmann::json PreprocessConfig::toJson() const {
         {"low_hz", bandPass.lowHz}, {"high_hz", bandPass.highHz}, {"order", bandPass.order}};
     j["notch_hz"] = notchHz;
     j["notch_q"] = notchQ;
-    if (icaCleaning.size() == 0) {
-        j["ica_cleaning"] = nullptr;
-    } else {
-        nlohmann::json rows = nlohmann::json::array();
-        for (Eigen::Index r = 0; r < icaCleaning.rows(); ++r) {
-            nlohmann::json row = nlohmann::json::array();
-            for (Eigen::Index c = 0; c < icaCleaning.cols(); ++c) {
-                row.push_back(icaCleaning(r, c));
-            }
-            rows.push_back(std::move(row));
-        }
-        j["ica_cleaning"] = std::move(rows);
-    }
+    j["ica_cleaning"] = icaCleaning.size() == 0 ? nlohmann::json() : matrixJson(icaCleaning);
     j["norm_mean"] = normMean;
     j["norm_std"] = normStd;
+    if (recentre.enabled) {
+        j["recentre"] = {{"method", "euclidean"},
+                         {"reference", matrixJson(recentre.reference)},
+                         {"shrinkage", recentre.shrinkage},
+                         {"prior_windows", recentre.priorWindows},
+                         {"time_constant_sec", recentre.timeConstantSec},
+                         {"frozen", recentre.frozen}};
+    } else {
+        j["recentre"] = nullptr;
+    }
     return j;
 }
 
@@ -142,30 +231,17 @@ Result<PreprocessConfig> PreprocessConfig::fromJson(const nlohmann::json& j) {
         c.notchQ = *v;
     }
     if (const auto it = j.find("ica_cleaning"); it != j.end() && !it->is_null()) {
-        if (!it->is_array() || it->empty()) {
-            return fail(ErrorCode::InvalidInput,
-                        where("ica_cleaning") + " must be null or a non-empty array of rows");
+        auto m = squareMatrix<Eigen::MatrixXf>(*it, "ica_cleaning");
+        if (!m) {
+            return std::unexpected(m.error());
         }
-        const auto n = static_cast<Eigen::Index>(it->size());
-        c.icaCleaning.resize(n, n);
-        for (Eigen::Index r = 0; r < n; ++r) {
-            const auto& row = (*it)[static_cast<std::size_t>(r)];
-            if (!row.is_array() || static_cast<Eigen::Index>(row.size()) != n) {
-                return fail(ErrorCode::InvalidInput, where("ica_cleaning") + " row " +
-                                                         std::to_string(r) + " must have " +
-                                                         std::to_string(n) + " numbers");
-            }
-            for (Eigen::Index col = 0; col < n; ++col) {
-                const auto& v = row[static_cast<std::size_t>(col)];
-                if (!v.is_number() || !std::isfinite(v.get<double>())) {
-                    return fail(ErrorCode::InvalidInput,
-                                where("ica_cleaning") + " [" + std::to_string(r) + "][" +
-                                    std::to_string(col) + "] is not a finite number");
-                }
-                c.icaCleaning(r, col) = v.get<float>();
-            }
-        }
+        c.icaCleaning = std::move(*m);
     }
+    auto recentre = recentreFromJson(j);
+    if (!recentre) {
+        return std::unexpected(recentre.error());
+    }
+    c.recentre = std::move(*recentre);
     auto mean = floatArray(j, "norm_mean");
     auto sd = floatArray(j, "norm_std");
     if (!mean || !sd) {
@@ -232,6 +308,27 @@ Result<void> PreprocessConfig::validate() const {
         if (!std::isfinite(normMean[i]) || !std::isfinite(normStd[i]) || normStd[i] <= 0.0F) {
             return fail(ErrorCode::InvalidInput, where("norm_std") + " element " +
                                                      std::to_string(i) + " must be finite and > 0");
+        }
+    }
+    if (recentre.enabled) {
+        const Eigen::MatrixXd& r = recentre.reference;
+        if (r.rows() != n || r.cols() != n || !r.allFinite()) {
+            return fail(ErrorCode::InvalidInput, where("recentre.reference") + " must be " +
+                                                     std::to_string(n) + "x" + std::to_string(n) +
+                                                     " finite numbers");
+        }
+        const double scale = std::max(1.0, r.cwiseAbs().maxCoeff());
+        if ((r - r.transpose()).cwiseAbs().maxCoeff() > 1e-6 * scale ||
+            !(r.diagonal().minCoeff() > 0.0)) {
+            return fail(ErrorCode::InvalidInput,
+                        where("recentre.reference") + " is not a symmetric covariance");
+        }
+        if (!(recentre.shrinkage >= 0.0 && recentre.shrinkage <= 1.0) ||
+            recentre.priorWindows < 1 || !(recentre.timeConstantSec >= 0.0)) {
+            return fail(
+                ErrorCode::InvalidInput,
+                where("recentre") +
+                    " needs shrinkage in [0, 1], prior_windows >= 1, time_constant_sec >= 0");
         }
     }
     return {};

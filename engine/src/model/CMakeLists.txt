@@ -8,12 +8,16 @@ target_sources(neurohand_model PRIVATE
     bundle.cpp
     classifier.cpp
     dataset.cpp
+    decision_policy.cpp
     encoder.cpp
     evaluation.cpp
     features.cpp
+    filter_bank.cpp
+    filter_bank.h
     metrics.cpp
     projection.cpp
     random.h
+    recentre.cpp
     riemann.cpp
     sha256.cpp
     splits.cpp

@@ -116,6 +116,24 @@ DecoderReport poolOutcomes(const std::string& name, const WindowDataset& dataset
         report.modelBytes = std::max(report.modelBytes, o.modelBytes);
     }
     report.microsecondsPerWindow = 1e6 * predictSeconds / n;
+    for (std::size_t f = 0; f < folds.size() && f < outcomes.size(); ++f) {
+        std::vector<int> foldTruth;
+        std::vector<std::string> foldBlocks;
+        for (const std::size_t i : folds[f].test) {
+            foldTruth.push_back(dataset.labels[i]);
+            foldBlocks.push_back(dataset.blockKey(i));
+        }
+        FoldReport fr;
+        fr.name = folds[f].name;
+        fr.window = bootstrapMetrics(foldTruth, outcomes[f].testPredicted, foldBlocks,
+                                     bootstrapIterations, seed);
+        const TrialDecisions foldTrials =
+            trialLevel(foldTruth, outcomes[f].testPredicted, foldBlocks);
+        fr.trial =
+            bootstrapMetrics(foldTrials.truth, foldTrials.predicted, {}, bootstrapIterations, seed);
+        report.meanFoldAccuracy += fr.window.accuracy.value / n;
+        report.perFold.push_back(std::move(fr));
+    }
     return report;
 }
 
@@ -222,6 +240,12 @@ Result<std::vector<DecoderReport>> compareDecoders(const WindowDataset& raw,
                              {{"ts+logreg", "logreg"}, {"ts+lda-shrinkage", "lda-shrinkage"}},
                              12 * 12 * sizeof(double)});
         baselines.push_back({std::make_unique<CovarianceExtractor>(), {{"mdm", "mdm"}}, 0});
+        baselines.push_back({std::make_unique<FbcspExtractor>(),
+                             {{"fbcsp+lda-shrinkage", "lda-shrinkage"}},
+                             6 * 4 * 12 * sizeof(double)});
+        baselines.push_back({std::make_unique<FbTangentSpaceExtractor>(),
+                             {{"fbts+logreg", "logreg"}},
+                             6 * 12 * 12 * sizeof(double)});
         for (Baseline& b : baselines) {
             double seconds = 0.0;
             auto features = extract(*b.extractor, raw, fold, seconds);
@@ -276,6 +300,13 @@ nlohmann::json toJson(const DecoderReport& r) {
     j["chosen_params"] = r.chosenParams;
     j["microseconds_per_window"] = r.microsecondsPerWindow;
     j["model_bytes"] = r.modelBytes;
+    nlohmann::json folds = nlohmann::json::array();
+    for (const FoldReport& f : r.perFold) {
+        folds.push_back(
+            {{"fold", f.name}, {"test_window", toJson(f.window)}, {"test_trial", toJson(f.trial)}});
+    }
+    j["per_fold"] = std::move(folds);
+    j["mean_fold_accuracy"] = r.meanFoldAccuracy;
     return j;
 }
 

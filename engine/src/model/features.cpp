@@ -1,4 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "filter_bank.h"
+
 #include <neurohand/engine/model/features.h>
 #include <neurohand/engine/model/riemann.h>
 
@@ -95,7 +97,7 @@ Result<void> FeatureExtractor::save(const std::filesystem::path&) const {
 }
 
 std::vector<std::string> featureKinds() {
-    return {"csp", "tangent-space", "covariance"};
+    return {"csp", "tangent-space", "covariance", "fbcsp", "fb-tangent-space"};
 }
 
 Result<std::unique_ptr<FeatureExtractor>> makeFeatureExtractor(std::string_view kind) {
@@ -108,8 +110,15 @@ Result<std::unique_ptr<FeatureExtractor>> makeFeatureExtractor(std::string_view 
     if (kind == "covariance") {
         return std::unique_ptr<FeatureExtractor>(std::make_unique<CovarianceExtractor>());
     }
-    return fail(ErrorCode::InvalidInput, "unknown feature kind '" + std::string(kind) +
-                                             "' (expected csp, tangent-space or covariance)");
+    if (kind == "fbcsp") {
+        return std::unique_ptr<FeatureExtractor>(std::make_unique<FbcspExtractor>());
+    }
+    if (kind == "fb-tangent-space") {
+        return std::unique_ptr<FeatureExtractor>(std::make_unique<FbTangentSpaceExtractor>());
+    }
+    return fail(ErrorCode::InvalidInput,
+                "unknown feature kind '" + std::string(kind) +
+                    "' (expected csp, tangent-space, covariance, fbcsp or fb-tangent-space)");
 }
 
 Result<std::unique_ptr<FeatureExtractor>> loadFeatureExtractor(const std::filesystem::path& path) {
@@ -170,6 +179,9 @@ Result<std::unique_ptr<FeatureExtractor>> loadFeatureExtractor(const std::filesy
             auto out = std::make_unique<TangentSpaceExtractor>();
             out->setReference(std::move(reference));
             return std::unique_ptr<FeatureExtractor>(std::move(out));
+        }
+        if (kind == "fbcsp" || kind == "fb-tangent-space") {
+            return loadFilterBankExtractor(fs, kind, channels, name);
         }
         return fail(ErrorCode::ModelInvalid, name + ": unknown feature kind '" + kind + "'");
     } catch (const cv::Exception& e) {

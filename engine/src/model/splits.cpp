@@ -25,20 +25,22 @@ std::string_view toString(Protocol protocol) noexcept {
         return "c-leave-one-group-out";
     case Protocol::TrainTest:
         return "d-train-test";
+    case Protocol::LeaveOneRunOut:
+        return "e-leave-one-run-out";
     }
     return "unknown";
 }
 
 Result<Protocol> parseProtocol(std::string_view text) {
-    for (const Protocol p :
-         {Protocol::RandomWindows, Protocol::KFold, Protocol::LeaveOneGroup, Protocol::TrainTest}) {
+    for (const Protocol p : {Protocol::RandomWindows, Protocol::KFold, Protocol::LeaveOneGroup,
+                             Protocol::TrainTest, Protocol::LeaveOneRunOut}) {
         const std::string_view name = toString(p);
         if (text == name || text == name.substr(0, 1)) {
             return p;
         }
     }
     return fail(ErrorCode::InvalidInput,
-                "unknown protocol '" + std::string(text) + "' (expected a, b, c or d)");
+                "unknown protocol '" + std::string(text) + "' (expected a, b, c, d or e)");
 }
 
 Result<GroupBy> parseGroupBy(std::string_view text) {
@@ -53,6 +55,23 @@ Result<GroupBy> parseGroupBy(std::string_view text) {
     }
     return fail(ErrorCode::InvalidInput,
                 "unknown grouping '" + std::string(text) + "' (expected file, run or subject)");
+}
+
+std::string runTask(std::string_view path) {
+    static const std::regex eegmmidb(R"(^S\d{3}R(\d{2})$)");
+    const std::string stem = std::filesystem::path(std::string(path)).stem().string();
+    std::smatch m;
+    if (!std::regex_match(stem, m, eegmmidb)) {
+        return "unknown";
+    }
+    const int run = std::stoi(m[1].str());
+    if (run == 1 || run == 2) {
+        return "baseline";
+    }
+    if (run >= 3 && run <= 14) {
+        return run % 2 == 1 ? "executed" : "imagined";
+    }
+    return "unknown";
 }
 
 std::string groupOfFile(std::string_view path, GroupBy by) {
@@ -243,12 +262,17 @@ Result<std::vector<Fold>> makeFolds(const WindowDataset& dataset, const SplitOpt
         }
         break;
     }
-    case Protocol::LeaveOneGroup: {
+    case Protocol::LeaveOneGroup:
+    case Protocol::LeaveOneRunOut: {
+        const bool byRun = options.protocol == Protocol::LeaveOneRunOut;
+        const GroupBy by = byRun ? GroupBy::Run : options.groupBy;
         std::vector<std::string> groupOf(dataset.size());
         std::vector<std::string> order;
+        std::map<std::string, std::string> taskOf;
         std::set<std::string> seen;
         for (const std::size_t i : all) {
-            groupOf[i] = groupOfFile(dataset.files[i], options.groupBy);
+            groupOf[i] = groupOfFile(dataset.files[i], by);
+            taskOf.emplace(groupOf[i], runTask(dataset.files[i]));
             if (seen.insert(groupOf[i]).second) {
                 order.push_back(groupOf[i]);
             }
@@ -261,6 +285,9 @@ Result<std::vector<Fold>> makeFolds(const WindowDataset& dataset, const SplitOpt
         for (std::size_t g = 0; g < order.size(); ++g) {
             Fold fold;
             fold.name = "leave out " + std::filesystem::path(order[g]).filename().string();
+            if (byRun) {
+                fold.name += " (" + taskOf[order[g]] + ")";
+            }
             for (const std::size_t i : all) {
                 (groupOf[i] == order[g] ? fold.test : fold.train).push_back(i);
             }

@@ -23,14 +23,20 @@ Result<std::optional<WindowDecoderSpec>> parseWindowDecoder(std::string_view nam
         spec.classifier = "mdm";
         return spec;
     }
+    static constexpr std::pair<std::string_view, std::string_view> kPrefixes[] = {
+        {"csp+", "csp"},
+        {"ts+", "tangent-space"},
+        {"fbcsp+", "fbcsp"},
+        {"fbts+", "fb-tangent-space"},
+    };
     std::string_view rest;
-    if (name.starts_with("csp+")) {
-        spec.featureKind = "csp";
-        rest = name.substr(4);
-    } else if (name.starts_with("ts+")) {
-        spec.featureKind = "tangent-space";
-        rest = name.substr(3);
-    } else {
+    for (const auto& [prefix, kind] : kPrefixes) {
+        if (name.starts_with(prefix)) {
+            spec.featureKind = std::string(kind);
+            rest = name.substr(prefix.size());
+        }
+    }
+    if (spec.featureKind.empty()) {
         return std::nullopt;
     }
     if (rest == "mdm" || !makeClassifier(rest)) {
@@ -63,7 +69,11 @@ Result<WindowDecoderReport> trainWindowDecoderBundle(const WindowDecoderTraining
     data::WindowOptions windowOptions;
     windowOptions.windowSec = 250.0 / config.targetRateHz;
     windowOptions.hopSec = training.hopSec;
-    auto loaded = loadLabelledWindows(training.data, *rule, config, windowOptions);
+    windowOptions.cueOffsetSec = training.cueOffsetSec;
+    config.recentre.enabled = training.recentre;
+    std::vector<Eigen::MatrixXd> references;
+    auto loaded =
+        loadLabelledWindows(training.data, *rule, config, windowOptions, true, &references);
     if (!loaded) {
         return std::unexpected(loaded.error());
     }
@@ -156,6 +166,9 @@ Result<WindowDecoderReport> trainWindowDecoderBundle(const WindowDecoderTraining
     parts.classifier = best.get();
     parts.features = extractor->get();
     config.inputRateHz = 0.0;
+    if (config.recentre.enabled) {
+        config.recentre.reference = pooledReference(references);
+    }
     config.normMean.assign(config.channelLabels.size(), 0.0F);
     config.normStd.assign(config.channelLabels.size(), 1.0F);
     parts.preprocess = config;
@@ -188,9 +201,14 @@ Result<WindowDecoderReport> trainWindowDecoderBundle(const WindowDecoderTraining
         {"windows_total", dataset.size()},
         {"seed", training.seed},
         {"hop_sec", training.hopSec},
+        {"cue_offset_sec", training.cueOffsetSec},
+        {"recentre", training.recentre ? "euclidean: each recording by its own unlabelled "
+                                         "reference; stored reference = mean of theirs"
+                                       : "off"},
         {"notch_hz", training.notchHz},
         {"classifier_params", report.chosenParams},
-        {"normalisation", "identity: features of band-passed µV windows"}};
+        {"normalisation", training.recentre ? "identity: features of re-centred band-passed windows"
+                                            : "identity: features of band-passed µV windows"}};
     info.metrics = {{"protocol", "validation = held-out blocks of the training files (grouped; "
                                  "not an independent test)"},
                     {"train_accuracy", report.trainAccuracy},

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <neurohand/engine/data/reader.h>
 #include <neurohand/engine/dsp/preprocessor.h>
+#include <neurohand/engine/model/recentre.h>
 #include <neurohand/engine/model/windows_io.h>
 
 #include <algorithm>
@@ -8,14 +9,14 @@
 
 namespace neurohand::engine::model {
 
-Result<WindowDataset> loadLabelledWindows(const std::vector<std::filesystem::path>& files,
-                                          const data::LabelRule& rule,
-                                          const dsp::PreprocessConfig& config,
-                                          const data::WindowOptions& options,
-                                          bool requireBothClasses) {
+Result<WindowDataset>
+loadLabelledWindows(const std::vector<std::filesystem::path>& files, const data::LabelRule& rule,
+                    const dsp::PreprocessConfig& config, const data::WindowOptions& options,
+                    bool requireBothClasses, std::vector<Eigen::MatrixXd>* references) {
     dsp::PreprocessConfig raw = config;
     raw.normMean.clear();
     raw.normStd.clear();
+    raw.recentre = {}; // applied per window below, with each file's own reference
     WindowDataset out;
     for (const auto& file : files) {
         auto recording = data::readRecording(file);
@@ -42,7 +43,26 @@ Result<WindowDataset> loadLabelledWindows(const std::vector<std::filesystem::pat
                             std::to_string(set->candidates) + " candidate windows, " +
                             std::to_string(set->gated.size()) + " gated)");
         }
+        Eigen::MatrixXf recentring;
+        if (config.recentre.enabled) {
+            auto reference =
+                recordingReference(processed->samplesUv, processed->sampleRateHz, options.windowSec,
+                                   options.skipStartSec, options.gate, config.recentre.shrinkage);
+            if (!reference) {
+                return fail(reference.error().code,
+                            file.string() + ": " + reference.error().detail);
+            }
+            recentring = recentringMatrix(*reference);
+            if (references != nullptr) {
+                references->push_back(std::move(*reference));
+            }
+        } else if (references != nullptr) {
+            references->emplace_back();
+        }
         for (auto& w : set->windows) {
+            if (recentring.size() != 0) {
+                applyRecentring(w.samples, recentring);
+            }
             out.add(std::move(w.samples), w.label, w.group, file.string(), w.onsetSec);
         }
     }
@@ -50,6 +70,19 @@ Result<WindowDataset> loadLabelledWindows(const std::vector<std::filesystem::pat
         normalise(out, {config.normMean, config.normStd});
     }
     return out;
+}
+
+Eigen::MatrixXd pooledReference(const std::vector<Eigen::MatrixXd>& references) {
+    Eigen::MatrixXd sum;
+    int n = 0;
+    for (const Eigen::MatrixXd& r : references) {
+        if (r.size() == 0) {
+            continue;
+        }
+        sum = n == 0 ? r : Eigen::MatrixXd(sum + r);
+        ++n;
+    }
+    return n == 0 ? sum : Eigen::MatrixXd(sum / n);
 }
 
 Normalisation computeNormalisation(const WindowDataset& dataset,

@@ -1,12 +1,12 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Real-time decoding: simulated headset, ring buffer, decision policy, latency statistics.
+# Real-time decoding: simulated headset, ring buffer, decoder engine, latency statistics (the
+# decision policy is compiled into neurohand::model, so that calibration replays the same code).
 # Plain C++ (no Qt).
 add_library(neurohand_realtime STATIC)
 add_library(neurohand::realtime ALIAS neurohand_realtime)
 target_sources(neurohand_realtime PRIVATE
     bundle_scorer.cpp
     cue_schedule.cpp
-    decision_policy.cpp
     decoder_engine.cpp
     eeg_profile.cpp
     latency_stats.cpp

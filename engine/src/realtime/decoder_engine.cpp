@@ -54,9 +54,18 @@ Result<DecoderEngine> DecoderEngine::create(const dsp::PreprocessConfig& preproc
         (preprocess.normMean.size() != channels || preprocess.normStd.size() != channels)) {
         return fail(ErrorCode::InvalidInput, "decoder: normalisation does not match the channels");
     }
+    if (auto ok = preprocess.validate(); !ok) {
+        return fail(ErrorCode::InvalidInput, "decoder: " + ok.error().detail);
+    }
     std::vector<int> contactIndex = pre->montage().sourceIndices();
-    return DecoderEngine(std::move(*pre), std::move(contactIndex), preprocess.normMean,
+    DecoderEngine engine(std::move(*pre), std::move(contactIndex), preprocess.normMean,
                          preprocess.normStd, std::move(scorer), config);
+    if (preprocess.recentre.enabled) {
+        dsp::RecentreSpec spec = preprocess.recentre;
+        spec.frozen = spec.frozen || config.freezeRecentring;
+        engine.m_recentrer = model::RunningRecentrer(spec, config.hopSec);
+    }
+    return engine;
 }
 
 DecoderEngine::DecoderEngine(dsp::Preprocessor pre, std::vector<int> modelContactIndex,
@@ -179,6 +188,9 @@ WindowDecision DecoderEngine::decide(std::int64_t endSample, std::int64_t newest
 
     double raw = std::numeric_limits<double>::quiet_NaN();
     if (reasons.empty()) {
+        // Re-centred with the reference of the ungated windows before this one, which then
+        // updates it (the running rule of dsp::RecentreSpec); gated windows never touch it.
+        m_recentrer.process(m_window);
         if (!m_normMean.empty()) {
             for (Eigen::Index r = 0; r < m_window.rows(); ++r) {
                 const auto i = static_cast<std::size_t>(r);

@@ -84,6 +84,9 @@ std::string trainUsage() {
            "  --noise S               Gaussian noise std on normalised inputs (default 0.1)\n"
            "  --channel-dropout P     probability of zeroing a channel (default 0.1)\n"
            "  --hop SEC               hop between window starts (default 0.25)\n"
+           "  --cue-offset SEC        windows start from block onset + SEC (default 0.5)\n"
+           "  --recentre on|off       re-centre each recording by its own reference covariance\n"
+           "                          (Euclidean alignment; default on)\n"
            "  --notch HZ              mains notch (default none)\n"
            "  --pretrain FILE...      recordings for reconstruction-only pre-training\n"
            "  --pretrain-epochs N     epochs of that pre-training (default 0)\n"
@@ -201,6 +204,13 @@ Result<TrainCommand> parseTrainArguments(std::span<const std::string> arguments)
             setNumber(c.train.channelDropout, 0.0, 0.9);
         } else if (option == "--hop") {
             setNumber(c.hopSec, 0.01, 10.0);
+        } else if (option == "--cue-offset") {
+            setNumber(c.cueOffsetSec, 0.0, 10.0);
+        } else if (option == "--recentre") {
+            if (*value != "on" && *value != "off") {
+                return fail(ErrorCode::InvalidInput, "--recentre: expected on or off");
+            }
+            c.recentre = *value == "on";
         } else if (option == "--notch") {
             setNumber(c.notchHz, 0.0, 1000.0);
         } else if (option == "--pretrain-epochs") {
@@ -287,13 +297,20 @@ Result<void> runTrainCommand(const TrainCommand& command, std::ostream& log, boo
     engine::data::WindowOptions windowOptions;
     windowOptions.windowSec = static_cast<double>(command.cae.samples) / config.targetRateHz;
     windowOptions.hopSec = command.hopSec;
+    windowOptions.cueOffsetSec = command.cueOffsetSec;
+    config.recentre.enabled = command.recentre;
 
-    auto loaded = model::loadLabelledWindows(command.data, *rule, config, windowOptions);
+    std::vector<Eigen::MatrixXd> references;
+    auto loaded =
+        model::loadLabelledWindows(command.data, *rule, config, windowOptions, true, &references);
     if (!loaded) {
         return std::unexpected(loaded.error());
     }
     model::WindowDataset dataset = std::move(*loaded);
     config.inputRateHz = 0.0;
+    if (config.recentre.enabled) {
+        config.recentre.reference = model::pooledReference(references);
+    }
     // Training and validation sides.
     std::vector<std::size_t> train;
     std::vector<std::size_t> validation;
@@ -524,6 +541,11 @@ Result<void> runTrainCommand(const TrainCommand& command, std::ostream& log, boo
                      {"noise_std", command.train.noiseStd},
                      {"channel_dropout", command.train.channelDropout},
                      {"hop_sec", command.hopSec},
+                     {"cue_offset_sec", command.cueOffsetSec},
+                     {"recentre", command.recentre ? "euclidean: each recording by its own "
+                                                     "unlabelled reference; stored reference = "
+                                                     "mean of theirs"
+                                                   : "off"},
                      {"latent_dims", command.cae.latentDims},
                      {"filters", command.cae.filters},
                      {"kernels", command.cae.kernels},

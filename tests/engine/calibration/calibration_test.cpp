@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <utility>
 
 namespace neurohand::engine::calibration {
@@ -133,13 +134,10 @@ TEST(Calibration, RealEegmmidbRunWritesALoadableCalibratedBundle) {
     EXPECT_GT(result->windowsMove, 300U);
     EXPECT_EQ(result->folds, 5);
     EXPECT_TRUE(result->icaRefitted);
-    // The numbers of the calibration before decoder selection (same seed, folds, bootstrap):
-    // 0.505 [0.463, 0.546] calibrated, 0.567 [0.504, 0.626] base.
-    EXPECT_NEAR(result->calibratedAccuracy.value, 0.505, 0.0005);
-    EXPECT_NEAR(result->calibratedAccuracy.low, 0.463, 0.0005);
-    EXPECT_NEAR(result->calibratedAccuracy.high, 0.546, 0.0005);
-    EXPECT_NEAR(result->baseAccuracy.value, 0.567, 0.0005);
+    // One candidate: the nested figure is its plain cross-validation, chosen in every fold.
     ASSERT_EQ(result->candidates.size(), 1U);
+    EXPECT_DOUBLE_EQ(result->calibratedAccuracy.value, result->candidates[0].accuracy.value);
+    EXPECT_EQ(result->nestedChoices, (std::map<std::string, int>{{"base", 5}}));
     EXPECT_EQ(result->chosen, "base");
     EXPECT_EQ(result->decoder, "cae");
     EXPECT_EQ(result->classifierKind, base.info().classifierKind);
@@ -196,10 +194,13 @@ TEST(Calibration, AutoChoosesTheCandidateWithTheBestCrossValidation) {
     ASSERT_EQ(options.decoders, std::vector<std::string>{kAutoCandidate}); // the product default
     auto result = calibrateBundle(base, *recording, *rule, options, dir.path() / "auto");
     ASSERT_TRUE(result) << result.error().message();
-    ASSERT_EQ(result->candidates.size(), 3U);
+    ASSERT_EQ(result->candidates.size(), 6U);
     EXPECT_EQ(result->candidates[0].name, "base");
-    EXPECT_EQ(result->candidates[1].name, "ts+logreg");
-    EXPECT_EQ(result->candidates[2].name, "mdm");
+    EXPECT_EQ(result->candidates[1].name, "base-no-ica");
+    EXPECT_EQ(result->candidates[2].name, "ts+logreg");
+    EXPECT_EQ(result->candidates[3].name, "mdm");
+    EXPECT_EQ(result->candidates[4].name, "fbcsp+lda-shrinkage");
+    EXPECT_EQ(result->candidates[5].name, "fbts+logreg");
     for (const CandidateScore& c : result->candidates) {
         std::printf("R04 candidate %-10s (%s, %s): window CV %.3f [%.3f, %.3f], trial %.3f "
                     "[%.3f, %.3f]\n",
@@ -211,10 +212,15 @@ TEST(Calibration, AutoChoosesTheCandidateWithTheBestCrossValidation) {
     }
     std::printf("R04 auto chose %s\n", result->chosen.c_str());
 
-    // Each candidate alone, on the same folds: the same CV accuracy as inside the auto run, and
-    // that accuracy is the one its own out-of-fold p(move) gives.
+    // The winner and the first candidate alone, on the same folds: the same CV accuracy as
+    // inside the auto run, and that accuracy is the one its own out-of-fold p(move) gives.
     std::size_t best = 0;
     for (std::size_t c = 0; c < result->candidates.size(); ++c) {
+        if (result->candidates[c].accuracy.value > result->candidates[best].accuracy.value) {
+            best = c;
+        }
+    }
+    for (const std::size_t c : std::set<std::size_t>{0, best}) {
         CalibrationOptions alone = options;
         alone.decoders = {result->candidates[c].name};
         auto single = calibrateBundle(base, *recording, *rule, alone,
@@ -223,13 +229,19 @@ TEST(Calibration, AutoChoosesTheCandidateWithTheBestCrossValidation) {
         ASSERT_EQ(single->candidates.size(), 1U);
         EXPECT_DOUBLE_EQ(single->calibratedAccuracy.value, result->candidates[c].accuracy.value);
         EXPECT_NEAR(accuracyOf(single->windows), single->calibratedAccuracy.value, 1e-12);
-        if (result->candidates[c].accuracy.value > result->candidates[best].accuracy.value) {
-            best = c;
-        }
     }
     EXPECT_EQ(result->chosen, result->candidates[best].name);
-    EXPECT_DOUBLE_EQ(result->calibratedAccuracy.value, result->candidates[best].accuracy.value);
-    EXPECT_NEAR(accuracyOf(result->windows), result->calibratedAccuracy.value, 1e-12);
+    // The written model's out-of-fold p(move) is the winner's plain CV; the reported figure is
+    // the nested one, whose outer folds each chose a candidate on their inner folds.
+    EXPECT_NEAR(accuracyOf(result->windows), result->candidates[best].accuracy.value, 1e-12);
+    int choices = 0;
+    for (const auto& [name, count] : result->nestedChoices) {
+        choices += count;
+    }
+    EXPECT_EQ(choices, result->folds);
+    std::printf("R04 nested accuracy %.3f [%.3f, %.3f] (winner's plain CV %.3f)\n",
+                result->calibratedAccuracy.value, result->calibratedAccuracy.low,
+                result->calibratedAccuracy.high, result->candidates[best].accuracy.value);
     EXPECT_EQ(result->decoder, result->candidates[best].decoder);
     EXPECT_EQ(result->classifierKind, result->candidates[best].classifierKind);
     // Measured: on R04 the base CAE is near chance (0.505) and a window decoder wins.
@@ -253,15 +265,18 @@ TEST(Calibration, AutoChoosesTheCandidateWithTheBestCrossValidation) {
     const DecisionThresholds d = chooseTrialDecisionThreshold(sequences);
     EXPECT_DOUBLE_EQ(result->decision.onThreshold, d.onThreshold);
     EXPECT_DOUBLE_EQ(result->decision.offThreshold, d.offThreshold);
-    EXPECT_DOUBLE_EQ(result->decision.trialBalancedAccuracyCv, d.trialBalancedAccuracyCv);
+    // The reported trial figure is nested (thresholds from inner folds, scored on held-out
+    // trials), never the in-sample one of the written thresholds.
+    EXPECT_GE(result->decision.trialBalancedAccuracyCv, 0.0);
+    EXPECT_LE(result->decision.trialBalancedAccuracyCv, 1.0);
 
     // model.json records every candidate and the choice.
     auto loaded = model::ModelBundle::load(dir.path() / "auto");
     ASSERT_TRUE(loaded) << loaded.error().message();
     const auto& selection = loaded->info().training.at("calibration").at("decoder_selection");
     EXPECT_EQ(selection.at("chosen").get<std::string>(), result->chosen);
-    ASSERT_EQ(selection.at("candidates").size(), 3U);
-    for (std::size_t c = 0; c < 3; ++c) {
+    ASSERT_EQ(selection.at("candidates").size(), 6U);
+    for (std::size_t c = 0; c < 6; ++c) {
         const auto& stored = selection.at("candidates")[c];
         EXPECT_EQ(stored.at("name").get<std::string>(), result->candidates[c].name);
         EXPECT_DOUBLE_EQ(stored.at("accuracy").at("value").get<double>(),
@@ -334,7 +349,8 @@ TEST(Calibration, WindowDecoderWinnerBundleDecodesLikeTheInMemoryFit) {
 TEST(Calibration, UnknownDecoderCandidatesAreRefusedNamingThem) {
     auto resolved = resolveCandidates({"mdm", "auto", "base", "mdm"});
     ASSERT_TRUE(resolved) << resolved.error().message();
-    EXPECT_EQ(*resolved, (std::vector<std::string>{"base", "mdm", "ts+logreg"}));
+    EXPECT_EQ(*resolved, (std::vector<std::string>{"base", "mdm", "base-no-ica", "ts+logreg",
+                                                   "fbcsp+lda-shrinkage", "fbts+logreg"}));
     auto unknown = resolveCandidates({"base", "riemann"});
     ASSERT_FALSE(unknown);
     EXPECT_EQ(unknown.error().code, ErrorCode::InvalidInput);
@@ -504,15 +520,13 @@ TEST(Calibration, SimulatedHeadsetCalibratesAboveTheBaseModel) {
     EXPECT_DOUBLE_EQ(windowResult->calibratedAccuracy.value, result->calibratedAccuracy.value);
 }
 
-TEST(Calibration, TrialObjectiveReleasesACarriedOverMoveBeforeTheScoredPart) {
-    // Alternating rest (p = 0.65) and move (p = 0.8) trials, 4 s each, windows ending 1.0 ..
-    // 4.0 s after onset. With the default 0.6 / 0.4 every rest trial fires (0.65 >= on), so the
-    // trial balanced accuracy is 0.5. Replayed without a reset, a move from a move trial carries
-    // into the next rest trial: its smoothed p is 0.65 + 0.0104 e^(-n/3) at 1.0 + 0.125 n s
-    // (0.6604, 0.6575, 0.6553, ...), so off must be >= 0.66 to start releasing by 1.25 s and,
-    // after the 0.25 s dwell, be at rest by the scored part (1.5 s); on must be > 0.65 (rest
-    // never fires) and below the move trials' 0.79; on - off >= 0.05. The pair closest to
-    // (0.6, 0.4) on the 0.01 grid: 0.71 / 0.66.
+TEST(Calibration, TrialObjectiveReplaysTheRealtimePolicyWithItsCueReset) {
+    // Alternating rest (p = 0.65) and move (p = 0.8) trials: windows start 0.5 s after the cue
+    // (TrialSequence::onsetSec) and end 1.0 .. 4.0 s after that. DecisionPolicy restarts at every
+    // cue, so nothing carries over from a move trial: a rest trial fires exactly when on <= 0.65.
+    // With the default 0.6 / 0.4 every rest trial fires (balanced accuracy 0.5). Every pair with
+    // 0.65 < on <= 0.8 separates the trials; the one closest to (0.6, 0.4) on the 0.01 grid with
+    // on - off >= 0.05 is 0.66 / 0.40.
     std::vector<TrialSequence> trials;
     for (int k = 0; k < 6; ++k) {
         TrialSequence t;
@@ -526,10 +540,10 @@ TEST(Calibration, TrialObjectiveReleasesACarriedOverMoveBeforeTheScoredPart) {
     }
     const DecisionThresholds d = chooseTrialDecisionThreshold(trials);
     EXPECT_EQ(d.objective, "trial");
-    EXPECT_NEAR(d.onThreshold, 0.71, 1e-9);
-    EXPECT_NEAR(d.offThreshold, 0.66, 1e-9);
-    EXPECT_NEAR(d.threshold, 0.685, 1e-9);
-    EXPECT_NEAR(d.margin, 0.025, 1e-9);
+    EXPECT_NEAR(d.onThreshold, 0.66, 1e-9);
+    EXPECT_NEAR(d.offThreshold, 0.40, 1e-9);
+    EXPECT_NEAR(d.threshold, 0.53, 1e-9);
+    EXPECT_NEAR(d.margin, 0.13, 1e-9);
     EXPECT_DOUBLE_EQ(d.trialBalancedAccuracyCv, 1.0);
     EXPECT_DOUBLE_EQ(d.trialTruePositiveRateCv, 1.0);
     EXPECT_DOUBLE_EQ(d.trialFalsePositiveRateCv, 0.0);

@@ -57,6 +57,7 @@ TEST(ExtractWindows, SlidingWindowsInsideBlocksShareTheBlockGroup) {
     ASSERT_TRUE(rule);
     WindowOptions o;
     o.hopSec = 0.5;
+    o.cueOffsetSec = 0.0;
     const auto set = extractWindows(rec, *rule, o);
     ASSERT_TRUE(set) << set.error().message();
     // Starts at onset + 0, 0.5, …, while start + 1 ≤ onset + duration: 7 per 4.1 s block, 7 for
@@ -83,6 +84,28 @@ TEST(ExtractWindows, SlidingWindowsInsideBlocksShareTheBlockGroup) {
     EXPECT_NE(set->windows[7].group, set->windows[14].group);
 }
 
+TEST(ExtractWindows, WindowsStartHalfASecondAfterTheCueByDefault) {
+    Recording rec = sineRecording(20.0);
+    rec.events = {{2.0, 4.1, 1, "T0"}, {6.1, 1.2, 2, "T1"}, {9.0, 0.3, 3, "T2"}};
+    const auto rule = LabelRule::parse("eegmmidb");
+    ASSERT_TRUE(rule);
+    WindowOptions o;
+    o.hopSec = 0.5;
+    EXPECT_DOUBLE_EQ(o.cueOffsetSec, kCueOffsetSec);
+    EXPECT_DOUBLE_EQ(kCueOffsetSec, 0.5);
+    const auto set = extractWindows(rec, *rule, o);
+    ASSERT_TRUE(set) << set.error().message();
+    // 4.1 s block: starts 2.5, 3.0, …, 5.0 (6); the 1.2 s block keeps one window, moved by at
+    // most duration - window (6.3); the 0.3 s event keeps its event-locked window at 9.0.
+    ASSERT_EQ(set->windows.size(), 8U);
+    EXPECT_DOUBLE_EQ(set->windows[0].onsetSec, 2.5);
+    EXPECT_DOUBLE_EQ(set->windows[5].onsetSec, 5.0);
+    EXPECT_NEAR(set->windows[6].onsetSec, 6.3, 1e-9);
+    EXPECT_DOUBLE_EQ(set->windows[7].onsetSec, 9.0);
+    o.cueOffsetSec = -0.1;
+    EXPECT_FALSE(extractWindows(rec, *rule, o));
+}
+
 TEST(ExtractWindows, GateCountsRejectedWindowsByReason) {
     Recording rec = sineRecording(10.0);
     rec.events = {{1.0, 6.0, 1, "T1"}};
@@ -91,7 +114,9 @@ TEST(ExtractWindows, GateCountsRejectedWindowsByReason) {
     rec.samplesUv.row(5).segment(3 * 250, 250).setConstant(1.0F);             // flat at 3 s
     const auto rule = LabelRule::parse("T1=move");
     ASSERT_TRUE(rule);
-    const auto set = extractWindows(rec, *rule, WindowOptions{});
+    WindowOptions fromOnset;
+    fromOnset.cueOffsetSec = 0.0;
+    const auto set = extractWindows(rec, *rule, fromOnset);
     ASSERT_TRUE(set);
     EXPECT_EQ(set->candidates, 6U);
     EXPECT_EQ(set->windows.size(), 3U);

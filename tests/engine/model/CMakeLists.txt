@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 neurohand_add_gtest(neurohand_model_test
     LABELS unit
-    SOURCES metrics_test.cpp splits_test.cpp classifier_test.cpp projection_test.cpp synthetic.h
+    SOURCES metrics_test.cpp splits_test.cpp classifier_test.cpp projection_test.cpp
+            recentre_filter_bank_test.cpp synthetic.h
     LIBRARIES neurohand::model)
 
 # Reads ../shared/data and the bundled default model.

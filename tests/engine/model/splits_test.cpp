@@ -113,7 +113,7 @@ TEST(Splits, RefusesTooFewWindowsAndUnknownFiles) {
     folds = makeFolds(d, o);
     ASSERT_FALSE(folds);
     EXPECT_NE(folds.error().detail.find("S001R09.edf"), std::string::npos);
-    EXPECT_FALSE(parseProtocol("e"));
+    EXPECT_FALSE(parseProtocol("f"));
     EXPECT_EQ(*parseProtocol("c"), Protocol::LeaveOneGroup);
 }
 

@@ -174,6 +174,7 @@ TEST_F(RealData, WindowDecoderBundlesReproduceCompareUnderProtocolD) {
         training.out = m_dir / name;
         training.decoder = **spec;
         training.hopSec = 0.5;
+        training.recentre = false; // compare above ran on PreprocessConfig{} (no re-centring)
         std::ostringstream log;
         auto trained = trainWindowDecoderBundle(training, log);
         ASSERT_TRUE(trained) << trained.error().detail;
@@ -214,7 +215,27 @@ TEST_F(RealData, WindowDecoderBundleDamageIsRefused) {
     training.hopSec = 1.0;
     std::ostringstream log;
     ASSERT_TRUE(trainWindowDecoderBundle(training, log));
-    ASSERT_TRUE(ModelBundle::load(training.out));
+    {
+        auto loaded = ModelBundle::load(training.out);
+        ASSERT_TRUE(loaded);
+        // Re-centred by default: the stored start reference is the recording's own.
+        const auto& recentre = loaded->preprocess().recentre;
+        EXPECT_TRUE(recentre.enabled);
+        ASSERT_EQ(recentre.reference.rows(), 12);
+        std::vector<Eigen::MatrixXd> references;
+        data::WindowOptions o;
+        o.hopSec = 1.0;
+        dsp::PreprocessConfig config;
+        config.recentre.enabled = true;
+        auto windows = loadLabelledWindows(training.data, *data::LabelRule::parse("eegmmidb"),
+                                           config, o, true, &references);
+        ASSERT_TRUE(windows);
+        ASSERT_EQ(references.size(), 1U);
+        EXPECT_LT((recentre.reference - references[0]).cwiseAbs().maxCoeff(),
+                  1e-6 * references[0].cwiseAbs().maxCoeff());
+        EXPECT_EQ(loaded->info().training.at("recentre").get<std::string>().rfind("euclidean", 0),
+                  0U);
+    }
     // Existing output without overwrite: refused, the bundle stays.
     auto again = trainWindowDecoderBundle(training, log);
     ASSERT_FALSE(again);

@@ -5,6 +5,7 @@
 
 #include <neurohand/engine/data/label_rule.h>
 #include <neurohand/engine/model/bundle.h>
+#include <neurohand/engine/model/recentre.h>
 #include <neurohand/engine/realtime/bundle_scorer.h>
 #include <neurohand/engine/realtime/replay_session.h>
 
@@ -38,7 +39,8 @@ TEST(OnlineOfflineParity, ReplayGivesTheSamePerWindowPredictionsAsTheOfflinePath
     ASSERT_GT(report->decisions.size(), 900U);
 
     // Offline: the whole recording through the same chain (without the normalisation), then each
-    // window normalised and classified.
+    // window re-centred by the documented running rule (dsp::RecentreSpec; every window passes
+    // the gates here, so every window updates the reference), normalised and classified.
     dsp::PreprocessConfig filtering = bundle->preprocess();
     const auto mean = filtering.normMean;
     const auto stdDev = filtering.normStd;
@@ -51,12 +53,17 @@ TEST(OnlineOfflineParity, ReplayGivesTheSamePerWindowPredictionsAsTheOfflinePath
     auto processed = pre->processRecording(recording);
     ASSERT_TRUE(processed.has_value());
     const int windowSamples = decoder->windowSamples();
+    model::RunningRecentrer recentrer;
+    if (filtering.recentre.enabled) {
+        recentrer = model::RunningRecentrer(filtering.recentre, config.hopSec);
+    }
     std::size_t compared = 0;
     for (std::size_t i = 0; i < report->decisions.size(); ++i) {
         const auto& d = report->decisions[i];
         const auto start = d.windowEndSample - windowSamples;
         ASSERT_LE(d.windowEndSample, processed->samplesUv.cols());
         SampleMatrix window = processed->samplesUv.middleCols(start, windowSamples);
+        recentrer.process(window);
         for (Eigen::Index r = 0; r < window.rows(); ++r) {
             const auto k = static_cast<std::size_t>(r);
             window.row(r) = (window.row(r).array() - mean[k]) / stdDev[k];
@@ -67,6 +74,7 @@ TEST(OnlineOfflineParity, ReplayGivesTheSamePerWindowPredictionsAsTheOfflinePath
         ++compared;
     }
     EXPECT_EQ(compared, report->decisions.size());
+    EXPECT_EQ(recentrer.updates(), decoder->recentrer().updates());
 }
 
 } // namespace

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <neurohand/engine/data/label_rule.h>
+#include <neurohand/engine/data/windows.h>
 #include <neurohand/engine/eeg_types.h>
 #include <neurohand/engine/error.h>
 #include <neurohand/engine/model/bundle.h>
@@ -15,6 +16,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -24,11 +26,17 @@ namespace neurohand::engine::calibration {
 /// CalibrationOptions::decoders entry: the base bundle's CAE encoder with a fresh classifier of
 /// CalibrationOptions::classifierKind (empty = the base's kind) fitted on its latents.
 inline constexpr const char* kBaseCandidate = "base";
+/// CalibrationOptions::decoders entry: like "base", but on the base bundle's own chain (without
+/// this recording's ICA) — the base model as it was trained; the calibrated bundle then keeps
+/// the base's ICA setting. The same as "base" when the ICA is not re-fitted.
+inline constexpr const char* kBaseNoIcaCandidate = "base-no-ica";
 /// CalibrationOptions::decoders entry expanding to autoCandidates().
 inline constexpr const char* kAutoCandidate = "auto";
 
-/// What "auto" expands to, in tie-break order: the CAE latents + classifier, Riemannian tangent
-/// space + logistic regression, minimum distance to the Riemannian mean.
+/// What "auto" expands to, in tie-break order: the base decoder re-fitted (CAE latents +
+/// classifier, or the base's window decoder) on this recording's ICA chain and on the base's
+/// chain, Riemannian tangent space + logistic regression, minimum distance to the Riemannian
+/// mean, filter-bank CSP + shrinkage LDA, filter-bank tangent space + logistic regression.
 [[nodiscard]] std::vector<std::string> autoCandidates();
 
 /// Expands and checks CalibrationOptions::decoders: "auto" → autoCandidates(); "base"; window
@@ -40,8 +48,11 @@ resolveCandidates(const std::vector<std::string>& decoders);
 
 /// How calibration cuts windows, fits and measures.
 struct CalibrationOptions {
-    double windowSec = 1.0;     ///< must equal the bundle's window (samples / target rate)
-    double hopSec = 0.125;      ///< overlapping windows inside each cue block
+    double windowSec = 1.0; ///< must equal the bundle's window (samples / target rate)
+    double hopSec = 0.125;  ///< overlapping windows inside each cue block
+    /// Windows start from cue onset + this (data::WindowOptions::cueOffsetSec); the online
+    /// trial scorer's rule (scoreDelaySec = cue offset + window).
+    double cueOffsetSec = data::kCueOffsetSec;
     int folds = 5;              ///< grouped k-fold over trials (lowered to the trials of the
                                 ///< smaller class when there are fewer, never below 2)
     bool refitIca = true;       ///< fit FastICA on this recording; false = keep the base matrix
@@ -111,7 +122,7 @@ struct DecisionThresholds {
 /// One calibration trial's out-of-fold sequence for chooseTrialDecisionThreshold().
 struct TrialSequence {
     int label = 0;                   ///< 0 rest, 1 move
-    double onsetSec = 0.0;           ///< block onset
+    double onsetSec = 0.0;           ///< start of its first window (cue + cue offset)
     std::vector<double> timeSec;     ///< decision time (window end), increasing
     std::vector<double> probability; ///< raw out-of-fold p(move) per window
 };
@@ -121,15 +132,19 @@ struct PolicyReplay {
     double smoothingSec = 0.375; ///< DecisionPolicyConfig::smoothingSec
     double dwellSec = 0.25;      ///< DecisionPolicyConfig::minDwellSec
     double refractorySec = 1.5;  ///< DecisionPolicyConfig::refractorySec
-    double scoreDelaySec = 1.5;  ///< a trial is scored from onset + this (TrialTracker)
-    double minBand = 0.05;       ///< on - off of every candidate (some hysteresis is kept)
+    double cueHoldSec = 1.0;     ///< DecisionPolicyConfig::cueHoldSec
+    double scoreDelaySec = 1.5;  ///< a trial is scored from cue + this (TrialTracker)
+    /// The cue lies this long before a trial's first window (TrialSequence::onsetSec is the
+    /// first window's start: cue + CalibrationOptions::cueOffsetSec).
+    double cueOffsetSec = data::kCueOffsetSec;
+    double minBand = 0.05; ///< on - off of every candidate (some hysteresis is kept)
 };
 
-/// The Trial objective: replays the online policy (exponential smoothing, on/off hysteresis,
-/// minimum dwell, refractory period) over all `trials` in onset order WITHOUT a reset between
-/// them, as the live session runs (a movement decided in a move trial carries into the next
-/// rest trial until p falls below `off`), and scores each trial like TrialTracker: it fires
-/// when a move decision falls at or after onset + scoreDelaySec. Searches on and off
+/// The Trial objective: replays the realtime DecisionPolicy itself (exponential smoothing,
+/// on/off hysteresis, minimum dwell, refractory period, cue hold) over all `trials` in onset
+/// order with the live session's reset at every cue (DecisionPolicy::resetAtCue), and scores
+/// each trial like TrialTracker: it fires when a move decision falls at or after cue +
+/// scoreDelaySec. Searches on and off
 /// independently on the grid 0.05, 0.06, ..., 0.95 with off <= on - minBand and maximises the
 /// balanced accuracy of firing vs the cue; ties go to the pair closest (Euclidean) to the
 /// policy's default 0.6 / 0.4. threshold = (on + off) / 2 and margin = (on - off) / 2 are
@@ -168,6 +183,9 @@ struct CalibrationWindow {
 /// (each predicted once, by the model of the fold whose test side holds its trial), with a 95 %
 /// percentile-bootstrap interval that resamples whole trials (overlapping windows of a trial are
 /// correlated). The trial-level figures take a majority vote per trial and bootstrap trials.
+/// The calibrated figures are NESTED: in every outer fold the decoder and the thresholds are
+/// chosen on inner folds of its training side only, so neither the choice nor the thresholds
+/// saw the trials they are scored on. The written model is chosen the same way on all trials.
 struct CalibrationResult {
     std::string recordingPath; ///< Recording::path ("" for in-memory data)
     std::string labelRule;     ///< the rule's name
@@ -199,6 +217,10 @@ struct CalibrationResult {
     std::filesystem::path bundle;    ///< the calibrated bundle written
     std::string createdUtc;          ///< ISO 8601
     double seconds = 0.0;            ///< wall time of calibrateBundle() up to the write
+    /// Nested cross-validation: how often each candidate was chosen by the inner folds of an
+    /// outer fold (calibratedAccuracy and the decision's trial figures come from those outer
+    /// folds; `candidates` hold each candidate's plain CV, not corrected for the choice).
+    std::map<std::string, int> nestedChoices;
     /// The per-patient online thresholds (from the chosen candidate's out-of-fold p(move)),
     /// stored in model.json as
     /// training.calibration.decision {"threshold", "on_threshold", "off_threshold",

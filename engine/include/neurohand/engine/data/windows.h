@@ -31,12 +31,22 @@ struct GatedWindow {
     dsp::GateResult gate;
 };
 
+/// Default start of the first window after a cue (block onset): the first half second holds the
+/// reaction time and the previous state. The online trial scorer uses the same rule: a trial is
+/// scored from the decision whose 1-s window starts at cue + kCueOffsetSec, i.e. from onset +
+/// kCueOffsetSec + window (TherapyPlan::scoreDelaySec = 1.5 s for 1-s windows).
+inline constexpr double kCueOffsetSec = 0.5;
+
 /// How windows are cut.
 struct WindowOptions {
-    double windowSec = 1.0;       ///< window length
-    double hopSec = 1.0;          ///< step between window starts inside a block / interval (> 0)
-    double guardSec = 0.5;        ///< WAY-EEG-GAL rest windows stay this far from any event
-    double skipStartSec = 1.0;    ///< no window starts before this (causal filters settle)
+    double windowSec = 1.0;    ///< window length
+    double hopSec = 1.0;       ///< step between window starts inside a block / interval (> 0)
+    double guardSec = 0.5;     ///< WAY-EEG-GAL rest windows stay this far from any event
+    double skipStartSec = 1.0; ///< no window starts before this (causal filters settle)
+    /// Blocks rule: windows start from block onset + this (at most duration − window, so that a
+    /// block holding one window keeps it); events shorter than a window keep their one window
+    /// at the onset. Not used by the WAY-EEG-GAL rule (windows centred on the touch).
+    double cueOffsetSec = kCueOffsetSec;
     dsp::ArtifactThresholds gate; ///< artifact gate thresholds (µV)
 };
 
@@ -55,7 +65,8 @@ struct WindowSet {
 };
 
 /// Cuts windows from a (preprocessed) recording by `rule`, gating each with options.gate.
-/// Errors (InvalidInput): rate <= 0, windowSec or hopSec <= 0, guardSec or skipStartSec < 0.
+/// Errors (InvalidInput): rate <= 0, windowSec or hopSec <= 0, guardSec, skipStartSec or
+/// cueOffsetSec < 0.
 /// A recording without matching events gives an empty set, not an error.
 [[nodiscard]] Result<WindowSet> extractWindows(const Recording& processed, const LabelRule& rule,
                                                const WindowOptions& options = {});

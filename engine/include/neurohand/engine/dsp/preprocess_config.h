@@ -21,6 +21,33 @@ struct BandPassSpec {
     friend bool operator==(const BandPassSpec&, const BandPassSpec&) = default;
 };
 
+/// Re-centring (Euclidean alignment, He & Wu 2020): every window x (channels × samples, µV, after
+/// the artifact gate) becomes R^-1/2 · x, where R is a reference covariance of the same
+/// recording or session, so that each recording's covariances are centred on the identity and a
+/// re-seated headset, other impedances or another day no longer shift them. Offline (training,
+/// evaluation, calibration) R is estimated from the recording itself without labels
+/// (model::recordingReference); online it starts at `reference` and follows the session by the
+/// running rule of model::RunningRecentrer. Applied before the normalisation.
+struct RecentreSpec {
+    bool enabled = false;
+    /// Starting reference (channels × channels, SPD) for the online decoder: the calibration
+    /// recording's, or for a trained bundle the mean of its training recordings'.
+    Eigen::MatrixXd reference;
+    /// Shrinkage of every reference towards trace/C · I (keeps an ICA-cleaned, rank-deficient
+    /// reference invertible).
+    double shrinkage = 0.05;
+    /// Online rule: the stored reference counts as this many windows; window n of the session
+    /// updates R += w (C_n − R) with w = max(1 / (priorWindows + n), hop / timeConstantSec).
+    int priorWindows = 16;
+    /// Online rule: forgetting time constant (s) once the running mean has settled;
+    /// 0 = never forget (a plain running mean).
+    double timeConstantSec = 120.0;
+    /// Online rule off: the stored reference is used unchanged.
+    bool frozen = false;
+
+    friend bool operator==(const RecentreSpec&, const RecentreSpec&) = default;
+};
+
 /// Everything the Preprocessor needs, identical for training and the online session.
 /// Chain: montage → resample to targetRateHz → band-pass → optional notch → optional ICA
 /// cleaning matrix → optional per-channel normalisation (x − mean) / std.
@@ -44,10 +71,15 @@ struct PreprocessConfig {
     /// per channel, std > 0.
     std::vector<float> normMean;
     std::vector<float> normStd;
+    /// Window re-centring (not part of the streaming Preprocessor: applied per window by the
+    /// decoder and by model::loadLabelledWindows).
+    RecentreSpec recentre;
 
     /// JSON object with keys "channels", "input_rate_hz", "target_rate_hz",
     /// "band_pass" {"low_hz","high_hz","order"}, "notch_hz", "notch_q", "ica_cleaning"
-    /// (array of rows, or null), "norm_mean", "norm_std", plus "version": 1.
+    /// (array of rows, or null), "norm_mean", "norm_std", "recentre" (null, or {"method":
+    /// "euclidean", "reference": rows, "shrinkage", "prior_windows", "time_constant_sec",
+    /// "frozen"}; absent = off), plus "version": 1.
     [[nodiscard]] nlohmann::json toJson() const;
     /// Parses and validates (InvalidInput naming the field: missing keys, wrong types, rates
     /// <= 0, band outside (0, rate/2), order outside 1..8, matrix not channels × channels,

@@ -43,6 +43,13 @@ struct FoldOutcome {
                                                       const Fold& fold,
                                                       const FoldFeatures& features);
 
+/// A decoder's test result on one fold (e.g. one left-out run under protocol e).
+struct FoldReport {
+    std::string name;     ///< Fold::name, e.g. "leave out R04 (imagined)"
+    MetricsWithCi window; ///< that fold's test windows, intervals resampling its blocks
+    MetricsWithCi trial;  ///< majority vote per block of that fold
+};
+
 /// A decoder's result over all folds of a protocol.
 struct DecoderReport {
     std::string name;                      ///< "cae+adaboost-real", "csp+lda-shrinkage", …
@@ -54,6 +61,8 @@ struct DecoderReport {
     std::vector<std::string> chosenParams; ///< per fold
     double microsecondsPerWindow = 0.0;    ///< features + classifier, measured on test windows
     std::size_t modelBytes = 0;            ///< classifier file (+ encoder / spatial filters)
+    std::vector<FoldReport> perFold;       ///< one per fold, in fold order
+    double meanFoldAccuracy = 0.0;         ///< unweighted mean of perFold window accuracies
 };
 
 /// Pools fold outcomes into a report: window-level metrics bootstrap whole blocks (overlapping
@@ -88,7 +97,8 @@ struct CompareOptions {
 /// Fits every decoder on every fold of `raw` (windows in µV, not normalised) and pools the test
 /// predictions. `encoders` is empty (no CAE rows) or has one entry per fold. Rows: one
 /// "cae+<classifier>" per latent classifier, then "csp+lda-shrinkage", "ts+logreg",
-/// "ts+lda-shrinkage", "mdm". A decoder that fails on a fold gets `error` set.
+/// "ts+lda-shrinkage", "mdm", "fbcsp+lda-shrinkage", "fbts+logreg". A decoder that fails on a fold
+/// gets `error` set.
 [[nodiscard]] Result<std::vector<DecoderReport>>
 compareDecoders(const WindowDataset& raw, const std::vector<Fold>& folds,
                 const std::vector<FoldEncoder>& encoders, const CompareOptions& options);

@@ -20,6 +20,10 @@ enum class Protocol {
     KFold,         ///< (b) stratified k-fold over blocks (grouped: a block never straddles)
     LeaveOneGroup, ///< (c) leave one file / run / subject out
     TrainTest,     ///< (d) train on some files, test on others
+    /// (e) pooled runs, leave one run out: for every run, train on all the other runs together
+    /// and test on it (grouped by run, as (c) with GroupBy::Run); folds are named by run and
+    /// task ("leave out R04 (imagined)").
+    LeaveOneRunOut,
 };
 
 /// What (c) groups by.
@@ -49,10 +53,11 @@ struct SplitOptions {
 /// Whether the protocol leaks information between train and test (only (a) does).
 [[nodiscard]] bool protocolLeaks(Protocol protocol) noexcept;
 
-/// Stable name: "a-random-windows", "b-kfold", "c-leave-one-group-out", "d-train-test".
+/// Stable name: "a-random-windows", "b-kfold", "c-leave-one-group-out", "d-train-test",
+/// "e-leave-one-run-out".
 [[nodiscard]] std::string_view toString(Protocol protocol) noexcept;
 
-/// Parses "a", "b", "c", "d" or the names above.
+/// Parses "a" … "e" or the names above.
 [[nodiscard]] Result<Protocol> parseProtocol(std::string_view text);
 
 /// Parses "file", "run", "subject".
@@ -60,6 +65,11 @@ struct SplitOptions {
 
 /// Run ("R03", "series2") or subject ("S001", "subj1") of a file name; the stem if none matches.
 [[nodiscard]] std::string groupOfFile(std::string_view path, GroupBy by);
+
+/// What the subject did in a recording, from its file name: PhysioNet eegmmidb runs
+/// (SxxxRyy: R01/R02 "baseline", R03/R05/R07/R09/R11/R13 "executed", R04/R06/R08/R10/R12/R14
+/// "imagined"); "unknown" for any other name.
+[[nodiscard]] std::string runTask(std::string_view path);
 
 /// Folds for `dataset` under `options`. Fails with InvalidInput when a side would hold fewer than
 /// `minPerClass` windows of a class, when (d) names a file not in the dataset, or when (c) has

@@ -4,6 +4,7 @@
 // (features.xml instead of encoder.onnx).
 #pragma once
 
+#include <neurohand/engine/data/windows.h>
 #include <neurohand/engine/error.h>
 #include <neurohand/engine/model/metrics.h>
 
@@ -25,10 +26,11 @@ struct WindowDecoderSpec {
     std::string classifier;  ///< a classifierKinds() entry
 };
 
-/// "mdm" (covariance + MDM), "csp+<classifier>" (6 CSP log-variances) or "ts+<classifier>"
-/// (tangent space at the training mean). std::nullopt for any other name (e.g. a plain latent
-/// classifier such as "adaboost-real"), InvalidInput when the prefix is right but the classifier
-/// is unknown.
+/// "mdm" (covariance + MDM), "csp+<classifier>" (6 CSP log-variances), "ts+<classifier>"
+/// (tangent space at the training mean), "fbcsp+<classifier>" (filter-bank CSP with
+/// mutual-information selection) or "fbts+<classifier>" (filter-bank tangent space). std::nullopt
+/// for any other name (e.g. a plain latent classifier such as "adaboost-real"), InvalidInput when
+/// the prefix is right but the classifier is unknown.
 [[nodiscard]] Result<std::optional<WindowDecoderSpec>> parseWindowDecoder(std::string_view name);
 
 /// What trainWindowDecoderBundle() needs.
@@ -39,6 +41,10 @@ struct WindowDecoderTraining {
     bool overwrite = false;
     WindowDecoderSpec decoder;
     double hopSec = 0.25;
+    double cueOffsetSec = data::kCueOffsetSec; ///< windows from block onset + this
+    /// Re-centre each recording by its own reference (dsp::RecentreSpec); the bundle stores
+    /// the mean of the training recordings' references as the online start.
+    bool recentre = true;
     double notchHz = 0.0;
     double validationFraction = 0.15; ///< share of blocks held out to choose hyper-parameters
     std::uint64_t seed = 1;

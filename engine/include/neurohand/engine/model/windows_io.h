@@ -20,14 +20,22 @@ struct Normalisation {
 };
 
 /// Reads each file, runs the Preprocessor over it (config without its normalisation, so that the
-/// artifact gate sees µV), cuts labelled windows, and — when `config` carries normalisation —
-/// normalises them afterwards ((x − mean) / std, the Preprocessor's last stage, applied here
-/// after gating). Errors name the file: unreadable, montage channels missing, a file with no
-/// window of some class of the rule (InvalidInput "…: no 'move' windows for rule eegmmidb").
+/// artifact gate sees µV), cuts labelled windows, re-centres them when config.recentre.enabled
+/// (each file by its own unlabelled reference, recordingReference() with options' window,
+/// skipStartSec and gate, and config.recentre.shrinkage) and — when `config` carries
+/// normalisation — normalises them afterwards ((x − mean) / std, applied here after gating).
+/// `references`, when given, receives each file's reference in file order (empty matrices when
+/// re-centring is off). Errors name the file: unreadable, montage channels missing, a file with
+/// no window of some class of the rule (InvalidInput "…: no 'move' windows for rule eegmmidb").
 [[nodiscard]] Result<WindowDataset>
 loadLabelledWindows(const std::vector<std::filesystem::path>& files, const data::LabelRule& rule,
                     const dsp::PreprocessConfig& config, const data::WindowOptions& options,
-                    bool requireBothClasses = true);
+                    bool requireBothClasses = true,
+                    std::vector<Eigen::MatrixXd>* references = nullptr);
+
+/// The start reference a bundle stores for the online decoder: the arithmetic mean of its
+/// training recordings' references (each already shrunk).
+[[nodiscard]] Eigen::MatrixXd pooledReference(const std::vector<Eigen::MatrixXd>& references);
 
 /// Mean and standard deviation per channel over every sample of the windows at `indices`
 /// (std floored at 1e-6).

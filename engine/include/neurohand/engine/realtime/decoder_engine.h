@@ -6,6 +6,7 @@
 #include <neurohand/engine/dsp/preprocess_config.h>
 #include <neurohand/engine/dsp/preprocessor.h>
 #include <neurohand/engine/eeg_source.h>
+#include <neurohand/engine/model/recentre.h>
 #include <neurohand/engine/realtime/decision_policy.h>
 #include <neurohand/engine/realtime/latency_stats.h>
 
@@ -42,6 +43,9 @@ struct DecoderConfig {
     DecisionPolicyConfig policy;
     dsp::ArtifactThresholds artifact;
     bool contactGate = true; ///< refuse windows while a model electrode has bad or no contact
+    /// Keep the bundle's re-centring reference fixed (no running update), e.g. to compare with
+    /// an offline path that uses one reference.
+    bool freezeRecentring = false;
 };
 
 /// One decision with what the session needs to report it.
@@ -89,8 +93,9 @@ struct DecoderStats {
 
 /// The online decoding chain for one source: the bundle's causal preprocessing (without the
 /// normalisation), a window every hop, the artifact / contact / packet-loss gates on the µV
-/// window, the bundle's normalisation, the classifier, and the decision policy. Plain C++; one
-/// owner thread (the decoder worker, or the replay loop).
+/// window, the bundle's re-centring (model::RunningRecentrer), the bundle's normalisation, the
+/// classifier, and the decision policy. Plain C++; one owner thread (the decoder worker, or the
+/// replay loop).
 class DecoderEngine {
 public:
     /// InvalidInput when the source lacks a model channel or the settings are not positive.
@@ -122,6 +127,8 @@ public:
     [[nodiscard]] const DecoderConfig& config() const noexcept { return m_config; }
     [[nodiscard]] double outputRateHz() const noexcept { return m_pre.outputRateHz(); }
     [[nodiscard]] int windowSamples() const noexcept { return m_windowSamples; }
+    /// The re-centring state (disabled when the bundle has none).
+    [[nodiscard]] const model::RunningRecentrer& recentrer() const noexcept { return m_recentrer; }
 
 private:
     DecoderEngine(dsp::Preprocessor pre, std::vector<int> modelContactIndex,
@@ -138,6 +145,7 @@ private:
     WindowScorer m_scorer;
     DecoderConfig m_config;
     DecisionPolicy m_policy;
+    model::RunningRecentrer m_recentrer;
     std::shared_ptr<std::atomic<std::uint64_t>> m_cueGeneration =
         std::make_shared<std::atomic<std::uint64_t>>(0);
     std::uint64_t m_cueSeen = 0; ///< generation the policy was last reset for

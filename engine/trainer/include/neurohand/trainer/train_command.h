@@ -3,6 +3,7 @@
 // CAE → ONNX encoder → classifier on the latents → model bundle.
 #pragma once
 
+#include <neurohand/engine/data/windows.h>
 #include <neurohand/engine/error.h>
 #include <neurohand/engine/model/splits.h>
 #include <neurohand/trainer/cae.h>
@@ -24,6 +25,8 @@ struct TrainCommand {
     std::filesystem::path out;
     bool overwrite = false;
     double hopSec = 0.25;
+    double cueOffsetSec = engine::data::kCueOffsetSec; ///< windows from block onset + this
+    bool recentre = true; ///< re-centre each recording by its own reference (RecentreSpec)
     double notchHz = 0.0;
     std::string classifier = "adaboost-real";
     double validationFraction = 0.15;
