@@ -7,6 +7,20 @@ add_library(neurohand::model ALIAS neurohand_model)
 target_sources(neurohand_model PRIVATE
     bundle.cpp
     classifier.cpp
+    classifiers/classifier_base.cpp
+    classifiers/classifier_base.h
+    classifiers/eigen_lda.cpp
+    classifiers/eigen_logreg.cpp
+    classifiers/opencv_bayes.cpp
+    classifiers/opencv_boost.cpp
+    classifiers/opencv_classifier.cpp
+    classifiers/opencv_classifier.h
+    classifiers/opencv_knn.cpp
+    classifiers/opencv_logreg.cpp
+    classifiers/opencv_mlp.cpp
+    classifiers/opencv_svm.cpp
+    classifiers/opencv_trees.cpp
+    classifiers/riemann_mdm.cpp
     dataset.cpp
     encoder.cpp
     evaluation.cpp

@@ -1,0 +1,145 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// mdm: minimum distance to the Riemannian class means of covariance matrices.
+#include "model/classifiers/classifier_base.h"
+
+#include <neurohand/engine/model/riemann.h>
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+namespace neurohand::engine::model::detail {
+namespace {
+
+class MinimumDistanceToMean final : public BaseClassifier {
+public:
+    using BaseClassifier::BaseClassifier;
+
+    [[nodiscard]] Result<void> fit(const FeatureMatrix& features,
+                                   std::span<const int> labels) override {
+        if (auto ok = checkTrainingData(features, labels); !ok) {
+            return ok;
+        }
+        const auto c = static_cast<Eigen::Index>(std::lround(std::sqrt(features.cols())));
+        if (c * c != features.cols()) {
+            return fail(ErrorCode::InvalidInput,
+                        "mdm needs vectorised square covariance matrices (covariance features)");
+        }
+        std::vector<Eigen::MatrixXd> ofClass[2];
+        for (Eigen::Index r = 0; r < features.rows(); ++r) {
+            ofClass[labels[static_cast<std::size_t>(r)]].push_back(toSquare(
+                std::span<const float>(features.row(r).data(), static_cast<std::size_t>(c * c)),
+                c));
+        }
+        for (int k = 0; k < 2; ++k) {
+            m_means[k] = riemannMean(ofClass[k]);
+        }
+        m_dims = static_cast<int>(c * c);
+        m_scale = 1.0;
+        if (param("calibrate") != 0.0) {
+            std::vector<double> z;
+            for (Eigen::Index r = 0; r < features.rows(); ++r) {
+                z.push_back(margin(std::span<const float>(features.row(r).data(),
+                                                          static_cast<std::size_t>(c * c))));
+            }
+            m_scale = fitScale(z, labels);
+        }
+        return {};
+    }
+
+    [[nodiscard]] int predict(std::span<const float> features) const override {
+        const auto [d0, d1] = distances(features);
+        return d1 < d0 ? 1 : 0;
+    }
+
+    [[nodiscard]] double probability(std::span<const float> features) const override {
+        // softmax(-s·d0², -s·d1²)[1] = logistic(s·(d0² − d1²)): pyRiemann's MDM.predict_proba
+        // for s = 1; with calibrate=1 the temperature s is fitted on the training set.
+        const auto [d0, d1] = distances(features);
+        return agreeWithClass(logistic(m_scale * (d0 * d0 - d1 * d1)), d1 < d0 ? 1 : 0);
+    }
+
+    /// d0² − d1² of one vectorised covariance.
+    [[nodiscard]] double margin(std::span<const float> features) const {
+        const auto [d0, d1] = distances(features);
+        return d0 * d0 - d1 * d1;
+    }
+
+    /// Riemann distances of one vectorised covariance to the class-0 and class-1 means.
+    [[nodiscard]] std::pair<double, double> distances(std::span<const float> features) const {
+        const Eigen::MatrixXd m = toSquare(features, m_means[0].rows());
+        return {riemannDistance(m_means[0], m), riemannDistance(m_means[1], m)};
+    }
+
+    // The s > 0 that maximises the training log-likelihood of logistic(s·z) (temperature
+    // scaling: the class boundary z = 0 and the tie rule stay), by Newton's method on log s
+    // within [1e-3, 1e3].
+    static double fitScale(const std::vector<double>& z, std::span<const int> labels) {
+        double logS = 0.0;
+        for (int it = 0; it < 100; ++it) {
+            const double s = std::exp(logS);
+            double gradient = 0.0; // d/d(log s) of the log-likelihood
+            double curvature = 0.0;
+            for (std::size_t i = 0; i < z.size(); ++i) {
+                const double y = labels[i] == 1 ? 1.0 : 0.0;
+                const double p = logistic(s * z[i]);
+                const double u = s * z[i];
+                gradient += (y - p) * u;
+                curvature += p * (1.0 - p) * u * u - (y - p) * u;
+            }
+            const double step = curvature > 1e-12 ? gradient / curvature : (gradient > 0 ? 1 : -1);
+            logS = std::clamp(logS + std::clamp(step, -2.0, 2.0), std::log(1e-3), std::log(1e3));
+            if (std::abs(step) < 1e-10) {
+                break;
+            }
+        }
+        return std::exp(logS);
+    }
+
+    [[nodiscard]] bool readBody(const cv::FileStorage& fs) override {
+        cv::Mat m0;
+        cv::Mat m1;
+        fs["mean_0"] >> m0;
+        fs["mean_1"] >> m1;
+        if (m0.empty() || m1.empty() || m0.rows * m0.cols != m_dims || m0.size() != m1.size()) {
+            return false;
+        }
+        m_means[0] = fromMat(m0);
+        m_means[1] = fromMat(m1);
+        m_scale = 1.0;
+        if (!fs["scale"].empty()) {
+            fs["scale"] >> m_scale;
+        }
+        return std::isfinite(m_scale) && m_scale > 0.0;
+    }
+
+protected:
+    void writeBody(cv::FileStorage& fs) const override {
+        fs << "mean_0" << toMat(m_means[0]);
+        fs << "mean_1" << toMat(m_means[1]);
+        fs << "scale" << m_scale;
+    }
+
+private:
+    static Eigen::MatrixXd toSquare(std::span<const float> v, Eigen::Index c) {
+        Eigen::MatrixXd m(c, c);
+        for (Eigen::Index i = 0; i < c; ++i) {
+            for (Eigen::Index j = 0; j < c; ++j) {
+                m(i, j) = static_cast<double>(v[static_cast<std::size_t>(i * c + j)]);
+            }
+        }
+        return 0.5 * (m + m.transpose());
+    }
+
+    Eigen::MatrixXd m_means[2];
+    double m_scale = 1.0;
+};
+
+} // namespace
+
+std::unique_ptr<BaseClassifier> makeMinimumDistanceToMean(std::string kind, Params params) {
+    return std::make_unique<MinimumDistanceToMean>(std::move(kind), std::move(params));
+}
+
+} // namespace neurohand::engine::model::detail
