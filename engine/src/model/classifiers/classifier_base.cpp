@@ -16,7 +16,7 @@ double logistic(double z) noexcept {
     return e / (1.0 + e);
 }
 
-Result<void> checkTrainingData(const FeatureMatrix& features, std::span<const int> labels) {
+Result<void> BaseClassifier::fit(const FeatureMatrix& features, std::span<const int> labels) {
     if (features.rows() == 0 || features.cols() == 0) {
         return fail(ErrorCode::InvalidInput, "no training features");
     }
@@ -34,7 +34,7 @@ Result<void> checkTrainingData(const FeatureMatrix& features, std::span<const in
     if (!features.allFinite()) {
         return fail(ErrorCode::InvalidInput, "training features contain NaN or infinity");
     }
-    return {};
+    return train(features, labels);
 }
 
 cv::Mat toMat(const Eigen::MatrixXd& m) {

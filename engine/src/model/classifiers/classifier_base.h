@@ -16,11 +16,6 @@ namespace neurohand::engine::model::detail {
 /// 1 / (1 + exp(-z)), without overflow for large |z|.
 [[nodiscard]] double logistic(double z) noexcept;
 
-/// InvalidInput unless `features` is non-empty and finite, has one row per label, and `labels`
-/// holds both 0 and 1 and nothing else.
-[[nodiscard]] Result<void> checkTrainingData(const FeatureMatrix& features,
-                                             std::span<const int> labels);
-
 /// Copies through OpenCV's own Eigen bridge (opencv2/core/eigen.hpp); CV_64F.
 [[nodiscard]] cv::Mat toMat(const Eigen::MatrixXd& m);
 /// Any depth to double.
@@ -47,6 +42,10 @@ public:
     [[nodiscard]] std::string kind() const override { return m_kind; }
     [[nodiscard]] const Params& params() const noexcept override { return m_params; }
     [[nodiscard]] int dims() const noexcept override { return m_dims; }
+    /// InvalidInput unless `features` is non-empty and finite, has one row per label, and
+    /// `labels` holds both 0 and 1 and nothing else; then train().
+    [[nodiscard]] Result<void> fit(const FeatureMatrix& features,
+                                   std::span<const int> labels) final;
     [[nodiscard]] Result<void> save(const std::filesystem::path& path) const override;
 
     /// Reads what writeBody wrote, for a model of setDims() features; false when unusable.
@@ -54,12 +53,32 @@ public:
     void setDims(int dims) noexcept { m_dims = dims; }
 
 protected:
+    /// fit() on checked training data; sets dims() when it succeeds.
+    [[nodiscard]] virtual Result<void> train(const FeatureMatrix& features,
+                                             std::span<const int> labels) = 0;
     virtual void writeBody(cv::FileStorage& fs) const = 0;
     [[nodiscard]] double param(const char* name) const { return m_params.at(name); }
 
     std::string m_kind;
     Params m_params;
     int m_dims = 0;
+};
+
+/// A kind whose class is score(x) > 0 and whose probability is logistic(score(x)).
+class LogisticScoreClassifier : public BaseClassifier {
+public:
+    using BaseClassifier::BaseClassifier;
+    [[nodiscard]] int predict(std::span<const float> features) const final {
+        return score(features) > 0.0 ? 1 : 0;
+    }
+    [[nodiscard]] double probability(std::span<const float> features) const final {
+        const double z = score(features);
+        return agreeWithClass(logistic(z), z > 0.0 ? 1 : 0);
+    }
+
+protected:
+    /// The log-odds of class 1.
+    [[nodiscard]] virtual double score(std::span<const float> features) const = 0;
 };
 
 /// Creates an untrained classifier of registry name `kind` with complete `params`.

@@ -9,15 +9,25 @@
 namespace neurohand::engine::model::detail {
 namespace {
 
-class ShrinkageLda final : public BaseClassifier {
+class ShrinkageLda final : public LogisticScoreClassifier {
 public:
-    using BaseClassifier::BaseClassifier;
+    using LogisticScoreClassifier::LogisticScoreClassifier;
 
-    [[nodiscard]] Result<void> fit(const FeatureMatrix& features,
-                                   std::span<const int> labels) override {
-        if (auto ok = checkTrainingData(features, labels); !ok) {
-            return ok;
+    [[nodiscard]] bool readBody(const cv::FileStorage& fs) override {
+        cv::Mat w;
+        fs["weights"] >> w;
+        fs["bias"] >> m_b;
+        fs["shrinkage_used"] >> m_shrinkage;
+        if (w.empty() || w.rows != m_dims || w.cols != 1) {
+            return false;
         }
+        m_w = fromMat(w).col(0);
+        return m_w.allFinite() && std::isfinite(m_b);
+    }
+
+protected:
+    [[nodiscard]] Result<void> train(const FeatureMatrix& features,
+                                     std::span<const int> labels) override {
         const Eigen::MatrixXd x = features.cast<double>();
         const Eigen::Index d = x.cols();
         Eigen::VectorXd mean[2] = {Eigen::VectorXd::Zero(d), Eigen::VectorXd::Zero(d)};
@@ -64,16 +74,8 @@ public:
         return {};
     }
 
-    [[nodiscard]] int predict(std::span<const float> features) const override {
-        return decision(features) > 0.0 ? 1 : 0;
-    }
-
-    [[nodiscard]] double probability(std::span<const float> features) const override {
-        const double z = decision(features);
-        return agreeWithClass(logistic(z), z > 0.0 ? 1 : 0);
-    }
-
-    [[nodiscard]] double decision(std::span<const float> features) const {
+    /// w·x + b: the log-odds of the LDA posterior, priors included.
+    [[nodiscard]] double score(std::span<const float> features) const override {
         double value = m_b;
         for (std::size_t i = 0; i < features.size() && i < static_cast<std::size_t>(m_w.size());
              ++i) {
@@ -82,19 +84,6 @@ public:
         return value;
     }
 
-    [[nodiscard]] bool readBody(const cv::FileStorage& fs) override {
-        cv::Mat w;
-        fs["weights"] >> w;
-        fs["bias"] >> m_b;
-        fs["shrinkage_used"] >> m_shrinkage;
-        if (w.empty() || w.rows != m_dims || w.cols != 1) {
-            return false;
-        }
-        m_w = fromMat(w).col(0);
-        return m_w.allFinite() && std::isfinite(m_b);
-    }
-
-protected:
     void writeBody(cv::FileStorage& fs) const override {
         fs << "weights" << toMat(m_w);
         fs << "bias" << m_b;

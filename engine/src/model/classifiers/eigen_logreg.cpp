@@ -7,15 +7,23 @@
 namespace neurohand::engine::model::detail {
 namespace {
 
-class LogisticRegression final : public BaseClassifier {
+class LogisticRegression final : public LogisticScoreClassifier {
 public:
-    using BaseClassifier::BaseClassifier;
+    using LogisticScoreClassifier::LogisticScoreClassifier;
 
-    [[nodiscard]] Result<void> fit(const FeatureMatrix& features,
-                                   std::span<const int> labels) override {
-        if (auto ok = checkTrainingData(features, labels); !ok) {
-            return ok;
+    [[nodiscard]] bool readBody(const cv::FileStorage& fs) override {
+        cv::Mat w;
+        fs["weights"] >> w;
+        if (w.empty() || w.rows != m_dims + 1 || !m_scaler.read(fs, m_dims)) {
+            return false;
         }
+        m_w = fromMat(w).col(0);
+        return m_w.allFinite();
+    }
+
+protected:
+    [[nodiscard]] Result<void> train(const FeatureMatrix& features,
+                                     std::span<const int> labels) override {
         m_scaler.fit(features);
         const Eigen::Index n = features.rows();
         const Eigen::Index d = features.cols();
@@ -51,31 +59,11 @@ public:
         return {};
     }
 
-    [[nodiscard]] int predict(std::span<const float> features) const override {
-        return logit(features) > 0.0 ? 1 : 0;
-    }
-
-    [[nodiscard]] double probability(std::span<const float> features) const override {
-        const double z = logit(features);
-        return agreeWithClass(logistic(z), z > 0.0 ? 1 : 0);
-    }
-
-    [[nodiscard]] double logit(std::span<const float> features) const {
+    [[nodiscard]] double score(std::span<const float> features) const override {
         const Eigen::RowVectorXd s = m_scaler.apply(features);
         return s.dot(m_w.head(s.size())) + m_w(m_w.size() - 1);
     }
 
-    [[nodiscard]] bool readBody(const cv::FileStorage& fs) override {
-        cv::Mat w;
-        fs["weights"] >> w;
-        if (w.empty() || w.rows != m_dims + 1 || !m_scaler.read(fs, m_dims)) {
-            return false;
-        }
-        m_w = fromMat(w).col(0);
-        return m_w.allFinite();
-    }
-
-protected:
     void writeBody(cv::FileStorage& fs) const override {
         fs << "weights" << toMat(m_w);
         m_scaler.write(fs);

@@ -5,10 +5,7 @@
 
 namespace neurohand::engine::model::detail {
 
-Result<void> OpenCvClassifier::fit(const FeatureMatrix& features, std::span<const int> labels) {
-    if (auto ok = checkTrainingData(features, labels); !ok) {
-        return ok;
-    }
+Result<void> OpenCvClassifier::train(const FeatureMatrix& features, std::span<const int> labels) {
     if (m_scaled) {
         m_scaler.fit(features);
     }

@@ -17,13 +17,13 @@ public:
         : BaseClassifier(std::move(kind), std::move(params))
         , m_scaled(scaled) {}
 
-    [[nodiscard]] Result<void> fit(const FeatureMatrix& features,
-                                   std::span<const int> labels) final;
     /// OpenCV's class (its response rounded at 0.5).
     [[nodiscard]] int predict(std::span<const float> features) const override;
     [[nodiscard]] bool readBody(const cv::FileStorage& fs) final;
 
 protected:
+    [[nodiscard]] Result<void> train(const FeatureMatrix& features,
+                                     std::span<const int> labels) final;
     void writeBody(cv::FileStorage& fs) const final;
 
     /// The untrained model, configured from params() (and dims(), which is set before).

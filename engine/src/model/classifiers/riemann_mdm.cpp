@@ -16,11 +16,38 @@ class MinimumDistanceToMean final : public BaseClassifier {
 public:
     using BaseClassifier::BaseClassifier;
 
-    [[nodiscard]] Result<void> fit(const FeatureMatrix& features,
-                                   std::span<const int> labels) override {
-        if (auto ok = checkTrainingData(features, labels); !ok) {
-            return ok;
+    [[nodiscard]] int predict(std::span<const float> features) const override {
+        const auto [d0, d1] = distances(features);
+        return d1 < d0 ? 1 : 0;
+    }
+
+    [[nodiscard]] double probability(std::span<const float> features) const override {
+        // softmax(-s·d0², -s·d1²)[1] = logistic(s·(d0² − d1²)): pyRiemann's MDM.predict_proba
+        // for s = 1; with calibrate=1 the temperature s is fitted on the training set.
+        const auto [d0, d1] = distances(features);
+        return agreeWithClass(logistic(m_scale * (d0 * d0 - d1 * d1)), d1 < d0 ? 1 : 0);
+    }
+
+    [[nodiscard]] bool readBody(const cv::FileStorage& fs) override {
+        cv::Mat m0;
+        cv::Mat m1;
+        fs["mean_0"] >> m0;
+        fs["mean_1"] >> m1;
+        if (m0.empty() || m1.empty() || m0.rows * m0.cols != m_dims || m0.size() != m1.size()) {
+            return false;
         }
+        m_means[0] = fromMat(m0);
+        m_means[1] = fromMat(m1);
+        m_scale = 1.0;
+        if (!fs["scale"].empty()) {
+            fs["scale"] >> m_scale;
+        }
+        return std::isfinite(m_scale) && m_scale > 0.0;
+    }
+
+protected:
+    [[nodiscard]] Result<void> train(const FeatureMatrix& features,
+                                     std::span<const int> labels) override {
         const auto c = static_cast<Eigen::Index>(std::lround(std::sqrt(features.cols())));
         if (c * c != features.cols()) {
             return fail(ErrorCode::InvalidInput,
@@ -48,18 +75,13 @@ public:
         return {};
     }
 
-    [[nodiscard]] int predict(std::span<const float> features) const override {
-        const auto [d0, d1] = distances(features);
-        return d1 < d0 ? 1 : 0;
+    void writeBody(cv::FileStorage& fs) const override {
+        fs << "mean_0" << toMat(m_means[0]);
+        fs << "mean_1" << toMat(m_means[1]);
+        fs << "scale" << m_scale;
     }
 
-    [[nodiscard]] double probability(std::span<const float> features) const override {
-        // softmax(-s·d0², -s·d1²)[1] = logistic(s·(d0² − d1²)): pyRiemann's MDM.predict_proba
-        // for s = 1; with calibrate=1 the temperature s is fitted on the training set.
-        const auto [d0, d1] = distances(features);
-        return agreeWithClass(logistic(m_scale * (d0 * d0 - d1 * d1)), d1 < d0 ? 1 : 0);
-    }
-
+private:
     /// d0² − d1² of one vectorised covariance.
     [[nodiscard]] double margin(std::span<const float> features) const {
         const auto [d0, d1] = distances(features);
@@ -97,31 +119,6 @@ public:
         return std::exp(logS);
     }
 
-    [[nodiscard]] bool readBody(const cv::FileStorage& fs) override {
-        cv::Mat m0;
-        cv::Mat m1;
-        fs["mean_0"] >> m0;
-        fs["mean_1"] >> m1;
-        if (m0.empty() || m1.empty() || m0.rows * m0.cols != m_dims || m0.size() != m1.size()) {
-            return false;
-        }
-        m_means[0] = fromMat(m0);
-        m_means[1] = fromMat(m1);
-        m_scale = 1.0;
-        if (!fs["scale"].empty()) {
-            fs["scale"] >> m_scale;
-        }
-        return std::isfinite(m_scale) && m_scale > 0.0;
-    }
-
-protected:
-    void writeBody(cv::FileStorage& fs) const override {
-        fs << "mean_0" << toMat(m_means[0]);
-        fs << "mean_1" << toMat(m_means[1]);
-        fs << "scale" << m_scale;
-    }
-
-private:
     static Eigen::MatrixXd toSquare(std::span<const float> v, Eigen::Index c) {
         Eigen::MatrixXd m(c, c);
         for (Eigen::Index i = 0; i < c; ++i) {
