@@ -65,6 +65,20 @@ TEST(ShrinkageLda, HandWorkedBoundary) {
     EXPECT_EQ((*lda)->predict(right), 1);
 }
 
+// Covariances (vectorised, 5 x 5) of windows whose class shows in the variance of one channel:
+// the input mdm takes.
+struct Covariances {
+    FeatureMatrix x;
+    std::vector<int> y;
+};
+
+Covariances covariances(std::uint32_t seed) {
+    const WindowDataset d = neurohand::test::makeVarianceDataset(1, 10, 3, 5, 200, 2.0, 1, 4, seed);
+    std::vector<std::size_t> all(d.size());
+    std::iota(all.begin(), all.end(), 0);
+    return {*CovarianceExtractor().transform(d, all), labelsAt(d, all)};
+}
+
 TEST(Classifiers, EveryKindLearnsBlobsAndRoundTripsThroughAFile) {
     FeatureMatrix train;
     FeatureMatrix test;
@@ -72,25 +86,41 @@ TEST(Classifiers, EveryKindLearnsBlobsAndRoundTripsThroughAFile) {
     std::vector<int> yTest;
     blobs(300, 1, train, yTrain);
     blobs(200, 2, test, yTest);
+    const Covariances covTrain = covariances(11);
+    const Covariances covTest = covariances(12);
     const fs::path dir = scratchDir("roundtrip");
     for (const std::string& kind : classifierKinds()) {
-        if (kind == "mdm") {
-            continue; // needs covariance features: tested below
+        const bool onCovariances = kind == "mdm";
+        const FeatureMatrix& x = onCovariances ? covTrain.x : train;
+        const FeatureMatrix& xTest = onCovariances ? covTest.x : test;
+        const std::vector<int>& labelsTest = onCovariances ? covTest.y : yTest;
+        // Every entry of the grid, so that the file carries parameters other than the defaults.
+        const std::vector<Params> grid = parameterGrid(kind);
+        ASSERT_FALSE(grid.empty()) << kind;
+        for (std::size_t g = 0; g < grid.size(); ++g) {
+            SCOPED_TRACE(kind + " " + toString(grid[g]));
+            auto model = makeClassifier(kind, grid[g]);
+            ASSERT_TRUE(model);
+            for (const auto& [name, value] : grid[g]) {
+                EXPECT_EQ((*model)->params().at(name), value) << name;
+            }
+            ASSERT_TRUE((*model)->fit(x, onCovariances ? covTrain.y : yTrain));
+            const std::vector<int> predicted = (*model)->predictAll(xTest);
+            const std::vector<double> p = (*model)->probabilityAll(xTest);
+            if (g == 0) {
+                // Bayes accuracy for a shift of 3 sd is Φ(1.5) = 0.933.
+                EXPECT_GT(accuracy(predicted, labelsTest), 0.85);
+            }
+            const fs::path file = dir / (kind + "_" + std::to_string(g) + ".xml");
+            ASSERT_TRUE((*model)->save(file));
+            auto loaded = loadClassifier(file);
+            ASSERT_TRUE(loaded) << loaded.error().detail;
+            EXPECT_EQ((*loaded)->kind(), kind);
+            EXPECT_EQ((*loaded)->params(), (*model)->params());
+            EXPECT_EQ((*loaded)->dims(), static_cast<int>(x.cols()));
+            EXPECT_EQ((*loaded)->predictAll(xTest), predicted);
+            EXPECT_EQ((*loaded)->probabilityAll(xTest), p); // bit for bit
         }
-        SCOPED_TRACE(kind);
-        auto model = makeClassifier(kind);
-        ASSERT_TRUE(model);
-        ASSERT_TRUE((*model)->fit(train, yTrain));
-        const std::vector<int> predicted = (*model)->predictAll(test);
-        // Bayes accuracy for a shift of 3 sd is Φ(1.5) = 0.933.
-        EXPECT_GT(accuracy(predicted, yTest), 0.85);
-        const fs::path file = dir / (kind + ".xml");
-        ASSERT_TRUE((*model)->save(file));
-        auto loaded = loadClassifier(file);
-        ASSERT_TRUE(loaded) << loaded.error().detail;
-        EXPECT_EQ((*loaded)->kind(), kind);
-        EXPECT_EQ((*loaded)->dims(), 4);
-        EXPECT_EQ((*loaded)->predictAll(test), predicted);
     }
     fs::remove_all(dir);
 }
