@@ -6,6 +6,8 @@
 
 #include <QSysInfo>
 
+#include <pthread.h>
+
 #include <atomic>
 
 namespace neurohand::db {
@@ -33,6 +35,8 @@ DatabaseWorker::start(const QString& location, const OpenOptions& options, QStri
     auto openedFuture = opened.get_future();
     worker->m_thread = std::jthread(
         [raw = worker.get(), promise = std::move(opened)](std::stop_token stop) mutable {
+            // Named so that per-thread CPU use (/proc/PID/task/*/comm, top -H) shows it.
+            pthread_setname_np(pthread_self(), "db-worker");
             raw->run(std::move(stop), std::move(promise));
         });
     auto ok = openedFuture.get();

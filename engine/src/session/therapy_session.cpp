@@ -990,6 +990,7 @@ void TherapySession::fitCalibration() {
             },
             Qt::QueuedConnection);
     }));
+    m_fitThread->setObjectName(QStringLiteral("calibration-fit"));
     m_fitThread->start();
 }
 

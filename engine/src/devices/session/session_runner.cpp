@@ -3,6 +3,8 @@
 
 #include <QLoggingCategory>
 
+#include <pthread.h>
+
 #include <chrono>
 #include <exception>
 
@@ -89,6 +91,8 @@ void SessionRunner::stop() {
 
 // Acquisition thread: only reads and pushes.
 void SessionRunner::acquire(const std::stop_token& stop) {
+    // Named so that per-thread CPU use (/proc/PID/task/*/comm, top -H) shows it.
+    pthread_setname_np(pthread_self(), "acquisition");
     try {
         while (!stop.stop_requested()) {
             SampleBlock block;
