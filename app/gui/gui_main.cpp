@@ -39,7 +39,11 @@ constexpr const char* kHelp =
     "                       records kept apart in DATA-DIR/demo.sqlite.\n"
     "  --kiosk              Full screen for the clinic's touchscreen; only an administrator\n"
     "                       can leave the program.\n"
-    "  --page NAME          Open on a page: patients, session, records, reports, settings.\n";
+    "  --page NAME          Open on a page: patients, session, records, reports, settings.\n"
+    "  --demo-therapy       With --demo: start an active therapy session by itself (simulated\n"
+    "                       headset and hand switched on, electrode check passed, no\n"
+    "                       calibration) so that the live therapy screen runs unattended;\n"
+    "                       for measurements (packaging/measure-gui-cpu.sh) and screenshots.\n";
 
 // SIGTERM (systemd stopping the kiosk, a shutdown) and SIGINT end the program like the window's
 // close: the session is ended as interrupted with its trials stored and the hand relaxed.
@@ -92,8 +96,11 @@ int run(int argc, char** argv) {
     parser.addOption(database);
     const QCommandLineOption page(QStringLiteral("page"), QStringLiteral("First page."),
                                   QStringLiteral("NAME"));
+    const QCommandLineOption demoTherapy(QStringLiteral("demo-therapy"),
+                                         QStringLiteral("Unattended demo therapy."));
     parser.addOption(demo);
     parser.addOption(page);
+    parser.addOption(demoTherapy);
     if (!parser.parse(QCoreApplication::arguments())) {
         std::fprintf(stderr, "neurohand: %s (see --help)\n", qPrintable(parser.errorText()));
         return 2;
@@ -123,6 +130,11 @@ int run(int argc, char** argv) {
     options.paths = paths;
     options.demo = parser.isSet(demo);
     options.kiosk = parser.isSet(kiosk);
+    if (parser.isSet(demoTherapy) && !options.demo) {
+        std::fprintf(stderr, "neurohand: --demo-therapy needs --demo\n");
+        return 2;
+    }
+    options.demoTherapy = parser.isSet(demoTherapy);
     options.guideFile = neurohand::app::userGuidePath();
     if (firstPage) {
         options.startPage = static_cast<int>(*firstPage);

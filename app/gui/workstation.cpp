@@ -418,8 +418,11 @@ void Workstation::onLoggedIn(const db::Therapist& therapist) {
                 if (patient && *patient) {
                     choosePatient(**patient);
                     showSetup();
-                    if (!m_options.startPage) {
+                    if (!m_options.startPage || m_options.demoTherapy) {
                         m_window->showPage(ui::MainWindow::Page::Session);
+                    }
+                    if (m_options.demoTherapy) {
+                        startDemoTherapy();
                     }
                 }
             });
@@ -556,6 +559,31 @@ void Workstation::startSession(const ui::SessionSetup& setup) {
         });
 }
 
+void Workstation::startDemoTherapy() {
+    ui::SessionSetup setup = m_setup->currentSetup();
+    setup.sourceKey = QStringLiteral("simulated");
+    setup.exoPort = QStringLiteral("simulated");
+    setup.mode = ui::TherapyMode::Active;
+    setup.calibrate = false;
+    setup.trials = 100;
+    qCInfo(lcWorkstation) << "demo therapy: starting an unattended session with"
+                          << setup.bundlePath;
+    if (m_demoDriver == nullptr) {
+        // The simulated hand asks to be switched on like a real one; here nobody can answer.
+        m_demoDriver = new QTimer(this);
+        m_demoDriver->setInterval(200);
+        connect(m_demoDriver, &QTimer::timeout, this, [this] {
+            if (m_session && m_session->step() == SessionController::Step::Connecting &&
+                m_session->hand().readiness == engine::session::HandReadiness::Unpowered) {
+                m_session->confirmHand();
+                m_demoDriver->stop();
+            }
+        });
+    }
+    m_demoDriver->start();
+    startSession(setup);
+}
+
 void Workstation::onSessionStep(SessionController::Step step) {
     switch (step) {
     case SessionController::Step::Idle:
@@ -563,6 +591,9 @@ void Workstation::onSessionStep(SessionController::Step step) {
         break;
     case SessionController::Step::ElectrodeCheck:
         m_flow->setCurrentIndex(kElectrodes);
+        if (m_options.demoTherapy && m_session && m_session->session() != nullptr) {
+            m_session->session()->proceedFromElectrodes();
+        }
         break;
     case SessionController::Step::Calibration:
         m_flow->setCurrentIndex(kCalibration);

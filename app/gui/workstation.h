@@ -12,6 +12,7 @@
 
 #include <QObject>
 #include <QPointer>
+#include <QTimer>
 #include <QTranslator>
 
 #include <memory>
@@ -50,6 +51,10 @@ struct WorkstationOptions {
     /// The page shown after the login (none: Patients; in demo mode the demo patient's
     /// session setup). A page index of ui::MainWindow::Page.
     std::optional<int> startPage;
+    /// With `demo` only: log in, start an active therapy session with the simulated headset and
+    /// hand (no calibration), switch the simulated hand on and pass the electrode check by
+    /// itself, so that the live therapy screen runs unattended (measurements, screenshots).
+    bool demoTherapy = false;
 };
 
 /// The GUI's composition root: the shell window with every page, the records worker, the login,
@@ -94,6 +99,8 @@ private:
     void prepareDemo();
     void testHand(const QString& port);
     void finishFirstRun(const QString& sourceKey, const QString& exoPort);
+    /// WorkstationOptions::demoTherapy: starts the unattended demo session.
+    void startDemoTherapy();
 
     WorkstationOptions m_options;
     engine::EegSourceRegistry m_sources;
@@ -123,6 +130,7 @@ private:
 
     std::optional<db::Actor> m_actor;
     std::optional<db::Patient> m_patient;
+    QTimer* m_demoDriver = nullptr; ///< demoTherapy: switches the simulated hand on
 };
 
 } // namespace neurohand::app
