@@ -24,7 +24,21 @@ QCustomPlot* makePlot(QWidget* parent, const QString& objectName) {
     plot->axisRect()->setAutoMargins(QCP::msLeft | QCP::msBottom);
     plot->axisRect()->setMargins(QMargins(0, 6, 8, 0));
     plot->xAxis->setLabel(EegTraceWidget::tr("seconds"));
+    // The graphs' layer gets its own paint buffer: a refresh redraws the lines alone, over the
+    // axes, grid and tick labels drawn once (QCPLayer::replot).
+    plot->layer(QStringLiteral("main"))->setMode(QCPLayer::lmBuffered);
     return plot;
+}
+
+/// Redraws what changed: everything when the axes changed (range, ticks, labels), else only the
+/// graphs' layer. QCPLayer::replot() falls back to a whole replot when the buffers are invalid
+/// (a resize), and then repaints the widget.
+void replotPlot(QCustomPlot* plot, bool axesChanged) {
+    if (axesChanged) {
+        plot->replot(QCustomPlot::rpQueuedRefresh);
+    } else {
+        plot->layer(QStringLiteral("main"))->replot();
+    }
 }
 
 // The time axis label in the current language, unless the owner removed it (an empty label
@@ -63,24 +77,26 @@ void EegTraceWidget::setChannels(const std::vector<std::string>& labels, double 
     m_rateHz = sampleRateHz > 0 ? sampleRateHz : 128.0;
     m_buffers.assign(labels.size(), {});
     m_scaleUv.assign(labels.size(), kDefaultScaleUv);
+    m_plottedSamples.assign(labels.size(), 0);
+    m_appended = 0;
     m_plot->clearGraphs();
     QSharedPointer<QCPAxisTickerText> ticker(new QCPAxisTickerText);
     const auto n = static_cast<int>(labels.size());
     for (int c = 0; c < n; ++c) {
         auto* graph = m_plot->addGraph();
         graph->setPen(QPen(QColor::fromHsv((c * 360 / std::max(1, n) + 200) % 360, 200, 140), 1));
-        graph->setAdaptiveSampling(true);
+        graph->setAdaptiveSampling(false); // refresh() hands over at most 2 points per column
         ticker->addTick(n - 1 - c, QString::fromStdString(labels[static_cast<std::size_t>(c)]));
     }
     m_plot->yAxis->setTicker(ticker);
     m_plot->yAxis->setRange(-0.8, n - 0.2);
     m_plot->xAxis->setRange(-m_windowSec, 0);
-    scheduleRefresh();
+    scheduleRefresh(true);
 }
 
 void EegTraceWidget::setWindowSec(double seconds) {
     m_windowSec = std::clamp(seconds, 5.0, 10.0);
-    scheduleRefresh();
+    scheduleRefresh(true);
 }
 
 void EegTraceWidget::setScaleUv(double microvolts) {
@@ -123,6 +139,7 @@ void EegTraceWidget::appendSamples(const engine::SampleMatrix& samplesUv) {
             buffer.pop_front();
         }
     }
+    m_appended += static_cast<std::uint64_t>(samplesUv.cols());
     scheduleRefresh();
 }
 
@@ -135,13 +152,21 @@ int EegTraceWidget::bufferedSamples() const {
 }
 
 int EegTraceWidget::plottedSamples(int channel) const {
+    if (channel < 0 || channel >= static_cast<int>(m_plottedSamples.size())) {
+        return 0;
+    }
+    return m_plottedSamples[static_cast<std::size_t>(channel)];
+}
+
+int EegTraceWidget::plottedPoints(int channel) const {
     if (channel < 0 || channel >= m_plot->graphCount()) {
         return 0;
     }
     return m_plot->graph(channel)->data()->size();
 }
 
-void EegTraceWidget::scheduleRefresh() {
+void EegTraceWidget::scheduleRefresh(bool axesChanged) {
+    m_axesChanged = m_axesChanged || axesChanged;
     if (!m_paused && !m_refreshTimer.isActive()) {
         m_refreshTimer.start();
     }
@@ -153,6 +178,10 @@ void EegTraceWidget::refresh() {
     }
     const auto n = static_cast<int>(m_buffers.size());
     const auto visible = static_cast<std::size_t>(std::ceil(m_windowSec * m_rateHz));
+    // Pixel columns of the plot's time axis; more samples than two per column are drawn as
+    // each column's minimum and maximum. Columns are counted from the first sample ever
+    // appended, so a column keeps its samples while the traces scroll (no shimmer).
+    const int columns = std::max(1, m_plot->axisRect()->width());
     for (int c = 0; c < n; ++c) {
         const auto& buffer = m_buffers[static_cast<std::size_t>(c)];
         const std::size_t count = std::min(buffer.size(), visible);
@@ -165,16 +194,55 @@ void EegTraceWidget::refresh() {
         mean = count > 0 ? mean / static_cast<double>(count) : 0.0;
         const double scale = m_scaleUv[static_cast<std::size_t>(c)];
         const double offset = n - 1 - c;
-        QVector<QCPGraphData> points(static_cast<int>(count));
-        for (std::size_t i = 0; i < count; ++i) {
-            const double t = -static_cast<double>(count - 1 - i) / m_rateHz;
-            points[static_cast<int>(i)] = {t, offset + (buffer[first + i] - mean) / scale};
+        const auto at = [&](std::size_t i) {
+            return QCPGraphData(-static_cast<double>(count - 1 - i) / m_rateHz,
+                                offset + (buffer[first + i] - mean) / scale);
+        };
+        QVector<QCPGraphData> points;
+        const auto perColumn = static_cast<std::size_t>(
+            std::ceil(static_cast<double>(visible) / static_cast<double>(columns)));
+        if (count <= 2 * static_cast<std::size_t>(columns) || perColumn < 2) {
+            points.resize(static_cast<int>(count));
+            for (std::size_t i = 0; i < count; ++i) {
+                points[static_cast<int>(i)] = at(i);
+            }
+        } else {
+            points.reserve(static_cast<int>(2 * (count / perColumn + 2)));
+            // Absolute index of the buffer's sample `first`.
+            const std::uint64_t firstAbsolute = m_appended - count;
+            std::size_t i = 0;
+            while (i < count) {
+                const std::uint64_t column = (firstAbsolute + i) / perColumn;
+                const std::size_t end = std::min(
+                    count, static_cast<std::size_t>((column + 1) * perColumn - firstAbsolute));
+                std::size_t lo = i;
+                std::size_t hi = i;
+                for (std::size_t j = i + 1; j < end; ++j) {
+                    if (buffer[first + j] < buffer[first + lo]) {
+                        lo = j;
+                    }
+                    if (buffer[first + j] > buffer[first + hi]) {
+                        hi = j;
+                    }
+                }
+                // In time order, so that the line joins the columns as the signal went.
+                points.push_back(at(std::min(lo, hi)));
+                if (lo != hi) {
+                    points.push_back(at(std::max(lo, hi)));
+                }
+                i = end;
+            }
         }
         m_plot->graph(c)->data()->set(points, true);
+        m_plottedSamples[static_cast<std::size_t>(c)] = static_cast<int>(count);
     }
-    m_plot->xAxis->setRange(-m_windowSec, 0);
-    m_plot->replot(QCustomPlot::rpQueuedRefresh);
+    if (m_axesChanged) {
+        m_plot->xAxis->setRange(-m_windowSec, 0);
+    }
+    replotPlot(m_plot, m_axesChanged);
+    m_axesChanged = false;
     ++m_refreshes;
+    Q_EMIT refreshed();
 }
 
 ProbabilityTraceWidget::ProbabilityTraceWidget(QWidget* parent)
@@ -210,6 +278,7 @@ void ProbabilityTraceWidget::changeEvent(QEvent* event) {
         retranslateTimeAxis(m_plot);
         m_plot->yAxis->setLabel(tr("p(move)"));
         m_plot->replot(QCustomPlot::rpQueuedReplot);
+        m_axesChanged = true;
     }
     QWidget::changeEvent(event);
 }
@@ -224,6 +293,7 @@ void ProbabilityTraceWidget::setThresholds(double on, double off) {
 
 void ProbabilityTraceWidget::setWindowSec(double seconds) {
     m_windowSec = std::clamp(seconds, 5.0, 60.0);
+    m_axesChanged = true;
 }
 
 void ProbabilityTraceWidget::appendProbability(double timeSec, double probability, bool move) {
@@ -254,8 +324,11 @@ void ProbabilityTraceWidget::refresh() {
     m_plot->graph(1)->data()->set(d, true);
     m_plot->graph(2)->data()->set({{-m_windowSec, m_on}, {0, m_on}}, true);
     m_plot->graph(3)->data()->set({{-m_windowSec, m_off}, {0, m_off}}, true);
-    m_plot->xAxis->setRange(-m_windowSec, 0);
-    m_plot->replot(QCustomPlot::rpQueuedRefresh);
+    if (m_axesChanged) {
+        m_plot->xAxis->setRange(-m_windowSec, 0);
+    }
+    replotPlot(m_plot, m_axesChanged);
+    m_axesChanged = false;
     ++m_refreshes;
 }
 

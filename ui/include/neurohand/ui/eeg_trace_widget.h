@@ -7,6 +7,7 @@
 #include <QWidget>
 
 #include <array>
+#include <cstdint>
 #include <deque>
 #include <string>
 #include <vector>
@@ -17,8 +18,11 @@ namespace neurohand::ui {
 
 /// Live EEG: the channels stacked in one QCustomPlot, scrolling over the last `windowSec`
 /// seconds. Samples are appended into buffers; one single-shot timer (40 ms) replots, so the
-/// plot refreshes at most 25 times a second however fast blocks arrive. Pause freezes the view
-/// while samples keep being buffered.
+/// plot refreshes at most 25 times a second however fast blocks arrive, and only when data
+/// arrived. A channel with more samples in view than twice the plot's pixel columns is handed
+/// to the plot as its minimum and maximum per column (the same picture: a denser line cannot be
+/// drawn). Only the traces' layer is redrawn on a refresh; the axes are redrawn when they
+/// change. Pause freezes the view while samples keep being buffered.
 class EegTraceWidget : public QWidget {
     Q_OBJECT
 public:
@@ -49,17 +53,24 @@ public:
 
     /// Points now held per channel (≤ windowSec × rate).
     [[nodiscard]] int bufferedSamples() const;
-    /// Points in the plot's graph of `channel` after the last refresh.
+    /// Samples of `channel` the last refresh drew (the visible part of the buffer).
     [[nodiscard]] int plottedSamples(int channel) const;
+    /// Points handed to the plot for `channel` by the last refresh: plottedSamples(), or two
+    /// per pixel column when there are more samples than that.
+    [[nodiscard]] int plottedPoints(int channel) const;
     /// Refreshes done since construction (each one replot).
     [[nodiscard]] int refreshCount() const noexcept { return m_refreshes; }
     [[nodiscard]] QCustomPlot* plot() const noexcept { return m_plot; }
+
+Q_SIGNALS:
+    /// A refresh (one frame of the traces) was handed to the plot.
+    void refreshed();
 
 protected:
     void changeEvent(QEvent* event) override;
 
 private:
-    void scheduleRefresh();
+    void scheduleRefresh(bool axesChanged = false);
     void refresh();
 
     QCustomPlot* m_plot = nullptr;
@@ -67,9 +78,12 @@ private:
     std::vector<std::string> m_labels;
     std::vector<std::deque<float>> m_buffers;
     std::vector<double> m_scaleUv;
+    std::vector<int> m_plottedSamples;
+    std::uint64_t m_appended = 0; ///< samples per channel since setChannels (column alignment)
     double m_rateHz = 128.0;
     double m_windowSec = 8.0;
     bool m_paused = false;
+    bool m_axesChanged = true; ///< the next refresh redraws the whole plot, not only the traces
     int m_refreshes = 0;
 };
 
@@ -96,6 +110,7 @@ private:
 
     QCustomPlot* m_plot = nullptr;
     QTimer m_refreshTimer;
+    bool m_axesChanged = true; ///< the next refresh redraws the whole plot, not only the lines
     std::deque<std::array<double, 3>> m_points; // time, probability, move
     double m_windowSec = 8.0;
     double m_on = 0.6;
