@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <neurohand/ui/hand_widget.h>
 
+#include <QEvent>
 #include <QPainter>
 #include <QPainterPath>
 
@@ -44,25 +45,33 @@ HandWidget::HandWidget(QWidget* parent)
 }
 
 void HandWidget::setFingerAngles(const std::array<double, kFingers>& degrees) {
+    bool changed = false;
     for (int i = 0; i < kFingers; ++i) {
         const double v = degrees[static_cast<std::size_t>(i)];
-        m_target[static_cast<std::size_t>(i)] =
-            std::isfinite(v) ? std::clamp(v, 0.0, m_maxAngleDeg) : 0.0;
+        const double target = std::isfinite(v) ? std::clamp(v, 0.0, m_maxAngleDeg) : 0.0;
+        changed = changed || target != m_target[static_cast<std::size_t>(i)];
+        m_target[static_cast<std::size_t>(i)] = target;
     }
-    if (!m_animation.isActive()) {
+    // The same angles again (the hand's status arrives many times a second): nothing to draw.
+    if (changed && !m_animation.isActive()) {
         m_frameClock.start();
         m_animation.start();
     }
 }
 
 void HandWidget::setMaxAngle(double degrees) {
-    m_maxAngleDeg = std::max(1.0, degrees);
-    update();
+    const double maxAngle = std::max(1.0, degrees);
+    if (maxAngle != m_maxAngleDeg) {
+        m_maxAngleDeg = maxAngle;
+        update();
+    }
 }
 
 void HandWidget::setOverlayText(const QString& text) {
-    m_overlay = text;
-    update();
+    if (text != m_overlay) {
+        m_overlay = text;
+        update();
+    }
 }
 
 double HandWidget::displayedClosure() const {
@@ -98,36 +107,110 @@ void HandWidget::step() {
 void HandWidget::setSide(Side side) {
     if (side != m_side) {
         m_side = side;
+        m_under = QPixmap();
         update();
     }
 }
 
-void HandWidget::paintEvent(QPaintEvent* /*event*/) {
-    QPainter p(this);
-    p.setRenderHint(QPainter::Antialiasing);
-    p.fillRect(rect(), palette().window());
-    if (m_side == Side::Left) {
-        // The geometry below is a right hand; its mirror image is the left hand.
-        p.translate(width(), 0);
+void HandWidget::resizeEvent(QResizeEvent* event) {
+    m_under = QPixmap();
+    QWidget::resizeEvent(event);
+}
+
+void HandWidget::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::PaletteChange || event->type() == QEvent::StyleChange) {
+        m_under = QPixmap();
+    }
+    QWidget::changeEvent(event);
+}
+
+namespace {
+
+struct HandGeometry {
+    double side;
+    double palmW;
+    double palmH;
+    QPointF palmTopLeft;
+};
+
+HandGeometry handGeometry(const QSize& size) {
+    HandGeometry g{};
+    g.side = std::min(size.width() / 1.45, size.height() / 2.05);
+    g.palmW = g.side * 0.80;
+    g.palmH = g.side * 0.78;
+    g.palmTopLeft = QPointF(size.width() / 2.0 - g.palmW / 2.0 + g.side * 0.08,
+                            size.height() - g.palmH - g.side * 0.36);
+    return g;
+}
+
+const QColor kSkin(0xf1, 0xc2, 0x9b);
+const QColor kSkinEdge(0xb5, 0x83, 0x5a);
+const QColor kExo(0x5b, 0x6b, 0x7a);
+
+/// The geometry below is a right hand; the left hand is its mirror image.
+void mirrorForSide(QPainter& p, HandWidget::Side side, int width) {
+    if (side == HandWidget::Side::Left) {
+        p.translate(width, 0);
         p.scale(-1, 1);
     }
+}
 
-    const double side = std::min(width() / 1.45, height() / 2.05);
-    const double palmW = side * 0.80;
-    const double palmH = side * 0.78;
-    const QPointF palmTopLeft(width() / 2.0 - palmW / 2.0 + side * 0.08,
-                              height() - palmH - side * 0.36);
-    const QColor skin(0xf1, 0xc2, 0x9b);
-    const QColor skinEdge(0xb5, 0x83, 0x5a);
-    const QColor exo(0x5b, 0x6b, 0x7a);
+} // namespace
 
-    // Forearm and palm.
-    p.setPen(QPen(skinEdge, 2));
-    p.setBrush(skin);
-    p.drawRoundedRect(QRectF(palmTopLeft.x() + palmW * 0.15, palmTopLeft.y() + palmH * 0.8,
-                             palmW * 0.7, side * 0.5),
-                      10, 10);
-    p.drawRoundedRect(QRectF(palmTopLeft, QSizeF(palmW, palmH)), palmW * 0.18, palmW * 0.18);
+void HandWidget::prepareArtwork() {
+    const qreal dpr = devicePixelRatioF();
+    const QSize pixels(qMax(1, qRound(width() * dpr)), qMax(1, qRound(height() * dpr)));
+    const HandGeometry g = handGeometry(size());
+    m_under = QPixmap(pixels);
+    m_under.setDevicePixelRatio(dpr);
+    m_under.fill(palette().window().color());
+    {
+        QPainter p(&m_under);
+        p.setRenderHint(QPainter::Antialiasing);
+        mirrorForSide(p, m_side, width());
+        // Forearm and palm.
+        p.setPen(QPen(kSkinEdge, 2));
+        p.setBrush(kSkin);
+        p.drawRoundedRect(QRectF(g.palmTopLeft.x() + g.palmW * 0.15,
+                                 g.palmTopLeft.y() + g.palmH * 0.8, g.palmW * 0.7, g.side * 0.5),
+                          10, 10);
+        p.drawRoundedRect(QRectF(g.palmTopLeft, QSizeF(g.palmW, g.palmH)), g.palmW * 0.18,
+                          g.palmW * 0.18);
+    }
+    m_over = QPixmap(pixels);
+    m_over.setDevicePixelRatio(dpr);
+    m_over.fill(Qt::transparent);
+    {
+        QPainter p(&m_over);
+        p.setRenderHint(QPainter::Antialiasing);
+        mirrorForSide(p, m_side, width());
+        // Actuator housing on the back of the hand.
+        p.setPen(Qt::NoPen);
+        p.setBrush(kExo);
+        p.drawRoundedRect(QRectF(g.palmTopLeft.x() + g.palmW * 0.18,
+                                 g.palmTopLeft.y() + g.palmH * 0.30, g.palmW * 0.64,
+                                 g.palmH * 0.34),
+                          8, 8);
+    }
+}
+
+void HandWidget::paintEvent(QPaintEvent* /*event*/) {
+    if (m_under.isNull() || !qFuzzyCompare(m_under.devicePixelRatio(), devicePixelRatioF())) {
+        prepareArtwork();
+    }
+    QPainter p(this);
+    p.drawPixmap(0, 0, m_under);
+    p.setRenderHint(QPainter::Antialiasing);
+    mirrorForSide(p, m_side, width());
+
+    const HandGeometry geometry = handGeometry(size());
+    const double side = geometry.side;
+    const double palmW = geometry.palmW;
+    const double palmH = geometry.palmH;
+    const QPointF palmTopLeft = geometry.palmTopLeft;
+    const QColor& skin = kSkin;
+    const QColor& skinEdge = kSkinEdge;
+    const QColor& exo = kExo;
 
     // Fingers: each joint flexes by an equal share of the finger angle; seen from the back of the
     // hand, a flexed phalanx is foreshortened by the cosine of its accumulated flexion.
@@ -164,15 +247,11 @@ void HandWidget::paintEvent(QPaintEvent* /*event*/) {
         p.drawLine(knuckle, joint);
     }
 
-    // Actuator housing on the back of the hand.
-    p.setPen(Qt::NoPen);
-    p.setBrush(exo);
-    p.drawRoundedRect(QRectF(palmTopLeft.x() + palmW * 0.18, palmTopLeft.y() + palmH * 0.30,
-                             palmW * 0.64, palmH * 0.34),
-                      8, 8);
+    p.resetTransform(); // the housing is drawn mirrored already
+    p.drawPixmap(0, 0, m_over);
 
     if (!m_overlay.isEmpty()) {
-        p.resetTransform(); // the word reads the same over either hand
+        // The word reads the same over either hand (the transform is reset above).
         QFont font = p.font();
         font.setPointSizeF(std::max(14.0, side * 0.12));
         font.setBold(true);

@@ -28,14 +28,19 @@ HeadMapWidget::HeadMapWidget(QWidget* parent)
 
 void HeadMapWidget::setContactQuality(const std::vector<std::string>& labels,
                                       const std::vector<ContactQuality>& quality) {
+    bool changed = false;
     for (std::size_t i = 0; i < labels.size() && i < quality.size(); ++i) {
         for (auto& e : m_electrodes) {
-            if (e.label == labels[i]) {
+            if (e.label == labels[i] && e.quality != quality[i]) {
                 e.quality = quality[i];
+                changed = true;
             }
         }
     }
-    update();
+    // The headset repeats its contact with every block: repaint only what changed.
+    if (changed) {
+        update();
+    }
 }
 
 void HeadMapWidget::setModelChannels(const std::vector<std::string>& labels) {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <QElapsedTimer>
+#include <QPixmap>
 #include <QTimer>
 #include <QWidget>
 
@@ -43,9 +44,14 @@ public:
 
 protected:
     void paintEvent(QPaintEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
+    void changeEvent(QEvent* event) override;
 
 private:
     void step();
+    /// The parts that never move (background, forearm, palm; the actuator housing over the
+    /// fingers' bases) drawn once per size, side and palette into m_under / m_over.
+    void prepareArtwork();
 
     std::array<double, kFingers> m_target{};
     std::array<double, kFingers> m_shown{};
@@ -54,6 +60,8 @@ private:
     QString m_overlay;
     QTimer m_animation;
     QElapsedTimer m_frameClock; // time since the last frame: the easing follows real time
+    QPixmap m_under;            ///< background, forearm and palm; null = to be drawn again
+    QPixmap m_over;             ///< the actuator housing (transparent around it)
 };
 
 } // namespace neurohand::ui
