@@ -13,8 +13,10 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLocale>
+#include <QPainter>
 #include <QPropertyAnimation>
 #include <QPushButton>
+#include <QStyle>
 #include <QVBoxLayout>
 #include <qcustomplot.h>
 
@@ -37,6 +39,14 @@ QLabel* headerLabel(QWidget* parent, const QString& objectName, bool bold) {
     return label;
 }
 
+/// Sets `text` only when it differs: a label's setText() asks its layout to recompute even
+/// for the same text, and the session repeats its state many times a second.
+void setTextIfChanged(QLabel* label, const QString& text) {
+    if (label->text() != text) {
+        label->setText(text);
+    }
+}
+
 QPushButton* touchButton(QWidget* parent, const QString& objectName) {
     auto* button = new QPushButton(parent);
     button->setObjectName(objectName);
@@ -45,6 +55,52 @@ QPushButton* touchButton(QWidget* parent, const QString& objectName) {
 }
 
 } // namespace
+
+/// The line of state under the hand ("Decision: rest, p(move) 0.42", a notice). A label would
+/// ask the whole window to lay itself out again at every decision (its size depends on its
+/// text); this line has a fixed height of three lines, wraps its text and only repaints.
+class StatusLine : public QWidget {
+public:
+    explicit StatusLine(QWidget* parent)
+        : QWidget(parent) {
+        setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
+        fitFont();
+    }
+
+    void setText(const QString& text) {
+        if (text != m_text) {
+            m_text = text;
+            setToolTip(text);
+            setAccessibleName(text);
+            update();
+        }
+    }
+    [[nodiscard]] QString text() const { return m_text; }
+    [[nodiscard]] QSize sizeHint() const override { return {120, height()}; }
+    [[nodiscard]] QSize minimumSizeHint() const override { return {60, height()}; }
+
+protected:
+    void paintEvent(QPaintEvent* /*event*/) override {
+        QPainter p(this);
+        p.setPen(palette().windowText().color());
+        p.drawText(rect(),
+                   static_cast<int>(QStyle::visualAlignment(layoutDirection(),
+                                                            Qt::AlignLeading | Qt::AlignTop)) |
+                       Qt::TextWordWrap,
+                   m_text);
+    }
+    void changeEvent(QEvent* event) override {
+        if (event->type() == QEvent::FontChange) {
+            fitFont();
+        }
+        QWidget::changeEvent(event);
+    }
+
+private:
+    void fitFont() { setFixedHeight(fontMetrics().lineSpacing() * 3); }
+
+    QString m_text;
+};
 
 LiveSessionPage::LiveSessionPage(QWidget* parent)
     : QWidget(parent) {
@@ -120,11 +176,8 @@ LiveSessionPage::LiveSessionPage(QWidget* parent)
     m_headMap->setCompact(true);
     views->addWidget(m_headMap, 2);
     right->addLayout(views, 1);
-    m_status = new QLabel(this);
+    m_status = new StatusLine(this);
     m_status->setObjectName(QStringLiteral("session.status"));
-    m_status->setWordWrap(true);
-    m_status->setMinimumHeight(m_status->fontMetrics().lineSpacing() * 2);
-    m_status->setAlignment(Qt::AlignLeading | Qt::AlignTop);
     right->addWidget(m_status);
     auto* buttons = new QHBoxLayout;
     m_start = touchButton(this, QStringLiteral("session.start"));
@@ -288,22 +341,23 @@ void LiveSessionPage::retranslate() {
 
 void LiveSessionPage::showTrialTexts() {
     if (m_trialsDone <= 0) {
-        m_trials->setText(tr("Success: none yet"));
+        setTextIfChanged(m_trials, tr("Success: none yet"));
     } else {
         const int correct = std::clamp(m_trialsCorrect, 0, m_trialsDone);
         const double rate = 100.0 * correct / m_trialsDone;
-        m_trials->setText(tr("Success: %1 of %2 (%3 %)")
-                              .arg(QLocale().toString(correct), QLocale().toString(m_trialsDone),
-                                   QLocale().toString(rate, 'f', 0)));
+        setTextIfChanged(m_trials,
+                         tr("Success: %1 of %2 (%3 %)")
+                             .arg(QLocale().toString(correct), QLocale().toString(m_trialsDone),
+                                  QLocale().toString(rate, 'f', 0)));
     }
     if (m_progressTotal == 0) {
-        m_trialProgress->setText(tr("No trials yet"));
+        setTextIfChanged(m_trialProgress, tr("No trials yet"));
     } else {
         const int current =
             std::min(std::clamp(m_progressDone, 0, m_progressTotal) + 1, m_progressTotal);
-        m_trialProgress->setText(
-            tr("Trial %1 of %2")
-                .arg(QLocale().toString(current), QLocale().toString(m_progressTotal)));
+        setTextIfChanged(m_trialProgress, tr("Trial %1 of %2")
+                                              .arg(QLocale().toString(current),
+                                                   QLocale().toString(m_progressTotal)));
     }
 }
 
@@ -384,9 +438,15 @@ void LiveSessionPage::setFingerAngles(const std::array<double, 5>& degrees) {
 }
 
 void LiveSessionPage::setCue(const QString& text, bool move) {
-    m_cue->setText(text);
-    m_cue->setStyleSheet(move ? QStringLiteral("background: #2e7d32; color: white;")
-                              : QStringLiteral("background: #e8eef4; color: #1b1b1b;"));
+    // The session repeats its cue with every tick (20 a second): a style sheet set again
+    // re-polishes the label, so only a change is applied.
+    setTextIfChanged(m_cue, text);
+    if (!m_cueStyled || move != m_cueMove) {
+        m_cueStyled = true;
+        m_cueMove = move;
+        m_cue->setStyleSheet(move ? QStringLiteral("background: #2e7d32; color: white;")
+                                  : QStringLiteral("background: #e8eef4; color: #1b1b1b;"));
+    }
 }
 
 void LiveSessionPage::setStatus(const QString& text) {
@@ -417,7 +477,7 @@ void LiveSessionPage::setMode(TherapyMode mode) {
 
 void LiveSessionPage::setElapsed(double seconds) {
     m_elapsedSec = seconds;
-    m_elapsed->setText(formatDuration(seconds));
+    setTextIfChanged(m_elapsed, formatDuration(seconds));
 }
 
 void LiveSessionPage::setTrialProgress(int done, int total) {
@@ -444,7 +504,10 @@ void LiveSessionPage::showTrialFeedback(bool success, const QString& text) {
 void LiveSessionPage::setPaused(bool paused) {
     m_paused = paused;
     m_pausedBadge->setVisible(paused);
-    m_pause->setText(paused ? tr("Resume") : tr("Pause"));
+    const QString text = paused ? tr("Resume") : tr("Pause");
+    if (m_pause->text() != text) {
+        m_pause->setText(text);
+    }
 }
 
 void LiveSessionPage::showEndText() {

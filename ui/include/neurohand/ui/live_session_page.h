@@ -23,6 +23,7 @@ class EegTraceWidget;
 class HandWidget;
 class HeadMapWidget;
 class ProbabilityTraceWidget;
+class StatusLine;
 
 /// The therapy screen: a header with the mode, session timer, trial counter, success rate,
 /// Pause/Resume and End session; the cue and a fading feedback banner; stacked EEG traces with
@@ -116,8 +117,8 @@ private:
     QGraphicsOpacityEffect* m_feedbackOpacity = nullptr;
     QPropertyAnimation* m_feedbackFade = nullptr;
     QTimer m_feedbackHold;
-    QTimer m_endConfirm; ///< runs while End session waits for its confirming second tap
-    QLabel* m_status = nullptr;
+    QTimer m_endConfirm;            ///< runs while End session waits for its confirming second tap
+    StatusLine* m_status = nullptr; ///< repainted, never re-laid out, on each decision
     QLabel* m_trials = nullptr;
     QComboBox* m_scaleChannel = nullptr;
     QLabel* m_scaleValue = nullptr;
@@ -138,6 +139,8 @@ private:
     int m_progressTotal = 0;
     bool m_feedbackDefault = false; ///< the banner shows the page's own "Well done!"/"Not…"
     bool m_feedbackSuccess = false;
+    bool m_cueStyled = false; ///< the cue's style sheet was set (m_cueMove says which)
+    bool m_cueMove = false;
 };
 
 } // namespace neurohand::ui
