@@ -9,7 +9,9 @@ target_sources(neurohand_app_common PRIVATE
     common/file_logging.cpp
     common/file_logging.h
     common/source_registry.cpp
-    common/source_registry.h)
+    common/source_registry.h
+    common/station_selftest.cpp
+    common/station_selftest.h)
 target_include_directories(neurohand_app_common PUBLIC common)
 target_compile_definitions(neurohand_app_common PRIVATE
     NEUROHAND_SOURCE_BUNDLE_DIR="${PROJECT_SOURCE_DIR}/resources/models/default"
@@ -32,6 +34,7 @@ target_sources(neurohand-cli PRIVATE
     cli/cmd_calibrate.cpp
     cli/cmd_demo.cpp
     cli/cmd_replay.cpp
+    cli/cmd_selftest.cpp
     cli/cmd_simprofile.cpp
     cli/commands.cpp
     cli/commands.h)

@@ -52,6 +52,7 @@ int runReplay(const QStringList& arguments);     // cmd_replay.cpp
 int runDemo(const QStringList& arguments);       // cmd_demo.cpp
 int runSimProfile(const QStringList& arguments); // cmd_simprofile.cpp
 int runCalibrate(const QStringList& arguments);  // cmd_calibrate.cpp
+int runSelfTest(const QStringList& arguments);   // cmd_selftest.cpp
 
 /// The application object for this run: a QGuiApplication (offscreen when there is no
 /// display) for `report`, which paints PDF pages, a QCoreApplication otherwise. cmd_report.cpp.
