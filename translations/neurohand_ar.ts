@@ -257,6 +257,14 @@
         <source>Your account was deactivated by an administrator, so you have been logged out.</source>
         <translation>عُطّل حسابك من قِبل مسؤول، لذا سُجّل خروجك.</translation>
     </message>
+    <message>
+        <source>The result is not in the audit log: the records are not open.</source>
+        <translation>النتيجة ليست في سجل التدقيق: السجلات غير مفتوحة.</translation>
+    </message>
+    <message>
+        <source>The result is not in the audit log: %1</source>
+        <translation>النتيجة ليست في سجل التدقيق: %1</translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::AboutDialog</name>
@@ -1708,6 +1716,105 @@
     <message>
         <source>Log file</source>
         <translation>ملف سجل الأحداث</translation>
+    </message>
+    <message>
+        <source>Measuring… the therapy screen appears for a few seconds with simulated signals; the hand does not move.</source>
+        <translation>جارٍ القياس… تظهر شاشة العلاج لبضع ثوانٍ بإشارات محاكاة؛ لا تتحرك اليد.</translation>
+    </message>
+    <message>
+        <source>OK</source>
+        <translation>جيد</translation>
+    </message>
+    <message>
+        <source>too slow</source>
+        <translation>بطيء جدًا</translation>
+    </message>
+    <message>
+        <source>Signal processing: %1 ms of computing per second of EEG (limit %2 ms): %3</source>
+        <translation>معالجة الإشارة: %1 مللي ثانية من الحساب لكل ثانية من EEG (الحد %2 مللي ثانية): %3</translation>
+    </message>
+    <message>
+        <source>Signal processing: could not be measured.</source>
+        <translation>معالجة الإشارة: تعذّر قياسها.</translation>
+    </message>
+    <message>
+        <source>Decision time: %1 ms typically, %2 ms or less for 95 % of decisions (limit %3 ms): %4</source>
+        <translation>زمن القرار: %1 مللي ثانية عادةً، و%2 مللي ثانية أو أقل لـ 95 % من القرارات (الحد %3 مللي ثانية): %4</translation>
+    </message>
+    <message>
+        <source>Decision time: could not be measured.</source>
+        <translation>زمن القرار: تعذّر قياسه.</translation>
+    </message>
+    <message>
+        <source>Saving a trial: %1 ms typically, %2 ms or less for 95 % of trials (limit %3 ms): %4</source>
+        <translation>حفظ المحاولة: %1 مللي ثانية عادةً، و%2 مللي ثانية أو أقل لـ 95 % من المحاولات (الحد %3 مللي ثانية): %4</translation>
+    </message>
+    <message>
+        <source>Saving a trial: could not be measured.</source>
+        <translation>حفظ المحاولة: تعذّر قياسه.</translation>
+    </message>
+    <message>
+        <source>The hand&apos;s reply: %1 ms typically, %2 ms or less for 95 % of commands (limit %3 ms): %4</source>
+        <translation>استجابة اليد: %1 مللي ثانية عادةً، و%2 مللي ثانية أو أقل لـ 95 % من الأوامر (الحد %3 مللي ثانية): %4</translation>
+    </message>
+    <message>
+        <source>The hand&apos;s reply: not tested, no hand is connected to this station.</source>
+        <translation>استجابة اليد: لم تُختبر، لا توجد يد موصولة بهذه المحطة.</translation>
+    </message>
+    <message>
+        <source>Therapy screen: %1 % of one processor core, %2 ms per picture (limit %3 %): %4</source>
+        <translation>شاشة العلاج: %1 % من نواة معالج واحدة، %2 مللي ثانية لكل صورة (الحد %3 %): %4</translation>
+    </message>
+    <message>
+        <source>Therapy screen: not measured.</source>
+        <translation>شاشة العلاج: لم تُقس.</translation>
+    </message>
+    <message>
+        <source>This station meets every limit.</source>
+        <translation>هذه المحطة تستوفي كل الحدود.</translation>
+    </message>
+    <message>
+        <source>This station does not meet every limit: therapy may stutter or react late. Close other programs or use a faster station.</source>
+        <translation>هذه المحطة لا تستوفي كل الحدود: قد يتقطع العلاج أو يستجيب متأخرًا. أغلق البرامج الأخرى أو استخدم محطة أسرع.</translation>
+    </message>
+    <message>
+        <source>Self-test</source>
+        <translation>الاختبار الذاتي</translation>
+    </message>
+    <message>
+        <source>Checks that this station is fast enough for therapy: signal processing, decision time, saving a trial, the hand&apos;s reply (when one is connected) and the therapy screen, which is shown with simulated signals for a few seconds. The result is kept in the log and the audit log.</source>
+        <translation>يتحقق من أن هذه المحطة سريعة بما يكفي للعلاج: معالجة الإشارة، وزمن القرار، وحفظ المحاولة، واستجابة اليد (عند توصيلها)، وشاشة العلاج التي تُعرض بإشارات محاكاة لبضع ثوانٍ. تُحفظ النتيجة في السجل وسجل التدقيق.</translation>
+    </message>
+    <message>
+        <source>Run the self-test</source>
+        <translation>تشغيل الاختبار الذاتي</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::TherapyScreenProbe</name>
+    <message>
+        <source>Self-test: the therapy screen with simulated signals</source>
+        <translation>الاختبار الذاتي: شاشة العلاج بإشارات محاكاة</translation>
+    </message>
+    <message>
+        <source>Imagine closing your hand</source>
+        <translation>تخيّل أنك تُغلق يدك</translation>
+    </message>
+    <message>
+        <source>Rest</source>
+        <translation>استرخِ</translation>
+    </message>
+    <message>
+        <source>Decision: %1, p(move) %2</source>
+        <translation>القرار: %1، p(حركة) %2</translation>
+    </message>
+    <message>
+        <source>move</source>
+        <translation>حركة</translation>
+    </message>
+    <message>
+        <source>rest</source>
+        <translation>راحة</translation>
     </message>
 </context>
 </TS>

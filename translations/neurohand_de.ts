@@ -257,6 +257,14 @@
         <source>Your account was deactivated by an administrator, so you have been logged out.</source>
         <translation>Ihr Konto wurde von einem Administrator deaktiviert; Sie wurden abgemeldet.</translation>
     </message>
+    <message>
+        <source>The result is not in the audit log: the records are not open.</source>
+        <translation>Das Ergebnis steht nicht im Prüfprotokoll: Die Aufzeichnungen sind nicht geöffnet.</translation>
+    </message>
+    <message>
+        <source>The result is not in the audit log: %1</source>
+        <translation>Das Ergebnis steht nicht im Prüfprotokoll: %1</translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::AboutDialog</name>
@@ -1680,6 +1688,105 @@
     <message>
         <source>Log file</source>
         <translation>Protokolldatei</translation>
+    </message>
+    <message>
+        <source>Measuring… the therapy screen appears for a few seconds with simulated signals; the hand does not move.</source>
+        <translation>Messung läuft … der Therapiebildschirm erscheint einige Sekunden lang mit simulierten Signalen; die Hand bewegt sich nicht.</translation>
+    </message>
+    <message>
+        <source>OK</source>
+        <translation>in Ordnung</translation>
+    </message>
+    <message>
+        <source>too slow</source>
+        <translation>zu langsam</translation>
+    </message>
+    <message>
+        <source>Signal processing: %1 ms of computing per second of EEG (limit %2 ms): %3</source>
+        <translation>Signalverarbeitung: %1 ms Rechenzeit pro Sekunde EEG (Grenze %2 ms): %3</translation>
+    </message>
+    <message>
+        <source>Signal processing: could not be measured.</source>
+        <translation>Signalverarbeitung: konnte nicht gemessen werden.</translation>
+    </message>
+    <message>
+        <source>Decision time: %1 ms typically, %2 ms or less for 95 % of decisions (limit %3 ms): %4</source>
+        <translation>Entscheidungszeit: meist %1 ms, %2 ms oder weniger bei 95 % der Entscheidungen (Grenze %3 ms): %4</translation>
+    </message>
+    <message>
+        <source>Decision time: could not be measured.</source>
+        <translation>Entscheidungszeit: konnte nicht gemessen werden.</translation>
+    </message>
+    <message>
+        <source>Saving a trial: %1 ms typically, %2 ms or less for 95 % of trials (limit %3 ms): %4</source>
+        <translation>Speichern eines Durchgangs: meist %1 ms, %2 ms oder weniger bei 95 % der Durchgänge (Grenze %3 ms): %4</translation>
+    </message>
+    <message>
+        <source>Saving a trial: could not be measured.</source>
+        <translation>Speichern eines Durchgangs: konnte nicht gemessen werden.</translation>
+    </message>
+    <message>
+        <source>The hand&apos;s reply: %1 ms typically, %2 ms or less for 95 % of commands (limit %3 ms): %4</source>
+        <translation>Antwort der Hand: meist %1 ms, %2 ms oder weniger bei 95 % der Befehle (Grenze %3 ms): %4</translation>
+    </message>
+    <message>
+        <source>The hand&apos;s reply: not tested, no hand is connected to this station.</source>
+        <translation>Antwort der Hand: nicht geprüft, an dieser Station ist keine Hand angeschlossen.</translation>
+    </message>
+    <message>
+        <source>Therapy screen: %1 % of one processor core, %2 ms per picture (limit %3 %): %4</source>
+        <translation>Therapiebildschirm: %1 % eines Prozessorkerns, %2 ms pro Bild (Grenze %3 %): %4</translation>
+    </message>
+    <message>
+        <source>Therapy screen: not measured.</source>
+        <translation>Therapiebildschirm: nicht gemessen.</translation>
+    </message>
+    <message>
+        <source>This station meets every limit.</source>
+        <translation>Diese Station hält jede Grenze ein.</translation>
+    </message>
+    <message>
+        <source>This station does not meet every limit: therapy may stutter or react late. Close other programs or use a faster station.</source>
+        <translation>Diese Station hält nicht jede Grenze ein: Die Therapie kann stocken oder verspätet reagieren. Schließen Sie andere Programme oder verwenden Sie eine schnellere Station.</translation>
+    </message>
+    <message>
+        <source>Self-test</source>
+        <translation>Selbsttest</translation>
+    </message>
+    <message>
+        <source>Checks that this station is fast enough for therapy: signal processing, decision time, saving a trial, the hand&apos;s reply (when one is connected) and the therapy screen, which is shown with simulated signals for a few seconds. The result is kept in the log and the audit log.</source>
+        <translation>Prüft, ob diese Station schnell genug für die Therapie ist: Signalverarbeitung, Entscheidungszeit, Speichern eines Durchgangs, die Antwort der Hand (wenn eine angeschlossen ist) und der Therapiebildschirm, der einige Sekunden lang mit simulierten Signalen gezeigt wird. Das Ergebnis wird im Protokoll und im Prüfprotokoll festgehalten.</translation>
+    </message>
+    <message>
+        <source>Run the self-test</source>
+        <translation>Selbsttest starten</translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::TherapyScreenProbe</name>
+    <message>
+        <source>Self-test: the therapy screen with simulated signals</source>
+        <translation>Selbsttest: der Therapiebildschirm mit simulierten Signalen</translation>
+    </message>
+    <message>
+        <source>Imagine closing your hand</source>
+        <translation>Stellen Sie sich vor, die Hand zu schließen</translation>
+    </message>
+    <message>
+        <source>Rest</source>
+        <translation>Entspannen Sie sich</translation>
+    </message>
+    <message>
+        <source>Decision: %1, p(move) %2</source>
+        <translation>Entscheidung: %1, p(Bewegung) %2</translation>
+    </message>
+    <message>
+        <source>move</source>
+        <translation>Bewegung</translation>
+    </message>
+    <message>
+        <source>rest</source>
+        <translation>Ruhe</translation>
     </message>
 </context>
 </TS>

@@ -257,6 +257,14 @@
         <source>Your account was deactivated by an administrator, so you have been logged out.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>The result is not in the audit log: the records are not open.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The result is not in the audit log: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::AboutDialog</name>
@@ -1678,6 +1686,105 @@
     </message>
     <message>
         <source>Log file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Measuring… the therapy screen appears for a few seconds with simulated signals; the hand does not move.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>OK</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>too slow</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Signal processing: %1 ms of computing per second of EEG (limit %2 ms): %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Signal processing: could not be measured.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Decision time: %1 ms typically, %2 ms or less for 95 % of decisions (limit %3 ms): %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Decision time: could not be measured.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Saving a trial: %1 ms typically, %2 ms or less for 95 % of trials (limit %3 ms): %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Saving a trial: could not be measured.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The hand&apos;s reply: %1 ms typically, %2 ms or less for 95 % of commands (limit %3 ms): %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The hand&apos;s reply: not tested, no hand is connected to this station.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Therapy screen: %1 % of one processor core, %2 ms per picture (limit %3 %): %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Therapy screen: not measured.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This station meets every limit.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This station does not meet every limit: therapy may stutter or react late. Close other programs or use a faster station.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Self-test</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Checks that this station is fast enough for therapy: signal processing, decision time, saving a trial, the hand&apos;s reply (when one is connected) and the therapy screen, which is shown with simulated signals for a few seconds. The result is kept in the log and the audit log.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run the self-test</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>neurohand::ui::TherapyScreenProbe</name>
+    <message>
+        <source>Self-test: the therapy screen with simulated signals</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Imagine closing your hand</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rest</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Decision: %1, p(move) %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>move</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rest</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -20,6 +20,7 @@ target_sources(neurohand_ui PRIVATE
     include/neurohand/ui/session_summary_page.h
     include/neurohand/ui/session_types.h
     include/neurohand/ui/settings_page.h
+    include/neurohand/ui/therapy_screen_probe.h
     src/about_dialog.cpp
     src/calibration_page.cpp
     src/eeg_trace_widget.cpp
@@ -40,6 +41,7 @@ target_sources(neurohand_ui PRIVATE
     src/session_summary_page.cpp
     src/session_types.cpp
     src/settings_page.cpp
+    src/therapy_screen_probe.cpp
     src/touch_style.cpp
     src/touch_style.h)
 target_include_directories(neurohand_ui PUBLIC include PRIVATE src)

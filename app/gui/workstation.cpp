@@ -20,6 +20,7 @@
 #include <neurohand/ui/session_setup_page.h>
 #include <neurohand/ui/session_summary_page.h>
 #include <neurohand/ui/settings_page.h>
+#include <neurohand/ui/therapy_screen_probe.h>
 
 #include <QApplication>
 #include <QDir>
@@ -79,6 +80,9 @@ Workstation::Workstation(WorkstationOptions options, QObject* parent)
 
 Workstation::~Workstation() {
     m_session.reset(); // relaxes the hand and stops the engine thread before the pages go
+    if (m_selfTestThread) {
+        m_selfTestThread->wait();
+    }
 }
 
 void Workstation::buildPages() {
@@ -170,6 +174,7 @@ void Workstation::buildPages() {
     m_settings = new ui::SettingsPage;
     m_window->setPageContent(ui::MainWindow::Page::Settings, m_settings);
     connect(m_settings, &ui::SettingsPage::languageChanged, this, &Workstation::setLanguage);
+    connect(m_settings, &ui::SettingsPage::selfTestRequested, this, &Workstation::runSelfTest);
     connect(m_settings, &ui::SettingsPage::refreshDevicesRequested, this,
             &Workstation::refreshDevices);
     connect(m_settings, &ui::SettingsPage::bundleChosen, this, &Workstation::verifyBundle);
@@ -212,6 +217,7 @@ Result<void> Workstation::start() {
         // Demo and training mode never touch the clinic's records.
         location = QDir(m_options.paths.dataDir).filePath(QStringLiteral("demo.sqlite"));
     }
+    m_databaseLocation = location;
     auto worker = db::DatabaseWorker::start(location);
     if (!worker) {
         qCWarning(lcWorkstation) << "records unavailable:" << worker.error().message().c_str();
@@ -582,6 +588,127 @@ void Workstation::startDemoTherapy() {
     }
     m_demoDriver->start();
     startSession(setup);
+}
+
+namespace {
+
+constexpr double kSelfTestScreenSec = 6.0;
+
+ui::SelfTestLine toLine(const SelfTestItem& item) {
+    ui::SelfTestLine line;
+    if (item.key == QLatin1String("preprocessing")) {
+        line.kind = ui::SelfTestLine::Kind::Preprocessing;
+    } else if (item.key == QLatin1String("decision")) {
+        line.kind = ui::SelfTestLine::Kind::Decision;
+    } else if (item.key == QLatin1String("database-write")) {
+        line.kind = ui::SelfTestLine::Kind::DatabaseWrite;
+    } else if (item.key == QLatin1String("hand-round-trip")) {
+        line.kind = ui::SelfTestLine::Kind::HandRoundTrip;
+    } else {
+        line.kind = ui::SelfTestLine::Kind::Screen;
+    }
+    switch (item.status) {
+    case SelfTestItem::Status::Pass:
+        line.status = ui::SelfTestLine::Status::Pass;
+        break;
+    case SelfTestItem::Status::Fail:
+        line.status = ui::SelfTestLine::Status::Fail;
+        break;
+    case SelfTestItem::Status::Skipped:
+        line.status = ui::SelfTestLine::Status::Skipped;
+        break;
+    case SelfTestItem::Status::NotMeasured:
+        line.status = ui::SelfTestLine::Status::NotMeasured;
+        break;
+    }
+    line.value = item.value;
+    line.p50 = item.p50;
+    line.budget = item.budget;
+    return line;
+}
+
+} // namespace
+
+void Workstation::runSelfTest() {
+    if ((m_screenProbe && m_screenProbe->running()) ||
+        (m_selfTestThread && m_selfTestThread->isRunning())) {
+        return;
+    }
+    if (m_session && m_session->armed()) {
+        return; // never beside a session: the hand's port and the screen are the session's
+    }
+    qCInfo(lcWorkstation) << "station self-test started";
+    m_settings->showSelfTestRunning();
+    if (!m_screenProbe) {
+        m_screenProbe = std::make_unique<ui::TherapyScreenProbe>();
+        connect(m_screenProbe.get(), &ui::TherapyScreenProbe::finished, this,
+                &Workstation::onScreenProbed);
+    }
+    // The therapy screen at the window's size, as the therapist sees it during a session.
+    m_screenProbe->start(kSelfTestScreenSec, m_window->size());
+}
+
+void Workstation::onScreenProbed(const ui::ScreenProbeResult& screen) {
+    SelfTestOptions options;
+    options.bundlePath = ui::SessionSetupPage::rememberedBundlePath().isEmpty()
+                             ? defaultBundlePath()
+                             : ui::SessionSetupPage::rememberedBundlePath();
+    const QString port = QSettings().value(QStringLiteral("session/exoPort")).toString();
+    // The simulated hand has no port to measure: only a real one is timed.
+    if (!port.isEmpty() && port != QLatin1String("simulated")) {
+        options.exoPort = port;
+    }
+    ScreenMeasurement measured;
+    measured.cpuPercent = screen.cpuPercent;
+    measured.frameP50Ms = screen.frameP50Ms;
+    measured.frameP95Ms = screen.frameP95Ms;
+    measured.frames = screen.frames;
+    measured.seconds = screen.seconds;
+    measured.how = QStringLiteral("the therapy screen shown at %1x%2 with simulated signals, "
+                                  "CPU time of the GUI thread (frame = CPU time per trace frame)")
+                       .arg(m_window->width())
+                       .arg(m_window->height());
+    options.screen = measured;
+    if (m_selfTestThread) {
+        m_selfTestThread->wait();
+    }
+    m_selfTestThread.reset(QThread::create([this, options] {
+        const SelfTestReport report = runStationSelfTest(options);
+        QMetaObject::invokeMethod(
+            this, [this, report] { showSelfTest(report); }, Qt::QueuedConnection);
+    }));
+    m_selfTestThread->setObjectName(QStringLiteral("selftest"));
+    m_selfTestThread->start();
+}
+
+void Workstation::showSelfTest(const SelfTestReport& report) {
+    logSelfTest(report);
+    QList<ui::SelfTestLine> lines;
+    for (const auto& item : report.items) {
+        if (item.key != QLatin1String("internal")) {
+            lines << toLine(item);
+        }
+    }
+    m_settings->showSelfTestResult(lines, report.passed());
+    if (!m_records) {
+        m_settings->showSelfTestResult(lines, report.passed(),
+                                       tr("The result is not in the audit log: the records are "
+                                          "not open."));
+        return;
+    }
+    const db::Actor actor = m_actor ? *m_actor : db::Actor::system(QStringLiteral("gui selftest"));
+    m_records->submit<void>(
+        [report, actor](const db::Connection& c) { return auditSelfTest(c, report, actor); }, this,
+        [this, lines, passed = report.passed()](Result<void> done) {
+            if (!done) {
+                qCWarning(lcWorkstation)
+                    << "self-test not in the audit log:" << done.error().message().c_str();
+                m_settings->showSelfTestResult(
+                    lines, passed,
+                    tr("The result is not in the audit log: %1")
+                        .arg(QString::fromStdString(done.error().message())));
+            }
+        });
 }
 
 void Workstation::onSessionStep(SessionController::Step step) {

@@ -4,6 +4,7 @@
 #include "app_paths.h"
 #include "hand_test.h"
 #include "session_controller.h"
+#include "station_selftest.h"
 
 #include <neurohand/db/accounts.h>
 #include <neurohand/db/records.h>
@@ -12,6 +13,7 @@
 
 #include <QObject>
 #include <QPointer>
+#include <QThread>
 #include <QTimer>
 #include <QTranslator>
 
@@ -35,6 +37,8 @@ class ReportsPage;
 class SessionSetupPage;
 class SessionSummaryPage;
 class SettingsPage;
+class TherapyScreenProbe;
+struct ScreenProbeResult;
 } // namespace neurohand::ui
 
 namespace neurohand::app {
@@ -101,6 +105,11 @@ private:
     void finishFirstRun(const QString& sourceKey, const QString& exoPort);
     /// WorkstationOptions::demoTherapy: starts the unattended demo session.
     void startDemoTherapy();
+    /// Settings > Self-test: the therapy screen measured on this thread first, then the
+    /// engine, records and hand measurements on a thread of their own.
+    void runSelfTest();
+    void onScreenProbed(const ui::ScreenProbeResult& screen);
+    void showSelfTest(const SelfTestReport& report);
 
     WorkstationOptions m_options;
     engine::EegSourceRegistry m_sources;
@@ -131,6 +140,9 @@ private:
     std::optional<db::Actor> m_actor;
     std::optional<db::Patient> m_patient;
     QTimer* m_demoDriver = nullptr; ///< demoTherapy: switches the simulated hand on
+    QString m_databaseLocation;     ///< the records this run opened
+    std::unique_ptr<ui::TherapyScreenProbe> m_screenProbe;
+    std::unique_ptr<QThread> m_selfTestThread; ///< joined before the workstation goes
 };
 
 } // namespace neurohand::app

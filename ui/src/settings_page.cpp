@@ -13,6 +13,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QLocale>
 #include <QPointer>
 #include <QPushButton>
 #include <QRegularExpression>
@@ -224,6 +225,28 @@ SettingsPage::SettingsPage(QWidget* parent)
         m_tabs->addTab(page, QString());
     }
 
+    // The station self-test: the budgets measured on this machine.
+    {
+        QVBoxLayout* vbox = nullptr;
+        QWidget* page = pageWithLayout(m_tabs, vbox);
+        m_selfTestIntro = new QLabel(page);
+        m_selfTestIntro->setObjectName(QStringLiteral("settings.selfTestIntro"));
+        m_selfTestIntro->setWordWrap(true);
+        vbox->addWidget(m_selfTestIntro);
+        auto* row = new QHBoxLayout;
+        m_selfTest = new QPushButton(page);
+        m_selfTest->setObjectName(QStringLiteral("settings.selfTest"));
+        makeTouchFriendly(m_selfTest);
+        row->addWidget(m_selfTest);
+        row->addStretch(1);
+        vbox->addLayout(row);
+        m_selfTestResult = makeValueLabel(page, QStringLiteral("settings.selfTestResult"));
+        m_selfTestResult->setAlignment(Qt::AlignLeading | Qt::AlignTop);
+        vbox->addWidget(m_selfTestResult, 1);
+        m_tabs->addTab(page, QString());
+        connect(m_selfTest, &QPushButton::clicked, this, &SettingsPage::selfTestRequested);
+    }
+
     load();
     retranslate();
     connect(m_language, &QComboBox::currentIndexChanged, this, [this](int index) {
@@ -369,6 +392,91 @@ void SettingsPage::showDatabaseRefusal(const Error& error) {
     retranslate();
 }
 
+void SettingsPage::showSelfTestRunning() {
+    m_selfTestRunning = true;
+    m_selfTest->setEnabled(false);
+    showSelfTestText();
+}
+
+void SettingsPage::showSelfTestResult(const QList<SelfTestLine>& lines, bool passed,
+                                      const QString& note) {
+    m_selfTestRunning = false;
+    m_selfTestLines = lines;
+    m_selfTestPassed = passed;
+    m_selfTestNote = note;
+    m_selfTest->setEnabled(true);
+    showSelfTestText();
+}
+
+QString SettingsPage::selfTestText() const {
+    return m_selfTestResult->text();
+}
+
+void SettingsPage::showSelfTestText() {
+    if (m_selfTestRunning) {
+        m_selfTestResult->setText(tr("Measuring… the therapy screen appears for a few seconds "
+                                     "with simulated signals; the hand does not move."));
+        return;
+    }
+    if (!m_selfTestLines) {
+        m_selfTestResult->setText(QString());
+        return;
+    }
+    const QLocale locale;
+    const auto ms = [&](double v) { return locale.toString(v, 'f', v < 10.0 ? 1 : 0); };
+    QStringList out;
+    for (const SelfTestLine& line : *m_selfTestLines) {
+        const QString verdict =
+            line.status == SelfTestLine::Status::Pass ? tr("OK") : tr("too slow");
+        const bool measured =
+            line.status == SelfTestLine::Status::Pass || line.status == SelfTestLine::Status::Fail;
+        switch (line.kind) {
+        case SelfTestLine::Kind::Preprocessing:
+            out << (measured ? tr("Signal processing: %1 ms of computing per second of EEG "
+                                  "(limit %2 ms): %3")
+                                   .arg(ms(line.value), ms(line.budget), verdict)
+                             : tr("Signal processing: could not be measured."));
+            break;
+        case SelfTestLine::Kind::Decision:
+            out << (measured ? tr("Decision time: %1 ms typically, %2 ms or less for 95 % of "
+                                  "decisions (limit %3 ms): %4")
+                                   .arg(ms(line.p50), ms(line.value), ms(line.budget), verdict)
+                             : tr("Decision time: could not be measured."));
+            break;
+        case SelfTestLine::Kind::DatabaseWrite:
+            out << (measured ? tr("Saving a trial: %1 ms typically, %2 ms or less for 95 % of "
+                                  "trials (limit %3 ms): %4")
+                                   .arg(ms(line.p50), ms(line.value), ms(line.budget), verdict)
+                             : tr("Saving a trial: could not be measured."));
+            break;
+        case SelfTestLine::Kind::HandRoundTrip:
+            if (measured) {
+                out << tr("The hand's reply: %1 ms typically, %2 ms or less for 95 % of "
+                          "commands (limit %3 ms): %4")
+                           .arg(ms(line.p50), ms(line.value), ms(line.budget), verdict);
+            } else {
+                out << tr("The hand's reply: not tested, no hand is connected to this station.");
+            }
+            break;
+        case SelfTestLine::Kind::Screen:
+            out << (measured ? tr("Therapy screen: %1 % of one processor core, %2 ms per picture "
+                                  "(limit %3 %): %4")
+                                   .arg(locale.toString(line.value, 'f', 0), ms(line.p50),
+                                        locale.toString(line.budget, 'f', 0), verdict)
+                             : tr("Therapy screen: not measured."));
+            break;
+        }
+    }
+    out << (m_selfTestPassed ? tr("This station meets every limit.")
+                             : tr("This station does not meet every limit: therapy may stutter "
+                                  "or react late. Close other programs or use a faster "
+                                  "station."));
+    if (!m_selfTestNote.isEmpty()) {
+        out << m_selfTestNote;
+    }
+    m_selfTestResult->setText(out.join(QLatin1Char('\n')));
+}
+
 void SettingsPage::changeEvent(QEvent* event) {
     if (event->type() == QEvent::LanguageChange) {
         retranslate();
@@ -382,6 +490,14 @@ void SettingsPage::retranslate() {
     m_tabs->setTabText(1, tr("Model bundle"));
     m_tabs->setTabText(2, tr("Database"));
     m_tabs->setTabText(3, tr("Language and folders"));
+    m_tabs->setTabText(4, tr("Self-test"));
+    m_selfTestIntro->setText(
+        tr("Checks that this station is fast enough for therapy: signal processing, decision "
+           "time, saving a trial, the hand's reply (when one is connected) and the therapy "
+           "screen, which is shown with simulated signals for a few seconds. The result is "
+           "kept in the log and the audit log."));
+    m_selfTest->setText(tr("Run the self-test"));
+    showSelfTestText();
     m_headsetsTitle->setText(tr("Headsets found"));
     m_portsTitle->setText(tr("Serial ports (exoskeleton)"));
     m_noHeadset->setText(

@@ -20,6 +20,17 @@ class QTabWidget;
 
 namespace neurohand::ui {
 
+/// One measurement of the station self-test, as the Settings page shows it.
+struct SelfTestLine {
+    enum class Kind { Preprocessing, Decision, DatabaseWrite, HandRoundTrip, Screen };
+    enum class Status { Pass, Fail, Skipped, NotMeasured };
+    Kind kind = Kind::Preprocessing;
+    Status status = Status::NotMeasured;
+    double value = 0.0;  ///< preprocessing: ms per s of EEG; screen: % of one core; else P95 ms
+    double p50 = 0.0;    ///< the median (ms) where there is one
+    double budget = 0.0; ///< in the unit of value
+};
+
 /// Settings, in tabs: the devices found (headsets, serial ports), the model bundle, where the
 /// records are kept (SQLite file or PostgreSQL URL, QSettings "database/location", used from the
 /// next start), the language (QSettings "ui/language"), and the folders in force this run.
@@ -54,6 +65,16 @@ public:
     /// otherwise the translated reason.
     [[nodiscard]] static QString validateDatabaseLocation(const QString& location);
 
+    /// The self-test is under way: the button is disabled and a line says what happens.
+    void showSelfTestRunning();
+    /// The self-test's results in plain words, one line each, and whether the station meets
+    /// every budget; the button is enabled again. `note` (e.g. "not in the audit log: …") is
+    /// shown below when not empty.
+    void showSelfTestResult(const QList<SelfTestLine>& lines, bool passed,
+                            const QString& note = {});
+    /// The text the result shows (tests).
+    [[nodiscard]] QString selfTestText() const;
+
 Q_SIGNALS:
     /// The therapist asked to look for headsets and serial ports again.
     void refreshDevicesRequested();
@@ -63,6 +84,8 @@ Q_SIGNALS:
     void databaseLocationChanged(const QString& location);
     /// The therapist chose a language ("en", "ar", "de"); it is stored already.
     void languageChanged(const QString& code);
+    /// The therapist asked for the station self-test (Settings > Self-test).
+    void selfTestRequested();
 
 protected:
     void changeEvent(QEvent* event) override;
@@ -75,6 +98,7 @@ private:
     void showDatabaseRefusal(const Error& error);
     void chooseBundle();
     void showHeadsets();
+    void showSelfTestText();
 
     QTabWidget* m_tabs = nullptr;
     QLabel* m_heading = nullptr;
@@ -112,6 +136,14 @@ private:
     QLabel* m_dataDir = nullptr;
     QLabel* m_logFileTitle = nullptr;
     QLabel* m_logFile = nullptr;
+    // Station self-test
+    QLabel* m_selfTestIntro = nullptr;
+    QPushButton* m_selfTest = nullptr;
+    QLabel* m_selfTestResult = nullptr;
+    bool m_selfTestRunning = false;
+    std::optional<QList<SelfTestLine>> m_selfTestLines; ///< the last result shown
+    bool m_selfTestPassed = false;
+    QString m_selfTestNote;
 };
 
 } // namespace neurohand::ui
