@@ -3,6 +3,11 @@
 
 #include <neurohand/engine/version.h>
 
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QMap>
 #include <QSqlDatabase>
 #include <QSqlQuery>
 #include <QTemporaryDir>
@@ -170,6 +175,103 @@ TEST(CliDemo, RecordsItsSessionAndEveryTrialInTheDatabase) {
         EXPECT_FALSE(q.next()); // one session
     }
     QSqlDatabase::removeDatabase(name);
+}
+
+// The self-test's JSON: every measurement with its budget and its verdict. Whether this
+// machine meets the budgets is not the test's business (it may be busy): the exit code must
+// only agree with the verdict.
+TEST(CliSelfTest, WritesEveryMeasurementWithItsBudgetAndVerdictToJsonAndTheAuditLog) {
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    const QString json = dir.filePath(QStringLiteral("selftest.json"));
+    const QString db = dir.filePath(QStringLiteral("records.sqlite"));
+    auto env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("XDG_CONFIG_HOME"), dir.filePath(QStringLiteral("config")));
+    for (const bool withHand : {false, true}) {
+        QStringList args = {QStringLiteral("selftest"),
+                            QStringLiteral("--json"),
+                            json,
+                            QStringLiteral("--data-dir"),
+                            dir.path(),
+                            QStringLiteral("--db"),
+                            db,
+                            QStringLiteral("--eeg-seconds"),
+                            QStringLiteral("20")};
+        if (withHand) {
+            args << QStringLiteral("--exo") << QStringLiteral("simulated");
+        }
+        const auto r = runProcess(kCli, args, env, 180000);
+        ASSERT_TRUE(r.finished);
+        ASSERT_TRUE(r.exitCode == 0 || r.exitCode == 1) << r.err.toStdString();
+        QFile file(json);
+        ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+        const QJsonObject report = QJsonDocument::fromJson(file.readAll()).object();
+        file.remove();
+        EXPECT_EQ(report.value(QStringLiteral("passed")).toBool(), r.exitCode == 0)
+            << r.out.toStdString();
+        QMap<QString, QJsonObject> items;
+        for (const auto& value : report.value(QStringLiteral("items")).toArray()) {
+            items.insert(value.toObject().value(QStringLiteral("key")).toString(),
+                         value.toObject());
+        }
+        for (const char* key :
+             {"preprocessing", "decision", "database-write", "hand-round-trip", "gui"}) {
+            SCOPED_TRACE(key);
+            ASSERT_TRUE(items.contains(QString::fromLatin1(key))) << r.out.toStdString();
+            const QJsonObject item = items.value(QString::fromLatin1(key));
+            EXPECT_GT(item.value(QStringLiteral("budget")).toDouble(), 0.0);
+            EXPECT_FALSE(item.value(QStringLiteral("unit")).toString().isEmpty());
+            EXPECT_FALSE(item.value(QStringLiteral("detail")).toString().isEmpty());
+            const QString status = item.value(QStringLiteral("status")).toString();
+            if (status == QLatin1String("pass") || status == QLatin1String("fail")) {
+                EXPECT_TRUE(item.value(QStringLiteral("pass")).isBool());
+                EXPECT_EQ(item.value(QStringLiteral("pass")).toBool(),
+                          status == QLatin1String("pass"));
+                EXPECT_GE(item.value(QStringLiteral("value")).toDouble(), 0.0);
+                EXPECT_GT(item.value(QStringLiteral("samples")).toInt(), 0);
+            } else {
+                EXPECT_TRUE(item.value(QStringLiteral("pass")).isNull()) << status.toStdString();
+            }
+        }
+        // Measured wherever the machine allows it; the hand only when one is given; the
+        // screen never headless.
+        for (const char* key : {"preprocessing", "decision", "database-write"}) {
+            const QString status =
+                items.value(QString::fromLatin1(key)).value(QStringLiteral("status")).toString();
+            EXPECT_TRUE(status == QLatin1String("pass") || status == QLatin1String("fail")) << key;
+        }
+        const QString hand = items.value(QStringLiteral("hand-round-trip"))
+                                 .value(QStringLiteral("status"))
+                                 .toString();
+        if (withHand) {
+            EXPECT_TRUE(hand == QLatin1String("pass") || hand == QLatin1String("fail"))
+                << r.out.toStdString();
+        } else {
+            EXPECT_EQ(hand, QStringLiteral("skipped"));
+            EXPECT_TRUE(r.out.contains(QStringLiteral("skipped: no hand connected")))
+                << r.out.toStdString();
+        }
+        EXPECT_EQ(items.value(QStringLiteral("gui")).value(QStringLiteral("status")).toString(),
+                  QStringLiteral("not-measured"));
+        EXPECT_TRUE(r.out.contains(QStringLiteral("decision latency P95"))) << r.out.toStdString();
+        EXPECT_TRUE(r.out.contains(QStringLiteral("audit log: written"))) << r.out.toStdString();
+    }
+    // Both runs are in the audit log and the log file.
+    const QString name = QStringLiteral("cli_selftest_check");
+    {
+        QSqlDatabase check = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
+        check.setDatabaseName(db);
+        ASSERT_TRUE(check.open());
+        QSqlQuery q(check);
+        ASSERT_TRUE(q.exec(
+            QStringLiteral("SELECT COUNT(*) FROM audit_log WHERE action = 'station-selftest'")));
+        ASSERT_TRUE(q.next());
+        EXPECT_EQ(q.value(0).toInt(), 2);
+    }
+    QSqlDatabase::removeDatabase(name);
+    QFile log(dir.filePath(QStringLiteral("logs/neurohand.log")));
+    ASSERT_TRUE(log.open(QIODevice::ReadOnly));
+    EXPECT_TRUE(log.readAll().contains("decision latency P95"));
 }
 
 TEST(CliDemo, BadOptionsExitTwo) {

@@ -1,5 +1,4 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include <neurohand/engine/realtime/simulated_headset.h>
 #include <neurohand/ui/eeg_trace_widget.h>
 #include <neurohand/ui/live_session_page.h>
 #include <neurohand/ui/therapy_screen_probe.h>
@@ -9,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <ctime>
+#include <numbers>
+#include <random>
 
 namespace neurohand::ui {
 
@@ -52,19 +53,22 @@ TherapyScreenProbe::~TherapyScreenProbe() = default;
 void TherapyScreenProbe::start(double seconds, const QSize& size) {
     m_feed.stop();
     m_seconds = std::max(1.0, seconds);
-    // The signal is made before the measurement starts: it is the headset's work, not the
-    // screen's. Rows in the model's channel order (the 14 EPOC+ rows include them).
-    engine::SimulatedHeadsetConfig config;
-    config.sampleRateHz = kRateHz;
-    config.script = engine::IntentScript::Alternate;
-    const auto recording = engine::simulatedRecording(config, m_seconds + 2.0);
-    m_eeg.resize(static_cast<Eigen::Index>(kModelChannels.size()), recording.sampleCount());
-    for (std::size_t c = 0; c < kModelChannels.size(); ++c) {
-        const auto it = std::find(recording.channelLabels.begin(), recording.channelLabels.end(),
-                                  kModelChannels[c]);
-        const auto row = static_cast<Eigen::Index>(
-            it == recording.channelLabels.end() ? 0 : it - recording.channelLabels.begin());
-        m_eeg.row(static_cast<Eigen::Index>(c)) = recording.samplesUv.row(row);
+    // The signal is made before the measurement starts (it is the headset's work, not the
+    // screen's): per channel a 10 Hz and a 21 Hz rhythm in noise, some 30 µV, like the
+    // preprocessed EEG the session shows.
+    const auto samples = static_cast<Eigen::Index>(std::ceil((m_seconds + 2.0) * kRateHz));
+    m_eeg.resize(static_cast<Eigen::Index>(kModelChannels.size()), samples);
+    std::mt19937 random(19);
+    std::normal_distribution<float> noise(0.0F, 12.0F);
+    for (Eigen::Index c = 0; c < m_eeg.rows(); ++c) {
+        const double phase = 0.7 * static_cast<double>(c);
+        for (Eigen::Index i = 0; i < samples; ++i) {
+            const double t = static_cast<double>(i) / kRateHz;
+            m_eeg(c, i) = static_cast<float>(
+                              20.0 * std::sin(2.0 * std::numbers::pi * 10.0 * t + phase) +
+                              8.0 * std::sin(2.0 * std::numbers::pi * 21.0 * t + 2.0 * phase)) +
+                          noise(random);
+        }
     }
     m_next = 0;
     m_ticks = 0;

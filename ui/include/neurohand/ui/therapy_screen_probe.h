@@ -26,9 +26,9 @@ struct ScreenProbeResult {
 };
 
 /// Shows the live therapy screen (a LiveSessionPage in its own window, `size`) for `seconds`
-/// and feeds it like a session does: simulated EEG of 12 channels at 256 Hz in blocks of 16
-/// samples, the cue and the trial counter 20 times a second, a decision and its status line 4
-/// times a second, the hand's angles 25 times a second (closing and opening every 2 s), the
+/// and feeds it like a session does: synthetic EEG (rhythms in noise) of 12 channels at 256 Hz in
+/// blocks of 16 samples, the cue and the trial counter 20 times a second, a decision and its status
+/// line 4 times a second, the hand's angles 25 times a second (closing and opening every 2 s), the
 /// contact of every electrode with each block. Measures the GUI thread's CPU time over the
 /// whole run and per trace frame. Touches no device and no record. GUI thread.
 class TherapyScreenProbe : public QObject {
