@@ -6,10 +6,12 @@
 
 #include <neurohand/db/repositories.h>
 #include <neurohand/db/worker.h>
+#include <neurohand/ui/live_session_page.h>
 #include <neurohand/ui/main_window.h>
 #include <neurohand/ui/records_page.h>
 #include <neurohand/ui/reports_page.h>
 #include <neurohand/ui/settings_page.h>
+#include <neurohand/ui/therapy_screen_probe.h>
 
 #include <QAbstractButton>
 #include <QApplication>
@@ -175,6 +177,8 @@ private Q_SLOTS:
     void settingsStoreADatabaseLocationOnlyWhenTheApproverAgrees();
     void settingsListDetectedDevicesOrSayNoneWasFound();
     void settingsMirrorUnderRightToLeft();
+    void settingsRunTheSelfTestAndShowItsResultInPlainWords();
+    void selfTestShowsTheTherapyScreenAndMeasuresItsFrames();
     void detectionAlwaysOffersTheSimulatedHeadsetAndCortexButNoReplay();
     void countsUseTheLanguagesPluralForms();
 
@@ -785,6 +789,77 @@ void RecordsReportsTest::settingsMirrorUnderRightToLeft() {
     page.setLayoutDirection(Qt::LeftToRight);
     QApplication::processEvents();
     QTRY_VERIFY(refresh->mapTo(&page, QPoint(0, 0)).x() < page.width() / 2);
+}
+
+void RecordsReportsTest::settingsRunTheSelfTestAndShowItsResultInPlainWords() {
+    using Line = neurohand::ui::SelfTestLine;
+    MainWindow window;
+    auto* page = new SettingsPage;
+    QVERIFY(showInWindow(window, MainWindow::Page::Settings, page));
+    window.resize(1024, 600);
+    auto* tabs = page->findChild<QTabWidget*>(QStringLiteral("settings.tabs"));
+    QVERIFY(tabs != nullptr);
+    tabs->setCurrentIndex(tabs->count() - 1);
+    QCOMPARE(tabs->tabText(tabs->currentIndex()), QStringLiteral("Self-test"));
+    auto* run = page->findChild<QPushButton*>(QStringLiteral("settings.selfTest"));
+    auto* result = page->findChild<QLabel*>(QStringLiteral("settings.selfTestResult"));
+    QVERIFY(run && result);
+    QTRY_VERIFY(run->isVisible());
+    QSignalSpy requested(page, &SettingsPage::selfTestRequested);
+    QTest::mouseClick(run, Qt::LeftButton);
+    QCOMPARE(requested.count(), 1);
+
+    // What the composition root does next: running, then the measured lines.
+    page->showSelfTestRunning();
+    QVERIFY(!run->isEnabled());
+    QVERIFY(result->text().startsWith(QStringLiteral("Measuring")));
+    const QList<Line> lines = {{Line::Kind::Preprocessing, Line::Status::Pass, 1.4, 1.4, 10.0},
+                               {Line::Kind::Decision, Line::Status::Pass, 2.3, 1.1, 5.0},
+                               {Line::Kind::DatabaseWrite, Line::Status::Fail, 80.0, 60.0, 50.0},
+                               {Line::Kind::HandRoundTrip, Line::Status::Skipped, 0.0, 0.0, 50.0},
+                               {Line::Kind::Screen, Line::Status::Pass, 11.6, 3.2, 25.0}};
+    page->showSelfTestResult(lines, false, QStringLiteral("Not in the audit log: test."));
+    QVERIFY(run->isEnabled());
+    const QStringList shown = result->text().split(QLatin1Char('\n'));
+    QCOMPARE(shown.size(), 7);
+    QCOMPARE(shown.at(1), QStringLiteral("Decision time: 1.1 ms typically, 2.3 ms or less for "
+                                         "95 % of decisions (limit 5.0 ms): OK"));
+    QVERIFY2(shown.at(2).endsWith(QStringLiteral("(limit 50 ms): too slow")),
+             qPrintable(shown.at(2)));
+    QCOMPARE(shown.at(3), QStringLiteral("The hand's reply: not tested, no hand is connected to "
+                                         "this station."));
+    QVERIFY2(shown.at(4).startsWith(QStringLiteral("Therapy screen: 12 % of one processor core")),
+             qPrintable(shown.at(4)));
+    QVERIFY(shown.at(5).startsWith(QStringLiteral("This station does not meet every limit")));
+    QCOMPARE(shown.at(6), QStringLiteral("Not in the audit log: test."));
+    // Every line is readable at 1024x600: the result lies inside the page.
+    QApplication::processEvents();
+    const QRect inPage(result->mapTo(page, QPoint(0, 0)), result->size());
+    QVERIFY2(page->rect().contains(inPage), qPrintable(QStringLiteral("%1,%2 %3x%4")
+                                                           .arg(inPage.x())
+                                                           .arg(inPage.y())
+                                                           .arg(inPage.width())
+                                                           .arg(inPage.height())));
+    QVERIFY(result->heightForWidth(result->width()) <= result->height());
+    keepScreenshots(window, QStringLiteral("settings_selftest"));
+}
+
+void RecordsReportsTest::selfTestShowsTheTherapyScreenAndMeasuresItsFrames() {
+    neurohand::ui::TherapyScreenProbe probe;
+    QSignalSpy finished(&probe, &neurohand::ui::TherapyScreenProbe::finished);
+    probe.start(1.5, QSize(1024, 600));
+    QVERIFY(probe.running());
+    QVERIFY(probe.page()->isVisible());
+    QCOMPARE(probe.page()->size(), QSize(1024, 600));
+    QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 20000);
+    QVERIFY(!probe.running());
+    const auto result = finished.first().at(0).value<neurohand::ui::ScreenProbeResult>();
+    // The traces were drawn and the GUI thread's time was counted; how much is the station's
+    // business (the self-test compares it with its budget), not this test's.
+    QVERIFY(result.frames > 0);
+    QVERIFY(result.cpuPercent > 0.0);
+    QVERIFY(result.frameP95Ms >= result.frameP50Ms);
+    QVERIFY(result.seconds >= 1.5);
 }
 
 void RecordsReportsTest::detectionAlwaysOffersTheSimulatedHeadsetAndCortexButNoReplay() {
