@@ -11,8 +11,8 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QSignalSpy>
-#include <QVBoxLayout>
 #include <QTest>
+#include <QVBoxLayout>
 #include <qcustomplot.h>
 
 #include <cmath>
@@ -31,6 +31,8 @@ private Q_SLOTS:
     void tracesCoalesceManyBlocksIntoOneReplot();
     void tracesKeepOnlyTheVisibleWindow();
     void pausedTracesDoNotReplot();
+    void denseTracesAreHandedToThePlotAsMinAndMaxPerPixelColumn();
+    void repeatedHandAnglesDrawNothingNew();
     void probabilityTraceShowsThresholdLines();
     void handSafetyBarAsksOnceAndLiesOverItsHostWithoutResizingIt();
 };
@@ -188,6 +190,74 @@ void WidgetsTest::pausedTracesDoNotReplot() {
     traces.setPaused(false);
     QTRY_COMPARE(traces.refreshCount(), frozen + 1);
     QCOMPARE(traces.plottedSamples(0), 128);
+}
+
+void WidgetsTest::denseTracesAreHandedToThePlotAsMinAndMaxPerPixelColumn() {
+    neurohand::ui::EegTraceWidget traces;
+    traces.resize(400, 300);
+    traces.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&traces));
+    traces.setChannels({"F7", "F3"}, 256.0);
+    traces.setWindowSec(8.0);
+    // 8 s at 256 Hz: 2048 samples in a plot some 380 pixels wide. A spike of +500 µV and a dip
+    // of -500 µV in the middle must survive the reduction.
+    SampleMatrix samples = SampleMatrix::Random(2, 2048);
+    samples(0, 1000) = 500.0F;
+    samples(0, 1001) = -500.0F;
+    traces.appendSamples(samples);
+    QTRY_COMPARE(traces.plottedSamples(0), 2048);
+    const int columns = traces.plot()->axisRect()->width();
+    QVERIFY(columns > 0);
+    QVERIFY2(
+        traces.plottedPoints(0) <= 2 * columns + 4,
+        qPrintable(
+            QStringLiteral("%1 points, %2 columns").arg(traces.plottedPoints(0)).arg(columns)));
+    QVERIFY(traces.plottedPoints(0) > columns / 2);
+    double low = 1e9;
+    double high = -1e9;
+    double previousKey = -1e9;
+    for (auto it = traces.plot()->graph(0)->data()->constBegin();
+         it != traces.plot()->graph(0)->data()->constEnd(); ++it) {
+        low = std::min(low, it->value);
+        high = std::max(high, it->value);
+        QVERIFY(it->key > previousKey); // in time order, one point per sample time
+        previousKey = it->key;
+    }
+    // Row 1 (the top channel) ± the spike over the 120 µV spacing, after centring on the mean.
+    QVERIFY2(high > 1.0 + 400.0 / 120.0, qPrintable(QString::number(high)));
+    QVERIFY2(low < 1.0 - 400.0 / 120.0, qPrintable(QString::number(low)));
+    // A sparse trace keeps every sample.
+    traces.setWindowSec(5.0);
+    traces.setChannels({"O1"}, 32.0);
+    traces.appendSamples(SampleMatrix::Random(1, 160));
+    QTRY_COMPARE(traces.plottedSamples(0), 160);
+    QCOMPARE(traces.plottedPoints(0), 160);
+}
+
+void WidgetsTest::repeatedHandAnglesDrawNothingNew() {
+    neurohand::ui::HandWidget hand;
+    hand.resize(240, 300);
+    hand.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&hand));
+    hand.setFingerAngles({60, 60, 60, 60, 60});
+    QTRY_COMPARE(hand.displayedClosure(), 0.5);
+    const QImage settled = hand.grab().toImage();
+    // The same angles again, as the hand's status repeats them: nothing moves or changes.
+    for (int i = 0; i < 10; ++i) {
+        hand.setFingerAngles({60, 60, 60, 60, 60});
+        hand.setMaxAngle(120.0);
+    }
+    QCOMPARE(hand.displayedClosure(), 0.5);
+    QCOMPARE(hand.grab().toImage(), settled);
+    // The cached artwork follows a resize and the side.
+    hand.resize(300, 360);
+    QTRY_COMPARE(hand.size(), QSize(300, 360));
+    const QImage right = hand.grab().toImage();
+    QVERIFY(right.size() != settled.size());
+    hand.setSide(neurohand::ui::HandWidget::Side::Left);
+    QVERIFY(hand.grab().toImage() != right);
+    hand.setSide(neurohand::ui::HandWidget::Side::Right);
+    QCOMPARE(hand.grab().toImage(), right);
 }
 
 void WidgetsTest::probabilityTraceShowsThresholdLines() {
