@@ -36,6 +36,7 @@
 #include <QTest>
 #include <QThread>
 
+#include <algorithm>
 #include <memory>
 
 using neurohand::app::SessionController;
@@ -87,6 +88,7 @@ private Q_SLOTS:
     void wholeSessionFromFirstRunToTheReport();
     void arabicScreensAreRightToLeft();
     void aDeactivatedAccountIsLoggedOutAtItsNextAction();
+    void settingsSelfTestMeasuresTheStationAndKeepsTheResult();
     void cleanupTestCase();
 
 private:
@@ -478,6 +480,43 @@ void WorkflowTest::aDeactivatedAccountIsLoggedOutAtItsNextAction() {
     QTRY_VERIFY_WITH_TIMEOUT(!window.signedIn(), 10000);
     QVERIFY2(child<QLabel>(window, "login.error")->text().contains(QStringLiteral("deactivated")),
              qPrintable(child<QLabel>(window, "login.error")->text()));
+}
+
+// Settings > Self-test through the composition root: the therapy screen is shown and measured,
+// the engine, records and hand measurements run on their own thread, the result is shown in
+// words and kept in the audit log. Whether this machine meets the budgets is not checked here.
+void WorkflowTest::settingsSelfTestMeasuresTheStationAndKeepsTheResult() {
+    auto& window = m_station->window();
+    auto* run = child<QAbstractButton>(window, "settings.selfTest");
+    auto* result = child<QLabel>(window, "settings.selfTestResult");
+    QVERIFY(run && result);
+    run->click();
+    QVERIFY(!run->isEnabled());
+    QTRY_VERIFY_WITH_TIMEOUT(run->isEnabled(), 120000);
+    const QString text = result->text();
+    QVERIFY2(text.contains(QStringLiteral("Decision time: ")), qPrintable(text));
+    QVERIFY2(text.contains(QStringLiteral("Saving a trial: ")), qPrintable(text));
+    QVERIFY2(text.contains(QStringLiteral("Therapy screen: ")) &&
+                 !text.contains(QStringLiteral("Therapy screen: not measured")),
+             qPrintable(text));
+    QVERIFY2(text.contains(QStringLiteral("The hand's reply: not tested")), qPrintable(text));
+    bool audited = false;
+    QTRY_VERIFY_WITH_TIMEOUT(
+        (audited =
+             [this] {
+                 auto entries = m_station->records()
+                                    ->submit<std::vector<neurohand::db::AuditEntry>>(
+                                        [](const neurohand::db::Connection& c) {
+                                            return neurohand::db::AuditLogRepository(c).recent(
+                                                20, QStringLiteral("station"));
+                                        })
+                                    .get();
+                 return entries && std::any_of(entries->begin(), entries->end(), [](const auto& e) {
+                            return e.action == QLatin1String("station-selftest");
+                        });
+             }()),
+        10000);
+    QVERIFY(audited);
 }
 
 void WorkflowTest::cleanupTestCase() {
