@@ -136,22 +136,21 @@ for u in "${users[@]}"; do
 done
 
 # 3. Kiosk session, program links, menu entry.
-to_bundle "$bundle/share/neurohand/kiosk/neurohand-kiosk.service" |
-    place 644 /etc/systemd/user/neurohand-kiosk.service
-to_bundle "$bundle/share/neurohand/kiosk/neurohand-kiosk.desktop" |
-    place 644 /usr/local/share/neurohand/kiosk/neurohand-kiosk.desktop
+# (place reads a process substitution, not a pipe: it must run in this shell to record the file.)
+place 644 /etc/systemd/user/neurohand-kiosk.service \
+    < <(to_bundle "$bundle/share/neurohand/kiosk/neurohand-kiosk.service")
+place 644 /usr/local/share/neurohand/kiosk/neurohand-kiosk.desktop \
+    < <(to_bundle "$bundle/share/neurohand/kiosk/neurohand-kiosk.desktop")
 link "$bundle/neurohand" /usr/local/bin/neurohand
 link "$bundle/neurohand-cli" /usr/local/bin/neurohand-cli
-sed -e "s|^Exec=neurohand|Exec=$bundle/neurohand|" -e "s|^TryExec=.*|TryExec=$bundle/neurohand|" \
-    "$bundle/share/applications/neurohand.desktop" | place 644 /usr/local/share/applications/neurohand.desktop
+place 644 /usr/local/share/applications/neurohand.desktop \
+    < <(sed -e "s|^Exec=neurohand|Exec=$bundle/neurohand|" "$bundle/share/applications/neurohand.desktop")
 place 644 /usr/local/share/icons/hicolor/scalable/apps/neurohand.svg \
     <"$bundle/share/icons/hicolor/scalable/apps/neurohand.svg"
 
 # 4. What was placed, for --uninstall.
-{
-    echo "bundle=$bundle"
-    printf '%s\n' "${placed[@]}"
-} | place 644 /var/lib/neurohand-bundle/installed
+placed+=(/var/lib/neurohand-bundle/installed)
+place 644 /var/lib/neurohand-bundle/installed < <(echo "bundle=$bundle"; printf '%s\n' "${placed[@]}")
 if [ "$udev_changed" -gt 0 ]; then udev_reload; fi
 if [ "$changed" = 1 ]; then
     say "done; enable the kiosk as the station's account: systemctl --user enable --now neurohand-kiosk.service"
