@@ -183,15 +183,16 @@ for b in "${bundles[@]}"; do
         gui_log="$cache/$name.gui.log"
         seconds=${NEUROHAND_BUNDLE_GUI_SECONDS:-10}
         (sleep $((seconds - 2)); DISPLAY=$display import -window root "$cache/$name.gui.png" 2>/dev/null) &
+        shot=$!
         in_chroot "$dir" DISPLAY="$display" timeout -s INT "$seconds" "${gui[@]}" --demo \
             --data-dir /tmp/nh/gui --page session >"$gui_log" 2>&1
         rc=$?
-        wait
+        wait "$shot"
         kill "$xvfb" 2>/dev/null
         wait "$xvfb" 2>/dev/null
         if grep -q 'logged in: "demo"' "$gui_log" && grep -q 'exiting with code 0' "$gui_log" &&
            [ -s "$dir/tmp/nh/gui/demo.sqlite" ]; then
-            ok "$name: GUI --demo on X11 (Xvfb $display) for $seconds s, exit $rc, screenshot $cache/$name.gui.png"
+            ok "$name: GUI --demo on X11 (Xvfb $display) for $seconds s, ended by SIGINT with 0 (timeout: $rc), screenshot $cache/$name.gui.png"
         else
             bad "$name: GUI --demo on X11 (exit $rc, log: $gui_log)"
         fi
