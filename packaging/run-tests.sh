@@ -34,3 +34,17 @@ ctest --preset dev "$@"
 #    dpkg -x and their programs run against the system libraries; lintian errors fail.
 bash packaging/build-deb.sh --tree build/dev
 bash packaging/test-deb.sh --lintian build/dev/packages/*.deb
+
+# 4. Only with NEUROHAND_BUNDLE_CHECK=1 (minutes: a Debian 11 chroot is made with mmdebstrap on
+#    the first run): the self-contained amd64 bundle from the dev tree, run in that chroot
+#    (packaging/test-bundle.sh); also the arm64 bundle when a cross-built GUI tree build/arm64
+#    exists (bash packaging/cross-build-arm64.sh --gui). Off by default: CI has no time for it.
+if [ "${NEUROHAND_BUNDLE_CHECK:-0}" = 1 ]; then
+    bash packaging/make-bundle.sh amd64 --tree build/dev --no-tarball
+    bundle_dirs=(build/dev/bundle/neurohand-*-amd64)
+    if [ -x build/arm64/app/neurohand ] && [ -x build/arm64/app/neurohand-cli ]; then
+        bash packaging/make-bundle.sh arm64 --tree build/arm64 --no-tarball
+        bundle_dirs+=(build/arm64/bundle/neurohand-*-arm64)
+    fi
+    bash packaging/test-bundle.sh "${bundle_dirs[@]}"
+fi

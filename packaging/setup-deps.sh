@@ -34,6 +34,12 @@ packages=(
     # packaging checks (cpack -G DEB, packaging/test-deb.sh)
     lintian file dpkg-dev desktop-file-utils man-db bsdextrautils
 )
+# Not here, installed on demand by the scripts that need them (CI runs none of them by default):
+# the self-contained bundle and its check (packaging/make-bundle.sh, test-bundle.sh with
+# NEUROHAND_BUNDLE_CHECK=1: binutils xz-utils fonts-dejavu-core xkb-data libx11-data
+# libqt6sql6-psql qt6-qpa-plugins mmdebstrap sqlite3; for arm64 also qemu-user-static
+# binfmt-support arch-test), the container image (packaging/build-oci.sh: mmdebstrap umoci
+# skopeo) and the arm64 cross build (packaging/cross-build-arm64.sh).
 
 missing=()
 for p in "${packages[@]}"; do

@@ -44,7 +44,7 @@ done
 need=(mmdebstrap sqlite3 xvfb x11-apps imagemagick)
 for b in "${bundles[@]}"; do
     case "$(readelf -h "$b/bin/neurohand-cli" | sed -n 's/^ *Machine: *//p')" in
-        AArch64) need+=(qemu-user-static binfmt-support) ;;
+        AArch64) need+=(qemu-user-static binfmt-support arch-test) ;;
     esac
 done
 missing=()
