@@ -20,6 +20,8 @@
 #     with the F flag) when the kernel has it, so the launcher script itself runs; otherwise the
 #     chroot is only unpacked (mmdebstrap --variant=extract, no maintainer scripts) and the
 #     bundle's loader is started by qemu-aarch64-static with the launcher's command line.
+# NEUROHAND_BUNDLE_VARIANT=extract makes the chroots with mmdebstrap --variant=extract (only
+# unpacked: minutes faster for arm64, whose minbase runs every maintainer script under qemu).
 # Then the bundle's install-station.sh is run twice into a scratch root and uninstalled
 # (packaging/test-install-station.sh).
 # Prints one line per check and "test-bundle: N passed, M failed"; exits 1 on a failure.
@@ -108,7 +110,7 @@ for b in "${bundles[@]}"; do
         *X86-64) arch=amd64; loader=ld-linux-x86-64.so.2 ;;
         *) bad "$name: unknown architecture"; continue ;;
     esac
-    variant=minbase
+    variant=${NEUROHAND_BUNDLE_VARIANT:-minbase}
     direct=0 # 1: arm64 without binfmt, the loader started by qemu explicitly
     if [ "$arch" != "$(dpkg --print-architecture)" ]; then
         if have_binfmt; then
