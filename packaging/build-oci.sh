@@ -35,7 +35,7 @@ while [ $# -gt 0 ]; do
         --deb) deb="$2"; shift ;;
         --out) out="$2"; shift ;;
         --tag) tag="$2"; shift ;;
-        -h|--help) sed -n '3,27p' "$0"; exit 0 ;;
+        -h|--help) sed -n '3,/^set /{/^set /d;s/^# \{0,1\}//;p}' "$0"; exit 0 ;;
         *) echo "build-oci: unknown argument '$1' (see --help)" >&2; exit 2 ;;
     esac
     shift

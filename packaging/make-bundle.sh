@@ -35,7 +35,7 @@ while [ $# -gt 0 ]; do
         --tree) tree="$2"; shift ;;
         --out) out="$2"; shift ;;
         --no-tarball) tarball=0 ;;
-        -h|--help) sed -n '3,24p' "$0"; exit 0 ;;
+        -h|--help) sed -n '3,/^set /{/^set /d;s/^# \{0,1\}//;p}' "$0"; exit 0 ;;
         *) echo "make-bundle: unknown argument '$1' (see --help)" >&2; exit 2 ;;
     esac
     shift

@@ -34,7 +34,7 @@ bundles=()
 while [ $# -gt 0 ]; do
     case "$1" in
         --suite) suite="$2"; shift ;;
-        -h|--help) sed -n '3,26p' "$0"; exit 0 ;;
+        -h|--help) sed -n '3,/^set /{/^set /d;s/^# \{0,1\}//;p}' "$0"; exit 0 ;;
         -*) echo "test-bundle: unknown option '$1'" >&2; exit 2 ;;
         *) bundles+=("$1") ;;
     esac

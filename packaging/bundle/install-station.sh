@@ -33,7 +33,7 @@ while [ $# -gt 0 ]; do
         --user) users+=("$2"); shift ;;
         --root) root="$2"; shift ;;
         --uninstall) uninstall=1 ;;
-        -h|--help) sed -n '3,25p' "$0"; exit 0 ;;
+        -h|--help) sed -n '3,/^set /{/^set /d;s/^# \{0,1\}//;p}' "$0"; exit 0 ;;
         *) echo "install-station: unknown argument '$1' (see --help)" >&2; exit 2 ;;
     esac
     shift
