@@ -13,6 +13,8 @@
 #   --tree DIR     the built tree to take the programs from (neurohand and neurohand-cli built)
 #   --out DIR      where the bundle goes (default <tree>/bundle)
 #   --no-tarball   the folder only
+#   --cli-only     without the GUI (a tree where only neurohand-cli is built); the Qt plugins and
+#                  the station script are bundled all the same
 #
 # Result: <out>/neurohand-<version>-<arch>/ and <out>/neurohand-<version>-<arch>.tar.xz.
 # The library closure follows the ELF DT_NEEDED entries (readelf, which reads any architecture's
@@ -29,12 +31,14 @@ arch=$(dpkg --print-architecture)
 tree=""
 out=""
 tarball=1
+gui=1
 while [ $# -gt 0 ]; do
     case "$1" in
         amd64|arm64) arch="$1" ;;
         --tree) tree="$2"; shift ;;
         --out) out="$2"; shift ;;
         --no-tarball) tarball=0 ;;
+        --cli-only) gui=0 ;;
         -h|--help) sed -n '3,/^set /{/^set /d;s/^# \{0,1\}//;p}' "$0"; exit 0 ;;
         *) echo "make-bundle: unknown argument '$1' (see --help)" >&2; exit 2 ;;
     esac
@@ -47,7 +51,7 @@ esac
 if [ -z "$tree" ]; then
     if [ "$arch" = "$(dpkg --print-architecture)" ]; then tree=build/dev; else tree=build/$arch; fi
 fi
-[ -x "$tree/app/neurohand" ] && [ -x "$tree/app/neurohand-cli" ] ||
+[ -x "$tree/app/neurohand-cli" ] && { [ "$gui" = 0 ] || [ -x "$tree/app/neurohand" ]; } ||
     { echo "make-bundle: $tree/app has no neurohand and neurohand-cli (build them first)" >&2; exit 2; }
 out=${out:-$tree/bundle}
 
@@ -83,7 +87,9 @@ bundle=$(cd "$bundle" && pwd)
 
 # 1. The programs, model, man pages, desktop entry, kiosk files, udev rules and documents, as the
 #    .deb has them (cmake --install per component, stripped), under the bundle instead of /usr.
-for c in cli gui model udev docs; do
+components=(cli model udev docs)
+if [ "$gui" = 1 ]; then components+=(gui); fi
+for c in "${components[@]}"; do
     cmake --install "$tree" --prefix "$bundle" --component "$c" >/dev/null
 done
 for p in "$bundle"/bin/*; do "$strip_tool" --strip-unneeded "$p"; done
@@ -224,7 +230,9 @@ for ts in translations/neurohand_*.ts; do
 done
 
 # 5. The launchers: one per program, at the top of the bundle.
-for prog in neurohand neurohand-cli; do
+programs=(neurohand-cli)
+if [ "$gui" = 1 ]; then programs+=(neurohand); fi
+for prog in "${programs[@]}"; do
     sed -e "s|@PROGRAM@|$prog|g" -e "s|@LOADER@|$loader|g" packaging/bundle/launcher.in \
         >"$bundle/$prog"
     chmod 755 "$bundle/$prog"

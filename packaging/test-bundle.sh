@@ -158,7 +158,9 @@ for b in "${bundles[@]}"; do
     else
         bad "$name: neurohand-cli --version (log: $log)"
     fi
-    if out=$(in_chroot "$dir" "${envs[@]}" QT_QPA_PLATFORM=offscreen "${gui[@]}" --version 2>>"$log"); then
+    if [ ! -x "$b/bin/neurohand" ]; then
+        echo "test-bundle: $name has no GUI (make-bundle.sh --cli-only): GUI and station checks skipped"
+    elif out=$(in_chroot "$dir" "${envs[@]}" QT_QPA_PLATFORM=offscreen "${gui[@]}" --version 2>>"$log"); then
         ok "$name: neurohand --version (offscreen): $out"
     else
         bad "$name: neurohand --version (log: $log)"
@@ -177,7 +179,7 @@ for b in "${bundles[@]}"; do
     else
         bad "$name: headless demo failed (log: $demo_log)"
     fi
-    if [ "$arch" = amd64 ]; then
+    if [ "$arch" = amd64 ] && [ -x "$b/bin/neurohand" ]; then
         display=:$((90 + RANDOM % 9))
         Xvfb "$display" -screen 0 1024x600x24 -nolisten tcp >/dev/null 2>&1 &
         xvfb=$!
@@ -199,7 +201,9 @@ for b in "${bundles[@]}"; do
             bad "$name: GUI --demo on X11 (exit $rc, log: $gui_log)"
         fi
     fi
-    if bash packaging/test-install-station.sh "$b" >>"$log" 2>&1; then
+    if [ ! -x "$b/bin/neurohand" ]; then
+        :
+    elif bash packaging/test-install-station.sh "$b" >>"$log" 2>&1; then
         ok "$name: install-station.sh twice into a scratch root, then --uninstall"
     else
         bad "$name: install-station.sh (log: $log)"

@@ -71,10 +71,15 @@ if [ "$uninstall" = 1 ]; then
     exit 0
 fi
 
-for f in lib/udev/rules.d/60-neurohand-epoc.rules lib/udev/rules.d/60-neurohand-exo.rules \
-         share/neurohand/kiosk/neurohand-kiosk.service share/neurohand/kiosk/neurohand-kiosk.desktop \
-         share/applications/neurohand.desktop share/icons/hicolor/scalable/apps/neurohand.svg \
-         neurohand neurohand-cli; do
+# A bundle without the GUI (make-bundle.sh --cli-only) gets the udev rules, groups and CLI link.
+gui=0
+required=(lib/udev/rules.d/60-neurohand-epoc.rules lib/udev/rules.d/60-neurohand-exo.rules neurohand-cli)
+if [ -x "$bundle/bin/neurohand" ]; then
+    gui=1
+    required+=(share/neurohand/kiosk/neurohand-kiosk.service share/neurohand/kiosk/neurohand-kiosk.desktop
+               share/applications/neurohand.desktop share/icons/hicolor/scalable/apps/neurohand.svg neurohand)
+fi
+for f in "${required[@]}"; do
     [ -e "$bundle/$f" ] || { echo "install-station: $bundle/$f is missing (not a NeuroHand bundle?)" >&2; exit 1; }
 done
 
@@ -136,17 +141,19 @@ for u in "${users[@]}"; do
 done
 
 # 3. Kiosk session, program links, menu entry.
-# (place reads a process substitution, not a pipe: it must run in this shell to record the file.)
-place 644 /etc/systemd/user/neurohand-kiosk.service \
-    < <(to_bundle "$bundle/share/neurohand/kiosk/neurohand-kiosk.service")
-place 644 /usr/local/share/neurohand/kiosk/neurohand-kiosk.desktop \
-    < <(to_bundle "$bundle/share/neurohand/kiosk/neurohand-kiosk.desktop")
-link "$bundle/neurohand" /usr/local/bin/neurohand
 link "$bundle/neurohand-cli" /usr/local/bin/neurohand-cli
-place 644 /usr/local/share/applications/neurohand.desktop \
-    < <(sed -e "s|^Exec=neurohand|Exec=$bundle/neurohand|" "$bundle/share/applications/neurohand.desktop")
-place 644 /usr/local/share/icons/hicolor/scalable/apps/neurohand.svg \
-    <"$bundle/share/icons/hicolor/scalable/apps/neurohand.svg"
+if [ "$gui" = 1 ]; then
+    # (place reads a process substitution, not a pipe: it must run in this shell to record the file.)
+    place 644 /etc/systemd/user/neurohand-kiosk.service \
+        < <(to_bundle "$bundle/share/neurohand/kiosk/neurohand-kiosk.service")
+    place 644 /usr/local/share/neurohand/kiosk/neurohand-kiosk.desktop \
+        < <(to_bundle "$bundle/share/neurohand/kiosk/neurohand-kiosk.desktop")
+    link "$bundle/neurohand" /usr/local/bin/neurohand
+    place 644 /usr/local/share/applications/neurohand.desktop \
+        < <(sed -e "s|^Exec=neurohand|Exec=$bundle/neurohand|" "$bundle/share/applications/neurohand.desktop")
+    place 644 /usr/local/share/icons/hicolor/scalable/apps/neurohand.svg \
+        <"$bundle/share/icons/hicolor/scalable/apps/neurohand.svg"
+fi
 
 # 4. What was placed, for --uninstall.
 placed+=(/var/lib/neurohand-bundle/installed)
