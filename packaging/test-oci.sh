@@ -29,10 +29,12 @@ print("test-oci: entrypoint", cfg.get("Entrypoint"), "user", cfg.get("User"),
 arch=$(echo "$config" | python3 -c 'import json,sys; print(json.load(sys.stdin)["architecture"])')
 umoci stat --image "$layout:$tag" | sed 's/^/test-oci: /' | head -n 5
 if [ -n "$archive" ]; then
+    # The name `docker load` gives the image is in the archive's manifest.json.
+    tags=$(tar -xOf "$archive" manifest.json | python3 -c 'import json,sys; print(" ".join(json.load(sys.stdin)[0]["RepoTags"]))')
     skopeo inspect "docker-archive:$archive" | python3 -c '
 import json, sys
 i = json.load(sys.stdin)
-print("test-oci: docker-archive", i.get("RepoTags"), i["Architecture"], len(i["Layers"]), "layer(s)")'
+print("test-oci: docker-archive", sys.argv[1], i["Architecture"], len(i["Layers"]), "layer(s)")' "$tags"
 fi
 
 work=$(mktemp -d /tmp/neurohand-test-oci.XXXXXX)
