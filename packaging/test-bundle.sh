@@ -128,7 +128,7 @@ for b in "${bundles[@]}"; do
     glibc=$(ls "$dir"/usr/lib/*-linux-gnu/libc-*.so "$dir"/lib/*-linux-gnu/libc-*.so 2>/dev/null |
             sed -n 's/.*libc-\([0-9.]*\)\.so$/\1/p' | head -n 1)
     [ -n "$glibc" ] || glibc=$(chroot "$dir" dpkg-query -W -f='${Version}' libc6 2>/dev/null)
-    ok "$name: $suite $arch chroot ($variant), glibc $glibc, $(du -sh --exclude=./opt "$dir" | cut -f1) without /opt"
+    ok "$name: $suite $arch chroot ($variant), glibc $glibc, $(du -sh --exclude="$dir/opt" "$dir" | cut -f1) without /opt"
     qt=$(find "$dir" -xdev \( -name 'libQt*.so*' -o -name 'libqxcb*' \) -not -path "$dir/opt/*" | head -n 3)
     if [ -z "$qt" ]; then ok "$name: no Qt in the chroot"; else bad "$name: Qt in the chroot: $qt"; fi
 
