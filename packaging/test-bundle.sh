@@ -13,9 +13,10 @@
 #   - neurohand-cli --version and neurohand --version (offscreen),
 #   - the headless demo with records: neurohand-cli demo --trials 4 --db /tmp/records.sqlite; the
 #     file is then read on the host (sqlite3) and must hold the session and its trials,
-#   - amd64 only: the GUI (neurohand --demo) on the X server of the host (Xvfb, its socket bound
-#     into the chroot) for NEUROHAND_BUNDLE_GUI_SECONDS (default 10), ended with SIGINT: it must
-#     log in the demo therapist and exit with 0; a screenshot lands in build/bundle-check/.
+#   - the GUI (neurohand --demo) on the X server of the host (Xvfb, its socket bound into the
+#     chroot) for NEUROHAND_BUNDLE_GUI_SECONDS (default 10; three times that under qemu), ended
+#     with SIGINT: it must log in the demo therapist and exit with 0; a screenshot lands in
+#     build/bundle-check/. Not without binfmt_misc (see below).
 #   - an arm64 bundle runs under qemu-user: through binfmt_misc (qemu-aarch64-static registered
 #     with the F flag) when the kernel has it, so the launcher script itself runs; otherwise the
 #     chroot is only unpacked (mmdebstrap --variant=extract, no maintainer scripts) and the
@@ -179,13 +180,14 @@ for b in "${bundles[@]}"; do
     else
         bad "$name: headless demo failed (log: $demo_log)"
     fi
-    if [ "$arch" = amd64 ] && [ -x "$b/bin/neurohand" ]; then
+    if [ "$direct" = 0 ] && [ -x "$b/bin/neurohand" ]; then
         display=:$((90 + RANDOM % 9))
         Xvfb "$display" -screen 0 1024x600x24 -nolisten tcp >/dev/null 2>&1 &
         xvfb=$!
         sleep 2
         gui_log="$cache/$name.gui.log"
         seconds=${NEUROHAND_BUNDLE_GUI_SECONDS:-10}
+        if [ "$arch" != "$(dpkg --print-architecture)" ]; then seconds=$((seconds * 3)); fi # qemu
         (sleep $((seconds - 2)); DISPLAY=$display import -window root "$cache/$name.gui.png" 2>/dev/null) &
         shot=$!
         in_chroot "$dir" DISPLAY="$display" timeout -s INT "$seconds" "${gui[@]}" --demo \
