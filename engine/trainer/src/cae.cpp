@@ -1,4 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "training_common.h"
+
 #include <neurohand/trainer/cae.h>
 
 #include <algorithm>
@@ -12,63 +14,9 @@ namespace F = torch::nn::functional;
 using engine::model::FeatureMatrix;
 using engine::model::WindowDataset;
 
-namespace {
-
-// Portable deterministic shuffling (the same order on every platform).
-class SplitMix64 {
-public:
-    explicit SplitMix64(std::uint64_t seed)
-        : m_state(seed) {}
-    std::uint64_t next() {
-        std::uint64_t z = (m_state += 0x9E3779B97F4A7C15ULL);
-        z = (z ^ (z >> 30U)) * 0xBF58476D1CE4E5B9ULL;
-        z = (z ^ (z >> 27U)) * 0x94D049BB133111EBULL;
-        return z ^ (z >> 31U);
-    }
-    void shuffle(std::vector<std::int64_t>& v) {
-        for (std::size_t i = v.size(); i > 1; --i) {
-            std::swap(v[i - 1], v[static_cast<std::size_t>(next() % i)]);
-        }
-    }
-
-private:
-    std::uint64_t m_state;
-};
-
-torch::Tensor labelTensor(const WindowDataset& dataset, const std::vector<std::size_t>& indices) {
-    torch::Tensor y = torch::empty({static_cast<std::int64_t>(indices.size())}, torch::kInt64);
-    auto* out = y.data_ptr<std::int64_t>();
-    for (std::size_t k = 0; k < indices.size(); ++k) {
-        out[k] = dataset.labels[indices[k]];
-    }
-    return y;
-}
-
-struct Snapshot {
-    std::vector<torch::Tensor> values;
-
-    void take(torch::nn::Module& module) {
-        values.clear();
-        for (const auto& p : module.parameters()) {
-            values.push_back(p.detach().clone());
-        }
-        for (const auto& b : module.buffers()) {
-            values.push_back(b.detach().clone());
-        }
-    }
-    void restore(torch::nn::Module& module) const {
-        torch::NoGradGuard noGrad;
-        std::size_t k = 0;
-        for (auto& p : module.parameters()) {
-            p.copy_(values[k++]);
-        }
-        for (auto& b : module.buffers()) {
-            b.copy_(values[k++]);
-        }
-    }
-};
-
-} // namespace
+using detail::labelTensor;
+using detail::Snapshot;
+using detail::SplitMix64;
 
 CaeImpl::CaeImpl(const CaeOptions& options)
     : m_options(options) {
