@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// neurohand-cli train: a CAE bundle through neurohand-train (the only program linking libtorch,
-// installed next to neurohand-cli when built with NEUROHAND_WITH_TRAINER), or — with
+// neurohand-cli train: an encoder bundle (the CAE, or ShallowConvNet with --encoder shallow)
+// through neurohand-train (the only program linking libtorch, installed next to neurohand-cli
+// when built with NEUROHAND_WITH_TRAINER), or — with
 // --classifier mdm | csp+<classifier> | ts+<classifier> — a window-decoder bundle trained here,
 // without libtorch.
 #include "commands.h"
@@ -140,7 +141,7 @@ int runTrain(const QStringList& arguments) {
     if (trainer.isEmpty()) {
         if (arguments.contains(QStringLiteral("--help"))) {
             QTextStream(stdout) << "Usage: neurohand-cli train --data FILE... --labels RULE --out "
-                                   "BUNDLE [--seed S] [--epochs N] ...\n"
+                                   "BUNDLE [--encoder cae|shallow] [--seed S] [--epochs N] ...\n"
                                    "(the CAE trainer is not installed on this machine; window "
                                    "decoders train without it: --classifier mdm, "
                                    "csp+lda-shrinkage, ts+logreg, ...)\n";

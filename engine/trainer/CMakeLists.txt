@@ -6,6 +6,7 @@ add_library(neurohand::trainer ALIAS neurohand_trainer)
 target_sources(neurohand_trainer PRIVATE
     src/cae.cpp
     src/onnx_export.cpp
+    src/shallow.cpp
     src/train_command.cpp)
 target_include_directories(neurohand_trainer PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
 target_link_libraries(neurohand_trainer

@@ -80,6 +80,20 @@ public:
         return name;
     }
 
+    // Adds a float32 constant that is not a learned weight (kept float32 in both precisions).
+    std::string constant(const std::string& name, const std::vector<std::int64_t>& dims,
+                         const std::vector<float>& data) {
+        onnx::TensorProto* t = m_graph->add_initializer();
+        t->set_name(name);
+        for (const auto d : dims) {
+            t->add_dims(d);
+        }
+        t->set_data_type(onnx::TensorProto::FLOAT);
+        t->set_raw_data(
+            std::string(reinterpret_cast<const char*>(data.data()), data.size() * sizeof(float)));
+        return name;
+    }
+
     onnx::NodeProto* node(const std::string& op, const std::vector<std::string>& inputs,
                           const std::vector<std::string>& outputs) {
         onnx::NodeProto* n = m_graph->add_node();
@@ -137,6 +151,28 @@ private:
     OnnxPrecision m_precision;
 };
 
+void startModel(onnx::ModelProto& proto, const std::string& docString) {
+    proto.set_ir_version(7);
+    proto.set_producer_name("neurohand-train");
+    proto.set_producer_version("0.1.0");
+    proto.set_doc_string(docString);
+    onnx::OperatorSetIdProto* opset = proto.add_opset_import();
+    opset->set_domain("");
+    opset->set_version(11);
+}
+
+Result<void> saveModel(const onnx::ModelProto& proto, const std::filesystem::path& path) {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    if (!out || !proto.SerializeToOstream(&out)) {
+        return fail(ErrorCode::Io, path.string() + ": cannot write the ONNX encoder");
+    }
+    out.close();
+    if (!out) {
+        return fail(ErrorCode::Io, path.string() + ": write failed");
+    }
+    return {};
+}
+
 } // namespace
 
 Result<void> exportEncoderOnnx(Cae& model, const std::filesystem::path& path,
@@ -145,13 +181,7 @@ Result<void> exportEncoderOnnx(Cae& model, const std::filesystem::path& path,
     model->eval();
     const CaeOptions& o = model->options();
     onnx::ModelProto proto;
-    proto.set_ir_version(7);
-    proto.set_producer_name("neurohand-train");
-    proto.set_producer_version("0.1.0");
-    proto.set_doc_string("NeuroHand CAE encoder: (N,12,1,250) normalised window -> latent");
-    onnx::OperatorSetIdProto* opset = proto.add_opset_import();
-    opset->set_domain("");
-    opset->set_version(11);
+    startModel(proto, "NeuroHand CAE encoder: (N,12,1,250) normalised window -> latent");
     onnx::GraphProto* graph = proto.mutable_graph();
     graph->set_name("cae_encoder");
     GraphWriter g(graph, precision);
@@ -202,16 +232,68 @@ Result<void> exportEncoderOnnx(Cae& model, const std::filesystem::path& path,
     GraphWriter::floatAttribute(gemm, "alpha", 1.0F);
     GraphWriter::floatAttribute(gemm, "beta", 1.0F);
     g.io(graph->add_output(), "latent", {-1, o.latentDims});
+    return saveModel(proto, path);
+}
 
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    if (!out || !proto.SerializeToOstream(&out)) {
-        return fail(ErrorCode::Io, path.string() + ": cannot write the ONNX encoder");
-    }
-    out.close();
-    if (!out) {
-        return fail(ErrorCode::Io, path.string() + ": write failed");
-    }
-    return {};
+Result<void> exportEncoderOnnx(ShallowNet& model, const std::filesystem::path& path,
+                               OnnxPrecision precision) {
+    torch::NoGradGuard noGrad;
+    model->eval();
+    const ShallowOptions& o = model->options();
+    // The temporal conv (1 → G, [1, k], bias t), the spatial conv (G → F, [C, 1], no bias) and
+    // the batch normalisation are all linear, so together they are one Conv (C → F, [1, k]) on
+    // the (N, C, 1, T) input, the 2-D form OpenCV 4.6 dnn imports:
+    //   W[f, c, j] = Σ_g S[f, g, c] · T[g, j],   b[f] = Σ_g (Σ_c S[f, g, c]) · t[g],
+    // then BatchNorm folded: W' = W·γ/√(σ²+ε), b' = (b − μ)·γ/√(σ²+ε) + β. Computed in float64.
+    const torch::Tensor t =
+        model->temporal->weight.to(torch::kFloat64).reshape({o.temporalFilters, o.temporalKernel});
+    const torch::Tensor tb = model->temporal->bias.to(torch::kFloat64);
+    const torch::Tensor s = model->spatial->weight.to(torch::kFloat64)
+                                .reshape({o.spatialFilters, o.temporalFilters, o.channels});
+    const torch::Tensor combined = torch::einsum("fgc,gj->fcj", {s, t});
+    const torch::Tensor combinedBias = torch::matmul(s.sum(2), tb);
+    auto& bn = model->norm;
+    const torch::Tensor scale =
+        bn->weight.to(torch::kFloat64) /
+        torch::sqrt(bn->running_var.to(torch::kFloat64) + bn->options.eps());
+    const torch::Tensor w = (combined * scale.view({-1, 1, 1}))
+                                .reshape({o.spatialFilters, o.channels, 1, o.temporalKernel})
+                                .to(torch::kFloat32)
+                                .contiguous();
+    const torch::Tensor bias = ((combinedBias - bn->running_mean.to(torch::kFloat64)) * scale +
+                                bn->bias.to(torch::kFloat64))
+                                   .to(torch::kFloat32)
+                                   .contiguous();
+
+    onnx::ModelProto proto;
+    startModel(proto, "NeuroHand ShallowConvNet encoder: (N,12,1,250) normalised window -> "
+                      "log mean-power features");
+    onnx::GraphProto* graph = proto.mutable_graph();
+    graph->set_name("shallow_encoder");
+    GraphWriter g(graph, precision);
+    g.io(graph->add_input(), "window", {-1, o.channels, 1, o.samples});
+    const std::string wName =
+        g.weight("conv_w", {w.size(0), w.size(1), w.size(2), w.size(3)}, w.data_ptr<float>());
+    const std::string bName = g.weight("conv_b", {bias.size(0)}, bias.data_ptr<float>());
+    onnx::NodeProto* c = g.node("Conv", {"window", wName, bName}, {"conv"});
+    GraphWriter::intsAttribute(c, "kernel_shape", {1, o.temporalKernel});
+    GraphWriter::intsAttribute(c, "pads", {0, 0, 0, 0});
+    GraphWriter::intsAttribute(c, "strides", {1, 1});
+    GraphWriter::intsAttribute(c, "dilations", {1, 1});
+    GraphWriter::intAttribute(c, "group", 1);
+    g.node("Mul", {"conv", "conv"}, {"square"});
+    onnx::NodeProto* p = g.node("AveragePool", {"square"}, {"power"});
+    GraphWriter::intsAttribute(p, "kernel_shape", {1, o.poolKernel});
+    GraphWriter::intsAttribute(p, "strides", {1, o.poolStride});
+    GraphWriter::intsAttribute(p, "pads", {0, 0, 0, 0});
+    // log(x + ε) rather than Clip: OpenCV 4.6 imports Clip only in its opset-6 attribute form.
+    const std::string epsName = g.constant("log_eps", {1}, {static_cast<float>(o.logEpsilon)});
+    g.node("Add", {"power", epsName}, {"power_eps"});
+    g.node("Log", {"power_eps"}, {"log_power"});
+    onnx::NodeProto* flatten = g.node("Flatten", {"log_power"}, {"latent"});
+    GraphWriter::intAttribute(flatten, "axis", 1);
+    g.io(graph->add_output(), "latent", {-1, model->latentDims()});
+    return saveModel(proto, path);
 }
 
 } // namespace neurohand::trainer

@@ -14,8 +14,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <iomanip>
 #include <ostream>
+#include <set>
 #include <sstream>
 
 namespace neurohand::trainer {
@@ -58,25 +60,56 @@ nlohmann::json toJson(const model::Estimate& e) {
     return {{"value", e.value}, {"ci95", {e.low, e.high}}};
 }
 
+// The trained network behind one interface: export, libtorch reference latents, summary.
+struct TrainedEncoder {
+    int bestEpoch = 0;
+    int epochsRun = 0;
+    double seconds = 0.0;
+    std::function<Result<void>(const fs::path&, OnnxPrecision)> exportOnnx;
+    std::function<model::FeatureMatrix(const model::WindowDataset&,
+                                       const std::vector<std::size_t>&)>
+        encodeWithTorch;
+};
+
 } // namespace
+
+const char* toString(EncoderKind kind) noexcept {
+    return kind == EncoderKind::Shallow ? "shallow" : "cae";
+}
 
 std::string trainUsage() {
     return "Usage: neurohand-train --data FILE... --labels RULE --out BUNDLE [options]\n"
-           "Trains the supervised convolutional autoencoder and a classifier on its latents,\n"
-           "and writes a model bundle (encoder.onnx, encoder_fp16.onnx, classifier.xml,\n"
-           "preprocess.json, model.json).\n\n"
+           "Trains an encoder (the supervised convolutional autoencoder, or a ShallowConvNet)\n"
+           "and a classifier on its latents, and writes a model bundle (encoder.onnx,\n"
+           "encoder_fp16.onnx, classifier.xml, preprocess.json, model.json).\n\n"
            "  --data FILE...          labelled recordings "
            "(EDF/BDF/GDF/BrainVision/XDF/WAY-EEG-GAL)\n"
            "  --labels RULE           eegmmidb | way-eeg-gal | T0=rest,T1=move,... (default "
            "eegmmidb)\n"
            "  --out BUNDLE            bundle folder to create\n"
            "  --overwrite             replace an existing bundle\n"
+           "  --encoder cae|shallow   the network producing the latent (default cae):\n"
+           "                          cae = the method's supervised convolutional autoencoder;\n"
+           "                          shallow = ShallowConvNet (Schirrmeister et al. 2017):\n"
+           "                          temporal conv -> spatial conv -> batch norm -> square ->\n"
+           "                          mean-pool -> log, trained with a linear head\n"
+           "                          (cross-entropy); latent = the log-power features\n"
            "  --seed S                random seed (default 1)\n"
            "  --epochs N              supervised epochs (default 60)\n"
+           "  --dropout P             cae: before the latent and in the head; shallow: before\n"
+           "                          the head (default 0.5)\n"
+           "  CAE only:\n"
            "  --lambda L              loss = MSE + L * cross-entropy (default 1)\n"
            "  --latent D              latent size (default 64)\n"
-           "  --dropout P             dropout before the latent and in the head (default 0.5)\n"
            "  --global-pool           average the last conv block over time before the latent\n"
+           "  --pretrain FILE...      recordings for reconstruction-only pre-training\n"
+           "  --pretrain-epochs N     epochs of that pre-training (default 0)\n"
+           "  ShallowConvNet only (latent = filters x pooled steps, 40 x 11 = 440 by default):\n"
+           "  --shallow-filters N     temporal and spatial filters (default 40)\n"
+           "  --shallow-kernel K      temporal kernel, samples at 250 Hz (default 25)\n"
+           "  --shallow-pool K        mean-pool length, samples (default 75)\n"
+           "  --shallow-stride S      mean-pool stride, samples (default 15)\n"
+           "  Both:\n"
            "  --lr R                  AdamW learning rate (default 1e-3)\n"
            "  --weight-decay W        AdamW weight decay (default 1e-2)\n"
            "  --batch B               batch size (default 64)\n"
@@ -85,8 +118,6 @@ std::string trainUsage() {
            "  --channel-dropout P     probability of zeroing a channel (default 0.1)\n"
            "  --hop SEC               hop between window starts (default 0.25)\n"
            "  --notch HZ              mains notch (default none)\n"
-           "  --pretrain FILE...      recordings for reconstruction-only pre-training\n"
-           "  --pretrain-epochs N     epochs of that pre-training (default 0)\n"
            "  --classifier KIND       classifier on the latents (default adaboost-real); the\n"
            "                          window decoders mdm, csp+KIND and ts+KIND are trained by\n"
            "                          neurohand-cli train itself, without libtorch\n"
@@ -102,8 +133,16 @@ Result<TrainCommand> parseTrainArguments(std::span<const std::string> arguments)
     TrainCommand c;
     model::SplitOptions split;
     bool haveSplit = false;
+    std::set<std::string> caeOnly;
+    std::set<std::string> shallowOnly;
     for (std::size_t i = 0; i < arguments.size(); ++i) {
         const std::string& option = arguments[i];
+        if (option == "--lambda" || option == "--latent" || option == "--global-pool" ||
+            option == "--pretrain" || option == "--pretrain-epochs") {
+            caeOnly.insert(option);
+        } else if (option.starts_with("--shallow-")) {
+            shallowOnly.insert(option);
+        }
         const auto many = [&]() {
             std::vector<std::string> values;
             while (i + 1 < arguments.size() && !arguments[i + 1].starts_with("--")) {
@@ -170,7 +209,25 @@ Result<TrainCommand> parseTrainArguments(std::span<const std::string> arguments)
                 target = *v;
             }
         };
-        if (option == "--labels") {
+        if (option == "--encoder") {
+            if (*value == "cae") {
+                c.encoder = EncoderKind::Cae;
+            } else if (*value == "shallow") {
+                c.encoder = EncoderKind::Shallow;
+            } else {
+                return fail(ErrorCode::InvalidInput,
+                            "--encoder: '" + *value + "' is not cae or shallow");
+            }
+        } else if (option == "--shallow-filters") {
+            setInt(c.shallow.temporalFilters, 1);
+            c.shallow.spatialFilters = c.shallow.temporalFilters;
+        } else if (option == "--shallow-kernel") {
+            setInt(c.shallow.temporalKernel, 1);
+        } else if (option == "--shallow-pool") {
+            setInt(c.shallow.poolKernel, 1);
+        } else if (option == "--shallow-stride") {
+            setInt(c.shallow.poolStride, 1);
+        } else if (option == "--labels") {
             c.labels = *value;
         } else if (option == "--out") {
             c.out = *value;
@@ -187,6 +244,7 @@ Result<TrainCommand> parseTrainArguments(std::span<const std::string> arguments)
             setInt(c.cae.latentDims, 2);
         } else if (option == "--dropout") {
             setNumber(c.cae.dropout, 0.0, 0.95);
+            c.shallow.dropout = c.cae.dropout;
         } else if (option == "--lr") {
             setNumber(c.train.learningRate, 1e-7, 1.0);
         } else if (option == "--weight-decay") {
@@ -247,6 +305,16 @@ Result<TrainCommand> parseTrainArguments(std::span<const std::string> arguments)
     }
     if (c.out.empty()) {
         return fail(ErrorCode::InvalidInput, "--out: the bundle folder is needed");
+    }
+    const auto& mismatched = c.encoder == EncoderKind::Shallow ? caeOnly : shallowOnly;
+    if (!mismatched.empty()) {
+        return fail(ErrorCode::InvalidInput,
+                    *mismatched.begin() + ": not an option of --encoder " + toString(c.encoder));
+    }
+    if (c.encoder == EncoderKind::Shallow && shallowPooledLength(c.shallow) < 1) {
+        return fail(ErrorCode::InvalidInput, "--shallow-kernel/--shallow-pool: a " +
+                                                 std::to_string(c.shallow.samples) +
+                                                 "-sample window leaves no pooling step");
     }
     auto spec = model::parseWindowDecoder(c.classifier);
     if (!spec) {
@@ -337,8 +405,9 @@ Result<void> runTrainCommand(const TrainCommand& command, std::ostream& log, boo
     config.normMean = norm.mean;
     config.normStd = norm.std;
 
+    const bool shallow = command.encoder == EncoderKind::Shallow;
     model::WindowDataset unlabelled;
-    if (!command.pretrain.empty() && command.train.pretrainEpochs > 0) {
+    if (!shallow && !command.pretrain.empty() && command.train.pretrainEpochs > 0) {
         auto pre =
             model::loadLabelledWindows(command.pretrain, *rule, config, windowOptions, false);
         if (!pre) {
@@ -362,8 +431,14 @@ Result<void> runTrainCommand(const TrainCommand& command, std::ostream& log, boo
             log << "\r\033[K";
         }
         log << (r.pretraining ? "pretrain " : "epoch ") << std::setw(3) << r.epoch << '/'
-            << r.epochs << "  mse " << fixed(r.trainMse, 4);
-        if (!r.pretraining) {
+            << r.epochs;
+        if (shallow) {
+            log << "  ce " << fixed(r.trainCe, 4) << "  | val ce " << fixed(r.validationCe, 4)
+                << " acc " << fixed(r.validationAccuracy, 3) << (r.improved ? " *" : "  ");
+        } else {
+            log << "  mse " << fixed(r.trainMse, 4);
+        }
+        if (!r.pretraining && !shallow) {
             log << "  ce " << fixed(r.trainCe, 4) << "  | val mse " << fixed(r.validationMse, 4)
                 << " ce " << fixed(r.validationCe, 4) << " acc " << fixed(r.validationAccuracy, 3)
                 << (r.improved ? " *" : "  ");
@@ -381,14 +456,44 @@ Result<void> runTrainCommand(const TrainCommand& command, std::ostream& log, boo
             log.flush();
         };
     }
-    auto trained =
-        trainCae(dataset, train, validation, unlabelled, command.cae, command.train, progress);
-    if (!trained) {
-        return std::unexpected(trained.error());
+    TrainedEncoder trained;
+    if (shallow) {
+        auto net =
+            trainShallow(dataset, train, validation, command.shallow, command.train, progress);
+        if (!net) {
+            return std::unexpected(net.error());
+        }
+        trained.bestEpoch = net->bestEpoch;
+        trained.epochsRun = net->epochsRun;
+        trained.seconds = net->seconds;
+        trained.exportOnnx = [m = net->model](const fs::path& p, OnnxPrecision precision) mutable {
+            return exportEncoderOnnx(m, p, precision);
+        };
+        trained.encodeWithTorch = [m = net->model](const model::WindowDataset& d,
+                                                   const std::vector<std::size_t>& idx) mutable {
+            return encodeWithTorch(m, d, idx);
+        };
+    } else {
+        auto cae =
+            trainCae(dataset, train, validation, unlabelled, command.cae, command.train, progress);
+        if (!cae) {
+            return std::unexpected(cae.error());
+        }
+        trained.bestEpoch = cae->bestEpoch;
+        trained.epochsRun = cae->epochsRun;
+        trained.seconds = cae->seconds;
+        trained.exportOnnx = [m = cae->model](const fs::path& p, OnnxPrecision precision) mutable {
+            return exportEncoderOnnx(m, p, precision);
+        };
+        trained.encodeWithTorch = [m = cae->model](const model::WindowDataset& d,
+                                                   const std::vector<std::size_t>& idx) mutable {
+            return encodeWithTorch(m, d, idx);
+        };
     }
-    const double trainSeconds = trained->seconds;
-    log << "neurohand-train: CAE trained in " << fixed(trainSeconds, 1) << " s, best epoch "
-        << trained->bestEpoch << " of " << trained->epochsRun << '\n';
+    const double trainSeconds = trained.seconds;
+    log << "neurohand-train: " << (shallow ? "ShallowConvNet" : "CAE") << " trained in "
+        << fixed(trainSeconds, 1) << " s, best epoch " << trained.bestEpoch << " of "
+        << trained.epochsRun << '\n';
 
     // Export to a scratch folder, then check OpenCV dnn reproduces the libtorch latents.
     const fs::path scratch =
@@ -405,10 +510,10 @@ Result<void> runTrainCommand(const TrainCommand& command, std::ostream& log, boo
     } cleanup{scratch};
     const fs::path onnx32 = scratch / model::kEncoderFile;
     const fs::path onnx16 = scratch / model::kEncoderFp16File;
-    if (auto ok = exportEncoderOnnx(trained->model, onnx32, OnnxPrecision::Float32); !ok) {
+    if (auto ok = trained.exportOnnx(onnx32, OnnxPrecision::Float32); !ok) {
         return ok;
     }
-    if (auto ok = exportEncoderOnnx(trained->model, onnx16, OnnxPrecision::Float16); !ok) {
+    if (auto ok = trained.exportOnnx(onnx16, OnnxPrecision::Float16); !ok) {
         return ok;
     }
     auto encoder = model::OnnxEncoder::load(onnx32, command.cae.channels, command.cae.samples);
@@ -419,7 +524,7 @@ Result<void> runTrainCommand(const TrainCommand& command, std::ostream& log, boo
     for (std::size_t i = 0; i < all.size(); ++i) {
         all[i] = i;
     }
-    const model::FeatureMatrix torchLatents = encodeWithTorch(trained->model, dataset, all);
+    const model::FeatureMatrix torchLatents = trained.encodeWithTorch(dataset, all);
     auto latents = encoder->encodeAll(dataset.samples);
     if (!latents) {
         return std::unexpected(latents.error());
@@ -508,34 +613,51 @@ Result<void> runTrainCommand(const TrainCommand& command, std::ostream& log, boo
     }
     info.windowsPerClass = {{"rest", perClass[0]}, {"move", perClass[1]}};
     info.training = {{"side", sideDescription},
+                     {"encoder_kind", toString(command.encoder)},
                      {"windows_total", dataset.size()},
                      {"seed", command.train.seed},
                      {"epochs_max", command.train.epochs},
-                     {"epochs_run", trained->epochsRun},
-                     {"best_epoch", trained->bestEpoch},
-                     {"pretrain_epochs", unlabelled.empty() ? 0 : command.train.pretrainEpochs},
-                     {"pretrain_windows", unlabelled.size()},
-                     {"lambda", command.train.lambda},
+                     {"epochs_run", trained.epochsRun},
+                     {"best_epoch", trained.bestEpoch},
                      {"learning_rate", command.train.learningRate},
                      {"weight_decay", command.train.weightDecay},
                      {"batch_size", command.train.batchSize},
                      {"patience", command.train.patience},
-                     {"dropout", command.cae.dropout},
                      {"noise_std", command.train.noiseStd},
                      {"channel_dropout", command.train.channelDropout},
                      {"hop_sec", command.hopSec},
-                     {"latent_dims", command.cae.latentDims},
-                     {"filters", command.cae.filters},
-                     {"kernels", command.cae.kernels},
-                     {"pool", command.cae.pool},
-                     {"global_pool", command.cae.globalPool},
                      {"threads", command.train.threads},
-                     {"cae_train_seconds", trainSeconds},
+                     {"encoder_train_seconds", trainSeconds},
                      {"classifier_params", model::toString(best->params())},
                      {"onnx_fp32_max_abs_diff", maxDiff},
                      {"encoder_fp16",
                       "float16 weights cast to float32 in the graph; OpenCV 4.6 dnn cannot "
                       "import FLOAT16 initializers, so the run time uses encoder.onnx"}};
+    if (shallow) {
+        const ShallowOptions& o = command.shallow;
+        info.training["shallow"] = {
+            {"loss", "balanced cross-entropy of a linear head on the latent"},
+            {"temporal_filters", o.temporalFilters},
+            {"temporal_kernel", o.temporalKernel},
+            {"spatial_filters", o.spatialFilters},
+            {"pool_kernel", o.poolKernel},
+            {"pool_stride", o.poolStride},
+            {"pooled_length", shallowPooledLength(o)},
+            {"log_epsilon", o.logEpsilon},
+            {"dropout", o.dropout},
+            {"latent", "log mean-power features, filter-major (filter * pooled_length + step)"}};
+    } else {
+        info.training["pretrain_epochs"] = unlabelled.empty() ? 0 : command.train.pretrainEpochs;
+        info.training["pretrain_windows"] = unlabelled.size();
+        info.training["lambda"] = command.train.lambda;
+        info.training["dropout"] = command.cae.dropout;
+        info.training["latent_dims"] = command.cae.latentDims;
+        info.training["filters"] = command.cae.filters;
+        info.training["kernels"] = command.cae.kernels;
+        info.training["pool"] = command.cae.pool;
+        info.training["global_pool"] = command.cae.globalPool;
+        info.training["cae_train_seconds"] = trainSeconds;
+    }
     info.metrics = {{"protocol", "validation = held-out blocks of the training files (grouped; "
                                  "not an independent test)"},
                     {"train_accuracy", trainAcc},

@@ -1,13 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The exported ONNX encoder run by OpenCV dnn reproduces the libtorch encoder on real windows;
-// training is deterministic for a seed; the command line is checked.
+// The exported ONNX encoders (CAE and ShallowConvNet) run by OpenCV dnn reproduce the libtorch
+// encoders on real windows; training is deterministic for a seed; the command line is checked;
+// a ShallowConvNet bundle written by the command loads and decodes.
 #include "shared_data.h"
 
 #include <neurohand/engine/data/label_rule.h>
+#include <neurohand/engine/model/bundle.h>
 #include <neurohand/engine/model/encoder.h>
 #include <neurohand/engine/model/windows_io.h>
 #include <neurohand/trainer/cae.h>
 #include <neurohand/trainer/onnx_export.h>
+#include <neurohand/trainer/shallow.h>
 #include <neurohand/trainer/train_command.h>
 
 #include <gtest/gtest.h>
@@ -19,6 +22,8 @@
 #include <filesystem>
 #include <fstream>
 #include <numeric>
+#include <set>
+#include <sstream>
 
 using namespace neurohand;
 using namespace neurohand::engine;
@@ -187,6 +192,168 @@ TEST(Trainer, FileWithoutTheRequestedLabelsIsBadInputAndLeavesNoBundle) {
     EXPECT_EQ(r.error().code, ErrorCode::InvalidInput);
     EXPECT_NE(r.error().detail.find("no 'move' windows"), std::string::npos) << r.error().detail;
     EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Trainer, ShallowOnnxEncoderOnOpenCvMatchesLibtorchOnRealWindows) {
+    NEUROHAND_REQUIRE_DATA("eegmmidb/S001/S001R03.edf");
+    const model::WindowDataset d = realWindows();
+    std::vector<std::size_t> train;
+    std::vector<std::size_t> validation;
+    for (std::size_t i = 0; i < d.size(); ++i) {
+        (i % 5 == 0 ? validation : train).push_back(i);
+    }
+    const trainer::ShallowOptions shape; // the published shape: 40 filters, 25 / 75 / 15
+    ASSERT_EQ(trainer::shallowPooledLength(shape), 11);
+    auto trained = trainer::trainShallow(d, train, validation, shape, quickOptions());
+    ASSERT_TRUE(trained) << trained.error().detail;
+    EXPECT_EQ(trained->model->latentDims(), 440);
+    EXPECT_GT(trained->model->norm->running_var.sub(1.0).abs().max().item<double>(), 1e-3);
+    const fs::path dir =
+        fs::temp_directory_path() / ("nh_trainer_shallow_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    ASSERT_TRUE(trainer::exportEncoderOnnx(trained->model, dir / "s32.onnx"));
+    ASSERT_TRUE(trainer::exportEncoderOnnx(trained->model, dir / "s16.onnx",
+                                           trainer::OnnxPrecision::Float16));
+    // Only operators OpenCV 4.6 dnn imports; the two convolutions and BatchNorm are one Conv.
+    onnx::ModelProto m32;
+    std::ifstream in32(dir / "s32.onnx", std::ios::binary);
+    ASSERT_TRUE(m32.ParseFromIstream(&in32));
+    std::vector<std::string> ops;
+    for (const auto& node : m32.graph().node()) {
+        ops.push_back(node.op_type());
+    }
+    EXPECT_EQ(ops,
+              (std::vector<std::string>{"Conv", "Mul", "AveragePool", "Add", "Log", "Flatten"}));
+    auto e32 = model::OnnxEncoder::load(dir / "s32.onnx", 12, 250);
+    ASSERT_TRUE(e32) << e32.error().detail;
+    EXPECT_EQ(e32->latentDims(), 440);
+    std::vector<std::size_t> all(d.size());
+    std::iota(all.begin(), all.end(), 0);
+    const model::FeatureMatrix reference = trainer::encodeWithTorch(trained->model, d, all);
+    auto latents = e32->encodeAll(d.samples);
+    ASSERT_TRUE(latents);
+    const double maxDiff = (reference - *latents).cwiseAbs().maxCoeff();
+    EXPECT_LT(maxDiff, 1e-4) << "FP32 ONNX on OpenCV dnn vs libtorch";
+    // Log powers of normalised EEG: finite, spread over several units, not a constant.
+    EXPECT_TRUE(reference.allFinite());
+    EXPECT_GT(reference.maxCoeff() - reference.minCoeff(), 1.0F);
+    // FP16 copy: every learned weight is cast back once; the log epsilon stays float32.
+    onnx::ModelProto m16;
+    std::ifstream in16(dir / "s16.onnx", std::ios::binary);
+    ASSERT_TRUE(m16.ParseFromIstream(&in16));
+    int casts = 0;
+    int halves = 0;
+    for (const auto& node : m16.graph().node()) {
+        casts += node.op_type() == "Cast" ? 1 : 0;
+    }
+    for (const auto& t : m16.graph().initializer()) {
+        halves += t.data_type() == onnx::TensorProto::FLOAT16 ? 1 : 0;
+    }
+    EXPECT_EQ(halves, 2);
+    EXPECT_EQ(casts, 2);
+    fs::remove_all(dir);
+}
+
+TEST(Trainer, ShallowDeterministicForASeed) {
+    NEUROHAND_REQUIRE_DATA("eegmmidb/S001/S001R03.edf");
+    const model::WindowDataset d = realWindows();
+    std::vector<std::size_t> train(d.size());
+    std::iota(train.begin(), train.end(), 0);
+    trainer::TrainOptions o = quickOptions();
+    o.epochs = 1;
+    trainer::ShallowOptions small;
+    small.temporalFilters = 8;
+    small.spatialFilters = 8;
+    auto a = trainer::trainShallow(d, train, {}, small, o);
+    auto b = trainer::trainShallow(d, train, {}, small, o);
+    ASSERT_TRUE(a && b);
+    const std::vector<std::size_t> some = {0, 7, 42};
+    const model::FeatureMatrix za = trainer::encodeWithTorch(a->model, d, some);
+    EXPECT_EQ((za - trainer::encodeWithTorch(b->model, d, some)).cwiseAbs().maxCoeff(), 0.0F);
+    EXPECT_EQ(za.cols(), 8 * 11);
+}
+
+TEST(Trainer, ShallowBundleFromTheCommandLoadsAndDecodes) {
+    NEUROHAND_REQUIRE_DATA("eegmmidb/S001/S001R03.edf");
+    const fs::path out =
+        fs::temp_directory_path() / ("nh_trainer_shallow_bundle_" + std::to_string(::getpid()));
+    const std::vector<std::string> arguments = {
+        "--data",       test::sharedDataFile("eegmmidb/S001/S001R03.edf").string(),
+        "--out",        out.string(),
+        "--encoder",    "shallow",
+        "--epochs",     "3",
+        "--hop",        "0.5",
+        "--threads",    "1",
+        "--classifier", "lda-shrinkage",
+        "--overwrite"};
+    auto command = trainer::parseTrainArguments(arguments);
+    ASSERT_TRUE(command) << command.error().detail;
+    EXPECT_EQ(command->encoder, trainer::EncoderKind::Shallow);
+    std::ostringstream log;
+    auto ok = trainer::runTrainCommand(*command, log, false);
+    ASSERT_TRUE(ok) << ok.error().message() << "\n" << log.str();
+    EXPECT_NE(log.str().find("ShallowConvNet trained"), std::string::npos) << log.str();
+    auto bundle = model::ModelBundle::load(out);
+    ASSERT_TRUE(bundle) << bundle.error().detail;
+    EXPECT_TRUE(bundle->hasEncoder());
+    EXPECT_EQ(bundle->info().latentDims, 440);
+    EXPECT_EQ(bundle->info().training.value("encoder_kind", ""), "shallow");
+    EXPECT_LT(bundle->info().training.value("onnx_fp32_max_abs_diff", 1.0), 1e-4);
+    EXPECT_EQ(bundle->info().training.at("shallow").value("temporal_filters", 0), 40);
+    EXPECT_FALSE(bundle->info().training.contains("lambda")); // a CAE-only setting
+    // Decodes real, preprocessed and normalised windows as the station does.
+    auto rule = data::LabelRule::parse("eegmmidb");
+    data::WindowOptions windowOptions;
+    windowOptions.hopSec = 0.5;
+    dsp::PreprocessConfig config = bundle->preprocess();
+    config.normMean.clear();
+    config.normStd.clear();
+    auto windows = model::loadLabelledWindows({test::sharedDataFile("eegmmidb/S001/S001R03.edf")},
+                                              *rule, config, windowOptions);
+    ASSERT_TRUE(windows) << windows.error().detail;
+    model::normalise(*windows, {bundle->preprocess().normMean, bundle->preprocess().normStd});
+    std::set<int> classes;
+    for (std::size_t i = 0; i < windows->size(); i += 5) {
+        auto p = bundle->probability(windows->samples[i]);
+        ASSERT_TRUE(p) << p.error().detail;
+        EXPECT_GE(*p, 0.0);
+        EXPECT_LE(*p, 1.0);
+        classes.insert(*p >= 0.5 ? 1 : 0);
+    }
+    EXPECT_EQ(classes.size(), 2U) << "a fitted LDA on the log powers separates some windows";
+    fs::remove_all(out);
+}
+
+TEST(Trainer, EncoderOptionsOfTheOtherKindAreRejected) {
+    const std::vector<std::string> shallowWithLambda = {
+        "--data", "a.edf", "--out", "m", "--lambda", "2", "--encoder", "shallow"};
+    auto c = trainer::parseTrainArguments(shallowWithLambda);
+    ASSERT_FALSE(c);
+    EXPECT_NE(c.error().detail.find("--lambda"), std::string::npos) << c.error().detail;
+    const std::vector<std::string> caeWithShallow = {
+        "--data", "a.edf", "--out", "m", "--shallow-filters", "8"};
+    c = trainer::parseTrainArguments(caeWithShallow);
+    ASSERT_FALSE(c);
+    EXPECT_NE(c.error().detail.find("--shallow-filters"), std::string::npos) << c.error().detail;
+    const std::vector<std::string> unknown = {"--data", "a.edf", "--out", "m", "--encoder", "x"};
+    c = trainer::parseTrainArguments(unknown);
+    ASSERT_FALSE(c);
+    EXPECT_NE(c.error().detail.find("--encoder"), std::string::npos);
+    const std::vector<std::string> tooShort = {"--data",    "a.edf",   "--out",          "m",
+                                               "--encoder", "shallow", "--shallow-pool", "300"};
+    c = trainer::parseTrainArguments(tooShort);
+    ASSERT_FALSE(c);
+    const std::vector<std::string> good = {
+        "--data", "a.edf",     "--out", "m", "--encoder", "shallow", "--shallow-filters",
+        "8",      "--dropout", "0.3"};
+    c = trainer::parseTrainArguments(good);
+    ASSERT_TRUE(c) << c.error().detail;
+    EXPECT_EQ(c->shallow.temporalFilters, 8);
+    EXPECT_EQ(c->shallow.spatialFilters, 8);
+    EXPECT_DOUBLE_EQ(c->shallow.dropout, 0.3);
+    EXPECT_EQ(trainer::parseTrainArguments(std::vector<std::string>{"--data", "a", "--out", "m"})
+                  ->encoder,
+              trainer::EncoderKind::Cae);
 }
 
 } // namespace

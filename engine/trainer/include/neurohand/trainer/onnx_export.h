@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Writes the CAE encoder as an ONNX graph of 2-D operators (Conv [1,k] with batch normalisation
-// folded in, LeakyRelu, MaxPool [1,p], Flatten, Gemm) that OpenCV 4.6 dnn imports.
+// Writes an encoder as an ONNX graph of 2-D operators that OpenCV 4.6 dnn imports: the CAE as
+// Conv [1,k] with batch normalisation folded in, LeakyRelu, MaxPool [1,p], Flatten, Gemm; the
+// ShallowConvNet as one Conv [1,k] (both convolutions and the batch normalisation folded), Mul
+// (square), AveragePool [1,p], Add (ε), Log, Flatten.
 #pragma once
 
 #include <neurohand/engine/error.h>
 #include <neurohand/trainer/cae.h>
+#include <neurohand/trainer/shallow.h>
 
 #include <filesystem>
 
@@ -21,6 +24,14 @@ enum class OnnxPrecision {
 /// folded into the preceding convolution) to `path`. Input "window" (N, channels, 1, samples),
 /// output "latent" (N, latentDims), N dynamic. Io when the file cannot be written.
 [[nodiscard]] Result<void> exportEncoderOnnx(Cae& model, const std::filesystem::path& path,
+                                             OnnxPrecision precision = OnnxPrecision::Float32);
+
+/// Exports `model`'s encoder (eval mode; the temporal and spatial convolutions and the batch
+/// normalisation folded into one Conv [1, temporalKernel]) to `path`. Input "window"
+/// (N, channels, 1, samples), output "latent" (N, latentDims()): the log mean-power features,
+/// filter-major (f · pooledLength + t), as libtorch's flatten. In FP16 mode only the learned
+/// weights are float16; the log ε stays float32. Io when the file cannot be written.
+[[nodiscard]] Result<void> exportEncoderOnnx(ShallowNet& model, const std::filesystem::path& path,
                                              OnnxPrecision precision = OnnxPrecision::Float32);
 
 } // namespace neurohand::trainer

@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // What `neurohand-train` (and `neurohand-cli train`, which runs it) does: recordings → windows →
-// CAE → ONNX encoder → classifier on the latents → model bundle.
+// encoder (the CAE, or a ShallowConvNet) → ONNX encoder → classifier on the latents → bundle.
 #pragma once
 
 #include <neurohand/engine/error.h>
 #include <neurohand/engine/model/splits.h>
 #include <neurohand/trainer/cae.h>
+#include <neurohand/trainer/shallow.h>
 
 #include <filesystem>
 #include <iosfwd>
@@ -15,6 +16,15 @@
 #include <vector>
 
 namespace neurohand::trainer {
+
+/// Which network produces the latent.
+enum class EncoderKind {
+    Cae,     ///< the method's supervised convolutional autoencoder (default)
+    Shallow, ///< ShallowConvNet-style log band-power features
+};
+
+/// "cae" or "shallow" (the names of --encoder and of model.json training.encoder_kind).
+[[nodiscard]] const char* toString(EncoderKind kind) noexcept;
 
 /// Parsed command line of neurohand-train.
 struct TrainCommand {
@@ -27,7 +37,9 @@ struct TrainCommand {
     double notchHz = 0.0;
     std::string classifier = "adaboost-real";
     double validationFraction = 0.15;
+    EncoderKind encoder = EncoderKind::Cae;
     CaeOptions cae;
+    ShallowOptions shallow;
     TrainOptions train;
     /// When set, train only on the training side of fold `foldIndex` of this protocol, computed
     /// on the windows of `data` exactly as `neurohand-cli compare` computes it.
@@ -38,7 +50,8 @@ struct TrainCommand {
 
 /// Parses arguments (without the program name). Multi-valued options (--data, --pretrain,
 /// --train-files, --test-files) take every following argument up to the next "--option".
-/// InvalidInput naming the option on unknown options, missing or malformed values.
+/// InvalidInput naming the option on unknown options, missing or malformed values, and on an
+/// option of one encoder kind given with the other (e.g. --lambda with --encoder shallow).
 [[nodiscard]] Result<TrainCommand> parseTrainArguments(std::span<const std::string> arguments);
 
 /// Help text.
