@@ -5,6 +5,7 @@
 #include <neurohand/engine/model/bundle.h>
 #include <neurohand/engine/model/classifier.h>
 #include <neurohand/engine/model/features.h>
+#include <neurohand/engine/model/recentre.h>
 
 #include <benchmark/benchmark.h>
 
@@ -103,6 +104,44 @@ void BM_CspLda(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_CspLda)->Unit(benchmark::kMicrosecond)->Repetitions(10)->ReportAggregatesOnly(true);
+
+// A window decoder of the given feature kind and classifier, fitted on synthetic windows; one
+// decision = features of one window (re-centring included: a 12x12 whitening product) + class.
+void windowDecoder(benchmark::State& state, const char* featureKind, const char* classifier) {
+    WindowDataset d;
+    for (int i = 0; i < 200; ++i) {
+        SampleMatrix w = window(static_cast<std::uint32_t>(100 + i));
+        w.row(i % 2 == 0 ? 2 : 9) *= 2.0F;
+        d.add(std::move(w), i % 2, i, "synthetic", i);
+    }
+    std::vector<std::size_t> all(d.size());
+    std::iota(all.begin(), all.end(), 0);
+    auto extractor = makeFeatureExtractor(featureKind);
+    (void)(*extractor)->fit(d, all);
+    auto model = makeClassifier(classifier);
+    (void)(*model)->fit(*(*extractor)->transform(d, all), labelsAt(d, all));
+    const Eigen::MatrixXf recentring = Eigen::MatrixXf::Identity(12, 12);
+    const SampleMatrix raw = window(4);
+    for (auto _ : state) {
+        SampleMatrix w = raw;
+        applyRecentring(w, recentring);
+        const Eigen::VectorXf f = *(*extractor)->extract(w);
+        benchmark::DoNotOptimize((*model)->probability(
+            std::span<const float>(f.data(), static_cast<std::size_t>(f.size()))));
+    }
+}
+BENCHMARK_CAPTURE(windowDecoder, fbcsp_lda, "fbcsp", "lda-shrinkage")
+    ->Unit(benchmark::kMicrosecond)
+    ->Repetitions(10)
+    ->ReportAggregatesOnly(true);
+BENCHMARK_CAPTURE(windowDecoder, fbts_logreg, "fb-tangent-space", "logreg")
+    ->Unit(benchmark::kMicrosecond)
+    ->Repetitions(10)
+    ->ReportAggregatesOnly(true);
+BENCHMARK_CAPTURE(windowDecoder, mdm, "covariance", "mdm")
+    ->Unit(benchmark::kMicrosecond)
+    ->Repetitions(10)
+    ->ReportAggregatesOnly(true);
 
 } // namespace
 

@@ -31,19 +31,6 @@ Result<Eigen::Index> commonChannels(const WindowDataset& dataset,
     return channels;
 }
 
-// OpenCV's own Eigen bridge (opencv2/core/eigen.hpp) copies the values; CV_64F.
-cv::Mat toMat(const Eigen::MatrixXd& m) {
-    cv::Mat out;
-    cv::eigen2cv(m, out);
-    return out;
-}
-
-Eigen::MatrixXd fromMat(const cv::Mat& m) {
-    Eigen::MatrixXd out;
-    cv::cv2eigen(m, out); // converts any depth to double
-    return out;
-}
-
 Result<void> checkWindow(const std::string& kind, int channels, const SampleMatrix& window) {
     if (channels == 0) {
         return fail(ErrorCode::InvalidInput, kind + " used before fit");

@@ -64,18 +64,6 @@ double mutualInformation(const std::vector<float>& values, const std::vector<int
     return mi;
 }
 
-cv::Mat toMat(const Eigen::MatrixXd& m) {
-    cv::Mat out;
-    cv::eigen2cv(m, out);
-    return out;
-}
-
-Eigen::MatrixXd fromMat(const cv::Mat& m) {
-    Eigen::MatrixXd out;
-    cv::cv2eigen(m, out);
-    return out;
-}
-
 Eigen::MatrixXd bandsMatrix(const FilterBank& bank) {
     Eigen::MatrixXd out(static_cast<Eigen::Index>(bank.bands().size()), 2);
     for (std::size_t b = 0; b < bank.bands().size(); ++b) {
@@ -410,6 +398,18 @@ void FbTangentSpaceExtractor::setState(FilterBank bank, std::vector<Eigen::Matri
     for (const auto& r : m_references) {
         m_invSqrt.push_back(spdInvSqrt(r));
     }
+}
+
+cv::Mat toMat(const Eigen::MatrixXd& m) {
+    cv::Mat out;
+    cv::eigen2cv(m, out);
+    return out;
+}
+
+Eigen::MatrixXd fromMat(const cv::Mat& m) {
+    Eigen::MatrixXd out;
+    cv::cv2eigen(m, out); // converts any depth to double
+    return out;
 }
 
 Result<std::unique_ptr<FeatureExtractor>> loadFilterBankExtractor(const cv::FileStorage& fs,

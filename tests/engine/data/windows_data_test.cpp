@@ -30,6 +30,7 @@ TEST(WindowsRealData, EegmmidbTaskRunGives208LabelledWindows) {
     ASSERT_TRUE(rule);
     WindowOptions options;
     options.hopSec = 0.5;
+    options.cueOffsetSec = 0.0; // counted from each block's onset
     const auto set = extractWindows(*processed, *rule, options);
     ASSERT_TRUE(set) << set.error().message();
     EXPECT_EQ(set->candidates, 208U);
