@@ -292,6 +292,21 @@ private:
             return;
         }
         m_readiness = hand.readiness;
+        if (hand.readiness == HandReadiness::Ready) {
+            m_wasReady = true;
+        }
+        if (hand.readiness == HandReadiness::Latched && m_wasReady) {
+            // Latched while the session ran (watchdog, e-stop button, stall, brown-out): the
+            // hand may have stopped anywhere, so --clear-estop-confirmed, which speaks for the
+            // hand as found at connect, does not cover it. Nobody here can check the hand.
+            line(QStringLiteral("exoskeleton latched a fault during the session (%1); the hand "
+                                "stopped and stays unpowered until a therapist checks it")
+                     .arg(faultList(hand.faults)));
+            m_exitCode = kExitFailure;
+            m_thread->session()->end(
+                QStringLiteral("latched fault during the session: %1").arg(faultList(hand.faults)));
+            return;
+        }
         if (hand.readiness == HandReadiness::Unpowered) {
             line(QStringLiteral("hand unpowered: starting the demo is the operator's confirmation "
                                 "that the hand is open and relaxed; powering on at the open "
@@ -501,6 +516,7 @@ private:
     std::unique_ptr<TherapySessionThread> m_thread;
     HandReadiness m_readiness = HandReadiness::Disconnected;
     bool m_clearUsed = false;
+    bool m_wasReady = false; ///< the hand was ready once: a later latch is not "at connect"
     bool m_interruptSeen = false;
     QElapsedTimer m_clock;
     QTimer m_watch;

@@ -533,8 +533,11 @@ struct CliRun {
     QString out;
 };
 
+/// Runs `neurohand-cli demo` on the pty. With `atFirstCue`, waits for the therapy's first cue,
+/// calls it (e.g. to fault the device), then waits for the end; with `terminateAfterMs`, sends
+/// SIGTERM that long after the first cue, as a lab's script would.
 CliRun runDemo(PtyDevice& device, QStringList extra, int timeoutMs = 60000,
-               int terminateAfterMs = 0) {
+               int terminateAfterMs = 0, const std::function<void()>& atFirstCue = {}) {
     QProcess process;
     QStringList args{QStringLiteral("demo"),
                      QStringLiteral("--exo"),
@@ -547,30 +550,27 @@ CliRun runDemo(PtyDevice& device, QStringList extra, int timeoutMs = 60000,
     process.setProcessChannelMode(QProcess::MergedChannels);
     process.start(QString::fromUtf8(NEUROHAND_CLI_PATH), args);
     EXPECT_TRUE(process.waitForStarted(10000));
-    if (terminateAfterMs > 0) {
-        // Wait for the therapy to run, then end it as a lab's script would.
+    CliRun run;
+    if (terminateAfterMs > 0 || atFirstCue) {
         QElapsedTimer waited;
         waited.start();
-        QString seen;
-        while (waited.elapsed() < timeoutMs && !seen.contains(QStringLiteral("cue 1/"))) {
+        while (waited.elapsed() < timeoutMs && !run.out.contains(QStringLiteral("cue 1/"))) {
             process.waitForReadyRead(200);
-            seen += QString::fromUtf8(process.readAll());
+            run.out += QString::fromUtf8(process.readAll());
         }
-        QTest::qWait(terminateAfterMs);
-        process.terminate(); // SIGTERM
-        CliRun run;
-        EXPECT_TRUE(process.waitForFinished(timeoutMs));
-        run.exitCode = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1;
-        run.out = seen + QString::fromUtf8(process.readAll());
-        return run;
+        if (atFirstCue) {
+            atFirstCue();
+        } else {
+            QTest::qWait(terminateAfterMs);
+            process.terminate(); // SIGTERM
+        }
     }
-    CliRun run;
     if (!process.waitForFinished(timeoutMs)) {
         process.kill();
         process.waitForFinished();
     }
     run.exitCode = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1;
-    run.out = QString::fromUtf8(process.readAll());
+    run.out += QString::fromUtf8(process.readAll());
     return run;
 }
 
@@ -611,6 +611,23 @@ TEST(TherapySessionCli, DemoRefusesAHandWithALatchedEStopUnlessTheOperatorConfir
     EXPECT_EQ(cleared.exitCode, 0) << cleared.out.toStdString();
     EXPECT_EQ(count(device.received(), exo::Command::ClearEStop), 1);
     EXPECT_EQ(device.status().faults & exo::kFaultEStop, 0);
+}
+
+TEST(TherapySessionCli, ALatchDuringTheSessionIsNeverClearedByTheConnectConfirmation) {
+    // --clear-estop-confirmed speaks for the hand as found at connect. A latch while the session
+    // runs (here the device's e-stop button) may have stopped the hand anywhere: the demo must
+    // end, say so, and leave the latch for a therapist.
+    PtyDevice device;
+    const auto run = runDemo(device,
+                             {QStringLiteral("--trials"), QStringLiteral("40"),
+                              QStringLiteral("--clear-estop-confirmed")},
+                             60000, 0, [&device] { device.pressEStopButton(); });
+    EXPECT_EQ(run.exitCode, 1) << run.out.toStdString();
+    EXPECT_TRUE(run.out.contains(QStringLiteral("latched a fault during the session")))
+        << run.out.toStdString();
+    EXPECT_FALSE(run.out.contains(QStringLiteral("at connect"))) << run.out.toStdString();
+    EXPECT_EQ(count(device.received(), exo::Command::ClearEStop), 0);
+    EXPECT_NE(device.status().faults & exo::kFaultEStop, 0);
 }
 
 TEST(TherapySessionCli, SigtermEndsTheSessionWithTheHandIdleAndTheRecordsClosed) {
