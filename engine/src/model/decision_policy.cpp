@@ -40,6 +40,15 @@ PolicyOutput DecisionPolicy::update(double probabilityMove, double timeSec, bool
         out.changed = before;
         return out;
     }
+    if (timeSec + 1e-9 < m_holdUntilSec) {
+        // After a cue reset m_move is false and nothing has been smoothed: keep it so.
+        m_lastTimeSec = timeSec;
+        out.cueHold = true;
+        out.move = m_move;
+        out.changed = m_move != before;
+        out.smoothedProbability = m_smoothed;
+        return out;
+    }
     const double p = std::clamp(probabilityMove, 0.0, 1.0);
     if (!m_hasSmoothed) {
         m_smoothed = p;
@@ -67,8 +76,6 @@ PolicyOutput DecisionPolicy::update(double probabilityMove, double timeSec, bool
         if (timeSec - m_candidateSinceSec + 1e-9 >= m_config.minDwellSec) {
             if (wanted && timeSec - m_lastMoveEndSec < m_config.refractorySec) {
                 out.refractory = true;
-            } else if (wanted && timeSec + 1e-9 < m_holdUntilSec) {
-                out.cueHold = true;
             } else {
                 m_move = wanted;
                 m_candidate = false;

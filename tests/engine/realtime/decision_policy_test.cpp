@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include <neurohand/engine/data/windows.h>
 #include <neurohand/engine/realtime/decision_policy.h>
 
 #include <gtest/gtest.h>
@@ -130,9 +131,32 @@ TEST(DecisionPolicy, ResetAtCueDropsALatchedMoveAndHoldsRest) {
     }
     EXPECT_TRUE(sawHold);
     ASSERT_GT(movedAt, 0.0);
-    // Not before the hold ends; at the first window after it (dwell already served).
-    EXPECT_GE(movedAt - cueAt, 1.0 - 1e-9);
-    EXPECT_LT(movedAt - cueAt, 1.0 + kHop + 1e-9);
+    // The windows inside the hold are ignored, so the dwell starts after it: the move comes
+    // one dwell after the first window past the hold.
+    EXPECT_GE(movedAt - cueAt, 1.0 + c.minDwellSec - 1e-9);
+    EXPECT_LT(movedAt - cueAt, 1.0 + c.minDwellSec + kHop + 1e-9);
+}
+
+TEST(DecisionPolicy, WindowsInsideTheCueHoldDoNotReachTheSmoothing) {
+    // A transient right after a cue (the previous state, the reaction to the cue) must not
+    // carry into the decision: the smoothing starts from the first window after the hold.
+    DecisionPolicyConfig c;
+    c.smoothingSec = 10.0; // slow: any held window fed in would dominate
+    DecisionPolicy policy(c);
+    policy.resetAtCue(0.0);
+    double t = kHop;
+    for (; t < c.cueHoldSec - 1e-9; t += kHop) {
+        const auto out = policy.update(1.0, t, false);
+        EXPECT_TRUE(out.cueHold) << t;
+        EXPECT_FALSE(out.move);
+    }
+    const auto first = policy.update(0.1, t, false);
+    EXPECT_FALSE(first.cueHold);
+    EXPECT_DOUBLE_EQ(first.smoothedProbability, 0.1);
+}
+
+TEST(DecisionPolicy, DefaultHoldIsTheCueOffsetPlusOneWindow) {
+    EXPECT_DOUBLE_EQ(DecisionPolicyConfig{}.cueHoldSec, data::kCueOffsetSec + 1.0);
 }
 
 TEST(DecisionPolicy, WithoutAResetAMoveHeldAcrossTheCueStays) {

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include <neurohand/engine/realtime/decision_policy.h>
 #include <neurohand/engine/realtime/replay_session.h>
 #include <neurohand/engine/realtime/simulated_headset.h>
 
@@ -73,9 +74,12 @@ TEST(ReplayTrials, CueResetRestartsThePolicyAtEveryBlock) {
     EXPECT_EQ(resets, 10U);
     for (std::size_t i = 1; i < report.trials.size(); ++i) {
         ASSERT_TRUE(report.trials[i].firstMoveDelaySec.has_value());
-        // Rest from the cue for the hold (1 s), then the movement again (p = 0.9).
-        EXPECT_GE(*report.trials[i].firstMoveDelaySec, 1.0 - 0.07) << "trial " << i;
-        EXPECT_LE(*report.trials[i].firstMoveDelaySec, 1.0 + 0.2) << "trial " << i;
+        // Rest from the cue for the hold (1.5 s: its windows are ignored), then the movement
+        // again (p = 0.9) once it has held for the dwell.
+        const DecisionPolicyConfig policy;
+        const double expected = policy.cueHoldSec + policy.minDwellSec;
+        EXPECT_GE(*report.trials[i].firstMoveDelaySec, expected - 0.07) << "trial " << i;
+        EXPECT_LE(*report.trials[i].firstMoveDelaySec, expected + 0.2) << "trial " << i;
     }
 }
 

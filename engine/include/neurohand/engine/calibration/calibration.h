@@ -12,6 +12,7 @@
 #include <neurohand/engine/error.h>
 #include <neurohand/engine/model/bundle.h>
 #include <neurohand/engine/model/metrics.h>
+#include <neurohand/engine/realtime/decision_policy.h>
 
 #include <cstddef>
 #include <cstdint>
@@ -129,11 +130,11 @@ struct TrialSequence {
 
 /// How the Trial objective replays the online policy.
 struct PolicyReplay {
-    double smoothingSec = 0.375; ///< DecisionPolicyConfig::smoothingSec
-    double dwellSec = 0.25;      ///< DecisionPolicyConfig::minDwellSec
-    double refractorySec = 1.5;  ///< DecisionPolicyConfig::refractorySec
-    double cueHoldSec = 1.0;     ///< DecisionPolicyConfig::cueHoldSec
-    double scoreDelaySec = 1.5;  ///< a trial is scored from cue + this (TrialTracker)
+    double smoothingSec = DecisionPolicyConfig{}.smoothingSec;
+    double dwellSec = DecisionPolicyConfig{}.minDwellSec;
+    double refractorySec = DecisionPolicyConfig{}.refractorySec;
+    double cueHoldSec = DecisionPolicyConfig{}.cueHoldSec;
+    double scoreDelaySec = 1.5; ///< a trial is scored from cue + this (TrialTracker)
     /// The cue lies this long before a trial's first window (TrialSequence::onsetSec is the
     /// first window's start: cue + CalibrationOptions::cueOffsetSec).
     double cueOffsetSec = data::kCueOffsetSec;
@@ -146,9 +147,13 @@ struct PolicyReplay {
 /// each trial like TrialTracker: it fires when a move decision falls at or after cue +
 /// scoreDelaySec. Searches on and off
 /// independently on the grid 0.05, 0.06, ..., 0.95 with off <= on - minBand and maximises the
-/// balanced accuracy of firing vs the cue; ties go to the pair closest (Euclidean) to the
-/// policy's default 0.6 / 0.4. threshold = (on + off) / 2 and margin = (on - off) / 2 are
-/// reported. Needs a trial of each class (else the default band). Pure, any thread.
+/// balanced accuracy of firing vs the cue. Of the pairs that reach it, the one deepest inside
+/// that best region is taken: the largest distance (Chebyshev, in grid steps) to a scored pair
+/// that does worse, so that a few calibration trials that many thresholds separate do not push
+/// the choice to the edge where new trials begin to fail; remaining ties go to the pair
+/// closest (Euclidean) to the policy's default 0.6 / 0.4. threshold = (on + off) / 2 and margin =
+/// (on - off) / 2 are reported. Needs a trial of each class (else the default band). Pure, any
+/// thread.
 [[nodiscard]] DecisionThresholds
 chooseTrialDecisionThreshold(const std::vector<TrialSequence>& trials,
                              const PolicyReplay& replay = {});

@@ -14,9 +14,12 @@ struct DecisionPolicyConfig {
     double offThreshold = 0.4;   ///< smoothed p(move) at or below this may switch to rest
     double minDwellSec = 0.25;   ///< a candidate state must hold this long before it is taken
     double refractorySec = 1.5;  ///< after a movement ends, no new movement for this long
-    /// After a cue reset (resetAtCue), no movement for this long: the window and the smoothing
-    /// still hold the previous cue's EEG. 1 s = one model window.
-    double cueHoldSec = 1.0;
+    /// After a cue reset (resetAtCue), the windows that end within this time are not used at all
+    /// (no smoothing, no dwell, no movement): they begin before cue + data::kCueOffsetSec, so they
+    /// hold the previous cue's EEG and the reaction to the new one, which the decoder was never
+    /// trained on (training windows start at cue + 0.5 s). 1.5 s = the cue offset + one 1-s
+    /// window, the same rule as the trial scorer's score delay (TherapyPlan::scoreDelaySec).
+    double cueHoldSec = 1.5;
 };
 
 /// What the policy says after one window.
@@ -26,7 +29,7 @@ struct PolicyOutput {
     double smoothedProbability = 0; ///< p(move) after smoothing (reset to 0 while gated)
     bool gated = false;             ///< this window was refused by a gate
     bool refractory = false;        ///< a move was suppressed by the refractory period
-    bool cueHold = false;           ///< a move was suppressed by the hold after a cue reset
+    bool cueHold = false;           ///< the window was ignored: inside the hold after a cue
 };
 
 /// Smoothing, hysteresis, minimum dwell, gates and refractory period, in that order.
@@ -45,8 +48,9 @@ public:
 
     /// A new cue begins at `timeSec`: back to rest with no history (smoothing, hysteresis
     /// state, dwell candidate and refractory period all cleared), so the previous trial's
-    /// latched decision does not carry into this one; then no movement before
-    /// timeSec + config().cueHoldSec (the smoothing runs meanwhile).
+    /// latched decision does not carry into this one; the windows ending before
+    /// timeSec + config().cueHoldSec are then ignored (rest, PolicyOutput::cueHold), and the
+    /// smoothing starts from the first window after the hold.
     void resetAtCue(double timeSec);
 
     /// The currently decided state (true = move).
