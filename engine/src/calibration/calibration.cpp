@@ -533,25 +533,53 @@ DecisionThresholds chooseTrialDecisionThreshold(const std::vector<TrialSequence>
     double bestOn = defaults.onThreshold;
     double bestOff = defaults.offThreshold;
     if (moveTrials > 0 && restTrials > 0) {
-        Score bestScore = trialScore(bestOn, bestOff);
-        const auto distance = [&defaults](double on, double off) {
-            return std::hypot(on - defaults.onThreshold, off - defaults.offThreshold);
+        // Every pair of the grid (on, off in hundredths, 5..95, off <= on - minBand) scored.
+        constexpr int kSteps = 91;
+        const auto valueOf = [](int step) { return (5 + step) / 100.0; };
+        std::vector<double> ba(static_cast<std::size_t>(kSteps * kSteps), -1.0);
+        const auto at = [&ba](int i, int j) -> double& {
+            return ba[static_cast<std::size_t>(i * kSteps + j)];
         };
-        for (int i = 0; i <= 90; ++i) {
-            const double on = (5 + i) / 100.0;
+        double best = -1.0;
+        for (int i = 0; i < kSteps; ++i) {
             for (int j = 0; j <= i; ++j) {
-                const double off = (5 + j) / 100.0;
-                if (off > on - replay.minBand + 1e-9) {
+                if (valueOf(j) > valueOf(i) - replay.minBand + 1e-9) {
                     continue;
                 }
-                const Score s = trialScore(on, off);
-                const bool better = s.ba > bestScore.ba + 1e-12 ||
-                                    (std::abs(s.ba - bestScore.ba) <= 1e-12 &&
-                                     distance(on, off) < distance(bestOn, bestOff) - 1e-12);
-                if (better) {
+                at(i, j) = trialScore(valueOf(i), valueOf(j)).ba;
+                best = std::max(best, at(i, j));
+            }
+        }
+        // Among the best pairs, the one deepest inside the best region: the largest distance
+        // (Chebyshev, in grid steps) to a scored pair that is worse. With few calibration
+        // trials many pairs tie, and the edge of the region is where new trials start to fail;
+        // its centre is the choice least tied to these trials. Ties: closest to the default.
+        const auto distanceToDefault = [&defaults](double on, double off) {
+            return std::hypot(on - defaults.onThreshold, off - defaults.offThreshold);
+        };
+        int bestDepth = -1;
+        for (int i = 0; i < kSteps; ++i) {
+            for (int j = 0; j <= i; ++j) {
+                if (at(i, j) < best - 1e-12) {
+                    continue;
+                }
+                int depth = kSteps;
+                for (int a = 0; a < kSteps && depth > 0; ++a) {
+                    for (int b = 0; b <= a; ++b) {
+                        const double v = at(a, b);
+                        if (v >= 0.0 && v < best - 1e-12) {
+                            depth = std::min(depth, std::max(std::abs(a - i), std::abs(b - j)));
+                        }
+                    }
+                }
+                const double on = valueOf(i);
+                const double off = valueOf(j);
+                if (depth > bestDepth ||
+                    (depth == bestDepth &&
+                     distanceToDefault(on, off) < distanceToDefault(bestOn, bestOff) - 1e-12)) {
+                    bestDepth = depth;
                     bestOn = on;
                     bestOff = off;
-                    bestScore = s;
                 }
             }
         }
@@ -729,7 +757,9 @@ json CalibrationResult::toJson() const {
                      "refractory, cue hold) replayed with its reset at every cue over out-of-fold "
                      "p(move); a trial fires on a move decision from cue + score delay; on and off "
                      "searched on the grid 0.05..0.95 step 0.01 (off <= on - 0.05) maximising the "
-                     "balanced accuracy of firing vs cue (ties: closest to the default 0.6/0.4); "
+                     "balanced accuracy of firing vs cue (of the pairs reaching it, the one "
+                     "deepest inside that region, i.e. farthest in grid steps from a pair that "
+                     "does worse; then closest to the default 0.6/0.4); "
                      "threshold = (on+off)/2, margin = (on-off)/2. The written thresholds are "
                      "chosen on all trials; trial_*_cv are NESTED: thresholds chosen on the inner "
                      "folds of each outer fold, scored on its held-out trials"

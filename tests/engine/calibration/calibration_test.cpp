@@ -525,8 +525,9 @@ TEST(Calibration, TrialObjectiveReplaysTheRealtimePolicyWithItsCueReset) {
     // (TrialSequence::onsetSec) and end 1.0 .. 4.0 s after that. DecisionPolicy restarts at every
     // cue, so nothing carries over from a move trial: a rest trial fires exactly when on <= 0.65.
     // With the default 0.6 / 0.4 every rest trial fires (balanced accuracy 0.5). Every pair with
-    // 0.65 < on <= 0.8 separates the trials; the one closest to (0.6, 0.4) on the 0.01 grid with
-    // on - off >= 0.05 is 0.66 / 0.40.
+    // 0.65 < on <= 0.8 separates the trials (on 0.66 .. 0.80 on the 0.01 grid, any off): the
+    // choice is the centre of that region, on = 0.73 (7 steps from 0.65 and from 0.81, where
+    // trials fail), and of the offs that tie there the one closest to the default 0.40.
     std::vector<TrialSequence> trials;
     for (int k = 0; k < 6; ++k) {
         TrialSequence t;
@@ -540,10 +541,10 @@ TEST(Calibration, TrialObjectiveReplaysTheRealtimePolicyWithItsCueReset) {
     }
     const DecisionThresholds d = chooseTrialDecisionThreshold(trials);
     EXPECT_EQ(d.objective, "trial");
-    EXPECT_NEAR(d.onThreshold, 0.66, 1e-9);
+    EXPECT_NEAR(d.onThreshold, 0.73, 1e-9);
     EXPECT_NEAR(d.offThreshold, 0.40, 1e-9);
-    EXPECT_NEAR(d.threshold, 0.53, 1e-9);
-    EXPECT_NEAR(d.margin, 0.13, 1e-9);
+    EXPECT_NEAR(d.threshold, 0.565, 1e-9);
+    EXPECT_NEAR(d.margin, 0.165, 1e-9);
     EXPECT_DOUBLE_EQ(d.trialBalancedAccuracyCv, 1.0);
     EXPECT_DOUBLE_EQ(d.trialTruePositiveRateCv, 1.0);
     EXPECT_DOUBLE_EQ(d.trialFalsePositiveRateCv, 0.0);
