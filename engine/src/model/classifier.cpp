@@ -106,7 +106,10 @@ const std::vector<KindInfo>& kinds() {
         {"normal-bayes", {}, {{}}, detail::makeNormalBayes},
         {"ann-mlp", {{"hidden", 32}, {"iterations", 300}}, {{}, {{"hidden", 8}}}, detail::makeMlp},
         {"lda-shrinkage", {{"shrinkage", -1.0}}, {{}}, detail::makeShrinkageLda},
-        {"logreg", {{"C", 1.0}}, {{}, {{"C", 0.1}}, {{"C", 10.0}}}, detail::makeLogisticRegression},
+        {"logreg",
+         {{"C", 1.0}},
+         {{}, {{"C", 0.1}}, {{"C", 10.0}}, {{"C", 0.01}}, {{"C", 0.001}}},
+         detail::makeLogisticRegression},
         {"mdm", {{"calibrate", 1.0}}, {{}}, detail::makeMinimumDistanceToMean},
     };
     return table;
