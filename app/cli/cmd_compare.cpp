@@ -428,14 +428,24 @@ int runCompare(const QStringList& arguments) {
             out << QStringLiteral("%1 mean %2")
                        .arg(q(r.name), -24)
                        .arg(r.meanFoldAccuracy, 0, 'f', 3);
-            for (const model::FoldReport& f : r.perFold) {
+            const bool autoRow = r.name == model::kAutoRow;
+            for (std::size_t k = 0; k < r.perFold.size(); ++k) {
+                const model::FoldReport& f = r.perFold[k];
                 out << " | " << q(f.name) << ' ' << q(model::formatEstimate(f.window.accuracy))
                     << ' ' << QString::number(f.trial.accuracy.value, 'f', 3);
+                if (autoRow && k < r.chosenParams.size()) {
+                    out << " (" << q(r.chosenParams[k]) << ')';
+                }
             }
             out << '\n';
         }
     }
-    out << "\nwindow-level intervals resample whole blocks; trial = majority vote per block."
+    out << "\n"
+        << model::kAutoRow
+        << ": in each fold the row with the best validation accuracy, chosen on the training "
+           "side only (nested): the figure for 'the best decoder' that is not picked on the test "
+           "windows.\nwindow-level intervals resample whole blocks; trial = majority vote per "
+           "block."
         << (model::protocolLeaks(*protocol) ? " Protocol a LEAKS: do not read it as generalisation."
                                             : "")
         << '\n';

@@ -150,7 +150,8 @@ FeatureMatrix rowsOf(const FeatureMatrix& all, const std::vector<std::size_t>& i
 struct Accumulator {
     std::vector<FoldOutcome> outcomes;
     std::string error;
-    double extraSecondsPerWindow = 0.0; // feature extraction, summed over folds
+    std::vector<std::string> chosenRows; // the auto row: the decoder chosen in each fold
+    double extraSecondsPerWindow = 0.0;  // feature extraction, summed over folds
     std::size_t extraBytes = 0;
 };
 
@@ -259,6 +260,32 @@ Result<std::vector<DecoderReport>> compareDecoders(const WindowDataset& raw,
             }
         }
     }
+    // The nested figure for "the best decoder": per fold, the complete row with the best
+    // validation accuracy (its training side only), scored on that fold's test windows.
+    std::vector<std::string> candidates;
+    for (const std::string& name : names) {
+        if (acc[name].error.empty() && acc[name].outcomes.size() == folds.size()) {
+            candidates.push_back(name);
+        }
+    }
+    if (candidates.size() > 1) {
+        Accumulator autoRow;
+        for (std::size_t f = 0; f < folds.size(); ++f) {
+            const std::string* chosen = &candidates.front();
+            for (const std::string& name : candidates) {
+                if (acc[name].outcomes[f].validationAccuracy >
+                    acc[*chosen].outcomes[f].validationAccuracy + 1e-12) {
+                    chosen = &name;
+                }
+            }
+            FoldOutcome o = acc[*chosen].outcomes[f];
+            o.chosen = {};
+            autoRow.outcomes.push_back(std::move(o));
+            autoRow.chosenRows.push_back(*chosen);
+        }
+        names.push_back(kAutoRow);
+        acc[kAutoRow] = std::move(autoRow);
+    }
     std::vector<DecoderReport> reports;
     for (const std::string& name : names) {
         const Accumulator& a = acc[name];
@@ -271,6 +298,9 @@ Result<std::vector<DecoderReport>> compareDecoders(const WindowDataset& raw,
         }
         reports.push_back(
             poolOutcomes(name, raw, folds, a.outcomes, options.bootstrapIterations, options.seed));
+        if (!a.chosenRows.empty()) {
+            reports.back().chosenParams = a.chosenRows; // which decoder each fold chose
+        }
     }
     return reports;
 }

@@ -164,6 +164,24 @@ TEST_F(RealData, WindowDecoderBundlesReproduceCompareUnderProtocolD) {
     auto reports = compareDecoders(*both, *folds, {}, compare);
     ASSERT_TRUE(reports) << reports.error().detail;
 
+    // The nested row: the decoder with the best validation accuracy (training side only), and
+    // exactly that decoder's test figure, never the best test figure.
+    ASSERT_EQ(reports->back().name, kAutoRow);
+    const DecoderReport& autoRow = reports->back();
+    ASSERT_EQ(autoRow.chosenParams.size(), 1U);
+    const DecoderReport* bestOnValidation = nullptr;
+    for (const DecoderReport& r : *reports) {
+        if (r.name != kAutoRow && r.error.empty() &&
+            (bestOnValidation == nullptr ||
+             r.validationAccuracy > bestOnValidation->validationAccuracy + 1e-12)) {
+            bestOnValidation = &r;
+        }
+    }
+    ASSERT_NE(bestOnValidation, nullptr);
+    EXPECT_EQ(autoRow.chosenParams[0], bestOnValidation->name);
+    EXPECT_DOUBLE_EQ(autoRow.window.accuracy.value, bestOnValidation->window.accuracy.value);
+    EXPECT_DOUBLE_EQ(autoRow.validationAccuracy, bestOnValidation->validationAccuracy);
+
     const WindowDataset test = windowsOf(kR07, dsp::PreprocessConfig{}, 0.5);
     for (const std::string name : {"mdm", "csp+lda-shrinkage", "ts+logreg"}) {
         SCOPED_TRACE(name);

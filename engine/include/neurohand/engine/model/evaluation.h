@@ -81,6 +81,9 @@ struct FoldEncoder {
     std::size_t bytes = 0; ///< size of encoder.onnx
 };
 
+/// The row of compareDecoders() that chooses a decoder per fold on validation accuracy.
+inline constexpr const char* kAutoRow = "auto (nested)";
+
 /// Which decoders compareDecoders() fits.
 struct CompareOptions {
     std::vector<std::string> latentClassifiers = {"adaboost-real",   "adaboost-discrete",
@@ -97,8 +100,11 @@ struct CompareOptions {
 /// Fits every decoder on every fold of `raw` (windows in µV, not normalised) and pools the test
 /// predictions. `encoders` is empty (no CAE rows) or has one entry per fold. Rows: one
 /// "cae+<classifier>" per latent classifier, then "csp+lda-shrinkage", "ts+logreg",
-/// "ts+lda-shrinkage", "mdm", "fbcsp+lda-shrinkage", "fbts+logreg". A decoder that fails on a fold
-/// gets `error` set.
+/// "ts+lda-shrinkage", "mdm", "fbcsp+lda-shrinkage", "fbts+logreg", then kAutoRow: in every
+/// fold the row with the best validation accuracy (chosen on that fold's training side only,
+/// ties to the earlier row) and its test predictions, so that "the best decoder" has a figure
+/// that is not picked on the test windows. A decoder that fails on a fold gets `error` set (and
+/// is not a candidate of the auto row).
 [[nodiscard]] Result<std::vector<DecoderReport>>
 compareDecoders(const WindowDataset& raw, const std::vector<Fold>& folds,
                 const std::vector<FoldEncoder>& encoders, const CompareOptions& options);
