@@ -78,11 +78,16 @@ check_main() { # root deb
         done
     fi
 
-    # The bundled model: complete, and it loads and decodes (headless demo, simulated devices).
+    # The bundled models: complete (the default MDM bundle and the method's CAE bundle), and the
+    # default loads and decodes (headless demo, simulated devices).
     local bundle="$root/usr/share/neurohand/models/default"
     local f
+    for f in features.xml classifier.xml preprocess.json model.json; do
+        if [ -s "$bundle/$f" ]; then ok "default model bundle has $f"; else bad "default model bundle lacks $f"; fi
+    done
     for f in encoder.onnx encoder_fp16.onnx classifier.xml preprocess.json model.json; do
-        if [ -s "$bundle/$f" ]; then ok "model bundle has $f"; else bad "model bundle lacks $f"; fi
+        if [ -s "$root/usr/share/neurohand/models/cae/$f" ]; then ok "CAE model bundle has $f"
+        else bad "CAE model bundle lacks $f"; fi
     done
     # Passes when the bundle loads and the session runs to its end; how many decisions fit into
     # the 4 s depends on the machine's load, so that count is only shown.

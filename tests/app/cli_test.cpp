@@ -363,7 +363,8 @@ TEST(CliCalibrate, CalibratesOnARealRunAndPrintsBothAccuracies) {
          QStringLiteral(NEUROHAND_SOURCE_DIR "/resources/models/default"), QStringLiteral("--data"),
          QString::fromStdString(sharedDataFile("eegmmidb/S001/S001R04.edf").string()),
          QStringLiteral("--labels"), QStringLiteral("eegmmidb"), QStringLiteral("--out"),
-         dir.filePath(QStringLiteral("cal")), QStringLiteral("--json"), json});
+         dir.filePath(QStringLiteral("cal")), QStringLiteral("--json"), json},
+        QProcessEnvironment::systemEnvironment(), 240000); // ~25 s alone, slower under load
     ASSERT_TRUE(r.finished);
     ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
     EXPECT_TRUE(r.out.contains(QStringLiteral("calibrated "))) << r.out.toStdString();

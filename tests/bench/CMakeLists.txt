@@ -12,7 +12,7 @@ add_executable(model_bench model_bench.cpp)
 target_link_libraries(model_bench PRIVATE neurohand::model opencv_core
                       benchmark::benchmark neurohand::options neurohand::warnings)
 target_compile_definitions(model_bench PRIVATE
-    NEUROHAND_DEFAULT_MODEL_DIR="${PROJECT_SOURCE_DIR}/resources/models/default")
+    NEUROHAND_CAE_MODEL_DIR="${PROJECT_SOURCE_DIR}/resources/models/cae")
 add_dependencies(benchmarks model_bench)
 
 add_executable(epoc_decode_bench epoc_decode_bench.cpp)

@@ -23,7 +23,7 @@ namespace {
 const ModelBundle& bundle() {
     static const ModelBundle b = [] {
         cv::setNumThreads(1);
-        auto loaded = ModelBundle::load(NEUROHAND_DEFAULT_MODEL_DIR);
+        auto loaded = ModelBundle::load(NEUROHAND_CAE_MODEL_DIR);
         if (!loaded) {
             std::fprintf(stderr, "model_bench: %s\n", loaded.error().detail.c_str());
             std::exit(1);

@@ -25,7 +25,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kBaseBundle = NEUROHAND_DEFAULT_BUNDLE_DIR;
+const fs::path kBaseBundle = NEUROHAND_CAE_BUNDLE_DIR;
 
 class TempDir {
 public:
@@ -557,7 +557,7 @@ TEST(Calibration, TrialObjectiveReplaysTheRealtimePolicyWithItsCueReset) {
 }
 
 TEST(Calibration, BundleWithoutDecisionThresholdsKeepsTheBaseConfig) {
-    const auto base = loadBase(); // the shipped default bundle: no calibration in model.json
+    const auto base = loadBase(); // the shipped CAE bundle: no calibration in model.json
     DecoderConfig custom;
     custom.hopSec = 0.25;
     custom.policy.onThreshold = 0.7;

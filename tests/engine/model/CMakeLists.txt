@@ -11,4 +11,5 @@ neurohand_add_gtest(neurohand_model_data_test
     SOURCES bundle_test.cpp window_decoder_test.cpp
     LIBRARIES neurohand::model)
 target_compile_definitions(neurohand_model_data_test PRIVATE
-    NEUROHAND_DEFAULT_MODEL_DIR="${PROJECT_SOURCE_DIR}/resources/models/default")
+    NEUROHAND_DEFAULT_MODEL_DIR="${PROJECT_SOURCE_DIR}/resources/models/default"
+    NEUROHAND_CAE_MODEL_DIR="${PROJECT_SOURCE_DIR}/resources/models/cae")

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The bundled default model (resources/models/default, trained by neurohand-train on eegmmidb
-// S001 R03+R07) loads, classifies real windows, and every kind of damage to it is refused.
+// The bundled CAE model (resources/models/cae, the method's CAE + Real AdaBoost trained by
+// neurohand-train on eegmmidb S001 R03+R07) loads, classifies real windows, and every kind of
+// damage to it is refused.
 #include "shared_data.h"
 
 #include <neurohand/engine/data/label_rule.h>
@@ -26,7 +27,7 @@ protected:
         fs::remove_all(m_dir);
         fs::create_directories(m_dir);
         m_copy = m_dir / "bundle";
-        fs::copy(NEUROHAND_DEFAULT_MODEL_DIR, m_copy, fs::copy_options::recursive);
+        fs::copy(NEUROHAND_CAE_MODEL_DIR, m_copy, fs::copy_options::recursive);
     }
     void TearDown() override { fs::remove_all(m_dir); }
 
@@ -42,7 +43,7 @@ protected:
     fs::path m_copy;
 };
 
-TEST_F(BundleTest, DefaultModelLoadsAndDecodesRealWindows) {
+TEST_F(BundleTest, CaeModelLoadsAndDecodesRealWindows) {
     NEUROHAND_REQUIRE_DATA("eegmmidb/S001/S001R07.edf");
     auto bundle = ModelBundle::load(m_copy);
     ASSERT_TRUE(bundle) << bundle.error().detail;

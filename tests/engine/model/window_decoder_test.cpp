@@ -77,7 +77,7 @@ protected:
 
 TEST_F(RealData, DefaultBundleProbabilityMatchesItsClassOnRealWindows) {
     NEUROHAND_REQUIRE_DATA(kR07);
-    auto bundle = ModelBundle::load(NEUROHAND_DEFAULT_MODEL_DIR);
+    auto bundle = ModelBundle::load(NEUROHAND_CAE_MODEL_DIR);
     ASSERT_TRUE(bundle) << bundle.error().detail;
     const WindowDataset w = windowsOf(kR07, bundle->preprocess(), 0.5);
     ASSERT_GT(w.size(), 100U);
@@ -99,7 +99,7 @@ TEST_F(RealData, DefaultBundleProbabilityMatchesItsClassOnRealWindows) {
 TEST_F(RealData, EveryClassifierGivesConsistentProbabilitiesOnRealLatents) {
     NEUROHAND_REQUIRE_DATA(kR03);
     NEUROHAND_REQUIRE_DATA(kR07);
-    auto bundle = ModelBundle::load(NEUROHAND_DEFAULT_MODEL_DIR);
+    auto bundle = ModelBundle::load(NEUROHAND_CAE_MODEL_DIR);
     ASSERT_TRUE(bundle) << bundle.error().detail;
     const WindowDataset train = windowsOf(kR03, bundle->preprocess(), 0.5);
     const WindowDataset test = windowsOf(kR07, bundle->preprocess(), 0.5);
@@ -221,6 +221,50 @@ TEST_F(RealData, WindowDecoderBundlesReproduceCompareUnderProtocolD) {
         EXPECT_EQ(row->window.n, test.size());
         EXPECT_DOUBLE_EQ(static_cast<double>(correct) / static_cast<double>(test.size()),
                          row->window.accuracy.value);
+    }
+}
+
+TEST_F(RealData, DefaultBundleIsReproducedByItsDocumentedCommand) {
+    // resources/models/default is the protocol-e winner (docs/models/default.md): MDM on
+    // re-centred windows, trained on S001 R03, R04, R07, R08 by `neurohand-cli train
+    // --classifier mdm --seed 1`. Training it again here must give the same parts, byte for byte.
+    const std::vector<std::string> runs = {kR03, "eegmmidb/S001/S001R04.edf", kR07,
+                                           "eegmmidb/S001/S001R08.edf"};
+    WindowDecoderTraining training;
+    for (const std::string& run : runs) {
+        NEUROHAND_REQUIRE_DATA(run);
+        training.data.push_back(neurohand::test::sharedDataFile(run));
+    }
+    auto shipped = ModelBundle::load(NEUROHAND_DEFAULT_MODEL_DIR);
+    ASSERT_TRUE(shipped) << shipped.error().detail;
+    EXPECT_EQ(shipped->info().decoder, "features:covariance");
+    EXPECT_EQ(shipped->info().classifierKind, "mdm");
+    EXPECT_TRUE(shipped->preprocess().recentre.enabled);
+    ASSERT_EQ(shipped->info().trainingFiles.size(), runs.size());
+
+    training.out = m_dir / "default-again";
+    training.decoder = **parseWindowDecoder("mdm");
+    training.seed = 1;
+    std::ostringstream log;
+    auto trained = trainWindowDecoderBundle(training, log);
+    ASSERT_TRUE(trained) << trained.error().detail;
+    auto again = ModelBundle::load(training.out);
+    ASSERT_TRUE(again) << again.error().detail;
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+        EXPECT_EQ(again->info().trainingFiles[i].sha256, shipped->info().trainingFiles[i].sha256)
+            << runs[i];
+    }
+    for (const char* part : {"features.xml", "classifier.xml", "preprocess.json"}) {
+        const auto bytesOf = [](const fs::path& path) {
+            std::ifstream in(path, std::ios::binary);
+            std::ostringstream content;
+            content << in.rdbuf();
+            return content.str();
+        };
+        const std::string shippedBytes = bytesOf(fs::path(NEUROHAND_DEFAULT_MODEL_DIR) / part);
+        const std::string againBytes = bytesOf(training.out / part);
+        ASSERT_FALSE(shippedBytes.empty()) << part;
+        EXPECT_EQ(shippedBytes, againBytes) << part << " differs from the shipped one";
     }
 }
 
