@@ -568,8 +568,9 @@ int runDemo(const QStringList& arguments) {
     const QCommandLineOption decodersOpt(
         QStringLiteral("calibration-decoders"),
         QStringLiteral("Decoder candidates calibration cross-validates, comma-separated: auto "
-                       "(= base,ts+logreg,mdm), base, mdm, ts+<classifier>, csp+<classifier> "
-                       "(default auto)."),
+                       "(= base,base-no-ica,ts+logreg,mdm,fbcsp+lda-shrinkage,fbts+logreg), "
+                       "base, base-no-ica, mdm, ts+<classifier>, csp+<classifier>, "
+                       "fbcsp+<classifier>, fbts+<classifier> (default auto)."),
         QStringLiteral("LIST"), QStringLiteral("auto"));
     const QCommandLineOption scoreDelayOpt(
         QStringLiteral("score-delay"),
