@@ -1537,10 +1537,6 @@
         <translation>فشل: %1</translation>
     </message>
     <message>
-        <source>the CAE encoder with a classifier fitted to this patient</source>
-        <translation>مُرمِّز CAE مع مصنِّف مُلاءَم لهذا المريض</translation>
-    </message>
-    <message>
         <source>Riemannian minimum distance to mean (MDM)</source>
         <translation>أدنى مسافة ريمانية إلى المتوسط (MDM)</translation>
     </message>
@@ -1555,6 +1551,22 @@
     <message>
         <source>Assist as needed</source>
         <translation>مساعدة عند الحاجة</translation>
+    </message>
+    <message>
+        <source>the station&apos;s model, re-fitted to this patient</source>
+        <translation>نموذج المحطة، مُعاد ضبطه لهذا المريض</translation>
+    </message>
+    <message>
+        <source>the station&apos;s model, re-fitted without the eye-blink and muscle cleaning</source>
+        <translation>نموذج المحطة، مُعاد ضبطه دون تنظيف الرمش والعضلات</translation>
+    </message>
+    <message>
+        <source>filter-bank CSP + %1</source>
+        <translation>CSP بنك المرشحات + %1</translation>
+    </message>
+    <message>
+        <source>filter-bank Riemannian tangent space + %1</source>
+        <translation>الفضاء المماسي الريماني لبنك المرشحات + %1</translation>
     </message>
 </context>
 <context>

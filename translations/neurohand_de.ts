@@ -1529,10 +1529,6 @@
         <translation>Fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <source>the CAE encoder with a classifier fitted to this patient</source>
-        <translation>der CAE-Encoder mit einem für diesen Patienten angepassten Klassifikator</translation>
-    </message>
-    <message>
         <source>Riemannian minimum distance to mean (MDM)</source>
         <translation>Riemannscher minimaler Abstand zum Mittelwert (MDM)</translation>
     </message>
@@ -1547,6 +1543,22 @@
     <message>
         <source>Assist as needed</source>
         <translation>Unterstützung bei Bedarf</translation>
+    </message>
+    <message>
+        <source>the station&apos;s model, re-fitted to this patient</source>
+        <translation>das Modell der Station, an diesen Patienten angepasst</translation>
+    </message>
+    <message>
+        <source>the station&apos;s model, re-fitted without the eye-blink and muscle cleaning</source>
+        <translation>das Modell der Station, ohne die Blinzel- und Muskelbereinigung angepasst</translation>
+    </message>
+    <message>
+        <source>filter-bank CSP + %1</source>
+        <translation>Filterbank-CSP + %1</translation>
+    </message>
+    <message>
+        <source>filter-bank Riemannian tangent space + %1</source>
+        <translation>Riemannscher Filterbank-Tangentialraum + %1</translation>
     </message>
 </context>
 <context>

@@ -1529,10 +1529,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>the CAE encoder with a classifier fitted to this patient</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Riemannian minimum distance to mean (MDM)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1546,6 +1542,22 @@
     </message>
     <message>
         <source>Assist as needed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the station&apos;s model, re-fitted to this patient</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the station&apos;s model, re-fitted without the eye-blink and muscle cleaning</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>filter-bank CSP + %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>filter-bank Riemannian tangent space + %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

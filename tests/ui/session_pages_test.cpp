@@ -458,7 +458,7 @@ void SessionPagesTest::calibrationResultComparesWithTheDefaultModel() {
     QCOMPARE(labelText(page, "calibration.decoder"),
              QStringLiteral("Decoder: fitted to this patient"));
     QCOMPARE(labelText(page, "calibration.decoderName"),
-             QStringLiteral("the CAE encoder with a classifier fitted to this patient"));
+             QStringLiteral("the station's model, re-fitted to this patient"));
     QCOMPARE(labelText(page, "calibration.verdict"),
              QStringLiteral("The difference is within the uncertainty of so few trials."));
     QTest::mouseClick(back, Qt::LeftButton);

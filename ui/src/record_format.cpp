@@ -26,7 +26,17 @@ QString decoderText(const QString& key) {
         return QStringLiteral("—");
     }
     if (key == QLatin1String("base")) {
-        return RecordFormat::tr("the CAE encoder with a classifier fitted to this patient");
+        return RecordFormat::tr("the station's model, re-fitted to this patient");
+    }
+    if (key == QLatin1String("base-no-ica")) {
+        return RecordFormat::tr(
+            "the station's model, re-fitted without the eye-blink and muscle cleaning");
+    }
+    if (key.startsWith(QLatin1String("fbcsp+"))) {
+        return RecordFormat::tr("filter-bank CSP + %1").arg(key.mid(6));
+    }
+    if (key.startsWith(QLatin1String("fbts+"))) {
+        return RecordFormat::tr("filter-bank Riemannian tangent space + %1").arg(key.mid(5));
     }
     if (key == QLatin1String("mdm")) {
         return RecordFormat::tr("Riemannian minimum distance to mean (MDM)");
