@@ -442,9 +442,11 @@ int runCompare(const QStringList& arguments) {
     }
     out << "\n"
         << model::kAutoRow
-        << ": in each fold the row with the best validation accuracy, chosen on the training "
-           "side only (nested): the figure for 'the best decoder' that is not picked on the test "
-           "windows.\nwindow-level intervals resample whole blocks; trial = majority vote per "
+        << ": in each fold one decoder chosen on the training side only (nested) — by "
+           "leave-one-recording-out inside it when it holds two or more recordings (every row "
+           "but the CAE's), else on the validation blocks: the figure for 'the best decoder' "
+           "that is not picked on the test windows.\nwindow-level intervals resample whole blocks; "
+           "trial = majority vote per "
            "block."
         << (model::protocolLeaks(*protocol) ? " Protocol a LEAKS: do not read it as generalisation."
                                             : "")

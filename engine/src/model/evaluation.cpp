@@ -3,6 +3,7 @@
 #include <neurohand/engine/model/features.h>
 #include <neurohand/engine/model/windows_io.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -179,6 +180,61 @@ Result<FoldFeatures> extract(FeatureExtractor& extractor, const WindowDataset& d
 
 } // namespace
 
+namespace {
+
+/// The auto row's choice for one fold by leave-one-recording-out inside its training side
+/// (train + validation windows): among `candidates` that are not CAE rows, the one with the best
+/// mean accuracy over the left-out recordings (ties: the earlier). Empty when the side holds
+/// fewer than two recordings or no candidate can be scored that way.
+Result<std::string> chooseByInnerRecordings(const WindowDataset& raw, const Fold& outer,
+                                            const CompareOptions& options,
+                                            const std::vector<std::string>& candidates) {
+    std::vector<std::string> files;
+    for (const auto* side : {&outer.train, &outer.validation}) {
+        for (const std::size_t i : *side) {
+            if (std::find(files.begin(), files.end(), raw.files[i]) == files.end()) {
+                files.push_back(raw.files[i]);
+            }
+        }
+    }
+    if (files.size() < 2) {
+        return std::string();
+    }
+    std::vector<Fold> inner;
+    for (const std::string& file : files) {
+        Fold fold;
+        fold.name = file;
+        for (const std::size_t i : outer.train) {
+            (raw.files[i] == file ? fold.test : fold.train).push_back(i);
+        }
+        for (const std::size_t i : outer.validation) {
+            (raw.files[i] == file ? fold.test : fold.validation).push_back(i);
+        }
+        inner.push_back(std::move(fold));
+    }
+    CompareOptions innerOptions = options;
+    innerOptions.latentClassifiers.clear();
+    innerOptions.autoRow = false;
+    innerOptions.bootstrapIterations = 0;
+    auto reports = compareDecoders(raw, inner, {}, innerOptions);
+    if (!reports) {
+        return std::unexpected(reports.error());
+    }
+    std::string best;
+    double bestAccuracy = -1.0;
+    for (const std::string& name : candidates) {
+        const auto r = std::find_if(reports->begin(), reports->end(),
+                                    [&name](const DecoderReport& d) { return d.name == name; });
+        if (r != reports->end() && r->error.empty() && r->meanFoldAccuracy > bestAccuracy + 1e-12) {
+            best = name;
+            bestAccuracy = r->meanFoldAccuracy;
+        }
+    }
+    return best;
+}
+
+} // namespace
+
 Result<std::vector<DecoderReport>> compareDecoders(const WindowDataset& raw,
                                                    const std::vector<Fold>& folds,
                                                    const std::vector<FoldEncoder>& encoders,
@@ -260,22 +316,30 @@ Result<std::vector<DecoderReport>> compareDecoders(const WindowDataset& raw,
             }
         }
     }
-    // The nested figure for "the best decoder": per fold, the complete row with the best
-    // validation accuracy (its training side only), scored on that fold's test windows.
+    // The nested figure for "the best decoder": per fold, a complete row chosen on that fold's
+    // training side only, scored on its test windows.
     std::vector<std::string> candidates;
     for (const std::string& name : names) {
         if (acc[name].error.empty() && acc[name].outcomes.size() == folds.size()) {
             candidates.push_back(name);
         }
     }
-    if (candidates.size() > 1) {
+    if (options.autoRow && candidates.size() > 1) {
         Accumulator autoRow;
         for (std::size_t f = 0; f < folds.size(); ++f) {
+            auto inner = chooseByInnerRecordings(raw, folds[f], options, candidates);
+            if (!inner) {
+                return std::unexpected(inner.error());
+            }
             const std::string* chosen = &candidates.front();
-            for (const std::string& name : candidates) {
-                if (acc[name].outcomes[f].validationAccuracy >
-                    acc[*chosen].outcomes[f].validationAccuracy + 1e-12) {
-                    chosen = &name;
+            if (!inner->empty()) {
+                chosen = &*std::find(candidates.begin(), candidates.end(), *inner);
+            } else {
+                for (const std::string& name : candidates) {
+                    if (acc[name].outcomes[f].validationAccuracy >
+                        acc[*chosen].outcomes[f].validationAccuracy + 1e-12) {
+                        chosen = &name;
+                    }
                 }
             }
             FoldOutcome o = acc[*chosen].outcomes[f];

@@ -224,6 +224,72 @@ TEST_F(RealData, WindowDecoderBundlesReproduceCompareUnderProtocolD) {
     }
 }
 
+TEST_F(RealData, AutoRowChoosesByLeaveOneRecordingOutInsideTheTrainingSide) {
+    // Protocol e over three runs: in each fold the auto row takes the decoder that is best when
+    // each of the two training runs is left out in turn, a choice that never sees the test run.
+    const std::vector<std::string> runs = {kR03, "eegmmidb/S001/S001R04.edf", kR07};
+    std::vector<std::filesystem::path> paths;
+    for (const std::string& run : runs) {
+        NEUROHAND_REQUIRE_DATA(run);
+        paths.push_back(neurohand::test::sharedDataFile(run));
+    }
+    auto rule = data::LabelRule::parse("eegmmidb");
+    data::WindowOptions options;
+    options.hopSec = 0.5;
+    auto windows = loadLabelledWindows(paths, *rule, dsp::PreprocessConfig{}, options);
+    ASSERT_TRUE(windows) << windows.error().detail;
+    SplitOptions split;
+    split.protocol = Protocol::LeaveOneRunOut;
+    auto folds = makeFolds(*windows, split);
+    ASSERT_TRUE(folds) << folds.error().detail;
+    ASSERT_EQ(folds->size(), 3U);
+    CompareOptions compare;
+    compare.latentClassifiers.clear();
+    compare.bootstrapIterations = 0;
+    auto reports = compareDecoders(*windows, *folds, {}, compare);
+    ASSERT_TRUE(reports) << reports.error().detail;
+    const DecoderReport& autoRow = reports->back();
+    ASSERT_EQ(autoRow.name, kAutoRow);
+    ASSERT_EQ(autoRow.chosenParams.size(), folds->size());
+
+    CompareOptions inner = compare;
+    inner.autoRow = false;
+    for (std::size_t f = 0; f < folds->size(); ++f) {
+        SCOPED_TRACE((*folds)[f].name);
+        // The inner folds by hand: each training run left out of the fold's training side.
+        std::vector<Fold> innerFolds;
+        for (const std::filesystem::path& left : paths) {
+            Fold k;
+            for (const auto* side : {&(*folds)[f].train, &(*folds)[f].validation}) {
+                for (const std::size_t i : *side) {
+                    if (windows->files[i] == left.string()) {
+                        k.test.push_back(i);
+                    } else {
+                        (side == &(*folds)[f].train ? k.train : k.validation).push_back(i);
+                    }
+                }
+            }
+            if (!k.test.empty()) {
+                innerFolds.push_back(std::move(k));
+            }
+        }
+        ASSERT_EQ(innerFolds.size(), 2U);
+        auto innerReports = compareDecoders(*windows, innerFolds, {}, inner);
+        ASSERT_TRUE(innerReports) << innerReports.error().detail;
+        const auto best =
+            std::max_element(innerReports->begin(), innerReports->end(),
+                             [](const DecoderReport& a, const DecoderReport& b) {
+                                 return a.meanFoldAccuracy < b.meanFoldAccuracy - 1e-12;
+                             });
+        EXPECT_EQ(autoRow.chosenParams[f], best->name);
+        const auto row = std::find_if(reports->begin(), reports->end(),
+                                      [&](const DecoderReport& r) { return r.name == best->name; });
+        ASSERT_NE(row, reports->end());
+        EXPECT_DOUBLE_EQ(autoRow.perFold[f].window.accuracy.value,
+                         row->perFold[f].window.accuracy.value);
+    }
+}
+
 TEST_F(RealData, DefaultBundleIsReproducedByItsDocumentedCommand) {
     // resources/models/default is the protocol-e winner (docs/models/default.md): MDM on
     // re-centred windows, trained on S001 R03, R04, R07, R08 by `neurohand-cli train

@@ -93,6 +93,7 @@ struct CompareOptions {
                                                   "normal-bayes",    "ann-mlp",
                                                   "lda-shrinkage"};
     bool baselines = true; ///< CSP+LDA, tangent space + LR / LDA, MDM
+    bool autoRow = true;   ///< add kAutoRow (off for the inner folds that choose it)
     std::size_t bootstrapIterations = 1000;
     std::uint64_t seed = 1;
 };
@@ -101,10 +102,13 @@ struct CompareOptions {
 /// predictions. `encoders` is empty (no CAE rows) or has one entry per fold. Rows: one
 /// "cae+<classifier>" per latent classifier, then "csp+lda-shrinkage", "ts+logreg",
 /// "ts+lda-shrinkage", "mdm", "fbcsp+lda-shrinkage", "fbts+logreg", then kAutoRow: in every
-/// fold the row with the best validation accuracy (chosen on that fold's training side only,
-/// ties to the earlier row) and its test predictions, so that "the best decoder" has a figure
-/// that is not picked on the test windows. A decoder that fails on a fold gets `error` set (and
-/// is not a candidate of the auto row).
+/// fold one decoder chosen on that fold's training side only, with its test predictions, so
+/// that "the best decoder" has a figure that is not picked on the test windows. When the
+/// training side (train + validation windows) holds two or more recordings, the choice is made
+/// by leave-one-recording-out inside it (every decoder row but the CAE's, which would need an
+/// encoder trained per inner fold; the best mean accuracy over the left-out recordings), the
+/// same question the outer protocol asks; otherwise by validation accuracy. Ties go to the
+/// earlier row. A decoder that fails on a fold gets `error` set (and is not a candidate).
 [[nodiscard]] Result<std::vector<DecoderReport>>
 compareDecoders(const WindowDataset& raw, const std::vector<Fold>& folds,
                 const std::vector<FoldEncoder>& encoders, const CompareOptions& options);
