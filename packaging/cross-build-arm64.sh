@@ -10,8 +10,9 @@
 #               trainer off); each test program then runs to its end under qemu-aarch64-static,
 #               bounded by NEUROHAND_QEMU_TIMEOUT seconds (default 900) per program; the
 #               pass/fail counts land in <build-dir>/qemu-tests.txt
-#   --gui       also the Qt Widgets GUI (needs the :arm64 Qt Widgets/Svg/PrintSupport/Linguist
-#               and QCustomPlot -dev packages, installed by this script); `neurohand --version`
+#   --gui       also the Qt Widgets GUI (needs the :arm64 Qt Widgets/Svg/PrintSupport/Linguist,
+#               Multimedia, TextToSpeech (whose CMake package needs qt6-declarative-dev) and
+#               QCustomPlot -dev packages, installed by this script); `neurohand --version`
 #               runs under qemu (offscreen)
 #   --deb       then `cpack -G DEB`: <build-dir>/packages/neurohand_<version>-<release>_arm64.deb,
 #               checked (dpkg-deb -I/-c: Architecture arm64, Depends on installed arm64
@@ -64,7 +65,7 @@ arm64_packages=(
 )
 if [ "$gui" = ON ]; then
     arm64_packages+=(qt6-svg-dev:arm64 qt6-tools-dev:arm64 libqcustomplot-dev:arm64
-                     qt6-multimedia-dev:arm64
+                     qt6-multimedia-dev:arm64 qt6-speech-dev:arm64 qt6-declarative-dev:arm64
                      libqt6svg6:arm64 qt6-qpa-plugins:arm64)
 fi
 host_packages=(crossbuild-essential-arm64 qemu-user-static binfmt-support dpkg-dev
