@@ -63,6 +63,13 @@ need=(binutils file xz-utils dpkg-dev fonts-dejavu-core fonts-noto-core xkb-data
       fontconfig-config qt6-translations-l10n libc-bin
       "qt6-qpa-plugins$suffix" "libqt6sql6-sqlite$suffix" "libqt6sql6-psql$suffix"
       "libqt6svg6$suffix")
+# Spoken cues (a GUI built with Qt TextToSpeech): its two Debian engines, flite (voices inside the
+# bundle) and speechd (the host's speech-dispatcher).
+speech=0
+if [ "$gui" = 1 ] && readelf -d "$tree/app/neurohand" | grep -q 'NEEDED.*\[libQt6TextToSpeech\.so'; then
+    speech=1
+    need+=("qt6-speech-flite-plugin$suffix" "qt6-speech-speechd-plugin$suffix")
+fi
 missing=()
 for p in "${need[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
@@ -110,6 +117,20 @@ for want in platforms/libqxcb.so platforms/libqeglfs.so platforms/libqlinuxfb.so
     [ -f "$bundle/lib/qt6/plugins/$want" ] ||
         { echo "make-bundle: Qt plugin $want is missing for $arch" >&2; exit 1; }
 done
+# Sound: Qt Multimedia 6.4 plays the cue sounds (QSoundEffect) through its built-in PulseAudio
+# client (libpulse, a DT_NEEDED library: talks to the host's PulseAudio or PipeWire server over
+# its socket); its media plugins (multimedia/: GStreamer, FFmpeg) are not loaded by NeuroHand (seen
+# in /proc/PID/maps while cues played) and are left out.
+# Speech: Qt prefers the speechd engine (priority 80, over flite's 50) and, when the host has no
+# speech-dispatcher, does not fall back to flite: so the speechd plugin sits in a plugin folder of
+# its own that the launcher adds only on a host with speech-dispatcher (packaging/bundle/launcher.in).
+# flite's voices are dlopen()ed by name (libflite_cmu_us_<voice>.so.1): bundled below.
+if [ "$speech" = 1 ]; then
+    mkdir -p "$bundle/lib/qt6/plugins/texttospeech" "$bundle/lib/qt6/plugins-speechd/texttospeech"
+    cp -L "$qtplugins/texttospeech/libqtexttospeech_flite.so" "$bundle/lib/qt6/plugins/texttospeech/"
+    cp -L "$qtplugins/texttospeech/libqtexttospeech_speechd.so" \
+        "$bundle/lib/qt6/plugins-speechd/texttospeech/"
+fi
 
 # 3. The library closure over DT_NEEDED, resolved like ld.so would on the build machine (RUNPATH,
 #    then the target's multiarch directories), every candidate checked for the target machine.
@@ -151,10 +172,16 @@ add_deps_of() {
     done
 }
 mkdir -p "$bundle/lib"
-while read -r f; do queue+=("$f"); done < <(find "$bundle/bin" "$bundle/lib/qt6/plugins" -type f)
+plugin_dirs=("$bundle/lib/qt6/plugins")
+if [ "$speech" = 1 ]; then plugin_dirs+=("$bundle/lib/qt6/plugins-speechd"); fi
+while read -r f; do queue+=("$f"); done < <(find "$bundle/bin" "${plugin_dirs[@]}" -type f)
 # glibc's NSS modules beyond files/dns (which libc.so.6 holds since 2.34) are dlopen()ed:
 # compat and hesiod from libc6 itself, so that "passwd: compat" of an older nsswitch.conf works.
-for so in libnss_compat.so.2 libnss_hesiod.so.2; do
+dlopened=(libnss_compat.so.2 libnss_hesiod.so.2)
+if [ "$speech" = 1 ]; then
+    for p in /usr/lib/$triplet/libflite_cmu_us_*.so.1; do dlopened+=("$(basename "$p")"); done
+fi
+for so in "${dlopened[@]}"; do
     p=$(resolve "$so" "$bundle/bin/neurohand-cli")
     if [ -n "$p" ]; then origin[$so]=$p; cp -L "$p" "$bundle/lib/$so"; queue+=("$bundle/lib/$so"); fi
 done
@@ -170,7 +197,7 @@ done
 chmod 755 "$bundle/lib/$loader"
 # Debug sections of the copied libraries are already split off by Debian; the programs' own are
 # stripped above.
-echo "make-bundle: ${#origin[@]} libraries, $(find "$bundle/lib/qt6/plugins" -name '*.so' | wc -l) Qt plugins"
+echo "make-bundle: ${#origin[@]} libraries, $(find "${plugin_dirs[@]}" -name '*.so' | wc -l) Qt plugins"
 
 # 4. Data the libraries open at run time: Qt's paths (qt.conf next to the loader, which is what
 #    /proc/self/exe and so QCoreApplication::applicationDirPath() name when the programs start
@@ -245,8 +272,13 @@ cp COPYING "$bundle/COPYING"
 # 6. Licences: the copyright file of every Debian package a bundled file comes from.
 # One pass over dpkg's file lists (dpkg -S per file takes a second each): every spelling of each
 # source path (as found, resolved, with and without the /usr of the merged /usr).
-sources=("${origin[@]}" "${data_files[@]}")
-while read -r f; do sources+=("$qtplugins/${f#./}"); done < <(cd "$bundle/lib/qt6/plugins" && find . -name '*.so')
+declare -A plugin_origin=() # bundled plugin (relative to the bundle) -> the file it came from
+for d in "${plugin_dirs[@]}"; do
+    while read -r f; do
+        plugin_origin[${d#"$bundle"/}/${f#./}]=$qtplugins/${f#./}
+    done < <(cd "$d" && find . -name '*.so')
+done
+sources=("${origin[@]}" "${data_files[@]}" "${plugin_origin[@]}")
 spellings=$(mktemp)
 for f in "${sources[@]}"; do
     r=$(readlink -f "$f")
@@ -287,9 +319,7 @@ record() { # record BUNDLED SOURCE
     echo "$1 <- $2 ($pkg ${packages[$pkg]})" >>"$manifest"
 }
 for so in $(printf '%s\n' "${!origin[@]}" | sort); do record "lib/$so" "${origin[$so]}"; done
-for f in $(cd "$bundle/lib/qt6/plugins" && find . -name '*.so' | sort); do
-    record "lib/qt6/plugins/${f#./}" "$qtplugins/${f#./}"
-done
+for f in $(printf '%s\n' "${!plugin_origin[@]}" | sort); do record "$f" "${plugin_origin[$f]}"; done
 for f in "${data_files[@]}"; do record "(data) $f" "$f"; done
 echo "make-bundle: licences of ${#packages[@]} Debian packages in share/doc/licences"
 

@@ -16,7 +16,12 @@
 #   - the GUI (neurohand --demo) on the X server of the host (Xvfb, its socket bound into the
 #     chroot) for NEUROHAND_BUNDLE_GUI_SECONDS (default 10; three times that under qemu), ended
 #     with SIGINT: it must log in the demo therapist and exit with 0; a screenshot lands in
-#     build/bundle-check/. Not without binfmt_misc (see below).
+#     build/bundle-check/. Not without binfmt_misc (see below). Without a sound server in the
+#     chroot it must say once that the cue sounds are silent;
+#   - sound: the GUI (neurohand --demo --demo-therapy, spoken cues on) with a PulseAudio server of
+#     the host (null sink, its socket inside the chroot): the cue tones and the bundled flite
+#     voice must be recorded from the sink's monitor (parec) within NEUROHAND_BUNDLE_SOUND_SECONDS
+#     (default 24; three times that under qemu),
 #   - an arm64 bundle runs under qemu-user: through binfmt_misc (qemu-aarch64-static registered
 #     with the F flag) when the kernel has it, so the launcher script itself runs; otherwise the
 #     chroot is only unpacked (mmdebstrap --variant=extract, no maintainer scripts) and the
@@ -44,7 +49,7 @@ done
 [ ${#bundles[@]} -gt 0 ] || { echo "test-bundle: usage: test-bundle.sh [--suite NAME] BUNDLE-DIR..." >&2; exit 2; }
 [ "$(id -u)" -eq 0 ] || { echo "test-bundle: needs root (mmdebstrap, chroot, mount)" >&2; exit 2; }
 
-need=(mmdebstrap sqlite3 xvfb x11-apps imagemagick)
+need=(mmdebstrap sqlite3 xvfb x11-apps imagemagick pulseaudio pulseaudio-utils)
 for b in "${bundles[@]}"; do
     case "$(readelf -h "$b/bin/neurohand-cli" | sed -n 's/^ *Machine: *//p')" in
         AArch64) need+=(qemu-user-static binfmt-support arch-test) ;;
@@ -101,6 +106,82 @@ in_chroot() { # in_chroot DIR COMMAND...: private mounts, /proc and /dev, X sock
         [ -d /tmp/.X11-unix ] && mount --bind /tmp/.X11-unix "$dir/tmp/.X11-unix"
         exec chroot "$dir" /usr/bin/env -i PATH=/usr/bin:/bin HOME=/root LANG=C.UTF-8 \
             TERM=dumb "$@"' _ "$dir" "$@"
+}
+
+# sound_check DIR NAME ARCH ENV... -- GUI...: the bundled GUI plays its cue sounds (and, with
+# spoken cues on, the bundled flite voice, with the station installed in the chroot by the
+# bundle's install-station.sh) into a PulseAudio server of the host whose socket lies inside the chroot (a null sink: no sound card needed); the sink's monitor is recorded with parec
+# and must hold the cue tones (notes of at most 0.5 s) and speech (a sound longer than any tone).
+sound_check() {
+    local dir="$1" name="$2" arch="$3"
+    shift 3
+    local envs=()
+    while [ "$1" != -- ]; do envs+=("$1"); shift; done
+    shift
+    local pulse="$dir/tmp/nh/pulse" seconds=${NEUROHAND_BUNDLE_SOUND_SECONDS:-24}
+    if [ "$arch" != "$(dpkg --print-architecture)" ]; then seconds=$((seconds * 3)); fi # qemu
+    rm -rf "$pulse" "$dir/tmp/nh/gui-sound"
+    mkdir -p "$pulse" "$dir/root/.config/NeuroHand"
+    printf '%s\n' 'load-module module-null-sink sink_name=nhnull' 'set-default-sink nhnull' \
+        "load-module module-native-protocol-unix socket=$pulse/native auth-anonymous=1" \
+        >"$pulse/default.pa"
+    HOME=$pulse XDG_RUNTIME_DIR=$pulse pulseaudio -n -F "$pulse/default.pa" --daemonize=no \
+        --exit-idle-time=-1 --disallow-exit >"$cache/$name.pulse.log" 2>&1 &
+    local pa=$! i
+    for i in $(seq 50); do [ -S "$pulse/native" ] && break; sleep 0.1; done
+    if [ ! -S "$pulse/native" ]; then
+        bad "$name: pulseaudio did not start (log: $cache/$name.pulse.log)"
+        kill "$pa" 2>/dev/null; wait "$pa" 2>/dev/null
+        return
+    fi
+    # Spoken cues on for this run only (the settings file of the chroot's root user), the station
+    # installed in the chroot as on a Jetson (its links make the bundled flite voices findable).
+    printf '[audio]\nspoken=true\n' >"$dir/root/.config/NeuroHand/neurohand.conf"
+    in_chroot "$dir" /opt/"$name"/install-station.sh >>"$cache/$name.log" 2>&1 ||
+        bad "$name: install-station.sh in the chroot (log: $cache/$name.log)"
+    local raw="$cache/$name.sound.raw" sound_log="$cache/$name.sound.log" rc=0
+    PULSE_SERVER=unix:$pulse/native timeout $((seconds + 2)) parec -d nhnull.monitor \
+        --format=s16le --channels=1 --rate=16000 >"$raw" 2>/dev/null &
+    local rec=$!
+    in_chroot "$dir" "${envs[@]}" QT_QPA_PLATFORM=offscreen PULSE_SERVER=unix:/tmp/nh/pulse/native \
+        timeout -s INT "$seconds" "$@" --demo --demo-therapy --data-dir /tmp/nh/gui-sound \
+        >"$sound_log" 2>&1 || rc=$?
+    wait "$rec" 2>/dev/null
+    kill "$pa" 2>/dev/null; wait "$pa" 2>/dev/null
+    rm -f "$dir/root/.config/NeuroHand/neurohand.conf"
+    in_chroot "$dir" /opt/"$name"/install-station.sh --uninstall >>"$cache/$name.log" 2>&1 ||
+        bad "$name: install-station.sh --uninstall in the chroot (log: $cache/$name.log)"
+    local tones speech recorded longest
+    read -r tones speech recorded longest < <(python3 -c '
+import array, sys
+a = array.array("h", open(sys.argv[1], "rb").read())
+rate, block = 16000, 800  # 50 ms blocks
+loud = [max(map(abs, a[i:i + block]), default=0) > 300 for i in range(0, len(a), block)]
+runs, n, gap = [], 0, 0  # one sound: loud blocks with gaps of at most 100 ms (between words)
+for b in loud + [False] * 3:
+    if b:
+        n, gap = n + 1 + gap, 0
+    elif n:
+        gap += 1
+        if gap > 2:
+            runs.append(n * 0.05)
+            n, gap = 0, 0
+print(sum(r <= 0.5 for r in runs), sum(r > 0.5 for r in runs), f"{len(a) / rate:.1f}",
+      f"{max(runs, default=0):.2f}")' "$raw")
+    if grep -q 'no audio output found' "$sound_log"; then
+        bad "$name: the GUI found no audio output on the PulseAudio server (log: $sound_log)"
+    elif [ "${tones:-0}" -ge 2 ]; then
+        ok "$name: cue sounds played into PulseAudio (null sink, $recorded s recorded): $tones tones"
+    else
+        bad "$name: ${tones:-0} cue tones recorded from PulseAudio in $seconds s (exit $rc, log: $sound_log)"
+    fi
+    if grep -q 'no speech engine\|no voice for' "$sound_log"; then
+        bad "$name: spoken cues: $(grep -m1 'no speech engine\|no voice for' "$sound_log" | sed 's/.*neurohand.sounds: //')"
+    elif [ "${speech:-0}" -ge 1 ]; then
+        ok "$name: spoken cues with the bundled flite voice: $speech utterances, the longest $longest s"
+    else
+        bad "$name: spoken cues on, but no speech recorded (log: $sound_log)"
+    fi
 }
 
 for b in "${bundles[@]}"; do
@@ -202,6 +283,14 @@ for b in "${bundles[@]}"; do
         else
             bad "$name: GUI --demo on X11 (exit $rc, log: $gui_log)"
         fi
+        # The chroot has no sound server (and no speech-dispatcher): the GUI above must have run
+        # all the same, silent, with one clear log line.
+        if line=$(grep -m1 'no audio output found' "$gui_log"); then
+            ok "$name: no sound server: the GUI ran silent and logged '${line#*neurohand.sounds: }'"
+        else
+            bad "$name: no 'no audio output found' line without a sound server (log: $gui_log)"
+        fi
+        sound_check "$dir" "$name" "$arch" "${envs[@]}" -- "${gui[@]}"
     fi
     if [ ! -x "$b/bin/neurohand" ]; then
         :

@@ -47,6 +47,10 @@ grep -qx "Exec=$bundle/neurohand" "$root/usr/local/share/applications/neurohand.
     fail "menu entry Exec"
 [ "$(readlink "$root/usr/local/bin/neurohand-cli")" = "$bundle/neurohand-cli" ] || fail "neurohand-cli link"
 [ "$(readlink "$root/usr/local/bin/neurohand")" = "$bundle/neurohand" ] || fail "neurohand link"
+for v in "$bundle"/lib/libflite_cmu_us_*.so.1; do
+    [ -e "$v" ] || continue
+    [ "$(readlink "$root/usr/local/lib64/${v##*/}")" = "$v" ] || fail "flite voice link ${v##*/}"
+done
 grep -q '^plugdev:x:[0-9]*:therapist$' "$root/etc/group" || fail "plugdev group with therapist"
 grep -q '^dialout:x:20:therapist$' "$root/etc/group" || fail "therapist in dialout"
 if command -v desktop-file-validate >/dev/null; then

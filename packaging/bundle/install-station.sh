@@ -16,6 +16,7 @@
 #        into ~/.config/autostart of the kiosk account)
 #   usr/local/bin/neurohand, neurohand-cli   links to the bundle's launchers
 #   usr/local/share/applications/neurohand.desktop, usr/local/share/icons/.../neurohand.svg
+#   usr/local/lib64/libflite_cmu_us_*.so.1   links to the bundle's flite voices (spoken cues)
 #   var/lib/neurohand-bundle/installed   the bundle path and the files placed (for --uninstall)
 # The unit and the desktop entries are the bundle's copies of packaging/kiosk and
 # packaging/neurohand.desktop with /usr/bin/neurohand replaced by the bundle's launcher.
@@ -65,7 +66,7 @@ if [ "$uninstall" = 1 ]; then
     done <"$state"
     rm -f "$state"
     rmdir --ignore-fail-on-non-empty "$r/var/lib/neurohand-bundle" "$r/usr/local/share/neurohand/kiosk" \
-        "$r/usr/local/share/neurohand" 2>/dev/null || true
+        "$r/usr/local/share/neurohand" "$r/usr/local/lib64" 2>/dev/null || true
     udev_reload
     say "uninstalled (groups plugdev/dialout and their members are kept)"
     exit 0
@@ -153,6 +154,13 @@ if [ "$gui" = 1 ]; then
         < <(sed -e "s|^Exec=neurohand|Exec=$bundle/neurohand|" "$bundle/share/applications/neurohand.desktop")
     place 644 /usr/local/share/icons/hicolor/scalable/apps/neurohand.svg \
         <"$bundle/share/icons/hicolor/scalable/apps/neurohand.svg"
+    # Spoken cues with the bundled flite voices: Qt's flite engine looks for voice libraries only
+    # in fixed folders (/usr/lib64, /usr/local/lib64, /usr/lib/<triplet>, /usr/lib), never in the
+    # bundle, then loads each by name (from the bundle's lib/). /usr/local/lib64 is in no
+    # ld.so.conf of Debian or Ubuntu, so no other program sees these links.
+    for v in "$bundle"/lib/libflite_cmu_us_*.so.1; do
+        if [ -e "$v" ]; then link "$v" "/usr/local/lib64/${v##*/}"; fi
+    done
 fi
 
 # 4. What was placed, for --uninstall.
