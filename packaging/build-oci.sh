@@ -66,19 +66,33 @@ work=$(mktemp -d "$out/.work.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 rootfs_tar="$work/rootfs.tar"
 
-# 1. The root: Debian 12 minbase, the .deb (copied in, installed by apt with its dependencies),
-#    fonts, the station account; apt's lists and caches removed.
+# 1. The root: Debian 12 minbase, the .deb and its dependencies, fonts, the station account;
+#    apt's lists and caches removed.
+#    Made to be quick under qemu (arm64 on an amd64 machine runs every arm64 dpkg and maintainer
+#    script through qemu-user): the .deb is given to mmdebstrap's --include (its
+#    file-mirror-automount hook binds it into the root for dpkg), so the host's own apt resolves
+#    it with the rest (no apt under qemu, no second apt run); dpkg runs under
+#    eatmydata (mmdebstrap's eatmydata hook: no fsync of each unpacked file; removed at the end)
+#    and leaves out manuals, documentation (but the copyright files and NeuroHand's guides) and
+#    message catalogues, which a kiosk image does not need: fewer files for dpkg to unpack and a
+#    smaller image.
 # shellcheck disable=SC2016 # the hooks are run by mmdebstrap with $1 = the root
-include=ca-certificates,fonts-dejavu-core
+include=ca-certificates,fonts-dejavu-core,$deb
 if [ -n "${NEUROHAND_OCI_EXTRA:-}" ]; then include+=",$NEUROHAND_OCI_EXTRA"; fi
+case "$deb" in *[,\ ]*) echo "build-oci: the .deb's path must not hold a comma or a space: $deb" >&2; exit 2 ;; esac
+start=$(date +%s)
 mmdebstrap --variant=minbase --architectures="$arch" --mode=root --format=tar \
     --include="$include" \
-    --customize-hook="copy-in $deb /tmp" \
-    --customize-hook='chroot "$1" sh -c "apt-get install -y --no-install-recommends /tmp/*.deb && rm -f /tmp/*.deb"' \
+    --hook-dir=/usr/share/mmdebstrap/hooks/file-mirror-automount \
+    --hook-dir=/usr/share/mmdebstrap/hooks/eatmydata \
+    --dpkgopt='path-exclude=/usr/share/man/*' --dpkgopt='path-exclude=/usr/share/info/*' \
+    --dpkgopt='path-exclude=/usr/share/locale/*' --dpkgopt='path-include=/usr/share/locale/locale.alias' \
+    --dpkgopt='path-exclude=/usr/share/doc/*' --dpkgopt='path-include=/usr/share/doc/*/copyright' \
+    --dpkgopt='path-include=/usr/share/doc/neurohand/*' \
     --customize-hook='chroot "$1" sh -c "useradd --uid 1000 --create-home --groups dialout,plugdev --shell /bin/bash neurohand 2>/dev/null || { groupadd -f plugdev && useradd --uid 1000 --create-home --groups dialout,plugdev --shell /bin/bash neurohand; }; mkdir -p /data && chown neurohand:neurohand /data"' \
     --customize-hook='rm -rf "$1"/var/lib/apt/lists/* "$1"/var/cache/apt/*.bin "$1"/var/log/apt/* "$1"/var/log/dpkg.log' \
     bookworm "$rootfs_tar" http://deb.debian.org/debian
-echo "build-oci: root file system $(du -h "$rootfs_tar" | cut -f1)"
+echo "build-oci: root file system $(du -h "$rootfs_tar" | cut -f1), $(tar -tf "$rootfs_tar" | grep -c '^./var/lib/dpkg/info/.*\.list$') packages, mmdebstrap took $(( $(date +%s) - start )) s"
 
 # 2. The OCI image: one layer with the root, the run configuration.
 layout="$out/neurohand-oci-$arch"

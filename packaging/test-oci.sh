@@ -7,7 +7,17 @@
 # /proc and /dev, the image's environment, as its user), `neurohand-cli --version`, `neurohand
 # --version` (offscreen) and a headless demo whose session must be recorded in /data. An arm64 image runs through
 # qemu-user in binfmt_misc (there must be an F-flag qemu-aarch64 entry). With DOCKER-ARCHIVE, also
-# skopeo inspect of that file. Needs root. Exits 1 on a failure.
+# skopeo inspect of that file.
+# Then, with a real OCI runtime (runc from Debian, installed when missing; NEUROHAND_OCI_RUNTIME=0
+# leaves this out), the container itself: the `docker run` lines of docs/deployment.md and the
+# kiosk unit packaging/kiosk/neurohand-kiosk-container.service are turned into the container's
+# OCI configuration by packaging/docker-run-runc.py (no Docker engine runs here) and started by
+# `runc run` from the `umoci unpack`ed image (own mount, PID, IPC, UTS and network namespaces;
+# an arm64 image through qemu-user in binfmt_misc): --version of both programs, the headless
+# demo recording into a bind-mounted /data, the GUI (--demo) on an Xvfb display through the
+# bind-mounted X11 socket and Xauthority (a screenshot, build/oci-check/<arch>-gui.png), and the
+# kiosk unit's ExecStart (`systemd-analyze verify` of the unit first). Needs root. Exits 1 on a
+# failure.
 set -euo pipefail
 
 [ $# -ge 2 ] || { echo "test-oci: usage: test-oci.sh LAYOUT-DIR TAG [DOCKER-ARCHIVE]" >&2; exit 2; }
@@ -78,4 +88,105 @@ trials=$(sqlite3 "$root/data/records.sqlite" 'SELECT count(*) FROM trials')
 [ "$sessions" -ge 1 ] || fail "no session recorded in /data"
 echo "test-oci: headless demo in the image, exit $rc: $sessions session(s), $trials trial(s) in /data/records.sqlite; $(grep 'session ended' "$work/demo.log" | sed 's/^ *//' | cut -c1-120)"
 grep -m1 'host stalled\|watchdog' "$work/demo.log" | sed 's/^ */test-oci: note: /' || true
+
+[ "${NEUROHAND_OCI_RUNTIME:-1}" = 1 ] || { echo "test-oci: ok (the runtime checks left out)"; exit 0; }
+
+# 4. The container with runc.
+need=(runc xvfb x11-apps xauth imagemagick)
+missing=()
+for p in "${need[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+    apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+src=$(cd "$(dirname "$0")/.." && pwd)
+shots="$src/build/oci-check"
+mkdir -p "$shots"
+runc_bundle="$work/runc"
+umoci unpack --image "$layout:$tag" "$runc_bundle" >/dev/null
+image="neurohand:$tag"
+slow=1
+if [ "$arch" != "$(dpkg --print-architecture)" ]; then slow=3; fi # qemu
+docker_run=(python3 "$src/packaging/docker-run-runc.py" "$runc_bundle" -- run)
+data="$work/NeuroHand-data"
+mkdir -p "$data"
+chown "$ids" "$data" # the image's user owns the host's data folder, as the station's account does
+dialout=$(getent group dialout | cut -d: -f3)
+plugdev=$(getent group plugdev | cut -d: -f3)
+
+out=$("${docker_run[@]}" --rm --entrypoint neurohand-cli "$image" --version 2>/dev/null) ||
+    fail "runc: neurohand-cli --version"
+echo "test-oci: runc run: $out"
+out=$("${docker_run[@]}" --rm -e QT_QPA_PLATFORM=offscreen "$image" --version 2>/dev/null) ||
+    fail "runc: neurohand --version"
+echo "test-oci: runc run: $out (offscreen)"
+# The CLI line of docs/deployment.md, with a short demo.
+rc=0
+"${docker_run[@]}" --rm -v "$data:/data" --entrypoint neurohand-cli "$image" demo --trials 4 --rest 2 \
+    --move 2 --seed 3 --db /data/demo-records.sqlite >"$work/runc-demo.log" 2>&1 || rc=$?
+sessions=$(sqlite3 "$data/demo-records.sqlite" 'SELECT count(*) FROM sessions' 2>/dev/null || echo 0)
+trials=$(sqlite3 "$data/demo-records.sqlite" 'SELECT count(*) FROM trials' 2>/dev/null || echo 0)
+[ "$sessions" -ge 1 ] || { cat "$work/runc-demo.log" >&2; fail "runc: the demo recorded no session in the bind-mounted /data (exit $rc)"; }
+echo "test-oci: runc run: headless demo, exit $rc: $sessions session(s), $trials trial(s) in the host's $data/demo-records.sqlite (owner $(stat -c %u:%g "$data/demo-records.sqlite")); $(grep 'session ended' "$work/runc-demo.log" | tail -n 1 | sed 's/^ *//' | cut -c1-100)"
+
+# An X server with access control (an Xauthority cookie), as on the station's desktop.
+display_no=$((80 + RANDOM % 9))
+xauth_file="$work/Xauthority"
+touch "$xauth_file"
+xauth -q -f "$xauth_file" add ":$display_no" . "$(mcookie)"
+chown "$ids" "$xauth_file" # the station account's own cookie file, as on its desktop
+Xvfb ":$display_no" -screen 0 1024x600x24 -nolisten tcp -auth "$xauth_file" >/dev/null 2>&1 &
+xvfb=$!
+trap 'kill "$xvfb" 2>/dev/null; rm -rf "$work"' EXIT
+for _ in $(seq 50); do [ -S "/tmp/.X11-unix/X$display_no" ] && break; sleep 0.1; done
+export DISPLAY=":$display_no" XAUTHORITY="$xauth_file"
+gui_run() { # gui_run NAME SECONDS COMMAND...: the command ended by SIGINT, a screenshot before
+    local name="$1" seconds="$2"; shift 2
+    (sleep $((seconds - 3)); import -window root "$shots/$arch-$name.png" 2>/dev/null) &
+    local shot=$! rc=0
+    timeout -s INT "$seconds" "$@" >"$work/$name.log" 2>&1 || rc=$?
+    wait "$shot" || true
+    echo "$rc"
+}
+# The GUI line of docs/deployment.md (no devices here: --device lines left out).
+seconds=$((15 * slow))
+rc=$(gui_run gui "$seconds" "${docker_run[@]}" --rm -it --name neurohand \
+    --user "$(stat -c %u:%g "$data")" --group-add "$dialout" --group-add "$plugdev" \
+    --ipc=host --hostname "$(uname -n)" -e DISPLAY -v /tmp/.X11-unix:/tmp/.X11-unix:ro \
+    -e XAUTHORITY=/tmp/.Xauthority -v "$XAUTHORITY:/tmp/.Xauthority:ro" \
+    -e QT_XCB_GL_INTEGRATION=none -e HOME=/data/home \
+    -v "$data:/data" \
+    "$image" --demo)
+grep -q 'logged in: "demo"' "$work/gui.log" && grep -q 'exiting with code 0' "$work/gui.log" &&
+    [ -s "$data/demo.sqlite" ] || { cat "$work/gui.log" >&2; fail "runc: GUI --demo on X11 (exit $rc)"; }
+echo "test-oci: runc run: GUI --demo on X11 (Xvfb $DISPLAY, Xauthority cookie) for $seconds s as $(stat -c %u:%g "$data"), SIGINT -> exit 0; records in the host's $data/demo.sqlite; screenshot $shots/$arch-gui.png"
+
+# The kiosk unit: systemd's own check, then its ExecStart with its `docker run` done by runc.
+unit="$src/packaging/kiosk/neurohand-kiosk-container.service"
+verify=$(systemd-analyze verify "$unit" 2>&1 || true)
+if echo "$verify" | grep -v '/usr/bin/docker' | grep -q .; then
+    echo "$verify" >&2
+    fail "systemd-analyze verify $unit"
+fi
+echo "test-oci: systemd-analyze verify: no complaint${verify:+ but that /usr/bin/docker is missing here}"
+home="$work/kiosk-home"
+mkdir -p "$home/NeuroHand-data"
+chown "$ids" "$home/NeuroHand-data"
+# systemd's %h and $$, the unit's Environment=, and its `docker run` -> docker-run-runc.py.
+exec_start=$(sed -n 's/^ExecStart=//p' "$unit")
+exec_start=${exec_start//%h/$home}
+exec_start=${exec_start//\$\$/\$}
+exec_start=${exec_start//\/usr\/bin\/docker run/python3 $src\/packaging\/docker-run-runc.py $runc_bundle -- run}
+# The unit runs as the station's account, this check as root (runc): its ids are the account's.
+exec_start=${exec_start//\$(id -u):\$(id -g)/$ids}
+# shellcheck disable=SC2046 # the unit's Environment= line
+export $(sed -n 's/^Environment=//p' "$unit")
+export NEUROHAND_IMAGE="$image"
+seconds=$((15 * slow))
+rc=$(eval "gui_run kiosk $seconds $exec_start")
+grep -q 'exiting with code 0' "$work/kiosk.log" && [ -s "$home/NeuroHand-data/neurohand.sqlite" ] ||
+    { cat "$work/kiosk.log" >&2; fail "runc: the kiosk unit's ExecStart (exit $rc)"; }
+echo "test-oci: runc run: the kiosk unit's ExecStart (--kiosk, full screen) for $seconds s as $ids (the station account), SIGINT -> exit 0; records in $home/NeuroHand-data/neurohand.sqlite; screenshot $shots/$arch-kiosk.png"
 echo "test-oci: ok"
