@@ -52,3 +52,14 @@ if [ "${NEUROHAND_BUNDLE_CHECK:-0}" = 1 ]; then
     fi
     bash packaging/test-bundle.sh "${bundle_dirs[@]}"
 fi
+
+# 5. Only with NEUROHAND_OCI_CHECK=1 (about 10 minutes: the Debian 12 root is made with mmdebstrap
+#    from the archive): the amd64 container image from that tree's .deb, checked from a chroot and
+#    run with runc (packaging/test-oci.sh: the documented docker run lines and the kiosk unit).
+if [ "${NEUROHAND_OCI_CHECK:-0}" = 1 ]; then
+    debs=(build/ci/packages/neurohand_*_amd64.deb)
+    bash packaging/build-oci.sh amd64 --deb "${debs[0]}"
+    tag=$(dpkg-deb -f "${debs[0]}" Version)
+    tag=${tag%-*}-amd64
+    bash packaging/test-oci.sh build/oci/neurohand-oci-amd64 "$tag" "build/oci/neurohand-$tag.docker.tar"
+fi

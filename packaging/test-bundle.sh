@@ -7,8 +7,9 @@
 # For each bundle a chroot of the Debian release NAME (default bullseye, the oldest one
 # deb.debian.org still serves; override with NEUROHAND_BUNDLE_SUITE / --suite) for the bundle's
 # architecture is made with mmdebstrap (minbase; kept in build/bundle-check/<suite>-<arch> for the
-# next run), the bundle is copied into its /opt and, inside the chroot (own mount namespace, /proc
-# and /dev mounted, nothing else of the host):
+# next run; logs and screenshots are build/bundle-check/<suite>-<bundle>.*), the bundle is copied
+# into its /opt and, inside the chroot (own mount namespace, /proc and /dev mounted, nothing else of
+# the host):
 #   - the chroot's glibc version and the absence of any Qt library are printed and checked,
 #   - neurohand-cli --version and neurohand --version (offscreen),
 #   - the headless demo with records: neurohand-cli demo --trials 4 --db /tmp/records.sqlite; the
@@ -28,6 +29,10 @@
 #     bundle's loader is started by qemu-aarch64-static with the launcher's command line.
 # NEUROHAND_BUNDLE_VARIANT=extract makes the chroots with mmdebstrap --variant=extract (only
 # unpacked: minutes faster for arm64, whose minbase runs every maintainer script under qemu).
+# Ubuntu releases (amd64 from archive.ubuntu.com; Debian 12 has no Ubuntu keyring, so the archive's
+# signatures are not checked, acceptable for a throw-away test root only):
+#   NEUROHAND_BUNDLE_MIRROR="deb [trusted=yes] http://archive.ubuntu.com/ubuntu bionic main" \
+#       bash packaging/test-bundle.sh --suite bionic BUNDLE-DIR      (Ubuntu 18.04, glibc 2.27)
 # Then the bundle's install-station.sh is run twice into a scratch root and uninstalled
 # (packaging/test-install-station.sh).
 # Prints one line per check and "test-bundle: N passed, M failed"; exits 1 on a failure.
@@ -126,20 +131,20 @@ sound_check() {
         "load-module module-native-protocol-unix socket=$pulse/native auth-anonymous=1" \
         >"$pulse/default.pa"
     HOME=$pulse XDG_RUNTIME_DIR=$pulse pulseaudio -n -F "$pulse/default.pa" --daemonize=no \
-        --exit-idle-time=-1 --disallow-exit >"$cache/$name.pulse.log" 2>&1 &
+        --exit-idle-time=-1 --disallow-exit >"$cache/$suite-$name.pulse.log" 2>&1 &
     local pa=$! i
     for i in $(seq 50); do [ -S "$pulse/native" ] && break; sleep 0.1; done
     if [ ! -S "$pulse/native" ]; then
-        bad "$name: pulseaudio did not start (log: $cache/$name.pulse.log)"
+        bad "$name: pulseaudio did not start (log: $cache/$suite-$name.pulse.log)"
         kill "$pa" 2>/dev/null; wait "$pa" 2>/dev/null
         return
     fi
     # Spoken cues on for this run only (the settings file of the chroot's root user), the station
     # installed in the chroot as on a Jetson (its links make the bundled flite voices findable).
     printf '[audio]\nspoken=true\n' >"$dir/root/.config/NeuroHand/neurohand.conf"
-    in_chroot "$dir" /opt/"$name"/install-station.sh >>"$cache/$name.log" 2>&1 ||
-        bad "$name: install-station.sh in the chroot (log: $cache/$name.log)"
-    local raw="$cache/$name.sound.raw" sound_log="$cache/$name.sound.log" rc=0
+    in_chroot "$dir" /opt/"$name"/install-station.sh >>"$cache/$suite-$name.log" 2>&1 ||
+        bad "$name: install-station.sh in the chroot (log: $cache/$suite-$name.log)"
+    local raw="$cache/$suite-$name.sound.raw" sound_log="$cache/$suite-$name.sound.log" rc=0
     PULSE_SERVER=unix:$pulse/native timeout $((seconds + 2)) parec -d nhnull.monitor \
         --format=s16le --channels=1 --rate=16000 >"$raw" 2>/dev/null &
     local rec=$!
@@ -149,8 +154,8 @@ sound_check() {
     wait "$rec" 2>/dev/null
     kill "$pa" 2>/dev/null; wait "$pa" 2>/dev/null
     rm -f "$dir/root/.config/NeuroHand/neurohand.conf"
-    in_chroot "$dir" /opt/"$name"/install-station.sh --uninstall >>"$cache/$name.log" 2>&1 ||
-        bad "$name: install-station.sh --uninstall in the chroot (log: $cache/$name.log)"
+    in_chroot "$dir" /opt/"$name"/install-station.sh --uninstall >>"$cache/$suite-$name.log" 2>&1 ||
+        bad "$name: install-station.sh --uninstall in the chroot (log: $cache/$suite-$name.log)"
     local tones speech recorded longest
     read -r tones speech recorded longest < <(python3 -c '
 import array, sys
@@ -218,7 +223,7 @@ for b in "${bundles[@]}"; do
     mkdir -p "$dir/opt" "$dir/tmp/nh"
     cp -a "$b" "$dir/opt/$name"
     if [ "$direct" = 1 ]; then cp /usr/bin/qemu-aarch64-static "$dir/tmp/nh/qemu"; fi
-    log="$cache/$name.log"
+    log="$cache/$suite-$name.log"
     : >"$log"
     # Without binfmt_misc the launcher (an arm64 bash script there) cannot run: its command line
     # (packaging/bundle/launcher.in) is given to qemu instead.
@@ -247,7 +252,7 @@ for b in "${bundles[@]}"; do
     else
         bad "$name: neurohand --version (log: $log)"
     fi
-    demo_log="$cache/$name.demo.log"
+    demo_log="$cache/$suite-$name.demo.log"
     start=$(date +%s)
     if in_chroot "$dir" "${envs[@]}" "${cli[@]}" demo --trials 4 --rest 2 --move 2 --seed 7 \
             --db /tmp/nh/records.sqlite >"$demo_log" 2>&1; then
@@ -266,10 +271,10 @@ for b in "${bundles[@]}"; do
         Xvfb "$display" -screen 0 1024x600x24 -nolisten tcp >/dev/null 2>&1 &
         xvfb=$!
         sleep 2
-        gui_log="$cache/$name.gui.log"
+        gui_log="$cache/$suite-$name.gui.log"
         seconds=${NEUROHAND_BUNDLE_GUI_SECONDS:-10}
         if [ "$arch" != "$(dpkg --print-architecture)" ]; then seconds=$((seconds * 3)); fi # qemu
-        (sleep $((seconds - 2)); DISPLAY=$display import -window root "$cache/$name.gui.png" 2>/dev/null) &
+        (sleep $((seconds - 2)); DISPLAY=$display import -window root "$cache/$suite-$name.gui.png" 2>/dev/null) &
         shot=$!
         in_chroot "$dir" DISPLAY="$display" timeout -s INT "$seconds" "${gui[@]}" --demo \
             --data-dir /tmp/nh/gui --page session >"$gui_log" 2>&1
@@ -279,7 +284,7 @@ for b in "${bundles[@]}"; do
         wait "$xvfb" 2>/dev/null
         if grep -q 'logged in: "demo"' "$gui_log" && grep -q 'exiting with code 0' "$gui_log" &&
            [ -s "$dir/tmp/nh/gui/demo.sqlite" ]; then
-            ok "$name: GUI --demo on X11 (Xvfb $display) for $seconds s, ended by SIGINT with 0 (timeout: $rc), screenshot $cache/$name.gui.png"
+            ok "$name: GUI --demo on X11 (Xvfb $display) for $seconds s, ended by SIGINT with 0 (timeout: $rc), screenshot $cache/$suite-$name.gui.png"
         else
             bad "$name: GUI --demo on X11 (exit $rc, log: $gui_log)"
         fi
