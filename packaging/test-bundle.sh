@@ -115,8 +115,9 @@ in_chroot() { # in_chroot DIR COMMAND...: private mounts, /proc and /dev, X sock
 
 # sound_check DIR NAME ARCH ENV... -- GUI...: the bundled GUI plays its cue sounds (and, with
 # spoken cues on, the bundled flite voice, with the station installed in the chroot by the
-# bundle's install-station.sh) into a PulseAudio server of the host whose socket lies inside the chroot (a null sink: no sound card needed); the sink's monitor is recorded with parec
-# and must hold the cue tones (notes of at most 0.5 s) and speech (a sound longer than any tone).
+# bundle's install-station.sh) into a PulseAudio server of the host whose socket lies inside the
+# chroot (packaging/pulse-capture.sh: a null sink, no sound card needed); the sink's monitor is
+# recorded and must hold the cue tones (at most 0.5 s each) and speech (longer sounds).
 sound_check() {
     local dir="$1" name="$2" arch="$3"
     shift 3
@@ -126,17 +127,10 @@ sound_check() {
     local pulse="$dir/tmp/nh/pulse" seconds=${NEUROHAND_BUNDLE_SOUND_SECONDS:-24}
     if [ "$arch" != "$(dpkg --print-architecture)" ]; then seconds=$((seconds * 3)); fi # qemu
     rm -rf "$pulse" "$dir/tmp/nh/gui-sound"
-    mkdir -p "$pulse" "$dir/root/.config/NeuroHand"
-    printf '%s\n' 'load-module module-null-sink sink_name=nhnull' 'set-default-sink nhnull' \
-        "load-module module-native-protocol-unix socket=$pulse/native auth-anonymous=1" \
-        >"$pulse/default.pa"
-    HOME=$pulse XDG_RUNTIME_DIR=$pulse pulseaudio -n -F "$pulse/default.pa" --daemonize=no \
-        --exit-idle-time=-1 --disallow-exit >"$cache/$suite-$name.pulse.log" 2>&1 &
-    local pa=$! i
-    for i in $(seq 50); do [ -S "$pulse/native" ] && break; sleep 0.1; done
-    if [ ! -S "$pulse/native" ]; then
-        bad "$name: pulseaudio did not start (log: $cache/$suite-$name.pulse.log)"
-        kill "$pa" 2>/dev/null; wait "$pa" 2>/dev/null
+    mkdir -p "$dir/root/.config/NeuroHand"
+    local pa
+    if ! pa=$(bash packaging/pulse-capture.sh start "$pulse"); then
+        bad "$name: pulseaudio did not start (log: $pulse/pulse.log)"
         return
     fi
     # Spoken cues on for this run only (the settings file of the chroot's root user), the station
@@ -145,8 +139,7 @@ sound_check() {
     in_chroot "$dir" /opt/"$name"/install-station.sh >>"$cache/$suite-$name.log" 2>&1 ||
         bad "$name: install-station.sh in the chroot (log: $cache/$suite-$name.log)"
     local raw="$cache/$suite-$name.sound.raw" sound_log="$cache/$suite-$name.sound.log" rc=0
-    PULSE_SERVER=unix:$pulse/native timeout $((seconds + 2)) parec -d nhnull.monitor \
-        --format=s16le --channels=1 --rate=16000 >"$raw" 2>/dev/null &
+    bash packaging/pulse-capture.sh record "$pulse" $((seconds + 2)) "$raw" &
     local rec=$!
     in_chroot "$dir" "${envs[@]}" QT_QPA_PLATFORM=offscreen PULSE_SERVER=unix:/tmp/nh/pulse/native \
         timeout -s INT "$seconds" "$@" --demo --demo-therapy --data-dir /tmp/nh/gui-sound \
@@ -157,22 +150,7 @@ sound_check() {
     in_chroot "$dir" /opt/"$name"/install-station.sh --uninstall >>"$cache/$suite-$name.log" 2>&1 ||
         bad "$name: install-station.sh --uninstall in the chroot (log: $cache/$suite-$name.log)"
     local tones speech recorded longest
-    read -r tones speech recorded longest < <(python3 -c '
-import array, sys
-a = array.array("h", open(sys.argv[1], "rb").read())
-rate, block = 16000, 800  # 50 ms blocks
-loud = [max(map(abs, a[i:i + block]), default=0) > 300 for i in range(0, len(a), block)]
-runs, n, gap = [], 0, 0  # one sound: loud blocks with gaps of at most 100 ms (between words)
-for b in loud + [False] * 3:
-    if b:
-        n, gap = n + 1 + gap, 0
-    elif n:
-        gap += 1
-        if gap > 2:
-            runs.append(n * 0.05)
-            n, gap = 0, 0
-print(sum(r <= 0.5 for r in runs), sum(r > 0.5 for r in runs), f"{len(a) / rate:.1f}",
-      f"{max(runs, default=0):.2f}")' "$raw")
+    read -r tones speech recorded longest < <(bash packaging/pulse-capture.sh analyse "$raw")
     if grep -q 'no audio output found' "$sound_log"; then
         bad "$name: the GUI found no audio output on the PulseAudio server (log: $sound_log)"
     elif [ "${tones:-0}" -ge 2 ]; then

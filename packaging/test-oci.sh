@@ -15,7 +15,8 @@
 # `runc run` from the `umoci unpack`ed image (own mount, PID, IPC, UTS and network namespaces;
 # an arm64 image through qemu-user in binfmt_misc): --version of both programs, the headless
 # demo recording into a bind-mounted /data, the GUI (--demo) on an Xvfb display through the
-# bind-mounted X11 socket and Xauthority (a screenshot, build/oci-check/<arch>-gui.png), and the
+# bind-mounted X11 socket and Xauthority (a screenshot, build/oci-check/<arch>-gui.png), its cue
+# sounds into a host PulseAudio server whose socket is bound in (packaging/pulse-capture.sh), the
 # kiosk unit's ExecStart (`systemd-analyze verify` of the unit first). Needs root. Exits 1 on a
 # failure.
 set -euo pipefail
@@ -92,16 +93,9 @@ grep -m1 'host stalled\|watchdog' "$work/demo.log" | sed 's/^ */test-oci: note: 
 [ "${NEUROHAND_OCI_RUNTIME:-1}" = 1 ] || { echo "test-oci: ok (the runtime checks left out)"; exit 0; }
 
 # 4. The container with runc.
-need=(runc xvfb x11-apps xauth imagemagick)
-missing=()
-for p in "${need[@]}"; do
-    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-    apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
 src=$(cd "$(dirname "$0")/.." && pwd)
+bash "$src/packaging/install-missing.sh" test-oci runc xvfb x11-apps xauth imagemagick pulseaudio \
+    pulseaudio-utils
 shots="$src/build/oci-check"
 mkdir -p "$shots"
 runc_bundle="$work/runc"
@@ -162,6 +156,32 @@ rc=$(gui_run gui "$seconds" "${docker_run[@]}" --rm -it --name neurohand \
 grep -q 'logged in: "demo"' "$work/gui.log" && grep -q 'exiting with code 0' "$work/gui.log" &&
     [ -s "$data/demo.sqlite" ] || { cat "$work/gui.log" >&2; fail "runc: GUI --demo on X11 (exit $rc)"; }
 echo "test-oci: runc run: GUI --demo on X11 (Xvfb $DISPLAY, Xauthority cookie) for $seconds s as $(stat -c %u:%g "$data"), SIGINT -> exit 0; records in the host's $data/demo.sqlite; screenshot $shots/$arch-gui.png"
+grep -q 'no audio output found' "$work/gui.log" || fail "runc: no 'no audio output found' line without a sound server"
+echo "test-oci: runc run: without a sound server the GUI logged: $(grep -m1 'no audio output found' "$work/gui.log" | sed 's/.*neurohand.sounds: //')"
+
+# Cue sounds: the same line with the sound server's socket (the commented lines of the docs),
+# a therapy that plays cues (--demo-therapy), recorded from the server's null sink.
+pulse="$work/pulse"
+pa=$(bash "$src/packaging/pulse-capture.sh" start "$pulse") || fail "pulseaudio did not start"
+trap 'kill "$xvfb" "$pa" 2>/dev/null; rm -rf "$work"' EXIT
+seconds=$((20 * slow))
+bash "$src/packaging/pulse-capture.sh" record "$pulse" "$seconds" "$work/sound.raw" &
+rec=$!
+rc=$(gui_run gui-sound "$seconds" "${docker_run[@]}" --rm -it --name neurohand-sound \
+    --user "$(stat -c %u:%g "$data")" --group-add "$dialout" --group-add "$plugdev" \
+    --ipc=host --hostname "$(uname -n)" -e DISPLAY -v /tmp/.X11-unix:/tmp/.X11-unix:ro \
+    -e XAUTHORITY=/tmp/.Xauthority -v "$XAUTHORITY:/tmp/.Xauthority:ro" \
+    -e QT_XCB_GL_INTEGRATION=none -e HOME=/data/home \
+    -e PULSE_SERVER=unix:/tmp/pulse/native -v "$pulse/native:/tmp/pulse/native" \
+    -v "$data:/data" \
+    "$image" --demo --demo-therapy)
+wait "$rec" || true
+read -r tones _ recorded _ < <(bash "$src/packaging/pulse-capture.sh" analyse "$work/sound.raw")
+if grep -q 'no audio output found' "$work/gui-sound.log" || [ "$tones" -lt 2 ]; then
+    cat "$work/gui-sound.log" >&2
+    fail "runc: $tones cue tones recorded from the container's GUI (exit $rc)"
+fi
+echo "test-oci: runc run: GUI --demo --demo-therapy with the PulseAudio socket bound in: $tones cue tones recorded from the host's null sink ($recorded s)"
 
 # The kiosk unit: systemd's own check, then its ExecStart with its `docker run` done by runc.
 unit="$src/packaging/kiosk/neurohand-kiosk-container.service"
@@ -185,8 +205,11 @@ exec_start=${exec_start//\$(id -u):\$(id -g)/$ids}
 export $(sed -n 's/^Environment=//p' "$unit")
 export NEUROHAND_IMAGE="$image"
 seconds=$((15 * slow))
+export XDG_RUNTIME_DIR="$work" # the session's runtime folder: its sound server's socket is pulse/native
 rc=$(eval "gui_run kiosk $seconds $exec_start")
 grep -q 'exiting with code 0' "$work/kiosk.log" && [ -s "$home/NeuroHand-data/neurohand.sqlite" ] ||
     { cat "$work/kiosk.log" >&2; fail "runc: the kiosk unit's ExecStart (exit $rc)"; }
-echo "test-oci: runc run: the kiosk unit's ExecStart (--kiosk, full screen) for $seconds s as $ids (the station account), SIGINT -> exit 0; records in $home/NeuroHand-data/neurohand.sqlite; screenshot $shots/$arch-kiosk.png"
+! grep -q 'no audio output found' "$work/kiosk.log" ||
+    { cat "$work/kiosk.log" >&2; fail "runc: the kiosk unit did not pass the sound server's socket"; }
+echo "test-oci: runc run: the kiosk unit's ExecStart (--kiosk, full screen) for $seconds s as $ids (the station account), SIGINT -> exit 0, the sound server found through its socket; records in $home/NeuroHand-data/neurohand.sqlite; screenshot $shots/$arch-kiosk.png"
 echo "test-oci: ok"
