@@ -49,16 +49,9 @@ version=$(dpkg-deb -f "$deb" Version)
 tag=${tag:-${version%-*}-$arch}
 [ "$(id -u)" -eq 0 ] || { echo "build-oci: needs root (mmdebstrap root mode, umoci file owners)" >&2; exit 2; }
 
-need=(mmdebstrap umoci skopeo)
+need=(mmdebstrap umoci skopeo dpkg-dev) # dpkg-dev: dpkg-architecture, for the eatmydata hook
 if [ "$arch" != "$(dpkg --print-architecture)" ]; then need+=(qemu-user-static binfmt-support arch-test); fi
-missing=()
-for p in "${need[@]}"; do
-    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-    apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
+bash packaging/install-missing.sh build-oci "${need[@]}"
 
 mkdir -p "$out"
 out=$(cd "$out" && pwd)
