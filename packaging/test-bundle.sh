@@ -7,8 +7,9 @@
 # For each bundle a chroot of the Debian release NAME (default bullseye, the oldest one
 # deb.debian.org still serves; override with NEUROHAND_BUNDLE_SUITE / --suite) for the bundle's
 # architecture is made with mmdebstrap (minbase; kept in build/bundle-check/<suite>-<arch> for the
-# next run), the bundle is copied into its /opt and, inside the chroot (own mount namespace, /proc
-# and /dev mounted, nothing else of the host):
+# next run; logs and screenshots are build/bundle-check/<suite>-<bundle>.*), the bundle is copied
+# into its /opt and, inside the chroot (own mount namespace, /proc and /dev mounted, nothing else of
+# the host):
 #   - the chroot's glibc version and the absence of any Qt library are printed and checked,
 #   - neurohand-cli --version and neurohand --version (offscreen),
 #   - the headless demo with records: neurohand-cli demo --trials 4 --db /tmp/records.sqlite; the
@@ -16,13 +17,22 @@
 #   - the GUI (neurohand --demo) on the X server of the host (Xvfb, its socket bound into the
 #     chroot) for NEUROHAND_BUNDLE_GUI_SECONDS (default 10; three times that under qemu), ended
 #     with SIGINT: it must log in the demo therapist and exit with 0; a screenshot lands in
-#     build/bundle-check/. Not without binfmt_misc (see below).
+#     build/bundle-check/. Not without binfmt_misc (see below). Without a sound server in the
+#     chroot it must say once that the cue sounds are silent;
+#   - sound: the GUI (neurohand --demo --demo-therapy, spoken cues on) with a PulseAudio server of
+#     the host (null sink, its socket inside the chroot): the cue tones and the bundled flite
+#     voice must be recorded from the sink's monitor (parec) within NEUROHAND_BUNDLE_SOUND_SECONDS
+#     (default 24; three times that under qemu),
 #   - an arm64 bundle runs under qemu-user: through binfmt_misc (qemu-aarch64-static registered
 #     with the F flag) when the kernel has it, so the launcher script itself runs; otherwise the
 #     chroot is only unpacked (mmdebstrap --variant=extract, no maintainer scripts) and the
 #     bundle's loader is started by qemu-aarch64-static with the launcher's command line.
 # NEUROHAND_BUNDLE_VARIANT=extract makes the chroots with mmdebstrap --variant=extract (only
 # unpacked: minutes faster for arm64, whose minbase runs every maintainer script under qemu).
+# Ubuntu releases (amd64 from archive.ubuntu.com; Debian 12 has no Ubuntu keyring, so the archive's
+# signatures are not checked, acceptable for a throw-away test root only):
+#   NEUROHAND_BUNDLE_MIRROR="deb [trusted=yes] http://archive.ubuntu.com/ubuntu bionic main" \
+#       bash packaging/test-bundle.sh --suite bionic BUNDLE-DIR      (Ubuntu 18.04, glibc 2.27)
 # Then the bundle's install-station.sh is run twice into a scratch root and uninstalled
 # (packaging/test-install-station.sh).
 # Prints one line per check and "test-bundle: N passed, M failed"; exits 1 on a failure.
@@ -44,7 +54,7 @@ done
 [ ${#bundles[@]} -gt 0 ] || { echo "test-bundle: usage: test-bundle.sh [--suite NAME] BUNDLE-DIR..." >&2; exit 2; }
 [ "$(id -u)" -eq 0 ] || { echo "test-bundle: needs root (mmdebstrap, chroot, mount)" >&2; exit 2; }
 
-need=(mmdebstrap sqlite3 xvfb x11-apps imagemagick)
+need=(mmdebstrap sqlite3 xvfb x11-apps imagemagick pulseaudio pulseaudio-utils)
 for b in "${bundles[@]}"; do
     case "$(readelf -h "$b/bin/neurohand-cli" | sed -n 's/^ *Machine: *//p')" in
         AArch64) need+=(qemu-user-static binfmt-support arch-test) ;;
@@ -103,6 +113,60 @@ in_chroot() { # in_chroot DIR COMMAND...: private mounts, /proc and /dev, X sock
             TERM=dumb "$@"' _ "$dir" "$@"
 }
 
+# sound_check DIR NAME ARCH ENV... -- GUI...: the bundled GUI plays its cue sounds (and, with
+# spoken cues on, the bundled flite voice, with the station installed in the chroot by the
+# bundle's install-station.sh) into a PulseAudio server of the host whose socket lies inside the
+# chroot (packaging/pulse-capture.sh: a null sink, no sound card needed); the sink's monitor is
+# recorded and must hold the cue tones (at most 0.5 s each) and speech (longer sounds).
+sound_check() {
+    local dir="$1" name="$2" arch="$3"
+    shift 3
+    local envs=()
+    while [ "$1" != -- ]; do envs+=("$1"); shift; done
+    shift
+    local pulse="$dir/tmp/nh/pulse" seconds=${NEUROHAND_BUNDLE_SOUND_SECONDS:-24}
+    if [ "$arch" != "$(dpkg --print-architecture)" ]; then seconds=$((seconds * 3)); fi # qemu
+    rm -rf "$pulse" "$dir/tmp/nh/gui-sound"
+    mkdir -p "$dir/root/.config/NeuroHand"
+    local pa
+    if ! pa=$(bash packaging/pulse-capture.sh start "$pulse"); then
+        bad "$name: pulseaudio did not start (log: $pulse/pulse.log)"
+        return
+    fi
+    # Spoken cues on for this run only (the settings file of the chroot's root user), the station
+    # installed in the chroot as on a Jetson (its links make the bundled flite voices findable).
+    printf '[audio]\nspoken=true\n' >"$dir/root/.config/NeuroHand/neurohand.conf"
+    in_chroot "$dir" /opt/"$name"/install-station.sh >>"$cache/$suite-$name.log" 2>&1 ||
+        bad "$name: install-station.sh in the chroot (log: $cache/$suite-$name.log)"
+    local raw="$cache/$suite-$name.sound.raw" sound_log="$cache/$suite-$name.sound.log" rc=0
+    bash packaging/pulse-capture.sh record "$pulse" $((seconds + 2)) "$raw" &
+    local rec=$!
+    in_chroot "$dir" "${envs[@]}" QT_QPA_PLATFORM=offscreen PULSE_SERVER=unix:/tmp/nh/pulse/native \
+        timeout -s INT "$seconds" "$@" --demo --demo-therapy --data-dir /tmp/nh/gui-sound \
+        >"$sound_log" 2>&1 || rc=$?
+    wait "$rec" 2>/dev/null
+    kill "$pa" 2>/dev/null; wait "$pa" 2>/dev/null
+    rm -f "$dir/root/.config/NeuroHand/neurohand.conf"
+    in_chroot "$dir" /opt/"$name"/install-station.sh --uninstall >>"$cache/$suite-$name.log" 2>&1 ||
+        bad "$name: install-station.sh --uninstall in the chroot (log: $cache/$suite-$name.log)"
+    local tones speech recorded longest
+    read -r tones speech recorded longest < <(bash packaging/pulse-capture.sh analyse "$raw")
+    if grep -q 'no audio output found' "$sound_log"; then
+        bad "$name: the GUI found no audio output on the PulseAudio server (log: $sound_log)"
+    elif [ "${tones:-0}" -ge 2 ]; then
+        ok "$name: cue sounds played into PulseAudio (null sink, $recorded s recorded): $tones tones"
+    else
+        bad "$name: ${tones:-0} cue tones recorded from PulseAudio in $seconds s (exit $rc, log: $sound_log)"
+    fi
+    if grep -q 'no speech engine\|no voice for' "$sound_log"; then
+        bad "$name: spoken cues: $(grep -m1 'no speech engine\|no voice for' "$sound_log" | sed 's/.*neurohand.sounds: //')"
+    elif [ "${speech:-0}" -ge 1 ]; then
+        ok "$name: spoken cues with the bundled flite voice: $speech utterances, the longest $longest s"
+    else
+        bad "$name: spoken cues on, but no speech recorded (log: $sound_log)"
+    fi
+}
+
 for b in "${bundles[@]}"; do
     b=$(cd "$b" && pwd)
     name=$(basename "$b")
@@ -137,7 +201,7 @@ for b in "${bundles[@]}"; do
     mkdir -p "$dir/opt" "$dir/tmp/nh"
     cp -a "$b" "$dir/opt/$name"
     if [ "$direct" = 1 ]; then cp /usr/bin/qemu-aarch64-static "$dir/tmp/nh/qemu"; fi
-    log="$cache/$name.log"
+    log="$cache/$suite-$name.log"
     : >"$log"
     # Without binfmt_misc the launcher (an arm64 bash script there) cannot run: its command line
     # (packaging/bundle/launcher.in) is given to qemu instead.
@@ -166,7 +230,7 @@ for b in "${bundles[@]}"; do
     else
         bad "$name: neurohand --version (log: $log)"
     fi
-    demo_log="$cache/$name.demo.log"
+    demo_log="$cache/$suite-$name.demo.log"
     start=$(date +%s)
     if in_chroot "$dir" "${envs[@]}" "${cli[@]}" demo --trials 4 --rest 2 --move 2 --seed 7 \
             --db /tmp/nh/records.sqlite >"$demo_log" 2>&1; then
@@ -185,10 +249,10 @@ for b in "${bundles[@]}"; do
         Xvfb "$display" -screen 0 1024x600x24 -nolisten tcp >/dev/null 2>&1 &
         xvfb=$!
         sleep 2
-        gui_log="$cache/$name.gui.log"
+        gui_log="$cache/$suite-$name.gui.log"
         seconds=${NEUROHAND_BUNDLE_GUI_SECONDS:-10}
         if [ "$arch" != "$(dpkg --print-architecture)" ]; then seconds=$((seconds * 3)); fi # qemu
-        (sleep $((seconds - 2)); DISPLAY=$display import -window root "$cache/$name.gui.png" 2>/dev/null) &
+        (sleep $((seconds - 2)); DISPLAY=$display import -window root "$cache/$suite-$name.gui.png" 2>/dev/null) &
         shot=$!
         in_chroot "$dir" DISPLAY="$display" timeout -s INT "$seconds" "${gui[@]}" --demo \
             --data-dir /tmp/nh/gui --page session >"$gui_log" 2>&1
@@ -198,10 +262,18 @@ for b in "${bundles[@]}"; do
         wait "$xvfb" 2>/dev/null
         if grep -q 'logged in: "demo"' "$gui_log" && grep -q 'exiting with code 0' "$gui_log" &&
            [ -s "$dir/tmp/nh/gui/demo.sqlite" ]; then
-            ok "$name: GUI --demo on X11 (Xvfb $display) for $seconds s, ended by SIGINT with 0 (timeout: $rc), screenshot $cache/$name.gui.png"
+            ok "$name: GUI --demo on X11 (Xvfb $display) for $seconds s, ended by SIGINT with 0 (timeout: $rc), screenshot $cache/$suite-$name.gui.png"
         else
             bad "$name: GUI --demo on X11 (exit $rc, log: $gui_log)"
         fi
+        # The chroot has no sound server (and no speech-dispatcher): the GUI above must have run
+        # all the same, silent, with one clear log line.
+        if line=$(grep -m1 'no audio output found' "$gui_log"); then
+            ok "$name: no sound server: the GUI ran silent and logged '${line#*neurohand.sounds: }'"
+        else
+            bad "$name: no 'no audio output found' line without a sound server (log: $gui_log)"
+        fi
+        sound_check "$dir" "$name" "$arch" "${envs[@]}" -- "${gui[@]}"
     fi
     if [ ! -x "$b/bin/neurohand" ]; then
         :
