@@ -286,11 +286,13 @@ int runCompare(const QStringList& arguments) {
             }
         }
         for (std::size_t k = 0; k < foldList->size(); ++k) {
-            encoders.push_back({&fixedBundle->encoder(), fixedBundle->preprocess().normMean,
+            encoders.push_back({&fixedBundle->encoder(),
+                                fixedBundle->preprocess().normMean,
                                 fixedBundle->preprocess().normStd,
                                 static_cast<std::size_t>(std::filesystem::file_size(
                                     std::filesystem::path(parser.value(bundleOpt).toStdString()) /
-                                    model::kEncoderFile))});
+                                    model::kEncoderFile)),
+                                {}});
         }
         caeNote =
             leaks
@@ -374,17 +376,31 @@ int runCompare(const QStringList& arguments) {
                     << QString::number(info.training.value("onnx_fp32_max_abs_diff", 0.0), 'g', 3)
                     << ")\n";
                 out.flush();
+                // The latent classifiers are fitted where the trainer fitted its own: on the
+                // blocks its encoder never saw, when it held some out.
+                auto classifierTrain =
+                    model::latentClassifierWindows(info.training, *windows, (*foldList)[k].train);
+                if (!classifierTrain) {
+                    return reportError(QStringLiteral("compare: fold %1 bundle: %2")
+                                           .arg(k)
+                                           .arg(q(classifierTrain.error().detail)),
+                                       kExitFailure);
+                }
                 encoders.push_back(
                     {&foldBundles.back()->encoder(), foldBundles.back()->preprocess().normMean,
                      foldBundles.back()->preprocess().normStd,
                      static_cast<std::size_t>(std::filesystem::file_size(
-                         std::filesystem::path(outDir.toStdString()) / model::kEncoderFile))});
+                         std::filesystem::path(outDir.toStdString()) / model::kEncoderFile)),
+                     std::move(*classifierTrain)});
             }
+            const bool heldOut = !encoders.empty() && !encoders.front().classifierTrain.empty();
             caeNote =
                 QStringLiteral("CAE rows: a fresh CAE trained by neurohand-train per fold on that "
-                               "fold's training side (%1)")
+                               "fold's training side (%1); latent classifiers fitted on %2")
                     .arg(parser.value(trainerArgsOpt).isEmpty() ? QStringLiteral("default options")
-                                                                : parser.value(trainerArgsOpt));
+                                                                : parser.value(trainerArgsOpt))
+                    .arg(heldOut ? QStringLiteral("the training blocks each encoder never saw")
+                                 : QStringLiteral("the encoder's own training windows"));
         }
     }
     out << q("") << caeNote << '\n';

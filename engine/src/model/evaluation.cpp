@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <map>
 #include <numeric>
+#include <set>
+#include <string>
 
 namespace neurohand::engine::model {
 
@@ -179,6 +181,38 @@ Result<FoldFeatures> extract(FeatureExtractor& extractor, const WindowDataset& d
 
 } // namespace
 
+Result<std::vector<std::size_t>>
+latentClassifierWindows(const nlohmann::json& training, const WindowDataset& dataset,
+                        const std::vector<std::size_t>& candidates) {
+    std::vector<std::size_t> out;
+    const auto fit = training.find("latent_fit");
+    if (fit == training.end() || !fit->is_object() ||
+        fit->value("mode", std::string()) != "held-out-blocks") {
+        return out;
+    }
+    std::set<std::string> keys;
+    const auto listed = fit->find("classifier_blocks");
+    if (listed == fit->end() || !listed->is_object()) {
+        return fail(ErrorCode::InvalidInput, "latent_fit: classifier_blocks is missing");
+    }
+    for (const auto& [file, blocks] : listed->items()) {
+        for (const auto& block : blocks) {
+            keys.insert(file + '#' + std::to_string(block.get<int>()));
+        }
+    }
+    for (const std::size_t i : candidates) {
+        if (keys.contains(dataset.blockKey(i))) {
+            out.push_back(i);
+        }
+    }
+    if (out.empty()) {
+        return fail(ErrorCode::InvalidInput, "latent_fit.classifier_blocks: none of the " +
+                                                 std::to_string(keys.size()) +
+                                                 " listed blocks is among these training windows");
+    }
+    return out;
+}
+
 Result<std::vector<DecoderReport>> compareDecoders(const WindowDataset& raw,
                                                    const std::vector<Fold>& folds,
                                                    const std::vector<FoldEncoder>& encoders,
@@ -218,10 +252,14 @@ Result<std::vector<DecoderReport>> compareDecoders(const WindowDataset& raw,
             if (!latents) {
                 return std::unexpected(latents.error());
             }
-            FoldFeatures features{rowsOf(*latents, fold.train), rowsOf(*latents, fold.validation),
-                                  rowsOf(*latents, fold.test)};
+            Fold latentFold = fold;
+            if (!e.classifierTrain.empty()) {
+                latentFold.train = e.classifierTrain;
+            }
+            FoldFeatures features{rowsOf(*latents, latentFold.train),
+                                  rowsOf(*latents, fold.validation), rowsOf(*latents, fold.test)};
             for (const std::string& kind : options.latentClassifiers) {
-                record(row("cae+" + kind), runClassifierOnFold(kind, raw, fold, features),
+                record(row("cae+" + kind), runClassifierOnFold(kind, raw, latentFold, features),
                        perWindow, e.bytes);
             }
         }

@@ -240,18 +240,25 @@ Result<void> exportEncoderOnnx(ShallowNet& model, const std::filesystem::path& p
     torch::NoGradGuard noGrad;
     model->eval();
     const ShallowOptions& o = model->options();
-    // The temporal conv (1 → G, [1, k], bias t), the spatial conv (G → F, [C, 1], no bias) and
-    // the batch normalisation are all linear, so together they are one Conv (C → F, [1, k]) on
-    // the (N, C, 1, T) input, the 2-D form OpenCV 4.6 dnn imports:
-    //   W[f, c, j] = Σ_g S[f, g, c] · T[g, j],   b[f] = Σ_g (Σ_c S[f, g, c]) · t[g],
-    // then BatchNorm folded: W' = W·γ/√(σ²+ε), b' = (b − μ)·γ/√(σ²+ε) + β. Computed in float64.
-    const torch::Tensor t =
-        model->temporal->weight.to(torch::kFloat64).reshape({o.temporalFilters, o.temporalKernel});
-    const torch::Tensor tb = model->temporal->bias.to(torch::kFloat64);
-    const torch::Tensor s = model->spatial->weight.to(torch::kFloat64)
-                                .reshape({o.spatialFilters, o.temporalFilters, o.channels});
-    const torch::Tensor combined = torch::einsum("fgc,gj->fcj", {s, t});
-    const torch::Tensor combinedBias = torch::matmul(s.sum(2), tb);
+    // Factorised: the temporal conv (1 → G, [1, k], bias t), the spatial conv (G → F, [C, 1], no
+    // bias) and the batch normalisation are all linear, so together they are one Conv (C → F,
+    // [1, k]) on the (N, C, 1, T) input, the 2-D form OpenCV 4.6 dnn imports:
+    //   W[f, c, j] = Σ_g S[f, g, c] · T[g, j],   b[f] = Σ_g (Σ_c S[f, g, c]) · t[g].
+    // Folded: W is the trained conv, b = 0. Then BatchNorm folded: W' = W·γ/√(σ²+ε),
+    // b' = (b − μ)·γ/√(σ²+ε) + β. Computed in float64.
+    torch::Tensor combined;
+    torch::Tensor combinedBias = torch::zeros({o.spatialFilters}, torch::kFloat64);
+    if (o.factorised) {
+        const torch::Tensor t = model->temporal->weight.to(torch::kFloat64)
+                                    .reshape({o.temporalFilters, o.temporalKernel});
+        const torch::Tensor s = model->spatial->weight.to(torch::kFloat64)
+                                    .reshape({o.spatialFilters, o.temporalFilters, o.channels});
+        combined = torch::einsum("fgc,gj->fcj", {s, t});
+        combinedBias = torch::matmul(s.sum(2), model->temporal->bias.to(torch::kFloat64));
+    } else {
+        combined = model->folded->weight.to(torch::kFloat64)
+                       .reshape({o.spatialFilters, o.channels, o.temporalKernel});
+    }
     auto& bn = model->norm;
     const torch::Tensor scale =
         bn->weight.to(torch::kFloat64) /

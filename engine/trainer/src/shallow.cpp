@@ -25,15 +25,23 @@ int shallowPooledLength(const ShallowOptions& o) noexcept {
 
 ShallowNetImpl::ShallowNetImpl(const ShallowOptions& options)
     : m_options(options) {
-    temporal =
-        register_module("temporal", torch::nn::Conv2d(torch::nn::Conv2dOptions(
-                                        1, options.temporalFilters, {1, options.temporalKernel})));
-    // No bias: the batch normalisation that follows has its own.
-    spatial = register_module(
-        "spatial",
-        torch::nn::Conv2d(torch::nn::Conv2dOptions(options.temporalFilters, options.spatialFilters,
-                                                   {options.channels, 1})
-                              .bias(false)));
+    // No bias before the batch normalisation, which has its own.
+    if (options.factorised) {
+        temporal = register_module(
+            "temporal", torch::nn::Conv2d(torch::nn::Conv2dOptions(1, options.temporalFilters,
+                                                                   {1, options.temporalKernel})));
+        spatial = register_module(
+            "spatial", torch::nn::Conv2d(torch::nn::Conv2dOptions(options.temporalFilters,
+                                                                  options.spatialFilters,
+                                                                  {options.channels, 1})
+                                             .bias(false)));
+    } else {
+        folded = register_module(
+            "folded",
+            torch::nn::Conv2d(torch::nn::Conv2dOptions(options.channels, options.spatialFilters,
+                                                       {1, options.temporalKernel})
+                                  .bias(false)));
+    }
     norm = register_module("bn", torch::nn::BatchNorm2d(options.spatialFilters));
     m_latentDims = options.spatialFilters * shallowPooledLength(options);
     m_dropout = register_module("dropout", torch::nn::Dropout(options.dropout));
@@ -41,9 +49,15 @@ ShallowNetImpl::ShallowNetImpl(const ShallowOptions& options)
 }
 
 torch::Tensor ShallowNetImpl::encode(const torch::Tensor& x) {
-    // (N, C, 1, T) and (N, 1, C, T) have the same memory layout.
-    torch::Tensor h = x.reshape({x.size(0), 1, m_options.channels, m_options.samples});
-    h = norm->forward(spatial->forward(temporal->forward(h)));
+    torch::Tensor h;
+    if (m_options.factorised) {
+        // (N, C, 1, T) and (N, 1, C, T) have the same memory layout.
+        h = spatial->forward(
+            temporal->forward(x.reshape({x.size(0), 1, m_options.channels, m_options.samples})));
+    } else {
+        h = folded->forward(x);
+    }
+    h = norm->forward(h);
     h = h * h;
     h = F::avg_pool2d(
         h, F::AvgPool2dFuncOptions({1, m_options.poolKernel}).stride({1, m_options.poolStride}));

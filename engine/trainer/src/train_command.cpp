@@ -10,12 +10,15 @@
 #include <neurohand/trainer/onnx_export.h>
 #include <neurohand/trainer/train_command.h>
 
+#include <algorithm>
+#include <array>
 #include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <functional>
 #include <iomanip>
+#include <map>
 #include <ostream>
 #include <set>
 #include <sstream>
@@ -60,6 +63,32 @@ nlohmann::json toJson(const model::Estimate& e) {
     return {{"value", e.value}, {"ci95", {e.low, e.high}}};
 }
 
+// Decorrelates the classifier's block split from the validation split of the same seed.
+constexpr std::uint64_t kClassifierSplitSalt = 0xC1A551F1E5ULL;
+
+std::array<std::size_t, 2> countPerClass(const model::WindowDataset& dataset,
+                                         const std::vector<std::size_t>& indices) {
+    std::array<std::size_t, 2> counts = {0, 0};
+    for (const std::size_t i : indices) {
+        ++counts[dataset.labels[i] == 1 ? 1 : 0];
+    }
+    return counts;
+}
+
+// {file: [block ids]} of the windows at `indices` (blockKey() = file#id).
+nlohmann::json blocksByFile(const model::WindowDataset& dataset,
+                            const std::vector<std::size_t>& indices) {
+    std::map<std::string, std::set<int>> byFile;
+    for (const std::size_t i : indices) {
+        byFile[dataset.files[i]].insert(dataset.groups[i]);
+    }
+    nlohmann::json out = nlohmann::json::object();
+    for (const auto& [file, blocks] : byFile) {
+        out[file] = std::vector<int>(blocks.begin(), blocks.end());
+    }
+    return out;
+}
+
 // The trained network behind one interface: export, libtorch reference latents, summary.
 struct TrainedEncoder {
     int bestEpoch = 0;
@@ -75,6 +104,10 @@ struct TrainedEncoder {
 
 const char* toString(EncoderKind kind) noexcept {
     return kind == EncoderKind::Shallow ? "shallow" : "cae";
+}
+
+const char* toString(LatentFit fit) noexcept {
+    return fit == LatentFit::SameWindows ? "same-windows" : "held-out-blocks";
 }
 
 std::string trainUsage() {
@@ -109,6 +142,8 @@ std::string trainUsage() {
            "  --shallow-kernel K      temporal kernel, samples at 250 Hz (default 25)\n"
            "  --shallow-pool K        mean-pool length, samples (default 75)\n"
            "  --shallow-stride S      mean-pool stride, samples (default 15)\n"
+           "  --shallow-factorised    train the published temporal conv -> spatial conv pair\n"
+           "                          instead of the one 12 -> N conv [1, K] it equals (slower)\n"
            "  Both:\n"
            "  --lr R                  AdamW learning rate (default 1e-3)\n"
            "  --weight-decay W        AdamW weight decay (default 1e-2)\n"
@@ -124,7 +159,15 @@ std::string trainUsage() {
            "  --classifier KIND       classifier on the latents (default adaboost-real); the\n"
            "                          window decoders mdm, csp+KIND and ts+KIND are trained by\n"
            "                          neurohand-cli train itself, without libtorch\n"
-           "  --validation F          share of training blocks for early stopping (default 0.15)\n"
+           "  --latent-fit held-out|same\n"
+           "                          held-out (default): the classifier is fitted on latents of\n"
+           "                          training blocks the encoder never saw (--classifier-share\n"
+           "                          of them, kept out of its training and early stopping);\n"
+           "                          same: on the encoder's own training windows (memorised)\n"
+           "  --classifier-share F    share of the training blocks held out for the classifier\n"
+           "                          (default 0.3)\n"
+           "  --validation F          share of training blocks for early stopping and the\n"
+           "                          classifier's hyper-parameters (default 0.15)\n"
            "  --threads N             libtorch threads (default 2)\n"
            "  --protocol a|b|c|d --fold K [--folds N] [--group-by file|run|subject]\n"
            "     [--train-files F...] [--test-files F...]\n"
@@ -169,6 +212,10 @@ Result<TrainCommand> parseTrainArguments(std::span<const std::string> arguments)
         }
         if (option == "--global-pool") {
             c.cae.globalPool = true;
+            continue;
+        }
+        if (option == "--shallow-factorised") {
+            c.shallow.factorised = true;
             continue;
         }
         if (option == "--data" || option == "--pretrain") {
@@ -275,6 +322,14 @@ Result<TrainCommand> parseTrainArguments(std::span<const std::string> arguments)
             setInt(c.train.pretrainEpochs, 0);
         } else if (option == "--classifier") {
             c.classifier = *value;
+        } else if (option == "--latent-fit") {
+            if (*value != "held-out" && *value != "same") {
+                return fail(ErrorCode::InvalidInput,
+                            "--latent-fit: '" + *value + "' is not held-out or same");
+            }
+            c.latentFit = *value == "same" ? LatentFit::SameWindows : LatentFit::HeldOutBlocks;
+        } else if (option == "--classifier-share") {
+            setNumber(c.classifierShare, 0.05, 0.8);
         } else if (option == "--validation") {
             setNumber(c.validationFraction, 0.0, 0.5);
         } else if (option == "--threads") {
@@ -408,14 +463,30 @@ Result<void> runTrainCommand(const TrainCommand& command, std::ostream& log, boo
         sideDescription = "all windows; " + fixed(100.0 * command.validationFraction, 0) +
                           " % of blocks held out for early stopping";
     }
-    std::size_t perClass[2] = {0, 0};
-    for (const std::size_t i : train) {
-        ++perClass[dataset.labels[i] == 1 ? 1 : 0];
-    }
+    const std::array<std::size_t, 2> perClass = countPerClass(dataset, train);
     if (perClass[0] < 10 || perClass[1] < 10) {
         return fail(ErrorCode::InvalidInput,
                     "too few training windows per class (rest " + std::to_string(perClass[0]) +
                         ", move " + std::to_string(perClass[1]) + "; at least 10 each are needed)");
+    }
+    // The classifier must not learn what the encoder memorised of its own training windows, so
+    // (by default) it gets blocks the encoder never sees; see docs/models/default.md.
+    std::vector<std::size_t> encoderTrain = train;
+    std::vector<std::size_t> classifierTrain = train;
+    if (command.latentFit == LatentFit::HeldOutBlocks) {
+        model::splitBlocks(dataset, train, command.classifierShare,
+                           command.train.seed ^ kClassifierSplitSalt, encoderTrain,
+                           classifierTrain);
+        const std::array<std::size_t, 2> enc = countPerClass(dataset, encoderTrain);
+        const std::array<std::size_t, 2> cls = countPerClass(dataset, classifierTrain);
+        if (std::min(enc[0], enc[1]) < 10 || std::min(cls[0], cls[1]) < 5) {
+            return fail(ErrorCode::InvalidInput,
+                        "--classifier-share " + fixed(command.classifierShare, 2) +
+                            " leaves the encoder rest " + std::to_string(enc[0]) + " / move " +
+                            std::to_string(enc[1]) + " windows and the classifier rest " +
+                            std::to_string(cls[0]) + " / move " + std::to_string(cls[1]) +
+                            " (at least 10 and 5 per class are needed; or --latent-fit same)");
+        }
     }
     const model::Normalisation norm = model::computeNormalisation(dataset, train);
     model::normalise(dataset, norm);
@@ -436,6 +507,11 @@ Result<void> runTrainCommand(const TrainCommand& command, std::ostream& log, boo
         << " file(s); training on " << train.size() << " (rest " << perClass[0] << ", move "
         << perClass[1] << "), validating on " << validation.size() << "; " << sideDescription
         << '\n';
+    if (command.latentFit == LatentFit::HeldOutBlocks) {
+        log << "neurohand-train: encoder on " << encoderTrain.size() << " of them, classifier on "
+            << classifierTrain.size() << " windows of " << fixed(100.0 * command.classifierShare, 0)
+            << " % of the training blocks, which the encoder never sees\n";
+    }
     if (!unlabelled.empty()) {
         log << "neurohand-train: reconstruction pre-training on " << unlabelled.size()
             << " windows from " << command.pretrain.size() << " file(s), labels unused\n";
@@ -475,8 +551,8 @@ Result<void> runTrainCommand(const TrainCommand& command, std::ostream& log, boo
     }
     TrainedEncoder trained;
     if (shallow) {
-        auto net =
-            trainShallow(dataset, train, validation, command.shallow, command.train, progress);
+        auto net = trainShallow(dataset, encoderTrain, validation, command.shallow, command.train,
+                                progress);
         if (!net) {
             return std::unexpected(net.error());
         }
@@ -491,8 +567,8 @@ Result<void> runTrainCommand(const TrainCommand& command, std::ostream& log, boo
             return encodeWithTorch(m, d, idx);
         };
     } else {
-        auto cae =
-            trainCae(dataset, train, validation, unlabelled, command.cae, command.train, progress);
+        auto cae = trainCae(dataset, encoderTrain, validation, unlabelled, command.cae,
+                            command.train, progress);
         if (!cae) {
             return std::unexpected(cae.error());
         }
@@ -553,7 +629,8 @@ Result<void> runTrainCommand(const TrainCommand& command, std::ostream& log, boo
                     "exported encoder differs from the trained one (max |difference| " +
                         std::to_string(maxDiff) + ")");
     }
-    // Classifier on the latents: hyper-parameters chosen on the validation side.
+    // Classifier on the latents of classifierTrain; hyper-parameters chosen on the validation
+    // blocks (the encoder never trained on them: they only chose its best epoch).
     const auto rows = [&](const std::vector<std::size_t>& idx) {
         model::FeatureMatrix m(static_cast<Eigen::Index>(idx.size()), latents->cols());
         for (std::size_t r = 0; r < idx.size(); ++r) {
@@ -561,9 +638,9 @@ Result<void> runTrainCommand(const TrainCommand& command, std::ostream& log, boo
         }
         return m;
     };
-    const model::FeatureMatrix trainX = rows(train);
+    const model::FeatureMatrix trainX = rows(classifierTrain);
     const model::FeatureMatrix valX = rows(validation);
-    const std::vector<int> trainY = model::labelsAt(dataset, train);
+    const std::vector<int> trainY = model::labelsAt(dataset, classifierTrain);
     const std::vector<int> valY = model::labelsAt(dataset, validation);
     std::unique_ptr<model::Classifier> best;
     double bestAcc = -1.0;
@@ -599,10 +676,23 @@ Result<void> runTrainCommand(const TrainCommand& command, std::ostream& log, boo
     const model::MetricsWithCi valMetrics =
         model::bootstrapMetrics(valY, valPred, valBlocks, 1000, command.train.seed);
     const double trainAcc = model::metricsFrom(model::confusionMatrix(trainY, trainPred)).accuracy;
+    const bool heldOut = command.latentFit == LatentFit::HeldOutBlocks;
     log << "neurohand-train: " << command.classifier << " (" << model::toString(best->params())
-        << ") train accuracy " << fixed(trainAcc, 3) << ", validation accuracy "
+        << ") accuracy on the " << classifierTrain.size() << " latents it was fitted on ("
+        << (heldOut ? "blocks the encoder never saw" : "the encoder's own training windows") << ") "
+        << fixed(trainAcc, 3) << "; on the " << validation.size() << " held-out validation latents "
         << fixed(valMetrics.accuracy.value, 3) << " [" << fixed(valMetrics.accuracy.low, 3) << ", "
-        << fixed(valMetrics.accuracy.high, 3) << "]\n";
+        << fixed(valMetrics.accuracy.high, 3) << "]";
+    double encoderWindowsAcc = trainAcc;
+    if (heldOut) {
+        encoderWindowsAcc =
+            model::metricsFrom(model::confusionMatrix(model::labelsAt(dataset, encoderTrain),
+                                                      best->predictAll(rows(encoderTrain))))
+                .accuracy;
+        log << "; on the encoder's " << encoderTrain.size() << " training windows (not fitted on) "
+            << fixed(encoderWindowsAcc, 3);
+    }
+    log << '\n';
 
     model::BundleParts parts;
     parts.encoderOnnx = onnx32;
@@ -629,6 +719,18 @@ Result<void> runTrainCommand(const TrainCommand& command, std::ostream& log, boo
         info.trainingFiles.push_back({file.string(), *hash, windows});
     }
     info.windowsPerClass = {{"rest", perClass[0]}, {"move", perClass[1]}};
+    nlohmann::json latentFit = {
+        {"mode", toString(command.latentFit)},
+        {"encoder_windows", encoderTrain.size()},
+        {"classifier_windows", classifierTrain.size()},
+        {"validation_windows", validation.size()},
+        {"encoder_blocks", blocksByFile(dataset, encoderTrain)},
+        {"classifier_blocks", blocksByFile(dataset, classifierTrain)},
+        {"validation_blocks", blocksByFile(dataset, validation)},
+        {"classifier_params_chosen_on", "validation_blocks (early stopping of the encoder)"}};
+    if (heldOut) {
+        latentFit["classifier_share"] = command.classifierShare;
+    }
     info.training = {{"side", sideDescription},
                      {"encoder_kind", toString(command.encoder)},
                      {"windows_total", dataset.size()},
@@ -651,6 +753,7 @@ Result<void> runTrainCommand(const TrainCommand& command, std::ostream& log, boo
                      {"threads", command.train.threads},
                      {"encoder_train_seconds", trainSeconds},
                      {"classifier_params", model::toString(best->params())},
+                     {"latent_fit", latentFit},
                      {"onnx_fp32_max_abs_diff", maxDiff},
                      {"encoder_fp16",
                       "float16 weights cast to float32 in the graph; OpenCV 4.6 dnn cannot "
@@ -659,6 +762,8 @@ Result<void> runTrainCommand(const TrainCommand& command, std::ostream& log, boo
         const ShallowOptions& o = command.shallow;
         info.training["shallow"] = {
             {"loss", "balanced cross-entropy of a linear head on the latent"},
+            {"form", o.factorised ? "factorised: temporal conv then spatial conv"
+                                  : "folded: one conv channels -> spatial_filters [1, kernel]"},
             {"temporal_filters", o.temporalFilters},
             {"temporal_kernel", o.temporalKernel},
             {"spatial_filters", o.spatialFilters},
@@ -683,6 +788,9 @@ Result<void> runTrainCommand(const TrainCommand& command, std::ostream& log, boo
     info.metrics = {{"protocol", "validation = held-out blocks of the training files (grouped; "
                                  "not an independent test)"},
                     {"train_accuracy", trainAcc},
+                    {"train_accuracy_of", heldOut ? "classifier_blocks (not seen by the encoder)"
+                                                  : "the encoder's training windows"},
+                    {"encoder_windows_accuracy", encoderWindowsAcc},
                     {"validation_windows", validation.size()},
                     {"validation_accuracy", toJson(valMetrics.accuracy)},
                     {"validation_f1", toJson(valMetrics.f1)},

@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The exported ONNX encoders (CAE and ShallowConvNet) run by OpenCV dnn reproduce the libtorch
-// encoders on real windows; training is deterministic for a seed; the command line is checked;
-// a ShallowConvNet bundle written by the command loads and decodes.
+// The exported ONNX encoders (CAE and ShallowConvNet, folded and factorised) run by OpenCV dnn
+// reproduce the libtorch encoders on real windows; training is deterministic for a seed; the
+// command line is checked; a ShallowConvNet bundle written by the command loads and decodes; the
+// bundle's latent classifier is fitted only on blocks its encoder never saw.
 #include "shared_data.h"
 
 #include <neurohand/engine/data/label_rule.h>
 #include <neurohand/engine/model/bundle.h>
 #include <neurohand/engine/model/encoder.h>
+#include <neurohand/engine/model/evaluation.h>
 #include <neurohand/engine/model/windows_io.h>
 #include <neurohand/trainer/cae.h>
 #include <neurohand/trainer/onnx_export.h>
@@ -21,7 +23,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <numeric>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -194,7 +198,9 @@ TEST(Trainer, FileWithoutTheRequestedLabelsIsBadInputAndLeavesNoBundle) {
     EXPECT_FALSE(fs::exists(out));
 }
 
-TEST(Trainer, ShallowOnnxEncoderOnOpenCvMatchesLibtorchOnRealWindows) {
+class ShallowForm : public testing::TestWithParam<bool> {};
+
+TEST_P(ShallowForm, OnnxEncoderOnOpenCvMatchesLibtorchOnRealWindows) {
     NEUROHAND_REQUIRE_DATA("eegmmidb/S001/S001R03.edf");
     const model::WindowDataset d = realWindows();
     std::vector<std::size_t> train;
@@ -202,7 +208,8 @@ TEST(Trainer, ShallowOnnxEncoderOnOpenCvMatchesLibtorchOnRealWindows) {
     for (std::size_t i = 0; i < d.size(); ++i) {
         (i % 5 == 0 ? validation : train).push_back(i);
     }
-    const trainer::ShallowOptions shape; // the published shape: 40 filters, 25 / 75 / 15
+    trainer::ShallowOptions shape; // the published shape: 40 filters, 25 / 75 / 15
+    shape.factorised = GetParam();
     ASSERT_EQ(trainer::shallowPooledLength(shape), 11);
     auto trained = trainer::trainShallow(d, train, validation, shape, quickOptions());
     ASSERT_TRUE(trained) << trained.error().detail;
@@ -252,6 +259,27 @@ TEST(Trainer, ShallowOnnxEncoderOnOpenCvMatchesLibtorchOnRealWindows) {
     EXPECT_EQ(halves, 2);
     EXPECT_EQ(casts, 2);
     fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Trainer, ShallowForm, testing::Values(false, true),
+                         [](const testing::TestParamInfo<bool>& param) {
+                             return param.param ? "Factorised" : "Folded";
+                         });
+
+TEST(Trainer, FoldedShallowHasOneConvOfTheFactorisedShape) {
+    trainer::ShallowOptions shape;
+    trainer::ShallowNet folded(shape);
+    ASSERT_TRUE(folded->folded);
+    EXPECT_FALSE(folded->temporal);
+    EXPECT_EQ(folded->folded->weight.sizes(), (std::vector<std::int64_t>{40, 12, 1, 25}));
+    shape.factorised = true;
+    trainer::ShallowNet factorised(shape);
+    EXPECT_FALSE(factorised->folded);
+    ASSERT_TRUE(factorised->temporal && factorised->spatial);
+    const torch::Tensor x = torch::randn({3, 12, 1, 250});
+    folded->eval();
+    factorised->eval();
+    EXPECT_EQ(folded->encode(x).sizes(), factorised->encode(x).sizes());
 }
 
 TEST(Trainer, ShallowDeterministicForASeed) {
@@ -322,6 +350,213 @@ TEST(Trainer, ShallowBundleFromTheCommandLoadsAndDecodes) {
     }
     EXPECT_EQ(classes.size(), 2U) << "a fitted LDA on the log powers separates some windows";
     fs::remove_all(out);
+}
+
+// The windows of `dataset` in the blocks a model.json latent_fit lists under `key`.
+std::vector<std::size_t> windowsInBlocks(const nlohmann::json& latentFit, const std::string& key,
+                                         const model::WindowDataset& dataset) {
+    std::set<std::string> blocks;
+    for (const auto& [file, ids] : latentFit.at(key).items()) {
+        for (const auto& id : ids) {
+            blocks.insert(file + '#' + std::to_string(id.get<int>()));
+        }
+    }
+    std::vector<std::size_t> out;
+    for (std::size_t i = 0; i < dataset.size(); ++i) {
+        if (blocks.contains(dataset.blockKey(i))) {
+            out.push_back(i);
+        }
+    }
+    return out;
+}
+
+model::FeatureMatrix rowsAt(const model::FeatureMatrix& m, const std::vector<std::size_t>& idx) {
+    model::FeatureMatrix out(static_cast<Eigen::Index>(idx.size()), m.cols());
+    for (std::size_t r = 0; r < idx.size(); ++r) {
+        out.row(static_cast<Eigen::Index>(r)) = m.row(static_cast<Eigen::Index>(idx[r]));
+    }
+    return out;
+}
+
+// Largest |P(move)| difference between `bundle`'s classifier and one of its kind and parameters
+// fitted on `latents` at `fitOn`, over every window.
+double probabilityGapToRefit(const model::ModelBundle& bundle, const model::FeatureMatrix& latents,
+                             const model::WindowDataset& windows,
+                             const std::vector<std::size_t>& fitOn) {
+    auto refit = model::makeClassifier(bundle.info().classifierKind, bundle.classifier().params());
+    EXPECT_TRUE(refit);
+    EXPECT_TRUE((*refit)->fit(rowsAt(latents, fitOn), model::labelsAt(windows, fitOn)));
+    double gap = 0.0;
+    for (Eigen::Index r = 0; r < latents.rows(); ++r) {
+        const std::span<const float> z(latents.row(r).data(),
+                                       static_cast<std::size_t>(latents.cols()));
+        gap =
+            std::max(gap, std::abs(bundle.classifier().probability(z) - (*refit)->probability(z)));
+    }
+    return gap;
+}
+
+struct LatentFitRun {
+    fs::path out;
+    std::optional<model::ModelBundle> bundle;
+    model::WindowDataset windows; ///< as the trainer cut and normalised them
+    model::FeatureMatrix latents; ///< of every window, through the bundle's encoder
+    trainer::TrainCommand command;
+};
+
+// Trains a small ShallowConvNet + shrinkage LDA bundle on R03 with `extra` options.
+LatentFitRun trainSmallBundle(const std::string& name, const std::vector<std::string>& extra) {
+    LatentFitRun run;
+    run.out = fs::temp_directory_path() / (name + std::to_string(::getpid()));
+    std::vector<std::string> arguments = {
+        "--data",
+        test::sharedDataFile("eegmmidb/S001/S001R03.edf").string(),
+        "--out",
+        run.out.string(),
+        "--encoder",
+        "shallow",
+        "--shallow-filters",
+        "8",
+        "--epochs",
+        "2",
+        "--hop",
+        "0.5",
+        "--threads",
+        "1",
+        "--recentre",
+        "off",
+        "--classifier",
+        "lda-shrinkage",
+        "--overwrite"};
+    arguments.insert(arguments.end(), extra.begin(), extra.end());
+    auto command = trainer::parseTrainArguments(arguments);
+    EXPECT_TRUE(command) << command.error().detail;
+    run.command = *command;
+    std::ostringstream log;
+    auto ok = trainer::runTrainCommand(*command, log, false);
+    EXPECT_TRUE(ok) << ok.error().detail << "\n" << log.str();
+    auto bundle = model::ModelBundle::load(run.out);
+    EXPECT_TRUE(bundle) << bundle.error().detail;
+    run.bundle = std::move(*bundle);
+    auto rule = data::LabelRule::parse("eegmmidb");
+    data::WindowOptions windowOptions;
+    windowOptions.hopSec = 0.5;
+    dsp::PreprocessConfig config = run.bundle->preprocess();
+    config.normMean.clear();
+    config.normStd.clear();
+    auto windows = model::loadLabelledWindows({test::sharedDataFile("eegmmidb/S001/S001R03.edf")},
+                                              *rule, config, windowOptions);
+    EXPECT_TRUE(windows) << windows.error().detail;
+    run.windows = std::move(*windows);
+    model::normalise(run.windows,
+                     {run.bundle->preprocess().normMean, run.bundle->preprocess().normStd});
+    auto latents = run.bundle->encoder().encodeAll(run.windows.samples);
+    EXPECT_TRUE(latents);
+    run.latents = std::move(*latents);
+    return run;
+}
+
+TEST(Trainer, LatentClassifierIsFittedOnlyOnBlocksTheEncoderNeverSaw) {
+    NEUROHAND_REQUIRE_DATA("eegmmidb/S001/S001R03.edf");
+    LatentFitRun run = trainSmallBundle("nh_trainer_latent_fit_", {});
+    ASSERT_TRUE(run.bundle);
+    const nlohmann::json& training = run.bundle->info().training;
+    ASSERT_EQ(training.value("windows_total", std::size_t{0}), run.windows.size());
+    const nlohmann::json& fit = training.at("latent_fit");
+    EXPECT_EQ(fit.value("mode", ""), "held-out-blocks");
+    EXPECT_DOUBLE_EQ(fit.value("classifier_share", 0.0), 0.3);
+    const auto encoderSide = windowsInBlocks(fit, "encoder_blocks", run.windows);
+    const auto classifierSide = windowsInBlocks(fit, "classifier_blocks", run.windows);
+    const auto validationSide = windowsInBlocks(fit, "validation_blocks", run.windows);
+    EXPECT_EQ(encoderSide.size(), fit.value("encoder_windows", std::size_t{0}));
+    EXPECT_EQ(classifierSide.size(), fit.value("classifier_windows", std::size_t{0}));
+    // Three disjoint sets of whole blocks covering every window; the classifier's holds both
+    // classes and about 30 % of the training windows.
+    std::set<std::size_t> seen;
+    for (const auto* side : {&encoderSide, &classifierSide, &validationSide}) {
+        for (const std::size_t i : *side) {
+            EXPECT_TRUE(seen.insert(i).second) << "window " << i << " is in two sides";
+        }
+    }
+    EXPECT_EQ(seen.size(), run.windows.size());
+    const std::vector<int> classifierLabels = model::labelsAt(run.windows, classifierSide);
+    EXPECT_EQ(std::set<int>(classifierLabels.begin(), classifierLabels.end()).size(), 2U);
+    const double share = static_cast<double>(classifierSide.size()) /
+                         static_cast<double>(classifierSide.size() + encoderSide.size());
+    EXPECT_GT(share, 0.2);
+    EXPECT_LT(share, 0.4);
+    // compare fits its latent classifiers on the same windows.
+    std::vector<std::size_t> all(run.windows.size());
+    std::iota(all.begin(), all.end(), 0);
+    auto forCompare = model::latentClassifierWindows(training, run.windows, all);
+    ASSERT_TRUE(forCompare) << forCompare.error().detail;
+    EXPECT_EQ(*forCompare, classifierSide);
+
+    // The bundle's classifier is exactly the one fitted on the classifier side's latents, and not
+    // one fitted on windows the encoder was trained on.
+    EXPECT_LT(probabilityGapToRefit(*run.bundle, run.latents, run.windows, classifierSide), 1e-6);
+    std::vector<std::size_t> withEncoderWindows = classifierSide;
+    withEncoderWindows.insert(withEncoderWindows.end(), encoderSide.begin(), encoderSide.end());
+    EXPECT_GT(probabilityGapToRefit(*run.bundle, run.latents, run.windows, withEncoderWindows),
+              1e-3);
+    EXPECT_GT(probabilityGapToRefit(*run.bundle, run.latents, run.windows, encoderSide), 1e-3);
+
+    // The encoder was trained on the encoder side only: retraining it there (deterministic for a
+    // seed) reproduces its latents; training on the encoder and classifier sides does not.
+    const auto retrained = [&](const std::vector<std::size_t>& on) {
+        auto net = trainer::trainShallow(run.windows, on, validationSide, run.command.shallow,
+                                         run.command.train);
+        EXPECT_TRUE(net) << net.error().detail;
+        return (trainer::encodeWithTorch(net->model, run.windows, all) - run.latents)
+            .cwiseAbs()
+            .maxCoeff();
+    };
+    EXPECT_LT(retrained(encoderSide), 1e-4F);
+    EXPECT_GT(retrained(withEncoderWindows), 1e-2F);
+    fs::remove_all(run.out);
+}
+
+TEST(Trainer, SameWindowsLatentFitIsRecordedAndLeavesCompareOnTheTrainingSide) {
+    NEUROHAND_REQUIRE_DATA("eegmmidb/S001/S001R03.edf");
+    LatentFitRun run = trainSmallBundle("nh_trainer_latent_same_", {"--latent-fit", "same"});
+    ASSERT_TRUE(run.bundle);
+    const nlohmann::json& fit = run.bundle->info().training.at("latent_fit");
+    EXPECT_EQ(fit.value("mode", ""), "same-windows");
+    EXPECT_FALSE(fit.contains("classifier_share"));
+    const auto encoderSide = windowsInBlocks(fit, "encoder_blocks", run.windows);
+    EXPECT_EQ(windowsInBlocks(fit, "classifier_blocks", run.windows), encoderSide);
+    EXPECT_LT(probabilityGapToRefit(*run.bundle, run.latents, run.windows, encoderSide), 1e-6);
+    auto forCompare =
+        model::latentClassifierWindows(run.bundle->info().training, run.windows, encoderSide);
+    ASSERT_TRUE(forCompare);
+    EXPECT_TRUE(forCompare->empty()); // compare keeps the fold's whole training side
+    fs::remove_all(run.out);
+}
+
+TEST(Trainer, LatentFitOptionsAreChecked) {
+    const std::vector<std::string> base = {"--data", "a.edf", "--out", "m"};
+    auto c = trainer::parseTrainArguments(base);
+    ASSERT_TRUE(c);
+    EXPECT_EQ(c->latentFit, trainer::LatentFit::HeldOutBlocks);
+    EXPECT_DOUBLE_EQ(c->classifierShare, 0.3);
+    const auto with = [&](std::vector<std::string> extra) {
+        extra.insert(extra.begin(), base.begin(), base.end());
+        return trainer::parseTrainArguments(extra);
+    };
+    c = with({"--latent-fit", "same"});
+    ASSERT_TRUE(c);
+    EXPECT_EQ(c->latentFit, trainer::LatentFit::SameWindows);
+    c = with({"--classifier-share", "0.5"});
+    ASSERT_TRUE(c);
+    EXPECT_DOUBLE_EQ(c->classifierShare, 0.5);
+    c = with({"--latent-fit", "oof"});
+    ASSERT_FALSE(c);
+    EXPECT_NE(c.error().detail.find("--latent-fit"), std::string::npos) << c.error().detail;
+    c = with({"--classifier-share", "0.9"});
+    ASSERT_FALSE(c);
+    EXPECT_NE(c.error().detail.find("--classifier-share"), std::string::npos) << c.error().detail;
+    EXPECT_STREQ(trainer::toString(trainer::LatentFit::HeldOutBlocks), "held-out-blocks");
+    EXPECT_STREQ(trainer::toString(trainer::LatentFit::SameWindows), "same-windows");
 }
 
 TEST(Trainer, EncoderOptionsOfTheOtherKindAreRejected) {

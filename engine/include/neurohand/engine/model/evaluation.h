@@ -79,10 +79,22 @@ struct FoldEncoder {
     std::vector<float> normMean;
     std::vector<float> normStd;
     std::size_t bytes = 0; ///< size of encoder.onnx
+    /// Windows the latent classifiers are fitted on: the blocks of the fold's training side that
+    /// the encoder never saw (model.json training.latent_fit). Empty: all of `Fold::train`.
+    std::vector<std::size_t> classifierTrain;
 };
 
 /// The row of compareDecoders() that chooses a decoder per fold on validation accuracy.
 inline constexpr const char* kAutoRow = "auto (nested)";
+
+/// The windows among `candidates` whose blocks a trainer's model.json `training` object lists
+/// under latent_fit.classifier_blocks ({file: [block ids]}, i.e. WindowDataset::blockKey), in
+/// order. Empty when latent_fit.mode is not "held-out-blocks" (older bundles, or a classifier
+/// fitted on the encoder's own training windows). InvalidInput when the mode is held-out-blocks
+/// but no candidate lies in a listed block (the bundle was trained on other windows).
+[[nodiscard]] Result<std::vector<std::size_t>>
+latentClassifierWindows(const nlohmann::json& training, const WindowDataset& dataset,
+                        const std::vector<std::size_t>& candidates);
 
 /// Which decoders compareDecoders() fits.
 struct CompareOptions {

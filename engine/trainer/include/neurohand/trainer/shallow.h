@@ -29,15 +29,21 @@ struct ShallowOptions {
     /// log(x + logEpsilon): x is a mean of squares (≥ 0), so the log is always finite.
     double logEpsilon = 1e-6;
     double dropout = 0.5; ///< before the classifier head (training only)
+    /// Train the published factorised pair (temporal conv, then spatial conv) instead of the one
+    /// folded Conv (channels → spatialFilters, [1, temporalKernel]) it equals; with
+    /// temporalFilters ≥ temporalKernel both express the same filters. The folded form needs
+    /// 2.7 M instead of 7 M multiply-adds per window.
+    bool factorised = false;
 };
 
 /// Temporal positions after the convolution and pooling.
 [[nodiscard]] int shallowPooledLength(const ShallowOptions& options) noexcept;
 
-/// Input x (N, channels, 1, samples) is viewed as (N, 1, channels, samples): Conv2d [1, k]
-/// (1 → temporalFilters, bias) → Conv2d [channels, 1] (→ spatialFilters, no bias) →
-/// BatchNorm2d → square → AvgPool2d [1, poolKernel] stride [1, poolStride] → log(· + ε) →
-/// flatten: latent (N, spatialFilters · pooledLength). Head: dropout → Linear(latent → 2).
+/// Input x (N, channels, 1, samples) → Conv2d [1, k] (channels → spatialFilters, no bias; or,
+/// factorised, x viewed as (N, 1, channels, samples) → Conv2d [1, k] (1 → temporalFilters, bias)
+/// → Conv2d [channels, 1] (→ spatialFilters, no bias)) → BatchNorm2d → square → AvgPool2d
+/// [1, poolKernel] stride [1, poolStride] → log(· + ε) → flatten: latent (N, spatialFilters ·
+/// pooledLength). Head: dropout → Linear(latent → 2).
 class ShallowNetImpl : public torch::nn::Module {
 public:
     explicit ShallowNetImpl(const ShallowOptions& options);
@@ -50,7 +56,9 @@ public:
     [[nodiscard]] const ShallowOptions& options() const noexcept { return m_options; }
     [[nodiscard]] int latentDims() const noexcept { return m_latentDims; }
 
-    // Encoder layers, public for the ONNX exporter (which folds all three into one Conv).
+    // Encoder layers, public for the ONNX exporter (which folds them into one Conv): `folded`,
+    // or `temporal` and `spatial` when factorised; the others stay null.
+    torch::nn::Conv2d folded{nullptr};
     torch::nn::Conv2d temporal{nullptr};
     torch::nn::Conv2d spatial{nullptr};
     torch::nn::BatchNorm2d norm{nullptr};

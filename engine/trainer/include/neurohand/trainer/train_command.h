@@ -27,6 +27,19 @@ enum class EncoderKind {
 /// "cae" or "shallow" (the names of --encoder and of model.json training.encoder_kind).
 [[nodiscard]] const char* toString(EncoderKind kind) noexcept;
 
+/// Which windows the classifier on the latents is fitted on (model.json training.latent_fit).
+enum class LatentFit {
+    /// A share of the training blocks is kept out of the encoder's training and early stopping;
+    /// the classifier is fitted on the encoder's latents of those blocks only (default).
+    HeldOutBlocks,
+    /// The classifier is fitted on the latents of the encoder's own training windows, which the
+    /// supervised encoder has memorised (the behaviour before this option existed).
+    SameWindows,
+};
+
+/// "held-out-blocks" or "same-windows" (model.json training.latent_fit.mode).
+[[nodiscard]] const char* toString(LatentFit fit) noexcept;
+
 /// Parsed command line of neurohand-train.
 struct TrainCommand {
     std::vector<std::filesystem::path> data;     ///< labelled recordings
@@ -40,6 +53,10 @@ struct TrainCommand {
     double notchHz = 0.0;
     std::string classifier = "adaboost-real";
     double validationFraction = 0.15;
+    LatentFit latentFit = LatentFit::HeldOutBlocks;
+    /// HeldOutBlocks: share of each class's training blocks (after the validation blocks are
+    /// carved off) held out of the encoder for the classifier.
+    double classifierShare = 0.3;
     EncoderKind encoder = EncoderKind::Cae;
     CaeOptions cae;
     ShallowOptions shallow;
