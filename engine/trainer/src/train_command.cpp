@@ -159,13 +159,14 @@ std::string trainUsage() {
            "  --classifier KIND       classifier on the latents (default adaboost-real); the\n"
            "                          window decoders mdm, csp+KIND and ts+KIND are trained by\n"
            "                          neurohand-cli train itself, without libtorch\n"
-           "  --latent-fit held-out|same\n"
-           "                          held-out (default): the classifier is fitted on latents of\n"
-           "                          training blocks the encoder never saw (--classifier-share\n"
-           "                          of them, kept out of its training and early stopping);\n"
-           "                          same: on the encoder's own training windows (memorised)\n"
-           "  --classifier-share F    share of the training blocks held out for the classifier\n"
-           "                          (default 0.3)\n"
+           "  --latent-fit same|held-out\n"
+           "                          same (default): the classifier is fitted on the latents of\n"
+           "                          the encoder's own training windows (which it memorised);\n"
+           "                          held-out: on latents of training blocks the encoder never\n"
+           "                          saw (--classifier-share of them, kept out of its training\n"
+           "                          and early stopping)\n"
+           "  --classifier-share F    held-out: share of the training blocks held out for the\n"
+           "                          classifier (default 0.3)\n"
            "  --validation F          share of training blocks for early stopping and the\n"
            "                          classifier's hyper-parameters (default 0.15)\n"
            "  --threads N             libtorch threads (default 2)\n"
@@ -325,7 +326,7 @@ Result<TrainCommand> parseTrainArguments(std::span<const std::string> arguments)
         } else if (option == "--latent-fit") {
             if (*value != "held-out" && *value != "same") {
                 return fail(ErrorCode::InvalidInput,
-                            "--latent-fit: '" + *value + "' is not held-out or same");
+                            "--latent-fit: '" + *value + "' is not same or held-out");
             }
             c.latentFit = *value == "same" ? LatentFit::SameWindows : LatentFit::HeldOutBlocks;
         } else if (option == "--classifier-share") {
@@ -469,8 +470,8 @@ Result<void> runTrainCommand(const TrainCommand& command, std::ostream& log, boo
                     "too few training windows per class (rest " + std::to_string(perClass[0]) +
                         ", move " + std::to_string(perClass[1]) + "; at least 10 each are needed)");
     }
-    // The classifier must not learn what the encoder memorised of its own training windows, so
-    // (by default) it gets blocks the encoder never sees; see docs/models/default.md.
+    // held-out: the classifier does not see what the encoder memorised of its own training
+    // windows, because it gets blocks the encoder never sees; see docs/models/default.md.
     std::vector<std::size_t> encoderTrain = train;
     std::vector<std::size_t> classifierTrain = train;
     if (command.latentFit == LatentFit::HeldOutBlocks) {

@@ -458,7 +458,7 @@ LatentFitRun trainSmallBundle(const std::string& name, const std::vector<std::st
 
 TEST(Trainer, LatentClassifierIsFittedOnlyOnBlocksTheEncoderNeverSaw) {
     NEUROHAND_REQUIRE_DATA("eegmmidb/S001/S001R03.edf");
-    LatentFitRun run = trainSmallBundle("nh_trainer_latent_fit_", {});
+    LatentFitRun run = trainSmallBundle("nh_trainer_latent_fit_", {"--latent-fit", "held-out"});
     ASSERT_TRUE(run.bundle);
     const nlohmann::json& training = run.bundle->info().training;
     ASSERT_EQ(training.value("windows_total", std::size_t{0}), run.windows.size());
@@ -516,9 +516,9 @@ TEST(Trainer, LatentClassifierIsFittedOnlyOnBlocksTheEncoderNeverSaw) {
     fs::remove_all(run.out);
 }
 
-TEST(Trainer, SameWindowsLatentFitIsRecordedAndLeavesCompareOnTheTrainingSide) {
+TEST(Trainer, DefaultLatentFitIsSameWindowsAndCompareKeepsTheTrainingSide) {
     NEUROHAND_REQUIRE_DATA("eegmmidb/S001/S001R03.edf");
-    LatentFitRun run = trainSmallBundle("nh_trainer_latent_same_", {"--latent-fit", "same"});
+    LatentFitRun run = trainSmallBundle("nh_trainer_latent_same_", {}); // the default
     ASSERT_TRUE(run.bundle);
     const nlohmann::json& fit = run.bundle->info().training.at("latent_fit");
     EXPECT_EQ(fit.value("mode", ""), "same-windows");
@@ -537,15 +537,15 @@ TEST(Trainer, LatentFitOptionsAreChecked) {
     const std::vector<std::string> base = {"--data", "a.edf", "--out", "m"};
     auto c = trainer::parseTrainArguments(base);
     ASSERT_TRUE(c);
-    EXPECT_EQ(c->latentFit, trainer::LatentFit::HeldOutBlocks);
+    EXPECT_EQ(c->latentFit, trainer::LatentFit::SameWindows);
     EXPECT_DOUBLE_EQ(c->classifierShare, 0.3);
     const auto with = [&](std::vector<std::string> extra) {
         extra.insert(extra.begin(), base.begin(), base.end());
         return trainer::parseTrainArguments(extra);
     };
-    c = with({"--latent-fit", "same"});
+    c = with({"--latent-fit", "held-out"});
     ASSERT_TRUE(c);
-    EXPECT_EQ(c->latentFit, trainer::LatentFit::SameWindows);
+    EXPECT_EQ(c->latentFit, trainer::LatentFit::HeldOutBlocks);
     c = with({"--classifier-share", "0.5"});
     ASSERT_TRUE(c);
     EXPECT_DOUBLE_EQ(c->classifierShare, 0.5);

@@ -29,12 +29,13 @@ enum class EncoderKind {
 
 /// Which windows the classifier on the latents is fitted on (model.json training.latent_fit).
 enum class LatentFit {
-    /// A share of the training blocks is kept out of the encoder's training and early stopping;
-    /// the classifier is fitted on the encoder's latents of those blocks only (default).
-    HeldOutBlocks,
     /// The classifier is fitted on the latents of the encoder's own training windows, which the
-    /// supervised encoder has memorised (the behaviour before this option existed).
+    /// supervised encoder has memorised (default: it measured better on unseen runs, see
+    /// docs/models/default.md).
     SameWindows,
+    /// A share of the training blocks is kept out of the encoder's training and early stopping;
+    /// the classifier is fitted on the encoder's latents of those blocks only.
+    HeldOutBlocks,
 };
 
 /// "held-out-blocks" or "same-windows" (model.json training.latent_fit.mode).
@@ -53,7 +54,7 @@ struct TrainCommand {
     double notchHz = 0.0;
     std::string classifier = "adaboost-real";
     double validationFraction = 0.15;
-    LatentFit latentFit = LatentFit::HeldOutBlocks;
+    LatentFit latentFit = LatentFit::SameWindows;
     /// HeldOutBlocks: share of each class's training blocks (after the validation blocks are
     /// carved off) held out of the encoder for the classifier.
     double classifierShare = 0.3;
