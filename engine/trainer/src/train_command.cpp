@@ -182,6 +182,7 @@ Result<TrainCommand> parseTrainArguments(std::span<const std::string> arguments)
     bool haveSplit = false;
     std::set<std::string> caeOnly;
     std::set<std::string> shallowOnly;
+    bool shareGiven = false;
     for (std::size_t i = 0; i < arguments.size(); ++i) {
         const std::string& option = arguments[i];
         if (option == "--lambda" || option == "--latent" || option == "--global-pool" ||
@@ -331,6 +332,7 @@ Result<TrainCommand> parseTrainArguments(std::span<const std::string> arguments)
             c.latentFit = *value == "same" ? LatentFit::SameWindows : LatentFit::HeldOutBlocks;
         } else if (option == "--classifier-share") {
             setNumber(c.classifierShare, 0.05, 0.8);
+            shareGiven = true;
         } else if (option == "--validation") {
             setNumber(c.validationFraction, 0.0, 0.5);
         } else if (option == "--threads") {
@@ -376,6 +378,9 @@ Result<TrainCommand> parseTrainArguments(std::span<const std::string> arguments)
     if (!mismatched.empty()) {
         return fail(ErrorCode::InvalidInput,
                     *mismatched.begin() + ": not an option of --encoder " + toString(c.encoder));
+    }
+    if (shareGiven && c.latentFit != LatentFit::HeldOutBlocks) {
+        return fail(ErrorCode::InvalidInput, "--classifier-share: only with --latent-fit held-out");
     }
     if (c.encoder == EncoderKind::Shallow && shallowPooledLength(c.shallow) < 1) {
         return fail(ErrorCode::InvalidInput, "--shallow-kernel/--shallow-pool: a " +

@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "synthetic.h"
 
+#include <neurohand/engine/model/evaluation.h>
 #include <neurohand/engine/model/splits.h>
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <numeric>
 #include <set>
 
 using namespace neurohand::engine::model;
@@ -26,6 +28,41 @@ std::set<std::string> blocksOf(const WindowDataset& d, const std::vector<std::si
 
 bool disjoint(const std::set<std::string>& a, const std::set<std::string>& b) {
     return std::none_of(a.begin(), a.end(), [&](const std::string& k) { return b.contains(k); });
+}
+
+TEST(LatentClassifierWindows, AreTheWindowsOfTheListedBlocksOnlyWhenHeldOut) {
+    const WindowDataset d = twoFiles();
+    std::vector<std::size_t> all(d.size());
+    std::iota(all.begin(), all.end(), 0);
+    const std::string file = d.files[0];
+    const int block = d.groups[0];
+    nlohmann::json training = {
+        {"latent_fit", {{"mode", "held-out-blocks"}, {"classifier_blocks", {{file, {block}}}}}}};
+    auto windows = latentClassifierWindows(training, d, all);
+    ASSERT_TRUE(windows) << windows.error().detail;
+    ASSERT_FALSE(windows->empty());
+    std::size_t inBlock = 0;
+    for (std::size_t i = 0; i < d.size(); ++i) {
+        inBlock += d.blockKey(i) == d.blockKey(0) ? 1U : 0U;
+    }
+    EXPECT_EQ(windows->size(), inBlock);
+    EXPECT_EQ(blocksOf(d, *windows), std::set<std::string>{d.blockKey(0)});
+    // Only candidates count (compare passes a fold's training side).
+    windows = latentClassifierWindows(training, d, {0});
+    ASSERT_TRUE(windows);
+    EXPECT_EQ(*windows, std::vector<std::size_t>{0});
+    // Same windows, or a bundle from before latent_fit existed: the whole training side.
+    training["latent_fit"]["mode"] = "same-windows";
+    EXPECT_TRUE(latentClassifierWindows(training, d, all)->empty());
+    EXPECT_TRUE(latentClassifierWindows(nlohmann::json::object(), d, all)->empty());
+    // Held out, but the listed blocks are not among the candidates, or none are listed.
+    training = {
+        {"latent_fit", {{"mode", "held-out-blocks"}, {"classifier_blocks", {{"other.edf", {0}}}}}}};
+    windows = latentClassifierWindows(training, d, all);
+    ASSERT_FALSE(windows);
+    EXPECT_EQ(windows.error().code, neurohand::ErrorCode::InvalidInput);
+    training["latent_fit"].erase("classifier_blocks");
+    EXPECT_FALSE(latentClassifierWindows(training, d, all));
 }
 
 TEST(Splits, TrainTestByFile) {

@@ -546,13 +546,16 @@ TEST(Trainer, LatentFitOptionsAreChecked) {
     c = with({"--latent-fit", "held-out"});
     ASSERT_TRUE(c);
     EXPECT_EQ(c->latentFit, trainer::LatentFit::HeldOutBlocks);
-    c = with({"--classifier-share", "0.5"});
+    c = with({"--latent-fit", "held-out", "--classifier-share", "0.5"});
     ASSERT_TRUE(c);
     EXPECT_DOUBLE_EQ(c->classifierShare, 0.5);
+    c = with({"--classifier-share", "0.5"}); // meaningless with the default, same windows
+    ASSERT_FALSE(c);
+    EXPECT_NE(c.error().detail.find("--latent-fit held-out"), std::string::npos);
     c = with({"--latent-fit", "oof"});
     ASSERT_FALSE(c);
     EXPECT_NE(c.error().detail.find("--latent-fit"), std::string::npos) << c.error().detail;
-    c = with({"--classifier-share", "0.9"});
+    c = with({"--latent-fit", "held-out", "--classifier-share", "0.9"});
     ASSERT_FALSE(c);
     EXPECT_NE(c.error().detail.find("--classifier-share"), std::string::npos) << c.error().detail;
     EXPECT_STREQ(trainer::toString(trainer::LatentFit::HeldOutBlocks), "held-out-blocks");
