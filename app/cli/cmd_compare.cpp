@@ -449,7 +449,9 @@ int runCompare(const QStringList& arguments) {
                 const model::FoldReport& f = r.perFold[k];
                 out << " | " << q(f.name) << ' ' << q(model::formatEstimate(f.window.accuracy))
                     << ' ' << QString::number(f.trial.accuracy.value, 'f', 3);
-                if (autoRow && k < r.chosenParams.size()) {
+                if (k < r.chosenParams.size() &&
+                    (autoRow ||
+                     (k < r.chosenBy.size() && r.chosenBy[k] == model::kChosenByRecordings))) {
                     out << " (" << q(r.chosenParams[k]) << ')';
                 }
             }
@@ -461,7 +463,11 @@ int runCompare(const QStringList& arguments) {
         << ": in each fold one decoder chosen on the training side only (nested) — by "
            "leave-one-recording-out inside it when it holds two or more recordings (every row "
            "but the CAE's), else on the validation blocks: the figure for 'the best decoder' "
-           "that is not picked on the test windows.\nwindow-level intervals resample whole blocks; "
+           "that is not picked on the test windows.\nclassifier parameters (the logistic "
+           "regression's C, shown per fold) are chosen the same way: by leave-one-recording-out "
+           "inside the training side when it holds two or more recordings, else on the "
+           "validation blocks (the CAE rows always on the validation blocks).\nwindow-level "
+           "intervals resample whole blocks; "
            "trial = majority vote per "
            "block."
         << (model::protocolLeaks(*protocol) ? " Protocol a LEAKS: do not read it as generalisation."

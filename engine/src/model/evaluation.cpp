@@ -27,20 +27,45 @@ double accuracyOf(const std::vector<int>& predicted, const std::vector<int>& tru
     return static_cast<double>(correct) / static_cast<double>(truth.size());
 }
 
+/// The recordings among `windows`, in order of first appearance.
+std::vector<std::string> recordingsOf(const WindowDataset& dataset,
+                                      std::span<const std::size_t> windows) {
+    std::vector<std::string> files;
+    for (const std::size_t i : windows) {
+        if (std::find(files.begin(), files.end(), dataset.files[i]) == files.end()) {
+            files.push_back(dataset.files[i]);
+        }
+    }
+    return files;
+}
+
+/// A fold's training side: its train and validation windows.
+std::vector<std::size_t> trainingSide(const Fold& fold) {
+    std::vector<std::size_t> side = fold.train;
+    side.insert(side.end(), fold.validation.begin(), fold.validation.end());
+    return side;
+}
+
 } // namespace
 
 Result<FoldOutcome> runClassifierOnFold(const std::string& kind, const WindowDataset& dataset,
-                                        const Fold& fold, const FoldFeatures& features) {
+                                        const Fold& fold, const FoldFeatures& features,
+                                        const std::optional<Params>& fixed) {
     const std::vector<int> yTrain = labelsAt(dataset, fold.train);
     const std::vector<int> yVal = labelsAt(dataset, fold.validation);
     std::vector<Params> grid = parameterGrid(kind);
     if (grid.empty()) {
         return fail(ErrorCode::InvalidInput, "unknown classifier '" + kind + "'");
     }
-    if (fold.validation.empty()) {
-        grid.resize(1); // nothing to choose on: the default
-    }
     FoldOutcome best;
+    best.chosenBy = kChosenByValidation;
+    if (fixed) {
+        grid = {*fixed};
+        best.chosenBy = kChosenByRecordings;
+    } else if (fold.validation.empty() || grid.size() == 1) {
+        grid.resize(1); // nothing to choose on, or nothing to choose: the default
+        best.chosenBy = kChosenByDefault;
+    }
     std::unique_ptr<Classifier> bestModel;
     double bestVal = -1.0;
     std::string lastError;
@@ -87,6 +112,69 @@ Result<FoldOutcome> runClassifierOnFold(const std::string& kind, const WindowDat
     return best;
 }
 
+Result<std::optional<RecordingChoice>>
+chooseParamsByRecordings(const WindowDataset& dataset, std::span<const std::size_t> windows,
+                         const std::string& featureKind, const std::string& classifierKind) {
+    const std::vector<Params> grid = parameterGrid(classifierKind);
+    if (grid.empty()) {
+        return fail(ErrorCode::InvalidInput, "unknown classifier '" + classifierKind + "'");
+    }
+    const std::vector<std::string> files = recordingsOf(dataset, windows);
+    if (files.size() < 2 || grid.size() < 2) {
+        return std::optional<RecordingChoice>();
+    }
+    std::vector<double> sums(grid.size(), 0.0);
+    std::vector<std::size_t> scored(grid.size(), 0);
+    for (const std::string& file : files) {
+        std::vector<std::size_t> train;
+        std::vector<std::size_t> test;
+        for (const std::size_t i : windows) {
+            (dataset.files[i] == file ? test : train).push_back(i);
+        }
+        auto extractor = makeFeatureExtractor(featureKind);
+        if (!extractor) {
+            return std::unexpected(extractor.error());
+        }
+        if (auto ok = (*extractor)->fit(dataset, train); !ok) {
+            return fail(ok.error().code, "leaving out " + file + ": " + ok.error().detail);
+        }
+        auto trainX = (*extractor)->transform(dataset, train);
+        auto testX = (*extractor)->transform(dataset, test);
+        if (!trainX || !testX) {
+            return fail(ErrorCode::InvalidInput,
+                        "leaving out " + file + ": " + (!trainX ? trainX : testX).error().detail);
+        }
+        const std::vector<int> yTrain = labelsAt(dataset, train);
+        const std::vector<int> yTest = labelsAt(dataset, test);
+        for (std::size_t g = 0; g < grid.size(); ++g) {
+            auto model = makeClassifier(classifierKind, grid[g]);
+            if (!model) {
+                return std::unexpected(model.error());
+            }
+            if ((*model)->fit(*trainX, yTrain)) {
+                sums[g] += accuracyOf((*model)->predictAll(*testX), yTest);
+                ++scored[g];
+            }
+        }
+    }
+    std::optional<RecordingChoice> best;
+    for (std::size_t g = 0; g < grid.size(); ++g) {
+        if (scored[g] != files.size()) {
+            continue; // failed to train on some inner fold: not a candidate
+        }
+        const double mean = sums[g] / static_cast<double>(files.size());
+        if (!best || mean > best->meanAccuracy + 1e-12) {
+            auto model = makeClassifier(classifierKind, grid[g]);
+            best = RecordingChoice{(*model)->params(), mean, files.size()};
+        }
+    }
+    if (!best) {
+        return fail(ErrorCode::InvalidInput,
+                    classifierKind + ": no parameter set trains on every left-out recording");
+    }
+    return best;
+}
+
 DecoderReport poolOutcomes(const std::string& name, const WindowDataset& dataset,
                            const std::vector<Fold>& folds, const std::vector<FoldOutcome>& outcomes,
                            std::size_t bootstrapIterations, std::uint64_t seed) {
@@ -99,6 +187,7 @@ DecoderReport poolOutcomes(const std::string& name, const WindowDataset& dataset
         report.trainAccuracy += outcomes[f].trainAccuracy;
         report.validationAccuracy += outcomes[f].validationAccuracy;
         report.chosenParams.push_back(toString(outcomes[f].chosen));
+        report.chosenBy.push_back(outcomes[f].chosenBy);
         for (std::size_t k = 0; k < folds[f].test.size(); ++k) {
             const std::size_t i = folds[f].test[k];
             truth.push_back(dataset.labels[i]);
@@ -223,14 +312,7 @@ namespace {
 Result<std::string> chooseByInnerRecordings(const WindowDataset& raw, const Fold& outer,
                                             const CompareOptions& options,
                                             const std::vector<std::string>& candidates) {
-    std::vector<std::string> files;
-    for (const auto* side : {&outer.train, &outer.validation}) {
-        for (const std::size_t i : *side) {
-            if (std::find(files.begin(), files.end(), raw.files[i]) == files.end()) {
-                files.push_back(raw.files[i]);
-            }
-        }
-    }
+    const std::vector<std::string> files = recordingsOf(raw, trainingSide(outer));
     if (files.size() < 2) {
         return std::string();
     }
@@ -341,6 +423,7 @@ Result<std::vector<DecoderReport>> compareDecoders(const WindowDataset& raw,
         baselines.push_back({std::make_unique<FbTangentSpaceExtractor>(),
                              {{"fbts+logreg", "logreg"}},
                              6 * 12 * 12 * sizeof(double)});
+        const std::vector<std::size_t> side = trainingSide(fold);
         for (Baseline& b : baselines) {
             double seconds = 0.0;
             auto features = extract(*b.extractor, raw, fold, seconds);
@@ -349,7 +432,18 @@ Result<std::vector<DecoderReport>> compareDecoders(const WindowDataset& raw,
                     row(name).error = features.error().detail;
                     continue;
                 }
-                record(row(name), runClassifierOnFold(kind, raw, fold, *features), seconds,
+                std::optional<Params> fixed;
+                if (options.paramsByRecordings) {
+                    auto choice = chooseParamsByRecordings(raw, side, b.extractor->kind(), kind);
+                    if (!choice) {
+                        row(name).error = choice.error().detail;
+                        continue;
+                    }
+                    if (*choice) {
+                        fixed = (*choice)->params;
+                    }
+                }
+                record(row(name), runClassifierOnFold(kind, raw, fold, *features, fixed), seconds,
                        b.bytes);
             }
         }
@@ -430,6 +524,7 @@ nlohmann::json toJson(const DecoderReport& r) {
     j["test_window"] = toJson(r.window);
     j["test_trial"] = toJson(r.trial);
     j["chosen_params"] = r.chosenParams;
+    j["chosen_by"] = r.chosenBy;
     j["microseconds_per_window"] = r.microsecondsPerWindow;
     j["model_bytes"] = r.modelBytes;
     nlohmann::json folds = nlohmann::json::array();

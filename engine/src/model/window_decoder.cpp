@@ -2,6 +2,7 @@
 #include <neurohand/engine/data/label_rule.h>
 #include <neurohand/engine/model/bundle.h>
 #include <neurohand/engine/model/classifier.h>
+#include <neurohand/engine/model/evaluation.h>
 #include <neurohand/engine/model/features.h>
 #include <neurohand/engine/model/sha256.h>
 #include <neurohand/engine/model/splits.h>
@@ -121,9 +122,26 @@ Result<WindowDecoderReport> trainWindowDecoderBundle(const WindowDecoderTraining
     std::unique_ptr<Classifier> best;
     double bestAcc = -1.0;
     std::string lastError;
-    // The same rule as runClassifierOnFold: the first grid entry with the best validation
-    // accuracy; only the default without a validation side.
-    for (const Params& p : parameterGrid(training.decoder.classifier)) {
+    // The same rules as compareDecoders: with two or more recordings the parameters are the
+    // best by leave-one-recording-out over all windows; otherwise the first grid entry with the
+    // best validation accuracy; only the default without a validation side.
+    auto byRecordings = chooseParamsByRecordings(dataset, all, training.decoder.featureKind,
+                                                 training.decoder.classifier);
+    if (!byRecordings) {
+        return std::unexpected(byRecordings.error());
+    }
+    std::vector<Params> grid = parameterGrid(training.decoder.classifier);
+    report.chosenBy =
+        grid.size() > 1 && !validation.empty() ? kChosenByValidation : kChosenByDefault;
+    if (*byRecordings) {
+        grid = {(*byRecordings)->params};
+        report.chosenBy = kChosenByRecordings;
+        log << "window decoder " << training.decoder.name << ": parameters "
+            << toString((*byRecordings)->params) << " chosen by leaving out each of "
+            << (*byRecordings)->recordings << " recordings (mean accuracy " << std::fixed
+            << std::setprecision(3) << (*byRecordings)->meanAccuracy << ")\n";
+    }
+    for (const Params& p : grid) {
         auto k = makeClassifier(training.decoder.classifier, p);
         if (!k) {
             return std::unexpected(k.error());
@@ -195,9 +213,11 @@ Result<WindowDecoderReport> trainWindowDecoderBundle(const WindowDecoderTraining
     info.windowsPerClass = {{"rest", perClass[0]}, {"move", perClass[1]}};
     info.training = {
         {"decoder", training.decoder.name},
-        {"side", "all windows; " +
-                     std::to_string(static_cast<int>(100.0 * training.validationFraction + 0.5)) +
-                     " % of blocks held out to choose the classifier parameters"},
+        {"side",
+         "all windows; " +
+             std::to_string(static_cast<int>(100.0 * training.validationFraction + 0.5)) +
+             " % of blocks held out for the validation figure" +
+             (report.chosenBy == kChosenByValidation ? " and the classifier parameters" : "")},
         {"windows_total", dataset.size()},
         {"seed", training.seed},
         {"hop_sec", training.hopSec},
@@ -207,6 +227,7 @@ Result<WindowDecoderReport> trainWindowDecoderBundle(const WindowDecoderTraining
                                        : "off"},
         {"notch_hz", training.notchHz},
         {"classifier_params", report.chosenParams},
+        {"classifier_params_chosen_by", report.chosenBy},
         {"normalisation", training.recentre ? "identity: features of re-centred band-passed windows"
                                             : "identity: features of band-passed µV windows"}};
     info.metrics = {{"protocol", "validation = held-out blocks of the training files (grouped; "

@@ -221,6 +221,13 @@ TEST_F(RealData, WindowDecoderBundlesReproduceCompareUnderProtocolD) {
         EXPECT_EQ(row->window.n, test.size());
         EXPECT_DOUBLE_EQ(static_cast<double>(correct) / static_cast<double>(test.size()),
                          row->window.accuracy.value);
+        // One training recording: nothing to leave out, so C is chosen on the validation
+        // blocks (logistic regression) or there is nothing to choose (MDM, LDA), in both tools.
+        ASSERT_EQ(row->chosenBy.size(), 1U);
+        const std::string expected = name == "ts+logreg" ? kChosenByValidation : kChosenByDefault;
+        EXPECT_EQ(row->chosenBy[0], expected);
+        EXPECT_EQ(trained->chosenBy, expected);
+        EXPECT_EQ(trained->chosenParams, row->chosenParams[0]);
     }
 }
 
@@ -288,6 +295,102 @@ TEST_F(RealData, AutoRowChoosesByLeaveOneRecordingOutInsideTheTrainingSide) {
         EXPECT_DOUBLE_EQ(autoRow.perFold[f].window.accuracy.value,
                          row->perFold[f].window.accuracy.value);
     }
+
+    // The logistic regression's C: in every fold the grid entry that is best when each training
+    // run is left out in turn (tangent space re-fitted without it), not the validation blocks'.
+    const auto tsRow = std::find_if(reports->begin(), reports->end(),
+                                    [](const DecoderReport& r) { return r.name == "ts+logreg"; });
+    ASSERT_NE(tsRow, reports->end());
+    ASSERT_TRUE(tsRow->error.empty()) << tsRow->error;
+    const std::vector<Params> grid = parameterGrid("logreg");
+    ASSERT_GE(grid.size(), 2U);
+    for (std::size_t f = 0; f < folds->size(); ++f) {
+        SCOPED_TRACE((*folds)[f].name);
+        const Fold& outer = (*folds)[f];
+        std::vector<double> meanAccuracy(grid.size(), 0.0);
+        std::size_t leftOut = 0;
+        for (const std::filesystem::path& left : paths) {
+            std::vector<std::size_t> train;
+            std::vector<std::size_t> test;
+            for (const auto* side : {&outer.train, &outer.validation}) {
+                for (const std::size_t i : *side) {
+                    (windows->files[i] == left.string() ? test : train).push_back(i);
+                }
+            }
+            if (test.empty()) {
+                continue; // the outer test run
+            }
+            ++leftOut;
+            TangentSpaceExtractor ts;
+            ASSERT_TRUE(ts.fit(*windows, train));
+            const FeatureMatrix trainX = *ts.transform(*windows, train);
+            const FeatureMatrix testX = *ts.transform(*windows, test);
+            for (std::size_t g = 0; g < grid.size(); ++g) {
+                auto c = makeClassifier("logreg", grid[g]);
+                ASSERT_TRUE((*c)->fit(trainX, labelsAt(*windows, train)));
+                const std::vector<int> predicted = (*c)->predictAll(testX);
+                std::size_t correct = 0;
+                for (std::size_t k = 0; k < test.size(); ++k) {
+                    correct += predicted[k] == windows->labels[test[k]] ? 1U : 0U;
+                }
+                meanAccuracy[g] +=
+                    static_cast<double>(correct) / static_cast<double>(test.size()) / 2.0;
+            }
+        }
+        ASSERT_EQ(leftOut, 2U);
+        std::size_t best = 0;
+        for (std::size_t g = 1; g < grid.size(); ++g) {
+            best = meanAccuracy[g] > meanAccuracy[best] + 1e-12 ? g : best;
+        }
+        auto expected = makeClassifier("logreg", grid[best]);
+        EXPECT_EQ(tsRow->chosenParams[f], toString((*expected)->params()));
+        EXPECT_EQ(tsRow->chosenBy[f], kChosenByRecordings);
+        std::vector<std::size_t> side = outer.train;
+        side.insert(side.end(), outer.validation.begin(), outer.validation.end());
+        auto choice = chooseParamsByRecordings(*windows, side, "tangent-space", "logreg");
+        ASSERT_TRUE(choice && choice->has_value());
+        EXPECT_EQ((*choice)->recordings, 2U);
+        EXPECT_NEAR((*choice)->meanAccuracy, meanAccuracy[best], 1e-12);
+    }
+    // A grid of one entry (MDM) or a single recording: nothing is chosen this way.
+    auto single = chooseParamsByRecordings(*windows, iota(windows->size()), "covariance", "mdm");
+    ASSERT_TRUE(single);
+    EXPECT_FALSE(single->has_value());
+}
+
+TEST_F(RealData, TrainedWindowDecoderChoosesItsParametersByLeavingOutEachRecording) {
+    NEUROHAND_REQUIRE_DATA(kR03);
+    NEUROHAND_REQUIRE_DATA(kR07);
+    WindowDecoderTraining training;
+    training.data = {neurohand::test::sharedDataFile(kR03), neurohand::test::sharedDataFile(kR07)};
+    training.out = m_dir / "ts-logreg";
+    training.decoder = **parseWindowDecoder("ts+logreg");
+    training.hopSec = 0.5;
+    std::ostringstream log;
+    auto trained = trainWindowDecoderBundle(training, log);
+    ASSERT_TRUE(trained) << trained.error().detail;
+    EXPECT_EQ(trained->chosenBy, kChosenByRecordings);
+
+    // The same windows the trainer saw (re-centred, hop 0.5 s), all of them.
+    dsp::PreprocessConfig config;
+    config.recentre.enabled = true;
+    data::WindowOptions options;
+    options.hopSec = 0.5;
+    auto windows =
+        loadLabelledWindows(training.data, *data::LabelRule::parse("eegmmidb"), config, options);
+    ASSERT_TRUE(windows) << windows.error().detail;
+    auto choice =
+        chooseParamsByRecordings(*windows, iota(windows->size()), "tangent-space", "logreg");
+    ASSERT_TRUE(choice && choice->has_value());
+    EXPECT_EQ(trained->chosenParams, toString((*choice)->params));
+    auto bundle = ModelBundle::load(training.out);
+    ASSERT_TRUE(bundle) << bundle.error().detail;
+    EXPECT_EQ(bundle->info().training.at("classifier_params_chosen_by").get<std::string>(),
+              kChosenByRecordings);
+    EXPECT_EQ(bundle->info().training.at("classifier_params").get<std::string>(),
+              trained->chosenParams);
+    EXPECT_NE(log.str().find("chosen by leaving out each of 2 recordings"), std::string::npos)
+        << log.str();
 }
 
 TEST_F(RealData, DefaultBundleIsReproducedByItsDocumentedCommand) {

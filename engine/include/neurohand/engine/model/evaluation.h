@@ -12,6 +12,8 @@
 
 #include <cstddef>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -26,7 +28,8 @@ struct FoldFeatures {
 
 /// Outcome of one classifier on one fold.
 struct FoldOutcome {
-    Params chosen; ///< the grid entry with the best validation accuracy
+    Params chosen;        ///< the grid entry chosen on the fold's training side
+    std::string chosenBy; ///< how: kChosenByRecordings, kChosenByValidation or kChosenByDefault
     double trainAccuracy = 0.0;
     double validationAccuracy = 0.0;
     std::vector<int> testPredicted; ///< one per fold.test index
@@ -35,13 +38,39 @@ struct FoldOutcome {
     std::size_t modelBytes = 0;           ///< size of the saved classifier file
 };
 
+/// FoldOutcome::chosenBy: by leave-one-recording-out inside the training side
+/// (chooseParamsByRecordings), by held-out validation blocks, or the default (one grid entry, or
+/// nothing to choose on).
+inline constexpr const char* kChosenByRecordings = "leave-one-recording-out";
+inline constexpr const char* kChosenByValidation = "validation blocks";
+inline constexpr const char* kChosenByDefault = "default";
+
 /// Tries every entry of parameterGrid(kind) trained on features.train, keeps the best on
-/// features.validation (ties: the earlier entry), and predicts features.test with it.
-/// InvalidInput when every grid entry fails to train (with the last error).
-[[nodiscard]] Result<FoldOutcome> runClassifierOnFold(const std::string& kind,
-                                                      const WindowDataset& dataset,
-                                                      const Fold& fold,
-                                                      const FoldFeatures& features);
+/// features.validation (ties: the earlier entry), and predicts features.test with it. With
+/// `fixed` (a choice made beforehand, e.g. by chooseParamsByRecordings) only that entry is
+/// trained; its validation accuracy is still reported. InvalidInput when every grid entry fails
+/// to train (with the last error).
+[[nodiscard]] Result<FoldOutcome>
+runClassifierOnFold(const std::string& kind, const WindowDataset& dataset, const Fold& fold,
+                    const FoldFeatures& features, const std::optional<Params>& fixed = {});
+
+/// A choice of classifier parameters by leave-one-recording-out.
+struct RecordingChoice {
+    Params params;
+    double meanAccuracy = 0.0;  ///< unweighted mean over the left-out recordings
+    std::size_t recordings = 0; ///< how many recordings were left out in turn
+};
+
+/// The question the between-run protocols ask, asked inside a training side: for each recording
+/// among `windows`, a fresh `featureKind` extractor (makeFeatureExtractor) is fitted on the other
+/// recordings' windows and every parameterGrid(classifierKind) entry trained on them and scored
+/// on the left-out recording. Returns the entry with the best mean accuracy (ties: the earlier).
+/// nullopt when `windows` span fewer than two recordings or the grid has a single entry (nothing
+/// to choose). Validation blocks carved from the same runs favour weak regularisation, because a
+/// run's own blocks share its covariance offset; this choice does not.
+[[nodiscard]] Result<std::optional<RecordingChoice>>
+chooseParamsByRecordings(const WindowDataset& dataset, std::span<const std::size_t> windows,
+                         const std::string& featureKind, const std::string& classifierKind);
 
 /// A decoder's test result on one fold (e.g. one left-out run under protocol e).
 struct FoldReport {
@@ -59,6 +88,7 @@ struct DecoderReport {
     MetricsWithCi window;                  ///< pooled test windows of every fold
     MetricsWithCi trial;                   ///< pooled test blocks (majority vote)
     std::vector<std::string> chosenParams; ///< per fold
+    std::vector<std::string> chosenBy;     ///< per fold: FoldOutcome::chosenBy
     double microsecondsPerWindow = 0.0;    ///< features + classifier, measured on test windows
     std::size_t modelBytes = 0;            ///< classifier file (+ encoder / spatial filters)
     std::vector<FoldReport> perFold;       ///< one per fold, in fold order
@@ -106,6 +136,9 @@ struct CompareOptions {
                                                   "lda-shrinkage"};
     bool baselines = true; ///< CSP+LDA, tangent space + LR / LDA, MDM
     bool autoRow = true;   ///< add kAutoRow (off for the inner folds that choose it)
+    /// Choose the baselines' classifier parameters by chooseParamsByRecordings when a fold's
+    /// training side (train + validation) holds two or more recordings; else on validation.
+    bool paramsByRecordings = true;
     std::size_t bootstrapIterations = 1000;
     std::uint64_t seed = 1;
 };
@@ -120,7 +153,9 @@ struct CompareOptions {
 /// by leave-one-recording-out inside it (every decoder row but the CAE's, which would need an
 /// encoder trained per inner fold; the best mean accuracy over the left-out recordings), the
 /// same question the outer protocol asks; otherwise by validation accuracy. Ties go to the
-/// earlier row. A decoder that fails on a fold gets `error` set (and is not a candidate).
+/// earlier row. A decoder that fails on a fold gets `error` set (and is not a candidate). The
+/// baselines' classifier parameters (the logistic regression's C) are chosen the same way when
+/// options.paramsByRecordings is set; the CAE rows' on the validation blocks.
 [[nodiscard]] Result<std::vector<DecoderReport>>
 compareDecoders(const WindowDataset& raw, const std::vector<Fold>& folds,
                 const std::vector<FoldEncoder>& encoders, const CompareOptions& options);

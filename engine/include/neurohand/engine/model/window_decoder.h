@@ -56,6 +56,8 @@ struct WindowDecoderReport {
     std::size_t trainWindows = 0;
     std::size_t validationWindows = 0;
     std::string chosenParams;
+    std::string
+        chosenBy; ///< how: model::kChosenByRecordings, kChosenByValidation, kChosenByDefault
     double trainAccuracy = 0.0;
     MetricsWithCi validation; ///< held-out blocks of the same files (not an independent test)
     double seconds = 0.0;
