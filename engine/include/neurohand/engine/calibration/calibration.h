@@ -47,6 +47,19 @@ inline constexpr const char* kAutoCandidate = "auto";
 [[nodiscard]] Result<std::vector<std::string>>
 resolveCandidates(const std::vector<std::string>& decoders);
 
+/// How the Trial objective replays the online policy.
+struct PolicyReplay {
+    double smoothingSec = DecisionPolicyConfig{}.smoothingSec;
+    double dwellSec = DecisionPolicyConfig{}.minDwellSec;
+    double refractorySec = DecisionPolicyConfig{}.refractorySec;
+    double cueHoldSec = DecisionPolicyConfig{}.cueHoldSec;
+    double scoreDelaySec = 1.5; ///< a trial is scored from cue + this (TrialTracker)
+    /// The cue lies this long before a trial's first window (TrialSequence::onsetSec is the
+    /// first window's start: cue + CalibrationOptions::cueOffsetSec).
+    double cueOffsetSec = data::kCueOffsetSec;
+    double minBand = 0.05; ///< on - off of every candidate (some hysteresis is kept)
+};
+
 /// How calibration cuts windows, fits and measures.
 struct CalibrationOptions {
     double windowSec = 1.0; ///< must equal the bundle's window (samples / target rate)
@@ -72,7 +85,7 @@ struct CalibrationOptions {
     /// the out-of-fold p(move) before the decision threshold is chosen; the online policy's
     /// default (DecisionPolicyConfig::smoothingSec) so the choice sees what the policy sees.
     /// 0 = choose on the raw per-window probabilities.
-    double decisionSmoothingSec = 0.375;
+    double decisionSmoothingSec = DecisionPolicyConfig{}.smoothingSec;
     /// Window objective only: half-width of the hysteresis band around the chosen threshold,
     /// on = t + margin, off = t - margin (the policy's default band, 0.6 / 0.4 around 0.5).
     /// The Trial objective searches on and off separately.
@@ -88,9 +101,12 @@ struct CalibrationOptions {
         Trial,
     };
     DecisionObjective decisionObjective = DecisionObjective::Trial;
-    double decisionDwellSec = 0.25;     ///< the policy's minimum dwell (Trial objective)
-    double decisionRefractorySec = 1.5; ///< the policy's refractory period (Trial objective)
-    double decisionScoreDelaySec = 1.5; ///< trials scored from block onset + this (Trial)
+    /// The policy's minimum dwell (Trial objective).
+    double decisionDwellSec = DecisionPolicyConfig{}.minDwellSec;
+    /// The policy's refractory period (Trial objective).
+    double decisionRefractorySec = DecisionPolicyConfig{}.refractorySec;
+    /// Trials scored from block onset + this (Trial objective; PolicyReplay::scoreDelaySec).
+    double decisionScoreDelaySec = PolicyReplay{}.scoreDelaySec;
 };
 
 /// The per-patient decision thresholds learned from the cross-validated out-of-fold p(move) of
@@ -126,19 +142,6 @@ struct TrialSequence {
     double onsetSec = 0.0;           ///< start of its first window (cue + cue offset)
     std::vector<double> timeSec;     ///< decision time (window end), increasing
     std::vector<double> probability; ///< raw out-of-fold p(move) per window
-};
-
-/// How the Trial objective replays the online policy.
-struct PolicyReplay {
-    double smoothingSec = DecisionPolicyConfig{}.smoothingSec;
-    double dwellSec = DecisionPolicyConfig{}.minDwellSec;
-    double refractorySec = DecisionPolicyConfig{}.refractorySec;
-    double cueHoldSec = DecisionPolicyConfig{}.cueHoldSec;
-    double scoreDelaySec = 1.5; ///< a trial is scored from cue + this (TrialTracker)
-    /// The cue lies this long before a trial's first window (TrialSequence::onsetSec is the
-    /// first window's start: cue + CalibrationOptions::cueOffsetSec).
-    double cueOffsetSec = data::kCueOffsetSec;
-    double minBand = 0.05; ///< on - off of every candidate (some hysteresis is kept)
 };
 
 /// The Trial objective: replays the realtime DecisionPolicy itself (exponential smoothing,
