@@ -6,6 +6,7 @@ add_library(neurohand::engine_core ALIAS neurohand_engine_core)
 target_sources(neurohand_engine_core PRIVATE
     eeg_source_registry.cpp
     error.cpp
+    thread_priority.cpp
     version.cpp)
 target_include_directories(neurohand_engine_core
     PUBLIC "${PROJECT_SOURCE_DIR}/engine/include" "${CMAKE_CURRENT_BINARY_DIR}/generated"

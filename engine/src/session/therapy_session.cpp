@@ -5,6 +5,7 @@
 #include <neurohand/engine/realtime/bundle_scorer.h>
 #include <neurohand/engine/realtime/simulated_headset.h>
 #include <neurohand/engine/session/therapy_session.h>
+#include <neurohand/engine/thread_priority.h>
 
 #include <QDir>
 #include <QJsonArray>
@@ -344,6 +345,26 @@ void TherapySession::doStart() {
                     m_pendingCommandSampleNs = 0;
                 }
             });
+    if (const int priority = m_devices.exoOptions.linkRealtimePriority; priority > 0) {
+        // QThread::started is emitted in the new thread: the request is made by the link thread
+        // for itself, before its event loop runs.
+        connect(
+            m_linkThread.get(), &QThread::started, m_linkThread.get(),
+            [this, priority] {
+                const RealtimePriority granted = requestRealtimePriority(priority);
+                if (granted.granted) {
+                    qCInfo(lcTherapy) << "exo-link thread: SCHED_RR priority" << priority;
+                    return;
+                }
+                qCWarning(lcTherapy)
+                    << "exo-link thread at normal priority:" << granted.detail.c_str();
+                Q_EMIT logLine(QStringLiteral("exoskeleton link at normal priority (%1): on a "
+                                              "loaded station its heartbeat can come late and "
+                                              "the hand then relaxes")
+                                   .arg(QString::fromStdString(granted.detail)));
+            },
+            Qt::DirectConnection);
+    }
     m_linkThread->start();
     setPhase(SessionPhase::Connecting);
     m_tick.start();

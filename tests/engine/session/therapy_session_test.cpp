@@ -10,9 +10,12 @@
 #include <neurohand/engine/devices/serial_exo_link.h>
 #include <neurohand/engine/realtime/simulated_headset.h>
 #include <neurohand/engine/session/therapy_session.h>
+#include <neurohand/engine/thread_priority.h>
 
 #include <QCoreApplication>
+#include <QDir>
 #include <QElapsedTimer>
+#include <QFile>
 #include <QProcess>
 #include <QSignalSpy>
 #include <QSqlDatabase>
@@ -23,6 +26,7 @@
 #include <QThread>
 
 #include <gtest/gtest.h>
+#include <sched.h>
 
 #include <atomic>
 #include <chrono>
@@ -280,6 +284,43 @@ TEST(TherapySession, StopReachesTheWireWithinFiftyMillisecondsWhileTheCallerBloc
     std::lock_guard lock(rig.mutex);
     EXPECT_TRUE(rig.outcome.interrupted);
     EXPECT_TRUE(rig.outcome.stopPressed);
+}
+
+/// Scheduling policy and priority of this process's thread named `name` (-1 when none).
+std::pair<int, int> schedulingOfThread(const std::string& name) {
+    QDir tasks(QStringLiteral("/proc/self/task"));
+    for (const QString& tid : tasks.entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
+        QFile comm(tasks.filePath(tid + QStringLiteral("/comm")));
+        if (!comm.open(QIODevice::ReadOnly) || comm.readAll().trimmed().toStdString() != name) {
+            continue;
+        }
+        sched_param param{};
+        const pid_t id = tid.toInt();
+        return {sched_getscheduler(id),
+                sched_getparam(id, &param) == 0 ? param.sched_priority : -1};
+    }
+    return {-1, -1};
+}
+
+TEST(TherapySession, TheLinkThreadRunsAtRealTimePriorityWhenTheStationGrantsIt) {
+    // What this process may have: asked the same way in a throw-away thread.
+    RealtimePriority allowed;
+    std::thread([&allowed] { allowed = requestRealtimePriority(10); }).join();
+    for (const int priority : {10, 0}) {
+        SCOPED_TRACE(priority);
+        Rig rig(TherapyMode::Active, false);
+        rig.devices.exoOptions.linkRealtimePriority = priority;
+        rig.start();
+        rig.reachElectrodeCheck();
+        const auto [policy, level] = schedulingOfThread("exo-link");
+        if (priority > 0 && allowed.granted) {
+            EXPECT_EQ(policy, SCHED_RR);
+            EXPECT_EQ(level, priority);
+        } else {
+            EXPECT_EQ(policy, SCHED_OTHER);
+        }
+        rig.endAndWait();
+    }
 }
 
 TEST(TherapySession, WatchdogTripMidTherapyPausesTellsAndRecords) {

@@ -28,6 +28,10 @@ struct ExoControllerOptions {
     int linkTimeoutMs = 1000;      ///< no valid frame from the device this long → disconnected
     int reconnectIntervalMs = 500; ///< retry period after a disconnect
     bool autoReconnect = true;
+    /// SCHED_RR priority a therapy session asks for its link thread (requestRealtimePriority),
+    /// so that a loaded host does not delay the heartbeat past the device's watchdog; 0 = normal
+    /// scheduling.
+    int linkRealtimePriority = 10;
 };
 
 /// Counters for diagnostics and tests.
