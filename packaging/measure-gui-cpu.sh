@@ -34,20 +34,9 @@ while [ $# -gt 0 ]; do
     esac
     shift
 done
-for tool in xvfb-run timeout awk getconf; do
-    command -v "$tool" >/dev/null ||
-        { echo "measure-gui-cpu: '$tool' is missing (bash packaging/setup-deps.sh)" >&2; exit 2; }
-done
-if [ -z "$bin" ]; then
-    for candidate in build/release/app/neurohand build/dev/app/neurohand; do
-        if [ -x "$candidate" ]; then bin="$candidate"; break; fi
-    done
-fi
-if [ -z "$bin" ] || [ ! -x "$bin" ]; then
-    echo "measure-gui-cpu: no neurohand program found (build it, or give --bin PATH)" >&2
-    exit 2
-fi
-bin=$(realpath "$bin")
+. packaging/gui-script-common.sh
+require_tools measure-gui-cpu xvfb-run timeout awk getconf
+find_gui_binary measure-gui-cpu
 hz=$(getconf CLK_TCK)
 tmp=$(mktemp -d /tmp/neurohand-cpu.XXXXXX)
 trap 'rm -rf "$tmp"' EXIT

@@ -32,20 +32,9 @@ while [ $# -gt 0 ]; do
     esac
     shift
 done
-for tool in xvfb-run import identify timeout; do
-    command -v "$tool" >/dev/null ||
-        { echo "take-screenshots: '$tool' is missing (bash packaging/setup-deps.sh)" >&2; exit 2; }
-done
-if [ -z "$bin" ]; then
-    for candidate in build/release/app/neurohand build/dev/app/neurohand; do
-        if [ -x "$candidate" ]; then bin="$candidate"; break; fi
-    done
-fi
-if [ -z "$bin" ] || [ ! -x "$bin" ]; then
-    echo "take-screenshots: no neurohand program found (build it, or give --bin PATH)" >&2
-    exit 2
-fi
-bin=$(realpath "$bin")
+. packaging/gui-script-common.sh
+require_tools take-screenshots xvfb-run import identify timeout
+find_gui_binary take-screenshots
 
 # The pages the program offers: "--page NAME  Open on a page: a, b, c." (may wrap).
 if [ -z "$pages" ]; then

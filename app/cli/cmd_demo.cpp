@@ -18,6 +18,7 @@
 #include <neurohand/engine/model/bundle.h>
 #include <neurohand/engine/model/evaluation.h>
 #include <neurohand/engine/session/therapy_session.h>
+#include <neurohand/engine/thread_priority.h>
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
@@ -63,6 +64,8 @@ struct DemoOptions {
     QString headset = QStringLiteral("simulated"); ///< a source key (source_registry.h)
     TherapyMode mode = TherapyMode::Active;
     bool clearEstopConfirmed = false; ///< the operator confirmed the hand is open: clear latches
+    /// SCHED_RR priority asked for the hand's link thread (0 = normal scheduling).
+    int linkPriority = ExoControllerOptions{}.linkRealtimePriority;
 };
 
 /// The patient the headless demo records its sessions under.
@@ -157,6 +160,7 @@ public:
             return app::createSource(m_registry, key);
         };
         devices.makeExoLink = [port = m_options.exo] { return makeExoLink(port); };
+        devices.exoOptions.linkRealtimePriority = m_options.linkPriority;
 
         m_thread = std::make_unique<TherapySessionThread>(std::move(plan), std::move(devices),
                                                           std::move(sink));
@@ -596,9 +600,16 @@ int runDemo(const QStringList& arguments) {
         QStringLiteral("The operator has checked that the hand is open and relaxed: a latched "
                        "e-stop or fault found at connect is cleared (written to the audit log "
                        "with --db). Without it such a hand makes the demo exit 1."));
+    const QCommandLineOption priorityOpt(
+        QStringLiteral("link-priority"),
+        QStringLiteral("SCHED_RR priority the hand's link thread asks for, so that a loaded "
+                       "station does not delay its heartbeat (default %1; 0 = normal "
+                       "scheduling). Refused without the real-time limit: then the log says so.")
+            .arg(ExoControllerOptions{}.linkRealtimePriority),
+        QStringLiteral("N"), QString::number(ExoControllerOptions{}.linkRealtimePriority));
     parser.addOptions({minutesOpt, trialsOpt, restOpt, moveOpt, seedOpt, bundleOpt, dbOpt,
                        calibrateOpt, classifierOpt, noIcaOpt, decodersOpt, scoreDelayOpt, exoOpt,
-                       headsetOpt, modeOpt, clearOpt});
+                       headsetOpt, modeOpt, clearOpt, priorityOpt});
     if (const auto exit = parseCommandLine(parser, arguments)) {
         return *exit;
     }
@@ -650,6 +661,12 @@ int runDemo(const QStringList& arguments) {
     options.exo = parser.value(exoOpt).trimmed();
     options.headset = parser.value(headsetOpt).trimmed();
     options.clearEstopConfirmed = parser.isSet(clearOpt);
+    bool ok8 = false;
+    options.linkPriority = parser.value(priorityOpt).toInt(&ok8);
+    if (!ok8 || options.linkPriority < 0 || options.linkPriority > kMaxRealtimePriority) {
+        return usageError(QStringLiteral("demo: --link-priority must be 0 (normal) or 1..%1")
+                              .arg(kMaxRealtimePriority));
+    }
     if (options.exo.isEmpty()) {
         return usageError(QStringLiteral("demo: --exo must be simulated or a serial port"));
     }
