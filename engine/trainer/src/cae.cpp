@@ -136,18 +136,10 @@ Result<TrainOutcome> trainCae(const WindowDataset& dataset, const std::vector<st
     if (cae.filters.size() != cae.kernels.size() || cae.filters.empty()) {
         return fail(ErrorCode::InvalidInput, "one kernel size per convolution block is needed");
     }
-    for (const auto* set : {&train, &validation}) {
-        for (const std::size_t i : *set) {
-            if (dataset.samples[i].rows() != cae.channels ||
-                dataset.samples[i].cols() != cae.samples) {
-                return fail(ErrorCode::InvalidInput,
-                            dataset.files[i] + ": window at " +
-                                std::to_string(dataset.onsetSec[i]) + " s is " +
-                                std::to_string(dataset.samples[i].rows()) + "x" +
-                                std::to_string(dataset.samples[i].cols()) + ", the CAE needs " +
-                                std::to_string(cae.channels) + "x" + std::to_string(cae.samples));
-            }
-        }
+    if (auto shapes = detail::checkWindowShapes(dataset, train, validation, cae.channels,
+                                                cae.samples, "the CAE");
+        !shapes) {
+        return std::unexpected(shapes.error());
     }
     const auto start = std::chrono::steady_clock::now();
     const auto elapsed = [&] {

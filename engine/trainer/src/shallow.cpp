@@ -102,18 +102,10 @@ Result<ShallowOutcome> trainShallow(const WindowDataset& dataset,
                         std::to_string(shallow.temporalKernel) + "-sample convolution and a " +
                         std::to_string(shallow.poolKernel) + "-sample pool (or a size is < 1)");
     }
-    for (const auto* set : {&train, &validation}) {
-        for (const std::size_t i : *set) {
-            if (dataset.samples[i].rows() != shallow.channels ||
-                dataset.samples[i].cols() != shallow.samples) {
-                return fail(
-                    ErrorCode::InvalidInput,
-                    dataset.files[i] + ": window at " + std::to_string(dataset.onsetSec[i]) +
-                        " s is " + std::to_string(dataset.samples[i].rows()) + "x" +
-                        std::to_string(dataset.samples[i].cols()) + ", the shallow encoder needs " +
-                        std::to_string(shallow.channels) + "x" + std::to_string(shallow.samples));
-            }
-        }
+    if (auto shapes = detail::checkWindowShapes(dataset, train, validation, shallow.channels,
+                                                shallow.samples, "the shallow encoder");
+        !shapes) {
+        return std::unexpected(shapes.error());
     }
     const auto start = std::chrono::steady_clock::now();
     const auto elapsed = [&] {

@@ -2,11 +2,14 @@
 // Pieces shared by the CAE and the ShallowConvNet training loops (private to the trainer).
 #pragma once
 
+#include <neurohand/engine/error.h>
 #include <neurohand/engine/model/dataset.h>
 
 #include <torch/torch.h>
 
 #include <cstdint>
+#include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -42,6 +45,29 @@ inline torch::Tensor labelTensor(const engine::model::WindowDataset& dataset,
         out[k] = dataset.labels[indices[k]];
     }
     return y;
+}
+
+/// InvalidInput naming the file and the window's onset when a window of `train` or `validation`
+/// is not channels × samples, the shape `encoder` (e.g. "the CAE") was built for.
+inline Result<void> checkWindowShapes(const engine::model::WindowDataset& dataset,
+                                      const std::vector<std::size_t>& train,
+                                      const std::vector<std::size_t>& validation,
+                                      std::int64_t channels, std::int64_t samples,
+                                      std::string_view encoder) {
+    for (const auto* set : {&train, &validation}) {
+        for (const std::size_t i : *set) {
+            const auto& w = dataset.samples[i];
+            if (w.rows() != channels || w.cols() != samples) {
+                return fail(ErrorCode::InvalidInput,
+                            dataset.files[i] + ": window at " +
+                                std::to_string(dataset.onsetSec[i]) + " s is " +
+                                std::to_string(w.rows()) + "x" + std::to_string(w.cols()) + ", " +
+                                std::string(encoder) + " needs " + std::to_string(channels) + "x" +
+                                std::to_string(samples));
+            }
+        }
+    }
+    return {};
 }
 
 /// Copy of every parameter and buffer (the best epoch, restored after early stopping).

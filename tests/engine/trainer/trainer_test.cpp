@@ -162,7 +162,26 @@ TEST(Trainer, RejectsBadShapesAndArguments) {
     }
     auto r = trainer::trainCae(d, {0, 1, 2, 3}, {}, {}, {}, quickOptions());
     ASSERT_FALSE(r);
-    EXPECT_NE(r.error().detail.find("8x250"), std::string::npos) << r.error().detail;
+    EXPECT_EQ(r.error().code, ErrorCode::InvalidInput);
+    EXPECT_NE(r.error().detail.find("x.edf: window at 0.000000 s is 8x250, the CAE needs 12x250"),
+              std::string::npos)
+        << r.error().detail;
+    // The same check, with the same words, for the other encoder and on the validation side.
+    auto s = trainer::trainShallow(d, {0, 1, 2, 3}, {}, {}, quickOptions());
+    ASSERT_FALSE(s);
+    EXPECT_NE(s.error().detail.find("x.edf: window at 0.000000 s is 8x250, the shallow encoder "
+                                    "needs 12x250"),
+              std::string::npos)
+        << s.error().detail;
+    model::WindowDataset e;
+    for (int i = 0; i < 4; ++i) {
+        e.add(SampleMatrix::Zero(12, 250), i % 2, i, "x.edf", i);
+    }
+    e.add(SampleMatrix::Zero(12, 200), 0, 9, "y.edf", 7.5);
+    auto v = trainer::trainShallow(e, {0, 1, 2, 3}, {4}, {}, quickOptions());
+    ASSERT_FALSE(v);
+    EXPECT_NE(v.error().detail.find("y.edf: window at 7.500000 s is 12x200"), std::string::npos)
+        << v.error().detail;
 
     const std::vector<std::string> noOut = {"--data", "a.edf", "b.edf", "--labels", "eegmmidb"};
     auto c = trainer::parseTrainArguments(noOut);
