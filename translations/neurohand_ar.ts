@@ -239,6 +239,10 @@
         <extracomment>%1 &quot;move&quot; or &quot;rest&quot;, %2 how sure the decoder is of a movement, in percent</extracomment>
         <translation>القرار: %1، نيّة الحركة %2 %</translation>
     </message>
+    <message>
+        <source>Decision: rest, the first %1 s after each cue are not used</source>
+        <translation>القرار: راحة، لا تُستخدم أول %1 ث بعد كل تعليمة</translation>
+    </message>
 </context>
 <context>
     <name>neurohand::app::Workstation</name>

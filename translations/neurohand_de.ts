@@ -239,6 +239,10 @@
         <extracomment>%1 &quot;move&quot; or &quot;rest&quot;, %2 how sure the decoder is of a movement, in percent</extracomment>
         <translation>Entscheidung: %1, Bewegungsabsicht %2 %</translation>
     </message>
+    <message>
+        <source>Decision: rest, the first %1 s after each cue are not used</source>
+        <translation>Entscheidung: Ruhe, die ersten %1 s nach jeder Aufforderung werden nicht verwendet</translation>
+    </message>
 </context>
 <context>
     <name>neurohand::app::Workstation</name>

@@ -239,6 +239,10 @@
         <extracomment>%1 &quot;move&quot; or &quot;rest&quot;, %2 how sure the decoder is of a movement, in percent</extracomment>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Decision: rest, the first %1 s after each cue are not used</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>neurohand::app::Workstation</name>

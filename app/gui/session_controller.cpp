@@ -6,6 +6,7 @@
 #include <neurohand/db/progress.h>
 #include <neurohand/db/recording_sink.h>
 #include <neurohand/engine/devices/exo_link.h>
+#include <neurohand/engine/realtime/decision_policy.h>
 #include <neurohand/ui/calibration_page.h>
 #include <neurohand/ui/electrode_check_page.h>
 #include <neurohand/ui/hand_safety_bar.h>
@@ -19,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 Q_LOGGING_CATEGORY(lcController, "neurohand.controller")
 
@@ -396,6 +398,7 @@ void SessionController::onPhase(es::SessionPhase phase) {
         Q_EMIT message(tr("Calibration"));
         break;
     case es::SessionPhase::Therapy:
+        m_therapyStartSec = std::numeric_limits<double>::quiet_NaN();
         setStep(Step::Therapy);
         Q_EMIT message(tr("Therapy: %1").arg(ui::modeName(m_setup.mode)));
         break;
@@ -603,6 +606,20 @@ void SessionController::onTrial(const TrialResult& result, int done, int total) 
 
 void SessionController::onDecision(const WindowDecision& d, double sessionSec) {
     if (m_step != Step::Therapy || m_views.live == nullptr) {
+        return;
+    }
+    if (std::isnan(m_therapyStartSec)) {
+        m_therapyStartSec = sessionSec;
+    }
+    m_views.live->setElapsed(sessionSec - m_therapyStartSec);
+    if (d.cueHold) {
+        // Not the decoder's answer: the windows just after a cue are not used. A gap in the
+        // intent trace, and the status says why.
+        m_views.live->appendProbability(sessionSec, std::numeric_limits<double>::quiet_NaN(),
+                                        d.decision.move);
+        m_views.live->setStatus(
+            tr("Decision: rest, the first %1 s after each cue are not used")
+                .arg(QLocale().toString(engine::DecisionPolicyConfig{}.cueHoldSec, 'f', 1)));
         return;
     }
     m_views.live->appendProbability(sessionSec, d.decision.probability, d.decision.move);

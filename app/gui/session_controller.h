@@ -13,6 +13,7 @@
 #include <QObject>
 #include <QTimer>
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -128,6 +129,8 @@ private:
     const engine::EegSourceRegistry* m_sources;
     SessionControllerOptions m_options;
     Step m_step = Step::Idle;
+    /// Stream time of the therapy's first decision (NaN before it): the header's clock.
+    double m_therapyStartSec = std::numeric_limits<double>::quiet_NaN();
     bool m_armed = false;
     bool m_ended = false;
 

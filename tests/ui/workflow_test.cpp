@@ -38,6 +38,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QThread>
+#include <QTimer>
 
 #include <algorithm>
 #include <memory>
@@ -265,13 +266,38 @@ void WorkflowTest::wholeSessionFromFirstRunToTheReport() {
     // The virtual hand is the patient's treated (left) hand.
     QCOMPARE(child<neurohand::ui::HandWidget>(window, "live.hand")->side(),
              neurohand::ui::HandWidget::Side::Left);
+    // What the status line under the hand says, sampled through the therapy.
+    QStringList statuses;
+    QWidget* statusLine = child<QWidget>(window, "session.status");
+    QTimer sampler;
+    QObject::connect(&sampler, &QTimer::timeout, [&] {
+        if (statuses.isEmpty() || statuses.back() != statusLine->accessibleName()) {
+            statuses << statusLine->accessibleName();
+        }
+    });
+    sampler.start(20);
     QTest::qWait(1500);
     // An overloaded station: the GUI thread does not run for 4.2 s from 1 s into the first
     // trial (cues of 2.5 s), so without a held clock the second trial would pass unseen.
     QThread::msleep(4200);
     QTest::qWait(1500);
+    // The header's clock runs with the therapy (about 7 s in by now).
+    const QString clock = child<QLabel>(window, "session.elapsed")->text();
+    QVERIFY2(clock != QStringLiteral("00:00") && clock.startsWith(QStringLiteral("00:0")),
+             qPrintable(clock));
     keepScreenshot(window, QStringLiteral("en_09_therapy"));
     QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, 60000);
+    sampler.stop();
+    // Right after a cue the decoder's windows are not used: the line says so instead of
+    // "movement intent 0 %"; afterwards it shows the decoder's intent again.
+    const auto saying = [&statuses](const QString& part) {
+        return std::any_of(statuses.begin(), statuses.end(),
+                           [&part](const QString& t) { return t.contains(part); });
+    };
+    QVERIFY2(saying(QStringLiteral("the first 1.5 s after each cue are not used")),
+             qPrintable(statuses.join(QLatin1Char('|'))));
+    QVERIFY2(saying(QStringLiteral("movement intent")),
+             qPrintable(statuses.join(QLatin1Char('|'))));
     const auto summary = ended.at(0).at(0).value<neurohand::ui::SessionSummaryData>();
     QCOMPARE(summary.trials, 4);
     QVERIFY(!summary.interrupted);

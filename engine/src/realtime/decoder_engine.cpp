@@ -226,6 +226,7 @@ WindowDecision DecoderEngine::decide(std::int64_t endSample, std::int64_t newest
     d.windowEndSample = endSample;
     d.changed = policy.move != wasMoving;
     d.cueReset = cueReset;
+    d.cueHold = policy.cueHold;
     d.latencyMs = static_cast<double>(steadyNowNs() - newestNs) / 1e6;
     m_stats.latency.add(d.latencyMs);
     ++m_stats.windows;

@@ -273,9 +273,20 @@ TEST(DecoderEngine, CueSignalRestartsThePolicyFromRest) {
     EXPECT_TRUE(reset.cueReset);
     EXPECT_FALSE(reset.decision.move);
     EXPECT_TRUE(reset.changed); // the hand opens
+    // The windows that end within the cue hold are marked as not used, and only those.
+    const double cueSec = reset.streamTimeSec;
+    std::size_t held = 0;
     for (std::size_t i = firstAfterCue; i < decisions.size(); ++i) {
         EXPECT_FALSE(decisions[i].decision.move) << "window " << i;
         EXPECT_EQ(decisions[i].cueReset, i == firstAfterCue);
+        const bool inHold =
+            decisions[i].streamTimeSec < cueSec + DecisionPolicyConfig{}.cueHoldSec - 1e-9;
+        EXPECT_EQ(decisions[i].cueHold, inHold) << "window " << i;
+        held += decisions[i].cueHold ? 1U : 0U;
+    }
+    EXPECT_GE(held, 2U);
+    for (std::size_t i = 0; i < firstAfterCue; ++i) {
+        EXPECT_FALSE(decisions[i].cueHold) << "window " << i << " (no cue yet)";
     }
 }
 

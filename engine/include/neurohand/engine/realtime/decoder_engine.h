@@ -57,6 +57,9 @@ struct WindowDecision {
     bool changed = false;             ///< the decided state differs from the previous one
     double latencyMs = 0.0;           ///< newest sample's arrival → decision made
     bool cueReset = false;            ///< the policy restarted at a new cue with this window
+    /// The window ended inside the hold after a cue and was not used (PolicyOutput::cueHold):
+    /// the decision is rest and `decision.probability` 0 by rule, not by the decoder.
+    bool cueHold = false;
 };
 
 /// Tells a decoder, from any thread, that a new cue (trial) has begun: its next window restarts
