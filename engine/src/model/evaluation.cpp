@@ -46,6 +46,30 @@ std::vector<std::size_t> trainingSide(const Fold& fold) {
     return side;
 }
 
+/// Leave-one-recording-out inside `outer`'s training side: one fold per recording of it (in
+/// order of first appearance, named by the file) whose test holds that recording's train and
+/// validation windows and whose train and validation hold the others'. Empty when the side spans
+/// fewer than two recordings.
+std::vector<Fold> innerRecordingFolds(const WindowDataset& dataset, const Fold& outer) {
+    const std::vector<std::string> files = recordingsOf(dataset, trainingSide(outer));
+    std::vector<Fold> inner;
+    if (files.size() < 2) {
+        return inner;
+    }
+    for (const std::string& file : files) {
+        Fold fold;
+        fold.name = file;
+        for (const std::size_t i : outer.train) {
+            (dataset.files[i] == file ? fold.test : fold.train).push_back(i);
+        }
+        for (const std::size_t i : outer.validation) {
+            (dataset.files[i] == file ? fold.test : fold.validation).push_back(i);
+        }
+        inner.push_back(std::move(fold));
+    }
+    return inner;
+}
+
 } // namespace
 
 Result<FoldOutcome> runClassifierOnFold(const std::string& kind, const WindowDataset& dataset,
@@ -119,18 +143,21 @@ chooseParamsByRecordings(const WindowDataset& dataset, std::span<const std::size
     if (grid.empty()) {
         return fail(ErrorCode::InvalidInput, "unknown classifier '" + classifierKind + "'");
     }
-    const std::vector<std::string> files = recordingsOf(dataset, windows);
-    if (files.size() < 2 || grid.size() < 2) {
+    if (grid.size() < 2) {
+        return std::optional<RecordingChoice>();
+    }
+    Fold side;
+    side.train.assign(windows.begin(), windows.end());
+    const std::vector<Fold> inner = innerRecordingFolds(dataset, side);
+    if (inner.empty()) {
         return std::optional<RecordingChoice>();
     }
     std::vector<double> sums(grid.size(), 0.0);
     std::vector<std::size_t> scored(grid.size(), 0);
-    for (const std::string& file : files) {
-        std::vector<std::size_t> train;
-        std::vector<std::size_t> test;
-        for (const std::size_t i : windows) {
-            (dataset.files[i] == file ? test : train).push_back(i);
-        }
+    for (const Fold& fold : inner) {
+        const std::string& file = fold.name;
+        const std::vector<std::size_t>& train = fold.train;
+        const std::vector<std::size_t>& test = fold.test;
         auto extractor = makeFeatureExtractor(featureKind);
         if (!extractor) {
             return std::unexpected(extractor.error());
@@ -159,13 +186,13 @@ chooseParamsByRecordings(const WindowDataset& dataset, std::span<const std::size
     }
     std::optional<RecordingChoice> best;
     for (std::size_t g = 0; g < grid.size(); ++g) {
-        if (scored[g] != files.size()) {
+        if (scored[g] != inner.size()) {
             continue; // failed to train on some inner fold: not a candidate
         }
-        const double mean = sums[g] / static_cast<double>(files.size());
+        const double mean = sums[g] / static_cast<double>(inner.size());
         if (!best || mean > best->meanAccuracy + 1e-12) {
             auto model = makeClassifier(classifierKind, grid[g]);
-            best = RecordingChoice{(*model)->params(), mean, files.size()};
+            best = RecordingChoice{(*model)->params(), mean, inner.size()};
         }
     }
     if (!best) {
@@ -312,21 +339,9 @@ namespace {
 Result<std::string> chooseByInnerRecordings(const WindowDataset& raw, const Fold& outer,
                                             const CompareOptions& options,
                                             const std::vector<std::string>& candidates) {
-    const std::vector<std::string> files = recordingsOf(raw, trainingSide(outer));
-    if (files.size() < 2) {
+    const std::vector<Fold> inner = innerRecordingFolds(raw, outer);
+    if (inner.empty()) {
         return std::string();
-    }
-    std::vector<Fold> inner;
-    for (const std::string& file : files) {
-        Fold fold;
-        fold.name = file;
-        for (const std::size_t i : outer.train) {
-            (raw.files[i] == file ? fold.test : fold.train).push_back(i);
-        }
-        for (const std::size_t i : outer.validation) {
-            (raw.files[i] == file ? fold.test : fold.validation).push_back(i);
-        }
-        inner.push_back(std::move(fold));
     }
     CompareOptions innerOptions = options;
     innerOptions.latentClassifiers.clear();
