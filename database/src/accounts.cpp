@@ -722,17 +722,9 @@ Result<Therapist> AccountService::unlock(const Actor& admin, RowId therapistId) 
 }
 
 Result<std::vector<Therapist>> AccountService::list() const {
-    auto q = run(m_connection,
-                 QStringLiteral("SELECT %1 FROM therapists ORDER BY username").arg(kColumns), {},
-                 QStringLiteral("list accounts"));
-    if (!q) {
-        return std::unexpected(q.error());
-    }
-    std::vector<Therapist> accounts;
-    while (q->next()) {
-        accounts.push_back(therapistFrom(*q));
-    }
-    return accounts;
+    return detail::selectAll(
+        m_connection, QStringLiteral("SELECT %1 FROM therapists ORDER BY username").arg(kColumns),
+        {}, QStringLiteral("list accounts"), therapistFrom);
 }
 
 Result<std::optional<Therapist>> AccountService::find(const QString& username) const {

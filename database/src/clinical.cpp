@@ -492,20 +492,13 @@ Result<void> ClinicalRepository::removeOutcome(const Actor& actor, RowId id) {
 }
 
 Result<std::vector<OutcomeMeasure>> ClinicalRepository::outcomesOf(RowId patientId) const {
-    auto q = run(m_connection,
-                 QStringLiteral("SELECT %1 FROM outcome_measures WHERE patient_id = ? ORDER BY "
-                                "assessed_on, id")
-                     .arg(kOutcomeColumns),
-                 {idValue(patientId)},
-                 QStringLiteral("read outcome measures of patient %1").arg(patientId));
-    if (!q) {
-        return std::unexpected(q.error());
-    }
-    std::vector<OutcomeMeasure> measures;
-    while (q->next()) {
-        measures.push_back(outcomeFrom(*q));
-    }
-    return measures;
+    return detail::selectAll(
+        m_connection,
+        QStringLiteral("SELECT %1 FROM outcome_measures WHERE patient_id = ? ORDER BY "
+                       "assessed_on, id")
+            .arg(kOutcomeColumns),
+        {idValue(patientId)}, QStringLiteral("read outcome measures of patient %1").arg(patientId),
+        outcomeFrom);
 }
 
 Result<SessionNotes> ClinicalRepository::saveNotes(const Actor& actor, const SessionNotes& notes) {
@@ -573,17 +566,11 @@ Result<SessionNotes> ClinicalRepository::saveNotes(const Actor& actor, const Ses
 }
 
 Result<std::optional<SessionNotes>> ClinicalRepository::notesOf(RowId sessionId) const {
-    auto q = run(
+    return detail::selectFirst(
         m_connection,
         QStringLiteral("SELECT %1 FROM session_notes n WHERE n.session_id = ?").arg(kNotesColumns),
-        {idValue(sessionId)}, QStringLiteral("read the notes of session %1").arg(sessionId));
-    if (!q) {
-        return std::unexpected(q.error());
-    }
-    if (!q->next()) {
-        return std::optional<SessionNotes>();
-    }
-    return std::optional<SessionNotes>(notesFrom(*q));
+        {idValue(sessionId)}, QStringLiteral("read the notes of session %1").arg(sessionId),
+        notesFrom);
 }
 
 Result<std::map<RowId, SessionNotes>> ClinicalRepository::notesOfPatient(RowId patientId) const {
@@ -645,20 +632,13 @@ Result<AdverseEvent> ClinicalRepository::addAdverseEvent(const Actor& actor,
 }
 
 Result<std::vector<AdverseEvent>> ClinicalRepository::adverseEventsOf(RowId patientId) const {
-    auto q = run(m_connection,
-                 QStringLiteral("SELECT %1 FROM adverse_events WHERE patient_id = ? ORDER BY "
-                                "occurred_at, id")
-                     .arg(kEventColumns),
-                 {idValue(patientId)},
-                 QStringLiteral("read the adverse events of patient %1").arg(patientId));
-    if (!q) {
-        return std::unexpected(q.error());
-    }
-    std::vector<AdverseEvent> events;
-    while (q->next()) {
-        events.push_back(adverseEventFrom(*q));
-    }
-    return events;
+    return detail::selectAll(
+        m_connection,
+        QStringLiteral("SELECT %1 FROM adverse_events WHERE patient_id = ? ORDER BY "
+                       "occurred_at, id")
+            .arg(kEventColumns),
+        {idValue(patientId)},
+        QStringLiteral("read the adverse events of patient %1").arg(patientId), adverseEventFrom);
 }
 
 Result<TherapyPlan> ClinicalRepository::setPlan(const Actor& actor, const TherapyPlan& plan) {
@@ -683,36 +663,22 @@ Result<TherapyPlan> ClinicalRepository::setPlan(const Actor& actor, const Therap
 
 Result<std::optional<TherapyPlan>> ClinicalRepository::planOn(RowId patientId,
                                                               const QDate& day) const {
-    auto q = run(m_connection,
-                 QStringLiteral("SELECT %1 FROM therapy_plans WHERE patient_id = ? AND starts_on "
-                                "<= ? ORDER BY starts_on DESC, id DESC LIMIT 1")
-                     .arg(kPlanColumns),
-                 {idValue(patientId), detail::dateToDb(day)},
-                 QStringLiteral("read the therapy plan of patient %1").arg(patientId));
-    if (!q) {
-        return std::unexpected(q.error());
-    }
-    if (!q->next()) {
-        return std::optional<TherapyPlan>();
-    }
-    return std::optional<TherapyPlan>(planFrom(*q));
+    return detail::selectFirst(
+        m_connection,
+        QStringLiteral("SELECT %1 FROM therapy_plans WHERE patient_id = ? AND starts_on "
+                       "<= ? ORDER BY starts_on DESC, id DESC LIMIT 1")
+            .arg(kPlanColumns),
+        {idValue(patientId), detail::dateToDb(day)},
+        QStringLiteral("read the therapy plan of patient %1").arg(patientId), planFrom);
 }
 
 Result<std::vector<TherapyPlan>> ClinicalRepository::plansOf(RowId patientId) const {
-    auto q = run(
+    return detail::selectAll(
         m_connection,
         QStringLiteral("SELECT %1 FROM therapy_plans WHERE patient_id = ? ORDER BY starts_on, id")
             .arg(kPlanColumns),
-        {idValue(patientId)},
-        QStringLiteral("read the therapy plans of patient %1").arg(patientId));
-    if (!q) {
-        return std::unexpected(q.error());
-    }
-    std::vector<TherapyPlan> plans;
-    while (q->next()) {
-        plans.push_back(planFrom(*q));
-    }
-    return plans;
+        {idValue(patientId)}, QStringLiteral("read the therapy plans of patient %1").arg(patientId),
+        planFrom);
 }
 
 } // namespace neurohand::db

@@ -238,43 +238,22 @@ Result<void> PatientRepository::remove(const Actor& actor, RowId id) {
 }
 
 Result<std::optional<Patient>> PatientRepository::findById(RowId id) const {
-    auto q = run(m_connection, QStringLiteral("SELECT %1 FROM patients WHERE id = ?").arg(kColumns),
-                 {QVariant::fromValue(static_cast<qlonglong>(id))},
-                 QStringLiteral("read patient %1").arg(id));
-    if (!q) {
-        return std::unexpected(q.error());
-    }
-    if (!q->next()) {
-        return std::optional<Patient>();
-    }
-    return std::optional<Patient>(patientFrom(*q));
+    return detail::selectFirst(m_connection,
+                               QStringLiteral("SELECT %1 FROM patients WHERE id = ?").arg(kColumns),
+                               {QVariant::fromValue(static_cast<qlonglong>(id))},
+                               QStringLiteral("read patient %1").arg(id), patientFrom);
 }
 
 Result<std::optional<Patient>> PatientRepository::findByCode(const QString& code) const {
-    auto q =
-        run(m_connection, QStringLiteral("SELECT %1 FROM patients WHERE code = ?").arg(kColumns),
-            {code}, QStringLiteral("read patient %1").arg(code));
-    if (!q) {
-        return std::unexpected(q.error());
-    }
-    if (!q->next()) {
-        return std::optional<Patient>();
-    }
-    return std::optional<Patient>(patientFrom(*q));
+    return detail::selectFirst(
+        m_connection, QStringLiteral("SELECT %1 FROM patients WHERE code = ?").arg(kColumns),
+        {code}, QStringLiteral("read patient %1").arg(code), patientFrom);
 }
 
 Result<std::vector<Patient>> PatientRepository::list() const {
-    auto q =
-        run(m_connection, QStringLiteral("SELECT %1 FROM patients ORDER BY code").arg(kColumns), {},
-            QStringLiteral("list patients"));
-    if (!q) {
-        return std::unexpected(q.error());
-    }
-    std::vector<Patient> patients;
-    while (q->next()) {
-        patients.push_back(patientFrom(*q));
-    }
-    return patients;
+    return detail::selectAll(m_connection,
+                             QStringLiteral("SELECT %1 FROM patients ORDER BY code").arg(kColumns),
+                             {}, QStringLiteral("list patients"), patientFrom);
 }
 
 Result<void> AuditLogRepository::record(const Actor& actor, const QString& action,
@@ -317,29 +296,24 @@ Result<std::vector<AuditEntry>> AuditLogRepository::recent(int limit, const QStr
         values << entity;
     }
     values << limit;
-    auto q = run(m_connection,
-                 QStringLiteral("SELECT id, at, actor_id, actor, action, entity, entity_id, "
-                                "before_json, after_json FROM audit_log%1 ORDER BY id DESC LIMIT ?")
-                     .arg(where),
-                 values, QStringLiteral("read audit log"));
-    if (!q) {
-        return std::unexpected(q.error());
-    }
-    std::vector<AuditEntry> entries;
-    while (q->next()) {
-        AuditEntry e;
-        e.id = q->value(0).toLongLong();
-        e.at = detail::timeFromDb(q->value(1));
-        e.actorId = detail::optionalIdFromDb(q->value(2));
-        e.actor = q->value(3).toString();
-        e.action = q->value(4).toString();
-        e.entity = q->value(5).toString();
-        e.entityId = detail::optionalIdFromDb(q->value(6));
-        e.beforeJson = q->value(7).toString();
-        e.afterJson = q->value(8).toString();
-        entries.push_back(std::move(e));
-    }
-    return entries;
+    return detail::selectAll(
+        m_connection,
+        QStringLiteral("SELECT id, at, actor_id, actor, action, entity, entity_id, "
+                       "before_json, after_json FROM audit_log%1 ORDER BY id DESC LIMIT ?")
+            .arg(where),
+        values, QStringLiteral("read audit log"), [](const QSqlQuery& row) {
+            AuditEntry e;
+            e.id = row.value(0).toLongLong();
+            e.at = detail::timeFromDb(row.value(1));
+            e.actorId = detail::optionalIdFromDb(row.value(2));
+            e.actor = row.value(3).toString();
+            e.action = row.value(4).toString();
+            e.entity = row.value(5).toString();
+            e.entityId = detail::optionalIdFromDb(row.value(6));
+            e.beforeJson = row.value(7).toString();
+            e.afterJson = row.value(8).toString();
+            return e;
+        });
 }
 
 } // namespace neurohand::db

@@ -630,71 +630,53 @@ Result<int> SessionRepository::markInterrupted(const Actor& actor) {
 }
 
 Result<std::optional<Session>> SessionRepository::find(RowId sessionId) const {
-    auto q = run(m_connection,
-                 QStringLiteral("SELECT %1 FROM sessions WHERE id = ?").arg(kSessionColumns),
-                 {idValue(sessionId)}, QStringLiteral("read session %1").arg(sessionId));
-    if (!q) {
-        return std::unexpected(q.error());
-    }
-    if (!q->next()) {
-        return std::optional<Session>();
-    }
-    return std::optional<Session>(sessionFrom(*q));
+    return detail::selectFirst(
+        m_connection, QStringLiteral("SELECT %1 FROM sessions WHERE id = ?").arg(kSessionColumns),
+        {idValue(sessionId)}, QStringLiteral("read session %1").arg(sessionId), sessionFrom);
 }
 
 Result<std::vector<Session>> SessionRepository::sessionsOf(RowId patientId) const {
-    auto q =
-        run(m_connection,
-            QStringLiteral("SELECT %1 FROM sessions WHERE patient_id = ? ORDER BY started_at, id")
-                .arg(kSessionColumns),
-            {idValue(patientId)}, QStringLiteral("read sessions of patient %1").arg(patientId));
-    if (!q) {
-        return std::unexpected(q.error());
-    }
-    std::vector<Session> sessions;
-    while (q->next()) {
-        sessions.push_back(sessionFrom(*q));
-    }
-    return sessions;
+    return detail::selectAll(
+        m_connection,
+        QStringLiteral("SELECT %1 FROM sessions WHERE patient_id = ? ORDER BY started_at, id")
+            .arg(kSessionColumns),
+        {idValue(patientId)}, QStringLiteral("read sessions of patient %1").arg(patientId),
+        sessionFrom);
 }
 
 Result<std::vector<TrialRecord>> SessionRepository::trialsOf(RowId sessionId) const {
-    auto q = run(m_connection,
-                 QStringLiteral("SELECT id, session_id, trial_index, cue, onset_at, onset_sec, "
-                                "decoded, probability_mean, probability_min, probability_max, "
-                                "windows, latency_ms, correct, gate_reasons, hand_closed_by "
-                                "FROM trials WHERE "
-                                "session_id = ? ORDER BY trial_index"),
-                 {idValue(sessionId)}, QStringLiteral("read trials of session %1").arg(sessionId));
-    if (!q) {
-        return std::unexpected(q.error());
-    }
-    std::vector<TrialRecord> trials;
-    while (q->next()) {
-        TrialRecord t;
-        t.id = q->value(0).toLongLong();
-        t.sessionId = q->value(1).toLongLong();
-        t.index = q->value(2).toInt();
-        t.cue = intentFromDb(q->value(3).toString()).value_or(Intent::None);
-        t.onsetAt = detail::timeFromDb(q->value(4));
-        t.onsetSec = q->value(5).toDouble();
-        t.decoded = intentFromDb(q->value(6).toString()).value_or(Intent::None);
-        t.probabilityMean = q->value(7).toDouble();
-        t.probabilityMin = q->value(8).toDouble();
-        t.probabilityMax = q->value(9).toDouble();
-        t.windows = q->value(10).toInt();
-        t.latencyMs = q->value(11).toDouble();
-        if (!q->value(12).isNull()) {
-            t.correct = q->value(12).toInt() != 0;
-        }
-        const QString reasons = q->value(13).toString();
-        if (!reasons.isEmpty()) {
-            t.gateReasons = reasons.split(QLatin1Char(','));
-        }
-        t.handClosedBy = handCloserFromDb(q->value(14).toString());
-        trials.push_back(std::move(t));
-    }
-    return trials;
+    return detail::selectAll(
+        m_connection,
+        QStringLiteral("SELECT id, session_id, trial_index, cue, onset_at, onset_sec, "
+                       "decoded, probability_mean, probability_min, probability_max, "
+                       "windows, latency_ms, correct, gate_reasons, hand_closed_by "
+                       "FROM trials WHERE "
+                       "session_id = ? ORDER BY trial_index"),
+        {idValue(sessionId)}, QStringLiteral("read trials of session %1").arg(sessionId),
+        [](const QSqlQuery& row) {
+            TrialRecord t;
+            t.id = row.value(0).toLongLong();
+            t.sessionId = row.value(1).toLongLong();
+            t.index = row.value(2).toInt();
+            t.cue = intentFromDb(row.value(3).toString()).value_or(Intent::None);
+            t.onsetAt = detail::timeFromDb(row.value(4));
+            t.onsetSec = row.value(5).toDouble();
+            t.decoded = intentFromDb(row.value(6).toString()).value_or(Intent::None);
+            t.probabilityMean = row.value(7).toDouble();
+            t.probabilityMin = row.value(8).toDouble();
+            t.probabilityMax = row.value(9).toDouble();
+            t.windows = row.value(10).toInt();
+            t.latencyMs = row.value(11).toDouble();
+            if (!row.value(12).isNull()) {
+                t.correct = row.value(12).toInt() != 0;
+            }
+            const QString reasons = row.value(13).toString();
+            if (!reasons.isEmpty()) {
+                t.gateReasons = reasons.split(QLatin1Char(','));
+            }
+            t.handClosedBy = handCloserFromDb(row.value(14).toString());
+            return t;
+        });
 }
 
 namespace {
@@ -773,26 +755,22 @@ Result<void> SessionRepository::logSessionEvent(const Actor& actor, RowId sessio
 }
 
 Result<std::vector<ExoEvent>> SessionRepository::exoEventsOf(RowId sessionId) const {
-    auto q = run(m_connection,
-                 QStringLiteral("SELECT id, session_id, trial_id, at, kind, detail FROM exo_events "
-                                "WHERE session_id = ? ORDER BY at, id"),
-                 {idValue(sessionId)},
-                 QStringLiteral("read exoskeleton events of session %1").arg(sessionId));
-    if (!q) {
-        return std::unexpected(q.error());
-    }
-    std::vector<ExoEvent> events;
-    while (q->next()) {
-        ExoEvent e;
-        e.id = q->value(0).toLongLong();
-        e.sessionId = q->value(1).toLongLong();
-        e.trialId = detail::optionalIdFromDb(q->value(2));
-        e.at = detail::timeFromDb(q->value(3));
-        e.kind = q->value(4).toString();
-        e.detail = q->value(5).toString();
-        events.push_back(std::move(e));
-    }
-    return events;
+    return detail::selectAll(
+        m_connection,
+        QStringLiteral("SELECT id, session_id, trial_id, at, kind, detail FROM exo_events "
+                       "WHERE session_id = ? ORDER BY at, id"),
+        {idValue(sessionId)},
+        QStringLiteral("read exoskeleton events of session %1").arg(sessionId),
+        [](const QSqlQuery& row) {
+            ExoEvent e;
+            e.id = row.value(0).toLongLong();
+            e.sessionId = row.value(1).toLongLong();
+            e.trialId = detail::optionalIdFromDb(row.value(2));
+            e.at = detail::timeFromDb(row.value(3));
+            e.kind = row.value(4).toString();
+            e.detail = row.value(5).toString();
+            return e;
+        });
 }
 
 } // namespace neurohand::db

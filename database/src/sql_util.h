@@ -14,6 +14,8 @@
 #include <QVariantList>
 
 #include <optional>
+#include <type_traits>
+#include <vector>
 
 Q_DECLARE_LOGGING_CATEGORY(lcDb)
 
@@ -28,6 +30,39 @@ namespace neurohand::db::detail {
 /// row. `what` names the work for the error message ("insert patient P-001").
 [[nodiscard]] Result<QSqlQuery> run(const Connection& connection, const QString& sql,
                                     const QVariantList& values, const QString& what);
+
+/// Runs `sql` (as run()) and maps every row with `from(const QSqlQuery&)`, in the order the
+/// statement returns them.
+template <class RowFn>
+[[nodiscard]] auto selectAll(const Connection& connection, const QString& sql,
+                             const QVariantList& values, const QString& what, RowFn from)
+    -> Result<std::vector<std::invoke_result_t<RowFn&, const QSqlQuery&>>> {
+    auto q = run(connection, sql, values, what);
+    if (!q) {
+        return std::unexpected(q.error());
+    }
+    std::vector<std::invoke_result_t<RowFn&, const QSqlQuery&>> rows;
+    while (q->next()) {
+        rows.push_back(from(*q));
+    }
+    return rows;
+}
+
+/// Runs `sql` (as run()) and maps its first row with `from`; no row gives std::nullopt.
+template <class RowFn>
+[[nodiscard]] auto selectFirst(const Connection& connection, const QString& sql,
+                               const QVariantList& values, const QString& what, RowFn from)
+    -> Result<std::optional<std::invoke_result_t<RowFn&, const QSqlQuery&>>> {
+    using Row = std::invoke_result_t<RowFn&, const QSqlQuery&>;
+    auto q = run(connection, sql, values, what);
+    if (!q) {
+        return std::unexpected(q.error());
+    }
+    if (!q->next()) {
+        return std::optional<Row>();
+    }
+    return std::optional<Row>(from(*q));
+}
 
 /// Runs a statement without values (DDL, PRAGMA).
 [[nodiscard]] Result<QSqlQuery> runPlain(const Connection& connection, const QString& sql,
