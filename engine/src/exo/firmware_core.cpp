@@ -141,6 +141,9 @@ void FirmwareCore::handleFrame(const Frame& frame, std::uint32_t nowMs) noexcept
             return;
         }
         m_helloSeen = true;
+        // A HELLO begins a connection: seq numbers are the host's per connection, so a clear
+        // from a new host process is never taken for a copy of the previous process's.
+        m_lastClear = {};
         std::uint8_t payload[kDeviceInfoSize];
         encodeDeviceInfo(info(), payload);
         send(frame.seq, Command::HelloReply, payload, sizeof payload);
@@ -183,9 +186,8 @@ void FirmwareCore::handleFrame(const Frame& frame, std::uint32_t nowMs) noexcept
         ack(frame);
         return;
     case Command::EStop:
-        if (!expectEmpty()) {
-            return;
-        }
+        // Never refused: a payload (a host's padding, a corrupted length that still passed the
+        // CRC) is ignored, so no frame that reads as ESTOP leaves the hand moving.
         emergencyStop();
         ack(frame);
         return;
@@ -239,6 +241,10 @@ void FirmwareCore::handleClear(const Frame& frame, std::uint32_t nowMs) noexcept
     }
     if (clearEStop && m_eStopButton) {
         nack(frame.seq, frame.command, NackCode::EStopLatched); // the button is still pressed
+        return;
+    }
+    if (!clearEStop && m_supplyLow) {
+        nack(frame.seq, frame.command, NackCode::Faulted); // the supply is still too low
         return;
     }
     if (clearEStop) {
@@ -424,8 +430,11 @@ void FirmwareCore::emergencyStop() noexcept {
 }
 
 void FirmwareCore::setEStopButton(bool pressed) noexcept {
+    // The press is the latch event; holding the button keeps CLEAR_ESTOP refused (handleClear)
+    // but is not a new event each loop, so the refusal names the button (ESTOP_LATCHED).
+    const bool pressedNow = pressed && !m_eStopButton;
     m_eStopButton = pressed;
-    if (pressed) {
+    if (pressedNow) {
         emergencyStop();
     }
 }
@@ -464,12 +473,16 @@ void FirmwareCore::checkStalls(std::uint32_t nowMs) noexcept {
 
 void FirmwareCore::reportSupplyMv(std::uint16_t supplyMv) noexcept {
     m_supplyMv = supplyMv;
-    if (supplyMv < m_config.brownOutMv) {
+    const bool low = supplyMv < m_config.brownOutMv;
+    // Falling below the threshold is the latch event; while the supply stays low, CLEAR_FAULTS
+    // is refused (handleClear), so the bit cannot go while the cause is still there.
+    if (low && (!m_supplyLow || (m_faults & kFaultBrownOut) == 0)) {
         freezeAll(true);
         m_mode = DeviceMode::Idle;
         latchEvent();
         raiseFault(kFaultBrownOut);
     }
+    m_supplyLow = low;
 }
 
 void FirmwareCore::reportStall(std::size_t finger) noexcept {

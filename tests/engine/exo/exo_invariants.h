@@ -114,8 +114,12 @@ public:
                     if (!live(nowMs)) {
                         return "POWER_ON accepted without a live heartbeat";
                     }
-                    poweredLegally =
-                        exo::decodePowerOn(frame.payload.data(), frame.length, powerOnAngles);
+                    // A servo is powered by the first accepted POWER_ON of the batch (a later
+                    // one leaves powered servos alone), so its angles are the ones to check.
+                    if (!poweredLegally) {
+                        poweredLegally = exo::decodePowerOn(frame.payload.data(), frame.length,
+                                                            powerOnAngles);
+                    }
                 }
                 break;
             default:

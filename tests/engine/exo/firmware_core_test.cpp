@@ -420,6 +420,77 @@ TEST(FirmwareCore, ClearEStopIsRefusedWhileTheButtonIsStillPressed) {
     EXPECT_EQ(b.status().powerMask, 0);
 }
 
+TEST(FirmwareCore, AButtonHeldDownAsTheSketchPollsItRefusesClearEStopWithEStopLatched) {
+    Board b;
+    b.arm();
+    // The sketch reports the button's level at every loop pass, not only at the press.
+    const auto poll = [&](bool pressed) {
+        for (int pass = 0; pass < 5; ++pass) {
+            b.core.setEStopButton(pressed);
+        }
+    };
+    poll(true);
+    ASSERT_NE(b.status().faults & exo::kFaultEStop, 0);
+    ASSERT_EQ(b.status().powerMask, 0);
+    b.send(Command::Heartbeat);
+    poll(true);
+    // Held: the refusal names the button, not a missing heartbeat.
+    EXPECT_EQ(replyCode(b.send(Command::ClearEStop)), static_cast<int>(NackCode::EStopLatched));
+    EXPECT_NE(b.status().faults & exo::kFaultEStop, 0);
+    poll(false);
+    // The press came before the last heartbeat, so released the clear is accepted at once.
+    b.send(Command::Heartbeat);
+    poll(false);
+    EXPECT_EQ(replyCode(b.send(Command::ClearEStop)), 0);
+    EXPECT_EQ(b.status().faults & exo::kFaultEStop, 0);
+    EXPECT_EQ(b.status().powerMask, 0); // cleared, not powered
+    // A new press is a new latch event: a clear needs a heartbeat after it again.
+    poll(true);
+    poll(false);
+    EXPECT_EQ(replyCode(b.send(Command::ClearEStop)), static_cast<int>(NackCode::NoHeartbeat));
+}
+
+TEST(FirmwareCore, AnEStopWithAPayloadStillStopsTheHand) {
+    Board b;
+    b.arm();
+    ASSERT_EQ(replyCode(b.send(Command::SetTargets, targetsPayload(1000, 60))), 0);
+    b.run(300, true);
+    const float at = b.core.outputDeg(0);
+    ASSERT_GT(at, 1.0F);
+    // A host that pads its frames: the payload is ignored, the e-stop is not refused.
+    EXPECT_EQ(replyCode(b.send(Command::EStop, {0x00, 0x55})), 0);
+    const auto s = b.status();
+    EXPECT_NE(s.faults & exo::kFaultEStop, 0);
+    EXPECT_EQ(s.powerMask, 0);
+    b.run(200, true);
+    EXPECT_FLOAT_EQ(b.core.outputDeg(0), at); // frozen where it was
+}
+
+TEST(FirmwareCore, ClearFaultsIsRefusedWhileTheSupplyIsStillLow) {
+    Board b;
+    b.arm();
+    b.core.reportSupplyMv(5000);
+    b.core.reportSupplyMv(3900);
+    ASSERT_NE(b.status().faults & exo::kFaultBrownOut, 0);
+    ASSERT_EQ(b.status().powerMask, 0);
+    b.send(Command::Heartbeat);
+    // Still low at every reading (the sketch reads it every 100 ms): one latch event, and the
+    // clear is refused for the supply, not for the heartbeat.
+    b.core.reportSupplyMv(3950);
+    b.core.reportSupplyMv(3900);
+    EXPECT_EQ(replyCode(b.send(Command::ClearFaults)), static_cast<int>(NackCode::Faulted));
+    EXPECT_NE(b.status().faults & exo::kFaultBrownOut, 0);
+    b.core.reportSupplyMv(5000);
+    EXPECT_EQ(replyCode(b.send(Command::ClearFaults)), 0);
+    EXPECT_EQ(b.status().faults, 0);
+    EXPECT_EQ(b.status().powerMask, 0); // unpowered until POWER_ON
+    // A new fall is a new latch event.
+    b.core.reportSupplyMv(4000);
+    EXPECT_NE(b.status().faults & exo::kFaultBrownOut, 0);
+    b.core.reportSupplyMv(5000);
+    EXPECT_EQ(replyCode(b.send(Command::ClearFaults)), static_cast<int>(NackCode::NoHeartbeat));
+}
+
 TEST(FirmwareCore, ClearFaultsWithoutHeartbeatDoesNotStopTheWatchdogRelax) {
     Board b;
     b.arm();
@@ -460,6 +531,26 @@ TEST(FirmwareCore, ARetransmittedClearEStopAcrossANewerEStopIsNotApplied) {
     auto again = frameBytes(b.seq, Command::ClearEStop);
     b.core.receive(again.data(), again.size(), b.nowMs + 10);
     EXPECT_EQ(replyCode(drainFrames(b.core, b.replies)), 0);
+}
+
+TEST(FirmwareCore, AHelloBeginsANewConnectionWhoseClearsAreNotCopies) {
+    // One CLI run clears with seq 3 and ends; the patient presses the button; the next run
+    // (HELLO, heartbeat) also clears with seq 3 within a second. That is a new clear.
+    Board b;
+    b.arm();
+    b.send(Command::EStop);
+    b.send(Command::Heartbeat);
+    auto clear = frameBytes(3, Command::ClearEStop);
+    b.core.receive(clear.data(), clear.size(), b.nowMs);
+    ASSERT_EQ(replyCode(drainFrames(b.core, b.replies)), 0);
+    b.nowMs += 100;
+    b.core.emergencyStop();
+    b.send(Command::Hello, {exo::kProtocolVersion});
+    b.send(Command::Heartbeat);
+    b.nowMs += 100;
+    b.core.receive(clear.data(), clear.size(), b.nowMs);
+    EXPECT_EQ(replyCode(drainFrames(b.core, b.replies)), 0);
+    EXPECT_EQ(b.status().faults & exo::kFaultEStop, 0);
 }
 
 TEST(FirmwareCore, AResetKeepsTheEStopLatchAndBootsUnpowered) {

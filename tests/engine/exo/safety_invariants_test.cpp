@@ -244,6 +244,10 @@ struct Fuzzer {
                 i, static_cast<std::uint16_t>(std::clamp(handDeci[i] + noise, 0, 1800)), nowMs);
         }
         checker.before(*core);
+        if (rng() % 50 == 0) {
+            // The supply recovers from a dip: CLEAR_FAULTS is refused only while it is low.
+            core->reportSupplyMv(5000);
+        }
         nowMs += stepMs;
         core->tick(nowMs);
         std::vector<std::uint8_t> out(core->pendingOutput());

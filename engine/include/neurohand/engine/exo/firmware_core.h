@@ -101,17 +101,17 @@ public:
     std::size_t takeOutput(std::uint8_t* out, std::size_t capacity) noexcept;
     [[nodiscard]] std::size_t pendingOutput() const noexcept { return m_txSize; }
 
-    /// Hardware hooks. A supply under config().brownOutMv latches kFaultBrownOut and unpowers
-    /// every servo; a stall latches kFaultStall and unpowers that finger (only a finger with
-    /// position feedback can stall: reportStall() of another finger is ignored). A local e-stop
-    /// button behaves like the EStop command (call it as long as the button is pressed). Each new
-    /// fault is reported with an unsolicited Status.
+    /// Hardware hooks. A supply falling under config().brownOutMv latches kFaultBrownOut and
+    /// unpowers every servo (one latch event per fall; CLEAR_FAULTS is refused with FAULTED while
+    /// the latest reading is still under it); a stall latches kFaultStall and unpowers that finger
+    /// (only a finger with position feedback can stall: reportStall() of another finger is
+    /// ignored). Each new fault is reported with an unsolicited Status.
     void reportSupplyMv(std::uint16_t supplyMv) noexcept;
     void reportStall(std::size_t finger) noexcept;
     void emergencyStop() noexcept;
-    /// The board's e-stop button as a level (call every loop): pressed latches like
-    /// emergencyStop(), and while it stays pressed (or its wire is cut) CLEAR_ESTOP is refused
-    /// with ESTOP_LATCHED.
+    /// The board's e-stop button as a level (call every loop): the press latches like
+    /// emergencyStop() (one latch event per press), and while it stays pressed (or its wire is
+    /// cut) CLEAR_ESTOP is refused with ESTOP_LATCHED.
     void setEStopButton(bool pressed) noexcept;
     /// Position feedback of a finger in config().feedbackMask (0.1° of finger angle, after the
     /// calibration of the sketch); call every tick. Ignored for other fingers. POWER_ON powers a
@@ -189,6 +189,7 @@ private:
     ResetCause m_resetCause = ResetCause::Unknown;
     bool m_helloSeen = false;
     bool m_eStopButton = false;
+    bool m_supplyLow = false; ///< the last supply reading was below the brown-out threshold
     /// Latch events (e-stop, blocking fault) since boot, and whether a heartbeat arrived after
     /// the newest one: a CLEAR_* needs it.
     std::uint32_t m_latchEvents = 0;
