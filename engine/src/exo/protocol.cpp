@@ -63,6 +63,15 @@ std::size_t encodeDeviceInfo(const DeviceInfo& in, std::uint8_t* out) noexcept {
     return kDeviceInfoSize;
 }
 
+namespace {
+/// The reset cause is information for the operator: a value this host does not know (a newer
+/// firmware's) reads as unknown instead of making the whole reply unreadable.
+ResetCause resetCauseFromWire(std::uint8_t value) noexcept {
+    return value <= static_cast<std::uint8_t>(ResetCause::BrownOut) ? static_cast<ResetCause>(value)
+                                                                    : ResetCause::Unknown;
+}
+} // namespace
+
 bool decodeDeviceInfo(const std::uint8_t* in, std::size_t size, DeviceInfo& out) noexcept {
     // A version-1 reply (33 bytes) decodes its common part, so that the host can name the
     // version it refuses.
@@ -71,7 +80,7 @@ bool decodeDeviceInfo(const std::uint8_t* in, std::size_t size, DeviceInfo& out)
         out.protocolVersion = 1;
         return true;
     }
-    if (size != kDeviceInfoSize || in[41] > static_cast<std::uint8_t>(ResetCause::BrownOut)) {
+    if (size != kDeviceInfoSize) {
         return false;
     }
     out.protocolVersion = in[0];
@@ -87,7 +96,7 @@ bool decodeDeviceInfo(const std::uint8_t* in, std::size_t size, DeviceInfo& out)
     out.heartbeatTimeoutMs = getU16(in + 31);
     out.boot.counter = getU32(in + 33);
     out.boot.nonce = getU32(in + 37);
-    out.resetCause = static_cast<ResetCause>(in[41]);
+    out.resetCause = resetCauseFromWire(in[41]);
     out.feedbackMask = in[42];
     out.brownOutMv = getU16(in + 43);
     return true;
@@ -117,8 +126,7 @@ std::size_t encodeStatus(const DeviceStatus& in, std::uint8_t* out) noexcept {
 
 bool decodeStatus(const std::uint8_t* in, std::size_t size, DeviceStatus& out) noexcept {
     if (size != kStatusSize || !isValidMode(in[22]) ||
-        in[23] > static_cast<std::uint8_t>(MotionState::Unpowered) || in[29] > 1 ||
-        in[38] > static_cast<std::uint8_t>(ResetCause::BrownOut) || in[39] > 1) {
+        in[23] > static_cast<std::uint8_t>(MotionState::Unpowered) || in[29] > 1 || in[39] > 1) {
         return false;
     }
     for (std::size_t i = 0; i < kFingerCount; ++i) {
@@ -134,7 +142,7 @@ bool decodeStatus(const std::uint8_t* in, std::size_t size, DeviceStatus& out) n
     out.heartbeatLive = in[29] == 1;
     out.boot.counter = getU32(in + 30);
     out.boot.nonce = getU32(in + 34);
-    out.resetCause = static_cast<ResetCause>(in[38]);
+    out.resetCause = resetCauseFromWire(in[38]);
     out.helloSeen = in[39] == 1;
     for (std::size_t i = 0; i < kFingerCount; ++i) {
         out.measuredDeci[i] = getU16(in + 40 + 2 * i);

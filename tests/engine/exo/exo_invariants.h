@@ -117,8 +117,8 @@ public:
                     // A servo is powered by the first accepted POWER_ON of the batch (a later
                     // one leaves powered servos alone), so its angles are the ones to check.
                     if (!poweredLegally) {
-                        poweredLegally = exo::decodePowerOn(frame.payload.data(), frame.length,
-                                                            powerOnAngles);
+                        poweredLegally =
+                            exo::decodePowerOn(frame.payload.data(), frame.length, powerOnAngles);
                     }
                 }
                 break;

@@ -187,8 +187,9 @@ TEST(Protocol, StatusRoundTripsAndRejectsUnknownEnums) {
     EXPECT_EQ(buffer[38], 5); // documented offsets
     EXPECT_EQ(exo::getU32(buffer + 30), 70000U);
     EXPECT_EQ(exo::getU16(buffer + 42), 420);
-    buffer[38] = 7; // unknown reset cause
-    EXPECT_FALSE(exo::decodeStatus(buffer, sizeof buffer, d));
+    buffer[38] = 7; // a reset cause this host does not know reads as unknown (docs)
+    ASSERT_TRUE(exo::decodeStatus(buffer, sizeof buffer, d));
+    EXPECT_EQ(d.resetCause, exo::ResetCause::Unknown);
     buffer[38] = 5;
     buffer[23] = 5; // unknown motion
     EXPECT_FALSE(exo::decodeStatus(buffer, sizeof buffer, d));
@@ -223,6 +224,11 @@ TEST(Protocol, DeviceInfoRoundTrips) {
     EXPECT_EQ(buffer[33], 3); // documented offsets
     EXPECT_EQ(buffer[41], 1);
     EXPECT_EQ(buffer[42], 0x12);
+    buffer[41] = 200; // unknown reset cause: still a readable reply
+    ASSERT_TRUE(exo::decodeDeviceInfo(buffer, sizeof buffer, d));
+    EXPECT_EQ(d.resetCause, exo::ResetCause::Unknown);
+    EXPECT_EQ(d.brownOutMv, 4100);
+    buffer[41] = 1;
     // A version-1 reply (33 bytes) decodes only as "version 1", so the host can name it.
     std::uint8_t v1[exo::kDeviceInfoSizeV1] = {1, 1, 0, 0, 5};
     ASSERT_TRUE(exo::decodeDeviceInfo(v1, sizeof v1, d));

@@ -26,9 +26,15 @@ std::int64_t nowNs() {
         .count();
 }
 
-/// A device with version-1 firmware: answers any HELLO with a 33-byte version-1 HELLO_REPLY.
-class VersionOneLink final : public engine::ExoLink {
+/// A device that answers any HELLO with the same HELLO_REPLY payload (by default a version-1
+/// device's 33 bytes) and says nothing else.
+class FixedHelloReplyLink final : public engine::ExoLink {
 public:
+    explicit FixedHelloReplyLink(std::vector<std::uint8_t> reply = {1, 1, 0, 0, 5, 0, 0, 0, 0,
+                                                                    0, 0, 0, 0, 0, 0, 0, 0, 0,
+                                                                    0, 0, 0, 0, 0, 0, 0, 0, 0,
+                                                                    0, 0, 0, 0, 0, 0})
+        : m_reply(std::move(reply)) {}
     Result<void> open() override {
         m_open = true;
         return {};
@@ -44,11 +50,10 @@ public:
                     f.command != static_cast<std::uint8_t>(exo::Command::Hello)) {
                     return;
                 }
-                std::uint8_t reply[exo::kDeviceInfoSizeV1] = {1, 1, 0, 0, 5};
                 std::uint8_t frame[exo::kMaxFrameSize];
                 const auto n =
                     exo::encodeFrame(f.seq, static_cast<std::uint8_t>(exo::Command::HelloReply),
-                                     reply, sizeof reply, frame, sizeof frame);
+                                     m_reply.data(), m_reply.size(), frame, sizeof frame);
                 const QByteArray out(reinterpret_cast<const char*>(frame),
                                      static_cast<qsizetype>(n));
                 QMetaObject::invokeMethod(
@@ -59,14 +64,27 @@ public:
     [[nodiscard]] QString description() const override { return QStringLiteral("v1 device"); }
 
 private:
+    std::vector<std::uint8_t> m_reply;
     exo::FrameParser m_parser;
     bool m_open = false;
 };
 
+/// The message of the connectionFailed a controller on `link` reports.
+std::string connectFailure(std::unique_ptr<engine::ExoLink> link) {
+    engine::ExoControllerOptions options;
+    options.autoReconnect = false;
+    ExoController c(std::move(link), options);
+    QSignalSpy failed(&c, &ExoController::connectionFailed);
+    EXPECT_TRUE(c.start());
+    EXPECT_TRUE(QTest::qWaitFor([&] { return failed.count() > 0; }, 2000));
+    EXPECT_FALSE(c.isConnected());
+    return failed.isEmpty() ? std::string() : failed.first().at(0).value<Error>().detail;
+}
+
 TEST(SimulatedExo, AVersionOneDeviceIsRefusedWithAnUpdateMessage) {
     engine::ExoControllerOptions options;
     options.autoReconnect = false;
-    ExoController c(std::make_unique<VersionOneLink>(), options);
+    ExoController c(std::make_unique<FixedHelloReplyLink>(), options);
     QSignalSpy failed(&c, &ExoController::connectionFailed);
     QSignalSpy connected(&c, &ExoController::connected);
     ASSERT_TRUE(c.start());
@@ -78,6 +96,20 @@ TEST(SimulatedExo, AVersionOneDeviceIsRefusedWithAnUpdateMessage) {
         << error.detail;
     EXPECT_EQ(connected.count(), 0);
     EXPECT_FALSE(c.isConnected());
+}
+
+TEST(SimulatedExo, AnIncompatibleHelloReplyIsRefusedNamingWhatDoesNotFit) {
+    exo::DeviceInfo info;
+    std::vector<std::uint8_t> reply(exo::kDeviceInfoSize);
+    exo::encodeDeviceInfo(info, reply.data());
+    reply[4] = 4; // four fingers
+    auto detail = connectFailure(std::make_unique<FixedHelloReplyLink>(reply));
+    EXPECT_NE(detail.find("reports 4 fingers; this NeuroHand needs 5"), std::string::npos)
+        << detail;
+    reply.resize(40); // neither version 1's 33 bytes nor version 2's 45
+    detail = connectFailure(std::make_unique<FixedHelloReplyLink>(reply));
+    EXPECT_NE(detail.find("HELLO_REPLY of 40 bytes; protocol version 2 has 45"), std::string::npos)
+        << detail;
 }
 
 TEST(SimulatedExo, MakeExoLinkGivesTheSimulatedHandForTheNameSimulated) {

@@ -469,14 +469,23 @@ void ExoController::onBytes(const QByteArray& bytes) {
 
 void ExoController::onHelloReply(const exo::Frame& frame) {
     exo::DeviceInfo info;
-    if (!exo::decodeDeviceInfo(frame.payload.data(), frame.length, info) ||
-        info.protocolVersion != exo::kProtocolVersion || info.fingerCount != exo::kFingerCount) {
+    const bool decoded = exo::decodeDeviceInfo(frame.payload.data(), frame.length, info);
+    if (!decoded || info.protocolVersion != exo::kProtocolVersion ||
+        info.fingerCount != exo::kFingerCount) {
         m_ackTimer.stop();
-        Q_EMIT connectionFailed(Error{
-            ErrorCode::InvalidInput,
-            "exoskeleton speaks protocol version " + std::to_string(info.protocolVersion) +
-                " with " + std::to_string(info.fingerCount) + " fingers; this NeuroHand needs " +
-                std::to_string(exo::kProtocolVersion) + ": " + kUpdateFirmware});
+        std::string why;
+        if (!decoded) {
+            why = "exoskeleton sent a HELLO_REPLY of " + std::to_string(frame.length) +
+                  " bytes; protocol version " + std::to_string(exo::kProtocolVersion) + " has " +
+                  std::to_string(exo::kDeviceInfoSize);
+        } else if (info.protocolVersion != exo::kProtocolVersion) {
+            why = "exoskeleton speaks protocol version " + std::to_string(info.protocolVersion) +
+                  "; this NeuroHand needs " + std::to_string(exo::kProtocolVersion);
+        } else {
+            why = "exoskeleton reports " + std::to_string(info.fingerCount) +
+                  " fingers; this NeuroHand needs " + std::to_string(exo::kFingerCount);
+        }
+        Q_EMIT connectionFailed(Error{ErrorCode::InvalidInput, why + ": " + kUpdateFirmware});
         dropConnection(QStringLiteral("protocol version mismatch"));
         return;
     }
