@@ -64,6 +64,9 @@ struct DemoOptions {
     QString headset = QStringLiteral("simulated"); ///< a source key (source_registry.h)
     TherapyMode mode = TherapyMode::Active;
     bool clearEstopConfirmed = false; ///< the operator confirmed the hand is open: clear latches
+    /// The operator confirmed the hand is open and relaxed: a real hand's unpowered servos are
+    /// powered at the open angle (the simulated hand needs no confirmation).
+    bool handOpenConfirmed = false;
     /// SCHED_RR priority asked for the hand's link thread (0 = normal scheduling).
     int linkPriority = ExoControllerOptions{}.linkRealtimePriority;
 };
@@ -91,8 +94,10 @@ QString faultList(std::uint16_t faults) {
 }
 
 /// Prints what the session does and plays the operator's part: proceeds past the electrode
-/// check, starts and accepts the calibration, confirms the open hand at power-on (starting the
-/// demo is that confirmation) and clears a latched fault only with --clear-estop-confirmed.
+/// check, starts and accepts the calibration, confirms the open hand at power-on (for a real
+/// hand only with --hand-open-confirmed or --clear-estop-confirmed) and clears a latched fault
+/// only with --clear-estop-confirmed. Both speak for the hand as found at connect, never for a
+/// hand that stopped or lost power while the session ran.
 class DemoRun : public QObject {
 public:
     explicit DemoRun(DemoOptions options)
@@ -303,19 +308,44 @@ private:
             // Latched while the session ran (watchdog, e-stop button, stall, brown-out): the
             // hand may have stopped anywhere, so --clear-estop-confirmed, which speaks for the
             // hand as found at connect, does not cover it. Nobody here can check the hand.
-            line(QStringLiteral("exoskeleton latched a fault during the session (%1); the hand "
-                                "stopped and stays unpowered until a therapist checks it")
-                     .arg(faultList(hand.faults)));
+            const bool relaxedOnly =
+                (hand.faults & (exo::kFaultEStop | exo::kFaultStall | exo::kFaultBrownOut)) == 0;
+            line(QStringLiteral("exoskeleton latched a fault during the session (%1); %2; the "
+                                "latch stays until a therapist checks the hand")
+                     .arg(faultList(hand.faults),
+                          relaxedOnly
+                              ? QStringLiteral("the hand relaxed to open, still powered")
+                              : QStringLiteral("the hand stopped where it was, unpowered")));
             m_exitCode = kExitFailure;
             m_thread->session()->end(
                 QStringLiteral("latched fault during the session: %1").arg(faultList(hand.faults)));
             return;
         }
         if (hand.readiness == HandReadiness::Unpowered) {
-            line(QStringLiteral("hand unpowered: starting the demo is the operator's confirmation "
-                                "that the hand is open and relaxed; powering on at the open "
-                                "angle"));
-            m_thread->session()->confirmHandOpen();
+            if (m_wasReady) {
+                line(QStringLiteral("the hand lost power during the session; it stays unpowered "
+                                    "until a therapist checks it"));
+                m_exitCode = kExitFailure;
+                m_thread->session()->end(QStringLiteral("the hand lost power during the session"));
+                return;
+            }
+            if (m_options.exo == QLatin1String("simulated")) {
+                line(QStringLiteral("hand unpowered: powering the simulated hand on at the open "
+                                    "angle"));
+                m_thread->session()->confirmHandOpen();
+            } else if (m_options.handOpenConfirmed || m_options.clearEstopConfirmed) {
+                line(QStringLiteral("hand unpowered: powering on at the open angle, as the "
+                                    "operator confirmed that the hand is open and relaxed"));
+                m_thread->session()->confirmHandOpen();
+            } else {
+                // A finger moved by hand while unpowered would be driven to the open angle at
+                // the servo's native speed: only somebody who sees the hand may confirm it.
+                line(QStringLiteral("hand unpowered: nothing was powered; check that the hand is "
+                                    "open and relaxed and run again with --hand-open-confirmed"));
+                m_exitCode = kExitFailure;
+                m_thread->session()->end(
+                    QStringLiteral("the hand is unpowered and nobody confirmed it open"));
+            }
         } else if (hand.readiness == HandReadiness::Latched) {
             if (m_options.clearEstopConfirmed && !m_clearUsed) {
                 m_clearUsed = true;
@@ -600,6 +630,12 @@ int runDemo(const QStringList& arguments) {
         QStringLiteral("The operator has checked that the hand is open and relaxed: a latched "
                        "e-stop or fault found at connect is cleared (written to the audit log "
                        "with --db). Without it such a hand makes the demo exit 1."));
+    const QCommandLineOption handOpenOpt(
+        QStringLiteral("hand-open-confirmed"),
+        QStringLiteral("The operator has checked that the hand is open and relaxed: a real "
+                       "exoskeleton's unpowered servos are powered at the open angle. Without it "
+                       "(or --clear-estop-confirmed) an unpowered real hand makes the demo exit 1 "
+                       "before anything moves; the simulated hand needs neither."));
     const QCommandLineOption priorityOpt(
         QStringLiteral("link-priority"),
         QStringLiteral("SCHED_RR priority the hand's link thread asks for, so that a loaded "
@@ -609,7 +645,7 @@ int runDemo(const QStringList& arguments) {
         QStringLiteral("N"), QString::number(ExoControllerOptions{}.linkRealtimePriority));
     parser.addOptions({minutesOpt, trialsOpt, restOpt, moveOpt, seedOpt, bundleOpt, dbOpt,
                        calibrateOpt, classifierOpt, noIcaOpt, decodersOpt, scoreDelayOpt, exoOpt,
-                       headsetOpt, modeOpt, clearOpt, priorityOpt});
+                       headsetOpt, modeOpt, clearOpt, handOpenOpt, priorityOpt});
     if (const auto exit = parseCommandLine(parser, arguments)) {
         return *exit;
     }
@@ -661,6 +697,7 @@ int runDemo(const QStringList& arguments) {
     options.exo = parser.value(exoOpt).trimmed();
     options.headset = parser.value(headsetOpt).trimmed();
     options.clearEstopConfirmed = parser.isSet(clearOpt);
+    options.handOpenConfirmed = parser.isSet(handOpenOpt);
     bool ok8 = false;
     options.linkPriority = parser.value(priorityOpt).toInt(&ok8);
     if (!ok8 || options.linkPriority < 0 || options.linkPriority > kMaxRealtimePriority) {

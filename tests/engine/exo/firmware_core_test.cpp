@@ -638,5 +638,22 @@ TEST(FirmwareCore, CorruptedFrameIsNackedWithItsSequenceNumber) {
     EXPECT_FALSE(b.core.heartbeatLive(0));
 }
 
+TEST(FirmwareCore, SeqZeroGetsNoBadCrcAnswerButAValidFrameWithItIsServed) {
+    Board b;
+    // Corrupted with seq 0: not a host's frame (hosts never use 0), no answer.
+    auto noise = frameBytes(0, Command::StatusRequest);
+    noise[4] ^= 0x01;
+    b.core.receive(noise.data(), noise.size(), 0);
+    EXPECT_TRUE(drainFrames(b.core, b.replies).empty());
+    // A valid ESTOP with seq 0 still stops the hand, answered with seq 0.
+    auto estop = frameBytes(0, Command::EStop);
+    b.core.receive(estop.data(), estop.size(), 0);
+    const auto frames = drainFrames(b.core, b.replies);
+    ASSERT_FALSE(frames.empty());
+    EXPECT_EQ(frames.back().command, static_cast<std::uint8_t>(Command::Ack));
+    EXPECT_EQ(frames.back().seq, 0);
+    EXPECT_NE(b.status().faults & exo::kFaultEStop, 0);
+}
+
 } // namespace
 } // namespace neurohand::test

@@ -622,7 +622,8 @@ int count(const std::vector<ReceivedFrame>& frames, exo::Command command) {
 
 TEST(TherapySessionCli, DemoDrivesARealSerialHandWithTheProtocolsOrder) {
     PtyDevice device;
-    const auto run = runDemo(device, {QStringLiteral("--trials"), QStringLiteral("2")});
+    const auto run = runDemo(device, {QStringLiteral("--trials"), QStringLiteral("2"),
+                                      QStringLiteral("--hand-open-confirmed")});
     ASSERT_EQ(run.exitCode, 0) << run.out.toStdString();
     EXPECT_TRUE(run.out.contains(QStringLiteral("exoskeleton connected"))) << run.out.toStdString();
     const auto frames = device.received();
@@ -634,6 +635,20 @@ TEST(TherapySessionCli, DemoDrivesARealSerialHandWithTheProtocolsOrder) {
     EXPECT_GE(count(frames, exo::Command::Heartbeat), 20);
     EXPECT_EQ(frames.back().command, exo::Command::SetMode);
     EXPECT_EQ(device.status().mode, exo::DeviceMode::Idle);
+}
+
+TEST(TherapySessionCli, DemoPowersARealHandOnlyWhenTheOperatorConfirmedItOpen) {
+    // The finger may have been moved by hand while the servos were off: powering it at the open
+    // angle would drive it there at the servo's native speed. Nothing goes out unconfirmed.
+    PtyDevice device;
+    const auto refused = runDemo(device, {QStringLiteral("--trials"), QStringLiteral("2")});
+    EXPECT_EQ(refused.exitCode, 1) << refused.out.toStdString();
+    EXPECT_TRUE(refused.out.contains(QStringLiteral("nothing was powered")))
+        << refused.out.toStdString();
+    EXPECT_TRUE(refused.out.contains(QStringLiteral("--hand-open-confirmed")));
+    EXPECT_EQ(count(device.received(), exo::Command::PowerOn), 0);
+    EXPECT_EQ(count(device.received(), exo::Command::SetTargets), 0);
+    EXPECT_EQ(device.status().powerMask, 0);
 }
 
 TEST(TherapySessionCli, DemoRefusesAHandWithALatchedEStopUnlessTheOperatorConfirmed) {
@@ -677,9 +692,10 @@ TEST(TherapySessionCli, SigtermEndsTheSessionWithTheHandIdleAndTheRecordsClosed)
     PtyDevice device;
     const QString db = dir.filePath(QStringLiteral("demo.sqlite"));
     qputenv("XDG_DATA_HOME", dir.filePath(QStringLiteral("data")).toUtf8());
-    const auto run = runDemo(
-        device, {QStringLiteral("--trials"), QStringLiteral("40"), QStringLiteral("--db"), db},
-        60000, 2500);
+    const auto run = runDemo(device,
+                             {QStringLiteral("--trials"), QStringLiteral("40"),
+                              QStringLiteral("--db"), db, QStringLiteral("--hand-open-confirmed")},
+                             60000, 2500);
     EXPECT_EQ(run.exitCode, 0) << run.out.toStdString();
     EXPECT_TRUE(run.out.contains(QStringLiteral("interrupted"))) << run.out.toStdString();
     EXPECT_EQ(device.status().mode, exo::DeviceMode::Idle);
