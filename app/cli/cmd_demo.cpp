@@ -478,13 +478,7 @@ private:
         // What the hand did per cue class (the records' rule: db::cueResults).
         std::vector<db::TrialRecord> trials;
         for (const auto& r : results) {
-            db::TrialRecord t;
-            t.cue = r.cue == Cue::Move ? db::Intent::Move : db::Intent::Rest;
-            t.decoded = r.usableDecisions == 0
-                            ? db::Intent::None
-                            : (r.decodedMove ? db::Intent::Move : db::Intent::Rest);
-            t.handClosedBy = db::toHandCloser(r.closedBy);
-            trials.push_back(t);
+            trials.push_back(db::toTrialRecord(engine::session::toTrialRecordData(r, QDateTime())));
         }
         const db::CueResults cues = db::cueResults(db::toSessionMode(m_options.mode), trials);
         const auto share = [](const db::Proportion& p) {

@@ -88,12 +88,7 @@ db::CueResults cueResultsOf(const std::vector<TrialResult>& results, ui::Therapy
     std::vector<db::TrialRecord> trials;
     trials.reserve(results.size());
     for (const auto& r : results) {
-        db::TrialRecord t;
-        t.cue = r.cue == engine::Cue::Move ? db::Intent::Move : db::Intent::Rest;
-        t.decoded = r.usableDecisions == 0 ? db::Intent::None
-                                           : (r.decodedMove ? db::Intent::Move : db::Intent::Rest);
-        t.handClosedBy = db::toHandCloser(r.closedBy);
-        trials.push_back(t);
+        trials.push_back(db::toTrialRecord(engine::session::toTrialRecordData(r, QDateTime())));
     }
     return db::cueResults(db::toSessionMode(toMode(mode)), trials);
 }

@@ -72,50 +72,64 @@ std::vector<Fold> innerRecordingFolds(const WindowDataset& dataset, const Fold& 
 
 } // namespace
 
-Result<FoldOutcome> runClassifierOnFold(const std::string& kind, const WindowDataset& dataset,
-                                        const Fold& fold, const FoldFeatures& features,
-                                        const std::optional<Params>& fixed) {
-    const std::vector<int> yTrain = labelsAt(dataset, fold.train);
-    const std::vector<int> yVal = labelsAt(dataset, fold.validation);
+Result<GridFit> fitOnGrid(const std::string& kind, const FeatureMatrix& trainX,
+                          const std::vector<int>& trainY, const FeatureMatrix& valX,
+                          const std::vector<int>& valY, const std::optional<Params>& fixed) {
     std::vector<Params> grid = parameterGrid(kind);
     if (grid.empty()) {
         return fail(ErrorCode::InvalidInput, "unknown classifier '" + kind + "'");
     }
-    FoldOutcome best;
-    best.chosenBy = kChosenByValidation;
+    GridFit fit;
+    fit.chosenBy = kChosenByValidation;
     if (fixed) {
         grid = {*fixed};
-        best.chosenBy = kChosenByRecordings;
-    } else if (fold.validation.empty() || grid.size() == 1) {
-        grid.resize(1); // nothing to choose on, or nothing to choose: the default
-        best.chosenBy = kChosenByDefault;
+        fit.chosenBy = kChosenByRecordings;
+    } else if (valY.empty() || grid.size() == 1) {
+        fit.chosenBy = kChosenByDefault; // nothing to choose on, or nothing to choose
     }
-    std::unique_ptr<Classifier> bestModel;
+    const bool choose = fit.chosenBy == kChosenByValidation;
     double bestVal = -1.0;
     std::string lastError;
-    const auto start = std::chrono::steady_clock::now();
     for (const Params& p : grid) {
         auto model = makeClassifier(kind, p);
         if (!model) {
             return std::unexpected(model.error());
         }
-        if (auto ok = (*model)->fit(features.train, yTrain); !ok) {
+        if (auto ok = (*model)->fit(trainX, trainY); !ok) {
             lastError = ok.error().detail;
             continue;
         }
-        const double val = fold.validation.empty()
-                               ? 0.0
-                               : accuracyOf((*model)->predictAll(features.validation), yVal);
+        const double val = valY.empty() ? 0.0 : accuracyOf((*model)->predictAll(valX), valY);
         if (val > bestVal) {
             bestVal = val;
-            best.chosen = (*model)->params();
-            best.validationAccuracy = val;
-            bestModel = std::move(*model);
+            fit.validationAccuracy = val;
+            fit.model = std::move(*model);
+        }
+        if (!choose) {
+            break; // the first entry that trains
         }
     }
-    if (!bestModel) {
+    if (!fit.model) {
         return fail(ErrorCode::InvalidInput, kind + ": " + lastError);
     }
+    return fit;
+}
+
+Result<FoldOutcome> runClassifierOnFold(const std::string& kind, const WindowDataset& dataset,
+                                        const Fold& fold, const FoldFeatures& features,
+                                        const std::optional<Params>& fixed) {
+    const std::vector<int> yTrain = labelsAt(dataset, fold.train);
+    const std::vector<int> yVal = labelsAt(dataset, fold.validation);
+    const auto start = std::chrono::steady_clock::now();
+    auto fit = fitOnGrid(kind, features.train, yTrain, features.validation, yVal, fixed);
+    if (!fit) {
+        return std::unexpected(fit.error());
+    }
+    FoldOutcome best;
+    best.chosenBy = fit->chosenBy;
+    best.chosen = fit->model->params();
+    best.validationAccuracy = fit->validationAccuracy;
+    const std::unique_ptr<Classifier>& bestModel = fit->model;
     best.fitSeconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     best.trainAccuracy = accuracyOf(bestModel->predictAll(features.train), yTrain);

@@ -119,9 +119,6 @@ Result<WindowDecoderReport> trainWindowDecoderBundle(const WindowDecoderTraining
     }
     const std::vector<int> trainY = labelsAt(dataset, train);
     const std::vector<int> valY = labelsAt(dataset, validation);
-    std::unique_ptr<Classifier> best;
-    double bestAcc = -1.0;
-    std::string lastError;
     // The same rules as compareDecoders: with two or more recordings the parameters are the
     // best by leave-one-recording-out over all windows; otherwise the first grid entry with the
     // best validation accuracy; only the default without a validation side.
@@ -130,41 +127,20 @@ Result<WindowDecoderReport> trainWindowDecoderBundle(const WindowDecoderTraining
     if (!byRecordings) {
         return std::unexpected(byRecordings.error());
     }
-    std::vector<Params> grid = parameterGrid(training.decoder.classifier);
-    report.chosenBy =
-        grid.size() > 1 && !validation.empty() ? kChosenByValidation : kChosenByDefault;
+    std::optional<Params> fixed;
     if (*byRecordings) {
-        grid = {(*byRecordings)->params};
-        report.chosenBy = kChosenByRecordings;
-        log << "window decoder " << training.decoder.name << ": parameters "
-            << toString((*byRecordings)->params) << " chosen by leaving out each of "
-            << (*byRecordings)->recordings << " recordings (mean accuracy " << std::fixed
-            << std::setprecision(3) << (*byRecordings)->meanAccuracy << ")\n";
+        fixed = (*byRecordings)->params;
+        log << "window decoder " << training.decoder.name << ": parameters " << toString(*fixed)
+            << " chosen by leaving out each of " << (*byRecordings)->recordings
+            << " recordings (mean accuracy " << std::fixed << std::setprecision(3)
+            << (*byRecordings)->meanAccuracy << ")\n";
     }
-    for (const Params& p : grid) {
-        auto k = makeClassifier(training.decoder.classifier, p);
-        if (!k) {
-            return std::unexpected(k.error());
-        }
-        if (auto ok = (*k)->fit(*trainX, trainY); !ok) {
-            lastError = ok.error().detail;
-            continue;
-        }
-        const double acc =
-            validation.empty()
-                ? 0.0
-                : metricsFrom(confusionMatrix(valY, (*k)->predictAll(*valX))).accuracy;
-        if (acc > bestAcc) {
-            bestAcc = acc;
-            best = std::move(*k);
-        }
-        if (validation.empty()) {
-            break;
-        }
+    auto fit = fitOnGrid(training.decoder.classifier, *trainX, trainY, *valX, valY, fixed);
+    if (!fit) {
+        return std::unexpected(fit.error());
     }
-    if (!best) {
-        return fail(ErrorCode::InvalidInput, training.decoder.classifier + ": " + lastError);
-    }
+    report.chosenBy = fit->chosenBy;
+    const std::unique_ptr<Classifier>& best = fit->model;
     report.chosenParams = toString(best->params());
     report.trainAccuracy = metricsFrom(confusionMatrix(trainY, best->predictAll(*trainX))).accuracy;
     std::vector<std::string> valBlocks;

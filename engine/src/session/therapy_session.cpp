@@ -81,7 +81,15 @@ bool sameTargets(const exo::TargetsCommand& a, const exo::TargetsCommand& b) {
     return a.targetsDeci == b.targetsDeci && a.speedDps == b.speedDps;
 }
 
-TrialRecordData toRecord(const TrialResult& r, const QDateTime& startedUtc) {
+/// Holds `schedule` over [fromSec, toSec]: as after a pause, the cue under way is repeated.
+void holdSchedule(CueSchedule& schedule, double fromSec, double toSec) {
+    schedule.pause(fromSec);
+    schedule.resume(toSec);
+}
+
+} // namespace
+
+TrialRecordData toTrialRecordData(const TrialResult& r, const QDateTime& startedUtc) {
     TrialRecordData t;
     t.index = r.index - 1;
     t.moveCue = r.cue == Cue::Move;
@@ -102,14 +110,6 @@ TrialRecordData toRecord(const TrialResult& r, const QDateTime& startedUtc) {
     t.handClosedBy = r.closedBy;
     return t;
 }
-
-/// Holds `schedule` over [fromSec, toSec]: as after a pause, the cue under way is repeated.
-void holdSchedule(CueSchedule& schedule, double fromSec, double toSec) {
-    schedule.pause(fromSec);
-    schedule.resume(toSec);
-}
-
-} // namespace
 
 const char* modeKey(TherapyMode mode) noexcept {
     switch (mode) {
@@ -1215,8 +1215,8 @@ void TherapySession::storeTrial(const std::optional<TrialResult>& result) {
         return;
     }
     if (m_sink && m_recordsBegun) {
-        record(m_sink->trial(
-                   toRecord(*result, m_streamStartUtc.isValid() ? m_streamStartUtc : m_startedUtc)),
+        record(m_sink->trial(toTrialRecordData(
+                   *result, m_streamStartUtc.isValid() ? m_streamStartUtc : m_startedUtc)),
                QStringLiteral("trial %1").arg(result->index), true);
     }
     Q_EMIT logLine(

@@ -15,7 +15,6 @@ using engine::model::FeatureMatrix;
 using engine::model::WindowDataset;
 
 using detail::labelTensor;
-using detail::Snapshot;
 using detail::SplitMix64;
 
 CaeImpl::CaeImpl(const CaeOptions& options)
@@ -160,47 +159,19 @@ Result<TrainOutcome> trainCae(const WindowDataset& dataset, const std::vector<st
     const torch::Tensor xv = validation.empty() ? torch::Tensor() : toTensor(dataset, validation);
     const torch::Tensor yv =
         validation.empty() ? torch::Tensor() : labelTensor(dataset, validation);
-    // Balanced cross-entropy: weight n / (2 n_k).
-    const double ones = y.sum().item<double>();
-    const double n = static_cast<double>(train.size());
-    const torch::Tensor classWeights = torch::tensor(
-        {n / (2.0 * std::max(1.0, n - ones)), n / (2.0 * std::max(1.0, ones))}, torch::kFloat32);
-
-    const auto augment = [&](const torch::Tensor& clean) {
-        torch::Tensor noisy = clean;
-        if (options.noiseStd > 0.0) {
-            noisy = noisy + options.noiseStd * torch::randn_like(clean);
-        }
-        if (options.channelDropout > 0.0) {
-            const torch::Tensor keep =
-                (torch::rand({clean.size(0), clean.size(1), 1, 1}) >= options.channelDropout)
-                    .to(torch::kFloat32);
-            noisy = noisy * keep;
-        }
-        return noisy;
-    };
+    const torch::Tensor classWeights = detail::balancedClassWeights(y);
 
     const auto runEpoch = [&](const torch::Tensor& inputs, const torch::Tensor& labels,
                               bool supervised, double& mseOut, double& ceOut) {
         model->train();
         const std::int64_t count = inputs.size(0);
-        std::vector<std::int64_t> order(static_cast<std::size_t>(count));
-        for (std::int64_t i = 0; i < count; ++i) {
-            order[static_cast<std::size_t>(i)] = i;
-        }
-        rng.shuffle(order);
         double mseSum = 0.0;
         double ceSum = 0.0;
         std::int64_t seen = 0;
-        for (std::int64_t first = 0; first < count; first += options.batchSize) {
-            const std::int64_t size = std::min<std::int64_t>(options.batchSize, count - first);
-            if (size < 2) {
-                break; // BatchNorm needs two samples
-            }
-            const torch::Tensor index =
-                torch::from_blob(order.data() + first, {size}, torch::kInt64).clone();
+        for (const torch::Tensor& index : detail::shuffledBatches(count, options.batchSize, rng)) {
+            const std::int64_t size = index.size(0);
             const torch::Tensor clean = inputs.index_select(0, index);
-            const torch::Tensor z = model->encode(augment(clean));
+            const torch::Tensor z = model->encode(detail::augmentBatch(clean, options));
             const torch::Tensor mse = F::mse_loss(model->decode(z), clean);
             torch::Tensor loss = mse;
             torch::Tensor ce;
@@ -216,7 +187,7 @@ Result<TrainOutcome> trainCae(const WindowDataset& dataset, const std::vector<st
             mseSum += mse.item<double>() * static_cast<double>(size);
             seen += size;
             if (progress.onBatch) {
-                progress.onBatch(static_cast<double>(first + size) / static_cast<double>(count));
+                progress.onBatch(static_cast<double>(seen) / static_cast<double>(count));
             }
         }
         mseOut = seen > 0 ? mseSum / static_cast<double>(seen) : 0.0;
@@ -245,10 +216,7 @@ Result<TrainOutcome> trainCae(const WindowDataset& dataset, const std::vector<st
         }
     }
 
-    Snapshot best;
-    best.take(*model);
-    double bestLoss = std::numeric_limits<double>::infinity();
-    int sinceBest = 0;
+    detail::BestEpoch best(*model);
     for (int e = 0; e < options.epochs; ++e) {
         EpochReport report;
         report.epoch = ++epochIndex;
@@ -265,24 +233,16 @@ Result<TrainOutcome> trainCae(const WindowDataset& dataset, const std::vector<st
                     .item<double>();
             report.validationAccuracy =
                 logits.argmax(1).eq(yv).to(torch::kFloat64).mean().item<double>();
-            const double loss = report.validationMse + options.lambda * report.validationCe;
-            if (loss < bestLoss - 1e-6) {
-                bestLoss = loss;
-                best.take(*model);
-                outcome.bestEpoch = e + 1;
-                sinceBest = 0;
-                report.improved = true;
-            } else {
-                ++sinceBest;
-            }
+            report.improved = best.offer(
+                *model, e + 1, report.validationMse + options.lambda * report.validationCe);
         } else {
-            best.take(*model);
-            outcome.bestEpoch = e + 1;
+            best.keep(*model, e + 1);
             report.improved = true;
         }
+        outcome.bestEpoch = best.epoch();
         report.elapsedSec = elapsed();
         const int remainingEpochs =
-            std::min(totalEpochs - epochIndex, options.patience - sinceBest);
+            std::min(totalEpochs - epochIndex, options.patience - best.sinceBest());
         report.remainingSec =
             report.elapsedSec / epochIndex *
             std::max(0, xv.defined() ? remainingEpochs : totalEpochs - epochIndex);
@@ -290,13 +250,13 @@ Result<TrainOutcome> trainCae(const WindowDataset& dataset, const std::vector<st
             progress.onEpoch(report);
         }
         outcome.epochsRun = e + 1;
-        if (xv.defined() && sinceBest >= options.patience) {
+        if (xv.defined() && best.sinceBest() >= options.patience) {
             break;
         }
     }
     best.restore(*model);
     model->eval();
-    outcome.bestValidationLoss = bestLoss;
+    outcome.bestValidationLoss = best.loss();
     outcome.seconds = elapsed();
     return outcome;
 }

@@ -126,53 +126,22 @@ Result<ShallowOutcome> trainShallow(const WindowDataset& dataset,
     const torch::Tensor xv = validation.empty() ? torch::Tensor() : toTensor(dataset, validation);
     const torch::Tensor yv =
         validation.empty() ? torch::Tensor() : detail::labelTensor(dataset, validation);
-    // Balanced cross-entropy: weight n / (2 n_k), as for the CAE.
-    const double ones = y.sum().item<double>();
-    const double n = static_cast<double>(train.size());
-    const torch::Tensor classWeights = torch::tensor(
-        {n / (2.0 * std::max(1.0, n - ones)), n / (2.0 * std::max(1.0, ones))}, torch::kFloat32);
-    const auto ceOptions = F::CrossEntropyFuncOptions().weight(classWeights);
+    const auto ceOptions =
+        F::CrossEntropyFuncOptions().weight(detail::balancedClassWeights(y)); // as for the CAE
 
-    const auto augment = [&](const torch::Tensor& clean) {
-        torch::Tensor noisy = clean;
-        if (options.noiseStd > 0.0) {
-            noisy = noisy + options.noiseStd * torch::randn_like(clean);
-        }
-        if (options.channelDropout > 0.0) {
-            const torch::Tensor keep =
-                (torch::rand({clean.size(0), clean.size(1), 1, 1}) >= options.channelDropout)
-                    .to(torch::kFloat32);
-            noisy = noisy * keep;
-        }
-        return noisy;
-    };
-
-    detail::Snapshot best;
-    best.take(*model);
-    double bestLoss = std::numeric_limits<double>::infinity();
-    int sinceBest = 0;
+    detail::BestEpoch best(*model);
     const std::int64_t count = x.size(0);
     for (int e = 0; e < options.epochs; ++e) {
         EpochReport report;
         report.epoch = e + 1;
         report.epochs = options.epochs;
         model->train();
-        std::vector<std::int64_t> order(static_cast<std::size_t>(count));
-        for (std::int64_t i = 0; i < count; ++i) {
-            order[static_cast<std::size_t>(i)] = i;
-        }
-        rng.shuffle(order);
         double ceSum = 0.0;
         std::int64_t seen = 0;
-        for (std::int64_t first = 0; first < count; first += options.batchSize) {
-            const std::int64_t size = std::min<std::int64_t>(options.batchSize, count - first);
-            if (size < 2) {
-                break; // BatchNorm needs two samples
-            }
-            const torch::Tensor index =
-                torch::from_blob(order.data() + first, {size}, torch::kInt64).clone();
-            const torch::Tensor logits =
-                model->classify(model->encode(augment(x.index_select(0, index))));
+        for (const torch::Tensor& index : detail::shuffledBatches(count, options.batchSize, rng)) {
+            const std::int64_t size = index.size(0);
+            const torch::Tensor logits = model->classify(
+                model->encode(detail::augmentBatch(x.index_select(0, index), options)));
             const torch::Tensor ce = F::cross_entropy(logits, y.index_select(0, index), ceOptions);
             optimiser.zero_grad();
             ce.backward();
@@ -180,7 +149,7 @@ Result<ShallowOutcome> trainShallow(const WindowDataset& dataset,
             ceSum += ce.item<double>() * static_cast<double>(size);
             seen += size;
             if (progress.onBatch) {
-                progress.onBatch(static_cast<double>(first + size) / static_cast<double>(count));
+                progress.onBatch(static_cast<double>(seen) / static_cast<double>(count));
             }
         }
         report.trainCe = seen > 0 ? ceSum / static_cast<double>(seen) : 0.0;
@@ -191,36 +160,28 @@ Result<ShallowOutcome> trainShallow(const WindowDataset& dataset,
             report.validationCe = F::cross_entropy(logits, yv, ceOptions).item<double>();
             report.validationAccuracy =
                 logits.argmax(1).eq(yv).to(torch::kFloat64).mean().item<double>();
-            if (report.validationCe < bestLoss - 1e-6) {
-                bestLoss = report.validationCe;
-                best.take(*model);
-                outcome.bestEpoch = e + 1;
-                sinceBest = 0;
-                report.improved = true;
-            } else {
-                ++sinceBest;
-            }
+            report.improved = best.offer(*model, e + 1, report.validationCe);
         } else {
-            best.take(*model);
-            outcome.bestEpoch = e + 1;
+            best.keep(*model, e + 1);
             report.improved = true;
         }
+        outcome.bestEpoch = best.epoch();
         report.elapsedSec = elapsed();
         const int left = options.epochs - (e + 1);
         report.remainingSec =
             report.elapsedSec / (e + 1) *
-            std::max(0, xv.defined() ? std::min(left, options.patience - sinceBest) : left);
+            std::max(0, xv.defined() ? std::min(left, options.patience - best.sinceBest()) : left);
         if (progress.onEpoch) {
             progress.onEpoch(report);
         }
         outcome.epochsRun = e + 1;
-        if (xv.defined() && sinceBest >= options.patience) {
+        if (xv.defined() && best.sinceBest() >= options.patience) {
             break;
         }
     }
     best.restore(*model);
     model->eval();
-    outcome.bestValidationLoss = bestLoss;
+    outcome.bestValidationLoss = best.loss();
     outcome.seconds = elapsed();
     return outcome;
 }

@@ -4,10 +4,13 @@
 
 #include <neurohand/engine/error.h>
 #include <neurohand/engine/model/dataset.h>
+#include <neurohand/trainer/cae.h>
 
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -93,6 +96,87 @@ struct Snapshot {
             b.copy_(values[k++]);
         }
     }
+};
+
+/// Balanced cross-entropy weights n / (2 n_k) for the 0/1 labels `y` (an empty class counts as
+/// one window, so both weights stay finite).
+inline torch::Tensor balancedClassWeights(const torch::Tensor& y) {
+    const double ones = y.sum().item<double>();
+    const double n = static_cast<double>(y.size(0));
+    return torch::tensor({n / (2.0 * std::max(1.0, n - ones)), n / (2.0 * std::max(1.0, ones))},
+                         torch::kFloat32);
+}
+
+/// A training batch as the encoder sees it: Gaussian noise of `options.noiseStd`, then each
+/// channel of each window zeroed with probability `options.channelDropout`. Both encoders draw
+/// in this order, so a seed gives the same run.
+inline torch::Tensor augmentBatch(const torch::Tensor& clean, const TrainOptions& options) {
+    torch::Tensor noisy = clean;
+    if (options.noiseStd > 0.0) {
+        noisy = noisy + options.noiseStd * torch::randn_like(clean);
+    }
+    if (options.channelDropout > 0.0) {
+        const torch::Tensor keep =
+            (torch::rand({clean.size(0), clean.size(1), 1, 1}) >= options.channelDropout)
+                .to(torch::kFloat32);
+        noisy = noisy * keep;
+    }
+    return noisy;
+}
+
+/// One epoch's minibatches: the indices 0..count-1 in `rng`'s shuffled order, cut into batches
+/// of `batchSize`; a last batch of one window is left out (BatchNorm needs two).
+inline std::vector<torch::Tensor> shuffledBatches(std::int64_t count, std::int64_t batchSize,
+                                                  SplitMix64& rng) {
+    std::vector<std::int64_t> order(static_cast<std::size_t>(count));
+    for (std::int64_t i = 0; i < count; ++i) {
+        order[static_cast<std::size_t>(i)] = i;
+    }
+    rng.shuffle(order);
+    std::vector<torch::Tensor> batches;
+    for (std::int64_t first = 0; first < count; first += batchSize) {
+        const std::int64_t size = std::min<std::int64_t>(batchSize, count - first);
+        if (size < 2) {
+            break;
+        }
+        batches.push_back(torch::from_blob(order.data() + first, {size}, torch::kInt64).clone());
+    }
+    return batches;
+}
+
+/// The best epoch by validation loss, kept as a snapshot, and the epochs since it (patience).
+class BestEpoch {
+public:
+    explicit BestEpoch(torch::nn::Module& module) { m_best.take(module); }
+
+    /// Epoch `epoch` (1-based) ended with validation loss `loss`: kept when it beats the best by
+    /// more than 1e-6. Returns whether it was kept.
+    bool offer(torch::nn::Module& module, int epoch, double loss) {
+        if (loss < m_loss - 1e-6) {
+            m_loss = loss;
+            keep(module, epoch);
+            return true;
+        }
+        ++m_since;
+        return false;
+    }
+    /// Without validation windows every epoch is kept.
+    void keep(torch::nn::Module& module, int epoch) {
+        m_best.take(module);
+        m_epoch = epoch;
+        m_since = 0;
+    }
+    void restore(torch::nn::Module& module) const { m_best.restore(module); }
+
+    [[nodiscard]] int epoch() const noexcept { return m_epoch; }
+    [[nodiscard]] double loss() const noexcept { return m_loss; }
+    [[nodiscard]] int sinceBest() const noexcept { return m_since; }
+
+private:
+    Snapshot m_best;
+    double m_loss = std::numeric_limits<double>::infinity();
+    int m_epoch = 0;
+    int m_since = 0;
 };
 
 } // namespace neurohand::trainer::detail

@@ -11,6 +11,7 @@
 #include <neurohand/engine/model/splits.h>
 
 #include <cstddef>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <span>
@@ -44,6 +45,23 @@ struct FoldOutcome {
 inline constexpr const char* kChosenByRecordings = "leave-one-recording-out";
 inline constexpr const char* kChosenByValidation = "validation blocks";
 inline constexpr const char* kChosenByDefault = "default";
+
+/// A classifier fitted on a parameter grid, and how its entry was chosen.
+struct GridFit {
+    std::unique_ptr<Classifier> model;
+    std::string chosenBy; ///< kChosenByRecordings, kChosenByValidation or kChosenByDefault
+    double validationAccuracy = 0.0; ///< 0 without validation windows
+};
+
+/// The one grid search of compare and train: with `fixed`, only that entry (chosen beforehand,
+/// kChosenByRecordings); without validation windows or with a one-entry grid, the first entry
+/// of parameterGrid(kind) that trains (kChosenByDefault); otherwise every entry, keeping the
+/// first with the best accuracy on (valX, valY) (kChosenByValidation). InvalidInput for an
+/// unknown kind, or when no entry trains (with the last error).
+[[nodiscard]] Result<GridFit> fitOnGrid(const std::string& kind, const FeatureMatrix& trainX,
+                                        const std::vector<int>& trainY, const FeatureMatrix& valX,
+                                        const std::vector<int>& valY,
+                                        const std::optional<Params>& fixed = {});
 
 /// Tries every entry of parameterGrid(kind) trained on features.train, keeps the best on
 /// features.validation (ties: the earlier entry), and predicts features.test with it. With

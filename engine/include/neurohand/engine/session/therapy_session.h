@@ -433,6 +433,12 @@ private:
     TherapySession* m_session = nullptr;
 };
 
+/// A trial's result as the session's recording sink receives it: the onset at `startedUtc` +
+/// the trial's onset (an invalid time for an invalid `startedUtc`), decoded and correct only
+/// when the trial had usable decisions. Also what the GUI and the headless demo feed to the
+/// records' per-cue rule (db::cueResults) for a session's own results.
+[[nodiscard]] TrialRecordData toTrialRecordData(const TrialResult& r, const QDateTime& startedUtc);
+
 /// Registers the session's value types for queued signals (called by TherapySession).
 void registerSessionMetaTypes();
 
