@@ -2409,10 +2409,6 @@
         <translation>الاختبار الذاتي</translation>
     </message>
     <message>
-        <source>Checks that this station is fast enough for therapy: signal processing, decision time, saving a trial, the hand&apos;s reply (when one is connected) and the therapy screen, which is shown with simulated signals for a few seconds. The result is kept in the log and the audit log.</source>
-        <translation>يتحقق من أن هذه المحطة سريعة بما يكفي للعلاج: معالجة الإشارة، وزمن القرار، وحفظ المحاولة، واستجابة اليد (عند توصيلها)، وشاشة العلاج التي تُعرض بإشارات محاكاة لبضع ثوانٍ. تُحفظ النتيجة في السجل وسجل التدقيق.</translation>
-    </message>
-    <message>
         <source>Run the self-test</source>
         <translation>تشغيل الاختبار الذاتي</translation>
     </message>
@@ -2439,6 +2435,18 @@
     <message>
         <source>Also say the cue&apos;s words (when a voice is installed)</source>
         <translation>قراءة كلمات الإشارة بصوت مسموع أيضًا (عند توفر صوت مثبّت)</translation>
+    </message>
+    <message>
+        <source>The hand&apos;s safety signal: %1 ms late typically, %2 ms at worst (limit %3 ms; the hand relaxes after 250 ms without it): %4</source>
+        <translation>إشارة أمان اليد: متأخرة %1 مللي ثانية عادةً، و%2 مللي ثانية في أسوأ الأحوال (الحد %3 مللي ثانية؛ ترتخي اليد بعد 250 مللي ثانية من دونها): %4</translation>
+    </message>
+    <message>
+        <source>The hand&apos;s safety signal: could not be measured.</source>
+        <translation>إشارة أمان اليد: تعذّر قياسها.</translation>
+    </message>
+    <message>
+        <source>Checks that this station is fast enough for therapy: signal processing, decision time, saving a trial, the hand&apos;s reply (when one is connected), the hand&apos;s safety signal and the therapy screen, which is shown with simulated signals for a few seconds. The result is kept in the log and the audit log.</source>
+        <translation>يتحقق من أن هذه المحطة سريعة بما يكفي للعلاج: معالجة الإشارة، وزمن القرار، وحفظ المحاولة، واستجابة اليد (عند توصيلها)، وإشارة أمان اليد، وشاشة العلاج التي تُعرض بإشارات محاكاة لبضع ثوانٍ. تُحفظ النتيجة في السجل وسجل التدقيق.</translation>
     </message>
 </context>
 <context>

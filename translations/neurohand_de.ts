@@ -2377,10 +2377,6 @@
         <translation>Selbsttest</translation>
     </message>
     <message>
-        <source>Checks that this station is fast enough for therapy: signal processing, decision time, saving a trial, the hand&apos;s reply (when one is connected) and the therapy screen, which is shown with simulated signals for a few seconds. The result is kept in the log and the audit log.</source>
-        <translation>Prüft, ob diese Station schnell genug für die Therapie ist: Signalverarbeitung, Entscheidungszeit, Speichern eines Durchgangs, die Antwort der Hand (wenn eine angeschlossen ist) und der Therapiebildschirm, der einige Sekunden lang mit simulierten Signalen gezeigt wird. Das Ergebnis wird im Protokoll und im Prüfprotokoll festgehalten.</translation>
-    </message>
-    <message>
         <source>Run the self-test</source>
         <translation>Selbsttest starten</translation>
     </message>
@@ -2407,6 +2403,18 @@
     <message>
         <source>Also say the cue&apos;s words (when a voice is installed)</source>
         <translation>Auch die Worte des Signals sprechen (wenn eine Stimme installiert ist)</translation>
+    </message>
+    <message>
+        <source>The hand&apos;s safety signal: %1 ms late typically, %2 ms at worst (limit %3 ms; the hand relaxes after 250 ms without it): %4</source>
+        <translation>Sicherheitssignal der Hand: typischerweise %1 ms verspätet, höchstens %2 ms (Grenze %3 ms; ohne das Signal entspannt sich die Hand nach 250 ms): %4</translation>
+    </message>
+    <message>
+        <source>The hand&apos;s safety signal: could not be measured.</source>
+        <translation>Sicherheitssignal der Hand: konnte nicht gemessen werden.</translation>
+    </message>
+    <message>
+        <source>Checks that this station is fast enough for therapy: signal processing, decision time, saving a trial, the hand&apos;s reply (when one is connected), the hand&apos;s safety signal and the therapy screen, which is shown with simulated signals for a few seconds. The result is kept in the log and the audit log.</source>
+        <translation>Prüft, ob diese Station schnell genug für die Therapie ist: Signalverarbeitung, Entscheidungszeit, Speichern eines Durchgangs, die Antwort der Hand (wenn eine angeschlossen ist), das Sicherheitssignal der Hand und der Therapiebildschirm, der einige Sekunden lang mit simulierten Signalen gezeigt wird. Das Ergebnis wird im Protokoll und im Prüfprotokoll festgehalten.</translation>
     </message>
 </context>
 <context>

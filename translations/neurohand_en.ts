@@ -2377,10 +2377,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Checks that this station is fast enough for therapy: signal processing, decision time, saving a trial, the hand&apos;s reply (when one is connected) and the therapy screen, which is shown with simulated signals for a few seconds. The result is kept in the log and the audit log.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Run the self-test</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2406,6 +2402,18 @@
     </message>
     <message>
         <source>Also say the cue&apos;s words (when a voice is installed)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The hand&apos;s safety signal: %1 ms late typically, %2 ms at worst (limit %3 ms; the hand relaxes after 250 ms without it): %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The hand&apos;s safety signal: could not be measured.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Checks that this station is fast enough for therapy: signal processing, decision time, saving a trial, the hand&apos;s reply (when one is connected), the hand&apos;s safety signal and the therapy screen, which is shown with simulated signals for a few seconds. The result is kept in the log and the audit log.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

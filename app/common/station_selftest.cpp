@@ -11,6 +11,7 @@
 #include <neurohand/engine/realtime/decoder_engine.h>
 #include <neurohand/engine/realtime/latency_stats.h>
 #include <neurohand/engine/realtime/simulated_headset.h>
+#include <neurohand/engine/thread_priority.h>
 
 #include <QCoreApplication>
 #include <QDateTime>
@@ -29,6 +30,8 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <thread>
+#include <vector>
 
 Q_LOGGING_CATEGORY(lcSelfTest, "neurohand.selftest")
 
@@ -357,6 +360,62 @@ SelfTestItem measureHand(const SelfTestOptions& options) {
     return item;
 }
 
+/// A thread set up like the session's hand link thread (the same real-time priority asked for)
+/// sleeps to 10-ms deadlines for `seconds`; how late it wakes is how late a heartbeat can be.
+SelfTestItem measureLinkTimer(double seconds) {
+    SelfTestItem item;
+    item.key = QStringLiteral("link-timer");
+    item.unit = QStringLiteral("ms");
+    item.budget = kLinkTimerWorstBudgetMs;
+    const int priority = engine::ExoControllerOptions{}.linkRealtimePriority;
+    engine::RealtimePriority granted;
+    std::vector<double> lateMs;
+    std::thread probe([&] {
+        if (priority > 0) {
+            granted = engine::requestRealtimePriority(priority);
+        }
+        constexpr auto kPeriod = std::chrono::milliseconds(10);
+        const auto count = static_cast<int>(std::max(1.0, seconds * 100.0));
+        lateMs.reserve(static_cast<std::size_t>(count));
+        auto deadline = Clock::now() + kPeriod;
+        for (int i = 0; i < count; ++i) {
+            std::this_thread::sleep_until(deadline);
+            lateMs.push_back(msSince(deadline));
+            deadline += kPeriod;
+            if (deadline < Clock::now()) {
+                deadline = Clock::now() + kPeriod; // like a timer: no burst to catch up
+            }
+        }
+    });
+    probe.join();
+    std::sort(lateMs.begin(), lateMs.end());
+    const auto at = [&](double q) {
+        return lateMs[std::min(lateMs.size() - 1,
+                               static_cast<std::size_t>(q * static_cast<double>(lateMs.size())))];
+    };
+    item.samples = static_cast<int>(lateMs.size());
+    item.value = lateMs.back();
+    item.p50 = at(0.5);
+    item.status = against(item.value, item.budget);
+    const QString scheduling =
+        priority <= 0 ? QStringLiteral("normal scheduling (no real-time priority configured)")
+        : granted.granted
+            ? QStringLiteral("SCHED_RR %1 granted, as a session's link thread gets it")
+                  .arg(priority)
+            : QStringLiteral("SCHED_RR %1 refused, so a session's link thread runs at normal "
+                             "priority: %2")
+                  .arg(priority)
+                  .arg(QString::fromStdString(granted.detail));
+    item.detail = QStringLiteral("%1 wake-ups of a 10-ms timer on a thread like the hand's link "
+                                 "thread (%2): median %3 ms late, P95 %4 ms, worst %5 ms")
+                      .arg(item.samples)
+                      .arg(scheduling)
+                      .arg(item.p50, 0, 'f', 2)
+                      .arg(at(0.95), 0, 'f', 2)
+                      .arg(item.value, 0, 'f', 2);
+    return item;
+}
+
 SelfTestItem screenItem(const SelfTestOptions& options) {
     SelfTestItem item;
     item.key = QStringLiteral("gui");
@@ -395,6 +454,9 @@ QString itemName(const QString& key) {
     }
     if (key == QLatin1String("hand-round-trip")) {
         return QStringLiteral("hand round trip P95");
+    }
+    if (key == QLatin1String("link-timer")) {
+        return QStringLiteral("hand link timer, worst lateness");
     }
     return QStringLiteral("therapy screen CPU");
 }
@@ -486,6 +548,7 @@ SelfTestReport runStationSelfTest(const SelfTestOptions& options) {
         }
         report.items.push_back(measureWrites(std::max(1, options.writes)));
         report.items.push_back(measureHand(options));
+        report.items.push_back(measureLinkTimer(options.linkTimerSec));
     } catch (const std::exception& e) {
         SelfTestItem item;
         item.key = QStringLiteral("internal");

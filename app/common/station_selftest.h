@@ -27,10 +27,11 @@ struct ScreenMeasurement {
 /// One measurement of the station self-test against its budget.
 struct SelfTestItem {
     enum class Status { Pass, Fail, Skipped, NotMeasured };
-    QString key;        ///< "preprocessing", "decision", "database-write", "hand-round-trip", "gui"
-    QString unit;       ///< of value and budget: "ms", "ms/s", "%"
-    double value = 0.0; ///< the figure compared with the budget (a P95 where there is one)
-    double p50 = 0.0;   ///< median, where a distribution was measured (else = value)
+    QString key;         ///< "preprocessing", "decision", "database-write", "hand-round-trip",
+                         ///< "link-timer", "gui"
+    QString unit;        ///< of value and budget: "ms", "ms/s", "%"
+    double value = 0.0;  ///< the figure compared with the budget (a P95 where there is one)
+    double p50 = 0.0;    ///< median, where a distribution was measured (else = value)
     double budget = 0.0; ///< value must be ≤ budget
     int samples = 0;     ///< how many measurements value and p50 come from
     Status status = Status::NotMeasured;
@@ -62,6 +63,9 @@ struct SelfTestOptions {
     double eegSec = 60.0; ///< simulated EEG pushed through preprocessing and the decoder
     int writes = 40;      ///< trials written to a temporary SQLite file
     int roundTrips = 20;  ///< SET_MODE idle → ACK round trips to the hand
+    /// How long a thread set up like the hand's link thread (its real-time priority asked for
+    /// as a session asks) measures how late its 10-ms timer wakes it.
+    double linkTimerSec = 2.0;
     int exoTimeoutMs = 3000;
     /// The GUI's own measurement of the therapy screen; none: "not measured" with `screenNote`.
     std::optional<ScreenMeasurement> screen;
@@ -76,6 +80,9 @@ inline constexpr double kDecisionP95BudgetMs = 5.0;
 inline constexpr double kWriteP95BudgetMs = 50.0;
 inline constexpr double kHandRoundTripP95BudgetMs = 50.0;
 inline constexpr double kGuiCpuBudgetPercent = 25.0; ///< of one core
+/// Worst lateness of the link thread's timer: a heartbeat (every 50 ms) that late leaves the
+/// device 100 ms of its 250-ms watchdog.
+inline constexpr double kLinkTimerWorstBudgetMs = 100.0;
 
 /// Runs every measurement on the calling thread (it spins local event loops for the hand, so
 /// the thread needs no running loop of its own) and returns the report. Blocks for a few

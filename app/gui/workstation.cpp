@@ -696,6 +696,8 @@ ui::SelfTestLine toLine(const SelfTestItem& item) {
         line.kind = ui::SelfTestLine::Kind::DatabaseWrite;
     } else if (item.key == QLatin1String("hand-round-trip")) {
         line.kind = ui::SelfTestLine::Kind::HandRoundTrip;
+    } else if (item.key == QLatin1String("link-timer")) {
+        line.kind = ui::SelfTestLine::Kind::LinkTimer;
     } else {
         line.kind = ui::SelfTestLine::Kind::Screen;
     }

@@ -214,8 +214,8 @@ TEST(CliSelfTest, WritesEveryMeasurementWithItsBudgetAndVerdictToJsonAndTheAudit
             items.insert(value.toObject().value(QStringLiteral("key")).toString(),
                          value.toObject());
         }
-        for (const char* key :
-             {"preprocessing", "decision", "database-write", "hand-round-trip", "gui"}) {
+        for (const char* key : {"preprocessing", "decision", "database-write", "hand-round-trip",
+                                "link-timer", "gui"}) {
             SCOPED_TRACE(key);
             ASSERT_TRUE(items.contains(QString::fromLatin1(key))) << r.out.toStdString();
             const QJsonObject item = items.value(QString::fromLatin1(key));
@@ -235,7 +235,7 @@ TEST(CliSelfTest, WritesEveryMeasurementWithItsBudgetAndVerdictToJsonAndTheAudit
         }
         // Measured wherever the machine allows it; the hand only when one is given; the
         // screen never headless.
-        for (const char* key : {"preprocessing", "decision", "database-write"}) {
+        for (const char* key : {"preprocessing", "decision", "database-write", "link-timer"}) {
             const QString status =
                 items.value(QString::fromLatin1(key)).value(QStringLiteral("status")).toString();
             EXPECT_TRUE(status == QLatin1String("pass") || status == QLatin1String("fail")) << key;

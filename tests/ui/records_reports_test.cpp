@@ -844,21 +844,25 @@ void RecordsReportsTest::settingsRunTheSelfTestAndShowItsResultInPlainWords() {
                                {Line::Kind::Decision, Line::Status::Pass, 2.3, 1.1, 5.0},
                                {Line::Kind::DatabaseWrite, Line::Status::Fail, 80.0, 60.0, 50.0},
                                {Line::Kind::HandRoundTrip, Line::Status::Skipped, 0.0, 0.0, 50.0},
+                               {Line::Kind::LinkTimer, Line::Status::Pass, 4.6, 0.1, 100.0},
                                {Line::Kind::Screen, Line::Status::Pass, 11.6, 3.2, 25.0}};
     page->showSelfTestResult(lines, false, QStringLiteral("Not in the audit log: test."));
     QVERIFY(run->isEnabled());
     const QStringList shown = result->text().split(QLatin1Char('\n'));
-    QCOMPARE(shown.size(), 7);
+    QCOMPARE(shown.size(), 8);
     QCOMPARE(shown.at(1), QStringLiteral("Decision time: 1.1 ms typically, 2.3 ms or less for "
                                          "95 % of decisions (limit 5.0 ms): OK"));
     QVERIFY2(shown.at(2).endsWith(QStringLiteral("(limit 50 ms): too slow")),
              qPrintable(shown.at(2)));
     QCOMPARE(shown.at(3), QStringLiteral("The hand's reply: not tested, no hand is connected to "
                                          "this station."));
-    QVERIFY2(shown.at(4).startsWith(QStringLiteral("Therapy screen: 12 % of one processor core")),
-             qPrintable(shown.at(4)));
-    QVERIFY(shown.at(5).startsWith(QStringLiteral("This station does not meet every limit")));
-    QCOMPARE(shown.at(6), QStringLiteral("Not in the audit log: test."));
+    QCOMPARE(shown.at(4), QStringLiteral("The hand's safety signal: 0.1 ms late typically, 4.6 "
+                                         "ms at worst (limit 100 ms; the hand relaxes after 250 "
+                                         "ms without it): OK"));
+    QVERIFY2(shown.at(5).startsWith(QStringLiteral("Therapy screen: 12 % of one processor core")),
+             qPrintable(shown.at(5)));
+    QVERIFY(shown.at(6).startsWith(QStringLiteral("This station does not meet every limit")));
+    QCOMPARE(shown.at(7), QStringLiteral("Not in the audit log: test."));
     // Every line is readable at 1024x600: the result lies inside the page.
     QApplication::processEvents();
     const QRect inPage(result->mapTo(page, QPoint(0, 0)), result->size());

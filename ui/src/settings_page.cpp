@@ -469,6 +469,13 @@ void SettingsPage::showSelfTestText() {
                 out << tr("The hand's reply: not tested, no hand is connected to this station.");
             }
             break;
+        case SelfTestLine::Kind::LinkTimer:
+            out << (measured ? tr("The hand's safety signal: %1 ms late typically, %2 ms at "
+                                  "worst (limit %3 ms; the hand relaxes after 250 ms without "
+                                  "it): %4")
+                                   .arg(ms(line.p50), ms(line.value), ms(line.budget), verdict)
+                             : tr("The hand's safety signal: could not be measured."));
+            break;
         case SelfTestLine::Kind::Screen:
             out << (measured ? tr("Therapy screen: %1 % of one processor core, %2 ms per picture "
                                   "(limit %3 %): %4")
@@ -519,9 +526,9 @@ void SettingsPage::retranslate() {
     m_tabs->setTabText(4, tr("Self-test"));
     m_selfTestIntro->setText(
         tr("Checks that this station is fast enough for therapy: signal processing, decision "
-           "time, saving a trial, the hand's reply (when one is connected) and the therapy "
-           "screen, which is shown with simulated signals for a few seconds. The result is "
-           "kept in the log and the audit log."));
+           "time, saving a trial, the hand's reply (when one is connected), the hand's safety "
+           "signal and the therapy screen, which is shown with simulated signals for a few "
+           "seconds. The result is kept in the log and the audit log."));
     m_selfTest->setText(tr("Run the self-test"));
     showSelfTestText();
     m_headsetsTitle->setText(tr("Headsets found"));

@@ -25,7 +25,7 @@ namespace neurohand::ui {
 
 /// One measurement of the station self-test, as the Settings page shows it.
 struct SelfTestLine {
-    enum class Kind { Preprocessing, Decision, DatabaseWrite, HandRoundTrip, Screen };
+    enum class Kind { Preprocessing, Decision, DatabaseWrite, HandRoundTrip, LinkTimer, Screen };
     enum class Status { Pass, Fail, Skipped, NotMeasured };
     Kind kind = Kind::Preprocessing;
     Status status = Status::NotMeasured;
