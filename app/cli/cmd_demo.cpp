@@ -68,7 +68,7 @@ struct DemoOptions {
     /// powered at the open angle (the simulated hand needs no confirmation).
     bool handOpenConfirmed = false;
     /// SCHED_RR priority asked for the hand's link thread (0 = normal scheduling).
-    int linkPriority = ExoControllerOptions{}.linkRealtimePriority;
+    int linkPriority = kLinkRealtimePriority;
 };
 
 /// The patient the headless demo records its sessions under.
@@ -165,7 +165,7 @@ public:
             return app::createSource(m_registry, key);
         };
         devices.makeExoLink = [port = m_options.exo] { return makeExoLink(port); };
-        devices.exoOptions.linkRealtimePriority = m_options.linkPriority;
+        devices.linkRealtimePriority = m_options.linkPriority;
 
         m_thread = std::make_unique<TherapySessionThread>(std::move(plan), std::move(devices),
                                                           std::move(sink));
@@ -635,8 +635,8 @@ int runDemo(const QStringList& arguments) {
         QStringLiteral("SCHED_RR priority the hand's link thread asks for, so that a loaded "
                        "station does not delay its heartbeat (default %1; 0 = normal "
                        "scheduling). Refused without the real-time limit: then the log says so.")
-            .arg(ExoControllerOptions{}.linkRealtimePriority),
-        QStringLiteral("N"), QString::number(ExoControllerOptions{}.linkRealtimePriority));
+            .arg(kLinkRealtimePriority),
+        QStringLiteral("N"), QString::number(kLinkRealtimePriority));
     parser.addOptions({minutesOpt, trialsOpt, restOpt, moveOpt, seedOpt, bundleOpt, dbOpt,
                        calibrateOpt, classifierOpt, noIcaOpt, decodersOpt, scoreDelayOpt, exoOpt,
                        headsetOpt, modeOpt, clearOpt, handOpenOpt, priorityOpt});

@@ -367,7 +367,7 @@ SelfTestItem measureLinkTimer(double seconds) {
     item.key = QStringLiteral("link-timer");
     item.unit = QStringLiteral("ms");
     item.budget = kLinkTimerWorstBudgetMs;
-    const int priority = engine::ExoControllerOptions{}.linkRealtimePriority;
+    const int priority = engine::kLinkRealtimePriority;
     engine::RealtimePriority granted;
     std::vector<double> lateMs;
     std::thread probe([&] {

@@ -345,7 +345,7 @@ void TherapySession::doStart() {
                     m_pendingCommandSampleNs = 0;
                 }
             });
-    if (const int priority = m_devices.exoOptions.linkRealtimePriority; priority > 0) {
+    if (const int priority = m_devices.linkRealtimePriority; priority > 0) {
         // QThread::started is emitted in the new thread: the request is made by the link thread
         // for itself, before its event loop runs.
         connect(
@@ -550,9 +550,14 @@ void TherapySession::onExoFaults(std::uint16_t previous, std::uint16_t current) 
         recordExo(QStringLiteral("fault"),
                   QStringLiteral("%1 (%2)").arg(hex16(fresh), faultNames(fresh)));
         if ((fresh & exo::kBlockingFaults) != 0) {
+            // A watchdog trip relaxes the hand to open, still powered; the others stop it where
+            // it is, unpowered (docs/exo-protocol.md, fault bits).
+            const bool relaxed = (fresh & exo::kBlockingFaults & ~exo::kFaultWatchdog) == 0;
             raise(NoticeKind::HandFault,
-                  QStringLiteral("the hand reports %1; it stopped and waits for the therapist")
-                      .arg(faultNames(fresh)),
+                  QStringLiteral("the hand reports %1; %2 and waits for the therapist")
+                      .arg(faultNames(fresh),
+                           relaxed ? QStringLiteral("it relaxed to open")
+                                   : QStringLiteral("it stopped where it was, unpowered")),
                   current, true);
         }
     }
@@ -566,8 +571,7 @@ void TherapySession::onExoRestarted(const QString& reason) {
     recordExo(QStringLiteral("restart"), reason);
     m_powerOnPending = false;
     m_modePending = false;
-    raise(NoticeKind::HandRestarted,
-          QStringLiteral("the hand controller restarted (%1)").arg(reason), m_hand.faults, true);
+    raise(NoticeKind::HandRestarted, reason, m_hand.faults, true); // names the reset cause
 }
 
 void TherapySession::onExoLost(const QString& reason) {

@@ -35,6 +35,10 @@ public:
                                                                     0, 0, 0, 0, 0, 0, 0, 0, 0,
                                                                     0, 0, 0, 0, 0, 0})
         : m_reply(std::move(reply)) {}
+    /// Also answers every HEARTBEAT with a STATUS of this payload.
+    FixedHelloReplyLink(std::vector<std::uint8_t> reply, std::vector<std::uint8_t> status)
+        : m_reply(std::move(reply))
+        , m_status(std::move(status)) {}
     Result<void> open() override {
         m_open = true;
         return {};
@@ -46,14 +50,22 @@ public:
             reinterpret_cast<const std::uint8_t*>(bytes.constData()),
             static_cast<std::size_t>(bytes.size()),
             [this](exo::ParseStatus s, const exo::Frame& f) {
-                if (s != exo::ParseStatus::Frame ||
-                    f.command != static_cast<std::uint8_t>(exo::Command::Hello)) {
+                if (s != exo::ParseStatus::Frame) {
                     return;
                 }
+                const bool hello = f.command == static_cast<std::uint8_t>(exo::Command::Hello);
+                const bool heartbeat =
+                    f.command == static_cast<std::uint8_t>(exo::Command::Heartbeat);
+                if (!hello && !(heartbeat && !m_status.empty())) {
+                    return;
+                }
+                const auto& payload = hello ? m_reply : m_status;
                 std::uint8_t frame[exo::kMaxFrameSize];
                 const auto n =
-                    exo::encodeFrame(f.seq, static_cast<std::uint8_t>(exo::Command::HelloReply),
-                                     m_reply.data(), m_reply.size(), frame, sizeof frame);
+                    exo::encodeFrame(f.seq,
+                                     static_cast<std::uint8_t>(hello ? exo::Command::HelloReply
+                                                                     : exo::Command::Status),
+                                     payload.data(), payload.size(), frame, sizeof frame);
                 const QByteArray out(reinterpret_cast<const char*>(frame),
                                      static_cast<qsizetype>(n));
                 QMetaObject::invokeMethod(
@@ -65,6 +77,7 @@ public:
 
 private:
     std::vector<std::uint8_t> m_reply;
+    std::vector<std::uint8_t> m_status;
     exo::FrameParser m_parser;
     bool m_open = false;
 };
@@ -109,6 +122,22 @@ TEST(SimulatedExo, AnIncompatibleHelloReplyIsRefusedNamingWhatDoesNotFit) {
     reply.resize(40); // neither version 1's 33 bytes nor version 2's 45
     detail = connectFailure(std::make_unique<FixedHelloReplyLink>(reply));
     EXPECT_NE(detail.find("HELLO_REPLY of 40 bytes; protocol version 2 has 45"), std::string::npos)
+        << detail;
+}
+
+TEST(SimulatedExo, ADeviceWhoseStatusCannotBeReadIsRefusedNamingTheField) {
+    // Not "no HELLO reply": the device answers, but with a motion value protocol 2 lacks.
+    exo::DeviceInfo info;
+    std::vector<std::uint8_t> reply(exo::kDeviceInfoSize);
+    exo::encodeDeviceInfo(info, reply.data());
+    exo::DeviceStatus status;
+    status.boot = info.boot;
+    std::vector<std::uint8_t> bytes(exo::kStatusSize);
+    exo::encodeStatus(status, bytes.data());
+    bytes[23] = 5;
+    const auto detail = connectFailure(std::make_unique<FixedHelloReplyLink>(reply, bytes));
+    EXPECT_NE(detail.find("STATUS frames this host cannot read (motion 5 at offset 23"),
+              std::string::npos)
         << detail;
 }
 

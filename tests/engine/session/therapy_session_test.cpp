@@ -309,7 +309,7 @@ TEST(TherapySession, TheLinkThreadRunsAtRealTimePriorityWhenTheStationGrantsIt) 
     for (const int priority : {10, 0}) {
         SCOPED_TRACE(priority);
         Rig rig(TherapyMode::Active, false);
-        rig.devices.exoOptions.linkRealtimePriority = priority;
+        rig.devices.linkRealtimePriority = priority;
         rig.start();
         rig.reachElectrodeCheck();
         const auto [policy, level] = schedulingOfThread("exo-link");

@@ -14,6 +14,10 @@ struct RealtimePriority {
     std::string detail;   ///< when refused: why, and how a station grants it
 };
 
+/// The SCHED_RR priority a therapy session asks for its hand link thread, and the station
+/// self-test for its probe of that thread (SessionDevices::linkRealtimePriority).
+inline constexpr int kLinkRealtimePriority = 10;
+
 /// Lowest and highest priority requestRealtimePriority() accepts (Linux SCHED_RR: 1..99).
 inline constexpr int kMinRealtimePriority = 1;
 inline constexpr int kMaxRealtimePriority = 99;

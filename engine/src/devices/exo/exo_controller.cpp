@@ -43,6 +43,27 @@ Error nackError(std::uint8_t command, std::uint8_t code) {
                      exo::nackName(code)};
 }
 
+/// Why a STATUS payload does not decode, naming the field: a device that sends values this host
+/// cannot read is not silently taken for a silent one.
+std::string statusProblem(const std::uint8_t* payload, std::size_t size) {
+    if (size != exo::kStatusSize) {
+        return std::to_string(size) + " bytes, protocol version 2 has " +
+               std::to_string(exo::kStatusSize);
+    }
+    const std::pair<std::size_t, const char*> fields[] = {
+        {22, "mode"}, {23, "motion"}, {29, "heartbeat flag"}, {39, "HELLO flag"}};
+    const std::uint8_t limits[] = {static_cast<std::uint8_t>(exo::DeviceMode::AssistAsNeeded),
+                                   static_cast<std::uint8_t>(exo::MotionState::Unpowered), 1, 1};
+    for (std::size_t k = 0; k < std::size(fields); ++k) {
+        if (payload[fields[k].first] > limits[k]) {
+            return std::string(fields[k].second) + " " + std::to_string(payload[fields[k].first]) +
+                   " at offset " + std::to_string(fields[k].first) + " (at most " +
+                   std::to_string(limits[k]) + ")";
+        }
+    }
+    return "unreadable";
+}
+
 QString restartReason(std::optional<exo::ResetCause> cause) {
     const QString head = QStringLiteral("the hand controller restarted");
     if (!cause) {
@@ -166,6 +187,7 @@ void ExoController::beginHandshake() {
     m_info.reset();
     m_status.reset();
     m_helloAttempts = 0;
+    m_unreadableStatus.clear();
     m_sinceLastFrame.start();
     m_hostStalledMs = 0;
     sendHello();
@@ -367,10 +389,21 @@ void ExoController::onAckTimeout() {
             sendHello();
             return;
         }
-        Q_EMIT connectionFailed(
-            Error{ErrorCode::DeviceTimeout,
-                  "no HELLO reply from " + m_link->description().toStdString()});
-        dropConnection(QStringLiteral("no HELLO reply"));
+        const std::string device = m_link->description().toStdString();
+        if (!m_unreadableStatus.empty()) {
+            Q_EMIT connectionFailed(Error{ErrorCode::InvalidInput,
+                                          device + " sends STATUS frames this host cannot read (" +
+                                              m_unreadableStatus + "): " + kUpdateFirmware});
+            dropConnection(QStringLiteral("unreadable STATUS"));
+        } else if (m_handshakeDone) {
+            Q_EMIT connectionFailed(Error{ErrorCode::DeviceTimeout,
+                                          "no STATUS from " + device + " after its HELLO reply"});
+            dropConnection(QStringLiteral("no STATUS after HELLO"));
+        } else {
+            Q_EMIT connectionFailed(
+                Error{ErrorCode::DeviceTimeout, "no HELLO reply from " + device});
+            dropConnection(QStringLiteral("no HELLO reply"));
+        }
         return;
     }
     if (!m_inFlight) {
@@ -486,7 +519,7 @@ void ExoController::onHelloReply(const exo::Frame& frame) {
                   " fingers; this NeuroHand needs " + std::to_string(exo::kFingerCount);
         }
         Q_EMIT connectionFailed(Error{ErrorCode::InvalidInput, why + ": " + kUpdateFirmware});
-        dropConnection(QStringLiteral("protocol version mismatch"));
+        dropConnection(QStringLiteral("incompatible HELLO_REPLY"));
         return;
     }
     if (m_restartPending || (m_lastBoot && *m_lastBoot != info.boot)) {
@@ -570,6 +603,8 @@ void ExoController::onFrame(const exo::Frame& frame) {
         }
         exo::DeviceStatus status;
         if (!exo::decodeStatus(frame.payload.data(), frame.length, status)) {
+            m_unreadableStatus = statusProblem(frame.payload.data(), frame.length);
+            qCWarning(lcExo) << "unreadable status frame:" << m_unreadableStatus.c_str();
             return;
         }
         if (status.boot != m_info->boot) {
@@ -595,7 +630,8 @@ void ExoController::onFrame(const exo::Frame& frame) {
     case Command::Status: {
         exo::DeviceStatus status;
         if (!exo::decodeStatus(frame.payload.data(), frame.length, status)) {
-            qCWarning(lcExo) << "malformed status frame, length" << frame.length;
+            qCWarning(lcExo) << "unreadable status frame:"
+                             << statusProblem(frame.payload.data(), frame.length).c_str();
             return;
         }
         if (m_info && status.boot != m_info->boot) {

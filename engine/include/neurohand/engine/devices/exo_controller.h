@@ -16,6 +16,7 @@
 #include <deque>
 #include <memory>
 #include <optional>
+#include <string>
 
 namespace neurohand::engine {
 
@@ -28,10 +29,6 @@ struct ExoControllerOptions {
     int linkTimeoutMs = 1000;      ///< no valid frame from the device this long → disconnected
     int reconnectIntervalMs = 500; ///< retry period after a disconnect
     bool autoReconnect = true;
-    /// SCHED_RR priority a therapy session asks for its link thread (requestRealtimePriority),
-    /// so that a loaded host does not delay the heartbeat past the device's watchdog; 0 = normal
-    /// scheduling.
-    int linkRealtimePriority = 10;
 };
 
 /// Counters for diagnostics and tests.
@@ -190,6 +187,7 @@ private:
     std::optional<exo::BootId> m_lastBoot; ///< the device boot this controller last talked to
     std::uint16_t m_lastFaults = 0;        ///< fault bits of the last status (any connection)
     bool m_handshakeDone = false;          ///< HELLO reply of this connection received
+    std::string m_unreadableStatus;        ///< why the last STATUS of this handshake did not decode
     bool m_restartPending = false;         ///< HELLO_REQUIRED seen: report with the reset cause
     std::deque<Pending> m_queue;
     std::optional<Pending> m_inFlight;

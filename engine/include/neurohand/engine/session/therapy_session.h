@@ -10,6 +10,7 @@
 #include <neurohand/engine/realtime/cue_schedule.h>
 #include <neurohand/engine/realtime/trial_tracker.h>
 #include <neurohand/engine/session/recording_sink.h>
+#include <neurohand/engine/thread_priority.h>
 
 #include <QDateTime>
 #include <QElapsedTimer>
@@ -74,6 +75,10 @@ struct SessionDevices {
     std::function<Result<std::unique_ptr<EegSource>>()> makeSource;
     std::function<std::unique_ptr<ExoLink>()> makeExoLink;
     ExoControllerOptions exoOptions;
+    /// SCHED_RR priority the session asks for its hand link thread (requestRealtimePriority),
+    /// so that a loaded station does not delay the heartbeat past the device's watchdog; 0 =
+    /// normal scheduling.
+    int linkRealtimePriority = kLinkRealtimePriority;
     /// The source is the simulated headset: its simulated patient follows the cues.
     bool simulatedPatient = false;
 };
