@@ -447,6 +447,11 @@ Result<Session> SessionRepository::finish(const Actor& actor, RowId sessionId, S
 
 Result<void> SessionRepository::renewLease(RowId sessionId, const QString& holder) {
     const QString what = QStringLiteral("renew the lease of session %1").arg(sessionId);
+    // The renewal every kLeaseRenewInterval also notices a records file that was moved or
+    // replaced while no trial was being written.
+    if (auto inPlace = detail::checkFileInPlace(m_connection, what); !inPlace) {
+        return inPlace;
+    }
     auto serverNow = detail::serverNow(m_connection);
     if (!serverNow) {
         return std::unexpected(serverNow.error());

@@ -5,6 +5,8 @@
 #include <QSqlDriver>
 #include <QTimeZone>
 
+#include <sqlite3.h>
+
 namespace neurohand::db::detail {
 
 namespace {
@@ -16,6 +18,29 @@ constexpr int kSqliteReadOnly = 8;
 constexpr int kSqliteConstraint = 19;
 
 } // namespace
+
+Result<void> checkFileInPlace(const Connection& connection, const QString& what) {
+    if (connection.backend() != Backend::Sqlite) {
+        return {};
+    }
+    const QVariant handle = connection.sql().driver()->handle();
+    if (!handle.isValid() || qstrcmp(handle.typeName(), "sqlite3*") != 0) {
+        return {};
+    }
+    sqlite3* db = *static_cast<sqlite3* const*>(handle.constData());
+    int moved = 0;
+    if (db != nullptr &&
+        sqlite3_file_control(db, "main", SQLITE_FCNTL_HAS_MOVED, &moved) == SQLITE_OK &&
+        moved != 0) {
+        return fail(ErrorCode::Database,
+                    QStringLiteral("%1: %2: the records file was moved, replaced or deleted while "
+                                   "it was open; nothing more is written to it (put it back or "
+                                   "open the records again)")
+                        .arg(connection.location(), what)
+                        .toStdString());
+    }
+    return {};
+}
 
 Error sqlError(const Connection& connection, const QString& what, const QSqlError& error) {
     const QString native = error.nativeErrorCode();
@@ -95,6 +120,9 @@ Result<Transaction> Transaction::begin(const Connection& connection, const QStri
     }
     Transaction transaction(connection, what);
     transaction.m_open = true;
+    if (auto inPlace = checkFileInPlace(connection, what); !inPlace) {
+        return std::unexpected(inPlace.error()); // rolled back by the destructor
+    }
     return transaction;
 }
 
@@ -119,7 +147,8 @@ Result<void> Transaction::commit() {
         return std::unexpected(ok.error());
     }
     m_open = false;
-    return {};
+    // Moved between BEGIN and COMMIT: committed to a file that is gone, so not stored.
+    return checkFileInPlace(m_connection, m_what);
 }
 
 QVariant timeToDb(const QDateTime& time) {

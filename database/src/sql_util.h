@@ -68,6 +68,12 @@ template <class RowFn>
 [[nodiscard]] Result<QSqlQuery> runPlain(const Connection& connection, const QString& sql,
                                          const QString& what);
 
+/// SQLite: Database error when the file this connection has open is no longer the one at its
+/// path (renamed, deleted or replaced by another file: SQLITE_FCNTL_HAS_MOVED): writes would go
+/// to a file nobody reads again, and a -wal left behind could be applied to the new file. Every
+/// write transaction checks it after BEGIN and after COMMIT. Nothing to check on PostgreSQL.
+[[nodiscard]] Result<void> checkFileInPlace(const Connection& connection, const QString& what);
+
 /// A write transaction: BEGIN IMMEDIATE on SQLite (takes the write lock up front so that two
 /// writers never deadlock), BEGIN on PostgreSQL. Rolls back unless commit() succeeded.
 class Transaction {

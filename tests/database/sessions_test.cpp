@@ -3,6 +3,7 @@
 
 #include <neurohand/db/repositories.h>
 
+#include <QFile>
 #include <QJsonObject>
 #include <QSqlQuery>
 
@@ -53,6 +54,33 @@ TrialRecord sampleTrial(RowId session, int index) {
     t.correct = false;
     t.gateReasons = {QStringLiteral("artifact"), QStringLiteral("contact")};
     return t;
+}
+
+TEST_P(Sessions, AReplacedOrMovedRecordsFileRefusesEveryWriteInsteadOfLosingIt) {
+    if (GetParam() != TestBackend::Sqlite) {
+        GTEST_SKIP() << "a file of its own only on SQLite";
+    }
+    SessionRepository repo(m_connection, QStringLiteral("station-a"));
+    auto session = repo.begin(actor, startOf());
+    ASSERT_TRUE(session.has_value()) << session.error().message();
+    ASSERT_TRUE(repo.addTrial(actor, sampleTrial(session->id, 0)).has_value());
+    // Another program moves the live file away and puts another in its place.
+    const QString path = m_dir.filePath(QStringLiteral("records.sqlite"));
+    const QString aside = m_dir.filePath(QStringLiteral("moved.sqlite"));
+    ASSERT_TRUE(QFile::rename(path, aside));
+    ASSERT_TRUE(QFile::copy(aside, path));
+    auto lost = repo.addTrial(actor, sampleTrial(session->id, 1));
+    ASSERT_FALSE(lost.has_value()) << "a trial was reported stored in a file that is gone";
+    EXPECT_EQ(lost.error().code, ErrorCode::Database);
+    EXPECT_NE(lost.error().detail.find("moved, replaced or deleted"), std::string::npos)
+        << lost.error().detail;
+    EXPECT_FALSE(repo.renewLease(session->id, session->start.leaseHolder).has_value());
+    // The file at the path holds only what was stored before.
+    auto reopened = openRecords(path, QStringLiteral("test:reopened"), options());
+    ASSERT_TRUE(reopened.has_value()) << reopened.error().message();
+    auto trials = SessionRepository(*reopened, QStringLiteral("station-b")).trialsOf(session->id);
+    ASSERT_TRUE(trials.has_value());
+    EXPECT_EQ(trials->size(), 1U);
 }
 
 TEST_P(Sessions, TrialRoundTripKeepsEveryField) {
