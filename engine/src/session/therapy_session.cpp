@@ -259,6 +259,7 @@ void TherapySession::doStart() {
     }
     m_startedNs = nowNs();
     m_lastTickNs = m_startedNs;
+    m_lastTickStreamSec = 0.0;
     m_startedUtc = QDateTime::currentDateTimeUtc();
     auto base = model::ModelBundle::load(m_plan.baseBundle);
     if (!base) {
@@ -1400,11 +1401,17 @@ bool TherapySession::watchDisplay(std::int64_t now) {
         m_displayAliveNs.store(now, std::memory_order_relaxed);
     }
     const double silentSec = static_cast<double>(now - last) / 1e9;
+    if (last != m_displayAliveSeenNs) {
+        // The stream time at the first tick that saw this frame: a stall is held from it, not
+        // from now minus the silence (the EEG may have stopped coming in too).
+        m_displayAliveSeenNs = last;
+        m_displayAliveStreamSec = streamSec();
+    }
     if (!m_displayStalled) {
         if (cueing && silentSec > m_plan.displayWatchdogSec) {
             // The patient has not seen the screen change since `last`: no cue advances.
             m_displayStalled = true;
-            m_displayStallFromSec = std::max(0.0, streamSec() - silentSec);
+            m_displayStallFromSec = m_displayAliveStreamSec;
             Q_EMIT logLine(QStringLiteral("the display did not update for %1 s: cues held")
                                .arg(silentSec, 0, 'f', 1));
         }
@@ -1428,9 +1435,13 @@ void TherapySession::tick() {
     const double gapSec = static_cast<double>(now - m_lastTickNs) / 1e9;
     m_lastTickNs = now;
     if (gapSec > kStallSec) {
-        // This thread did not run: no cue was shown in that span.
-        holdCues(streamSec() - gapSec, QStringLiteral("the session did not run"));
+        // This thread did not run: no cue was shown since its last tick. That tick's stream
+        // time, not now minus the gap: the headset's samples need not have come in meanwhile
+        // (a frozen process makes none), and a start before the cue under way would repeat a
+        // cue that was already scored and stored.
+        holdCues(m_lastTickStreamSec, QStringLiteral("the session did not run"));
     }
+    m_lastTickStreamSec = streamSec();
     pollWrites();
     if (m_sink && m_recordsBegun &&
         now - m_lastLeaseNs >= static_cast<std::int64_t>(m_plan.leaseRenewMs) * 1'000'000) {

@@ -344,6 +344,69 @@ TEST(TherapySession, WatchdogTripMidTherapyPausesTellsAndRecords) {
                     kinds.end());
 }
 
+TEST(TherapySession, AStalledSessionThreadRepeatsTheCueUnderWayNeverOneAlreadyScored) {
+    // The session thread does not run for 1.6 s in the second cue (a frozen process, a blocked
+    // call) while no EEG comes in either: the cue under way is repeated, and never the first,
+    // which was already scored. The session's clock jumps by the stall, the headset's samples
+    // do not (as when the whole process was stopped).
+    Rig rig(TherapyMode::Passive);
+    static std::atomic<std::int64_t> stalledNs{0};
+    stalledNs.store(0);
+    rig.plan.trials = 6;
+    std::mutex m;
+    std::vector<std::pair<int, int>> seen; // (trial, stage) of therapy cue views; -1 = notice
+    std::vector<int> scored;
+    TherapySession* s = rig.start([] { return steadyNowNs() + stalledNs.load(); });
+    QObject::connect(s, &TherapySession::cueChanged, s, [&](const CueView& cue) {
+        if (!cue.calibration) {
+            std::lock_guard lock(m);
+            seen.emplace_back(cue.trial, static_cast<int>(cue.stage));
+        }
+    });
+    QObject::connect(s, &TherapySession::notice, s, [&](const SessionNotice& n) {
+        if (n.kind == NoticeKind::DisplayStall) {
+            std::lock_guard lock(m);
+            seen.emplace_back(-1, -1);
+        }
+    });
+    QObject::connect(s, &TherapySession::trialFinished, s, [&](const TrialResult& r, int, int) {
+        std::lock_guard lock(m);
+        scored.push_back(r.index);
+    });
+    rig.reachTherapy();
+    const auto inSecondCue = [&] {
+        std::lock_guard lock(m);
+        return std::any_of(seen.begin(), seen.end(), [](const auto& v) {
+            return v.first == 1 && v.second == static_cast<int>(CueView::Stage::Cue);
+        });
+    };
+    ASSERT_TRUE(waitUntil(inSecondCue, 20000));
+    QThread::msleep(300);
+    QMetaObject::invokeMethod(
+        s, [] { stalledNs.fetch_add(1'600'000'000); }, Qt::BlockingQueuedConnection);
+    ASSERT_TRUE(waitUntil([&] { return rig.hasNotice(NoticeKind::DisplayStall); }, 10000));
+    const auto cueAfterStall = [&] {
+        std::lock_guard lock(m);
+        const auto stall = std::find(seen.begin(), seen.end(), std::pair<int, int>(-1, -1));
+        return std::any_of(stall, seen.end(), [](const auto& v) {
+            return v.first >= 0 && v.second == static_cast<int>(CueView::Stage::Cue);
+        });
+    };
+    ASSERT_TRUE(waitUntil(cueAfterStall, 10000));
+    rig.endAndWait();
+    std::lock_guard lock(m);
+    const auto stall = std::find(seen.begin(), seen.end(), std::pair<int, int>(-1, -1));
+    for (auto it = stall; it != seen.end(); ++it) {
+        if (it->first >= 0 && it->second == static_cast<int>(CueView::Stage::Cue)) {
+            EXPECT_GE(it->first, 1) << "a cue already scored was shown again";
+        }
+    }
+    // No trial was scored twice.
+    std::vector<int> sorted = scored;
+    std::sort(sorted.begin(), sorted.end());
+    EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end());
+}
+
 TEST(TherapySession, AControllerResetMidSessionIsARestartThatPausesUntilTheHandIsConfirmed) {
     Rig rig(TherapyMode::Passive);
     rig.plan.trials = 20;

@@ -402,6 +402,9 @@ private:
     std::uint64_t m_staleDecisions = 0;
     std::uint64_t m_staleReported = 0;
     std::int64_t m_lastTickNs = 0;
+    double m_lastTickStreamSec = 0.0;      ///< streamSec() at the last tick (a stall holds from it)
+    std::int64_t m_displayAliveSeenNs = 0; ///< the display's last frame time the tick has seen
+    double m_displayAliveStreamSec = 0.0;  ///< streamSec() when the tick first saw it
     std::atomic<std::int64_t> m_displayAliveNs{0};
     bool m_displayStalled = false;
     double m_displayStallFromSec = 0.0;
