@@ -344,19 +344,19 @@ TEST(TherapySession, WatchdogTripMidTherapyPausesTellsAndRecords) {
                     kinds.end());
 }
 
-TEST(TherapySession, AStalledSessionThreadRepeatsTheCueUnderWayNeverOneAlreadyScored) {
-    // The session thread does not run for 1.6 s in the second cue (a frozen process, a blocked
-    // call) while no EEG comes in either: the cue under way is repeated, and never the first,
-    // which was already scored. The session's clock jumps by the stall, the headset's samples
-    // do not (as when the whole process was stopped).
+/// Runs a passive session of 6 trials, calls `stall` 0.3 s into the second cue, and checks
+/// what must follow a stall: a DisplayStall notice, the cue under way shown again, never the
+/// first (already scored), and no trial scored twice. `clock` is the session's clock.
+void checkAStallRepeatsOnlyTheCueUnderWay(
+    TherapySession::Clock clock, const std::function<void(TherapySession*)>& stall,
+    const std::function<void(TherapySession*)>& whileRunning = {}) {
     Rig rig(TherapyMode::Passive);
-    static std::atomic<std::int64_t> stalledNs{0};
-    stalledNs.store(0);
     rig.plan.trials = 6;
+    rig.plan.displayWatchdogSec = whileRunning ? 0.5 : 0.0;
     std::mutex m;
     std::vector<std::pair<int, int>> seen; // (trial, stage) of therapy cue views; -1 = notice
     std::vector<int> scored;
-    TherapySession* s = rig.start([] { return steadyNowNs() + stalledNs.load(); });
+    TherapySession* s = rig.start(std::move(clock));
     QObject::connect(s, &TherapySession::cueChanged, s, [&](const CueView& cue) {
         if (!cue.calibration) {
             std::lock_guard lock(m);
@@ -373,38 +373,74 @@ TEST(TherapySession, AStalledSessionThreadRepeatsTheCueUnderWayNeverOneAlreadySc
         std::lock_guard lock(m);
         scored.push_back(r.index);
     });
+    const auto waitFor = [&](const std::function<bool()>& done, int timeoutMs) {
+        return waitUntil(
+            [&] {
+                if (whileRunning) {
+                    whileRunning(s);
+                }
+                return done();
+            },
+            timeoutMs);
+    };
+    const auto cueSeen = [&](bool afterStall, int minTrial) {
+        std::lock_guard lock(m);
+        auto from = seen.begin();
+        if (afterStall) {
+            from = std::find(seen.begin(), seen.end(), std::pair<int, int>(-1, -1));
+        }
+        return std::any_of(from, seen.end(), [minTrial](const auto& v) {
+            return v.first >= minTrial && v.second == static_cast<int>(CueView::Stage::Cue);
+        });
+    };
+    if (whileRunning) {
+        whileRunning(s);
+    }
     rig.reachTherapy();
-    const auto inSecondCue = [&] {
-        std::lock_guard lock(m);
-        return std::any_of(seen.begin(), seen.end(), [](const auto& v) {
-            return v.first == 1 && v.second == static_cast<int>(CueView::Stage::Cue);
-        });
-    };
-    ASSERT_TRUE(waitUntil(inSecondCue, 20000));
-    QThread::msleep(300);
-    QMetaObject::invokeMethod(
-        s, [] { stalledNs.fetch_add(1'600'000'000); }, Qt::BlockingQueuedConnection);
-    ASSERT_TRUE(waitUntil([&] { return rig.hasNotice(NoticeKind::DisplayStall); }, 10000));
-    const auto cueAfterStall = [&] {
-        std::lock_guard lock(m);
-        const auto stall = std::find(seen.begin(), seen.end(), std::pair<int, int>(-1, -1));
-        return std::any_of(stall, seen.end(), [](const auto& v) {
-            return v.first >= 0 && v.second == static_cast<int>(CueView::Stage::Cue);
-        });
-    };
-    ASSERT_TRUE(waitUntil(cueAfterStall, 10000));
+    ASSERT_TRUE(waitFor([&] { return cueSeen(false, 1); }, 20000));
+    const std::int64_t intoTheCue = steadyNowNs() + 300'000'000;
+    ASSERT_TRUE(waitFor([&] { return steadyNowNs() >= intoTheCue; }, 2000));
+    stall(s);
+    ASSERT_TRUE(waitFor([&] { return rig.hasNotice(NoticeKind::DisplayStall); }, 10000));
+    ASSERT_TRUE(waitFor([&] { return cueSeen(true, 0); }, 10000));
     rig.endAndWait();
     std::lock_guard lock(m);
-    const auto stall = std::find(seen.begin(), seen.end(), std::pair<int, int>(-1, -1));
-    for (auto it = stall; it != seen.end(); ++it) {
+    const auto stallAt = std::find(seen.begin(), seen.end(), std::pair<int, int>(-1, -1));
+    for (auto it = stallAt; it != seen.end(); ++it) {
         if (it->first >= 0 && it->second == static_cast<int>(CueView::Stage::Cue)) {
             EXPECT_GE(it->first, 1) << "a cue already scored was shown again";
         }
     }
-    // No trial was scored twice.
     std::vector<int> sorted = scored;
     std::sort(sorted.begin(), sorted.end());
     EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end());
+}
+
+TEST(TherapySession, AStalledSessionThreadRepeatsTheCueUnderWayNeverOneAlreadyScored) {
+    // The session thread does not run for 1.6 s (a frozen process, a blocked call) while no
+    // EEG comes in either: the session's clock jumps by the stall, the headset's samples do not
+    // (as when the whole process was stopped).
+    static std::atomic<std::int64_t> stalledNs{0};
+    stalledNs.store(0);
+    checkAStallRepeatsOnlyTheCueUnderWay([] { return steadyNowNs() + stalledNs.load(); },
+                                         [](TherapySession* s) {
+                                             QMetaObject::invokeMethod(
+                                                 s, [] { stalledNs.fetch_add(1'600'000'000); },
+                                                 Qt::BlockingQueuedConnection);
+                                         });
+}
+
+TEST(TherapySession, AFrozenScreenHoldsTheCuesAndRepeatsOnlyTheCueUnderWay) {
+    // The GUI thread stops drawing for 1.5 s (displayAlive() not called): the patient did not
+    // see the cue, so it is held and repeated once the screen draws again.
+    std::int64_t frozenUntilNs = 0;
+    checkAStallRepeatsOnlyTheCueUnderWay(
+        {}, [&](TherapySession*) { frozenUntilNs = steadyNowNs() + 1'500'000'000; },
+        [&](TherapySession* s) {
+            if (steadyNowNs() >= frozenUntilNs) {
+                s->displayAlive(); // what the GUI does at every frame it draws
+            }
+        });
 }
 
 TEST(TherapySession, AControllerResetMidSessionIsARestartThatPausesUntilTheHandIsConfirmed) {
