@@ -368,6 +368,30 @@ TEST(ExoControllerPty, AHostThatStallsLongerThanTheLinkTimeoutKeepsTheLink) {
     EXPECT_FALSE(c->isConnected());
 }
 
+TEST(ExoControllerPty, ALinkThatStopsAnsweringIsToldToRelaxWhenItIsDeclaredLost) {
+    // The device still hears the host but its replies no longer arrive (a broken TX wire):
+    // heartbeats keep its watchdog fed, so the host's goodbye is what relaxes the hand.
+    PtyDevice device({}, 41);
+    ExoControllerOptions options;
+    options.linkTimeoutMs = 500;
+    options.autoReconnect = false;
+    auto c = makeController(device, options);
+    ASSERT_TRUE(connectTo(*c));
+    ASSERT_TRUE(sendAndWait(*c, [&] { return c->setMode(exo::DeviceMode::Active); }));
+    QSignalSpy disconnected(c.get(), &ExoController::disconnected);
+    LinkFaults mute;
+    mute.dropOutbound = 1.0;
+    device.setFaults(mute);
+    ASSERT_TRUE(QTest::qWaitFor([&] { return disconnected.count() > 0; }, 3000));
+    EXPECT_EQ(device.status().mode, exo::DeviceMode::Idle);
+    const auto frames = device.received();
+    ASSERT_FALSE(frames.empty());
+    EXPECT_EQ(frames.back().command, exo::Command::SetMode);
+    // Idle, not a watchdog trip: nothing latched for the therapist to clear.
+    QTest::qWait(400);
+    EXPECT_EQ(device.status().faults & exo::kFaultWatchdog, 0);
+}
+
 TEST(ExoControllerPty, ConnectedFollowsTheFirstStatusAndTheControllerNeverPowersOrClears) {
     PtyDevice device({}, 37);
     auto c = makeController(device);

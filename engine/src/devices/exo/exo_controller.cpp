@@ -146,12 +146,9 @@ Result<void> ExoController::start() {
 
 void ExoController::stop() {
     const bool wasActive = m_state != State::Stopped;
-    if (m_state == State::Connected && m_link->isOpen()) {
-        // Orderly goodbye: idle relaxes the hand at once and without a watchdog fault. Not
-        // retransmitted; if it is lost, the device watchdog relaxes the hand 250 ms later.
-        const auto idle = static_cast<std::uint8_t>(exo::DeviceMode::Idle);
-        writeFrame(nextSeq(), Command::SetMode, bytesOf(&idle, 1));
-    }
+    // Orderly goodbye: idle relaxes the hand at once and without a watchdog fault. Not
+    // retransmitted; if it is lost, the device watchdog relaxes the hand 250 ms later.
+    sayIdle();
     m_reconnectTimer.stop();
     m_heartbeatTimer.stop();
     m_ackTimer.stop();
@@ -443,11 +440,21 @@ void ExoController::onHeartbeat() {
     }
     if (const qint64 silentMs = m_sinceLastFrame.elapsed() - m_hostStalledMs;
         silentMs > m_options.linkTimeoutMs) {
+        // A device that still hears but no longer answers keeps following its last targets
+        // while heartbeats arrive: tell it to relax now instead of 250 ms after the last one.
+        sayIdle();
         dropConnection(QStringLiteral("no reply from the exoskeleton for %1 ms").arg(silentMs));
         return;
     }
     ++m_stats.heartbeatsSent;
     writeFrame(nextSeq(), Command::Heartbeat, {});
+}
+
+void ExoController::sayIdle() {
+    if (m_state == State::Connected && m_link->isOpen()) {
+        const auto idle = static_cast<std::uint8_t>(exo::DeviceMode::Idle);
+        writeFrame(nextSeq(), Command::SetMode, bytesOf(&idle, 1));
+    }
 }
 
 void ExoController::onLinkLost(const QString& reason) {

@@ -171,6 +171,9 @@ private:
     void onLinkLost(const QString& reason);
     void onStatus(const exo::DeviceStatus& status);
     void completeInFlight();
+    /// SET_MODE idle once, not retransmitted, when connected: the hand relaxes at once (stop,
+    /// and a link that stopped answering).
+    void sayIdle();
     void dropConnection(const QString& reason);
     void runEmergencyStop();
     void onHelloReply(const exo::Frame& frame);
