@@ -368,6 +368,24 @@ TEST(ExoControllerPty, AHostThatStallsLongerThanTheLinkTimeoutKeepsTheLink) {
     EXPECT_FALSE(c->isConnected());
 }
 
+TEST(ExoControllerPty, ASecondOpenOfTheHandsPortIsRefusedSayingWhy) {
+    // A second program (or a second controller) on the same hand: Qt's port lock refuses it,
+    // and the error says so instead of "No error".
+    PtyDevice device({}, 43);
+    engine::SerialExoLink first(QString::fromStdString(device.slavePath()));
+    ASSERT_TRUE(first.open());
+    engine::SerialExoLink second(QString::fromStdString(device.slavePath()));
+    const auto opened = second.open();
+    ASSERT_FALSE(opened);
+    EXPECT_EQ(opened.error().code, ErrorCode::Io);
+    EXPECT_EQ(opened.error().detail.find("No error"), std::string::npos) << opened.error().detail;
+    EXPECT_NE(opened.error().detail.find("another program may be using the hand"),
+              std::string::npos)
+        << opened.error().detail;
+    first.close();
+    EXPECT_TRUE(second.open()); // free again once the first lets go
+}
+
 TEST(ExoControllerPty, ALinkThatStopsAnsweringIsToldToRelaxWhenItIsDeclaredLost) {
     // The device still hears the host but its replies no longer arrive (a broken TX wire):
     // heartbeats keep its watchdog fed, so the host's goodbye is what relaxes the hand.

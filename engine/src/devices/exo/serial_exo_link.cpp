@@ -44,8 +44,14 @@ Result<void> SerialExoLink::open() {
     }
     m_port.setPortName(m_portName);
     if (!m_port.open(QIODevice::ReadWrite)) {
-        return fail(ErrorCode::Io, "serial port " + m_portName.toStdString() + ": " +
-                                       m_port.errorString().toStdString());
+        // Qt locks the port (a LCK.. file): a second program on the same hand is refused here.
+        const std::string hint = m_port.error() == QSerialPort::PermissionError
+                                     ? " (another program may be using the hand, or this user "
+                                       "may not use the port: group dialout)"
+                                     : "";
+        const std::string why = m_port.errorString().toStdString();
+        m_port.clearError();
+        return fail(ErrorCode::Io, "serial port " + m_portName.toStdString() + ": " + why + hint);
     }
     const bool configured =
         m_port.setBaudRate(m_baudRate) && m_port.setDataBits(QSerialPort::Data8) &&
@@ -112,6 +118,9 @@ void SerialExoLink::onError(QSerialPort::SerialPortError error) {
     case QSerialPort::WriteError:
     case QSerialPort::PermissionError:
     case QSerialPort::DeviceNotFoundError: {
+        if (!m_port.isOpen()) {
+            return; // raised inside open(): open() reports it with its text
+        }
         const QString reason =
             QStringLiteral("serial port %1: %2").arg(m_portName, m_port.errorString());
         m_port.clearError();
