@@ -523,9 +523,14 @@ private:
                                     .arg(o.trialsNotStored)
                                     .arg(o.failedWrites)
                               : QString())
-                     .arg(o.interrupted ? QStringLiteral("interrupted")
-                                        : QStringLiteral("completed")));
-            if (o.trialsNotStored > 0 || o.failedWrites > 0) {
+                     .arg((o.interrupted ? QStringLiteral("interrupted")
+                                         : QStringLiteral("completed")) +
+                          (o.endRecorded
+                               ? QString()
+                               : QStringLiteral(", but its end could not be recorded: the next "
+                                                "program that opens the records marks it "
+                                                "interrupted"))));
+            if (o.trialsNotStored > 0 || o.failedWrites > 0 || !o.endRecorded) {
                 m_exitCode = kExitFailure;
             }
         }

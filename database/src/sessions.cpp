@@ -597,6 +597,10 @@ Result<int> SessionRepository::markInterrupted(const Actor& actor) {
         if (last->next() && !last->value(0).isNull()) {
             after.endedAt = detail::timeFromDb(last->value(0));
         }
+        // The last time the session was known to run: its last trial or its last renewal.
+        if (before.leaseRenewedAt.isValid() && before.leaseRenewedAt > after.endedAt) {
+            after.endedAt = before.leaseRenewedAt;
+        }
         // Re-checks staleness in the UPDATE itself: on PostgreSQL (READ COMMITTED) a renewal
         // committed after the SELECT above is seen here, and the live session is left alone.
         auto q = run(m_connection,

@@ -180,6 +180,24 @@ TEST_P(Sessions, RunningSessionsWithAStaleLeaseAreMarkedInterrupted) {
     EXPECT_EQ(audit->front().action, QStringLiteral("interrupted"));
 }
 
+TEST_P(Sessions, AnInterruptedSessionEndsWhenItWasLastKnownToRunNotAtItsLastTrial) {
+    // The program kept renewing its lease for minutes after its last trial (its final write
+    // failed, then it stopped): the end is the last renewal, the last sign of life.
+    SessionRepository here(m_connection, QStringLiteral("station-a"));
+    auto session = here.begin(actor, startOf());
+    ASSERT_TRUE(session.has_value()) << session.error().message();
+    ASSERT_TRUE(here.addTrial(actor, sampleTrial(session->id, 7)).has_value()); // 09:01:07
+    {
+        QSqlQuery q(m_connection.sql());
+        ASSERT_TRUE(q.exec(
+            QStringLiteral("UPDATE sessions SET lease_renewed_at = '2026-12-01T09:05:30.000Z'")));
+    }
+    ASSERT_EQ(here.markInterrupted(actor).value_or(-1), 1);
+    const auto after = here.find(session->id).value().value();
+    EXPECT_EQ(after.status, SessionStatus::Interrupted);
+    EXPECT_EQ(after.endedAt, QDateTime(QDate(2026, 12, 1), QTime(9, 5, 30), QTimeZone::utc()));
+}
+
 TEST_P(Sessions, CalibrationsAndExoskeletonEventsRoundTrip) {
     SessionRepository repo(m_connection, QStringLiteral("station-a"));
     auto session = repo.begin(actor, startOf(SessionMode::Calibration));

@@ -1507,6 +1507,7 @@ void TherapySession::pollWrites() {
         auto result = it->future.get();
         if (result) {
             m_trialsStored += it->trial ? 1 : 0;
+            m_endRecorded = m_endRecorded || it->what == QLatin1String("session end");
         } else {
             ++m_failedWrites;
             m_trialsFailed += it->trial ? 1 : 0;
@@ -1569,6 +1570,7 @@ void TherapySession::finishSession(bool interrupted, const QString& reason,
     outcome.trialsNotStored = m_sink ? static_cast<int>(outcome.results.size()) - m_trialsStored
                                      : static_cast<int>(outcome.results.size());
     outcome.failedWrites = m_failedWrites + static_cast<int>(m_writes.size());
+    outcome.endRecorded = m_endRecorded;
     outcome.durationSec = static_cast<double>(nowNs() - m_startedNs) / 1e9;
     outcome.truePositiveRate = m_tracker.truePositiveRate();
     outcome.falsePositiveRate = m_tracker.falsePositiveRate();

@@ -535,6 +535,7 @@ TEST(TherapySession, AcknowledgedTargetsAreRecordedWhenTheDeviceAcceptedThem) {
     EXPECT_FALSE(rig.outcome.interrupted) << rig.outcome.reason.toStdString();
     EXPECT_EQ(rig.outcome.trialsStored, 2);
     EXPECT_EQ(rig.outcome.trialsNotStored, 0);
+    EXPECT_TRUE(rig.outcome.endRecorded);
 }
 
 TEST(TherapySession, DecisionsOlderThan300MsNeverReachTheHand) {
@@ -620,6 +621,7 @@ TEST(TherapySession, RecordsThatStopAcceptingWritesPauseTheSessionAndTheSummaryS
     EXPECT_GT(rig.outcome.failedWrites, 0);
     EXPECT_EQ(rig.outcome.trialsStored + rig.outcome.trialsNotStored,
               static_cast<int>(rig.outcome.results.size()));
+    EXPECT_FALSE(rig.outcome.endRecorded); // the end, too, could not be written
 }
 
 TEST(TherapySession, ASecondSessionOnTheSameRecordsLeavesTheLiveOneAlone) {

@@ -103,7 +103,8 @@ public:
     /// and every running session of this station without a lease (stored before schema
     /// version 5). Live leases, of this station or another, are left alone, so a second
     /// program on the same records never ends a session that is still running. The end time
-    /// is the last trial's onset (or the start); the audit entry ("interrupted") names the
+    /// is the last time the session was known to run: the later of its last trial's onset and
+    /// its last lease renewal (or the start); the audit entry ("interrupted") names the
     /// recovering station. Returns how many sessions were marked.
     [[nodiscard]] Result<int> markInterrupted(const Actor& actor);
 

@@ -161,6 +161,10 @@ struct SessionOutcome {
     int trialsStored = 0;    ///< confirmed by the records
     int trialsNotStored = 0; ///< failed or never confirmed
     int failedWrites = 0;    ///< every kind of write
+    /// The records confirmed the session's end (status and end time). False without records,
+    /// or when that write failed: the session's row then stays "running" until the next
+    /// program that opens the records finds its lease stale and marks it interrupted.
+    bool endRecorded = false;
     double durationSec = 0.0;
     double truePositiveRate = 0.0;
     double falsePositiveRate = 0.0;
@@ -416,6 +420,7 @@ private:
     int m_trialsStored = 0;
     int m_trialsFailed = 0;
     int m_failedWrites = 0;
+    bool m_endRecorded = false;
     bool m_recordsBegun = false;
     std::int64_t m_lastLeaseNs = 0;
 
