@@ -276,7 +276,16 @@ private:
                     input.name = QStringLiteral("Demo patient (simulated)");
                     input.birthYear = 1960;
                     input.notes = QStringLiteral("Created by neurohand-cli demo");
-                    return patients.create(actor, input);
+                    auto created = patients.create(actor, input);
+                    if (created) {
+                        return created;
+                    }
+                    // Another program created it between the two statements: use that one.
+                    auto raced = patients.findByCode(kDemoPatientCode);
+                    if (raced && *raced) {
+                        return **raced;
+                    }
+                    return created;
                 })
                 .get();
         if (!patient) {
