@@ -461,6 +461,13 @@ private:
 
     void onEnded(const SessionOutcome& o) {
         m_watch.stop();
+        if (o.cause == NoticeKind::StartFailed && o.results.empty()) {
+            // Nothing ran (e.g. another program's session holds the records): no summary of a
+            // session that never was.
+            line(QStringLiteral("session did not start: %1").arg(o.reason));
+            QCoreApplication::exit(kExitFailure);
+            return;
+        }
         if (o.cause == NoticeKind::StartFailed) {
             line(QStringLiteral("session did not start: %1").arg(o.reason));
             m_exitCode = kExitFailure;

@@ -3,11 +3,13 @@
 
 #include <neurohand/engine/version.h>
 
+#include <QElapsedTimer>
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QMap>
+#include <QProcess>
 #include <QSqlDatabase>
 #include <QSqlQuery>
 #include <QTemporaryDir>
@@ -175,6 +177,42 @@ TEST(CliDemo, RecordsItsSessionAndEveryTrialInTheDatabase) {
         EXPECT_FALSE(q.next()); // one session
     }
     QSqlDatabase::removeDatabase(name);
+}
+
+TEST(CliDemo, ASecondDemoOnRecordsWithALiveSessionSaysItDidNotStartAndLeavesItAlone) {
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    const QString db = dir.filePath(QStringLiteral("demo.sqlite"));
+    auto env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("XDG_CONFIG_HOME"), dir.filePath(QStringLiteral("config")));
+    QProcess first;
+    first.setProcessEnvironment(env);
+    first.setProcessChannelMode(QProcess::MergedChannels);
+    first.start(kCli, {QStringLiteral("demo"), QStringLiteral("--minutes"), QStringLiteral("2"),
+                       QStringLiteral("--db"), db});
+    ASSERT_TRUE(first.waitForStarted(10000));
+    QString firstOut;
+    QElapsedTimer waited;
+    waited.start();
+    while (!firstOut.contains(QStringLiteral("cue 1/")) && waited.elapsed() < 60000) {
+        first.waitForReadyRead(200);
+        firstOut += QString::fromUtf8(first.readAll());
+    }
+    ASSERT_TRUE(firstOut.contains(QStringLiteral("cue 1/"))) << firstOut.toStdString();
+    const auto second = runProcess(kCli,
+                                   {QStringLiteral("demo"), QStringLiteral("--minutes"),
+                                    QStringLiteral("0.25"), QStringLiteral("--db"), db},
+                                   env, 60000);
+    first.terminate(); // SIGTERM: the first ends cleanly
+    ASSERT_TRUE(first.waitForFinished(30000));
+    firstOut += QString::fromUtf8(first.readAll());
+    ASSERT_TRUE(second.finished);
+    EXPECT_EQ(second.exitCode, 1) << second.out.toStdString();
+    EXPECT_TRUE(second.out.contains(QStringLiteral("session did not start")))
+        << second.out.toStdString();
+    EXPECT_FALSE(second.out.contains(QStringLiteral("session ended"))) << second.out.toStdString();
+    EXPECT_EQ(first.exitCode(), 0) << firstOut.toStdString();
+    EXPECT_TRUE(firstOut.contains(QStringLiteral("trials stored"))) << firstOut.toStdString();
 }
 
 // The self-test's JSON: every measurement with its budget and its verdict. Whether this
