@@ -27,7 +27,8 @@ std::int64_t nowNs() {
 }
 
 /// A device that answers any HELLO with the same HELLO_REPLY payload (by default a version-1
-/// device's 33 bytes) and says nothing else.
+/// device's 33 bytes) and says nothing else; optionally every HEARTBEAT with one STATUS, and
+/// every other command with NACK BAD_CRC (a line that corrupts everything but heartbeats).
 class FixedHelloReplyLink final : public engine::ExoLink {
 public:
     explicit FixedHelloReplyLink(std::vector<std::uint8_t> reply = {1, 1, 0, 0, 5, 0, 0, 0, 0,
@@ -56,16 +57,23 @@ public:
                 const bool hello = f.command == static_cast<std::uint8_t>(exo::Command::Hello);
                 const bool heartbeat =
                     f.command == static_cast<std::uint8_t>(exo::Command::Heartbeat);
-                if (!hello && !(heartbeat && !m_status.empty())) {
+                std::vector<std::uint8_t> payload;
+                exo::Command reply = exo::Command::Nack;
+                if (hello) {
+                    payload = m_reply;
+                    reply = exo::Command::HelloReply;
+                } else if (heartbeat && !m_status.empty()) {
+                    payload = m_status;
+                    reply = exo::Command::Status;
+                } else if (nackEverythingElse) {
+                    payload = {f.command, static_cast<std::uint8_t>(exo::NackCode::BadCrc)};
+                } else {
                     return;
                 }
-                const auto& payload = hello ? m_reply : m_status;
                 std::uint8_t frame[exo::kMaxFrameSize];
                 const auto n =
-                    exo::encodeFrame(f.seq,
-                                     static_cast<std::uint8_t>(hello ? exo::Command::HelloReply
-                                                                     : exo::Command::Status),
-                                     payload.data(), payload.size(), frame, sizeof frame);
+                    exo::encodeFrame(f.seq, static_cast<std::uint8_t>(reply), payload.data(),
+                                     payload.size(), frame, sizeof frame);
                 const QByteArray out(reinterpret_cast<const char*>(frame),
                                      static_cast<qsizetype>(n));
                 QMetaObject::invokeMethod(
@@ -74,6 +82,7 @@ public:
         return {};
     }
     [[nodiscard]] QString description() const override { return QStringLiteral("v1 device"); }
+    bool nackEverythingElse = false;
 
 private:
     std::vector<std::uint8_t> m_reply;
@@ -139,6 +148,30 @@ TEST(SimulatedExo, ADeviceWhoseStatusCannotBeReadIsRefusedNamingTheField) {
     EXPECT_NE(detail.find("STATUS frames this host cannot read (motion 5 at offset 23"),
               std::string::npos)
         << detail;
+}
+
+TEST(SimulatedExo, ACommandEveryCopyOfWhichArrivesCorruptedSaysSo) {
+    exo::DeviceInfo info;
+    std::vector<std::uint8_t> reply(exo::kDeviceInfoSize);
+    exo::encodeDeviceInfo(info, reply.data());
+    exo::DeviceStatus status;
+    status.boot = info.boot;
+    std::vector<std::uint8_t> bytes(exo::kStatusSize);
+    exo::encodeStatus(status, bytes.data());
+    auto link = std::make_unique<FixedHelloReplyLink>(reply, bytes);
+    link->nackEverythingElse = true;
+    engine::ExoControllerOptions options;
+    options.autoReconnect = false;
+    ExoController c(std::move(link), options);
+    QSignalSpy connected(&c, &ExoController::connected);
+    QSignalSpy failed(&c, &ExoController::commandFailed);
+    ASSERT_TRUE(c.start());
+    ASSERT_TRUE(QTest::qWaitFor([&] { return connected.count() > 0; }, 3000));
+    ASSERT_TRUE(c.setMode(exo::DeviceMode::Idle));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return failed.count() > 0; }, 3000));
+    const auto error = failed.first().at(1).value<Error>();
+    EXPECT_NE(error.detail.find("reported corrupted (BAD_CRC): check the cable"), std::string::npos)
+        << error.detail;
 }
 
 TEST(SimulatedExo, MakeExoLinkGivesTheSimulatedHandForTheNameSimulated) {

@@ -413,12 +413,18 @@ void ExoController::onAckTimeout() {
     }
     const Command command = m_inFlight->command;
     const int attempts = m_inFlight->attempts;
+    const int corrupted = m_inFlight->corrupted;
     m_ackTimer.stop();
     m_inFlight.reset();
     Q_EMIT commandFailed(
-        command, Error{ErrorCode::DeviceTimeout,
-                       std::string(exo::commandName(static_cast<std::uint8_t>(command))) +
-                           ": no reply after " + std::to_string(attempts) + " transmissions"});
+        command,
+        Error{ErrorCode::DeviceTimeout,
+              std::string(exo::commandName(static_cast<std::uint8_t>(command))) +
+                  (corrupted > 0
+                       ? ": not accepted after " + std::to_string(attempts) + " transmissions, " +
+                             std::to_string(corrupted) +
+                             " of them reported corrupted (BAD_CRC): check the cable"
+                       : ": no reply after " + std::to_string(attempts) + " transmissions")});
     sendNext();
 }
 
@@ -680,6 +686,7 @@ void ExoController::onFrame(const exo::Frame& frame) {
             return;
         }
         if (frame.payload[1] == static_cast<std::uint8_t>(exo::NackCode::BadCrc)) {
+            ++m_inFlight->corrupted;
             if (m_inFlight->attempts <= m_options.maxRetransmissions) {
                 ++m_stats.retransmissions;
                 transmit(*m_inFlight);

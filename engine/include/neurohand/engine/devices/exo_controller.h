@@ -155,6 +155,7 @@ private:
         QByteArray payload;
         std::uint8_t seq = 0;
         int attempts = 0;
+        int corrupted = 0; ///< copies the device answered with NACK BAD_CRC
     };
 
     Result<void> enqueue(exo::Command command, QByteArray payload);
