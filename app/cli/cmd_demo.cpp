@@ -543,9 +543,10 @@ private:
                                          : QStringLiteral("completed")) +
                           (o.endRecorded
                                ? QString()
-                               : QStringLiteral(", but its end could not be recorded: the next "
-                                                "program that opens the records marks it "
-                                                "interrupted"))));
+                               : QStringLiteral(", but its end could not be recorded (see the "
+                                                "failed writes above); a program that opens "
+                                                "these records later marks it interrupted if "
+                                                "its row is still in them"))));
             if (o.trialsNotStored > 0 || o.failedWrites > 0 || !o.endRecorded) {
                 m_exitCode = kExitFailure;
             }

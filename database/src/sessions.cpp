@@ -280,8 +280,9 @@ Result<Session> SessionRepository::begin(const Actor& actor, const SessionStart&
 }
 
 Result<TrialRecord> SessionRepository::addTrial(const Actor& actor, const TrialRecord& trial) {
+    // Counted from 1, as the session and the screens count trials (the index is from 0).
     const QString what =
-        QStringLiteral("store trial %1 of session %2").arg(trial.index).arg(trial.sessionId);
+        QStringLiteral("store trial %1 of session %2").arg(trial.index + 1).arg(trial.sessionId);
     if (auto ok = validateTrial(trial, what); !ok) {
         return std::unexpected(ok.error());
     }

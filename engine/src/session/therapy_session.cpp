@@ -1350,7 +1350,7 @@ void TherapySession::doResume() {
     therapyTick();
 }
 
-void TherapySession::holdCues(double fromStreamSec, const QString& why) {
+void TherapySession::holdCues(double fromStreamSec, const QString& why, double stalledSec) {
     const double now = streamSec();
     bool held = false;
     if (m_calibrationSchedule && !m_fitThread) {
@@ -1376,7 +1376,7 @@ void TherapySession::holdCues(double fromStreamSec, const QString& why) {
         held = true;
     }
     if (held) {
-        const double seconds = now - fromStreamSec;
+        const double seconds = stalledSec;
         if (m_sink && m_recordsBegun) {
             record(m_sink->event(QStringLiteral("display-stall"),
                                  QJsonObject{{QStringLiteral("seconds"), seconds},
@@ -1412,6 +1412,7 @@ bool TherapySession::watchDisplay(std::int64_t now) {
             // The patient has not seen the screen change since `last`: no cue advances.
             m_displayStalled = true;
             m_displayStallFromSec = m_displayAliveStreamSec;
+            m_displayStallStartNs = last;
             Q_EMIT logLine(QStringLiteral("the display did not update for %1 s: cues held")
                                .arg(silentSec, 0, 'f', 1));
         }
@@ -1419,7 +1420,8 @@ bool TherapySession::watchDisplay(std::int64_t now) {
     }
     if (silentSec <= m_plan.displayWatchdogSec) {
         m_displayStalled = false;
-        holdCues(m_displayStallFromSec, QStringLiteral("the screen did not update"));
+        holdCues(m_displayStallFromSec, QStringLiteral("the screen did not update"),
+                 static_cast<double>(now - m_displayStallStartNs) / 1e9);
         return false;
     }
     return true;
@@ -1439,7 +1441,7 @@ void TherapySession::tick() {
         // time, not now minus the gap: the headset's samples need not have come in meanwhile
         // (a frozen process makes none), and a start before the cue under way would repeat a
         // cue that was already scored and stored.
-        holdCues(m_lastTickStreamSec, QStringLiteral("the session did not run"));
+        holdCues(m_lastTickStreamSec, QStringLiteral("the session did not run"), gapSec);
     }
     m_lastTickStreamSec = streamSec();
     pollWrites();

@@ -17,6 +17,7 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QSignalSpy>
 #include <QSqlDatabase>
 #include <QSqlError>
@@ -356,6 +357,7 @@ void checkAStallRepeatsOnlyTheCueUnderWay(
     std::mutex m;
     std::vector<std::pair<int, int>> seen; // (trial, stage) of therapy cue views; -1 = notice
     std::vector<int> scored;
+    QString stallText;
     TherapySession* s = rig.start(std::move(clock));
     QObject::connect(s, &TherapySession::cueChanged, s, [&](const CueView& cue) {
         if (!cue.calibration) {
@@ -367,6 +369,7 @@ void checkAStallRepeatsOnlyTheCueUnderWay(
         if (n.kind == NoticeKind::DisplayStall) {
             std::lock_guard lock(m);
             seen.emplace_back(-1, -1);
+            stallText = n.detail;
         }
     });
     QObject::connect(s, &TherapySession::trialFinished, s, [&](const TrialResult& r, int, int) {
@@ -414,6 +417,11 @@ void checkAStallRepeatsOnlyTheCueUnderWay(
     std::vector<int> sorted = scored;
     std::sort(sorted.begin(), sorted.end());
     EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end());
+    // The notice says how long it stood still (both stalls here last 1.5 s or more).
+    const QRegularExpression forSec(QStringLiteral("for (\\d+\\.\\d) s"));
+    const auto match = forSec.match(stallText);
+    ASSERT_TRUE(match.hasMatch()) << stallText.toStdString();
+    EXPECT_GE(match.captured(1).toDouble(), 1.4) << stallText.toStdString();
 }
 
 TEST(TherapySession, AStalledSessionThreadRepeatsTheCueUnderWayNeverOneAlreadyScored) {

@@ -276,7 +276,8 @@ private:
     void doFinishCalibration(CalibrationChoice choice);
     void doPause(std::optional<NoticeKind> cause);
     void doResume();
-    void holdCues(double fromStreamSec, const QString& why);
+    /// `stalledSec`: how long the screen or the session stood still (wall clock), for the notice.
+    void holdCues(double fromStreamSec, const QString& why, double stalledSec);
     [[nodiscard]] bool watchDisplay(std::int64_t nowNs);
     void finishSession(bool interrupted, const QString& reason, std::optional<NoticeKind> cause);
 
@@ -409,6 +410,7 @@ private:
     double m_lastTickStreamSec = 0.0;      ///< streamSec() at the last tick (a stall holds from it)
     std::int64_t m_displayAliveSeenNs = 0; ///< the display's last frame time the tick has seen
     double m_displayAliveStreamSec = 0.0;  ///< streamSec() when the tick first saw it
+    std::int64_t m_displayStallStartNs = 0; ///< the display's last frame before the stall
     std::atomic<std::int64_t> m_displayAliveNs{0};
     bool m_displayStalled = false;
     double m_displayStallFromSec = 0.0;
