@@ -25,6 +25,9 @@
 #include <QDateTime>
 #include <QDir>
 #include <QElapsedTimer>
+#include <QFileInfo>
+#include <QSqlDatabase>
+#include <QSqlQuery>
 #include <QTemporaryDir>
 #include <QTextStream>
 #include <QTimer>
@@ -114,7 +117,8 @@ public:
             if (!opened) {
                 return opened;
             }
-            sink = std::make_shared<db::DatabaseRecordingSink>(*m_db, m_actor);
+            m_recordSink = std::make_shared<db::DatabaseRecordingSink>(*m_db, m_actor);
+            sink = m_recordSink;
         }
         plan.patientCode = kDemoPatientCode;
         plan.mode = m_options.mode;
@@ -242,6 +246,45 @@ private:
             return fail(ErrorCode::Io, "calibration: no temporary folder");
         }
         return std::filesystem::path(m_tempDir->path().toStdString());
+    }
+
+    /// SQLite: when the file now at the records' path holds less of this session than was
+    /// stored (it was replaced or moved while the session ran), what it holds, read on a
+    /// connection of its own by path; nothing to say otherwise.
+    std::optional<QString> heldAtPath(int stored) const {
+        if (!m_recordSink || db::isPostgresUrl(m_options.database)) {
+            return std::nullopt;
+        }
+        const auto id = m_recordSink->sessionId();
+        if (!id) {
+            return std::nullopt;
+        }
+        int held = 0;
+        const QString name = QStringLiteral("neurohand-cli-demo-check");
+        {
+            QSqlDatabase check = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
+            check.setDatabaseName(m_options.database);
+            check.setConnectOptions(QStringLiteral("QSQLITE_OPEN_READONLY"));
+            if (QFileInfo::exists(m_options.database) && check.open()) {
+                QSqlQuery q(check);
+                q.prepare(
+                    QStringLiteral("SELECT COUNT(t.id) FROM sessions s LEFT JOIN trials t ON "
+                                   "t.session_id = s.id WHERE s.id = ? AND s.lease_holder = ? "
+                                   "GROUP BY s.id"));
+                q.addBindValue(QVariant::fromValue(static_cast<qlonglong>(*id)));
+                q.addBindValue(m_recordSink->leaseHolder());
+                held = q.exec() && q.next() ? q.value(0).toInt() : 0;
+            }
+        }
+        QSqlDatabase::removeDatabase(name);
+        if (held >= stored) {
+            return std::nullopt;
+        }
+        return QStringLiteral("records: the file at %1 now holds %2 of the %3 trials this session "
+                              "stored: it was replaced or moved while the session ran")
+            .arg(m_options.database)
+            .arg(held)
+            .arg(stored);
     }
 
     // Records the demo like the GUI does: the demo patient, one session, every trial, and what
@@ -550,6 +593,10 @@ private:
             if (o.trialsNotStored > 0 || o.failedWrites > 0 || !o.endRecorded) {
                 m_exitCode = kExitFailure;
             }
+            if (const auto held = heldAtPath(o.trialsStored)) {
+                line(*held);
+                m_exitCode = kExitFailure;
+            }
         }
         if (o.interrupted && !m_interruptSeen && m_exitCode == kExitOk) {
             m_exitCode = kExitFailure;
@@ -562,6 +609,7 @@ private:
     engine::EegSourceRegistry m_registry = app::makeSourceRegistry();
     db::Actor m_actor = db::Actor::system(QStringLiteral("demo"));
     std::unique_ptr<db::DatabaseWorker> m_db;
+    std::shared_ptr<db::DatabaseRecordingSink> m_recordSink;
     std::unique_ptr<QTemporaryDir> m_tempDir;
     std::unique_ptr<TherapySessionThread> m_thread;
     HandReadiness m_readiness = HandReadiness::Disconnected;

@@ -58,6 +58,10 @@ std::optional<RowId> DatabaseRecordingSink::sessionId() const {
     return m_state->sessionId;
 }
 
+QString DatabaseRecordingSink::leaseHolder() const {
+    return m_state->leaseHolder;
+}
+
 template <class F>
 std::future<Result<void>> DatabaseRecordingSink::onSession(F work) {
     return m_worker.submit<void>([state = m_state, actor = m_actor, station = m_worker.station(),

@@ -215,6 +215,48 @@ TEST(CliDemo, ASecondDemoOnRecordsWithALiveSessionSaysItDidNotStartAndLeavesItAl
     EXPECT_TRUE(firstOut.contains(QStringLiteral("trials stored"))) << firstOut.toStdString();
 }
 
+TEST(CliDemo, ARecordsFileReplacedWhileTheSessionRunsIsNeverReportedAsHoldingItsTrials) {
+    // Another program moves the live file away and copies it back (a restore, a sync tool):
+    // what the first part of the session stored is no longer at the path, and nothing later
+    // may be counted as saved there.
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    const QString db = dir.filePath(QStringLiteral("demo.sqlite"));
+    auto env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("XDG_CONFIG_HOME"), dir.filePath(QStringLiteral("config")));
+    // The file at the path before the session: an empty set of records of the same schema.
+    const auto seeded =
+        runProcess(kCli,
+                   {QStringLiteral("demo"), QStringLiteral("--trials"), QStringLiteral("1"),
+                    QStringLiteral("--db"), dir.filePath(QStringLiteral("other.sqlite"))},
+                   env, 120000);
+    ASSERT_TRUE(seeded.finished);
+    ASSERT_EQ(seeded.exitCode, 0) << seeded.out.toStdString();
+    QProcess demo;
+    demo.setProcessEnvironment(env);
+    demo.setProcessChannelMode(QProcess::MergedChannels);
+    demo.start(kCli, {QStringLiteral("demo"), QStringLiteral("--trials"), QStringLiteral("8"),
+                      QStringLiteral("--db"), db});
+    ASSERT_TRUE(demo.waitForStarted(10000));
+    QString out;
+    QElapsedTimer waited;
+    waited.start();
+    while (!out.contains(QStringLiteral(" trial 2 ")) && waited.elapsed() < 90000) {
+        demo.waitForReadyRead(200);
+        out += QString::fromUtf8(demo.readAll());
+    }
+    ASSERT_TRUE(out.contains(QStringLiteral(" trial 2 "))) << out.toStdString();
+    ASSERT_TRUE(QFile::rename(db, dir.filePath(QStringLiteral("moved-away.sqlite"))));
+    QFile::remove(db + QStringLiteral("-wal"));
+    QFile::remove(db + QStringLiteral("-shm"));
+    ASSERT_TRUE(QFile::copy(dir.filePath(QStringLiteral("other.sqlite")), db));
+    ASSERT_TRUE(demo.waitForFinished(90000));
+    out += QString::fromUtf8(demo.readAll());
+    EXPECT_EQ(demo.exitCode(), 1) << out.toStdString();
+    EXPECT_TRUE(out.contains(QStringLiteral("moved, replaced or deleted"))) << out.toStdString();
+    EXPECT_TRUE(out.contains(QStringLiteral("now holds 0 of the"))) << out.toStdString();
+}
+
 // The self-test's JSON: every measurement with its budget and its verdict. Whether this
 // machine meets the budgets is not the test's business (it may be busy): the exit code must
 // only agree with the verdict.

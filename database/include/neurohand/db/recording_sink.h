@@ -29,6 +29,8 @@ public:
     /// The session's row id once begin() succeeded (worker thread writes it; read after the
     /// begin future is ready).
     [[nodiscard]] std::optional<RowId> sessionId() const;
+    /// The session's lease holder once begin() succeeded (read as sessionId()).
+    [[nodiscard]] QString leaseHolder() const;
 
 private:
     struct State {
