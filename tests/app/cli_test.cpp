@@ -179,6 +179,25 @@ TEST(CliDemo, RecordsItsSessionAndEveryTrialInTheDatabase) {
     QSqlDatabase::removeDatabase(name);
 }
 
+/// Starts `neurohand-cli demo ARGS` in `process` and reads its output into `out` until it
+/// contains `marker` (at most 90 s); false when it never did.
+bool startDemoUntil(QProcess& process, const QStringList& args, const QProcessEnvironment& env,
+                    const QString& marker, QString& out) {
+    process.setProcessEnvironment(env);
+    process.setProcessChannelMode(QProcess::MergedChannels);
+    process.start(kCli, QStringList{QStringLiteral("demo")} + args);
+    if (!process.waitForStarted(10000)) {
+        return false;
+    }
+    QElapsedTimer waited;
+    waited.start();
+    while (!out.contains(marker) && waited.elapsed() < 90000) {
+        process.waitForReadyRead(200);
+        out += QString::fromUtf8(process.readAll());
+    }
+    return out.contains(marker);
+}
+
 TEST(CliDemo, ASecondDemoOnRecordsWithALiveSessionSaysItDidNotStartAndLeavesItAlone) {
     QTemporaryDir dir;
     ASSERT_TRUE(dir.isValid());
@@ -186,19 +205,11 @@ TEST(CliDemo, ASecondDemoOnRecordsWithALiveSessionSaysItDidNotStartAndLeavesItAl
     auto env = QProcessEnvironment::systemEnvironment();
     env.insert(QStringLiteral("XDG_CONFIG_HOME"), dir.filePath(QStringLiteral("config")));
     QProcess first;
-    first.setProcessEnvironment(env);
-    first.setProcessChannelMode(QProcess::MergedChannels);
-    first.start(kCli, {QStringLiteral("demo"), QStringLiteral("--minutes"), QStringLiteral("2"),
-                       QStringLiteral("--db"), db});
-    ASSERT_TRUE(first.waitForStarted(10000));
     QString firstOut;
-    QElapsedTimer waited;
-    waited.start();
-    while (!firstOut.contains(QStringLiteral("cue 1/")) && waited.elapsed() < 60000) {
-        first.waitForReadyRead(200);
-        firstOut += QString::fromUtf8(first.readAll());
-    }
-    ASSERT_TRUE(firstOut.contains(QStringLiteral("cue 1/"))) << firstOut.toStdString();
+    ASSERT_TRUE(startDemoUntil(
+        first, {QStringLiteral("--minutes"), QStringLiteral("2"), QStringLiteral("--db"), db}, env,
+        QStringLiteral("cue 1/"), firstOut))
+        << firstOut.toStdString();
     const auto second = runProcess(kCli,
                                    {QStringLiteral("demo"), QStringLiteral("--minutes"),
                                     QStringLiteral("0.25"), QStringLiteral("--db"), db},
@@ -233,19 +244,11 @@ TEST(CliDemo, ARecordsFileReplacedWhileTheSessionRunsIsNeverReportedAsHoldingIts
     ASSERT_TRUE(seeded.finished);
     ASSERT_EQ(seeded.exitCode, 0) << seeded.out.toStdString();
     QProcess demo;
-    demo.setProcessEnvironment(env);
-    demo.setProcessChannelMode(QProcess::MergedChannels);
-    demo.start(kCli, {QStringLiteral("demo"), QStringLiteral("--trials"), QStringLiteral("8"),
-                      QStringLiteral("--db"), db});
-    ASSERT_TRUE(demo.waitForStarted(10000));
     QString out;
-    QElapsedTimer waited;
-    waited.start();
-    while (!out.contains(QStringLiteral(" trial 2 ")) && waited.elapsed() < 90000) {
-        demo.waitForReadyRead(200);
-        out += QString::fromUtf8(demo.readAll());
-    }
-    ASSERT_TRUE(out.contains(QStringLiteral(" trial 2 "))) << out.toStdString();
+    ASSERT_TRUE(startDemoUntil(
+        demo, {QStringLiteral("--trials"), QStringLiteral("8"), QStringLiteral("--db"), db}, env,
+        QStringLiteral(" trial 2 "), out))
+        << out.toStdString();
     ASSERT_TRUE(QFile::rename(db, dir.filePath(QStringLiteral("moved-away.sqlite"))));
     QFile::remove(db + QStringLiteral("-wal"));
     QFile::remove(db + QStringLiteral("-shm"));

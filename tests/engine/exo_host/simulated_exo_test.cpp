@@ -91,6 +91,18 @@ private:
     bool m_open = false;
 };
 
+/// A version-2 device's HELLO_REPLY payload and a STATUS payload of the same boot.
+std::pair<std::vector<std::uint8_t>, std::vector<std::uint8_t>> versionTwoReplies() {
+    exo::DeviceInfo info;
+    std::vector<std::uint8_t> reply(exo::kDeviceInfoSize);
+    exo::encodeDeviceInfo(info, reply.data());
+    exo::DeviceStatus status;
+    status.boot = info.boot;
+    std::vector<std::uint8_t> bytes(exo::kStatusSize);
+    exo::encodeStatus(status, bytes.data());
+    return {reply, bytes};
+}
+
 /// The message of the connectionFailed a controller on `link` reports.
 std::string connectFailure(std::unique_ptr<engine::ExoLink> link) {
     engine::ExoControllerOptions options;
@@ -136,13 +148,7 @@ TEST(SimulatedExo, AnIncompatibleHelloReplyIsRefusedNamingWhatDoesNotFit) {
 
 TEST(SimulatedExo, ADeviceWhoseStatusCannotBeReadIsRefusedNamingTheField) {
     // Not "no HELLO reply": the device answers, but with a motion value protocol 2 lacks.
-    exo::DeviceInfo info;
-    std::vector<std::uint8_t> reply(exo::kDeviceInfoSize);
-    exo::encodeDeviceInfo(info, reply.data());
-    exo::DeviceStatus status;
-    status.boot = info.boot;
-    std::vector<std::uint8_t> bytes(exo::kStatusSize);
-    exo::encodeStatus(status, bytes.data());
+    auto [reply, bytes] = versionTwoReplies();
     bytes[23] = 5;
     const auto detail = connectFailure(std::make_unique<FixedHelloReplyLink>(reply, bytes));
     EXPECT_NE(detail.find("STATUS frames this host cannot read (motion 5 at offset 23"),
@@ -151,13 +157,7 @@ TEST(SimulatedExo, ADeviceWhoseStatusCannotBeReadIsRefusedNamingTheField) {
 }
 
 TEST(SimulatedExo, ACommandEveryCopyOfWhichArrivesCorruptedSaysSo) {
-    exo::DeviceInfo info;
-    std::vector<std::uint8_t> reply(exo::kDeviceInfoSize);
-    exo::encodeDeviceInfo(info, reply.data());
-    exo::DeviceStatus status;
-    status.boot = info.boot;
-    std::vector<std::uint8_t> bytes(exo::kStatusSize);
-    exo::encodeStatus(status, bytes.data());
+    auto [reply, bytes] = versionTwoReplies();
     auto link = std::make_unique<FixedHelloReplyLink>(reply, bytes);
     link->nackEverythingElse = true;
     engine::ExoControllerOptions options;
