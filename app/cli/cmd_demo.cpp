@@ -9,6 +9,7 @@
 #include "commands.h"
 #include "source_registry.h"
 
+#include <neurohand/db/connection.h>
 #include <neurohand/db/progress.h>
 #include <neurohand/db/recording_sink.h>
 #include <neurohand/db/repositories.h>
@@ -26,8 +27,6 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFileInfo>
-#include <QSqlDatabase>
-#include <QSqlQuery>
 #include <QTemporaryDir>
 #include <QTextStream>
 #include <QTimer>
@@ -259,25 +258,24 @@ private:
         if (!id) {
             return std::nullopt;
         }
-        int held = 0;
+        std::size_t held = 0;
         const QString name = QStringLiteral("neurohand-cli-demo-check");
-        {
-            QSqlDatabase check = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
-            check.setDatabaseName(m_options.database);
-            check.setConnectOptions(QStringLiteral("QSQLITE_OPEN_READONLY"));
-            if (QFileInfo::exists(m_options.database) && check.open()) {
-                QSqlQuery q(check);
-                q.prepare(
-                    QStringLiteral("SELECT COUNT(t.id) FROM sessions s LEFT JOIN trials t ON "
-                                   "t.session_id = s.id WHERE s.id = ? AND s.lease_holder = ? "
-                                   "GROUP BY s.id"));
-                q.addBindValue(QVariant::fromValue(static_cast<qlonglong>(*id)));
-                q.addBindValue(m_recordSink->leaseHolder());
-                held = q.exec() && q.next() ? q.value(0).toInt() : 0;
+        db::OpenOptions readOnly;
+        readOnly.readOnly = true;
+        if (QFileInfo::exists(m_options.database)) {
+            if (auto check = db::openDatabase(m_options.database, name, readOnly)) {
+                // The same session: its id and its lease holder (a replacement file may hold a
+                // session of its own under the same id).
+                const db::SessionRepository sessions(*check);
+                const auto found = sessions.find(*id);
+                if (found && *found && (*found)->start.leaseHolder == m_recordSink->leaseHolder()) {
+                    const auto trials = sessions.trialsOf(*id);
+                    held = trials ? trials->size() : 0;
+                }
             }
+            db::closeConnection(name);
         }
-        QSqlDatabase::removeDatabase(name);
-        if (held >= stored) {
+        if (held >= static_cast<std::size_t>(stored)) {
             return std::nullopt;
         }
         return QStringLiteral("records: the file at %1 now holds %2 of the %3 trials this session "
