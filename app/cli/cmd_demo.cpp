@@ -358,8 +358,7 @@ private:
             // Latched while the session ran (watchdog, e-stop button, stall, brown-out): the
             // hand may have stopped anywhere, so --clear-estop-confirmed, which speaks for the
             // hand as found at connect, does not cover it. Nobody here can check the hand.
-            const bool relaxedOnly =
-                (hand.faults & (exo::kFaultEStop | exo::kFaultStall | exo::kFaultBrownOut)) == 0;
+            const bool relaxedOnly = (hand.faults & exo::kUnpoweringFaults) == 0;
             line(QStringLiteral("exoskeleton latched a fault during the session (%1); %2; the "
                                 "latch stays until a therapist checks the hand")
                      .arg(faultList(hand.faults),

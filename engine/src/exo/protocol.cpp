@@ -125,9 +125,13 @@ std::size_t encodeStatus(const DeviceStatus& in, std::uint8_t* out) noexcept {
 }
 
 bool decodeStatus(const std::uint8_t* in, std::size_t size, DeviceStatus& out) noexcept {
-    if (size != kStatusSize || !isValidMode(in[22]) ||
-        in[23] > static_cast<std::uint8_t>(MotionState::Unpowered) || in[29] > 1 || in[39] > 1) {
+    if (size != kStatusSize) {
         return false;
+    }
+    for (const StatusByteRange& range : kStatusByteRanges) {
+        if (in[range.offset] > range.max) {
+            return false;
+        }
     }
     for (std::size_t i = 0; i < kFingerCount; ++i) {
         out.anglesDeci[i] = getU16(in + 2 * i);

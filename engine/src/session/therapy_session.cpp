@@ -553,7 +553,7 @@ void TherapySession::onExoFaults(std::uint16_t previous, std::uint16_t current) 
         if ((fresh & exo::kBlockingFaults) != 0) {
             // A watchdog trip relaxes the hand to open, still powered; the others stop it where
             // it is, unpowered (docs/exo-protocol.md, fault bits).
-            const bool relaxed = (fresh & exo::kBlockingFaults & ~exo::kFaultWatchdog) == 0;
+            const bool relaxed = (fresh & exo::kUnpoweringFaults) == 0;
             raise(NoticeKind::HandFault,
                   QStringLiteral("the hand reports %1; %2 and waits for the therapist")
                       .arg(faultNames(fresh),

@@ -50,15 +50,11 @@ std::string statusProblem(const std::uint8_t* payload, std::size_t size) {
         return std::to_string(size) + " bytes, protocol version 2 has " +
                std::to_string(exo::kStatusSize);
     }
-    const std::pair<std::size_t, const char*> fields[] = {
-        {22, "mode"}, {23, "motion"}, {29, "heartbeat flag"}, {39, "HELLO flag"}};
-    const std::uint8_t limits[] = {static_cast<std::uint8_t>(exo::DeviceMode::AssistAsNeeded),
-                                   static_cast<std::uint8_t>(exo::MotionState::Unpowered), 1, 1};
-    for (std::size_t k = 0; k < std::size(fields); ++k) {
-        if (payload[fields[k].first] > limits[k]) {
-            return std::string(fields[k].second) + " " + std::to_string(payload[fields[k].first]) +
-                   " at offset " + std::to_string(fields[k].first) + " (at most " +
-                   std::to_string(limits[k]) + ")";
+    for (const exo::StatusByteRange& range : exo::kStatusByteRanges) {
+        if (payload[range.offset] > range.max) {
+            return std::string(range.name) + " " + std::to_string(payload[range.offset]) +
+                   " at offset " + std::to_string(range.offset) + " (at most " +
+                   std::to_string(range.max) + ")";
         }
     }
     return "unreadable";

@@ -79,6 +79,9 @@ enum FaultBits : std::uint16_t {
 /// Faults that block motion.
 inline constexpr std::uint16_t kBlockingFaults =
     kFaultStall | kFaultWatchdog | kFaultEStop | kFaultBrownOut;
+/// Blocking faults that stop the hand where it is, unpowered (every finger, or the stalled
+/// one); the other, WATCHDOG, relaxes it to open, still powered.
+inline constexpr std::uint16_t kUnpoweringFaults = kFaultStall | kFaultEStop | kFaultBrownOut;
 
 /// What the fingers are doing (DeviceStatus::motion).
 enum class MotionState : std::uint8_t {
@@ -221,6 +224,23 @@ std::size_t encodeDeviceInfo(const DeviceInfo& in, std::uint8_t* out) noexcept;
 [[nodiscard]] bool decodeDeviceInfo(const std::uint8_t* in, std::size_t size,
                                     DeviceInfo& out) noexcept;
 std::size_t encodeStatus(const DeviceStatus& in, std::uint8_t* out) noexcept;
+
+/// A DeviceStatus byte with a closed range (docs/exo-protocol.md: no reserved values): a STATUS
+/// holding a larger value there does not decode.
+struct StatusByteRange {
+    std::size_t offset;
+    const char* name;
+    std::uint8_t max;
+};
+inline constexpr std::array<StatusByteRange, 4> kStatusByteRanges{{
+    {22, "mode", static_cast<std::uint8_t>(DeviceMode::AssistAsNeeded)},
+    {23, "motion", static_cast<std::uint8_t>(MotionState::Unpowered)},
+    {29, "heartbeat flag", 1},
+    {39, "HELLO flag", 1},
+}};
+
+/// False, changing nothing, for a payload that is not kStatusSize bytes or has a byte of
+/// kStatusByteRanges out of its range.
 [[nodiscard]] bool decodeStatus(const std::uint8_t* in, std::size_t size,
                                 DeviceStatus& out) noexcept;
 
