@@ -369,18 +369,17 @@ SelfTestItem measureLinkTimer(double seconds) {
     item.budget = kLinkTimerWorstBudgetMs;
     const int priority = engine::kLinkRealtimePriority;
     engine::RealtimePriority granted;
-    std::vector<double> lateMs;
+    engine::LatencyStats lateMs;
     std::thread probe([&] {
         if (priority > 0) {
             granted = engine::requestRealtimePriority(priority);
         }
         constexpr auto kPeriod = std::chrono::milliseconds(10);
         const auto count = static_cast<int>(std::max(1.0, seconds * 100.0));
-        lateMs.reserve(static_cast<std::size_t>(count));
         auto deadline = Clock::now() + kPeriod;
         for (int i = 0; i < count; ++i) {
             std::this_thread::sleep_until(deadline);
-            lateMs.push_back(msSince(deadline));
+            lateMs.add(msSince(deadline));
             deadline += kPeriod;
             if (deadline < Clock::now()) {
                 deadline = Clock::now() + kPeriod; // like a timer: no burst to catch up
@@ -388,14 +387,10 @@ SelfTestItem measureLinkTimer(double seconds) {
         }
     });
     probe.join();
-    std::sort(lateMs.begin(), lateMs.end());
-    const auto at = [&](double q) {
-        return lateMs[std::min(lateMs.size() - 1,
-                               static_cast<std::size_t>(q * static_cast<double>(lateMs.size())))];
-    };
-    item.samples = static_cast<int>(lateMs.size());
-    item.value = lateMs.back();
-    item.p50 = at(0.5);
+    const auto summary = lateMs.summary();
+    item.samples = static_cast<int>(summary.count);
+    item.value = summary.maxMs;
+    item.p50 = summary.p50Ms;
     item.status = against(item.value, item.budget);
     const QString scheduling =
         priority <= 0 ? QStringLiteral("normal scheduling (no real-time priority configured)")
@@ -411,7 +406,7 @@ SelfTestItem measureLinkTimer(double seconds) {
                       .arg(item.samples)
                       .arg(scheduling)
                       .arg(item.p50, 0, 'f', 2)
-                      .arg(at(0.95), 0, 'f', 2)
+                      .arg(summary.p95Ms, 0, 'f', 2)
                       .arg(item.value, 0, 'f', 2);
     return item;
 }
