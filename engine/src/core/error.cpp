@@ -13,6 +13,8 @@ std::string_view toString(ErrorCode code) noexcept {
         return "device not found";
     case ErrorCode::DeviceTimeout:
         return "device timeout";
+    case ErrorCode::DeviceBusy:
+        return "device busy";
     case ErrorCode::ModelInvalid:
         return "model invalid";
     case ErrorCode::Database:

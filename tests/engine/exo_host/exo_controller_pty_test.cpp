@@ -377,13 +377,32 @@ TEST(ExoControllerPty, ASecondOpenOfTheHandsPortIsRefusedSayingWhy) {
     engine::SerialExoLink second(QString::fromStdString(device.slavePath()));
     const auto opened = second.open();
     ASSERT_FALSE(opened);
-    EXPECT_EQ(opened.error().code, ErrorCode::Io);
+    EXPECT_EQ(opened.error().code, ErrorCode::DeviceBusy);
     EXPECT_EQ(opened.error().detail.find("No error"), std::string::npos) << opened.error().detail;
     EXPECT_NE(opened.error().detail.find("another program may be using the hand"),
               std::string::npos)
         << opened.error().detail;
     first.close();
     EXPECT_TRUE(second.open()); // free again once the first lets go
+}
+
+TEST(ExoControllerPty, AControllerRefusedByAnotherProgramsLockDoesNotWaitToTakeTheHandOver) {
+    // A pulled cable is retried; a port that another program holds is not: retrying would hand
+    // this controller the hand, unattended, the moment the other program lets go.
+    PtyDevice device({}, 44);
+    engine::SerialExoLink other(QString::fromStdString(device.slavePath()));
+    ASSERT_TRUE(other.open());
+    ExoControllerOptions options;
+    options.reconnectIntervalMs = 100;
+    auto c = makeController(device, options);
+    const auto started = c->start();
+    ASSERT_FALSE(started);
+    EXPECT_EQ(started.error().code, ErrorCode::DeviceBusy) << started.error().message();
+    EXPECT_EQ(c->state(), ExoController::State::Stopped);
+    other.close();
+    QTest::qWait(600); // six reconnect periods
+    EXPECT_EQ(c->state(), ExoController::State::Stopped);
+    EXPECT_TRUE(device.received().empty()) << device.received().size() << " frames reached it";
 }
 
 TEST(ExoControllerPty, ALinkThatStopsAnsweringIsToldToRelaxWhenItIsDeclaredLost) {

@@ -14,6 +14,7 @@ enum class ErrorCode {
     Io,             ///< file system or stream failure
     DeviceNotFound, ///< headset, dongle or serial port not present
     DeviceTimeout,  ///< device stopped answering
+    DeviceBusy,     ///< device present but refused: held by another program, or not permitted
     ModelInvalid,   ///< model bundle missing, corrupt or incompatible
     Database,       ///< SQL driver or schema failure
     Safety,         ///< a request refused because it would break a safety invariant

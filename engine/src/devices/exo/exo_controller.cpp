@@ -128,7 +128,9 @@ Result<void> ExoController::start() {
     m_state = State::Connecting;
     auto opened = m_link->open();
     if (!opened) {
-        if (m_options.autoReconnect) {
+        // A port held by another program stays held while that program runs: waiting for it
+        // would hand this program the hand the moment the other lets go, unattended.
+        if (m_options.autoReconnect && opened.error().code != ErrorCode::DeviceBusy) {
             m_state = State::Reconnecting;
             m_reconnectTimer.start();
         } else {
@@ -166,9 +168,15 @@ void ExoController::openLink() {
     }
     auto opened = m_link->open();
     if (!opened) {
-        qCDebug(lcExo) << "reconnect failed:" << opened.error().detail.c_str();
+        // Said once per reason, not twice a second for as long as the cable is out.
+        if (opened.error().detail != m_lastOpenFailure) {
+            m_lastOpenFailure = opened.error().detail;
+            qCInfo(lcExo) << "reconnecting; the port cannot be opened yet:"
+                          << m_lastOpenFailure.c_str();
+        }
         return;
     }
+    m_lastOpenFailure.clear();
     m_reconnectTimer.stop();
     ++m_stats.reconnects;
     beginHandshake();

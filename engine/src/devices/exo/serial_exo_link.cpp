@@ -45,13 +45,16 @@ Result<void> SerialExoLink::open() {
     m_port.setPortName(m_portName);
     if (!m_port.open(QIODevice::ReadWrite)) {
         // Qt locks the port (a LCK.. file): a second program on the same hand is refused here.
-        const std::string hint = m_port.error() == QSerialPort::PermissionError
-                                     ? " (another program may be using the hand, or this user "
-                                       "may not use the port: group dialout)"
-                                     : "";
+        // That refusal lasts as long as the other program runs, so it is not an I/O fault to
+        // retry: the session does not start on it.
+        const bool refused = m_port.error() == QSerialPort::PermissionError;
+        const std::string hint = refused ? " (another program may be using the hand, or this "
+                                           "user may not use the port: group dialout)"
+                                         : "";
         const std::string why = m_port.errorString().toStdString();
         m_port.clearError();
-        return fail(ErrorCode::Io, "serial port " + m_portName.toStdString() + ": " + why + hint);
+        return fail(refused ? ErrorCode::DeviceBusy : ErrorCode::Io,
+                    "serial port " + m_portName.toStdString() + ": " + why + hint);
     }
     const bool configured =
         m_port.setBaudRate(m_baudRate) && m_port.setDataBits(QSerialPort::Data8) &&

@@ -72,7 +72,8 @@ public:
     ~ExoController() override;
 
     /// Opens the link and starts the handshake; connected() or connectionFailed() follows
-    /// (with autoReconnect, a failed open is retried). Error: the first open failure.
+    /// (with autoReconnect, a failed open is retried, except a port that another program holds:
+    /// ErrorCode::DeviceBusy leaves the controller stopped). Error: the first open failure.
     [[nodiscard]] Result<void> start();
     /// Sends SET_MODE idle (the device relaxes the hand to open), stops heartbeats and closes the
     /// link; no reconnect. Should that last frame be lost, the device watchdog relaxes the hand
@@ -201,6 +202,7 @@ private:
     QTimer m_ackTimer;
     QTimer m_heartbeatTimer;
     QTimer m_reconnectTimer;
+    std::string m_lastOpenFailure; ///< the last reconnect's open error, logged once
     QElapsedTimer m_sinceLastFrame;
     QElapsedTimer m_sinceHeartbeatTick; ///< the heartbeat timer's last tick
     qint64 m_hostStalledMs = 0;         ///< this thread's own stalls since the last frame
