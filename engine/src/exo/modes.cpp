@@ -147,18 +147,22 @@ void AssistAsNeededMode::cue(std::int64_t nowNs) {
     m_intentSinceNs.reset();
 }
 
-std::optional<TargetsCommand> AssistAsNeededMode::close(std::int64_t nowNs, Outcome outcome) {
-    m_outcome = outcome;
-    m_latencySec = static_cast<double>(nowNs - m_cueNs) / 1e9;
+double AssistAsNeededMode::closeSeconds() const noexcept {
     double distance = 0.0;
     for (const auto& f : m_limits.fingers) {
         distance =
             std::max(distance, (f.maxDeci - f.minDeci) / 10.0 * m_config.gripPercent / 100.0);
     }
     const TargetsCommand cmd = makeCommand(m_limits, m_config.gripPercent, m_config.speedDps);
+    return movementSeconds(distance, cmd.speedDps, m_limits.accelerationDps2);
+}
+
+std::optional<TargetsCommand> AssistAsNeededMode::close(std::int64_t nowNs, Outcome outcome) {
+    m_outcome = outcome;
+    m_latencySec = static_cast<double>(nowNs - m_cueNs) / 1e9;
+    const TargetsCommand cmd = makeCommand(m_limits, m_config.gripPercent, m_config.speedDps);
     m_phase = Phase::Closing;
-    m_phaseEndNs = nowNs + toNs(movementSeconds(distance, cmd.speedDps, m_limits.accelerationDps2) +
-                                m_config.holdSec);
+    m_phaseEndNs = nowNs + toNs(closeSeconds() + m_config.holdSec);
     return cmd;
 }
 
@@ -194,14 +198,8 @@ std::optional<TargetsCommand> AssistAsNeededMode::update(std::int64_t nowNs) {
             return std::nullopt;
         }
         const TargetsCommand cmd = makeCommand(m_limits, 0.0, m_config.speedDps);
-        double distance = 0.0;
-        for (const auto& f : m_limits.fingers) {
-            distance =
-                std::max(distance, (f.maxDeci - f.minDeci) / 10.0 * m_config.gripPercent / 100.0);
-        }
         m_phase = Phase::Opening;
-        m_phaseEndNs =
-            nowNs + toNs(movementSeconds(distance, cmd.speedDps, m_limits.accelerationDps2));
+        m_phaseEndNs = nowNs + toNs(closeSeconds()); // the same distance back
         return cmd;
     }
     case Phase::Opening:

@@ -173,6 +173,10 @@ void onOwnThread(QObject* self, F&& f) {
         QMetaObject::invokeMethod(self, std::forward<F>(f), Qt::QueuedConnection);
     }
 }
+/// Stream seconds as the nanoseconds the assist-as-needed mode counts in.
+std::int64_t streamNs(double streamSec) {
+    return static_cast<std::int64_t>(streamSec * 1e9);
+}
 } // namespace
 
 void TherapySession::start() {
@@ -370,7 +374,8 @@ void TherapySession::doStart() {
     setPhase(SessionPhase::Connecting);
     m_tick.start();
     Q_EMIT logLine(QStringLiteral("connecting the exoskeleton (%1)").arg(m_linkDescription));
-    // With auto-reconnect the controller keeps trying; the therapist sees the hand missing.
+    // With auto-reconnect the controller keeps trying (the therapist sees the hand missing),
+    // except for a port that another program holds: then the session does not start.
     exoCall([](ExoController& c) { return c.start(); }, QStringLiteral("connect"));
 }
 
@@ -411,6 +416,15 @@ void TherapySession::onLocalRefusal(const QString& what, const Error& error) {
     const QString text =
         QStringLiteral("%1: %2").arg(what, QString::fromStdString(error.message()));
     if (what == QLatin1String("connect")) {
+        if (error.code == ErrorCode::DeviceBusy) {
+            // Another program has the hand (or this user may not use its port): the session
+            // does not wait to take the hand over the moment that program lets go.
+            finishSession(true,
+                          QStringLiteral("the exoskeleton cannot be connected: %1")
+                              .arg(QString::fromStdString(error.message())),
+                          NoticeKind::StartFailed);
+            return;
+        }
         raise(NoticeKind::HandLost, text);
         return;
     }
@@ -835,12 +849,29 @@ void TherapySession::onDecision(const WindowDecision& d) {
                         eegNs);
         }
     } else if (m_plan.mode == TherapyMode::AssistAsNeeded && m_assist) {
-        if (auto command = m_assist->onDecision(d.decision, eegNs)) {
-            m_commandedPose = exo::HandPose::Closed;
-            m_lastUsableSec = now;
-            sendTargets(*command, QStringLiteral("close"), eegNs);
+        // The assist's timeout runs on the stream clock of its cue (cue() and update() are given
+        // stream time), never on the steady clock of the EEG sample.
+        if (auto command = m_assist->onDecision(d.decision, streamNs(now))) {
+            sendAssistCommand(*command, now, eegNs);
         }
     }
+}
+
+void TherapySession::sendAssistCommand(const exo::TargetsCommand& command, double nowSec,
+                                       std::int64_t eegNs) {
+    const bool opening = m_assist->phase() == exo::AssistAsNeededMode::Phase::Opening;
+    // Only a close on the patient's decoded intent is the patient's (the records' per-cue
+    // figures); a close at the timeout is the assist's.
+    const bool assisted =
+        !opening && m_assist->lastOutcome() == exo::AssistAsNeededMode::Outcome::Assisted;
+    m_commandedPose = opening ? exo::HandPose::Open : exo::HandPose::Closed;
+    if (!opening) {
+        m_lastUsableSec = nowSec;
+    }
+    sendTargets(command,
+                opening ? QStringLiteral("open")
+                        : (assisted ? QStringLiteral("assisted-close") : QStringLiteral("close")),
+                eegNs);
 }
 
 void TherapySession::onSourceFailed(const Error& error) {
@@ -1140,6 +1171,25 @@ void TherapySession::startTherapy() {
     config.getReadySec = m_plan.getReadySec;
     config.cueSec = m_plan.cueSec;
     config.restCueSec = m_plan.restCueSec;
+    if (m_plan.mode == TherapyMode::AssistAsNeeded && m_limits) {
+        // The move cue holds the patient's own attempt (the assist's timeout), then the assisted
+        // close and its hold: the hand completes the movement within the cue it belongs to,
+        // not during the next one.
+        const double needed = m_plan.assist.timeoutSec +
+                              exo::AssistAsNeededMode(*m_limits, m_plan.assist).closeSeconds() +
+                              m_plan.assist.holdSec;
+        if (needed > config.cueSec) {
+            if (config.restCueSec <= 0.0) {
+                config.restCueSec = config.cueSec;
+            }
+            config.cueSec = std::ceil(needed * 10.0) / 10.0;
+            Q_EMIT logLine(QStringLiteral("assist as needed: move cues last %1 s (%2 s for the "
+                                          "patient, then the assisted close and a %3 s hold)")
+                               .arg(config.cueSec, 0, 'f', 1)
+                               .arg(m_plan.assist.timeoutSec, 0, 'f', 1)
+                               .arg(m_plan.assist.holdSec, 0, 'f', 1));
+        }
+    }
     // Passive assist alternates: the device closes, then opens, the hand.
     config.alternate = m_plan.alternateCues || m_plan.mode == TherapyMode::Passive;
     config.seed = m_plan.seed != 0
@@ -1207,7 +1257,15 @@ void TherapySession::beginTrial(const CueStep& step) {
         return;
     }
     if (m_plan.mode == TherapyMode::AssistAsNeeded && m_assist) {
-        m_assist->cue(static_cast<std::int64_t>(now * 1e9));
+        if (m_assist->phase() != exo::AssistAsNeededMode::Phase::WaitingForCue) {
+            // A move cue right after a move cue: the last trial's assisted movement is cut short,
+            // and this trial starts again from an open hand with the whole wait of its own.
+            if (m_commandedPose == exo::HandPose::Closed) {
+                relaxHand();
+            }
+            m_assist.emplace(*m_limits, m_plan.assist);
+        }
+        m_assist->cue(streamNs(now));
     }
 }
 
@@ -1245,17 +1303,8 @@ void TherapySession::therapyTick() {
     const CueStep step = m_schedule->at(now - m_therapyStartSec);
     if (!m_paused && m_plan.mode == TherapyMode::AssistAsNeeded && m_assist &&
         m_hand.readiness == HandReadiness::Ready) {
-        if (auto command = m_assist->update(static_cast<std::int64_t>(now * 1e9))) {
-            const bool opening = m_assist->phase() == exo::AssistAsNeededMode::Phase::Opening;
-            const bool assisted =
-                !opening && m_assist->lastOutcome() == exo::AssistAsNeededMode::Outcome::Assisted;
-            m_commandedPose = opening ? exo::HandPose::Open : exo::HandPose::Closed;
-            if (!opening) {
-                m_lastUsableSec = now;
-            }
-            sendTargets(*command, opening ? QStringLiteral("open")
-                                          : (assisted ? QStringLiteral("assisted-close")
-                                                      : QStringLiteral("close")));
+        if (auto command = m_assist->update(streamNs(now))) {
+            sendAssistCommand(*command, now, 0);
         }
     }
     openWithoutDecision();

@@ -560,6 +560,55 @@ TEST(TherapySession, DecisionsOlderThan300MsNeverReachTheHand) {
     EXPECT_EQ(rig.framesReceived(exo::Command::SetTargets), 0);
 }
 
+TEST(TherapySession, AssistAsNeededClosesOnlyAtItsTimeoutAndCreditsTheAssist) {
+    // Decisions carry steady-clock time stamps; the assist's timeout runs on its cue's stream
+    // clock. Mixing the two closed the hand 0.08 s into every move cue and credited the patient.
+    Rig rig(TherapyMode::AssistAsNeeded);
+    rig.plan.trials = 2;
+    rig.plan.alternateCues = true; // rest, then move
+    rig.plan.cueSec = 2.0;
+    rig.plan.assist.timeoutSec = 1.5;
+    rig.plan.assist.holdSec = 0.5;
+    rig.plan.assist.dwellNs = 100'000'000'000; // the patient's intent never closes it here
+    std::atomic<std::int64_t> moveCueNs{0};
+    std::atomic<bool> lengthened{false};
+    TherapySession* s = rig.start();
+    QObject::connect(s, &TherapySession::logLine, s, [&](const QString& line) {
+        if (line.startsWith(QStringLiteral("cue 2/2"))) {
+            moveCueNs.store(steadyNowNs());
+        }
+        if (line.startsWith(QStringLiteral("assist as needed: move cues last"))) {
+            lengthened.store(true);
+        }
+    });
+    rig.reachElectrodeCheck();
+    s->proceedFromElectrodes();
+    ASSERT_TRUE(waitUntil([&] { return rig.endedFlag.load(); }, 30000));
+    ASSERT_NE(moveCueNs.load(), 0);
+    EXPECT_TRUE(lengthened.load()) << "a 2-s cue holds neither the wait nor the close";
+    const auto frames = rig.device.received();
+    const auto close = std::find_if(frames.begin(), frames.end(), [](const ReceivedFrame& f) {
+        return f.command == exo::Command::SetTargets;
+    });
+    ASSERT_NE(close, frames.end());
+    const double afterCueSec =
+        static_cast<double>(
+            std::chrono::duration_cast<std::chrono::nanoseconds>(close->at.time_since_epoch())
+                .count() -
+            moveCueNs.load()) /
+        1e9;
+    EXPECT_GE(afterCueSec, 1.4) << "the hand closed before the patient's 1.5 s were over";
+    const auto kinds = rig.exoEventKinds();
+    EXPECT_EQ(std::count(kinds.begin(), kinds.end(), QStringLiteral("assisted-close")), 1);
+    EXPECT_EQ(std::count(kinds.begin(), kinds.end(), QStringLiteral("close")), 0);
+    std::vector<QString> closedBy;
+    for (const auto& v :
+         rig.column(QStringLiteral("SELECT hand_closed_by FROM trials ORDER BY id"))) {
+        closedBy.push_back(v.toString());
+    }
+    EXPECT_EQ(closedBy, (std::vector<QString>{QStringLiteral("none"), QStringLiteral("assist")}));
+}
+
 TEST(TherapySession, GatedWindowsOpenAClosedHandWithinTwoSeconds) {
     Rig rig(TherapyMode::AssistAsNeeded, false);
     rig.plan.trials = 2;
@@ -758,6 +807,27 @@ TEST(TherapySessionCli, DemoPowersARealHandOnlyWhenTheOperatorConfirmedItOpen) {
     EXPECT_EQ(count(device.received(), exo::Command::PowerOn), 0);
     EXPECT_EQ(count(device.received(), exo::Command::SetTargets), 0);
     EXPECT_EQ(device.status().powerMask, 0);
+}
+
+TEST(TherapySessionCli, DemoDoesNotStartOnAHandThatAnotherProgramHolds) {
+    // Another program has the hand's port: the demo says so and ends, instead of waiting to
+    // take the hand over the moment that program lets go.
+    PtyDevice device;
+    SerialExoLink other(QString::fromStdString(device.slavePath()));
+    ASSERT_TRUE(other.open());
+    const auto refused = runDemo(
+        device,
+        {QStringLiteral("--trials"), QStringLiteral("2"), QStringLiteral("--hand-open-confirmed")},
+        20000);
+    EXPECT_EQ(refused.exitCode, 1) << refused.out.toStdString();
+    EXPECT_TRUE(refused.out.contains(QStringLiteral("session did not start: the exoskeleton "
+                                                    "cannot be connected: device busy")))
+        << refused.out.toStdString();
+    EXPECT_TRUE(refused.out.contains(QStringLiteral("another program may be using the hand")))
+        << refused.out.toStdString();
+    other.close();
+    QTest::qWait(300);
+    EXPECT_TRUE(device.received().empty()) << device.received().size() << " frames reached it";
 }
 
 TEST(TherapySessionCli, DemoRefusesAHandWithALatchedEStopUnlessTheOperatorConfirmed) {

@@ -124,6 +124,9 @@ public:
     [[nodiscard]] std::optional<Outcome> lastOutcome() const noexcept { return m_outcome; }
     /// Seconds from cue to the close command of the latest trial.
     [[nodiscard]] double lastLatencySec() const noexcept { return m_latencySec; }
+    /// Seconds the assisted close (or the opening after it) takes at the configured grip and
+    /// speed, with the acceleration ramp.
+    [[nodiscard]] double closeSeconds() const noexcept;
 
 private:
     std::optional<TargetsCommand> close(std::int64_t nowNs, Outcome outcome);

@@ -321,6 +321,8 @@ private:
     void relaxHand();
     void sendTargets(const exo::TargetsCommand& command, const QString& kind,
                      std::int64_t newestSampleNs = 0);
+    /// A command of the assist-as-needed mode, named by who moves the hand.
+    void sendAssistCommand(const exo::TargetsCommand& command, double nowSec, std::int64_t eegNs);
     void record(std::future<Result<void>> future, const QString& what, bool trial = false);
     void recordExo(const QString& kind, const QString& detail);
     void pollWrites();
