@@ -45,6 +45,10 @@ using namespace neurohand::engine::session;
 
 std::atomic<bool> g_interrupted{false};
 
+/// How long a headless demo waits for the hand to answer its first HELLO (a port that is not
+/// there, a hand switched off) before it ends.
+constexpr qint64 kHandConnectWaitMs = 15000;
+
 extern "C" void onSigint(int /*signal*/) {
     g_interrupted.store(true);
 }
@@ -203,6 +207,20 @@ public:
                 line(QStringLiteral("interrupted: ending the session (hand relaxed, device idle)"));
                 m_thread->session()->end(QStringLiteral("interrupted by a signal"));
             }
+            if (!m_handSeen && !m_connectGaveUp && m_clock.elapsed() > kHandConnectWaitMs) {
+                // Headless, nobody is there to plug the hand in: a missing port or a hand that
+                // never answers ends the demo instead of a wait without end.
+                m_connectGaveUp = true;
+                m_exitCode = kExitFailure;
+                line(QStringLiteral("the exoskeleton did not connect within %1 s")
+                         .arg(kHandConnectWaitMs / 1000));
+                m_thread->session()->end(
+                    QStringLiteral("the exoskeleton did not connect within %1 s%2")
+                        .arg(kHandConnectWaitMs / 1000)
+                        .arg(m_lastHandNotice.isEmpty()
+                                 ? QString()
+                                 : QStringLiteral(" (%1)").arg(m_lastHandNotice)));
+            }
         });
         m_watch.start();
         m_clock.start();
@@ -351,6 +369,9 @@ private:
             return;
         }
         m_readiness = hand.readiness;
+        if (hand.readiness != HandReadiness::Disconnected) {
+            m_handSeen = true;
+        }
         if (hand.readiness == HandReadiness::Ready) {
             m_wasReady = true;
         }
@@ -416,8 +437,13 @@ private:
     }
 
     void onNotice(const SessionNotice& n) {
-        if (n.paused && m_thread && !m_thread->session()->hasEnded()) {
-            // Headless, nobody can resolve a fault: the session ends as interrupted.
+        if (n.kind == NoticeKind::HandLost) {
+            m_lastHandNotice = n.detail;
+        }
+        // Headless, nobody can resolve a fault: the session ends as interrupted. A headset lost
+        // before the therapy pauses nothing, but nothing can bring it back either.
+        if ((n.paused || n.kind == NoticeKind::HeadsetLost) && m_thread &&
+            !m_thread->session()->hasEnded()) {
             m_exitCode = kExitFailure;
             m_thread->session()->end(n.detail);
         }
@@ -613,6 +639,9 @@ private:
     bool m_clearUsed = false;
     bool m_wasReady = false; ///< the hand was ready once: a later latch is not "at connect"
     bool m_interruptSeen = false;
+    bool m_handSeen = false;      ///< the hand answered once (any readiness but disconnected)
+    bool m_connectGaveUp = false; ///< kHandConnectWaitMs passed without the hand
+    QString m_lastHandNotice;     ///< why the hand is not connected, for the end's reason
     QElapsedTimer m_clock;
     QTimer m_watch;
     int m_exitCode = kExitOk;

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "process_helpers.h"
+#include "shared_data.h"
 
 #include <neurohand/engine/version.h>
 
@@ -10,6 +11,7 @@
 #include <QJsonObject>
 #include <QMap>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QSqlDatabase>
 #include <QSqlQuery>
 #include <QTemporaryDir>
@@ -363,6 +365,55 @@ TEST(CliDemo, BadOptionsExitTwo) {
     ASSERT_TRUE(r.finished);
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_TRUE(r.err.contains(QStringLiteral("--minutes"))) << r.err.toStdString();
+}
+
+TEST(CliDemo, AHeadsetLostBeforeTheTherapyEndsTheDemoInsteadOfAWaitWithoutEnd) {
+    // No EPOC+ dongle on this machine: the headset is lost before the first cue. Headless,
+    // nothing can bring it back, so the demo ends as interrupted (exit 1).
+    const auto r =
+        runProcess(kCli,
+                   {QStringLiteral("demo"), QStringLiteral("--trials"), QStringLiteral("2"),
+                    QStringLiteral("--headset"), QStringLiteral("epoc-hid")},
+                   QProcessEnvironment::systemEnvironment(), 30000);
+    ASSERT_TRUE(r.finished) << "still waiting after 30 s: " << r.out.toStdString();
+    EXPECT_EQ(r.exitCode, 1) << r.out.toStdString();
+    EXPECT_TRUE(r.out.contains(QStringLiteral("headset lost"))) << r.out.toStdString();
+    EXPECT_TRUE(r.out.contains(QStringLiteral("0 trials"))) << r.out.toStdString();
+}
+
+TEST(CliDemo, ARecordingAsTheHeadsetIsDecodedNotGatedForContactItCannotMeasure) {
+    // A replayed recording has no contact measurement: every channel reads "none", which gated
+    // every window ("no usable decision" in every trial) until the gate asked the source first.
+    NEUROHAND_REQUIRE_DATA("eegmmidb/S001/S001R04.edf");
+    const QString edf =
+        QString::fromStdString(sharedDataFile("eegmmidb/S001/S001R04.edf").string());
+    const auto r =
+        runProcess(kCli,
+                   {QStringLiteral("demo"), QStringLiteral("--trials"), QStringLiteral("4"),
+                    QStringLiteral("--headset"), QStringLiteral("replay:") + edf},
+                   QProcessEnvironment::systemEnvironment(), 90000);
+    ASSERT_TRUE(r.finished);
+    ASSERT_EQ(r.exitCode, 0) << r.out.toStdString();
+    EXPECT_EQ(r.out.count(QRegularExpression(QStringLiteral("trial \\d \\("))), 4)
+        << r.out.toStdString();
+    EXPECT_LE(r.out.count(QStringLiteral("no usable decision")), 1) << r.out.toStdString();
+    EXPECT_FALSE(r.out.contains(QStringLiteral("[contact]"))) << r.out.toStdString();
+}
+
+TEST(CliDemo, AHandThatNeverConnectsEndsTheDemoAfterFifteenSeconds) {
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    const QString port = dir.filePath(QStringLiteral("no-such-port"));
+    const auto r =
+        runProcess(kCli,
+                   {QStringLiteral("demo"), QStringLiteral("--trials"), QStringLiteral("2"),
+                    QStringLiteral("--exo"), port, QStringLiteral("--hand-open-confirmed")},
+                   QProcessEnvironment::systemEnvironment(), 40000);
+    ASSERT_TRUE(r.finished) << "still waiting after 40 s: " << r.out.toStdString();
+    EXPECT_EQ(r.exitCode, 1) << r.out.toStdString();
+    EXPECT_TRUE(r.out.contains(QStringLiteral("the exoskeleton did not connect within 15 s")))
+        << r.out.toStdString();
+    EXPECT_TRUE(r.out.contains(QStringLiteral("no such device"))) << r.out.toStdString();
 }
 
 TEST(CliReplay, MissingInputFileExitsTwoNamingIt) {

@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <exception>
+#include <span>
 
 Q_LOGGING_CATEGORY(lcSession, "neurohand.session")
 
@@ -150,7 +151,14 @@ void SessionRunner::drain() {
             }
             auto contact = m_source->contactQuality();
             m_decisions.clear();
-            if (auto ok = m_decoder.process(*block, contact, m_decisions, &m_processed); !ok) {
+            // A source that cannot measure contact (a replayed recording) reports None for every
+            // channel: that is "not measured", not "no contact", and gates nothing.
+            const bool measured = hasCapability(m_source->info().capabilities,
+                                                SourceCapability::ContactQuality);
+            const std::span<const ContactQuality> gateContact =
+                measured ? std::span<const ContactQuality>(contact)
+                         : std::span<const ContactQuality>();
+            if (auto ok = m_decoder.process(*block, gateContact, m_decisions, &m_processed); !ok) {
                 failSource(ok.error());
                 return;
             }
