@@ -35,6 +35,7 @@ private Q_SLOTS:
     void repeatedHandAnglesDrawNothingNew();
     void probabilityTraceShowsThresholdLines();
     void handSafetyBarAsksOnceAndLiesOverItsHostWithoutResizingIt();
+    void handSafetyBarLeavesTheSessionHeaderReachableWhileItIsShown();
 };
 
 void WidgetsTest::handAnimatesToTheTargetAnglesAndClampsThem() {
@@ -302,6 +303,34 @@ void WidgetsTest::handSafetyBarAsksOnceAndLiesOverItsHostWithoutResizingIt() {
     host.resize(1000, 528);
     bar->showMessage(QStringLiteral("Paused"), true);
     QTRY_COMPARE(bar->width(), 1000);
+}
+
+void WidgetsTest::handSafetyBarLeavesTheSessionHeaderReachableWhileItIsShown() {
+    // A records failure pauses the session with a message that stays until it resumes: over the
+    // header it hid Resume and End session, leaving only STOP.
+    QWidget host;
+    auto* layout = new QVBoxLayout(&host);
+    auto* header = new QPushButton(QStringLiteral("End session"));
+    header->setMinimumHeight(64);
+    layout->addWidget(header);
+    layout->addWidget(new QLabel(QStringLiteral("page")), 1);
+    host.resize(854, 528);
+    auto* bar = new neurohand::ui::HandSafetyBar(QStringLiteral("bar"), &host);
+    bar->setOverlayOf(&host);
+    bar->keepClearOf(header);
+    host.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&host));
+    bar->showMessage(QStringLiteral("The records could not be saved. The session is paused."),
+                     true);
+    QVERIFY(bar->isVisible());
+    QVERIFY(bar->geometry().top() >= header->geometry().bottom());
+    QVERIFY(!bar->geometry().intersects(header->geometry()));
+    QSignalSpy clicked(header, &QPushButton::clicked);
+    QTest::mouseClick(header, Qt::LeftButton);
+    QCOMPARE(clicked.count(), 1);
+    // Another step of the session without that header: the bar lies over the top again.
+    header->hide();
+    QTRY_COMPARE(bar->geometry().top(), 0);
 }
 
 int main(int argc, char** argv) {

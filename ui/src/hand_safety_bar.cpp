@@ -4,6 +4,7 @@
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QPoint>
 #include <QPushButton>
 
 #include <algorithm>
@@ -82,8 +83,17 @@ void HandSafetyBar::setOverlayOf(QWidget* host) {
     followHost();
 }
 
+void HandSafetyBar::keepClearOf(QWidget* widget) {
+    m_keepClear = widget;
+    widget->installEventFilter(this);
+    followHost();
+}
+
 bool HandSafetyBar::eventFilter(QObject* watched, QEvent* event) {
-    if (watched == m_host && event->type() == QEvent::Resize) {
+    const auto type = event->type();
+    if ((watched == m_host && type == QEvent::Resize) ||
+        (watched == m_keepClear && (type == QEvent::Show || type == QEvent::Hide ||
+                                    type == QEvent::Resize || type == QEvent::Move))) {
         followHost();
     }
     return QFrame::eventFilter(watched, event);
@@ -93,7 +103,11 @@ void HandSafetyBar::followHost() {
     if (m_host == nullptr) {
         return;
     }
-    setGeometry(0, 0, m_host->width(), std::max(sizeHint().height(), kTouchHeightPx + 12));
+    int top = 0;
+    if (m_keepClear != nullptr && m_keepClear->isVisible()) {
+        top = m_keepClear->mapTo(m_host, QPoint(0, m_keepClear->height())).y() + 4;
+    }
+    setGeometry(0, top, m_host->width(), std::max(sizeHint().height(), kTouchHeightPx + 12));
     raise();
 }
 

@@ -111,7 +111,8 @@ LiveSessionPage::LiveSessionPage(QWidget* parent)
     auto* outer = new QVBoxLayout(this);
     outer->setContentsMargins(8, 6, 8, 8);
     outer->setSpacing(6);
-    outer->addWidget(makeHeader());
+    m_header = makeHeader();
+    outer->addWidget(m_header);
 
     auto* layout = new QHBoxLayout;
     layout->setSpacing(8);

@@ -32,6 +32,10 @@ public:
     /// Lies over the top edge of `host` (its parent) instead of taking room in a layout: it
     /// follows the host's width and stays above its other children.
     void setOverlayOf(QWidget* host);
+    /// While `widget` (a child of the host) is visible, the bar lies below it instead of over
+    /// it: the live session's header with Pause / Resume and End session stays reachable under
+    /// a message that stays until the session resumes.
+    void keepClearOf(QWidget* widget);
 
 protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
@@ -43,6 +47,7 @@ private:
     QLabel* m_text = nullptr;
     QPushButton* m_confirm = nullptr;
     QWidget* m_host = nullptr;
+    QWidget* m_keepClear = nullptr;
     QTimer m_hide;
 
     void followHost();

@@ -82,6 +82,8 @@ public:
     [[nodiscard]] bool isPaused() const noexcept { return m_paused; }
 
     [[nodiscard]] HandWidget* hand() const noexcept { return m_hand; }
+    /// The row with the mode, the counts, Pause / Resume and End session.
+    [[nodiscard]] QWidget* header() const noexcept { return m_header; }
     [[nodiscard]] EegTraceWidget* traces() const noexcept { return m_traces; }
     /// Mu/beta power per electrode, shown instead of the traces by the "Band power" toggle.
     [[nodiscard]] BandPowerWidget* bandPower() const noexcept { return m_bandPower; }
@@ -120,6 +122,7 @@ private:
     ProbabilityTraceWidget* m_probability = nullptr;
     HandWidget* m_hand = nullptr;
     HeadMapWidget* m_headMap = nullptr;
+    QWidget* m_header = nullptr;
     QLabel* m_mode = nullptr;
     QLabel* m_elapsed = nullptr;
     QLabel* m_trialProgress = nullptr;
