@@ -487,9 +487,11 @@ Result<void> SessionRepository::renewLease(RowId sessionId, const QString& holde
     }
     const Session& s = **session;
     const auto lost = [&](const QString& why) {
-        return fail(ErrorCode::Database, QStringLiteral("%1: %2: the session's lease was %3")
-                                             .arg(m_connection.location(), what, why)
-                                             .toStdString());
+        // Safety, not Database: the records work, but writing on would be writing into a
+        // session that another program now answers for.
+        return fail(ErrorCode::Safety, QStringLiteral("%1: %2: the session's lease was %3")
+                                           .arg(m_connection.location(), what, why)
+                                           .toStdString());
     };
     if (s.status == SessionStatus::Running && s.start.leaseHolder == holder) {
         // Stale, and another session began meanwhile: that one holds the database now.

@@ -239,7 +239,7 @@ TEST_P(Leases, StaleLeaseDoesNotBlockBeginAndRenewAfterTakeoverFails) {
 
     auto renewed = crashed.renewLease(old->id, QStringLiteral("station-a:1:old"));
     ASSERT_FALSE(renewed.has_value());
-    EXPECT_EQ(renewed.error().code, ErrorCode::Database);
+    EXPECT_EQ(renewed.error().code, ErrorCode::Safety);
     EXPECT_NE(renewed.error().detail.find("the session's lease was ended by system:gui"),
               std::string::npos)
         << renewed.error().detail;

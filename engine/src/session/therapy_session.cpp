@@ -1562,7 +1562,10 @@ void TherapySession::pollWrites() {
         } else {
             ++m_failedWrites;
             m_trialsFailed += it->trial ? 1 : 0;
-            leaseLost = leaseLost || it->what == QLatin1String("lease");
+            // Only a lease that another program took is "taken over"; a renewal that failed
+            // because the disk is full or the file is locked is a records failure like any other.
+            leaseLost = leaseLost || (it->what == QLatin1String("lease") &&
+                                      result.error().code == ErrorCode::Safety);
             failures.push_back(QStringLiteral("%1: %2").arg(
                 it->what, QString::fromStdString(result.error().message())));
         }

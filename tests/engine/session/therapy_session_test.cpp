@@ -669,6 +669,18 @@ TEST(TherapySession, RecordsThatStopAcceptingWritesPauseTheSessionAndTheSummaryS
             << q.lastError().text().toStdString();
         ASSERT_TRUE(waitUntil([&] { return rig.hasNotice(NoticeKind::RecordsFailed); }, 20000));
         EXPECT_TRUE(rig.paused.load());
+        // The lease's renewals (every 2 s) fail on the same lock: that is the records failing,
+        // not another program taking the session over.
+        ASSERT_TRUE(waitUntil(
+            [&] {
+                std::lock_guard lock(rig.mutex);
+                return std::count_if(
+                           rig.notices.begin(), rig.notices.end(), [](const SessionNotice& n) {
+                               return n.detail.startsWith(QStringLiteral("not saved: lease"));
+                           }) > 0;
+            },
+            20000));
+        EXPECT_FALSE(rig.hasNotice(NoticeKind::LeaseLost));
         s->end(QStringLiteral("test done"));
         ASSERT_TRUE(waitUntil([&] { return rig.endedFlag.load(); }, 30000));
         ASSERT_TRUE(q.exec(QStringLiteral("ROLLBACK")));
