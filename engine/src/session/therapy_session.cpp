@@ -1225,6 +1225,9 @@ void TherapySession::beginTrial(const CueStep& step) {
     m_trial = step.trial;
     m_trialIsMove = step.cue == Cue::Move;
     storeTrial(m_tracker.begin(step.cue, now)); // ends the previous trial at this onset
+    // The clock time of the cue itself: stream seconds stand still while a stopped headset is
+    // restarted, so "stream start + onset" would date every later trial too early.
+    m_trialOnsetUtc = QDateTime::currentDateTimeUtc();
     if (m_cueSignal) {
         m_cueSignal->notify();
     }
@@ -1278,9 +1281,12 @@ void TherapySession::storeTrial(const std::optional<TrialResult>& result) {
         return;
     }
     if (m_sink && m_recordsBegun) {
-        record(m_sink->trial(toTrialRecordData(
-                   *result, m_streamStartUtc.isValid() ? m_streamStartUtc : m_startedUtc)),
-               QStringLiteral("trial %1").arg(result->index), true);
+        TrialRecordData data = toTrialRecordData(
+            *result, m_streamStartUtc.isValid() ? m_streamStartUtc : m_startedUtc);
+        if (m_trialOnsetUtc.isValid()) {
+            data.onsetAt = m_trialOnsetUtc;
+        }
+        record(m_sink->trial(data), QStringLiteral("trial %1").arg(result->index), true);
     }
     Q_EMIT logLine(
         QStringLiteral("trial %1 (%2): decoded %3 %4, mean p=%5")

@@ -480,6 +480,41 @@ TEST(TherapySession, AControllerResetMidSessionIsARestartThatPausesUntilTheHandI
     EXPECT_NE(std::find(kinds.begin(), kinds.end(), QStringLiteral("restart")), kinds.end());
 }
 
+TEST(TherapySession, TrialsAfterAHeadsetRestartAreDatedWhenTheirCueWasShown) {
+    // Stream seconds stand still while a stopped headset is restarted: dating trials by
+    // "first sample + stream seconds" put every later trial as early as the headset was off.
+    Rig rig(TherapyMode::Passive);
+    rig.plan.trials = 6;
+    rig.plan.cueSec = 2.0;
+    TherapySession* s = rig.start();
+    rig.reachTherapy();
+    ASSERT_TRUE(waitUntil([&] { return rig.storedTrials() >= 1; }, 15000));
+    rig.headset_.load()->injectSwitchOff();
+    ASSERT_TRUE(waitUntil([&] { return rig.hasNotice(NoticeKind::HeadsetLost); }, 10000));
+    QTest::qWait(4000); // the headset is off for 4 s
+    const QDateTime resumedAt = QDateTime::currentDateTimeUtc();
+    s->resume();
+    ASSERT_TRUE(waitUntil([&] { return !rig.paused.load(); }, 10000));
+    ASSERT_TRUE(waitUntil([&] { return rig.endedFlag.load(); }, 60000));
+    std::vector<QDateTime> onsets;
+    for (const auto& v : rig.column(QStringLiteral("SELECT onset_at FROM trials ORDER BY id"))) {
+        onsets.push_back(QDateTime::fromString(v.toString(), Qt::ISODateWithMs));
+    }
+    ASSERT_EQ(onsets.size(), 6U);
+    int afterResume = 0;
+    for (std::size_t i = 1; i < onsets.size(); ++i) {
+        ASSERT_TRUE(onsets[i].isValid());
+        EXPECT_GE(onsets[i - 1].msecsTo(onsets[i]), 1900) << "trial " << i + 1;
+        if (onsets[i] > resumedAt.addMSecs(-500)) {
+            ++afterResume;
+        }
+    }
+    // The trials run after the restart are dated after it (the bug dated them 4 s early).
+    EXPECT_GE(afterResume, 3);
+    // The last cue began one cue (2 s) before the end, give or take the end itself.
+    EXPECT_LE(onsets.back().msecsTo(QDateTime::currentDateTimeUtc()), 3500);
+}
+
 TEST(TherapySession, RefusedTargetsAreNotRecordedAsMovementsAndPauseTheSession) {
     Rig rig(TherapyMode::Passive); // passive: the first move cue closes the hand, always
     rig.plan.trials = 6;

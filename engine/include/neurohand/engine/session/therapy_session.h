@@ -417,6 +417,7 @@ private:
     bool m_displayStalled = false;
     double m_displayStallFromSec = 0.0;
     QDateTime m_streamStartUtc; ///< wall-clock time of the first sample
+    QDateTime m_trialOnsetUtc;  ///< wall-clock time of the running trial's cue
     std::int64_t m_clearPendingUntilNs = 0;
 
     // Records.
