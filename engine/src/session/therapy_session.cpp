@@ -586,7 +586,13 @@ void TherapySession::onExoRestarted(const QString& reason) {
     recordExo(QStringLiteral("restart"), reason);
     m_powerOnPending = false;
     m_modePending = false;
+    m_sentTargets.clear();
+    // The controller came back unpowered and handshakes again: nothing is sent to it, not even
+    // the pause's "open" (which it refuses), until its status says what it is. Set here, not
+    // through setReadiness(), which would call this a lost hand.
+    m_hand.readiness = HandReadiness::Disconnected;
     raise(NoticeKind::HandRestarted, reason, m_hand.faults, true); // names the reset cause
+    Q_EMIT handChanged(m_hand);
 }
 
 void TherapySession::onExoLost(const QString& reason) {

@@ -457,14 +457,23 @@ TEST(TherapySession, AControllerResetMidSessionIsARestartThatPausesUntilTheHandI
     TherapySession* s = rig.start();
     rig.reachTherapy();
     // The MCU resets mid-session (its task watchdog after a hang): it comes back unpowered.
+    const auto resetAt = std::chrono::steady_clock::now();
     rig.device.simulateReset(exo::ResetCause::Watchdog);
     ASSERT_TRUE(waitUntil([&] { return rig.hasNotice(NoticeKind::HandRestarted); }, 5000));
     ASSERT_TRUE(waitUntil([&] { return rig.paused.load(); }, 5000));
     ASSERT_TRUE(waitUntil(
         [&] { return rig.readiness.load() == static_cast<int>(HandReadiness::Unpowered); }, 5000));
-    // Nothing powers the hand or resumes the therapy by itself.
+    // Nothing powers the hand or resumes the therapy by itself, and nothing is sent to move it
+    // (not even the pause's "open", which an unpowered device refuses).
     QTest::qWait(600);
     EXPECT_EQ(rig.device.status().powerMask, 0);
+    const auto frames = rig.device.received();
+    EXPECT_EQ(std::count_if(frames.begin(), frames.end(),
+                            [&](const ReceivedFrame& f) {
+                                return f.command == exo::Command::SetTargets && f.at > resetAt;
+                            }),
+              0);
+    EXPECT_FALSE(rig.hasNotice(NoticeKind::HandCommandRefused));
     EXPECT_EQ(rig.framesReceived(exo::Command::PowerOn), 1); // the one at the session's start
     s->resume();
     QTest::qWait(300);
