@@ -442,8 +442,10 @@ private:
         }
         // Headless, nobody can resolve a fault: the session ends as interrupted. A headset lost
         // before the therapy pauses nothing, but nothing can bring it back either.
-        if ((n.paused || n.kind == NoticeKind::HeadsetLost) && m_thread &&
-            !m_thread->session()->hasEnded()) {
+        // A release the hand refused (its button still pressed) needs a person at the hand.
+        if ((n.paused || n.kind == NoticeKind::HeadsetLost ||
+             n.kind == NoticeKind::HandClearRefused) &&
+            m_thread && !m_thread->session()->hasEnded()) {
             m_exitCode = kExitFailure;
             m_thread->session()->end(n.detail);
         }

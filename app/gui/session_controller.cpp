@@ -407,6 +407,7 @@ void SessionController::onHand(const es::HandState& hand) {
         hand.readiness != m_hand.readiness || hand.faults != m_hand.faults;
     m_hand = hand;
     if (readinessChanged) {
+        m_clearRefusal.clear();
         showHandPrompt();
     }
     if (m_views.live != nullptr &&
@@ -433,7 +434,8 @@ void SessionController::showHandPrompt() {
         break;
     case es::HandReadiness::Latched:
         bar->showPrompt(
-            (m_hand.faults & exo::kFaultEStop) != 0
+            !m_clearRefusal.isEmpty() ? m_clearRefusal
+            : (m_hand.faults & exo::kFaultEStop) != 0
                 ? tr("The hand was stopped (STOP). It stays stopped until you check that the "
                      "patient's hand is open and relaxed and release it.")
                 : tr("The hand stopped because of a fault. Check that the patient's hand is open "
@@ -489,6 +491,10 @@ QString SessionController::noticeText(const es::SessionNotice& n) const {
         return tr("The exoskeleton is connected again.");
     case es::NoticeKind::HandCleared:
         return tr("The hand was released.");
+    case es::NoticeKind::HandClearRefused:
+        return tr("The hand refused the release: what stopped it is still there (its stop "
+                  "button still pressed, or its power supply still low). Remove the cause, check "
+                  "the hand, then release it again.");
     case es::NoticeKind::HeadsetLost:
         return tr("The headset stopped. The session is paused; the hand relaxes.");
     case es::NoticeKind::RecordsFailed:
@@ -518,6 +524,9 @@ void SessionController::onNotice(const es::SessionNotice& n) {
         // What paused the session needs the therapist: the therapy screen comes back (a view on
         // a second display stays).
         m_views.patient->returnToTherapist();
+    }
+    if (n.kind == es::NoticeKind::HandClearRefused) {
+        m_clearRefusal = text; // in the release prompt, where the therapist is looking
     }
     const bool handPrompt = m_hand.readiness == es::HandReadiness::Unpowered ||
                             m_hand.readiness == es::HandReadiness::Latched;

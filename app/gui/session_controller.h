@@ -139,6 +139,9 @@ private:
     ui::SessionSetup m_setup;
     QString m_activeBundle;
     engine::session::HandState m_hand;
+    /// Why the device refused the latest release, shown in the hand's prompt until the latch
+    /// changes.
+    QString m_clearRefusal;
     std::vector<std::string> m_sourceLabels;
     std::vector<engine::TrialResult> m_results;
     std::unique_ptr<engine::session::TherapySessionThread> m_thread;

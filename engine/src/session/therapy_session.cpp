@@ -632,6 +632,10 @@ void TherapySession::onExoCommandFailed(exo::Command command, const Error& error
     if (command == exo::Command::EStop) {
         return; // the session is ending; the device's own e-stop path stays
     }
+    if (command == exo::Command::ClearEStop || command == exo::Command::ClearFaults) {
+        onClearAnswered(command, error);
+        return;
+    }
     raise(NoticeKind::HandCommandRefused, what, m_hand.faults, true);
 }
 
@@ -640,6 +644,8 @@ void TherapySession::onExoAcknowledged(exo::Command command) {
         m_powerOnPending = false;
     } else if (command == exo::Command::SetMode) {
         m_modePending = false;
+    } else if (command == exo::Command::ClearEStop || command == exo::Command::ClearFaults) {
+        onClearAnswered(command, std::nullopt);
     }
 }
 
@@ -702,9 +708,28 @@ void TherapySession::doClearLatched(const QString& who) {
         exoCall([](ExoController& c) { return c.clearFaults(); }, QStringLiteral("clear-faults"));
     }
     m_clearPendingUntilNs = nowNs() + 3'000'000'000LL;
-    recordExo(QStringLiteral("clear"), QStringLiteral("%1 by %2").arg(faultNames(faults), who));
+    m_clearBy = who;
+    // Requested, not done: the device may refuse (its stop button still pressed, the supply
+    // still low). "clear" is recorded and said when it acknowledges.
+    recordExo(QStringLiteral("clear-requested"),
+              QStringLiteral("%1 by %2").arg(faultNames(faults), who));
+    Q_EMIT logLine(QStringLiteral("release of %1 requested by %2 (hand confirmed open)")
+                       .arg(faultNames(faults), who));
+}
+
+void TherapySession::onClearAnswered(exo::Command command, const std::optional<Error>& refusal) {
+    const QString what = command == exo::Command::ClearEStop ? QStringLiteral("e-stop")
+                                                             : QStringLiteral("latched faults");
+    if (refusal) {
+        raise(NoticeKind::HandClearRefused,
+              QStringLiteral("the hand refused to clear its %1: %2")
+                  .arg(what, QString::fromStdString(refusal->message())),
+              m_hand.faults, true);
+        return;
+    }
+    recordExo(QStringLiteral("clear"), QStringLiteral("%1 by %2").arg(what, m_clearBy));
     raise(NoticeKind::HandCleared,
-          QStringLiteral("%1 cleared by %2 (hand confirmed open)").arg(faultNames(faults), who));
+          QStringLiteral("%1 cleared by %2 (hand confirmed open)").arg(what, m_clearBy));
 }
 
 void TherapySession::relaxHand() {

@@ -148,6 +148,11 @@ void PtyDevice::pressEStopButton() {
     m_core->emergencyStop();
 }
 
+void PtyDevice::holdEStopButton(bool held) {
+    std::lock_guard lock(m_mutex);
+    m_core->setEStopButton(held);
+}
+
 void PtyDevice::followServos() {
     // Called with m_mutex held.
     for (std::size_t i = 0; i < exo::kFingerCount; ++i) {

@@ -77,6 +77,9 @@ public:
     [[nodiscard]] std::vector<ReceivedFrame> received();
     /// The board's own e-stop button is pressed (FirmwareCore::emergencyStop).
     void pressEStopButton();
+    /// The board's e-stop button held down (true) or let go (FirmwareCore::setEStopButton):
+    /// while it is held, CLEAR_ESTOP is refused.
+    void holdEStopButton(bool held);
 
     [[nodiscard]] exo::DeviceStatus status();
     [[nodiscard]] std::vector<TickRecord> history();

@@ -261,6 +261,31 @@ TEST(TherapySession, EStopLatchedAtConnectStaysLatchedUntilTheOperatorClearsIt) 
     EXPECT_NE(std::find(kinds.begin(), kinds.end(), QStringLiteral("clear")), kinds.end());
 }
 
+TEST(TherapySession, AReleaseTheHandRefusesIsSaidAndRecordedAsRefusedNotAsCleared) {
+    // The board's stop button is still held: the device refuses CLEAR_ESTOP. The session must
+    // not say or record "cleared" before the device's answer.
+    Rig rig(TherapyMode::Active);
+    rig.device.holdEStopButton(true);
+    TherapySession* s = rig.start();
+    ASSERT_TRUE(waitUntil(
+        [&] { return rig.readiness.load() == static_cast<int>(HandReadiness::Latched); }, 5000));
+    s->clearLatchedFaults(QStringLiteral("therapist A"));
+    ASSERT_TRUE(waitUntil([&] { return rig.hasNotice(NoticeKind::HandClearRefused); }, 5000));
+    EXPECT_FALSE(rig.hasNotice(NoticeKind::HandCleared));
+    EXPECT_EQ(rig.readiness.load(), static_cast<int>(HandReadiness::Latched));
+    // Let go of the button: the same release now clears it.
+    rig.device.holdEStopButton(false);
+    s->clearLatchedFaults(QStringLiteral("therapist A"));
+    ASSERT_TRUE(waitUntil([&] { return rig.hasNotice(NoticeKind::HandCleared); }, 5000));
+    ASSERT_TRUE(waitUntil(
+        [&] { return rig.phase.load() == static_cast<int>(SessionPhase::ElectrodeCheck); }, 5000));
+    rig.endAndWait();
+    const auto kinds = rig.exoEventKinds();
+    EXPECT_EQ(std::count(kinds.begin(), kinds.end(), QStringLiteral("clear-requested")), 2);
+    EXPECT_EQ(std::count(kinds.begin(), kinds.end(), QStringLiteral("clear")), 1);
+    EXPECT_GE(std::count(kinds.begin(), kinds.end(), QStringLiteral("refused")), 1);
+}
+
 TEST(TherapySession, StopReachesTheWireWithinFiftyMillisecondsWhileTheCallerBlocks) {
     Rig rig(TherapyMode::Active, false);
     TherapySession* s = rig.start();

@@ -119,7 +119,8 @@ enum class NoticeKind {
     HandCommandRefused,   ///< the device refused a command or did not answer
     HandLost,             ///< the exoskeleton link was lost
     HandReconnected,      ///< the link is back (latched faults still need clearing)
-    HandCleared,          ///< the operator cleared a latched fault and powered the hand
+    HandCleared,          ///< the device cleared a latch the operator released
+    HandClearRefused,     ///< the device refused the release: the latch's cause is still there
     HeadsetLost,          ///< the headset stopped or disappeared
     RecordsFailed,        ///< a write to the records failed
     LeaseLost,            ///< another program took over this session's records
@@ -319,6 +320,8 @@ private:
     void onCalibrationDone(Result<calibration::CalibrationResult> result);
     void startTherapy();
     void relaxHand();
+    /// The device's answer to a CLEAR_ESTOP or CLEAR_FAULTS the operator asked for.
+    void onClearAnswered(exo::Command command, const std::optional<Error>& refusal);
     void sendTargets(const exo::TargetsCommand& command, const QString& kind,
                      std::int64_t newestSampleNs = 0);
     /// A command of the assist-as-needed mode, named by who moves the hand.
@@ -418,6 +421,7 @@ private:
     double m_displayStallFromSec = 0.0;
     QDateTime m_streamStartUtc; ///< wall-clock time of the first sample
     QDateTime m_trialOnsetUtc;  ///< wall-clock time of the running trial's cue
+    QString m_clearBy;          ///< who asked for the latest release of a latch
     std::int64_t m_clearPendingUntilNs = 0;
 
     // Records.
