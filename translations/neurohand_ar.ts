@@ -243,6 +243,10 @@
         <source>Decision: rest, the first %1 s after each cue are not used</source>
         <translation>القرار: راحة، لا تُستخدم أول %1 ث بعد كل تعليمة</translation>
     </message>
+    <message>
+        <source>The hand refused the release: what stopped it is still there (its stop button still pressed, or its power supply still low). Remove the cause, check the hand, then release it again.</source>
+        <translation>رفضت اليد التحرير: ما أوقفها لا يزال قائماً (زر الإيقاف لا يزال مضغوطاً، أو مصدر الطاقة لا يزال منخفضاً). أزل السبب، وافحص اليد، ثم حرّرها مرة أخرى.</translation>
+    </message>
 </context>
 <context>
     <name>neurohand::app::Workstation</name>

@@ -243,6 +243,10 @@
         <source>Decision: rest, the first %1 s after each cue are not used</source>
         <translation>Entscheidung: Ruhe, die ersten %1 s nach jeder Aufforderung werden nicht verwendet</translation>
     </message>
+    <message>
+        <source>The hand refused the release: what stopped it is still there (its stop button still pressed, or its power supply still low). Remove the cause, check the hand, then release it again.</source>
+        <translation>Die Hand hat die Freigabe abgelehnt: Was sie gestoppt hat, besteht noch (ihr Stopp-Knopf ist noch gedrückt oder ihre Stromversorgung noch zu schwach). Beheben Sie die Ursache, prüfen Sie die Hand und geben Sie sie dann erneut frei.</translation>
+    </message>
 </context>
 <context>
     <name>neurohand::app::Workstation</name>

@@ -243,6 +243,10 @@
         <source>Decision: rest, the first %1 s after each cue are not used</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>The hand refused the release: what stopped it is still there (its stop button still pressed, or its power supply still low). Remove the cause, check the hand, then release it again.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>neurohand::app::Workstation</name>
