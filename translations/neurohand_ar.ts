@@ -2210,6 +2210,17 @@
         <source>Needs both move and rest cues.</source>
         <translation>يحتاج إلى إشارات حركة وراحة معاً.</translation>
     </message>
+    <message numerus="yes">
+        <source>Every trial is saved, but %n other write(s) to the records failed (hand events or the session&apos;s end)</source>
+        <translation>
+            <numerusform>كل المحاولات محفوظة، لكن لم تفشل أي كتابة أخرى في السجلات</numerusform>
+            <numerusform>كل المحاولات محفوظة، لكن فشلت كتابة أخرى واحدة في السجلات (أحداث اليد أو نهاية الجلسة)</numerusform>
+            <numerusform>كل المحاولات محفوظة، لكن فشلت كتابتان أخريان في السجلات (أحداث اليد أو نهاية الجلسة)</numerusform>
+            <numerusform>كل المحاولات محفوظة، لكن فشلت %n كتابات أخرى في السجلات (أحداث اليد أو نهاية الجلسة)</numerusform>
+            <numerusform>كل المحاولات محفوظة، لكن فشلت %n كتابة أخرى في السجلات (أحداث اليد أو نهاية الجلسة)</numerusform>
+            <numerusform>كل المحاولات محفوظة، لكن فشلت %n كتابة أخرى في السجلات (أحداث اليد أو نهاية الجلسة)</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::SessionTypes</name>

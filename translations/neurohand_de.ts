@@ -2178,6 +2178,13 @@
         <source>Needs both move and rest cues.</source>
         <translation>Benötigt Bewegungs- und Ruhesignale.</translation>
     </message>
+    <message numerus="yes">
+        <source>Every trial is saved, but %n other write(s) to the records failed (hand events or the session&apos;s end)</source>
+        <translation>
+            <numerusform>Alle Durchgänge sind gespeichert, aber %n weiterer Schreibvorgang in die Daten ist fehlgeschlagen (Ereignisse der Hand oder das Sitzungsende)</numerusform>
+            <numerusform>Alle Durchgänge sind gespeichert, aber %n weitere Schreibvorgänge in die Daten sind fehlgeschlagen (Ereignisse der Hand oder das Sitzungsende)</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::SessionTypes</name>

@@ -2178,6 +2178,13 @@
         <source>Needs both move and rest cues.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message numerus="yes">
+        <source>Every trial is saved, but %n other write(s) to the records failed (hand events or the session&apos;s end)</source>
+        <translation>
+            <numerusform>Every trial is saved, but %n other write to the records failed (hand events or the session&apos;s end)</numerusform>
+            <numerusform>Every trial is saved, but %n other writes to the records failed (hand events or the session&apos;s end)</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::SessionTypes</name>

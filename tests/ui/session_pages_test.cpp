@@ -828,6 +828,20 @@ void SessionPagesTest::summaryShowsTheFiguresAndTheInterruption() {
     page.setSummary(sampleSummary(false));
     QCOMPARE(labelText(page, "summary.outcome"), QStringLiteral("Session completed"));
     QVERIFY(!outcome->styleSheet().contains(QStringLiteral("#b3261e")));
+    // Writes that failed: trials missing are "NOT SAVED"; when every trial was written (again)
+    // the headline does not call 0 trials missing.
+    auto unsaved = sampleSummary(false);
+    unsaved.trialsNotSaved = 2;
+    unsaved.writesFailed = 3;
+    page.setSummary(unsaved);
+    QCOMPARE(labelText(page, "summary.outcome"),
+             QStringLiteral("Session completed\nNOT SAVED: 2 trials missing from the records (3 "
+                            "writes failed)"));
+    QVERIFY(outcome->styleSheet().contains(QStringLiteral("#b3261e")));
+    unsaved.trialsNotSaved = 0;
+    page.setSummary(unsaved);
+    QVERIFY(!labelText(page, "summary.outcome").contains(QStringLiteral("NOT SAVED")));
+    QVERIFY(labelText(page, "summary.outcome").contains(QStringLiteral("Every trial is saved")));
 }
 
 void SessionPagesTest::summaryWithoutTrialsShowsDashes() {

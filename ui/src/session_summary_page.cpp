@@ -366,12 +366,17 @@ void SessionSummaryPage::showSummary() {
             "background: #e3f1e6; color: #1e6b34; border: 2px solid #2e9d4c; border-radius: 6px;"));
     }
     if (summary.trialsNotSaved > 0 || summary.writesFailed > 0) {
-        // Unsaved work is never presented as saved.
-        m_outcome->setText(
-            m_outcome->text() + QLatin1Char('\n') +
-            tr("NOT SAVED: %n trial(s) missing from the records", nullptr, summary.trialsNotSaved) +
-            QStringLiteral(" (") + tr("%n write(s) failed", nullptr, summary.writesFailed) +
-            QLatin1Char(')'));
+        // Unsaved work is never presented as saved; saved trials are not called missing.
+        const QString line =
+            summary.trialsNotSaved > 0
+                ? tr("NOT SAVED: %n trial(s) missing from the records", nullptr,
+                     summary.trialsNotSaved) +
+                      QStringLiteral(" (") +
+                      tr("%n write(s) failed", nullptr, summary.writesFailed) + QLatin1Char(')')
+                : tr("Every trial is saved, but %n other write(s) to the records failed (hand "
+                     "events or the session's end)",
+                     nullptr, summary.writesFailed);
+        m_outcome->setText(m_outcome->text() + QLatin1Char('\n') + line);
         m_outcome->setStyleSheet(QStringLiteral(
             "background: #fdecea; color: #b3261e; border: 2px solid #d63b2f; border-radius: 6px;"));
     }

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <utility>
 
 Q_LOGGING_CATEGORY(lcTherapy, "neurohand.engine.therapy")
 
@@ -1317,7 +1318,7 @@ void TherapySession::storeTrial(const std::optional<TrialResult>& result) {
         if (m_trialOnsetUtc.isValid()) {
             data.onsetAt = m_trialOnsetUtc;
         }
-        record(m_sink->trial(data), QStringLiteral("trial %1").arg(result->index), true);
+        record(m_sink->trial(data), QStringLiteral("trial %1").arg(result->index), true, data);
     }
     Q_EMIT logLine(
         QStringLiteral("trial %1 (%2): decoded %3 %4, mean p=%5")
@@ -1427,6 +1428,7 @@ void TherapySession::doResume() {
             return;
         }
     }
+    retryUnsavedTrials();
     m_schedule->resume(streamSec() - m_therapyStartSec);
     m_paused = false;
     m_pauseCause.reset();
@@ -1569,11 +1571,23 @@ void TherapySession::tick() {
     }
 }
 
-void TherapySession::record(std::future<Result<void>> future, const QString& what, bool trial) {
+void TherapySession::record(std::future<Result<void>> future, const QString& what, bool trial,
+                            std::optional<TrialRecordData> trialData) {
     if (!future.valid()) {
         return;
     }
-    m_writes.push_back(PendingWrite{std::move(future), what, trial});
+    m_writes.push_back(PendingWrite{std::move(future), what, trial, std::move(trialData)});
+}
+
+void TherapySession::retryUnsavedTrials() {
+    if (!m_sink || !m_recordsBegun || m_unsavedTrials.empty()) {
+        return;
+    }
+    Q_EMIT logLine(QStringLiteral("writing %1 unsaved trial(s) again").arg(m_unsavedTrials.size()));
+    auto unsaved = std::exchange(m_unsavedTrials, {});
+    for (auto& [what, data] : unsaved) {
+        record(m_sink->trial(data), what, true, data);
+    }
 }
 
 void TherapySession::recordExo(const QString& kind, const QString& detail) {
@@ -1599,6 +1613,9 @@ void TherapySession::pollWrites() {
         } else {
             ++m_failedWrites;
             m_trialsFailed += it->trial ? 1 : 0;
+            if (it->trialData) {
+                m_unsavedTrials.emplace_back(it->what, std::move(*it->trialData));
+            }
             // Only a lease that another program took is "taken over"; a renewal that failed
             // because the disk is full or the file is locked is a records failure like any other.
             leaseLost = leaseLost || (it->what == QLatin1String("lease") &&
@@ -1643,6 +1660,8 @@ void TherapySession::finishSession(bool interrupted, const QString& reason,
         m_fitThread.reset();
     }
     if (m_sink && m_recordsBegun) {
+        pollWrites(); // the failures known so far are written again before the end
+        retryUnsavedTrials();
         record(m_sink->finish(interrupted), QStringLiteral("session end"));
     }
     // Every write is waited for, so that the summary says what was not saved.

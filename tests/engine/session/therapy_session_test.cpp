@@ -762,6 +762,44 @@ TEST(TherapySession, RecordsThatStopAcceptingWritesPauseTheSessionAndTheSummaryS
     EXPECT_FALSE(rig.outcome.endRecorded); // the end, too, could not be written
 }
 
+TEST(TherapySession, ATrialWhoseWriteFailedIsWrittenAgainWhenTheRecordsComeBack) {
+    // Another program holds the database for a few seconds: the trial that ended meanwhile is
+    // not lost; resuming writes it again.
+    Rig rig(TherapyMode::Passive);
+    rig.plan.trials = 6;
+    rig.plan.leaseRenewMs = 600000; // no renewal in the way: the first write to fail is a trial
+    TherapySession* s = rig.start();
+    rig.reachTherapy();
+    ASSERT_TRUE(waitUntil([&] { return rig.storedTrials() >= 1; }, 15000));
+    const QString name = QStringLiteral("therapy_session_test_locker2");
+    {
+        QSqlDatabase locker = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
+        locker.setDatabaseName(rig.dir.filePath(QStringLiteral("records.sqlite")));
+        ASSERT_TRUE(locker.open());
+        QSqlQuery q(locker);
+        ASSERT_TRUE(q.exec(QStringLiteral("BEGIN EXCLUSIVE")));
+        ASSERT_TRUE(waitUntil(
+            [&] {
+                std::lock_guard lock(rig.mutex);
+                return std::any_of(
+                    rig.notices.begin(), rig.notices.end(), [](const SessionNotice& n) {
+                        return n.detail.startsWith(QStringLiteral("not saved: trial"));
+                    });
+            },
+            20000));
+        ASSERT_TRUE(q.exec(QStringLiteral("ROLLBACK")));
+    }
+    QSqlDatabase::removeDatabase(name);
+    ASSERT_TRUE(rig.paused.load());
+    s->resume();
+    ASSERT_TRUE(waitUntil([&] { return rig.endedFlag.load(); }, 60000));
+    std::lock_guard lock(rig.mutex);
+    EXPECT_GT(rig.outcome.failedWrites, 0);
+    EXPECT_EQ(rig.outcome.trialsNotStored, 0);
+    EXPECT_EQ(rig.outcome.trialsStored, static_cast<int>(rig.outcome.results.size()));
+    EXPECT_EQ(rig.storedTrials(), static_cast<int>(rig.outcome.results.size()));
+}
+
 TEST(TherapySession, ASecondSessionOnTheSameRecordsLeavesTheLiveOneAlone) {
     Rig rig(TherapyMode::Passive);
     rig.plan.trials = 10; // 22 s: longer than a lease lives without renewal (15 s)

@@ -265,6 +265,7 @@ private:
         std::future<Result<void>> future;
         QString what;
         bool trial = false;
+        std::optional<TrialRecordData> trialData; ///< a trial's record, written again if it fails
     };
 
     void doStart();
@@ -326,7 +327,11 @@ private:
                      std::int64_t newestSampleNs = 0);
     /// A command of the assist-as-needed mode, named by who moves the hand.
     void sendAssistCommand(const exo::TargetsCommand& command, double nowSec, std::int64_t eegNs);
-    void record(std::future<Result<void>> future, const QString& what, bool trial = false);
+    void record(std::future<Result<void>> future, const QString& what, bool trial = false,
+                std::optional<TrialRecordData> trialData = std::nullopt);
+    /// Writes again every trial whose write failed (a locked or full database that came back):
+    /// on resume and at the end, so that a passing fault loses no trial.
+    void retryUnsavedTrials();
     void recordExo(const QString& kind, const QString& detail);
     void pollWrites();
     void raise(NoticeKind kind, const QString& detail, std::uint16_t faults = 0,
@@ -428,6 +433,7 @@ private:
     std::vector<PendingWrite> m_writes;
     int m_trialsStored = 0;
     int m_trialsFailed = 0;
+    std::vector<std::pair<QString, TrialRecordData>> m_unsavedTrials; ///< failed, to write again
     int m_failedWrites = 0;
     bool m_endRecorded = false;
     bool m_recordsBegun = false;
