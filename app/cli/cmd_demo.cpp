@@ -320,6 +320,30 @@ private:
         if (!interrupted) {
             return std::unexpected(interrupted.error());
         }
+        // Records that another program's session is using get nothing from this run, not even
+        // the demo patient (the session's own begin would refuse it only after that).
+        auto live = m_db->submit<std::optional<db::LiveSessionInfo>>([](const db::Connection& c) {
+                            return db::SessionRepository(c).liveSession();
+                        })
+                        .get();
+        if (!live) {
+            return std::unexpected(live.error());
+        }
+        if (*live) {
+            const db::LiveSessionInfo& other = **live;
+            const QString why =
+                QStringLiteral("another session is live on these records: session %1 on station "
+                               "%2, lease renewed %3 s ago; nothing was written")
+                    .arg(other.sessionId)
+                    .arg(other.station)
+                    .arg(static_cast<double>(
+                             other.leaseRenewedAt.msecsTo(QDateTime::currentDateTimeUtc())) /
+                             1000.0,
+                         0, 'f', 1);
+            m_out << "session did not start: " << why << '\n';
+            m_out.flush();
+            return fail(ErrorCode::Database, why.toStdString());
+        }
         auto patient =
             m_db->submit<db::Patient>([actor](const db::Connection& c) -> Result<db::Patient> {
                     db::PatientRepository patients(c);

@@ -29,8 +29,10 @@ neurohand_add_gtest(neurohand_db_test
     LIBRARIES neurohand::db Qt6::Core Qt6::Sql)
 target_compile_definitions(neurohand_db_test PRIVATE
     NEUROHAND_CRASH_WRITER_PATH="$<TARGET_FILE:neurohand_db_crash_writer>"
-    NEUROHAND_SESSION_HOLDER_PATH="$<TARGET_FILE:neurohand_db_session_holder>")
-add_dependencies(neurohand_db_test neurohand_db_crash_writer neurohand_db_session_holder)
+    NEUROHAND_SESSION_HOLDER_PATH="$<TARGET_FILE:neurohand_db_session_holder>"
+    NEUROHAND_CLI_PATH="$<TARGET_FILE:neurohand-cli>")
+add_dependencies(neurohand_db_test neurohand_db_crash_writer neurohand_db_session_holder
+    neurohand-cli)
 
 # The PDF/CSV renderer (QtGui, offscreen) and the records commands of neurohand-cli.
 neurohand_add_gtest(neurohand_report_test

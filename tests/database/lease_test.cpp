@@ -165,6 +165,22 @@ TEST_P(Leases, SecondProgramLeavesALiveSessionAloneAndTheFirstKeepsRecording) {
             << refused.error().detail;
     }
 
+    // A headless demo on the same records is refused before it writes anything: no demo
+    // patient appears in the clinic's patient list.
+    const auto patientsBefore = count(QStringLiteral("patients"));
+    QProcess demo;
+    demo.setProcessChannelMode(QProcess::MergedChannels);
+    demo.start(QStringLiteral(NEUROHAND_CLI_PATH),
+               {QStringLiteral("demo"), QStringLiteral("--trials"), QStringLiteral("2"),
+                QStringLiteral("--db"), m_location});
+    ASSERT_TRUE(demo.waitForFinished(60000));
+    const QString demoOut = QString::fromUtf8(demo.readAll());
+    EXPECT_EQ(demo.exitCode(), 1) << demoOut.toStdString();
+    EXPECT_TRUE(demoOut.contains(QStringLiteral("session did not start: another session is live")))
+        << demoOut.toStdString();
+    EXPECT_EQ(count(QStringLiteral("patients")), patientsBefore);
+    EXPECT_EQ(statusOf(sessionId), SessionStatus::Running);
+
     // The first program still records and renews.
     EXPECT_TRUE(ask(holder, "trial 0").startsWith(QStringLiteral("trial ok ")));
     EXPECT_EQ(ask(holder, "renew"), QStringLiteral("renew ok"));
