@@ -616,17 +616,25 @@ void SessionController::onDecision(const WindowDecision& d, double sessionSec) {
         m_therapyStartSec = sessionSec;
     }
     m_views.live->setElapsed(sessionSec - m_therapyStartSec);
+    // While paused the status line keeps what paused the session; the trace goes on.
+    const bool paused = m_views.live->isPaused();
     if (d.cueHold) {
         // Not the decoder's answer: the windows just after a cue are not used. A gap in the
         // intent trace, and the status says why.
         m_views.live->appendProbability(sessionSec, std::numeric_limits<double>::quiet_NaN(),
                                         d.decision.move);
+        if (paused) {
+            return;
+        }
         m_views.live->setStatus(
             tr("Decision: rest, the first %1 s after each cue are not used")
                 .arg(QLocale().toString(engine::DecisionPolicyConfig{}.cueHoldSec, 'f', 1)));
         return;
     }
     m_views.live->appendProbability(sessionSec, d.decision.probability, d.decision.move);
+    if (paused) {
+        return;
+    }
     //: %1 "move" or "rest", %2 how sure the decoder is of a movement, in percent
     m_views.live->setStatus(tr("Decision: %1, movement intent %2 %")
                                 .arg(d.decision.move ? tr("move") : tr("rest"))
