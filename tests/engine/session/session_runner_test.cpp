@@ -9,7 +9,9 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <thread>
 
 namespace neurohand::engine {
 namespace {
@@ -93,6 +95,26 @@ TEST(SessionRunner, StalledSourceIsDetectedAfterTheStallTimeout) {
     const auto last = decisions.last().at(0).value<WindowDecision>();
     EXPECT_FALSE(last.decision.move);
     EXPECT_EQ(last.decision.gateReasons, std::vector<std::string>{kGateStalled});
+}
+
+TEST(SessionRunner, AStationThatFrozeWholeIsNotAStalledHeadsetButASilentOneStillIs) {
+    // The whole process stops for 1.5 s (the samples stop with it, and so does the thread that
+    // checks them): afterwards that silence is not blamed on the headset.
+    auto f = makeRunner();
+    QSignalSpy decisions(f.runner.get(), &SessionRunner::decisionReady);
+    QSignalSpy failed(f.runner.get(), &SessionRunner::sourceFailed);
+    f.runner->start();
+    QTRY_VERIFY_WITH_TIMEOUT(decisions.count() >= 1, 10000);
+    f.headset->injectStall(true);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500)); // the runner's thread too
+    f.headset->injectStall(false);
+    QTest::qWait(800);
+    EXPECT_EQ(failed.count(), 0);
+    EXPECT_TRUE(f.runner->isRunning());
+    // A headset that really goes silent is still found, one stall timeout later.
+    f.headset->injectStall(true);
+    QTRY_COMPARE_WITH_TIMEOUT(failed.count(), 1, 5000);
+    EXPECT_EQ(failed.first().at(0).value<Error>().code, ErrorCode::DeviceTimeout);
 }
 
 TEST(SessionRunner, ASourceThatCannotStartReportsWhy) {

@@ -5,6 +5,7 @@
 
 #include <pthread.h>
 
+#include <algorithm>
 #include <chrono>
 #include <exception>
 #include <span>
@@ -68,6 +69,7 @@ void SessionRunner::start() {
     }
     m_running.store(true);
     m_lastSampleNs.store(steadyNowNs());
+    m_lastDrainNs = 0;
     m_acquisition = std::jthread([this](const std::stop_token& stop) { acquire(stop); });
     m_poll.start();
     qCInfo(lcSession) << "session source started:" << m_source->info().kind.c_str()
@@ -153,8 +155,8 @@ void SessionRunner::drain() {
             m_decisions.clear();
             // A source that cannot measure contact (a replayed recording) reports None for every
             // channel: that is "not measured", not "no contact", and gates nothing.
-            const bool measured = hasCapability(m_source->info().capabilities,
-                                                SourceCapability::ContactQuality);
+            const bool measured =
+                hasCapability(m_source->info().capabilities, SourceCapability::ContactQuality);
             const std::span<const ContactQuality> gateContact =
                 measured ? std::span<const ContactQuality>(contact)
                          : std::span<const ContactQuality>();
@@ -181,7 +183,19 @@ void SessionRunner::drain() {
             failSource(*error);
             return;
         }
-        const auto silentMs = (steadyNowNs() - m_lastSampleNs.load()) / 1'000'000;
+        const std::int64_t now = steadyNowNs();
+        const std::int64_t sinceDrainMs = m_lastDrainNs > 0 ? (now - m_lastDrainNs) / 1'000'000 : 0;
+        m_lastDrainNs = now;
+        if (sinceDrainMs > m_options.stallTimeoutMs / 2) {
+            // This thread did not run either (the whole station froze): the silence says nothing
+            // about the headset. Its stall window starts again now; a headset that is really
+            // silent is still found one stall timeout later.
+            qCWarning(lcSession) << "decoder thread did not run for" << sinceDrainMs
+                                 << "ms; the headset's silence is not counted against it";
+            m_lastSampleNs.store(std::max(m_lastSampleNs.load(), now));
+            return;
+        }
+        const auto silentMs = (now - m_lastSampleNs.load()) / 1'000'000;
         if (m_running.load() && silentMs > m_options.stallTimeoutMs) {
             failSource(Error{ErrorCode::DeviceTimeout,
                              "no EEG samples for " + std::to_string(silentMs) + " ms"});

@@ -81,6 +81,7 @@ private:
     std::atomic<bool> m_running{false};
     std::atomic<bool> m_drainQueued{false};
     std::atomic<std::int64_t> m_lastSampleNs{0};
+    std::int64_t m_lastDrainNs = 0; ///< this thread's last stall check (runner thread only)
     std::mutex m_errorMutex;
     std::optional<Error> m_acquisitionError; ///< set by the acquisition thread
     std::vector<WindowDecision> m_decisions; ///< scratch
