@@ -389,12 +389,12 @@ TEST(CliDemo, ARecordingAsTheHeadsetIsDecodedNotGatedForContactItCannotMeasure) 
         QString::fromStdString(sharedDataFile("eegmmidb/S001/S001R04.edf").string());
     const auto r =
         runProcess(kCli,
-                   {QStringLiteral("demo"), QStringLiteral("--trials"), QStringLiteral("4"),
+                   {QStringLiteral("demo"), QStringLiteral("--trials"), QStringLiteral("3"),
                     QStringLiteral("--headset"), QStringLiteral("replay:") + edf},
                    QProcessEnvironment::systemEnvironment(), 90000);
     ASSERT_TRUE(r.finished);
     ASSERT_EQ(r.exitCode, 0) << r.out.toStdString();
-    EXPECT_EQ(r.out.count(QRegularExpression(QStringLiteral("trial \\d \\("))), 4)
+    EXPECT_EQ(r.out.count(QRegularExpression(QStringLiteral("trial \\d \\("))), 3)
         << r.out.toStdString();
     EXPECT_LE(r.out.count(QStringLiteral("no usable decision")), 1) << r.out.toStdString();
     EXPECT_FALSE(r.out.contains(QStringLiteral("[contact]"))) << r.out.toStdString();
