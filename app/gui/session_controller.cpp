@@ -500,7 +500,7 @@ QString SessionController::noticeText(const es::SessionNotice& n) const {
     case es::NoticeKind::RecordsFailed:
         return tr("The records could not be saved. The session is paused.");
     case es::NoticeKind::LeaseLost:
-        return tr("Another program took over this session's records. The session is paused.");
+        return tr("Another program took over this session's records. The session has ended.");
     case es::NoticeKind::StaleDecisions:
         return tr("Some decisions came too late to move the hand.");
     case es::NoticeKind::DisplayStall:

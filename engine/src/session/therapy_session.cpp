@@ -1533,6 +1533,9 @@ void TherapySession::tick() {
     }
     m_lastTickStreamSec = streamSec();
     pollWrites();
+    if (m_ended) {
+        return; // the records were taken over
+    }
     if (m_sink && m_recordsBegun &&
         now - m_lastLeaseNs >= static_cast<std::int64_t>(m_plan.leaseRenewMs) * 1'000'000) {
         m_lastLeaseNs = now;
@@ -1625,9 +1628,19 @@ void TherapySession::pollWrites() {
         }
         it = m_writes.erase(it);
     }
+    if (leaseLost) {
+        // Another program answers for these records now (it ended or took over this session):
+        // a therapy resumed here would move the hand for a session nobody records. It ends.
+        raise(NoticeKind::LeaseLost, QStringLiteral("not saved: %1").arg(failures.front()));
+        finishSession(true,
+                      QStringLiteral("another program took over this session's records (%1)")
+                          .arg(failures.front()),
+                      NoticeKind::LeaseLost);
+        return;
+    }
     if (!failures.empty()) {
-        raise(leaseLost ? NoticeKind::LeaseLost : NoticeKind::RecordsFailed,
-              QStringLiteral("not saved: %1").arg(failures.front()), 0, true);
+        raise(NoticeKind::RecordsFailed, QStringLiteral("not saved: %1").arg(failures.front()), 0,
+              true);
     }
 }
 

@@ -800,6 +800,41 @@ TEST(TherapySession, ATrialWhoseWriteFailedIsWrittenAgainWhenTheRecordsComeBack)
     EXPECT_EQ(rig.storedTrials(), static_cast<int>(rig.outcome.results.size()));
 }
 
+TEST(TherapySession, RecordsTakenOverByAnotherProgramEndTheSessionInsteadOfAResumableOne) {
+    // Another program ended this session in the records (as a recovery does): a therapy that
+    // could still be resumed would move the hand for a session nobody records.
+    Rig rig(TherapyMode::Passive);
+    rig.plan.trials = 20;
+    rig.start();
+    rig.reachTherapy();
+    ASSERT_TRUE(waitUntil([&] { return rig.storedTrials() >= 1; }, 15000));
+    const QString name = QStringLiteral("therapy_session_test_other_program");
+    {
+        QSqlDatabase other = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
+        other.setDatabaseName(rig.dir.filePath(QStringLiteral("records.sqlite")));
+        ASSERT_TRUE(other.open());
+        QSqlQuery q(other);
+        ASSERT_TRUE(q.exec(QStringLiteral("UPDATE sessions SET status = 'interrupted'")))
+            << q.lastError().text().toStdString();
+    }
+    QSqlDatabase::removeDatabase(name);
+    ASSERT_TRUE(waitUntil([&] { return rig.endedFlag.load(); }, 10000)); // the next renewal
+    const auto endFrames = rig.device.received().size();
+    EXPECT_TRUE(rig.hasNotice(NoticeKind::LeaseLost));
+    {
+        std::lock_guard lock(rig.mutex);
+        EXPECT_TRUE(rig.outcome.interrupted);
+        ASSERT_TRUE(rig.outcome.cause.has_value());
+        EXPECT_EQ(*rig.outcome.cause, NoticeKind::LeaseLost);
+    }
+    QTest::qWait(500);
+    const auto frames = rig.device.received();
+    EXPECT_EQ(frames.size(), endFrames) << "frames after the end";
+    ASSERT_FALSE(frames.empty());
+    EXPECT_EQ(frames.back().command, exo::Command::SetMode);
+    EXPECT_EQ(rig.device.status().mode, exo::DeviceMode::Idle);
+}
+
 TEST(TherapySession, ASecondSessionOnTheSameRecordsLeavesTheLiveOneAlone) {
     Rig rig(TherapyMode::Passive);
     rig.plan.trials = 10; // 22 s: longer than a lease lives without renewal (15 s)
