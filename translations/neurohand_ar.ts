@@ -211,10 +211,6 @@
         <translation>تعذّر حفظ السجلات. الجلسة متوقفة مؤقتًا.</translation>
     </message>
     <message>
-        <source>Another program took over this session&apos;s records. The session is paused.</source>
-        <translation>استولى برنامج آخر على سجلات هذه الجلسة. الجلسة متوقفة مؤقتًا.</translation>
-    </message>
-    <message>
         <source>Some decisions came too late to move the hand.</source>
         <translation>وصلت بعض القرارات متأخرة جدًا لتحريك اليد.</translation>
     </message>
@@ -246,6 +242,10 @@
     <message>
         <source>The hand refused the release: what stopped it is still there (its stop button still pressed, or its power supply still low). Remove the cause, check the hand, then release it again.</source>
         <translation>رفضت اليد التحرير: ما أوقفها لا يزال قائماً (زر الإيقاف لا يزال مضغوطاً، أو مصدر الطاقة لا يزال منخفضاً). أزل السبب، وافحص اليد، ثم حرّرها مرة أخرى.</translation>
+    </message>
+    <message>
+        <source>Another program took over this session&apos;s records. The session has ended.</source>
+        <translation>تولّى برنامج آخر سجلات هذه الجلسة. انتهت الجلسة.</translation>
     </message>
 </context>
 <context>
@@ -988,8 +988,8 @@
         <translation>ليس هذه المرة</translation>
     </message>
     <message>
-        <source>Tap again to end</source>
-        <translation>انقر مرة أخرى للإنهاء</translation>
+        <source>Tap again</source>
+        <translation>انقر ثانيةً</translation>
     </message>
     <message>
         <source>Traces</source>

@@ -211,10 +211,6 @@
         <translation>Die Daten konnten nicht gespeichert werden. Die Sitzung ist pausiert.</translation>
     </message>
     <message>
-        <source>Another program took over this session&apos;s records. The session is paused.</source>
-        <translation>Ein anderes Programm hat die Daten dieser Sitzung übernommen. Die Sitzung ist pausiert.</translation>
-    </message>
-    <message>
         <source>Some decisions came too late to move the hand.</source>
         <translation>Einige Entscheidungen kamen zu spät, um die Hand zu bewegen.</translation>
     </message>
@@ -246,6 +242,10 @@
     <message>
         <source>The hand refused the release: what stopped it is still there (its stop button still pressed, or its power supply still low). Remove the cause, check the hand, then release it again.</source>
         <translation>Die Hand hat die Freigabe abgelehnt: Was sie gestoppt hat, besteht noch (ihr Stopp-Knopf ist noch gedrückt oder ihre Stromversorgung noch zu schwach). Beheben Sie die Ursache, prüfen Sie die Hand und geben Sie sie dann erneut frei.</translation>
+    </message>
+    <message>
+        <source>Another program took over this session&apos;s records. The session has ended.</source>
+        <translation>Ein anderes Programm hat die Daten dieser Sitzung übernommen. Die Sitzung ist beendet.</translation>
     </message>
 </context>
 <context>
@@ -980,8 +980,8 @@
         <translation>Diesmal nicht</translation>
     </message>
     <message>
-        <source>Tap again to end</source>
-        <translation>Zum Beenden erneut tippen</translation>
+        <source>Tap again</source>
+        <translation>Nochmals tippen</translation>
     </message>
     <message>
         <source>Traces</source>

@@ -211,10 +211,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Another program took over this session&apos;s records. The session is paused.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Some decisions came too late to move the hand.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -245,6 +241,10 @@
     </message>
     <message>
         <source>The hand refused the release: what stopped it is still there (its stop button still pressed, or its power supply still low). Remove the cause, check the hand, then release it again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Another program took over this session&apos;s records. The session has ended.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -980,10 +980,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Tap again to end</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Traces</source>
         <translation type="unfinished"></translation>
     </message>
@@ -998,6 +994,10 @@
     <message>
         <source>Move %1/%2 · rest %3/%4</source>
         <extracomment>%1 of %2 move cues succeeded (the hand closed), %3 of %4 rest cues (it stayed open)</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tap again</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -612,7 +612,21 @@ void SessionPagesTest::therapyStopAndEndAreAlwaysThere() {
     // End session asks for a second tap: one tap alone ends nothing.
     QTest::mouseClick(child<QPushButton>(page, "session.end"), Qt::LeftButton);
     QCOMPARE(end.count(), 0);
-    QCOMPARE(child<QPushButton>(page, "session.end")->text(), QStringLiteral("Tap again to end"));
+    QCOMPARE(child<QPushButton>(page, "session.end")->text(), QStringLiteral("Tap again"));
+    {
+        // In a full header at the touchscreen's width the confirmation is not cut off.
+        auto* endButton = child<QPushButton>(page, "session.end");
+        page.setMode(TherapyMode::Passive);
+        page.setElapsed(324.0);
+        page.setTrialProgress(31, 200);
+        page.setCueCounts(1, 14, 16, 16);
+        page.setPaused(true);
+        page.resize(854, 528);
+        QTRY_VERIFY(endButton->width() >=
+                    endButton->fontMetrics().horizontalAdvance(endButton->text()) + 16);
+        QVERIFY(endButton->geometry().right() <= page.width());
+        page.setPaused(false);
+    }
     QTest::mouseClick(child<QPushButton>(page, "session.end"), Qt::LeftButton);
     QCOMPARE(end.count(), 1);
     QCOMPARE(child<QPushButton>(page, "session.end")->text(), QStringLiteral("End session"));

@@ -362,6 +362,11 @@ void LiveSessionPage::retranslate() {
                                       m_pause->fontMetrics().horizontalAdvance(tr("Pause"))) +
                              32);
     m_pause->setText(m_paused ? tr("Resume") : tr("Pause"));
+    // Room for the confirmation too: "Tap again to end" was cut to "ap again to en" in a full
+    // header. It is no longer than "End session" now, so the header keeps its room.
+    m_end->setMinimumWidth(std::max(m_end->fontMetrics().horizontalAdvance(tr("End session")),
+                                    m_end->fontMetrics().horizontalAdvance(tr("Tap again"))) +
+                           32);
     m_patientView->setText(tr("Patient view"));
     showEndText();
     m_start->setText(tr("Start"));
@@ -560,7 +565,7 @@ void LiveSessionPage::setPaused(bool paused) {
 
 void LiveSessionPage::showEndText() {
     if (m_endConfirm.isActive()) {
-        m_end->setText(tr("Tap again to end"));
+        m_end->setText(tr("Tap again"));
         m_end->setStyleSheet(
             QStringLiteral("background: #b3261e; color: white; font-weight: bold;"));
     } else {
