@@ -162,6 +162,20 @@ struct Rig {
                            [kind](const SessionNotice& n) { return n.kind == kind; });
     }
 
+    /// Runs `f` on a connection of its own to the records file, as another program would.
+    template <class F>
+    void asAnotherProgram(F&& f) {
+        const QString name = QStringLiteral("therapy_session_test_other_program");
+        {
+            QSqlDatabase other = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
+            other.setDatabaseName(dir.filePath(QStringLiteral("records.sqlite")));
+            ASSERT_TRUE(other.open());
+            QSqlQuery q(other);
+            f(q);
+        }
+        QSqlDatabase::removeDatabase(name);
+    }
+
     /// The first column of every row `sql` returns from the records file (its own connection).
     std::vector<QVariant> column(const QString& sql) {
         const QString name = QStringLiteral("therapy_session_test_check");
@@ -771,12 +785,7 @@ TEST(TherapySession, ATrialWhoseWriteFailedIsWrittenAgainWhenTheRecordsComeBack)
     TherapySession* s = rig.start();
     rig.reachTherapy();
     ASSERT_TRUE(waitUntil([&] { return rig.storedTrials() >= 1; }, 15000));
-    const QString name = QStringLiteral("therapy_session_test_locker2");
-    {
-        QSqlDatabase locker = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
-        locker.setDatabaseName(rig.dir.filePath(QStringLiteral("records.sqlite")));
-        ASSERT_TRUE(locker.open());
-        QSqlQuery q(locker);
+    rig.asAnotherProgram([&](QSqlQuery& q) {
         ASSERT_TRUE(q.exec(QStringLiteral("BEGIN EXCLUSIVE")));
         ASSERT_TRUE(waitUntil(
             [&] {
@@ -788,8 +797,7 @@ TEST(TherapySession, ATrialWhoseWriteFailedIsWrittenAgainWhenTheRecordsComeBack)
             },
             20000));
         ASSERT_TRUE(q.exec(QStringLiteral("ROLLBACK")));
-    }
-    QSqlDatabase::removeDatabase(name);
+    });
     ASSERT_TRUE(rig.paused.load());
     s->resume();
     ASSERT_TRUE(waitUntil([&] { return rig.endedFlag.load(); }, 60000));
@@ -808,16 +816,10 @@ TEST(TherapySession, RecordsTakenOverByAnotherProgramEndTheSessionInsteadOfAResu
     rig.start();
     rig.reachTherapy();
     ASSERT_TRUE(waitUntil([&] { return rig.storedTrials() >= 1; }, 15000));
-    const QString name = QStringLiteral("therapy_session_test_other_program");
-    {
-        QSqlDatabase other = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
-        other.setDatabaseName(rig.dir.filePath(QStringLiteral("records.sqlite")));
-        ASSERT_TRUE(other.open());
-        QSqlQuery q(other);
+    rig.asAnotherProgram([](QSqlQuery& q) {
         ASSERT_TRUE(q.exec(QStringLiteral("UPDATE sessions SET status = 'interrupted'")))
             << q.lastError().text().toStdString();
-    }
-    QSqlDatabase::removeDatabase(name);
+    });
     ASSERT_TRUE(waitUntil([&] { return rig.endedFlag.load(); }, 10000)); // the next renewal
     const auto endFrames = rig.device.received().size();
     EXPECT_TRUE(rig.hasNotice(NoticeKind::LeaseLost));
