@@ -156,6 +156,25 @@ struct Rig {
         ASSERT_TRUE(waitUntil([&] { return endedFlag.load(); }, 10000));
     }
 
+    /// After the session ended (`endFrames` frames by then) the device hears nothing for
+    /// `waitMs`, and the last thing it heard left it idle.
+    void expectSilentAndIdleAfterTheEnd(std::size_t endFrames, int waitMs) {
+        QTest::qWait(waitMs);
+        const auto frames = device.received();
+        EXPECT_EQ(frames.size(), endFrames) << "frames after the end of the session";
+        ASSERT_FALSE(frames.empty());
+        EXPECT_EQ(frames.back().command, exo::Command::SetMode);
+        EXPECT_EQ(device.status().mode, exo::DeviceMode::Idle);
+    }
+
+    /// A notice whose detail starts with `prefix` ("not saved: trial") was raised.
+    bool hasNoticeSaying(const QString& prefix) {
+        std::lock_guard lock(mutex);
+        return std::any_of(notices.begin(), notices.end(), [&prefix](const SessionNotice& n) {
+            return n.detail.startsWith(prefix);
+        });
+    }
+
     bool hasNotice(NoticeKind kind) {
         std::lock_guard lock(mutex);
         return std::any_of(notices.begin(), notices.end(),
@@ -723,14 +742,8 @@ TEST(TherapySession, AfterTheEndTheDeviceOnlyEverSeesIdleAndNoClears) {
     rig.reachElectrodeCheck();
     s->proceedFromElectrodes();
     ASSERT_TRUE(waitUntil([&] { return rig.endedFlag.load(); }, 20000));
-    const auto endFrames = rig.device.received().size();
     // Long enough for several reconnect attempts (500 ms each) and the device's watchdog.
-    QTest::qWait(1500);
-    const auto frames = rig.device.received();
-    EXPECT_EQ(frames.size(), endFrames) << "frames after the end of the session";
-    ASSERT_FALSE(frames.empty());
-    EXPECT_EQ(frames.back().command, exo::Command::SetMode);
-    EXPECT_EQ(rig.device.status().mode, exo::DeviceMode::Idle);
+    rig.expectSilentAndIdleAfterTheEnd(rig.device.received().size(), 1500);
     EXPECT_EQ(rig.framesReceived(exo::Command::ClearEStop), 0);
     EXPECT_EQ(rig.framesReceived(exo::Command::ClearFaults), 0);
     EXPECT_FALSE(rig.device.status().heartbeatLive);
@@ -755,14 +768,7 @@ TEST(TherapySession, RecordsThatStopAcceptingWritesPauseTheSessionAndTheSummaryS
         // The lease's renewals (every 2 s) fail on the same lock: that is the records failing,
         // not another program taking the session over.
         ASSERT_TRUE(waitUntil(
-            [&] {
-                std::lock_guard lock(rig.mutex);
-                return std::count_if(
-                           rig.notices.begin(), rig.notices.end(), [](const SessionNotice& n) {
-                               return n.detail.startsWith(QStringLiteral("not saved: lease"));
-                           }) > 0;
-            },
-            20000));
+            [&] { return rig.hasNoticeSaying(QStringLiteral("not saved: lease")); }, 20000));
         EXPECT_FALSE(rig.hasNotice(NoticeKind::LeaseLost));
         s->end(QStringLiteral("test done"));
         ASSERT_TRUE(waitUntil([&] { return rig.endedFlag.load(); }, 30000));
@@ -788,14 +794,7 @@ TEST(TherapySession, ATrialWhoseWriteFailedIsWrittenAgainWhenTheRecordsComeBack)
     rig.asAnotherProgram([&](QSqlQuery& q) {
         ASSERT_TRUE(q.exec(QStringLiteral("BEGIN EXCLUSIVE")));
         ASSERT_TRUE(waitUntil(
-            [&] {
-                std::lock_guard lock(rig.mutex);
-                return std::any_of(
-                    rig.notices.begin(), rig.notices.end(), [](const SessionNotice& n) {
-                        return n.detail.startsWith(QStringLiteral("not saved: trial"));
-                    });
-            },
-            20000));
+            [&] { return rig.hasNoticeSaying(QStringLiteral("not saved: trial")); }, 20000));
         ASSERT_TRUE(q.exec(QStringLiteral("ROLLBACK")));
     });
     ASSERT_TRUE(rig.paused.load());
@@ -829,12 +828,7 @@ TEST(TherapySession, RecordsTakenOverByAnotherProgramEndTheSessionInsteadOfAResu
         ASSERT_TRUE(rig.outcome.cause.has_value());
         EXPECT_EQ(*rig.outcome.cause, NoticeKind::LeaseLost);
     }
-    QTest::qWait(500);
-    const auto frames = rig.device.received();
-    EXPECT_EQ(frames.size(), endFrames) << "frames after the end";
-    ASSERT_FALSE(frames.empty());
-    EXPECT_EQ(frames.back().command, exo::Command::SetMode);
-    EXPECT_EQ(rig.device.status().mode, exo::DeviceMode::Idle);
+    rig.expectSilentAndIdleAfterTheEnd(endFrames, 500);
 }
 
 TEST(TherapySession, ASecondSessionOnTheSameRecordsLeavesTheLiveOneAlone) {
