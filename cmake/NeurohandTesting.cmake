@@ -24,17 +24,18 @@ function(neurohand_add_gtest target)
             ENVIRONMENT "QT_QPA_PLATFORM=offscreen\\;NEUROHAND_SHARED_DATA_DIR=${NEUROHAND_SHARED_DATA_DIR}")
 endfunction()
 
-# neurohand_add_fuzzer(<name> SOURCES <file>... LIBRARIES <lib>... [CORPUS <dir>])
+# neurohand_add_fuzzer(<name> SOURCES <file>... LIBRARIES <lib>... [CORPUS <dir>] [RUNS_PERCENT <p>])
 # <file>s define `extern "C" int LLVMFuzzerTestOneInput(const uint8_t*, size_t)`.
 # - NEUROHAND_FUZZ=ON (clang): a libFuzzer binary `fuzz_<name>`; ctest runs it from the seed
-#   corpus for NEUROHAND_FUZZ_RUNS inputs with the fixed NEUROHAND_FUZZ_SEED (so a CI run is
+#   corpus for NEUROHAND_FUZZ_RUNS inputs (RUNS_PERCENT of them for a target whose every input
+#   is slow, e.g. one that writes a file) with the fixed NEUROHAND_FUZZ_SEED (so a CI run is
 #   repeatable), bounded by NEUROHAND_FUZZ_SECONDS (label fuzz). Longer, randomly seeded runs:
 #   build/fuzz/tests/fuzz/fuzz_<name> -max_total_time=600 CORPUS_DIR.
 # - otherwise: the same entry point linked with tests/fuzz/standalone_driver.cpp, which feeds it
 #   every seed file and a fixed number of deterministic mutations of them (label fuzz, in the
 #   normal suite), so every build re-checks the parser on hostile input.
 function(neurohand_add_fuzzer name)
-    cmake_parse_arguments(ARG "" "CORPUS" "SOURCES;LIBRARIES" ${ARGN})
+    cmake_parse_arguments(ARG "" "CORPUS;RUNS_PERCENT" "SOURCES;LIBRARIES" ${ARGN})
     set(target fuzz_${name})
     add_executable(${target})
     target_sources(${target} PRIVATE ${ARG_SOURCES})
@@ -42,13 +43,17 @@ function(neurohand_add_fuzzer name)
     if(NOT ARG_CORPUS)
         set(ARG_CORPUS "${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}")
     endif()
+    if(NOT ARG_RUNS_PERCENT)
+        set(ARG_RUNS_PERCENT 100)
+    endif()
+    math(EXPR runs "${NEUROHAND_FUZZ_RUNS} * ${ARG_RUNS_PERCENT} / 100")
     if(NEUROHAND_FUZZ)
         target_link_options(${target} PRIVATE -fsanitize=fuzzer)
         set(work "${CMAKE_CURRENT_BINARY_DIR}/corpus_${name}")
         add_test(NAME fuzz.${name}
                  COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1
                          $<TARGET_FILE:${target}> -seed=${NEUROHAND_FUZZ_SEED}
-                         -runs=${NEUROHAND_FUZZ_RUNS} -max_total_time=${NEUROHAND_FUZZ_SECONDS}
+                         -runs=${runs} -max_total_time=${NEUROHAND_FUZZ_SECONDS}
                          -rss_limit_mb=2048 -print_final_stats=1 "${work}" "${ARG_CORPUS}")
         set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz
                              TIMEOUT 600 FIXTURES_REQUIRED fuzz_corpus_${name})

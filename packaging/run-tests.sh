@@ -17,7 +17,7 @@ cmake -S . -B build/fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -DNDEBUG" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -DNDEBUG" \
     >/dev/null
 cmake --build build/fuzz --target fuzzers -j "$jobs"
-ctest --test-dir build/fuzz -L fuzz --output-on-failure
+ctest --test-dir build/fuzz -L fuzz --output-on-failure -j "$jobs"
 
 # 2. Everything else (unit, ui, integration, data), GCC, warnings as errors, in the tree build/ci:
 #    the dev preset's flags without debug information (-O2 -DNDEBUG), which builds about a third

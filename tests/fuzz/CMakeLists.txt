@@ -6,4 +6,6 @@ neurohand_add_fuzzer(exo_frame SOURCES exo_frame_fuzz.cpp LIBRARIES neurohand::e
 target_include_directories(fuzz_exo_frame PRIVATE "${PROJECT_SOURCE_DIR}/tests/engine/exo")
 neurohand_add_fuzzer(epoc_report SOURCES epoc_report_fuzz.cpp LIBRARIES neurohand::emotiv)
 neurohand_add_fuzzer(csv SOURCES csv_fuzz.cpp LIBRARIES neurohand::data)
-neurohand_add_fuzzer(file_open SOURCES file_open_fuzz.cpp LIBRARIES neurohand::data)
+# Each input is written to a file and opened (about 5 ms): a quarter of the inputs keeps CI short.
+neurohand_add_fuzzer(file_open SOURCES file_open_fuzz.cpp LIBRARIES neurohand::data
+                     RUNS_PERCENT 25)

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -18,6 +19,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         std::filesystem::create_directories(d);
         return d;
     }();
+    static const bool removedAtExit = [] {
+        return std::atexit([] {
+                   std::error_code ec;
+                   std::filesystem::remove_all(dir, ec);
+               }) == 0;
+    }();
+    static_cast<void>(removedAtExit);
     static constexpr std::array<const char*, 6> kNames = {"f.edf", "f.bdf",  "f.gdf",
                                                           "f.xdf", "f.vhdr", "s1_series1_data.csv"};
     if (size == 0) {
