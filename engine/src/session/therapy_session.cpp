@@ -27,6 +27,10 @@ constexpr int kTickMs = 50;
 /// A gap between two ticks longer than this means the session thread did not run: no cue was
 /// shown in that span, so the schedule's clock is held over it.
 constexpr double kStallSec = 1.0;
+/// After a stall of the session's thread: how long (beyond the stall) EEG that comes in faster
+/// than real time is the stall's backlog, and how much faster a tick's EEG must be to count.
+constexpr double kCatchUpSec = 3.0;
+constexpr double kCatchUpBlockSec = 0.5;
 /// Pending writes are waited for this long at the end of a session.
 constexpr auto kFinalWriteWait = std::chrono::seconds(10);
 
@@ -681,11 +685,10 @@ void TherapySession::doConfirmHandOpen() {
     m_powerOnPending = true;
     setReadiness(HandReadiness::PoweringOn);
     recordExo(QStringLiteral("power-on"), QStringLiteral("open angle, confirmed by the therapist"));
-    if (m_sink && m_recordsBegun) {
-        record(m_sink->event(QStringLiteral("hand-power-on"),
-                             QJsonObject{{QStringLiteral("angle"), QStringLiteral("open")}}),
-               QStringLiteral("audit: hand power-on"));
-    }
+    record(QStringLiteral("audit: hand power-on"), [](RecordingSink& sink) {
+        return sink.event(QStringLiteral("hand-power-on"),
+                          QJsonObject{{QStringLiteral("angle"), QStringLiteral("open")}});
+    });
 }
 
 void TherapySession::doClearLatched(const QString& who) {
@@ -693,13 +696,14 @@ void TherapySession::doClearLatched(const QString& who) {
         return;
     }
     const std::uint16_t faults = m_hand.faults;
-    if (m_sink && m_recordsBegun) {
-        record(m_sink->event(QStringLiteral("clear-latched-faults"),
-                             QJsonObject{{QStringLiteral("by"), who},
-                                         {QStringLiteral("faults"), hex16(faults)},
-                                         {QStringLiteral("confirmed"),
-                                          QStringLiteral("hand open and relaxed")}}),
-               QStringLiteral("audit: clear latched faults"));
+    {
+        const QJsonObject detail{
+            {QStringLiteral("by"), who},
+            {QStringLiteral("faults"), hex16(faults)},
+            {QStringLiteral("confirmed"), QStringLiteral("hand open and relaxed")}};
+        record(QStringLiteral("audit: clear latched faults"), [detail](RecordingSink& sink) {
+            return sink.event(QStringLiteral("clear-latched-faults"), detail);
+        });
     }
     if ((faults & exo::kFaultEStop) != 0) {
         exoCall([](ExoController& c) { return c.clearEmergencyStop(); },
@@ -919,10 +923,10 @@ void TherapySession::onSourceFailed(const Error& error) {
         Q_EMIT calibrationFailed(Error{error.code, "the headset stopped: " + error.message()});
     }
     relaxHand();
-    record(m_sink && m_recordsBegun ? m_sink->event(QStringLiteral("headset-lost"),
-                                                    QJsonObject{{QStringLiteral("detail"), what}})
-                                    : std::future<Result<void>>{},
-           QStringLiteral("audit: headset lost"));
+    record(QStringLiteral("audit: headset lost"), [what](RecordingSink& sink) {
+        return sink.event(QStringLiteral("headset-lost"),
+                          QJsonObject{{QStringLiteral("detail"), what}});
+    });
     raise(NoticeKind::HeadsetLost, QStringLiteral("headset lost: %1").arg(what), 0, true);
 }
 
@@ -932,12 +936,12 @@ void TherapySession::doProceed(const QString& overrideReason, const QStringList&
     if (m_phase != SessionPhase::ElectrodeCheck) {
         return;
     }
-    if (!overrideReason.isEmpty() && m_sink && m_recordsBegun) {
-        record(m_sink->event(
-                   QStringLiteral("contact-override"),
-                   QJsonObject{{QStringLiteral("reason"), overrideReason},
-                               {QStringLiteral("electrodes"), QJsonArray::fromStringList(bad)}}),
-               QStringLiteral("audit: contact override"));
+    if (!overrideReason.isEmpty()) {
+        const QJsonObject detail{{QStringLiteral("reason"), overrideReason},
+                                 {QStringLiteral("electrodes"), QJsonArray::fromStringList(bad)}};
+        record(QStringLiteral("audit: contact override"), [detail](RecordingSink& sink) {
+            return sink.event(QStringLiteral("contact-override"), detail);
+        });
     }
     if (m_plan.calibrationTrialsPerClass > 0) {
         setPhase(SessionPhase::Calibration);
@@ -1164,7 +1168,8 @@ void TherapySession::doFinishCalibration(CalibrationChoice choice) {
         c.accepted = choice == CalibrationChoice::Accept;
         c.bundlePath = bundlePath;
         c.decoder = QString::fromStdString(m_fitted->chosen);
-        record(m_sink->calibration(c), QStringLiteral("calibration"));
+        record(QStringLiteral("calibration"),
+               [c](RecordingSink& sink) { return sink.calibration(c); });
     }
     std::filesystem::path chosen = m_plan.baseBundle;
     QString why = QStringLiteral("calibration rejected: the model bundle");
@@ -1318,7 +1323,9 @@ void TherapySession::storeTrial(const std::optional<TrialResult>& result) {
         if (m_trialOnsetUtc.isValid()) {
             data.onsetAt = m_trialOnsetUtc;
         }
-        record(m_sink->trial(data), QStringLiteral("trial %1").arg(result->index), true, data);
+        record(
+            QStringLiteral("trial %1").arg(result->index),
+            [data](RecordingSink& sink) { return sink.trial(data); }, true);
     }
     Q_EMIT logLine(
         QStringLiteral("trial %1 (%2): decoded %3 %4, mean p=%5")
@@ -1428,7 +1435,7 @@ void TherapySession::doResume() {
             return;
         }
     }
-    retryUnsavedTrials();
+    retryUnsavedWrites();
     m_schedule->resume(streamSec() - m_therapyStartSec);
     m_paused = false;
     m_pauseCause.reset();
@@ -1463,14 +1470,13 @@ void TherapySession::holdCues(double fromStreamSec, const QString& why, double s
         m_trial = -1;
         held = true;
     }
-    if (held) {
+    if (held && !why.isEmpty()) {
         const double seconds = stalledSec;
-        if (m_sink && m_recordsBegun) {
-            record(m_sink->event(QStringLiteral("display-stall"),
-                                 QJsonObject{{QStringLiteral("seconds"), seconds},
-                                             {QStringLiteral("why"), why}}),
-                   QStringLiteral("audit: display stall"));
-        }
+        record(QStringLiteral("audit: display stall"), [seconds, why](RecordingSink& sink) {
+            return sink.event(
+                QStringLiteral("display-stall"),
+                QJsonObject{{QStringLiteral("seconds"), seconds}, {QStringLiteral("why"), why}});
+        });
         raise(NoticeKind::DisplayStall, QStringLiteral("%1 for %2 s; the cue under way is repeated")
                                             .arg(why)
                                             .arg(seconds, 0, 'f', 1));
@@ -1530,6 +1536,13 @@ void TherapySession::tick() {
         // (a frozen process makes none), and a start before the cue under way would repeat a
         // cue that was already scored and stored.
         holdCues(m_lastTickStreamSec, QStringLiteral("the session did not run"), gapSec);
+        m_catchUpUntilNs = now + static_cast<std::int64_t>((gapSec + kCatchUpSec) * 1e9);
+    } else if (now < m_catchUpUntilNs &&
+               streamSec() - m_lastTickStreamSec > gapSec + kCatchUpBlockSec) {
+        // When the whole station stood still, the EEG of that time comes in afterwards, faster
+        // than real time (the headset's buffer; a simulated one catches up): the patient saw
+        // no cue over it either, so the cue under way waits for it too.
+        holdCues(m_lastTickStreamSec, {}, 0.0);
     }
     m_lastTickStreamSec = streamSec();
     pollWrites();
@@ -1539,7 +1552,7 @@ void TherapySession::tick() {
     if (m_sink && m_recordsBegun &&
         now - m_lastLeaseNs >= static_cast<std::int64_t>(m_plan.leaseRenewMs) * 1'000'000) {
         m_lastLeaseNs = now;
-        record(m_sink->renewLease(), QStringLiteral("lease"));
+        recordOnce(m_sink->renewLease(), QStringLiteral("lease"));
     }
     if (m_staleDecisions > m_staleReported) {
         const auto fresh = m_staleDecisions - m_staleReported;
@@ -1574,31 +1587,36 @@ void TherapySession::tick() {
     }
 }
 
-void TherapySession::record(std::future<Result<void>> future, const QString& what, bool trial,
-                            std::optional<TrialRecordData> trialData) {
-    if (!future.valid()) {
+void TherapySession::record(const QString& what, SinkWrite write, bool trial) {
+    if (!m_sink || !m_recordsBegun) {
         return;
     }
-    m_writes.push_back(PendingWrite{std::move(future), what, trial, std::move(trialData)});
+    auto future = write(*m_sink);
+    m_writes.push_back(PendingWrite{std::move(future), what, trial, std::move(write)});
 }
 
-void TherapySession::retryUnsavedTrials() {
-    if (!m_sink || !m_recordsBegun || m_unsavedTrials.empty()) {
+void TherapySession::recordOnce(std::future<Result<void>> future, const QString& what) {
+    if (future.valid()) {
+        m_writes.push_back(PendingWrite{std::move(future), what, false, {}});
+    }
+}
+
+void TherapySession::retryUnsavedWrites() {
+    if (!m_sink || !m_recordsBegun || m_unsaved.empty()) {
         return;
     }
-    Q_EMIT logLine(QStringLiteral("writing %1 unsaved trial(s) again").arg(m_unsavedTrials.size()));
-    auto unsaved = std::exchange(m_unsavedTrials, {});
-    for (auto& [what, data] : unsaved) {
-        record(m_sink->trial(data), what, true, data);
+    Q_EMIT logLine(QStringLiteral("writing %1 unsaved record(s) again").arg(m_unsaved.size()));
+    for (auto& unsaved : std::exchange(m_unsaved, {})) {
+        record(unsaved.what, std::move(unsaved.write), unsaved.trial);
     }
 }
 
 void TherapySession::recordExo(const QString& kind, const QString& detail) {
-    if (!m_sink || !m_recordsBegun) {
-        return;
-    }
-    record(m_sink->exoEvent(kind, detail, QDateTime::currentDateTimeUtc()),
-           QStringLiteral("hand event %1").arg(kind));
+    // Dated when it happened, also when it is written again after a records fault.
+    record(QStringLiteral("hand event %1").arg(kind),
+           [kind, detail, at = QDateTime::currentDateTimeUtc()](RecordingSink& sink) {
+               return sink.exoEvent(kind, detail, at);
+           });
 }
 
 void TherapySession::pollWrites() {
@@ -1614,10 +1632,10 @@ void TherapySession::pollWrites() {
             m_trialsStored += it->trial ? 1 : 0;
             m_endRecorded = m_endRecorded || it->what == QLatin1String("session end");
         } else {
-            ++m_failedWrites;
-            m_trialsFailed += it->trial ? 1 : 0;
-            if (it->trialData) {
-                m_unsavedTrials.emplace_back(it->what, std::move(*it->trialData));
+            if (it->again) {
+                m_unsaved.push_back(UnsavedWrite{it->what, it->trial, std::move(it->again)});
+            } else if (it->what != QLatin1String("lease")) {
+                ++m_failedWrites; // a renewal that failed loses nothing once the next succeeds
             }
             // Only a lease that another program took is "taken over"; a renewal that failed
             // because the disk is full or the file is locked is a records failure like any other.
@@ -1674,8 +1692,8 @@ void TherapySession::finishSession(bool interrupted, const QString& reason,
     }
     if (m_sink && m_recordsBegun) {
         pollWrites(); // the failures known so far are written again before the end
-        retryUnsavedTrials();
-        record(m_sink->finish(interrupted), QStringLiteral("session end"));
+        retryUnsavedWrites();
+        recordOnce(m_sink->finish(interrupted), QStringLiteral("session end"));
     }
     // Every write is waited for, so that the summary says what was not saved.
     const auto deadline = std::chrono::steady_clock::now() + kFinalWriteWait;
@@ -1692,7 +1710,8 @@ void TherapySession::finishSession(bool interrupted, const QString& reason,
     outcome.trialsStored = m_trialsStored;
     outcome.trialsNotStored = m_sink ? static_cast<int>(outcome.results.size()) - m_trialsStored
                                      : static_cast<int>(outcome.results.size());
-    outcome.failedWrites = m_failedWrites + static_cast<int>(m_writes.size());
+    outcome.failedWrites =
+        m_failedWrites + static_cast<int>(m_unsaved.size()) + static_cast<int>(m_writes.size());
     outcome.endRecorded = m_endRecorded;
     outcome.durationSec = static_cast<double>(nowNs() - m_startedNs) / 1e9;
     outcome.truePositiveRate = m_tracker.truePositiveRate();

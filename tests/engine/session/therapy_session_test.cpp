@@ -92,7 +92,8 @@ struct Rig {
     }
 
     void openRecords() {
-        auto started = db::DatabaseWorker::start(dir.filePath(QStringLiteral("records.sqlite")));
+        auto started = db::DatabaseWorker::start(dir.filePath(QStringLiteral("records.sqlite")),
+                                                 recordsOptions);
         ASSERT_TRUE(started.has_value()) << started.error().message();
         worker = std::move(*started);
         auto patient = worker
@@ -248,6 +249,7 @@ struct Rig {
     std::atomic<bool> endedFlag{false};
     std::mutex mutex;
     std::vector<SessionNotice> notices;
+    db::OpenOptions recordsOptions;
     SessionOutcome outcome;
 };
 
@@ -507,6 +509,106 @@ TEST(TherapySession, AFrozenScreenHoldsTheCuesAndRepeatsOnlyTheCueUnderWay) {
                 s->displayAlive(); // what the GUI does at every frame it draws
             }
         });
+}
+
+/// The simulated headset behind a reader that can be held still (its thread stops, as in a
+/// frozen process); when let go, the samples of that time come in at once, as a real headset's
+/// buffer delivers them (the simulated one catches up, at most 2 s a read).
+class HoldableHeadset final : public EegSource {
+public:
+    explicit HoldableHeadset(std::unique_ptr<SimulatedHeadset> inner)
+        : m_inner(std::move(inner)) {}
+    Result<void> start() override { return m_inner->start(); }
+    void stop() noexcept override {
+        held.store(false);
+        m_inner->stop();
+    }
+    Result<std::size_t> read(SampleBlock& out, std::chrono::milliseconds timeout) override {
+        while (held.load()) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        }
+        return m_inner->read(out, timeout);
+    }
+    const SourceInfo& info() const noexcept override { return m_inner->info(); }
+    std::vector<ContactQuality> contactQuality() const override {
+        return m_inner->contactQuality();
+    }
+    std::vector<ContactQuality> referenceQuality() const override {
+        return m_inner->referenceQuality();
+    }
+
+    std::atomic<bool> held{false};
+
+private:
+    std::unique_ptr<SimulatedHeadset> m_inner;
+};
+
+TEST(TherapySession, TheEegOfAStallThatComesInAfterItDoesNotRunTheCueOnUnseen) {
+    // A station that froze (the session's and the decoder's threads stood still; the hand's
+    // link thread ran on, so the hand did not latch): the session's next tick sees the stall
+    // before the EEG of that time comes in, all at once. That EEG must not run the cue under
+    // way on unseen: every trial is scored only after its cue was shown for (nearly) its whole
+    // 2 s, and none is skipped. (The decoder is held 0.8 s, below the headset's 1-s silence
+    // limit; the session's clock jumps 3 s.)
+    static std::atomic<std::int64_t> stalledNs{0};
+    stalledNs.store(0);
+    Rig rig(TherapyMode::Passive);
+    rig.plan.trials = 4;
+    std::atomic<HoldableHeadset*> headset{nullptr};
+    rig.devices.makeSource = [&headset]() -> Result<std::unique_ptr<EegSource>> {
+        SimulatedHeadsetConfig config;
+        config.seed = 11;
+        auto holdable =
+            std::make_unique<HoldableHeadset>(std::make_unique<SimulatedHeadset>(config));
+        headset.store(holdable.get());
+        return holdable;
+    };
+    std::mutex m;
+    std::vector<std::int64_t> cueStartNs; // a cue began, or began again (its time left grew)
+    std::vector<double> shownSec;         // per scored trial: how long its cue had been shown
+    int lastTrial = -1;
+    double lastLeft = 0.0;
+    TherapySession* s = rig.start([] { return steadyNowNs() + stalledNs.load(); });
+    QObject::connect(s, &TherapySession::cueChanged, s, [&](const CueView& cue) {
+        std::lock_guard lock(m);
+        const bool cueing = !cue.calibration && cue.stage == CueView::Stage::Cue;
+        if (cueing && (cue.trial != lastTrial || cue.secondsLeft > lastLeft + 0.2)) {
+            cueStartNs.push_back(steadyNowNs());
+        }
+        lastTrial = cueing ? cue.trial : -1;
+        lastLeft = cue.secondsLeft;
+    });
+    QObject::connect(s, &TherapySession::trialFinished, s, [&](const TrialResult&, int, int) {
+        std::lock_guard lock(m);
+        shownSec.push_back(cueStartNs.empty()
+                               ? 0.0
+                               : static_cast<double>(steadyNowNs() - cueStartNs.back()) / 1e9);
+    });
+    rig.reachTherapy();
+    ASSERT_TRUE(waitUntil(
+        [&] {
+            std::lock_guard lock(m);
+            return lastTrial == 1 && lastLeft < 1.5;
+        },
+        20000));
+    headset.load()->held.store(true);
+    QTest::qWait(800);
+    // The session's thread "wakes" 3 s later (its clock jumps), the decoder's after it.
+    QMetaObject::invokeMethod(
+        s, [] { stalledNs.fetch_add(3'000'000'000); }, Qt::BlockingQueuedConnection);
+    QTest::qWait(200);
+    headset.load()->held.store(false);
+    ASSERT_TRUE(waitUntil([&] { return rig.endedFlag.load(); }, 30000));
+    EXPECT_TRUE(rig.hasNoticeSaying(QStringLiteral("the session did not run for 3.")));
+    std::lock_guard lock(rig.mutex);
+    EXPECT_FALSE(rig.outcome.interrupted) << rig.outcome.reason.toStdString();
+    EXPECT_EQ(rig.outcome.results.size(), 4U);
+    std::lock_guard seenLock(m);
+    ASSERT_EQ(shownSec.size(), 4U);
+    for (std::size_t i = 0; i < shownSec.size(); ++i) {
+        EXPECT_GE(shownSec[i], 1.5)
+            << "trial " << i + 1 << " was scored after its cue was shown " << shownSec[i] << " s";
+    }
 }
 
 TEST(TherapySession, AControllerResetMidSessionIsARestartThatPausesUntilTheHandIsConfirmed) {
@@ -782,11 +884,13 @@ TEST(TherapySession, RecordsThatStopAcceptingWritesPauseTheSessionAndTheSummaryS
     EXPECT_FALSE(rig.outcome.endRecorded); // the end, too, could not be written
 }
 
-TEST(TherapySession, ATrialWhoseWriteFailedIsWrittenAgainWhenTheRecordsComeBack) {
-    // Another program holds the database for a few seconds: the trial that ended meanwhile is
-    // not lost; resuming writes it again.
-    Rig rig(TherapyMode::Passive);
-    rig.plan.trials = 6;
+TEST(TherapySession, WritesThatFailedAreWrittenAgainWhenTheRecordsComeBack) {
+    // Another program holds the database for a few seconds: the trial that ended meanwhile and
+    // the hand's pause are not lost; resuming writes them again, dated when they happened.
+    Rig rig(TherapyMode::Passive, false);
+    rig.recordsOptions.busyTimeoutMs = 300; // a write fails 0.3 s into the lock, not 5 s
+    rig.openRecords();
+    rig.plan.trials = 4;
     rig.plan.leaseRenewMs = 600000; // no renewal in the way: the first write to fail is a trial
     TherapySession* s = rig.start();
     rig.reachTherapy();
@@ -795,13 +899,27 @@ TEST(TherapySession, ATrialWhoseWriteFailedIsWrittenAgainWhenTheRecordsComeBack)
         ASSERT_TRUE(q.exec(QStringLiteral("BEGIN EXCLUSIVE")));
         ASSERT_TRUE(waitUntil(
             [&] { return rig.hasNoticeSaying(QStringLiteral("not saved: trial")); }, 20000));
+        // The pause that the failure caused is a hand event that cannot be written either.
+        ASSERT_TRUE(waitUntil(
+            [&] { return rig.hasNoticeSaying(QStringLiteral("not saved: hand event pause")); },
+            10000));
         ASSERT_TRUE(q.exec(QStringLiteral("ROLLBACK")));
     });
     ASSERT_TRUE(rig.paused.load());
+    const QDateTime failedBy = QDateTime::currentDateTimeUtc();
+    QTest::qWait(1200);
     s->resume();
     ASSERT_TRUE(waitUntil([&] { return rig.endedFlag.load(); }, 60000));
+    // The pause, written again at the resume, keeps the time it happened.
+    const auto paused = rig.column(
+        QStringLiteral("SELECT at FROM exo_events WHERE kind = 'pause' AND detail = 'fault'"));
+    ASSERT_EQ(paused.size(), 1U) << "the pause was not written again";
+    EXPECT_LE(QDateTime::fromString(paused.front().toString(), Qt::ISODateWithMs), failedBy);
+    const auto kinds = rig.exoEventKinds();
+    EXPECT_EQ(std::count(kinds.begin(), kinds.end(), QStringLiteral("pause")), 1);
+    EXPECT_EQ(std::count(kinds.begin(), kinds.end(), QStringLiteral("resume")), 1);
     std::lock_guard lock(rig.mutex);
-    EXPECT_GT(rig.outcome.failedWrites, 0);
+    EXPECT_EQ(rig.outcome.failedWrites, 0); // every write reached the records in the end
     EXPECT_EQ(rig.outcome.trialsNotStored, 0);
     EXPECT_EQ(rig.outcome.trialsStored, static_cast<int>(rig.outcome.results.size()));
     EXPECT_EQ(rig.storedTrials(), static_cast<int>(rig.outcome.results.size()));

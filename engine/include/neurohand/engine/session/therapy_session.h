@@ -161,7 +161,7 @@ struct SessionOutcome {
     std::vector<TrialResult> results;
     int trialsStored = 0;    ///< confirmed by the records
     int trialsNotStored = 0; ///< failed or never confirmed
-    int failedWrites = 0;    ///< every kind of write
+    int failedWrites = 0;    ///< writes of any kind that never reached the records
     /// The records confirmed the session's end (status and end time). False without records,
     /// or when that write failed: the session's row then stays "running" until the next
     /// program that opens the records finds its lease stale and marks it interrupted.
@@ -261,11 +261,18 @@ Q_SIGNALS:
     void logLine(const QString& text);
 
 private:
+    /// Issues one write to the records; kept so that a write that failed can be issued again.
+    using SinkWrite = std::function<std::future<Result<void>>(RecordingSink&)>;
     struct PendingWrite {
         std::future<Result<void>> future;
         QString what;
         bool trial = false;
-        std::optional<TrialRecordData> trialData; ///< a trial's record, written again if it fails
+        SinkWrite again; ///< written again if it fails; empty for the lease and the session's end
+    };
+    struct UnsavedWrite {
+        QString what;
+        bool trial = false;
+        SinkWrite write;
     };
 
     void doStart();
@@ -278,7 +285,8 @@ private:
     void doFinishCalibration(CalibrationChoice choice);
     void doPause(std::optional<NoticeKind> cause);
     void doResume();
-    /// `stalledSec`: how long the screen or the session stood still (wall clock), for the notice.
+    /// `stalledSec`: how long the screen or the session stood still (wall clock), for the notice;
+    /// an empty `why` holds without a notice (the backlog of a stall that was announced).
     void holdCues(double fromStreamSec, const QString& why, double stalledSec);
     [[nodiscard]] bool watchDisplay(std::int64_t nowNs);
     void finishSession(bool interrupted, const QString& reason, std::optional<NoticeKind> cause);
@@ -327,11 +335,14 @@ private:
                      std::int64_t newestSampleNs = 0);
     /// A command of the assist-as-needed mode, named by who moves the hand.
     void sendAssistCommand(const exo::TargetsCommand& command, double nowSec, std::int64_t eegNs);
-    void record(std::future<Result<void>> future, const QString& what, bool trial = false,
-                std::optional<TrialRecordData> trialData = std::nullopt);
-    /// Writes again every trial whose write failed (a locked or full database that came back):
-    /// on resume and at the end, so that a passing fault loses no trial.
-    void retryUnsavedTrials();
+    /// Writes to the records (nothing before they have begun); a write that fails is kept and
+    /// written again by retryUnsavedWrites().
+    void record(const QString& what, SinkWrite write, bool trial = false);
+    /// A write that is not written again (the lease's renewal, the session's end).
+    void recordOnce(std::future<Result<void>> future, const QString& what);
+    /// Writes again every trial, hand event and audit entry whose write failed (a locked or full
+    /// database that came back): on resume and at the end, so that a passing fault loses none.
+    void retryUnsavedWrites();
     void recordExo(const QString& kind, const QString& detail);
     void pollWrites();
     void raise(NoticeKind kind, const QString& detail, std::uint16_t faults = 0,
@@ -418,6 +429,7 @@ private:
     std::uint64_t m_staleReported = 0;
     std::int64_t m_lastTickNs = 0;
     double m_lastTickStreamSec = 0.0;      ///< streamSec() at the last tick (a stall holds from it)
+    std::int64_t m_catchUpUntilNs = 0;     ///< until then, EEG faster than real time is held
     std::int64_t m_displayAliveSeenNs = 0; ///< the display's last frame time the tick has seen
     double m_displayAliveStreamSec = 0.0;  ///< streamSec() when the tick first saw it
     std::int64_t m_displayStallStartNs = 0; ///< the display's last frame before the stall
@@ -432,8 +444,7 @@ private:
     // Records.
     std::vector<PendingWrite> m_writes;
     int m_trialsStored = 0;
-    int m_trialsFailed = 0;
-    std::vector<std::pair<QString, TrialRecordData>> m_unsavedTrials; ///< failed, to write again
+    std::vector<UnsavedWrite> m_unsaved; ///< failed, to write again
     int m_failedWrites = 0;
     bool m_endRecorded = false;
     bool m_recordsBegun = false;
