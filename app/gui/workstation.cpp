@@ -259,18 +259,22 @@ Result<void> Workstation::start() {
         return std::unexpected(worker.error());
     }
     m_records = std::move(*worker);
-    // Sessions this station left running (power cut, crash) are marked interrupted first.
-    m_records->submit<int>(
-        [](const db::Connection& c) {
-            return db::SessionRepository(c).markInterrupted(
-                db::Actor::system(QStringLiteral("startup")));
-        },
-        this,
-        [](Result<int> marked) {
-            if (marked && *marked > 0) {
-                qCWarning(lcWorkstation) << *marked << "interrupted session(s) marked";
+    // Sessions this station left running (power cut, crash) are marked interrupted first, and
+    // again while this program runs no session: a crashed program that was restarted at once
+    // (the kiosk unit restarts it in 3 s) found its killed session's lease still live.
+    recoverInterruptedSessions(QStringLiteral("startup"));
+    if (!m_recoveryTimer) {
+        m_recoveryTimer = new QTimer(this);
+        m_recoveryTimer->setInterval(std::chrono::seconds(db::kLeaseStaleAfter) +
+                                     std::chrono::seconds(1));
+        connect(m_recoveryTimer, &QTimer::timeout, this, [this] {
+            if (!m_session || m_session->step() == SessionController::Step::Idle ||
+                m_session->step() == SessionController::Step::Summary) {
+                recoverInterruptedSessions(QStringLiteral("recovery"));
             }
         });
+        m_recoveryTimer->start();
+    }
     m_login->setDatabase(m_records.get());
     m_patients->setDatabase(m_records.get());
     m_recordsPage->setDatabase(m_records.get());
@@ -837,6 +841,22 @@ void Workstation::onSessionStep(SessionController::Step step) {
         break;
     }
     Q_EMIT sessionStepChanged(step);
+}
+
+void Workstation::recoverInterruptedSessions(const QString& actorName) {
+    if (!m_records) {
+        return;
+    }
+    m_records->submit<int>(
+        [actorName](const db::Connection& c) {
+            return db::SessionRepository(c).markInterrupted(db::Actor::system(actorName));
+        },
+        this,
+        [](Result<int> marked) {
+            if (marked && *marked > 0) {
+                qCWarning(lcWorkstation) << *marked << "interrupted session(s) marked";
+            }
+        });
 }
 
 } // namespace neurohand::app

@@ -112,6 +112,8 @@ private:
     void refreshDevices();
     void startSession(const ui::SessionSetup& setup);
     void onSessionStep(SessionController::Step step);
+    /// Marks interrupted the running sessions whose lease is stale (markInterrupted()).
+    void recoverInterruptedSessions(const QString& actorName);
     void prepareDemo();
     void testHand(const QString& port);
     void finishFirstRun(const QString& sourceKey, const QString& exoPort);
@@ -128,6 +130,7 @@ private:
     std::unique_ptr<db::DatabaseWorker> m_records;
     std::unique_ptr<ui::MainWindow> m_window;
     std::unique_ptr<SessionController> m_session;
+    QTimer* m_recoveryTimer = nullptr; ///< recovers stale sessions while none of ours runs
     QTranslator m_translator;
     QTranslator m_qtTranslator;
 

@@ -242,6 +242,15 @@ Result<Session> SessionRepository::begin(const Actor& actor, const SessionStart&
                              QString::number(kLeaseStaleAfter.count()))
                         .toStdString());
     }
+    // No lease is live: a session still "running" was left by a program that stopped (it
+    // crashed, or was killed and restarted within the lease's life, after its own start-up
+    // recovery). It is recovered here, so that two sessions never show as running.
+    if (auto marked = markStale(actor, *serverNow, what); !marked) {
+        return std::unexpected(marked.error());
+    } else if (*marked > 0) {
+        qCWarning(lcDb) << m_connection.location() << m_station << "marked" << *marked
+                        << "session(s) with a stale lease as interrupted before a new one";
+    }
     auto patient = run(m_connection, QStringLiteral("SELECT id FROM patients WHERE id = ?"),
                        {idValue(start.patientId)}, what);
     if (!patient) {
@@ -571,7 +580,23 @@ Result<int> SessionRepository::markInterrupted(const Actor& actor) {
     if (!serverNow) {
         return std::unexpected(serverNow.error());
     }
-    const QVariant cutoff = detail::timeToDb(leaseCutoff(*serverNow));
+    auto marked = markStale(actor, *serverNow, what);
+    if (!marked) {
+        return std::unexpected(marked.error());
+    }
+    if (auto ok = transaction->commit(); !ok) {
+        return std::unexpected(ok.error());
+    }
+    if (*marked > 0) {
+        qCWarning(lcDb) << m_connection.location() << m_station << "marked" << *marked
+                        << "session(s) with a stale or no lease as interrupted";
+    }
+    return *marked;
+}
+
+Result<int> SessionRepository::markStale(const Actor& actor, const QDateTime& serverNow,
+                                         const QString& what) {
+    const QVariant cutoff = detail::timeToDb(leaseCutoff(serverNow));
     const QString running = toDbString(SessionStatus::Running);
     auto stale = run(m_connection,
                      QStringLiteral("SELECT %1 FROM sessions WHERE status = ? AND "
@@ -630,13 +655,6 @@ Result<int> SessionRepository::markInterrupted(const Actor& actor) {
             return std::unexpected(ok.error());
         }
         ++marked;
-    }
-    if (auto ok = transaction->commit(); !ok) {
-        return std::unexpected(ok.error());
-    }
-    if (marked > 0) {
-        qCWarning(lcDb) << m_connection.location() << m_station << "marked" << marked
-                        << "session(s) with a stale or no lease as interrupted";
     }
     return marked;
 }

@@ -229,7 +229,7 @@ TEST_P(Leases, StaleLeaseIsRecoveredAsInterruptedAndItsHolderIsTold) {
     EXPECT_EQ(SessionRepository(m_connection).trialsOf(sessionId).value().size(), 1u);
 }
 
-TEST_P(Leases, StaleLeaseDoesNotBlockBeginAndRenewAfterTakeoverFails) {
+TEST_P(Leases, StaleLeaseDoesNotBlockBeginWhichRecoversItAndRenewAfterTakeoverFails) {
     SessionRepository crashed(m_connection, QStringLiteral("station-a"));
     auto old = crashed.begin(kActor, startOf(QStringLiteral("station-a:1:old")));
     ASSERT_TRUE(old.has_value()) << old.error().message();
@@ -240,24 +240,20 @@ TEST_P(Leases, StaleLeaseDoesNotBlockBeginAndRenewAfterTakeoverFails) {
     SessionRepository next(*other, QStringLiteral("station-b"));
     auto fresh = next.begin(kActor, startOf(QStringLiteral("station-b:2:new")));
     ASSERT_TRUE(fresh.has_value()) << fresh.error().message();
-    // The old holder wakes up before anyone recovered its session: the database is taken.
-    auto late = crashed.renewLease(old->id, QStringLiteral("station-a:1:old"));
-    ASSERT_FALSE(late.has_value());
-    EXPECT_NE(late.error().detail.find("taken over by station-b:2:new (station station-b, session"),
-              std::string::npos)
-        << late.error().detail;
+    // The new session's start recovered the crashed one (a program restarted while its killed
+    // session's lease was live found nothing to recover at its own start): never two running.
+    EXPECT_EQ(statusOf(old->id), SessionStatus::Interrupted);
+    EXPECT_EQ(statusOf(fresh->id), SessionStatus::Running);
     ASSERT_EQ(SessionRepository(m_connection).liveSession().value().value().sessionId, fresh->id);
     auto marked = next.markInterrupted(Actor::system(QStringLiteral("gui")));
     ASSERT_TRUE(marked.has_value()) << marked.error().message();
-    EXPECT_EQ(*marked, 1);
-    EXPECT_EQ(statusOf(old->id), SessionStatus::Interrupted);
-    EXPECT_EQ(statusOf(fresh->id), SessionStatus::Running);
+    EXPECT_EQ(*marked, 0);
 
+    // The old holder wakes up: its session is over, and it is told so.
     auto renewed = crashed.renewLease(old->id, QStringLiteral("station-a:1:old"));
     ASSERT_FALSE(renewed.has_value());
     EXPECT_EQ(renewed.error().code, ErrorCode::Safety);
-    EXPECT_NE(renewed.error().detail.find("the session's lease was ended by system:gui"),
-              std::string::npos)
+    EXPECT_NE(renewed.error().detail.find("the session's lease was ended by"), std::string::npos)
         << renewed.error().detail;
     // Another holder's renewal of the live session is refused, naming the holder.
     auto foreign = crashed.renewLease(fresh->id, QStringLiteral("station-a:1:old"));

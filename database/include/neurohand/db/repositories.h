@@ -105,7 +105,9 @@ public:
     /// program on the same records never ends a session that is still running. The end time
     /// is the last time the session was known to run: the later of its last trial's onset and
     /// its last lease renewal (or the start); the audit entry ("interrupted") names the
-    /// recovering station. Returns how many sessions were marked.
+    /// recovering station. Returns how many sessions were marked. begin() does the same
+    /// before a new session, so a program that was restarted while its killed session's lease
+    /// was still live leaves no second session "running".
     [[nodiscard]] Result<int> markInterrupted(const Actor& actor);
 
     [[nodiscard]] Result<std::optional<Session>> find(RowId sessionId) const;
@@ -127,6 +129,10 @@ public:
     [[nodiscard]] const QString& station() const noexcept { return m_station; }
 
 private:
+    /// markInterrupted()'s work inside the caller's transaction (also begin()'s).
+    [[nodiscard]] Result<int> markStale(const Actor& actor, const QDateTime& serverNow,
+                                        const QString& what);
+
     Connection m_connection;
     QString m_station;
 };
