@@ -4,6 +4,7 @@
 #include <neurohand/db/schema.h>
 #include <neurohand/db/worker.h>
 
+#include <QSqlQuery>
 #include <QSysInfo>
 
 #include <pthread.h>
@@ -17,6 +18,17 @@ namespace {
 QString nextConnectionName() {
     static std::atomic<int> counter{0};
     return QStringLiteral("neurohand.db.worker.%1").arg(counter.fetch_add(1));
+}
+
+/// PostgreSQL: whether the server still answers on `connection` (a restarted server or a
+/// dropped network leaves Qt's connection "open" but dead).
+bool answers(const Connection& connection) {
+    QSqlDatabase db = connection.sql();
+    if (!db.isOpen()) {
+        return false;
+    }
+    QSqlQuery q(db);
+    return q.exec(QStringLiteral("SELECT 1"));
 }
 
 } // namespace
@@ -84,6 +96,21 @@ void DatabaseWorker::run(std::stop_token stop, std::promise<Result<void>> opened
             job = std::move(m_jobs.front());
             m_jobs.pop_front();
         }
+        if (connection->backend() == Backend::Postgres && !answers(*connection)) {
+            // The server restarted or the link dropped: connect again under a new name, and
+            // keep the dead connection (its jobs fail with a clear error) until that succeeds.
+            const QString name = QStringLiteral("%1.%2").arg(m_connectionName).arg(++m_reconnects);
+            if (auto again = openRecords(m_location, name, m_options)) {
+                const QString old = connection->name();
+                connection = std::move(again);
+                closeConnection(old);
+                qCWarning(lcDb) << connection->location() << "connected again after the "
+                                << "server stopped answering";
+            } else {
+                closeConnection(name);
+                qCWarning(lcDb) << "cannot connect again:" << again.error().message().c_str();
+            }
+        }
         try {
             job(*connection);
         } catch (const std::exception& e) {
@@ -91,8 +118,9 @@ void DatabaseWorker::run(std::stop_token stop, std::promise<Result<void>> opened
             qCCritical(lcDb) << m_location << "database job failed:" << e.what();
         }
     }
+    const QString name = connection->name();
     connection = Connection();
-    closeConnection(m_connectionName);
+    closeConnection(name);
 }
 
 SessionRecorder::SessionRecorder(DatabaseWorker& worker, Actor actor)

@@ -6,6 +6,8 @@
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
+#include <QSqlError>
+#include <QSqlQuery>
 #include <QThread>
 
 namespace neurohand::db::test {
@@ -108,6 +110,45 @@ TEST_P(Worker, CallbackArrivesOnTheContextThread) {
     EXPECT_EQ(**received, 0);
     EXPECT_EQ(doneThread, QThread::currentThreadId());
     EXPECT_NE(workThread, QThread::currentThreadId());
+}
+
+TEST_P(Worker, OnPostgresItConnectsAgainWhenTheServerDroppedItsConnection) {
+    // A restarted server (or a dropped link) ends the worker's connection: the next job must
+    // reach the records again, not fail for as long as the program runs.
+    if (!isPostgres()) {
+        GTEST_SKIP() << "a SQLite file has no connection to lose";
+    }
+    auto worker = DatabaseWorker::start(m_location);
+    ASSERT_TRUE(worker.has_value()) << worker.error().message();
+    const auto backendPid = [](const Connection& c) -> Result<long long> {
+        QSqlQuery q(c.sql());
+        if (!q.exec(QStringLiteral("SELECT pg_backend_pid()")) || !q.next()) {
+            return fail(ErrorCode::Database, q.lastError().text().toStdString());
+        }
+        return q.value(0).toLongLong();
+    };
+    auto first = (*worker)->submit<long long>(backendPid).get();
+    ASSERT_TRUE(first.has_value()) << first.error().message();
+    {
+        // What a server restart does to that connection: the server ends it.
+        QSqlQuery kill(m_connection.sql());
+        ASSERT_TRUE(kill.exec(QStringLiteral("SELECT pg_terminate_backend(%1)").arg(*first)))
+            << kill.lastError().text().toStdString();
+    }
+    auto created =
+        (*worker)
+            ->submit<Patient>([](const Connection& c) {
+                PatientInput input;
+                input.code = QStringLiteral("R-001");
+                input.name = QStringLiteral("After the restart");
+                input.birthYear = 1950;
+                return PatientRepository(c).create(Actor::system(QStringLiteral("t")), input);
+            })
+            .get();
+    ASSERT_TRUE(created.has_value()) << created.error().message();
+    auto second = (*worker)->submit<long long>(backendPid).get();
+    ASSERT_TRUE(second.has_value()) << second.error().message();
+    EXPECT_NE(*second, *first);
 }
 
 TEST(WorkerStart, NewerSchemaFailsTheStart) {

@@ -73,6 +73,7 @@ private:
     OpenOptions m_options;
     QString m_station;
     QString m_connectionName;
+    int m_reconnects = 0; ///< worker thread only: PostgreSQL connections opened again
     std::mutex m_mutex;
     std::condition_variable m_wake;
     std::deque<std::function<void(const Connection&)>> m_jobs; ///< guarded by m_mutex
