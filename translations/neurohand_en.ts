@@ -247,6 +247,10 @@
         <source>Another program took over this session&apos;s records. The session has ended.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>The hand&apos;s controller restarted while the fingers were closed to %1°. Its picture shows them open, but they may still be closed: open the patient&apos;s hand fully, check that it is relaxed, then switch the motors on.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>neurohand::app::Workstation</name>

@@ -38,6 +38,8 @@ constexpr qint64 kDisplayStallMs = 1000;
 constexpr int kNoticeShownMs = 6000;
 /// The virtual hand is redrawn at most this often.
 constexpr qint64 kHandFrameMs = 40;
+/// A finger closed further than this before a controller restart: the prompt says so.
+constexpr double kClosedAfterRestartDeg = 15.0;
 
 QString cueText(bool move) {
     return move ? SessionController::tr("Imagine closing your hand")
@@ -428,9 +430,20 @@ void SessionController::showHandPrompt() {
     }
     switch (m_hand.readiness) {
     case es::HandReadiness::Unpowered:
-        bar->showPrompt(tr("The hand's motors are off. Check that the patient's hand is open and "
-                           "relaxed in the exoskeleton, then switch them on."),
-                        tr("Hand is open: switch on"), false);
+        if (m_hand.angleBeforeRestartDeg > kClosedAfterRestartDeg) {
+            // The device reports its open angle after a boot; the fingers may still be closed,
+            // and a servo switched on drives them open at its full speed.
+            bar->showPrompt(tr("The hand's controller restarted while the fingers were closed "
+                               "to %1°. Its picture shows them open, but they may still be "
+                               "closed: open the patient's hand fully, check that it is relaxed, "
+                               "then switch the motors on.")
+                                .arg(qRound(m_hand.angleBeforeRestartDeg)),
+                            tr("Hand is open: switch on"), false);
+        } else {
+            bar->showPrompt(tr("The hand's motors are off. Check that the patient's hand is open "
+                               "and relaxed in the exoskeleton, then switch them on."),
+                            tr("Hand is open: switch on"), false);
+        }
         break;
     case es::HandReadiness::Latched:
         bar->showPrompt(

@@ -12,6 +12,7 @@
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTest>
+#include <QTranslator>
 #include <QVBoxLayout>
 #include <qcustomplot.h>
 
@@ -36,6 +37,7 @@ private Q_SLOTS:
     void probabilityTraceShowsThresholdLines();
     void handSafetyBarAsksOnceAndLiesOverItsHostWithoutResizingIt();
     void handSafetyBarLeavesTheSessionHeaderReachableWhileItIsShown();
+    void handSafetyBarShowsTheLongestPromptWholeAtTheTouchscreensWidth();
 };
 
 void WidgetsTest::handAnimatesToTheTargetAnglesAndClampsThem() {
@@ -340,6 +342,43 @@ int main(int argc, char** argv) {
     QApplication app(argc, argv);
     WidgetsTest test;
     return QTest::qExec(&test, argc, argv);
+}
+
+void WidgetsTest::handSafetyBarShowsTheLongestPromptWholeAtTheTouchscreensWidth() {
+    // The switch-on prompt after a controller restart mid-flexion, in German (the longest of
+    // the three languages), as the session controller words it: no line of it may be cut off.
+    QTranslator german;
+    QVERIFY(german.load(QStringLiteral("neurohand_de"), QStringLiteral(":/i18n")));
+    QCoreApplication::installTranslator(&german);
+    const QString text =
+        QCoreApplication::translate(
+            "neurohand::app::SessionController",
+            "The hand's controller restarted while the fingers were closed to %1°. Its picture "
+            "shows them open, but they may still be closed: open the patient's hand fully, check "
+            "that it is relaxed, then switch the motors on.")
+            .arg(72);
+    const QString button =
+        QCoreApplication::translate("neurohand::app::SessionController", "Hand is open: switch on");
+    QCoreApplication::removeTranslator(&german);
+    QVERIFY(text.startsWith(QStringLiteral("Die Steuerung der Hand")));
+    QWidget host;
+    auto* layout = new QVBoxLayout(&host);
+    layout->addWidget(new QLabel(QStringLiteral("page")));
+    host.resize(854, 528); // the session area at 1024x600
+    auto* bar = new neurohand::ui::HandSafetyBar(QStringLiteral("bar"), &host);
+    bar->setOverlayOf(&host);
+    host.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&host));
+    bar->showPrompt(text, button, false);
+    auto* label = host.findChild<QLabel*>(QStringLiteral("bar.text"));
+    QVERIFY(label != nullptr && label->isVisible());
+    QTRY_VERIFY(label->height() >= label->heightForWidth(label->width()));
+    QVERIFY(bar->geometry().bottom() < host.height() / 2); // the page below stays in sight
+    auto* confirm = host.findChild<QPushButton*>(QStringLiteral("bar.confirm"));
+    QVERIFY(confirm != nullptr && confirm->isVisible());
+    QVERIFY(confirm->width() >= confirm->sizeHint().width());
+    neurohand::test::keepScreenshot(host.grab().toImage(),
+                                    QStringLiteral("de_hand_restart_prompt"));
 }
 
 #include "widgets_test.moc"

@@ -31,6 +31,8 @@ constexpr double kStallSec = 1.0;
 /// than real time is the stall's backlog, and how much faster a tick's EEG must be to count.
 constexpr double kCatchUpSec = 3.0;
 constexpr double kCatchUpBlockSec = 0.5;
+/// The lease renewal a resume after a records failure waits for.
+constexpr const char* kRecordsCheck = "records check";
 /// Pending writes are waited for this long at the end of a session.
 constexpr auto kFinalWriteWait = std::chrono::seconds(10);
 
@@ -503,6 +505,9 @@ void TherapySession::onExoStatus(const exo::DeviceStatus& status) {
     for (std::size_t i = 0; i < exo::kFingerCount; ++i) {
         m_hand.anglesDeg[i] = status.anglesDeci[i] / 10.0;
     }
+    if (exo::anyPowered(status)) {
+        m_lastPoweredAngleDeg = *std::max_element(m_hand.anglesDeg.begin(), m_hand.anglesDeg.end());
+    }
     m_hand.faults = status.faults;
     HandReadiness readiness = HandReadiness::Ready;
     if (!m_connected || !m_limits) {
@@ -533,6 +538,7 @@ void TherapySession::onExoStatus(const exo::DeviceStatus& status) {
     }
     if (readiness == HandReadiness::Ready) {
         m_clearPendingUntilNs = 0;
+        m_hand.angleBeforeRestartDeg = 0.0; // powered again at the angle the therapist checked
     }
     setReadiness(readiness);
     Q_EMIT handChanged(m_hand);
@@ -596,6 +602,8 @@ void TherapySession::onExoRestarted(const QString& reason) {
     // the pause's "open" (which it refuses), until its status says what it is. Set here, not
     // through setReadiness(), which would call this a lost hand.
     m_hand.readiness = HandReadiness::Disconnected;
+    m_hand.angleBeforeRestartDeg = std::max(m_hand.angleBeforeRestartDeg, m_lastPoweredAngleDeg);
+    m_lastPoweredAngleDeg = 0.0;
     raise(NoticeKind::HandRestarted, reason, m_hand.faults, true); // names the reset cause
     Q_EMIT handChanged(m_hand);
 }
@@ -1435,6 +1443,20 @@ void TherapySession::doResume() {
             return;
         }
     }
+    if (m_sink && m_recordsBegun && !m_recordsChecked &&
+        (m_pauseCause == NoticeKind::RecordsFailed || !m_unsaved.empty())) {
+        // Nothing moves for a session that cannot record it: the unsaved writes are written
+        // again and the lease renewed first; the therapy resumes when both reached the records
+        // (pollWrites()), and stays paused, saying why, when they did not.
+        if (!m_checkingRecords) {
+            m_checkingRecords = true;
+            retryUnsavedWrites();
+            recordOnce(m_sink->renewLease(), QString::fromLatin1(kRecordsCheck));
+            Q_EMIT logLine(QStringLiteral("resume: checking the records first"));
+        }
+        return;
+    }
+    m_recordsChecked = false;
     retryUnsavedWrites();
     m_schedule->resume(streamSec() - m_therapyStartSec);
     m_paused = false;
@@ -1622,25 +1644,31 @@ void TherapySession::recordExo(const QString& kind, const QString& detail) {
 void TherapySession::pollWrites() {
     std::vector<QString> failures;
     bool leaseLost = false;
+    bool recordsAnswered = false; // the check a resume after a records failure waits for
     for (auto it = m_writes.begin(); it != m_writes.end();) {
         if (it->future.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
             ++it;
             continue;
         }
         auto result = it->future.get();
+        if (it->what == QLatin1String(kRecordsCheck)) {
+            m_checkingRecords = false;
+            recordsAnswered = result.has_value();
+        }
+        const bool renewal =
+            it->what == QLatin1String("lease") || it->what == QLatin1String(kRecordsCheck);
         if (result) {
             m_trialsStored += it->trial ? 1 : 0;
             m_endRecorded = m_endRecorded || it->what == QLatin1String("session end");
         } else {
             if (it->again) {
                 m_unsaved.push_back(UnsavedWrite{it->what, it->trial, std::move(it->again)});
-            } else if (it->what != QLatin1String("lease")) {
+            } else if (!renewal) {
                 ++m_failedWrites; // a renewal that failed loses nothing once the next succeeds
             }
             // Only a lease that another program took is "taken over"; a renewal that failed
             // because the disk is full or the file is locked is a records failure like any other.
-            leaseLost = leaseLost || (it->what == QLatin1String("lease") &&
-                                      result.error().code == ErrorCode::Safety);
+            leaseLost = leaseLost || (renewal && result.error().code == ErrorCode::Safety);
             failures.push_back(QStringLiteral("%1: %2").arg(
                 it->what, QString::fromStdString(result.error().message())));
         }
@@ -1659,6 +1687,9 @@ void TherapySession::pollWrites() {
     if (!failures.empty()) {
         raise(NoticeKind::RecordsFailed, QStringLiteral("not saved: %1").arg(failures.front()), 0,
               true);
+    } else if (recordsAnswered && m_paused) {
+        m_recordsChecked = true; // everything written again reached the records
+        doResume();
     }
 }
 

@@ -117,6 +117,7 @@ struct Rig {
         TherapySession* s = thread->session();
         QObject::connect(s, &TherapySession::handChanged, s, [this](const HandState& hand) {
             readiness.store(static_cast<int>(hand.readiness));
+            angleBeforeRestartDeg.store(hand.angleBeforeRestartDeg);
         });
         QObject::connect(s, &TherapySession::notice, s, [this](const SessionNotice& n) {
             std::lock_guard lock(mutex);
@@ -244,6 +245,7 @@ struct Rig {
     std::unique_ptr<TherapySessionThread> thread;
     std::atomic<SimulatedHeadset*> headset_{nullptr};
     std::atomic<int> readiness{static_cast<int>(HandReadiness::Disconnected)};
+    std::atomic<double> angleBeforeRestartDeg{0.0};
     std::atomic<int> phase{static_cast<int>(SessionPhase::Idle)};
     std::atomic<bool> paused{false};
     std::atomic<bool> endedFlag{false};
@@ -616,7 +618,9 @@ TEST(TherapySession, AControllerResetMidSessionIsARestartThatPausesUntilTheHandI
     rig.plan.trials = 20;
     TherapySession* s = rig.start();
     rig.reachTherapy();
-    // The MCU resets mid-session (its task watchdog after a hang): it comes back unpowered.
+    // The MCU resets mid-flexion (its task watchdog after a hang): it comes back unpowered and,
+    // without position feedback, reports the open angle.
+    ASSERT_TRUE(waitUntil([&] { return rig.device.handAngleDeci(0) >= 400; }, 15000));
     const auto resetAt = std::chrono::steady_clock::now();
     rig.device.simulateReset(exo::ResetCause::Watchdog);
     ASSERT_TRUE(waitUntil([&] { return rig.hasNotice(NoticeKind::HandRestarted); }, 5000));
@@ -635,6 +639,8 @@ TEST(TherapySession, AControllerResetMidSessionIsARestartThatPausesUntilTheHandI
               0);
     EXPECT_FALSE(rig.hasNotice(NoticeKind::HandCommandRefused));
     EXPECT_EQ(rig.framesReceived(exo::Command::PowerOn), 1); // the one at the session's start
+    // The hand state keeps where the fingers were, for the therapist's prompt.
+    EXPECT_GE(rig.angleBeforeRestartDeg.load(), 25.0);
     s->resume();
     QTest::qWait(300);
     EXPECT_TRUE(rig.paused.load()); // refused: the hand is not ready
@@ -642,6 +648,7 @@ TEST(TherapySession, AControllerResetMidSessionIsARestartThatPausesUntilTheHandI
     ASSERT_TRUE(waitUntil(
         [&] { return rig.readiness.load() == static_cast<int>(HandReadiness::Ready); }, 5000));
     EXPECT_EQ(rig.framesReceived(exo::Command::PowerOn), 2);
+    EXPECT_EQ(rig.angleBeforeRestartDeg.load(), 0.0); // powered again: nothing left to warn of
     s->resume();
     ASSERT_TRUE(waitUntil([&] { return !rig.paused.load(); }, 5000));
     rig.endAndWait();
@@ -903,6 +910,21 @@ TEST(TherapySession, WritesThatFailedAreWrittenAgainWhenTheRecordsComeBack) {
         ASSERT_TRUE(waitUntil(
             [&] { return rig.hasNoticeSaying(QStringLiteral("not saved: hand event pause")); },
             10000));
+        // Resume while the records still fail: it asks them first, and nothing moves.
+        const auto resumedAt = std::chrono::steady_clock::now();
+        s->resume();
+        ASSERT_TRUE(waitUntil(
+            [&] { return rig.hasNoticeSaying(QStringLiteral("not saved: records check")); },
+            10000));
+        QTest::qWait(300);
+        EXPECT_TRUE(rig.paused.load());
+        const auto frames = rig.device.received();
+        EXPECT_EQ(std::count_if(frames.begin(), frames.end(),
+                                [&](const ReceivedFrame& f) {
+                                    return f.command == exo::Command::SetTargets &&
+                                           f.at > resumedAt;
+                                }),
+                  0);
         ASSERT_TRUE(q.exec(QStringLiteral("ROLLBACK")));
     });
     ASSERT_TRUE(rig.paused.load());
@@ -1073,6 +1095,28 @@ TEST(TherapySessionCli, DemoPowersARealHandOnlyWhenTheOperatorConfirmedItOpen) {
         << refused.out.toStdString();
     EXPECT_TRUE(refused.out.contains(QStringLiteral("--hand-open-confirmed")));
     EXPECT_EQ(count(device.received(), exo::Command::PowerOn), 0);
+    EXPECT_EQ(count(device.received(), exo::Command::SetTargets), 0);
+    EXPECT_EQ(device.status().powerMask, 0);
+}
+
+TEST(TherapySessionCli, DemoEndsWhenTheHandRefusesToPowerOnInsteadOfWaiting) {
+    // A hand with position feedback whose finger was moved by hand: the confirmed power-on at
+    // the open angle is refused (POSITION_MISMATCH). Headless, nobody can resolve it.
+    exo::FirmwareConfig config;
+    config.feedbackMask = 0x1F;
+    PtyDevice device(config);
+    device.moveFingerByHand(1, 500);
+    QElapsedTimer took;
+    took.start();
+    const auto run = runDemo(
+        device,
+        {QStringLiteral("--trials"), QStringLiteral("2"), QStringLiteral("--hand-open-confirmed")},
+        30000);
+    EXPECT_EQ(run.exitCode, 1) << run.out.toStdString();
+    EXPECT_LT(took.elapsed(), 15000);
+    EXPECT_TRUE(run.out.contains(QStringLiteral("the hand refused a command")))
+        << run.out.toStdString();
+    EXPECT_EQ(count(device.received(), exo::Command::PowerOn), 1);
     EXPECT_EQ(count(device.received(), exo::Command::SetTargets), 0);
     EXPECT_EQ(device.status().powerMask, 0);
 }

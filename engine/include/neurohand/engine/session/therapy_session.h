@@ -109,6 +109,11 @@ struct HandState {
     std::uint16_t faults = 0;
     std::array<double, exo::kFingerCount> anglesDeg{};
     double maxAngleDeg = 120.0;
+    /// After a controller restart, until the hand is powered again: the most closed finger's
+    /// angle when the hand was last reported powered (0: no restart, or nothing known). A
+    /// device without position feedback reports its open angle after a boot, wherever the
+    /// fingers are; the therapist must open them before switching the motors on.
+    double angleBeforeRestartDeg = 0.0;
 };
 
 /// Why the therapist is told something. The UI words each kind in the session's language.
@@ -445,6 +450,9 @@ private:
     std::vector<PendingWrite> m_writes;
     int m_trialsStored = 0;
     std::vector<UnsavedWrite> m_unsaved; ///< failed, to write again
+    bool m_checkingRecords = false;      ///< a resume waits for the records to answer
+    double m_lastPoweredAngleDeg = 0.0;  ///< most closed finger in the last powered status
+    bool m_recordsChecked = false;       ///< they did: the resume goes on
     int m_failedWrites = 0;
     bool m_endRecorded = false;
     bool m_recordsBegun = false;
