@@ -466,10 +466,17 @@ private:
         }
         // Headless, nobody can resolve a fault: the session ends as interrupted. A headset lost
         // before the therapy pauses nothing, but nothing can bring it back either.
-        // A release the hand refused (its button still pressed) needs a person at the hand.
+        // A release the hand refused (its button still pressed), or a command it refused
+        // before the therapy (a power-on with a finger away from the open angle), needs a
+        // person at the hand.
         if ((n.paused || n.kind == NoticeKind::HeadsetLost ||
-             n.kind == NoticeKind::HandClearRefused) &&
+             n.kind == NoticeKind::HandClearRefused || n.kind == NoticeKind::HandCommandRefused) &&
             m_thread && !m_thread->session()->hasEnded()) {
+            if (n.kind == NoticeKind::HandCommandRefused && !n.paused) {
+                line(QStringLiteral("the hand refused a command (%1); a therapist must check "
+                                    "the hand")
+                         .arg(n.detail));
+            }
             m_exitCode = kExitFailure;
             m_thread->session()->end(n.detail);
         }
