@@ -1685,6 +1685,7 @@ void TherapySession::pollWrites() {
         return;
     }
     if (!failures.empty()) {
+        m_recordsChecked = false; // a resume asks the records again
         raise(NoticeKind::RecordsFailed, QStringLiteral("not saved: %1").arg(failures.front()), 0,
               true);
     } else if (recordsAnswered && m_paused) {
