@@ -10,6 +10,7 @@
 #include <pthread.h>
 
 #include <atomic>
+#include <chrono>
 
 namespace neurohand::db {
 
@@ -19,6 +20,9 @@ QString nextConnectionName() {
     static std::atomic<int> counter{0};
     return QStringLiteral("neurohand.db.worker.%1").arg(counter.fetch_add(1));
 }
+
+/// PostgreSQL: how often a worker whose server stopped answering tries to connect again.
+constexpr std::chrono::seconds kReconnectEvery{2};
 
 /// PostgreSQL: whether the server still answers on `connection` (a restarted server or a
 /// dropped network leaves Qt's connection "open" but dead).
@@ -84,6 +88,7 @@ void DatabaseWorker::run(std::stop_token stop, std::promise<Result<void>> opened
         return;
     }
     opened.set_value({});
+    std::chrono::steady_clock::time_point nextReconnect{};
     for (;;) {
         std::function<void(const Connection&)> job;
         {
@@ -96,11 +101,17 @@ void DatabaseWorker::run(std::stop_token stop, std::promise<Result<void>> opened
             job = std::move(m_jobs.front());
             m_jobs.pop_front();
         }
-        if (connection->backend() == Backend::Postgres && !answers(*connection)) {
+        const auto now = std::chrono::steady_clock::now();
+        if (connection->backend() == Backend::Postgres && now >= nextReconnect &&
+            !answers(*connection)) {
             // The server restarted or the link dropped: connect again under a new name, and
             // keep the dead connection (its jobs fail with a clear error) until that succeeds.
+            // At most one attempt every 2 s: a server that is still down costs each queued job
+            // a connect timeout otherwise.
+            nextReconnect = now + kReconnectEvery;
             const QString name = QStringLiteral("%1.%2").arg(m_connectionName).arg(++m_reconnects);
             if (auto again = openRecords(m_location, name, m_options)) {
+                nextReconnect = {};
                 const QString old = connection->name();
                 connection = std::move(again);
                 closeConnection(old);
