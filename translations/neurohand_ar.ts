@@ -2225,6 +2225,10 @@
             <numerusform>كل المحاولات محفوظة، لكن فشلت %n كتابة أخرى في السجلات (أحداث اليد أو نهاية الجلسة)</numerusform>
         </translation>
     </message>
+    <message>
+        <source>The session did not start: %1</source>
+        <translation>لم تبدأ الجلسة: %1</translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::SessionTypes</name>

@@ -2189,6 +2189,10 @@
             <numerusform>Alle Durchgänge sind gespeichert, aber %n weitere Schreibvorgänge in die Daten sind fehlgeschlagen (Ereignisse der Hand oder das Sitzungsende)</numerusform>
         </translation>
     </message>
+    <message>
+        <source>The session did not start: %1</source>
+        <translation>Die Sitzung hat nicht begonnen: %1</translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::SessionTypes</name>

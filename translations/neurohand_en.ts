@@ -2189,6 +2189,10 @@
             <numerusform>Every trial is saved, but %n other writes to the records failed (hand events or the session&apos;s end)</numerusform>
         </translation>
     </message>
+    <message>
+        <source>The session did not start: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::SessionTypes</name>

@@ -699,6 +699,7 @@ void SessionController::onEnded(const es::SessionOutcome& o) {
     summary.patientCode = m_patient.fields.code;
     summary.mode = m_setup.mode;
     summary.interrupted = o.interrupted;
+    summary.notStarted = o.cause == es::NoticeKind::StartFailed;
     summary.interruptReason =
         o.cause ? QStringLiteral("%1 (%2)").arg(
                       o.reason, noticeText(es::SessionNotice{*o.cause, 0, {}, false}))
@@ -728,7 +729,10 @@ void SessionController::onEnded(const es::SessionOutcome& o) {
     qCInfo(lcController) << "session ended"
                          << (summary.interrupted ? "(interrupted:" : "(completed") << o.reason
                          << ")" << summary.trials << "trials," << summary.cues.moveCues.successes
-                         << "of" << summary.cues.moveCues.n << "move cues closed by the patient,"
+                         << "of" << summary.cues.moveCues.n
+                         << (summary.cues.fromHandEvents ? "move cues closed by the patient,"
+                                                         : "move cues decoded as move,")
+                         << summary.cues.assistedClosures << "closed by the assist or the device,"
                          << summary.trialsNotSaved << "not saved";
     if (m_views.summary != nullptr) {
         m_views.summary->setSummary(summary);

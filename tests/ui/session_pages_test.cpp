@@ -865,6 +865,15 @@ void SessionPagesTest::summaryWithoutTrialsShowsDashes() {
     empty.durationSec = 5.2;
     page.setSummary(empty);
     QCOMPARE(labelText(page, "summary.outcome"), QStringLiteral("Session interrupted"));
+    // A session that never began (another session was live on the records) is not called
+    // interrupted.
+    SessionSummaryData refused = empty;
+    refused.notStarted = true;
+    refused.interruptReason = QStringLiteral("another session is live on these records");
+    page.setSummary(refused);
+    QCOMPARE(labelText(page, "summary.outcome"),
+             QStringLiteral("The session did not start: another session is live on these records"));
+    page.setSummary(empty);
     QCOMPARE(labelText(page, "summary.trials"), QStringLiteral("0"));
     QCOMPARE(labelText(page, "summary.moveCues"), QStringLiteral("—"));
     QCOMPARE(labelText(page, "summary.balanced"), QStringLiteral("—"));

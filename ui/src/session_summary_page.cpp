@@ -354,7 +354,11 @@ void SessionSummaryPage::showSummary() {
         summary.patientCode.isEmpty()
             ? modeName(summary.mode)
             : tr("Patient %1 · %2").arg(summary.patientCode, modeName(summary.mode)));
-    if (summary.interrupted) {
+    if (summary.notStarted) {
+        m_outcome->setText(tr("The session did not start: %1").arg(summary.interruptReason));
+        m_outcome->setStyleSheet(QStringLiteral(
+            "background: #fdecea; color: #b3261e; border: 2px solid #d63b2f; border-radius: 6px;"));
+    } else if (summary.interrupted) {
         m_outcome->setText(summary.interruptReason.isEmpty()
                                ? tr("Session interrupted")
                                : tr("Session interrupted: %1").arg(summary.interruptReason));

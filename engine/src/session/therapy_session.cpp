@@ -66,6 +66,38 @@ QString faultNames(std::uint16_t faults) {
     return names.isEmpty() ? QStringLiteral("none") : names.join(u", ");
 }
 
+/// What paused the session, as its "pause" hand event records it.
+const char* pauseCauseKey(NoticeKind kind) {
+    switch (kind) {
+    case NoticeKind::HandLatchedAtConnect:
+    case NoticeKind::HandFault:
+        return "hand-fault";
+    case NoticeKind::HandRestarted:
+        return "hand-restart";
+    case NoticeKind::HandCommandRefused:
+        return "hand-refused";
+    case NoticeKind::HandLost:
+    case NoticeKind::HandReconnected:
+        return "hand-lost";
+    case NoticeKind::HandCleared:
+    case NoticeKind::HandClearRefused:
+        return "hand-release";
+    case NoticeKind::HeadsetLost:
+        return "headset-lost";
+    case NoticeKind::RecordsFailed:
+    case NoticeKind::LeaseLost:
+        return "records";
+    case NoticeKind::StaleDecisions:
+        return "stale-decisions";
+    case NoticeKind::DisplayStall:
+        return "display-stall";
+    case NoticeKind::PauseTimeout:
+    case NoticeKind::StartFailed:
+        break;
+    }
+    return "fault";
+}
+
 const char* readinessName(HandReadiness readiness) {
     switch (readiness) {
     case HandReadiness::Disconnected:
@@ -313,7 +345,7 @@ void TherapySession::doStart() {
         // database stops here.
         auto begun = m_sink->begin(start).get();
         if (!begun) {
-            ++m_failedWrites;
+            // Nothing was recorded and nothing is lost: the session did not start.
             finishSession(true, QString::fromStdString(begun.error().message()),
                           NoticeKind::StartFailed);
             return;
@@ -693,9 +725,13 @@ void TherapySession::doConfirmHandOpen() {
     m_powerOnPending = true;
     setReadiness(HandReadiness::PoweringOn);
     recordExo(QStringLiteral("power-on"), QStringLiteral("open angle, confirmed by the therapist"));
+    // The therapist's confirmation; the device's answer is the hand event ("power-on" with
+    // the status that follows, or "refused").
     record(QStringLiteral("audit: hand power-on"), [](RecordingSink& sink) {
-        return sink.event(QStringLiteral("hand-power-on"),
-                          QJsonObject{{QStringLiteral("angle"), QStringLiteral("open")}});
+        return sink.event(
+            QStringLiteral("hand-power-on"),
+            QJsonObject{{QStringLiteral("angle"), QStringLiteral("open")},
+                        {QStringLiteral("confirmed"), QStringLiteral("hand open and relaxed")}});
     });
 }
 
@@ -1416,7 +1452,7 @@ void TherapySession::doPause(std::optional<NoticeKind> cause) {
     m_pauseCause = cause;
     m_pausedAtNs = nowNs();
     recordExo(QStringLiteral("pause"),
-              cause ? QStringLiteral("fault") : QStringLiteral("therapist"));
+              cause ? QString::fromLatin1(pauseCauseKey(*cause)) : QStringLiteral("therapist"));
     Q_EMIT pausedChanged(true);
     CueStep step;
     step.phase = CueStep::Phase::GetReady;
@@ -1428,11 +1464,12 @@ void TherapySession::doResume() {
         return;
     }
     if (m_hand.readiness != HandReadiness::Ready) {
+        const QString why = QStringLiteral("the hand is not ready (%1): it cannot resume")
+                                .arg(faultNames(m_hand.faults));
+        recordExo(QStringLiteral("resume-refused"), why);
         raise(m_hand.readiness == HandReadiness::Disconnected ? NoticeKind::HandLost
                                                               : NoticeKind::HandFault,
-              QStringLiteral("the hand is not ready (%1): it cannot resume")
-                  .arg(faultNames(m_hand.faults)),
-              m_hand.faults, true);
+              why, m_hand.faults, true);
         return;
     }
     if (m_headsetLost || !m_runner) {
@@ -1654,6 +1691,11 @@ void TherapySession::pollWrites() {
         if (it->what == QLatin1String(kRecordsCheck)) {
             m_checkingRecords = false;
             recordsAnswered = result.has_value();
+            if (!result) {
+                recordExo(QStringLiteral("resume-refused"),
+                          QStringLiteral("the records cannot be saved: %1")
+                              .arg(QString::fromStdString(result.error().message())));
+            }
         }
         const bool renewal =
             it->what == QLatin1String("lease") || it->what == QLatin1String(kRecordsCheck);

@@ -934,11 +934,12 @@ TEST(TherapySession, WritesThatFailedAreWrittenAgainWhenTheRecordsComeBack) {
     ASSERT_TRUE(waitUntil([&] { return rig.endedFlag.load(); }, 60000));
     // The pause, written again at the resume, keeps the time it happened.
     const auto paused = rig.column(
-        QStringLiteral("SELECT at FROM exo_events WHERE kind = 'pause' AND detail = 'fault'"));
+        QStringLiteral("SELECT at FROM exo_events WHERE kind = 'pause' AND detail = 'records'"));
     ASSERT_EQ(paused.size(), 1U) << "the pause was not written again";
     EXPECT_LE(QDateTime::fromString(paused.front().toString(), Qt::ISODateWithMs), failedBy);
     const auto kinds = rig.exoEventKinds();
     EXPECT_EQ(std::count(kinds.begin(), kinds.end(), QStringLiteral("pause")), 1);
+    EXPECT_EQ(std::count(kinds.begin(), kinds.end(), QStringLiteral("resume-refused")), 1);
     EXPECT_EQ(std::count(kinds.begin(), kinds.end(), QStringLiteral("resume")), 1);
     std::lock_guard lock(rig.mutex);
     EXPECT_EQ(rig.outcome.failedWrites, 0); // every write reached the records in the end
