@@ -248,8 +248,8 @@
         <translation>تولّى برنامج آخر سجلات هذه الجلسة. انتهت الجلسة.</translation>
     </message>
     <message>
-        <source>The hand&apos;s controller restarted while the fingers were closed to %1°. Its picture shows them open, but they may still be closed: open the patient&apos;s hand fully, check that it is relaxed, then switch the motors on.</source>
-        <translation>أُعيد تشغيل وحدة التحكم في اليد بينما كانت الأصابع مغلقة حتى %1°. تُظهرها الصورة مفتوحة، لكنها قد تكون ما زالت مغلقة: افتح يد المريض بالكامل، وتحقق من أنها مسترخية، ثم شغّل المحركات.</translation>
+        <source>The hand&apos;s controller restarted while the fingers were closed to %1°. They may still be closed, whatever the picture shows: open the patient&apos;s hand fully, check that it is relaxed, then switch the motors on.</source>
+        <translation>أُعيد تشغيل وحدة التحكم في اليد بينما كانت الأصابع مغلقة حتى %1°. قد تكون ما زالت مغلقة أيًّا كان ما تُظهره الصورة: افتح يد المريض بالكامل، وتحقق من أنها مسترخية، ثم شغّل المحركات.</translation>
     </message>
 </context>
 <context>

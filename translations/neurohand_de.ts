@@ -248,8 +248,8 @@
         <translation>Ein anderes Programm hat die Daten dieser Sitzung übernommen. Die Sitzung ist beendet.</translation>
     </message>
     <message>
-        <source>The hand&apos;s controller restarted while the fingers were closed to %1°. Its picture shows them open, but they may still be closed: open the patient&apos;s hand fully, check that it is relaxed, then switch the motors on.</source>
-        <translation>Die Steuerung der Hand wurde neu gestartet, als die Finger bis %1° geschlossen waren. Das Bild zeigt sie offen, sie können aber noch geschlossen sein: Öffnen Sie die Hand des Patienten vollständig, prüfen Sie, dass sie entspannt ist, und schalten Sie dann die Motoren ein.</translation>
+        <source>The hand&apos;s controller restarted while the fingers were closed to %1°. They may still be closed, whatever the picture shows: open the patient&apos;s hand fully, check that it is relaxed, then switch the motors on.</source>
+        <translation>Die Steuerung der Hand wurde neu gestartet, als die Finger bis %1° geschlossen waren. Sie können noch geschlossen sein, was das Bild auch zeigt: Öffnen Sie die Hand des Patienten vollständig, prüfen Sie, dass sie entspannt ist, und schalten Sie dann die Motoren ein.</translation>
     </message>
 </context>
 <context>

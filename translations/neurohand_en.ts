@@ -248,7 +248,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>The hand&apos;s controller restarted while the fingers were closed to %1°. Its picture shows them open, but they may still be closed: open the patient&apos;s hand fully, check that it is relaxed, then switch the motors on.</source>
+        <source>The hand&apos;s controller restarted while the fingers were closed to %1°. They may still be closed, whatever the picture shows: open the patient&apos;s hand fully, check that it is relaxed, then switch the motors on.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

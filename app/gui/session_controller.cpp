@@ -434,9 +434,9 @@ void SessionController::showHandPrompt() {
             // The device reports its open angle after a boot; the fingers may still be closed,
             // and a servo switched on drives them open at its full speed.
             bar->showPrompt(tr("The hand's controller restarted while the fingers were closed "
-                               "to %1°. Its picture shows them open, but they may still be "
-                               "closed: open the patient's hand fully, check that it is relaxed, "
-                               "then switch the motors on.")
+                               "to %1°. They may still be closed, whatever the picture shows: "
+                               "open the patient's hand fully, check that it is relaxed, then "
+                               "switch the motors on.")
                                 .arg(qRound(m_hand.angleBeforeRestartDeg)),
                             tr("Hand is open: switch on"), false);
         } else {

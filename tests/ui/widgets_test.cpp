@@ -353,9 +353,9 @@ void WidgetsTest::handSafetyBarShowsTheLongestPromptWholeAtTheTouchscreensWidth(
     const QString text =
         QCoreApplication::translate(
             "neurohand::app::SessionController",
-            "The hand's controller restarted while the fingers were closed to %1°. Its picture "
-            "shows them open, but they may still be closed: open the patient's hand fully, check "
-            "that it is relaxed, then switch the motors on.")
+            "The hand's controller restarted while the fingers were closed to %1°. They may still "
+            "be closed, whatever the picture shows: open the patient's hand fully, check that it "
+            "is relaxed, then switch the motors on.")
             .arg(72);
     const QString button =
         QCoreApplication::translate("neurohand::app::SessionController", "Hand is open: switch on");
