@@ -264,6 +264,15 @@ Result<void> PreprocessConfig::validate() const {
             return fail(ErrorCode::InvalidInput,
                         where("channels") + " element " + std::to_string(i) + " is empty");
         }
+        // The montage picks each model channel by name: a name twice feeds one electrode
+        // into two inputs and leaves another out.
+        for (std::size_t k = 0; k < i; ++k) {
+            if (channelLabels[k] == channelLabels[i]) {
+                return fail(ErrorCode::InvalidInput, where("channels") + " element " +
+                                                         std::to_string(i) + " repeats '" +
+                                                         channelLabels[i] + "'");
+            }
+        }
     }
     if (!std::isfinite(inputRateHz) || inputRateHz < 0.0) {
         return fail(ErrorCode::InvalidInput, where("input_rate_hz") + " must be >= 0");

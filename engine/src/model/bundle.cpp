@@ -227,6 +227,13 @@ Result<void> writeBundle(const fs::path& target, const BundleParts& parts, bool 
         fs::remove_all(temporary, ec);
         return ok;
     }
+    // A part the disk did not take (a full disk under a stream or OpenCV's writer, which do
+    // not say so) must not become a bundle that a session loads: the folder is read back first.
+    if (auto back = ModelBundle::load(temporary); !back) {
+        fs::remove_all(temporary, ec);
+        return fail(ErrorCode::Io, absolute.string() + ": the bundle written does not read back (" +
+                                       back.error().message() + "); nothing was replaced");
+    }
     if (fs::exists(absolute, ec)) {
         const fs::path old = temporary.string() + ".old";
         fs::rename(absolute, old, ec);

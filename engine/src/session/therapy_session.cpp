@@ -1198,6 +1198,21 @@ void TherapySession::doFinishCalibration(CalibrationChoice choice) {
     if (m_phase != SessionPhase::Calibration || !m_fitted) {
         return;
     }
+    std::filesystem::path chosen = m_plan.baseBundle;
+    QString why = QStringLiteral("calibration rejected: the model bundle");
+    if (choice == CalibrationChoice::Accept) {
+        chosen = m_fitted->bundle;
+        why = QStringLiteral("calibration accepted");
+    } else if (choice == CalibrationChoice::RollBack && m_plan.calibrationInForce) {
+        chosen = *m_plan.calibrationInForce;
+        why = QStringLiteral("rolled back to the previous calibration");
+    }
+    auto bundle = model::ModelBundle::load(chosen);
+    if (!bundle) {
+        // Nothing is recorded: no calibration row may point at a bundle that does not load.
+        Q_EMIT calibrationFailed(bundle.error());
+        return;
+    }
     const QString bundlePath = QString::fromStdString(m_fitted->bundle.string());
     if (m_sink && m_recordsBegun) {
         CalibrationRecordData c;
@@ -1214,20 +1229,6 @@ void TherapySession::doFinishCalibration(CalibrationChoice choice) {
         c.decoder = QString::fromStdString(m_fitted->chosen);
         record(QStringLiteral("calibration"),
                [c](RecordingSink& sink) { return sink.calibration(c); });
-    }
-    std::filesystem::path chosen = m_plan.baseBundle;
-    QString why = QStringLiteral("calibration rejected: the model bundle");
-    if (choice == CalibrationChoice::Accept) {
-        chosen = m_fitted->bundle;
-        why = QStringLiteral("calibration accepted");
-    } else if (choice == CalibrationChoice::RollBack && m_plan.calibrationInForce) {
-        chosen = *m_plan.calibrationInForce;
-        why = QStringLiteral("rolled back to the previous calibration");
-    }
-    auto bundle = model::ModelBundle::load(chosen);
-    if (!bundle) {
-        Q_EMIT calibrationFailed(bundle.error());
-        return;
     }
     m_fitted.reset();
     // The decoder's preprocessing (ICA) and classifier change: a new runner on the new bundle.

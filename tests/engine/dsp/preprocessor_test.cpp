@@ -85,6 +85,13 @@ TEST(PreprocessConfig, BadFieldsAreNamed) {
     ASSERT_FALSE(r);
     EXPECT_NE(r.error().detail.find("band_pass"), std::string::npos);
 
+    // A channel named twice (the montage would feed one electrode into two inputs).
+    j = PreprocessConfig{}.toJson();
+    j["channels"][3] = j["channels"][0];
+    r = PreprocessConfig::fromJson(j);
+    ASSERT_FALSE(r);
+    EXPECT_NE(r.error().detail.find("element 3 repeats"), std::string::npos) << r.error().detail;
+
     j = PreprocessConfig{}.toJson();
     j.erase("channels");
     EXPECT_FALSE(PreprocessConfig::fromJson(j));

@@ -120,6 +120,17 @@ TEST_F(BundleTest, WritingIsAtomic) {
     for (const auto& entry : fs::directory_iterator(m_dir)) {
         EXPECT_EQ(entry.path().filename().string().find(".failed.partial"), std::string::npos);
     }
+    // A part written but not usable (what a full disk leaves under a writer that does not say
+    // so): the bundle is read back before it is put in place, and nothing replaces the old one.
+    parts.encoderOnnx = m_copy / kModelFile; // copies fine, is no ONNX model
+    auto unusable = writeBundle(target, parts, true);
+    ASSERT_FALSE(unusable);
+    EXPECT_NE(unusable.error().detail.find("does not read back"), std::string::npos)
+        << unusable.error().detail;
+    EXPECT_TRUE(ModelBundle::load(target)) << "the good bundle was replaced";
+    for (const auto& entry : fs::directory_iterator(m_dir)) {
+        EXPECT_EQ(entry.path().filename().string().find(".rewritten.partial"), std::string::npos);
+    }
 }
 
 } // namespace
