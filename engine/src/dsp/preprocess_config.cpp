@@ -314,7 +314,11 @@ Result<void> PreprocessConfig::validate() const {
                                                  std::to_string(channelLabels.size()) + " entries");
     }
     for (std::size_t i = 0; i < normStd.size(); ++i) {
-        if (!std::isfinite(normMean[i]) || !std::isfinite(normStd[i]) || normStd[i] <= 0.0F) {
+        if (!std::isfinite(normMean[i])) {
+            return fail(ErrorCode::InvalidInput,
+                        where("norm_mean") + " element " + std::to_string(i) + " must be finite");
+        }
+        if (!std::isfinite(normStd[i]) || normStd[i] <= 0.0F) {
             return fail(ErrorCode::InvalidInput, where("norm_std") + " element " +
                                                      std::to_string(i) + " must be finite and > 0");
         }

@@ -2,7 +2,14 @@
 #include <neurohand/engine/model/bundle.h>
 #include <neurohand/engine/model/sha256.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <fstream>
 #include <sstream>
@@ -208,6 +215,61 @@ Result<void> writeParts(const fs::path& dir, const BundleParts& parts) {
 
 } // namespace
 
+namespace {
+
+/// fsync of a file or a folder: its contents (a folder: its entries) are on the disk when it
+/// returns, not only in the page cache. Io naming the path.
+Result<void> syncPath(const fs::path& path, bool directory) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | (directory ? O_DIRECTORY : 0));
+    if (fd < 0) {
+        return fail(ErrorCode::Io,
+                    path.string() + ": cannot open to sync (" + std::strerror(errno) + ")");
+    }
+    const int rc = ::fsync(fd);
+    const int error = errno;
+    ::close(fd);
+    if (rc != 0) {
+        return fail(ErrorCode::Io, path.string() + ": sync failed (" + std::strerror(error) + ")");
+    }
+    return {};
+}
+
+/// Every file of `dir`, then `dir` itself.
+Result<void> syncFolder(const fs::path& dir) {
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(dir, ec)) {
+        if (entry.is_regular_file(ec)) {
+            if (auto ok = syncPath(entry.path(), false); !ok) {
+                return ok;
+            }
+        }
+    }
+    if (ec) {
+        return fail(ErrorCode::Io, dir.string() + ": cannot list (" + ec.message() + ")");
+    }
+    return syncPath(dir, true);
+}
+
+/// Removes what writes of `absolute` killed part-way left beside it (".<name>.partial-…",
+/// with or without ".old"), when older than an hour: a write under way now is younger.
+void removeStalePartials(const fs::path& absolute) {
+    std::error_code ec;
+    const std::string prefix = "." + absolute.filename().string() + ".partial-";
+    const auto now = fs::file_time_type::clock::now();
+    for (const auto& entry : fs::directory_iterator(absolute.parent_path(), ec)) {
+        const std::string name = entry.path().filename().string();
+        if (!name.starts_with(prefix) || !entry.is_directory(ec)) {
+            continue;
+        }
+        const auto written = fs::last_write_time(entry.path(), ec);
+        if (!ec && now - written > std::chrono::hours(1)) {
+            fs::remove_all(entry.path(), ec);
+        }
+    }
+}
+
+} // namespace
+
 Result<void> writeBundle(const fs::path& target, const BundleParts& parts, bool overwrite) {
     std::error_code ec;
     const fs::path absolute = fs::absolute(target, ec);
@@ -215,6 +277,7 @@ Result<void> writeBundle(const fs::path& target, const BundleParts& parts, bool 
         return fail(ErrorCode::InvalidInput, absolute.string() + ": already exists");
     }
     fs::create_directories(absolute.parent_path(), ec);
+    removeStalePartials(absolute);
     const fs::path temporary =
         absolute.parent_path() /
         ("." + absolute.filename().string() + ".partial-" +
@@ -234,15 +297,49 @@ Result<void> writeBundle(const fs::path& target, const BundleParts& parts, bool 
         return fail(ErrorCode::Io, absolute.string() + ": the bundle written does not read back (" +
                                        back.error().message() + "); nothing was replaced");
     }
+    // On the disk before it takes the name: a power cut after the rename must not leave a
+    // bundle folder whose parts are empty.
+    if (auto synced = syncFolder(temporary); !synced) {
+        fs::remove_all(temporary, ec);
+        return fail(ErrorCode::Io,
+                    absolute.string() + ": " + synced.error().detail + "; nothing was replaced");
+    }
     if (fs::exists(absolute, ec)) {
+        // Replaced in one step: the two folders exchange names (renameat2 RENAME_EXCHANGE), so
+        // at every instant `target` is either the old bundle or the new one, whole; the old one
+        // is removed afterwards under the temporary name.
+        if (::renameat2(AT_FDCWD, temporary.c_str(), AT_FDCWD, absolute.c_str(), RENAME_EXCHANGE) ==
+            0) {
+            (void)syncPath(absolute.parent_path(), true);
+            fs::remove_all(temporary, ec);
+            return {};
+        }
+        const int error = errno;
+        if (error != EINVAL && error != ENOSYS && error != ENOTSUP) {
+            fs::remove_all(temporary, ec);
+            return fail(ErrorCode::Io, absolute.string() + ": cannot replace (" +
+                                           std::strerror(error) + "); nothing was replaced");
+        }
+        // A file system without the exchange: the old bundle steps aside, the new one takes its
+        // name, and the old one is removed only then (or put back when the new one cannot).
         const fs::path old = temporary.string() + ".old";
         fs::rename(absolute, old, ec);
         if (ec) {
+            const std::string message = ec.message();
             fs::remove_all(temporary, ec);
-            return fail(ErrorCode::Io,
-                        absolute.string() + ": cannot replace (" + ec.message() + ")");
+            return fail(ErrorCode::Io, absolute.string() + ": cannot replace (" + message + ")");
         }
+        fs::rename(temporary, absolute, ec);
+        if (ec) {
+            const std::string message = ec.message();
+            fs::rename(old, absolute, ec);
+            fs::remove_all(temporary, ec);
+            return fail(ErrorCode::Io, absolute.string() + ": cannot rename into place (" +
+                                           message + "); the old bundle was kept");
+        }
+        (void)syncPath(absolute.parent_path(), true);
         fs::remove_all(old, ec);
+        return {};
     }
     fs::rename(temporary, absolute, ec);
     if (ec) {
@@ -251,8 +348,49 @@ Result<void> writeBundle(const fs::path& target, const BundleParts& parts, bool 
         return fail(ErrorCode::Io,
                     absolute.string() + ": cannot rename into place (" + message + ")");
     }
+    if (auto synced = syncPath(absolute.parent_path(), true); !synced) {
+        return fail(ErrorCode::Io, absolute.string() + ": " + synced.error().detail);
+    }
     return {};
 }
+
+namespace {
+
+/// A calibrated bundle's decision thresholds (training.calibration.decision), when present,
+/// must be what the online policy can use (0 < off <= on < 1): a bundle whose thresholds were
+/// changed to something else is refused, not decoded with the defaults unsaid.
+Result<void> checkDecision(const json& training) {
+    const std::string field = std::string(kModelFile) + ": training.calibration.decision";
+    if (!training.is_object() || !training.contains("calibration") ||
+        !training["calibration"].is_object() || !training["calibration"].contains("decision")) {
+        return {};
+    }
+    const json& d = training["calibration"]["decision"];
+    if (!d.is_object()) {
+        return fail(ErrorCode::ModelInvalid, field + " is not an object");
+    }
+    double values[2] = {0.0, 0.0};
+    const char* names[2] = {"on_threshold", "off_threshold"};
+    for (int k = 0; k < 2; ++k) {
+        if (!d.contains(names[k]) || !d[names[k]].is_number()) {
+            return fail(ErrorCode::ModelInvalid,
+                        field + "." + names[k] + " missing or not a number");
+        }
+        values[k] = d[names[k]].get<double>();
+        if (!std::isfinite(values[k]) || !(values[k] > 0.0) || !(values[k] < 1.0)) {
+            return fail(ErrorCode::ModelInvalid,
+                        field + "." + names[k] + " is " + d[names[k]].dump() + ", not in (0, 1)");
+        }
+    }
+    if (values[1] > values[0]) {
+        return fail(ErrorCode::ModelInvalid,
+                    field + ": off_threshold " + d["off_threshold"].dump() +
+                        " is above on_threshold " + d["on_threshold"].dump());
+    }
+    return {};
+}
+
+} // namespace
 
 Result<ModelBundle> ModelBundle::load(const fs::path& folder) {
     ModelBundle bundle;
@@ -277,6 +415,9 @@ Result<ModelBundle> ModelBundle::load(const fs::path& folder) {
         return std::unexpected(info.error());
     }
     bundle.m_info = std::move(*info);
+    if (auto decision = checkDecision(bundle.m_info.training); !decision) {
+        return std::unexpected(decision.error());
+    }
     if (!model.contains("parts") || !model["parts"].is_object()) {
         return fail(ErrorCode::ModelInvalid, std::string(kModelFile) + ": field 'parts' missing");
     }

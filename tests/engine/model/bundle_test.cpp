@@ -9,10 +9,14 @@
 #include <neurohand/engine/model/windows_io.h>
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 using namespace neurohand::engine;
 using namespace neurohand::engine::model;
@@ -131,6 +135,64 @@ TEST_F(BundleTest, WritingIsAtomic) {
     for (const auto& entry : fs::directory_iterator(m_dir)) {
         EXPECT_EQ(entry.path().filename().string().find(".rewritten.partial"), std::string::npos);
     }
+}
+
+TEST_F(BundleTest, OverwritingIsOneStepAndAKillAtAnyMomentLeavesAWholeBundle) {
+    auto bundle = ModelBundle::load(m_copy);
+    ASSERT_TRUE(bundle) << bundle.error().detail;
+    BundleParts parts;
+    parts.encoderOnnx = m_copy / kEncoderFile;
+    parts.classifier = &bundle->classifier();
+    parts.preprocess = bundle->preprocess();
+    parts.info = bundle->info();
+    const fs::path target = m_dir / "calibrated";
+    parts.info.training["written"] = "first";
+    ASSERT_TRUE(writeBundle(target, parts));
+    parts.info.training["written"] = "second";
+    ASSERT_TRUE(writeBundle(target, parts, true));
+    auto replaced = ModelBundle::load(target);
+    ASSERT_TRUE(replaced) << replaced.error().detail;
+    EXPECT_EQ(replaced->info().training.value("written", ""), "second");
+
+    // Leftovers of writes killed long ago are removed by the next write; one under way (young)
+    // is left alone.
+    const fs::path stale = m_dir / ".calibrated.partial-1";
+    const fs::path staleOld = m_dir / ".calibrated.partial-2.old";
+    const fs::path young = m_dir / ".calibrated.partial-3";
+    for (const auto& p : {stale, staleOld, young}) {
+        fs::create_directory(p);
+        std::ofstream(p / kModelFile) << "{";
+    }
+    const auto twoHoursAgo = fs::file_time_type::clock::now() - std::chrono::hours(2);
+    fs::last_write_time(stale, twoHoursAgo);
+    fs::last_write_time(staleOld, twoHoursAgo);
+    ASSERT_TRUE(writeBundle(target, parts, true));
+    EXPECT_FALSE(fs::exists(stale));
+    EXPECT_FALSE(fs::exists(staleOld));
+    EXPECT_TRUE(fs::exists(young));
+    fs::remove_all(young);
+
+    // `calibrate --overwrite` killed at any moment of its write: the target is always a whole
+    // bundle, the old one or the new one, never missing (the old code removed the old bundle
+    // before the new one took its name).
+    int killedMidWrite = 0;
+    for (int round = 0; round < 24; ++round) {
+        const pid_t child = ::fork();
+        ASSERT_GE(child, 0);
+        if (child == 0) {
+            for (;;) {
+                (void)writeBundle(target, parts, true);
+            }
+        }
+        std::this_thread::sleep_for(std::chrono::microseconds(3000 + 1700 * round));
+        ::kill(child, SIGKILL);
+        int status = 0;
+        ::waitpid(child, &status, 0);
+        killedMidWrite += WIFSIGNALED(status) ? 1 : 0;
+        auto after = ModelBundle::load(target);
+        ASSERT_TRUE(after) << "round " << round << ": " << after.error().detail;
+    }
+    EXPECT_EQ(killedMidWrite, 24);
 }
 
 } // namespace

@@ -8,6 +8,7 @@
 #include <neurohand/engine/model/bundle.h>
 #include <neurohand/engine/model/evaluation.h>
 #include <neurohand/engine/model/features.h>
+#include <neurohand/engine/model/sha256.h>
 #include <neurohand/engine/model/splits.h>
 #include <neurohand/engine/model/window_decoder.h>
 #include <neurohand/engine/model/windows_io.h>
@@ -487,6 +488,71 @@ TEST_F(RealData, WindowDecoderBundleDamageIsRefused) {
     auto latent = parseWindowDecoder("adaboost-real");
     ASSERT_TRUE(latent);
     EXPECT_FALSE(latent->has_value());
+}
+
+/// Replaces `from` by `to` in `file` of `bundle` and writes that part's checksum and size into
+/// model.json again, as somebody who edits a bundle by hand would.
+void editPartWithChecksum(const fs::path& bundle, const std::string& file, const std::string& from,
+                          const std::string& to) {
+    std::string text;
+    {
+        std::ifstream in(bundle / file, std::ios::binary);
+        std::ostringstream s;
+        s << in.rdbuf();
+        text = s.str();
+    }
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    std::ofstream(bundle / file, std::ios::binary | std::ios::trunc) << text;
+    nlohmann::json model;
+    {
+        std::ifstream in(bundle / kModelFile);
+        model = nlohmann::json::parse(in);
+    }
+    model["parts"][file]["sha256"] = *sha256OfFile(bundle / file);
+    model["parts"][file]["bytes"] = fs::file_size(bundle / file);
+    std::ofstream(bundle / kModelFile, std::ios::trunc) << model.dump(2);
+}
+
+TEST_F(RealData, WrongNumbersUnderRecomputedChecksumsAreRefused) {
+    // The checksums only say that a part is what model.json lists; the numbers must also be
+    // usable: MDM class means that are not covariances, and calibrated thresholds outside what
+    // the online policy accepts, are refused when the bundle loads, not decoded with silently.
+    const fs::path means = m_dir / "means";
+    fs::copy(NEUROHAND_DEFAULT_MODEL_DIR, means, fs::copy_options::recursive);
+    ASSERT_TRUE(ModelBundle::load(means));
+    editPartWithChecksum(means, kClassifierFile, "<data>\n    7.", "<data>\n    -7.");
+    auto notSpd = ModelBundle::load(means);
+    ASSERT_FALSE(notSpd);
+    EXPECT_EQ(notSpd.error().code, neurohand::ErrorCode::ModelInvalid);
+    EXPECT_NE(notSpd.error().detail.find("classifier.xml"), std::string::npos)
+        << notSpd.error().detail;
+
+    const fs::path thresholds = m_dir / "thresholds";
+    fs::copy(NEUROHAND_DEFAULT_MODEL_DIR, thresholds, fs::copy_options::recursive);
+    const auto withDecision = [&thresholds](double on, double off) {
+        nlohmann::json model;
+        {
+            std::ifstream in(thresholds / kModelFile);
+            model = nlohmann::json::parse(in);
+        }
+        model["training"]["calibration"]["decision"] = {{"on_threshold", on},
+                                                        {"off_threshold", off}};
+        std::ofstream(thresholds / kModelFile, std::ios::trunc) << model.dump(2);
+        return ModelBundle::load(thresholds);
+    };
+    EXPECT_TRUE(withDecision(0.7, 0.4));
+    auto above = withDecision(1.5, 0.4);
+    ASSERT_FALSE(above);
+    EXPECT_NE(above.error().detail.find("training.calibration.decision.on_threshold is 1.5"),
+              std::string::npos)
+        << above.error().detail;
+    auto crossed = withDecision(0.4, 0.7);
+    ASSERT_FALSE(crossed);
+    EXPECT_NE(crossed.error().detail.find("off_threshold 0.7 is above on_threshold 0.4"),
+              std::string::npos)
+        << crossed.error().detail;
 }
 
 } // namespace

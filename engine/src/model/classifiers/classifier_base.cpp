@@ -87,7 +87,8 @@ bool Scaler::read(const cv::FileStorage& fs, int dims) {
     }
     mean = fromMat(m);
     scale = fromMat(s);
-    return true;
+    // A scale of 0 or a non-finite entry would turn every feature into inf or NaN.
+    return mean.allFinite() && scale.allFinite() && (scale.array() > 0.0).all();
 }
 
 Result<void> BaseClassifier::save(const std::filesystem::path& path) const {

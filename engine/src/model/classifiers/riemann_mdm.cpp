@@ -4,6 +4,7 @@
 
 #include <neurohand/engine/model/riemann.h>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -38,6 +39,19 @@ public:
         }
         m_means[0] = fromMat(m0);
         m_means[1] = fromMat(m1);
+        // Class means must be covariances: square, symmetric and positive-definite (a distance
+        // to anything else is not defined, and would decide on NaN).
+        for (const Eigen::MatrixXd& m : m_means) {
+            if (m.rows() != m.cols() || !m.allFinite() ||
+                (m - m.transpose()).cwiseAbs().maxCoeff() >
+                    1e-9 * std::max(1.0, m.cwiseAbs().maxCoeff())) {
+                return false;
+            }
+            const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(m);
+            if (eig.info() != Eigen::Success || !(eig.eigenvalues().minCoeff() > 0.0)) {
+                return false;
+            }
+        }
         m_scale = 1.0;
         if (!fs["scale"].empty()) {
             fs["scale"] >> m_scale;
