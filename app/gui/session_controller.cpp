@@ -212,7 +212,7 @@ void SessionController::setArmed(bool armed) {
 
 Result<void> SessionController::begin(const db::Patient& patient, const db::Actor& actor,
                                       const ui::SessionSetup& setup,
-                                      const std::optional<db::CalibrationRecord>& inForce) {
+                                      const std::vector<db::CalibrationRecord>& accepted) {
     if (m_step != Step::Idle) {
         return fail(ErrorCode::InvalidInput, "a session is already running");
     }
@@ -240,8 +240,8 @@ Result<void> SessionController::begin(const db::Patient& patient, const db::Acto
     plan.trials = std::max(1, setup.trials);
     plan.calibrationTrialsPerClass = setup.calibrate ? setup.calibrationTrialsPerClass : 0;
     plan.baseBundle = setup.bundlePath.toStdString();
-    if (inForce) {
-        plan.calibrationInForce = inForce->bundlePath.toStdString();
+    for (const db::CalibrationRecord& c : accepted) {
+        plan.calibrationsInForce.emplace_back(c.bundlePath.toStdString());
     }
     plan.calibrationDir = m_options.modelsDir.toStdString();
     plan.getReadySec = m_options.getReadySec;

@@ -69,13 +69,14 @@ public:
                       QObject* parent = nullptr);
     ~SessionController() override;
 
-    /// Starts a session. `inForce` is the patient's newest accepted calibration: without a new
-    /// calibration the therapy decodes with its bundle, and "roll back" returns to it.
+    /// Starts a session. `accepted` are the patient's accepted calibrations, newest first: the
+    /// first whose bundle loads is in force (without a new calibration the therapy decodes with
+    /// it, and "roll back" returns to it).
     /// InvalidInput for an unknown source key (nothing starts then). The steps follow through
     /// stepChanged().
     [[nodiscard]] Result<void> begin(const db::Patient& patient, const db::Actor& actor,
                                      const ui::SessionSetup& setup,
-                                     const std::optional<db::CalibrationRecord>& inForce = {});
+                                     const std::vector<db::CalibrationRecord>& accepted = {});
 
     [[nodiscard]] Step step() const noexcept { return m_step; }
     [[nodiscard]] const std::vector<engine::TrialResult>& trialResults() const noexcept {

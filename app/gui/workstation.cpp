@@ -638,9 +638,9 @@ void Workstation::startSession(const ui::SessionSetup& setup) {
             if (!m_actor) {
                 return; // logged out meanwhile (a deactivated account)
             }
-            std::optional<db::CalibrationRecord> inForce;
-            if (accepted && !accepted->empty()) {
-                inForce = accepted->front();
+            std::vector<db::CalibrationRecord> inForce;
+            if (accepted) {
+                inForce = std::move(*accepted);
             }
             m_session.reset();
             SessionController::Views views{m_electrodes, m_calibration, m_live,

@@ -798,6 +798,15 @@ DecisionThresholds chooseThresholds(const CalibrationOptions& options,
 
 } // namespace
 
+namespace {
+[[nodiscard]] bool cancelled(const CalibrationOptions& options) {
+    return options.cancel != nullptr && options.cancel->load();
+}
+Error cancelledError(const std::string& at) {
+    return {ErrorCode::Cancelled, at + ": the calibration was stopped; nothing was written"};
+}
+} // namespace
+
 Result<CalibrationResult> calibrateBundle(const model::ModelBundle& base,
                                           const Recording& recording, const data::LabelRule& rule,
                                           const CalibrationOptions& options,
@@ -1027,6 +1036,9 @@ Result<CalibrationResult> calibrateBundle(const model::ModelBundle& base,
     //    for the choice) — the choice and the thresholds of the model that is written.
     std::vector<OutOfFold> fullOof;
     for (const Candidate& c : resolved) {
+        if (cancelled(options)) {
+            return std::unexpected(cancelledError(at));
+        }
         auto oof = crossValidate(c, data, *folds, calibrated.size());
         if (!oof) {
             return fail(ErrorCode::InvalidInput, at + ": " + oof.error().detail);
@@ -1071,6 +1083,9 @@ Result<CalibrationResult> calibrateBundle(const model::ModelBundle& base,
         }
         std::vector<OutOfFold> innerOof;
         for (const Candidate& c : resolved) {
+            if (cancelled(options)) {
+                return std::unexpected(cancelledError(at));
+            }
             auto oof = crossValidate(c, data, *inner, calibrated.size());
             if (!oof) {
                 return fail(ErrorCode::InvalidInput,
@@ -1143,6 +1158,9 @@ Result<CalibrationResult> calibrateBundle(const model::ModelBundle& base,
                                    .accuracy;
 
     // The calibrated model: the winner fitted on every window.
+    if (cancelled(options)) {
+        return std::unexpected(cancelledError(at));
+    }
     auto fitted = fitCandidate(winner, data, all);
     if (!fitted) {
         return fail(ErrorCode::InvalidInput, at + ": " + fitted.error().detail);
@@ -1215,6 +1233,9 @@ Result<CalibrationResult> calibrateBundle(const model::ModelBundle& base,
                           {"calibrated_accuracy", model::toJson(result.calibratedAccuracy)},
                           {"base_accuracy", model::toJson(result.baseAccuracy)},
                           {"base_metrics", base.info().metrics}};
+    if (cancelled(options)) {
+        return std::unexpected(cancelledError(at));
+    }
     if (auto written = model::writeBundle(outBundle, parts, options.overwrite); !written) {
         return std::unexpected(written.error());
     }

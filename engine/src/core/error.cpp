@@ -21,6 +21,8 @@ std::string_view toString(ErrorCode code) noexcept {
         return "database";
     case ErrorCode::Safety:
         return "safety";
+    case ErrorCode::Cancelled:
+        return "cancelled";
     }
     return "unknown";
 }

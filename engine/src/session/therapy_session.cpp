@@ -196,9 +196,7 @@ TherapySession::~TherapySession() {
     if (!m_ended && m_phase != SessionPhase::Idle) {
         finishSession(true, QStringLiteral("the program was closed"), std::nullopt);
     }
-    if (m_fitThread) {
-        m_fitThread->wait();
-    }
+    dropUnrecordedFit();
 }
 
 // ---- Commands (any thread) ----------------------------------------------------------------
@@ -312,15 +310,17 @@ void TherapySession::doStart() {
     }
     m_baseBundle = std::make_unique<model::ModelBundle>(std::move(*base));
     QString why = QStringLiteral("the model bundle");
-    if (m_plan.calibrationInForce && m_plan.calibrationTrialsPerClass == 0) {
-        auto calibrated = model::ModelBundle::load(*m_plan.calibrationInForce);
-        if (calibrated) {
-            m_activeBundle = std::make_unique<model::ModelBundle>(std::move(*calibrated));
-            why = QStringLiteral("the patient's calibration in force");
-        } else {
-            Q_EMIT logLine(QStringLiteral("the patient's calibration cannot be used (%1); "
-                                          "decoding with the model bundle")
-                               .arg(QString::fromStdString(calibrated.error().message())));
+    if (m_plan.calibrationTrialsPerClass == 0) {
+        InForce inForce = loadCalibrationInForce();
+        if (inForce.bundle) {
+            m_activeBundle = std::move(inForce.bundle);
+            why = inForce.newest ? QStringLiteral("the patient's calibration in force")
+                                 : QStringLiteral("the patient's previous calibration (the "
+                                                  "newest cannot be used)");
+        } else if (!m_plan.calibrationsInForce.empty()) {
+            Q_EMIT logLine(QStringLiteral("none of the patient's %1 accepted calibration(s) can "
+                                          "be used; decoding with the model bundle")
+                               .arg(m_plan.calibrationsInForce.size()));
         }
     }
     if (!m_activeBundle) {
@@ -1017,7 +1017,7 @@ void TherapySession::doStartCalibration() {
     m_calibrationEvents.clear();
     m_calibrationContact.emplace(m_contactLabels);
     m_calibrationTrial = -1;
-    m_fitted.reset();
+    dropUnrecordedFit(); // a result left unchosen when the calibration is run again
     m_calibrationFirstSample = m_runnerSamples;
     m_calibrationStartSec = streamSec();
     setSimulatedIntent(false);
@@ -1134,6 +1134,8 @@ void TherapySession::fitCalibration() {
     calibration::CalibrationOptions options = m_plan.calibration;
     options.windowSec = m_baseBundle->info().samples / m_baseBundle->preprocess().targetRateHz;
     options.overwrite = true;
+    m_fitCancel = std::make_shared<std::atomic<bool>>(false);
+    options.cancel = m_fitCancel.get();
     const model::ModelBundle* base = m_baseBundle.get();
     QPointer<TherapySession> self(this);
     const calibration::ContactSummary contact =
@@ -1191,7 +1193,44 @@ void TherapySession::onCalibrationDone(Result<calibration::CalibrationResult> re
     }
     m_fitted = std::move(*result);
     Q_EMIT calibrationFitted(std::make_shared<const calibration::CalibrationResult>(*m_fitted),
-                             m_plan.calibrationInForce.has_value());
+                             !m_plan.calibrationsInForce.empty());
+}
+
+void TherapySession::dropUnrecordedFit() {
+    const bool unrecorded = m_fitThread != nullptr || m_fitted.has_value();
+    if (m_fitThread) {
+        m_fitCancel->store(true);
+        m_fitThread->wait(); // to the end of the candidate or fold under way
+        m_fitThread.reset();
+    }
+    m_fitted.reset();
+    std::error_code ec;
+    if (unrecorded && !m_fittedFolder.empty() && std::filesystem::exists(m_fittedFolder, ec)) {
+        std::filesystem::remove_all(m_fittedFolder, ec);
+        Q_EMIT logLine(QStringLiteral("calibration not chosen: its bundle %1 was removed (the "
+                                      "calibration EEG is kept)")
+                           .arg(QString::fromStdString(m_fittedFolder.string())));
+    }
+    m_fittedFolder.clear();
+}
+
+TherapySession::InForce TherapySession::loadCalibrationInForce() {
+    InForce out;
+    for (std::size_t i = 0; i < m_plan.calibrationsInForce.size(); ++i) {
+        const std::filesystem::path& path = m_plan.calibrationsInForce[i];
+        auto bundle = model::ModelBundle::load(path);
+        if (!bundle) {
+            Q_EMIT logLine(QStringLiteral("the patient's calibration %1 cannot be used (%2)")
+                               .arg(QString::fromStdString(path.string()),
+                                    QString::fromStdString(bundle.error().message())));
+            continue;
+        }
+        out.path = path;
+        out.bundle = std::make_unique<model::ModelBundle>(std::move(*bundle));
+        out.newest = i == 0;
+        return out;
+    }
+    return out;
 }
 
 void TherapySession::doFinishCalibration(CalibrationChoice choice) {
@@ -1203,11 +1242,20 @@ void TherapySession::doFinishCalibration(CalibrationChoice choice) {
     if (choice == CalibrationChoice::Accept) {
         chosen = m_fitted->bundle;
         why = QStringLiteral("calibration accepted");
-    } else if (choice == CalibrationChoice::RollBack && m_plan.calibrationInForce) {
-        chosen = *m_plan.calibrationInForce;
-        why = QStringLiteral("rolled back to the previous calibration");
     }
-    auto bundle = model::ModelBundle::load(chosen);
+    InForce previous;
+    if (choice == CalibrationChoice::RollBack) {
+        previous = loadCalibrationInForce();
+        if (previous.bundle) {
+            chosen = previous.path;
+            why = QStringLiteral("rolled back to the previous calibration");
+        } else {
+            why = QStringLiteral("rolled back: no previous calibration can be used, the model "
+                                 "bundle");
+        }
+    }
+    auto bundle = previous.bundle ? Result<model::ModelBundle>(std::move(*previous.bundle))
+                                  : model::ModelBundle::load(chosen);
     if (!bundle) {
         // Nothing is recorded: no calibration row may point at a bundle that does not load.
         Q_EMIT calibrationFailed(bundle.error());
@@ -1761,10 +1809,7 @@ void TherapySession::finishSession(bool interrupted, const QString& reason,
     setSimulatedIntent(false);
     stopHandLink();
     stopRunner();
-    if (m_fitThread) {
-        m_fitThread->wait();
-        m_fitThread.reset();
-    }
+    dropUnrecordedFit();
     if (m_sink && m_recordsBegun) {
         pollWrites(); // the failures known so far are written again before the end
         retryUnsavedWrites();

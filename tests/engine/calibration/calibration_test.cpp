@@ -13,11 +13,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
+#include <thread>
 #include <utility>
 
 namespace neurohand::engine::calibration {
@@ -394,6 +397,42 @@ TEST(Calibration, WithoutIcaKeepsTheBaseMatrixAndScoresTheBaseIdentically) {
     EXPECT_EQ(result->trialsRest, 6);
     EXPECT_EQ(result->trialsMove, 6);
     EXPECT_EQ(result->folds, 3);
+}
+
+TEST(Calibration, AStoppedFitReturnsCancelledAndWritesNothing) {
+    const auto base = loadBase();
+    const Recording recording = simulatedRecording(48.0, 3);
+    CalibrationOptions options = quickOptions();
+    options.folds = 3;
+    std::atomic<bool> cancel{true};
+    options.cancel = &cancel;
+    const TempDir dir;
+    auto before = calibrateBundle(base, recording, cueRule(), options, dir.path() / "a");
+    ASSERT_FALSE(before);
+    EXPECT_EQ(before.error().code, ErrorCode::Cancelled);
+    EXPECT_FALSE(fs::exists(dir.path() / "a"));
+    // Stopped from another thread while it fits (the session that ended).
+    cancel.store(false);
+    std::thread stopper([&cancel] {
+        std::this_thread::sleep_for(std::chrono::milliseconds(150));
+        cancel.store(true);
+    });
+    const auto started = std::chrono::steady_clock::now();
+    auto during = calibrateBundle(base, recording, cueRule(), options, dir.path() / "b");
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    stopper.join();
+    ASSERT_FALSE(during) << "the fit ended before it was stopped (" << seconds << " s)";
+    EXPECT_EQ(during.error().code, ErrorCode::Cancelled) << during.error().message();
+    EXPECT_FALSE(fs::exists(dir.path() / "b"));
+    for (const auto& entry : fs::directory_iterator(dir.path())) {
+        ADD_FAILURE() << "left behind: " << entry.path();
+    }
+    // Not stopped, the same fit writes its bundle.
+    cancel.store(false);
+    auto whole = calibrateBundle(base, recording, cueRule(), options, dir.path() / "c");
+    ASSERT_TRUE(whole) << whole.error().message();
+    EXPECT_TRUE(model::ModelBundle::load(dir.path() / "c"));
 }
 
 TEST(Calibration, TooFewTrialsOfAClassIsRefusedWithTheCounts) {

@@ -31,6 +31,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <filesystem>
 #include <functional>
 #include <thread>
 
@@ -125,6 +126,15 @@ struct Rig {
         });
         QObject::connect(s, &TherapySession::phaseChanged, s,
                          [this](SessionPhase p) { phase.store(static_cast<int>(p)); });
+        QObject::connect(s, &TherapySession::logLine, s, [this](const QString& line) {
+            std::lock_guard lock(mutex);
+            logLines.push_back(line);
+        });
+        QObject::connect(s, &TherapySession::decodingWith, s,
+                         [this](const QString& path, const QString& why) {
+                             std::lock_guard lock(mutex);
+                             decoding.emplace_back(path, why);
+                         });
         QObject::connect(s, &TherapySession::pausedChanged, s, [this](bool p) { paused.store(p); });
         QObject::connect(s, &TherapySession::ended, s, [this](const SessionOutcome& o) {
             std::lock_guard lock(mutex);
@@ -251,9 +261,112 @@ struct Rig {
     std::atomic<bool> endedFlag{false};
     std::mutex mutex;
     std::vector<SessionNotice> notices;
+    std::vector<QString> logLines;
+    std::vector<std::pair<QString, QString>> decoding; ///< decodingWith: bundle, why
     db::OpenOptions recordsOptions;
     SessionOutcome outcome;
 };
+
+/// A copy of the bundled model in `dir`/`name` (a calibrated bundle has the same parts).
+std::filesystem::path copyOfTheBundle(const QTemporaryDir& dir, const QString& name) {
+    const std::filesystem::path to = dir.filePath(name).toStdString();
+    std::filesystem::copy(NEUROHAND_DEFAULT_BUNDLE_DIR, to,
+                          std::filesystem::copy_options::recursive);
+    return to;
+}
+
+TEST(TherapySession, ABrokenNewestCalibrationFallsBackToThePreviousGoodOneNotTheBaseBundle) {
+    Rig rig;
+    const auto broken = copyOfTheBundle(rig.dir, QStringLiteral("calibrated-new"));
+    const auto good = copyOfTheBundle(rig.dir, QStringLiteral("calibrated-old"));
+    // The newest calibration's classifier was changed on disk after it was written.
+    {
+        QFile f(QString::fromStdString((broken / "classifier.xml").string()));
+        ASSERT_TRUE(f.open(QIODevice::Append));
+        f.write("<!-- changed -->\n");
+    }
+    rig.plan.calibrationsInForce = {rig.dir.filePath(QStringLiteral("missing")).toStdString(),
+                                    broken, good};
+    rig.start();
+    ASSERT_TRUE(waitUntil(
+        [&] {
+            std::lock_guard lock(rig.mutex);
+            return !rig.decoding.empty();
+        },
+        5000));
+    {
+        std::lock_guard lock(rig.mutex);
+        EXPECT_EQ(rig.decoding.front().first.toStdString(), good.string());
+        EXPECT_TRUE(rig.decoding.front().second.contains(QStringLiteral("previous calibration")))
+            << rig.decoding.front().second.toStdString();
+        // Each calibration passed over is named in the log, with why.
+        int passedOver = 0;
+        for (const QString& line : rig.logLines) {
+            if (line.startsWith(QStringLiteral("the patient's calibration")) &&
+                line.contains(QStringLiteral("cannot be used"))) {
+                ++passedOver;
+                EXPECT_TRUE(line.contains(QStringLiteral("missing")) ||
+                            line.contains(QStringLiteral("calibrated-new")))
+                    << line.toStdString();
+            }
+        }
+        EXPECT_EQ(passedOver, 2);
+    }
+    rig.endAndWait();
+    // The session's record names the bundle that decoded.
+    const auto hashes = rig.column(QStringLiteral("SELECT model_bundle_hash FROM sessions"));
+    ASSERT_EQ(hashes.size(), 1U);
+    EXPECT_FALSE(hashes.front().toString().isEmpty());
+}
+
+TEST(TherapySession, WithNoUsableCalibrationTheBaseBundleDecodesAndTheLogSaysSo) {
+    Rig rig;
+    rig.plan.calibrationsInForce = {rig.dir.filePath(QStringLiteral("gone")).toStdString()};
+    rig.start();
+    ASSERT_TRUE(waitUntil(
+        [&] {
+            std::lock_guard lock(rig.mutex);
+            return !rig.decoding.empty();
+        },
+        5000));
+    {
+        std::lock_guard lock(rig.mutex);
+        EXPECT_EQ(std::filesystem::path(rig.decoding.front().first.toStdString()),
+                  std::filesystem::path(NEUROHAND_DEFAULT_BUNDLE_DIR));
+        EXPECT_TRUE(std::any_of(rig.logLines.begin(), rig.logLines.end(), [](const QString& l) {
+            return l.startsWith(QStringLiteral("none of the patient's 1 accepted calibration"));
+        }));
+    }
+    rig.endAndWait();
+}
+
+TEST(TherapySession, EndingDuringTheCalibrationFitLeavesNoBundleThatNoRecordPointsAt) {
+    Rig rig;
+    rig.plan.calibrationTrialsPerClass = 4;
+    rig.plan.calibrationCueSec = 2.0;
+    rig.plan.alternateCues = true;
+    TherapySession* s = rig.start();
+    std::atomic<bool> fitting{false};
+    QObject::connect(s, &TherapySession::calibrationFitting, s, [&] { fitting.store(true); });
+    rig.reachElectrodeCheck();
+    s->proceedFromElectrodes();
+    ASSERT_TRUE(waitUntil(
+        [&] { return rig.phase.load() == static_cast<int>(SessionPhase::Calibration); }, 5000));
+    s->startCalibration();
+    ASSERT_TRUE(waitUntil([&] { return fitting.load(); }, 60000));
+    rig.endAndWait();
+    // The calibration EEG is kept; the fitted bundle, which no calibration row points at (the
+    // therapist never chose), is not left behind, and nothing was half written.
+    const QDir patient(rig.dir.filePath(QStringLiteral("models/T-001")));
+    const QStringList left =
+        patient.entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot);
+    ASSERT_EQ(left.size(), 1) << left.join(u',').toStdString();
+    EXPECT_TRUE(left.front().endsWith(QStringLiteral("-calibration.gdf")))
+        << left.front().toStdString();
+    const auto rows = rig.column(QStringLiteral("SELECT COUNT(*) FROM calibrations"));
+    ASSERT_EQ(rows.size(), 1U);
+    EXPECT_EQ(rows.front().toInt(), 0);
+}
 
 TEST(TherapySession, EStopLatchedAtConnectStaysLatchedUntilTheOperatorClearsIt) {
     Rig rig;

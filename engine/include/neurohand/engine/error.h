@@ -18,6 +18,7 @@ enum class ErrorCode {
     ModelInvalid,   ///< model bundle missing, corrupt or incompatible
     Database,       ///< SQL driver or schema failure
     Safety,         ///< a request refused because it would break a safety invariant
+    Cancelled,      ///< work stopped because its caller no longer wants it (nothing written)
 };
 
 /// An expected failure: what kind and a precise detail (file, line or byte offset, field).

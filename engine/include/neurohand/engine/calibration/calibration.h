@@ -14,6 +14,7 @@
 #include <neurohand/engine/model/metrics.h>
 #include <neurohand/engine/realtime/decision_policy.h>
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -81,6 +82,10 @@ struct CalibrationOptions {
     std::uint64_t seed = 1; ///< folds and bootstrap
     int bootstrap = 2000;   ///< bootstrap resamples for the 95 % intervals
     bool overwrite = false; ///< replace an existing output bundle
+    /// When given and set (from any thread), calibrateBundle stops at its next candidate or
+    /// fold and returns Cancelled without writing anything: a session that ends during the fit
+    /// does not wait for it, and leaves no bundle that no calibration record points at.
+    const std::atomic<bool>* cancel = nullptr;
     /// Time constant (s) of the exponential smoothing applied, per trial and in window order, to
     /// the out-of-fold p(move) before the decision threshold is chosen; the online policy's
     /// default (DecisionPolicyConfig::smoothingSec) so the choice sees what the policy sees.

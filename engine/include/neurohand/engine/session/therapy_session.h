@@ -40,9 +40,11 @@ struct SessionPlan {
     int calibrationTrialsPerClass = 0; ///< 0: no calibration, therapy at once
     bool alternateCues = false;        ///< rest, move, rest, ... instead of a shuffled order
     std::filesystem::path baseBundle;
-    /// The patient's accepted calibration in force: decodes when no new calibration is made,
-    /// and is where "roll back" goes.
-    std::optional<std::filesystem::path> calibrationInForce;
+    /// The patient's accepted calibrations, newest first. The first of them whose bundle loads
+    /// is the one in force: it decodes when no new calibration is made, and is where "roll
+    /// back" goes. One that does not load (deleted, corrupt) is logged and passed over, so a
+    /// broken newest calibration falls back to the previous good one, not to the base bundle.
+    std::vector<std::filesystem::path> calibrationsInForce;
     std::filesystem::path calibrationDir; ///< calibrated bundles go to <dir>/<code>/<UTC stamp>
     calibration::CalibrationOptions calibration;
     double getReadySec = 3.0;
@@ -395,6 +397,13 @@ private:
     // Headset and decoder.
     std::unique_ptr<model::ModelBundle> m_baseBundle;
     std::unique_ptr<model::ModelBundle> m_activeBundle;
+    /// The first of m_plan.calibrationsInForce that loaded, with its bundle (empty: none).
+    struct InForce {
+        std::filesystem::path path;
+        std::unique_ptr<model::ModelBundle> bundle;
+        bool newest = false; ///< the newest accepted calibration, not an earlier one
+    };
+    [[nodiscard]] InForce loadCalibrationInForce();
     std::unique_ptr<SessionRunner> m_runner;
     std::optional<CueSignal> m_cueSignal;
     EegSource* m_source = nullptr; ///< owned by m_runner
@@ -417,8 +426,12 @@ private:
     std::vector<Event> m_calibrationEvents;
     std::optional<calibration::ContactTally> m_calibrationContact;
     std::unique_ptr<QThread> m_fitThread;
+    std::shared_ptr<std::atomic<bool>> m_fitCancel; ///< set: the fit stops, writes nothing
     std::optional<calibration::CalibrationResult> m_fitted;
     std::filesystem::path m_fittedFolder;
+    /// Stops a fit under way and removes a fitted bundle that no calibration row points at (the
+    /// calibration EEG beside it is kept).
+    void dropUnrecordedFit();
 
     // Therapy.
     std::optional<CueSchedule> m_schedule;
