@@ -35,6 +35,16 @@ protected:
     }
     void TearDown() override { fs::remove_all(m_dir); }
 
+    /// What writeBundle() needs to write `bundle` (the copy's) again.
+    [[nodiscard]] BundleParts partsOf(const ModelBundle& bundle) const {
+        BundleParts parts;
+        parts.encoderOnnx = m_copy / kEncoderFile;
+        parts.classifier = &bundle.classifier();
+        parts.preprocess = bundle.preprocess();
+        parts.info = bundle.info();
+        return parts;
+    }
+
     void expectRefused(const std::string& part, const std::string& words) {
         auto bundle = ModelBundle::load(m_copy);
         ASSERT_FALSE(bundle) << "a damaged bundle was accepted";
@@ -107,11 +117,7 @@ TEST_F(BundleTest, WrongChannelCountIsRefused) {
 TEST_F(BundleTest, WritingIsAtomic) {
     auto bundle = ModelBundle::load(m_copy);
     ASSERT_TRUE(bundle) << bundle.error().detail;
-    BundleParts parts;
-    parts.encoderOnnx = m_copy / kEncoderFile;
-    parts.classifier = &bundle->classifier();
-    parts.preprocess = bundle->preprocess();
-    parts.info = bundle->info();
+    BundleParts parts = partsOf(*bundle);
     const fs::path target = m_dir / "rewritten";
     ASSERT_TRUE(writeBundle(target, parts)) << "writing a copy failed";
     EXPECT_TRUE(ModelBundle::load(target));
@@ -140,11 +146,7 @@ TEST_F(BundleTest, WritingIsAtomic) {
 TEST_F(BundleTest, OverwritingIsOneStepAndAKillAtAnyMomentLeavesAWholeBundle) {
     auto bundle = ModelBundle::load(m_copy);
     ASSERT_TRUE(bundle) << bundle.error().detail;
-    BundleParts parts;
-    parts.encoderOnnx = m_copy / kEncoderFile;
-    parts.classifier = &bundle->classifier();
-    parts.preprocess = bundle->preprocess();
-    parts.info = bundle->info();
+    BundleParts parts = partsOf(*bundle);
     const fs::path target = m_dir / "calibrated";
     parts.info.training["written"] = "first";
     ASSERT_TRUE(writeBundle(target, parts));

@@ -179,6 +179,16 @@ struct Rig {
         EXPECT_EQ(device.status().mode, exo::DeviceMode::Idle);
     }
 
+    /// Waits until the session said which bundle decodes (decodingWith); false after 5 s.
+    bool waitForDecodingWith() {
+        return waitUntil(
+            [this] {
+                std::lock_guard lock(mutex);
+                return !decoding.empty();
+            },
+            5000);
+    }
+
     /// A notice whose detail starts with `prefix` ("not saved: trial") was raised.
     bool hasNoticeSaying(const QString& prefix) {
         std::lock_guard lock(mutex);
@@ -288,12 +298,7 @@ TEST(TherapySession, ABrokenNewestCalibrationFallsBackToThePreviousGoodOneNotThe
     rig.plan.calibrationsInForce = {rig.dir.filePath(QStringLiteral("missing")).toStdString(),
                                     broken, good};
     rig.start();
-    ASSERT_TRUE(waitUntil(
-        [&] {
-            std::lock_guard lock(rig.mutex);
-            return !rig.decoding.empty();
-        },
-        5000));
+    ASSERT_TRUE(rig.waitForDecodingWith());
     {
         std::lock_guard lock(rig.mutex);
         EXPECT_EQ(rig.decoding.front().first.toStdString(), good.string());
@@ -323,12 +328,7 @@ TEST(TherapySession, WithNoUsableCalibrationTheBaseBundleDecodesAndTheLogSaysSo)
     Rig rig;
     rig.plan.calibrationsInForce = {rig.dir.filePath(QStringLiteral("gone")).toStdString()};
     rig.start();
-    ASSERT_TRUE(waitUntil(
-        [&] {
-            std::lock_guard lock(rig.mutex);
-            return !rig.decoding.empty();
-        },
-        5000));
+    ASSERT_TRUE(rig.waitForDecodingWith());
     {
         std::lock_guard lock(rig.mutex);
         EXPECT_EQ(std::filesystem::path(rig.decoding.front().first.toStdString()),
