@@ -2,6 +2,7 @@
 #include "neurohand/engine/data/writer.h"
 
 #include "data/stdio_capture.h"
+#include "neurohand/engine/data/reader.h"
 
 #include <biosig.h>
 
@@ -36,9 +37,9 @@ std::string biosigError(HDRTYPE* hdr) {
 
 } // namespace
 
-Result<void> writeRecording(const Recording& rec, const std::filesystem::path& path,
-                            RecordingFormat format) {
-    (void)format; // only GDF 2 (see writer.h)
+namespace {
+
+Result<void> writeGdf(const Recording& rec, const std::filesystem::path& path) {
     const std::string name = path.string();
     const auto channels = static_cast<std::size_t>(rec.channelCount());
     const auto samples = static_cast<std::size_t>(rec.sampleCount());
@@ -156,6 +157,34 @@ Result<void> writeRecording(const Recording& rec, const std::filesystem::path& p
     capture.finish();
     if (!err.empty()) {
         return fail(ErrorCode::Io, name + ": BioSig: " + err);
+    }
+    return {};
+}
+
+} // namespace
+
+Result<void> writeRecording(const Recording& rec, const std::filesystem::path& path,
+                            RecordingFormat format) {
+    (void)format; // only GDF 2 (see writer.h)
+    if (auto written = writeGdf(rec, path); !written) {
+        return written;
+    }
+    // Read back: a disk that did not take every byte (a full disk, a file size limit) must not
+    // pass for a saved recording, whatever BioSig's buffered writes reported.
+    auto back = readRecording(path);
+    if (!back) {
+        return fail(ErrorCode::Io, path.string() + ": the file written does not read back (" +
+                                       back.error().message() + ")");
+    }
+    if (back->channelCount() != rec.channelCount() || back->sampleCount() != rec.sampleCount() ||
+        back->events.size() != rec.events.size()) {
+        return fail(ErrorCode::Io, path.string() + ": the file written reads back as " +
+                                       std::to_string(back->channelCount()) + " channels, " +
+                                       std::to_string(back->sampleCount()) + " samples and " +
+                                       std::to_string(back->events.size()) + " events, not " +
+                                       std::to_string(rec.channelCount()) + ", " +
+                                       std::to_string(rec.sampleCount()) + " and " +
+                                       std::to_string(rec.events.size()));
     }
     return {};
 }

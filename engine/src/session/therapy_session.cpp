@@ -1122,8 +1122,10 @@ void TherapySession::fitCalibration() {
     // The raw calibration EEG is kept beside the calibrated bundle (GDF 2, with the cues).
     const QString eegFile = folder + QStringLiteral("-calibration.gdf");
     if (auto written = data::writeRecording(recording, eegFile.toStdString()); !written) {
-        Q_EMIT logLine(QStringLiteral("calibration EEG not saved: %1")
+        Q_EMIT logLine(QStringLiteral("calibration EEG not saved (written again when the "
+                                      "calibration is chosen and at the end): %1")
                            .arg(QString::fromStdString(written.error().message())));
+        m_unsavedCalibrationEeg = UnsavedEeg{recording, eegFile.toStdString()};
     }
     QDir(folder).removeRecursively(); // writeBundle creates it atomically
     m_fittedFolder = folder.toStdString();
@@ -1196,6 +1198,23 @@ void TherapySession::onCalibrationDone(Result<calibration::CalibrationResult> re
                              !m_plan.calibrationsInForce.empty());
 }
 
+bool TherapySession::saveCalibrationEegAgain() {
+    if (!m_unsavedCalibrationEeg) {
+        return true;
+    }
+    auto written =
+        data::writeRecording(m_unsavedCalibrationEeg->recording, m_unsavedCalibrationEeg->file);
+    if (!written) {
+        Q_EMIT logLine(QStringLiteral("calibration EEG still not saved: %1")
+                           .arg(QString::fromStdString(written.error().message())));
+        return false;
+    }
+    Q_EMIT logLine(QStringLiteral("calibration EEG saved: %1")
+                       .arg(QString::fromStdString(m_unsavedCalibrationEeg->file.string())));
+    m_unsavedCalibrationEeg.reset();
+    return true;
+}
+
 void TherapySession::dropUnrecordedFit() {
     const bool unrecorded = m_fitThread != nullptr || m_fitted.has_value();
     if (m_fitThread) {
@@ -1262,6 +1281,7 @@ void TherapySession::doFinishCalibration(CalibrationChoice choice) {
         return;
     }
     const QString bundlePath = QString::fromStdString(m_fitted->bundle.string());
+    (void)saveCalibrationEegAgain(); // once more before the choice is recorded; else at the end
     if (m_sink && m_recordsBegun) {
         CalibrationRecordData c;
         c.trials = m_fitted->trialsRest + m_fitted->trialsMove;
@@ -1810,6 +1830,12 @@ void TherapySession::finishSession(bool interrupted, const QString& reason,
     stopHandLink();
     stopRunner();
     dropUnrecordedFit();
+    if (!saveCalibrationEegAgain()) {
+        ++m_failedWrites; // the calibration's raw EEG is lost: counted, never shown as saved
+        std::error_code ec;
+        std::filesystem::remove(m_unsavedCalibrationEeg->file, ec); // no half-written file
+        m_unsavedCalibrationEeg.reset();
+    }
     if (m_sink && m_recordsBegun) {
         pollWrites(); // the failures known so far are written again before the end
         retryUnsavedWrites();

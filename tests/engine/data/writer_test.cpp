@@ -5,8 +5,12 @@
 #include "neurohand/engine/data/writer.h"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <limits>
 #include <numbers>
@@ -84,6 +88,26 @@ TEST(WriteRecording, UnwritablePathIsAnIoError) {
     const auto r = writeRecording(session(128), "/nonexistent-dir/x.gdf");
     ASSERT_FALSE(r);
     EXPECT_EQ(r.error().code, ErrorCode::Io);
+}
+
+TEST(WriteRecording, AFileTheDiskDidNotTakeIsAnIoErrorNotASavedRecording) {
+    // A file size limit stands in for a full disk (root ignores permissions, not this limit):
+    // in a child process, so that the limit stays there.
+    const auto path = tempFile(".gdf");
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        std::signal(SIGXFSZ, SIG_IGN); // the write fails with EFBIG instead of a signal
+        const rlimit limit{16 * 1024, 16 * 1024};
+        ::setrlimit(RLIMIT_FSIZE, &limit);
+        const auto r = writeRecording(session(600 * 128), path); // 1.2 MB of samples
+        ::_exit(r ? 1 : (r.error().code == ErrorCode::Io ? 0 : 2));
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    std::filesystem::remove(path);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 0) << "1: reported as written; 2: not an Io error";
 }
 
 } // namespace

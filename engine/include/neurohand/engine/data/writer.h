@@ -23,7 +23,8 @@ enum class RecordingFormat {
 /// The rate must be a whole number of Hz or a sample-exact fraction BioSig can store.
 /// Errors: InvalidInput (no channels or samples, rate <= 0, NaN/Inf samples, an event before 0
 /// or after the end, more than 255 distinct labels, labels longer than 255 bytes),
-/// Io (BioSig could not create/write the file, with BioSig's message).
+/// Io (BioSig could not create/write the file, with BioSig's message; or the file written does
+/// not read back with the same channels, samples and events: a full disk or a file size limit).
 /// Thread-safe (BioSig calls are serialised internally).
 [[nodiscard]] Result<void> writeRecording(const Recording& recording,
                                           const std::filesystem::path& path,

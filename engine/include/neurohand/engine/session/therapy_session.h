@@ -432,6 +432,15 @@ private:
     /// Stops a fit under way and removes a fitted bundle that no calibration row points at (the
     /// calibration EEG beside it is kept).
     void dropUnrecordedFit();
+    /// The calibration EEG whose file could not be written, kept to be written again when the
+    /// therapist chooses and at the end (a full disk freed meanwhile loses nothing).
+    struct UnsavedEeg {
+        Recording recording;
+        std::filesystem::path file;
+    };
+    std::optional<UnsavedEeg> m_unsavedCalibrationEeg;
+    /// Writes m_unsavedCalibrationEeg again; true when nothing is left unsaved.
+    bool saveCalibrationEegAgain();
 
     // Therapy.
     std::optional<CueSchedule> m_schedule;
