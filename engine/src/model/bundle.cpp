@@ -120,11 +120,15 @@ Result<ModelInfo> modelInfoFromJson(const json& j) {
 namespace {
 
 Result<void> writeText(const fs::path& path, const std::string& text) {
+    errno = 0;
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     out << text;
     out.close();
     if (!out) {
-        return fail(ErrorCode::Io, path.string() + ": write failed");
+        const int error = errno;
+        return fail(ErrorCode::Io, path.filename().string() + ": write failed" +
+                                       (error != 0 ? " (" + std::string(std::strerror(error)) + ")"
+                                                   : std::string()));
     }
     return {};
 }
@@ -276,7 +280,18 @@ Result<void> writeBundle(const fs::path& target, const BundleParts& parts, bool 
     if (fs::exists(absolute, ec) && !overwrite) {
         return fail(ErrorCode::InvalidInput, absolute.string() + ": already exists");
     }
+    // Overwriting replaces a bundle, never a folder of something else (or a file).
+    if (fs::exists(absolute, ec) &&
+        (!fs::is_directory(absolute, ec) || !fs::is_regular_file(absolute / kModelFile, ec))) {
+        return fail(ErrorCode::InvalidInput, absolute.string() +
+                                                 ": exists and is not a model bundle (no " +
+                                                 kModelFile + "); nothing was replaced");
+    }
     fs::create_directories(absolute.parent_path(), ec);
+    if (ec) {
+        return fail(ErrorCode::Io,
+                    absolute.parent_path().string() + ": cannot create (" + ec.message() + ")");
+    }
     removeStalePartials(absolute);
     const fs::path temporary =
         absolute.parent_path() /
@@ -288,6 +303,10 @@ Result<void> writeBundle(const fs::path& target, const BundleParts& parts, bool 
     }
     if (auto ok = writeParts(temporary, parts); !ok) {
         fs::remove_all(temporary, ec);
+        if (ok.error().code == ErrorCode::Io) {
+            return fail(ErrorCode::Io,
+                        absolute.string() + ": " + ok.error().detail + "; nothing was replaced");
+        }
         return ok;
     }
     // A part the disk did not take (a full disk under a stream or OpenCV's writer, which do
@@ -356,19 +375,34 @@ Result<void> writeBundle(const fs::path& target, const BundleParts& parts, bool 
 
 namespace {
 
-/// A calibrated bundle's decision thresholds (training.calibration.decision), when present,
-/// must be what the online policy can use (0 < off <= on < 1): a bundle whose thresholds were
-/// changed to something else is refused, not decoded with the defaults unsaid.
+constexpr double kMinThreshold = 0.01;
+constexpr double kMaxThreshold = 0.99;
+
+/// A calibrated bundle (training.calibration present) must carry the decision thresholds the
+/// calibration wrote (training.calibration.decision, 0.01 <= off <= on <= 0.99): one whose
+/// thresholds were removed or changed to something else is refused, not decoded with the
+/// defaults unsaid. A trained bundle has no training.calibration and decodes with the policy's
+/// defaults.
 Result<void> checkDecision(const json& training) {
     const std::string field = std::string(kModelFile) + ": training.calibration.decision";
-    if (!training.is_object() || !training.contains("calibration") ||
-        !training["calibration"].is_object() || !training["calibration"].contains("decision")) {
-        return {};
+    if (!training.is_object()) {
+        return fail(ErrorCode::ModelInvalid,
+                    std::string(kModelFile) + ": training is not an object");
     }
-    const json& d = training["calibration"]["decision"];
+    if (!training.contains("calibration")) {
+        return {}; // a trained bundle: the policy's default thresholds
+    }
+    const json& calibration = training["calibration"];
+    if (!calibration.is_object() || !calibration.contains("decision")) {
+        return fail(ErrorCode::ModelInvalid,
+                    field + " missing (training.calibration is there: a calibrated bundle)");
+    }
+    const json& d = calibration["decision"];
     if (!d.is_object()) {
         return fail(ErrorCode::ModelInvalid, field + " is not an object");
     }
+    // The calibration chooses both on [0.01, 0.99] (calibration.cpp); anything else was not
+    // written by it.
     double values[2] = {0.0, 0.0};
     const char* names[2] = {"on_threshold", "off_threshold"};
     for (int k = 0; k < 2; ++k) {
@@ -377,9 +411,9 @@ Result<void> checkDecision(const json& training) {
                         field + "." + names[k] + " missing or not a number");
         }
         values[k] = d[names[k]].get<double>();
-        if (!std::isfinite(values[k]) || !(values[k] > 0.0) || !(values[k] < 1.0)) {
-            return fail(ErrorCode::ModelInvalid,
-                        field + "." + names[k] + " is " + d[names[k]].dump() + ", not in (0, 1)");
+        if (!std::isfinite(values[k]) || values[k] < kMinThreshold || values[k] > kMaxThreshold) {
+            return fail(ErrorCode::ModelInvalid, field + "." + names[k] + " is " +
+                                                     d[names[k]].dump() + ", not in [0.01, 0.99]");
         }
     }
     if (values[1] > values[0]) {
@@ -409,6 +443,9 @@ Result<ModelBundle> ModelBundle::load(const fs::path& folder) {
     } catch (const json::parse_error& e) {
         return fail(ErrorCode::ModelInvalid,
                     std::string(kModelFile) + ": corrupt JSON at byte " + std::to_string(e.byte));
+    } catch (const json::exception& e) {
+        // e.g. a number beyond a double's range ("1e400"): out_of_range, not a parse error
+        return fail(ErrorCode::ModelInvalid, std::string(kModelFile) + ": " + e.what());
     }
     auto info = modelInfoFromJson(model);
     if (!info) {
@@ -463,6 +500,8 @@ Result<ModelBundle> ModelBundle::load(const fs::path& folder) {
         return fail(ErrorCode::ModelInvalid, std::string(kPreprocessFile) +
                                                  ": corrupt JSON at byte " +
                                                  std::to_string(e.byte));
+    } catch (const json::exception& e) {
+        return fail(ErrorCode::ModelInvalid, std::string(kPreprocessFile) + ": " + e.what());
     }
     const auto channels = static_cast<std::size_t>(bundle.m_info.channels);
     if (bundle.m_preprocess.channelLabels.size() != channels) {

@@ -156,6 +156,20 @@ TEST_F(BundleTest, OverwritingIsOneStepAndAKillAtAnyMomentLeavesAWholeBundle) {
     ASSERT_TRUE(replaced) << replaced.error().detail;
     EXPECT_EQ(replaced->info().training.value("written", ""), "second");
 
+    // --overwrite replaces a bundle, never a folder of something else or a file.
+    const fs::path notes = m_dir / "notes";
+    fs::create_directories(notes / "sub");
+    std::ofstream(notes / "notes.txt") << "keep me";
+    auto notABundle = writeBundle(notes, parts, true);
+    ASSERT_FALSE(notABundle);
+    EXPECT_NE(notABundle.error().detail.find("is not a model bundle"), std::string::npos)
+        << notABundle.error().detail;
+    EXPECT_TRUE(fs::exists(notes / "notes.txt"));
+    EXPECT_TRUE(fs::exists(notes / "sub"));
+    std::ofstream(m_dir / "plain-file") << "x";
+    EXPECT_FALSE(writeBundle(m_dir / "plain-file", parts, true));
+    EXPECT_TRUE(fs::is_regular_file(m_dir / "plain-file"));
+
     // Leftovers of writes killed long ago are removed by the next write; one under way (young)
     // is left alone.
     const fs::path stale = m_dir / ".calibrated.partial-1";

@@ -543,6 +543,7 @@ TEST_F(RealData, WrongNumbersUnderRecomputedChecksumsAreRefused) {
         return ModelBundle::load(thresholds);
     };
     EXPECT_TRUE(withDecision(0.7, 0.4));
+    EXPECT_FALSE(withDecision(1e-300, 1e-300)) << "thresholds no calibration writes";
     auto above = withDecision(1.5, 0.4);
     ASSERT_FALSE(above);
     EXPECT_NE(above.error().detail.find("training.calibration.decision.on_threshold is 1.5"),
@@ -553,6 +554,51 @@ TEST_F(RealData, WrongNumbersUnderRecomputedChecksumsAreRefused) {
     EXPECT_NE(crossed.error().detail.find("off_threshold 0.7 is above on_threshold 0.4"),
               std::string::npos)
         << crossed.error().detail;
+    // A calibrated bundle whose thresholds were taken out, or whose structure was changed
+    // around them, is refused too (a trained bundle, without training.calibration, is not).
+    const auto withTraining = [&thresholds](const nlohmann::json& training) {
+        nlohmann::json model;
+        {
+            std::ifstream in(thresholds / kModelFile);
+            model = nlohmann::json::parse(in);
+        }
+        model["training"] = training;
+        std::ofstream(thresholds / kModelFile, std::ios::trunc) << model.dump(2);
+        return ModelBundle::load(thresholds);
+    };
+    EXPECT_TRUE(withTraining(nlohmann::json::object()));
+    EXPECT_FALSE(withTraining({{"calibration", {{"accuracy", 0.8}}}}));
+    EXPECT_FALSE(withTraining({{"calibration", "x"}}));
+    EXPECT_FALSE(withTraining(nlohmann::json::array({1})));
+    // A number beyond a double's range in model.json is refused, not thrown.
+    ASSERT_TRUE(withTraining(nlohmann::json::object()));
+    {
+        std::ifstream in(thresholds / kModelFile);
+        std::ostringstream text;
+        text << in.rdbuf();
+        std::string t = text.str();
+        const auto at = t.find("\"training\": {}");
+        ASSERT_NE(at, std::string::npos) << t;
+        t.replace(at, std::string("\"training\": {}").size(), "\"training\": {\"x\": 1e400}");
+        std::ofstream(thresholds / kModelFile, std::ios::trunc) << t;
+    }
+    auto overflow = ModelBundle::load(thresholds);
+    ASSERT_FALSE(overflow);
+    EXPECT_EQ(overflow.error().code, neurohand::ErrorCode::ModelInvalid);
+    EXPECT_EQ(overflow.error().detail.rfind("model.json", 0), 0U) << overflow.error().detail;
+
+    // MDM numbers no fit writes: a temperature that is not a number (OpenCV would read it as
+    // DBL_MAX) or outside [1e-3, 1e3], and means scaled beyond a float.
+    for (const auto& [from, to] : std::initializer_list<std::pair<std::string, std::string>>{
+             {"<scale>2.3130299199690030e+00</scale>", "<scale>abc</scale>"},
+             {"<scale>2.3130299199690030e+00</scale>", "<scale>1e-5</scale>"},
+             {"<data>\n    7.0575498806668602e-01", "<data>\n    7.0575498806668602e+150"}}) {
+        const fs::path edited = m_dir / "edited";
+        fs::remove_all(edited);
+        fs::copy(NEUROHAND_DEFAULT_MODEL_DIR, edited, fs::copy_options::recursive);
+        editPartWithChecksum(edited, kClassifierFile, from, to);
+        EXPECT_FALSE(ModelBundle::load(edited)) << to << " was accepted";
+    }
 }
 
 } // namespace

@@ -729,6 +729,7 @@ TEST(TherapySession, TheEegOfAStallThatComesInAfterItDoesNotRunTheCueOnUnseen) {
 TEST(TherapySession, AControllerResetMidSessionIsARestartThatPausesUntilTheHandIsConfirmed) {
     Rig rig(TherapyMode::Passive);
     rig.plan.trials = 20;
+    rig.plan.cueSec = 4.0; // a passive close reaches 40° well within its cue, also under load
     TherapySession* s = rig.start();
     rig.reachTherapy();
     // The MCU resets mid-flexion (its task watchdog after a hang): it comes back unpowered and,

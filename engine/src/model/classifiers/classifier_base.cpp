@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <opencv2/core/eigen.hpp>
 
 namespace neurohand::engine::model::detail {
@@ -77,6 +78,12 @@ void Scaler::write(cv::FileStorage& fs) const {
     fs << "scaler_scale" << toMat(scale);
 }
 
+bool withinFloatRange(const Eigen::MatrixXd& values) noexcept {
+    return values.allFinite() &&
+           (values.size() == 0 ||
+            values.cwiseAbs().maxCoeff() <= static_cast<double>(std::numeric_limits<float>::max()));
+}
+
 bool Scaler::read(const cv::FileStorage& fs, int dims) {
     cv::Mat m;
     cv::Mat s;
@@ -87,8 +94,9 @@ bool Scaler::read(const cv::FileStorage& fs, int dims) {
     }
     mean = fromMat(m);
     scale = fromMat(s);
-    // A scale of 0 or a non-finite entry would turn every feature into inf or NaN.
-    return mean.allFinite() && scale.allFinite() && (scale.array() > 0.0).all();
+    // A scale of 0 or a non-finite entry would turn every feature into inf or NaN; fit() floors
+    // every scale above 1e-12.
+    return withinFloatRange(mean) && withinFloatRange(scale) && (scale.array() > 1e-12).all();
 }
 
 Result<void> BaseClassifier::save(const std::filesystem::path& path) const {

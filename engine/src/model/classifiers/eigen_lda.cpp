@@ -5,6 +5,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace neurohand::engine::model::detail {
 namespace {
@@ -22,7 +23,8 @@ public:
             return false;
         }
         m_w = fromMat(w).col(0);
-        return m_w.allFinite() && std::isfinite(m_b);
+        return withinFloatRange(m_w) && std::isfinite(m_b) &&
+               std::abs(m_b) <= static_cast<double>(std::numeric_limits<float>::max());
     }
 
 protected:

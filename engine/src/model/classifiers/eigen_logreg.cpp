@@ -18,7 +18,7 @@ public:
             return false;
         }
         m_w = fromMat(w).col(0);
-        return m_w.allFinite();
+        return withinFloatRange(m_w);
     }
 
 protected:

@@ -7,11 +7,15 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 #include <vector>
 
 namespace neurohand::engine::model::detail {
 namespace {
+
+/// Largest condition number of a class mean that a fit can write.
+constexpr double kMaxCondition = 1e8;
 
 class MinimumDistanceToMean final : public BaseClassifier {
 public:
@@ -39,24 +43,41 @@ public:
         }
         m_means[0] = fromMat(m0);
         m_means[1] = fromMat(m1);
-        // Class means must be covariances: square, symmetric and positive-definite (a distance
-        // to anything else is not defined, and would decide on NaN).
+        // Class means must be covariances of float features: square, symmetric, positive-definite
+        // with eigenvalues a float holds and a condition number a shrunk window covariance can
+        // have (windowCovariance shrinks by 0.01: about 1e3 for 12 channels), and apart (equal
+        // means decide one class for ever). Anything else decides on NaN or on one side.
         for (const Eigen::MatrixXd& m : m_means) {
-            if (m.rows() != m.cols() || !m.allFinite() ||
+            if (m.rows() != m.cols() || !withinFloatRange(m) ||
                 (m - m.transpose()).cwiseAbs().maxCoeff() >
                     1e-9 * std::max(1.0, m.cwiseAbs().maxCoeff())) {
                 return false;
             }
             const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(m);
-            if (eig.info() != Eigen::Success || !(eig.eigenvalues().minCoeff() > 0.0)) {
+            if (eig.info() != Eigen::Success) {
+                return false;
+            }
+            const double low = eig.eigenvalues().minCoeff();
+            const double high = eig.eigenvalues().maxCoeff();
+            if (!(low >= static_cast<double>(std::numeric_limits<float>::min())) ||
+                high / low > kMaxCondition) {
                 return false;
             }
         }
-        m_scale = 1.0;
-        if (!fs["scale"].empty()) {
-            fs["scale"] >> m_scale;
+        if (!(riemannDistance(m_means[0], m_means[1]) > 1e-9)) {
+            return false;
         }
-        return std::isfinite(m_scale) && m_scale > 0.0;
+        // The temperature: fitScale() keeps it in [1e-3, 1e3]; a value of another type (OpenCV
+        // reads a string as DBL_MAX) or outside is refused.
+        m_scale = 1.0;
+        const cv::FileNode scale = fs["scale"];
+        if (!scale.empty()) {
+            if (!scale.isReal() && !scale.isInt()) {
+                return false;
+            }
+            scale >> m_scale;
+        }
+        return std::isfinite(m_scale) && m_scale >= 1e-3 && m_scale <= 1e3;
     }
 
 protected:

@@ -80,7 +80,8 @@ struct BundleParts {
 /// Writes a bundle folder at `target`: every part goes into a temporary sibling folder, which is
 /// read back (ModelBundle::load), synced to the disk (every file and the folder) and only then
 /// renamed to `target`, so a failure, a kill or a power cut never leaves a partial bundle. An
-/// existing `target` is replaced only when `overwrite` (else InvalidInput), in one step: the two
+/// existing `target` is replaced only when `overwrite` (else InvalidInput) and only when it is a
+/// bundle folder (it holds model.json; else InvalidInput, nothing replaced), in one step: the two
 /// folders exchange names (renameat2 RENAME_EXCHANGE) and the old one is removed afterwards;
 /// where the file system has no exchange, the old folder is removed only after the new one
 /// took its name. Leftovers of writes killed part-way (".<name>.partial-…" beside `target`,
