@@ -796,15 +796,14 @@ DecisionThresholds chooseThresholds(const CalibrationOptions& options,
     return out;
 }
 
-} // namespace
-
-namespace {
 [[nodiscard]] bool cancelled(const CalibrationOptions& options) {
     return options.cancel != nullptr && options.cancel->load();
 }
+
 Error cancelledError(const std::string& at) {
     return {ErrorCode::Cancelled, at + ": the calibration was stopped; nothing was written"};
 }
+
 } // namespace
 
 Result<CalibrationResult> calibrateBundle(const model::ModelBundle& base,

@@ -217,10 +217,6 @@ Result<void> writeParts(const fs::path& dir, const BundleParts& parts) {
     return writeText(dir / kModelFile, model.dump(2) + '\n');
 }
 
-} // namespace
-
-namespace {
-
 /// fsync of a file or a folder: its contents (a folder: its entries) are on the disk when it
 /// returns, not only in the page cache. Io naming the path.
 Result<void> syncPath(const fs::path& path, bool directory) {

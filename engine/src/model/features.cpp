@@ -155,11 +155,7 @@ Result<std::unique_ptr<FeatureExtractor>> loadFeatureExtractor(const std::filesy
                             name + ": 'reference' missing or not channels × channels");
             }
             Eigen::MatrixXd reference = fromMat(r);
-            const bool symmetric = reference.allFinite() &&
-                                   (reference - reference.transpose()).cwiseAbs().maxCoeff() <=
-                                       1e-9 * std::max(1.0, reference.cwiseAbs().maxCoeff());
-            const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(reference);
-            if (!symmetric || eig.info() != Eigen::Success || !(eig.eigenvalues().minCoeff() > 0)) {
+            if (!spdEigenvalues(reference)) {
                 return fail(ErrorCode::ModelInvalid,
                             name + ": 'reference' is not symmetric positive-definite");
             }

@@ -2,6 +2,7 @@
 #include <neurohand/engine/model/riemann.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 
 namespace neurohand::engine::model {
@@ -99,6 +100,18 @@ Eigen::VectorXd tangentVector(const Eigen::MatrixXd& c, const Eigen::MatrixXd& r
         }
     }
     return v;
+}
+
+std::optional<Eigen::VectorXd> spdEigenvalues(const Eigen::MatrixXd& m) {
+    if (m.rows() != m.cols() || m.size() == 0 || !m.allFinite() ||
+        (m - m.transpose()).cwiseAbs().maxCoeff() > 1e-9 * std::max(1.0, m.cwiseAbs().maxCoeff())) {
+        return std::nullopt;
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(m, Eigen::EigenvaluesOnly);
+    if (eig.info() != Eigen::Success || !(eig.eigenvalues().minCoeff() > 0.0)) {
+        return std::nullopt;
+    }
+    return eig.eigenvalues();
 }
 
 } // namespace neurohand::engine::model

@@ -78,10 +78,14 @@ void Scaler::write(cv::FileStorage& fs) const {
     fs << "scaler_scale" << toMat(scale);
 }
 
+bool withinFloatRange(double value) noexcept {
+    return std::isfinite(value) &&
+           std::abs(value) <= static_cast<double>(std::numeric_limits<float>::max());
+}
+
 bool withinFloatRange(const Eigen::MatrixXd& values) noexcept {
     return values.allFinite() &&
-           (values.size() == 0 ||
-            values.cwiseAbs().maxCoeff() <= static_cast<double>(std::numeric_limits<float>::max()));
+           (values.size() == 0 || withinFloatRange(values.cwiseAbs().maxCoeff()));
 }
 
 bool Scaler::read(const cv::FileStorage& fs, int dims) {

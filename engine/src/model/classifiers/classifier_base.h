@@ -16,6 +16,7 @@ namespace neurohand::engine::model::detail {
 /// Finite, and no larger in magnitude than a float: what a model fitted on float features can
 /// hold. A saved value beyond it was not written by a fit (an edited file) and is refused.
 [[nodiscard]] bool withinFloatRange(const Eigen::MatrixXd& values) noexcept;
+[[nodiscard]] bool withinFloatRange(double value) noexcept;
 
 /// 1 / (1 + exp(-z)), without overflow for large |z|.
 [[nodiscard]] double logistic(double z) noexcept;

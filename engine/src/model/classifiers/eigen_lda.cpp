@@ -5,7 +5,6 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace neurohand::engine::model::detail {
 namespace {
@@ -23,8 +22,7 @@ public:
             return false;
         }
         m_w = fromMat(w).col(0);
-        return withinFloatRange(m_w) && std::isfinite(m_b) &&
-               std::abs(m_b) <= static_cast<double>(std::numeric_limits<float>::max());
+        return withinFloatRange(m_w) && withinFloatRange(m_b);
     }
 
 protected:

@@ -4,7 +4,6 @@
 
 #include <neurohand/engine/model/riemann.h>
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -48,17 +47,12 @@ public:
         // have (windowCovariance shrinks by 0.01: about 1e3 for 12 channels), and apart (equal
         // means decide one class for ever). Anything else decides on NaN or on one side.
         for (const Eigen::MatrixXd& m : m_means) {
-            if (m.rows() != m.cols() || !withinFloatRange(m) ||
-                (m - m.transpose()).cwiseAbs().maxCoeff() >
-                    1e-9 * std::max(1.0, m.cwiseAbs().maxCoeff())) {
+            const auto eigenvalues = spdEigenvalues(m);
+            if (!eigenvalues || !withinFloatRange(m)) {
                 return false;
             }
-            const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(m);
-            if (eig.info() != Eigen::Success) {
-                return false;
-            }
-            const double low = eig.eigenvalues().minCoeff();
-            const double high = eig.eigenvalues().maxCoeff();
+            const double low = eigenvalues->minCoeff();
+            const double high = eigenvalues->maxCoeff();
             if (!(low >= static_cast<double>(std::numeric_limits<float>::min())) ||
                 high / low > kMaxCondition) {
                 return false;

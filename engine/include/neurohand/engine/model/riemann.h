@@ -5,6 +5,7 @@
 #include <neurohand/engine/eeg_types.h>
 
 #include <Eigen/Core>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -26,6 +27,11 @@ namespace neurohand::engine::model {
 /// off-diagonal entries scaled by sqrt(2) (so the Euclidean norm equals the Riemann distance).
 [[nodiscard]] Eigen::VectorXd tangentVector(const Eigen::MatrixXd& c,
                                             const Eigen::MatrixXd& referenceInvSqrt);
+
+/// The eigenvalues (ascending) of `m` when it is a square, finite, symmetric (to 1e-9 of its
+/// largest entry, at least 1e-9) and positive-definite matrix, as a loaded model's reference or
+/// class mean must be; std::nullopt otherwise.
+[[nodiscard]] std::optional<Eigen::VectorXd> spdEigenvalues(const Eigen::MatrixXd& m);
 
 /// Matrix functions of a symmetric matrix through its eigen-decomposition.
 [[nodiscard]] Eigen::MatrixXd spdSqrt(const Eigen::MatrixXd& m);
