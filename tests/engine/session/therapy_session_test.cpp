@@ -987,7 +987,15 @@ TEST(TherapySession, RecordsThatStopAcceptingWritesPauseTheSessionAndTheSummaryS
         ASSERT_TRUE(q.exec(QStringLiteral("BEGIN EXCLUSIVE")))
             << q.lastError().text().toStdString();
         ASSERT_TRUE(waitUntil([&] { return rig.hasNotice(NoticeKind::RecordsFailed); }, 20000));
-        EXPECT_TRUE(rig.paused.load());
+        {
+            // The notice says it pauses; the pause itself is signalled just after the notice.
+            std::lock_guard lock(rig.mutex);
+            const auto first = std::find_if(
+                rig.notices.begin(), rig.notices.end(),
+                [](const SessionNotice& n) { return n.kind == NoticeKind::RecordsFailed; });
+            EXPECT_TRUE(first->paused);
+        }
+        EXPECT_TRUE(waitUntil([&] { return rig.paused.load(); }, 2000));
         // The lease's renewals (every 2 s) fail on the same lock: that is the records failing,
         // not another program taking the session over.
         ASSERT_TRUE(waitUntil(
