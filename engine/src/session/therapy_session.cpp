@@ -1748,7 +1748,8 @@ void TherapySession::recordExo(const QString& kind, const QString& detail) {
 }
 
 void TherapySession::pollWrites() {
-    std::vector<QString> failures;
+    std::vector<QString> failures; // "what: why"
+    std::vector<QString> failedWhats;
     bool leaseLost = false;
     bool recordsAnswered = false; // the check a resume after a records failure waits for
     for (auto it = m_writes.begin(); it != m_writes.end();) {
@@ -1782,6 +1783,7 @@ void TherapySession::pollWrites() {
             leaseLost = leaseLost || (renewal && result.error().code == ErrorCode::Safety);
             failures.push_back(QStringLiteral("%1: %2").arg(
                 it->what, QString::fromStdString(result.error().message())));
+            failedWhats.push_back(it->what);
         }
         it = m_writes.erase(it);
     }
@@ -1797,8 +1799,14 @@ void TherapySession::pollWrites() {
     }
     if (!failures.empty()) {
         m_recordsChecked = false; // a resume asks the records again
-        raise(NoticeKind::RecordsFailed, QStringLiteral("not saved: %1").arg(failures.front()), 0,
-              true);
+        // The first failure says why; the others that failed at the same time are named.
+        QString detail = QStringLiteral("not saved: %1").arg(failures.front());
+        if (failedWhats.size() > 1) {
+            detail += QStringLiteral(" (also not saved: %1)")
+                          .arg(QStringList(failedWhats.begin() + 1, failedWhats.end())
+                                   .join(QStringLiteral(", ")));
+        }
+        raise(NoticeKind::RecordsFailed, detail, 0, true);
     } else if (recordsAnswered && m_paused) {
         m_recordsChecked = true; // everything written again reached the records
         doResume();

@@ -420,7 +420,9 @@ TEST(ExoControllerPty, ALinkThatStopsAnsweringIsToldToRelaxWhenItIsDeclaredLost)
     mute.dropOutbound = 1.0;
     device.setFaults(mute);
     ASSERT_TRUE(QTest::qWaitFor([&] { return disconnected.count() > 0; }, 3000));
-    EXPECT_EQ(device.status().mode, exo::DeviceMode::Idle);
+    // The goodbye was written before `disconnected`; the device's thread reads it on its own.
+    EXPECT_TRUE(
+        QTest::qWaitFor([&] { return device.status().mode == exo::DeviceMode::Idle; }, 1000));
     const auto frames = device.received();
     ASSERT_FALSE(frames.empty());
     EXPECT_EQ(frames.back().command, exo::Command::SetMode);

@@ -117,8 +117,9 @@ struct Rig {
         thread = std::make_unique<TherapySessionThread>(plan, devices, sink, std::move(clock));
         TherapySession* s = thread->session();
         QObject::connect(s, &TherapySession::handChanged, s, [this](const HandState& hand) {
-            readiness.store(static_cast<int>(hand.readiness));
+            // The angle first: a test that waited for the readiness reads the angle with it.
             angleBeforeRestartDeg.store(hand.angleBeforeRestartDeg);
+            readiness.store(static_cast<int>(hand.readiness));
         });
         QObject::connect(s, &TherapySession::notice, s, [this](const SessionNotice& n) {
             std::lock_guard lock(mutex);
@@ -145,21 +146,38 @@ struct Rig {
         return s;
     }
 
-    /// Runs the session to the electrode check with the therapist's confirmations.
-    void reachElectrodeCheck() {
-        ASSERT_TRUE(waitUntil(
-            [&] { return readiness.load() == static_cast<int>(HandReadiness::Unpowered); }, 5000));
+    /// Runs the session to the electrode check with the therapist's confirmations;
+    /// `whileWaiting` is called at every poll (a test that plays the GUI draws its frames).
+    void reachElectrodeCheck(const std::function<void()>& whileWaiting = {}) {
+        const auto reached = [&](auto phaseOrReadiness) {
+            return waitUntil(
+                [&] {
+                    if (whileWaiting) {
+                        whileWaiting();
+                    }
+                    return phaseOrReadiness();
+                },
+                5000);
+        };
+        ASSERT_TRUE(reached(
+            [&] { return readiness.load() == static_cast<int>(HandReadiness::Unpowered); }));
         thread->session()->confirmHandOpen();
-        ASSERT_TRUE(waitUntil(
-            [&] { return phase.load() == static_cast<int>(SessionPhase::ElectrodeCheck); }, 5000));
+        ASSERT_TRUE(reached(
+            [&] { return phase.load() == static_cast<int>(SessionPhase::ElectrodeCheck); }));
     }
 
     /// ... and on into the therapy.
-    void reachTherapy() {
-        reachElectrodeCheck();
+    void reachTherapy(const std::function<void()>& whileWaiting = {}) {
+        reachElectrodeCheck(whileWaiting);
         thread->session()->proceedFromElectrodes();
         ASSERT_TRUE(waitUntil(
-            [&] { return phase.load() == static_cast<int>(SessionPhase::Therapy); }, 5000));
+            [&] {
+                if (whileWaiting) {
+                    whileWaiting();
+                }
+                return phase.load() == static_cast<int>(SessionPhase::Therapy);
+            },
+            5000));
     }
 
     /// Ends the session and waits for its outcome.
@@ -168,9 +186,18 @@ struct Rig {
         ASSERT_TRUE(waitUntil([&] { return endedFlag.load(); }, 10000));
     }
 
-    /// After the session ended (`endFrames` frames by then) the device hears nothing for
-    /// `waitMs`, and the last thing it heard left it idle.
-    void expectSilentAndIdleAfterTheEnd(std::size_t endFrames, int waitMs) {
+    /// After the session ended, its last frame (Idle, written before `ended` but read by the
+    /// device's own thread) reaches the device; then the device hears nothing for `waitMs`.
+    void expectSilentAndIdleAfterTheEnd(int waitMs) {
+        ASSERT_TRUE(waitUntil(
+            [&] {
+                const auto frames = device.received();
+                return !frames.empty() && frames.back().command == exo::Command::SetMode &&
+                       device.status().mode == exo::DeviceMode::Idle;
+            },
+            2000))
+            << "the device was not left idle";
+        const auto endFrames = device.received().size();
         QTest::qWait(waitMs);
         const auto frames = device.received();
         EXPECT_EQ(frames.size(), endFrames) << "frames after the end of the session";
@@ -195,6 +222,13 @@ struct Rig {
         return std::any_of(notices.begin(), notices.end(), [&prefix](const SessionNotice& n) {
             return n.detail.startsWith(prefix);
         });
+    }
+
+    /// A notice whose detail holds `text` anywhere.
+    bool hasNoticeNaming(const QString& text) {
+        std::lock_guard lock(mutex);
+        return std::any_of(notices.begin(), notices.end(),
+                           [&text](const SessionNotice& n) { return n.detail.contains(text); });
     }
 
     bool hasNotice(NoticeKind kind) {
@@ -574,8 +608,18 @@ void checkAStallRepeatsOnlyTheCueUnderWay(
     if (whileRunning) {
         whileRunning(s);
     }
-    rig.reachTherapy();
+    // Frames are drawn on the way to the therapy too: a slow start is no frozen screen.
+    rig.reachTherapy([&] {
+        if (whileRunning) {
+            whileRunning(s);
+        }
+    });
     ASSERT_TRUE(waitFor([&] { return cueSeen(false, 1); }, 20000));
+    {
+        // The stall below is the first: nothing before it was taken for a frozen screen.
+        std::lock_guard lock(m);
+        ASSERT_EQ(std::count(seen.begin(), seen.end(), std::pair<int, int>(-1, -1)), 0);
+    }
     const std::int64_t intoTheCue = steadyNowNs() + 300'000'000;
     ASSERT_TRUE(waitFor([&] { return steadyNowNs() >= intoTheCue; }, 2000));
     stall(s);
@@ -663,8 +707,9 @@ TEST(TherapySession, TheEegOfAStallThatComesInAfterItDoesNotRunTheCueOnUnseen) {
     // link thread ran on, so the hand did not latch): the session's next tick sees the stall
     // before the EEG of that time comes in, all at once. That EEG must not run the cue under
     // way on unseen: every trial is scored only after its cue was shown for (nearly) its whole
-    // 2 s, and none is skipped. (The decoder is held 0.8 s, below the headset's 1-s silence
-    // limit; the session's clock jumps 3 s.)
+    // 2 s (at least 1.75 s; with the EEG of the hold run on unseen it was 2 s minus the hold,
+    // 1.5 s), and none is skipped. (The headset's reader is held 0.7 s, below the runner's 1-s
+    // silence limit; the session's clock jumps 3 s.)
     static std::atomic<std::int64_t> stalledNs{0};
     stalledNs.store(0);
     Rig rig(TherapyMode::Passive);
@@ -707,7 +752,9 @@ TEST(TherapySession, TheEegOfAStallThatComesInAfterItDoesNotRunTheCueOnUnseen) {
         },
         20000));
     headset.load()->held.store(true);
-    QTest::qWait(800);
+    // Held 0.7 s in all: inside the runner's 1-s stall timeout, which would pause the therapy
+    // as a lost headset (the runner's own thread runs on here).
+    QTest::qWait(500);
     // The session's thread "wakes" 3 s later (its clock jumps), the decoder's after it.
     QMetaObject::invokeMethod(
         s, [] { stalledNs.fetch_add(3'000'000'000); }, Qt::BlockingQueuedConnection);
@@ -721,7 +768,7 @@ TEST(TherapySession, TheEegOfAStallThatComesInAfterItDoesNotRunTheCueOnUnseen) {
     std::lock_guard seenLock(m);
     ASSERT_EQ(shownSec.size(), 4U);
     for (std::size_t i = 0; i < shownSec.size(); ++i) {
-        EXPECT_GE(shownSec[i], 1.5)
+        EXPECT_GE(shownSec[i], 1.75)
             << "trial " << i + 1 << " was scored after its cue was shown " << shownSec[i] << " s";
     }
 }
@@ -966,7 +1013,7 @@ TEST(TherapySession, AfterTheEndTheDeviceOnlyEverSeesIdleAndNoClears) {
     s->proceedFromElectrodes();
     ASSERT_TRUE(waitUntil([&] { return rig.endedFlag.load(); }, 20000));
     // Long enough for several reconnect attempts (500 ms each) and the device's watchdog.
-    rig.expectSilentAndIdleAfterTheEnd(rig.device.received().size(), 1500);
+    rig.expectSilentAndIdleAfterTheEnd(1500);
     EXPECT_EQ(rig.framesReceived(exo::Command::ClearEStop), 0);
     EXPECT_EQ(rig.framesReceived(exo::Command::ClearFaults), 0);
     EXPECT_FALSE(rig.device.status().heartbeatLive);
@@ -990,9 +1037,10 @@ TEST(TherapySession, RecordsThatStopAcceptingWritesPauseTheSessionAndTheSummaryS
         {
             // The notice says it pauses; the pause itself is signalled just after the notice.
             std::lock_guard lock(rig.mutex);
-            const auto first = std::find_if(
-                rig.notices.begin(), rig.notices.end(),
-                [](const SessionNotice& n) { return n.kind == NoticeKind::RecordsFailed; });
+            const auto first =
+                std::find_if(rig.notices.begin(), rig.notices.end(), [](const SessionNotice& n) {
+                    return n.kind == NoticeKind::RecordsFailed;
+                });
             EXPECT_TRUE(first->paused);
         }
         EXPECT_TRUE(waitUntil([&] { return rig.paused.load(); }, 2000));
@@ -1036,7 +1084,11 @@ TEST(TherapySession, WritesThatFailedAreWrittenAgainWhenTheRecordsComeBack) {
         const auto resumedAt = std::chrono::steady_clock::now();
         s->resume();
         ASSERT_TRUE(waitUntil(
-            [&] { return rig.hasNoticeSaying(QStringLiteral("not saved: records check")); },
+            [&] {
+                return rig.hasNoticeSaying(QStringLiteral("not saved: records check")) ||
+                       rig.hasNoticeNaming(QStringLiteral("also not saved: records check")) ||
+                       rig.hasNoticeNaming(QStringLiteral(", records check"));
+            },
             10000));
         QTest::qWait(300);
         EXPECT_TRUE(rig.paused.load());
@@ -1083,7 +1135,6 @@ TEST(TherapySession, RecordsTakenOverByAnotherProgramEndTheSessionInsteadOfAResu
             << q.lastError().text().toStdString();
     });
     ASSERT_TRUE(waitUntil([&] { return rig.endedFlag.load(); }, 10000)); // the next renewal
-    const auto endFrames = rig.device.received().size();
     EXPECT_TRUE(rig.hasNotice(NoticeKind::LeaseLost));
     {
         std::lock_guard lock(rig.mutex);
@@ -1091,7 +1142,7 @@ TEST(TherapySession, RecordsTakenOverByAnotherProgramEndTheSessionInsteadOfAResu
         ASSERT_TRUE(rig.outcome.cause.has_value());
         EXPECT_EQ(*rig.outcome.cause, NoticeKind::LeaseLost);
     }
-    rig.expectSilentAndIdleAfterTheEnd(endFrames, 500);
+    rig.expectSilentAndIdleAfterTheEnd(500);
 }
 
 TEST(TherapySession, ASecondSessionOnTheSameRecordsLeavesTheLiveOneAlone) {
