@@ -248,8 +248,8 @@
         <translation>تولّى برنامج آخر سجلات هذه الجلسة. انتهت الجلسة.</translation>
     </message>
     <message>
-        <source>The hand&apos;s controller restarted while the fingers were closed to %1°. They may still be closed, whatever the picture shows: open the patient&apos;s hand fully, check that it is relaxed, then switch the motors on.</source>
-        <translation>أُعيد تشغيل وحدة التحكم في اليد بينما كانت الأصابع مغلقة حتى %1°. قد تكون ما زالت مغلقة أيًّا كان ما تُظهره الصورة: افتح يد المريض بالكامل، وتحقق من أنها مسترخية، ثم شغّل المحركات.</translation>
+        <source>The hand&apos;s controller restarted while the fingers were closed to %1°. They may still be closed: open the patient&apos;s hand fully, check that it is relaxed, then switch the motors on.</source>
+        <translation>أُعيد تشغيل وحدة التحكم في اليد بينما كانت الأصابع مغلقة حتى %1°. قد تكون ما زالت مغلقة: افتح يد المريض بالكامل، وتحقق من أنها مسترخية، ثم شغّل المحركات.</translation>
     </message>
 </context>
 <context>
@@ -1011,6 +1011,10 @@
         <source>Move %1/%2 · rest %3/%4</source>
         <extracomment>%1 of %2 move cues succeeded (the hand closed), %3 of %4 rest cues (it stayed open)</extracomment>
         <translation>الحركة %1/%2 · الراحة %3/%4</translation>
+    </message>
+    <message>
+        <source>Last known position</source>
+        <translation>آخر وضع معروف</translation>
     </message>
 </context>
 <context>

@@ -248,8 +248,8 @@
         <translation>Ein anderes Programm hat die Daten dieser Sitzung übernommen. Die Sitzung ist beendet.</translation>
     </message>
     <message>
-        <source>The hand&apos;s controller restarted while the fingers were closed to %1°. They may still be closed, whatever the picture shows: open the patient&apos;s hand fully, check that it is relaxed, then switch the motors on.</source>
-        <translation>Die Steuerung der Hand wurde neu gestartet, als die Finger bis %1° geschlossen waren. Sie können noch geschlossen sein, was das Bild auch zeigt: Öffnen Sie die Hand des Patienten vollständig, prüfen Sie, dass sie entspannt ist, und schalten Sie dann die Motoren ein.</translation>
+        <source>The hand&apos;s controller restarted while the fingers were closed to %1°. They may still be closed: open the patient&apos;s hand fully, check that it is relaxed, then switch the motors on.</source>
+        <translation>Die Steuerung der Hand wurde neu gestartet, als die Finger bis %1° geschlossen waren. Sie können noch geschlossen sein: Öffnen Sie die Hand des Patienten vollständig, prüfen Sie, dass sie entspannt ist, und schalten Sie dann die Motoren ein.</translation>
     </message>
 </context>
 <context>
@@ -949,7 +949,7 @@
     </message>
     <message>
         <source>Freeze traces</source>
-        <translation>Kurven anhalten</translation>
+        <translation>Einfrieren</translation>
     </message>
     <message>
         <source>Live traces</source>
@@ -1003,6 +1003,10 @@
         <source>Move %1/%2 · rest %3/%4</source>
         <extracomment>%1 of %2 move cues succeeded (the hand closed), %3 of %4 rest cues (it stayed open)</extracomment>
         <translation>Bewegung %1/%2 · Ruhe %3/%4</translation>
+    </message>
+    <message>
+        <source>Last known position</source>
+        <translation>Letzte bekannte Stellung</translation>
     </message>
 </context>
 <context>

@@ -248,7 +248,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>The hand&apos;s controller restarted while the fingers were closed to %1°. They may still be closed, whatever the picture shows: open the patient&apos;s hand fully, check that it is relaxed, then switch the motors on.</source>
+        <source>The hand&apos;s controller restarted while the fingers were closed to %1°. They may still be closed: open the patient&apos;s hand fully, check that it is relaxed, then switch the motors on.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1002,6 +1002,10 @@
     </message>
     <message>
         <source>Tap again</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Last known position</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -417,6 +417,7 @@ void SessionController::onHand(const es::HandState& hand) {
         m_sinceHandShown.start();
         m_views.live->hand()->setMaxAngle(hand.maxAngleDeg);
         m_views.live->setFingerAngles(hand.anglesDeg);
+        m_views.live->setFingersLastKnown(hand.anglesLastKnown);
         if (m_views.patient != nullptr) {
             m_views.patient->setFingerAngles(hand.anglesDeg, hand.maxAngleDeg);
         }
@@ -431,12 +432,12 @@ void SessionController::showHandPrompt() {
     switch (m_hand.readiness) {
     case es::HandReadiness::Unpowered:
         if (m_hand.angleBeforeRestartDeg > kClosedAfterRestartDeg) {
-            // The device reports its open angle after a boot; the fingers may still be closed,
-            // and a servo switched on drives them open at its full speed.
+            // A device without position feedback reports its open angle after a boot; the
+            // fingers may still be closed (the picture shows them where they were last known
+            // to be), and a servo switched on drives them open at its full speed.
             bar->showPrompt(tr("The hand's controller restarted while the fingers were closed "
-                               "to %1°. They may still be closed, whatever the picture shows: "
-                               "open the patient's hand fully, check that it is relaxed, then "
-                               "switch the motors on.")
+                               "to %1°. They may still be closed: open the patient's hand "
+                               "fully, check that it is relaxed, then switch the motors on.")
                                 .arg(qRound(m_hand.angleBeforeRestartDeg)),
                             tr("Hand is open: switch on"), false);
         } else {

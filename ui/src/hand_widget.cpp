@@ -2,6 +2,7 @@
 #include <neurohand/ui/hand_widget.h>
 
 #include <QEvent>
+#include <QFontMetricsF>
 #include <QPainter>
 #include <QPainterPath>
 
@@ -255,9 +256,16 @@ void HandWidget::paintEvent(QPaintEvent* /*event*/) {
         QFont font = p.font();
         font.setPointSizeF(std::max(14.0, side * 0.12));
         font.setBold(true);
+        // A longer word ("Last known position", in any language) is made smaller to fit the
+        // widget's width, and wraps only when it would have to become too small to read.
+        const double room = width() * 0.94;
+        const double wide = QFontMetricsF(font).horizontalAdvance(m_overlay);
+        if (wide > room) {
+            font.setPointSizeF(std::max(10.0, font.pointSizeF() * room / wide));
+        }
         p.setFont(font);
         p.setPen(QColor(0xc6, 0x28, 0x28));
-        p.drawText(rect(), Qt::AlignCenter, m_overlay);
+        p.drawText(rect(), Qt::AlignCenter | Qt::TextWordWrap, m_overlay);
     }
 }
 

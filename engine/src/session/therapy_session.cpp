@@ -534,11 +534,28 @@ void TherapySession::onExoStatus(const exo::DeviceStatus& status) {
     if (m_ended || !m_exo) {
         return;
     }
+    std::array<double, exo::kFingerCount> reported{};
+    m_hand.anglesLastKnown = false;
     for (std::size_t i = 0; i < exo::kFingerCount; ++i) {
-        m_hand.anglesDeg[i] = status.anglesDeci[i] / 10.0;
+        reported[i] = status.anglesDeci[i] / 10.0;
+        // An unpowered finger is where its measurement says (it may have been moved by hand);
+        // one that cannot be measured reports the open angle after a restart wherever it is,
+        // and is drawn where it was last known to be. A powered finger is at its output.
+        const bool measured = status.measuredDeci[i] < exo::kMeasurementMissing;
+        const bool powered = (status.powerMask & (1U << i)) != 0;
+        if (!powered && measured) {
+            m_hand.anglesDeg[i] = status.measuredDeci[i] / 10.0;
+        } else if (!powered && m_hand.angleBeforeRestartDeg > 0.0 &&
+                   m_anglesBeforeRestartDeg[i] > reported[i]) {
+            m_hand.anglesDeg[i] = m_anglesBeforeRestartDeg[i];
+            m_hand.anglesLastKnown = true;
+        } else {
+            m_hand.anglesDeg[i] = reported[i];
+        }
     }
     if (exo::anyPowered(status)) {
-        m_lastPoweredAngleDeg = *std::max_element(m_hand.anglesDeg.begin(), m_hand.anglesDeg.end());
+        m_lastPoweredAnglesDeg = reported;
+        m_lastPoweredAngleDeg = *std::max_element(reported.begin(), reported.end());
     }
     m_hand.faults = status.faults;
     HandReadiness readiness = HandReadiness::Ready;
@@ -571,6 +588,8 @@ void TherapySession::onExoStatus(const exo::DeviceStatus& status) {
     if (readiness == HandReadiness::Ready) {
         m_clearPendingUntilNs = 0;
         m_hand.angleBeforeRestartDeg = 0.0; // powered again at the angle the therapist checked
+        m_anglesBeforeRestartDeg = {};
+        m_hand.anglesLastKnown = false;
     }
     setReadiness(readiness);
     Q_EMIT handChanged(m_hand);
@@ -635,7 +654,12 @@ void TherapySession::onExoRestarted(const QString& reason) {
     // through setReadiness(), which would call this a lost hand.
     m_hand.readiness = HandReadiness::Disconnected;
     m_hand.angleBeforeRestartDeg = std::max(m_hand.angleBeforeRestartDeg, m_lastPoweredAngleDeg);
+    for (std::size_t i = 0; i < exo::kFingerCount; ++i) {
+        m_anglesBeforeRestartDeg[i] =
+            std::max(m_anglesBeforeRestartDeg[i], m_lastPoweredAnglesDeg[i]);
+    }
     m_lastPoweredAngleDeg = 0.0;
+    m_lastPoweredAnglesDeg = {};
     raise(NoticeKind::HandRestarted, reason, m_hand.faults, true); // names the reset cause
     Q_EMIT handChanged(m_hand);
 }

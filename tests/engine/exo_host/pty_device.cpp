@@ -202,7 +202,7 @@ void PtyDevice::writeToHost(std::vector<std::uint8_t> bytes) {
 }
 
 void PtyDevice::run(const std::stop_token& stop) {
-    std::uint32_t nextTickMs = 10;
+    std::uint32_t nextTickMs = 0; // the board reads its sensors once at boot, then every 10 ms
     std::vector<std::uint8_t> buffer(512);
     while (!stop.stop_requested()) {
         bool closed = false;

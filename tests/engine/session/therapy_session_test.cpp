@@ -63,7 +63,9 @@ std::int64_t steadyNowNs() {
 
 /// A session on the pty hand with short cues, recorded in a fresh SQLite file.
 struct Rig {
-    explicit Rig(TherapyMode mode = TherapyMode::Active, bool records = true) {
+    explicit Rig(TherapyMode mode = TherapyMode::Active, bool records = true,
+                 const exo::FirmwareConfig& hand = {})
+        : device(hand) {
         EXPECT_TRUE(dir.isValid());
         plan.mode = mode;
         plan.patientCode = QStringLiteral("T-001");
@@ -117,8 +119,10 @@ struct Rig {
         thread = std::make_unique<TherapySessionThread>(plan, devices, sink, std::move(clock));
         TherapySession* s = thread->session();
         QObject::connect(s, &TherapySession::handChanged, s, [this](const HandState& hand) {
-            // The angle first: a test that waited for the readiness reads the angle with it.
+            // The angles first: a test that waited for the readiness reads them with it.
             angleBeforeRestartDeg.store(hand.angleBeforeRestartDeg);
+            drawnMaxAngleDeg.store(*std::max_element(hand.anglesDeg.begin(), hand.anglesDeg.end()));
+            anglesLastKnown.store(hand.anglesLastKnown);
             readiness.store(static_cast<int>(hand.readiness));
         });
         QObject::connect(s, &TherapySession::notice, s, [this](const SessionNotice& n) {
@@ -300,6 +304,8 @@ struct Rig {
     std::atomic<SimulatedHeadset*> headset_{nullptr};
     std::atomic<int> readiness{static_cast<int>(HandReadiness::Disconnected)};
     std::atomic<double> angleBeforeRestartDeg{0.0};
+    std::atomic<double> drawnMaxAngleDeg{0.0}; ///< the most closed finger in HandState::anglesDeg
+    std::atomic<bool> anglesLastKnown{false};
     std::atomic<int> phase{static_cast<int>(SessionPhase::Idle)};
     std::atomic<bool> paused{false};
     std::atomic<bool> endedFlag{false};
@@ -800,8 +806,12 @@ TEST(TherapySession, AControllerResetMidSessionIsARestartThatPausesUntilTheHandI
               0);
     EXPECT_FALSE(rig.hasNotice(NoticeKind::HandCommandRefused));
     EXPECT_EQ(rig.framesReceived(exo::Command::PowerOn), 1); // the one at the session's start
-    // The hand state keeps where the fingers were, for the therapist's prompt.
+    // The hand state keeps where the fingers were, for the therapist's prompt, and the picture
+    // draws them there (marked as last known), not at the open angle the device reports.
     EXPECT_GE(rig.angleBeforeRestartDeg.load(), 25.0);
+    EXPECT_EQ(rig.device.status().anglesDeci[0], 0);
+    EXPECT_TRUE(rig.anglesLastKnown.load());
+    EXPECT_GE(rig.drawnMaxAngleDeg.load(), 25.0);
     s->resume();
     QTest::qWait(300);
     EXPECT_TRUE(rig.paused.load()); // refused: the hand is not ready
@@ -810,11 +820,37 @@ TEST(TherapySession, AControllerResetMidSessionIsARestartThatPausesUntilTheHandI
         [&] { return rig.readiness.load() == static_cast<int>(HandReadiness::Ready); }, 5000));
     EXPECT_EQ(rig.framesReceived(exo::Command::PowerOn), 2);
     EXPECT_EQ(rig.angleBeforeRestartDeg.load(), 0.0); // powered again: nothing left to warn of
+    EXPECT_FALSE(rig.anglesLastKnown.load());         // and the picture shows the report again
+    EXPECT_LT(rig.drawnMaxAngleDeg.load(), 1.0);
     s->resume();
     ASSERT_TRUE(waitUntil([&] { return !rig.paused.load(); }, 5000));
     rig.endAndWait();
     const auto kinds = rig.exoEventKinds();
     EXPECT_NE(std::find(kinds.begin(), kinds.end(), QStringLiteral("restart")), kinds.end());
+}
+
+TEST(TherapySession, AfterAResetAHandThatMeasuresItsFingersIsDrawnWhereTheyAre) {
+    // With position feedback the device reports the measured angles after a boot: the picture
+    // shows them as they are, not as last known.
+    exo::FirmwareConfig feedback;
+    feedback.feedbackMask = 0x1F;
+    Rig rig(TherapyMode::Passive, false, feedback);
+    rig.plan.trials = 20;
+    rig.plan.cueSec = 4.0;
+    rig.start();
+    rig.reachTherapy();
+    ASSERT_TRUE(waitUntil([&] { return rig.device.handAngleDeci(0) >= 400; }, 15000));
+    rig.device.simulateReset(exo::ResetCause::Watchdog);
+    ASSERT_TRUE(waitUntil([&] { return rig.hasNotice(NoticeKind::HandRestarted); }, 5000));
+    ASSERT_TRUE(waitUntil(
+        [&] { return rig.readiness.load() == static_cast<int>(HandReadiness::Unpowered); }, 5000));
+    EXPECT_GE(rig.angleBeforeRestartDeg.load(), 25.0); // the prompt still warns
+    // The first status after the boot may come before the first reading (last known till then).
+    EXPECT_TRUE(waitUntil(
+        [&] { return !rig.anglesLastKnown.load() && rig.drawnMaxAngleDeg.load() >= 25.0; }, 2000))
+        << "drawn " << rig.drawnMaxAngleDeg.load() << " last known " << rig.anglesLastKnown.load();
+    EXPECT_EQ(rig.device.status().anglesDeci[0], 0); // its output is open, the finger is not
+    rig.endAndWait();
 }
 
 TEST(TherapySession, TrialsAfterAHeadsetRestartAreDatedWhenTheirCueWasShown) {

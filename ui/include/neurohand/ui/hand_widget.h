@@ -34,6 +34,7 @@ public:
     [[nodiscard]] Side side() const { return m_side; }
     /// Shows an overlay word (e.g. "STOP", "Relaxed") across the hand; empty hides it.
     void setOverlayText(const QString& text);
+    [[nodiscard]] const QString& overlayText() const { return m_overlay; }
 
     /// The angles currently drawn (they approach the targets over ~0.3 s).
     [[nodiscard]] std::array<double, kFingers> displayedAngles() const { return m_shown; }

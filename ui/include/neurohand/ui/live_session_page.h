@@ -52,6 +52,10 @@ public:
     void setContactQuality(const std::vector<std::string>& labels,
                            const std::vector<engine::ContactQuality>& quality);
     void setFingerAngles(const std::array<double, 5>& degrees);
+    /// The angles shown are where the fingers were last known to be, not reported (after a
+    /// controller restart, on a hand that cannot measure them): the picture says so, unless
+    /// it says STOPPED.
+    void setFingersLastKnown(bool lastKnown);
     /// The virtual hand is the patient's treated hand: a left hand when `left`, else a right.
     void setLeftHand(bool left);
     /// The instruction shown to the patient ("Rest", "Imagine closing your hand").
@@ -108,6 +112,8 @@ protected:
 private:
     void retranslate();
     void showEndText();
+    /// STOPPED, or "Last known position", or nothing across the hand.
+    void showHandOverlay();
     /// "Success: …" and "Trial … of …" from the last counts set.
     void showTrialTexts();
     QWidget* makeHeader();
@@ -147,6 +153,7 @@ private:
     QPushButton* m_start = nullptr;
     bool m_paused = false;
     bool m_stopped = false;
+    bool m_fingersLastKnown = false;
     TherapyMode m_modeValue = TherapyMode::Active;
     double m_elapsedSec = 0.0;
     int m_moveSuccesses = 0;

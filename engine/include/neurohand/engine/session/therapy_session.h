@@ -109,6 +109,9 @@ enum class HandReadiness {
 struct HandState {
     HandReadiness readiness = HandReadiness::Disconnected;
     std::uint16_t faults = 0;
+    /// Per finger, what the picture draws: a powered finger's output angle; an unpowered
+    /// finger's measured angle where the device measures it (position feedback); else its
+    /// reported angle, or its last known one (anglesLastKnown).
     std::array<double, exo::kFingerCount> anglesDeg{};
     double maxAngleDeg = 120.0;
     /// After a controller restart, until the hand is powered again: the most closed finger's
@@ -116,6 +119,11 @@ struct HandState {
     /// device without position feedback reports its open angle after a boot, wherever the
     /// fingers are; the therapist must open them before switching the motors on.
     double angleBeforeRestartDeg = 0.0;
+    /// After such a restart, until the hand is powered again: some unpowered finger that the
+    /// device cannot measure is drawn in `anglesDeg` at its angle in the last powered status,
+    /// not at the open angle such a device reports after a boot (the picture shows where the
+    /// finger was last known to be, and says so).
+    bool anglesLastKnown = false;
 };
 
 /// Why the therapist is told something. The UI words each kind in the session's language.
@@ -474,7 +482,11 @@ private:
     std::vector<UnsavedWrite> m_unsaved; ///< failed, to write again
     bool m_checkingRecords = false;      ///< a resume waits for the records to answer
     double m_lastPoweredAngleDeg = 0.0;  ///< most closed finger in the last powered status
-    bool m_recordsChecked = false;       ///< they did: the resume goes on
+    std::array<double, exo::kFingerCount> m_lastPoweredAnglesDeg{}; ///< per finger, the same
+    /// Per finger, the angle in the last powered status before a controller restart (drawn
+    /// for a finger that cannot be measured until the hand is powered again).
+    std::array<double, exo::kFingerCount> m_anglesBeforeRestartDeg{};
+    bool m_recordsChecked = false; ///< they did: the resume goes on
     int m_failedWrites = 0;
     bool m_endRecorded = false;
     bool m_recordsBegun = false;
