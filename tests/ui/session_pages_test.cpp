@@ -19,9 +19,11 @@
 #include <QListWidget>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScopeGuard>
 #include <QSignalSpy>
 #include <QStackedWidget>
 #include <QTest>
+#include <QTranslator>
 
 #include <cmath>
 #include <functional>
@@ -212,6 +214,7 @@ private Q_SLOTS:
     void therapyScaleButtonsStepTheChannelSpacing();
     void therapyFreezeHoldsTheTracesWhileDataKeepsComing();
     void therapyHandPassesThroughInBetweenPositions();
+    void therapyHandSaysWhenItShowsTheLastKnownPosition();
     void therapyScreenFitsBesideTheShell();
     void therapyContactChipsAreColouredByQuality();
 
@@ -756,6 +759,37 @@ void SessionPagesTest::therapyHandPassesThroughInBetweenPositions() {
     QTRY_COMPARE(hand->displayedClosure(), 0.5); // and rests in between
 }
 
+void SessionPagesTest::therapyHandSaysWhenItShowsTheLastKnownPosition() {
+    // After a controller restart on a hand that cannot measure its fingers, the picture shows
+    // where they were: it says so, except that STOPPED says more.
+    LiveSessionPage page;
+    fillTherapyScreen(page);
+    page.resize(854, 552);
+    page.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&page));
+    auto* hand = page.hand();
+    QCOMPARE(hand->overlayText(), QString());
+    page.setFingerAngles({72, 72, 72, 72, 72});
+    page.setFingersLastKnown(true);
+    QCOMPARE(hand->overlayText(), QStringLiteral("Last known position"));
+    QTRY_VERIFY(hand->displayedClosure() > 0.55);
+    keepScreenshot(page.grab().toImage(), QStringLiteral("therapy_last_known_position"));
+    page.setStopped(true);
+    QCOMPARE(hand->overlayText(), QStringLiteral("STOPPED"));
+    page.setStopped(false);
+    QCOMPARE(hand->overlayText(), QStringLiteral("Last known position"));
+    // The longest of the three languages still fits across the hand (screenshot).
+    QTranslator german;
+    QVERIFY(german.load(QStringLiteral("neurohand_de"), QStringLiteral(":/i18n")));
+    QCoreApplication::installTranslator(&german);
+    QTRY_COMPARE(hand->overlayText(), QStringLiteral("Letzte bekannte Stellung"));
+    keepScreenshot(page.grab().toImage(), QStringLiteral("therapy_last_known_position_de"));
+    QCoreApplication::removeTranslator(&german);
+    QTRY_COMPARE(hand->overlayText(), QStringLiteral("Last known position"));
+    page.setFingersLastKnown(false);
+    QCOMPARE(hand->overlayText(), QString());
+}
+
 void SessionPagesTest::therapyScreenFitsBesideTheShell() {
     for (const auto direction : {Qt::LeftToRight, Qt::RightToLeft}) {
         QApplication::setLayoutDirection(direction);
@@ -982,10 +1016,26 @@ void SessionPagesTest::everyPageFitsTheScreenInBothDirections() {
              return page;
          }},
     };
-    for (const auto direction : {Qt::LeftToRight, Qt::RightToLeft}) {
+    // English in both directions, then the other two languages in their own direction (German
+    // has the longest words, Arabic is drawn right to left).
+    const std::vector<std::pair<QString, Qt::LayoutDirection>> languages = {
+        {QString(), Qt::LeftToRight},
+        {QString(), Qt::RightToLeft},
+        {QStringLiteral("de"), Qt::LeftToRight},
+        {QStringLiteral("ar"), Qt::RightToLeft}};
+    for (const auto& [language, direction] : languages) {
+        QTranslator translator;
+        if (!language.isEmpty()) {
+            QVERIFY(
+                translator.load(QStringLiteral("neurohand_") + language, QStringLiteral(":/i18n")));
+            QCoreApplication::installTranslator(&translator);
+        }
+        const auto uninstall =
+            qScopeGuard([&] { QCoreApplication::removeTranslator(&translator); });
         QApplication::setLayoutDirection(direction);
         const QString suffix =
-            direction == Qt::LeftToRight ? QStringLiteral("ltr") : QStringLiteral("rtl");
+            (language.isEmpty() ? QString() : language + QLatin1Char('_')) +
+            (direction == Qt::LeftToRight ? QStringLiteral("ltr") : QStringLiteral("rtl"));
         for (const auto& [name, make] : pages) {
             auto page = make();
             QCOMPARE(page->layoutDirection(), direction);
@@ -999,13 +1049,25 @@ void SessionPagesTest::everyPageFitsTheScreenInBothDirections() {
                     QTRY_COMPARE(live->traces()->plottedSamples(0), 8 * 128);
                     QTRY_VERIFY(live->hand()->displayedClosure() > 0.5);
                 }
-                const QStringList problems = layoutProblems(*page);
+                QStringList problems = layoutProblems(*page);
+                if (page->size() != size) {
+                    // A page wider than the area it is given pushes the rest off the screen.
+                    problems << QStringLiteral("the page is %1x%2 (at least %3x%4)")
+                                    .arg(page->width())
+                                    .arg(page->height())
+                                    .arg(page->minimumSizeHint().width())
+                                    .arg(page->minimumSizeHint().height());
+                }
                 QVERIFY2(problems.isEmpty(),
                          qPrintable(QStringLiteral("%1 %2 %3x%4: %5")
                                         .arg(name, suffix)
                                         .arg(size.width())
                                         .arg(size.height())
                                         .arg(problems.join(QStringLiteral("; ")))));
+                if (size.width() == 854) {
+                    keepScreenshot(page->grab().toImage(),
+                                   QStringLiteral("%1_%2_854").arg(name, suffix));
+                }
             }
             keepScreenshot(page->grab().toImage(), QStringLiteral("%1_%2").arg(name, suffix));
         }

@@ -354,8 +354,8 @@ void WidgetsTest::handSafetyBarShowsTheLongestPromptWholeAtTheTouchscreensWidth(
         QCoreApplication::translate(
             "neurohand::app::SessionController",
             "The hand's controller restarted while the fingers were closed to %1°. They may still "
-            "be closed, whatever the picture shows: open the patient's hand fully, check that it "
-            "is relaxed, then switch the motors on.")
+            "be closed: open the patient's hand fully, check that it is relaxed, then switch the "
+            "motors on.")
             .arg(72);
     const QString button =
         QCoreApplication::translate("neurohand::app::SessionController", "Hand is open: switch on");

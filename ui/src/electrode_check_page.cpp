@@ -176,7 +176,9 @@ ElectrodeCheckPage::ElectrodeCheckPage(QWidget* parent)
     m_cancel = new QPushButton(m_overridePanel);
     m_cancel->setObjectName(QStringLiteral("electrodes.overrideCancel"));
     makeTouchFriendly(m_cancel);
-    panelButtons->addWidget(m_cancel, 1);
+    // Cancel only as wide as its word: the longer "Confirm and start" (in German too) keeps
+    // the rest of the row at 854 px.
+    panelButtons->addWidget(m_cancel, 0);
     m_confirm = new QPushButton(m_overridePanel);
     m_confirm->setObjectName(QStringLiteral("electrodes.overrideConfirm"));
     makeTouchFriendly(m_confirm);
@@ -190,7 +192,9 @@ ElectrodeCheckPage::ElectrodeCheckPage(QWidget* parent)
     m_back->setObjectName(QStringLiteral("electrodes.back"));
     makeTouchFriendly(m_back);
     m_back->setMinimumHeight(kPrimaryActionPx); // level with the way forward
-    buttons->addWidget(m_back, 1);
+    // Back only as wide as its word: the two ways forward share the rest (their German words
+    // are the longest).
+    buttons->addWidget(m_back, 0);
     m_override = new QPushButton(this);
     m_override->setObjectName(QStringLiteral("electrodes.override"));
     makePrimaryAction(m_override);
@@ -297,6 +301,10 @@ void ElectrodeCheckPage::retranslate() {
     m_confirm->setText(tr("Confirm and start"));
     m_back->setText(tr("Back"));
     m_override->setText(tr("Start anyway…"));
+    // The narrow buttons keep a margin around their word.
+    for (QPushButton* narrow : {m_cancel, m_back}) {
+        narrow->setMinimumWidth(narrow->fontMetrics().horizontalAdvance(narrow->text()) + 32);
+    }
     m_continue->setText(tr("Continue"));
     showProblems();
 }

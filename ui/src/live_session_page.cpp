@@ -263,10 +263,16 @@ QWidget* LiveSessionPage::makeHeader() {
     row->addWidget(m_mode);
     m_elapsed = headerLabel(header, QStringLiteral("session.elapsed"), true);
     row->addWidget(m_elapsed);
+    // The trial and the successes one above the other: side by side, their German and Arabic
+    // words made the header wider than the touchscreen's session area (854 px).
+    auto* progress = new QVBoxLayout;
+    progress->setContentsMargins(0, 0, 0, 0);
+    progress->setSpacing(0);
     m_trialProgress = headerLabel(header, QStringLiteral("session.trialProgress"), true);
-    row->addWidget(m_trialProgress);
+    progress->addWidget(m_trialProgress);
     m_trials = headerLabel(header, QStringLiteral("session.trials"), false);
-    row->addWidget(m_trials);
+    progress->addWidget(m_trials);
+    row->addLayout(progress);
     row->addStretch(1);
     m_pausedBadge = headerLabel(header, QStringLiteral("session.pausedBadge"), true);
     m_pausedBadge->setStyleSheet(QStringLiteral(
@@ -368,10 +374,13 @@ void LiveSessionPage::retranslate() {
                                     m_end->fontMetrics().horizontalAdvance(tr("Tap again"))) +
                            32);
     m_patientView->setText(tr("Patient view"));
+    // Its column gives way to the hand, never below its word (German is the longest).
+    m_patientView->setMinimumWidth(
+        m_patientView->fontMetrics().horizontalAdvance(m_patientView->text()) + 24);
     showEndText();
     m_start->setText(tr("Start"));
     m_stop->setText(tr("STOP"));
-    m_hand->setOverlayText(m_stopped ? tr("STOPPED") : QString());
+    showHandOverlay();
     m_mode->setText(modeName(m_modeValue));
     m_elapsed->setText(formatDuration(m_elapsedSec));
     showScale();
@@ -482,6 +491,19 @@ void LiveSessionPage::setFingerAngles(const std::array<double, 5>& degrees) {
     m_hand->setFingerAngles(degrees);
 }
 
+void LiveSessionPage::setFingersLastKnown(bool lastKnown) {
+    if (lastKnown != m_fingersLastKnown) {
+        m_fingersLastKnown = lastKnown;
+        showHandOverlay();
+    }
+}
+
+void LiveSessionPage::showHandOverlay() {
+    m_hand->setOverlayText(m_stopped            ? tr("STOPPED")
+                           : m_fingersLastKnown ? tr("Last known position")
+                                                : QString());
+}
+
 void LiveSessionPage::setCue(const QString& text, bool move) {
     // The session repeats its cue with every tick (20 a second): a style sheet set again
     // re-polishes the label, so only a change is applied.
@@ -509,7 +531,7 @@ void LiveSessionPage::setCueCounts(int moveSuccesses, int moveCues, int restSucc
 
 void LiveSessionPage::setStopped(bool stopped) {
     m_stopped = stopped;
-    m_hand->setOverlayText(stopped ? tr("STOPPED") : QString());
+    showHandOverlay();
     // Start only where it can act: after STOP, and when something answers it.
     const bool canStart =
         stopped && isSignalConnected(QMetaMethod::fromSignal(&LiveSessionPage::startRequested));
