@@ -251,6 +251,14 @@
         <source>The hand&apos;s controller restarted while the fingers were closed to %1°. They may still be closed: open the patient&apos;s hand fully, check that it is relaxed, then switch the motors on.</source>
         <translation>أُعيد تشغيل وحدة التحكم في اليد بينما كانت الأصابع مغلقة حتى %1°. قد تكون ما زالت مغلقة: افتح يد المريض بالكامل، وتحقق من أنها مسترخية، ثم شغّل المحركات.</translation>
     </message>
+    <message>
+        <source>The patient&apos;s newest calibration cannot be used: an earlier one decodes. Calibrate again when there is time.</source>
+        <translation>لا يمكن استخدام أحدث معايرة للمريض: تُستخدم معايرة سابقة لفك الترميز. أعد المعايرة عندما يتوفر الوقت.</translation>
+    </message>
+    <message>
+        <source>None of the patient&apos;s calibrations can be used: the default model decodes. Calibrate again when there is time.</source>
+        <translation>لا يمكن استخدام أيٍّ من معايرات المريض: يُستخدم النموذج الافتراضي لفك الترميز. أعد المعايرة عندما يتوفر الوقت.</translation>
+    </message>
 </context>
 <context>
     <name>neurohand::app::Workstation</name>

@@ -251,6 +251,14 @@
         <source>The hand&apos;s controller restarted while the fingers were closed to %1°. They may still be closed: open the patient&apos;s hand fully, check that it is relaxed, then switch the motors on.</source>
         <translation>Die Steuerung der Hand wurde neu gestartet, als die Finger bis %1° geschlossen waren. Sie können noch geschlossen sein: Öffnen Sie die Hand des Patienten vollständig, prüfen Sie, dass sie entspannt ist, und schalten Sie dann die Motoren ein.</translation>
     </message>
+    <message>
+        <source>The patient&apos;s newest calibration cannot be used: an earlier one decodes. Calibrate again when there is time.</source>
+        <translation>Die neueste Kalibrierung des Patienten kann nicht verwendet werden: Eine frühere dekodiert. Kalibrieren Sie erneut, wenn Zeit ist.</translation>
+    </message>
+    <message>
+        <source>None of the patient&apos;s calibrations can be used: the default model decodes. Calibrate again when there is time.</source>
+        <translation>Keine Kalibrierung des Patienten kann verwendet werden: Das Standardmodell dekodiert. Kalibrieren Sie erneut, wenn Zeit ist.</translation>
+    </message>
 </context>
 <context>
     <name>neurohand::app::Workstation</name>

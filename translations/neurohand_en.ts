@@ -251,6 +251,14 @@
         <source>The hand&apos;s controller restarted while the fingers were closed to %1°. They may still be closed: open the patient&apos;s hand fully, check that it is relaxed, then switch the motors on.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>The patient&apos;s newest calibration cannot be used: an earlier one decodes. Calibrate again when there is time.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>None of the patient&apos;s calibrations can be used: the default model decodes. Calibrate again when there is time.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>neurohand::app::Workstation</name>

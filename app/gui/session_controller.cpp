@@ -523,6 +523,12 @@ QString SessionController::noticeText(const es::SessionNotice& n) const {
         return tr("The session was paused by a fault for too long and has ended.");
     case es::NoticeKind::StartFailed:
         return tr("The session could not start.");
+    case es::NoticeKind::CalibrationPassedOver:
+        return tr("The patient's newest calibration cannot be used: an earlier one decodes. "
+                  "Calibrate again when there is time.");
+    case es::NoticeKind::NoCalibrationUsable:
+        return tr("None of the patient's calibrations can be used: the default model decodes. "
+                  "Calibrate again when there is time.");
     }
     return {};
 }

@@ -93,6 +93,8 @@ const char* pauseCauseKey(NoticeKind kind) {
         return "display-stall";
     case NoticeKind::PauseTimeout:
     case NoticeKind::StartFailed:
+    case NoticeKind::CalibrationPassedOver:
+    case NoticeKind::NoCalibrationUsable:
         break;
     }
     return "fault";
@@ -317,10 +319,19 @@ void TherapySession::doStart() {
             why = inForce.newest ? QStringLiteral("the patient's calibration in force")
                                  : QStringLiteral("the patient's previous calibration (the "
                                                   "newest cannot be used)");
+            if (!inForce.newest) {
+                m_decoderNotice = {NoticeKind::CalibrationPassedOver,
+                                   QStringLiteral("decoding with an earlier calibration, %1: the "
+                                                  "newest cannot be used (see the log)")
+                                       .arg(QString::fromStdString(inForce.path.string()))};
+            }
         } else if (!m_plan.calibrationsInForce.empty()) {
-            Q_EMIT logLine(QStringLiteral("none of the patient's %1 accepted calibration(s) can "
-                                          "be used; decoding with the model bundle")
-                               .arg(m_plan.calibrationsInForce.size()));
+            const QString line = QStringLiteral("none of the patient's %1 accepted "
+                                                "calibration(s) can be used; decoding with the "
+                                                "model bundle")
+                                     .arg(m_plan.calibrationsInForce.size());
+            Q_EMIT logLine(line);
+            m_decoderNotice = {NoticeKind::NoCalibrationUsable, line};
         }
     }
     if (!m_activeBundle) {
@@ -1384,6 +1395,11 @@ void TherapySession::startTherapy() {
     m_trial = -1;
     m_paused = false;
     setPhase(SessionPhase::Therapy);
+    if (m_decoderNotice) {
+        // Said now, on the therapy screen, where the therapist looks when the decoding begins.
+        raise(m_decoderNotice->first, m_decoderNotice->second, 0, false);
+        m_decoderNotice.reset();
+    }
     Q_EMIT logLine(QStringLiteral("therapy: %1, %2 trials")
                        .arg(QLatin1String(modeKey(m_plan.mode)))
                        .arg(m_schedule->trialCount()));

@@ -357,6 +357,10 @@ TEST(TherapySession, ABrokenNewestCalibrationFallsBackToThePreviousGoodOneNotThe
         }
         EXPECT_EQ(passedOver, 2);
     }
+    // The therapist is told when the therapy begins (the log is not read during a session).
+    rig.reachTherapy();
+    EXPECT_TRUE(waitUntil([&] { return rig.hasNotice(NoticeKind::CalibrationPassedOver); }, 5000));
+    EXPECT_FALSE(rig.paused.load());
     rig.endAndWait();
     // The session's record names the bundle that decoded.
     const auto hashes = rig.column(QStringLiteral("SELECT model_bundle_hash FROM sessions"));
@@ -377,6 +381,9 @@ TEST(TherapySession, WithNoUsableCalibrationTheBaseBundleDecodesAndTheLogSaysSo)
             return l.startsWith(QStringLiteral("none of the patient's 1 accepted calibration"));
         }));
     }
+    rig.reachTherapy();
+    EXPECT_TRUE(waitUntil([&] { return rig.hasNotice(NoticeKind::NoCalibrationUsable); }, 5000));
+    EXPECT_FALSE(rig.hasNotice(NoticeKind::CalibrationPassedOver));
     rig.endAndWait();
 }
 

@@ -142,7 +142,13 @@ enum class NoticeKind {
     StaleDecisions,       ///< decisions arrived too late to drive the hand (count in detail)
     DisplayStall,         ///< the screen froze; the trial under way is repeated
     PauseTimeout,         ///< paused by a fault too long: the session ended
-    StartFailed           ///< the session could not start (detail says why)
+    StartFailed,          ///< the session could not start (detail says why)
+    /// The therapy begins with an earlier accepted calibration of the patient: the newest (and
+    /// any after the one used) cannot be used (detail says why). Does not pause.
+    CalibrationPassedOver,
+    /// None of the patient's accepted calibrations can be used: the model bundle decodes.
+    /// Does not pause.
+    NoCalibrationUsable
 };
 
 /// Something the therapist must be told, with a developer-level detail for the log.
@@ -412,6 +418,8 @@ private:
         bool newest = false; ///< the newest accepted calibration, not an earlier one
     };
     [[nodiscard]] InForce loadCalibrationInForce();
+    /// Said when the therapy begins: which calibration decodes, when it is not the newest.
+    std::optional<std::pair<NoticeKind, QString>> m_decoderNotice;
     std::unique_ptr<SessionRunner> m_runner;
     std::optional<CueSignal> m_cueSignal;
     EegSource* m_source = nullptr; ///< owned by m_runner
