@@ -63,6 +63,10 @@
         <source>The test was cancelled.</source>
         <translation>أُلغي الاختبار.</translation>
     </message>
+    <message>
+        <source>Stopped (STOP): the hand relaxes. Check the patient&apos;s hand; the next test releases the stop after you confirm that the hand is open.</source>
+        <translation>توقف (توقف طارئ): تسترخي اليد. افحص يد المريض؛ يُلغي الاختبار التالي التوقف بعد أن تؤكد أن اليد مفتوحة.</translation>
+    </message>
 </context>
 <context>
     <name>neurohand::app::SessionController</name>
@@ -915,6 +919,10 @@
     <message>
         <source>Hand is open: switch on</source>
         <translation>اليد مفتوحة: تشغيل</translation>
+    </message>
+    <message>
+        <source>STOP</source>
+        <translation>توقف</translation>
     </message>
 </context>
 <context>

@@ -63,6 +63,10 @@
         <source>The test was cancelled.</source>
         <translation>Der Test wurde abgebrochen.</translation>
     </message>
+    <message>
+        <source>Stopped (STOP): the hand relaxes. Check the patient&apos;s hand; the next test releases the stop after you confirm that the hand is open.</source>
+        <translation>Gestoppt (STOPP): Die Hand entspannt sich. Prüfen Sie die Hand des Patienten; der nächste Test hebt den Stopp auf, nachdem Sie bestätigt haben, dass die Hand offen ist.</translation>
+    </message>
 </context>
 <context>
     <name>neurohand::app::SessionController</name>
@@ -907,6 +911,10 @@
     <message>
         <source>Hand is open: switch on</source>
         <translation>Hand ist offen: einschalten</translation>
+    </message>
+    <message>
+        <source>STOP</source>
+        <translation>STOPP</translation>
     </message>
 </context>
 <context>

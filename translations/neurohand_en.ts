@@ -63,6 +63,10 @@
         <source>The test was cancelled.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Stopped (STOP): the hand relaxes. Check the patient&apos;s hand; the next test releases the stop after you confirm that the hand is open.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>neurohand::app::SessionController</name>
@@ -906,6 +910,10 @@
     </message>
     <message>
         <source>Hand is open: switch on</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>STOP</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

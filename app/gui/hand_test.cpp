@@ -116,6 +116,17 @@ void HandTest::cancel() {
     finish(false, tr("The test was cancelled."));
 }
 
+void HandTest::emergencyStop() {
+    if (m_phase == Phase::Done) {
+        return;
+    }
+    if (m_exo) {
+        m_exo->requestEmergencyStop();
+    }
+    finish(false, tr("Stopped (STOP): the hand relaxes. Check the patient's hand; the next test "
+                     "releases the stop after you confirm that the hand is open."));
+}
+
 void HandTest::powerAndMove() {
     // The therapist's confirmation covers the latches too: clearing never moves the hand, and
     // the servos are powered at the open angle the therapist confirmed.

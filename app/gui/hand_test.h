@@ -42,6 +42,9 @@ public:
     void confirmHandOpen();
     /// The therapist declined: finished(false, ...).
     void cancel();
+    /// STOP: the device's emergency stop (latched; the next test's confirmation releases it),
+    /// then finished(false, ...).
+    void emergencyStop();
 
 Q_SIGNALS:
     void finished(bool ok, const QString& text);

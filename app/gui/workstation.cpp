@@ -392,6 +392,8 @@ void Workstation::testHand(const QString& port) {
             &ui::FirstRunPage::askHandOpen);
     connect(m_firstRun, &ui::FirstRunPage::handOpenConfirmed, m_handTest.get(),
             &HandTest::confirmHandOpen, Qt::UniqueConnection);
+    connect(m_firstRun, &ui::FirstRunPage::stopHandTestRequested, m_handTest.get(),
+            &HandTest::emergencyStop, Qt::UniqueConnection);
     connect(m_handTest.get(), &HandTest::finished, this,
             [this, port](bool ok, const QString& text) {
                 m_firstRun->setTestResult(ok, text);

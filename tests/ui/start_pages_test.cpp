@@ -881,11 +881,19 @@ void StartPagesTest::firstRunDevicesTestTheHandAndFinish() {
     QCOMPARE(test.count(), 1);
     QCOMPARE(test.at(0).at(0).toString(), QStringLiteral("/dev/ttyACM0"));
     QVERIFY(page.isTesting());
-    QVERIFY(!testButton->isEnabled()); // one movement at a time
+    // While the hand moves, the test's button is its STOP (one movement at a time).
+    QSignalSpy stop(&page, &FirstRunPage::stopHandTestRequested);
+    QVERIFY(testButton->isEnabled());
+    QCOMPARE(testButton->text(), QStringLiteral("STOP"));
+    keepScreenshot(page, QStringLiteral("first_run_devices_testing"));
+    click(testButton);
+    QCOMPARE(stop.count(), 1);
+    QCOMPARE(test.count(), 1);
     QVERIFY(!child<QPushButton>(page, "firstRunDevices.finish")->isEnabled());
     page.setTestResult(false, QStringLiteral("No answer from /dev/ttyACM0 within 2 s"));
     QVERIFY(!page.isTesting());
     QCOMPARE(result->text(), QStringLiteral("No answer from /dev/ttyACM0 within 2 s"));
+    QCOMPARE(testButton->text(), QStringLiteral("Test the hand"));
     keepScreenshot(page, QStringLiteral("first_run_devices_failed"));
 
     // The simulated hand, tested fine; another port clears the old result.

@@ -155,7 +155,11 @@ void WorkflowTest::wholeSessionFromFirstRunToTheReport() {
     QTRY_VERIFY_WITH_TIMEOUT(handOpen->isVisible(), 20000);
     QVERIFY(click(handOpen));
     auto* testResult = child<QLabel>(window, "firstRunDevices.testResult");
-    QTRY_VERIFY_WITH_TIMEOUT(!testResult->text().isEmpty() && testHand->isEnabled(), 30000);
+    // While the hand moves the button is its STOP; it says "Test the hand" again at the end.
+    QTRY_COMPARE_WITH_TIMEOUT(testHand->text(), QStringLiteral("STOP"), 5000);
+    QTRY_VERIFY_WITH_TIMEOUT(!testResult->text().isEmpty() &&
+                                 testHand->text() == QStringLiteral("Test the hand"),
+                             30000);
     keepScreenshot(window, QStringLiteral("en_01b_first_run_devices"));
     QVERIFY2(testResult->text().contains(QStringLiteral("opened again")),
              qPrintable(testResult->text()));

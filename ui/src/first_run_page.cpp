@@ -95,6 +95,8 @@ FirstRunPage::FirstRunPage(QWidget* parent)
     connect(m_refresh, &QPushButton::clicked, this, &FirstRunPage::refreshDevicesRequested);
     connect(m_test, &QPushButton::clicked, this, [this] {
         if (m_testing) {
+            // While the hand moves this button is its STOP.
+            Q_EMIT stopHandTestRequested();
             return;
         }
         m_testing = true;
@@ -177,7 +179,11 @@ QString FirstRunPage::exoPort() const {
 }
 
 void FirstRunPage::updateButtons() {
-    m_test->setEnabled(!m_testing);
+    m_test->setEnabled(true); // Test the hand, or its STOP while the test runs
+    m_test->setStyleSheet(m_testing
+                              ? QStringLiteral("QPushButton { background: #c62828; color: white; "
+                                               "font-weight: bold; border-radius: 6px; }")
+                              : QString());
     m_exo->setEnabled(!m_testing);
     m_refresh->setEnabled(!m_testing);
     m_finish->setEnabled(!m_testing && m_source->count() > 0);
@@ -202,7 +208,7 @@ void FirstRunPage::retranslate() {
     m_exoLabel->setText(tr("Exoskeleton"));
     m_exo->setItemText(0, tr("Simulated hand"));
     m_refresh->setText(tr("Refresh devices"));
-    m_test->setText(tr("Test the hand"));
+    m_test->setText(m_testing ? tr("STOP") : tr("Test the hand"));
     switch (m_testState) {
     case TestState::NotRun:
         m_testResult->setStyleSheet({});

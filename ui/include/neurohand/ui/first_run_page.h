@@ -48,6 +48,8 @@ Q_SIGNALS:
     void refreshDevicesRequested();
     /// Run one slow passive movement on `port` ("simulated" or a serial port).
     void testHandRequested(const QString& port);
+    /// STOP during the hand test (the test button is STOP while the hand moves).
+    void stopHandTestRequested();
     /// The therapist confirmed, after askHandOpen(), that the hand is open and relaxed.
     void handOpenConfirmed();
     void finished(const QString& sourceKey, const QString& exoPort);
