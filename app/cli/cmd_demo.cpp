@@ -65,6 +65,10 @@ struct DemoOptions {
     QString calibrationClassifier; ///< empty = the base bundle's kind
     std::vector<std::string> calibrationDecoders{"auto"}; ///< candidates calibration compares
     bool calibrationIca = true;
+    /// What the demo's operator does with the calibration: "accept" it always, accept it only
+    /// when it is "better" (its nested accuracy at least the base model's on the same trials;
+    /// else it is discarded), or "reject" it.
+    QString calibrationChoice = QStringLiteral("accept");
     double scoreDelaySec = 1.5;
     QString exo = QStringLiteral("simulated");     ///< "simulated" or a serial port
     QString headset = QStringLiteral("simulated"); ///< a source key (source_registry.h)
@@ -554,8 +558,19 @@ private:
                  .arg(r.decision.onThreshold, 0, 'f', 2)
                  .arg(r.decision.offThreshold, 0, 'f', 2)
                  .arg(QString::fromStdString(r.decision.objective)));
-        // The demo's operator accepts every calibration.
-        m_thread->session()->finishCalibration(CalibrationChoice::Accept);
+        // The demo's operator: --calibration-choice (like the calibration page's verdict, but on
+        // the point estimates, so that a choice is always made).
+        const bool better = r.calibratedAccuracy.value >= r.baseAccuracy.value;
+        const bool accept = m_options.calibrationChoice == QLatin1String("accept") ||
+                            (m_options.calibrationChoice == QLatin1String("better") && better);
+        line(QStringLiteral("calibration %1 (--calibration-choice %2: calibrated %3 %4 base %5)")
+                 .arg(accept ? QStringLiteral("accepted") : QStringLiteral("discarded"),
+                      m_options.calibrationChoice)
+                 .arg(r.calibratedAccuracy.value, 0, 'f', 3)
+                 .arg(better ? QStringLiteral(">=") : QStringLiteral("<"))
+                 .arg(r.baseAccuracy.value, 0, 'f', 3));
+        m_thread->session()->finishCalibration(accept ? CalibrationChoice::Accept
+                                                      : CalibrationChoice::Reject);
     }
 
     void onEnded(const SessionOutcome& o) {
@@ -729,6 +744,12 @@ int runDemo(const QStringList& arguments) {
                        "base, base-no-ica, mdm, ts+<classifier>, csp+<classifier>, "
                        "fbcsp+<classifier>, fbts+<classifier> (default auto)."),
         QStringLiteral("LIST"), QStringLiteral("auto"));
+    const QCommandLineOption choiceOpt(
+        QStringLiteral("calibration-choice"),
+        QStringLiteral("What the operator does with the calibration: accept (always, the "
+                       "default), better (accept only when its nested accuracy is at least the "
+                       "base model's on the same trials, else discard it) or reject."),
+        QStringLiteral("CHOICE"), QStringLiteral("accept"));
     const QCommandLineOption scoreDelayOpt(
         QStringLiteral("score-delay"),
         QStringLiteral("Score each trial on the decisions from SEC after its cue (default "
@@ -767,8 +788,8 @@ int runDemo(const QStringList& arguments) {
             .arg(kLinkRealtimePriority),
         QStringLiteral("N"), QString::number(kLinkRealtimePriority));
     parser.addOptions({minutesOpt, trialsOpt, restOpt, moveOpt, seedOpt, bundleOpt, dbOpt,
-                       calibrateOpt, classifierOpt, noIcaOpt, decodersOpt, scoreDelayOpt, exoOpt,
-                       headsetOpt, modeOpt, clearOpt, handOpenOpt, priorityOpt});
+                       calibrateOpt, classifierOpt, noIcaOpt, decodersOpt, choiceOpt, scoreDelayOpt,
+                       exoOpt, headsetOpt, modeOpt, clearOpt, handOpenOpt, priorityOpt});
     if (const auto exit = parseCommandLine(parser, arguments)) {
         return *exit;
     }
@@ -806,6 +827,13 @@ int runDemo(const QStringList& arguments) {
     }
     if (!ok7 || !(options.scoreDelaySec >= 0.0)) {
         return usageError(QStringLiteral("demo: --score-delay must be >= 0"));
+    }
+    options.calibrationChoice = parser.value(choiceOpt).trimmed();
+    if (!QStringList{QStringLiteral("accept"), QStringLiteral("better"), QStringLiteral("reject")}
+             .contains(options.calibrationChoice)) {
+        return usageError(
+            QStringLiteral("demo: --calibration-choice must be accept, better or reject, not %1")
+                .arg(options.calibrationChoice));
     }
     options.calibrationClassifier = parser.value(classifierOpt);
     options.calibrationIca = !parser.isSet(noIcaOpt);

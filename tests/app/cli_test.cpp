@@ -359,6 +359,55 @@ TEST(CliSelfTest, WritesEveryMeasurementWithItsBudgetAndVerdictToJsonAndTheAudit
     EXPECT_TRUE(log.readAll().contains("decision latency P95"));
 }
 
+TEST(CliDemo, TheOperatorKeepsACalibrationOnlyWhenItIsBetterIfAskedTo) {
+    // --calibration-choice better: accepted exactly when the calibration's nested accuracy is at
+    // least the base model's on the same trials, and the records say which.
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    const QString db = dir.filePath(QStringLiteral("demo.sqlite"));
+    auto env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("XDG_CONFIG_HOME"), dir.filePath(QStringLiteral("config")));
+    const auto r =
+        runProcess(kCli,
+                   {QStringLiteral("demo"), QStringLiteral("--calibrate"), QStringLiteral("3"),
+                    QStringLiteral("--calibration-choice"), QStringLiteral("better"),
+                    QStringLiteral("--calibration-decoders"), QStringLiteral("mdm"),
+                    QStringLiteral("--trials"), QStringLiteral("2"), QStringLiteral("--rest"),
+                    QStringLiteral("3"), QStringLiteral("--move"), QStringLiteral("3"),
+                    QStringLiteral("--db"), db},
+                   env, 240000);
+    ASSERT_TRUE(r.finished);
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString() << r.out.toStdString();
+    const QRegularExpression said(QStringLiteral(
+        R"(calibration (accepted|discarded) \(--calibration-choice better: calibrated ([0-9.]+) )"
+        R"((>=|<) base ([0-9.]+)\))"));
+    const auto match = said.match(r.out);
+    ASSERT_TRUE(match.hasMatch()) << r.out.toStdString();
+    const bool accepted = match.captured(1) == QStringLiteral("accepted");
+    EXPECT_EQ(accepted, match.captured(2).toDouble() >= match.captured(4).toDouble())
+        << match.captured(0).toStdString();
+    EXPECT_EQ(accepted, match.captured(3) == QStringLiteral(">="));
+    const QString name = QStringLiteral("cli_demo_choice_check");
+    {
+        QSqlDatabase check = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
+        check.setDatabaseName(db);
+        ASSERT_TRUE(check.open());
+        QSqlQuery q(check);
+        ASSERT_TRUE(q.exec(QStringLiteral("SELECT accepted FROM calibrations")));
+        ASSERT_TRUE(q.next());
+        EXPECT_EQ(q.value(0).toInt(), accepted ? 1 : 0);
+        EXPECT_FALSE(q.next());
+    }
+    QSqlDatabase::removeDatabase(name);
+    // A choice that is not one is bad usage.
+    const auto bad =
+        runProcess(kCli, {QStringLiteral("demo"), QStringLiteral("--calibration-choice"),
+                          QStringLiteral("maybe")});
+    ASSERT_TRUE(bad.finished);
+    EXPECT_EQ(bad.exitCode, 2);
+    EXPECT_TRUE(bad.err.contains(QStringLiteral("--calibration-choice"))) << bad.err.toStdString();
+}
+
 TEST(CliDemo, BadOptionsExitTwo) {
     const auto r = runProcess(
         kCli, {QStringLiteral("demo"), QStringLiteral("--minutes"), QStringLiteral("-3")});

@@ -144,9 +144,14 @@ void fillTherapyScreen(LiveSessionPage& page) {
     page.setElapsed(754.0);
     page.setTrialProgress(11, 20);
     page.setCueCounts(5, 6, 3, 5);
-    page.setCue(LiveSessionPage::tr("Imagine closing your hand"), true);
+    // The cue as the session controller words it (in German twice as long as in English).
+    page.setCue(QCoreApplication::translate("neurohand::app::SessionController",
+                                            "Imagine closing your hand"),
+                true);
     page.setStatus(LiveSessionPage::tr("Decision: move  p=0.82  latency 38.5 ms"));
-    page.showTrialFeedback(true, LiveSessionPage::tr("Well done! The hand closed."));
+    // The longest feedback the session controller gives.
+    page.showTrialFeedback(false, QCoreApplication::translate("neurohand::app::SessionController",
+                                                              "Movement detected during rest"));
 }
 
 CalibrationSummary sampleCalibration(bool previous) {

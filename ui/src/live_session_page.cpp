@@ -10,6 +10,7 @@
 
 #include <QComboBox>
 #include <QEvent>
+#include <QFontMetricsF>
 #include <QGraphicsOpacityEffect>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -31,6 +32,30 @@ namespace neurohand::ui {
 namespace {
 
 constexpr int kStopHeightPx = kPrimaryActionPx;
+
+constexpr double kCuePointSize = 20.0;      ///< the cue's font where its words fit
+constexpr double kFeedbackPointSize = 15.0; ///< the feedback banner's
+constexpr double kMinFitPointSize = 12.0;   ///< smaller than this, a line wraps instead
+
+/// `label`'s font at `pointSize`, or smaller so that its text fits its width; below
+/// kMinFitPointSize it wraps instead. A label that fits its font to its width can take
+/// QSizePolicy::Ignored: its words never make the page wider (German ones are the longest).
+void fitFont(QLabel* label, double pointSize) {
+    QFont font = label->font();
+    font.setPointSizeF(pointSize);
+    const double room = std::max(1, label->contentsRect().width() - 16);
+    const double wide = QFontMetricsF(font).horizontalAdvance(label->text());
+    if (wide > room) {
+        font.setPointSizeF(std::max(kMinFitPointSize, pointSize * room / wide));
+    }
+    const bool wrap = QFontMetricsF(font).horizontalAdvance(label->text()) > room;
+    if (font != label->font()) {
+        label->setFont(font);
+    }
+    if (wrap != label->wordWrap()) {
+        label->setWordWrap(wrap);
+    }
+}
 
 QLabel* headerLabel(QWidget* parent, const QString& objectName, bool bold) {
     auto* label = new QLabel(parent);
@@ -124,10 +149,14 @@ LiveSessionPage::LiveSessionPage(QWidget* parent)
     m_cue->setObjectName(QStringLiteral("session.cue"));
     m_cue->setAlignment(Qt::AlignCenter);
     QFont cueFont = m_cue->font();
-    cueFont.setPointSizeF(20);
+    cueFont.setPointSizeF(kCuePointSize);
     cueFont.setBold(true);
     m_cue->setFont(cueFont);
     m_cue->setMinimumHeight(52);
+    // The cue never widens the page (the German move cue is twice the English one): its font
+    // is made smaller to fit the width it has (fitFont).
+    m_cue->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    m_cue->installEventFilter(this);
     left->addWidget(m_cue);
 
     // The feedback banner keeps its place when hidden so that nothing jumps when it appears.
@@ -135,13 +164,14 @@ LiveSessionPage::LiveSessionPage(QWidget* parent)
     m_feedback->setObjectName(QStringLiteral("session.feedback"));
     m_feedback->setAlignment(Qt::AlignCenter);
     QFont feedbackFont = m_feedback->font();
-    feedbackFont.setPointSizeF(15);
+    feedbackFont.setPointSizeF(kFeedbackPointSize);
     feedbackFont.setBold(true);
     m_feedback->setFont(feedbackFont);
     m_feedback->setMinimumHeight(36);
-    QSizePolicy keepPlace = m_feedback->sizePolicy();
+    QSizePolicy keepPlace(QSizePolicy::Ignored, QSizePolicy::Preferred); // as the cue
     keepPlace.setRetainSizeWhenHidden(true);
     m_feedback->setSizePolicy(keepPlace);
+    m_feedback->installEventFilter(this);
     m_feedbackOpacity = new QGraphicsOpacityEffect(m_feedback);
     m_feedbackOpacity->setOpacity(1.0);
     m_feedback->setGraphicsEffect(m_feedbackOpacity);
@@ -387,6 +417,7 @@ void LiveSessionPage::retranslate() {
     showTrialTexts();
     if (m_feedbackDefault) {
         m_feedback->setText(m_feedbackSuccess ? tr("Well done!") : tr("Not this time"));
+        fitFont(m_feedback, kFeedbackPointSize);
     }
 }
 
@@ -504,10 +535,24 @@ void LiveSessionPage::showHandOverlay() {
                                                 : QString());
 }
 
+bool LiveSessionPage::eventFilter(QObject* watched, QEvent* event) {
+    if (event->type() == QEvent::Resize) {
+        if (watched == m_cue) {
+            fitFont(m_cue, kCuePointSize);
+        } else if (watched == m_feedback) {
+            fitFont(m_feedback, kFeedbackPointSize);
+        }
+    }
+    return QWidget::eventFilter(watched, event);
+}
+
 void LiveSessionPage::setCue(const QString& text, bool move) {
     // The session repeats its cue with every tick (20 a second): a style sheet set again
     // re-polishes the label, so only a change is applied.
-    setTextIfChanged(m_cue, text);
+    if (m_cue->text() != text) {
+        m_cue->setText(text);
+        fitFont(m_cue, kCuePointSize);
+    }
     if (!m_cueStyled || move != m_cueMove) {
         m_cueStyled = true;
         m_cueMove = move;
@@ -567,6 +612,7 @@ void LiveSessionPage::showTrialFeedback(bool success, const QString& text) {
     m_feedbackDefault = text.isEmpty();
     m_feedbackSuccess = success;
     m_feedback->setText(!text.isEmpty() ? text : success ? tr("Well done!") : tr("Not this time"));
+    fitFont(m_feedback, kFeedbackPointSize);
     m_feedback->setProperty("success", success);
     m_feedback->setStyleSheet(
         success ? QStringLiteral("background: #2e7d32; color: white; border-radius: 6px;")
