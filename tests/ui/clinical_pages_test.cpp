@@ -27,6 +27,7 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTranslator>
 
 #include <memory>
 
@@ -264,6 +265,27 @@ void ClinicalPagesTest::summaryStoresNotesRatingsAndAnAdverseEvent() {
     page.setSummary(summary);
     QVERIFY(child<QWidget>(page, "summary.documentation")->isVisible());
     QVERIFY(saved.wait(5000));
+    {
+        // In German (the longest words) the page keeps the session area's width, and the
+        // adverse-event button shows its whole word.
+        QTranslator german;
+        QVERIFY(german.load(QStringLiteral("neurohand_de"), QStringLiteral(":/i18n")));
+        QCoreApplication::installTranslator(&german);
+        auto* adverse = child<QPushButton>(page, "summary.adverseEvent");
+        QTRY_COMPARE(adverse->text(), QStringLiteral("Unerwünschtes Ereignis…"));
+        QTRY_COMPARE(page.width(), 854);
+        // (once the layout followed the new words)
+        QTRY_VERIFY2(adverse->mapTo(&page, QPoint(adverse->width(), 0)).x() <= page.width() &&
+                         adverse->width() >=
+                             adverse->fontMetrics().horizontalAdvance(adverse->text()),
+                     qPrintable(QStringLiteral("%1 wide, right edge at %2")
+                                    .arg(adverse->width())
+                                    .arg(adverse->mapTo(&page, QPoint(adverse->width(), 0)).x())));
+        QVERIFY(page.minimumSizeHint().width() <= 854);
+        neurohand::test::keepScreenshot(page.grab().toImage(), QStringLiteral("summary_notes_de"));
+        QCoreApplication::removeTranslator(&german);
+        QTRY_COMPARE(adverse->text(), QStringLiteral("Adverse event…"));
+    }
     QCOMPARE(child<QSpinBox>(page, "summary.fatigueBefore")->value(), 2);
     child<QSpinBox>(page, "summary.fatigueAfter")->setValue(6);
     child<QSpinBox>(page, "summary.painAfter")->setValue(1);

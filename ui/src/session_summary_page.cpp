@@ -90,6 +90,7 @@ SessionSummaryPage::SessionSummaryPage(QWidget* parent)
     m_heading = makeLabel(this, QStringLiteral("summary.heading"), 18, true);
     top->addWidget(m_heading, 1);
     m_patient = makeLabel(this, QStringLiteral("summary.patient"), 13);
+    m_patient->setWordWrap(true); // "Patient … · <mode>" in German would widen the page
     top->addWidget(m_patient);
     layout->addLayout(top);
 
@@ -150,6 +151,10 @@ SessionSummaryPage::SessionSummaryPage(QWidget* parent)
     ratings->setSpacing(8);
     m_fatigueLabel = makeLabel(m_documentation, QStringLiteral("summary.fatigueLabel"), 12);
     m_painLabel = makeLabel(m_documentation, QStringLiteral("summary.painLabel"), 12);
+    // The two captions wrap: on one line each, their German words made the row wider than the
+    // touchscreen's session area (854 px) and pushed the adverse-event button off it.
+    m_fatigueLabel->setWordWrap(true);
+    m_painLabel->setWordWrap(true);
     m_fatigueBefore = ratingSpin(m_documentation, QStringLiteral("summary.fatigueBefore"));
     m_fatigueAfter = ratingSpin(m_documentation, QStringLiteral("summary.fatigueAfter"));
     m_painBefore = ratingSpin(m_documentation, QStringLiteral("summary.painBefore"));
@@ -235,6 +240,10 @@ void SessionSummaryPage::retranslate() {
     m_notes->setPlaceholderText(tr("Notes on this session"));
     m_saveNotes->setText(tr("Save notes"));
     m_adverse->setText(tr("Adverse event…"));
+    // The notes field gives way to the two buttons, never they to it.
+    for (QPushButton* button : {m_saveNotes, m_adverse}) {
+        button->setMinimumWidth(button->fontMetrics().horizontalAdvance(button->text()) + 24);
+    }
     if (auto* records = findChild<QPushButton*>(QStringLiteral("summary.records"))) {
         records->setText(tr("Records"));
     }
