@@ -484,6 +484,7 @@ void Workstation::logout() {
         m_session->end(tr("the therapist logged out"));
     }
     m_session.reset();
+    m_setup->setEnabled(true);
     m_patientView->setSessionActive(false);
     qCInfo(lcWorkstation) << "logged out:" << (m_actor ? m_actor->name : QString());
     m_actor.reset();
@@ -544,6 +545,7 @@ void Workstation::showSetup() {
         return; // a session runs: it must be ended first
     }
     m_session.reset();
+    m_setup->setEnabled(true);
     m_flow->setCurrentIndex(m_patient ? kSetup : kNoPatient);
     proposeNextRun();
 }
@@ -660,6 +662,10 @@ void Workstation::startSession(const ui::SessionSetup& setup) {
             if (auto begun = m_session->begin(patient, *m_actor, setup, inForce); !begun) {
                 m_setup->setBundleError(QString::fromStdString(begun.error().message()));
                 m_session.reset();
+            } else {
+                // The session runs with the setup as it was confirmed: while it connects (the
+                // hand's switch-on prompt lies over this page) nothing on it can be changed.
+                m_setup->setEnabled(false);
             }
         });
 }
@@ -815,6 +821,8 @@ void Workstation::showSelfTest(const SelfTestReport& report) {
 void Workstation::onSessionStep(SessionController::Step step) {
     if (step != SessionController::Step::Idle && step != SessionController::Step::Summary) {
         m_patientView->setSessionActive(true); // shown on a second display, when there is one
+    } else {
+        m_setup->setEnabled(true); // no session: the next one is set up here
     }
     switch (step) {
     case SessionController::Step::Idle:

@@ -219,6 +219,9 @@ void WorkflowTest::wholeSessionFromFirstRunToTheReport() {
     QVERIFY(!child<QAbstractButton>(window, "logoutButton")->isVisible()); // no greyed buttons
     QVERIFY(!child<QAbstractButton>(window, "helpButton")->isVisible());
     QVERIFY(!child<QAbstractButton>(window, "aboutButton")->isVisible()); // a modal box
+    // The session runs with the setup as confirmed: its form under the prompt is locked (an
+    // audit changed the trials there; the session ran the old number).
+    QVERIFY(!child<QSpinBox>(window, "setup.trials")->isEnabled());
     keepScreenshot(window, QStringLiteral("en_04b_hand_power_on"));
     QVERIFY(click(handConfirm));
 
