@@ -333,6 +333,15 @@ void WidgetsTest::handSafetyBarLeavesTheSessionHeaderReachableWhileItIsShown() {
     // Another step of the session without that header: the bar lies over the top again.
     header->hide();
     QTRY_COMPARE(bar->geometry().top(), 0);
+    // A second widget to keep clear (the setup's patient line): the visible one counts.
+    auto* patient = new QLabel(QStringLiteral("Patient P-0007 · Samira Nasser"), &host);
+    patient->setGeometry(0, 0, 400, 40);
+    bar->keepClearOf(patient);
+    patient->show();
+    QTRY_VERIFY(bar->geometry().top() >= 40);
+    patient->hide();
+    header->show();
+    QTRY_VERIFY(bar->geometry().top() >= header->geometry().bottom());
 }
 
 int main(int argc, char** argv) {

@@ -84,7 +84,7 @@ void HandSafetyBar::setOverlayOf(QWidget* host) {
 }
 
 void HandSafetyBar::keepClearOf(QWidget* widget) {
-    m_keepClear = widget;
+    m_keepClear.append(widget);
     widget->installEventFilter(this);
     followHost();
 }
@@ -92,8 +92,10 @@ void HandSafetyBar::keepClearOf(QWidget* widget) {
 bool HandSafetyBar::eventFilter(QObject* watched, QEvent* event) {
     const auto type = event->type();
     if ((watched == m_host && type == QEvent::Resize) ||
-        (watched == m_keepClear && (type == QEvent::Show || type == QEvent::Hide ||
-                                    type == QEvent::Resize || type == QEvent::Move))) {
+        (std::any_of(m_keepClear.begin(), m_keepClear.end(),
+                     [watched](const QPointer<QWidget>& w) { return w == watched; }) &&
+         (type == QEvent::Show || type == QEvent::Hide || type == QEvent::Resize ||
+          type == QEvent::Move))) {
         followHost();
     }
     return QFrame::eventFilter(watched, event);
@@ -104,8 +106,10 @@ void HandSafetyBar::followHost() {
         return;
     }
     int top = 0;
-    if (m_keepClear != nullptr && m_keepClear->isVisible()) {
-        top = m_keepClear->mapTo(m_host, QPoint(0, m_keepClear->height())).y() + 4;
+    for (const QPointer<QWidget>& kept : m_keepClear) {
+        if (QWidget* clear = kept.data(); clear != nullptr && clear->isVisible()) {
+            top = std::max(top, clear->mapTo(m_host, QPoint(0, clear->height())).y() + 4);
+        }
     }
     setGeometry(0, top, m_host->width(), std::max(sizeHint().height(), kTouchHeightPx + 12));
     raise();

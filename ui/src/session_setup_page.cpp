@@ -284,6 +284,10 @@ SessionSetupPage::SessionSetupPage(QWidget* parent)
     updateContinue();
 }
 
+QWidget* SessionSetupPage::patientLine() const {
+    return m_patientLine;
+}
+
 void SessionSetupPage::setPatient(const db::Patient& patient) {
     if (!m_hasPatient || m_patient.id != patient.id) {
         // Another patient: the ratings are asked again, and the plan is read anew.

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <QFrame>
+#include <QList>
+#include <QPointer>
 #include <QTimer>
 
 class QLabel;
@@ -34,7 +36,9 @@ public:
     void setOverlayOf(QWidget* host);
     /// While `widget` (a child of the host) is visible, the bar lies below it instead of over
     /// it: the live session's header with Pause / Resume and End session stays reachable under
-    /// a message that stays until the session resumes.
+    /// a message that stays until the session resumes, and the setup's patient line stays
+    /// readable under the switch-on prompt. May be called for several widgets; the lowest
+    /// visible one counts.
     void keepClearOf(QWidget* widget);
 
 protected:
@@ -47,7 +51,7 @@ private:
     QLabel* m_text = nullptr;
     QPushButton* m_confirm = nullptr;
     QWidget* m_host = nullptr;
-    QWidget* m_keepClear = nullptr;
+    QList<QPointer<QWidget>> m_keepClear;
     QTimer m_hide;
 
     void followHost();

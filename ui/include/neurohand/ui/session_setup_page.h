@@ -27,6 +27,10 @@ public:
     /// SessionSetup::exoPort of the simulated hand.
     static constexpr const char* kSimulatedExo = "simulated";
 
+    /// The page's heading and patient line end at this widget's bottom edge (the hand's
+    /// switch-on prompt lies below it: the therapist sees whose session starts).
+    [[nodiscard]] QWidget* patientLine() const;
+
     explicit SessionSetupPage(QWidget* parent = nullptr);
 
     /// The patient the session is for (shown at the top).
