@@ -269,8 +269,7 @@ Result<void> Workstation::start() {
         m_recoveryTimer->setInterval(std::chrono::seconds(db::kLeaseStaleAfter) +
                                      std::chrono::seconds(1));
         connect(m_recoveryTimer, &QTimer::timeout, this, [this] {
-            if (!m_session || m_session->step() == SessionController::Step::Idle ||
-                m_session->step() == SessionController::Step::Summary) {
+            if (!sessionRunning()) {
                 recoverInterruptedSessions(QStringLiteral("recovery"));
             }
         });
@@ -480,12 +479,23 @@ void Workstation::onLoggedIn(const db::Therapist& therapist) {
     }
 }
 
+bool Workstation::sessionRunning() const {
+    return m_session && m_session->step() != SessionController::Step::Idle &&
+           m_session->step() != SessionController::Step::Summary;
+}
+
+void Workstation::updateSetupLock() {
+    // The session runs with the setup as it was confirmed: from its connection (the hand's
+    // switch-on prompt lies over this page) to its summary nothing on it can be changed.
+    m_setup->setEnabled(!sessionRunning());
+}
+
 void Workstation::logout() {
     if (m_session && m_session->step() != SessionController::Step::Summary) {
         m_session->end(tr("the therapist logged out"));
     }
     m_session.reset();
-    m_setup->setEnabled(true);
+    updateSetupLock();
     m_patientView->setSessionActive(false);
     qCInfo(lcWorkstation) << "logged out:" << (m_actor ? m_actor->name : QString());
     m_actor.reset();
@@ -541,12 +551,11 @@ void Workstation::choosePatient(const db::Patient& patient) {
 }
 
 void Workstation::showSetup() {
-    if (m_session && m_session->step() != SessionController::Step::Summary &&
-        m_session->step() != SessionController::Step::Idle) {
+    if (sessionRunning()) {
         return; // a session runs: it must be ended first
     }
     m_session.reset();
-    m_setup->setEnabled(true);
+    updateSetupLock();
     m_flow->setCurrentIndex(m_patient ? kSetup : kNoPatient);
     proposeNextRun();
 }
@@ -628,8 +637,7 @@ void Workstation::startSession(const ui::SessionSetup& setup) {
         return;
     }
     checkAccount(); // answered before the session's own records are read (one worker, in order)
-    if (m_session && m_session->step() != SessionController::Step::Summary &&
-        m_session->step() != SessionController::Step::Idle) {
+    if (sessionRunning()) {
         return;
     }
     const db::Patient patient = *m_patient;
@@ -660,13 +668,11 @@ void Workstation::startSession(const ui::SessionSetup& setup) {
                     [](const QString& text) { qCInfo(lcWorkstation) << text; });
             connect(m_session.get(), &SessionController::armedChanged, m_window.get(),
                     &ui::MainWindow::setSessionArmed);
+            // begin() steps to Connecting, which locks the setup page (onSessionStep).
             if (auto begun = m_session->begin(patient, *m_actor, setup, inForce); !begun) {
                 m_setup->setBundleError(QString::fromStdString(begun.error().message()));
                 m_session.reset();
-            } else {
-                // The session runs with the setup as it was confirmed: while it connects (the
-                // hand's switch-on prompt lies over this page) nothing on it can be changed.
-                m_setup->setEnabled(false);
+                updateSetupLock();
             }
         });
 }
@@ -822,9 +828,8 @@ void Workstation::showSelfTest(const SelfTestReport& report) {
 void Workstation::onSessionStep(SessionController::Step step) {
     if (step != SessionController::Step::Idle && step != SessionController::Step::Summary) {
         m_patientView->setSessionActive(true); // shown on a second display, when there is one
-    } else {
-        m_setup->setEnabled(true); // no session: the next one is set up here
     }
+    updateSetupLock();
     switch (step) {
     case SessionController::Step::Idle:
     case SessionController::Step::Connecting:

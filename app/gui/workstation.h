@@ -111,6 +111,11 @@ private:
     void verifyBundle(const QString& path);
     void refreshDevices();
     void startSession(const ui::SessionSetup& setup);
+    /// A session of ours runs: from its connection to its summary.
+    [[nodiscard]] bool sessionRunning() const;
+    /// Locks the setup page while sessionRunning(), unlocks it otherwise; called wherever
+    /// m_session or its step changes.
+    void updateSetupLock();
     void onSessionStep(SessionController::Step step);
     /// Marks interrupted the running sessions whose lease is stale (markInterrupted()).
     void recoverInterruptedSessions(const QString& actorName);

@@ -303,7 +303,7 @@ void ElectrodeCheckPage::retranslate() {
     m_override->setText(tr("Start anyway…"));
     // The narrow buttons keep a margin around their word.
     for (QPushButton* narrow : {m_cancel, m_back}) {
-        narrow->setMinimumWidth(narrow->fontMetrics().horizontalAdvance(narrow->text()) + 32);
+        keepWordWidth(narrow, 32);
     }
     m_continue->setText(tr("Continue"));
     showProblems();

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "touch_style.h"
+
 #include <neurohand/ui/hand_widget.h>
 
 #include <QEvent>
-#include <QFontMetricsF>
 #include <QPainter>
 #include <QPainterPath>
 
@@ -258,11 +259,7 @@ void HandWidget::paintEvent(QPaintEvent* /*event*/) {
         font.setBold(true);
         // A longer word ("Last known position", in any language) is made smaller to fit the
         // widget's width, and wraps only when it would have to become too small to read.
-        const double room = width() * 0.94;
-        const double wide = QFontMetricsF(font).horizontalAdvance(m_overlay);
-        if (wide > room) {
-            font.setPointSizeF(std::max(10.0, font.pointSizeF() * room / wide));
-        }
+        font.setPointSizeF(fittedPointSize(font, m_overlay, width() * 0.94, 10.0));
         p.setFont(font);
         p.setPen(QColor(0xc6, 0x28, 0x28));
         p.drawText(rect(), Qt::AlignCenter | Qt::TextWordWrap, m_overlay);

@@ -44,10 +44,7 @@ void fitFont(QLabel* label, double pointSize) {
     QFont font = label->font();
     font.setPointSizeF(pointSize);
     const double room = std::max(1, label->contentsRect().width() - 16);
-    const double wide = QFontMetricsF(font).horizontalAdvance(label->text());
-    if (wide > room) {
-        font.setPointSizeF(std::max(kMinFitPointSize, pointSize * room / wide));
-    }
+    font.setPointSizeF(fittedPointSize(font, label->text(), room, kMinFitPointSize));
     const bool wrap = QFontMetricsF(font).horizontalAdvance(label->text()) > room;
     if (font != label->font()) {
         label->setFont(font);
@@ -394,19 +391,14 @@ void LiveSessionPage::retranslate() {
     m_freeze->setText(m_freeze->isChecked() ? tr("Live traces") : tr("Freeze traces"));
     m_bandToggle->setText(m_bandToggle->isChecked() ? tr("Traces") : tr("Band power"));
     m_pausedBadge->setText(tr("Paused"));
-    m_pause->setMinimumWidth(std::max(m_pause->fontMetrics().horizontalAdvance(tr("Resume")),
-                                      m_pause->fontMetrics().horizontalAdvance(tr("Pause"))) +
-                             32);
+    keepWordWidth(m_pause, 32, {tr("Resume"), tr("Pause")});
     m_pause->setText(m_paused ? tr("Resume") : tr("Pause"));
     // Room for the confirmation too: "Tap again to end" was cut to "ap again to en" in a full
     // header. It is no longer than "End session" now, so the header keeps its room.
-    m_end->setMinimumWidth(std::max(m_end->fontMetrics().horizontalAdvance(tr("End session")),
-                                    m_end->fontMetrics().horizontalAdvance(tr("Tap again"))) +
-                           32);
+    keepWordWidth(m_end, 32, {tr("End session"), tr("Tap again")});
     m_patientView->setText(tr("Patient view"));
     // Its column gives way to the hand, never below its word (German is the longest).
-    m_patientView->setMinimumWidth(
-        m_patientView->fontMetrics().horizontalAdvance(m_patientView->text()) + 24);
+    keepWordWidth(m_patientView, 24);
     showEndText();
     m_start->setText(tr("Start"));
     m_stop->setText(tr("STOP"));

@@ -242,7 +242,7 @@ void SessionSummaryPage::retranslate() {
     m_adverse->setText(tr("Adverse event…"));
     // The notes field gives way to the two buttons, never they to it.
     for (QPushButton* button : {m_saveNotes, m_adverse}) {
-        button->setMinimumWidth(button->fontMetrics().horizontalAdvance(button->text()) + 24);
+        keepWordWidth(button, 24);
     }
     if (auto* records = findChild<QPushButton*>(QStringLiteral("summary.records"))) {
         records->setText(tr("Records"));

@@ -5,12 +5,14 @@
 #include <QChar>
 #include <QComboBox>
 #include <QFileDialog>
+#include <QFontMetricsF>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLocale>
 #include <QTableView>
 
 #include <algorithm>
+#include <cmath>
 
 namespace neurohand::ui {
 
@@ -57,6 +59,24 @@ QComboBox* makeTouchCombo(QWidget* parent, const QString& objectName) {
     combo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
     combo->setMinimumContentsLength(24);
     return combo;
+}
+
+void keepWordWidth(QAbstractButton* button, int padding, const QStringList& words) {
+    const QFontMetricsF metrics(button->font());
+    double widest = 0.0;
+    for (const QString& word : words.isEmpty() ? QStringList{button->text()} : words) {
+        widest = std::max(widest, metrics.horizontalAdvance(word));
+    }
+    button->setMinimumWidth(static_cast<int>(std::ceil(widest)) + padding);
+}
+
+double fittedPointSize(const QFont& font, const QString& text, double room, double minimum) {
+    const double wide = QFontMetricsF(font).horizontalAdvance(text);
+    const double size = font.pointSizeF();
+    if (wide <= room || wide <= 0.0) {
+        return size;
+    }
+    return std::max(minimum, size * room / wide);
 }
 
 QString leftToRight(const QString& text) {

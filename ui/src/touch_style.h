@@ -3,6 +3,7 @@
 
 #include <QFont>
 #include <QString>
+#include <QStringList>
 
 #include <functional>
 
@@ -37,6 +38,17 @@ void makeTouchRows(QTableView* table);
 
 /// `font` at `points` (and bold when asked).
 [[nodiscard]] QFont withPointSize(QFont font, double points, bool bold = false);
+
+/// Keeps `button` at least as wide as the widest of `words` (its own text when `words` is
+/// empty) in its font, plus `padding` pixels: a translation longer than the English never cuts
+/// the word. Call it again after the text or the language changes.
+void keepWordWidth(QAbstractButton* button, int padding, const QStringList& words = {});
+
+/// The point size at which `text` in `font` fits `room` pixels on one line: the font's own
+/// size where it fits, smaller where it does not, never below `minimum` (below that, the
+/// caller wraps the text instead).
+[[nodiscard]] double fittedPointSize(const QFont& font, const QString& text, double room,
+                                     double minimum);
 
 /// A page heading: 18 pt bold, called `objectName`.
 [[nodiscard]] QLabel* makeHeading(QWidget* parent, const QString& objectName);
