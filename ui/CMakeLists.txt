@@ -39,6 +39,8 @@ target_sources(neurohand_ui PRIVATE
     src/hand_widget.cpp
     src/first_run_page.cpp
     src/head_map_widget.cpp
+    src/fitting_label.cpp
+    src/fitting_label.h
     src/hand_safety_bar.cpp
     src/live_session_page.cpp
     src/login_page.cpp

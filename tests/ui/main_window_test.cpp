@@ -5,9 +5,13 @@
 
 #include <QAbstractButton>
 #include <QApplication>
+#include <QFontMetricsF>
+#include <QLabel>
 #include <QSignalSpy>
 #include <QStackedWidget>
 #include <QTest>
+#include <QToolButton>
+#include <QTranslator>
 
 using neurohand::ui::MainWindow;
 
@@ -19,6 +23,7 @@ private Q_SLOTS:
     void navigationTargetsAreTouchSized();
     void aSessionHidesTheLockedTitleButtonsAndShowsStop();
     void aboutNamesVersionLicenceAndDataSets();
+    void theGermanTitleBarOfADemoStationFitsTheScreenAndCutsNoButton();
 };
 
 void MainWindowTest::opensOnThePatientsPage() {
@@ -116,6 +121,71 @@ void MainWindowTest::aboutNamesVersionLicenceAndDataSets() {
     QVERIFY(html.contains(QStringLiteral("QCustomPlot")));
     QVERIFY(html.contains(QStringLiteral("Schalk")));
     QVERIFY(html.contains(QStringLiteral("PhysioNet")));
+}
+
+void MainWindowTest::theGermanTitleBarOfADemoStationFitsTheScreenAndCutsNoButton() {
+    // An outside audit measured the German demo window 1026 px wide on Records and Settings,
+    // with "Abmelden" cut: the title, the demo badge, the name and the buttons on one line.
+    QTranslator german;
+    QVERIFY(german.load(QStringLiteral("neurohand_de"), QStringLiteral(":/i18n")));
+    QCoreApplication::installTranslator(&german);
+    QCoreApplication::instance()->setProperty("neurohandDemo", true);
+    // The demo's own name, and a long one that leaves the title less room.
+    for (const QString& name :
+         {QStringLiteral("Demo therapist"), QStringLiteral("Dr. Maximiliane Musterfrau-Schmidt")}) {
+        MainWindow window;
+        window.resize(1024, 600);
+        window.setSignedIn(name);
+        window.showPage(MainWindow::Page::Records);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QCOMPARE(window.width(), 1024);
+        QVERIFY2(window.minimumSizeHint().width() <= 1024,
+                 qPrintable(QString::number(window.minimumSizeHint().width())));
+        auto* badge = window.findChild<QLabel*>(QStringLiteral("demoBadge"));
+        QVERIFY(badge && badge->isVisible());
+        QVERIFY(badge->text().startsWith(QStringLiteral("DEMO: simuliertes")));
+        for (const char* button : {"logoutButton", "helpButton", "aboutButton"}) {
+            auto* b = window.findChild<QToolButton*>(QLatin1String(button));
+            QVERIFY2(b && b->isVisible(), button);
+            const double word = QFontMetricsF(b->font()).horizontalAdvance(b->text());
+            QVERIFY2(b->width() >= word + 8, qPrintable(QStringLiteral("%1 '%2' is %3 px for a "
+                                                                       "%4-px word")
+                                                            .arg(QLatin1String(button), b->text())
+                                                            .arg(b->width())
+                                                            .arg(word)));
+            QVERIFY2(b->mapTo(&window, QPoint(b->width(), 0)).x() <= 1024, button);
+        }
+        // The title gives way: smaller first, cut short only at its smallest font, never
+        // over the badge.
+        auto* title = window.findChild<QLabel*>(QStringLiteral("title"));
+        QVERIFY(title);
+        QVERIFY(title->geometry().right() < badge->geometry().left());
+        const QString whole = QStringLiteral("NeuroHand — Aufzeichnungen");
+        const double points = title->font().pointSizeF();
+        QVERIFY2(points >= 12.0 && points <= 16.0, qPrintable(QString::number(points)));
+        QVERIFY(QFontMetricsF(title->font()).horizontalAdvance(title->text()) <=
+                title->contentsRect().width());
+        if (title->text() != whole) {
+            QVERIFY2(title->text().startsWith(QStringLiteral("NeuroHand")) &&
+                         title->text().endsWith(QChar(0x2026)),
+                     qPrintable(title->text()));
+            QCOMPARE(points, 12.0);
+        } else if (points < 16.0) {
+            // Shrunk no further than it had to be.
+            QFont larger = title->font();
+            larger.setPointSizeF(points + 0.5);
+            QVERIFY(QFontMetricsF(larger).horizontalAdvance(whole) > title->contentsRect().width());
+        }
+        if (name.startsWith(QStringLiteral("Dr."))) {
+            QVERIFY2(points < 16.0, "the long name leaves the whole title no room at 16 pt");
+            // In English the shorter title shows in a larger font.
+            QCoreApplication::removeTranslator(&german);
+            QTRY_VERIFY(title->text().startsWith(QStringLiteral("NeuroHand — Rec")));
+            QVERIFY(title->font().pointSizeF() > points);
+        }
+    }
+    QCoreApplication::instance()->setProperty("neurohandDemo", false);
 }
 
 int main(int argc, char** argv) {

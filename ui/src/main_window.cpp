@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "fitting_label.h"
 #include "touch_style.h"
 
 #include <neurohand/ui/about_dialog.h>
@@ -12,6 +13,7 @@
 #include <QEvent>
 #include <QFile>
 #include <QFileInfo>
+#include <QFontMetrics>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
@@ -23,6 +25,9 @@
 namespace neurohand::ui {
 
 namespace {
+
+/// The title bar's smallest font before its text is cut short.
+constexpr double kMinTitlePointSize = 12.0;
 
 constexpr std::array<const char*, MainWindow::kPageCount> kPageKeys = {
     "patients", "session", "records", "clinical", "reports", "settings"};
@@ -83,12 +88,14 @@ MainWindow::MainWindow(QWidget* parent)
         QStringLiteral("#titleBar { background: #1f4e79; } #titleBar QLabel { color: white; }"));
     auto* titleLayout = new QHBoxLayout(titleBar);
     titleLayout->setContentsMargins(12, 4, 8, 4);
-    m_title = new QLabel(titleBar);
+    // The title gives way to the badge, the name and the buttons (German words are the
+    // longest): smaller, then cut short, never wider than the screen.
+    m_title = new FittingLabel(titleBar, kMinTitlePointSize);
     m_title->setObjectName(QStringLiteral("title"));
-    QFont titleFont = m_title->font();
-    titleFont.setPointSizeF(16);
-    titleFont.setBold(true);
-    m_title->setFont(titleFont);
+    const QFont titleFont = withPointSize(m_title->font(), 16, true);
+    m_title->setFittingFont(titleFont);
+    m_title->setMinimumWidth(QFontMetrics(withPointSize(titleFont, kMinTitlePointSize, true))
+                                 .horizontalAdvance(QStringLiteral("NeuroHand")));
     titleLayout->addWidget(m_title, 1);
     m_demoBadge = new QLabel(titleBar);
     m_demoBadge->setObjectName(QStringLiteral("demoBadge"));
@@ -267,7 +274,7 @@ void MainWindow::showPage(Page page) {
     }
     const bool changed = m_pages->currentIndex() != index;
     m_pages->setCurrentIndex(index);
-    m_title->setText(tr("NeuroHand — %1").arg(pageTitle(page)));
+    m_title->setFullText(tr("NeuroHand — %1").arg(pageTitle(page)));
     if (changed) {
         Q_EMIT pageChanged(page);
     }
@@ -297,7 +304,7 @@ void MainWindow::setSignedOut() {
     m_logout->setVisible(false);
     setExitAllowed(false);
     m_shell->setCurrentIndex(0);
-    m_title->setText(tr("NeuroHand"));
+    m_title->setFullText(tr("NeuroHand"));
 }
 
 void MainWindow::setSessionArmed(bool armed) {
@@ -391,6 +398,9 @@ void MainWindow::retranslate() {
     m_stop->setText(tr("STOP"));
     m_exit->setText(tr("Exit"));
     m_help->setText(tr("Help"));
+    for (QToolButton* button : {m_logout, m_exit, m_help}) {
+        keepWordWidth(button, 16);
+    }
     for (int i = 0; i < kPageCount; ++i) {
         const auto page = static_cast<Page>(i);
         m_navigation->button(i)->setText(pageTitle(page));
@@ -401,9 +411,9 @@ void MainWindow::retranslate() {
             hint->setText(pageHint(page));
         }
     }
-    m_title->setText(m_signedIn || m_shell->currentIndex() == 1
-                         ? tr("NeuroHand — %1").arg(pageTitle(currentPage()))
-                         : tr("NeuroHand"));
+    m_title->setFullText(m_signedIn || m_shell->currentIndex() == 1
+                             ? tr("NeuroHand — %1").arg(pageTitle(currentPage()))
+                             : tr("NeuroHand"));
 }
 
 } // namespace neurohand::ui

@@ -76,7 +76,17 @@ double fittedPointSize(const QFont& font, const QString& text, double room, doub
     if (wide <= room || wide <= 0.0) {
         return size;
     }
-    return std::max(minimum, size * room / wide);
+    // Text does not scale exactly with the point size (hinting, rounding to pixels): the
+    // proportional estimate is checked and stepped down until the text fits.
+    QFont trial = font;
+    double points = std::max(minimum, size * room / wide);
+    for (;;) {
+        trial.setPointSizeF(points);
+        if (points <= minimum || QFontMetricsF(trial).horizontalAdvance(text) <= room) {
+            return points;
+        }
+        points = std::max(minimum, points - 0.25);
+    }
 }
 
 QString leftToRight(const QString& text) {

@@ -14,6 +14,7 @@ class QToolButton;
 
 namespace neurohand::ui {
 
+class FittingLabel;
 class SettingsPage;
 
 /// The application shell for the 1024×600 touchscreen: a navigation rail on the leading edge
@@ -94,7 +95,7 @@ private:
     bool m_kiosk = false;
     bool m_exitAllowed = false;
     QButtonGroup* m_navigation = nullptr;
-    QLabel* m_title = nullptr;
+    FittingLabel* m_title = nullptr; ///< gives way first: the page heading says it again
     QLabel* m_demoBadge = nullptr;
     std::array<QLabel*, kPageCount> m_pageHints{};
 };

@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <QLabel>
+#include <QString>
+
+namespace neurohand::ui {
+
+/// A one-line label that never makes its layout wider than the screen: it gives way to its
+/// neighbours (its width policy is Ignored), shows its whole text where it fits, in a smaller
+/// font down to `minimumPointSize` where it does not, and elides the end below that. text()
+/// is what is shown; fullText() what was set.
+class FittingLabel final : public QLabel {
+public:
+    explicit FittingLabel(QWidget* parent, double minimumPointSize);
+
+    void setFullText(const QString& text);
+    [[nodiscard]] const QString& fullText() const noexcept { return m_fullText; }
+    /// The font to show the whole text in (its point size is the largest one used).
+    void setFittingFont(const QFont& font);
+
+protected:
+    void resizeEvent(QResizeEvent* event) override;
+
+private:
+    void fit();
+
+    QString m_fullText;
+    QFont m_font;
+    double m_minimumPointSize;
+};
+
+} // namespace neurohand::ui
