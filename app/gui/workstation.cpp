@@ -241,8 +241,7 @@ void Workstation::buildPages() {
             m_clinical->reload();
         }
     });
-    refreshDevices();
-    m_flow->setCurrentIndex(kNoPatient);
+    m_flow->setCurrentIndex(kNoPatient); // the device lists are filled by setLanguage()
 }
 
 Result<void> Workstation::start() {
@@ -382,7 +381,14 @@ void Workstation::setLanguage(const QString& code) {
                         : code == QLatin1String("de")
                             ? QLocale(QLocale::German, QLocale::Germany)
                             : QLocale(QLocale::English, QLocale::UnitedKingdom));
+    // Widgets keep the locale they were made with: date fields and spin boxes showed English
+    // months and Latin digits in German and Arabic until they are told.
+    m_window->setLocale(QLocale());
+    m_patientView->setLocale(QLocale());
     m_noPatient->setText(tr("Choose a patient on the Patients page first."));
+    // The device lists hold translated names ("Simulated EPOC+ (demo)"): they were made
+    // before the catalogue was loaded at start, and must follow a change of language.
+    refreshDevices();
 }
 
 void Workstation::testHand(const QString& port) {

@@ -17,10 +17,14 @@
 #include <QComboBox>
 #include <QDateEdit>
 #include <QDialog>
+#include <QDir>
+#include <QFormLayout>
+#include <QGuiApplication>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTabWidget>
@@ -57,6 +61,7 @@ private Q_SLOTS:
     void init();
     void cleanup();
     void fuglMeyerOutsideItsRangeIsRefusedNamingTheField();
+    void inArabicEveryScaleNameShowsWholeAndTheDateIsInArabic();
     void anAssessmentIsStoredAndListedWithItsTotal();
     void aPlanIsStoredAndTheDoseIsShown();
     void anAdverseEventIsRecordedFromTheClinicalPage();
@@ -131,6 +136,78 @@ void ClinicalPagesTest::fuglMeyerOutsideItsRangeIsRefusedNamingTheField() {
         });
     QVERIFY(stored.has_value());
     QVERIFY(stored->empty());
+}
+
+void ClinicalPagesTest::inArabicEveryScaleNameShowsWholeAndTheDateIsInArabic() {
+    // An outside audit saw the Arabic Fugl-Meyer name cut to "(MA-UE" at 1024x600: the
+    // layout squeezed the scale field below its longest name.
+    QTranslator arabic;
+    QVERIFY(arabic.load(QStringLiteral("neurohand_ar"), QStringLiteral(":/i18n")));
+    // Back to English however the test ends (a failed check returns at once).
+    struct InArabic {
+        explicit InArabic(QTranslator* catalogue)
+            : translator(catalogue) {
+            QCoreApplication::installTranslator(translator);
+            QGuiApplication::setLayoutDirection(Qt::RightToLeft);
+            QLocale::setDefault(QLocale(QLocale::Arabic, QLocale::Egypt));
+        }
+        ~InArabic() {
+            QLocale::setDefault(before);
+            QGuiApplication::setLayoutDirection(Qt::LeftToRight);
+            QCoreApplication::removeTranslator(translator);
+        }
+        InArabic(const InArabic&) = delete;
+        InArabic& operator=(const InArabic&) = delete;
+        QTranslator* translator;
+        QLocale before;
+    } inArabic(&arabic);
+    {
+        ui::ClinicalPage page;
+        page.setLocale(QLocale()); // what the station does when the language is chosen
+        QSignalSpy reloaded(&page, &ui::ClinicalPage::reloaded);
+        QVERIFY(showRecordOf(page, reloaded));
+        QVERIFY(QTest::qWaitForWindowExposed(&page));
+        auto* scale = child<QComboBox>(page, "clinical.scale");
+        QCOMPARE(scale->count(), 3);
+        for (int i = 0; i < scale->count(); ++i) {
+            scale->setCurrentIndex(i);
+            // The text, the arrow and the frame: the field's own measure of its longest name.
+            QVERIFY2(scale->width() >= scale->sizeHint().width(),
+                     qPrintable(QStringLiteral("%1 px for '%2' (needs %3)")
+                                    .arg(scale->width())
+                                    .arg(scale->itemText(i))
+                                    .arg(scale->sizeHint().width())));
+            QVERIFY(scale->width() >= scale->fontMetrics().horizontalAdvance(scale->itemText(i)));
+            // Each item's name and the total show whole: on two lines where one is too short.
+            QTest::qWait(20);
+            for (int k = 0; k < 4; ++k) {
+                auto* spin =
+                    child<QSpinBox>(page, qPrintable(QStringLiteral("clinical.item%1").arg(k)));
+                if (!spin->isVisible()) {
+                    continue;
+                }
+                auto* form = qobject_cast<QFormLayout*>(spin->parentWidget()->layout());
+                QVERIFY(form);
+                auto* name = qobject_cast<QLabel*>(form->labelForField(spin));
+                QVERIFY(name);
+                const QRect needed = name->fontMetrics().boundingRect(
+                    QRect(0, 0, name->width(), 1000), Qt::TextWordWrap, name->text());
+                QVERIFY2(needed.width() <= name->width() && needed.height() <= name->height(),
+                         qPrintable(QStringLiteral("'%1' needs %2x%3, has %4x%5")
+                                        .arg(name->text())
+                                        .arg(needed.width())
+                                        .arg(needed.height())
+                                        .arg(name->width())
+                                        .arg(name->height())));
+            }
+        }
+        QVERIFY(page.width() <= 854);
+        // The date in Arabic: Arabic-Indic digits, no Latin month.
+        const QString date = child<QDateEdit>(page, "clinical.assessedOn")->text();
+        QVERIFY2(date.contains(QChar(0x0660 + QDate::currentDate().year() % 10)), qPrintable(date));
+        QVERIFY2(!date.contains(QRegularExpression(QStringLiteral("[A-Za-z]"))), qPrintable(date));
+        page.grab().save(QDir::temp().filePath(QStringLiteral("clinical_ar.png")));
+    }
 }
 
 void ClinicalPagesTest::anAssessmentIsStoredAndListedWithItsTotal() {

@@ -24,6 +24,7 @@
 #include <QListWidget>
 #include <QPushButton>
 #include <QRegularExpression>
+#include <QSet>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStackedWidget>
@@ -462,7 +463,8 @@ void RecordsReportsTest::recordsSayWhenAPatientHasNoSessions() {
     auto* empty = page.findChild<QLabel*>(QStringLiteral("records.empty"));
     QVERIFY(empty);
     QVERIFY(empty->isVisible());
-    QCOMPARE(empty->text(), QStringLiteral("No sessions yet for P-002"));
+    // The code in a first-strong isolate (FSI … PDI): typed text keeps its own direction.
+    QCOMPARE(empty->text(), QStringLiteral("No sessions yet for \u2068P-002\u2069"));
     QVERIFY(!page.findChild<QTableWidget*>(QStringLiteral("records.sessions"))->isVisible());
     // Back to a patient with sessions: the table replaces the empty state.
     page.setPatient(m_patient);
@@ -555,6 +557,24 @@ void RecordsReportsTest::reportsPlotEachSessionWithItsInterval() {
     QCOMPARE(active->data()->at(0)->value, 12.5);
     QCOMPARE(active->data()->at(1)->value, 0.0);
     QCOMPARE(passive->data()->at(1)->value, 4.0);
+    // The date axis is ticked on whole days: two ticks of one day under one label read as
+    // two days (an outside audit saw "17 Dec, 17 Dec, 18 Dec, 18 Dec").
+    for (QCustomPlot* plot : {accuracy, outcomes, minutes}) {
+        plot->replot(); // the ticks are made when the plot is drawn
+        const QVector<double> ticks = plot->xAxis->tickVector();
+        const QVector<QString> labels = plot->xAxis->tickVectorLabels();
+        QVERIFY2(ticks.size() >= 2, qPrintable(plot->objectName()));
+        QCOMPARE(QSet<QString>(labels.begin(), labels.end()).size(), labels.size());
+        for (int i = 0; i < ticks.size(); ++i) {
+            const QDateTime at = QCPAxisTickerDateTime::keyToDateTime(ticks[i]).toLocalTime();
+            QCOMPARE(at.time(), QTime(12, 0));
+            if (i > 0) {
+                const double days = (ticks[i] - ticks[i - 1]) / 86400.0;
+                QVERIFY2(days >= 1.0 && days == std::round(days),
+                         qPrintable(QString::number(days)));
+            }
+        }
+    }
     keepScreenshots(window, QStringLiteral("reports"));
     const QStringList small = tooSmallForTouch(window);
     QVERIFY2(small.isEmpty(), qPrintable(small.join(QStringLiteral(", "))));
@@ -777,7 +797,9 @@ void RecordsReportsTest::settingsListDetectedDevicesOrSayNoneWasFound() {
     QCOMPARE(headsets->item(1)->data(Qt::UserRole).toString(),
              QStringLiteral("epoc-hid:SN20161234"));
     QCOMPARE(ports->count(), 2);
-    QCOMPARE(ports->item(0)->text(), QStringLiteral("/dev/ttyACM0"));
+    QCOMPARE(ports->item(0)->data(Qt::UserRole).toString(), QStringLiteral("/dev/ttyACM0"));
+    // Shown in a left-to-right embedding (LRE … PDF): a path keeps its order under Arabic.
+    QCOMPARE(ports->item(0)->text(), QStringLiteral("\u202A/dev/ttyACM0\u202C"));
     QVERIFY(ports->isVisible());
     page->setBundlePath(QStringLiteral("/usr/share/neurohand/models/default"));
     page->setBundleInfo(QStringLiteral("NeuroHand CAE + AdaBoost 1.0, test accuracy 0.87"));

@@ -877,7 +877,9 @@ void SessionPagesTest::summaryShowsTheFiguresAndTheInterruption() {
     QCOMPARE(labelText(page, "summary.closures"), QStringLiteral("7"));
     QCOMPARE(labelText(page, "summary.duration"), QStringLiteral("12:34"));
     QCOMPARE(labelText(page, "summary.latency"), QStringLiteral("42 ms"));
-    QCOMPARE(labelText(page, "summary.patient"), QStringLiteral("Patient P-0042 · Active BCI"));
+    // The code in a first-strong isolate (FSI … PDI): typed text keeps its own direction.
+    QCOMPARE(labelText(page, "summary.patient"),
+             QStringLiteral("Patient \u2068P-0042\u2069 · Active BCI"));
     page.setSummary(sampleSummary(false));
     QCOMPARE(labelText(page, "summary.outcome"), QStringLiteral("Session completed"));
     QVERIFY(!outcome->styleSheet().contains(QStringLiteral("#b3261e")));

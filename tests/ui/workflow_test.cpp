@@ -25,10 +25,13 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDateEdit>
 #include <QDir>
 #include <QFile>
 #include <QLabel>
 #include <QLineEdit>
+#include <QListWidget>
+#include <QRegularExpression>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
@@ -452,6 +455,16 @@ void WorkflowTest::arabicScreensAreRightToLeft() {
     auto* rail = child<QWidget>(window, "navigationRail");
     QVERIFY(rail->mapTo(&window, QPoint(0, 0)).x() > window.width() / 2);
     QVERIFY(child<QAbstractButton>(window, "nav.patients")->text() != QStringLiteral("Patients"));
+    // The widgets follow the language's locale (they keep the one they were made with unless
+    // told): the clinical date in Arabic digits, and the device names made again in Arabic.
+    const QString date = child<QDateEdit>(window, "clinical.assessedOn")->text();
+    QVERIFY2(date.contains(QChar(0x0660 + QDate::currentDate().year() % 10)) &&
+                 !date.contains(QRegularExpression(QStringLiteral("[A-Za-z]"))),
+             qPrintable(date));
+    auto* headsets = child<QListWidget>(window, "settings.headsets");
+    QVERIFY(headsets->count() >= 1);
+    QVERIFY2(!headsets->item(0)->text().contains(QStringLiteral("Simulated")),
+             qPrintable(headsets->item(0)->text()));
     for (const auto& [page, name] :
          std::initializer_list<std::pair<neurohand::ui::MainWindow::Page, const char*>>{
              {neurohand::ui::MainWindow::Page::Patients, "ar_03_patients"},

@@ -276,6 +276,7 @@ QWidget* ClinicalPage::buildOutcomesTab() {
     m_scaleLabel = new QLabel(tab);
     m_scale = makeTouchCombo(tab, QStringLiteral("clinical.scale"));
     m_scale->setMinimumContentsLength(16);
+    m_scale->setSizeAdjustPolicy(QComboBox::AdjustToContents);
     for (auto scale : {db::OutcomeScale::FuglMeyerUpperExtremity,
                        db::OutcomeScale::ActionResearchArmTest, db::OutcomeScale::BoxAndBlock}) {
         m_scale->addItem(QString(), static_cast<int>(scale));
@@ -293,6 +294,7 @@ QWidget* ClinicalPage::buildOutcomesTab() {
     // Four rows: the most items a scale has. Unused rows are hidden.
     for (int i = 0; i < 4; ++i) {
         auto* label = new QLabel(m_itemsBox);
+        label->setWordWrap(true); // a long item name takes two lines, never cut (Arabic BBT)
         // Out-of-range entries are possible on purpose: they are refused with the field named,
         // not silently clamped.
         auto* spin = touchSpin(m_itemsBox, QStringLiteral("clinical.item%1").arg(i), 0, 999);
@@ -310,6 +312,7 @@ QWidget* ClinicalPage::buildOutcomesTab() {
     m_total = new QLabel(tab);
     m_total->setObjectName(QStringLiteral("clinical.total"));
     m_total->setFont(withPointSize(m_total->font(), 14, true));
+    m_total->setWordWrap(true);
     saveRow->addWidget(m_total);
     m_saveOutcome = primaryButton(tab, QStringLiteral("clinical.saveOutcome"));
     saveRow->addWidget(m_saveOutcome, 1);
@@ -451,7 +454,7 @@ void ClinicalPage::changeEvent(QEvent* event) {
 
 void ClinicalPage::retranslate() {
     m_heading->setText(tr("Clinical record"));
-    m_patientLabel->setText(m_patient ? tr("Patient %1").arg(m_patient->fields.code)
+    m_patientLabel->setText(m_patient ? tr("Patient %1").arg(isolated(m_patient->fields.code))
                                       : tr("Choose a patient on the Patients page first."));
     m_tabs->setTabText(0, tr("Outcome measures"));
     m_tabs->setTabText(1, tr("Therapy plan"));
@@ -465,6 +468,10 @@ void ClinicalPage::retranslate() {
         m_scale->setItemText(i, outcomeScaleText(scale));
         m_scale->setItemData(i, outcomeScaleText(scale), Qt::ToolTipRole);
     }
+    // Never narrower than its longest name in the language shown: the layout squeezed the
+    // Arabic one to "(MA-UE" (its minimum size counts only 16 characters).
+    m_scale->setMinimumWidth(0);
+    m_scale->setMinimumWidth(m_scale->sizeHint().width());
     m_saveOutcome->setText(tr("Add assessment"));
     m_planStartLabel->setText(tr("Starts on"));
     m_perWeekLabel->setText(tr("Sessions per week"));

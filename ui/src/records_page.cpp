@@ -379,7 +379,7 @@ void RecordsPage::showSessions(bool loadSelected) {
         return;
     }
     if (m_sessions.empty()) {
-        m_empty->setText(tr("No sessions yet for %1").arg(code));
+        m_empty->setText(tr("No sessions yet for %1").arg(isolated(code)));
         m_body->setCurrentWidget(m_empty);
         return;
     }
@@ -578,7 +578,8 @@ void RecordsPage::retranslate() {
     if (m_patient) {
         //: %1 patient code, %2 patient name
         m_subtitle->setText(
-            tr("Sessions of %1 · %2").arg(m_patient->fields.code, m_patient->fields.name));
+            tr("Sessions of %1 · %2")
+                .arg(isolated(m_patient->fields.code), isolated(m_patient->fields.name)));
     } else {
         m_subtitle->setText(tr("No patient chosen"));
     }

@@ -21,6 +21,7 @@
 #include <QVBoxLayout>
 #include <qcustomplot.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -38,6 +39,22 @@ const QColor kPassiveColour(0x4a, 0xa3, 0xa3);
 const std::array kOutcomeColours = {QColor(0x7b, 0x3f, 0x9e), QColor(0xd9, 0x7a, 0x0b),
                                     QColor(0x17, 0x8f, 0xa6)};
 constexpr double kDaySec = 86400.0;
+
+/// A date axis ticked on whole days, at noon, where a day's points and bars stand. The
+/// library's own steps include half days: two sessions a day apart were labelled
+/// "17 Dec, 17 Dec, 18 Dec, 18 Dec".
+class DayTicker final : public QCPAxisTickerDateTime {
+protected:
+    double getTickStep(const QCPRange& range) override {
+        constexpr double kMonth = 28.0 * kDaySec;
+        const double step = QCPAxisTickerDateTime::getTickStep(range);
+        if (step >= kMonth) {
+            return step; // the library keeps such ticks on the same day of each month
+        }
+        mDateStrategy = dsNone; // whole days from the noon origin
+        return std::max(kDaySec, std::round(step / kDaySec) * kDaySec);
+    }
+};
 
 /// Keys of the date axis: seconds since the epoch (QCPAxisTickerDateTime).
 double keyOf(const QDateTime& time) {
@@ -67,7 +84,9 @@ QCustomPlot* makePlot(QWidget* parent, const QString& objectName, QCPTextElement
         axis->setLabelFont(tickFont);
     }
     // Every plot runs over the calendar: one date axis for sessions, outcomes and practice.
-    QSharedPointer<QCPAxisTickerDateTime> ticker(new QCPAxisTickerDateTime);
+    QSharedPointer<QCPAxisTickerDateTime> ticker(new DayTicker);
+    ticker->setTickOrigin(
+        QCPAxisTickerDateTime::dateTimeToKey(QDateTime(QDate(2000, 1, 1), QTime(12, 0))));
     ticker->setDateTimeFormat(QStringLiteral("d MMM"));
     ticker->setTickCount(5);
     ticker->setTickStepStrategy(QCPAxisTicker::tssMeetTickCount);

@@ -474,11 +474,12 @@ void SessionSetupPage::changeEvent(QEvent* event) {
 
 void SessionSetupPage::retranslate() {
     m_heading->setText(tr("Session setup"));
-    m_patientLine->setText(m_hasPatient ? tr("Patient %1: %2, born %3, affected hand: %4")
-                                              .arg(m_patient.fields.code, m_patient.fields.name)
-                                              .arg(m_patient.fields.birthYear)
-                                              .arg(affectedHandName(m_patient.fields.affectedHand))
-                                        : tr("No patient chosen"));
+    m_patientLine->setText(
+        m_hasPatient ? tr("Patient %1: %2, born %3, affected hand: %4")
+                           .arg(isolated(m_patient.fields.code), isolated(m_patient.fields.name))
+                           .arg(m_patient.fields.birthYear)
+                           .arg(affectedHandName(m_patient.fields.affectedHand))
+                     : tr("No patient chosen"));
     m_sourceLabel->setText(tr("Headset"));
     m_exoLabel->setText(tr("Exoskeleton"));
     m_exo->setItemText(0, tr("Simulated hand"));

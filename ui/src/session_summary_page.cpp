@@ -362,7 +362,7 @@ void SessionSummaryPage::showSummary() {
     m_patient->setText(
         summary.patientCode.isEmpty()
             ? modeName(summary.mode)
-            : tr("Patient %1 · %2").arg(summary.patientCode, modeName(summary.mode)));
+            : tr("Patient %1 · %2").arg(isolated(summary.patientCode), modeName(summary.mode)));
     if (summary.notStarted) {
         m_outcome->setText(tr("The session did not start: %1").arg(summary.interruptReason));
         m_outcome->setStyleSheet(QStringLiteral(

@@ -301,7 +301,9 @@ void SettingsPage::showHeadsets() {
 void SettingsPage::setSerialPorts(const QStringList& ports) {
     m_ports->clear();
     for (const QString& port : ports) {
-        auto* item = new QListWidgetItem(port, m_ports);
+        // A path reads left to right in an Arabic list too ("dev/ttyS0/" otherwise).
+        auto* item = new QListWidgetItem(leftToRight(port), m_ports);
+        item->setData(Qt::UserRole, port);
         item->setSizeHint(QSize(0, kMinTouchPx));
     }
     m_portStack->setCurrentWidget(ports.isEmpty() ? static_cast<QWidget*>(m_noPort) : m_ports);

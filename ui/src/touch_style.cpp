@@ -89,6 +89,10 @@ double fittedPointSize(const QFont& font, const QString& text, double room, doub
     }
 }
 
+QString isolated(const QString& text) {
+    return QChar(0x2068) + text + QChar(0x2069); // FSI … PDI
+}
+
 QString leftToRight(const QString& text) {
     return QChar(0x202A) + text + QChar(0x202C); // LRE … PDF
 }

@@ -56,6 +56,12 @@ void keepWordWidth(QAbstractButton* button, int padding, const QStringList& word
 /// A combo box a finger can open (at least kMinTouchPx high, 13 pt, room for 24 characters).
 [[nodiscard]] QComboBox* makeTouchCombo(QWidget* parent, const QString& objectName);
 
+/// `text` (a name, a code: what a user typed) wrapped in a first-strong isolate, so that it
+/// reads in its own direction inside a sentence of either direction and takes no neighbour's
+/// punctuation: in Arabic "Demo patient (simulated)" lost its closing parenthesis to the
+/// sentence around it.
+[[nodiscard]] QString isolated(const QString& text);
+
 /// `text` wrapped in a left-to-right embedding, so that paths and port names stay readable
 /// inside right-to-left layouts.
 [[nodiscard]] QString leftToRight(const QString& text);
