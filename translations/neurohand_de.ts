@@ -1445,7 +1445,7 @@
     <name>neurohand::ui::ProbabilityTraceWidget</name>
     <message>
         <source>p(move)</source>
-        <translation>p(Bewegung)</translation>
+        <translation>p(Bew.)</translation>
     </message>
 </context>
 <context>

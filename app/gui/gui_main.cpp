@@ -82,10 +82,7 @@ bool haveDisplay() {
 int run(int argc, char** argv) {
     QApplication app(argc, argv);
     neurohand::app::setApplicationIdentity();
-    // Readable at arm's length on the 7–10" touchscreen.
-    QFont font = QApplication::font();
-    font.setPointSizeF(qMax(font.pointSizeF(), 12.0));
-    QApplication::setFont(font);
+    neurohand::ui::useTouchFont(); // readable at arm's length on the 7–10" touchscreen
 
     QCommandLineParser parser;
     const QCommandLineOption dataDir(QStringLiteral("data-dir"), QStringLiteral("Data folder."),

@@ -10,6 +10,7 @@
 #include <neurohand/db/repositories.h>
 #include <neurohand/db/worker.h>
 #include <neurohand/ui/clinical_page.h>
+#include <neurohand/ui/main_window.h>
 #include <neurohand/ui/session_setup_page.h>
 #include <neurohand/ui/session_summary_page.h>
 
@@ -429,6 +430,7 @@ int main(int argc, char** argv) {
         qputenv("QT_QPA_PLATFORM", "offscreen");
     }
     QApplication app(argc, argv);
+    neurohand::ui::useTouchFont(); // the program's font: the pages measured as they are seen
     ClinicalPagesTest test;
     return QTest::qExec(&test, argc, argv);
 }

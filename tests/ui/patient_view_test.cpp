@@ -516,6 +516,7 @@ int main(int argc, char** argv) {
         qputenv("QT_QPA_PLATFORM", "offscreen");
     }
     QApplication app(argc, argv);
+    neurohand::ui::useTouchFont(); // the program's font: the pages measured as they are seen
     PatientViewTest test;
     return QTest::qExec(&test, argc, argv);
 }

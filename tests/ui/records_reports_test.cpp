@@ -982,6 +982,7 @@ int main(int argc, char** argv) {
     }
     QTemporaryDir settingsDir;
     QApplication app(argc, argv);
+    neurohand::ui::useTouchFont(); // the program's font: the pages measured as they are seen
     QCoreApplication::setOrganizationName(QStringLiteral("NeuroHandTest"));
     QTranslator english;
     if (!neurohand::test::installEnglishCatalogue(english)) {

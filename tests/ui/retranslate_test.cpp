@@ -6,6 +6,7 @@
 #include <neurohand/ui/eeg_trace_widget.h>
 #include <neurohand/ui/electrode_check_page.h>
 #include <neurohand/ui/live_session_page.h>
+#include <neurohand/ui/main_window.h>
 #include <neurohand/ui/session_summary_page.h>
 
 #include <QAbstractButton>
@@ -149,6 +150,7 @@ int main(int argc, char** argv) {
         qputenv("QT_QPA_PLATFORM", "offscreen");
     }
     QApplication app(argc, argv);
+    neurohand::ui::useTouchFont(); // the program's font: the pages measured as they are seen
     RetranslateTest test;
     return QTest::qExec(&test, argc, argv);
 }

@@ -8,6 +8,7 @@
 #include <neurohand/ui/hand_widget.h>
 #include <neurohand/ui/head_map_widget.h>
 #include <neurohand/ui/live_session_page.h>
+#include <neurohand/ui/main_window.h>
 #include <neurohand/ui/session_summary_page.h>
 
 #include <QAbstractButton>
@@ -1086,6 +1087,7 @@ int main(int argc, char** argv) {
         qputenv("QT_QPA_PLATFORM", "offscreen");
     }
     QApplication app(argc, argv);
+    neurohand::ui::useTouchFont(); // the program's font: the pages measured as they are seen
     QTranslator english;
     if (!neurohand::test::installEnglishCatalogue(english)) {
         qCritical("the English catalogue :/i18n/neurohand_en.qm is missing");

@@ -9,6 +9,7 @@
 #include <neurohand/ui/electrode_check_page.h>
 #include <neurohand/ui/head_map_widget.h>
 #include <neurohand/ui/live_session_page.h>
+#include <neurohand/ui/main_window.h>
 #include <neurohand/ui/signal_check_widget.h>
 
 #include <QApplication>
@@ -314,6 +315,7 @@ int main(int argc, char** argv) {
         qputenv("QT_QPA_PLATFORM", "offscreen");
     }
     QApplication app(argc, argv);
+    neurohand::ui::useTouchFont(); // the program's font: the pages measured as they are seen
     SignalInsightTest test;
     return QTest::qExec(&test, argc, argv);
 }

@@ -10,6 +10,7 @@
 #include <neurohand/db/worker.h>
 #include <neurohand/ui/first_run_page.h>
 #include <neurohand/ui/login_page.h>
+#include <neurohand/ui/main_window.h>
 #include <neurohand/ui/patients_page.h>
 #include <neurohand/ui/session_setup_page.h>
 
@@ -985,6 +986,7 @@ int main(int argc, char** argv) {
         qputenv("QT_QPA_PLATFORM", "offscreen");
     }
     QApplication app(argc, argv);
+    neurohand::ui::useTouchFont(); // the program's font: the pages measured as they are seen
     QLoggingCategory::setFilterRules(QStringLiteral("neurohand.db.info=false"));
     // QSettings in a temporary folder, never the user's.
     QTemporaryDir settingsDir;

@@ -5,6 +5,7 @@
 #include <neurohand/ui/hand_safety_bar.h>
 #include <neurohand/ui/hand_widget.h>
 #include <neurohand/ui/head_map_widget.h>
+#include <neurohand/ui/main_window.h>
 
 #include <QApplication>
 #include <QImage>
@@ -349,6 +350,7 @@ int main(int argc, char** argv) {
         qputenv("QT_QPA_PLATFORM", "offscreen");
     }
     QApplication app(argc, argv);
+    neurohand::ui::useTouchFont(); // the program's font: the pages measured as they are seen
     WidgetsTest test;
     return QTest::qExec(&test, argc, argv);
 }

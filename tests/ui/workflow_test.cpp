@@ -509,6 +509,24 @@ void WorkflowTest::arabicScreensAreRightToLeft() {
         m_dir.filePath(QStringLiteral("models/P-0007/"))));
     QTest::qWait(2500);
     keepScreenshot(window, QStringLiteral("ar_09_therapy"));
+    // The therapy screen of the real station stays on the 1024-px screen in Arabic and, with
+    // the language changed while it runs, in German (the longest words): the station's
+    // German therapy window was 1059 px wide, its STOP half off the screen.
+    for (const QString& language : {QStringLiteral("ar"), QStringLiteral("de")}) {
+        m_station->setLanguage(language);
+        QTest::qWait(300); // the layouts settle (their requests are posted events)
+        QVERIFY2(
+            window.minimumSizeHint().width() <= 1024,
+            qPrintable(
+                QStringLiteral("%1: %2 px").arg(language).arg(window.minimumSizeHint().width())));
+        QCOMPARE(window.width(), 1024);
+        auto* stop = child<QAbstractButton>(window, "main.stop");
+        QVERIFY(stop->isVisible());
+        QVERIFY(stop->mapTo(&window, QPoint(0, 0)).x() >= 0 &&
+                stop->mapTo(&window, QPoint(stop->width(), 0)).x() <= 1024);
+    }
+    keepScreenshot(window, QStringLiteral("de_09_therapy"));
+    m_station->setLanguage(QStringLiteral("ar"));
     QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, 30000);
     QCOMPARE(ended.at(0).at(0).value<neurohand::ui::SessionSummaryData>().trials, 2);
     keepScreenshot(window, QStringLiteral("ar_10_summary"));
@@ -616,6 +634,7 @@ int main(int argc, char** argv) {
         qputenv("QT_QPA_PLATFORM", "offscreen");
     }
     QApplication app(argc, argv);
+    neurohand::ui::useTouchFont(); // the program's font: the pages measured as they are seen
     QCoreApplication::setOrganizationName(QStringLiteral("NeuroHandTest"));
     QCoreApplication::setApplicationName(QStringLiteral("workflow"));
     WorkflowTest test;

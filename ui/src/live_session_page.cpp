@@ -324,12 +324,12 @@ QWidget* LiveSessionPage::makeTraceControls() {
     m_scaleChannel = new QComboBox(bar);
     m_scaleChannel->setObjectName(QStringLiteral("session.scaleChannel"));
     m_scaleChannel->setMinimumHeight(kMinTouchPx);
-    m_scaleChannel->setMinimumWidth(130);
+    m_scaleChannel->setMinimumWidth(110);
     m_scaleChannel->addItem(QString());
     row->addWidget(m_scaleChannel);
     m_scaleDown = touchButton(bar, QStringLiteral("session.scaleDown"));
     m_scaleDown->setText(QStringLiteral("−"));
-    m_scaleDown->setFixedWidth(56);
+    m_scaleDown->setFixedWidth(kMinTouchPx);
     row->addWidget(m_scaleDown);
     m_scaleValue = new QLabel(bar);
     m_scaleValue->setObjectName(QStringLiteral("session.scaleValue"));
@@ -337,7 +337,7 @@ QWidget* LiveSessionPage::makeTraceControls() {
     row->addWidget(m_scaleValue);
     m_scaleUp = touchButton(bar, QStringLiteral("session.scaleUp"));
     m_scaleUp->setText(QStringLiteral("+"));
-    m_scaleUp->setFixedWidth(56);
+    m_scaleUp->setFixedWidth(kMinTouchPx);
     row->addWidget(m_scaleUp);
     row->addStretch(1);
     m_freeze = touchButton(bar, QStringLiteral("session.freezeTraces"));
@@ -389,6 +389,8 @@ void LiveSessionPage::retranslate() {
         m_scaleValue->fontMetrics().horizontalAdvance(tr("%1 µV").arg(QLocale().toString(1000))) +
         8);
     m_freeze->setText(m_freeze->isChecked() ? tr("Live traces") : tr("Freeze traces"));
+    // Room for either word and the button's margins: the Arabic one lost its first letter.
+    keepWordWidth(m_freeze, 16, {tr("Live traces"), tr("Freeze traces")});
     m_bandToggle->setText(m_bandToggle->isChecked() ? tr("Traces") : tr("Band power"));
     m_pausedBadge->setText(tr("Paused"));
     keepWordWidth(m_pause, 32, {tr("Resume"), tr("Pause")});

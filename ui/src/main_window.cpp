@@ -6,6 +6,7 @@
 #include <neurohand/ui/main_window.h>
 #include <neurohand/ui/settings_page.h>
 
+#include <QApplication>
 #include <QButtonGroup>
 #include <QCloseEvent>
 #include <QCoreApplication>
@@ -23,6 +24,12 @@
 #include <QVBoxLayout>
 
 namespace neurohand::ui {
+
+void useTouchFont() {
+    QFont font = QApplication::font();
+    font.setPointSizeF(qMax(font.pointSizeF(), 12.0));
+    QApplication::setFont(font);
+}
 
 namespace {
 

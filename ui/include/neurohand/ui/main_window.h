@@ -17,6 +17,11 @@ namespace neurohand::ui {
 class FittingLabel;
 class SettingsPage;
 
+/// The program's base font: the platform's, at least 12 pt (readable at arm's length on the
+/// 7–10" touchscreen). The program sets it before any widget is made; layout tests set it too,
+/// so that they measure the pages the therapist sees.
+void useTouchFont();
+
 /// The application shell for the 1024×600 touchscreen: a navigation rail on the leading edge
 /// (Patients, Session, Records, Clinical, Reports, Settings), the page area, and a title bar with
 /// the About button. Holds no business logic.
