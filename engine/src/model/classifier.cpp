@@ -193,8 +193,10 @@ Result<std::unique_ptr<Classifier>> loadClassifier(const std::filesystem::path& 
         std::unique_ptr<BaseClassifier> object = info->create(info->kind, std::move(params));
         object->setDims(dims);
         if (!object->readBody(fs)) {
-            return fail(ErrorCode::ModelInvalid,
-                        name + ": " + kind + " model data incomplete or inconsistent");
+            const std::string& why = object->readError();
+            return fail(ErrorCode::ModelInvalid, name + ": " + kind +
+                                                     " model data incomplete or inconsistent" +
+                                                     (why.empty() ? std::string() : ": " + why));
         }
         return std::unique_ptr<Classifier>(std::move(object));
     } catch (const cv::Exception& e) {

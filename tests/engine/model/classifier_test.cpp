@@ -14,6 +14,7 @@
 #include <fstream>
 #include <numeric>
 #include <random>
+#include <sstream>
 
 using namespace neurohand::engine::model;
 namespace fs = std::filesystem;
@@ -275,6 +276,60 @@ TEST(Classifiers, RejectsBadInputAndCorruptFiles) {
     EXPECT_EQ(loaded.error().code, neurohand::ErrorCode::ModelInvalid);
     EXPECT_NE(loaded.error().detail.find("classifier.xml"), std::string::npos);
     EXPECT_FALSE(loadClassifier(dir / "missing.xml"));
+    fs::remove_all(dir);
+}
+
+TEST(Classifiers, ARefusedModelFileNamesTheFieldAndWhatIsWrong) {
+    // A hand-edited or damaged classifier file names the field it cannot use: "incomplete or
+    // inconsistent" alone sent the technician through every number of the file.
+    const WindowDataset d = neurohand::test::makeVarianceDataset(1, 20, 3, 4, 200, 3.0, 0, 3, 5);
+    std::vector<std::size_t> all(d.size());
+    std::iota(all.begin(), all.end(), 0);
+    CovarianceExtractor covariance;
+    ASSERT_TRUE(covariance.fit(d, all));
+    TangentSpaceExtractor tangent;
+    ASSERT_TRUE(tangent.fit(d, all));
+    const fs::path dir = scratchDir("named");
+    struct Edit {
+        std::string kind;
+        std::string from;
+        std::string to;
+        std::string named;
+    };
+    for (const Edit& edit : std::initializer_list<Edit>{
+             {"mdm", "mean_1:", "mean_9:", "field 'mean_1' missing or not 4 × 4 (dims 16)"},
+             {"mdm", "scale: ", "scale: abc #", "field 'scale' is not a number"},
+             {"mdm", "scale: ", "scale: 1.0e+05 #", "field 'scale' (the temperature) is outside"},
+             {"logreg",
+              "scaler_scale:", "scaler_scalx:", "field 'scaler_scale' missing or not 10 values"},
+             {"logreg", "weights:", "weightz:", "field 'weights' missing or not 11 values"},
+             {"lda-shrinkage", "bias: ", "bias: .nan #", "field 'bias' is not a number"}}) {
+        auto clf = makeClassifier(edit.kind);
+        ASSERT_TRUE(clf);
+        const FeatureMatrix x =
+            edit.kind == "mdm" ? *covariance.transform(d, all) : *tangent.transform(d, all);
+        ASSERT_TRUE((*clf)->fit(x, labelsAt(d, all)));
+        const fs::path file = dir / (edit.kind + ".yml");
+        ASSERT_TRUE((*clf)->save(file));
+        ASSERT_TRUE(loadClassifier(file)) << edit.kind;
+        std::string text;
+        {
+            std::ifstream in(file);
+            std::ostringstream read;
+            read << in.rdbuf();
+            text = read.str();
+        }
+        const auto at = text.find(edit.from);
+        ASSERT_NE(at, std::string::npos) << edit.from << " in\n" << text;
+        text.replace(at, edit.from.size(), edit.to);
+        std::ofstream(file, std::ios::trunc) << text;
+        auto loaded = loadClassifier(file);
+        ASSERT_FALSE(loaded) << edit.kind << ": " << edit.to;
+        EXPECT_EQ(loaded.error().code, neurohand::ErrorCode::ModelInvalid);
+        EXPECT_NE(loaded.error().detail.find(edit.named), std::string::npos)
+            << loaded.error().detail;
+        EXPECT_NE(loaded.error().detail.find(file.filename().string()), std::string::npos);
+    }
     fs::remove_all(dir);
 }
 

@@ -88,19 +88,29 @@ bool withinFloatRange(const Eigen::MatrixXd& values) noexcept {
            (values.size() == 0 || withinFloatRange(values.cwiseAbs().maxCoeff()));
 }
 
-bool Scaler::read(const cv::FileStorage& fs, int dims) {
+std::string Scaler::read(const cv::FileStorage& fs, int dims) {
     cv::Mat m;
     cv::Mat s;
     fs["scaler_mean"] >> m;
     fs["scaler_scale"] >> s;
-    if (m.empty() || s.empty() || m.cols != dims || s.cols != dims) {
-        return false;
+    const std::string size = " missing or not " + std::to_string(dims) + " values";
+    if (m.empty() || m.cols != dims) {
+        return "field 'scaler_mean'" + size;
+    }
+    if (s.empty() || s.cols != dims) {
+        return "field 'scaler_scale'" + size;
     }
     mean = fromMat(m);
     scale = fromMat(s);
+    if (!withinFloatRange(mean)) {
+        return "field 'scaler_mean' holds a value that is not a number a float holds";
+    }
     // A scale of 0 or a non-finite entry would turn every feature into inf or NaN; fit() floors
     // every scale above 1e-12.
-    return withinFloatRange(mean) && withinFloatRange(scale) && (scale.array() > 1e-12).all();
+    if (!withinFloatRange(scale) || !(scale.array() > 1e-12).all()) {
+        return "field 'scaler_scale' holds a value at or below 1e-12 or beyond a float";
+    }
+    return {};
 }
 
 Result<void> BaseClassifier::save(const std::filesystem::path& path) const {

@@ -34,8 +34,9 @@ struct Scaler {
     void fit(const FeatureMatrix& x);
     [[nodiscard]] Eigen::RowVectorXd apply(std::span<const float> x) const;
     void write(cv::FileStorage& fs) const;
-    /// False unless both rows are present and `dims` long.
-    [[nodiscard]] bool read(const cv::FileStorage& fs, int dims);
+    /// Empty when both rows are present, `dims` long and usable; else why not, naming the
+    /// field.
+    [[nodiscard]] std::string read(const cv::FileStorage& fs, int dims);
 };
 
 /// kind, dims and params of the saved file; each kind writes and reads its own body after them.
@@ -53,9 +54,12 @@ public:
                                    std::span<const int> labels) final;
     [[nodiscard]] Result<void> save(const std::filesystem::path& path) const override;
 
-    /// Reads what writeBody wrote, for a model of setDims() features; false when unusable.
+    /// Reads what writeBody wrote, for a model of setDims() features; false when unusable
+    /// (readError() then says which field and why, where the kind says).
     [[nodiscard]] virtual bool readBody(const cv::FileStorage& fs) = 0;
     void setDims(int dims) noexcept { m_dims = dims; }
+    /// Why readBody() refused the file, naming the field; empty when the kind did not say.
+    [[nodiscard]] const std::string& readError() const noexcept { return m_readError; }
 
 protected:
     /// fit() on checked training data; sets dims() when it succeeds.
@@ -63,10 +67,16 @@ protected:
                                              std::span<const int> labels) = 0;
     virtual void writeBody(cv::FileStorage& fs) const = 0;
     [[nodiscard]] double param(const char* name) const { return m_params.at(name); }
+    /// readBody()'s refusal: keeps `why` (the field and what is wrong with it), returns false.
+    [[nodiscard]] bool refuse(std::string why) {
+        m_readError = std::move(why);
+        return false;
+    }
 
     std::string m_kind;
     Params m_params;
     int m_dims = 0;
+    std::string m_readError;
 };
 
 /// A kind whose class is score(x) > 0 and whose probability is logistic(score(x)).

@@ -19,10 +19,16 @@ public:
         fs["bias"] >> m_b;
         fs["shrinkage_used"] >> m_shrinkage;
         if (w.empty() || w.rows != m_dims || w.cols != 1) {
-            return false;
+            return refuse("field 'weights' missing or not " + std::to_string(m_dims) + " values");
         }
         m_w = fromMat(w).col(0);
-        return withinFloatRange(m_w) && withinFloatRange(m_b);
+        if (!withinFloatRange(m_w)) {
+            return refuse("field 'weights' holds a value that is not a number a float holds");
+        }
+        if (!withinFloatRange(m_b)) {
+            return refuse("field 'bias' is not a number a float holds");
+        }
+        return true;
     }
 
 protected:

@@ -14,11 +14,18 @@ public:
     [[nodiscard]] bool readBody(const cv::FileStorage& fs) override {
         cv::Mat w;
         fs["weights"] >> w;
-        if (w.empty() || w.rows != m_dims + 1 || !m_scaler.read(fs, m_dims)) {
-            return false;
+        if (w.empty() || w.rows != m_dims + 1 || w.cols != 1) {
+            return refuse("field 'weights' missing or not " + std::to_string(m_dims + 1) +
+                          " values (one per feature and the bias)");
+        }
+        if (std::string why = m_scaler.read(fs, m_dims); !why.empty()) {
+            return refuse(std::move(why));
         }
         m_w = fromMat(w).col(0);
-        return withinFloatRange(m_w);
+        if (!withinFloatRange(m_w)) {
+            return refuse("field 'weights' holds a value that is not a number a float holds");
+        }
+        return true;
     }
 
 protected:

@@ -51,8 +51,10 @@ int OpenCvClassifier::predict(std::span<const float> features) const {
 }
 
 bool OpenCvClassifier::readBody(const cv::FileStorage& fs) {
-    if (m_scaled && !m_scaler.read(fs, m_dims)) {
-        return false;
+    if (m_scaled) {
+        if (std::string why = m_scaler.read(fs, m_dims); !why.empty()) {
+            return refuse(std::move(why));
+        }
     }
     m_model = create();
     m_model->read(fs["model"]);

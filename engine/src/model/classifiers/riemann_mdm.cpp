@@ -37,8 +37,14 @@ public:
         cv::Mat m1;
         fs["mean_0"] >> m0;
         fs["mean_1"] >> m1;
-        if (m0.empty() || m1.empty() || m0.rows * m0.cols != m_dims || m0.size() != m1.size()) {
-            return false;
+        const auto side = static_cast<int>(std::lround(std::sqrt(std::max(m_dims, 0))));
+        const std::string shape = " missing or not " + std::to_string(side) + " × " +
+                                  std::to_string(side) + " (dims " + std::to_string(m_dims) + ")";
+        if (m0.empty() || m0.rows * m0.cols != m_dims || m0.rows != m0.cols) {
+            return refuse("field 'mean_0'" + shape);
+        }
+        if (m1.empty() || m1.size() != m0.size()) {
+            return refuse("field 'mean_1'" + shape);
         }
         m_means[0] = fromMat(m0);
         m_means[1] = fromMat(m1);
@@ -46,20 +52,26 @@ public:
         // with eigenvalues a float holds and a condition number a shrunk window covariance can
         // have (windowCovariance shrinks by 0.01: about 1e3 for 12 channels), and apart (equal
         // means decide one class for ever). Anything else decides on NaN or on one side.
-        for (const Eigen::MatrixXd& m : m_means) {
+        for (int k = 0; k < 2; ++k) {
+            const Eigen::MatrixXd& m = m_means[k];
+            const std::string field = "field 'mean_" + std::to_string(k) + "'";
             const auto eigenvalues = spdEigenvalues(m);
-            if (!eigenvalues || !withinFloatRange(m)) {
-                return false;
+            if (!eigenvalues) {
+                return refuse(field + " is not a symmetric positive-definite matrix");
+            }
+            if (!withinFloatRange(m)) {
+                return refuse(field + " holds a value beyond a float");
             }
             const double low = eigenvalues->minCoeff();
             const double high = eigenvalues->maxCoeff();
             if (!(low >= static_cast<double>(std::numeric_limits<float>::min())) ||
                 high / low > kMaxCondition) {
-                return false;
+                return refuse(field + " has a condition number above 1e8 or an eigenvalue "
+                                      "below a float's smallest");
             }
         }
         if (!(riemannDistance(m_means[0], m_means[1]) > 1e-9)) {
-            return false;
+            return refuse("fields 'mean_0' and 'mean_1' are the same matrix");
         }
         // The temperature: fitScale() keeps it in [1e-3, 1e3]; a value of another type (OpenCV
         // reads a string as DBL_MAX) or outside is refused.
@@ -67,11 +79,14 @@ public:
         const cv::FileNode scale = fs["scale"];
         if (!scale.empty()) {
             if (!scale.isReal() && !scale.isInt()) {
-                return false;
+                return refuse("field 'scale' is not a number");
             }
             scale >> m_scale;
         }
-        return std::isfinite(m_scale) && m_scale >= 1e-3 && m_scale <= 1e3;
+        if (!(std::isfinite(m_scale) && m_scale >= 1e-3 && m_scale <= 1e3)) {
+            return refuse("field 'scale' (the temperature) is outside [1e-3, 1e3]");
+        }
+        return true;
     }
 
 protected:
