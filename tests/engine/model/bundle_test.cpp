@@ -8,12 +8,20 @@
 #include <neurohand/engine/model/bundle.h>
 #include <neurohand/engine/model/windows_io.h>
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <linux/filter.h>
+#include <linux/seccomp.h>
+#include <stdio.h>
+#include <sys/prctl.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <csignal>
+#include <cstddef>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -209,6 +217,70 @@ TEST_F(BundleTest, OverwritingIsOneStepAndAKillAtAnyMomentLeavesAWholeBundle) {
         ASSERT_TRUE(after) << "round " << round << ": " << after.error().detail;
     }
     EXPECT_EQ(killedMidWrite, 24);
+}
+
+/// From here on, this process's renameat2 with RENAME_EXCHANGE fails with EINVAL, as it does on
+/// a file system without the exchange (vfat, older NFS): a seccomp filter, the kernel's own
+/// refusal. False when the filter cannot be installed.
+bool refuseRenameExchange() {
+    sock_filter filter[] = {
+        BPF_STMT(BPF_LD | BPF_W | BPF_ABS, offsetof(seccomp_data, nr)),
+        BPF_JUMP(BPF_JMP | BPF_JEQ | BPF_K, __NR_renameat2, 0, 3),
+        // The flags argument's low word (little-endian: the first of its two words).
+        BPF_STMT(BPF_LD | BPF_W | BPF_ABS, offsetof(seccomp_data, args) + 4 * sizeof(__u64)),
+        BPF_JUMP(BPF_JMP | BPF_JSET | BPF_K, RENAME_EXCHANGE, 0, 1),
+        BPF_STMT(BPF_RET | BPF_K, SECCOMP_RET_ERRNO | (EINVAL & SECCOMP_RET_DATA)),
+        BPF_STMT(BPF_RET | BPF_K, SECCOMP_RET_ALLOW),
+    };
+    const sock_fprog program = {static_cast<unsigned short>(std::size(filter)), filter};
+    return ::prctl(PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0) == 0 &&
+           ::prctl(PR_SET_SECCOMP, SECCOMP_MODE_FILTER, &program) == 0;
+}
+
+TEST_F(BundleTest, WithoutTheExchangeOverwritingStillReplacesTheBundleAndLeavesNothingBehind) {
+    auto bundle = ModelBundle::load(m_copy);
+    ASSERT_TRUE(bundle) << bundle.error().detail;
+    BundleParts parts = partsOf(*bundle);
+    const fs::path target = m_dir / "calibrated";
+    parts.info.training["written"] = "first";
+    ASSERT_TRUE(writeBundle(target, parts));
+    // In a child, so that the filter stays there: exit 0 when the overwrite succeeded on the
+    // fallback path, 2 when the filter could not be installed, 3 when it let the exchange by.
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        if (!refuseRenameExchange()) {
+            ::_exit(2);
+        }
+        const fs::path a = m_dir / "probe-a";
+        const fs::path b = m_dir / "probe-b";
+        fs::create_directory(a);
+        fs::create_directory(b);
+        if (::renameat2(AT_FDCWD, a.c_str(), AT_FDCWD, b.c_str(), RENAME_EXCHANGE) == 0 ||
+            errno != EINVAL) {
+            ::_exit(3);
+        }
+        fs::remove(a);
+        fs::remove(b);
+        parts.info.training["written"] = "second";
+        ::_exit(writeBundle(target, parts, true) ? 0 : 1);
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFEXITED(status));
+    if (WEXITSTATUS(status) == 2) {
+        GTEST_SKIP() << "seccomp filters cannot be installed here";
+    }
+    ASSERT_NE(WEXITSTATUS(status), 3) << "the filter let RENAME_EXCHANGE through";
+    ASSERT_EQ(WEXITSTATUS(status), 0) << "the overwrite failed without the exchange";
+    auto replaced = ModelBundle::load(target);
+    ASSERT_TRUE(replaced) << replaced.error().detail;
+    EXPECT_EQ(replaced->info().training.value("written", ""), "second");
+    // The old bundle stepped aside and was removed once the new one had its name.
+    for (const auto& entry : fs::directory_iterator(m_dir)) {
+        const std::string name = entry.path().filename().string();
+        EXPECT_EQ(name.find(".partial"), std::string::npos) << name << " was left behind";
+    }
 }
 
 } // namespace
