@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <thread>
+#include <vector>
 
 namespace neurohand::engine {
 namespace {
@@ -47,15 +48,22 @@ TEST(SessionRunner, DeliversDecisionsAndTracesThroughQueuedSignals) {
     QThread engineThread;
     f.runner->moveToThread(&engineThread);
     engineThread.start();
-    QSignalSpy started(f.runner.get(), &SessionRunner::started);
-    QSignalSpy decisions(f.runner.get(), &SessionRunner::decisionReady);
-    QSignalSpy traces(f.runner.get(), &SessionRunner::tracesReady);
+    // Received on this thread, as the GUI receives them: a QSignalSpy would append on the
+    // engine thread while this one reads it (a data race).
+    QObject here;
+    int started = 0;
+    int traces = 0;
+    std::vector<WindowDecision> decisions;
+    QObject::connect(f.runner.get(), &SessionRunner::started, &here, [&started] { ++started; });
+    QObject::connect(f.runner.get(), &SessionRunner::tracesReady, &here, [&traces] { ++traces; });
+    QObject::connect(f.runner.get(), &SessionRunner::decisionReady, &here,
+                     [&decisions](const WindowDecision& d) { decisions.push_back(d); });
     QMetaObject::invokeMethod(f.runner.get(), &SessionRunner::start, Qt::QueuedConnection);
-    QTRY_COMPARE_WITH_TIMEOUT(started.count(), 1, 5000);
+    QTRY_COMPARE_WITH_TIMEOUT(started, 1, 5000);
     // The first window ends after 2 s (1 s warm-up + 1 s window), then one every 0.125 s.
-    QTRY_VERIFY_WITH_TIMEOUT(decisions.count() >= 4, 10000);
-    EXPECT_GT(traces.count(), 0);
-    const auto first = decisions.first().at(0).value<WindowDecision>();
+    QTRY_VERIFY_WITH_TIMEOUT(decisions.size() >= 4, 10000);
+    EXPECT_GT(traces, 0);
+    const WindowDecision first = decisions.front();
     EXPECT_EQ(first.windowEndSample, 500);
     EXPECT_TRUE(first.decision.usable());
     QMetaObject::invokeMethod(f.runner.get(), &SessionRunner::stop, Qt::BlockingQueuedConnection);
