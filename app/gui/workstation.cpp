@@ -7,7 +7,9 @@
 #include <neurohand/db/accounts.h>
 #include <neurohand/db/clinical.h>
 #include <neurohand/db/repositories.h>
+#include <neurohand/engine/exo/firmware_core.h>
 #include <neurohand/engine/model/bundle.h>
+#include <neurohand/engine/session/therapy_session.h>
 #include <neurohand/ui/calibration_page.h>
 #include <neurohand/ui/clinical_page.h>
 #include <neurohand/ui/cue_sounds.h>
@@ -573,8 +575,22 @@ void Workstation::proposeNextRun() {
     const db::RowId patientId = m_patient->id;
     using Proposal = std::optional<ui::SessionSetupPage::PlanProposal>;
     const double cueSec = m_options.session.cueSec > 0.0 ? m_options.session.cueSec : 4.0;
+    // Assist as needed lengthens its move cues by the hand's close (engine::session's rule).
+    // The hand's limits are known only once it is connected: the plan counts with the
+    // firmware's defaults (the simulated hand's, and a board's until its range is set).
+    engine::exo::HandLimits defaults;
+    const engine::exo::FirmwareConfig firmware;
+    for (std::size_t i = 0; i < defaults.fingers.size(); ++i) {
+        defaults.fingers[i] = firmware.limits[i];
+    }
+    defaults.speedCapDps = firmware.speedCapDps;
+    defaults.relaxSpeedDps = firmware.relaxSpeedDps;
+    defaults.accelerationDps2 = firmware.accelerationDps2;
+    const double assistCueSec =
+        (engine::session::assistMoveCueSec(defaults, m_options.session.assist, cueSec) + cueSec) /
+        2.0; // move and rest cues alternate in number
     m_records->submit<Proposal>(
-        [patientId, cueSec](const db::Connection& c) -> Result<Proposal> {
+        [patientId, cueSec, assistCueSec](const db::Connection& c) -> Result<Proposal> {
             const QDate today = QDate::currentDate();
             auto plan = db::ClinicalRepository(c).planOn(patientId, today);
             if (!plan) {
@@ -598,6 +614,7 @@ void Workstation::proposeNextRun() {
             p.minutesPerRun = (*plan)->minutesPerRun;
             // Therapy cues follow each other without a break.
             p.trials = static_cast<int>(std::lround(p.minutesPerRun * 60.0 / cueSec));
+            p.assistTrials = static_cast<int>(std::lround(p.minutesPerRun * 60.0 / assistCueSec));
             return Proposal(p);
         },
         this,

@@ -418,6 +418,21 @@ void ClinicalPagesTest::setupProposesTheNextRunOfThePlan() {
     auto* hint = child<QLabel>(page, "setup.plan");
     QVERIFY(hint->isVisible());
     QCOMPARE(hint->text(), QStringLiteral("Plan: run 2 of 3 today, 10 min (150 trials)."));
+    // Assist as needed has longer move cues: the same 10 minutes hold fewer trials, and the
+    // count follows the mode unless the therapist typed one.
+    proposal.assistTrials = 89;
+    page.setPlanProposal(proposal);
+    QCOMPARE(page.currentSetup().trials, 150);
+    QTest::mouseClick(child<QPushButton>(page, "setup.mode.assist"), Qt::LeftButton);
+    QCOMPARE(page.currentSetup().mode, ui::TherapyMode::AssistAsNeeded);
+    QCOMPARE(page.currentSetup().trials, 89);
+    QCOMPARE(hint->text(), QStringLiteral("Plan: run 2 of 3 today, 10 min (89 trials)."));
+    QTest::mouseClick(child<QPushButton>(page, "setup.mode.passive"), Qt::LeftButton);
+    QCOMPARE(page.currentSetup().trials, 150);
+    child<QSpinBox>(page, "setup.trials")->setValue(40);
+    QTest::mouseClick(child<QPushButton>(page, "setup.mode.assist"), Qt::LeftButton);
+    QCOMPARE(page.currentSetup().trials, 40);
+    QTest::mouseClick(child<QPushButton>(page, "setup.mode.active"), Qt::LeftButton);
     child<QSpinBox>(page, "setup.fatigueBefore")->setValue(3);
     QCOMPARE(page.currentSetup().fatigueBefore, std::optional<int>(3));
     QVERIFY(!page.currentSetup().painBefore.has_value());

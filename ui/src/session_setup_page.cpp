@@ -180,6 +180,21 @@ SessionSetupPage::SessionSetupPage(QWidget* parent)
         m_modes->addButton(button, static_cast<int>(i));
         modeRow->addWidget(button);
     }
+    // The plan's run is minutes: a mode with longer cues has fewer trials in it. A count the
+    // therapist typed is kept; the one proposed for the other mode follows the mode.
+    connect(m_modes, &QButtonGroup::idToggled, this, [this](int id, bool checked) {
+        if (!checked || !m_plan) {
+            return;
+        }
+        const TherapyMode mode = kModes[static_cast<std::size_t>(id)];
+        for (const TherapyMode other : kModes) {
+            if (m_trials->value() == std::clamp(m_plan->trialsIn(other), 1, kMaxTrials)) {
+                m_trials->setValue(std::clamp(m_plan->trialsIn(mode), 1, kMaxTrials));
+                break;
+            }
+        }
+        showPlan();
+    });
     grid->addLayout(modeRow, 3, 1, 1, 2);
 
     // Therapy trials.
@@ -350,8 +365,8 @@ void SessionSetupPage::setBundleError(const QString& message) {
 
 void SessionSetupPage::setPlanProposal(const std::optional<PlanProposal>& proposal) {
     m_plan = proposal;
-    if (proposal && proposal->trials > 0) {
-        m_trials->setValue(std::clamp(proposal->trials, 1, kMaxTrials));
+    if (proposal && proposal->trialsIn(currentSetup().mode) > 0) {
+        m_trials->setValue(std::clamp(proposal->trialsIn(currentSetup().mode), 1, kMaxTrials));
     }
     showPlan();
 }
@@ -369,7 +384,8 @@ void SessionSetupPage::showPlan() {
                        locale.toString(m_plan->minutesPerRun), locale.toString(m_plan->runToday))
             : tr("Plan: run %1 of %2 today, %3 min (%4 trials).")
                   .arg(locale.toString(m_plan->runToday), locale.toString(m_plan->runsPerSession),
-                       locale.toString(m_plan->minutesPerRun), locale.toString(m_plan->trials)));
+                       locale.toString(m_plan->minutesPerRun),
+                       locale.toString(m_plan->trialsIn(currentSetup().mode))));
     m_planHint->show();
 }
 

@@ -1348,6 +1348,13 @@ void TherapySession::doFinishCalibration(CalibrationChoice choice) {
 
 // ---- Therapy ---------------------------------------------------------------------------------
 
+double assistMoveCueSec(const exo::HandLimits& limits,
+                        const exo::AssistAsNeededMode::Config& assist, double cueSec) {
+    const double needed =
+        assist.timeoutSec + exo::AssistAsNeededMode(limits, assist).closeSeconds() + assist.holdSec;
+    return needed > cueSec ? std::ceil(needed * 10.0) / 10.0 : cueSec;
+}
+
 void TherapySession::startTherapy() {
     CueScheduleConfig config;
     const int trials = std::max(1, m_plan.trials);
@@ -1357,17 +1364,12 @@ void TherapySession::startTherapy() {
     config.cueSec = m_plan.cueSec;
     config.restCueSec = m_plan.restCueSec;
     if (m_plan.mode == TherapyMode::AssistAsNeeded && m_limits) {
-        // The move cue holds the patient's own attempt (the assist's timeout), then the assisted
-        // close and its hold: the hand completes the movement within the cue it belongs to,
-        // not during the next one.
-        const double needed = m_plan.assist.timeoutSec +
-                              exo::AssistAsNeededMode(*m_limits, m_plan.assist).closeSeconds() +
-                              m_plan.assist.holdSec;
-        if (needed > config.cueSec) {
+        const double moveCueSec = assistMoveCueSec(*m_limits, m_plan.assist, config.cueSec);
+        if (moveCueSec > config.cueSec) {
             if (config.restCueSec <= 0.0) {
                 config.restCueSec = config.cueSec;
             }
-            config.cueSec = std::ceil(needed * 10.0) / 10.0;
+            config.cueSec = moveCueSec;
             Q_EMIT logLine(QStringLiteral("assist as needed: move cues last %1 s (%2 s for the "
                                           "patient, then the assisted close and a %3 s hold)")
                                .arg(config.cueSec, 0, 'f', 1)

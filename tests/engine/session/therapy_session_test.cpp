@@ -975,6 +975,26 @@ TEST(TherapySession, DecisionsOlderThan300MsNeverReachTheHand) {
     EXPECT_EQ(rig.framesReceived(exo::Command::SetTargets), 0);
 }
 
+TEST(TherapySession, AssistAsNeededMoveCuesHoldTheAttemptTheCloseAndTheHold) {
+    // The session and the GUI's run plan count with this one rule.
+    exo::HandLimits limits;
+    for (auto& finger : limits.fingers) {
+        finger = {0, 1200}; // 0–120°
+    }
+    exo::AssistAsNeededMode::Config assist; // 5 s attempt, 80 % at 30 °/s, 2 s hold
+    const double close = exo::AssistAsNeededMode(limits, assist).closeSeconds();
+    EXPECT_GT(close, 96.0 / 30.0); // 96° at 30 °/s, and the ramps
+    const double cue = assistMoveCueSec(limits, assist, 4.0);
+    EXPECT_DOUBLE_EQ(cue, std::ceil((5.0 + close + 2.0) * 10.0) / 10.0);
+    EXPECT_GE(cue, 5.0 + close + 2.0);
+    EXPECT_LT(cue, 5.0 + close + 2.0 + 0.1 + 1e-9);
+    // Never shorter than the plain cue.
+    assist.timeoutSec = 0.5;
+    assist.holdSec = 0.1;
+    assist.gripPercent = 10.0;
+    EXPECT_DOUBLE_EQ(assistMoveCueSec(limits, assist, 4.0), 4.0);
+}
+
 TEST(TherapySession, AssistAsNeededClosesOnlyAtItsTimeoutAndCreditsTheAssist) {
     // Decisions carry steady-clock time stamps; the assist's timeout runs on its cue's stream
     // clock. Mixing the two closed the hand 0.08 s into every move cue and credited the patient.

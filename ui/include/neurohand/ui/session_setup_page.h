@@ -51,6 +51,13 @@ public:
         int runsPerSession = 1; ///< the plan's runs per session
         int minutesPerRun = 10;
         int trials = 0; ///< trials of one run (minutes / trial length)
+        /// The same run in assist as needed, whose move cues are longer (the patient's attempt,
+        /// the assisted close and its hold); 0 = as `trials`.
+        int assistTrials = 0;
+        /// The trials of one run in `mode`.
+        [[nodiscard]] int trialsIn(TherapyMode mode) const noexcept {
+            return mode == TherapyMode::AssistAsNeeded && assistTrials > 0 ? assistTrials : trials;
+        }
     };
     void setPlanProposal(const std::optional<PlanProposal>& proposal);
 

@@ -31,6 +31,13 @@
 
 namespace neurohand::engine::session {
 
+/// The move cue of an assist-as-needed session with the hand's `limits`: the patient's own
+/// attempt (the assist's timeout), then the assisted close and its hold, so that the hand
+/// completes the movement within the cue it belongs to; never shorter than `cueSec`, rounded up
+/// to 0.1 s. The session and the GUI's run plan use this one rule.
+[[nodiscard]] double assistMoveCueSec(const exo::HandLimits& limits,
+                                      const exo::AssistAsNeededMode::Config& assist, double cueSec);
+
 /// What one session does, chosen before it starts.
 struct SessionPlan {
     SessionStartRecord record; ///< patient, therapist, devices and notes for the records
