@@ -988,6 +988,7 @@ TEST(TherapySession, AssistAsNeededMoveCuesHoldTheAttemptTheCloseAndTheHold) {
     EXPECT_DOUBLE_EQ(cue, std::ceil((5.0 + close + 2.0) * 10.0) / 10.0);
     EXPECT_GE(cue, 5.0 + close + 2.0);
     EXPECT_LT(cue, 5.0 + close + 2.0 + 0.1 + 1e-9);
+    EXPECT_DOUBLE_EQ(cue, 10.4); // the figure docs/user-guide.md gives for the default range
     // Never shorter than the plain cue.
     assist.timeoutSec = 0.5;
     assist.holdSec = 0.1;
