@@ -24,6 +24,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <thread>
 
 using namespace neurohand::engine;
@@ -53,6 +54,25 @@ protected:
         return parts;
     }
 
+    /// The copy loaded (kept in m_loaded) and written once at `target` with training.written =
+    /// "first": the bundle an overwrite then replaces. Its parts, for the next write; nothing
+    /// when either step failed.
+    [[nodiscard]] std::optional<BundleParts> writeFirstBundle(const fs::path& target) {
+        auto bundle = ModelBundle::load(m_copy);
+        if (!bundle) {
+            ADD_FAILURE() << bundle.error().detail;
+            return std::nullopt;
+        }
+        m_loaded.emplace(std::move(*bundle));
+        BundleParts parts = partsOf(*m_loaded);
+        parts.info.training["written"] = "first";
+        if (auto written = writeBundle(target, parts); !written) {
+            ADD_FAILURE() << written.error().detail;
+            return std::nullopt;
+        }
+        return parts;
+    }
+
     void expectRefused(const std::string& part, const std::string& words) {
         auto bundle = ModelBundle::load(m_copy);
         ASSERT_FALSE(bundle) << "a damaged bundle was accepted";
@@ -62,6 +82,7 @@ protected:
     }
 
     fs::path m_dir;
+    std::optional<ModelBundle> m_loaded; ///< the bundle writeFirstBundle()'s parts point into
     fs::path m_copy;
 };
 
@@ -152,12 +173,10 @@ TEST_F(BundleTest, WritingIsAtomic) {
 }
 
 TEST_F(BundleTest, OverwritingIsOneStepAndAKillAtAnyMomentLeavesAWholeBundle) {
-    auto bundle = ModelBundle::load(m_copy);
-    ASSERT_TRUE(bundle) << bundle.error().detail;
-    BundleParts parts = partsOf(*bundle);
     const fs::path target = m_dir / "calibrated";
-    parts.info.training["written"] = "first";
-    ASSERT_TRUE(writeBundle(target, parts));
+    auto first = writeFirstBundle(target);
+    ASSERT_TRUE(first);
+    BundleParts parts = *first;
     parts.info.training["written"] = "second";
     ASSERT_TRUE(writeBundle(target, parts, true));
     auto replaced = ModelBundle::load(target);
@@ -238,12 +257,10 @@ bool refuseRenameExchange() {
 }
 
 TEST_F(BundleTest, WithoutTheExchangeOverwritingStillReplacesTheBundleAndLeavesNothingBehind) {
-    auto bundle = ModelBundle::load(m_copy);
-    ASSERT_TRUE(bundle) << bundle.error().detail;
-    BundleParts parts = partsOf(*bundle);
     const fs::path target = m_dir / "calibrated";
-    parts.info.training["written"] = "first";
-    ASSERT_TRUE(writeBundle(target, parts));
+    auto first = writeFirstBundle(target);
+    ASSERT_TRUE(first);
+    BundleParts parts = *first;
     // In a child, so that the filter stays there: exit 0 when the overwrite succeeded on the
     // fallback path, 2 when the filter could not be installed, 3 when it let the exchange by.
     const pid_t child = ::fork();
