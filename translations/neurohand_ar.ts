@@ -9,7 +9,7 @@
     </message>
     <message>
         <source>Simulated EPOC+ (demo)</source>
-        <translation>جهاز EPOC+ مُحاكى (عرض تجريبي)</translation>
+        <translation>جهاز EPOC+‎ مُحاكى (عرض تجريبي)</translation>
     </message>
     <message>
         <source>%1 (USB dongle)</source>
@@ -262,6 +262,10 @@
     <message>
         <source>None of the patient&apos;s calibrations can be used: the default model decodes. Calibrate again when there is time.</source>
         <translation>لا يمكن استخدام أيٍّ من معايرات المريض: يُستخدم النموذج الافتراضي لفك الترميز. أعد المعايرة عندما يتوفر الوقت.</translation>
+    </message>
+    <message>
+        <source>STOP pressed</source>
+        <translation>ضُغط زر التوقف</translation>
     </message>
 </context>
 <context>
@@ -728,16 +732,16 @@
         <translation>الخطة منذ %1: %2 جلسات في الأسبوع، %3 جولات مدة كل منها %4 دقيقة، %5 جلسة في البرنامج.</translation>
     </message>
     <message>
-        <source>Delivered: %1 sessions, %2 runs, %3 min of practice.</source>
-        <translation>المُنجَز: %1 جلسات، %2 جولات، %3 دقيقة من التمرين.</translation>
-    </message>
-    <message>
-        <source>Due by today under the plan: %1 sessions, %2 runs, %3 min.</source>
-        <translation>المستحق حتى اليوم وفق الخطة: %1 جلسات، %2 جولات، %3 دقيقة.</translation>
-    </message>
-    <message>
         <source>Hand closures driven by the patient: %1; by the assist or the device: %2.</source>
         <translation>إغلاقات اليد بقيادة المريض: %1؛ بالمساعدة أو الجهاز: %2.</translation>
+    </message>
+    <message>
+        <source>Delivered: sessions %1, runs %2, practice %3 min.</source>
+        <translation>المُنجَز: الجلسات %1، الجولات %2، التمرين %3 دقيقة.</translation>
+    </message>
+    <message>
+        <source>Due by today under the plan: sessions %1, runs %2, %3 min.</source>
+        <translation>المستحق حتى اليوم وفق الخطة: الجلسات %1، الجولات %2، %3 دقيقة.</translation>
     </message>
 </context>
 <context>
@@ -1582,7 +1586,7 @@
     </message>
     <message>
         <source>Assist as needed</source>
-        <translation>مساعدة عند الحاجة</translation>
+        <translation>مساعدة حسب الحاجة</translation>
     </message>
     <message>
         <source>the station&apos;s model, re-fitted to this patient</source>
@@ -1762,7 +1766,7 @@
     </message>
     <message>
         <source>Stored before version 6 of the records: an assist-as-needed session shows as Active BCI.</source>
-        <translation>حُفظت قبل الإصدار ٦ من السجلات: تظهر جلسة المساعدة عند الحاجة على أنها واجهة دماغية نشطة.</translation>
+        <translation>حُفظت قبل الإصدار ٦ من السجلات: تظهر جلسة المساعدة حسب الحاجة على أنها واجهة دماغية نشطة.</translation>
     </message>
     <message>
         <source>Move cues %1, rest cues %2; decoder accuracy %3</source>
@@ -1936,7 +1940,7 @@
     </message>
     <message>
         <source>assist as needed: %1 min</source>
-        <translation>مساعدة عند الحاجة: %1 دقيقة</translation>
+        <translation>مساعدة حسب الحاجة: %1 دقيقة</translation>
     </message>
     <message>
         <source>Patient-driven success per session (95 % CI)</source>
@@ -2337,7 +2341,7 @@
     </message>
     <message>
         <source>No headset found: plug in the EPOC+ dongle or use the simulated headset</source>
-        <translation>لم يُعثر على جهاز EEG: صِل مستقبِل EPOC+ أو استخدم جهاز EEG المُحاكى</translation>
+        <translation>لم يُعثر على جهاز EEG: صِل مستقبِل EPOC+‎ أو استخدم جهاز EEG المُحاكى</translation>
     </message>
     <message>
         <source>No serial port found: connect the exoskeleton by USB, or use the simulated hand.</source>

@@ -237,7 +237,7 @@
     <message>
         <source>Decision: %1, movement intent %2 %</source>
         <extracomment>%1 &quot;move&quot; or &quot;rest&quot;, %2 how sure the decoder is of a movement, in percent</extracomment>
-        <translation>Entscheidung: %1, Bewegungsabsicht %2 %</translation>
+        <translation>Entscheidung: %1, Bewegungsabsicht %2 %</translation>
     </message>
     <message>
         <source>Decision: rest, the first %1 s after each cue are not used</source>
@@ -262,6 +262,10 @@
     <message>
         <source>None of the patient&apos;s calibrations can be used: the default model decodes. Calibrate again when there is time.</source>
         <translation>Keine Kalibrierung des Patienten kann verwendet werden: Das Standardmodell dekodiert. Kalibrieren Sie erneut, wenn Zeit ist.</translation>
+    </message>
+    <message>
+        <source>STOP pressed</source>
+        <translation>STOPP gedrückt</translation>
     </message>
 </context>
 <context>
@@ -665,11 +669,11 @@
     </message>
     <message>
         <source>Runs per session</source>
-        <translation>Durchgänge pro Sitzung</translation>
+        <translation>Durchläufe pro Sitzung</translation>
     </message>
     <message>
         <source>Minutes per run</source>
-        <translation>Minuten pro Durchgang</translation>
+        <translation>Minuten pro Durchlauf</translation>
     </message>
     <message>
         <source>Sessions in the course</source>
@@ -717,19 +721,19 @@
     </message>
     <message>
         <source>Plan from %1: %2 sessions per week, %3 runs of %4 min each, %5 sessions in the course.</source>
-        <translation>Plan ab %1: %2 Sitzungen pro Woche, %3 Durchgänge zu je %4 min, %5 Sitzungen im Kurs.</translation>
-    </message>
-    <message>
-        <source>Delivered: %1 sessions, %2 runs, %3 min of practice.</source>
-        <translation>Geleistet: %1 Sitzungen, %2 Durchgänge, %3 min Übung.</translation>
-    </message>
-    <message>
-        <source>Due by today under the plan: %1 sessions, %2 runs, %3 min.</source>
-        <translation>Laut Plan bis heute fällig: %1 Sitzungen, %2 Durchgänge, %3 min.</translation>
+        <translation>Plan ab %1: %2 Sitzungen pro Woche, %3 Durchläufe zu je %4 min, %5 Sitzungen im Kurs.</translation>
     </message>
     <message>
         <source>Hand closures driven by the patient: %1; by the assist or the device: %2.</source>
         <translation>Handschlüsse durch den Patienten: %1; durch Assistenz oder Gerät: %2.</translation>
+    </message>
+    <message>
+        <source>Delivered: sessions %1, runs %2, practice %3 min.</source>
+        <translation>Geleistet: Sitzungen %1, Durchläufe %2, Übung %3 min.</translation>
+    </message>
+    <message>
+        <source>Due by today under the plan: sessions %1, runs %2, %3 min.</source>
+        <translation>Laut Plan bis heute fällig: Sitzungen %1, Durchläufe %2, %3 min.</translation>
     </message>
 </context>
 <context>
@@ -1574,7 +1578,7 @@
     </message>
     <message>
         <source>Assist as needed</source>
-        <translation>Unterstützung bei Bedarf</translation>
+        <translation>Hilfe bei Bedarf</translation>
     </message>
     <message>
         <source>the station&apos;s model, re-fitted to this patient</source>
@@ -1750,7 +1754,7 @@
     </message>
     <message>
         <source>Stored before version 6 of the records: an assist-as-needed session shows as Active BCI.</source>
-        <translation>Vor Version 6 der Akten gespeichert: eine Sitzung mit Unterstützung bei Bedarf erscheint als aktive BCI.</translation>
+        <translation>Vor Version 6 der Akten gespeichert: eine Sitzung mit Hilfe bei Bedarf erscheint als aktive BCI.</translation>
     </message>
     <message>
         <source>Move cues %1, rest cues %2; decoder accuracy %3</source>
@@ -1912,7 +1916,7 @@
     </message>
     <message>
         <source>assist as needed: %1 min</source>
-        <translation>Unterstützung bei Bedarf: %1 min</translation>
+        <translation>Hilfe bei Bedarf: %1 min</translation>
     </message>
     <message>
         <source>Patient-driven success per session (95 % CI)</source>
@@ -1991,11 +1995,11 @@
     </message>
     <message>
         <source>Plan: %1 runs of %2 min a session; today&apos;s are done (this is run %3).</source>
-        <translation>Plan: %1 Durchgänge zu %2 min je Sitzung; die heutigen sind erledigt (dies ist Durchgang %3).</translation>
+        <translation>Plan: %1 Durchläufe zu %2 min je Sitzung; die heutigen sind erledigt (dies ist Durchlauf %3).</translation>
     </message>
     <message>
         <source>Plan: run %1 of %2 today, %3 min (%4 trials).</source>
-        <translation>Plan: Durchgang %1 von %2 heute, %3 min (%4 Versuche).</translation>
+        <translation>Plan: Durchlauf %1 von %2 heute, %3 min (%4 Durchgänge).</translation>
     </message>
     <message>
         <source>Why it cannot be used: %1</source>

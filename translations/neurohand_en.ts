@@ -263,6 +263,10 @@
         <source>None of the patient&apos;s calibrations can be used: the default model decodes. Calibrate again when there is time.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>STOP pressed</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>neurohand::app::Workstation</name>
@@ -720,15 +724,15 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Delivered: %1 sessions, %2 runs, %3 min of practice.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Due by today under the plan: %1 sessions, %2 runs, %3 min.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Hand closures driven by the patient: %1; by the assist or the device: %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Delivered: sessions %1, runs %2, practice %3 min.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Due by today under the plan: sessions %1, runs %2, %3 min.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -707,10 +707,12 @@ void SessionController::onEnded(const es::SessionOutcome& o) {
     summary.mode = m_setup.mode;
     summary.interrupted = o.interrupted;
     summary.notStarted = o.cause == es::NoticeKind::StartFailed;
+    // The engine's reasons are for the log; STOP is said in the therapist's language.
     summary.interruptReason =
-        o.cause ? QStringLiteral("%1 (%2)").arg(
-                      o.reason, noticeText(es::SessionNotice{*o.cause, 0, {}, false}))
-                : o.reason;
+        o.stopPressed ? tr("STOP pressed")
+        : o.cause     ? QStringLiteral("%1 (%2)").arg(
+                            o.reason, noticeText(es::SessionNotice{*o.cause, 0, {}, false}))
+                  : o.reason;
     summary.trials = static_cast<int>(o.results.size());
     summary.cues = cueResultsOf(o.results, m_setup.mode);
     summary.patientId = m_patient.id;

@@ -260,9 +260,9 @@ void ClinicalPagesTest::aPlanIsStoredAndTheDoseIsShown() {
              qPrintable(child<QLabel>(page, "clinical.planSummary")->text()));
     // Two weeks of a 3-a-week plan are due: 6 sessions of 2 runs of 10 min; none delivered.
     const QString dose = child<QLabel>(page, "clinical.dose")->text();
-    QVERIFY2(dose.contains(QStringLiteral("Delivered: 0 sessions, 0 runs, 0 min")),
+    QVERIFY2(dose.contains(QStringLiteral("Delivered: sessions 0, runs 0, practice 0 min")),
              qPrintable(dose));
-    QVERIFY2(dose.contains(QStringLiteral("6 sessions, 12 runs, 120 min")), qPrintable(dose));
+    QVERIFY2(dose.contains(QStringLiteral("sessions 6, runs 12, 120 min")), qPrintable(dose));
     neurohand::test::keepScreenshot(page.grab().toImage(), QStringLiteral("clinical_plan"));
 }
 

@@ -24,6 +24,7 @@
 #include <QListWidget>
 #include <QPushButton>
 #include <QRegularExpression>
+#include <QScopeGuard>
 #include <QSet>
 #include <QSettings>
 #include <QSignalSpy>
@@ -448,6 +449,22 @@ void RecordsReportsTest::recordsShowTheTrialsAndCalibrationsOfTheSelectedSession
     auto* tabs = page->findChild<QTabWidget*>(QStringLiteral("records.detailTabs"));
     tabs->setCurrentIndex(1);
     keepScreenshots(window, QStringLiteral("records_calibrations"));
+    tabs->setCurrentIndex(0);
+
+    // In German (the longest words) the page with a session shown stays on the 1024-px screen:
+    // the session's line made the window 1073 px wide (an outside audit).
+    QTranslator german;
+    QVERIFY(german.load(QStringLiteral("neurohand_de"), QStringLiteral(":/i18n")));
+    QCoreApplication::installTranslator(&german);
+    const auto english = qScopeGuard([&german] { QCoreApplication::removeTranslator(&german); });
+    window.resize(1024, 600);
+    QTest::qWait(300); // the page reads its session again in German, and the layouts settle
+    QVERIFY2(title->text().contains(QStringLiteral("ohne Entscheidung")),
+             qPrintable(title->text()));
+    QVERIFY2(window.minimumSizeHint().width() <= 1024,
+             qPrintable(QString::number(window.minimumSizeHint().width())));
+    QCOMPARE(window.width(), 1024);
+    keepScreenshots(window, QStringLiteral("records_trials_de"));
 }
 
 void RecordsReportsTest::recordsSayWhenAPatientHasNoSessions() {
@@ -512,8 +529,10 @@ void RecordsReportsTest::reportsPlotEachSessionWithItsInterval() {
     // The active session, its hand closures not recorded (as stored before schema 6): taken from
     // its decisions, 2 of 3 move cues and 2 of 3 rest cues, balanced 67 %; the decoder's 5 of 8
     // decided trials over both sessions: Wilson 95 % interval 30.6–86.3 %.
-    QVERIFY2(summary->text().startsWith(QStringLiteral("P-001: 2 sessions, 9 trials, balanced "
-                                                       "success 67 % (95 % CI ")),
+    // The code in a first-strong isolate: an Arabic line that began with it read left to right.
+    QVERIFY2(summary->text().startsWith(
+                 QStringLiteral("\u2068P-001\u2069: 2 sessions, 9 trials, balanced "
+                                "success 67 % (95 % CI ")),
              qPrintable(summary->text()));
     QVERIFY2(summary->text().endsWith(QStringLiteral("decoder accuracy 63 % (95 % CI 31–86 %)")),
              qPrintable(summary->text()));

@@ -473,6 +473,7 @@ void ClinicalPage::retranslate() {
     m_scale->setMinimumWidth(0);
     m_scale->setMinimumWidth(m_scale->sizeHint().width());
     m_saveOutcome->setText(tr("Add assessment"));
+    keepWordWidth(m_saveOutcome, 24); // the total beside it wraps instead (German was cut)
     m_planStartLabel->setText(tr("Starts on"));
     m_perWeekLabel->setText(tr("Sessions per week"));
     m_runsLabel->setText(tr("Runs per session"));
@@ -736,12 +737,14 @@ void ClinicalPage::showReport() {
         m_minutes->setValue(plan.minutesPerRun);
         m_totalSessions->setValue(plan.totalSessions);
     }
-    QString doseText = tr("Delivered: %1 sessions, %2 runs, %3 min of practice.")
+    // Counts as label and value: "1 sessions" read wrong in every language, and Arabic has six
+    // plural forms.
+    QString doseText = tr("Delivered: sessions %1, runs %2, practice %3 min.")
                            .arg(locale.toString(dose.therapySessions), locale.toString(dose.runs),
                                 locale.toString(dose.practiceMinutes, 'f', 0));
     if (dose.planned) {
         doseText +=
-            QLatin1Char('\n') + tr("Due by today under the plan: %1 sessions, %2 runs, %3 min.")
+            QLatin1Char('\n') + tr("Due by today under the plan: sessions %1, runs %2, %3 min.")
                                     .arg(locale.toString(dose.plannedSessions),
                                          locale.toString(dose.plannedRuns),
                                          locale.toString(dose.plannedMinutes, 'f', 0));

@@ -174,6 +174,8 @@ RecordsPage::RecordsPage(QWidget* parent)
     QFont detailFont = m_detailTitle->font();
     detailFont.setBold(true);
     m_detailTitle->setFont(detailFont);
+    // The session's line wraps: in German it made the page, and the window, 1073 px wide.
+    m_detailTitle->setWordWrap(true);
     detailsLayout->addWidget(m_detailTitle);
     m_detailNotes = new QLabel(details);
     m_detailNotes->setObjectName(QStringLiteral("records.detailNotes"));

@@ -302,7 +302,7 @@ void ReportsPage::showReport() {
         m_body->setCurrentWidget(m_empty);
         return;
     }
-    const QString code = m_patient->fields.code;
+    const QString code = isolated(m_patient->fields.code); // its own direction in Arabic
     if (!m_report) {
         m_summary->setText(tr("Progress of %1").arg(code));
         m_empty->setText(tr("Reading the progress of %1…").arg(code));

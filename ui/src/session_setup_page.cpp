@@ -493,7 +493,7 @@ void SessionSetupPage::retranslate() {
     m_patientLine->setText(
         m_hasPatient ? tr("Patient %1: %2, born %3, affected hand: %4")
                            .arg(isolated(m_patient.fields.code), isolated(m_patient.fields.name))
-                           .arg(m_patient.fields.birthYear)
+                           .arg(plotLocale().toString(m_patient.fields.birthYear))
                            .arg(affectedHandName(m_patient.fields.affectedHand))
                      : tr("No patient chosen"));
     m_sourceLabel->setText(tr("Headset"));
