@@ -9,7 +9,7 @@
     </message>
     <message>
         <source>Simulated EPOC+ (demo)</source>
-        <translation>جهاز EPOC+‎ مُحاكى (عرض تجريبي)</translation>
+        <translation>جهاز ‪EPOC+‬ مُحاكى (عرض تجريبي)</translation>
     </message>
     <message>
         <source>%1 (USB dongle)</source>
@@ -2341,7 +2341,7 @@
     </message>
     <message>
         <source>No headset found: plug in the EPOC+ dongle or use the simulated headset</source>
-        <translation>لم يُعثر على جهاز EEG: صِل مستقبِل EPOC+‎ أو استخدم جهاز EEG المُحاكى</translation>
+        <translation>لم يُعثر على جهاز EEG: صِل مستقبِل ‪EPOC+‬ أو استخدم جهاز EEG المُحاكى</translation>
     </message>
     <message>
         <source>No serial port found: connect the exoskeleton by USB, or use the simulated hand.</source>

@@ -26,6 +26,7 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QRegularExpression>
+#include <QScopeGuard>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTabWidget>
@@ -63,6 +64,7 @@ private Q_SLOTS:
     void cleanup();
     void fuglMeyerOutsideItsRangeIsRefusedNamingTheField();
     void inArabicEveryScaleNameShowsWholeAndTheDateIsInArabic();
+    void inGermanAddAssessmentShowsItsWholeWordWithEveryScale();
     void anAssessmentIsStoredAndListedWithItsTotal();
     void aPlanIsStoredAndTheDoseIsShown();
     void anAdverseEventIsRecordedFromTheClinicalPage();
@@ -208,6 +210,34 @@ void ClinicalPagesTest::inArabicEveryScaleNameShowsWholeAndTheDateIsInArabic() {
         QVERIFY2(date.contains(QChar(0x0660 + QDate::currentDate().year() % 10)), qPrintable(date));
         QVERIFY2(!date.contains(QRegularExpression(QStringLiteral("[A-Za-z]"))), qPrintable(date));
         page.grab().save(QDir::temp().filePath(QStringLiteral("clinical_ar.png")));
+    }
+}
+
+void ClinicalPagesTest::inGermanAddAssessmentShowsItsWholeWordWithEveryScale() {
+    // An outside audit saw "ewertung hinzufüge" (and "tung hinzu" with Box and Block): the
+    // button was squeezed below its word and its 20-px padding.
+    QTranslator german;
+    QVERIFY(german.load(QStringLiteral("neurohand_de"), QStringLiteral(":/i18n")));
+    QCoreApplication::installTranslator(&german);
+    const auto english = qScopeGuard([&german] { QCoreApplication::removeTranslator(&german); });
+    ui::ClinicalPage page;
+    QSignalSpy reloaded(&page, &ui::ClinicalPage::reloaded);
+    QVERIFY(showRecordOf(page, reloaded));
+    QVERIFY(QTest::qWaitForWindowExposed(&page));
+    auto* save = child<QPushButton>(page, "clinical.saveOutcome");
+    QCOMPARE(save->text(), QStringLiteral("Bewertung hinzufügen"));
+    auto* scale = child<QComboBox>(page, "clinical.scale");
+    for (int i = 0; i < scale->count(); ++i) {
+        scale->setCurrentIndex(i);
+        child<QSpinBox>(page, "clinical.item0")->setValue(20); // "Summe: 20 Würfel/min"
+        QTest::qWait(20);
+        // The button's own measure of its word, its padding and its frame.
+        QVERIFY2(save->width() >= save->sizeHint().width(),
+                 qPrintable(QStringLiteral("%1: %2 px, needs %3")
+                                .arg(scale->currentText())
+                                .arg(save->width())
+                                .arg(save->sizeHint().width())));
+        QVERIFY(page.width() <= 854);
     }
 }
 

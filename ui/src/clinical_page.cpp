@@ -473,7 +473,7 @@ void ClinicalPage::retranslate() {
     m_scale->setMinimumWidth(0);
     m_scale->setMinimumWidth(m_scale->sizeHint().width());
     m_saveOutcome->setText(tr("Add assessment"));
-    keepWordWidth(m_saveOutcome, 24); // the total beside it wraps instead (German was cut)
+    keepWordWidth(m_saveOutcome, 48); // its 20-px padding on each side; the total wraps instead
     m_planStartLabel->setText(tr("Starts on"));
     m_perWeekLabel->setText(tr("Sessions per week"));
     m_runsLabel->setText(tr("Runs per session"));
