@@ -928,6 +928,10 @@
         <source>STOP</source>
         <translation>توقف</translation>
     </message>
+    <message>
+        <source>The motors are off: the hand moves once they are switched on.</source>
+        <translation>المحركات متوقفة: تتحرك اليد بعد تشغيلها.</translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::LiveSessionPage</name>

@@ -237,7 +237,7 @@
     <message>
         <source>Decision: %1, movement intent %2 %</source>
         <extracomment>%1 &quot;move&quot; or &quot;rest&quot;, %2 how sure the decoder is of a movement, in percent</extracomment>
-        <translation>Entscheidung: %1, Bewegungsabsicht %2 %</translation>
+        <translation>Entscheidung: %1, Bewegungsabsicht %2&#xa0;%</translation>
     </message>
     <message>
         <source>Decision: rest, the first %1 s after each cue are not used</source>
@@ -919,6 +919,10 @@
     <message>
         <source>STOP</source>
         <translation>STOPP</translation>
+    </message>
+    <message>
+        <source>The motors are off: the hand moves once they are switched on.</source>
+        <translation>Die Motoren sind aus: Die Hand bewegt sich erst, wenn sie eingeschaltet sind.</translation>
     </message>
 </context>
 <context>

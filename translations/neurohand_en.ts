@@ -920,6 +920,10 @@
         <source>STOP</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>The motors are off: the hand moves once they are switched on.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::LiveSessionPage</name>

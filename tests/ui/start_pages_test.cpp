@@ -882,6 +882,15 @@ void StartPagesTest::firstRunDevicesTestTheHandAndFinish() {
     QCOMPARE(test.count(), 1);
     QCOMPARE(test.at(0).at(0).toString(), QStringLiteral("/dev/ttyACM0"));
     QVERIFY(page.isTesting());
+    // While the test waits for the switch-on, the page does not say the hand is moving (an
+    // outside audit saw "closes and opens" over the prompt that said the motors were off).
+    QSignalSpy switchedOn(&page, &FirstRunPage::handOpenConfirmed);
+    page.askHandOpen();
+    QCOMPARE(result->text(),
+             QStringLiteral("The motors are off: the hand moves once they are switched on."));
+    click(child<QPushButton>(page, "firstRunDevices.hand.confirm"));
+    QCOMPARE(switchedOn.count(), 1);
+    QCOMPARE(result->text(), QStringLiteral("The hand closes and opens slowly once…"));
     // While the hand moves, the test's button is its STOP (one movement at a time).
     QSignalSpy stop(&page, &FirstRunPage::stopHandTestRequested);
     QVERIFY(testButton->isEnabled());

@@ -72,6 +72,10 @@ FirstRunPage::FirstRunPage(QWidget* parent)
     layout->addWidget(m_handBar);
     connect(m_handBar, &HandSafetyBar::confirmed, this, [this] {
         m_handBar->clear();
+        if (m_testState == TestState::AwaitingSwitchOn) {
+            m_testState = TestState::Running; // the motors go on now, and the hand moves
+            retranslate();
+        }
         Q_EMIT handOpenConfirmed();
     });
 
@@ -214,6 +218,10 @@ void FirstRunPage::retranslate() {
         m_testResult->setStyleSheet({});
         m_testResult->setText(tr("Not tested yet"));
         break;
+    case TestState::AwaitingSwitchOn:
+        m_testResult->setStyleSheet({});
+        m_testResult->setText(tr("The motors are off: the hand moves once they are switched on."));
+        break;
     case TestState::Running:
         m_testResult->setStyleSheet({});
         m_testResult->setText(tr("The hand closes and opens slowly once…"));
@@ -233,6 +241,9 @@ void FirstRunPage::retranslate() {
 }
 
 void FirstRunPage::askHandOpen() {
+    // Not "the hand closes": nothing moves until the therapist has switched the motors on.
+    m_testState = TestState::AwaitingSwitchOn;
+    retranslate();
     m_handBar->showPrompt(
         tr("The hand's motors are off. Check that the hand (or the patient's hand "
            "in it) is open and relaxed before they are switched on."),

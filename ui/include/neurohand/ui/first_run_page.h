@@ -63,7 +63,9 @@ private:
 
     QString m_administrator;
     bool m_testing = false;
-    enum class TestState { NotRun, Running, Passed, Failed };
+    /// AwaitingSwitchOn: the test waits for the therapist to confirm the hand is open; the
+    /// motors are off and nothing moves yet.
+    enum class TestState { NotRun, AwaitingSwitchOn, Running, Passed, Failed };
     TestState m_testState = TestState::NotRun;
     QString m_testText;
     QString m_testedPort;
