@@ -578,14 +578,8 @@ void Workstation::proposeNextRun() {
     // Assist as needed lengthens its move cues by the hand's close (engine::session's rule).
     // The hand's limits are known only once it is connected: the plan counts with the
     // firmware's defaults (the simulated hand's, and a board's until its range is set).
-    engine::exo::HandLimits defaults;
-    const engine::exo::FirmwareConfig firmware;
-    for (std::size_t i = 0; i < defaults.fingers.size(); ++i) {
-        defaults.fingers[i] = firmware.limits[i];
-    }
-    defaults.speedCapDps = firmware.speedCapDps;
-    defaults.relaxSpeedDps = firmware.relaxSpeedDps;
-    defaults.accelerationDps2 = firmware.accelerationDps2;
+    const auto defaults =
+        engine::exo::HandLimits::fromDeviceInfo(engine::exo::infoOf(engine::exo::FirmwareConfig{}));
     const double assistCueSec =
         (engine::session::assistMoveCueSec(defaults, m_options.session.assist, cueSec) + cueSec) /
         2.0; // move and rest cues alternate in number

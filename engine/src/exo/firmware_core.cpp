@@ -642,20 +642,25 @@ DeviceStatus FirmwareCore::status(std::uint32_t nowMs) const noexcept {
     return s;
 }
 
-DeviceInfo FirmwareCore::info() const noexcept {
+DeviceInfo infoOf(const FirmwareConfig& config) noexcept {
     DeviceInfo d;
     d.protocolVersion = kProtocolVersion;
     d.firmwareVersion = kFirmwareVersion;
     d.fingerCount = kFingerCount;
-    d.limits = m_config.limits;
-    d.speedCapDps = m_config.speedCapDps;
-    d.relaxSpeedDps = m_config.relaxSpeedDps;
-    d.accelerationDps2 = m_config.accelerationDps2;
-    d.heartbeatTimeoutMs = m_config.heartbeatTimeoutMs;
+    d.limits = config.limits;
+    d.speedCapDps = config.speedCapDps;
+    d.relaxSpeedDps = config.relaxSpeedDps;
+    d.accelerationDps2 = config.accelerationDps2;
+    d.heartbeatTimeoutMs = config.heartbeatTimeoutMs;
+    d.feedbackMask = config.feedbackMask;
+    d.brownOutMv = config.brownOutMv;
+    return d;
+}
+
+DeviceInfo FirmwareCore::info() const noexcept {
+    DeviceInfo d = infoOf(m_config);
     d.boot = m_boot;
     d.resetCause = m_resetCause;
-    d.feedbackMask = m_config.feedbackMask;
-    d.brownOutMv = m_config.brownOutMv;
     return d;
 }
 

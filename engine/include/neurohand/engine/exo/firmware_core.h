@@ -65,6 +65,11 @@ struct FirmwareConfig {
 /// kMinBrownOutMv ≤ brownOutMv ≤ kMaxBrownOutMv, feedbackMask within the five fingers.
 [[nodiscard]] bool isValidConfig(const FirmwareConfig& config) noexcept;
 
+/// The INFO a board running `config` reports, without its boot fields (boot, reset cause):
+/// FirmwareCore::info() adds those. The host reads the hand's limits from it
+/// (HandLimits::fromDeviceInfo) before a board has answered, e.g. for the firmware's defaults.
+[[nodiscard]] DeviceInfo infoOf(const FirmwareConfig& config) noexcept;
+
 /// The firmware: protocol handling, targets, limits, speed ramp, heartbeat watchdog, e-stop,
 /// fault hooks. Time is a millisecond counter supplied by the caller (millis() on the board, a
 /// steady clock on the host); it may wrap.
