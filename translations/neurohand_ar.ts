@@ -267,6 +267,10 @@
         <source>STOP pressed</source>
         <translation>ضُغط زر التوقف</translation>
     </message>
+    <message>
+        <source>ended at the calibration</source>
+        <translation>أُنهيت عند المعايرة</translation>
+    </message>
 </context>
 <context>
     <name>neurohand::app::Workstation</name>
@@ -487,6 +491,14 @@
     <message>
         <source>Decoder: fitted to this patient</source>
         <translation>المفكك: مُكيَّف لهذا المريض</translation>
+    </message>
+    <message>
+        <source>Skip: therapy with the current model</source>
+        <translation>تخطٍّ: العلاج بالنموذج الحالي</translation>
+    </message>
+    <message>
+        <source>End session</source>
+        <translation>إنهاء الجلسة</translation>
     </message>
 </context>
 <context>

@@ -267,6 +267,10 @@
         <source>STOP pressed</source>
         <translation>STOPP gedrückt</translation>
     </message>
+    <message>
+        <source>ended at the calibration</source>
+        <translation>bei der Kalibrierung beendet</translation>
+    </message>
 </context>
 <context>
     <name>neurohand::app::Workstation</name>
@@ -479,6 +483,14 @@
     <message>
         <source>Decoder: fitted to this patient</source>
         <translation>Decoder: an diesen Patienten angepasst</translation>
+    </message>
+    <message>
+        <source>Skip: therapy with the current model</source>
+        <translation>Überspringen: Therapie mit dem aktuellen Modell</translation>
+    </message>
+    <message>
+        <source>End session</source>
+        <translation>Sitzung beenden</translation>
     </message>
 </context>
 <context>

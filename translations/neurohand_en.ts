@@ -267,6 +267,10 @@
         <source>STOP pressed</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>ended at the calibration</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>neurohand::app::Workstation</name>
@@ -478,6 +482,14 @@
     </message>
     <message>
         <source>Decoder: fitted to this patient</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Skip: therapy with the current model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>End session</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -142,6 +142,13 @@ SessionController::SessionController(Views views, db::DatabaseWorker* records,
                 m_views.calibration->showReady(m_setup.calibrationTrialsPerClass);
             }
         });
+        connect(page, &ui::CalibrationPage::skipRequested, this, [this] {
+            if (auto* s = session()) {
+                s->skipCalibration();
+            }
+        });
+        connect(page, &ui::CalibrationPage::endRequested, this,
+                [this] { end(tr("ended at the calibration")); });
         const auto finish = [this](es::CalibrationChoice choice) {
             if (auto* s = session()) {
                 s->finishCalibration(choice);

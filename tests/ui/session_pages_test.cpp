@@ -206,6 +206,7 @@ private Q_SLOTS:
     void electrodeCheckLegendNamesTheColoursInWords();
 
     void calibrationReadyExplainsTheTrialsAndStarts();
+    void calibrationReadyAndErrorOfferSkipAndEndSession();
     void calibrationRunningShowsCueCountdownAndProgress();
     void calibrationFittingShowsABusyIndicator();
     void calibrationResultComparesWithTheDefaultModel();
@@ -375,6 +376,41 @@ void SessionPagesTest::calibrationReadyExplainsTheTrialsAndStarts() {
              QStringLiteral("15 trials of each: rest and imagine closing the hand."));
     QTest::mouseClick(child<QPushButton>(page, "calibration.start"), Qt::LeftButton);
     QCOMPARE(start.count(), 1);
+}
+
+void SessionPagesTest::calibrationReadyAndErrorOfferSkipAndEndSession() {
+    CalibrationPage page;
+    page.resize(1000, 560);
+    page.show();
+    QSignalSpy skip(&page, &CalibrationPage::skipRequested);
+    QSignalSpy end(&page, &CalibrationPage::endRequested);
+    auto* states = child<QStackedWidget>(page, "calibration.states");
+    // A cancelled calibration comes back to Ready, and a failed one shows Error: from both the
+    // therapist can go on without calibrating, or end the session, without pressing STOP.
+    const auto clickIn = [&](const QString& name) {
+        auto* button = states->currentWidget()->findChild<QPushButton*>(name);
+        QVERIFY2(button != nullptr, qPrintable(name));
+        QVERIFY(button->isVisible());
+        QVERIFY(button->height() >= 48);
+        QTest::mouseClick(button, Qt::LeftButton);
+    };
+    page.showReady(10);
+    QTest::qWait(0);
+    clickIn(QStringLiteral("calibration.ready.skip"));
+    clickIn(QStringLiteral("calibration.ready.end"));
+    QCOMPARE(skip.count(), 1);
+    QCOMPARE(end.count(), 1);
+    page.showError(QStringLiteral("too few clean trials"));
+    QCOMPARE(states->currentWidget()->objectName(), QStringLiteral("calibration.state.error"));
+    QTest::qWait(0);
+    clickIn(QStringLiteral("calibration.error.skip"));
+    clickIn(QStringLiteral("calibration.error.end"));
+    QCOMPARE(skip.count(), 2);
+    QCOMPARE(end.count(), 2);
+    QCOMPARE(child<QPushButton>(page, "calibration.error.skip")->text(),
+             QStringLiteral("Skip: therapy with the current model"));
+    QCOMPARE(child<QPushButton>(page, "calibration.ready.end")->text(),
+             QStringLiteral("End session"));
 }
 
 void SessionPagesTest::calibrationRunningShowsCueCountdownAndProgress() {

@@ -244,6 +244,14 @@ void WorkflowTest::wholeSessionFromFirstRunToTheReport() {
     QTRY_COMPARE(m_station->session()->step(), SessionController::Step::Calibration);
     QCOMPARE(calibration->state(), neurohand::ui::CalibrationPage::State::Ready);
     keepScreenshot(window, QStringLiteral("en_06_calibration_ready"));
+    // Cancel comes back to the start, where Skip and End session are ways out besides STOP.
+    QVERIFY(click(child<QAbstractButton>(window, "calibration.start")));
+    QTRY_COMPARE(calibration->state(), neurohand::ui::CalibrationPage::State::Running);
+    QVERIFY(click(child<QAbstractButton>(window, "calibration.cancel")));
+    QTRY_COMPARE(calibration->state(), neurohand::ui::CalibrationPage::State::Ready);
+    QVERIFY(child<QAbstractButton>(window, "calibration.ready.skip")->isVisible());
+    QVERIFY(child<QAbstractButton>(window, "calibration.ready.end")->isVisible());
+    QCOMPARE(m_station->session()->step(), SessionController::Step::Calibration);
     QVERIFY(click(child<QAbstractButton>(window, "calibration.start")));
     QTRY_COMPARE(calibration->state(), neurohand::ui::CalibrationPage::State::Running);
     QTest::qWait(4000);
@@ -477,10 +485,10 @@ void WorkflowTest::arabicScreensAreRightToLeft() {
         QTest::qWait(200);
         keepScreenshot(window, QLatin1String(name));
     }
-    // A short session without calibration in Arabic: setup, electrode check, therapy.
+    // A short session in Arabic: setup, electrode check, calibration skipped, therapy.
     QVERIFY(click(child<QAbstractButton>(window, "summary.newSession")));
     auto* calibrate = child<QCheckBox>(window, "setup.calibrate");
-    if (calibrate->isChecked()) {
+    if (!calibrate->isChecked()) {
         QVERIFY(click(calibrate));
     }
     child<QSpinBox>(window, "setup.trials")->setValue(2);
@@ -502,9 +510,14 @@ void WorkflowTest::arabicScreensAreRightToLeft() {
     QTRY_VERIFY_WITH_TIMEOUT(child<QAbstractButton>(window, "electrodes.continue")->isEnabled(),
                              5000);
     QVERIFY(click(child<QAbstractButton>(window, "electrodes.continue")));
+    QTRY_COMPARE_WITH_TIMEOUT(m_station->session()->step(), SessionController::Step::Calibration,
+                              10000);
+    QTest::qWait(200);
+    keepScreenshot(window, QStringLiteral("ar_06_calibration_ready"));
+    QVERIFY(click(child<QAbstractButton>(window, "calibration.ready.skip")));
     QTRY_COMPARE_WITH_TIMEOUT(m_station->session()->step(), SessionController::Step::Therapy,
                               10000);
-    // Without a new calibration the patient's accepted one is in force.
+    // Skipped, the patient's accepted calibration is in force.
     QVERIFY(m_station->session()->activeBundlePath().startsWith(
         m_dir.filePath(QStringLiteral("models/P-0007/"))));
     QTest::qWait(2500);

@@ -95,6 +95,12 @@ void CalibrationPage::retranslate() {
              "the encoder stays as trained."));
     button("calibration.start", tr("Start calibration"));
     button("calibration.cancel", tr("Cancel"));
+    const QString skip = tr("Skip: therapy with the current model");
+    const QString end = tr("End session");
+    button("calibration.ready.skip", skip);
+    button("calibration.error.skip", skip);
+    button("calibration.ready.end", end);
+    button("calibration.error.end", end);
     label("calibration.fittingText",
           tr("Cleaning the signal and fitting the decoder to this patient…"));
     label("calibration.fittingHint", tr("This takes a few seconds. The patient can relax."));
@@ -176,7 +182,21 @@ QWidget* CalibrationPage::makeReady() {
         "QPushButton:pressed { background: #163a5a; }"));
     layout->addWidget(start);
     connect(start, &QPushButton::clicked, this, &CalibrationPage::startRequested);
+    addWayOut(page, layout, QStringLiteral("ready"));
     return page;
+}
+
+void CalibrationPage::addWayOut(QWidget* page, QVBoxLayout* layout, const QString& state) {
+    auto* row = new QHBoxLayout;
+    row->setSpacing(12);
+    auto* end = makeButton(page, QStringLiteral("calibration.%1.end").arg(state));
+    row->addWidget(end);
+    row->addStretch(1);
+    auto* skip = makeButton(page, QStringLiteral("calibration.%1.skip").arg(state));
+    row->addWidget(skip);
+    layout->addLayout(row);
+    connect(end, &QPushButton::clicked, this, &CalibrationPage::endRequested);
+    connect(skip, &QPushButton::clicked, this, &CalibrationPage::skipRequested);
 }
 
 QWidget* CalibrationPage::makeRunning() {
@@ -337,6 +357,7 @@ QWidget* CalibrationPage::makeError() {
     makePrimaryAction(retry);
     layout->addWidget(retry);
     connect(retry, &QPushButton::clicked, this, &CalibrationPage::retryRequested);
+    addWayOut(page, layout, QStringLiteral("error"));
     return page;
 }
 

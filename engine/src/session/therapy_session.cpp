@@ -248,6 +248,9 @@ void TherapySession::startCalibration() {
 void TherapySession::cancelCalibration() {
     onOwnThread(this, [this] { doCancelCalibration(); });
 }
+void TherapySession::skipCalibration() {
+    onOwnThread(this, [this] { doSkipCalibration(); });
+}
 void TherapySession::finishCalibration(CalibrationChoice choice) {
     onOwnThread(this, [this, choice] { doFinishCalibration(choice); });
 }
@@ -314,25 +317,8 @@ void TherapySession::doStart() {
     QString why = QStringLiteral("the model bundle");
     if (m_plan.calibrationTrialsPerClass == 0) {
         InForce inForce = loadCalibrationInForce();
-        if (inForce.bundle) {
-            m_activeBundle = std::move(inForce.bundle);
-            why = inForce.newest ? QStringLiteral("the patient's calibration in force")
-                                 : QStringLiteral("the patient's previous calibration (the "
-                                                  "newest cannot be used)");
-            if (!inForce.newest) {
-                m_decoderNotice = {NoticeKind::CalibrationPassedOver,
-                                   QStringLiteral("decoding with an earlier calibration, %1: the "
-                                                  "newest cannot be used (see the log)")
-                                       .arg(QString::fromStdString(inForce.path.string()))};
-            }
-        } else if (!m_plan.calibrationsInForce.empty()) {
-            const QString line = QStringLiteral("none of the patient's %1 accepted "
-                                                "calibration(s) can be used; decoding with the "
-                                                "model bundle")
-                                     .arg(m_plan.calibrationsInForce.size());
-            Q_EMIT logLine(line);
-            m_decoderNotice = {NoticeKind::NoCalibrationUsable, line};
-        }
+        why = inForce.why;
+        m_activeBundle = std::move(inForce.bundle);
     }
     if (!m_activeBundle) {
         auto again = model::ModelBundle::load(m_plan.baseBundle);
@@ -1282,9 +1268,58 @@ TherapySession::InForce TherapySession::loadCalibrationInForce() {
         out.path = path;
         out.bundle = std::make_unique<model::ModelBundle>(std::move(*bundle));
         out.newest = i == 0;
+        if (out.newest) {
+            out.why = QStringLiteral("the patient's calibration in force");
+        } else {
+            out.why = QStringLiteral("the patient's previous calibration (the newest cannot be "
+                                     "used)");
+            m_decoderNotice = {NoticeKind::CalibrationPassedOver,
+                               QStringLiteral("decoding with an earlier calibration, %1: the "
+                                              "newest cannot be used (see the log)")
+                                   .arg(QString::fromStdString(path.string()))};
+        }
         return out;
     }
+    if (!m_plan.calibrationsInForce.empty()) {
+        const QString line = QStringLiteral("none of the patient's %1 accepted calibration(s) "
+                                            "can be used; decoding with the model bundle")
+                                 .arg(m_plan.calibrationsInForce.size());
+        Q_EMIT logLine(line);
+        m_decoderNotice = {NoticeKind::NoCalibrationUsable, line};
+    }
     return out;
+}
+
+void TherapySession::doSkipCalibration() {
+    // A fitted result waits for its choice (Accept, Reject, Roll back), which is recorded.
+    if (m_phase != SessionPhase::Calibration || m_fitThread || m_calibrationSchedule || m_fitted) {
+        return;
+    }
+    InForce inForce = loadCalibrationInForce();
+    std::unique_ptr<model::ModelBundle> bundle = std::move(inForce.bundle);
+    if (!bundle) {
+        auto base = model::ModelBundle::load(m_plan.baseBundle);
+        if (!base) {
+            Q_EMIT calibrationFailed(base.error());
+            return;
+        }
+        bundle = std::make_unique<model::ModelBundle>(std::move(*base));
+    }
+    const QString why = QStringLiteral("calibration skipped: %1").arg(inForce.why);
+    const QString folder = QString::fromStdString(bundle->folder().string());
+    record(QStringLiteral("audit: calibration skipped"), [folder](RecordingSink& sink) {
+        return sink.event(QStringLiteral("calibration-skipped"),
+                          QJsonObject{{QStringLiteral("bundle"), folder}});
+    });
+    stopRunner();
+    m_activeBundle = std::move(bundle);
+    Q_EMIT decodingWith(folder, why);
+    if (auto started = startRunner(); !started) {
+        finishSession(true, QString::fromStdString(started.error().message()),
+                      NoticeKind::HeadsetLost);
+        return;
+    }
+    startTherapy();
 }
 
 void TherapySession::doFinishCalibration(CalibrationChoice choice) {

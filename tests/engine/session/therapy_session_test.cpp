@@ -415,6 +415,47 @@ TEST(TherapySession, EndingDuringTheCalibrationFitLeavesNoBundleThatNoRecordPoin
     EXPECT_EQ(rows.front().toInt(), 0);
 }
 
+TEST(TherapySession, ACancelledCalibrationCanBeSkippedToTherapyWithTheCalibrationInForce) {
+    Rig rig;
+    const auto inForce = copyOfTheBundle(rig.dir, QStringLiteral("calibrated"));
+    rig.plan.calibrationsInForce = {inForce};
+    rig.plan.calibrationTrialsPerClass = 4;
+    rig.plan.calibrationCueSec = 2.0;
+    TherapySession* s = rig.start();
+    rig.reachElectrodeCheck();
+    s->proceedFromElectrodes();
+    ASSERT_TRUE(waitUntil(
+        [&] { return rig.phase.load() == static_cast<int>(SessionPhase::Calibration); }, 5000));
+    // While the calibration runs, Skip does nothing: the trials are not thrown away unasked.
+    s->startCalibration();
+    s->skipCalibration();
+    QTest::qWait(400);
+    EXPECT_EQ(rig.phase.load(), static_cast<int>(SessionPhase::Calibration));
+    s->cancelCalibration();
+    s->skipCalibration();
+    ASSERT_TRUE(waitUntil(
+        [&] { return rig.phase.load() == static_cast<int>(SessionPhase::Therapy); }, 5000));
+    {
+        std::lock_guard lock(rig.mutex);
+        ASSERT_EQ(rig.decoding.size(), 2U);
+        // Calibrating sessions start on the model bundle; Skip decodes with the calibration.
+        EXPECT_EQ(std::filesystem::path(rig.decoding.front().first.toStdString()),
+                  std::filesystem::path(NEUROHAND_DEFAULT_BUNDLE_DIR));
+        EXPECT_EQ(rig.decoding.back().first.toStdString(), inForce.string());
+        EXPECT_EQ(rig.decoding.back().second,
+                  QStringLiteral("calibration skipped: the patient's calibration in force"));
+    }
+    rig.endAndWait();
+    const auto skipped = rig.column(
+        QStringLiteral("SELECT after_json FROM audit_log WHERE action = 'calibration-skipped'"));
+    ASSERT_EQ(skipped.size(), 1U);
+    EXPECT_TRUE(skipped.front().toString().contains(QStringLiteral("calibrated")))
+        << skipped.front().toString().toStdString();
+    const auto rows = rig.column(QStringLiteral("SELECT COUNT(*) FROM calibrations"));
+    ASSERT_EQ(rows.size(), 1U);
+    EXPECT_EQ(rows.front().toInt(), 0);
+}
+
 TEST(TherapySession, EStopLatchedAtConnectStaysLatchedUntilTheOperatorClearsIt) {
     Rig rig;
     rig.device.pressEStopButton(); // latched before the host ever connects

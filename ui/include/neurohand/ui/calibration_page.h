@@ -15,6 +15,7 @@ class QLabel;
 class QProgressBar;
 class QPushButton;
 class QStackedWidget;
+class QVBoxLayout;
 
 namespace neurohand::ui {
 
@@ -23,7 +24,8 @@ class SignalCheckWidget;
 /// The calibration wizard's view. States: Ready (what will happen, Start) → Running (a very
 /// large cue, the seconds left in it, "Trial 7 of 40" and a progress bar, Cancel) → Fitting
 /// (busy) → Result (calibrated accuracy beside the default model's on the same trials; Accept,
-/// Reject, Roll back) and Error (message, Retry). Holds no logic: the composition root runs the
+/// Reject, Roll back) and Error (message, Retry). Ready and Error also offer the ways out that
+/// need no calibration: Skip (therapy with the model in force) and End session. Holds no logic: the composition root runs the
 /// trials and the fitting and calls the show… setters; the page only emits what was pressed.
 class CalibrationPage : public QWidget {
     Q_OBJECT
@@ -59,6 +61,10 @@ Q_SIGNALS:
     void rejectRequested();
     void rollbackRequested();
     void retryRequested();
+    /// Therapy without calibrating now (Ready and Error).
+    void skipRequested();
+    /// The session ends here (Ready and Error).
+    void endRequested();
 
 protected:
     void changeEvent(QEvent* event) override;
@@ -72,6 +78,9 @@ private:
     QWidget* makeFitting();
     QWidget* makeResult();
     QWidget* makeError();
+    /// End session and Skip ("calibration.<state>.end", ".skip"), in a row under the state's
+    /// main action.
+    void addWayOut(QWidget* page, QVBoxLayout* layout, const QString& state);
     void setState(State state);
 
     State m_state = State::Ready;

@@ -241,6 +241,9 @@ public:
                                const QStringList& badElectrodes = {});
     void startCalibration();
     void cancelCalibration();
+    /// No calibration now (none running, being fitted or waiting for its choice): therapy decodes with the patient's
+    /// calibration in force, else the model bundle; audited as "calibration-skipped".
+    void skipCalibration();
     void finishCalibration(CalibrationChoice choice);
     void pause();
     void resume();
@@ -311,6 +314,7 @@ private:
     void doStartCalibration();
     void doCancelCalibration();
     void doFinishCalibration(CalibrationChoice choice);
+    void doSkipCalibration();
     void doPause(std::optional<NoticeKind> cause);
     void doResume();
     /// `stalledSec`: how long the screen or the session stood still (wall clock), for the notice;
@@ -423,7 +427,10 @@ private:
         std::filesystem::path path;
         std::unique_ptr<model::ModelBundle> bundle;
         bool newest = false; ///< the newest accepted calibration, not an earlier one
+        QString why = QStringLiteral("the model bundle"); ///< for decodingWith()
     };
+    /// The newest of the patient's accepted calibrations that loads (empty bundle: none); sets
+    /// m_decoderNotice when it is not the newest or when none of them loads.
     [[nodiscard]] InForce loadCalibrationInForce();
     /// Said when the therapy begins: which calibration decodes, when it is not the newest.
     std::optional<std::pair<NoticeKind, QString>> m_decoderNotice;
