@@ -2136,11 +2136,11 @@
     </message>
     <message>
         <source>Fatigue before / after</source>
-        <translation>Ermüdung vorher / nachher</translation>
+        <translation>Ermüdung vor / nach</translation>
     </message>
     <message>
         <source>Pain before / after</source>
-        <translation>Schmerz vorher / nachher</translation>
+        <translation>Schmerz vor / nach</translation>
     </message>
     <message>
         <source>0 = none, 10 = worst imaginable; — = not asked</source>

@@ -71,6 +71,7 @@ private Q_SLOTS:
     void summaryOfASessionWithoutAPatientClosureShowsNoMoveSuccess();
     void summaryStoresNotesRatingsAndAnAdverseEvent();
     void setupProposesTheNextRunOfThePlan();
+    void everyNumberOnTheClinicalPagesHasMinusAndPlusAFingerCanHit();
 
 private:
     /// The page at the size of the window's page area, on the test's records, showing the
@@ -189,9 +190,10 @@ void ClinicalPagesTest::inArabicEveryScaleNameShowsWholeAndTheDateIsInArabic() {
                 if (!spin->isVisible()) {
                     continue;
                 }
-                auto* form = qobject_cast<QFormLayout*>(spin->parentWidget()->layout());
+                QWidget* field = spin->parentWidget(); // the stepper: − box +
+                auto* form = qobject_cast<QFormLayout*>(field->parentWidget()->layout());
                 QVERIFY(form);
-                auto* name = qobject_cast<QLabel*>(form->labelForField(spin));
+                auto* name = qobject_cast<QLabel*>(form->labelForField(field));
                 QVERIFY(name);
                 const QRect needed = name->fontMetrics().boundingRect(
                     QRect(0, 0, name->width(), 1000), Qt::TextWordWrap, name->text());
@@ -389,7 +391,8 @@ void ClinicalPagesTest::summaryStoresNotesRatingsAndAnAdverseEvent() {
                      qPrintable(QStringLiteral("%1 wide, right edge at %2")
                                     .arg(adverse->width())
                                     .arg(adverse->mapTo(&page, QPoint(adverse->width(), 0)).x())));
-        QVERIFY(page.minimumSizeHint().width() <= 854);
+        QVERIFY2(page.minimumSizeHint().width() <= 854,
+                 qPrintable(QStringLiteral("%1 px").arg(page.minimumSizeHint().width())));
         neurohand::test::keepScreenshot(page.grab().toImage(), QStringLiteral("summary_notes_de"));
         QCoreApplication::removeTranslator(&german);
         QTRY_COMPARE(adverse->text(), QStringLiteral("Adverse event…"));
@@ -468,6 +471,65 @@ void ClinicalPagesTest::setupProposesTheNextRunOfThePlan() {
     QVERIFY(!page.currentSetup().painBefore.has_value());
     page.setPlanProposal(std::nullopt);
     QVERIFY(!hint->isVisible());
+}
+
+void ClinicalPagesTest::everyNumberOnTheClinicalPagesHasMinusAndPlusAFingerCanHit() {
+    // The spin boxes' own arrows were 12-32 x 20 px on the setup, the summary and Clinical.
+    ui::SessionSetupPage setup;
+    ui::SessionSummaryPage summary;
+    ui::SessionSummaryData session; // a recorded session: its ratings are shown
+    session.patientCode = m_patient.fields.code;
+    session.sessionId = 1;
+    session.patientId = m_patient.id;
+    summary.setDatabase(m_worker.get());
+    summary.setActor(m_actor);
+    summary.setSummary(session);
+    ui::ClinicalPage clinical;
+    QSignalSpy reloaded(&clinical, &ui::ClinicalPage::reloaded);
+    QVERIFY(showRecordOf(clinical, reloaded));
+    int steppers = 0;
+    for (QWidget* page : std::initializer_list<QWidget*>{&setup, &summary, &clinical}) {
+        page->resize(854, 528);
+        page->show();
+        QTest::qWait(0);
+        for (auto* tabs : page->findChildren<QTabWidget*>()) {
+            tabs->setCurrentIndex(1); // the plan's four numbers
+        }
+        QTest::qWait(0);
+        for (QSpinBox* spin : page->findChildren<QSpinBox*>()) {
+            QVERIFY2(spin->buttonSymbols() == QAbstractSpinBox::NoButtons,
+                     qPrintable(spin->objectName()));
+            for (const QString& end : {QStringLiteral(".minus"), QStringLiteral(".plus")}) {
+                auto* button = page->findChild<QPushButton*>(spin->objectName() + end);
+                QVERIFY2(button != nullptr, qPrintable(spin->objectName() + end));
+                if (!spin->isVisibleTo(page) || !button->isVisible()) {
+                    continue; // an unused scale item, a tab not shown
+                }
+                QVERIFY2(button->width() >= 48 && button->height() >= 48, // kMinTouchPx
+                         qPrintable(QStringLiteral("%1 is %2x%3")
+                                        .arg(button->objectName())
+                                        .arg(button->width())
+                                        .arg(button->height())));
+                ++steppers;
+            }
+            // The buttons step the number, within its range.
+            if (auto* plus =
+                    page->findChild<QPushButton*>(spin->objectName() + QStringLiteral(".plus"));
+                plus->isVisible()) {
+                const int before = spin->value();
+                QTest::mouseClick(plus, Qt::LeftButton);
+                QCOMPARE(spin->value(), std::min(spin->maximum(), before + spin->singleStep()));
+                QTest::mouseClick(
+                    page->findChild<QPushButton*>(spin->objectName() + QStringLiteral(".minus")),
+                    Qt::LeftButton);
+                QCOMPARE(spin->value(),
+                         before == spin->maximum() ? before - spin->singleStep() : before);
+            }
+        }
+    }
+    // Two buttons each: the setup's trials, fatigue, pain and calibration trials, the summary's
+    // four ratings, the plan's four numbers (the outcome items are on the tab not shown).
+    QCOMPARE(steppers, 2 * 12);
 }
 
 int main(int argc, char** argv) {

@@ -532,7 +532,9 @@ void WorkflowTest::arabicScreensAreRightToLeft() {
             window.minimumSizeHint().width() <= 1024,
             qPrintable(
                 QStringLiteral("%1: %2 px").arg(language).arg(window.minimumSizeHint().width())));
-        QCOMPARE(window.width(), 1024);
+        QVERIFY2(window.width() == 1024,
+                 qPrintable(
+                     QStringLiteral("%1: the window is %2 px").arg(language).arg(window.width())));
         auto* stop = child<QAbstractButton>(window, "main.stop");
         QVERIFY(stop->isVisible());
         QVERIFY(stop->mapTo(&window, QPoint(0, 0)).x() >= 0 &&

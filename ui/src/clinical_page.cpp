@@ -30,18 +30,11 @@ namespace {
 /// Item data role of the outcome table: the row id of the assessment.
 constexpr int kOutcomeIdRole = Qt::UserRole;
 
-QSpinBox* touchSpin(QWidget* parent, const QString& objectName, int low, int high) {
-    auto* spin = new QSpinBox(parent);
-    spin->setObjectName(objectName);
-    spin->setRange(low, high);
-    spin->setMinimumHeight(kMinTouchPx);
-    spin->setMinimumWidth(120);
+/// A number between − and + buttons (makeStepper); `spin` is set to the box. Returns the row.
+QWidget* touchSpin(QWidget* parent, QSpinBox*& spin, const QString& objectName, int low, int high) {
+    QWidget* row = makeStepper(parent, spin, objectName, low, high, 1, 64);
     spin->setFont(withPointSize(spin->font(), 13));
-    // Arrows a finger can hit.
-    spin->setProperty(
-        "baseStyle", QStringLiteral("QSpinBox::up-button, QSpinBox::down-button { width: 34px; }"));
-    spin->setStyleSheet(spin->property("baseStyle").toString());
-    return spin;
+    return row;
 }
 
 QPushButton* primaryButton(QWidget* parent, const QString& objectName) {
@@ -297,8 +290,9 @@ QWidget* ClinicalPage::buildOutcomesTab() {
         label->setWordWrap(true); // a long item name takes two lines, never cut (Arabic BBT)
         // Out-of-range entries are possible on purpose: they are refused with the field named,
         // not silently clamped.
-        auto* spin = touchSpin(m_itemsBox, QStringLiteral("clinical.item%1").arg(i), 0, 999);
-        items->addRow(label, spin);
+        QSpinBox* spin = nullptr;
+        items->addRow(
+            label, touchSpin(m_itemsBox, spin, QStringLiteral("clinical.item%1").arg(i), 0, 999));
         m_items.emplace_back(label, spin);
         connect(spin, &QSpinBox::valueChanged, this, &ClinicalPage::updateTotal);
     }
@@ -358,21 +352,24 @@ QWidget* ClinicalPage::buildPlanTab() {
     m_planStart->setMaximumDate(QDate(9999, 12, 31));
     form->addRow(m_planStartLabel, m_planStart);
     m_perWeekLabel = new QLabel(tab);
-    m_perWeek = touchSpin(tab, QStringLiteral("clinical.sessionsPerWeek"), 1, 14);
+    QWidget* perWeekRow =
+        touchSpin(tab, m_perWeek, QStringLiteral("clinical.sessionsPerWeek"), 1, 14);
     m_perWeek->setValue(3);
-    form->addRow(m_perWeekLabel, m_perWeek);
+    form->addRow(m_perWeekLabel, perWeekRow);
     m_runsLabel = new QLabel(tab);
-    m_runs = touchSpin(tab, QStringLiteral("clinical.runsPerSession"), 1, 10);
+    QWidget* runsRow = touchSpin(tab, m_runs, QStringLiteral("clinical.runsPerSession"), 1, 10);
     m_runs->setValue(3);
-    form->addRow(m_runsLabel, m_runs);
+    form->addRow(m_runsLabel, runsRow);
     m_minutesLabel = new QLabel(tab);
-    m_minutes = touchSpin(tab, QStringLiteral("clinical.minutesPerRun"), 1, 60);
+    QWidget* minutesRow =
+        touchSpin(tab, m_minutes, QStringLiteral("clinical.minutesPerRun"), 1, 60);
     m_minutes->setValue(10);
-    form->addRow(m_minutesLabel, m_minutes);
+    form->addRow(m_minutesLabel, minutesRow);
     m_totalSessionsLabel = new QLabel(tab);
-    m_totalSessions = touchSpin(tab, QStringLiteral("clinical.totalSessions"), 1, 500);
+    QWidget* totalSessionsRow =
+        touchSpin(tab, m_totalSessions, QStringLiteral("clinical.totalSessions"), 1, 500);
     m_totalSessions->setValue(20);
-    form->addRow(m_totalSessionsLabel, m_totalSessions);
+    form->addRow(m_totalSessionsLabel, totalSessionsRow);
     right->addLayout(form);
     m_planError = errorLabel(tab, QStringLiteral("clinical.planError"));
     right->addWidget(m_planError);
@@ -494,7 +491,7 @@ void ClinicalPage::rebuildItems() {
         auto [label, spin] = m_items[i];
         const bool used = i < items.size();
         label->setVisible(used);
-        spin->setVisible(used);
+        spin->parentWidget()->setVisible(used); // the stepper row: its buttons too
         setInvalid(spin, false);
         if (used) {
             label->setText(tr("%1 (0–%2)")

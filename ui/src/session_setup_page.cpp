@@ -54,42 +54,6 @@ QString modeKey(TherapyMode mode) {
     return {};
 }
 
-/// A spin box without the tiny arrows, between large "−" and "+" buttons for fingers.
-QWidget* makeStepper(QWidget* parent, QSpinBox*& spin, const QString& objectName, int minimum,
-                     int maximum, int step) {
-    auto* row = new QWidget(parent);
-    auto* layout = new QHBoxLayout(row);
-    layout->setContentsMargins(0, 0, 0, 0);
-    layout->setSpacing(4);
-    auto* minus = new QPushButton(QStringLiteral("−"), row);
-    minus->setObjectName(objectName + QStringLiteral(".minus"));
-    auto* plus = new QPushButton(QStringLiteral("+"), row);
-    plus->setObjectName(objectName + QStringLiteral(".plus"));
-    spin = new QSpinBox(row);
-    spin->setObjectName(objectName);
-    spin->setRange(minimum, maximum);
-    spin->setSingleStep(step);
-    spin->setButtonSymbols(QAbstractSpinBox::NoButtons);
-    spin->setAlignment(Qt::AlignCenter);
-    spin->setMinimumHeight(kMinTouchPx);
-    spin->setFixedWidth(72);
-    spin->setFont(withPointSize(spin->font(), 14));
-    for (QPushButton* button : {minus, plus}) {
-        makeTouchFriendly(button);
-        button->setFixedWidth(kMinTouchPx);
-        button->setFont(withPointSize(button->font(), 16, true));
-        button->setAutoRepeat(true);
-    }
-    QSpinBox* target = spin;
-    QObject::connect(minus, &QPushButton::clicked, target, &QSpinBox::stepDown);
-    QObject::connect(plus, &QPushButton::clicked, target, &QSpinBox::stepUp);
-    layout->addWidget(minus);
-    layout->addWidget(spin);
-    layout->addWidget(plus);
-    layout->addStretch(1);
-    return row;
-}
-
 } // namespace
 
 SessionSetupPage::SessionSetupPage(QWidget* parent)
@@ -202,7 +166,7 @@ SessionSetupPage::SessionSetupPage(QWidget* parent)
     auto* trialsRow = new QHBoxLayout;
     trialsRow->setSpacing(8);
     trialsRow->addWidget(
-        makeStepper(this, m_trials, QStringLiteral("setup.trials"), 1, kMaxTrials, 5));
+        makeStepper(this, m_trials, QStringLiteral("setup.trials"), 1, kMaxTrials, 5, 60));
     trialsRow->addStretch(1);
     // How the patient feels before the session (0..10; "—": not asked), stored with its notes.
     const auto rating = [this, &labelFont, trialsRow](QLabel*& label, QSpinBox*& spin,
@@ -210,15 +174,9 @@ SessionSetupPage::SessionSetupPage(QWidget* parent)
         label = new QLabel(this);
         label->setFont(labelFont);
         trialsRow->addWidget(label);
-        spin = new QSpinBox(this);
-        spin->setObjectName(name);
-        spin->setRange(-1, 10);
+        trialsRow->addWidget(makeStepper(this, spin, name, -1, 10, 1, 36));
         spin->setValue(-1);
         spin->setSpecialValueText(QStringLiteral("—"));
-        spin->setMinimumHeight(kMinTouchPx);
-        spin->setMinimumWidth(84);
-        spin->setFont(labelFont);
-        trialsRow->addWidget(spin);
     };
     rating(m_fatigueLabel, m_fatigueBefore, QStringLiteral("setup.fatigueBefore"));
     rating(m_painLabel, m_painBefore, QStringLiteral("setup.painBefore"));

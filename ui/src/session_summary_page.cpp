@@ -10,7 +10,6 @@
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QEvent>
-#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
@@ -39,19 +38,13 @@ QString percent(double fraction) {
     return QLocale().toString(std::isfinite(fraction) ? std::round(fraction * 100.0) : 0.0, 'f', 0);
 }
 
-/// A 0..10 rating; -1 shows "—" (not asked).
-QSpinBox* ratingSpin(QWidget* parent, const QString& objectName) {
-    auto* spin = new QSpinBox(parent);
-    spin->setObjectName(objectName);
-    spin->setRange(-1, 10);
+/// A 0..10 rating between − and + buttons; -1 shows "—" (not asked). Returns the row.
+QWidget* ratingStepper(QWidget* parent, QSpinBox*& spin, const QString& objectName) {
+    // 36 px hold "10" and "—": four of these and their captions share one row of 854 px.
+    QWidget* row = makeStepper(parent, spin, objectName, -1, 10, 1, 36);
     spin->setValue(-1);
     spin->setSpecialValueText(QStringLiteral("—"));
-    spin->setMinimumHeight(kMinTouchPx);
-    spin->setMinimumWidth(96);
-    spin->setFont(withPointSize(spin->font(), 13));
-    spin->setStyleSheet(
-        QStringLiteral("QSpinBox::up-button, QSpinBox::down-button { width: 30px; }"));
-    return spin;
+    return row;
 }
 
 std::optional<int> ratingOf(const QSpinBox* spin) {
@@ -155,20 +148,18 @@ SessionSummaryPage::SessionSummaryPage(QWidget* parent)
     // touchscreen's session area (854 px) and pushed the adverse-event button off it.
     m_fatigueLabel->setWordWrap(true);
     m_painLabel->setWordWrap(true);
-    m_fatigueBefore = ratingSpin(m_documentation, QStringLiteral("summary.fatigueBefore"));
-    m_fatigueAfter = ratingSpin(m_documentation, QStringLiteral("summary.fatigueAfter"));
-    m_painBefore = ratingSpin(m_documentation, QStringLiteral("summary.painBefore"));
-    m_painAfter = ratingSpin(m_documentation, QStringLiteral("summary.painAfter"));
-    ratings->addWidget(m_fatigueLabel);
-    ratings->addWidget(m_fatigueBefore);
-    ratings->addWidget(m_fatigueAfter);
-    ratings->addSpacing(12);
-    ratings->addWidget(m_painLabel);
-    ratings->addWidget(m_painBefore);
-    ratings->addWidget(m_painAfter);
-    m_documentationStatus = makeLabel(m_documentation, QStringLiteral("summary.notesStatus"), 11);
-    m_documentationStatus->setWordWrap(true);
-    ratings->addWidget(m_documentationStatus, 1);
+    // The captions share what the steppers leave (the save status is beside the notes), so that
+    // no caption is squeezed to three lines: the tiles above would lose height to it.
+    ratings->addWidget(m_fatigueLabel, 1);
+    ratings->addWidget(
+        ratingStepper(m_documentation, m_fatigueBefore, QStringLiteral("summary.fatigueBefore")));
+    ratings->addWidget(
+        ratingStepper(m_documentation, m_fatigueAfter, QStringLiteral("summary.fatigueAfter")));
+    ratings->addWidget(m_painLabel, 1);
+    ratings->addWidget(
+        ratingStepper(m_documentation, m_painBefore, QStringLiteral("summary.painBefore")));
+    ratings->addWidget(
+        ratingStepper(m_documentation, m_painAfter, QStringLiteral("summary.painAfter")));
     doc->addLayout(ratings);
     auto* notesRow = new QHBoxLayout;
     notesRow->setSpacing(8);
@@ -176,7 +167,10 @@ SessionSummaryPage::SessionSummaryPage(QWidget* parent)
     m_notes->setObjectName(QStringLiteral("summary.notes"));
     m_notes->setMinimumHeight(kMinTouchPx);
     m_notes->setMaxLength(5000);
-    notesRow->addWidget(m_notes, 1);
+    notesRow->addWidget(m_notes, 3);
+    m_documentationStatus = makeLabel(m_documentation, QStringLiteral("summary.notesStatus"), 11);
+    m_documentationStatus->setWordWrap(true);
+    notesRow->addWidget(m_documentationStatus, 1);
     m_saveNotes = new QPushButton(m_documentation);
     m_saveNotes->setObjectName(QStringLiteral("summary.saveNotes"));
     makeTouchFriendly(m_saveNotes);

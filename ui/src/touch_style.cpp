@@ -6,9 +6,12 @@
 #include <QComboBox>
 #include <QFileDialog>
 #include <QFontMetricsF>
+#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLocale>
+#include <QPushButton>
+#include <QSpinBox>
 #include <QTableView>
 
 #include <algorithm>
@@ -59,6 +62,41 @@ QComboBox* makeTouchCombo(QWidget* parent, const QString& objectName) {
     combo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
     combo->setMinimumContentsLength(24);
     return combo;
+}
+
+QWidget* makeStepper(QWidget* parent, QSpinBox*& spin, const QString& objectName, int minimum,
+                     int maximum, int step, int spinWidth) {
+    auto* row = new QWidget(parent);
+    auto* layout = new QHBoxLayout(row);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(4);
+    auto* minus = new QPushButton(QStringLiteral("−"), row);
+    minus->setObjectName(objectName + QStringLiteral(".minus"));
+    auto* plus = new QPushButton(QStringLiteral("+"), row);
+    plus->setObjectName(objectName + QStringLiteral(".plus"));
+    spin = new QSpinBox(row);
+    spin->setObjectName(objectName);
+    spin->setRange(minimum, maximum);
+    spin->setSingleStep(step);
+    spin->setButtonSymbols(QAbstractSpinBox::NoButtons);
+    spin->setAlignment(Qt::AlignCenter);
+    spin->setMinimumHeight(kMinTouchPx);
+    spin->setFixedWidth(spinWidth);
+    spin->setFont(withPointSize(spin->font(), 14));
+    for (QPushButton* button : {minus, plus}) {
+        makeTouchFriendly(button);
+        button->setFixedWidth(kMinTouchPx);
+        button->setFont(withPointSize(button->font(), 16, true));
+        button->setAutoRepeat(true);
+    }
+    QSpinBox* target = spin;
+    QObject::connect(minus, &QPushButton::clicked, target, &QSpinBox::stepDown);
+    QObject::connect(plus, &QPushButton::clicked, target, &QSpinBox::stepUp);
+    layout->addWidget(minus);
+    layout->addWidget(spin);
+    layout->addWidget(plus);
+    row->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Fixed); // extra room goes to captions
+    return row;
 }
 
 void keepWordWidth(QAbstractButton* button, int padding, const QStringList& words) {

@@ -11,6 +11,7 @@ class QAbstractButton;
 class QLocale;
 class QComboBox;
 class QLabel;
+class QSpinBox;
 class QTableView;
 class QWidget;
 
@@ -55,6 +56,13 @@ void keepWordWidth(QAbstractButton* button, int padding, const QStringList& word
 
 /// A combo box a finger can open (at least kMinTouchPx high, 13 pt, room for 24 characters).
 [[nodiscard]] QComboBox* makeTouchCombo(QWidget* parent, const QString& objectName);
+
+/// A spin box without its small arrows, between "−" and "+" buttons a finger can hit
+/// (kMinTouchPx square, repeating while held). `spin` is set to the box, called `objectName`,
+/// `spinWidth` px wide; the buttons are `objectName` + ".minus" / ".plus". Returns the row that
+/// holds the three (what a layout adds).
+[[nodiscard]] QWidget* makeStepper(QWidget* parent, QSpinBox*& spin, const QString& objectName,
+                                   int minimum, int maximum, int step = 1, int spinWidth = 72);
 
 /// `text` (a name, a code: what a user typed) wrapped in a first-strong isolate, so that it
 /// reads in its own direction inside a sentence of either direction and takes no neighbour's

@@ -25,8 +25,9 @@ class SignalCheckWidget;
 /// large cue, the seconds left in it, "Trial 7 of 40" and a progress bar, Cancel) → Fitting
 /// (busy) → Result (calibrated accuracy beside the default model's on the same trials; Accept,
 /// Reject, Roll back) and Error (message, Retry). Ready and Error also offer the ways out that
-/// need no calibration: Skip (therapy with the model in force) and End session. Holds no logic: the composition root runs the
-/// trials and the fitting and calls the show… setters; the page only emits what was pressed.
+/// need no calibration: Skip (therapy with the model in force) and End session. Holds no logic: the
+/// composition root runs the trials and the fitting and calls the show… setters; the page only
+/// emits what was pressed.
 class CalibrationPage : public QWidget {
     Q_OBJECT
 public:

@@ -241,8 +241,9 @@ public:
                                const QStringList& badElectrodes = {});
     void startCalibration();
     void cancelCalibration();
-    /// No calibration now (none running, being fitted or waiting for its choice): therapy decodes with the patient's
-    /// calibration in force, else the model bundle; audited as "calibration-skipped".
+    /// No calibration now (none running, being fitted or waiting for its choice): therapy decodes
+    /// with the patient's calibration in force, else the model bundle; audited as
+    /// "calibration-skipped".
     void skipCalibration();
     void finishCalibration(CalibrationChoice choice);
     void pause();
