@@ -2269,6 +2269,10 @@
         <source>The session did not start: %1</source>
         <translation>لم تبدأ الجلسة: %1</translation>
     </message>
+    <message>
+        <source>%1 µs</source>
+        <translation>‏%1 µs</translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::SessionTypes</name>

@@ -2233,6 +2233,10 @@
         <source>The session did not start: %1</source>
         <translation>Die Sitzung hat nicht begonnen: %1</translation>
     </message>
+    <message>
+        <source>%1 µs</source>
+        <translation>%1 µs</translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::SessionTypes</name>

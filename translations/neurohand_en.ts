@@ -2233,6 +2233,10 @@
         <source>The session did not start: %1</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>%1 µs</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::SessionTypes</name>

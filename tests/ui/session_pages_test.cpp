@@ -914,6 +914,15 @@ void SessionPagesTest::summaryShowsTheFiguresAndTheInterruption() {
     QCOMPARE(labelText(page, "summary.closures"), QStringLiteral("7"));
     QCOMPARE(labelText(page, "summary.duration"), QStringLiteral("12:34"));
     QCOMPARE(labelText(page, "summary.latency"), QStringLiteral("42 ms"));
+    // Below a millisecond in µs (it said "0 ms"), below ten with a decimal.
+    for (const auto& [ms, text] : std::initializer_list<std::pair<double, const char*>>{
+             {0.0284, "28 µs"}, {0.4, "400 µs"}, {0.0001, "1 µs"}, {2.46, "2.5 ms"}}) {
+        auto fast = sampleSummary(true);
+        fast.medianLatencyMs = ms;
+        page.setSummary(fast);
+        QCOMPARE(labelText(page, "summary.latency"), QString::fromUtf8(text));
+    }
+    page.setSummary(sampleSummary(true));
     // The code in a first-strong isolate (FSI … PDI): typed text keeps its own direction.
     QCOMPARE(labelText(page, "summary.patient"),
              QStringLiteral("Patient \u2068P-0042\u2069 · Active BCI"));

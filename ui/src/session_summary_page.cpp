@@ -433,9 +433,16 @@ void SessionSummaryPage::showSummary() {
     m_trials->setText(QLocale().toString(summary.trials));
     m_closures->setText(QLocale().toString(cues.patientClosures));
     m_duration->setText(formatDuration(summary.durationSec));
-    m_latency->setText(std::isfinite(summary.medianLatencyMs) && summary.medianLatencyMs > 0
-                           ? tr("%1 ms").arg(QLocale().toString(summary.medianLatencyMs, 'f', 0))
-                           : tr("—"));
+    // A decoder's median is often well under a millisecond (MDM about 0.03 ms): in µs there,
+    // where whole milliseconds said "0 ms".
+    const double ms = summary.medianLatencyMs;
+    if (!std::isfinite(ms) || ms <= 0) {
+        m_latency->setText(tr("—"));
+    } else if (ms < 1.0) {
+        m_latency->setText(tr("%1 µs").arg(QLocale().toString(std::max(1.0, ms * 1000.0), 'f', 0)));
+    } else {
+        m_latency->setText(tr("%1 ms").arg(QLocale().toString(ms, 'f', ms < 10.0 ? 1 : 0)));
+    }
 }
 
 } // namespace neurohand::ui
