@@ -84,7 +84,10 @@ SessionSummaryPage::SessionSummaryPage(QWidget* parent)
     top->addWidget(m_heading, 1);
     m_patient = makeLabel(this, QStringLiteral("summary.patient"), 13);
     m_patient->setWordWrap(true); // "Patient … · <mode>" in German would widen the page
-    top->addWidget(m_patient);
+    m_patient->setAlignment(Qt::AlignTrailing | Qt::AlignVCenter);
+    // Half of the row each: squeezed to the heading's leftover, the Arabic line was wrapped
+    // and drawn past its left edge ("مساعدة" cut).
+    top->addWidget(m_patient, 1);
     layout->addLayout(top);
 
     m_outcome = makeLabel(this, QStringLiteral("summary.outcome"), 16, true);
