@@ -1825,7 +1825,7 @@
     </message>
     <message>
         <source>Movement intent (0–1)</source>
-        <translation>نيّة الحركة (0–1)</translation>
+        <translation>نيّة الحركة (٠–١)</translation>
     </message>
     <message>
         <source>Signal problems</source>
@@ -1969,6 +1969,11 @@
     <message>
         <source>Minutes of practice per day</source>
         <translation>دقائق التمرين في اليوم</translation>
+    </message>
+    <message>
+        <source>d MMM</source>
+        <extracomment>The day ticks of the report plots, as a Qt date format (d day, MMM month name): German writes the day with a point, &quot;17. Dez.&quot;</extracomment>
+        <translation>d MMM</translation>
     </message>
 </context>
 <context>

@@ -1946,6 +1946,11 @@
         <source>Minutes of practice per day</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>d MMM</source>
+        <extracomment>The day ticks of the report plots, as a Qt date format (d day, MMM month name): German writes the day with a point, &quot;17. Dez.&quot;</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::SessionSetupPage</name>

@@ -29,6 +29,7 @@
 #include <neurohand/ui/therapy_screen_probe.h>
 
 #include <QApplication>
+#include <QDate>
 #include <QDir>
 #include <QJsonObject>
 #include <QLabel>
@@ -58,10 +59,14 @@ QString bundleSummary(const engine::model::ModelBundle& bundle) {
     for (const auto& f : info.trainingFiles) {
         files << QString::fromStdString(std::filesystem::path(f.path).filename().string());
     }
+    // The date and the count in the language's own form and digits (a bare "2026-12-17" in
+    // Arabic); a creation time that does not parse is shown as written.
+    const QString created = QString::fromStdString(info.createdUtc);
+    const QDate date = QDate::fromString(created.left(10), Qt::ISODate);
     return Workstation::tr("%1 on %2 channels, trained %3 on %4")
         .arg(QString::fromStdString(info.classifierKind))
-        .arg(info.channels)
-        .arg(QString::fromStdString(info.createdUtc.substr(0, 10)))
+        .arg(QLocale().toString(info.channels))
+        .arg(date.isValid() ? QLocale().toString(date, QLocale::ShortFormat) : created.left(10))
         .arg(files.join(QStringLiteral(", ")));
 }
 

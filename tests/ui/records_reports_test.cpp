@@ -465,6 +465,19 @@ void RecordsReportsTest::recordsShowTheTrialsAndCalibrationsOfTheSelectedSession
              qPrintable(QString::number(window.minimumSizeHint().width())));
     QCOMPARE(window.width(), 1024);
     keepScreenshots(window, QStringLiteral("records_trials_de"));
+    // The tabs' counts are in the language's digits: Arabic-Indic in Arabic.
+    QTranslator arabic;
+    QVERIFY(arabic.load(QStringLiteral("neurohand_ar"), QStringLiteral(":/i18n")));
+    const QLocale before;
+    QLocale::setDefault(QLocale(QLocale::Arabic, QLocale::Egypt));
+    QCoreApplication::installTranslator(&arabic);
+    const auto back = qScopeGuard([&arabic, before] {
+        QCoreApplication::removeTranslator(&arabic);
+        QLocale::setDefault(before);
+    });
+    QTRY_VERIFY2(tabs->tabText(0).contains(QRegularExpression(QStringLiteral("[\u0660-\u0669]"))) &&
+                     !tabs->tabText(0).contains(QRegularExpression(QStringLiteral("[0-9]"))),
+                 qPrintable(tabs->tabText(0)));
 }
 
 void RecordsReportsTest::recordsSayWhenAPatientHasNoSessions() {
@@ -595,6 +608,22 @@ void RecordsReportsTest::reportsPlotEachSessionWithItsInterval() {
         }
     }
     keepScreenshots(window, QStringLiteral("reports"));
+    {
+        // German writes the day with a point ("17. Dez."): the tick format is the language's.
+        QTranslator german;
+        QVERIFY(german.load(QStringLiteral("neurohand_de"), QStringLiteral(":/i18n")));
+        QCoreApplication::installTranslator(&german);
+        const auto english =
+            qScopeGuard([&german] { QCoreApplication::removeTranslator(&german); });
+        QCoreApplication::processEvents();
+        minutes->replot();
+        const QVector<QString> labels = minutes->xAxis->tickVectorLabels();
+        QVERIFY(!labels.isEmpty());
+        QVERIFY2(QRegularExpression(QStringLiteral("^\\d{1,2}\\. \\S+$"))
+                     .match(labels.front())
+                     .hasMatch(),
+                 qPrintable(labels.front()));
+    }
     const QStringList small = tooSmallForTouch(window);
     QVERIFY2(small.isEmpty(), qPrintable(small.join(QStringLiteral(", "))));
 }

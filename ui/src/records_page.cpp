@@ -564,8 +564,14 @@ void RecordsPage::showDetails() {
     m_calibrationEmpty->setText(tr("No calibration was run in this session."));
     m_calibrationStack->setCurrentWidget(
         m_calibrations.empty() ? static_cast<QWidget*>(m_calibrationEmpty) : m_calibrationTable);
-    m_detailTabs->setTabText(0, tr("Trials (%1)").arg(m_trials.size()));
-    m_detailTabs->setTabText(1, tr("Calibrations (%1)").arg(m_calibrations.size()));
+    updateDetailTabTexts();
+}
+
+void RecordsPage::updateDetailTabTexts() {
+    // The counts in the language's digits (Arabic-Indic in Arabic).
+    m_detailTabs->setTabText(0, tr("Trials (%1)").arg(QLocale().toString(m_trials.size())));
+    m_detailTabs->setTabText(
+        1, tr("Calibrations (%1)").arg(QLocale().toString(m_calibrations.size())));
 }
 
 void RecordsPage::changeEvent(QEvent* event) {
@@ -595,8 +601,7 @@ void RecordsPage::retranslate() {
     m_calibrationTable->setHorizontalHeaderLabels({tr("Time"), tr("Trials"), tr("Accuracy"),
                                                    tr("Decoder"), tr("Blink and muscle cleaning"),
                                                    tr("Accepted")});
-    m_detailTabs->setTabText(0, tr("Trials (%1)").arg(m_trials.size()));
-    m_detailTabs->setTabText(1, tr("Calibrations (%1)").arg(m_calibrations.size()));
+    updateDetailTabTexts();
     // Rows carry translated text and locale formats; redraw them from the data kept.
     showSessions(false);
     if (m_loaded && m_detailSessionId) {

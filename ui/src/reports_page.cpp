@@ -87,7 +87,7 @@ QCustomPlot* makePlot(QWidget* parent, const QString& objectName, QCPTextElement
     QSharedPointer<QCPAxisTickerDateTime> ticker(new DayTicker);
     ticker->setTickOrigin(
         QCPAxisTickerDateTime::dateTimeToKey(QDateTime(QDate(2000, 1, 1), QTime(12, 0))));
-    ticker->setDateTimeFormat(QStringLiteral("d MMM"));
+    ticker->setDateTimeFormat(QStringLiteral("d MMM")); // and the language's, by retranslate()
     ticker->setTickCount(5);
     ticker->setTickStepStrategy(QCPAxisTicker::tssMeetTickCount);
     plot->xAxis->setTicker(ticker);
@@ -495,6 +495,11 @@ void ReportsPage::changeEvent(QEvent* event) {
 void ReportsPage::retranslate() {
     for (QCustomPlot* plot : {m_accuracyPlot, m_ratesPlot, m_minutesPlot}) {
         plot->setLocale(plotLocale()); // tick labels in the language's digits
+        if (auto ticker = plot->xAxis->ticker().dynamicCast<QCPAxisTickerDateTime>()) {
+            //: The day ticks of the report plots, as a Qt date format (d day, MMM month name):
+            //: German writes the day with a point, "17. Dez."
+            ticker->setDateTimeFormat(tr("d MMM"));
+        }
     }
     m_heading->setText(tr("Reports"));
     m_plotTitles[0]->setText(tr("Patient-driven success per session (95 % CI)"));

@@ -61,6 +61,8 @@ private:
         db::SessionSummary summary;
     };
     void retranslate();
+    /// "Trials (n)", "Calibrations (n)" on the detail tabs.
+    void updateDetailTabTexts();
     /// Fills the session table from m_sessions; `loadSelected` reads the selected one's trials.
     void showSessions(bool loadSelected = true);
     void showDetails();
