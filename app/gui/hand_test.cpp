@@ -3,6 +3,7 @@
 
 #include <neurohand/engine/devices/exo_link.h>
 
+#include <QLocale>
 #include <QMetaMethod>
 
 #include <algorithm>
@@ -24,7 +25,7 @@ HandTest::HandTest(QString port, Options options, QObject* parent)
     m_timeout.setInterval(m_options.timeoutMs);
     connect(&m_timeout, &QTimer::timeout, this, [this] {
         finish(false, tr("The hand did not finish the movement within %1 s.")
-                          .arg(m_options.timeoutMs / 1000));
+                          .arg(QLocale().toString(m_options.timeoutMs / 1000)));
     });
     m_poll.setInterval(100);
     connect(&m_poll, &QTimer::timeout, this, [this] {
@@ -181,7 +182,8 @@ void HandTest::onStatus(const exo::DeviceStatus& status) {
         m_phase = Phase::Opening;
     } else if (m_phase == Phase::Opening &&
                index <= m_limits->fingers[1].minDeci + kToleranceDeci) {
-        finish(true, tr("The hand closed to %1 % and opened again.").arg(m_options.gripPercent));
+        finish(true, tr("The hand closed to %1 % and opened again.")
+                         .arg(QLocale().toString(m_options.gripPercent)));
     }
 }
 

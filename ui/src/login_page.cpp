@@ -291,7 +291,8 @@ QString LoginPage::messageFor(const Error& error) {
             const auto range = kRange.match(detail);
             if (range.hasMatch()) {
                 return tr("The password must have %1 to %2 characters.")
-                    .arg(range.captured(1), range.captured(2));
+                    .arg(QLocale().toString(range.captured(1).toInt()),
+                         QLocale().toString(range.captured(2).toInt()));
             }
         }
         break;
@@ -378,8 +379,8 @@ void LoginPage::createAdministrator() {
         return;
     }
     if (password.size() < m_policy.minPasswordLength) {
-        showError(
-            tr("The password must have at least %1 characters.").arg(m_policy.minPasswordLength));
+        showError(tr("The password must have at least %1 characters.")
+                      .arg(QLocale().toString(m_policy.minPasswordLength)));
         m_adminPassword->setFocus();
         return;
     }
