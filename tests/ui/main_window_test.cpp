@@ -7,9 +7,13 @@
 #include <QApplication>
 #include <QFontMetricsF>
 #include <QLabel>
+#include <QRegularExpression>
+#include <QScopeGuard>
 #include <QSignalSpy>
 #include <QStackedWidget>
 #include <QTest>
+#include <QTextBlock>
+#include <QTextDocument>
 #include <QToolButton>
 #include <QTranslator>
 
@@ -23,6 +27,7 @@ private Q_SLOTS:
     void navigationTargetsAreTouchSized();
     void aSessionHidesTheLockedTitleButtonsAndShowsStop();
     void aboutNamesVersionLicenceAndDataSets();
+    void inArabicTheAboutCitationsReadLeftToRight();
     void theGermanTitleBarOfADemoStationFitsTheScreenAndCutsNoButton();
 };
 
@@ -121,6 +126,45 @@ void MainWindowTest::aboutNamesVersionLicenceAndDataSets() {
     QVERIFY(html.contains(QStringLiteral("QCustomPlot")));
     QVERIFY(html.contains(QStringLiteral("Schalk")));
     QVERIFY(html.contains(QStringLiteral("PhysioNet")));
+}
+
+void MainWindowTest::inArabicTheAboutCitationsReadLeftToRight() {
+    // An outside audit read the Arabic licence and citations in mixed order: English names,
+    // parentheses and years inside right-to-left paragraphs. They are blocks of their own,
+    // left to right, between the Arabic sentences.
+    QTranslator arabic;
+    QVERIFY(arabic.load(QStringLiteral("neurohand_ar"), QStringLiteral(":/i18n")));
+    QCoreApplication::installTranslator(&arabic);
+    const auto back = qScopeGuard([&arabic] { QCoreApplication::removeTranslator(&arabic); });
+    const QString html = neurohand::ui::AboutDialog::aboutHtml();
+    QTextDocument document;
+    document.setHtml(html);
+    QStringList found;
+    for (QTextBlock block = document.begin(); block.isValid(); block = block.next()) {
+        const QString text = block.text();
+        for (const QString& english :
+             {QStringLiteral("GPL-3.0-or-later"), QStringLiteral("QCustomPlot"),
+              QStringLiteral("Schalk"), QStringLiteral("Luciw")}) {
+            if (text.contains(english)) {
+                QVERIFY2(block.blockFormat().layoutDirection() == Qt::LeftToRight,
+                         qPrintable(text));
+                // An English block holds no Arabic sentence.
+                QVERIFY2(
+                    !text.contains(QRegularExpression(QStringLiteral("[\\x{0600}-\\x{06FF}]"))),
+                    qPrintable(text));
+                found << english;
+            }
+        }
+    }
+    QCOMPARE(found.size(), 4);
+    // An Arabic sentence that begins with the program's name still reads right to left.
+    for (QTextBlock block = document.begin(); block.isValid(); block = block.next()) {
+        if (block.text().contains(QStringLiteral("برنامج حر"))) {
+            QCOMPARE(block.blockFormat().layoutDirection(), Qt::RightToLeft);
+        }
+    }
+    QVERIFY(html.contains(QString::fromLatin1(neurohand::versionString().data())));
+    QVERIFY(html.contains(QStringLiteral("مجموعات البيانات")));
 }
 
 void MainWindowTest::theGermanTitleBarOfADemoStationFitsTheScreenAndCutsNoButton() {
