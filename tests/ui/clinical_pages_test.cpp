@@ -251,7 +251,7 @@ void ClinicalPagesTest::anAssessmentIsStoredAndListedWithItsTotal() {
     child<QSpinBox>(page, "clinical.item1")->setValue(6);
     child<QSpinBox>(page, "clinical.item2")->setValue(9);
     child<QSpinBox>(page, "clinical.item3")->setValue(3);
-    QCOMPARE(child<QLabel>(page, "clinical.total")->text(), QStringLiteral("Total: 48 / 66"));
+    QCOMPARE(child<QLabel>(page, "clinical.total")->text(), QStringLiteral("Total: 48\u00A0/\u00A066"));
     QSignalSpy changed(&page, &ui::ClinicalPage::recordChanged);
     QTest::mouseClick(child<QPushButton>(page, "clinical.saveOutcome"), Qt::LeftButton);
     QVERIFY(changed.wait(5000));
@@ -259,7 +259,7 @@ void ClinicalPagesTest::anAssessmentIsStoredAndListedWithItsTotal() {
     auto* table = child<QTableWidget>(page, "clinical.outcomes");
     QCOMPARE(table->rowCount(), 1);
     QCOMPARE(table->item(0, 1)->text(), QStringLiteral("FMA-UE"));
-    QVERIFY2(table->item(0, 2)->text().startsWith(QStringLiteral("48 / 66")),
+    QVERIFY2(table->item(0, 2)->text().startsWith(QStringLiteral("48\u00A0/\u00A066")),
              qPrintable(table->item(0, 2)->text()));
     QVERIFY(table->verticalHeader()->defaultSectionSize() >= 48);
     // The delete button appears only with a selection.

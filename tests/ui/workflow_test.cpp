@@ -433,7 +433,7 @@ void WorkflowTest::wholeSessionFromFirstRunToTheReport() {
     auto* outcomes = child<QTableWidget>(window, "clinical.outcomes");
     QVERIFY(outcomes != nullptr);
     QTRY_COMPARE(outcomes->rowCount(), 1);
-    QVERIFY(outcomes->item(0, 2)->text().startsWith(QStringLiteral("38 / 66")));
+    QVERIFY(outcomes->item(0, 2)->text().startsWith(QStringLiteral("38\u00A0/\u00A066")));
     keepScreenshot(window, QStringLiteral("en_14_clinical"));
 
     // The first-run set-up and the hand test are in the audit log.

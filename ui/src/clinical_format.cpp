@@ -82,8 +82,11 @@ QString outcomeTotalText(const db::OutcomeMeasure& measure) {
         return ClinicalFormat::tr("%1 blocks/min").arg(QLocale().toString(measure.total));
     }
     //: An outcome score out of its maximum, e.g. "48 / 66".
-    return ClinicalFormat::tr("%1 / %2").arg(QLocale().toString(measure.total),
-                                             QLocale().toString(db::outcomeMaximum(measure.scale)));
+    // One unit that never wraps: German "Summe: 0 / 66" broke at the slash.
+    return ClinicalFormat::tr("%1 / %2")
+        .arg(QLocale().toString(measure.total),
+             QLocale().toString(db::outcomeMaximum(measure.scale)))
+        .replace(QLatin1Char(' '), QChar::Nbsp);
 }
 
 QString adverseEventTypeText(db::AdverseEventType type) {
