@@ -29,6 +29,7 @@ private Q_SLOTS:
     void aboutNamesVersionLicenceAndDataSets();
     void inArabicTheAboutCitationsReadLeftToRight();
     void theGermanTitleBarOfADemoStationFitsTheScreenAndCutsNoButton();
+    void inArabicTheSignedOutTitleStandsAtTheRight();
 };
 
 void MainWindowTest::opensOnThePatientsPage() {
@@ -165,6 +166,42 @@ void MainWindowTest::inArabicTheAboutCitationsReadLeftToRight() {
     }
     QVERIFY(html.contains(QString::fromLatin1(neurohand::versionString().data())));
     QVERIFY(html.contains(QStringLiteral("مجموعات البيانات")));
+}
+
+void MainWindowTest::inArabicTheSignedOutTitleStandsAtTheRight() {
+    // Signed out the title is "NeuroHand" alone: a label aligns by its text's direction, so in
+    // the mirrored title bar it stood at the left, beside Help and "?" (the first run).
+    QGuiApplication::setLayoutDirection(Qt::RightToLeft);
+    const auto back = qScopeGuard([] { QGuiApplication::setLayoutDirection(Qt::LeftToRight); });
+    MainWindow window;
+    window.resize(1024, 600);
+    window.setSignedOut();
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    auto* title = window.findChild<QLabel*>(QStringLiteral("title"));
+    QVERIFY(title != nullptr);
+    QCOMPARE(title->text(), QStringLiteral("NeuroHand"));
+    // Where its white letters are drawn on the blue bar: within the right end of the label.
+    const QRect at(title->mapTo(&window, QPoint(0, 0)), title->size());
+    const QImage image = window.grab(at).toImage();
+    int left = image.width();
+    int right = -1;
+    for (int y = 0; y < image.height(); ++y) {
+        for (int x = 0; x < image.width(); ++x) {
+            if (qGray(image.pixel(x, y)) > 200) {
+                left = std::min(left, x);
+                right = std::max(right, x);
+            }
+        }
+    }
+    QVERIFY2(right >= 0, "no text drawn");
+    const int textWidth = title->fontMetrics().horizontalAdvance(title->text());
+    QVERIFY2(right >= image.width() - 24 && left > image.width() / 2,
+             qPrintable(QStringLiteral("text drawn at %1..%2 of %3 px (%4 px wide)")
+                            .arg(left)
+                            .arg(right)
+                            .arg(image.width())
+                            .arg(textWidth)));
 }
 
 void MainWindowTest::theGermanTitleBarOfADemoStationFitsTheScreenAndCutsNoButton() {

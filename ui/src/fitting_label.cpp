@@ -3,6 +3,7 @@
 
 #include "touch_style.h"
 
+#include <QEvent>
 #include <QFontMetrics>
 #include <QResizeEvent>
 
@@ -13,6 +14,19 @@ FittingLabel::FittingLabel(QWidget* parent, double minimumPointSize)
     , m_font(font())
     , m_minimumPointSize(minimumPointSize) {
     setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    alignToLayoutDirection();
+}
+
+void FittingLabel::alignToLayoutDirection() {
+    setAlignment(Qt::AlignAbsolute | Qt::AlignVCenter |
+                 (layoutDirection() == Qt::RightToLeft ? Qt::AlignRight : Qt::AlignLeft));
+}
+
+void FittingLabel::changeEvent(QEvent* event) {
+    QLabel::changeEvent(event);
+    if (event->type() == QEvent::LayoutDirectionChange) {
+        alignToLayoutDirection();
+    }
 }
 
 void FittingLabel::setFullText(const QString& text) {

@@ -498,7 +498,7 @@ void LoginPage::retranslate() {
     m_adminIntro->setText(
         tr("This is the first start of NeuroHand on this station. The administrator manages the "
            "therapists' accounts. Choose a password of at least %1 characters.")
-            .arg(m_policy.minPasswordLength));
+            .arg(QLocale().toString(m_policy.minPasswordLength)));
     m_adminUsernameLabel->setText(tr("Username"));
     m_adminDisplayNameLabel->setText(tr("Name to show"));
     m_adminPasswordLabel->setText(tr("Password"));
