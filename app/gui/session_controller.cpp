@@ -248,7 +248,7 @@ Result<void> SessionController::begin(const db::Patient& patient, const db::Acto
     plan.calibrationTrialsPerClass = setup.calibrate ? setup.calibrationTrialsPerClass : 0;
     plan.baseBundle = setup.bundlePath.toStdString();
     for (const db::CalibrationRecord& c : accepted) {
-        plan.calibrationsInForce.emplace_back(c.bundlePath.toStdString());
+        plan.calibrationsInForce.emplace_back(c.bundlePath.toStdString(), c.bundleHash);
     }
     plan.calibrationDir = m_options.modelsDir.toStdString();
     plan.getReadySec = m_options.getReadySec;

@@ -139,6 +139,7 @@ std::future<Result<void>> DatabaseRecordingSink::calibration(const es::Calibrati
     c.accepted = r.accepted;
     c.bundlePath = r.bundlePath;
     c.decoder = r.decoder;
+    c.bundleHash = r.bundleHash;
     return onSession(
         [c](SessionRepository& sessions, const Actor& actor, const State& state) -> Result<void> {
             CalibrationRecord record = c;

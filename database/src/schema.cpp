@@ -191,6 +191,13 @@ const std::array kMigrations = {
     created_at TEXT NOT NULL))",
                   "CREATE INDEX therapy_plans_by_patient ON therapy_plans (patient_id, starts_on)",
               }},
+    // Version 7: the SHA-256 of the calibrated bundle's model.json (which holds the hashes of
+    // its parts) when the calibration was stored, so that a bundle changed on disk afterwards
+    // is not used for the patient. Empty in rows stored before, which were not fingerprinted.
+    Migration{7,
+              {
+                  "ALTER TABLE calibrations ADD COLUMN bundle_hash TEXT NOT NULL DEFAULT ''",
+              }},
 };
 
 QString dialect(const Connection& connection, const char* statement) {

@@ -8,6 +8,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QRandomGenerator>
+#include <QRegularExpression>
 #include <QSysInfo>
 
 #include <cmath>
@@ -74,7 +75,8 @@ QJsonObject toJson(const CalibrationRecord& c) {
                        {QStringLiteral("base_accuracy"), c.baseAccuracy},
                        {QStringLiteral("base_accuracy_ci_low"), c.baseAccuracyCiLow},
                        {QStringLiteral("base_accuracy_ci_high"), c.baseAccuracyCiHigh},
-                       {QStringLiteral("decoder"), c.decoder}};
+                       {QStringLiteral("decoder"), c.decoder},
+                       {QStringLiteral("bundle_hash"), c.bundleHash}};
 }
 
 QJsonObject toJson(const ExoEvent& e) {
@@ -362,6 +364,11 @@ Result<CalibrationRecord> SessionRepository::addCalibration(const Actor& actor,
         return std::unexpected(
             invalid(what, QStringLiteral("field 'decoder' must be at most 64 characters")));
     }
+    static const QRegularExpression kSha256(QStringLiteral("^[0-9a-f]{64}$"));
+    if (!calibration.bundleHash.isEmpty() && !kSha256.match(calibration.bundleHash).hasMatch()) {
+        return std::unexpected(invalid(
+            what, QStringLiteral("field 'bundle_hash' must be empty or 64 lower-case hex digits")));
+    }
     auto transaction = detail::Transaction::begin(m_connection, what);
     if (!transaction) {
         return std::unexpected(transaction.error());
@@ -379,13 +386,13 @@ Result<CalibrationRecord> SessionRepository::addCalibration(const Actor& actor,
         QStringLiteral("INSERT INTO calibrations (session_id, created_at, trials, accuracy, "
                        "accuracy_ci_low, accuracy_ci_high, ica_components_removed, accepted, "
                        "bundle_path, base_accuracy, base_accuracy_ci_low, base_accuracy_ci_high, "
-                       "decoder) "
-                       "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
+                       "decoder, bundle_hash) "
+                       "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
         {idValue(calibration.sessionId), detail::timeToDb(stored.createdAt), calibration.trials,
          calibration.accuracy, calibration.accuracyCiLow, calibration.accuracyCiHigh,
          removed.join(QLatin1Char(',')), calibration.accepted ? 1 : 0, calibration.bundlePath,
          calibration.baseAccuracy, calibration.baseAccuracyCiLow, calibration.baseAccuracyCiHigh,
-         calibration.decoder},
+         calibration.decoder, calibration.bundleHash},
         stored, what);
 }
 
@@ -714,7 +721,7 @@ namespace {
 constexpr const char* kCalibrationColumns =
     "c.id, c.session_id, c.created_at, c.trials, c.accuracy, c.accuracy_ci_low, "
     "c.accuracy_ci_high, c.ica_components_removed, c.accepted, c.bundle_path, c.base_accuracy, "
-    "c.base_accuracy_ci_low, c.base_accuracy_ci_high, c.decoder";
+    "c.base_accuracy_ci_low, c.base_accuracy_ci_high, c.decoder, c.bundle_hash";
 
 std::vector<CalibrationRecord> readCalibrations(QSqlQuery& q) {
     std::vector<CalibrationRecord> calibrations;
@@ -739,6 +746,7 @@ std::vector<CalibrationRecord> readCalibrations(QSqlQuery& q) {
         c.baseAccuracyCiLow = q.value(11).toDouble();
         c.baseAccuracyCiHigh = q.value(12).toDouble();
         c.decoder = q.value(13).toString();
+        c.bundleHash = q.value(14).toString();
         calibrations.push_back(std::move(c));
     }
     return calibrations;

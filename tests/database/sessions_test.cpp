@@ -260,7 +260,14 @@ TEST_P(Sessions, AcceptedCalibrationsOfAPatientNewestFirstWithTheirBundles) {
     c.decoder = QStringLiteral("mdm");
     c.createdAt = QDateTime(QDate(2026, 12, 8), QTime(10, 0), Qt::UTC);
     c.bundlePath = QStringLiteral("/data/models/P-1/newer");
+    // The fingerprint of the bundle's model.json: 64 lower-case hex digits or nothing.
+    c.bundleHash = QString(63, QLatin1Char('a')); // one digit too few
+    EXPECT_EQ(repo.addCalibration(actor, c).error().code, ErrorCode::InvalidInput);
+    c.bundleHash = QString(64, QLatin1Char('A')); // upper case: not how it is written
+    EXPECT_EQ(repo.addCalibration(actor, c).error().code, ErrorCode::InvalidInput);
+    c.bundleHash = QStringLiteral("0123456789abcdef").repeated(4);
     ASSERT_TRUE(repo.addCalibration(actor, c).has_value());
+    c.bundleHash.clear();
     c.accepted = false; // rejected: never offered for roll-back
     c.bundlePath = QStringLiteral("/data/models/P-1/rejected");
     ASSERT_TRUE(repo.addCalibration(actor, c).has_value());
@@ -278,6 +285,8 @@ TEST_P(Sessions, AcceptedCalibrationsOfAPatientNewestFirstWithTheirBundles) {
     EXPECT_DOUBLE_EQ(accepted->at(0).baseAccuracyCiLow, 0.35);
     EXPECT_EQ(accepted->at(0).decoder, QStringLiteral("mdm"));
     EXPECT_EQ(accepted->at(1).decoder, QStringLiteral("base"));
+    EXPECT_EQ(accepted->at(0).bundleHash, QStringLiteral("0123456789abcdef").repeated(4));
+    EXPECT_TRUE(accepted->at(1).bundleHash.isEmpty());
 }
 
 TEST_P(Sessions, SessionEventsGoToTheAuditLog) {

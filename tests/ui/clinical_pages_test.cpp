@@ -251,7 +251,8 @@ void ClinicalPagesTest::anAssessmentIsStoredAndListedWithItsTotal() {
     child<QSpinBox>(page, "clinical.item1")->setValue(6);
     child<QSpinBox>(page, "clinical.item2")->setValue(9);
     child<QSpinBox>(page, "clinical.item3")->setValue(3);
-    QCOMPARE(child<QLabel>(page, "clinical.total")->text(), QStringLiteral("Total: 48\u00A0/\u00A066"));
+    QCOMPARE(child<QLabel>(page, "clinical.total")->text(),
+             QStringLiteral("Total: 48\u00A0/\u00A066"));
     QSignalSpy changed(&page, &ui::ClinicalPage::recordChanged);
     QTest::mouseClick(child<QPushButton>(page, "clinical.saveOutcome"), Qt::LeftButton);
     QVERIFY(changed.wait(5000));
@@ -527,6 +528,20 @@ void ClinicalPagesTest::everyNumberOnTheClinicalPagesHasMinusAndPlusAFingerCanHi
             }
         }
     }
+    // The buttons land on multiples of the step: 1 trial goes up to 5 (it went to 6, and 5,
+    // 10, 15 could not be had again by touch), 7 goes down to 5.
+    auto* trials = setup.findChild<QSpinBox*>(QStringLiteral("setup.trials"));
+    trials->setValue(1);
+    QTest::mouseClick(setup.findChild<QPushButton*>(QStringLiteral("setup.trials.plus")),
+                      Qt::LeftButton);
+    QCOMPARE(trials->value(), 5);
+    trials->setValue(7);
+    QTest::mouseClick(setup.findChild<QPushButton*>(QStringLiteral("setup.trials.minus")),
+                      Qt::LeftButton);
+    QCOMPARE(trials->value(), 5);
+    QTest::mouseClick(setup.findChild<QPushButton*>(QStringLiteral("setup.trials.minus")),
+                      Qt::LeftButton);
+    QCOMPARE(trials->value(), 1);
     // Two buttons each: the setup's trials, fatigue, pain and calibration trials, the summary's
     // four ratings, the plan's four numbers (the outcome items are on the tab not shown).
     QCOMPARE(steppers, 2 * 12);

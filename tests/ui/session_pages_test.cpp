@@ -9,6 +9,7 @@
 #include <neurohand/ui/head_map_widget.h>
 #include <neurohand/ui/live_session_page.h>
 #include <neurohand/ui/main_window.h>
+#include <neurohand/ui/session_setup_page.h>
 #include <neurohand/ui/session_summary_page.h>
 
 #include <QAbstractButton>
@@ -1066,6 +1067,17 @@ void SessionPagesTest::everyPageFitsTheScreenInBothDirections() {
          [] {
              auto page = std::make_unique<SessionSummaryPage>();
              page->setSummary(sampleSummary(false));
+             return page;
+         }},
+        {QStringLiteral("setup"),
+         [] {
+             // The German setup made the window 1098 px wide (the fatigue and pain steppers
+             // beside their captions): an outside audit.
+             auto page = std::make_unique<neurohand::ui::SessionSetupPage>();
+             page->setSources(
+                 {{QStringLiteral("simulated"), QStringLiteral("Simulated EPOC+ (demo)")}});
+             page->setBundle(QStringLiteral("/usr/share/neurohand/models/default"),
+                             QStringLiteral("mdm on 12 channels"));
              return page;
          }},
     };

@@ -25,6 +25,7 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QCryptographicHash>
 #include <QDateEdit>
 #include <QDir>
 #include <QFile>
@@ -385,6 +386,15 @@ void WorkflowTest::wholeSessionFromFirstRunToTheReport() {
                   .contains(calibrations->front().decoder)),
              qPrintable(calibrations->front().decoder));
     QVERIFY(QFile::exists(calibrations->front().bundlePath + QStringLiteral("/model.json")));
+    // With the fingerprint of the bundle as it was accepted: its model.json's SHA-256.
+    {
+        QFile model(calibrations->front().bundlePath + QStringLiteral("/model.json"));
+        QVERIFY(model.open(QIODevice::ReadOnly));
+        QCOMPARE(
+            calibrations->front().bundleHash,
+            QString::fromLatin1(
+                QCryptographicHash::hash(model.readAll(), QCryptographicHash::Sha256).toHex()));
+    }
 
     // The records page lists the session with its trials.
     QVERIFY(click(child<QAbstractButton>(window, "summary.records")));

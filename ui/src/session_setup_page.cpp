@@ -169,14 +169,18 @@ SessionSetupPage::SessionSetupPage(QWidget* parent)
         makeStepper(this, m_trials, QStringLiteral("setup.trials"), 1, kMaxTrials, 5, 60));
     trialsRow->addStretch(1);
     // How the patient feels before the session (0..10; "—": not asked), stored with its notes.
-    const auto rating = [this, &labelFont, trialsRow](QLabel*& label, QSpinBox*& spin,
-                                                      const QString& name) {
+    // Each caption stands above its stepper: beside them, the German words made the row wider
+    // than the page (the window grew to 1098 px).
+    const auto rating = [this, trialsRow](QLabel*& label, QSpinBox*& spin, const QString& name) {
+        auto* cell = new QVBoxLayout;
+        cell->setSpacing(2);
         label = new QLabel(this);
-        label->setFont(labelFont);
-        trialsRow->addWidget(label);
-        trialsRow->addWidget(makeStepper(this, spin, name, -1, 10, 1, 36));
+        label->setFont(withPointSize(font(), 11));
+        cell->addWidget(label);
+        cell->addWidget(makeStepper(this, spin, name, -1, 10, 1, 36));
         spin->setValue(-1);
         spin->setSpecialValueText(QStringLiteral("—"));
+        trialsRow->addLayout(cell);
     };
     rating(m_fatigueLabel, m_fatigueBefore, QStringLiteral("setup.fatigueBefore"));
     rating(m_painLabel, m_painBefore, QStringLiteral("setup.painBefore"));

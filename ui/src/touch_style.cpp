@@ -89,9 +89,21 @@ QWidget* makeStepper(QWidget* parent, QSpinBox*& spin, const QString& objectName
         button->setFont(withPointSize(button->font(), 16, true));
         button->setAutoRepeat(true);
     }
+    // The buttons land on multiples of the step (a count of 1 goes up to 5, not 6), within
+    // the range; a typed value in between steps to the next multiple.
     QSpinBox* target = spin;
-    QObject::connect(minus, &QPushButton::clicked, target, &QSpinBox::stepDown);
-    QObject::connect(plus, &QPushButton::clicked, target, &QSpinBox::stepUp);
+    QObject::connect(minus, &QPushButton::clicked, target, [target] {
+        const int by = std::max(1, target->singleStep());
+        const int v = target->value();
+        const int below = v % by == 0 ? v - by : v - ((v % by) + by) % by;
+        target->setValue(std::max(target->minimum(), below));
+    });
+    QObject::connect(plus, &QPushButton::clicked, target, [target] {
+        const int by = std::max(1, target->singleStep());
+        const int v = target->value();
+        const int above = v + by - ((v % by) + by) % by;
+        target->setValue(std::min(target->maximum(), above));
+    });
     layout->addWidget(minus);
     layout->addWidget(spin);
     layout->addWidget(plus);

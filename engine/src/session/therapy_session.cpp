@@ -1257,13 +1257,31 @@ void TherapySession::dropUnrecordedFit() {
 TherapySession::InForce TherapySession::loadCalibrationInForce() {
     InForce out;
     for (std::size_t i = 0; i < m_plan.calibrationsInForce.size(); ++i) {
-        const std::filesystem::path& path = m_plan.calibrationsInForce[i];
+        const std::filesystem::path& path = m_plan.calibrationsInForce[i].bundle;
+        const QString& accepted = m_plan.calibrationsInForce[i].bundleHash;
         auto bundle = model::ModelBundle::load(path);
         if (!bundle) {
             Q_EMIT logLine(QStringLiteral("the patient's calibration %1 cannot be used (%2)")
                                .arg(QString::fromStdString(path.string()),
                                     QString::fromStdString(bundle.error().message())));
             continue;
+        }
+        // The part hashes live in model.json: an edit of model.json itself (thresholds, the
+        // recentring reference, a deleted calibration section) loads unless it is compared
+        // with what was accepted.
+        if (!accepted.isEmpty()) {
+            const auto now = model::sha256OfFile(path / model::kModelFile);
+            const QString found = now ? QString::fromStdString(*now) : QString();
+            if (found != accepted) {
+                Q_EMIT logLine(QStringLiteral("the patient's calibration %1 cannot be used (its "
+                                              "%2 changed after it was accepted: SHA-256 %3, "
+                                              "accepted %4)")
+                                   .arg(QString::fromStdString(path.string()),
+                                        QString::fromUtf8(model::kModelFile),
+                                        found.isEmpty() ? QStringLiteral("unreadable") : found,
+                                        accepted));
+                continue;
+            }
         }
         out.path = path;
         out.bundle = std::make_unique<model::ModelBundle>(std::move(*bundle));
@@ -1365,6 +1383,9 @@ void TherapySession::doFinishCalibration(CalibrationChoice choice) {
         c.accepted = choice == CalibrationChoice::Accept;
         c.bundlePath = bundlePath;
         c.decoder = QString::fromStdString(m_fitted->chosen);
+        if (auto hash = model::sha256OfFile(m_fitted->bundle / model::kModelFile)) {
+            c.bundleHash = QString::fromStdString(*hash);
+        }
         record(QStringLiteral("calibration"),
                [c](RecordingSink& sink) { return sink.calibration(c); });
     }

@@ -8,6 +8,8 @@
 #include <neurohand/db/repositories.h>
 #include <neurohand/db/worker.h>
 #include <neurohand/engine/devices/serial_exo_link.h>
+#include <neurohand/engine/model/bundle.h>
+#include <neurohand/engine/model/sha256.h>
 #include <neurohand/engine/realtime/simulated_headset.h>
 #include <neurohand/engine/session/therapy_session.h>
 #include <neurohand/engine/thread_priority.h>
@@ -335,8 +337,9 @@ TEST(TherapySession, ABrokenNewestCalibrationFallsBackToThePreviousGoodOneNotThe
         ASSERT_TRUE(f.open(QIODevice::Append));
         f.write("<!-- changed -->\n");
     }
-    rig.plan.calibrationsInForce = {rig.dir.filePath(QStringLiteral("missing")).toStdString(),
-                                    broken, good};
+    rig.plan.calibrationsInForce = {
+        std::filesystem::path(rig.dir.filePath(QStringLiteral("missing")).toStdString()), broken,
+        good};
     rig.start();
     ASSERT_TRUE(rig.waitForDecodingWith());
     {
@@ -368,9 +371,48 @@ TEST(TherapySession, ABrokenNewestCalibrationFallsBackToThePreviousGoodOneNotThe
     EXPECT_FALSE(hashes.front().toString().isEmpty());
 }
 
+TEST(TherapySession, ACalibrationWhoseModelFileChangedAfterItWasAcceptedIsNotUsed) {
+    Rig rig;
+    const auto edited = copyOfTheBundle(rig.dir, QStringLiteral("calibrated-new"));
+    const auto good = copyOfTheBundle(rig.dir, QStringLiteral("calibrated-old"));
+    const auto fingerprint = [](const std::filesystem::path& bundle) {
+        auto hash = model::sha256OfFile(bundle / model::kModelFile);
+        EXPECT_TRUE(hash.has_value());
+        return QString::fromStdString(hash.value_or(std::string()));
+    };
+    const QString accepted = fingerprint(edited);
+    // After it was accepted, model.json was changed within what a bundle may hold: the
+    // training side it names. Its parts are untouched, so the bundle still loads by itself.
+    {
+        QFile f(QString::fromStdString((edited / model::kModelFile).string()));
+        ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+        QByteArray json = f.readAll();
+        f.close();
+        ASSERT_TRUE(json.contains("\"hop_sec\": 0.25"));
+        json.replace("\"hop_sec\": 0.25", "\"hop_sec\": 0.5");
+        ASSERT_TRUE(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        f.write(json);
+    }
+    ASSERT_TRUE(model::ModelBundle::load(edited).has_value());
+    rig.plan.calibrationsInForce = {{edited, accepted}, {good, fingerprint(good)}};
+    rig.start();
+    ASSERT_TRUE(rig.waitForDecodingWith());
+    {
+        std::lock_guard lock(rig.mutex);
+        EXPECT_EQ(rig.decoding.front().first.toStdString(), good.string());
+        EXPECT_TRUE(std::any_of(rig.logLines.begin(), rig.logLines.end(), [&](const QString& l) {
+            return l.contains(QStringLiteral("calibrated-new")) &&
+                   l.contains(QStringLiteral("changed after it was accepted")) &&
+                   l.contains(accepted);
+        }));
+    }
+    rig.endAndWait();
+}
+
 TEST(TherapySession, WithNoUsableCalibrationTheBaseBundleDecodesAndTheLogSaysSo) {
     Rig rig;
-    rig.plan.calibrationsInForce = {rig.dir.filePath(QStringLiteral("gone")).toStdString()};
+    rig.plan.calibrationsInForce = {
+        std::filesystem::path(rig.dir.filePath(QStringLiteral("gone")).toStdString())};
     rig.start();
     ASSERT_TRUE(rig.waitForDecodingWith());
     {

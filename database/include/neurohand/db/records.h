@@ -165,6 +165,9 @@ struct CalibrationRecord {
     /// "mdm", "ts+logreg", ...; at most 64 characters). Empty for calibrations stored before
     /// schema version 4.
     QString decoder;
+    /// SHA-256 (hex) of the bundle's model.json when stored: the fingerprint of the whole
+    /// bundle. Empty for calibrations stored before schema version 7.
+    QString bundleHash;
 };
 
 /// Table `trials`: one cue and what the decoder made of it.

@@ -68,6 +68,7 @@ struct CalibrationRecordData {
     bool accepted = false;
     QString bundlePath;
     QString decoder;
+    QString bundleHash; ///< SHA-256 of the bundle's model.json
 };
 
 /// Where a TherapySession writes what happens: database/ implements it on the patient records.

@@ -38,6 +38,18 @@ namespace neurohand::engine::session {
 [[nodiscard]] double assistMoveCueSec(const exo::HandLimits& limits,
                                       const exo::AssistAsNeededMode::Config& assist, double cueSec);
 
+/// A calibration the patient's records keep as accepted.
+struct AcceptedCalibration {
+    AcceptedCalibration(std::filesystem::path folder, QString modelHash = {}) // NOLINT: implicit
+        : bundle(std::move(folder))
+        , bundleHash(std::move(modelHash)) {}
+    std::filesystem::path bundle;
+    /// SHA-256 (hex) of its model.json when it was accepted; a bundle whose model.json no
+    /// longer has it was changed on disk and is not used. Empty: not fingerprinted (stored
+    /// before the records kept it), checked by its part hashes alone.
+    QString bundleHash;
+};
+
 /// What one session does, chosen before it starts.
 struct SessionPlan {
     SessionStartRecord record; ///< patient, therapist, devices and notes for the records
@@ -51,7 +63,8 @@ struct SessionPlan {
     /// is the one in force: it decodes when no new calibration is made, and is where "roll
     /// back" goes. One that does not load (deleted, corrupt) is logged and passed over, so a
     /// broken newest calibration falls back to the previous good one, not to the base bundle.
-    std::vector<std::filesystem::path> calibrationsInForce;
+    /// So is one whose model.json changed after it was accepted (its fingerprint differs).
+    std::vector<AcceptedCalibration> calibrationsInForce;
     std::filesystem::path calibrationDir; ///< calibrated bundles go to <dir>/<code>/<UTC stamp>
     calibration::CalibrationOptions calibration;
     double getReadySec = 3.0;
