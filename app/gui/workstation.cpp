@@ -567,6 +567,11 @@ void Workstation::showSetup() {
     if (sessionRunning()) {
         return; // a session runs: it must be ended first
     }
+    if (m_session) {
+        // After a session the next one asks how the patient feels again (the last answers
+        // were pre-filled: an outside audit).
+        m_setup->clearRatings();
+    }
     m_session.reset();
     updateSetupLock();
     m_flow->setCurrentIndex(m_patient ? kSetup : kNoPatient);

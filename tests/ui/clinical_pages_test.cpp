@@ -70,6 +70,7 @@ private Q_SLOTS:
     void anAdverseEventIsRecordedFromTheClinicalPage();
     void summaryOfASessionWithoutAPatientClosureShowsNoMoveSuccess();
     void summaryStoresNotesRatingsAndAnAdverseEvent();
+    void summaryStoresWhatWasEnteredWithoutSave();
     void setupProposesTheNextRunOfThePlan();
     void everyNumberOnTheClinicalPagesHasMinusAndPlusAFingerCanHit();
 
@@ -436,6 +437,60 @@ void ClinicalPagesTest::summaryStoresNotesRatingsAndAnAdverseEvent() {
     QCOMPARE(s.adverseEvents, 1);
     QCOMPARE(report->adverseEvents.front().type, db::AdverseEventType::Fatigue);
     QCOMPARE(report->adverseEvents.front().sessionId, std::optional<db::RowId>(session->id));
+}
+
+void ClinicalPagesTest::summaryStoresWhatWasEnteredWithoutSave() {
+    // An outside audit set fatigue after the session and went on to Records: it was lost, and
+    // "Notes saved." had been shown before anything was entered.
+    auto session = onWorker<db::Session>(*m_worker, [this](const db::Connection& c) {
+        db::SessionStart start;
+        start.patientId = m_patient.id;
+        start.mode = db::SessionMode::Active;
+        start.eegDevice = QStringLiteral("simulated");
+        return db::SessionRepository(c).begin(m_actor, start);
+    });
+    QVERIFY(session.has_value());
+    const auto storedNotes = [this] {
+        auto report = onWorker<db::ProgressReport>(*m_worker, [this](const db::Connection& c) {
+            return db::loadProgressReport(c, m_patient.fields.code);
+        });
+        return report && !report->sessions.empty() ? report->sessions.front().notes
+                                                   : std::optional<db::SessionNotes>();
+    };
+    ui::SessionSummaryPage page;
+    page.resize(854, 528);
+    page.setDatabase(m_worker.get());
+    page.setActor(m_actor);
+    page.show();
+    QSignalSpy saved(&page, &ui::SessionSummaryPage::documentationSaved);
+    ui::SessionSummaryData summary;
+    summary.patientCode = m_patient.fields.code;
+    summary.sessionId = session->id;
+    summary.patientId = m_patient.id;
+    summary.painBefore = 3; // asked at the setup: stored at once, without a word on the page
+    page.setSummary(summary);
+    QVERIFY(saved.wait(5000));
+    QVERIFY(child<QLabel>(page, "summary.notesStatus")->text().isEmpty());
+    // A rating tapped in is stored by itself.
+    auto* plus = child<QPushButton>(page, "summary.fatigueAfter.plus");
+    for (int i = 0; i < 4; ++i) {
+        QTest::mouseClick(plus, Qt::LeftButton); // — → 0 → 1 → 2 → 3
+    }
+    QVERIFY(saved.wait(5000));
+    QCOMPARE(saved.count(), 2); // the four taps made one write
+    auto notes = storedNotes();
+    QVERIFY(notes.has_value());
+    QCOMPARE(notes->fatigueAfter, std::optional<int>(3));
+    QCOMPARE(notes->painBefore, std::optional<int>(3));
+    // Notes typed and not saved are stored when the page is left.
+    neurohand::test::typeInto(child<QLineEdit>(page, "summary.notes"),
+                              QStringLiteral("Hand warm, no pain."));
+    page.hide();
+    QVERIFY(saved.wait(5000));
+    notes = storedNotes();
+    QVERIFY(notes.has_value());
+    QCOMPARE(notes->notes, QStringLiteral("Hand warm, no pain."));
+    QCOMPARE(notes->fatigueAfter, std::optional<int>(3));
 }
 
 void ClinicalPagesTest::setupProposesTheNextRunOfThePlan() {

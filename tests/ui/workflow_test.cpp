@@ -207,6 +207,7 @@ void WorkflowTest::wholeSessionFromFirstRunToTheReport() {
         QVERIFY(click(calibrate));
     }
     child<QSpinBox>(window, "setup.calibrationTrials")->setValue(5);
+    child<QSpinBox>(window, "setup.fatigueBefore")->setValue(4);
     keepScreenshot(window, QStringLiteral("en_04_setup"));
     QSignalSpy steps(m_station.get(), &Workstation::sessionStepChanged);
     QSignalSpy ended(m_station.get(), &Workstation::sessionEnded);
@@ -497,6 +498,8 @@ void WorkflowTest::arabicScreensAreRightToLeft() {
     }
     // A short session in Arabic: setup, electrode check, calibration skipped, therapy.
     QVERIFY(click(child<QAbstractButton>(window, "summary.newSession")));
+    // The next session asks again how the patient feels (it showed the last session's 4).
+    QCOMPARE(child<QSpinBox>(window, "setup.fatigueBefore")->value(), -1);
     auto* calibrate = child<QCheckBox>(window, "setup.calibrate");
     if (!calibrate->isChecked()) {
         QVERIFY(click(calibrate));

@@ -261,6 +261,11 @@ SessionSetupPage::SessionSetupPage(QWidget* parent)
     updateContinue();
 }
 
+void SessionSetupPage::clearRatings() {
+    m_fatigueBefore->setValue(-1);
+    m_painBefore->setValue(-1);
+}
+
 QWidget* SessionSetupPage::patientLine() const {
     return m_patientLine;
 }
@@ -268,8 +273,7 @@ QWidget* SessionSetupPage::patientLine() const {
 void SessionSetupPage::setPatient(const db::Patient& patient) {
     if (!m_hasPatient || m_patient.id != patient.id) {
         // Another patient: the ratings are asked again, and the plan is read anew.
-        m_fatigueBefore->setValue(-1);
-        m_painBefore->setValue(-1);
+        clearRatings();
         m_plan.reset();
     }
     m_patient = patient;

@@ -16,6 +16,7 @@
 #include <QLocale>
 #include <QPushButton>
 #include <QSpinBox>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include <cmath>
@@ -185,6 +186,19 @@ SessionSummaryPage::SessionSummaryPage(QWidget* parent)
     doc->addLayout(notesRow);
     layout->addWidget(m_documentation);
     connect(m_saveNotes, &QPushButton::clicked, this, &SessionSummaryPage::saveNotes);
+    m_ratingsSave = new QTimer(this);
+    m_ratingsSave->setSingleShot(true);
+    m_ratingsSave->setInterval(800); // a few taps of − / + make one write
+    connect(m_ratingsSave, &QTimer::timeout, this, [this] { storeDocumentation(true); });
+    for (QSpinBox* rating : {m_fatigueBefore, m_fatigueAfter, m_painBefore, m_painAfter}) {
+        connect(rating, &QSpinBox::valueChanged, this, [this] {
+            markUnsaved();
+            if (!m_showing) {
+                m_ratingsSave->start();
+            }
+        });
+    }
+    connect(m_notes, &QLineEdit::textEdited, this, &SessionSummaryPage::markUnsaved);
     connect(m_adverse, &QPushButton::clicked, this, &SessionSummaryPage::reportAdverseEvent);
     layout->addStretch(1);
 
@@ -252,7 +266,11 @@ void SessionSummaryPage::retranslate() {
 
 void SessionSummaryPage::setSummary(const SessionSummaryData& summary) {
     const bool newSession = summary.sessionId != m_summary.sessionId || !summary.sessionId;
+    if (newSession && m_unsaved) {
+        storeDocumentation(false); // the last session's entries, before its fields are reused
+    }
     m_summary = summary;
+    m_showing = true;
     if (newSession) {
         m_fatigueBefore->setValue(summary.fatigueBefore.value_or(-1));
         m_painBefore->setValue(summary.painBefore.value_or(-1));
@@ -260,15 +278,32 @@ void SessionSummaryPage::setSummary(const SessionSummaryData& summary) {
         m_painAfter->setValue(-1);
         m_notes->clear();
         m_documentationStatus->clear();
+        m_unsaved = false;
     }
+    m_showing = false;
     showSummary();
     updateDocumentation();
     // The ratings asked before the session are stored with it at once: nothing is lost when
     // the therapist goes on without saving.
     if (newSession && m_worker != nullptr && summary.sessionId &&
         (summary.fatigueBefore || summary.painBefore)) {
-        saveNotes();
+        storeDocumentation(false);
     }
+}
+
+void SessionSummaryPage::markUnsaved() {
+    if (m_showing) {
+        return;
+    }
+    m_unsaved = true;
+    m_documentationStatus->clear(); // "Notes saved." no longer holds
+}
+
+void SessionSummaryPage::hideEvent(QHideEvent* event) {
+    if (m_unsaved) {
+        storeDocumentation(true);
+    }
+    QWidget::hideEvent(event);
 }
 
 void SessionSummaryPage::updateDocumentation() {
@@ -277,9 +312,15 @@ void SessionSummaryPage::updateDocumentation() {
 }
 
 void SessionSummaryPage::saveNotes() {
+    storeDocumentation(true);
+}
+
+void SessionSummaryPage::storeDocumentation(bool announce) {
+    m_ratingsSave->stop();
     if (m_worker == nullptr || !m_summary.sessionId) {
         return;
     }
+    m_unsaved = false;
     db::SessionNotes notes;
     notes.sessionId = *m_summary.sessionId;
     notes.notes = m_notes->text().trimmed();
@@ -293,15 +334,19 @@ void SessionSummaryPage::saveNotes() {
             return db::ClinicalRepository(c).saveNotes(actor, notes);
         },
         this,
-        [this](Result<db::SessionNotes> stored) {
+        [this, announce](Result<db::SessionNotes> stored) {
             m_saveNotes->setEnabled(true);
             if (!stored) {
+                // Said whether or not it was asked for: it is not stored, and stays to store.
+                m_unsaved = true;
                 m_documentationStatus->setText(errorText(stored.error()));
                 m_documentationStatus->setStyleSheet(QStringLiteral("color: #b3261e;"));
                 return;
             }
-            m_documentationStatus->setText(tr("Notes saved."));
-            m_documentationStatus->setStyleSheet(QStringLiteral("color: #1e6b34;"));
+            if (announce && !m_unsaved) {
+                m_documentationStatus->setText(tr("Notes saved."));
+                m_documentationStatus->setStyleSheet(QStringLiteral("color: #1e6b34;"));
+            }
             Q_EMIT documentationSaved();
         });
 }

@@ -35,6 +35,9 @@ public:
 
     /// The patient the session is for (shown at the top).
     void setPatient(const db::Patient& patient);
+    /// Fatigue and pain are asked again ("—"): for the next session, whose patient may feel
+    /// otherwise than before the last one.
+    void clearRatings();
     /// The EEG sources to choose from; the last used one is selected again when listed.
     void setSources(const QList<SourceChoice>& sources);
     /// Serial ports for the exoskeleton; "Simulated hand" is always offered first.

@@ -6,6 +6,8 @@
 
 #include <QWidget>
 
+class QTimer;
+
 class QLabel;
 class QLineEdit;
 class QPushButton;
@@ -35,7 +37,9 @@ public:
     void setActor(const db::Actor& actor);
 
 public Q_SLOTS:
-    /// Stores the ratings and notes as entered.
+    /// Stores the ratings and notes as entered. A changed rating is stored by itself shortly
+    /// after it changed, and whatever was entered and not stored is stored when the page is
+    /// left (Records, New session, another page): nothing entered is lost unsaved.
     void saveNotes();
     /// Opens the adverse-event form (a dialog over the page).
     void reportAdverseEvent();
@@ -48,12 +52,18 @@ Q_SIGNALS:
 
 protected:
     void changeEvent(QEvent* event) override;
+    void hideEvent(QHideEvent* event) override;
 
 private:
     void retranslate();
     /// Shows the figures of the last summary set.
     void showSummary();
     void updateDocumentation();
+    /// Writes the documentation; `announce`: say so on the page (not for the ratings the setup
+    /// asked, which are stored before the therapist entered anything here).
+    void storeDocumentation(bool announce);
+    /// Something was entered that is not stored yet.
+    void markUnsaved();
 
     SessionSummaryData m_summary;
     db::DatabaseWorker* m_worker = nullptr;
@@ -82,6 +92,9 @@ private:
     QPushButton* m_saveNotes = nullptr;
     QPushButton* m_adverse = nullptr;
     QLabel* m_documentationStatus = nullptr;
+    QTimer* m_ratingsSave = nullptr; ///< a changed rating is stored when it has settled
+    bool m_unsaved = false;
+    bool m_showing = false; ///< setSummary() fills the fields: that is not an entry
 };
 
 /// "mm:ss" (or "h:mm:ss" from one hour) for a duration in seconds; negative or NaN shows 00:00.
