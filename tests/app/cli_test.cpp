@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "process_helpers.h"
 #include "shared_data.h"
+#include "sqlite_rows.h"
 
 #include <neurohand/engine/version.h>
 
@@ -12,8 +13,6 @@
 #include <QMap>
 #include <QProcess>
 #include <QRegularExpression>
-#include <QSqlDatabase>
-#include <QSqlQuery>
 #include <QTemporaryDir>
 
 #include <gtest/gtest.h>
@@ -163,22 +162,16 @@ TEST(CliDemo, RecordsItsSessionAndEveryTrialInTheDatabase) {
         QStringLiteral("records: %1 trials stored; session completed").arg(printedTrials)))
         << r.out.toStdString();
 
-    const QString name = QStringLiteral("cli_demo_check");
-    {
-        QSqlDatabase check = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
-        check.setDatabaseName(db);
-        ASSERT_TRUE(check.open());
-        QSqlQuery q(check);
-        ASSERT_TRUE(q.exec(QStringLiteral(
+    const auto sessions = neurohand::test::rowsOf(
+        db,
+        QStringLiteral(
             "SELECT s.status, COUNT(t.id) FROM sessions s JOIN patients p ON p.id = s.patient_id "
             "LEFT JOIN trials t ON t.session_id = s.id WHERE p.code = 'DEMO-001' "
-            "GROUP BY s.id")));
-        ASSERT_TRUE(q.next());
-        EXPECT_EQ(q.value(0).toString(), QStringLiteral("completed"));
-        EXPECT_EQ(q.value(1).toInt(), printedTrials);
-        EXPECT_FALSE(q.next()); // one session
-    }
-    QSqlDatabase::removeDatabase(name);
+            "GROUP BY s.id"));
+    ASSERT_TRUE(sessions.has_value()) << sessions.error().toStdString();
+    ASSERT_EQ(sessions->size(), 1U); // one session
+    EXPECT_EQ(sessions->front().at(0).toString(), QStringLiteral("completed"));
+    EXPECT_EQ(sessions->front().at(1).toInt(), printedTrials);
 }
 
 /// Starts `neurohand-cli demo ARGS` in `process` and reads its output into `out` until it
@@ -342,18 +335,11 @@ TEST(CliSelfTest, WritesEveryMeasurementWithItsBudgetAndVerdictToJsonAndTheAudit
         EXPECT_TRUE(r.out.contains(QStringLiteral("audit log: written"))) << r.out.toStdString();
     }
     // Both runs are in the audit log and the log file.
-    const QString name = QStringLiteral("cli_selftest_check");
-    {
-        QSqlDatabase check = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
-        check.setDatabaseName(db);
-        ASSERT_TRUE(check.open());
-        QSqlQuery q(check);
-        ASSERT_TRUE(q.exec(
-            QStringLiteral("SELECT COUNT(*) FROM audit_log WHERE action = 'station-selftest'")));
-        ASSERT_TRUE(q.next());
-        EXPECT_EQ(q.value(0).toInt(), 2);
-    }
-    QSqlDatabase::removeDatabase(name);
+    const auto runs = neurohand::test::rowsOf(
+        db, QStringLiteral("SELECT COUNT(*) FROM audit_log WHERE action = 'station-selftest'"));
+    ASSERT_TRUE(runs.has_value()) << runs.error().toStdString();
+    ASSERT_EQ(runs->size(), 1U);
+    EXPECT_EQ(runs->front().at(0).toInt(), 2);
     QFile log(dir.filePath(QStringLiteral("logs/neurohand.log")));
     ASSERT_TRUE(log.open(QIODevice::ReadOnly));
     EXPECT_TRUE(log.readAll().contains("decision latency P95"));
@@ -387,18 +373,13 @@ TEST(CliDemo, TheOperatorKeepsACalibrationOnlyWhenItIsBetterIfAskedTo) {
     EXPECT_EQ(accepted, match.captured(2).toDouble() >= match.captured(4).toDouble())
         << match.captured(0).toStdString();
     EXPECT_EQ(accepted, match.captured(3) == QStringLiteral(">="));
-    const QString name = QStringLiteral("cli_demo_choice_check");
-    {
-        QSqlDatabase check = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
-        check.setDatabaseName(db);
-        ASSERT_TRUE(check.open());
-        QSqlQuery q(check);
-        ASSERT_TRUE(q.exec(QStringLiteral("SELECT accepted FROM calibrations")));
-        ASSERT_TRUE(q.next());
-        EXPECT_EQ(q.value(0).toInt(), accepted ? 1 : 0);
-        EXPECT_FALSE(q.next());
-    }
-    QSqlDatabase::removeDatabase(name);
+    const auto calibrations = neurohand::test::rowsOf(
+        db, QStringLiteral("SELECT accepted, bundle_hash FROM calibrations"));
+    ASSERT_TRUE(calibrations.has_value()) << calibrations.error().toStdString();
+    ASSERT_EQ(calibrations->size(), 1U);
+    EXPECT_EQ(calibrations->front().at(0).toInt(), accepted ? 1 : 0);
+    // Accepted or not, the calibration keeps the fingerprint of the bundle it produced.
+    EXPECT_EQ(calibrations->front().at(1).toString().size(), 64);
     // A choice that is not one is bad usage.
     const auto bad =
         runProcess(kCli, {QStringLiteral("demo"), QStringLiteral("--calibration-choice"),

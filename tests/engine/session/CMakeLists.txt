@@ -19,7 +19,7 @@ target_compile_definitions(neurohand_therapy_session_test PRIVATE
 add_dependencies(neurohand_therapy_session_test neurohand-cli)
 target_link_libraries(neurohand_therapy_session_test PRIVATE
     neurohand::therapy neurohand::db neurohand::exo_pty_device Qt6::Test Qt6::Sql
-    GTest::gtest neurohand::options neurohand::warnings)
+    GTest::gtest neurohand::test_support neurohand::options neurohand::warnings)
 gtest_discover_tests(neurohand_therapy_session_test
     DISCOVERY_MODE PRE_TEST
     PROPERTIES LABELS integration TIMEOUT 180 RUN_SERIAL TRUE

@@ -3,6 +3,7 @@
 // pseudo-terminal (serial bytes), the simulated EPOC+ headset, the bundled model, and a real
 // SQLite file through the database worker.
 #include "pty_device.h"
+#include "sqlite_rows.h"
 
 #include <neurohand/db/recording_sink.h>
 #include <neurohand/db/repositories.h>
@@ -259,19 +260,12 @@ struct Rig {
 
     /// The first column of every row `sql` returns from the records file (its own connection).
     std::vector<QVariant> column(const QString& sql) {
-        const QString name = QStringLiteral("therapy_session_test_check");
+        const auto rows = rowsOf(dir.filePath(QStringLiteral("records.sqlite")), sql);
+        EXPECT_TRUE(rows.has_value()) << rows.error().toStdString();
         std::vector<QVariant> values;
-        {
-            QSqlDatabase check = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
-            check.setDatabaseName(dir.filePath(QStringLiteral("records.sqlite")));
-            EXPECT_TRUE(check.open());
-            QSqlQuery q(check);
-            EXPECT_TRUE(q.exec(sql)) << q.lastError().text().toStdString();
-            while (q.next()) {
-                values.push_back(q.value(0));
-            }
+        for (const QVariantList& row : rows.value_or(std::vector<QVariantList>{})) {
+            values.push_back(row.value(0));
         }
-        QSqlDatabase::removeDatabase(name);
         return values;
     }
 
