@@ -89,6 +89,17 @@ private:
         return true;
     }
 
+    /// A session of the test's patient in the records, begun now on the simulated headset.
+    Result<db::Session> beginSession(db::SessionMode mode) {
+        return onWorker<db::Session>(*m_worker, [this, mode](const db::Connection& c) {
+            db::SessionStart start;
+            start.patientId = m_patient.id;
+            start.mode = mode;
+            start.eegDevice = QStringLiteral("simulated");
+            return db::SessionRepository(c).begin(m_actor, start);
+        });
+    }
+
     std::unique_ptr<QTemporaryDir> m_dir;
     std::unique_ptr<db::DatabaseWorker> m_worker;
     db::Patient m_patient;
@@ -354,13 +365,7 @@ void ClinicalPagesTest::summaryOfASessionWithoutAPatientClosureShowsNoMoveSucces
 }
 
 void ClinicalPagesTest::summaryStoresNotesRatingsAndAnAdverseEvent() {
-    auto session = onWorker<db::Session>(*m_worker, [this](const db::Connection& c) {
-        db::SessionStart start;
-        start.patientId = m_patient.id;
-        start.mode = db::SessionMode::AssistAsNeeded;
-        start.eegDevice = QStringLiteral("simulated");
-        return db::SessionRepository(c).begin(m_actor, start);
-    });
+    auto session = beginSession(db::SessionMode::AssistAsNeeded);
     QVERIFY(session.has_value());
     ui::SessionSummaryPage page;
     page.resize(854, 528);
@@ -442,13 +447,7 @@ void ClinicalPagesTest::summaryStoresNotesRatingsAndAnAdverseEvent() {
 void ClinicalPagesTest::summaryStoresWhatWasEnteredWithoutSave() {
     // An outside audit set fatigue after the session and went on to Records: it was lost, and
     // "Notes saved." had been shown before anything was entered.
-    auto session = onWorker<db::Session>(*m_worker, [this](const db::Connection& c) {
-        db::SessionStart start;
-        start.patientId = m_patient.id;
-        start.mode = db::SessionMode::Active;
-        start.eegDevice = QStringLiteral("simulated");
-        return db::SessionRepository(c).begin(m_actor, start);
-    });
+    auto session = beginSession(db::SessionMode::Active);
     QVERIFY(session.has_value());
     const auto storedNotes = [this] {
         auto report = onWorker<db::ProgressReport>(*m_worker, [this](const db::Connection& c) {
