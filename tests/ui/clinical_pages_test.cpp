@@ -89,6 +89,14 @@ private:
         return true;
     }
 
+    /// The summary page at the session area's size, writing to the test's records.
+    void showOnTheRecords(ui::SessionSummaryPage& page) {
+        page.resize(854, 528);
+        page.setDatabase(m_worker.get());
+        page.setActor(m_actor);
+        page.show();
+    }
+
     /// A session of the test's patient in the records, begun now on the simulated headset.
     Result<db::Session> beginSession(db::SessionMode mode) {
         return onWorker<db::Session>(*m_worker, [this, mode](const db::Connection& c) {
@@ -368,10 +376,7 @@ void ClinicalPagesTest::summaryStoresNotesRatingsAndAnAdverseEvent() {
     auto session = beginSession(db::SessionMode::AssistAsNeeded);
     QVERIFY(session.has_value());
     ui::SessionSummaryPage page;
-    page.resize(854, 528);
-    page.setDatabase(m_worker.get());
-    page.setActor(m_actor);
-    page.show();
+    showOnTheRecords(page);
     QSignalSpy saved(&page, &ui::SessionSummaryPage::documentationSaved);
     ui::SessionSummaryData summary;
     summary.patientCode = m_patient.fields.code;
@@ -457,10 +462,7 @@ void ClinicalPagesTest::summaryStoresWhatWasEnteredWithoutSave() {
                                                    : std::optional<db::SessionNotes>();
     };
     ui::SessionSummaryPage page;
-    page.resize(854, 528);
-    page.setDatabase(m_worker.get());
-    page.setActor(m_actor);
-    page.show();
+    showOnTheRecords(page);
     QSignalSpy saved(&page, &ui::SessionSummaryPage::documentationSaved);
     ui::SessionSummaryData summary;
     summary.patientCode = m_patient.fields.code;
