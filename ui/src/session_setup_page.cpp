@@ -140,7 +140,10 @@ SessionSetupPage::SessionSetupPage(QWidget* parent)
         button->setStyleSheet(QStringLiteral(
             "QPushButton { border: 2px solid #1f4e79; border-radius: 8px; background: white; "
             "color: #1f4e79; padding: 4px 8px; }"
-            "QPushButton:checked { background: #1f4e79; color: white; }"));
+            "QPushButton:checked { background: #1f4e79; color: white; }"
+            // Locked while a session runs: they must not look as if a tap would change it.
+            "QPushButton:disabled { border-color: #9aa5b1; color: #7b8794; background: #eef1f4; }"
+            "QPushButton:checked:disabled { background: #9aa5b1; color: white; }"));
         m_modes->addButton(button, static_cast<int>(i));
         modeRow->addWidget(button);
     }
