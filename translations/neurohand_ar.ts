@@ -1745,9 +1745,9 @@
         <translation>الوقت</translation>
     </message>
     <message>
-        <source>Session of %1 (%2): %3, %4 correct, %5 incorrect, %6 without decision</source>
+        <source>Session of %1 (%2): %3; decoder: %4 correct, %5 incorrect, %6 without decision</source>
         <extracomment>%1 start time, %2 mode, %3 &quot;N trials&quot;, %4 correct, %5 incorrect, %6 without decision</extracomment>
-        <translation>جلسة %1 (%2): %3، الصحيحة %4، الخاطئة %5، بلا قرار %6</translation>
+        <translation>جلسة %1 (%2): %3؛ فك الترميز: الصحيحة %4، الخاطئة %5، بلا قرار %6</translation>
     </message>
     <message numerus="yes">
         <source>%Ln trial(s)</source>

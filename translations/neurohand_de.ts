@@ -1737,9 +1737,9 @@
         <translation>Zeit</translation>
     </message>
     <message>
-        <source>Session of %1 (%2): %3, %4 correct, %5 incorrect, %6 without decision</source>
+        <source>Session of %1 (%2): %3; decoder: %4 correct, %5 incorrect, %6 without decision</source>
         <extracomment>%1 start time, %2 mode, %3 &quot;N trials&quot;, %4 correct, %5 incorrect, %6 without decision</extracomment>
-        <translation>Sitzung vom %1 (%2): %3, %4 richtig, %5 falsch, %6 ohne Entscheidung</translation>
+        <translation>Sitzung vom %1 (%2): %3; Decoder: %4 richtig, %5 falsch, %6 ohne Entscheidung</translation>
     </message>
     <message numerus="yes">
         <source>%Ln trial(s)</source>

@@ -1639,11 +1639,6 @@
         <source>Ended early: STOP, a device fault, or the program closed during the session.</source>
         <translation type="unfinished"></translation>
     </message>
-    <message>
-        <source>Session of %1 (%2): %3, %4 correct, %5 incorrect, %6 without decision</source>
-        <extracomment>%1 start time, %2 mode, %3 &quot;N trials&quot;, %4 correct, %5 incorrect, %6 without decision</extracomment>
-        <translation type="unfinished"></translation>
-    </message>
     <message numerus="yes">
         <source>%Ln trial(s)</source>
         <translation>
@@ -1817,6 +1812,11 @@
     </message>
     <message>
         <source>Blink and muscle cleaning</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Session of %1 (%2): %3; decoder: %4 correct, %5 incorrect, %6 without decision</source>
+        <extracomment>%1 start time, %2 mode, %3 &quot;N trials&quot;, %4 correct, %5 incorrect, %6 without decision</extracomment>
         <translation type="unfinished"></translation>
     </message>
 </context>

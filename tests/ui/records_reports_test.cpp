@@ -444,7 +444,7 @@ void RecordsReportsTest::recordsShowTheTrialsAndCalibrationsOfTheSelectedSession
     QVERIFY(calibrations->item(0, 5)->data(kAcceptedRole).toBool());
     auto* title = page->findChild<QLabel*>(QStringLiteral("records.detailTitle"));
     QVERIFY(title->text().contains(
-        QStringLiteral("6 trials, 4 correct, 1 incorrect, 1 without decision")));
+        QStringLiteral("6 trials; decoder: 4 correct, 1 incorrect, 1 without decision")));
     keepScreenshots(window, QStringLiteral("records_trials"));
     auto* tabs = page->findChild<QTabWidget*>(QStringLiteral("records.detailTabs"));
     tabs->setCurrentIndex(1);

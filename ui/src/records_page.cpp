@@ -469,9 +469,11 @@ void RecordsPage::showDetails() {
         }
     }
     const QLocale locale;
+    // The decoder's own figures, named as such: the sessions' success column counts what the
+    // hand did (a rest cue whose movement decision did not close the hand is a success there).
     //: %1 start time, %2 mode, %3 "N trials", %4 correct, %5 incorrect, %6 without decision
     m_detailTitle->setText(
-        tr("Session of %1 (%2): %3, %4 correct, %5 incorrect, %6 without decision")
+        tr("Session of %1 (%2): %3; decoder: %4 correct, %5 incorrect, %6 without decision")
             .arg(localDateTimeText(found->session.start.startedAt),
                  sessionModeText(found->session.start.mode),
                  tr("%Ln trial(s)", nullptr, static_cast<int>(m_trials.size())),
