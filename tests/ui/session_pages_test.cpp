@@ -398,15 +398,21 @@ void SessionPagesTest::calibrationReadyAndErrorOfferSkipAndEndSession() {
     page.showReady(10);
     QTest::qWait(0);
     clickIn(QStringLiteral("calibration.ready.skip"));
-    clickIn(QStringLiteral("calibration.ready.end"));
     QCOMPARE(skip.count(), 1);
+    // End session asks for a second tap, as on the therapy screen (one tap ended it).
+    clickIn(QStringLiteral("calibration.ready.end"));
+    QCOMPARE(end.count(), 0);
+    QCOMPARE(child<QPushButton>(page, "calibration.ready.end")->text(),
+             QStringLiteral("Tap again"));
+    clickIn(QStringLiteral("calibration.ready.end"));
     QCOMPARE(end.count(), 1);
     page.showError(QStringLiteral("too few clean trials"));
     QCOMPARE(states->currentWidget()->objectName(), QStringLiteral("calibration.state.error"));
     QTest::qWait(0);
     clickIn(QStringLiteral("calibration.error.skip"));
-    clickIn(QStringLiteral("calibration.error.end"));
     QCOMPARE(skip.count(), 2);
+    clickIn(QStringLiteral("calibration.error.end"));
+    clickIn(QStringLiteral("calibration.error.end"));
     QCOMPARE(end.count(), 2);
     QCOMPARE(child<QPushButton>(page, "calibration.error.skip")->text(),
              QStringLiteral("Skip: therapy with the current model"));

@@ -96,11 +96,11 @@ void CalibrationPage::retranslate() {
     button("calibration.start", tr("Start calibration"));
     button("calibration.cancel", tr("Cancel"));
     const QString skip = tr("Skip: therapy with the current model");
-    const QString end = tr("End session");
     button("calibration.ready.skip", skip);
     button("calibration.error.skip", skip);
-    button("calibration.ready.end", end);
-    button("calibration.error.end", end);
+    for (TapAgain* end : m_endTaps) {
+        end->showText();
+    }
     label("calibration.fittingText",
           tr("Cleaning the signal and fitting the decoder to this patient…"));
     label("calibration.fittingHint", tr("This takes a few seconds. The patient can relax."));
@@ -191,11 +191,14 @@ void CalibrationPage::addWayOut(QWidget* page, QVBoxLayout* layout, const QStrin
     row->setSpacing(12);
     auto* end = makeButton(page, QStringLiteral("calibration.%1.end").arg(state));
     row->addWidget(end);
+    // As on the therapy screen: the session cannot be resumed once ended, so a second tap.
+    m_endTaps.push_back(new TapAgain(
+        end, [] { return tr("End session"); }, [] { return tr("Tap again"); },
+        [this] { Q_EMIT endRequested(); }));
     row->addStretch(1);
     auto* skip = makeButton(page, QStringLiteral("calibration.%1.skip").arg(state));
     row->addWidget(skip);
     layout->addLayout(row);
-    connect(end, &QPushButton::clicked, this, &CalibrationPage::endRequested);
     connect(skip, &QPushButton::clicked, this, &CalibrationPage::skipRequested);
 }
 

@@ -257,19 +257,9 @@ LiveSessionPage::LiveSessionPage(QWidget* parent)
     });
     // Ending early is one of the few actions that cannot be undone: the first tap asks, a
     // second tap within a few seconds ends the session.
-    m_endConfirm.setSingleShot(true);
-    m_endConfirm.setInterval(4000);
-    connect(&m_endConfirm, &QTimer::timeout, this, [this] { showEndText(); });
-    connect(m_end, &QPushButton::clicked, this, [this] {
-        if (m_endConfirm.isActive()) {
-            m_endConfirm.stop();
-            showEndText();
-            Q_EMIT endRequested();
-            return;
-        }
-        m_endConfirm.start();
-        showEndText();
-    });
+    m_endTap = new TapAgain(
+        m_end, [] { return tr("End session"); }, [] { return tr("Tap again"); },
+        [this] { Q_EMIT endRequested(); });
     retranslate();
     setMode(TherapyMode::Active);
     setElapsed(0.0);
@@ -401,7 +391,7 @@ void LiveSessionPage::retranslate() {
     m_patientView->setText(tr("Patient view"));
     // Its column gives way to the hand, never below its word (German is the longest).
     keepWordWidth(m_patientView, 24);
-    showEndText();
+    m_endTap->showText();
     m_start->setText(tr("Start"));
     m_stop->setText(tr("STOP"));
     showHandOverlay();
@@ -622,17 +612,6 @@ void LiveSessionPage::setPaused(bool paused) {
     const QString text = paused ? tr("Resume") : tr("Pause");
     if (m_pause->text() != text) {
         m_pause->setText(text);
-    }
-}
-
-void LiveSessionPage::showEndText() {
-    if (m_endConfirm.isActive()) {
-        m_end->setText(tr("Tap again"));
-        m_end->setStyleSheet(
-            QStringLiteral("background: #b3261e; color: white; font-weight: bold;"));
-    } else {
-        m_end->setText(tr("End session"));
-        m_end->setStyleSheet({});
     }
 }
 

@@ -13,6 +13,7 @@
 #include <QPushButton>
 #include <QSpinBox>
 #include <QTableView>
+#include <QTimer>
 
 #include <algorithm>
 #include <cmath>
@@ -62,6 +63,44 @@ QComboBox* makeTouchCombo(QWidget* parent, const QString& objectName) {
     combo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
     combo->setMinimumContentsLength(24);
     return combo;
+}
+
+TapAgain::TapAgain(QPushButton* button, std::function<QString()> normalText,
+                   std::function<QString()> confirmText, std::function<void()> confirmed)
+    : QObject(button)
+    , m_button(button)
+    , m_window(new QTimer(this))
+    , m_normalText(std::move(normalText))
+    , m_confirmText(std::move(confirmText)) {
+    m_window->setSingleShot(true);
+    m_window->setInterval(4000);
+    QObject::connect(m_window, &QTimer::timeout, this, [this] { showText(); });
+    QObject::connect(button, &QPushButton::clicked, this, [this, confirmed = std::move(confirmed)] {
+        if (m_window->isActive()) {
+            m_window->stop();
+            showText();
+            confirmed();
+            return;
+        }
+        m_window->start();
+        showText();
+    });
+    showText();
+}
+
+void TapAgain::showText() {
+    if (m_window->isActive()) {
+        m_button->setText(m_confirmText());
+        m_button->setStyleSheet(
+            QStringLiteral("background: #b3261e; color: white; font-weight: bold;"));
+    } else {
+        m_button->setText(m_normalText());
+        m_button->setStyleSheet({});
+    }
+}
+
+bool TapAgain::waitingForTheSecondTap() const {
+    return m_window->isActive();
 }
 
 QWidget* makeStepper(QWidget* parent, QSpinBox*& spin, const QString& objectName, int minimum,

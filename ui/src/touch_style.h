@@ -2,12 +2,15 @@
 #pragma once
 
 #include <QFont>
+#include <QObject>
 #include <QString>
 #include <QStringList>
 
 #include <functional>
 
 class QAbstractButton;
+class QPushButton;
+class QTimer;
 class QLocale;
 class QComboBox;
 class QLabel;
@@ -56,6 +59,25 @@ void keepWordWidth(QAbstractButton* button, int padding, const QStringList& word
 
 /// A combo box a finger can open (at least kMinTouchPx high, 13 pt, room for 24 characters).
 [[nodiscard]] QComboBox* makeTouchCombo(QWidget* parent, const QString& objectName);
+
+/// An action that cannot be undone (End session) asks for a second tap: the first tap shows
+/// `confirmText()` on red for four seconds, and a second tap within them calls `confirmed`;
+/// otherwise the button shows `normalText()` again. showText() after a language change. A
+/// child of the button (made with new; the button deletes it).
+class TapAgain final : public QObject {
+public:
+    TapAgain(QPushButton* button, std::function<QString()> normalText,
+             std::function<QString()> confirmText, std::function<void()> confirmed);
+    /// The button's text for its state (the words of the current language).
+    void showText();
+    [[nodiscard]] bool waitingForTheSecondTap() const;
+
+private:
+    QPushButton* m_button;
+    QTimer* m_window; ///< runs while the second tap is awaited
+    std::function<QString()> m_normalText;
+    std::function<QString()> m_confirmText;
+};
 
 /// A spin box without its small arrows, between "−" and "+" buttons a finger can hit
 /// (kMinTouchPx square, repeating while held). `spin` is set to the box, called `objectName`,

@@ -6,6 +6,7 @@
 #include <QWidget>
 
 #include <optional>
+#include <vector>
 
 namespace neurohand::engine::calibration {
 struct ErdReport;
@@ -20,6 +21,7 @@ class QVBoxLayout;
 namespace neurohand::ui {
 
 class SignalCheckWidget;
+class TapAgain;
 
 /// The calibration wizard's view. States: Ready (what will happen, Start) → Running (a very
 /// large cue, the seconds left in it, "Trial 7 of 40" and a progress bar, Cancel) → Fitting
@@ -85,6 +87,7 @@ private:
     void setState(State state);
 
     State m_state = State::Ready;
+    std::vector<TapAgain*> m_endTaps; ///< End session of the ready and error states
     QStackedWidget* m_states = nullptr;
     QLabel* m_explanation = nullptr;
     QLabel* m_cue = nullptr;

@@ -23,6 +23,7 @@ namespace neurohand::ui {
 class BandPowerWidget;
 class EegTraceWidget;
 class HandWidget;
+class TapAgain;
 class HeadMapWidget;
 class ProbabilityTraceWidget;
 class StatusLine;
@@ -112,7 +113,6 @@ protected:
 
 private:
     void retranslate();
-    void showEndText();
     /// STOPPED, or "Last known position", or nothing across the hand.
     void showHandOverlay();
     /// "Success: …" and "Trial … of …" from the last counts set.
@@ -139,7 +139,7 @@ private:
     QGraphicsOpacityEffect* m_feedbackOpacity = nullptr;
     QPropertyAnimation* m_feedbackFade = nullptr;
     QTimer m_feedbackHold;
-    QTimer m_endConfirm;            ///< runs while End session waits for its confirming second tap
+    TapAgain* m_endTap = nullptr;   ///< End session's second tap (a child of the button)
     StatusLine* m_status = nullptr; ///< repainted, never re-laid out, on each decision
     QLabel* m_trials = nullptr;
     QComboBox* m_scaleChannel = nullptr;
