@@ -29,6 +29,7 @@
 #include <neurohand/ui/therapy_screen_probe.h>
 
 #include <QApplication>
+#include <QCoreApplication>
 #include <QDate>
 #include <QDir>
 #include <QJsonObject>
@@ -259,6 +260,10 @@ Result<void> Workstation::start() {
         location = QDir(m_options.paths.dataDir).filePath(QStringLiteral("demo.sqlite"));
     }
     m_databaseLocation = location;
+    // What the settings show as the records in use (a demo station's settings named the
+    // clinic's file while the demo's was open: an outside audit).
+    QCoreApplication::instance()->setProperty("neurohandDatabase", location);
+    m_settings->load();
     auto worker = db::DatabaseWorker::start(location);
     if (!worker) {
         qCWarning(lcWorkstation) << "records unavailable:" << worker.error().message().c_str();

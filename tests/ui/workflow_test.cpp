@@ -33,6 +33,7 @@
 #include <QLineEdit>
 #include <QListWidget>
 #include <QRegularExpression>
+#include <QScopeGuard>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
@@ -97,6 +98,7 @@ private Q_SLOTS:
     void arabicScreensAreRightToLeft();
     void aDeactivatedAccountIsLoggedOutAtItsNextAction();
     void settingsSelfTestMeasuresTheStationAndKeepsTheResult();
+    void aDemoStationShowsItsOwnRecordsAsTheDatabaseInUse();
     void cleanupTestCase();
 
 private:
@@ -228,6 +230,13 @@ void WorkflowTest::wholeSessionFromFirstRunToTheReport() {
     // audit changed the trials there; the session ran the old number).
     QVERIFY(!child<QSpinBox>(window, "setup.trials")->isEnabled());
     keepScreenshot(window, QStringLiteral("en_04b_hand_power_on"));
+    // The prompt above the locked setup keeps the window on the 600-px screen (it grew to 604
+    // with the calibration row shown: an outside audit).
+    QTest::qWait(100);
+    QVERIFY2(window.height() == 600 && window.minimumSizeHint().height() <= 600,
+             qPrintable(QStringLiteral("%1 px high, at least %2")
+                            .arg(window.height())
+                            .arg(window.minimumSizeHint().height())));
     QVERIFY(click(handConfirm));
 
     // Electrode check with the live contact of the simulated headset.
@@ -618,6 +627,26 @@ void WorkflowTest::aDeactivatedAccountIsLoggedOutAtItsNextAction() {
 // Settings > Self-test through the composition root: the therapy screen is shown and measured,
 // the engine, records and hand measurements run on their own thread, the result is shown in
 // words and kept in the audit log. Whether this machine meets the budgets is not checked here.
+void WorkflowTest::aDemoStationShowsItsOwnRecordsAsTheDatabaseInUse() {
+    // Demo and training mode keep their records apart (DATA-DIR/demo.sqlite); the settings
+    // named the clinic's neurohand.sqlite as the database in use.
+    QTemporaryDir demoDir;
+    QVERIFY(demoDir.isValid());
+    WorkstationOptions o = options();
+    o.paths.dataDir = demoDir.path();
+    o.paths.database = demoDir.filePath(QStringLiteral("neurohand.sqlite"));
+    o.demo = true;
+    const QVariant before = QCoreApplication::instance()->property("neurohandDatabase");
+    const auto restore = qScopeGuard(
+        [&before] { QCoreApplication::instance()->setProperty("neurohandDatabase", before); });
+    Workstation demo(o);
+    QVERIFY(demo.start().has_value());
+    QCOMPARE(child<QLabel>(demo.window(), "settings.database")->text(),
+             demoDir.filePath(QStringLiteral("demo.sqlite")));
+    QVERIFY(QFile::exists(demoDir.filePath(QStringLiteral("demo.sqlite"))));
+    QVERIFY(!QFile::exists(demoDir.filePath(QStringLiteral("neurohand.sqlite"))));
+}
+
 void WorkflowTest::settingsSelfTestMeasuresTheStationAndKeepsTheResult() {
     auto& window = m_station->window();
     auto* run = child<QAbstractButton>(window, "settings.selfTest");

@@ -134,7 +134,7 @@ SessionSetupPage::SessionSetupPage(QWidget* parent)
         button->setObjectName(QStringLiteral("setup.mode.%1").arg(modeKey(kModes[i])));
         button->setCheckable(true);
         makeTouchFriendly(button);
-        button->setMinimumHeight(60);
+        button->setMinimumHeight(52); // 60 left no room for the hand prompt with every row shown
         button->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
         button->setFont(withPointSize(button->font(), 14, true));
         button->setStyleSheet(QStringLiteral(

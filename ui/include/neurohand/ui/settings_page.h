@@ -49,6 +49,9 @@ struct SoundSettings {
 class SettingsPage : public QWidget {
     Q_OBJECT
 public:
+    /// Reads the folders and the records in use (the application's properties) and the
+    /// stored settings again; the station calls it once it knows which records it opened.
+    void load();
     explicit SettingsPage(QWidget* parent = nullptr);
 
     /// The headsets found (SourceChoice::label shown); empty shows how to get one.
@@ -109,7 +112,6 @@ protected:
 
 private:
     void retranslate();
-    void load();
     void applyDatabaseLocation();
     void storeDatabaseLocation(const QString& location);
     void showDatabaseRefusal(const Error& error);
