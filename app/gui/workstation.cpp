@@ -180,6 +180,14 @@ void Workstation::buildPages() {
             [this] { m_window->showPage(ui::MainWindow::Page::Patients); });
     connect(m_summary, &ui::SessionSummaryPage::newSessionRequested, this, &Workstation::showSetup);
     connect(m_summary, &ui::SessionSummaryPage::recordsRequested, this, [this] {
+        if (const auto shown = m_summary->sessionId()) {
+            // The session just ended is the one shown once the list is read again (the page
+            // kept the session chosen before: an outside audit).
+            connect(
+                m_recordsPage, &ui::RecordsPage::sessionsLoaded, this,
+                [this, id = *shown] { m_recordsPage->selectSession(id); },
+                Qt::SingleShotConnection);
+        }
         m_recordsPage->reload();
         m_window->showPage(ui::MainWindow::Page::Records);
     });

@@ -172,6 +172,7 @@ private Q_SLOTS:
     void recordsListSessionsNewestFirstAndMarkTheInterruptedOne();
     void recordsShowTheTrialsAndCalibrationsOfTheSelectedSession();
     void recordsSayWhenAPatientHasNoSessions();
+    void inArabicRecordsShowTheNewestSessionAndSelectOneOnRequest();
     void recordsAndReportsShowAFailedRead();
     void reportsPlotEachSessionWithItsInterval();
     void reportsExportAPdfWithPagesAndACsvWithOneLinePerSession();
@@ -478,6 +479,25 @@ void RecordsReportsTest::recordsShowTheTrialsAndCalibrationsOfTheSelectedSession
     QTRY_VERIFY2(tabs->tabText(0).contains(QRegularExpression(QStringLiteral("[\u0660-\u0669]"))) &&
                      !tabs->tabText(0).contains(QRegularExpression(QStringLiteral("[0-9]"))),
                  qPrintable(tabs->tabText(0)));
+}
+
+void RecordsReportsTest::inArabicRecordsShowTheNewestSessionAndSelectOneOnRequest() {
+    // QTableView::selectRow() picks the cell at the viewport's leading edge: right to left, in
+    // a table wider than its columns, that lies past the last column, so nothing was selected
+    // and no session's trials were shown in Arabic.
+    QApplication::setLayoutDirection(Qt::RightToLeft);
+    const auto back = qScopeGuard([] { QApplication::setLayoutDirection(Qt::LeftToRight); });
+    // Read while another page is on the screen, as after a session (the summary is shown).
+    RecordsPage hidden;
+    QSignalSpy details(&hidden, &RecordsPage::sessionDetailsLoaded);
+    hidden.setDatabase(m_worker.get());
+    hidden.setPatient(m_patient);
+    QTRY_VERIFY(!details.isEmpty());
+    QCOMPARE(hidden.selectedSessionId(), std::optional<qint64>(m_interrupted.id)); // the newest
+    RecordsPage* page = &hidden;
+    page->selectSession(m_completed.id);
+    QCOMPARE(page->selectedSessionId(), std::optional<qint64>(m_completed.id));
+    QTRY_COMPARE(details.count(), 2);
 }
 
 void RecordsReportsTest::recordsSayWhenAPatientHasNoSessions() {

@@ -17,8 +17,10 @@
 #include <neurohand/ui/login_page.h>
 #include <neurohand/ui/main_window.h>
 #include <neurohand/ui/patients_page.h>
+#include <neurohand/ui/records_page.h>
 #include <neurohand/ui/reports_page.h>
 #include <neurohand/ui/session_setup_page.h>
+#include <neurohand/ui/session_summary_page.h>
 #include <neurohand/ui/signal_check_widget.h>
 
 #include <QAbstractButton>
@@ -567,6 +569,16 @@ void WorkflowTest::arabicScreensAreRightToLeft() {
     QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, 30000);
     QCOMPARE(ended.at(0).at(0).value<neurohand::ui::SessionSummaryData>().trials, 2);
     keepScreenshot(window, QStringLiteral("ar_10_summary"));
+    // Records opens on the session just ended, not on the one chosen there before.
+    auto* summaryPage = window.findChild<neurohand::ui::SessionSummaryPage*>();
+    QTRY_VERIFY(summaryPage->sessionId().has_value());
+    const auto second = summaryPage->sessionId();
+    auto* records = window.findChild<neurohand::ui::RecordsPage*>();
+    QTRY_VERIFY(records->selectedSessionId().has_value()); // the first session, chosen before
+    const auto first = records->selectedSessionId();
+    QVERIFY(first != second);
+    QVERIFY(click(child<QAbstractButton>(window, "summary.records")));
+    QTRY_COMPARE(records->selectedSessionId(), second);
     m_station->setLanguage(QStringLiteral("en"));
 }
 

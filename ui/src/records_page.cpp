@@ -11,6 +11,7 @@
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QHeaderView>
+#include <QItemSelectionModel>
 #include <QLabel>
 #include <QLocale>
 #include <QPushButton>
@@ -41,9 +42,21 @@ struct DetailsData {
 };
 
 // Item data roles the tests (and the composition root) may read.
-constexpr int kSessionIdRole = Qt::UserRole;    // sessions table, column 0
-constexpr int kStatusRole = Qt::UserRole + 1;   // sessions table, status column: db string
-constexpr int kCorrectRole = Qt::UserRole + 2;  // trials table, result column: 1, 0, -1
+constexpr int kSessionIdRole = Qt::UserRole;   // sessions table, column 0
+constexpr int kStatusRole = Qt::UserRole + 1;  // sessions table, status column: db string
+constexpr int kCorrectRole = Qt::UserRole + 2; // trials table, result column: 1, 0, -1
+
+/// Selects the whole of `row`. QTableView::selectRow() selects the row's cell at the
+/// viewport's leading edge, which in a right-to-left table wider than its columns lies past
+/// the last column: in Arabic it selected nothing, and no session's trials were shown.
+void selectWholeRow(QTableWidget* table, int row) {
+    if (row < 0 || row >= table->rowCount() || table->columnCount() == 0) {
+        return;
+    }
+    table->selectionModel()->setCurrentIndex(table->model()->index(row, 0),
+                                             QItemSelectionModel::ClearAndSelect |
+                                                 QItemSelectionModel::Rows);
+}
 constexpr int kAcceptedRole = Qt::UserRole + 3; // calibrations table, accepted column: bool
 
 enum SessionColumn { SStart, SMode, SStatus, STrials, SAccuracy, SDuration, SColumnCount };
@@ -259,7 +272,7 @@ std::optional<db::RowId> RecordsPage::selectedSessionId() const {
 void RecordsPage::selectSession(db::RowId sessionId) {
     for (int row = 0; row < m_sessionTable->rowCount(); ++row) {
         if (m_sessionTable->item(row, SStart)->data(kSessionIdRole).toLongLong() == sessionId) {
-            m_sessionTable->selectRow(row);
+            selectWholeRow(m_sessionTable, row);
             return;
         }
     }
@@ -441,7 +454,7 @@ void RecordsPage::showSessions(bool loadSelected) {
         keepRow = 0;
         m_detailSessionId.reset();
     }
-    m_sessionTable->selectRow(keepRow);
+    selectWholeRow(m_sessionTable, keepRow);
     // Also for the session already shown: its trials may have grown since.
     if (const auto id = selectedSessionId(); id && loadSelected) {
         loadDetails(*id);

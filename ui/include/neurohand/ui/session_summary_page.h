@@ -35,6 +35,8 @@ public:
     /// without a stored session) the documentation row is hidden.
     void setDatabase(db::DatabaseWorker* worker);
     void setActor(const db::Actor& actor);
+    /// The row of the session shown, once the records named it.
+    [[nodiscard]] std::optional<qint64> sessionId() const { return m_summary.sessionId; }
 
 public Q_SLOTS:
     /// Stores the ratings and notes as entered. A changed rating is stored by itself shortly
