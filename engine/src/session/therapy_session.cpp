@@ -204,6 +204,14 @@ TherapySession::~TherapySession() {
 // ---- Commands (any thread) ----------------------------------------------------------------
 
 namespace {
+/// The fingerprint of the bundle in `folder`: the SHA-256 (hex) of its model.json, which holds
+/// the hashes of its parts; empty when it cannot be read. The records keep it for a session's
+/// decoder and an accepted calibration.
+QString fingerprintOf(const std::filesystem::path& folder) {
+    const auto hash = model::sha256OfFile(folder / model::kModelFile);
+    return hash ? QString::fromStdString(*hash) : QString();
+}
+
 template <class F>
 void onOwnThread(QObject* self, F&& f) {
     if (QThread::currentThread() == self->thread()) {
@@ -335,9 +343,7 @@ void TherapySession::doStart() {
         SessionStartRecord start = m_plan.record;
         start.mode = m_plan.mode;
         start.startedAt = m_startedUtc;
-        if (auto hash = model::sha256OfFile(m_activeBundle->folder() / model::kModelFile)) {
-            start.modelBundleHash = QString::fromStdString(*hash);
-        }
+        start.modelBundleHash = fingerprintOf(m_activeBundle->folder());
         // Nothing moves before the records are open: a second program on a live session's
         // database stops here.
         auto begun = m_sink->begin(start).get();
@@ -1270,9 +1276,7 @@ TherapySession::InForce TherapySession::loadCalibrationInForce() {
         // recentring reference, a deleted calibration section) loads unless it is compared
         // with what was accepted.
         if (!accepted.isEmpty()) {
-            const auto now = model::sha256OfFile(path / model::kModelFile);
-            const QString found = now ? QString::fromStdString(*now) : QString();
-            if (found != accepted) {
+            if (const QString found = fingerprintOf(path); found != accepted) {
                 Q_EMIT logLine(QStringLiteral("the patient's calibration %1 cannot be used (its "
                                               "%2 changed after it was accepted: SHA-256 %3, "
                                               "accepted %4)")
@@ -1329,9 +1333,15 @@ void TherapySession::doSkipCalibration() {
         return sink.event(QStringLiteral("calibration-skipped"),
                           QJsonObject{{QStringLiteral("bundle"), folder}});
     });
+    decodeWithAndStartTherapy(std::move(bundle), folder, why);
+}
+
+void TherapySession::decodeWithAndStartTherapy(std::unique_ptr<model::ModelBundle> bundle,
+                                               const QString& shownPath, const QString& why) {
+    // The decoder's preprocessing (ICA) and classifier change: a new runner on the new bundle.
     stopRunner();
     m_activeBundle = std::move(bundle);
-    Q_EMIT decodingWith(folder, why);
+    Q_EMIT decodingWith(shownPath, why);
     if (auto started = startRunner(); !started) {
         finishSession(true, QString::fromStdString(started.error().message()),
                       NoticeKind::HeadsetLost);
@@ -1383,23 +1393,13 @@ void TherapySession::doFinishCalibration(CalibrationChoice choice) {
         c.accepted = choice == CalibrationChoice::Accept;
         c.bundlePath = bundlePath;
         c.decoder = QString::fromStdString(m_fitted->chosen);
-        if (auto hash = model::sha256OfFile(m_fitted->bundle / model::kModelFile)) {
-            c.bundleHash = QString::fromStdString(*hash);
-        }
+        c.bundleHash = fingerprintOf(m_fitted->bundle);
         record(QStringLiteral("calibration"),
                [c](RecordingSink& sink) { return sink.calibration(c); });
     }
     m_fitted.reset();
-    // The decoder's preprocessing (ICA) and classifier change: a new runner on the new bundle.
-    stopRunner();
-    m_activeBundle = std::make_unique<model::ModelBundle>(std::move(*bundle));
-    Q_EMIT decodingWith(QString::fromStdString(chosen.string()), why);
-    if (auto started = startRunner(); !started) {
-        finishSession(true, QString::fromStdString(started.error().message()),
-                      NoticeKind::HeadsetLost);
-        return;
-    }
-    startTherapy();
+    decodeWithAndStartTherapy(std::make_unique<model::ModelBundle>(std::move(*bundle)),
+                              QString::fromStdString(chosen.string()), why);
 }
 
 // ---- Therapy ---------------------------------------------------------------------------------

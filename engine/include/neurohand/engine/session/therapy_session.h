@@ -329,6 +329,10 @@ private:
     void doCancelCalibration();
     void doFinishCalibration(CalibrationChoice choice);
     void doSkipCalibration();
+    /// Therapy decodes with `bundle` from now (said as `shownPath`, `why`): a new runner on it,
+    /// then the therapy's cues. A runner that does not start ends the session.
+    void decodeWithAndStartTherapy(std::unique_ptr<model::ModelBundle> bundle,
+                                   const QString& shownPath, const QString& why);
     void doPause(std::optional<NoticeKind> cause);
     void doResume();
     /// `stalledSec`: how long the screen or the session stood still (wall clock), for the notice;
