@@ -204,9 +204,9 @@ TherapySession::~TherapySession() {
 // ---- Commands (any thread) ----------------------------------------------------------------
 
 namespace {
-/// The fingerprint of the bundle in `folder`: the SHA-256 (hex) of its model.json, which holds
-/// the hashes of its parts; empty when it cannot be read. The records keep it for a session's
-/// decoder and an accepted calibration.
+/// The fingerprint of the bundle in `folder` (ModelBundle::fingerprint) for a bundle that is
+/// not loaded here: a calibration the therapist did not choose, whose row still names what was
+/// fitted. Empty when model.json cannot be read.
 QString fingerprintOf(const std::filesystem::path& folder) {
     const auto hash = model::sha256OfFile(folder / model::kModelFile);
     return hash ? QString::fromStdString(*hash) : QString();
@@ -343,7 +343,7 @@ void TherapySession::doStart() {
         SessionStartRecord start = m_plan.record;
         start.mode = m_plan.mode;
         start.startedAt = m_startedUtc;
-        start.modelBundleHash = fingerprintOf(m_activeBundle->folder());
+        start.modelBundleHash = QString::fromStdString(m_activeBundle->fingerprint());
         // Nothing moves before the records are open: a second program on a live session's
         // database stops here.
         auto begun = m_sink->begin(start).get();
@@ -1276,13 +1276,14 @@ TherapySession::InForce TherapySession::loadCalibrationInForce() {
         // recentring reference, a deleted calibration section) loads unless it is compared
         // with what was accepted.
         if (!accepted.isEmpty()) {
-            if (const QString found = fingerprintOf(path); found != accepted) {
+            if (const QString found = QString::fromStdString(bundle->fingerprint());
+                found != accepted) {
                 Q_EMIT logLine(QStringLiteral("the patient's calibration %1 cannot be used (its "
                                               "%2 changed after it was accepted: SHA-256 %3, "
                                               "accepted %4)")
                                    .arg(QString::fromStdString(path.string()),
                                         QString::fromUtf8(model::kModelFile),
-                                        found.isEmpty() ? QStringLiteral("unreadable") : found,
+                                        found,
                                         accepted));
                 continue;
             }
@@ -1393,7 +1394,9 @@ void TherapySession::doFinishCalibration(CalibrationChoice choice) {
         c.accepted = choice == CalibrationChoice::Accept;
         c.bundlePath = bundlePath;
         c.decoder = QString::fromStdString(m_fitted->chosen);
-        c.bundleHash = fingerprintOf(m_fitted->bundle);
+        // Accepted: the bytes that decode from now on; otherwise what was fitted.
+        c.bundleHash = c.accepted ? QString::fromStdString(bundle->fingerprint())
+                                  : fingerprintOf(m_fitted->bundle);
         record(QStringLiteral("calibration"),
                [c](RecordingSink& sink) { return sink.calibration(c); });
     }

@@ -6,6 +6,7 @@
 
 #include <neurohand/engine/data/label_rule.h>
 #include <neurohand/engine/model/bundle.h>
+#include <neurohand/engine/model/sha256.h>
 #include <neurohand/engine/model/windows_io.h>
 
 #include <fcntl.h>
@@ -112,6 +113,24 @@ TEST_F(BundleTest, CaeModelLoadsAndDecodesRealWindows) {
     // Both decisions occur on a real run (a constant decoder would be useless).
     EXPECT_GT(ones, 0U);
     EXPECT_LT(ones, windows->size());
+}
+
+TEST_F(BundleTest, TheFingerprintIsOfTheModelFileThatWasLoadedNotOfTheFileNow) {
+    auto bundle = ModelBundle::load(m_copy);
+    ASSERT_TRUE(bundle) << bundle.error().detail;
+    const auto onDisk = sha256OfFile(m_copy / kModelFile);
+    ASSERT_TRUE(onDisk) << onDisk.error().detail;
+    EXPECT_EQ(bundle->fingerprint(), *onDisk);
+    ASSERT_EQ(bundle->fingerprint().size(), 64U);
+    // model.json edited after the load: the loaded bundle still names what it decodes with.
+    std::ofstream(m_copy / kModelFile, std::ios::app) << ' ';
+    const auto edited = sha256OfFile(m_copy / kModelFile);
+    ASSERT_TRUE(edited) << edited.error().detail;
+    EXPECT_NE(*edited, *onDisk);
+    EXPECT_EQ(bundle->fingerprint(), *onDisk);
+    auto again = ModelBundle::load(m_copy);
+    ASSERT_TRUE(again) << again.error().detail; // a space does not change what it means
+    EXPECT_EQ(again->fingerprint(), *edited);
 }
 
 TEST_F(BundleTest, MissingPartIsRefused) {

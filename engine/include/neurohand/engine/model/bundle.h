@@ -103,6 +103,11 @@ public:
     [[nodiscard]] static Result<ModelBundle> load(const std::filesystem::path& folder);
 
     [[nodiscard]] const std::filesystem::path& folder() const noexcept { return m_folder; }
+    /// The SHA-256 (64 lower-case hex digits) of the model.json bytes this bundle was loaded
+    /// from. model.json holds the hashes of the parts, so it names the whole bundle; the
+    /// records keep it, and it is compared with what was accepted without reading the file
+    /// again (a file replaced after the load cannot slip in between).
+    [[nodiscard]] const std::string& fingerprint() const noexcept { return m_fingerprint; }
     [[nodiscard]] const ModelInfo& info() const noexcept { return m_info; }
     [[nodiscard]] const dsp::PreprocessConfig& preprocess() const noexcept { return m_preprocess; }
     /// The CAE encoder; not loaded (latentDims() == 0) when hasEncoder() is false.
@@ -124,6 +129,7 @@ public:
 
 private:
     std::filesystem::path m_folder;
+    std::string m_fingerprint;
     ModelInfo m_info;
     dsp::PreprocessConfig m_preprocess;
     OnnxEncoder m_encoder;
