@@ -434,8 +434,8 @@ Result<ModelBundle> ModelBundle::load(const fs::path& folder) {
     if (!text) {
         return std::unexpected(text.error());
     }
-    bundle.m_fingerprint = sha256Hex(
-        std::span(reinterpret_cast<const std::uint8_t*>(text->data()), text->size()));
+    bundle.m_fingerprint =
+        sha256Hex(std::span(reinterpret_cast<const std::uint8_t*>(text->data()), text->size()));
     json model;
     try {
         model = json::parse(*text);

@@ -1282,9 +1282,7 @@ TherapySession::InForce TherapySession::loadCalibrationInForce() {
                                               "%2 changed after it was accepted: SHA-256 %3, "
                                               "accepted %4)")
                                    .arg(QString::fromStdString(path.string()),
-                                        QString::fromUtf8(model::kModelFile),
-                                        found,
-                                        accepted));
+                                        QString::fromUtf8(model::kModelFile), found, accepted));
                 continue;
             }
         }
