@@ -53,7 +53,8 @@ endif()
 
 # Documentation: the guides and their screenshots (whatever packaging/take-screenshots.sh made).
 set(_nh_docs "${PROJECT_SOURCE_DIR}/docs")
-install(FILES "${_nh_docs}/user-guide.md" "${_nh_docs}/deployment.md"
+install(FILES "${_nh_docs}/user-guide.md" "${_nh_docs}/user-guide.de.md"
+              "${_nh_docs}/user-guide.ar.md" "${_nh_docs}/deployment.md"
         DESTINATION share/doc/neurohand COMPONENT docs OPTIONAL)
 install(CODE "file(GLOB _nh_png \"${_nh_docs}/images/*.png\")
 if(_nh_png)

@@ -12,6 +12,7 @@ function(neurohand_add_qtest name)
 endfunction()
 
 neurohand_add_qtest(neurohand_ui_test main_window_test.cpp)
+target_compile_definitions(neurohand_ui_test PRIVATE NEUROHAND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 neurohand_add_qtest(neurohand_ui_widgets_test widgets_test.cpp)
 neurohand_add_qtest(neurohand_ui_session_pages_test session_pages_test.cpp)
 neurohand_add_qtest(neurohand_ui_retranslate_test retranslate_test.cpp)

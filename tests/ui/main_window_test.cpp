@@ -1,19 +1,26 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "page_test_support.h"
+
 #include <neurohand/engine/version.h>
 #include <neurohand/ui/about_dialog.h>
 #include <neurohand/ui/main_window.h>
 
 #include <QAbstractButton>
 #include <QApplication>
+#include <QDialog>
+#include <QFile>
 #include <QFontMetricsF>
 #include <QLabel>
 #include <QRegularExpression>
 #include <QScopeGuard>
+#include <QScrollBar>
 #include <QSignalSpy>
 #include <QStackedWidget>
 #include <QTest>
 #include <QTextBlock>
+#include <QTextBrowser>
 #include <QTextDocument>
+#include <QTimer>
 #include <QToolButton>
 #include <QTranslator>
 
@@ -30,6 +37,8 @@ private Q_SLOTS:
     void inArabicTheAboutCitationsReadLeftToRight();
     void theGermanTitleBarOfADemoStationFitsTheScreenAndCutsNoButton();
     void inArabicTheSignedOutTitleStandsAtTheRight();
+    void helpShowsTheGuideInTheStationsLanguage();
+    void everyTranslatedGuideHasTheEnglishSectionsPicturesAndCommands();
 };
 
 void MainWindowTest::opensOnThePatientsPage() {
@@ -277,6 +286,123 @@ int main(int argc, char** argv) {
     neurohand::ui::useTouchFont(); // the program's font: the pages measured as they are seen
     MainWindowTest test;
     return QTest::qExec(&test, argc, argv);
+}
+
+namespace {
+
+const QString kEnglishGuide = QStringLiteral(NEUROHAND_SOURCE_DIR "/docs/user-guide.md");
+
+struct GuideShown {
+    QString file;
+    QString text;
+    int sideways = -1; ///< how far the guide scrolls sideways (px)
+};
+
+/// The guide that the Help dialog shows, read while it is open.
+GuideShown guideShownBy(MainWindow& window, const QString& screenshot) {
+    GuideShown shown;
+    QTimer::singleShot(0, &window, [&] {
+        auto* dialog = window.findChild<QDialog*>(QStringLiteral("helpDialog"));
+        if (dialog == nullptr) {
+            return;
+        }
+        if (auto* guide = dialog->findChild<QTextBrowser*>(QStringLiteral("guide"))) {
+            shown = {guide->property("guideFile").toString(), guide->toPlainText(),
+                     guide->horizontalScrollBar()->maximum()};
+            // Half-way down, where the pictures are.
+            guide->verticalScrollBar()->setValue(guide->verticalScrollBar()->maximum() / 4);
+        }
+        neurohand::test::keepScreenshot(dialog->grab().toImage(), screenshot);
+        dialog->accept();
+    });
+    window.showHelp();
+    return shown;
+}
+
+QString readAll(const QString& path) {
+    QFile file(path);
+    return file.open(QIODevice::ReadOnly) ? QString::fromUtf8(file.readAll()) : QString();
+}
+
+} // namespace
+
+void MainWindowTest::helpShowsTheGuideInTheStationsLanguage() {
+    const QLocale before;
+    const auto restore = qScopeGuard([&] { QLocale::setDefault(before); });
+    const auto direction =
+        qScopeGuard([] { QGuiApplication::setLayoutDirection(Qt::LeftToRight); });
+    MainWindow window;
+    window.resize(1024, 600);
+    window.setHelpFile(kEnglishGuide);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    const struct {
+        QLocale locale;
+        QString file;
+        QString title;
+    } cases[] = {
+        {QLocale(QLocale::German, QLocale::Germany), QStringLiteral("user-guide.de.md"),
+         QStringLiteral("NeuroHand: Handbuch für Therapeuten")},
+        {QLocale(QLocale::Arabic, QLocale::Egypt), QStringLiteral("user-guide.ar.md"),
+         QStringLiteral("NeuroHand: دليل المعالج")},
+        {QLocale(QLocale::English, QLocale::UnitedKingdom), QStringLiteral("user-guide.md"),
+         QStringLiteral("NeuroHand: the therapist's guide")},
+    };
+    for (const auto& c : cases) {
+        QLocale::setDefault(c.locale);
+        QGuiApplication::setLayoutDirection(c.locale.textDirection());
+        const auto [file, text, sideways] =
+            guideShownBy(window, QStringLiteral("help_") + c.locale.name());
+        QVERIFY2(file.endsWith(QLatin1Char('/') + c.file), qPrintable(file));
+        QVERIFY2(text.startsWith(c.title), qPrintable(text.left(80)));
+        // The screenshots in it are scaled to the page: nothing needs sideways scrolling.
+        QCOMPARE(sideways, 0);
+    }
+    // A language without a translated guide shows the English one, not an error.
+    QCOMPARE(MainWindow::guideIn(kEnglishGuide, QStringLiteral("fr")), kEnglishGuide);
+    QCOMPARE(MainWindow::guideIn(QString(), QStringLiteral("de")), QString());
+}
+
+void MainWindowTest::everyTranslatedGuideHasTheEnglishSectionsPicturesAndCommands() {
+    // A translation that lost a section, a picture or a command line would send a German or
+    // Arabic therapist to a place that is not there.
+    const auto shapeOf = [](const QString& text) {
+        QStringList headings;
+        static const QRegularExpression heading(QStringLiteral("^(#+)\\s+(\\d*)"),
+                                                QRegularExpression::MultilineOption);
+        for (auto it = heading.globalMatch(text); it.hasNext();) {
+            const auto m = it.next();
+            headings << m.captured(1) + m.captured(2);
+        }
+        QStringList pictures;
+        static const QRegularExpression picture(QStringLiteral("\\]\\((images/[^)]+)\\)"));
+        for (auto it = picture.globalMatch(text); it.hasNext();) {
+            pictures << it.next().captured(1);
+        }
+        QStringList code;
+        static const QRegularExpression span(QStringLiteral("`([^`]+)`"));
+        for (auto it = span.globalMatch(text); it.hasNext();) {
+            code << it.next().captured(1);
+        }
+        return std::tuple{headings, pictures, code};
+    };
+    const auto [headings, pictures, code] = shapeOf(readAll(kEnglishGuide));
+    QVERIFY(headings.size() > 10);
+    QVERIFY(pictures.size() > 5);
+    for (const QString& language : {QStringLiteral("de"), QStringLiteral("ar")}) {
+        const QString path = MainWindow::guideIn(kEnglishGuide, language);
+        QVERIFY2(path.endsWith(QStringLiteral(".%1.md").arg(language)), qPrintable(path));
+        const QString text = readAll(path);
+        const auto [theirHeadings, theirPictures, theirCode] = shapeOf(text);
+        QCOMPARE(theirHeadings, headings);
+        QCOMPARE(theirPictures, pictures);
+        for (const QString& c : code) {
+            QVERIFY2(theirCode.contains(c), qPrintable(language + QStringLiteral(": `") + c +
+                                                       QStringLiteral("` is missing")));
+        }
+        // It says which text is authoritative.
+        QVERIFY2(text.contains(QStringLiteral("docs/user-guide.md")), qPrintable(language));
+    }
 }
 
 #include "main_window_test.moc"

@@ -11,17 +11,28 @@
 #include <QCloseEvent>
 #include <QCoreApplication>
 #include <QDialog>
+#include <QDir>
 #include <QEvent>
 #include <QFile>
 #include <QFileInfo>
 #include <QFontMetrics>
 #include <QHBoxLayout>
+#include <QImage>
 #include <QLabel>
+#include <QLocale>
+#include <QPixmap>
 #include <QPushButton>
 #include <QStackedWidget>
+#include <QTextBlock>
 #include <QTextBrowser>
+#include <QTextCursor>
+#include <QTextDocument>
+#include <QTextFragment>
+#include <QTextImageFormat>
 #include <QToolButton>
+#include <QUrl>
 #include <QVBoxLayout>
+#include <QVariant>
 
 namespace neurohand::ui {
 
@@ -363,6 +374,51 @@ void MainWindow::setHelpFile(const QString& path) {
     m_helpFile = path;
 }
 
+namespace {
+
+/// Every picture of `browser`'s document at most `width` px wide, in proportion.
+void fitPictures(QTextBrowser& browser, int width) {
+    QTextDocument* document = browser.document();
+    for (QTextBlock block = document->begin(); block.isValid(); block = block.next()) {
+        for (auto it = block.begin(); !it.atEnd(); ++it) {
+            const QTextFragment fragment = it.fragment();
+            if (!fragment.charFormat().isImageFormat()) {
+                continue;
+            }
+            QTextImageFormat picture = fragment.charFormat().toImageFormat();
+            // QTextBrowser hands a file's bytes; a document resource may also be an image.
+            const QVariant resource =
+                document->resource(QTextDocument::ImageResource, QUrl(picture.name()));
+            const QSize natural = resource.userType() == QMetaType::QImage
+                                      ? resource.value<QImage>().size()
+                                  : resource.userType() == QMetaType::QPixmap
+                                      ? resource.value<QPixmap>().size()
+                                      : QImage::fromData(resource.toByteArray()).size();
+            if (natural.isEmpty() || natural.width() <= width) {
+                continue;
+            }
+            picture.setWidth(width);
+            picture.setHeight(double(natural.height()) * width / natural.width());
+            QTextCursor cursor(document);
+            cursor.setPosition(fragment.position());
+            cursor.setPosition(fragment.position() + fragment.length(), QTextCursor::KeepAnchor);
+            cursor.setCharFormat(picture);
+        }
+    }
+}
+
+} // namespace
+
+QString MainWindow::guideIn(const QString& englishGuide, const QString& language) {
+    if (englishGuide.isEmpty() || language.isEmpty() || language == QLatin1String("en")) {
+        return englishGuide;
+    }
+    const QFileInfo english(englishGuide);
+    const QString translated = english.dir().filePath(
+        QStringLiteral("%1.%2.%3").arg(english.completeBaseName(), language, english.suffix()));
+    return QFileInfo::exists(translated) ? translated : englishGuide;
+}
+
 void MainWindow::showHelp() {
     QDialog dialog(this);
     dialog.setObjectName(QStringLiteral("helpDialog"));
@@ -371,12 +427,18 @@ void MainWindow::showHelp() {
     auto* layout = new QVBoxLayout(&dialog);
     auto* text = new QTextBrowser(&dialog);
     text->setObjectName(QStringLiteral("guide"));
-    QFile file(m_helpFile);
-    if (!m_helpFile.isEmpty() && file.open(QIODevice::ReadOnly)) {
-        text->setSearchPaths({QFileInfo(m_helpFile).absolutePath()});
+    // The station's language (Workstation::setLanguage sets the default locale with it).
+    const QString path = guideIn(m_helpFile, QLocale().name().section(QLatin1Char('_'), 0, 0));
+    text->setProperty("guideFile", path);
+    QFile file(path);
+    if (!path.isEmpty() && file.open(QIODevice::ReadOnly)) {
+        text->setSearchPaths({QFileInfo(path).absolutePath()});
         text->setMarkdown(QString::fromUtf8(file.readAll()));
+        // The pictures are screenshots of the whole 1024-px screen: scaled to the page, or the
+        // text beside them would need sideways scrolling.
+        fitPictures(*text, dialog.width() - 96);
     } else {
-        text->setPlainText(tr("The therapist's guide was not found (%1).").arg(m_helpFile));
+        text->setPlainText(tr("The therapist's guide was not found (%1).").arg(path));
     }
     layout->addWidget(text, 1);
     auto* close = new QPushButton(tr("Close"), &dialog);

@@ -63,8 +63,12 @@ public:
     [[nodiscard]] bool sessionArmed() const noexcept { return m_armed; }
     [[nodiscard]] bool kiosk() const noexcept { return m_kiosk; }
 
-    /// The therapist's guide (Markdown) that the Help button shows.
+    /// The therapist's guide (Markdown, English) that the Help button shows; in German or
+    /// Arabic the translation beside it (guideIn) when there is one.
     void setHelpFile(const QString& path);
+    /// The guide in `language` ("de", "ar"): user-guide.de.md beside user-guide.md when that
+    /// file exists, else `englishGuide` itself.
+    [[nodiscard]] static QString guideIn(const QString& englishGuide, const QString& language);
 
 public Q_SLOTS:
     void showPage(neurohand::ui::MainWindow::Page page);
