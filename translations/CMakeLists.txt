@@ -20,3 +20,11 @@ qt_add_translations(neurohand_ui
     INCLUDE_DIRECTORIES "${PROJECT_SOURCE_DIR}/ui/include" "${PROJECT_SOURCE_DIR}/app/gui"
     RESOURCE_PREFIX /i18n
     LUPDATE_OPTIONS -no-obsolete -locations none)
+
+# The same sources and options for the check that the German and Arabic catalogues are up to
+# date and finished (tests/ui/check_translations.cmake): a text added to the program without
+# update_translations would be shown in English there.
+string(REPLACE ";" "\n" _nh_tr_list "${_neurohand_tr_sources}")
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/tr_sources.lst" "${_nh_tr_list}\n")
+set_property(GLOBAL PROPERTY NEUROHAND_TR_SOURCES_LIST
+             "${CMAKE_CURRENT_BINARY_DIR}/tr_sources.lst")

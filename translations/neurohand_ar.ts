@@ -500,6 +500,10 @@
         <source>End session</source>
         <translation>إنهاء الجلسة</translation>
     </message>
+    <message>
+        <source>Tap again</source>
+        <translation>انقر ثانيةً</translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::ClinicalFormat</name>
@@ -2277,6 +2281,17 @@
     <message>
         <source>%1 µs</source>
         <translation>‏%1 µs</translation>
+    </message>
+    <message numerus="yes">
+        <source>Not stored yet: tried again every %n second(s).</source>
+        <translation>
+            <numerusform>لم يُحفظ بعد: تُعاد المحاولة كل %Ln ثانية.</numerusform>
+            <numerusform>لم يُحفظ بعد: تُعاد المحاولة كل ثانية.</numerusform>
+            <numerusform>لم يُحفظ بعد: تُعاد المحاولة كل ثانيتين.</numerusform>
+            <numerusform>لم يُحفظ بعد: تُعاد المحاولة كل %Ln ثوانٍ.</numerusform>
+            <numerusform>لم يُحفظ بعد: تُعاد المحاولة كل %Ln ثانية.</numerusform>
+            <numerusform>لم يُحفظ بعد: تُعاد المحاولة كل %Ln ثانية.</numerusform>
+        </translation>
     </message>
 </context>
 <context>

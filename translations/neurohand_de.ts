@@ -492,6 +492,10 @@
         <source>End session</source>
         <translation>Sitzung beenden</translation>
     </message>
+    <message>
+        <source>Tap again</source>
+        <translation>Nochmals tippen</translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::ClinicalFormat</name>
@@ -2241,6 +2245,13 @@
     <message>
         <source>%1 µs</source>
         <translation>%1 µs</translation>
+    </message>
+    <message numerus="yes">
+        <source>Not stored yet: tried again every %n second(s).</source>
+        <translation>
+            <numerusform>Noch nicht gespeichert: wird jede Sekunde erneut versucht.</numerusform>
+            <numerusform>Noch nicht gespeichert: wird alle %n Sekunden erneut versucht.</numerusform>
+        </translation>
     </message>
 </context>
 <context>

@@ -492,6 +492,10 @@
         <source>End session</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Tap again</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::ClinicalFormat</name>
@@ -2241,6 +2245,13 @@
     <message>
         <source>%1 µs</source>
         <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Not stored yet: tried again every %n second(s).</source>
+        <translation>
+            <numerusform>Not stored yet: tried again every second.</numerusform>
+            <numerusform>Not stored yet: tried again every %n seconds.</numerusform>
+        </translation>
     </message>
 </context>
 <context>

@@ -47,3 +47,17 @@ add_test(NAME neurohand_ui_patient_view_two_screens_test
 set_tests_properties(neurohand_ui_patient_view_two_screens_test PROPERTIES LABELS ui TIMEOUT 120
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen:configfile=${CMAKE_CURRENT_SOURCE_DIR}/two_screens.json"
     SKIP_REGULAR_EXPRESSION "SKIP  ")
+
+# Every text of the program is in the German and Arabic catalogues, translated (lupdate on
+# copies of them; see check_translations.cmake).
+get_property(_nh_tr_list GLOBAL PROPERTY NEUROHAND_TR_SOURCES_LIST)
+if(_nh_tr_list AND TARGET Qt6::lupdate)
+    add_test(NAME neurohand_ui_translations_complete
+             COMMAND ${CMAKE_COMMAND} "-DLUPDATE=$<TARGET_FILE:Qt6::lupdate>"
+                     "-DSOURCES=${_nh_tr_list}" "-DTS_DIR=${PROJECT_SOURCE_DIR}/translations"
+                     "-DINCLUDES=${PROJECT_SOURCE_DIR}/ui/include|${PROJECT_SOURCE_DIR}/app/gui"
+                     "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/translations_check"
+                     -P "${CMAKE_CURRENT_SOURCE_DIR}/check_translations.cmake")
+    set_tests_properties(neurohand_ui_translations_complete PROPERTIES LABELS "ui;unit"
+                         TIMEOUT 300)
+endif()

@@ -29,6 +29,8 @@
 #include <QScopeGuard>
 #include <QSignalSpy>
 #include <QSpinBox>
+#include <QSqlDatabase>
+#include <QSqlQuery>
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QTemporaryDir>
@@ -71,6 +73,7 @@ private Q_SLOTS:
     void summaryOfASessionWithoutAPatientClosureShowsNoMoveSuccess();
     void summaryStoresNotesRatingsAndAnAdverseEvent();
     void summaryStoresWhatWasEnteredWithoutSave();
+    void aSummaryWriteThatFailedIsTriedAgainUntilItIsStored();
     void setupProposesTheNextRunOfThePlan();
     void everyNumberOnTheClinicalPagesHasMinusAndPlusAFingerCanHit();
 
@@ -492,6 +495,81 @@ void ClinicalPagesTest::summaryStoresWhatWasEnteredWithoutSave() {
     QVERIFY(notes.has_value());
     QCOMPARE(notes->notes, QStringLiteral("Hand warm, no pain."));
     QCOMPARE(notes->fatigueAfter, std::optional<int>(3));
+}
+
+void ClinicalPagesTest::aSummaryWriteThatFailedIsTriedAgainUntilItIsStored() {
+    // A rating whose write failed (another program held the records) was written again only
+    // on the next entry or when the page was left: a session ended and nothing else touched
+    // kept it unstored. Now it is tried again until it is stored, also after the page moved
+    // on to the next session.
+    auto first = beginSession(db::SessionMode::Active);
+    QVERIFY(first.has_value());
+    QVERIFY(onWorker<db::Session>(*m_worker, [this, id = first->id](const db::Connection& c) {
+                return db::SessionRepository(c).finish(m_actor, id, db::SessionStatus::Completed);
+            }).has_value());
+    auto second = beginSession(db::SessionMode::Passive);
+    QVERIFY(second.has_value());
+    const auto notesOf = [this](db::RowId id) {
+        auto report = onWorker<db::ProgressReport>(*m_worker, [this](const db::Connection& c) {
+            return db::loadProgressReport(c, m_patient.fields.code);
+        });
+        std::optional<db::SessionNotes> found;
+        for (const auto& s : report ? report->sessions : decltype(report->sessions){}) {
+            if (s.sessionId == id) {
+                found = s.notes;
+            }
+        }
+        return found;
+    };
+    // The other program: a second connection to the same file that holds its write lock.
+    const QString otherProgram = QStringLiteral("otherProgram");
+    const auto release = qScopeGuard([&] { QSqlDatabase::removeDatabase(otherProgram); });
+    {
+        QSqlDatabase other = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), otherProgram);
+        other.setDatabaseName(m_dir->filePath(QStringLiteral("records.sqlite")));
+        QVERIFY(other.open());
+    }
+    const auto hold = [&](bool on) {
+        QSqlQuery q(QSqlDatabase::database(otherProgram));
+        return q.exec(on ? QStringLiteral("BEGIN EXCLUSIVE") : QStringLiteral("COMMIT"));
+    };
+    ui::SessionSummaryPage page;
+    showOnTheRecords(page);
+    QSignalSpy saved(&page, &ui::SessionSummaryPage::documentationSaved);
+    ui::SessionSummaryData summary;
+    summary.patientCode = m_patient.fields.code;
+    summary.sessionId = first->id;
+    summary.patientId = m_patient.id;
+    page.setSummary(summary);
+    auto* status = child<QLabel>(page, "summary.notesStatus");
+    auto* plus = child<QPushButton>(page, "summary.fatigueAfter.plus");
+
+    // The session shown: the write fails while the lock is held, and is stored once it is not.
+    QVERIFY(hold(true));
+    QTest::mouseClick(plus, Qt::LeftButton); // — → 0
+    QTest::mouseClick(plus, Qt::LeftButton); // 0 → 1
+    QTRY_VERIFY_WITH_TIMEOUT(status->text().contains(QStringLiteral("Not stored yet")), 15000);
+    neurohand::test::keepScreenshot(page.grab().toImage(), QStringLiteral("summary_not_stored"));
+    QVERIFY2(status->toolTip().contains(QStringLiteral("locked")), qPrintable(status->toolTip()));
+    QCOMPARE(saved.count(), 0);
+    QVERIFY(hold(false));
+    QVERIFY(saved.wait(15000));
+    QCOMPARE(status->text(), QStringLiteral("Notes saved."));
+    QCOMPARE(notesOf(first->id).value_or(db::SessionNotes{}).fatigueAfter, std::optional<int>(1));
+
+    // A failed write of a session no longer shown: kept and stored once the lock is gone.
+    QVERIFY(hold(true));
+    QTest::mouseClick(plus, Qt::LeftButton); // 1 → 2
+    summary.sessionId = second->id;
+    page.setSummary(summary); // the next session: the last one's entry is written first
+    QTRY_VERIFY_WITH_TIMEOUT(status->text().contains(QStringLiteral("Not stored yet")), 15000);
+    QCOMPARE(child<QSpinBox>(page, "summary.fatigueAfter")->value(), -1); // the new session's
+    QVERIFY(hold(false));
+    QTRY_VERIFY_WITH_TIMEOUT(notesOf(first->id).value_or(db::SessionNotes{}).fatigueAfter ==
+                                 std::optional<int>(2),
+                             15000);
+    QTRY_COMPARE_WITH_TIMEOUT(status->text(), QStringLiteral("Notes saved."), 5000);
+    QVERIFY(!notesOf(second->id).has_value() || !notesOf(second->id)->fatigueAfter.has_value());
 }
 
 void ClinicalPagesTest::setupProposesTheNextRunOfThePlan() {

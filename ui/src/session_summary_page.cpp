@@ -20,10 +20,15 @@
 #include <QVBoxLayout>
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 namespace neurohand::ui {
 
 namespace {
+
+/// A write that failed is tried again after this long.
+constexpr int kRetryMs = 5000;
 
 QLabel* makeLabel(QWidget* parent, const QString& objectName, double points, bool bold = false) {
     auto* label = new QLabel(parent);
@@ -190,6 +195,10 @@ SessionSummaryPage::SessionSummaryPage(QWidget* parent)
     m_ratingsSave->setSingleShot(true);
     m_ratingsSave->setInterval(800); // a few taps of − / + make one write
     connect(m_ratingsSave, &QTimer::timeout, this, [this] { storeDocumentation(true); });
+    m_retry = new QTimer(this);
+    m_retry->setSingleShot(true);
+    m_retry->setInterval(kRetryMs);
+    connect(m_retry, &QTimer::timeout, this, &SessionSummaryPage::retryNotStored);
     for (QSpinBox* rating : {m_fatigueBefore, m_fatigueAfter, m_painBefore, m_painAfter}) {
         connect(rating, &QSpinBox::valueChanged, this, [this] {
             markUnsaved();
@@ -328,27 +337,63 @@ void SessionSummaryPage::storeDocumentation(bool announce) {
     notes.fatigueAfter = ratingOf(m_fatigueAfter);
     notes.painBefore = ratingOf(m_painBefore);
     notes.painAfter = ratingOf(m_painAfter);
+    writeNotes(notes, announce);
+}
+
+void SessionSummaryPage::writeNotes(const db::SessionNotes& notes, bool announce) {
     m_saveNotes->setEnabled(false);
     m_worker->submit<db::SessionNotes>(
         [actor = m_actor, notes](const db::Connection& c) {
             return db::ClinicalRepository(c).saveNotes(actor, notes);
         },
         this,
-        [this, announce](Result<db::SessionNotes> stored) {
+        [this, notes, announce](Result<db::SessionNotes> stored) {
             m_saveNotes->setEnabled(true);
+            const bool shown = m_summary.sessionId == notes.sessionId;
             if (!stored) {
-                // Said whether or not it was asked for: it is not stored, and stays to store.
-                m_unsaved = true;
-                m_documentationStatus->setText(errorText(stored.error()));
+                // Said whether or not it was asked for: it is not stored, and it is tried again
+                // (another program may hold the records for a moment) until it is.
+                if (shown) {
+                    m_unsaved = true;
+                } else {
+                    std::erase_if(m_notStored, [&](const db::SessionNotes& n) {
+                        return n.sessionId == notes.sessionId;
+                    });
+                    m_notStored.push_back(notes);
+                }
+                // Short beside the notes (the whole error wrapped to six lines there and took
+                // the height of the tiles above); the whole error as its tooltip and in the log.
+                m_documentationStatus->setText(tr("Not stored yet: tried again every %n second(s).",
+                                                  nullptr, kRetryMs / 1000));
+                m_documentationStatus->setToolTip(errorText(stored.error()));
+                qWarning("session notes not stored, tried again in %d s: %s", kRetryMs / 1000,
+                         stored.error().message().c_str());
                 m_documentationStatus->setStyleSheet(QStringLiteral("color: #b3261e;"));
+                m_failureShown = true;
+                m_retry->start();
                 return;
             }
-            if (announce && !m_unsaved) {
+            const bool allStored = !m_unsaved && m_notStored.empty();
+            if (allStored && (announce || m_failureShown)) {
                 m_documentationStatus->setText(tr("Notes saved."));
+                m_documentationStatus->setToolTip({});
                 m_documentationStatus->setStyleSheet(QStringLiteral("color: #1e6b34;"));
+                m_failureShown = false;
             }
             Q_EMIT documentationSaved();
         });
+}
+
+void SessionSummaryPage::retryNotStored() {
+    if (m_worker == nullptr) {
+        return;
+    }
+    for (const db::SessionNotes& notes : std::exchange(m_notStored, {})) {
+        writeNotes(notes, false);
+    }
+    if (m_unsaved) {
+        storeDocumentation(false);
+    }
 }
 
 void SessionSummaryPage::reportAdverseEvent() {

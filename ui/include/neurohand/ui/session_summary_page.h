@@ -6,6 +6,8 @@
 
 #include <QWidget>
 
+#include <vector>
+
 class QTimer;
 
 class QLabel;
@@ -64,6 +66,10 @@ private:
     /// Writes the documentation; `announce`: say so on the page (not for the ratings the setup
     /// asked, which are stored before the therapist entered anything here).
     void storeDocumentation(bool announce);
+    /// One write of `notes`; a failed one is tried again (retryNotStored) until it is stored.
+    void writeNotes(const db::SessionNotes& notes, bool announce);
+    /// What failed to be stored, written again: the session shown and earlier ones.
+    void retryNotStored();
     /// Something was entered that is not stored yet.
     void markUnsaved();
 
@@ -95,6 +101,10 @@ private:
     QPushButton* m_adverse = nullptr;
     QLabel* m_documentationStatus = nullptr;
     QTimer* m_ratingsSave = nullptr; ///< a changed rating is stored when it has settled
+    QTimer* m_retry = nullptr;       ///< a failed write is tried again (records locked, disk)
+    /// Entries of sessions no longer shown whose write failed, kept until they are stored.
+    std::vector<db::SessionNotes> m_notStored;
+    bool m_failureShown = false; ///< the status line shows a failed write
     bool m_unsaved = false;
     bool m_showing = false; ///< setSummary() fills the fields: that is not an entry
 };
