@@ -375,10 +375,6 @@
         <translation>معايرة لهذا المريض</translation>
     </message>
     <message>
-        <source>Ask the patient to look at the screen and follow each cue without moving. Afterwards the ICA and the classifier are fitted to this patient&apos;s EEG; the encoder stays as trained.</source>
-        <translation>اطلب من المريض النظر إلى الشاشة واتباع كل تعليمة دون أن يتحرك. بعد ذلك تُضبَط ICA والمصنِّف على EEG هذا المريض، ويبقى المُرمِّز كما دُرِّب.</translation>
-    </message>
-    <message>
         <source>Start calibration</source>
         <translation>بدء المعايرة</translation>
     </message>
@@ -503,6 +499,14 @@
     <message>
         <source>Tap again</source>
         <translation>انقر ثانيةً</translation>
+    </message>
+    <message>
+        <source>Ask the patient to look at the screen and follow each cue without moving. Afterwards the decoders are fitted to this patient&apos;s EEG and compared with the current model; you choose which one the therapy uses.</source>
+        <translation>اطلب من المريض أن ينظر إلى الشاشة وأن يتبع كل تعليمة دون أن يتحرك. بعد ذلك تُضبط المفككات على تخطيط دماغ هذا المريض وتُقارن بالنموذج الحالي، وتختار أنت أيّها يُستخدم في العلاج.</translation>
+    </message>
+    <message>
+        <source>Calibration cancelled: its recording was discarded and nothing of it is used.</source>
+        <translation>أُلغيت المعايرة: حُذف تسجيلها ولن يُستخدم أي شيء منه.</translation>
     </message>
 </context>
 <context>
@@ -1624,6 +1628,26 @@
         <source>filter-bank Riemannian tangent space + %1</source>
         <translation>الفضاء المماسي الريماني لبنك المرشحات + %1</translation>
     </message>
+    <message>
+        <source>Ended early</source>
+        <translation>أُنهيت مبكرًا</translation>
+    </message>
+    <message>
+        <source>The therapist ended the session before all its trials.</source>
+        <translation>أنهى المعالج الجلسة قبل إتمام جميع محاولاتها.</translation>
+    </message>
+    <message>
+        <source>STOP was pressed.</source>
+        <translation>ضُغط زر توقف.</translation>
+    </message>
+    <message>
+        <source>A device, the decoder or the records failed.</source>
+        <translation>تعطّل جهاز أو المفكك أو السجلات.</translation>
+    </message>
+    <message>
+        <source>The program was closed during the session.</source>
+        <translation>أُغلق البرنامج أثناء الجلسة.</translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::RecordsPage</name>
@@ -1646,10 +1670,6 @@
     <message>
         <source>running</source>
         <translation>جارية</translation>
-    </message>
-    <message>
-        <source>Ended early: STOP, a device fault, or the program closed during the session.</source>
-        <translation>انتهت مبكرًا: زر التوقف، أو عطل في جهاز، أو أُغلق البرنامج أثناء الجلسة.</translation>
     </message>
     <message>
         <source>Correct</source>
@@ -1838,6 +1858,10 @@
     <message>
         <source>Blink and muscle cleaning</source>
         <translation>تنقية الرمش والعضلات</translation>
+    </message>
+    <message>
+        <source>Ended before all its trials: STOP, a device fault, or the program closed during the session (not recorded which).</source>
+        <translation>انتهت قبل إتمام جميع محاولاتها: زر توقف، أو عطل في جهاز، أو إغلاق البرنامج أثناء الجلسة (لم يُسجَّل أيّها).</translation>
     </message>
 </context>
 <context>
@@ -2292,6 +2316,10 @@
             <numerusform>لم يُحفظ بعد: تُعاد المحاولة كل %Ln ثانية.</numerusform>
             <numerusform>لم يُحفظ بعد: تُعاد المحاولة كل %Ln ثانية.</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Session ended early, before all its trials</source>
+        <translation>أُنهيت الجلسة مبكرًا، قبل إتمام جميع محاولاتها</translation>
     </message>
 </context>
 <context>

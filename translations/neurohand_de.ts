@@ -375,10 +375,6 @@
         <translation>Kalibrierung für diesen Patienten</translation>
     </message>
     <message>
-        <source>Ask the patient to look at the screen and follow each cue without moving. Afterwards the ICA and the classifier are fitted to this patient&apos;s EEG; the encoder stays as trained.</source>
-        <translation>Bitten Sie den Patienten, auf den Bildschirm zu schauen und jeder Aufforderung zu folgen, ohne sich zu bewegen. Danach werden ICA und Klassifikator an das EEG dieses Patienten angepasst; der Encoder bleibt wie trainiert.</translation>
-    </message>
-    <message>
         <source>Start calibration</source>
         <translation>Kalibrierung starten</translation>
     </message>
@@ -495,6 +491,14 @@
     <message>
         <source>Tap again</source>
         <translation>Nochmals tippen</translation>
+    </message>
+    <message>
+        <source>Ask the patient to look at the screen and follow each cue without moving. Afterwards the decoders are fitted to this patient&apos;s EEG and compared with the current model; you choose which one the therapy uses.</source>
+        <translation>Bitten Sie den Patienten, auf den Bildschirm zu schauen und jedem Signal zu folgen, ohne sich zu bewegen. Danach werden die Decoder an das EEG dieses Patienten angepasst und mit dem aktuellen Modell verglichen; Sie wählen, welcher in der Therapie verwendet wird.</translation>
+    </message>
+    <message>
+        <source>Calibration cancelled: its recording was discarded and nothing of it is used.</source>
+        <translation>Kalibrierung abgebrochen: Die Aufzeichnung wurde verworfen, nichts davon wird verwendet.</translation>
     </message>
 </context>
 <context>
@@ -1616,6 +1620,26 @@
         <source>filter-bank Riemannian tangent space + %1</source>
         <translation>Riemannscher Filterbank-Tangentialraum + %1</translation>
     </message>
+    <message>
+        <source>Ended early</source>
+        <translation>Vorzeitig beendet</translation>
+    </message>
+    <message>
+        <source>The therapist ended the session before all its trials.</source>
+        <translation>Die Therapeutin oder der Therapeut hat die Sitzung vor allen Durchgängen beendet.</translation>
+    </message>
+    <message>
+        <source>STOP was pressed.</source>
+        <translation>STOPP wurde gedrückt.</translation>
+    </message>
+    <message>
+        <source>A device, the decoder or the records failed.</source>
+        <translation>Ein Gerät, der Decoder oder die Datenbank ist ausgefallen.</translation>
+    </message>
+    <message>
+        <source>The program was closed during the session.</source>
+        <translation>Das Programm wurde während der Sitzung geschlossen.</translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::RecordsPage</name>
@@ -1638,10 +1662,6 @@
     <message>
         <source>running</source>
         <translation>läuft</translation>
-    </message>
-    <message>
-        <source>Ended early: STOP, a device fault, or the program closed during the session.</source>
-        <translation>Vorzeitig beendet: STOPP, ein Gerätefehler oder das Programm wurde während der Sitzung geschlossen.</translation>
     </message>
     <message>
         <source>Correct</source>
@@ -1822,6 +1842,10 @@
     <message>
         <source>Blink and muscle cleaning</source>
         <translation>Bereinigung Lidschlag und Muskeln</translation>
+    </message>
+    <message>
+        <source>Ended before all its trials: STOP, a device fault, or the program closed during the session (not recorded which).</source>
+        <translation>Vor allen Durchgängen beendet: STOPP, ein Gerätefehler oder das Programm wurde während der Sitzung geschlossen (nicht erfasst, was davon).</translation>
     </message>
 </context>
 <context>
@@ -2252,6 +2276,10 @@
             <numerusform>Noch nicht gespeichert: wird jede Sekunde erneut versucht.</numerusform>
             <numerusform>Noch nicht gespeichert: wird alle %n Sekunden erneut versucht.</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Session ended early, before all its trials</source>
+        <translation>Sitzung vorzeitig beendet, vor allen Durchgängen</translation>
     </message>
 </context>
 <context>

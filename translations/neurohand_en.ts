@@ -375,10 +375,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Ask the patient to look at the screen and follow each cue without moving. Afterwards the ICA and the classifier are fitted to this patient&apos;s EEG; the encoder stays as trained.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Start calibration</source>
         <translation type="unfinished"></translation>
     </message>
@@ -494,6 +490,14 @@
     </message>
     <message>
         <source>Tap again</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ask the patient to look at the screen and follow each cue without moving. Afterwards the decoders are fitted to this patient&apos;s EEG and compared with the current model; you choose which one the therapy uses.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibration cancelled: its recording was discarded and nothing of it is used.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1616,6 +1620,26 @@
         <source>filter-bank Riemannian tangent space + %1</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Ended early</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The therapist ended the session before all its trials.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>STOP was pressed.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A device, the decoder or the records failed.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The program was closed during the session.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::RecordsPage</name>
@@ -1637,10 +1661,6 @@
     </message>
     <message>
         <source>running</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Ended early: STOP, a device fault, or the program closed during the session.</source>
         <translation type="unfinished"></translation>
     </message>
     <message numerus="yes">
@@ -1821,6 +1841,10 @@
     <message>
         <source>Session of %1 (%2): %3; decoder: %4 correct, %5 incorrect, %6 without decision</source>
         <extracomment>%1 start time, %2 mode, %3 &quot;N trials&quot;, %4 correct, %5 incorrect, %6 without decision</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ended before all its trials: STOP, a device fault, or the program closed during the session (not recorded which).</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2252,6 +2276,10 @@
             <numerusform>Not stored yet: tried again every second.</numerusform>
             <numerusform>Not stored yet: tried again every %n seconds.</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Session ended early, before all its trials</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>

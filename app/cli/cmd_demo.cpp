@@ -196,7 +196,7 @@ public:
         connect(s, &TherapySession::calibrationFailed, this, [this](const Error& e) {
             line(QStringLiteral("calibration failed: %1").arg(QString::fromStdString(e.message())));
             m_exitCode = kExitFailure;
-            m_thread->session()->end(QStringLiteral("calibration failed"));
+            m_thread->session()->end(QStringLiteral("calibration failed"), SessionEnd::Fault);
         });
         connect(s, &TherapySession::decodingWith, this,
                 [this](const QString& path, const QString& why) {
@@ -209,7 +209,8 @@ public:
             if (g_interrupted.load() && !m_interruptSeen) {
                 m_interruptSeen = true;
                 line(QStringLiteral("interrupted: ending the session (hand relaxed, device idle)"));
-                m_thread->session()->end(QStringLiteral("interrupted by a signal"));
+                m_thread->session()->end(QStringLiteral("interrupted by a signal"),
+                                         SessionEnd::ProgramClosed);
             }
             if (!m_handSeen && !m_connectGaveUp && m_clock.elapsed() > kHandConnectWaitMs) {
                 // Headless, nobody is there to plug the hand in: a missing port or a hand that
@@ -223,7 +224,8 @@ public:
                         .arg(kHandConnectWaitMs / 1000)
                         .arg(m_lastHandNotice.isEmpty()
                                  ? QString()
-                                 : QStringLiteral(" (%1)").arg(m_lastHandNotice)));
+                                 : QStringLiteral(" (%1)").arg(m_lastHandNotice)),
+                    SessionEnd::Fault);
             }
         });
         m_watch.start();
@@ -416,7 +418,8 @@ private:
                               : QStringLiteral("the hand stopped where it was, unpowered")));
             m_exitCode = kExitFailure;
             m_thread->session()->end(
-                QStringLiteral("latched fault during the session: %1").arg(faultList(hand.faults)));
+                QStringLiteral("latched fault during the session: %1").arg(faultList(hand.faults)),
+                SessionEnd::Fault);
             return;
         }
         if (hand.readiness == HandReadiness::Unpowered) {
@@ -424,7 +427,8 @@ private:
                 line(QStringLiteral("the hand lost power during the session; it stays unpowered "
                                     "until a therapist checks it"));
                 m_exitCode = kExitFailure;
-                m_thread->session()->end(QStringLiteral("the hand lost power during the session"));
+                m_thread->session()->end(QStringLiteral("the hand lost power during the session"),
+                                         SessionEnd::Fault);
                 return;
             }
             if (m_options.exo == QLatin1String("simulated")) {
@@ -442,7 +446,8 @@ private:
                                     "open and relaxed and run again with --hand-open-confirmed"));
                 m_exitCode = kExitFailure;
                 m_thread->session()->end(
-                    QStringLiteral("the hand is unpowered and nobody confirmed it open"));
+                    QStringLiteral("the hand is unpowered and nobody confirmed it open"),
+                    SessionEnd::Fault);
             }
         } else if (hand.readiness == HandReadiness::Latched) {
             if (m_options.clearEstopConfirmed && !m_clearUsed) {
@@ -459,7 +464,8 @@ private:
                          .arg(faultList(hand.faults)));
                 m_exitCode = kExitFailure;
                 m_thread->session()->end(
-                    QStringLiteral("latched fault at connect: %1").arg(faultList(hand.faults)));
+                    QStringLiteral("latched fault at connect: %1").arg(faultList(hand.faults)),
+                    SessionEnd::Fault);
             }
         }
     }
@@ -482,7 +488,7 @@ private:
                          .arg(n.detail));
             }
             m_exitCode = kExitFailure;
-            m_thread->session()->end(n.detail);
+            m_thread->session()->end(n.detail, SessionEnd::Fault);
         }
     }
 

@@ -139,7 +139,7 @@ SessionController::SessionController(Views views, db::DatabaseWorker* records,
                 s->cancelCalibration();
             }
             if (m_views.calibration != nullptr) {
-                m_views.calibration->showReady(m_setup.calibrationTrialsPerClass);
+                m_views.calibration->showCancelled(m_setup.calibrationTrialsPerClass);
             }
         });
         connect(page, &ui::CalibrationPage::skipRequested, this, [this] {
@@ -713,6 +713,7 @@ void SessionController::onEnded(const es::SessionOutcome& o) {
     summary.patientCode = m_patient.fields.code;
     summary.mode = m_setup.mode;
     summary.interrupted = o.interrupted;
+    summary.endedEarly = o.end == es::SessionEnd::EndedByTherapist;
     summary.notStarted = o.cause == es::NoticeKind::StartFailed;
     // The engine's reasons are for the log; STOP is said in the therapist's language.
     summary.interruptReason =
@@ -788,7 +789,7 @@ void SessionController::emergencyStop() {
 
 void SessionController::end(const QString& reason) {
     if (auto* s = session()) {
-        s->end(reason.isEmpty() ? tr("ended early") : reason);
+        s->end(reason.isEmpty() ? tr("ended early") : reason, es::SessionEnd::EndedByTherapist);
     }
 }
 

@@ -182,6 +182,7 @@ Result<ProgressReport> loadProgressReport(const Connection& connection,
         s.mode = session.start.mode;
         s.modeAsChosen = session.modeAsChosen;
         s.status = session.status;
+        s.endCause = session.endCause;
         s.trials = static_cast<int>(trials->size());
         s.cues = cueResults(s.mode, *trials);
         if (s.cues.fromHandEvents) {

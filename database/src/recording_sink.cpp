@@ -163,12 +163,29 @@ std::future<Result<void>> DatabaseRecordingSink::renewLease() {
     });
 }
 
-std::future<Result<void>> DatabaseRecordingSink::finish(bool interrupted) {
-    return onSession([interrupted](SessionRepository& sessions, const Actor& actor,
-                                   const State& state) -> Result<void> {
-        auto done =
-            sessions.finish(actor, *state.sessionId,
-                            interrupted ? SessionStatus::Interrupted : SessionStatus::Completed);
+std::future<Result<void>> DatabaseRecordingSink::finish(engine::session::SessionEnd end) {
+    using engine::session::SessionEnd;
+    const SessionEndCause cause = [end] {
+        switch (end) {
+        case SessionEnd::Completed:
+            return SessionEndCause::Unknown;
+        case SessionEnd::EndedByTherapist:
+            return SessionEndCause::Therapist;
+        case SessionEnd::Stopped:
+            return SessionEndCause::Stop;
+        case SessionEnd::Fault:
+            return SessionEndCause::Fault;
+        case SessionEnd::ProgramClosed:
+            return SessionEndCause::ProgramClosed;
+        }
+        return SessionEndCause::Fault;
+    }();
+    return onSession([end, cause](SessionRepository& sessions, const Actor& actor,
+                                  const State& state) -> Result<void> {
+        auto done = sessions.finish(actor, *state.sessionId,
+                                    end == SessionEnd::Completed ? SessionStatus::Completed
+                                                                 : SessionStatus::Interrupted,
+                                    {}, cause);
         return done ? Result<void>{} : std::unexpected(done.error());
     });
 }

@@ -44,6 +44,10 @@ constexpr std::array kClosers = {
 constexpr std::array kStatuses = {std::pair{SessionStatus::Running, "running"},
                                   std::pair{SessionStatus::Completed, "completed"},
                                   std::pair{SessionStatus::Interrupted, "interrupted"}};
+constexpr std::array kEndCauses = {std::pair{SessionEndCause::Therapist, "therapist"},
+                                   std::pair{SessionEndCause::Stop, "stop"},
+                                   std::pair{SessionEndCause::Fault, "fault"},
+                                   std::pair{SessionEndCause::ProgramClosed, "program-closed"}};
 constexpr std::array kIntents = {std::pair{Intent::Rest, "rest"}, std::pair{Intent::Move, "move"},
                                  std::pair{Intent::None, "none"}};
 
@@ -69,6 +73,12 @@ std::optional<HandCloser> handCloserFromDb(const QString& text) {
 }
 QString toDbString(SessionStatus value) {
     return nameOf(kStatuses, value);
+}
+QString toDbString(SessionEndCause value) {
+    return value == SessionEndCause::Unknown ? QString() : nameOf(kEndCauses, value);
+}
+SessionEndCause sessionEndCauseFromDb(const QString& text) {
+    return valueOf(kEndCauses, text).value_or(SessionEndCause::Unknown);
 }
 QString toDbString(Intent value) {
     return nameOf(kIntents, value);

@@ -198,6 +198,15 @@ const std::array kMigrations = {
               {
                   "ALTER TABLE calibrations ADD COLUMN bundle_hash TEXT NOT NULL DEFAULT ''",
               }},
+    // Version 8: why an interrupted session ended (the therapist ended it early, STOP, a
+    // device or records fault, the program closed), so that a session ended on purpose is not
+    // read as a fault. NULL for completed sessions, rows stored before and sessions recovery
+    // marked interrupted (nothing recorded why).
+    Migration{8,
+              {
+                  "ALTER TABLE sessions ADD COLUMN end_cause TEXT CHECK (end_cause IN "
+                  "('therapist', 'stop', 'fault', 'program-closed'))",
+              }},
 };
 
 QString dialect(const Connection& connection, const char* statement) {

@@ -42,6 +42,9 @@ QJsonObject toJson(const Session& s) {
         {QStringLiteral("started_at"), detail::timeToDb(s.start.startedAt).toString()},
         {QStringLiteral("ended_at"), detail::timeToDb(s.endedAt).toString()},
         {QStringLiteral("status"), toDbString(s.status)},
+        {QStringLiteral("end_cause"), s.endCause == SessionEndCause::Unknown
+                                          ? QJsonValue()
+                                          : QJsonValue(toDbString(s.endCause))},
         {QStringLiteral("lease_holder"), s.start.leaseHolder}};
 }
 
@@ -90,7 +93,8 @@ QJsonObject toJson(const ExoEvent& e) {
 
 const QString kSessionColumns = QStringLiteral(
     "id, patient_id, therapist_id, mode, eeg_device, exo_device, model_bundle_hash, station, "
-    "started_at, ended_at, status, notes, lease_holder, lease_renewed_at, mode_chosen");
+    "started_at, ended_at, status, notes, lease_holder, lease_renewed_at, mode_chosen, "
+    "end_cause");
 
 Session sessionFrom(const QSqlQuery& q) {
     Session s;
@@ -113,6 +117,7 @@ Session sessionFrom(const QSqlQuery& q) {
     } else {
         s.modeAsChosen = false; // stored before schema version 6
     }
+    s.endCause = sessionEndCauseFromDb(q.value(15).toString());
     return s;
 }
 
@@ -421,10 +426,15 @@ Result<ExoEvent> SessionRepository::addExoEvent(const Actor& actor, const ExoEve
 }
 
 Result<Session> SessionRepository::finish(const Actor& actor, RowId sessionId, SessionStatus status,
-                                          QDateTime endedAt) {
+                                          QDateTime endedAt, SessionEndCause cause) {
     const QString what = QStringLiteral("finish session %1").arg(sessionId);
     if (status == SessionStatus::Running) {
         return std::unexpected(invalid(what, QStringLiteral("a session cannot finish as running")));
+    }
+    if (status == SessionStatus::Completed && cause != SessionEndCause::Unknown) {
+        return std::unexpected(
+            invalid(what, QStringLiteral("a completed session has no cause of interruption (%1)")
+                              .arg(toDbString(cause))));
     }
     auto transaction = detail::Transaction::begin(m_connection, what);
     if (!transaction) {
@@ -443,10 +453,16 @@ Result<Session> SessionRepository::finish(const Actor& actor, RowId sessionId, S
     }
     Session after = **before;
     after.status = status;
+    after.endCause = cause;
     after.endedAt = endedAt.isValid() ? endedAt.toUTC() : detail::nowUtc();
-    auto q = run(m_connection,
-                 QStringLiteral("UPDATE sessions SET status = ?, ended_at = ? WHERE id = ?"),
-                 {toDbString(status), detail::timeToDb(after.endedAt), idValue(sessionId)}, what);
+    const QVariant causeValue = cause == SessionEndCause::Unknown
+                                    ? QVariant(QMetaType::fromType<QString>())
+                                    : QVariant(toDbString(cause));
+    auto q = run(
+        m_connection,
+        QStringLiteral("UPDATE sessions SET status = ?, ended_at = ?, end_cause = ? WHERE id = ?"),
+        {toDbString(status), detail::timeToDb(after.endedAt), causeValue, idValue(sessionId)},
+        what);
     if (!q) {
         return std::unexpected(q.error());
     }

@@ -53,14 +53,18 @@ int pdfPages(const QString& path) {
 }
 
 TEST(ReportWriter, CsvHasOneQuotedLinePerSession) {
-    const auto csv = progressCsv(sampleReport(3));
+    auto report = sampleReport(3);
+    report.sessions[0].status = db::SessionStatus::Interrupted;
+    report.sessions[0].endCause = db::SessionEndCause::Therapist;
+    const auto csv = progressCsv(report);
     const auto lines = csv.split(QLatin1Char('\n'), Qt::SkipEmptyParts);
     ASSERT_EQ(lines.size(), 4);
-    EXPECT_TRUE(lines[0].startsWith(QStringLiteral("patient_code,session_id,started_at_utc,mode")));
-    EXPECT_TRUE(
-        lines[1].startsWith(QStringLiteral("\"P-9,\"\"x\"\"\",1,2026-11-01T09:00:00Z,active,")))
+    EXPECT_TRUE(lines[0].startsWith(
+        QStringLiteral("patient_code,session_id,started_at_utc,mode,status,end_cause,trials,")));
+    EXPECT_TRUE(lines[1].startsWith(QStringLiteral(
+        "\"P-9,\"\"x\"\"\",1,2026-11-01T09:00:00Z,active,interrupted,therapist,20,")))
         << lines[1].toStdString();
-    EXPECT_TRUE(lines[2].contains(QStringLiteral(",passive,completed,20,20,11,0.5500,")))
+    EXPECT_TRUE(lines[2].contains(QStringLiteral(",passive,completed,,20,20,11,0.5500,")))
         << lines[2].toStdString();
 }
 

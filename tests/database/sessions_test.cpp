@@ -150,6 +150,35 @@ TEST_P(Sessions, FinishedSessionTakesNoMoreTrials) {
               QDateTime(QDate(2026, 12, 1), QTime(9, 30, 0), QTimeZone::utc()));
 }
 
+TEST_P(Sessions, WhyAnInterruptedSessionEndedIsKeptAndACompletedOneHasNoCause) {
+    SessionRepository repo(m_connection, QStringLiteral("station-a"));
+    for (const SessionEndCause cause :
+         {SessionEndCause::Therapist, SessionEndCause::Stop, SessionEndCause::Fault,
+          SessionEndCause::ProgramClosed, SessionEndCause::Unknown}) {
+        auto session = repo.begin(actor, startOf());
+        ASSERT_TRUE(session.has_value()) << session.error().message();
+        // A completed session cannot carry a cause of interruption.
+        auto refused = repo.finish(actor, session->id, SessionStatus::Completed, {},
+                                   SessionEndCause::Therapist);
+        ASSERT_FALSE(refused.has_value());
+        auto ended = repo.finish(actor, session->id, SessionStatus::Interrupted, {}, cause);
+        ASSERT_TRUE(ended.has_value()) << ended.error().message();
+        EXPECT_EQ(ended->endCause, cause);
+        const auto stored = repo.find(session->id);
+        ASSERT_TRUE(stored.has_value() && stored->has_value());
+        EXPECT_EQ((*stored)->endCause, cause) << toDbString(cause).toStdString();
+        EXPECT_EQ((*stored)->status, SessionStatus::Interrupted);
+    }
+    auto done = repo.begin(actor, startOf());
+    ASSERT_TRUE(done.has_value());
+    ASSERT_TRUE(repo.finish(actor, done->id, SessionStatus::Completed).has_value());
+    EXPECT_EQ(repo.find(done->id).value()->endCause, SessionEndCause::Unknown);
+    // The column refuses a cause it does not know, whatever writes it.
+    QSqlQuery q(m_connection.sql());
+    EXPECT_FALSE(q.exec(
+        QStringLiteral("UPDATE sessions SET end_cause = 'tired' WHERE id = %1").arg(done->id)));
+}
+
 TEST_P(Sessions, RunningSessionsWithAStaleLeaseAreMarkedInterrupted) {
     SessionRepository here(m_connection, QStringLiteral("station-a"));
     auto done = here.begin(actor, startOf());

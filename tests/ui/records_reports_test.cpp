@@ -170,6 +170,7 @@ private Q_SLOTS:
     void initTestCase();
     void cleanupTestCase();
     void recordsListSessionsNewestFirstAndMarkTheInterruptedOne();
+    void aSessionTheTherapistEndedIsListedAsEndedEarlyNotAsAFault();
     void recordsShowTheTrialsAndCalibrationsOfTheSelectedSession();
     void recordsSayWhenAPatientHasNoSessions();
     void inArabicRecordsShowTheNewestSessionAndSelectOneOnRequest();
@@ -297,8 +298,8 @@ void RecordsReportsTest::initTestCase() {
                         return std::unexpected(added.error());
                     }
                 }
-                auto stopped =
-                    sessions.finish(actor, second2->id, SessionStatus::Interrupted, utc(8, 10, 4));
+                auto stopped = sessions.finish(actor, second2->id, SessionStatus::Interrupted,
+                                               utc(8, 10, 4), neurohand::db::SessionEndCause::Stop);
                 if (!stopped) {
                     return std::unexpected(stopped.error());
                 }
@@ -339,6 +340,7 @@ void RecordsReportsTest::recordsListSessionsNewestFirstAndMarkTheInterruptedOne(
     QCOMPARE(table->item(0, 2)->text(), QStringLiteral("Interrupted"));
     QVERIFY(!table->item(0, 2)->icon().isNull());
     QVERIFY(table->item(0, 2)->font().bold());
+    QCOMPARE(table->item(0, 2)->toolTip(), QStringLiteral("STOP was pressed."));
     QVERIFY(table->item(0, 0)->background().style() != Qt::NoBrush);
     QCOMPARE(table->item(1, 2)->data(kStatusRole).toString(), QStringLiteral("completed"));
     QVERIFY(table->item(1, 2)->icon().isNull());
@@ -371,6 +373,60 @@ void RecordsReportsTest::recordsListSessionsNewestFirstAndMarkTheInterruptedOne(
     QCOMPARE(table->item(0, 2)->data(kStatusRole).toString(), QStringLiteral("interrupted"));
     QCOMPARE(page->selectedSessionId(), std::optional<qint64>(m_interrupted.id));
     QCOMPARE(loaded.count(), 1);
+}
+
+void RecordsReportsTest::aSessionTheTherapistEndedIsListedAsEndedEarlyNotAsAFault() {
+    // A session ended with End session (the patient tired) was listed in red as
+    // "Interrupted", like STOP or a failed device.
+    auto patient = m_worker
+                       ->submit<Patient>([](const Connection& c) -> Result<Patient> {
+                           const Actor actor = Actor::system(QStringLiteral("ui-test"));
+                           PatientInput input;
+                           input.code = QStringLiteral("P-003");
+                           input.name = QStringLiteral("Lea Stein");
+                           input.birthYear = 1970;
+                           auto p = PatientRepository(c).create(actor, input);
+                           if (!p) {
+                               return p;
+                           }
+                           SessionRepository sessions(c, QStringLiteral("ui-test"));
+                           SessionStart start;
+                           start.patientId = p->id;
+                           start.mode = SessionMode::Active;
+                           start.eegDevice = QStringLiteral("simulated");
+                           start.startedAt = utc(9, 9, 0);
+                           auto session = sessions.begin(actor, start);
+                           if (!session) {
+                               return std::unexpected(session.error());
+                           }
+                           auto ended = sessions.finish(actor, session->id,
+                                                        SessionStatus::Interrupted, utc(9, 9, 20),
+                                                        neurohand::db::SessionEndCause::Therapist);
+                           if (!ended) {
+                               return std::unexpected(ended.error());
+                           }
+                           return p;
+                       })
+                       .get();
+    QVERIFY2(patient.has_value(), patient ? "" : patient.error().message().c_str());
+    MainWindow window;
+    auto* page = new RecordsPage;
+    QVERIFY(showInWindow(window, MainWindow::Page::Records, page));
+    QSignalSpy loaded(page, &RecordsPage::sessionsLoaded);
+    page->setDatabase(m_worker.get());
+    page->setPatient(*patient);
+    QTRY_COMPARE(loaded.count(), 1);
+    auto* table = page->findChild<QTableWidget*>(QStringLiteral("records.sessions"));
+    QVERIFY(table);
+    QCOMPARE(table->rowCount(), 1);
+    QCOMPARE(table->item(0, 2)->data(kStatusRole).toString(), QStringLiteral("interrupted"));
+    QCOMPARE(table->item(0, 2)->text(), QStringLiteral("Ended early"));
+    QCOMPARE(table->item(0, 2)->toolTip(),
+             QStringLiteral("The therapist ended the session before all its trials."));
+    // No warning sign, no bold red, no tinted row: it is not a fault.
+    QVERIFY(table->item(0, 2)->icon().isNull());
+    QVERIFY(!table->item(0, 2)->font().bold());
+    QVERIFY(table->item(0, 0)->background().style() == Qt::NoBrush);
 }
 
 void RecordsReportsTest::recordsShowTheTrialsAndCalibrationsOfTheSelectedSession() {

@@ -418,6 +418,21 @@ void SessionPagesTest::calibrationReadyAndErrorOfferSkipAndEndSession() {
              QStringLiteral("Skip: therapy with the current model"));
     QCOMPARE(child<QPushButton>(page, "calibration.ready.end")->text(),
              QStringLiteral("End session"));
+    // After Cancel the page says what became of the recording (it said nothing), until the
+    // next start.
+    auto* cancelled = child<QLabel>(page, "calibration.cancelledNotice");
+    page.showCancelled(10);
+    QCOMPARE(states->currentWidget()->objectName(), QStringLiteral("calibration.state.ready"));
+    QVERIFY(cancelled->isVisible());
+    QCOMPARE(cancelled->text(),
+             QStringLiteral("Calibration cancelled: its recording was discarded and nothing of "
+                            "it is used."));
+    page.showCue(QStringLiteral("Rest"), false, 4);
+    page.showReady(10);
+    QVERIFY(!cancelled->isVisible());
+    page.showCancelled(10);
+    page.showCue(QStringLiteral("Rest"), false, 4);
+    QVERIFY(cancelled->isHidden());
 }
 
 void SessionPagesTest::calibrationRunningShowsCueCountdownAndProgress() {
@@ -936,6 +951,15 @@ void SessionPagesTest::summaryShowsTheFiguresAndTheInterruption() {
     page.setSummary(sampleSummary(false));
     QCOMPARE(labelText(page, "summary.outcome"), QStringLiteral("Session completed"));
     QVERIFY(!outcome->styleSheet().contains(QStringLiteral("#b3261e")));
+    // Ended with End session: said so, in amber, not in the red of STOP or a fault.
+    auto early = sampleSummary(true);
+    early.endedEarly = true;
+    early.interruptReason = QStringLiteral("ended early");
+    page.setSummary(early);
+    QCOMPARE(labelText(page, "summary.outcome"),
+             QStringLiteral("Session ended early, before all its trials"));
+    QVERIFY(!outcome->styleSheet().contains(QStringLiteral("#b3261e")));
+    QVERIFY(outcome->styleSheet().contains(QStringLiteral("#7a4f00")));
     // Writes that failed: trials missing are "NOT SAVED"; when every trial was written (again)
     // the headline does not call 0 trials missing.
     auto unsaved = sampleSummary(false);

@@ -264,6 +264,8 @@ void WorkflowTest::wholeSessionFromFirstRunToTheReport() {
     QTRY_COMPARE(calibration->state(), neurohand::ui::CalibrationPage::State::Ready);
     QVERIFY(child<QAbstractButton>(window, "calibration.ready.skip")->isVisible());
     QVERIFY(child<QAbstractButton>(window, "calibration.ready.end")->isVisible());
+    QVERIFY(child<QLabel>(window, "calibration.cancelledNotice")->isVisible());
+    keepScreenshot(window, QStringLiteral("en_06b_calibration_cancelled"));
     QCOMPARE(m_station->session()->step(), SessionController::Step::Calibration);
     QVERIFY(click(child<QAbstractButton>(window, "calibration.start")));
     QTRY_COMPARE(calibration->state(), neurohand::ui::CalibrationPage::State::Running);

@@ -91,8 +91,10 @@ void CalibrationPage::retranslate() {
     button("calibration.decoderDetails", tr("Details"));
     label("calibration.readyHint",
           tr("Ask the patient to look at the screen and follow each cue without moving. "
-             "Afterwards the ICA and the classifier are fitted to this patient's EEG; "
-             "the encoder stays as trained."));
+             "Afterwards the decoders are fitted to this patient's EEG and compared with the "
+             "current model; you choose which one the therapy uses."));
+    label("calibration.cancelledNotice",
+          tr("Calibration cancelled: its recording was discarded and nothing of it is used."));
     button("calibration.start", tr("Start calibration"));
     button("calibration.cancel", tr("Cancel"));
     const QString skip = tr("Skip: therapy with the current model");
@@ -168,6 +170,10 @@ QWidget* CalibrationPage::makeReady() {
     layout->addWidget(heading);
     m_explanation = makeLabel(page, QStringLiteral("calibration.explanation"), 16);
     layout->addWidget(m_explanation);
+    m_cancelled = makeLabel(page, QStringLiteral("calibration.cancelledNotice"), 14, true);
+    m_cancelled->setStyleSheet(QStringLiteral("color: #8a5a00;"));
+    m_cancelled->setVisible(false);
+    layout->addWidget(m_cancelled);
     auto* hint = makeLabel(page, QStringLiteral("calibration.readyHint"), 13);
     layout->addWidget(hint);
     layout->addStretch(1);
@@ -374,7 +380,13 @@ void CalibrationPage::showSignalCheck(const engine::calibration::ErdReport& repo
     m_signalError->setReport(report);
 }
 
+void CalibrationPage::showCancelled(int trialsPerClass) {
+    showReady(trialsPerClass);
+    m_cancelled->setVisible(true);
+}
+
 void CalibrationPage::showReady(int trialsPerClass) {
+    m_cancelled->setVisible(false);
     m_signalResult->clear();
     m_signalError->clear();
     m_trialsPerClass = std::max(0, trialsPerClass);
@@ -385,6 +397,7 @@ void CalibrationPage::showReady(int trialsPerClass) {
 void CalibrationPage::showCue(const QString& text, bool move, int secondsLeft) {
     if (m_state != State::Running) {
         // A new recording (also after Retry): the last one's signal check no longer applies.
+        m_cancelled->setVisible(false);
         m_signalResult->clear();
         m_signalError->clear();
     }

@@ -76,6 +76,29 @@ QString sessionStatusText(db::SessionStatus status) {
     return {};
 }
 
+QString sessionStatusText(db::SessionStatus status, db::SessionEndCause cause) {
+    if (status == db::SessionStatus::Interrupted && cause == db::SessionEndCause::Therapist) {
+        return RecordFormat::tr("Ended early");
+    }
+    return sessionStatusText(status);
+}
+
+QString sessionEndCauseText(db::SessionEndCause cause) {
+    switch (cause) {
+    case db::SessionEndCause::Unknown:
+        return {};
+    case db::SessionEndCause::Therapist:
+        return RecordFormat::tr("The therapist ended the session before all its trials.");
+    case db::SessionEndCause::Stop:
+        return RecordFormat::tr("STOP was pressed.");
+    case db::SessionEndCause::Fault:
+        return RecordFormat::tr("A device, the decoder or the records failed.");
+    case db::SessionEndCause::ProgramClosed:
+        return RecordFormat::tr("The program was closed during the session.");
+    }
+    return {};
+}
+
 QString intentText(db::Intent intent) {
     switch (intent) {
     case db::Intent::Rest:

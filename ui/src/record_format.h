@@ -16,6 +16,10 @@ namespace neurohand::ui {
 [[nodiscard]] QString sessionModeText(db::SessionMode mode);
 /// "Running", "Completed", "Interrupted".
 [[nodiscard]] QString sessionStatusText(db::SessionStatus status);
+/// As sessionStatusText, with an interrupted session the therapist ended "Ended early".
+[[nodiscard]] QString sessionStatusText(db::SessionStatus status, db::SessionEndCause cause);
+/// Why an interrupted session ended, one sentence; empty for an unknown cause.
+[[nodiscard]] QString sessionEndCauseText(db::SessionEndCause cause);
 /// "Rest", "Move", "No decision".
 [[nodiscard]] QString intentText(db::Intent intent);
 /// A gate reason key from the decoder ("artifact", "contact", ...) as text; unknown keys as is.

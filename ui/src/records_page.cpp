@@ -418,7 +418,7 @@ void RecordsPage::showSessions(bool loadSelected) {
                                 "session shows as Active BCI."));
         }
         m_sessionTable->setItem(row, SMode, mode);
-        auto* status = makeItem(sessionStatusText(session.status));
+        auto* status = makeItem(sessionStatusText(session.status, session.endCause));
         status->setData(kStatusRole, db::toDbString(session.status));
         m_sessionTable->setItem(row, SStatus, status);
         m_sessionTable->setItem(row, STrials, makeNumberItem(QLocale().toString(summary.trials)));
@@ -434,14 +434,23 @@ void RecordsPage::showSessions(bool loadSelected) {
                                 makeItem(session.status == db::SessionStatus::Running
                                              ? tr("running")
                                              : durationText(summary.minutes)));
-        if (session.status == db::SessionStatus::Interrupted) {
+        if (session.status == db::SessionStatus::Interrupted &&
+            session.endCause == db::SessionEndCause::Therapist) {
+            // Ended on purpose: said, but not marked as a fault.
+            status->setForeground(QColor(0x7a, 0x4f, 0x00));
+            status->setToolTip(sessionEndCauseText(session.endCause));
+        } else if (session.status == db::SessionStatus::Interrupted) {
             status->setIcon(warning);
             QFont bold = status->font();
             bold.setBold(true);
             status->setFont(bold);
             status->setForeground(QColor(0xa4, 0x26, 0x2c));
-            status->setToolTip(tr("Ended early: STOP, a device fault, or the program closed "
-                                  "during the session."));
+            const QString cause = sessionEndCauseText(session.endCause);
+            status->setToolTip(cause.isEmpty()
+                                   ? tr("Ended before all its trials: STOP, a device fault, or "
+                                        "the program closed during the session (not recorded "
+                                        "which).")
+                                   : cause);
             for (int column = 0; column < SColumnCount; ++column) {
                 m_sessionTable->item(row, column)->setBackground(QColor(0xff, 0xf1, 0xd6));
             }

@@ -454,6 +454,11 @@ void SessionSummaryPage::showSummary() {
         m_outcome->setText(tr("The session did not start: %1").arg(summary.interruptReason));
         m_outcome->setStyleSheet(QStringLiteral(
             "background: #fdecea; color: #b3261e; border: 2px solid #d63b2f; border-radius: 6px;"));
+    } else if (summary.endedEarly) {
+        // On purpose: told apart from a fault, in amber rather than the error red.
+        m_outcome->setText(tr("Session ended early, before all its trials"));
+        m_outcome->setStyleSheet(QStringLiteral(
+            "background: #fff4e0; color: #7a4f00; border: 2px solid #e0a030; border-radius: 6px;"));
     } else if (summary.interrupted) {
         m_outcome->setText(summary.interruptReason.isEmpty()
                                ? tr("Session interrupted")

@@ -303,7 +303,7 @@ QString ratings(const std::optional<db::SessionNotes>& notes, bool fatigue) {
 QString progressCsv(const ProgressReport& report) {
     QString out;
     QTextStream stream(&out);
-    stream << "patient_code,session_id,started_at_utc,mode,status,trials,decided,correct,"
+    stream << "patient_code,session_id,started_at_utc,mode,status,end_cause,trials,decided,correct,"
               "accuracy,accuracy_ci_low,accuracy_ci_high,tpr,tpr_ci_low,tpr_ci_high,fpr,"
               "fpr_ci_low,fpr_ci_high,minutes,mean_latency_ms,median_latency_ms,mode_as_chosen,"
               "figures_from,move_cues,move_successes,move_success,move_ci_low,move_ci_high,"
@@ -318,19 +318,19 @@ QString progressCsv(const ProgressReport& report) {
         const db::CueResults& c = s.cues;
         stream << csvField(report.patient.fields.code) << ',' << s.sessionId << ','
                << s.startedAt.toUTC().toString(Qt::ISODate) << ',' << db::toDbString(s.mode) << ','
-               << db::toDbString(s.status) << ',' << s.trials << ',' << s.accuracy.n << ','
-               << s.accuracy.successes << ',' << number(s.accuracy.value) << ','
-               << number(s.accuracy.low) << ',' << number(s.accuracy.high) << ','
-               << number(s.truePositive.value) << ',' << number(s.truePositive.low) << ','
-               << number(s.truePositive.high) << ',' << number(s.falsePositive.value) << ','
-               << number(s.falsePositive.low) << ',' << number(s.falsePositive.high) << ','
-               << number(s.minutes, 2) << ',' << number(s.meanLatencyMs, 1) << ','
-               << number(s.medianLatencyMs, 1) << ',' << (s.modeAsChosen ? 1 : 0) << ','
-               << (c.fromHandEvents ? "hand" : "decoder") << ',' << c.moveCues.n << ','
-               << c.moveCues.successes << ',' << number(c.moveCues.value) << ','
-               << number(c.moveCues.low) << ',' << number(c.moveCues.high) << ',' << c.restCues.n
-               << ',' << c.restCues.successes << ',' << number(c.restCues.value) << ','
-               << number(c.restCues.low) << ',' << number(c.restCues.high) << ','
+               << db::toDbString(s.status) << ',' << db::toDbString(s.endCause) << ',' << s.trials
+               << ',' << s.accuracy.n << ',' << s.accuracy.successes << ','
+               << number(s.accuracy.value) << ',' << number(s.accuracy.low) << ','
+               << number(s.accuracy.high) << ',' << number(s.truePositive.value) << ','
+               << number(s.truePositive.low) << ',' << number(s.truePositive.high) << ','
+               << number(s.falsePositive.value) << ',' << number(s.falsePositive.low) << ','
+               << number(s.falsePositive.high) << ',' << number(s.minutes, 2) << ','
+               << number(s.meanLatencyMs, 1) << ',' << number(s.medianLatencyMs, 1) << ','
+               << (s.modeAsChosen ? 1 : 0) << ',' << (c.fromHandEvents ? "hand" : "decoder") << ','
+               << c.moveCues.n << ',' << c.moveCues.successes << ',' << number(c.moveCues.value)
+               << ',' << number(c.moveCues.low) << ',' << number(c.moveCues.high) << ','
+               << c.restCues.n << ',' << c.restCues.successes << ',' << number(c.restCues.value)
+               << ',' << number(c.restCues.low) << ',' << number(c.restCues.high) << ','
                << (c.balanced.valid ? number(c.balanced.value) : QString()) << ','
                << (c.balanced.valid ? number(c.balanced.low) : QString()) << ','
                << (c.balanced.valid ? number(c.balanced.high) : QString()) << ','
@@ -588,10 +588,14 @@ Result<void> writeProgressPdf(const ProgressReport& report, const QString& path)
             sessionRows.push_back(
                 {s.startedAt.toUTC().toString(QStringLiteral("yyyy-MM-dd HH:mm")),
                  db::toDbString(s.mode) + (s.modeAsChosen ? QString() : QStringLiteral("*")),
-                 db::toDbString(s.status), QString::number(s.trials), rate(s.cues.moveCues),
-                 rate(s.cues.restCues), percent(s.cues.balanced), percent(s.accuracy),
-                 QString::number(s.minutes, 'f', 1), ratings(s.notes, true),
-                 ratings(s.notes, false), QString::number(s.adverseEvents)});
+                 s.status == db::SessionStatus::Interrupted &&
+                         s.endCause == db::SessionEndCause::Therapist
+                     ? QStringLiteral("ended early")
+                     : db::toDbString(s.status),
+                 QString::number(s.trials), rate(s.cues.moveCues), rate(s.cues.restCues),
+                 percent(s.cues.balanced), percent(s.accuracy), QString::number(s.minutes, 'f', 1),
+                 ratings(s.notes, true), ratings(s.notes, false),
+                 QString::number(s.adverseEvents)});
         }
         table({QStringLiteral("Date (UTC)"), QStringLiteral("Mode"), QStringLiteral("Status"),
                QStringLiteral("Trials"), QStringLiteral("Move ok"), QStringLiteral("Rest ok"),

@@ -196,6 +196,7 @@ TherapySession::TherapySession(SessionPlan plan, SessionDevices devices,
 
 TherapySession::~TherapySession() {
     if (!m_ended && m_phase != SessionPhase::Idle) {
+        m_endAs = SessionEnd::ProgramClosed;
         finishSession(true, QStringLiteral("the program was closed"), std::nullopt);
     }
     dropUnrecordedFit();
@@ -271,11 +272,12 @@ void TherapySession::resume() {
 void TherapySession::displayAlive() noexcept {
     m_displayAliveNs.store(m_clock(), std::memory_order_relaxed);
 }
-void TherapySession::end(const QString& reason) {
-    onOwnThread(this, [this, reason] {
+void TherapySession::end(const QString& reason, SessionEnd how) {
+    onOwnThread(this, [this, reason, how] {
         if (m_ended || m_phase == SessionPhase::Idle) {
             return;
         }
+        m_endAs = how == SessionEnd::Completed ? SessionEnd::Fault : how;
         finishSession(true, reason.isEmpty() ? QStringLiteral("ended early") : reason,
                       std::nullopt);
     });
@@ -1943,10 +1945,13 @@ void TherapySession::finishSession(bool interrupted, const QString& reason,
         std::filesystem::remove(m_unsavedCalibrationEeg->file, ec); // no half-written file
         m_unsavedCalibrationEeg.reset();
     }
+    const SessionEnd how = !interrupted    ? SessionEnd::Completed
+                           : m_stopPressed ? SessionEnd::Stopped
+                                           : m_endAs.value_or(SessionEnd::Fault);
     if (m_sink && m_recordsBegun) {
         pollWrites(); // the failures known so far are written again before the end
         retryUnsavedWrites();
-        recordOnce(m_sink->finish(interrupted), QStringLiteral("session end"));
+        recordOnce(m_sink->finish(how), QStringLiteral("session end"));
     }
     // Every write is waited for, so that the summary says what was not saved.
     const auto deadline = std::chrono::steady_clock::now() + kFinalWriteWait;
@@ -1956,6 +1961,7 @@ void TherapySession::finishSession(bool interrupted, const QString& reason,
     pollWrites();
     SessionOutcome outcome;
     outcome.interrupted = interrupted;
+    outcome.end = how;
     outcome.reason = reason;
     outcome.cause = cause;
     outcome.stopPressed = m_stopPressed;

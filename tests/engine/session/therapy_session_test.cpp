@@ -189,7 +189,7 @@ struct Rig {
 
     /// Ends the session and waits for its outcome.
     void endAndWait() {
-        thread->session()->end(QStringLiteral("test done"));
+        thread->session()->end(QStringLiteral("test done"), SessionEnd::EndedByTherapist);
         ASSERT_TRUE(waitUntil([&] { return endedFlag.load(); }, 10000));
     }
 
@@ -363,6 +363,13 @@ TEST(TherapySession, ABrokenNewestCalibrationFallsBackToThePreviousGoodOneNotThe
     const auto hashes = rig.column(QStringLiteral("SELECT model_bundle_hash FROM sessions"));
     ASSERT_EQ(hashes.size(), 1U);
     EXPECT_FALSE(hashes.front().toString().isEmpty());
+    // Ended by the therapist: interrupted, and said to be on purpose (not a fault).
+    EXPECT_EQ(rig.column(QStringLiteral("SELECT status || ' ' || end_cause FROM sessions")),
+              std::vector<QVariant>{QStringLiteral("interrupted therapist")});
+    {
+        std::lock_guard lock(rig.mutex);
+        EXPECT_EQ(rig.outcome.end, SessionEnd::EndedByTherapist);
+    }
 }
 
 TEST(TherapySession, ACalibrationWhoseModelFileChangedAfterItWasAcceptedIsNotUsed) {
@@ -584,6 +591,7 @@ TEST(TherapySession, StopReachesTheWireWithinFiftyMillisecondsWhileTheCallerBloc
     std::lock_guard lock(rig.mutex);
     EXPECT_TRUE(rig.outcome.interrupted);
     EXPECT_TRUE(rig.outcome.stopPressed);
+    EXPECT_EQ(rig.outcome.end, SessionEnd::Stopped);
 }
 
 /// Scheduling policy and priority of this process's thread named `name` (-1 when none).
@@ -1190,7 +1198,7 @@ TEST(TherapySession, RecordsThatStopAcceptingWritesPauseTheSessionAndTheSummaryS
         ASSERT_TRUE(waitUntil(
             [&] { return rig.hasNoticeSaying(QStringLiteral("not saved: lease")); }, 20000));
         EXPECT_FALSE(rig.hasNotice(NoticeKind::LeaseLost));
-        s->end(QStringLiteral("test done"));
+        s->end(QStringLiteral("test done"), SessionEnd::EndedByTherapist);
         ASSERT_TRUE(waitUntil([&] { return rig.endedFlag.load(); }, 30000));
         ASSERT_TRUE(q.exec(QStringLiteral("ROLLBACK")));
     }
@@ -1513,9 +1521,11 @@ TEST(TherapySessionCli, SigtermEndsTheSessionWithTheHandIdleAndTheRecordsClosed)
         check.setDatabaseName(db);
         ASSERT_TRUE(check.open());
         QSqlQuery q(check);
-        ASSERT_TRUE(q.exec(QStringLiteral("SELECT status FROM sessions")));
+        ASSERT_TRUE(q.exec(QStringLiteral("SELECT status, end_cause FROM sessions")));
         ASSERT_TRUE(q.next());
         EXPECT_EQ(q.value(0).toString(), QStringLiteral("interrupted"));
+        // A signal (shutdown, a service stop) closed the program: not the therapist's choice.
+        EXPECT_EQ(q.value(1).toString(), QStringLiteral("program-closed"));
     }
     QSqlDatabase::removeDatabase(name);
 }

@@ -64,7 +64,8 @@ struct SessionSummary {
     SessionMode mode = SessionMode::Active;
     bool modeAsChosen = true; ///< false: stored before schema 6 (assist-as-needed unknown)
     SessionStatus status = SessionStatus::Completed;
-    int trials = 0;                    ///< all stored trials
+    SessionEndCause endCause = SessionEndCause::Unknown; ///< why an interrupted one ended
+    int trials = 0;                                      ///< all stored trials
     CueResults cues;                   ///< the headline: per cue class, balanced accuracy
     Proportion accuracy;               ///< the decoder: correct / decided
     Proportion truePositive;           ///< decoded move / cued move (sensitivity)

@@ -24,7 +24,7 @@ public:
     calibration(const engine::session::CalibrationRecordData& calibration) override;
     std::future<Result<void>> event(const QString& action, const QJsonObject& detail) override;
     std::future<Result<void>> renewLease() override;
-    std::future<Result<void>> finish(bool interrupted) override;
+    std::future<Result<void>> finish(engine::session::SessionEnd end) override;
 
     /// The session's row id once begin() succeeded (worker thread writes it; read after the
     /// begin future is ready).

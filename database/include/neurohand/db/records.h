@@ -36,6 +36,12 @@ enum class HandCloser { None, Patient, Assist, Device };
 /// Running until finished; a session still running when the program restarts is interrupted.
 enum class SessionStatus { Running, Completed, Interrupted };
 
+/// Why an interrupted session ended: the therapist ended it early (End session), STOP was
+/// pressed, a device or the records failed, or the program was closed during it. Unknown for
+/// completed sessions, sessions stored before schema version 8, and sessions recovery marked
+/// interrupted after a crash or power cut.
+enum class SessionEndCause { Unknown, Therapist, Stop, Fault, ProgramClosed };
+
 /// What a trial cued, and what the decoder decided (None: no decision, e.g. gated off).
 enum class Intent { Rest, Move, None };
 
@@ -50,11 +56,15 @@ enum class Intent { Rest, Move, None };
 [[nodiscard]] QString modeColumnValue(SessionMode value);
 [[nodiscard]] std::optional<HandCloser> handCloserFromDb(const QString& text);
 [[nodiscard]] QString toDbString(SessionStatus value);
+/// "therapist", "stop", "fault", "program-closed"; empty for Unknown (stored as NULL).
+[[nodiscard]] QString toDbString(SessionEndCause value);
 [[nodiscard]] QString toDbString(Intent value);
 [[nodiscard]] std::optional<Role> roleFromDb(const QString& text);
 [[nodiscard]] std::optional<AffectedHand> affectedHandFromDb(const QString& text);
 [[nodiscard]] std::optional<SessionMode> sessionModeFromDb(const QString& text);
 [[nodiscard]] std::optional<SessionStatus> sessionStatusFromDb(const QString& text);
+/// Unknown for an empty or unknown text.
+[[nodiscard]] SessionEndCause sessionEndCauseFromDb(const QString& text);
 [[nodiscard]] std::optional<Intent> intentFromDb(const QString& text);
 
 /// Table `therapists`. The password hash never leaves the database layer.
@@ -126,6 +136,8 @@ struct Session {
     QString station;   ///< host name of the station that ran it
     QDateTime endedAt; ///< UTC; invalid while running
     SessionStatus status = SessionStatus::Running;
+    /// Why an interrupted session ended (Unknown otherwise, and when it was not recorded).
+    SessionEndCause endCause = SessionEndCause::Unknown;
     /// False for sessions stored before schema version 6: their mode column could not say
     /// assist-as-needed, so an "active" one may have been assist-as-needed.
     bool modeAsChosen = true;

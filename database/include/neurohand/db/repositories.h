@@ -95,9 +95,11 @@ public:
     [[nodiscard]] Result<CalibrationRecord> addCalibration(const Actor& actor,
                                                            const CalibrationRecord& calibration);
     [[nodiscard]] Result<ExoEvent> addExoEvent(const Actor& actor, const ExoEvent& event);
-    /// Ends a running session as Completed or Interrupted at `endedAt` (invalid: now).
+    /// Ends a running session as Completed or Interrupted at `endedAt` (invalid: now), with
+    /// why an interrupted one ended (a completed one takes only Unknown).
     [[nodiscard]] Result<Session> finish(const Actor& actor, RowId sessionId, SessionStatus status,
-                                         QDateTime endedAt = {});
+                                         QDateTime endedAt = {},
+                                         SessionEndCause cause = SessionEndCause::Unknown);
     /// Recovers crashed sessions (call at program start): marks interrupted every running
     /// session whose lease is stale (any station: the lease says its holder stopped renewing)
     /// and every running session of this station without a lease (stored before schema

@@ -11,7 +11,7 @@ namespace neurohand::db {
 /// 5 the lease of a running session (SessionRepository), 6 the clinic's documentation (the mode
 /// as chosen, who closed the hand, outcome measures, session notes, adverse events, therapy
 /// plans: clinical.h).
-inline constexpr int kSchemaVersion = 7;
+inline constexpr int kSchemaVersion = 8;
 
 /// The schema version of the open database (0 for an empty one).
 [[nodiscard]] Result<int> schemaVersion(const Connection& connection);

@@ -39,6 +39,9 @@ public:
 
     /// Ready: explains the `trialsPerClass` trials of each class, with a Start button.
     void showReady(int trialsPerClass);
+    /// Ready after Cancel: as showReady(), and a line saying that the cancelled recording was
+    /// discarded (nothing of it is kept or used), until the next showReady() or cue.
+    void showCancelled(int trialsPerClass);
     /// Running: the cue `text` (the move cue is coloured differently) and `secondsLeft` in it.
     void showCue(const QString& text, bool move, int secondsLeft);
     /// `done` of `total` trials are finished; the label names the one under way, done + 1
@@ -90,6 +93,7 @@ private:
     std::vector<TapAgain*> m_endTaps; ///< End session of the ready and error states
     QStackedWidget* m_states = nullptr;
     QLabel* m_explanation = nullptr;
+    QLabel* m_cancelled = nullptr; ///< "Calibration cancelled …" on the ready state
     QLabel* m_cue = nullptr;
     QLabel* m_countdown = nullptr;
     QLabel* m_trial = nullptr;

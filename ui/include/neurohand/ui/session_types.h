@@ -60,8 +60,10 @@ struct CalibrationSummary {
 struct SessionSummaryData {
     QString patientCode;
     TherapyMode mode = TherapyMode::Active;
-    bool interrupted = false; ///< ended by STOP or a device fault, not by finishing the trials
-    bool notStarted = false;  ///< the session never began (its records, its devices); nothing ran
+    bool interrupted = false; ///< ended before finishing the trials (STOP, a fault, End session)
+    /// Interrupted on purpose: the therapist chose End session (not an error).
+    bool endedEarly = false;
+    bool notStarted = false; ///< the session never began (its records, its devices); nothing ran
     QString interruptReason;
     int trials = 0;
     /// The headline: per cue class (move cues on which the patient closed the hand, rest cues on

@@ -71,6 +71,16 @@ struct CalibrationRecordData {
     QString bundleHash; ///< SHA-256 of the bundle's model.json
 };
 
+/// How a session ended: all its trials done, or interrupted and why. The records keep the
+/// why, so that a session the therapist ended on purpose is not read as a fault.
+enum class SessionEnd {
+    Completed,
+    EndedByTherapist, ///< End session (the patient tired, the plan changed)
+    Stopped,          ///< STOP (the emergency stop)
+    Fault,            ///< a device, the decoder or the records failed
+    ProgramClosed,    ///< the program was closed during the session
+};
+
 /// Where a TherapySession writes what happens: database/ implements it on the patient records.
 /// Every call returns at once; its future says whether the write reached the records. The
 /// session checks every result: a failure pauses the session and is shown. Called from the
@@ -89,7 +99,7 @@ public:
     virtual std::future<Result<void>> event(const QString& action, const QJsonObject& detail) = 0;
     /// Renews the session's lease; fails when another program took the session over.
     virtual std::future<Result<void>> renewLease() = 0;
-    virtual std::future<Result<void>> finish(bool interrupted) = 0;
+    virtual std::future<Result<void>> finish(SessionEnd end) = 0;
 };
 
 } // namespace neurohand::engine::session

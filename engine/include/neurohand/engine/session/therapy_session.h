@@ -196,6 +196,7 @@ enum class CalibrationChoice { Accept, Reject, RollBack };
 /// The end of a session.
 struct SessionOutcome {
     bool interrupted = false;
+    SessionEnd end = SessionEnd::Completed; ///< how it ended, as the records keep it
     QString reason; ///< English, for logs; the UI words the cause from `cause`
     std::optional<NoticeKind> cause;
     bool stopPressed = false;
@@ -264,8 +265,9 @@ public:
     /// The display is showing the session (the GUI calls it from its own thread every frame
     /// tick). Lock-free.
     void displayAlive() noexcept;
-    /// Ends the session (completed when every trial is done, else interrupted).
-    void end(const QString& reason);
+    /// Ends the session as interrupted, `how` saying why (the therapist's End session, the
+    /// program closing, a fault the caller saw); `reason` is for the log.
+    void end(const QString& reason, SessionEnd how);
 
     // Any thread.
     [[nodiscard]] bool hasEnded() const noexcept { return m_endedFlag.load(); }
@@ -430,6 +432,8 @@ private:
     bool m_powerOnPending = false;
     bool m_modePending = false;
     bool m_stopPressed = false;
+    /// Set by end() and the destructor: an interruption that is not a fault.
+    std::optional<SessionEnd> m_endAs;
     std::optional<exo::ActiveMode> m_active;
     std::optional<exo::AssistAsNeededMode> m_assist;
     exo::HandPose m_commandedPose = exo::HandPose::Open;
