@@ -180,9 +180,7 @@ SessionSetupPage::SessionSetupPage(QWidget* parent)
         label = new QLabel(this);
         label->setFont(withPointSize(font(), 11));
         cell->addWidget(label);
-        cell->addWidget(makeStepper(this, spin, name, -1, 10, 1, 36));
-        spin->setValue(-1);
-        spin->setSpecialValueText(QStringLiteral("—"));
+        cell->addWidget(makeRatingStepper(this, spin, name));
         trialsRow->addLayout(cell);
     };
     rating(m_fatigueLabel, m_fatigueBefore, QStringLiteral("setup.fatigueBefore"));
@@ -368,12 +366,8 @@ SessionSetup SessionSetupPage::currentSetup() const {
     setup.trials = m_trials->value();
     setup.calibrate = m_calibrate->isChecked();
     setup.calibrationTrialsPerClass = m_calibrationTrials->value();
-    if (m_fatigueBefore->value() >= 0) {
-        setup.fatigueBefore = m_fatigueBefore->value();
-    }
-    if (m_painBefore->value() >= 0) {
-        setup.painBefore = m_painBefore->value();
-    }
+    setup.fatigueBefore = ratingOf(m_fatigueBefore);
+    setup.painBefore = ratingOf(m_painBefore);
     return setup;
 }
 

@@ -44,19 +44,6 @@ QString percent(double fraction) {
     return QLocale().toString(std::isfinite(fraction) ? std::round(fraction * 100.0) : 0.0, 'f', 0);
 }
 
-/// A 0..10 rating between − and + buttons; -1 shows "—" (not asked). Returns the row.
-QWidget* ratingStepper(QWidget* parent, QSpinBox*& spin, const QString& objectName) {
-    // 36 px hold "10" and "—": four of these and their captions share one row of 854 px.
-    QWidget* row = makeStepper(parent, spin, objectName, -1, 10, 1, 36);
-    spin->setValue(-1);
-    spin->setSpecialValueText(QStringLiteral("—"));
-    return row;
-}
-
-std::optional<int> ratingOf(const QSpinBox* spin) {
-    return spin->value() < 0 ? std::nullopt : std::optional<int>(spin->value());
-}
-
 } // namespace
 
 QString formatDuration(double seconds) {
@@ -160,15 +147,15 @@ SessionSummaryPage::SessionSummaryPage(QWidget* parent)
     // The captions share what the steppers leave (the save status is beside the notes), so that
     // no caption is squeezed to three lines: the tiles above would lose height to it.
     ratings->addWidget(m_fatigueLabel, 1);
+    ratings->addWidget(makeRatingStepper(m_documentation, m_fatigueBefore,
+                                         QStringLiteral("summary.fatigueBefore")));
     ratings->addWidget(
-        ratingStepper(m_documentation, m_fatigueBefore, QStringLiteral("summary.fatigueBefore")));
-    ratings->addWidget(
-        ratingStepper(m_documentation, m_fatigueAfter, QStringLiteral("summary.fatigueAfter")));
+        makeRatingStepper(m_documentation, m_fatigueAfter, QStringLiteral("summary.fatigueAfter")));
     ratings->addWidget(m_painLabel, 1);
     ratings->addWidget(
-        ratingStepper(m_documentation, m_painBefore, QStringLiteral("summary.painBefore")));
+        makeRatingStepper(m_documentation, m_painBefore, QStringLiteral("summary.painBefore")));
     ratings->addWidget(
-        ratingStepper(m_documentation, m_painAfter, QStringLiteral("summary.painAfter")));
+        makeRatingStepper(m_documentation, m_painAfter, QStringLiteral("summary.painAfter")));
     doc->addLayout(ratings);
     auto* notesRow = new QHBoxLayout;
     notesRow->setSpacing(8);

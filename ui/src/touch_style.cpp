@@ -103,6 +103,17 @@ bool TapAgain::waitingForTheSecondTap() const {
     return m_window->isActive();
 }
 
+QWidget* makeRatingStepper(QWidget* parent, QSpinBox*& spin, const QString& objectName) {
+    QWidget* row = makeStepper(parent, spin, objectName, -1, 10, 1, 36);
+    spin->setValue(-1);
+    spin->setSpecialValueText(QStringLiteral("—"));
+    return row;
+}
+
+std::optional<int> ratingOf(const QSpinBox* spin) {
+    return spin->value() < 0 ? std::nullopt : std::optional<int>(spin->value());
+}
+
 QWidget* makeStepper(QWidget* parent, QSpinBox*& spin, const QString& objectName, int minimum,
                      int maximum, int step, int spinWidth) {
     auto* row = new QWidget(parent);

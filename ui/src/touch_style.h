@@ -7,6 +7,7 @@
 #include <QStringList>
 
 #include <functional>
+#include <optional>
 
 class QAbstractButton;
 class QPushButton;
@@ -85,6 +86,13 @@ private:
 /// holds the three (what a layout adds).
 [[nodiscard]] QWidget* makeStepper(QWidget* parent, QSpinBox*& spin, const QString& objectName,
                                    int minimum, int maximum, int step = 1, int spinWidth = 72);
+
+/// A 0–10 rating (fatigue, pain) as a stepper: "—" below 0 means not asked; the box is 36 px,
+/// which holds "10" and "—" (four of these and their captions share the summary's row).
+[[nodiscard]] QWidget* makeRatingStepper(QWidget* parent, QSpinBox*& spin,
+                                         const QString& objectName);
+/// The rating a makeRatingStepper box holds; nothing for "—".
+[[nodiscard]] std::optional<int> ratingOf(const QSpinBox* spin);
 
 /// `text` (a name, a code: what a user typed) wrapped in a first-strong isolate, so that it
 /// reads in its own direction inside a sentence of either direction and takes no neighbour's
