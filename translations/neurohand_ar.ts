@@ -1761,10 +1761,6 @@
         <translation>النتيجة</translation>
     </message>
     <message>
-        <source>Latency (ms)</source>
-        <translation>زمن الاستجابة (ms)</translation>
-    </message>
-    <message>
         <source>Time</source>
         <translation>الوقت</translation>
     </message>
@@ -1862,6 +1858,10 @@
     <message>
         <source>Ended before all its trials: STOP, a device fault, or the program closed during the session (not recorded which).</source>
         <translation>انتهت قبل إتمام جميع محاولاتها: زر توقف، أو عطل في جهاز، أو إغلاق البرنامج أثناء الجلسة (لم يُسجَّل أيّها).</translation>
+    </message>
+    <message>
+        <source>Cue to decision (ms)</source>
+        <translation>من التعليمة إلى القرار (ms)</translation>
     </message>
 </context>
 <context>
@@ -2134,10 +2134,6 @@
         <translation>المدة</translation>
     </message>
     <message>
-        <source>Median decision latency</source>
-        <translation>وسيط زمن القرار</translation>
-    </message>
-    <message>
         <source>Records</source>
         <translation>السجلات</translation>
     </message>
@@ -2320,6 +2316,10 @@
     <message>
         <source>Session ended early, before all its trials</source>
         <translation>أُنهيت الجلسة مبكرًا، قبل إتمام جميع محاولاتها</translation>
+    </message>
+    <message>
+        <source>Decoding delay per window (median)</source>
+        <translation>تأخّر فك الترميز لكل نافذة (الوسيط)</translation>
     </message>
 </context>
 <context>

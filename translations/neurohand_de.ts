@@ -1753,10 +1753,6 @@
         <translation>Ergebnis</translation>
     </message>
     <message>
-        <source>Latency (ms)</source>
-        <translation>Latenz (ms)</translation>
-    </message>
-    <message>
         <source>Time</source>
         <translation>Zeit</translation>
     </message>
@@ -1846,6 +1842,10 @@
     <message>
         <source>Ended before all its trials: STOP, a device fault, or the program closed during the session (not recorded which).</source>
         <translation>Vor allen Durchgängen beendet: STOPP, ein Gerätefehler oder das Programm wurde während der Sitzung geschlossen (nicht erfasst, was davon).</translation>
+    </message>
+    <message>
+        <source>Cue to decision (ms)</source>
+        <translation>Signal bis Entscheidung (ms)</translation>
     </message>
 </context>
 <context>
@@ -2110,10 +2110,6 @@
         <translation>Dauer</translation>
     </message>
     <message>
-        <source>Median decision latency</source>
-        <translation>Median der Entscheidungslatenz</translation>
-    </message>
-    <message>
         <source>Records</source>
         <translation>Aufzeichnungen</translation>
     </message>
@@ -2280,6 +2276,10 @@
     <message>
         <source>Session ended early, before all its trials</source>
         <translation>Sitzung vorzeitig beendet, vor allen Durchgängen</translation>
+    </message>
+    <message>
+        <source>Decoding delay per window (median)</source>
+        <translation>Dekodierverzögerung je Fenster (Median)</translation>
     </message>
 </context>
 <context>

@@ -1760,10 +1760,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Latency (ms)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Time</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1845,6 +1841,10 @@
     </message>
     <message>
         <source>Ended before all its trials: STOP, a device fault, or the program closed during the session (not recorded which).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cue to decision (ms)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2110,10 +2110,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Median decision latency</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Records</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2279,6 +2275,10 @@
     </message>
     <message>
         <source>Session ended early, before all its trials</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Decoding delay per window (median)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -621,7 +621,7 @@ void RecordsPage::retranslate() {
                                                tr("Duration")});
     m_trialTable->setHorizontalHeaderLabels({tr("#"), tr("Cue"), tr("Decoded"), tr("Result"),
                                              tr("Hand"), tr("Movement intent (0–1)"),
-                                             tr("Latency (ms)"), tr("Signal problems")});
+                                             tr("Cue to decision (ms)"), tr("Signal problems")});
     m_calibrationTable->setHorizontalHeaderLabels({tr("Time"), tr("Trials"), tr("Accuracy"),
                                                    tr("Decoder"), tr("Blink and muscle cleaning"),
                                                    tr("Accepted")});

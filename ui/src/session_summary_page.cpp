@@ -492,7 +492,7 @@ void SessionSummaryPage::showSummary() {
             tr("Hand closures by the patient (by the assist or device: %1)")
                 .arg(QLocale().toString(cues.assistedClosures)));
     caption("summary.durationCaption", tr("Duration"));
-    caption("summary.latencyCaption", tr("Median decision latency"));
+    caption("summary.latencyCaption", tr("Decoding delay per window (median)"));
     const auto showRate = [this](QLabel* value, QLabel* detail, const db::Proportion& p) {
         if (p.n == 0) {
             value->setText(tr("—"));
