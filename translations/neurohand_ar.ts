@@ -508,6 +508,10 @@
         <source>Calibration cancelled: its recording was discarded and nothing of it is used.</source>
         <translation>أُلغيت المعايرة: حُذف تسجيلها ولن يُستخدم أي شيء منه.</translation>
     </message>
+    <message>
+        <source>Eye-blink and muscle cleaning: fitted, not used by the chosen decoder</source>
+        <translation>تنقية رمش العين وحركة العضلات: ضُبطت، ولا يستخدمها المفكك المختار</translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::ClinicalFormat</name>
@@ -1862,6 +1866,10 @@
     <message>
         <source>Cue to decision (ms)</source>
         <translation>من التعليمة إلى القرار (ms)</translation>
+    </message>
+    <message>
+        <source>%1 removed, not used by this decoder</source>
+        <translation>حُذف %1، ولا يستخدمها هذا المفكك</translation>
     </message>
 </context>
 <context>

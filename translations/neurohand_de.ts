@@ -500,6 +500,10 @@
         <source>Calibration cancelled: its recording was discarded and nothing of it is used.</source>
         <translation>Kalibrierung abgebrochen: Die Aufzeichnung wurde verworfen, nichts davon wird verwendet.</translation>
     </message>
+    <message>
+        <source>Eye-blink and muscle cleaning: fitted, not used by the chosen decoder</source>
+        <translation>Bereinigung von Lidschlag und Muskelaktivität: angepasst, vom gewählten Decoder nicht verwendet</translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::ClinicalFormat</name>
@@ -1846,6 +1850,10 @@
     <message>
         <source>Cue to decision (ms)</source>
         <translation>Signal bis Entscheidung (ms)</translation>
+    </message>
+    <message>
+        <source>%1 removed, not used by this decoder</source>
+        <translation>%1 entfernt, von diesem Decoder nicht verwendet</translation>
     </message>
 </context>
 <context>

@@ -500,6 +500,10 @@
         <source>Calibration cancelled: its recording was discarded and nothing of it is used.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Eye-blink and muscle cleaning: fitted, not used by the chosen decoder</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::ClinicalFormat</name>
@@ -1845,6 +1849,10 @@
     </message>
     <message>
         <source>Cue to decision (ms)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 removed, not used by this decoder</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -14,6 +14,7 @@
 #include <neurohand/ui/therapy_screen_probe.h>
 
 #include <QAbstractButton>
+#include <QAbstractItemDelegate>
 #include <QApplication>
 #include <QComboBox>
 #include <QDir>
@@ -29,6 +30,7 @@
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStackedWidget>
+#include <QStyleOptionViewItem>
 #include <QTabBar>
 #include <QTabWidget>
 #include <QTableWidget>
@@ -522,6 +524,35 @@ void RecordsReportsTest::recordsShowTheTrialsAndCalibrationsOfTheSelectedSession
              qPrintable(QString::number(window.minimumSizeHint().width())));
     QCOMPARE(window.width(), 1024);
     keepScreenshots(window, QStringLiteral("records_trials_de"));
+    // Every column of the German calibrations is whole, also when they are wider than the
+    // table (they scroll): the last one ("Übernommen") was cut, even scrolled fully right.
+    tabs->setCurrentIndex(1);
+    QTest::qWait(50);
+    for (QTableWidget* table : {calibrations, trials}) {
+        for (int c = 0; c < table->columnCount(); ++c) {
+            if (table->isColumnHidden(c)) {
+                continue;
+            }
+            int needed = table->horizontalHeader()->sectionSizeHint(c);
+            for (int r = 0; r < table->rowCount(); ++r) {
+                QStyleOptionViewItem option;
+                option.initFrom(table->viewport());
+                option.font = table->font();
+                needed = std::max(
+                    needed,
+                    table->itemDelegate()->sizeHint(option, table->model()->index(r, c)).width());
+            }
+            QVERIFY2(table->columnWidth(c) >= needed,
+                     qPrintable(QStringLiteral("%1 column %2 '%3': %4 px for %5")
+                                    .arg(table->objectName())
+                                    .arg(c)
+                                    .arg(table->horizontalHeaderItem(c)->text())
+                                    .arg(table->columnWidth(c))
+                                    .arg(needed)));
+        }
+    }
+    keepScreenshots(window, QStringLiteral("records_calibrations_de"));
+    tabs->setCurrentIndex(0);
     // The tabs' counts are in the language's digits: Arabic-Indic in Arabic.
     QTranslator arabic;
     QVERIFY(arabic.load(QStringLiteral("neurohand_ar"), QStringLiteral(":/i18n")));

@@ -512,6 +512,15 @@ void SessionPagesTest::calibrationResultComparesWithTheDefaultModel() {
     QCOMPARE(accept.count(), 1);
     QCOMPARE(reject.count(), 1);
 
+    // The base model kept without the cleaning: what was fitted is said not to be used ("on"
+    // beside "re-fitted without the eye-blink and muscle cleaning" read as a contradiction).
+    CalibrationSummary withoutIca = sampleCalibration(false);
+    withoutIca.decoder = QStringLiteral("base-no-ica");
+    page.showResult(withoutIca);
+    QCOMPARE(labelText(page, "calibration.ica"),
+             QStringLiteral("Eye-blink and muscle cleaning: fitted, not used by the chosen "
+                            "decoder"));
+
     CalibrationSummary overlapping = sampleCalibration(true);
     overlapping.icaComponentsRemoved.clear();
     overlapping.decoder = QStringLiteral("base");

@@ -158,6 +158,8 @@ void CalibrationPage::showStateTexts() {
     // blinks and muscle activity were taken out of the signal.
     m_ica->setText(summary.icaComponentsRemoved.isEmpty()
                        ? tr("Eye-blink and muscle cleaning: nothing to remove")
+                   : summary.decoder == QLatin1String("base-no-ica")
+                       ? tr("Eye-blink and muscle cleaning: fitted, not used by the chosen decoder")
                        : tr("Eye-blink and muscle cleaning: on"));
 }
 

@@ -7,6 +7,7 @@
 #include <neurohand/db/worker.h>
 #include <neurohand/ui/records_page.h>
 
+#include <QAbstractItemDelegate>
 #include <QApplication>
 #include <QEvent>
 #include <QHBoxLayout>
@@ -19,8 +20,10 @@
 #include <QSplitter>
 #include <QStackedWidget>
 #include <QStyle>
+#include <QStyleOptionViewItem>
 #include <QTabWidget>
 #include <QTableWidget>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -92,6 +95,76 @@ QString handText(const std::optional<db::HandCloser>& closer) {
     return {};
 }
 
+/// Lets a table's last column take the width the others leave, but never less than its own
+/// contents: QHeaderView's stretched last section falls to the default section size when the
+/// columns are together wider than the table, and the German "Übernommen" was cut even
+/// scrolled fully right. The last column stretches only while everything fits.
+class LastColumnFit final : public QObject {
+public:
+    explicit LastColumnFit(QTableWidget* table)
+        : QObject(table)
+        , m_table(table) {
+        table->viewport()->installEventFilter(this);
+        QAbstractItemModel* model = table->model();
+        connect(model, &QAbstractItemModel::modelReset, this, &LastColumnFit::schedule);
+        connect(model, &QAbstractItemModel::layoutChanged, this, &LastColumnFit::schedule);
+        connect(model, &QAbstractItemModel::dataChanged, this, &LastColumnFit::schedule);
+        connect(model, &QAbstractItemModel::rowsInserted, this, &LastColumnFit::schedule);
+        connect(model, &QAbstractItemModel::headerDataChanged, this, &LastColumnFit::schedule);
+    }
+
+    bool eventFilter(QObject* watched, QEvent* event) override {
+        if (event->type() == QEvent::Resize || event->type() == QEvent::Show) {
+            schedule();
+        }
+        return QObject::eventFilter(watched, event);
+    }
+
+private:
+    void schedule() {
+        if (!m_pending) {
+            m_pending = true;
+            QTimer::singleShot(0, this, [this] {
+                m_pending = false;
+                update();
+            });
+        }
+    }
+
+    void update() {
+        QHeaderView* header = m_table->horizontalHeader();
+        int last = -1;
+        int others = 0;
+        for (int visual = header->count() - 1; visual >= 0; --visual) {
+            const int logical = header->logicalIndex(visual);
+            if (header->isSectionHidden(logical)) {
+                continue;
+            }
+            if (last < 0) {
+                last = logical;
+            } else {
+                others += header->sectionSize(logical);
+            }
+        }
+        if (last < 0) {
+            return;
+        }
+        int content = header->sectionSizeHint(last);
+        QStyleOptionViewItem option;
+        option.initFrom(m_table->viewport());
+        option.font = m_table->font();
+        for (int row = 0; row < m_table->rowCount(); ++row) {
+            content = std::max(content, m_table->itemDelegate()
+                                            ->sizeHint(option, m_table->model()->index(row, last))
+                                            .width());
+        }
+        header->setStretchLastSection(others + content <= m_table->viewport()->width());
+    }
+
+    QTableWidget* m_table;
+    bool m_pending = false;
+};
+
 QTableWidget* makeTable(QWidget* parent, const QString& objectName, int columns, int rowHeight) {
     auto* table = new QTableWidget(0, columns, parent);
     table->setObjectName(objectName);
@@ -106,6 +179,7 @@ QTableWidget* makeTable(QWidget* parent, const QString& objectName, int columns,
     makeTouchRows(table);
     table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     table->horizontalHeader()->setStretchLastSection(true);
+    new LastColumnFit(table);
     table->horizontalHeader()->setHighlightSections(false);
     table->setVerticalScrollMode(QAbstractItemView::ScrollPerPixel);
     // Finger scrolling on the touchscreen; mouse clicks still select.
@@ -579,8 +653,12 @@ void RecordsPage::showDetails() {
         const auto removed = static_cast<qlonglong>(calibration.icaComponentsRemoved.size());
         m_calibrationTable->setItem(
             row, CIca,
+            // The decoder kept without the cleaning does not use what was fitted: "on" beside
+            // it read as a contradiction.
             makeItem(removed == 0 ? tr("nothing removed")
-                                  : tr("on, %1 removed").arg(locale.toString(removed))));
+                     : calibration.decoder == QLatin1String("base-no-ica")
+                         ? tr("%1 removed, not used by this decoder").arg(locale.toString(removed))
+                         : tr("on, %1 removed").arg(locale.toString(removed))));
         auto* accepted = makeItem(calibration.accepted ? tr("Accepted") : tr("Not accepted"));
         accepted->setData(kAcceptedRole, calibration.accepted);
         m_calibrationTable->setItem(row, CAccepted, accepted);
