@@ -1637,10 +1637,6 @@
         <translation>أُنهيت مبكرًا</translation>
     </message>
     <message>
-        <source>The therapist ended the session before all its trials.</source>
-        <translation>أنهى المعالج الجلسة قبل إتمام جميع محاولاتها.</translation>
-    </message>
-    <message>
         <source>STOP was pressed.</source>
         <translation>ضُغط زر توقف.</translation>
     </message>
@@ -1651,6 +1647,18 @@
     <message>
         <source>The program was closed during the session.</source>
         <translation>أُغلق البرنامج أثناء الجلسة.</translation>
+    </message>
+    <message>
+        <source>logistic regression</source>
+        <translation>الانحدار اللوجستي</translation>
+    </message>
+    <message>
+        <source>shrinkage LDA</source>
+        <translation>LDA بالانكماش</translation>
+    </message>
+    <message>
+        <source>The therapist ended the session early.</source>
+        <translation>أنهى المعالج الجلسة مبكرًا.</translation>
     </message>
 </context>
 <context>
@@ -1860,16 +1868,16 @@
         <translation>تنقية الرمش والعضلات</translation>
     </message>
     <message>
-        <source>Ended before all its trials: STOP, a device fault, or the program closed during the session (not recorded which).</source>
-        <translation>انتهت قبل إتمام جميع محاولاتها: زر توقف، أو عطل في جهاز، أو إغلاق البرنامج أثناء الجلسة (لم يُسجَّل أيّها).</translation>
-    </message>
-    <message>
         <source>Cue to decision (ms)</source>
         <translation>من التعليمة إلى القرار (ms)</translation>
     </message>
     <message>
         <source>%1 removed, not used by this decoder</source>
         <translation>حُذف %1، ولا يستخدمها هذا المفكك</translation>
+    </message>
+    <message>
+        <source>Interrupted: STOP, a device fault, or the program closed during the session (not recorded which).</source>
+        <translation>منقطعة: زر توقف، أو عطل في جهاز، أو إغلاق البرنامج أثناء الجلسة (لم يُسجَّل أيّها).</translation>
     </message>
 </context>
 <context>
@@ -2228,10 +2236,6 @@
         <translation>حدث ضائر…</translation>
     </message>
     <message>
-        <source>Notes saved.</source>
-        <translation>حُفظت الملاحظات.</translation>
-    </message>
-    <message>
         <source>Adverse event</source>
         <translation>حدث ضائر</translation>
     </message>
@@ -2322,12 +2326,16 @@
         </translation>
     </message>
     <message>
-        <source>Session ended early, before all its trials</source>
-        <translation>أُنهيت الجلسة مبكرًا، قبل إتمام جميع محاولاتها</translation>
-    </message>
-    <message>
         <source>Decoding delay per window (median)</source>
         <translation>تأخّر فك الترميز لكل نافذة (الوسيط)</translation>
+    </message>
+    <message>
+        <source>Saved.</source>
+        <translation>حُفظ.</translation>
+    </message>
+    <message>
+        <source>Session ended early</source>
+        <translation>أُنهيت الجلسة مبكرًا</translation>
     </message>
 </context>
 <context>

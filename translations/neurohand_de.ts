@@ -472,8 +472,8 @@
     <message numerus="yes">
         <source>Decoder: the best of %Ln compared on these trials</source>
         <translation>
-            <numerusform>Decoder: der beste von %Ln auf diesen Versuchen verglichenen</numerusform>
-            <numerusform>Decoder: der beste von %Ln auf diesen Versuchen verglichenen</numerusform>
+            <numerusform>Decoder: der beste von %Ln, verglichen an diesen Durchgängen</numerusform>
+            <numerusform>Decoder: der beste von %Ln, verglichen an diesen Durchgängen</numerusform>
         </translation>
     </message>
     <message>
@@ -1629,10 +1629,6 @@
         <translation>Vorzeitig beendet</translation>
     </message>
     <message>
-        <source>The therapist ended the session before all its trials.</source>
-        <translation>Die Therapeutin oder der Therapeut hat die Sitzung vor allen Durchgängen beendet.</translation>
-    </message>
-    <message>
         <source>STOP was pressed.</source>
         <translation>STOPP wurde gedrückt.</translation>
     </message>
@@ -1643,6 +1639,18 @@
     <message>
         <source>The program was closed during the session.</source>
         <translation>Das Programm wurde während der Sitzung geschlossen.</translation>
+    </message>
+    <message>
+        <source>logistic regression</source>
+        <translation>logistische Regression</translation>
+    </message>
+    <message>
+        <source>shrinkage LDA</source>
+        <translation>Shrinkage-LDA</translation>
+    </message>
+    <message>
+        <source>The therapist ended the session early.</source>
+        <translation>Die Therapeutin oder der Therapeut hat die Sitzung vorzeitig beendet.</translation>
     </message>
 </context>
 <context>
@@ -1844,16 +1852,16 @@
         <translation>Bereinigung Lidschlag und Muskeln</translation>
     </message>
     <message>
-        <source>Ended before all its trials: STOP, a device fault, or the program closed during the session (not recorded which).</source>
-        <translation>Vor allen Durchgängen beendet: STOPP, ein Gerätefehler oder das Programm wurde während der Sitzung geschlossen (nicht erfasst, was davon).</translation>
-    </message>
-    <message>
         <source>Cue to decision (ms)</source>
         <translation>Signal bis Entscheidung (ms)</translation>
     </message>
     <message>
         <source>%1 removed, not used by this decoder</source>
         <translation>%1 entfernt, von diesem Decoder nicht verwendet</translation>
+    </message>
+    <message>
+        <source>Interrupted: STOP, a device fault, or the program closed during the session (not recorded which).</source>
+        <translation>Unterbrochen: STOPP, ein Gerätefehler oder das Schließen des Programms während der Sitzung (nicht erfasst, was davon).</translation>
     </message>
 </context>
 <context>
@@ -2196,10 +2204,6 @@
         <translation>Unerwünschtes Ereignis…</translation>
     </message>
     <message>
-        <source>Notes saved.</source>
-        <translation>Notizen gespeichert.</translation>
-    </message>
-    <message>
         <source>Adverse event</source>
         <translation>Unerwünschtes Ereignis</translation>
     </message>
@@ -2282,12 +2286,16 @@
         </translation>
     </message>
     <message>
-        <source>Session ended early, before all its trials</source>
-        <translation>Sitzung vorzeitig beendet, vor allen Durchgängen</translation>
-    </message>
-    <message>
         <source>Decoding delay per window (median)</source>
         <translation>Dekodierverzögerung je Fenster (Median)</translation>
+    </message>
+    <message>
+        <source>Saved.</source>
+        <translation>Gespeichert.</translation>
+    </message>
+    <message>
+        <source>Session ended early</source>
+        <translation>Sitzung vorzeitig beendet</translation>
     </message>
 </context>
 <context>

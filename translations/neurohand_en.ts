@@ -1629,10 +1629,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>The therapist ended the session before all its trials.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>STOP was pressed.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1642,6 +1638,18 @@
     </message>
     <message>
         <source>The program was closed during the session.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>logistic regression</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>shrinkage LDA</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The therapist ended the session early.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1844,15 +1852,15 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Ended before all its trials: STOP, a device fault, or the program closed during the session (not recorded which).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Cue to decision (ms)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 removed, not used by this decoder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Interrupted: STOP, a device fault, or the program closed during the session (not recorded which).</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2196,10 +2204,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Notes saved.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Adverse event</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2282,11 +2286,15 @@
         </translation>
     </message>
     <message>
-        <source>Session ended early, before all its trials</source>
+        <source>Decoding delay per window (median)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Decoding delay per window (median)</source>
+        <source>Saved.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Session ended early</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

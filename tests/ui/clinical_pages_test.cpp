@@ -419,7 +419,7 @@ void ClinicalPagesTest::summaryStoresNotesRatingsAndAnAdverseEvent() {
                               QStringLiteral("Tired after the second run."));
     QTest::mouseClick(child<QPushButton>(page, "summary.saveNotes"), Qt::LeftButton);
     QVERIFY(saved.wait(5000));
-    QCOMPARE(child<QLabel>(page, "summary.notesStatus")->text(), QStringLiteral("Notes saved."));
+    QCOMPARE(child<QLabel>(page, "summary.notesStatus")->text(), QStringLiteral("Saved."));
     neurohand::test::keepScreenshot(page.grab().toImage(), QStringLiteral("summary_notes"));
 
     QTest::mouseClick(child<QPushButton>(page, "summary.adverseEvent"), Qt::LeftButton);
@@ -554,7 +554,7 @@ void ClinicalPagesTest::aSummaryWriteThatFailedIsTriedAgainUntilItIsStored() {
     QCOMPARE(saved.count(), 0);
     QVERIFY(hold(false));
     QVERIFY(saved.wait(15000));
-    QCOMPARE(status->text(), QStringLiteral("Notes saved."));
+    QCOMPARE(status->text(), QStringLiteral("Saved."));
     QCOMPARE(notesOf(first->id).value_or(db::SessionNotes{}).fatigueAfter, std::optional<int>(1));
 
     // A failed write of a session no longer shown: kept and stored once the lock is gone.
@@ -568,7 +568,7 @@ void ClinicalPagesTest::aSummaryWriteThatFailedIsTriedAgainUntilItIsStored() {
     QTRY_VERIFY_WITH_TIMEOUT(notesOf(first->id).value_or(db::SessionNotes{}).fatigueAfter ==
                                  std::optional<int>(2),
                              15000);
-    QTRY_COMPARE_WITH_TIMEOUT(status->text(), QStringLiteral("Notes saved."), 5000);
+    QTRY_COMPARE_WITH_TIMEOUT(status->text(), QStringLiteral("Saved."), 5000);
     QVERIFY(!notesOf(second->id).has_value() || !notesOf(second->id)->fatigueAfter.has_value());
 }
 

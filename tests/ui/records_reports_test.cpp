@@ -424,7 +424,7 @@ void RecordsReportsTest::aSessionTheTherapistEndedIsListedAsEndedEarlyNotAsAFaul
     QCOMPARE(table->item(0, 2)->data(kStatusRole).toString(), QStringLiteral("interrupted"));
     QCOMPARE(table->item(0, 2)->text(), QStringLiteral("Ended early"));
     QCOMPARE(table->item(0, 2)->toolTip(),
-             QStringLiteral("The therapist ended the session before all its trials."));
+             QStringLiteral("The therapist ended the session early."));
     // No warning sign, no bold red, no tinted row: it is not a fault.
     QVERIFY(table->item(0, 2)->icon().isNull());
     QVERIFY(!table->item(0, 2)->font().bold());

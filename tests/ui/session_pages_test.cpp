@@ -521,6 +521,17 @@ void SessionPagesTest::calibrationResultComparesWithTheDefaultModel() {
              QStringLiteral("Eye-blink and muscle cleaning: fitted, not used by the chosen "
                             "decoder"));
 
+    // Classifiers are named in words, not by their keys ("logreg" stayed in German and Arabic).
+    CalibrationSummary tangent = sampleCalibration(false);
+    tangent.decoder = QStringLiteral("ts+logreg");
+    page.showResult(tangent);
+    QCOMPARE(labelText(page, "calibration.decoderName"),
+             QStringLiteral("Riemannian tangent space + logistic regression"));
+    tangent.decoder = QStringLiteral("fbcsp+lda-shrinkage");
+    page.showResult(tangent);
+    QCOMPARE(labelText(page, "calibration.decoderName"),
+             QStringLiteral("filter-bank CSP + shrinkage LDA"));
+
     CalibrationSummary overlapping = sampleCalibration(true);
     overlapping.icaComponentsRemoved.clear();
     overlapping.decoder = QStringLiteral("base");
@@ -965,8 +976,7 @@ void SessionPagesTest::summaryShowsTheFiguresAndTheInterruption() {
     early.endedEarly = true;
     early.interruptReason = QStringLiteral("ended early");
     page.setSummary(early);
-    QCOMPARE(labelText(page, "summary.outcome"),
-             QStringLiteral("Session ended early, before all its trials"));
+    QCOMPARE(labelText(page, "summary.outcome"), QStringLiteral("Session ended early"));
     QVERIFY(!outcome->styleSheet().contains(QStringLiteral("#b3261e")));
     QVERIFY(outcome->styleSheet().contains(QStringLiteral("#7a4f00")));
     // Writes that failed: trials missing are "NOT SAVED"; when every trial was written (again)

@@ -21,6 +21,21 @@ QString wholePercent(double fraction) {
 
 } // namespace
 
+namespace {
+
+/// A classifier's key ("logreg", "lda-shrinkage") in words; other keys as they are.
+QString classifierText(const QString& key) {
+    if (key == QLatin1String("logreg")) {
+        return RecordFormat::tr("logistic regression");
+    }
+    if (key == QLatin1String("lda-shrinkage")) {
+        return RecordFormat::tr("shrinkage LDA");
+    }
+    return key;
+}
+
+} // namespace
+
 QString decoderText(const QString& key) {
     if (key.isEmpty()) {
         return QStringLiteral("—");
@@ -33,19 +48,20 @@ QString decoderText(const QString& key) {
             "the station's model, re-fitted without the eye-blink and muscle cleaning");
     }
     if (key.startsWith(QLatin1String("fbcsp+"))) {
-        return RecordFormat::tr("filter-bank CSP + %1").arg(key.mid(6));
+        return RecordFormat::tr("filter-bank CSP + %1").arg(classifierText(key.mid(6)));
     }
     if (key.startsWith(QLatin1String("fbts+"))) {
-        return RecordFormat::tr("filter-bank Riemannian tangent space + %1").arg(key.mid(5));
+        return RecordFormat::tr("filter-bank Riemannian tangent space + %1")
+            .arg(classifierText(key.mid(5)));
     }
     if (key == QLatin1String("mdm")) {
         return RecordFormat::tr("Riemannian minimum distance to mean (MDM)");
     }
     if (key.startsWith(QLatin1String("ts+"))) {
-        return RecordFormat::tr("Riemannian tangent space + %1").arg(key.mid(3));
+        return RecordFormat::tr("Riemannian tangent space + %1").arg(classifierText(key.mid(3)));
     }
     if (key.startsWith(QLatin1String("csp+"))) {
-        return RecordFormat::tr("CSP + %1").arg(key.mid(4));
+        return RecordFormat::tr("CSP + %1").arg(classifierText(key.mid(4)));
     }
     return key;
 }
@@ -88,7 +104,7 @@ QString sessionEndCauseText(db::SessionEndCause cause) {
     case db::SessionEndCause::Unknown:
         return {};
     case db::SessionEndCause::Therapist:
-        return RecordFormat::tr("The therapist ended the session before all its trials.");
+        return RecordFormat::tr("The therapist ended the session early.");
     case db::SessionEndCause::Stop:
         return RecordFormat::tr("STOP was pressed.");
     case db::SessionEndCause::Fault:
@@ -160,7 +176,9 @@ QString estimateText(const db::Estimate& estimate) {
 }
 
 QString durationText(double minutes) {
-    const auto totalSec = static_cast<long long>(std::llround(std::max(0.0, minutes) * 60.0));
+    // Whole seconds elapsed, as the session's clock and summary count them (a rounded 1 min 58 s
+    // stood beside the summary's 01:57); the 1e-6 keeps 12.5 min from becoming 749 s.
+    const auto totalSec = static_cast<long long>(std::floor(std::max(0.0, minutes) * 60.0 + 1e-6));
     const long long wholeMinutes = totalSec / 60;
     const long long seconds = totalSec % 60;
     if (wholeMinutes == 0) {

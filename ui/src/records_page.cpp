@@ -521,9 +521,8 @@ void RecordsPage::showSessions(bool loadSelected) {
             status->setForeground(QColor(0xa4, 0x26, 0x2c));
             const QString cause = sessionEndCauseText(session.endCause);
             status->setToolTip(cause.isEmpty()
-                                   ? tr("Ended before all its trials: STOP, a device fault, or "
-                                        "the program closed during the session (not recorded "
-                                        "which).")
+                                   ? tr("Interrupted: STOP, a device fault, or the program "
+                                        "closed during the session (not recorded which).")
                                    : cause);
             for (int column = 0; column < SColumnCount; ++column) {
                 m_sessionTable->item(row, column)->setBackground(QColor(0xff, 0xf1, 0xd6));

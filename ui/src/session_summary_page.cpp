@@ -292,7 +292,7 @@ void SessionSummaryPage::markUnsaved() {
         return;
     }
     m_unsaved = true;
-    m_documentationStatus->clear(); // "Notes saved." no longer holds
+    m_documentationStatus->clear(); // "Saved." no longer holds
 }
 
 void SessionSummaryPage::hideEvent(QHideEvent* event) {
@@ -362,7 +362,7 @@ void SessionSummaryPage::writeNotes(const db::SessionNotes& notes, bool announce
             }
             const bool allStored = !m_unsaved && m_notStored.empty();
             if (allStored && (announce || m_failureShown)) {
-                m_documentationStatus->setText(tr("Notes saved."));
+                m_documentationStatus->setText(tr("Saved."));
                 m_documentationStatus->setToolTip({});
                 m_documentationStatus->setStyleSheet(QStringLiteral("color: #1e6b34;"));
                 m_failureShown = false;
@@ -443,7 +443,7 @@ void SessionSummaryPage::showSummary() {
             "background: #fdecea; color: #b3261e; border: 2px solid #d63b2f; border-radius: 6px;"));
     } else if (summary.endedEarly) {
         // On purpose: told apart from a fault, in amber rather than the error red.
-        m_outcome->setText(tr("Session ended early, before all its trials"));
+        m_outcome->setText(tr("Session ended early"));
         m_outcome->setStyleSheet(QStringLiteral(
             "background: #fff4e0; color: #7a4f00; border: 2px solid #e0a030; border-radius: 6px;"));
     } else if (summary.interrupted) {

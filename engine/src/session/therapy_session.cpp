@@ -31,8 +31,6 @@ constexpr double kStallSec = 1.0;
 /// than real time is the stall's backlog, and how much faster a tick's EEG must be to count.
 constexpr double kCatchUpSec = 3.0;
 constexpr double kCatchUpBlockSec = 0.5;
-/// The lease renewal a resume after a records failure waits for.
-constexpr const char* kRecordsCheck = "records check";
 /// Pending writes are waited for this long at the end of a session.
 constexpr auto kFinalWriteWait = std::chrono::seconds(10);
 
@@ -233,6 +231,7 @@ void TherapySession::start() {
 void TherapySession::emergencyStop() {
     {
         // Straight to the link's thread: ESTOP is written without this session's event loop.
+        m_stopRequested.store(true);
         std::lock_guard lock(m_exoMutex);
         if (m_exo != nullptr) {
             m_exo->requestEmergencyStop();
@@ -618,8 +617,10 @@ void TherapySession::setReadiness(HandReadiness readiness) {
         }
         return;
     }
-    if (before == HandReadiness::Ready && m_phase == SessionPhase::Therapy && !m_paused) {
-        // Whatever made the hand unusable: the therapy waits for the therapist.
+    if (before == HandReadiness::Ready && m_phase == SessionPhase::Therapy && !m_paused &&
+        !m_stopRequested.load()) {
+        // Whatever made the hand unusable: the therapy waits for the therapist (after STOP the
+        // session ends instead).
         doPause(readiness == HandReadiness::Disconnected ? NoticeKind::HandLost
                                                          : NoticeKind::HandFault);
     }
@@ -631,7 +632,11 @@ void TherapySession::onExoFaults(std::uint16_t previous, std::uint16_t current) 
     if (fresh != 0) {
         recordExo(QStringLiteral("fault"),
                   QStringLiteral("%1 (%2)").arg(hex16(fresh), faultNames(fresh)));
-        if ((fresh & exo::kBlockingFaults) != 0) {
+        // The e-stop of the therapist's own STOP (reported before or after the session ended)
+        // is recorded, not announced as the hand's stop button pausing the session.
+        const bool ownStop =
+            m_stopRequested.load() && (fresh & exo::kBlockingFaults & ~exo::kFaultEStop) == 0;
+        if ((fresh & exo::kBlockingFaults) != 0 && !ownStop && !m_ended) {
             // A watchdog trip relaxes the hand to open, still powered; the others stop it where
             // it is, unpowered (docs/exo-protocol.md, fault bits).
             const bool relaxed = (fresh & exo::kUnpoweringFaults) == 0;
@@ -1539,7 +1544,7 @@ void TherapySession::storeTrial(const std::optional<TrialResult>& result) {
         }
         record(
             QStringLiteral("trial %1").arg(result->index),
-            [data](RecordingSink& sink) { return sink.trial(data); }, true);
+            [data](RecordingSink& sink) { return sink.trial(data); }, WriteKind::Trial);
     }
     Q_EMIT logLine(
         QStringLiteral("trial %1 (%2): decoded %3 %4, mean p=%5")
@@ -1658,7 +1663,8 @@ void TherapySession::doResume() {
         if (!m_checkingRecords) {
             m_checkingRecords = true;
             retryUnsavedWrites();
-            recordOnce(m_sink->renewLease(), QString::fromLatin1(kRecordsCheck));
+            recordOnce(m_sink->renewLease(), QStringLiteral("records check"),
+                       WriteKind::RecordsCheck);
             Q_EMIT logLine(QStringLiteral("resume: checking the records first"));
         }
         return;
@@ -1781,7 +1787,7 @@ void TherapySession::tick() {
     if (m_sink && m_recordsBegun &&
         now - m_lastLeaseNs >= static_cast<std::int64_t>(m_plan.leaseRenewMs) * 1'000'000) {
         m_lastLeaseNs = now;
-        recordOnce(m_sink->renewLease(), QStringLiteral("lease"));
+        recordOnce(m_sink->renewLease(), QStringLiteral("lease"), WriteKind::Lease);
     }
     if (m_staleDecisions > m_staleReported) {
         const auto fresh = m_staleDecisions - m_staleReported;
@@ -1816,17 +1822,18 @@ void TherapySession::tick() {
     }
 }
 
-void TherapySession::record(const QString& what, SinkWrite write, bool trial) {
+void TherapySession::record(const QString& what, SinkWrite write, WriteKind kind) {
     if (!m_sink || !m_recordsBegun) {
         return;
     }
     auto future = write(*m_sink);
-    m_writes.push_back(PendingWrite{std::move(future), what, trial, std::move(write)});
+    m_writes.push_back(PendingWrite{std::move(future), what, kind, std::move(write)});
 }
 
-void TherapySession::recordOnce(std::future<Result<void>> future, const QString& what) {
+void TherapySession::recordOnce(std::future<Result<void>> future, const QString& what,
+                                WriteKind kind) {
     if (future.valid()) {
-        m_writes.push_back(PendingWrite{std::move(future), what, false, {}});
+        m_writes.push_back(PendingWrite{std::move(future), what, kind, {}});
     }
 }
 
@@ -1836,7 +1843,7 @@ void TherapySession::retryUnsavedWrites() {
     }
     Q_EMIT logLine(QStringLiteral("writing %1 unsaved record(s) again").arg(m_unsaved.size()));
     for (auto& unsaved : std::exchange(m_unsaved, {})) {
-        record(unsaved.what, std::move(unsaved.write), unsaved.trial);
+        record(unsaved.what, std::move(unsaved.write), unsaved.kind);
     }
 }
 
@@ -1859,7 +1866,7 @@ void TherapySession::pollWrites() {
             continue;
         }
         auto result = it->future.get();
-        if (it->what == QLatin1String(kRecordsCheck)) {
+        if (it->kind == WriteKind::RecordsCheck) {
             m_checkingRecords = false;
             recordsAnswered = result.has_value();
             if (!result) {
@@ -1868,14 +1875,13 @@ void TherapySession::pollWrites() {
                               .arg(QString::fromStdString(result.error().message())));
             }
         }
-        const bool renewal =
-            it->what == QLatin1String("lease") || it->what == QLatin1String(kRecordsCheck);
+        const bool renewal = it->kind == WriteKind::Lease || it->kind == WriteKind::RecordsCheck;
         if (result) {
-            m_trialsStored += it->trial ? 1 : 0;
-            m_endRecorded = m_endRecorded || it->what == QLatin1String("session end");
+            m_trialsStored += it->kind == WriteKind::Trial ? 1 : 0;
+            m_endRecorded = m_endRecorded || it->kind == WriteKind::SessionEnd;
         } else {
             if (it->again) {
-                m_unsaved.push_back(UnsavedWrite{it->what, it->trial, std::move(it->again)});
+                m_unsaved.push_back(UnsavedWrite{it->what, it->kind, std::move(it->again)});
             } else if (!renewal) {
                 ++m_failedWrites; // a renewal that failed loses nothing once the next succeeds
             }
@@ -1951,7 +1957,7 @@ void TherapySession::finishSession(bool interrupted, const QString& reason,
     if (m_sink && m_recordsBegun) {
         pollWrites(); // the failures known so far are written again before the end
         retryUnsavedWrites();
-        recordOnce(m_sink->finish(how), QStringLiteral("session end"));
+        recordOnce(m_sink->finish(how), QStringLiteral("session end"), WriteKind::SessionEnd);
     }
     // Every write is waited for, so that the summary says what was not saved.
     const auto deadline = std::chrono::steady_clock::now() + kFinalWriteWait;

@@ -588,6 +588,10 @@ TEST(TherapySession, StopReachesTheWireWithinFiftyMillisecondsWhileTheCallerBloc
     EXPECT_LE(estopNs - pressedNs, 50'000'000) << (estopNs - pressedNs) / 1e6 << " ms";
     EXPECT_NE(rig.device.status().faults & exo::kFaultEStop, 0);
     ASSERT_TRUE(waitUntil([&] { return rig.endedFlag.load(); }, 10000));
+    // The hand's report of this e-stop is not announced as its own stop button pausing the
+    // session (an outside audit saw that bar over the summary for 2 s after STOP).
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    EXPECT_FALSE(rig.hasNotice(NoticeKind::HandFault));
     std::lock_guard lock(rig.mutex);
     EXPECT_TRUE(rig.outcome.interrupted);
     EXPECT_TRUE(rig.outcome.stopPressed);
@@ -810,9 +814,17 @@ TEST(TherapySession, TheEegOfAStallThatComesInAfterItDoesNotRunTheCueOnUnseen) {
     // silence limit; the session's clock jumps 3 s.)
     static std::atomic<std::int64_t> stalledNs{0};
     stalledNs.store(0);
+    // What the session's thread writes from its signals is declared before the rig, so that it
+    // outlives the session: the thread may still emit while the test returns (a crash, exit
+    // 139, once in six runs on a loaded machine when these were destroyed first).
+    std::mutex m;
+    std::vector<std::int64_t> cueStartNs; // a cue began, or began again (its time left grew)
+    std::vector<double> shownSec;         // per scored trial: how long its cue had been shown
+    int lastTrial = -1;
+    double lastLeft = 0.0;
+    std::atomic<HoldableHeadset*> headset{nullptr};
     Rig rig(TherapyMode::Passive);
     rig.plan.trials = 4;
-    std::atomic<HoldableHeadset*> headset{nullptr};
     rig.devices.makeSource = [&headset]() -> Result<std::unique_ptr<EegSource>> {
         SimulatedHeadsetConfig config;
         config.seed = 11;
@@ -821,11 +833,6 @@ TEST(TherapySession, TheEegOfAStallThatComesInAfterItDoesNotRunTheCueOnUnseen) {
         headset.store(holdable.get());
         return holdable;
     };
-    std::mutex m;
-    std::vector<std::int64_t> cueStartNs; // a cue began, or began again (its time left grew)
-    std::vector<double> shownSec;         // per scored trial: how long its cue had been shown
-    int lastTrial = -1;
-    double lastLeft = 0.0;
     TherapySession* s = rig.start([] { return steadyNowNs() + stalledNs.load(); });
     QObject::connect(s, &TherapySession::cueChanged, s, [&](const CueView& cue) {
         std::lock_guard lock(m);

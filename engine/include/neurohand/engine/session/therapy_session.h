@@ -310,15 +310,23 @@ Q_SIGNALS:
 private:
     /// Issues one write to the records; kept so that a write that failed can be issued again.
     using SinkWrite = std::function<std::future<Result<void>>(RecordingSink&)>;
+    /// What a write to the records is, for what its result means (the names are for the log).
+    enum class WriteKind {
+        Entry,        ///< a hand event, calibration, audit entry, the session's start
+        Trial,        ///< counted in trialsStored
+        Lease,        ///< the renewal every 2 s
+        RecordsCheck, ///< the renewal a resume after a records failure waits for
+        SessionEnd,   ///< confirms endRecorded
+    };
     struct PendingWrite {
         std::future<Result<void>> future;
         QString what;
-        bool trial = false;
+        WriteKind kind = WriteKind::Entry;
         SinkWrite again; ///< written again if it fails; empty for the lease and the session's end
     };
     struct UnsavedWrite {
         QString what;
-        bool trial = false;
+        WriteKind kind = WriteKind::Entry;
         SinkWrite write;
     };
 
@@ -389,9 +397,9 @@ private:
     void sendAssistCommand(const exo::TargetsCommand& command, double nowSec, std::int64_t eegNs);
     /// Writes to the records (nothing before they have begun); a write that fails is kept and
     /// written again by retryUnsavedWrites().
-    void record(const QString& what, SinkWrite write, bool trial = false);
+    void record(const QString& what, SinkWrite write, WriteKind kind = WriteKind::Entry);
     /// A write that is not written again (the lease's renewal, the session's end).
-    void recordOnce(std::future<Result<void>> future, const QString& what);
+    void recordOnce(std::future<Result<void>> future, const QString& what, WriteKind kind);
     /// Writes again every trial, hand event and audit entry whose write failed (a locked or full
     /// database that came back): on resume and at the end, so that a passing fault loses none.
     void retryUnsavedWrites();
@@ -432,6 +440,10 @@ private:
     bool m_powerOnPending = false;
     bool m_modePending = false;
     bool m_stopPressed = false;
+    /// Set by emergencyStop() on the caller's thread before the ESTOP frame is written: the
+    /// hand's report of that e-stop (which can come in before doEmergencyStop runs) is the
+    /// therapist's STOP, not the hand's own stop button pausing the session.
+    std::atomic<bool> m_stopRequested{false};
     /// Set by end() and the destructor: an interruption that is not a fault.
     std::optional<SessionEnd> m_endAs;
     std::optional<exo::ActiveMode> m_active;
