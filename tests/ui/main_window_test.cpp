@@ -296,6 +296,7 @@ struct GuideShown {
     QString file;
     QString text;
     int sideways = -1; ///< how far the guide scrolls sideways (px)
+    Qt::LayoutDirection title = Qt::LayoutDirectionAuto; ///< of its first paragraph
 };
 
 /// The guide that the Help dialog shows, read while it is open.
@@ -308,7 +309,8 @@ GuideShown guideShownBy(MainWindow& window, const QString& screenshot) {
         }
         if (auto* guide = dialog->findChild<QTextBrowser*>(QStringLiteral("guide"))) {
             shown = {guide->property("guideFile").toString(), guide->toPlainText(),
-                     guide->horizontalScrollBar()->maximum()};
+                     guide->horizontalScrollBar()->maximum(),
+                     guide->document()->firstBlock().blockFormat().layoutDirection()};
             // Half-way down, where the pictures are.
             guide->verticalScrollBar()->setValue(guide->verticalScrollBar()->maximum() / 4);
         }
@@ -351,8 +353,12 @@ void MainWindowTest::helpShowsTheGuideInTheStationsLanguage() {
     for (const auto& c : cases) {
         QLocale::setDefault(c.locale);
         QGuiApplication::setLayoutDirection(c.locale.textDirection());
-        const auto [file, text, sideways] =
+        const auto [file, text, sideways, title] =
             guideShownBy(window, QStringLiteral("help_") + c.locale.name());
+        // In Arabic the title reads right to left though it begins with "NeuroHand".
+        if (c.locale.textDirection() == Qt::RightToLeft) {
+            QCOMPARE(title, Qt::RightToLeft);
+        }
         QVERIFY2(file.endsWith(QLatin1Char('/') + c.file), qPrintable(file));
         QVERIFY2(text.startsWith(c.title), qPrintable(text.left(80)));
         // The screenshots in it are scaled to the page: nothing needs sideways scrolling.

@@ -24,6 +24,7 @@
 #include <QPushButton>
 #include <QStackedWidget>
 #include <QTextBlock>
+#include <QTextBlockFormat>
 #include <QTextBrowser>
 #include <QTextCursor>
 #include <QTextDocument>
@@ -407,6 +408,19 @@ void fitPictures(QTextBrowser& browser, int width) {
     }
 }
 
+/// In a right-to-left layout every paragraph of the guide reads right to left, also one that
+/// begins with a Latin word (the title "NeuroHand: …" and the disclaimer stood at the left);
+/// code blocks stay left to right.
+void readRightToLeft(QTextDocument& document) {
+    for (QTextBlock block = document.begin(); block.isValid(); block = block.next()) {
+        QTextBlockFormat format = block.blockFormat();
+        const bool code =
+            format.nonBreakableLines() || format.hasProperty(QTextFormat::BlockCodeFence);
+        format.setLayoutDirection(code ? Qt::LeftToRight : Qt::RightToLeft);
+        QTextCursor(block).setBlockFormat(format);
+    }
+}
+
 } // namespace
 
 QString MainWindow::guideIn(const QString& englishGuide, const QString& language) {
@@ -437,6 +451,9 @@ void MainWindow::showHelp() {
         // The pictures are screenshots of the whole 1024-px screen: scaled to the page, or the
         // text beside them would need sideways scrolling.
         fitPictures(*text, dialog.width() - 96);
+        if (dialog.layoutDirection() == Qt::RightToLeft) {
+            readRightToLeft(*text->document());
+        }
     } else {
         text->setPlainText(tr("The therapist's guide was not found (%1).").arg(path));
     }
