@@ -9,6 +9,7 @@
 #include <QApplication>
 #include <QDialog>
 #include <QFile>
+#include <QFileInfo>
 #include <QFontMetricsF>
 #include <QLabel>
 #include <QRegularExpression>
@@ -380,10 +381,19 @@ void MainWindowTest::everyTranslatedGuideHasTheEnglishSectionsPicturesAndCommand
             const auto m = it.next();
             headings << m.captured(1) + m.captured(2);
         }
+        // The same picture in the guide's language counts as the same picture (images/ar_10_…
+        // for images/en_10_…); every one must exist.
         QStringList pictures;
-        static const QRegularExpression picture(QStringLiteral("\\]\\((images/[^)]+)\\)"));
+        static const QRegularExpression picture(
+            QStringLiteral("\\]\\(images/(?:[a-z]{2}_)?([^)]+)\\)"));
         for (auto it = picture.globalMatch(text); it.hasNext();) {
-            pictures << it.next().captured(1);
+            const auto m = it.next();
+            pictures << m.captured(1);
+            const QString file = QStringLiteral(NEUROHAND_SOURCE_DIR "/docs/") +
+                                 m.captured(0).mid(2, m.captured(0).size() - 3);
+            if (!QFileInfo::exists(file)) {
+                pictures << QStringLiteral("missing: ") + file;
+            }
         }
         QStringList code;
         static const QRegularExpression span(QStringLiteral("`([^`]+)`"));
