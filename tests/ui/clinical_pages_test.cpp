@@ -100,6 +100,28 @@ private:
         page.show();
     }
 
+    /// The summary of the test patient's session `id`, as the controller hands it to the page.
+    [[nodiscard]] ui::SessionSummaryData summaryOf(db::RowId id) const {
+        ui::SessionSummaryData summary;
+        summary.patientCode = m_patient.fields.code;
+        summary.sessionId = id;
+        summary.patientId = m_patient.id;
+        return summary;
+    }
+
+    /// The notes and ratings the records hold for the test patient's session `id`.
+    std::optional<db::SessionNotes> storedNotesOf(db::RowId id) {
+        auto report = onWorker<db::ProgressReport>(*m_worker, [this](const db::Connection& c) {
+            return db::loadProgressReport(c, m_patient.fields.code);
+        });
+        for (const auto& s : report ? report->sessions : std::vector<db::SessionSummary>{}) {
+            if (s.sessionId == id) {
+                return s.notes;
+            }
+        }
+        return std::nullopt;
+    }
+
     /// A session of the test's patient in the records, begun now on the simulated headset.
     Result<db::Session> beginSession(db::SessionMode mode) {
         return onWorker<db::Session>(*m_worker, [this, mode](const db::Connection& c) {
@@ -457,20 +479,11 @@ void ClinicalPagesTest::summaryStoresWhatWasEnteredWithoutSave() {
     // "Notes saved." had been shown before anything was entered.
     auto session = beginSession(db::SessionMode::Active);
     QVERIFY(session.has_value());
-    const auto storedNotes = [this] {
-        auto report = onWorker<db::ProgressReport>(*m_worker, [this](const db::Connection& c) {
-            return db::loadProgressReport(c, m_patient.fields.code);
-        });
-        return report && !report->sessions.empty() ? report->sessions.front().notes
-                                                   : std::optional<db::SessionNotes>();
-    };
+    const auto storedNotes = [this, id = session->id] { return storedNotesOf(id); };
     ui::SessionSummaryPage page;
     showOnTheRecords(page);
     QSignalSpy saved(&page, &ui::SessionSummaryPage::documentationSaved);
-    ui::SessionSummaryData summary;
-    summary.patientCode = m_patient.fields.code;
-    summary.sessionId = session->id;
-    summary.patientId = m_patient.id;
+    ui::SessionSummaryData summary = summaryOf(session->id);
     summary.painBefore = 3; // asked at the setup: stored at once, without a word on the page
     page.setSummary(summary);
     QVERIFY(saved.wait(5000));
@@ -509,18 +522,7 @@ void ClinicalPagesTest::aSummaryWriteThatFailedIsTriedAgainUntilItIsStored() {
             }).has_value());
     auto second = beginSession(db::SessionMode::Passive);
     QVERIFY(second.has_value());
-    const auto notesOf = [this](db::RowId id) {
-        auto report = onWorker<db::ProgressReport>(*m_worker, [this](const db::Connection& c) {
-            return db::loadProgressReport(c, m_patient.fields.code);
-        });
-        std::optional<db::SessionNotes> found;
-        for (const auto& s : report ? report->sessions : decltype(report->sessions){}) {
-            if (s.sessionId == id) {
-                found = s.notes;
-            }
-        }
-        return found;
-    };
+    const auto notesOf = [this](db::RowId id) { return storedNotesOf(id); };
     // The other program: a second connection to the same file that holds its write lock.
     const QString otherProgram = QStringLiteral("otherProgram");
     const auto release = qScopeGuard([&] { QSqlDatabase::removeDatabase(otherProgram); });
@@ -536,10 +538,7 @@ void ClinicalPagesTest::aSummaryWriteThatFailedIsTriedAgainUntilItIsStored() {
     ui::SessionSummaryPage page;
     showOnTheRecords(page);
     QSignalSpy saved(&page, &ui::SessionSummaryPage::documentationSaved);
-    ui::SessionSummaryData summary;
-    summary.patientCode = m_patient.fields.code;
-    summary.sessionId = first->id;
-    summary.patientId = m_patient.id;
+    ui::SessionSummaryData summary = summaryOf(first->id);
     page.setSummary(summary);
     auto* status = child<QLabel>(page, "summary.notesStatus");
     auto* plus = child<QPushButton>(page, "summary.fatigueAfter.plus");
