@@ -9,6 +9,7 @@
 #include <neurohand/db/repositories.h>
 #include <neurohand/db/worker.h>
 #include <neurohand/engine/devices/serial_exo_link.h>
+#include <neurohand/engine/devices/simulated_exo.h>
 #include <neurohand/engine/model/bundle.h>
 #include <neurohand/engine/model/sha256.h>
 #include <neurohand/engine/realtime/simulated_headset.h>
@@ -596,6 +597,44 @@ TEST(TherapySession, StopReachesTheWireWithinFiftyMillisecondsWhileTheCallerBloc
     EXPECT_TRUE(rig.outcome.interrupted);
     EXPECT_TRUE(rig.outcome.stopPressed);
     EXPECT_EQ(rig.outcome.end, SessionEnd::Stopped);
+}
+
+TEST(TherapySession, TheTherapistsStopIsNotAnnouncedAsTheHandsOwnStopButton) {
+    // With the station's own simulated hand, which answers ESTOP at once: its report of the
+    // e-stop came in around the session's end and was shown for 2 s as "The hand's stop button
+    // was pressed. The session is paused." over the summary (an outside audit).
+    Rig rig(TherapyMode::Active, false);
+    rig.devices.makeExoLink = [] { return std::make_unique<SimulatedExoLink>(); };
+    TherapySession* s = rig.start();
+    rig.reachTherapy();
+    QTest::qWait(500);
+    s->emergencyStop();
+    ASSERT_TRUE(waitUntil([&] { return rig.endedFlag.load(); }, 10000));
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    EXPECT_FALSE(rig.hasNotice(NoticeKind::HandFault));
+    std::lock_guard lock(rig.mutex);
+    EXPECT_EQ(rig.outcome.end, SessionEnd::Stopped);
+}
+
+TEST(TherapySession, TheHandsOwnStopButtonMidTherapyIsAnnouncedAndPauses) {
+    // The other side of the test above: an e-stop nobody pressed on the screen is the hand's.
+    Rig rig(TherapyMode::Active, false);
+    rig.plan.trials = 20;
+    rig.start();
+    rig.reachTherapy();
+    rig.device.pressEStopButton();
+    ASSERT_TRUE(waitUntil([&] { return rig.paused.load(); }, 5000));
+    ASSERT_TRUE(waitUntil([&] { return rig.hasNotice(NoticeKind::HandFault); }, 5000));
+    {
+        std::lock_guard lock(rig.mutex);
+        const auto n =
+            std::find_if(rig.notices.begin(), rig.notices.end(),
+                         [](const SessionNotice& x) { return x.kind == NoticeKind::HandFault; });
+        ASSERT_NE(n, rig.notices.end());
+        EXPECT_NE(n->faults & exo::kFaultEStop, 0);
+        EXPECT_TRUE(n->paused);
+    }
+    rig.endAndWait();
 }
 
 /// Scheduling policy and priority of this process's thread named `name` (-1 when none).
