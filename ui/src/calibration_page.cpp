@@ -116,6 +116,15 @@ void CalibrationPage::retranslate() {
     button("calibration.accept", tr("Accept"));
     label("calibration.errorHeading", tr("Calibration failed"));
     button("calibration.retry", tr("Retry"));
+    // Room beside the words: the German "Abbrechen" and "Überspringen: …" touched the edges.
+    for (QPushButton* b : findChildren<QPushButton*>()) {
+        if (b->objectName() == QLatin1String("calibration.ready.end") ||
+            b->objectName() == QLatin1String("calibration.error.end")) {
+            keepWordWidth(b, 24, {tr("End session"), tr("Tap again")});
+        } else if (b->objectName() != QLatin1String("calibration.start")) {
+            keepWordWidth(b, 24);
+        }
+    }
     showStateTexts();
 }
 
