@@ -93,7 +93,7 @@ QString sessionStatusText(db::SessionStatus status) {
 }
 
 QString sessionStatusText(db::SessionStatus status, db::SessionEndCause cause) {
-    if (status == db::SessionStatus::Interrupted && cause == db::SessionEndCause::Therapist) {
+    if (db::endedEarly(status, cause)) {
         return RecordFormat::tr("Ended early");
     }
     return sessionStatusText(status);

@@ -508,8 +508,7 @@ void RecordsPage::showSessions(bool loadSelected) {
                                 makeItem(session.status == db::SessionStatus::Running
                                              ? tr("running")
                                              : durationText(summary.minutes)));
-        if (session.status == db::SessionStatus::Interrupted &&
-            session.endCause == db::SessionEndCause::Therapist) {
+        if (db::endedEarly(session.status, session.endCause)) {
             // Ended on purpose: said, but not marked as a fault.
             status->setForeground(QColor(0x7a, 0x4f, 0x00));
             status->setToolTip(sessionEndCauseText(session.endCause));

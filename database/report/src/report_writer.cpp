@@ -588,10 +588,8 @@ Result<void> writeProgressPdf(const ProgressReport& report, const QString& path)
             sessionRows.push_back(
                 {s.startedAt.toUTC().toString(QStringLiteral("yyyy-MM-dd HH:mm")),
                  db::toDbString(s.mode) + (s.modeAsChosen ? QString() : QStringLiteral("*")),
-                 s.status == db::SessionStatus::Interrupted &&
-                         s.endCause == db::SessionEndCause::Therapist
-                     ? QStringLiteral("ended early")
-                     : db::toDbString(s.status),
+                 db::endedEarly(s.status, s.endCause) ? QStringLiteral("ended early")
+                                                      : db::toDbString(s.status),
                  QString::number(s.trials), rate(s.cues.moveCues), rate(s.cues.restCues),
                  percent(s.cues.balanced), percent(s.accuracy), QString::number(s.minutes, 'f', 1),
                  ratings(s.notes, true), ratings(s.notes, false),

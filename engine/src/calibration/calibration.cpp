@@ -1179,9 +1179,7 @@ Result<CalibrationResult> calibrateBundle(const model::ModelBundle& base,
         return std::unexpected(hash.error());
     }
     result.recordingSha256 = *hash;
-    if (auto baseHash = model::sha256OfFile(base.folder() / model::kModelFile)) {
-        result.baseModelJsonSha256 = *baseHash;
-    }
+    result.baseModelJsonSha256 = base.fingerprint(); // the bytes the base was loaded from
     result.bundle = outBundle;
 
     model::BundleParts parts;

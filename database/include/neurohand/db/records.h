@@ -65,6 +65,10 @@ enum class Intent { Rest, Move, None };
 [[nodiscard]] std::optional<SessionStatus> sessionStatusFromDb(const QString& text);
 /// Unknown for an empty or unknown text.
 [[nodiscard]] SessionEndCause sessionEndCauseFromDb(const QString& text);
+/// Interrupted on purpose: the therapist ended it early, which is not a fault.
+[[nodiscard]] constexpr bool endedEarly(SessionStatus status, SessionEndCause cause) noexcept {
+    return status == SessionStatus::Interrupted && cause == SessionEndCause::Therapist;
+}
 [[nodiscard]] std::optional<Intent> intentFromDb(const QString& text);
 
 /// Table `therapists`. The password hash never leaves the database layer.
