@@ -40,6 +40,7 @@ private Q_SLOTS:
     void inArabicTheSignedOutTitleStandsAtTheRight();
     void helpShowsTheGuideInTheStationsLanguage();
     void everyTranslatedGuideHasTheEnglishSectionsPicturesAndCommands();
+    void theGuidesSpeakToTheClinicNotToDevelopers();
 };
 
 void MainWindowTest::opensOnThePatientsPage() {
@@ -418,6 +419,19 @@ void MainWindowTest::everyTranslatedGuideHasTheEnglishSectionsPicturesAndCommand
         }
         // It says which text is authoritative.
         QVERIFY2(text.contains(QStringLiteral("docs/user-guide.md")), qPrintable(language));
+    }
+}
+
+void MainWindowTest::theGuidesSpeakToTheClinicNotToDevelopers() {
+    // Help shows these to therapists: a source file, a build folder or a test's environment
+    // variable means nothing to them (how the pictures are taken is in README.md).
+    static const QRegularExpression developerText(
+        QStringLiteral("[A-Za-z_/]+\\.(?:cpp|h|hpp)\\b|\\bbuild/|NEUROHAND_[A-Z_]+"));
+    for (const QString& language : {QString(), QStringLiteral("de"), QStringLiteral("ar")}) {
+        const QString path =
+            language.isEmpty() ? kEnglishGuide : MainWindow::guideIn(kEnglishGuide, language);
+        const auto found = developerText.match(readAll(path));
+        QVERIFY2(!found.hasMatch(), qPrintable(path + QStringLiteral(": ") + found.captured(0)));
     }
 }
 
