@@ -2146,10 +2146,6 @@
         <translation>المحاولات</translation>
     </message>
     <message>
-        <source>Duration</source>
-        <translation>المدة</translation>
-    </message>
-    <message>
         <source>Records</source>
         <translation>السجلات</translation>
     </message>
@@ -2336,6 +2332,18 @@
     <message>
         <source>Session ended early</source>
         <translation>أُنهيت الجلسة مبكرًا</translation>
+    </message>
+    <message>
+        <source>Session duration</source>
+        <translation>مدة الجلسة</translation>
+    </message>
+    <message>
+        <source>of it therapy %1</source>
+        <translation>منها العلاج %1</translation>
+    </message>
+    <message>
+        <source>no therapy ran</source>
+        <translation>لم يُجرَ أي علاج</translation>
     </message>
 </context>
 <context>

@@ -2122,10 +2122,6 @@
         <translation>Durchgänge</translation>
     </message>
     <message>
-        <source>Duration</source>
-        <translation>Dauer</translation>
-    </message>
-    <message>
         <source>Records</source>
         <translation>Aufzeichnungen</translation>
     </message>
@@ -2296,6 +2292,18 @@
     <message>
         <source>Session ended early</source>
         <translation>Sitzung vorzeitig beendet</translation>
+    </message>
+    <message>
+        <source>Session duration</source>
+        <translation>Sitzungsdauer</translation>
+    </message>
+    <message>
+        <source>of it therapy %1</source>
+        <translation>davon Therapie %1</translation>
+    </message>
+    <message>
+        <source>no therapy ran</source>
+        <translation>keine Therapie gelaufen</translation>
     </message>
 </context>
 <context>

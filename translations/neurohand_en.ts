@@ -2122,10 +2122,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Duration</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Records</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2295,6 +2291,18 @@
     </message>
     <message>
         <source>Session ended early</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Session duration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>of it therapy %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no therapy ran</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

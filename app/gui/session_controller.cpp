@@ -230,6 +230,7 @@ Result<void> SessionController::begin(const db::Patient& patient, const db::Acto
     m_patient = patient;
     m_actor = actor;
     m_setup = setup;
+    m_therapySec.reset();
     m_activeBundle = setup.bundlePath;
 
     es::SessionPlan plan;
@@ -642,7 +643,8 @@ void SessionController::onDecision(const WindowDecision& d, double sessionSec) {
     if (std::isnan(m_therapyStartSec)) {
         m_therapyStartSec = sessionSec;
     }
-    m_views.live->setElapsed(sessionSec - m_therapyStartSec);
+    m_therapySec = sessionSec - m_therapyStartSec;
+    m_views.live->setElapsed(*m_therapySec);
     // While paused the status line keeps what paused the session; the trace goes on.
     const bool paused = m_views.live->isPaused();
     if (d.cueHold) {
@@ -729,6 +731,7 @@ void SessionController::onEnded(const es::SessionOutcome& o) {
     summary.truePositiveRate = o.truePositiveRate;
     summary.falsePositiveRate = o.falsePositiveRate;
     summary.durationSec = o.durationSec;
+    summary.therapySec = m_therapySec;
     summary.trialsNotSaved = m_records != nullptr ? o.trialsNotStored : 0;
     summary.writesFailed = m_records != nullptr ? o.failedWrites : 0;
     std::vector<double> latencies;

@@ -132,6 +132,8 @@ private:
     Step m_step = Step::Idle;
     /// Stream time of the therapy's first decision (NaN before it): the header's clock.
     double m_therapyStartSec = std::numeric_limits<double>::quiet_NaN();
+    /// What the header's clock showed last (the therapy's length); empty before the therapy.
+    std::optional<double> m_therapySec;
     bool m_armed = false;
     bool m_ended = false;
 

@@ -188,6 +188,7 @@ SessionSummaryData sampleSummary(bool interrupted) {
     s.truePositiveRate = 0.83;
     s.falsePositiveRate = 0.33;
     s.durationSec = 754.4;
+    s.therapySec = 545.9;
     s.medianLatencyMs = 41.6;
     return s;
 }
@@ -955,6 +956,7 @@ void SessionPagesTest::summaryShowsTheFiguresAndTheInterruption() {
     QCOMPARE(labelText(page, "summary.balanced"), QStringLiteral("75 %"));
     QCOMPARE(labelText(page, "summary.closures"), QStringLiteral("7"));
     QCOMPARE(labelText(page, "summary.duration"), QStringLiteral("12:34"));
+    QCOMPARE(labelText(page, "summary.durationDetail"), QStringLiteral("of it therapy 09:05"));
     QCOMPARE(labelText(page, "summary.latency"), QStringLiteral("42 ms"));
     // Below a millisecond in µs (it said "0 ms"), below ten with a decimal.
     for (const auto& [ms, text] : std::initializer_list<std::pair<double, const char*>>{
@@ -1020,6 +1022,7 @@ void SessionPagesTest::summaryWithoutTrialsShowsDashes() {
     QVERIFY(!child<QWidget>(page, "summary.documentation")->isVisibleTo(&page));
     QCOMPARE(labelText(page, "summary.latency"), QStringLiteral("—"));
     QCOMPARE(labelText(page, "summary.duration"), QStringLiteral("00:05"));
+    QCOMPARE(labelText(page, "summary.durationDetail"), QStringLiteral("no therapy ran"));
 }
 
 void SessionPagesTest::summaryButtonsAskForANewSessionOrTheRecords() {

@@ -336,6 +336,15 @@ void WorkflowTest::wholeSessionFromFirstRunToTheReport() {
     QVERIFY(!summary.interrupted);
     QCOMPARE(summary.patientCode, QStringLiteral("P-0007"));
     QCOMPARE(m_station->session()->step(), SessionController::Step::Summary);
+    // The summary's duration is the whole session (checks, calibration); beside it the therapy's
+    // part, the very figure the live screen's clock showed last (they had differed unexplained).
+    QVERIFY(summary.therapySec.has_value());
+    QVERIFY2(
+        *summary.therapySec + 5.0 < summary.durationSec,
+        qPrintable(QStringLiteral("%1 of %2").arg(*summary.therapySec).arg(summary.durationSec)));
+    const QString lastClock = child<QLabel>(window, "session.elapsed")->text();
+    QCOMPARE(child<QLabel>(window, "summary.durationDetail")->text(),
+             QStringLiteral("of it therapy %1").arg(lastClock));
     // The session is over: the hand is idle, the other pages are open again.
     QTRY_VERIFY(child<QAbstractButton>(window, "nav.records")->isEnabled());
     QVERIFY(!child<QAbstractButton>(window, "main.stop")->isVisible());

@@ -123,7 +123,7 @@ SessionSummaryPage::SessionSummaryPage(QWidget* parent)
     m_balanced = tile(QStringLiteral("summary.balanced"), 0, 8, 4, 24, &m_balancedDetail);
     m_trials = tile(QStringLiteral("summary.trials"), 1, 0, 3, 18, nullptr);
     m_closures = tile(QStringLiteral("summary.closures"), 1, 3, 3, 18, nullptr);
-    m_duration = tile(QStringLiteral("summary.duration"), 1, 6, 3, 18, nullptr);
+    m_duration = tile(QStringLiteral("summary.duration"), 1, 6, 3, 18, &m_durationDetail);
     m_latency = tile(QStringLiteral("summary.latency"), 1, 9, 3, 18, nullptr);
     for (int c = 0; c < 12; ++c) {
         grid->setColumnStretch(c, 1);
@@ -491,7 +491,7 @@ void SessionSummaryPage::showSummary() {
     caption("summary.closuresCaption",
             tr("Hand closures by the patient (by the assist or device: %1)")
                 .arg(QLocale().toString(cues.assistedClosures)));
-    caption("summary.durationCaption", tr("Duration"));
+    caption("summary.durationCaption", tr("Session duration"));
     caption("summary.latencyCaption", tr("Decoding delay per window (median)"));
     const auto showRate = [this](QLabel* value, QLabel* detail, const db::Proportion& p) {
         if (p.n == 0) {
@@ -518,6 +518,11 @@ void SessionSummaryPage::showSummary() {
     m_trials->setText(QLocale().toString(summary.trials));
     m_closures->setText(QLocale().toString(cues.patientClosures));
     m_duration->setText(formatDuration(summary.durationSec));
+    // The live screen's clock counted the therapy only; the session also held the checks and
+    // the calibration, so the two figures differ and both are named.
+    m_durationDetail->setText(summary.therapySec
+                                  ? tr("of it therapy %1").arg(formatDuration(*summary.therapySec))
+                                  : tr("no therapy ran"));
     // A decoder's median is often well under a millisecond (MDM about 0.03 ms): in µs there,
     // where whole milliseconds said "0 ms".
     const double ms = summary.medianLatencyMs;

@@ -88,6 +88,7 @@ private:
     QLabel* m_trials = nullptr;
     QLabel* m_closures = nullptr;
     QLabel* m_duration = nullptr;
+    QLabel* m_durationDetail = nullptr;
     QLabel* m_latency = nullptr;
     QWidget* m_documentation = nullptr;
     QLabel* m_fatigueLabel = nullptr;

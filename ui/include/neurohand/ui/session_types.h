@@ -71,7 +71,9 @@ struct SessionSummaryData {
     db::CueResults cues;
     double truePositiveRate = 0.0;  ///< the decoder: move cues decoded as move
     double falsePositiveRate = 0.0; ///< the decoder: rest cues decoded as move
-    double durationSec = 0.0;
+    double durationSec = 0.0;       ///< from the session's start (setup, calibration) to its end
+    /// The therapy's part of it, as the live screen's clock showed it; empty when no therapy ran.
+    std::optional<double> therapySec;
     double medianLatencyMs = 0.0;
     int trialsNotSaved = 0;           ///< trials the records did not confirm
     int writesFailed = 0;             ///< every write to the records that failed
