@@ -298,6 +298,18 @@
         <source>The result is not in the audit log: %1</source>
         <translation>النتيجة ليست في سجل التدقيق: %1</translation>
     </message>
+    <message>
+        <source>Demo therapist</source>
+        <translation>معالج العرض التجريبي</translation>
+    </message>
+    <message>
+        <source>Demo patient (simulated)</source>
+        <translation>مريض العرض التجريبي (مُحاكى)</translation>
+    </message>
+    <message>
+        <source>Simulated patient of the demo and training mode.</source>
+        <translation>مريض مُحاكى لوضع العرض التجريبي والتدريب.</translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::AboutDialog</name>

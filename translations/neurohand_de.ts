@@ -298,6 +298,18 @@
         <source>The result is not in the audit log: %1</source>
         <translation>Das Ergebnis steht nicht im Prüfprotokoll: %1</translation>
     </message>
+    <message>
+        <source>Demo therapist</source>
+        <translation>Demo-Therapeut(in)</translation>
+    </message>
+    <message>
+        <source>Demo patient (simulated)</source>
+        <translation>Demo-Patient (simuliert)</translation>
+    </message>
+    <message>
+        <source>Simulated patient of the demo and training mode.</source>
+        <translation>Simulierter Patient des Demo- und Schulungsmodus.</translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::AboutDialog</name>

@@ -298,6 +298,18 @@
         <source>The result is not in the audit log: %1</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Demo therapist</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Demo patient (simulated)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulated patient of the demo and training mode.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::AboutDialog</name>

@@ -314,8 +314,14 @@ Result<void> Workstation::start() {
 void Workstation::prepareDemo() {
     // A demo therapist and patient in the demo records, logged in without a password: the
     // whole workflow with the simulated headset and hand, for demonstrations and training.
+    // Their names in the station's language; records made in another language are renamed, so
+    // that a German station's demo does not show "Demo patient (simulated)".
+    const QString therapistName = tr("Demo therapist");
+    const QString patientName = tr("Demo patient (simulated)");
+    const QString patientNotes = tr("Simulated patient of the demo and training mode.");
     m_records->submit<db::Therapist>(
-        [](const db::Connection& c) -> Result<db::Therapist> {
+        [therapistName, patientName,
+         patientNotes](const db::Connection& c) -> Result<db::Therapist> {
             db::AccountService accounts(c, db::AccountPolicy{});
             auto existing = accounts.find(QLatin1String(kDemoUser));
             if (!existing) {
@@ -324,6 +330,14 @@ void Workstation::prepareDemo() {
             db::Therapist therapist;
             if (*existing) {
                 therapist = **existing;
+                if (therapist.displayName != therapistName) {
+                    auto renamed = accounts.setDisplayName(db::Actor::fromTherapist(therapist),
+                                                           therapist.id, therapistName);
+                    if (!renamed) {
+                        return std::unexpected(renamed.error());
+                    }
+                    therapist = *renamed;
+                }
             } else {
                 auto needsFirst = accounts.needsFirstAdministrator();
                 if (!needsFirst) {
@@ -339,11 +353,11 @@ void Workstation::prepareDemo() {
                 policy.hashing = hashing;
                 db::AccountService quick(c, policy);
                 auto created =
-                    *needsFirst ? quick.createFirstAdministrator(QLatin1String(kDemoUser),
-                                                                 QStringLiteral("Demo therapist"),
-                                                                 QString::fromLatin1(secret))
-                                : Result<db::Therapist>(std::unexpected(Error{
-                                      ErrorCode::Safety, "demo records have other accounts"}));
+                    *needsFirst
+                        ? quick.createFirstAdministrator(QLatin1String(kDemoUser), therapistName,
+                                                         QString::fromLatin1(secret))
+                        : Result<db::Therapist>(std::unexpected(
+                              Error{ErrorCode::Safety, "demo records have other accounts"}));
                 if (!created) {
                     return std::unexpected(created.error());
                 }
@@ -351,17 +365,27 @@ void Workstation::prepareDemo() {
             }
             db::PatientRepository patients(c);
             auto patient = patients.findByCode(QLatin1String(kDemoPatient));
-            if (patient && !*patient) {
+            if (!patient) {
+                return std::unexpected(patient.error());
+            }
+            const db::Actor actor = db::Actor::fromTherapist(therapist);
+            if (!*patient) {
                 db::PatientInput input;
                 input.code = QLatin1String(kDemoPatient);
-                input.name = QStringLiteral("Demo patient (simulated)");
+                input.name = patientName;
                 input.birthYear = 1960;
                 input.affectedHand = db::AffectedHand::Right;
-                input.notes = QStringLiteral("Simulated patient of the demo and training mode.");
+                input.notes = patientNotes;
                 // Without the demo patient the demo is not what it says: the login stays.
-                if (auto made = patients.create(db::Actor::fromTherapist(therapist), input);
-                    !made) {
+                if (auto made = patients.create(actor, input); !made) {
                     return std::unexpected(made.error());
+                }
+            } else if ((*patient)->fields.name != patientName) {
+                db::PatientInput input = (*patient)->fields;
+                input.name = patientName;
+                input.notes = patientNotes;
+                if (auto renamed = patients.update(actor, (*patient)->id, input); !renamed) {
+                    return std::unexpected(renamed.error());
                 }
             }
             return therapist;

@@ -677,10 +677,10 @@ Result<Therapist> AccountService::modify(const Actor& actor, RowId therapistId,
         }
     }
     auto q = run(m_connection,
-                 QStringLiteral("UPDATE therapists SET role = ?, active = ?, failed_logins = ?, "
-                                "locked_until = ? WHERE id = ?"),
-                 {toDbString(after.role), after.active ? 1 : 0, after.failedLogins,
-                  detail::timeToDb(after.lockedUntil), idValue(therapistId)},
+                 QStringLiteral("UPDATE therapists SET display_name = ?, role = ?, active = ?, "
+                                "failed_logins = ?, locked_until = ? WHERE id = ?"),
+                 {after.displayName, toDbString(after.role), after.active ? 1 : 0,
+                  after.failedLogins, detail::timeToDb(after.lockedUntil), idValue(therapistId)},
                  what);
     if (!q) {
         return std::unexpected(q.error());
@@ -719,6 +719,19 @@ Result<Therapist> AccountService::unlock(const Actor& admin, RowId therapistId) 
         t.failedLogins = 0;
         t.lockedUntil = QDateTime();
     });
+}
+
+Result<Therapist> AccountService::setDisplayName(const Actor& admin, RowId therapistId,
+                                                 const QString& displayName) {
+    if (displayName.trimmed().isEmpty() || displayName.size() > 200) {
+        return fail(ErrorCode::InvalidInput,
+                    QStringLiteral("rename of account %1: field 'display_name' must be 1..200 "
+                                   "characters")
+                        .arg(therapistId)
+                        .toStdString());
+    }
+    return modify(admin, therapistId, QStringLiteral("rename"),
+                  [&displayName](Therapist& t) { t.displayName = displayName; });
 }
 
 Result<std::vector<Therapist>> AccountService::list() const {

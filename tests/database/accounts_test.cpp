@@ -4,6 +4,7 @@
 #include <neurohand/db/accounts.h>
 #include <neurohand/db/repositories.h>
 
+#include <algorithm>
 #include <atomic>
 #include <functional>
 #include <latch>
@@ -127,6 +128,42 @@ TEST_P(Accounts, AdministratorUnlocksALockedAccount) {
     ASSERT_TRUE(accounts.unlock(Actor::fromTherapist(admin), tina->id).has_value());
     EXPECT_TRUE(
         accounts.login(QStringLiteral("tina"), QStringLiteral("tina's password")).has_value());
+}
+
+TEST_P(Accounts, AnAdministratorRenamesAnAccountAndTheNameIsAudited) {
+    auto accounts = service();
+    const auto admin = firstAdmin(accounts);
+    auto tina = accounts.createAccount(Actor::fromTherapist(admin), QStringLiteral("tina"),
+                                       QStringLiteral("Tina T."), Role::Therapist,
+                                       QStringLiteral("tina's password"));
+    ASSERT_TRUE(tina.has_value()) << tina.error().message();
+    EXPECT_EQ(accounts.setDisplayName(Actor::fromTherapist(*tina), admin.id, QStringLiteral("X"))
+                  .error()
+                  .code,
+              ErrorCode::Safety);
+    EXPECT_EQ(accounts.setDisplayName(Actor::fromTherapist(admin), tina->id, QStringLiteral("  "))
+                  .error()
+                  .code,
+              ErrorCode::InvalidInput);
+    auto renamed = accounts.setDisplayName(Actor::fromTherapist(admin), tina->id,
+                                           QStringLiteral("Tina Therapeutin"));
+    ASSERT_TRUE(renamed.has_value()) << renamed.error().message();
+    EXPECT_EQ(renamed->displayName, QStringLiteral("Tina Therapeutin"));
+    // Stored, and nothing else of the account changed.
+    auto stored = accounts.find(QStringLiteral("tina"));
+    ASSERT_TRUE(stored.has_value() && stored->has_value());
+    EXPECT_EQ((*stored)->displayName, QStringLiteral("Tina Therapeutin"));
+    EXPECT_EQ((*stored)->role, Role::Therapist);
+    EXPECT_TRUE(accounts.login(QStringLiteral("tina"), QStringLiteral("tina's password")));
+    auto audit = AuditLogRepository(m_connection).recent(10, QStringLiteral("therapists"));
+    ASSERT_TRUE(audit.has_value());
+    const auto rename = std::find_if(audit->begin(), audit->end(), [](const AuditEntry& e) {
+        return e.action == QLatin1String("rename");
+    });
+    ASSERT_NE(rename, audit->end());
+    EXPECT_EQ(rename->actor, QStringLiteral("admin"));
+    EXPECT_TRUE(rename->beforeJson.contains(QStringLiteral("Tina T.")));
+    EXPECT_TRUE(rename->afterJson.contains(QStringLiteral("Tina Therapeutin")));
 }
 
 TEST_P(Accounts, PasswordChangeNeedsTheCurrentPassword) {

@@ -101,6 +101,7 @@ private Q_SLOTS:
     void aDeactivatedAccountIsLoggedOutAtItsNextAction();
     void settingsSelfTestMeasuresTheStationAndKeepsTheResult();
     void aDemoStationShowsItsOwnRecordsAsTheDatabaseInUse();
+    void aDemoStationNamesItsTherapistAndPatientInItsLanguage();
     void cleanupTestCase();
 
 private:
@@ -668,6 +669,58 @@ void WorkflowTest::aDemoStationShowsItsOwnRecordsAsTheDatabaseInUse() {
              demoDir.filePath(QStringLiteral("demo.sqlite")));
     QVERIFY(QFile::exists(demoDir.filePath(QStringLiteral("demo.sqlite"))));
     QVERIFY(!QFile::exists(demoDir.filePath(QStringLiteral("neurohand.sqlite"))));
+}
+
+void WorkflowTest::aDemoStationNamesItsTherapistAndPatientInItsLanguage() {
+    // The demo's own therapist and patient are named in the station's language, also when its
+    // records were made in another one (a German station showed "Demo patient (simulated)").
+    QTemporaryDir demoDir;
+    QVERIFY(demoDir.isValid());
+    WorkstationOptions o = options();
+    o.paths.dataDir = demoDir.path();
+    o.paths.database = demoDir.filePath(QStringLiteral("neurohand.sqlite"));
+    o.demo = true;
+    const QVariant before = QCoreApplication::instance()->property("neurohandDatabase");
+    const auto restore = qScopeGuard([this, &before] {
+        QCoreApplication::instance()->setProperty("neurohandDatabase", before);
+        QSettings().setValue(QStringLiteral("ui/language"), QStringLiteral("en"));
+        QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedKingdom));
+        if (m_station) { // the other tests' station takes its catalogue back
+            m_station->setLanguage(QStringLiteral("en"));
+        }
+    });
+    const auto namesIn = [](Workstation& station) {
+        return station.records()
+            ->submit<std::pair<QString, QString>>(
+                [](const neurohand::db::Connection& c)
+                    -> neurohand::Result<std::pair<QString, QString>> {
+                    auto therapist =
+                        neurohand::db::AccountService(c, neurohand::db::AccountPolicy{})
+                            .find(QStringLiteral("demo"));
+                    auto patient =
+                        neurohand::db::PatientRepository(c).findByCode(QStringLiteral("DEMO-001"));
+                    if (!therapist || !*therapist || !patient || !*patient) {
+                        return std::unexpected(neurohand::Error{neurohand::ErrorCode::InvalidInput,
+                                                                "no demo records"});
+                    }
+                    return std::pair{(*therapist)->displayName, (*patient)->fields.name};
+                })
+            .get();
+    };
+    for (const auto& [language, therapist, patient] :
+         {std::tuple{QStringLiteral("en"), QStringLiteral("Demo therapist"),
+                     QStringLiteral("Demo patient (simulated)")},
+          std::tuple{QStringLiteral("de"), QStringLiteral("Demo-Therapeut(in)"),
+                     QStringLiteral("Demo-Patient (simuliert)")}}) {
+        QSettings().setValue(QStringLiteral("ui/language"), language);
+        Workstation demo(o);
+        QVERIFY(demo.start().has_value());
+        QTRY_VERIFY_WITH_TIMEOUT(demo.window().signedIn(), 10000);
+        const auto names = namesIn(demo);
+        QVERIFY2(names.has_value(), names ? "" : names.error().message().c_str());
+        QCOMPARE(names->first, therapist);
+        QCOMPARE(names->second, patient);
+    }
 }
 
 void WorkflowTest::settingsSelfTestMeasuresTheStationAndKeepsTheResult() {

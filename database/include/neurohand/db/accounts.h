@@ -81,6 +81,9 @@ public:
     [[nodiscard]] Result<Therapist> setRole(const Actor& admin, RowId therapistId, Role role);
     [[nodiscard]] Result<Therapist> setActive(const Actor& admin, RowId therapistId, bool active);
     [[nodiscard]] Result<Therapist> unlock(const Actor& admin, RowId therapistId);
+    /// The name shown in the GUI and in reports (1..200 characters); audited like every change.
+    [[nodiscard]] Result<Therapist> setDisplayName(const Actor& admin, RowId therapistId,
+                                                   const QString& displayName);
 
     [[nodiscard]] Result<std::vector<Therapist>> list() const;
     [[nodiscard]] Result<std::optional<Therapist>> find(const QString& username) const;
