@@ -129,6 +129,15 @@ std::optional<QString> command(ExoController& c, Send&& send, int timeoutMs) {
 
 int testMove(ExoController& c, double rangePercent, double speedDps, int timeoutMs,
              bool handOpenConfirmed, QTextStream& out) {
+    // Above the hand's own cap it would move at the cap instead: say so rather than test
+    // something else than asked.
+    if (speedDps > c.deviceInfo()->speedCapDps) {
+        return reportError(QStringLiteral("exo: --speed %1 is above this hand's speed cap of %2 "
+                                          "deg/s")
+                               .arg(speedDps)
+                               .arg(c.deviceInfo()->speedCapDps),
+                           kExitUsage);
+    }
     if (c.lastStatus() && (c.lastStatus()->faults & exo::kBlockingFaults) != 0) {
         return reportError(QStringLiteral("exo: device reports faults (%1); clear them first")
                                .arg(faultText(c.lastStatus()->faults)),
@@ -181,6 +190,15 @@ int testMove(ExoController& c, double rangePercent, double speedDps, int timeout
     const auto d = QObject::connect(&c, &ExoController::disconnected, &c, [&](const QString& why) {
         failure = QStringLiteral("disconnected: %1").arg(why);
     });
+    // A restarted controller has every servo off and forgot the movement: stop here (sending
+    // it targets would only be refused, and an e-stop would latch a hand that is already off).
+    bool restarted = false;
+    const auto rs =
+        QObject::connect(&c, &ExoController::deviceRestarted, &c, [&](const QString& why) {
+            restarted = true;
+            failure =
+                QStringLiteral("the hand controller restarted (%1); its servos are off").arg(why);
+        });
     const bool finished = waitFor(
         [&] {
             if (failure || mode.finished()) {
@@ -198,6 +216,11 @@ int testMove(ExoController& c, double rangePercent, double speedDps, int timeout
     QObject::disconnect(r);
     QObject::disconnect(d);
     QObject::disconnect(p);
+    QObject::disconnect(rs);
+    if (restarted) {
+        return reportError(QStringLiteral("exo: test-move stopped: %1").arg(*failure),
+                           kExitFailure);
+    }
     if (failure || !finished) {
         const auto stopped = c.emergencyStop();
         return reportError(

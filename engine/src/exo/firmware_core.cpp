@@ -188,8 +188,16 @@ void FirmwareCore::handleFrame(const Frame& frame, std::uint32_t nowMs) noexcept
     case Command::EStop:
         // Never refused: a payload (a host's padding, a corrupted length that still passed the
         // CRC) is ignored, so no frame that reads as ESTOP leaves the hand moving.
-        emergencyStop();
-        ack(frame);
+        // Its STATUS (the new latch) goes out before the ACK; when the send buffer could not
+        // take that STATUS, no ACK either: the host's retransmission is then acknowledged, and
+        // the latch is in every STATUS from then on.
+        {
+            const std::uint32_t droppedBefore = m_txDropped;
+            emergencyStop();
+            if (m_txDropped == droppedBefore) {
+                ack(frame);
+            }
+        }
         return;
     case Command::ClearEStop:
     case Command::ClearFaults:
@@ -488,6 +496,16 @@ void FirmwareCore::reportSupplyMv(std::uint16_t supplyMv) noexcept {
 void FirmwareCore::reportStall(std::size_t finger) noexcept {
     if (finger >= kFingerCount || !hasFeedback(finger)) {
         return; // without feedback nothing can tell a stall: the bit is never claimed
+    }
+    // A finger that cannot follow may be held by the patient's hand (spasticity) or caught: it
+    // is unpowered, and every flexion of the others stops where it is (powered, holding)
+    // instead of closing on beside it until the host answers; an extension (towards open)
+    // goes on. A SET_MODE idle relaxes them (the host's reaction).
+    for (auto& other : m_fingers) {
+        if (other.targetDeg > other.posDeg || other.velDps > 0.0F) {
+            other.velDps = 0.0F;
+            other.targetDeg = other.posDeg;
+        }
     }
     auto& f = m_fingers[finger];
     f.velDps = 0.0F;

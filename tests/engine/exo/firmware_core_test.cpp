@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 namespace neurohand::test {
@@ -386,6 +387,85 @@ TEST(FirmwareCore, AFeedbackFingerPowersAtItsMeasuredAngleAndStallsWhenItCannotF
     }
     EXPECT_NE(b.status().faults & exo::kFaultStall, 0);
     EXPECT_EQ(b.status().powerMask, 0x1F & ~(1U << 1));
+}
+
+TEST(FirmwareCore, AStallStopsTheOtherFingersFlexionAndIdleThenRelaxesThem) {
+    // Finger 1 has feedback; the hand is closing when it sticks. The other four must not close
+    // on beside a finger that the patient's hand (or a catch) holds.
+    Board b(withFeedback(1U << 1));
+    b.send(Command::Hello, {exo::kProtocolVersion});
+    b.send(Command::Heartbeat);
+    b.core.reportMeasuredDeci(1, 0, b.nowMs);
+    ASSERT_EQ(replyCode(b.send(Command::PowerOn, powerOnPayload(0))), 0);
+    b.send(Command::SetMode, {static_cast<std::uint8_t>(exo::DeviceMode::Active)});
+    ASSERT_EQ(replyCode(b.send(Command::SetTargets, targetsPayload(900, 60))), 0);
+    for (int t = 0; t < 60; ++t) { // 600 ms of following: about 28° closed
+        b.core.reportMeasuredDeci(1, b.core.outputDeci(1), b.nowMs);
+        b.run(10, true);
+    }
+    ASSERT_GT(b.core.outputDeg(0), 3.0F);
+    ASSERT_EQ(b.status().motion, exo::MotionState::Moving);
+    // The finger stays where it is while its output goes on closing: a stall once it lags by
+    // more than 15° for 300 ms.
+    const std::uint16_t stuck = b.core.outputDeci(1);
+    for (int t = 0; t < 80 && (b.status().faults & exo::kFaultStall) == 0; ++t) {
+        b.core.reportMeasuredDeci(1, stuck, b.nowMs);
+        b.run(10, true);
+    }
+    ASSERT_NE(b.status().faults & exo::kFaultStall, 0);
+    std::array<float, exo::kFingerCount> at{};
+    for (std::size_t i = 0; i < exo::kFingerCount; ++i) {
+        at[i] = b.core.outputDeg(i);
+    }
+    ASSERT_LT(at[0], 89.0F); // stopped well short of the 90° target
+    b.run(500, true);
+    for (std::size_t i = 0; i < exo::kFingerCount; ++i) {
+        EXPECT_FLOAT_EQ(b.core.outputDeg(i), at[i]) << "finger " << i << " moved on";
+        EXPECT_EQ(b.core.servoPowered(i), i != 1) << "finger " << i;
+    }
+    EXPECT_EQ(b.status().motion, exo::MotionState::Holding);
+    EXPECT_EQ(replyCode(b.send(Command::SetTargets, targetsPayload(900, 60))),
+              static_cast<int>(NackCode::Faulted));
+    // The host's answer to the fault: SET_MODE idle relaxes the powered fingers to open.
+    EXPECT_EQ(
+        replyCode(b.send(Command::SetMode, {static_cast<std::uint8_t>(exo::DeviceMode::Idle)})), 0);
+    b.run(3000, true);
+    for (std::size_t i = 0; i < exo::kFingerCount; ++i) {
+        if (i != 1) {
+            EXPECT_FLOAT_EQ(b.core.outputDeg(i), 0.0F) << "finger " << i;
+        }
+    }
+}
+
+TEST(FirmwareCore, AnEStopWhoseStatusDidNotFitTheSendBufferIsNotAcknowledged) {
+    // The ACK of an ESTOP says "the latch is reported": a host that reads the ACK without the
+    // STATUS before it would not know the latch is set. 29 unanswered STATUS requests fill the
+    // 1536-byte buffer; the ESTOP behind them still latches.
+    Board b;
+    b.arm();
+    std::vector<std::uint8_t> burst;
+    for (std::uint8_t seq = 1; seq <= 29; ++seq) {
+        const auto f = frameBytes(seq, Command::StatusRequest, {});
+        burst.insert(burst.end(), f.begin(), f.end());
+    }
+    const auto estop = frameBytes(30, Command::EStop, {});
+    burst.insert(burst.end(), estop.begin(), estop.end());
+    b.core.receive(burst.data(), burst.size(), b.nowMs);
+    EXPECT_GT(b.core.droppedOutputFrames(), 0U);
+    bool estopAcked = false;
+    for (const auto& f : drainFrames(b.core, b.replies)) {
+        estopAcked =
+            estopAcked || (f.seq == 30 && f.command == static_cast<std::uint8_t>(Command::Ack));
+    }
+    EXPECT_FALSE(estopAcked);
+    EXPECT_NE(b.status().faults & exo::kFaultEStop, 0);
+    EXPECT_EQ(b.status().powerMask, 0);
+    // The host's retransmission (same seq) is acknowledged.
+    b.core.receive(estop.data(), estop.size(), b.nowMs);
+    const auto again = drainFrames(b.core, b.replies);
+    ASSERT_FALSE(again.empty());
+    EXPECT_EQ(again.back().seq, 30);
+    EXPECT_EQ(again.back().command, static_cast<std::uint8_t>(Command::Ack));
 }
 
 TEST(FirmwareCore, ClearEStopNeedsALiveHeartbeatNewerThanTheEStop) {

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
+#include <thread>
 
 namespace neurohand::test {
 namespace {
@@ -71,6 +73,45 @@ TEST(CliExo, TestMoveFlexesToTheRangeAndReturnsOpen) {
     EXPECT_NEAR(peak, 30.0F, 0.05F); // 25 % of 120°
     EXPECT_EQ(device.status().anglesDeci[0], 0);
     EXPECT_EQ(device.status().mode, engine::exo::DeviceMode::Idle);
+}
+
+TEST(CliExo, TestMoveAboveTheHandsSpeedCapIsRefusedNotClamped) {
+    PtyDevice device; // speed cap 60 deg/s
+    const auto r = runCli({QStringLiteral("exo"), QStringLiteral("--port"),
+                           QString::fromStdString(device.slavePath()), QStringLiteral("--speed"),
+                           QStringLiteral("61"), QStringLiteral("--hand-open-confirmed"),
+                           QStringLiteral("test-move")});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(r.err.contains(QStringLiteral("above this hand's speed cap of 60 deg/s")))
+        << r.err.toStdString();
+    EXPECT_EQ(device.status().powerMask, 0); // refused before anything was powered
+}
+
+TEST(CliExo, TestMoveStopsWhenTheHandControllerRestartsAndLatchesNothing) {
+    // It had gone on sending targets to the restarted controller (refused), then an ESTOP that
+    // latched a hand whose servos the restart had already switched off.
+    PtyDevice device;
+    QProcess p;
+    p.start(QStringLiteral(NEUROHAND_CLI_PATH),
+            {QStringLiteral("exo"), QStringLiteral("--port"),
+             QString::fromStdString(device.slavePath()), QStringLiteral("--range"),
+             QStringLiteral("100"), QStringLiteral("--speed"), QStringLiteral("20"),
+             QStringLiteral("--hand-open-confirmed"), QStringLiteral("test-move")});
+    ASSERT_TRUE(p.waitForStarted());
+    // Reset once the hand is under way.
+    for (int i = 0; i < 300 && device.status().anglesDeci[0] < 100; ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    ASSERT_GE(device.status().anglesDeci[0], 100);
+    device.simulateReset(engine::exo::ResetCause::BrownOut);
+    ASSERT_TRUE(p.waitForFinished(30'000));
+    const QString err = QString::fromUtf8(p.readAllStandardError());
+    EXPECT_EQ(p.exitCode(), 1);
+    EXPECT_TRUE(err.contains(QStringLiteral("test-move stopped: the hand controller restarted")))
+        << err.toStdString();
+    const auto s = device.status();
+    EXPECT_EQ(s.faults & engine::exo::kFaultEStop, 0) << "an e-stop was latched";
+    EXPECT_EQ(s.powerMask, 0);
 }
 
 TEST(CliExo, EStopThenClearOverAPty) {

@@ -5,19 +5,25 @@
 
 #include <neurohand/engine/devices/exo_controller.h>
 #include <neurohand/engine/devices/serial_exo_link.h>
+#include <neurohand/engine/exo/frame.h>
 
 #include <QCoreApplication>
 #include <QSignalSpy>
 #include <QTest>
 #include <QThread>
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <pty.h>
+#include <termios.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <mutex>
 #include <thread>
 
 namespace neurohand::test {
@@ -132,6 +138,123 @@ int countReceived(const std::vector<ReceivedFrame>& frames, Command command,
     return static_cast<int>(std::count_if(frames.begin(), frames.end(), [&](const auto& f) {
         return f.command == command && f.at >= from;
     }));
+}
+
+/// A device that answers every HELLO with one NACK code (what another firmware, or a corrupted
+/// line, might do), over a real pty; it records the HELLOs' seqs and arrival times.
+class RefusingDevice {
+public:
+    explicit RefusingDevice(exo::NackCode code)
+        : m_code(code) {
+        char name[128] = {};
+        if (openpty(&m_master, &m_slave, name, nullptr, nullptr) != 0) {
+            throw std::runtime_error("openpty failed");
+        }
+        termios raw{};
+        tcgetattr(m_slave, &raw);
+        cfmakeraw(&raw);
+        tcsetattr(m_slave, TCSANOW, &raw);
+        m_path = name;
+        fcntl(m_master, F_SETFL, fcntl(m_master, F_GETFL) | O_NONBLOCK);
+        m_thread = std::jthread([this](const std::stop_token& stop) { run(stop); });
+    }
+    ~RefusingDevice() {
+        m_thread.request_stop();
+        m_thread.join();
+        ::close(m_master);
+        ::close(m_slave);
+    }
+    RefusingDevice(const RefusingDevice&) = delete;
+    RefusingDevice& operator=(const RefusingDevice&) = delete;
+    [[nodiscard]] const std::string& path() const { return m_path; }
+    [[nodiscard]] std::vector<std::pair<std::uint8_t, std::chrono::steady_clock::time_point>>
+    hellos() {
+        std::lock_guard lock(m_mutex);
+        return m_hellos;
+    }
+
+private:
+    void run(const std::stop_token& stop) {
+        exo::FrameParser parser;
+        std::uint8_t buffer[256];
+        while (!stop.stop_requested()) {
+            const ssize_t n = ::read(m_master, buffer, sizeof buffer);
+            if (n <= 0) {
+                std::this_thread::sleep_for(std::chrono::milliseconds(2));
+                continue;
+            }
+            parser.parse(buffer, static_cast<std::size_t>(n),
+                         [this](exo::ParseStatus status, const exo::Frame& frame) {
+                             if (status != exo::ParseStatus::Frame ||
+                                 frame.command != static_cast<std::uint8_t>(Command::Hello)) {
+                                 return;
+                             }
+                             {
+                                 std::lock_guard lock(m_mutex);
+                                 m_hellos.emplace_back(frame.seq, std::chrono::steady_clock::now());
+                             }
+                             const std::uint8_t payload[2] = {frame.command,
+                                                              static_cast<std::uint8_t>(m_code)};
+                             std::uint8_t out[exo::kMaxFrameSize];
+                             const std::size_t size = exo::encodeFrame(
+                                 frame.seq, static_cast<std::uint8_t>(Command::Nack), payload,
+                                 sizeof payload, out, sizeof out);
+                             (void)::write(m_master, out, size);
+                         });
+        }
+    }
+    exo::NackCode m_code;
+    int m_master = -1;
+    int m_slave = -1;
+    std::string m_path;
+    std::mutex m_mutex;
+    std::vector<std::pair<std::uint8_t, std::chrono::steady_clock::time_point>> m_hellos;
+    std::jthread m_thread;
+};
+
+TEST(ExoControllerPty, AHelloRefusedOtherThanForItsVersionFailsTheConnectionNamingTheCode) {
+    // It had been dropped: four HELLOs 300 ms apart, then "no HELLO reply" for a device that
+    // did reply.
+    RefusingDevice device(exo::NackCode::BadLength);
+    ExoControllerOptions options;
+    options.autoReconnect = false;
+    ExoController controller(
+        std::make_unique<engine::SerialExoLink>(QString::fromStdString(device.path()), 115200),
+        options);
+    QSignalSpy failed(&controller, &ExoController::connectionFailed);
+    const auto started = std::chrono::steady_clock::now();
+    ASSERT_TRUE(controller.start());
+    ASSERT_TRUE(failed.wait(kConnectMs));
+    const auto tookMs = std::chrono::duration_cast<std::chrono::milliseconds>(
+                            std::chrono::steady_clock::now() - started)
+                            .count();
+    const auto error = failed.at(0).at(0).value<Error>();
+    EXPECT_NE(error.detail.find("refused HELLO with bad-length"), std::string::npos)
+        << error.detail;
+    EXPECT_LT(tookMs, 250) << "waited for the HELLO timeout";
+    EXPECT_EQ(device.hellos().size(), 1U);
+}
+
+TEST(ExoControllerPty, AHelloThatArrivedCorruptedIsSaidAgainAtOnceWithANewSeq) {
+    RefusingDevice device(exo::NackCode::BadCrc);
+    ExoControllerOptions options;
+    options.autoReconnect = false;
+    ExoController controller(
+        std::make_unique<engine::SerialExoLink>(QString::fromStdString(device.path()), 115200),
+        options);
+    QSignalSpy failed(&controller, &ExoController::connectionFailed);
+    ASSERT_TRUE(controller.start());
+    ASSERT_TRUE(QTest::qWaitFor([&device] { return device.hellos().size() >= 2; }, 250));
+    const auto hellos = device.hellos();
+    EXPECT_NE(hellos[0].first, hellos[1].first);
+    // Far sooner than the 300 ms HELLO timeout.
+    EXPECT_LT(
+        std::chrono::duration_cast<std::chrono::milliseconds>(hellos[1].second - hellos[0].second)
+            .count(),
+        150);
+    // Within the usual number of attempts, and then the connection fails as unanswered.
+    ASSERT_TRUE(failed.wait(kConnectMs));
+    EXPECT_EQ(device.hellos().size(), 4U);
 }
 
 TEST(ExoControllerPty, NormalOperationConnectsMovesAndReportsStatus) {

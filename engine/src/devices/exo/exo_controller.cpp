@@ -607,6 +607,23 @@ void ExoController::onFrame(const exo::Frame& frame) {
                                                        std::to_string(exo::kProtocolVersion) +
                                                        ": " + kUpdateFirmware});
                 dropConnection(QStringLiteral("protocol version mismatch"));
+            } else if (command == Command::Nack && frame.length == exo::kNackSize &&
+                       frame.payload[1] == static_cast<std::uint8_t>(exo::NackCode::BadCrc)) {
+                // The HELLO arrived corrupted: say it again at once (a new seq), within the
+                // same number of attempts as a lost one.
+                if (m_helloAttempts <= m_options.maxRetransmissions) {
+                    ++m_stats.retransmissions;
+                    sendHello();
+                }
+            } else if (command == Command::Nack && frame.length == exo::kNackSize) {
+                // Any other refusal of a HELLO is a host or firmware that does not speak this
+                // protocol as written: say so instead of "no HELLO reply" after the attempts.
+                m_ackTimer.stop();
+                Q_EMIT connectionFailed(
+                    Error{ErrorCode::InvalidInput,
+                          m_link->description().toStdString() + " refused HELLO with " +
+                              exo::nackName(frame.payload[1]) + ": " + kUpdateFirmware});
+                dropConnection(QStringLiteral("HELLO refused"));
             }
             return;
         }

@@ -25,7 +25,7 @@ inline constexpr std::uint16_t kDefaultHeartbeatTimeoutMs = 250;
 /// Longest time step a tick integrates, ms: a late tick moves less, never further.
 inline constexpr std::uint32_t kMaxTickStepMs = 50;
 /// Firmware version reported in HELLO_REPLY: compiled in, never read from EEPROM.
-inline constexpr std::array<std::uint8_t, 3> kFirmwareVersion{{2, 1, 0}};
+inline constexpr std::array<std::uint8_t, 3> kFirmwareVersion{{2, 2, 0}};
 /// A CLEAR_* with the seq of the previous CLEAR_* of the same command, arriving less than this
 /// after it, is a retransmission (docs/exo-protocol.md, "Duplicates and stale clears"), ms.
 inline constexpr std::uint32_t kDuplicateWindowMs = 1000;
