@@ -33,6 +33,12 @@ protected:
         EXPECT_TRUE(admin.has_value()) << admin.error().message();
         return admin.value_or(Therapist{});
     }
+    /// Therapist "tina" ("Tina T.", password "tina's password"), made by `admin`.
+    static Result<Therapist> createTina(AccountService& accounts, const Therapist& admin) {
+        return accounts.createAccount(Actor::fromTherapist(admin), QStringLiteral("tina"),
+                                      QStringLiteral("Tina T."), Role::Therapist,
+                                      QStringLiteral("tina's password"));
+    }
     QDateTime clock = QDateTime(QDate(2026, 12, 1), QTime(8, 0, 0), QTimeZone::utc());
 };
 
@@ -115,9 +121,7 @@ TEST_P(Accounts, RepeatedFailuresLockTheAccountUntilTheLockoutPasses) {
 TEST_P(Accounts, AdministratorUnlocksALockedAccount) {
     auto accounts = service();
     const auto admin = firstAdmin(accounts);
-    auto tina = accounts.createAccount(Actor::fromTherapist(admin), QStringLiteral("tina"),
-                                       QStringLiteral("Tina T."), Role::Therapist,
-                                       QStringLiteral("tina's password"));
+    auto tina = createTina(accounts, admin);
     ASSERT_TRUE(tina.has_value()) << tina.error().message();
     for (int i = 0; i < 3; ++i) {
         (void)accounts.login(QStringLiteral("tina"), QStringLiteral("not her password"));
@@ -133,9 +137,7 @@ TEST_P(Accounts, AdministratorUnlocksALockedAccount) {
 TEST_P(Accounts, AnAdministratorRenamesAnAccountAndTheNameIsAudited) {
     auto accounts = service();
     const auto admin = firstAdmin(accounts);
-    auto tina = accounts.createAccount(Actor::fromTherapist(admin), QStringLiteral("tina"),
-                                       QStringLiteral("Tina T."), Role::Therapist,
-                                       QStringLiteral("tina's password"));
+    auto tina = createTina(accounts, admin);
     ASSERT_TRUE(tina.has_value()) << tina.error().message();
     EXPECT_EQ(accounts.setDisplayName(Actor::fromTherapist(*tina), admin.id, QStringLiteral("X"))
                   .error()

@@ -106,6 +106,8 @@ private Q_SLOTS:
 
 private:
     WorkstationOptions options() const;
+    /// A demo station's options with its data folder in `dir` (its records: dir/demo.sqlite).
+    WorkstationOptions demoOptionsIn(const QTemporaryDir& dir) const;
 
     QTemporaryDir m_dir;
     std::unique_ptr<Workstation> m_station;
@@ -115,6 +117,14 @@ void WorkflowTest::initTestCase() {
     QStandardPaths::setTestModeEnabled(true);
     QSettings().clear();
     QVERIFY(m_dir.isValid());
+}
+
+WorkstationOptions WorkflowTest::demoOptionsIn(const QTemporaryDir& dir) const {
+    WorkstationOptions o = options();
+    o.paths.dataDir = dir.path();
+    o.paths.database = dir.filePath(QStringLiteral("neurohand.sqlite"));
+    o.demo = true;
+    return o;
 }
 
 WorkstationOptions WorkflowTest::options() const {
@@ -656,10 +666,7 @@ void WorkflowTest::aDemoStationShowsItsOwnRecordsAsTheDatabaseInUse() {
     // named the clinic's neurohand.sqlite as the database in use.
     QTemporaryDir demoDir;
     QVERIFY(demoDir.isValid());
-    WorkstationOptions o = options();
-    o.paths.dataDir = demoDir.path();
-    o.paths.database = demoDir.filePath(QStringLiteral("neurohand.sqlite"));
-    o.demo = true;
+    const WorkstationOptions o = demoOptionsIn(demoDir);
     const QVariant before = QCoreApplication::instance()->property("neurohandDatabase");
     const auto restore = qScopeGuard(
         [&before] { QCoreApplication::instance()->setProperty("neurohandDatabase", before); });
@@ -676,10 +683,7 @@ void WorkflowTest::aDemoStationNamesItsTherapistAndPatientInItsLanguage() {
     // records were made in another one (a German station showed "Demo patient (simulated)").
     QTemporaryDir demoDir;
     QVERIFY(demoDir.isValid());
-    WorkstationOptions o = options();
-    o.paths.dataDir = demoDir.path();
-    o.paths.database = demoDir.filePath(QStringLiteral("neurohand.sqlite"));
-    o.demo = true;
+    const WorkstationOptions o = demoOptionsIn(demoDir);
     const QVariant before = QCoreApplication::instance()->property("neurohandDatabase");
     const auto restore = qScopeGuard([this, &before] {
         QCoreApplication::instance()->setProperty("neurohandDatabase", before);

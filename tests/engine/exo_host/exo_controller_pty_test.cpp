@@ -12,10 +12,7 @@
 #include <QTest>
 #include <QThread>
 
-#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <pty.h>
-#include <termios.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -140,22 +137,24 @@ int countReceived(const std::vector<ReceivedFrame>& frames, Command command,
     }));
 }
 
+/// A controller on `path` that reports a failed connection instead of trying again.
+std::unique_ptr<ExoController> controllerWithoutReconnect(const std::string& path) {
+    ExoControllerOptions options;
+    options.autoReconnect = false;
+    return std::make_unique<ExoController>(
+        std::make_unique<engine::SerialExoLink>(QString::fromStdString(path), 115200), options);
+}
+
 /// A device that answers every HELLO with one NACK code (what another firmware, or a corrupted
 /// line, might do), over a real pty; it records the HELLOs' seqs and arrival times.
 class RefusingDevice {
 public:
     explicit RefusingDevice(exo::NackCode code)
         : m_code(code) {
-        char name[128] = {};
-        if (openpty(&m_master, &m_slave, name, nullptr, nullptr) != 0) {
-            throw std::runtime_error("openpty failed");
-        }
-        termios raw{};
-        tcgetattr(m_slave, &raw);
-        cfmakeraw(&raw);
-        tcsetattr(m_slave, TCSANOW, &raw);
-        m_path = name;
-        fcntl(m_master, F_SETFL, fcntl(m_master, F_GETFL) | O_NONBLOCK);
+        const RawPty pty = openRawPty();
+        m_master = pty.master;
+        m_slave = pty.slave;
+        m_path = pty.slavePath;
         m_thread = std::jthread([this](const std::stop_token& stop) { run(stop); });
     }
     ~RefusingDevice() {
@@ -216,11 +215,8 @@ TEST(ExoControllerPty, AHelloRefusedOtherThanForItsVersionFailsTheConnectionNami
     // It had been dropped: four HELLOs 300 ms apart, then "no HELLO reply" for a device that
     // did reply.
     RefusingDevice device(exo::NackCode::BadLength);
-    ExoControllerOptions options;
-    options.autoReconnect = false;
-    ExoController controller(
-        std::make_unique<engine::SerialExoLink>(QString::fromStdString(device.path()), 115200),
-        options);
+    auto controllerPtr = controllerWithoutReconnect(device.path());
+    ExoController& controller = *controllerPtr;
     QSignalSpy failed(&controller, &ExoController::connectionFailed);
     const auto started = std::chrono::steady_clock::now();
     ASSERT_TRUE(controller.start());
@@ -237,11 +233,8 @@ TEST(ExoControllerPty, AHelloRefusedOtherThanForItsVersionFailsTheConnectionNami
 
 TEST(ExoControllerPty, AHelloThatArrivedCorruptedIsSaidAgainAtOnceWithANewSeq) {
     RefusingDevice device(exo::NackCode::BadCrc);
-    ExoControllerOptions options;
-    options.autoReconnect = false;
-    ExoController controller(
-        std::make_unique<engine::SerialExoLink>(QString::fromStdString(device.path()), 115200),
-        options);
+    auto controllerPtr = controllerWithoutReconnect(device.path());
+    ExoController& controller = *controllerPtr;
     QSignalSpy failed(&controller, &ExoController::connectionFailed);
     ASSERT_TRUE(controller.start());
     ASSERT_TRUE(QTest::qWaitFor([&device] { return device.hellos().size() >= 2; }, 250));

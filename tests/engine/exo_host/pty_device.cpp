@@ -14,23 +14,30 @@
 
 namespace neurohand::test {
 
+RawPty openRawPty() {
+    RawPty pty;
+    char name[128] = {};
+    if (openpty(&pty.master, &pty.slave, name, nullptr, nullptr) != 0) {
+        throw std::runtime_error("openpty failed");
+    }
+    termios raw{};
+    tcgetattr(pty.slave, &raw);
+    cfmakeraw(&raw);
+    tcsetattr(pty.slave, TCSANOW, &raw);
+    pty.slavePath = name;
+    fcntl(pty.master, F_SETFL, fcntl(pty.master, F_GETFL) | O_NONBLOCK);
+    return pty;
+}
+
 PtyDevice::PtyDevice(const exo::FirmwareConfig& config, std::uint32_t seed)
     : m_start(std::chrono::steady_clock::now())
     , m_config(config)
     , m_rng(seed) {
     m_core.emplace(m_config, m_storage, exo::BootInfo{exo::ResetCause::PowerOn, seed}, 0);
-    char name[128] = {};
-    if (openpty(&m_master, &m_slave, name, nullptr, nullptr) != 0) {
-        throw std::runtime_error("openpty failed");
-    }
-    termios raw{};
-    tcgetattr(m_slave, &raw);
-    cfmakeraw(&raw);
-    tcsetattr(m_slave, TCSANOW, &raw);
-    // Keep our slave descriptor open so the master never sees a hang-up before the host opens
-    // the port; it is never read.
-    m_slavePath = name;
-    fcntl(m_master, F_SETFL, fcntl(m_master, F_GETFL) | O_NONBLOCK);
+    const RawPty pty = openRawPty();
+    m_master = pty.master;
+    m_slave = pty.slave; // never read: it only keeps the master from a hang-up
+    m_slavePath = pty.slavePath;
     m_thread = std::jthread([this](const std::stop_token& stop) { run(stop); });
 }
 

@@ -23,6 +23,16 @@ namespace neurohand::test {
 
 namespace exo = neurohand::engine::exo;
 
+/// A pseudo-terminal pair in raw mode, its master non-blocking: the device side reads and
+/// writes `master`; the host opens `slavePath`. `slave` stays open so that the master sees no
+/// hang-up before the host opens the port. Throws std::runtime_error when none can be had.
+struct RawPty {
+    int master = -1;
+    int slave = -1;
+    std::string slavePath;
+};
+[[nodiscard]] RawPty openRawPty();
+
 /// Link faults applied by the device thread. All probabilities are per read/write chunk.
 struct LinkFaults {
     double corruptInbound = 0.0;  ///< flip one bit in a chunk from the host
