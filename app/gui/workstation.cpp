@@ -162,6 +162,7 @@ void Workstation::buildPages() {
     m_handBar->setOverlayOf(sessionArea);
     m_handBar->keepClearOf(m_live->header());
     m_handBar->keepClearOf(m_setup->patientLine());
+    m_handBar->keepClearOf(m_setup->exoRow());
     m_window->setPageContent(ui::MainWindow::Page::Session, sessionArea);
     connect(m_window.get(), &ui::MainWindow::stopRequested, this, [this] {
         if (m_session) {

@@ -242,6 +242,18 @@ void WorkflowTest::wholeSessionFromFirstRunToTheReport() {
     // The session runs with the setup as confirmed: its form under the prompt is locked (an
     // audit changed the trials there; the session ran the old number).
     QVERIFY(!child<QSpinBox>(window, "setup.trials")->isEnabled());
+    // It lies below the headset and exoskeleton rows: which hand is switched on stays in view.
+    auto* exoRow = child<QWidget>(window, "setup.exo");
+    auto* prompt = handConfirm->parentWidget();
+    while (prompt != nullptr && prompt->objectName() != QLatin1String("handSafety")) {
+        prompt = prompt->parentWidget();
+    }
+    QVERIFY(prompt != nullptr);
+    QVERIFY2(prompt->mapTo(&window, QPoint(0, 0)).y() >=
+                 exoRow->mapTo(&window, QPoint(0, exoRow->height())).y(),
+             qPrintable(QStringLiteral("prompt at %1, the exoskeleton row ends at %2")
+                            .arg(prompt->mapTo(&window, QPoint(0, 0)).y())
+                            .arg(exoRow->mapTo(&window, QPoint(0, exoRow->height())).y())));
     keepScreenshot(window, QStringLiteral("en_04b_hand_power_on"));
     // The prompt above the locked setup keeps the window on the 600-px screen (it grew to 604
     // with the calibration row shown: an outside audit).

@@ -271,6 +271,10 @@ QWidget* SessionSetupPage::patientLine() const {
     return m_patientLine;
 }
 
+QWidget* SessionSetupPage::exoRow() const {
+    return m_exo;
+}
+
 void SessionSetupPage::setPatient(const db::Patient& patient) {
     if (!m_hasPatient || m_patient.id != patient.id) {
         // Another patient: the ratings are asked again, and the plan is read anew.

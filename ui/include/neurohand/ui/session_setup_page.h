@@ -30,6 +30,9 @@ public:
     /// The page's heading and patient line end at this widget's bottom edge (the hand's
     /// switch-on prompt lies below it: the therapist sees whose session starts).
     [[nodiscard]] QWidget* patientLine() const;
+    /// The exoskeleton's row ends at this widget's bottom edge: the switch-on prompt lies below
+    /// it too, so that the therapist sees which hand and headset are being switched on.
+    [[nodiscard]] QWidget* exoRow() const;
 
     explicit SessionSetupPage(QWidget* parent = nullptr);
 
