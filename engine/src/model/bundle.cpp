@@ -251,6 +251,24 @@ Result<void> syncFolder(const fs::path& dir) {
     return syncPath(dir, true);
 }
 
+/// Removes a folder tree that may have been made read-only (a clinic's administrator protects
+/// the bundle it installed): the owner's write permission is given back to every folder in it
+/// first, without which a user other than root cannot unlink the parts. A tree the user does
+/// not own stays, as before.
+void removeTree(const fs::path& root) {
+    std::error_code ec;
+    if (fs::is_directory(root, ec)) {
+        fs::permissions(root, fs::perms::owner_all, fs::perm_options::add, ec);
+        for (auto it = fs::recursive_directory_iterator(root, ec);
+             !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+            if (it->is_directory(ec)) {
+                fs::permissions(it->path(), fs::perms::owner_all, fs::perm_options::add, ec);
+            }
+        }
+    }
+    fs::remove_all(root, ec);
+}
+
 /// Removes what writes of `absolute` killed part-way left beside it (".<name>.partial-…",
 /// with or without ".old"), when older than an hour: a write under way now is younger.
 void removeStalePartials(const fs::path& absolute) {
@@ -264,7 +282,7 @@ void removeStalePartials(const fs::path& absolute) {
         }
         const auto written = fs::last_write_time(entry.path(), ec);
         if (!ec && now - written > std::chrono::hours(1)) {
-            fs::remove_all(entry.path(), ec);
+            removeTree(entry.path());
         }
     }
 }
@@ -327,7 +345,7 @@ Result<void> writeBundle(const fs::path& target, const BundleParts& parts, bool 
         if (::renameat2(AT_FDCWD, temporary.c_str(), AT_FDCWD, absolute.c_str(), RENAME_EXCHANGE) ==
             0) {
             (void)syncPath(absolute.parent_path(), true);
-            fs::remove_all(temporary, ec);
+            removeTree(temporary); // the old bundle, under the temporary name
             return {};
         }
         const int error = errno;
@@ -354,7 +372,7 @@ Result<void> writeBundle(const fs::path& target, const BundleParts& parts, bool 
                                            message + "); the old bundle was kept");
         }
         (void)syncPath(absolute.parent_path(), true);
-        fs::remove_all(old, ec);
+        removeTree(old);
         return {};
     }
     fs::rename(temporary, absolute, ec);

@@ -275,6 +275,59 @@ bool refuseRenameExchange() {
            ::prctl(PR_SET_SECCOMP, SECCOMP_MODE_FILTER, &program) == 0;
 }
 
+TEST_F(BundleTest, AReadOnlyOldBundleIsReplacedAndRemovedAlsoForAUserOtherThanRoot) {
+    // An administrator made the installed bundle read-only; a calibration replaces it. The old
+    // one, swapped under the temporary name, could not be removed by a user without root: a
+    // ".bundle.partial-*" folder stayed behind. Root ignores permissions, so as root the write
+    // runs in a child that has become "nobody".
+    const fs::path target = m_dir / "installed";
+    auto parts = writeFirstBundle(target);
+    ASSERT_TRUE(parts);
+    for (const auto& entry : fs::recursive_directory_iterator(target)) {
+        fs::permissions(entry.path(),
+                        fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+    }
+    fs::permissions(target, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
+                                fs::perms::group_exec | fs::perms::others_read |
+                                fs::perms::others_exec);
+    parts->info.training["written"] = "second";
+    const auto leftovers = [this] {
+        int n = 0;
+        for (const auto& entry : fs::directory_iterator(m_dir)) {
+            n += entry.path().filename().string().starts_with(".installed.partial-") ? 1 : 0;
+        }
+        return n;
+    };
+    if (::geteuid() == 0) {
+        constexpr uid_t kNobody = 65534;
+        ASSERT_EQ(::chown(m_dir.c_str(), kNobody, kNobody), 0);
+        for (const auto& entry : fs::recursive_directory_iterator(m_dir)) {
+            ASSERT_EQ(::lchown(entry.path().c_str(), kNobody, kNobody), 0) << entry.path();
+        }
+        const pid_t child = ::fork();
+        ASSERT_GE(child, 0);
+        if (child == 0) {
+            if (::setgid(kNobody) != 0 || ::setuid(kNobody) != 0) {
+                ::_exit(3);
+            }
+            const bool written = writeBundle(target, *parts, true).has_value();
+            ::_exit(!written ? 1 : leftovers() != 0 ? 2 : 0);
+        }
+        int status = 0;
+        ASSERT_EQ(::waitpid(child, &status, 0), child);
+        ASSERT_TRUE(WIFEXITED(status));
+        EXPECT_EQ(WEXITSTATUS(status), 0)
+            << "1: the write failed, 2: the old bundle was left behind, 3: no user nobody";
+    } else {
+        ASSERT_TRUE(writeBundle(target, *parts, true));
+        EXPECT_EQ(leftovers(), 0);
+    }
+    EXPECT_EQ(leftovers(), 0);
+    auto replaced = ModelBundle::load(target);
+    ASSERT_TRUE(replaced) << replaced.error().detail;
+    EXPECT_EQ(replaced->info().training.value("written", ""), "second");
+}
+
 TEST_F(BundleTest, WithoutTheExchangeOverwritingStillReplacesTheBundleAndLeavesNothingBehind) {
     const fs::path target = m_dir / "calibrated";
     auto first = writeFirstBundle(target);
