@@ -1070,7 +1070,7 @@
     <message>
         <source>Move %1/%2 · rest %3/%4</source>
         <extracomment>%1 of %2 move cues succeeded (the hand closed), %3 of %4 rest cues (it stayed open)</extracomment>
-        <translation>الحركة %1/%2 · الراحة %3/%4</translation>
+        <translation>الحركة %1/%2، الراحة %3/%4</translation>
     </message>
     <message>
         <source>Last known position</source>
@@ -1734,7 +1734,7 @@
     <message>
         <source>Sessions of %1 · %2</source>
         <extracomment>%1 patient code, %2 patient name</extracomment>
-        <translation>جلسات %1 · %2</translation>
+        <translation>جلسات %1، %2</translation>
     </message>
     <message>
         <source>No patient chosen</source>
@@ -1890,6 +1890,11 @@
     <message>
         <source>Interrupted: STOP, a device fault, or the program closed during the session (not recorded which).</source>
         <translation>منقطعة: زر توقف، أو عطل في جهاز، أو إغلاق البرنامج أثناء الجلسة (لم يُسجَّل أيّها).</translation>
+    </message>
+    <message>
+        <source> · </source>
+        <extracomment>Between the parts of a session&apos;s documentation (Arabic: its comma; &quot;·&quot; beside the Arabic-Indic zero reads as two dots).</extracomment>
+        <translation>، </translation>
     </message>
 </context>
 <context>
@@ -2167,7 +2172,7 @@
     </message>
     <message>
         <source>Patient %1 · %2</source>
-        <translation>المريض %1 · %2</translation>
+        <translation>المريض %1، %2</translation>
     </message>
     <message>
         <source>Session interrupted</source>
@@ -2293,7 +2298,7 @@
     </message>
     <message>
         <source>%1 of %2 · 95 % CI %3–%4 %</source>
-        <translation>%1 من %2 · فاصل ثقة ٩٥ %: %3–%4 %</translation>
+        <translation>%1 من %2، فاصل ثقة ٩٥ %: %3–%4 %</translation>
     </message>
     <message>
         <source>95 % CI %1–%2 %</source>

@@ -1875,6 +1875,11 @@
         <source>Interrupted: STOP, a device fault, or the program closed during the session (not recorded which).</source>
         <translation>Unterbrochen: STOPP, ein Gerätefehler oder das Schließen des Programms während der Sitzung (nicht erfasst, was davon).</translation>
     </message>
+    <message>
+        <source> · </source>
+        <extracomment>Between the parts of a session&apos;s documentation (Arabic: its comma; &quot;·&quot; beside the Arabic-Indic zero reads as two dots).</extracomment>
+        <translation> · </translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::ReportsPage</name>

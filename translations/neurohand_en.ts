@@ -1875,6 +1875,11 @@
         <source>Interrupted: STOP, a device fault, or the program closed during the session (not recorded which).</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source> · </source>
+        <extracomment>Between the parts of a session&apos;s documentation (Arabic: its comma; &quot;·&quot; beside the Arabic-Indic zero reads as two dots).</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>neurohand::ui::ReportsPage</name>

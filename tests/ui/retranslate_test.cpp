@@ -110,7 +110,8 @@ void RetranslateTest::pagesFollowALanguageSwitchAndBack() {
     QTRY_COMPARE(text(live, "session.stop"), QStringLiteral("توقف"));
     QCOMPARE(text(live, "session.pause"), QStringLiteral("إيقاف مؤقت"));
     QCOMPARE(text(live, "session.end"), QStringLiteral("إنهاء الجلسة"));
-    QCOMPARE(text(live, "session.trials"), QStringLiteral("الحركة ١/٢ · الراحة ٢/٢"));
+    // The Arabic comma, not "·": beside "٠" (the Arabic-Indic zero, a dot) it read as two dots.
+    QCOMPARE(text(live, "session.trials"), QStringLiteral("الحركة ١/٢، الراحة ٢/٢"));
     QCOMPARE(text(live, "session.trialProgress"), QStringLiteral("المحاولة ٣ من ١٠"));
     QTRY_COMPARE(text(summary, "summary.heading"), QStringLiteral("ملخص الجلسة"));
     QCOMPARE(text(summary, "summary.newSession"), QStringLiteral("جلسة جديدة"));

@@ -587,7 +587,9 @@ void RecordsPage::showDetails() {
         documentation << tr("%n adverse event(s) (see Clinical)", nullptr,
                             found->summary.adverseEvents);
     }
-    m_detailNotes->setText(documentation.join(QStringLiteral(" · ")));
+    //: Between the parts of a session's documentation (Arabic: its comma; "·" beside the
+    //: Arabic-Indic zero reads as two dots).
+    m_detailNotes->setText(documentation.join(tr(" · ")));
     m_detailNotes->setVisible(!documentation.isEmpty());
 
     m_trialTable->clearContents();
