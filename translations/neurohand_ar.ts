@@ -2522,7 +2522,7 @@
     </message>
     <message>
         <source>Decision time: %1 ms typically, %2 ms or less for 95 % of decisions (limit %3 ms): %4</source>
-        <translation>زمن القرار: %1 مللي ثانية عادةً، و%2 مللي ثانية أو أقل لـ 95 % من القرارات (الحد %3 مللي ثانية): %4</translation>
+        <translation>زمن القرار: %1 مللي ثانية عادةً، و%2 مللي ثانية أو أقل لـ ٩٥ % من القرارات (الحد %3 مللي ثانية): %4</translation>
     </message>
     <message>
         <source>Decision time: could not be measured.</source>
@@ -2530,7 +2530,7 @@
     </message>
     <message>
         <source>Saving a trial: %1 ms typically, %2 ms or less for 95 % of trials (limit %3 ms): %4</source>
-        <translation>حفظ المحاولة: %1 مللي ثانية عادةً، و%2 مللي ثانية أو أقل لـ 95 % من المحاولات (الحد %3 مللي ثانية): %4</translation>
+        <translation>حفظ المحاولة: %1 مللي ثانية عادةً، و%2 مللي ثانية أو أقل لـ ٩٥ % من المحاولات (الحد %3 مللي ثانية): %4</translation>
     </message>
     <message>
         <source>Saving a trial: could not be measured.</source>
@@ -2538,7 +2538,7 @@
     </message>
     <message>
         <source>The hand&apos;s reply: %1 ms typically, %2 ms or less for 95 % of commands (limit %3 ms): %4</source>
-        <translation>استجابة اليد: %1 مللي ثانية عادةً، و%2 مللي ثانية أو أقل لـ 95 % من الأوامر (الحد %3 مللي ثانية): %4</translation>
+        <translation>استجابة اليد: %1 مللي ثانية عادةً، و%2 مللي ثانية أو أقل لـ ٩٥ % من الأوامر (الحد %3 مللي ثانية): %4</translation>
     </message>
     <message>
         <source>The hand&apos;s reply: not tested, no hand is connected to this station.</source>
