@@ -818,10 +818,6 @@
         <translation>حلقة متقطعة: غير مستخدم</translation>
     </message>
     <message>
-        <source>Start although model electrodes have poor contact? The reason is stored with the session.</source>
-        <translation>هل تريد البدء رغم ضعف تلامس أقطاب النموذج؟ يُحفظ السبب مع الجلسة.</translation>
-    </message>
-    <message>
         <source>Reason (required)</source>
         <translation>السبب (مطلوب)</translation>
     </message>
@@ -892,6 +888,10 @@
     <message>
         <source>Only the reference needs attention:</source>
         <translation>المرجع وحده يحتاج إلى عناية:</translation>
+    </message>
+    <message>
+        <source>Start with poor contact on %1? The reason is stored with the session.</source>
+        <translation>هل تريد البدء رغم ضعف التلامس في %1؟ يُحفظ السبب مع الجلسة.</translation>
     </message>
 </context>
 <context>

@@ -810,10 +810,6 @@
         <translation>Gestrichelter Ring: nicht genutzt</translation>
     </message>
     <message>
-        <source>Start although model electrodes have poor contact? The reason is stored with the session.</source>
-        <translation>Trotz schlechten Kontakts der Modellelektroden starten? Der Grund wird mit der Sitzung gespeichert.</translation>
-    </message>
-    <message>
         <source>Reason (required)</source>
         <translation>Grund (erforderlich)</translation>
     </message>
@@ -884,6 +880,10 @@
     <message>
         <source>Only the reference needs attention:</source>
         <translation>Nur die Referenz braucht Aufmerksamkeit:</translation>
+    </message>
+    <message>
+        <source>Start with poor contact on %1? The reason is stored with the session.</source>
+        <translation>Mit schlechtem Kontakt an %1 starten? Der Grund wird mit der Sitzung gespeichert.</translation>
     </message>
 </context>
 <context>

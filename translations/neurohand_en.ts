@@ -810,10 +810,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Start although model electrodes have poor contact? The reason is stored with the session.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Reason (required)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -883,6 +879,10 @@
     </message>
     <message>
         <source>Only the reference needs attention:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start with poor contact on %1? The reason is stored with the session.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

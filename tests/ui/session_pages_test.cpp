@@ -334,6 +334,20 @@ void SessionPagesTest::electrodeCheckOverrideWithReasonReportsTheBadElectrodes()
     page.setContactQuality(
         kEpoc, allGoodExcept({{"O2", ContactQuality::None}, {"F3", ContactQuality::Bad}}));
     QTest::mouseClick(child<QPushButton>(page, "electrodes.override"), Qt::LeftButton);
+    // The question names what is accepted, also while the contact changes under it (in the
+    // station's locale's list form, as the program sets it).
+    const QLocale before;
+    QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedKingdom));
+    const auto restoreLocale = qScopeGuard([&before] { QLocale::setDefault(before); });
+    page.setContactQuality({"F3"}, {ContactQuality::Bad});
+    QCOMPARE(labelText(page, "electrodes.overridePrompt"),
+             QStringLiteral(
+                 "Start with poor contact on F3 and O2? The reason is stored with the session."));
+    page.setContactQuality({"P8"}, {ContactQuality::Bad});
+    QCOMPARE(labelText(page, "electrodes.overridePrompt"),
+             QStringLiteral("Start with poor contact on F3, O2 and P8? The reason is stored with "
+                            "the session."));
+    page.setContactQuality({"P8"}, {ContactQuality::Good});
     auto* reason = child<QLineEdit>(page, "electrodes.reason");
     auto* confirm = child<QPushButton>(page, "electrodes.overrideConfirm");
     QVERIFY(reason && confirm);

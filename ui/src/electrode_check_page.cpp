@@ -292,9 +292,6 @@ void ElectrodeCheckPage::retranslate() {
     m_legend[3]->setText(tr("No contact"));
     m_legendModel->setText(tr("Thick ring: used by the model"));
     m_legendUnused->setText(tr("Dashed ring: not used"));
-    m_prompt->setText(
-        tr("Start although model electrodes have poor contact? The reason is stored with the "
-           "session."));
     m_reason->setPlaceholderText(tr("Reason (required)"));
     m_reasonError->setText(tr("Enter a reason to start anyway."));
     m_cancel->setText(tr("Cancel"));
@@ -311,6 +308,7 @@ void ElectrodeCheckPage::retranslate() {
 
 int ElectrodeCheckPage::showProblems() {
     m_problems->clear();
+    QStringList poor; // every sensor listed, for the override's question
     // The reference first: with CMS or DRL off the skin, no electrode can read well.
     bool referenceReported = false;
     ContactQuality worstReference = ContactQuality::Good;
@@ -334,6 +332,7 @@ int ElectrodeCheckPage::showProblems() {
         }
         auto* item = new QListWidgetItem(text, m_problems);
         item->setForeground(HeadMapWidget::colourFor(it->second).darker(130));
+        poor << name;
     }
     if (!referenceReported) {
         m_reference->setText(tr("Reference (CMS/DRL): not reported by this headset. Check that "
@@ -366,7 +365,12 @@ int ElectrodeCheckPage::showProblems() {
         }
         auto* item = new QListWidgetItem(text, m_problems);
         item->setForeground(HeadMapWidget::colourFor(q).darker(130));
+        poor << name;
     }
+    // The question names what the therapist accepts: with the panel open the list above it has
+    // little room (in German it showed one and a half of three electrodes).
+    m_prompt->setText(tr("Start with poor contact on %1? The reason is stored with the session.")
+                          .arg(QLocale().createSeparatedList(poor)));
     const int bad = m_problems->count();
     const int badModel = bad - badReference;
     if (bad == 0) {
