@@ -399,8 +399,10 @@ private:
             return;
         }
         m_readiness = hand.readiness;
-        if (hand.readiness != HandReadiness::Disconnected) {
+        if (hand.readiness != HandReadiness::Disconnected && !m_handSeen) {
             m_handSeen = true;
+            // The operator's confirmations speak for the hand as it was found at connect.
+            m_latchedAtConnect = hand.readiness == HandReadiness::Latched;
         }
         if (hand.readiness == HandReadiness::Ready) {
             m_wasReady = true;
@@ -409,13 +411,16 @@ private:
             // Latched while the session ran (watchdog, e-stop button, stall, brown-out): the
             // hand may have stopped anywhere, so --clear-estop-confirmed, which speaks for the
             // hand as found at connect, does not cover it. Nobody here can check the hand.
-            const bool relaxedOnly = (hand.faults & exo::kUnpoweringFaults) == 0;
+            const bool frozen = (hand.faults & (exo::kFaultEStop | exo::kFaultBrownOut)) != 0;
+            const bool stalled = (hand.faults & exo::kFaultStall) != 0;
             line(QStringLiteral("exoskeleton latched a fault during the session (%1); %2; the "
                                 "latch stays until a therapist checks the hand")
                      .arg(faultList(hand.faults),
-                          relaxedOnly
-                              ? QStringLiteral("the hand relaxed to open, still powered")
-                              : QStringLiteral("the hand stopped where it was, unpowered")));
+                          frozen ? QStringLiteral("the hand stopped where it was, unpowered")
+                          : stalled
+                              ? QStringLiteral("the finger that could not follow is unpowered, "
+                                               "the others relaxed to open")
+                              : QStringLiteral("the hand relaxed to open, still powered")));
             m_exitCode = kExitFailure;
             m_thread->session()->end(
                 QStringLiteral("latched fault during the session: %1").arg(faultList(hand.faults)),
@@ -435,7 +440,17 @@ private:
                 line(QStringLiteral("hand unpowered: powering the simulated hand on at the open "
                                     "angle"));
                 m_thread->session()->confirmHandOpen();
+            } else if (m_powerOnUsed) {
+                // Powered once on the operator's word, and unpowered again before the therapy
+                // (a restart, a supply that came and went): the fingers may have moved since.
+                line(QStringLiteral("the hand lost power again before the therapy; it stays "
+                                    "unpowered until a therapist checks it"));
+                m_exitCode = kExitFailure;
+                m_thread->session()->end(
+                    QStringLiteral("the hand lost power again before the therapy"),
+                    SessionEnd::Fault);
             } else if (m_options.handOpenConfirmed || m_options.clearEstopConfirmed) {
+                m_powerOnUsed = true;
                 line(QStringLiteral("hand unpowered: powering on at the open angle, as the "
                                     "operator confirmed that the hand is open and relaxed"));
                 m_thread->session()->confirmHandOpen();
@@ -450,13 +465,23 @@ private:
                     SessionEnd::Fault);
             }
         } else if (hand.readiness == HandReadiness::Latched) {
-            if (m_options.clearEstopConfirmed && !m_clearUsed) {
+            if (m_options.clearEstopConfirmed && !m_clearUsed && m_latchedAtConnect) {
                 m_clearUsed = true;
                 line(QStringLiteral("exoskeleton reports a latched fault (%1): clearing it, as "
                                     "--clear-estop-confirmed says the hand is open and relaxed")
                          .arg(faultList(hand.faults)));
                 m_thread->session()->clearLatchedFaults(
                     QStringLiteral("neurohand-cli demo --clear-estop-confirmed"));
+            } else if (!m_latchedAtConnect || m_clearUsed) {
+                // Latched after it connected (its e-stop button, a fault while it was switched
+                // on): --clear-estop-confirmed spoke for the hand found at connect, not for this.
+                line(QStringLiteral("exoskeleton latched a fault after it connected (%1); the "
+                                    "latch stays until a therapist checks the hand")
+                         .arg(faultList(hand.faults)));
+                m_exitCode = kExitFailure;
+                m_thread->session()->end(
+                    QStringLiteral("latched fault after connect: %1").arg(faultList(hand.faults)),
+                    SessionEnd::Fault);
             } else {
                 line(QStringLiteral("exoskeleton reports a latched fault (%1); check that the "
                                     "hand is open and relaxed and run again with "
@@ -479,7 +504,16 @@ private:
         // A release the hand refused (its button still pressed), or a command it refused
         // before the therapy (a power-on with a finger away from the open angle), needs a
         // person at the hand.
-        if ((n.paused || n.kind == NoticeKind::HeadsetLost ||
+        // A restart of a real hand's controller, whenever it comes: its servos are off and the
+        // fingers may have moved; only a therapist may switch it on again (docs/exo-protocol.md).
+        const bool realHandRestarted =
+            n.kind == NoticeKind::HandRestarted && m_options.exo != QLatin1String("simulated");
+        if (realHandRestarted) {
+            line(QStringLiteral("the hand controller restarted (%1); it stays unpowered until "
+                                "a therapist checks the hand")
+                     .arg(n.detail));
+        }
+        if ((n.paused || realHandRestarted || n.kind == NoticeKind::HeadsetLost ||
              n.kind == NoticeKind::HandClearRefused || n.kind == NoticeKind::HandCommandRefused) &&
             m_thread && !m_thread->session()->hasEnded()) {
             if (n.kind == NoticeKind::HandCommandRefused && !n.paused) {
@@ -691,7 +725,9 @@ private:
     std::unique_ptr<TherapySessionThread> m_thread;
     HandReadiness m_readiness = HandReadiness::Disconnected;
     bool m_clearUsed = false;
-    bool m_wasReady = false; ///< the hand was ready once: a later latch is not "at connect"
+    bool m_wasReady = false;         ///< the hand was ready once: a later latch is not "at connect"
+    bool m_latchedAtConnect = false; ///< the first state the hand reported was a latch
+    bool m_powerOnUsed = false;      ///< --hand-open-confirmed was used for its one power-on
     bool m_interruptSeen = false;
     bool m_handSeen = false;      ///< the hand answered once (any readiness but disconnected)
     bool m_connectGaveUp = false; ///< kHandConnectWaitMs passed without the hand

@@ -637,14 +637,25 @@ void TherapySession::onExoFaults(std::uint16_t previous, std::uint16_t current) 
         const bool ownStop =
             m_stopRequested.load() && (fresh & exo::kBlockingFaults & ~exo::kFaultEStop) == 0;
         if ((fresh & exo::kBlockingFaults) != 0 && !ownStop && !m_ended) {
-            // A watchdog trip relaxes the hand to open, still powered; the others stop it where
-            // it is, unpowered (docs/exo-protocol.md, fault bits).
-            const bool relaxed = (fresh & exo::kUnpoweringFaults) == 0;
+            // A watchdog trip relaxes the hand to open, still powered; an e-stop or brown-out
+            // stops it where it is, unpowered; a stall unpowers the finger that could not
+            // follow and stops the others' flexion (docs/exo-protocol.md, fault bits).
+            const bool frozen = (fresh & (exo::kFaultEStop | exo::kFaultBrownOut)) != 0;
+            const bool stalled = (fresh & exo::kFaultStall) != 0;
+            if (stalled && !frozen && m_exo) {
+                // The host's answer to a stall: SET_MODE idle, which the device takes under the
+                // latch, relaxes the powered fingers to open. Targets would be refused, so the
+                // pause's "open" cannot do it (it would have stayed flexed until the timeout).
+                exoCall([](ExoController& c) { return c.setMode(exo::DeviceMode::Idle); },
+                        QStringLiteral("relax after stall"));
+            }
             raise(NoticeKind::HandFault,
                   QStringLiteral("the hand reports %1; %2 and waits for the therapist")
                       .arg(faultNames(fresh),
-                           relaxed ? QStringLiteral("it relaxed to open")
-                                   : QStringLiteral("it stopped where it was, unpowered")),
+                           frozen    ? QStringLiteral("it stopped where it was, unpowered")
+                           : stalled ? QStringLiteral("the finger that could not follow is "
+                                                      "unpowered, the others are relaxed to open")
+                                     : QStringLiteral("it relaxed to open")),
                   current, true);
         }
     }

@@ -99,6 +99,13 @@ void PtyDevice::moveFingerByHand(std::size_t finger, std::uint16_t angleDeci) {
     }
 }
 
+void PtyDevice::blockFinger(std::size_t finger, bool blocked) {
+    std::lock_guard lock(m_mutex);
+    if (finger < exo::kFingerCount) {
+        m_blocked[finger] = blocked;
+    }
+}
+
 std::uint16_t PtyDevice::handAngleDeci(std::size_t finger) {
     std::lock_guard lock(m_mutex);
     return m_handDeci.at(finger);
@@ -120,6 +127,8 @@ void PtyDevice::deliverToCore(const std::uint8_t* data, std::size_t size, std::u
     m_inboundLog.parse(data, size, [&](exo::ParseStatus s, const exo::Frame& f) {
         if (s == exo::ParseStatus::Frame) {
             m_received.push_back({static_cast<exo::Command>(f.command), f.seq, at});
+            m_powerOnSeen =
+                m_powerOnSeen || f.command == static_cast<std::uint8_t>(exo::Command::PowerOn);
         }
     });
     if (m_faults.refuseSetTargets) {
@@ -171,7 +180,9 @@ void PtyDevice::followServos() {
                     std::abs(static_cast<int>(out) - static_cast<int>(m_handDeci[i])));
                 m_maxJumpDeci = std::max(m_maxJumpDeci, jump);
             }
-            m_handDeci[i] = out;
+            if (!m_blocked[i]) {
+                m_handDeci[i] = out;
+            }
         }
         m_wasPowered[i] = powered;
     }
@@ -269,6 +280,20 @@ void PtyDevice::run(const std::stop_token& stop) {
                     out[m_rng() % out.size()] ^= static_cast<std::uint8_t>(1U << (m_rng() % 8));
                 }
                 writeToHost(std::move(out));
+            }
+        }
+        // After its answer went out (above): the e-stop button, or a reset.
+        if (m_powerOnSeen && !m_afterPowerOnDone &&
+            m_faults.afterFirstPowerOn != LinkFaults::AfterFirstPowerOn::Nothing) {
+            m_afterPowerOnDone = true;
+            if (m_faults.afterFirstPowerOn == LinkFaults::AfterFirstPowerOn::PressEStop) {
+                m_core->emergencyStop();
+            } else {
+                m_core.emplace(
+                    m_config, m_storage,
+                    exo::BootInfo{exo::ResetCause::Software, static_cast<std::uint32_t>(m_rng())},
+                    now);
+                m_wasPowered.fill(false);
             }
         }
     }

@@ -43,6 +43,10 @@ struct LinkFaults {
     /// The device answers every SET_TARGETS with NACK FAULTED instead of moving (a board that
     /// refuses motion); everything else reaches the firmware.
     bool refuseSetTargets = false;
+    /// What happens once, right after the device answered its first POWER_ON: nothing, the
+    /// board's e-stop button pressed, or the controller resetting (a new boot, unpowered).
+    enum class AfterFirstPowerOn { Nothing, PressEStop, Reset };
+    AfterFirstPowerOn afterFirstPowerOn = AfterFirstPowerOn::Nothing;
 };
 
 /// One control tick as seen by the device.
@@ -80,6 +84,9 @@ public:
     void simulateReset(exo::ResetCause cause);
     /// The patient or therapist moves an unpowered finger (ignored while powered).
     void moveFingerByHand(std::size_t finger, std::uint16_t angleDeci);
+    /// The finger is held where it is (the patient's hand, a catch): it no longer follows its
+    /// servo, so a feedback finger's reading stays behind its output (a stall).
+    void blockFinger(std::size_t finger, bool blocked);
     /// Where the finger physically is (a powered servo takes it along), 0.1°.
     [[nodiscard]] std::uint16_t handAngleDeci(std::size_t finger);
     /// Largest |servo output − finger position| at a power-on so far, 0.1°.
@@ -113,11 +120,14 @@ private:
     LinkFaults m_faults;
     std::mt19937 m_rng;
     std::vector<TickRecord> m_history;
+    bool m_powerOnSeen = false; ///< a POWER_ON reached the core (afterFirstPowerOn)
+    bool m_afterPowerOnDone = false;
     exo::FrameParser m_inboundLog;
     exo::FrameParser m_refuseFilter; ///< splits frames while refuseSetTargets is on
     std::vector<ReceivedFrame> m_received;
     std::array<std::uint16_t, exo::kFingerCount> m_handDeci{};
     std::array<bool, exo::kFingerCount> m_wasPowered{};
+    std::array<bool, exo::kFingerCount> m_blocked{};
     std::uint16_t m_maxJumpDeci = 0;
     std::vector<std::uint8_t> m_pendingGarbageIn;
     bool m_masterClosed = false;

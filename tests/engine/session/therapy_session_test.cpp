@@ -637,6 +637,41 @@ TEST(TherapySession, TheHandsOwnStopButtonMidTherapyIsAnnouncedAndPauses) {
     rig.endAndWait();
 }
 
+TEST(TherapySession, AStalledFingerPausesAndTheOthersAreRelaxedToOpen) {
+    // Finger 1 has position feedback and is held (the patient's hand, a catch) while a passive
+    // trial closes the hand. The device unpowers that finger and stops the others; the session
+    // must send them open: its pause's "open" targets are refused under the latch, and they
+    // had stayed flexed until the pause timed out (an outside audit).
+    exo::FirmwareConfig hand;
+    hand.feedbackMask = 1U << 1;
+    Rig rig(TherapyMode::Passive, false, hand);
+    rig.plan.trials = 20;
+    rig.start();
+    rig.reachTherapy();
+    ASSERT_TRUE(waitUntil([&] { return rig.device.status().anglesDeci[0] > 100; }, 15000));
+    rig.device.blockFinger(1, true);
+    ASSERT_TRUE(waitUntil([&] { return rig.hasNotice(NoticeKind::HandFault); }, 5000));
+    EXPECT_TRUE(rig.paused.load());
+    EXPECT_NE(rig.device.status().faults & exo::kFaultStall, 0);
+    ASSERT_TRUE(waitUntil(
+        [&] {
+            const auto s = rig.device.status();
+            return s.anglesDeci[0] == 0 && s.anglesDeci[2] == 0 && s.anglesDeci[3] == 0 &&
+                   s.anglesDeci[4] == 0;
+        },
+        5000))
+        << "finger 0 at " << rig.device.status().anglesDeci[0] << " (0.1 deg)";
+    const auto s = rig.device.status();
+    EXPECT_EQ(s.mode, exo::DeviceMode::Idle);
+    EXPECT_EQ(s.powerMask, 0x1F & ~(1U << 1)); // nothing was switched on or off by the host
+    const auto frames = rig.device.received();
+    EXPECT_TRUE(std::none_of(frames.begin(), frames.end(), [](const ReceivedFrame& f) {
+        return f.command == exo::Command::ClearFaults;
+    }));
+    rig.endAndWait();
+}
+
+/// Scheduling policy and priority of this process's thread named `name` (-1 when none).///
 /// Scheduling policy and priority of this process's thread named `name` (-1 when none).
 std::pair<int, int> schedulingOfThread(const std::string& name) {
     QDir tasks(QStringLiteral("/proc/self/task"));
@@ -1486,6 +1521,45 @@ TEST(TherapySessionCli, DemoEndsWhenTheHandRefusesToPowerOnInsteadOfWaiting) {
     EXPECT_TRUE(run.out.contains(QStringLiteral("the hand refused a command")))
         << run.out.toStdString();
     EXPECT_EQ(count(device.received(), exo::Command::PowerOn), 1);
+    EXPECT_EQ(count(device.received(), exo::Command::SetTargets), 0);
+    EXPECT_EQ(device.status().powerMask, 0);
+}
+
+TEST(TherapySessionCli, DemoDoesNotClearAnEStopPressedAfterTheHandConnected) {
+    // --clear-estop-confirmed speaks for the hand as found at connect. The hand's own button,
+    // pressed between its power-on and the therapy, is not that: the demo had cleared it and
+    // powered the hand again (an outside audit).
+    PtyDevice device;
+    LinkFaults faults;
+    faults.afterFirstPowerOn = LinkFaults::AfterFirstPowerOn::PressEStop;
+    device.setFaults(faults);
+    const auto run = runDemo(device,
+                             {QStringLiteral("--trials"), QStringLiteral("2"),
+                              QStringLiteral("--hand-open-confirmed"),
+                              QStringLiteral("--clear-estop-confirmed")},
+                             30000);
+    EXPECT_EQ(run.exitCode, 1) << run.out.toStdString();
+    EXPECT_TRUE(run.out.contains(QStringLiteral("latched a fault after it connected")))
+        << run.out.toStdString();
+    EXPECT_EQ(count(device.received(), exo::Command::ClearEStop), 0);
+    EXPECT_EQ(count(device.received(), exo::Command::PowerOn), 1);
+    EXPECT_EQ(count(device.received(), exo::Command::SetTargets), 0);
+    EXPECT_NE(device.status().faults & exo::kFaultEStop, 0);
+}
+
+TEST(TherapySessionCli, DemoDoesNotPowerAHandWhoseControllerRestartedBeforeTheTherapy) {
+    // --hand-open-confirmed covers one power-on of the hand found at connect; after a restart
+    // the fingers may have moved. The demo had powered it a second time (an outside audit).
+    PtyDevice device;
+    LinkFaults faults;
+    faults.afterFirstPowerOn = LinkFaults::AfterFirstPowerOn::Reset;
+    device.setFaults(faults);
+    const auto run = runDemo(
+        device,
+        {QStringLiteral("--trials"), QStringLiteral("2"), QStringLiteral("--hand-open-confirmed")},
+        30000);
+    EXPECT_EQ(run.exitCode, 1) << run.out.toStdString();
+    EXPECT_EQ(count(device.received(), exo::Command::PowerOn), 1) << run.out.toStdString();
     EXPECT_EQ(count(device.received(), exo::Command::SetTargets), 0);
     EXPECT_EQ(device.status().powerMask, 0);
 }
