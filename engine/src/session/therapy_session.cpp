@@ -706,18 +706,27 @@ void TherapySession::onExoCommandFailed(exo::Command command, const Error& error
         return;
     }
     const QString what = QString::fromStdString(error.message());
+    // What the records call it: the device said no ("refused"), never answered ("unanswered":
+    // it may have carried it out, its replies lost), or the controller restarted under it
+    // ("cancelled": the restart is reported and pauses on its own).
+    const QString event = error.code == ErrorCode::Cancelled       ? QStringLiteral("cancelled")
+                          : error.code == ErrorCode::DeviceTimeout ? QStringLiteral("unanswered")
+                                                                   : QStringLiteral("refused");
     if (command == exo::Command::SetTargets && !m_sentTargets.empty()) {
         const QString kind = m_sentTargets.front().second;
         m_sentTargets.erase(m_sentTargets.begin());
-        recordExo(QStringLiteral("refused"), QStringLiteral("%1: %2").arg(kind, what));
+        recordExo(event, QStringLiteral("%1: %2").arg(kind, what));
     } else {
-        recordExo(QStringLiteral("refused"), what);
+        recordExo(event, what);
     }
     if (command == exo::Command::PowerOn) {
         m_powerOnPending = false;
     }
     if (command == exo::Command::SetMode) {
         m_modePending = false;
+    }
+    if (error.code == ErrorCode::Cancelled) {
+        return;
     }
     if (command == exo::Command::EStop) {
         return; // the session is ending; the device's own e-stop path stays

@@ -124,7 +124,13 @@ std::vector<ReceivedFrame> PtyDevice::received() {
 void PtyDevice::deliverToCore(const std::uint8_t* data, std::size_t size, std::uint32_t now) {
     // Called with m_mutex held.
     const auto at = std::chrono::steady_clock::now();
+    bool resetFirst = false;
     m_inboundLog.parse(data, size, [&](exo::ParseStatus s, const exo::Frame& f) {
+        if (s == exo::ParseStatus::Frame && m_faults.resetBeforeNextSetTargets &&
+            f.command == static_cast<std::uint8_t>(exo::Command::SetTargets)) {
+            m_faults.resetBeforeNextSetTargets = false;
+            resetFirst = true;
+        }
         if (s == exo::ParseStatus::Frame) {
             m_received.push_back({static_cast<exo::Command>(f.command), f.seq, at});
             m_powerOnSeen =
@@ -154,6 +160,12 @@ void PtyDevice::deliverToCore(const std::uint8_t* data, std::size_t size, std::u
         });
         followServos();
         return;
+    }
+    if (resetFirst) {
+        m_core.emplace(m_config, m_storage,
+                       exo::BootInfo{exo::ResetCause::Panic, static_cast<std::uint32_t>(m_rng())},
+                       now);
+        m_wasPowered.fill(false);
     }
     m_core->receive(data, size, now);
     followServos();

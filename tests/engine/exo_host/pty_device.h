@@ -47,6 +47,9 @@ struct LinkFaults {
     /// board's e-stop button pressed, or the controller resetting (a new boot, unpowered).
     enum class AfterFirstPowerOn { Nothing, PressEStop, Reset };
     AfterFirstPowerOn afterFirstPowerOn = AfterFirstPowerOn::Nothing;
+    /// The controller resets just before the next SET_TARGETS reaches it (once): the host
+    /// first learns of the restart from that command's NACK HELLO_REQUIRED.
+    bool resetBeforeNextSetTargets = false;
 };
 
 /// One control tick as seen by the device.

@@ -1002,6 +1002,32 @@ TEST(TherapySession, AControllerResetMidSessionIsARestartThatPausesUntilTheHandI
     EXPECT_NE(std::find(kinds.begin(), kinds.end(), QStringLiteral("restart")), kinds.end());
 }
 
+TEST(TherapySession, ARestartFirstSeenByACommandsRefusalIsRecordedAsARestartNotARefusal) {
+    // The controller resets just before a SET_TARGETS: the host learns of it from that
+    // command's NACK HELLO_REQUIRED. The records had held "refused" and a pause for a refused
+    // command, and no restart at all (an outside audit).
+    Rig rig(TherapyMode::Passive);
+    rig.plan.trials = 20;
+    rig.start();
+    rig.reachTherapy();
+    ASSERT_TRUE(waitUntil([&] { return rig.device.handAngleDeci(0) >= 100; }, 15000));
+    LinkFaults reset;
+    reset.resetBeforeNextSetTargets = true;
+    rig.device.setFaults(reset);
+    ASSERT_TRUE(waitUntil([&] { return rig.hasNotice(NoticeKind::HandRestarted); }, 10000));
+    ASSERT_TRUE(waitUntil([&] { return rig.paused.load(); }, 5000));
+    EXPECT_FALSE(rig.hasNotice(NoticeKind::HandCommandRefused));
+    rig.endAndWait();
+    const auto kinds = rig.exoEventKinds();
+    EXPECT_NE(std::find(kinds.begin(), kinds.end(), QStringLiteral("restart")), kinds.end());
+    EXPECT_NE(std::find(kinds.begin(), kinds.end(), QStringLiteral("cancelled")), kinds.end());
+    EXPECT_EQ(std::find(kinds.begin(), kinds.end(), QStringLiteral("refused")), kinds.end());
+    const auto causes = rig.column(
+        QStringLiteral("SELECT detail FROM exo_events WHERE kind = 'pause' ORDER BY id"));
+    ASSERT_FALSE(causes.empty());
+    EXPECT_EQ(causes.front().toString(), QStringLiteral("hand-restart"));
+}
+
 TEST(TherapySession, AfterAResetAHandThatMeasuresItsFingersIsDrawnWhereTheyAre) {
     // With position feedback the device reports the measured angles after a boot: the picture
     // shows them as they are, not as last known.

@@ -156,7 +156,12 @@ void ExoController::stop() {
     m_parser.reset();
     m_state = State::Stopped;
     m_handshakeDone = false;
-    m_restartPending = false;
+    if (m_restartPending) {
+        // Seen (NACK HELLO_REQUIRED) but its HELLO reply, which names the cause, never came:
+        // reported anyway, or the records would hold only the cancelled commands.
+        m_restartPending = false;
+        Q_EMIT deviceRestarted(restartReason(std::nullopt));
+    }
     if (wasActive) {
         Q_EMIT disconnected(QStringLiteral("stopped by the host"));
     }
@@ -574,7 +579,9 @@ void ExoController::failAllCommands(const Error& error) {
 
 void ExoController::onDeviceRestart(std::optional<exo::ResetCause> cause) {
     qCWarning(lcExo) << "exoskeleton restarted; handshaking again";
-    failAllCommands(Error{ErrorCode::Safety, "cancelled: the hand controller restarted"});
+    // Cancelled, not refused: the restart itself is what to report (with its cause from the
+    // HELLO reply, or at once when known).
+    failAllCommands(Error{ErrorCode::Cancelled, "cancelled: the hand controller restarted"});
     if (cause) {
         Q_EMIT deviceRestarted(restartReason(cause));
     } else {
