@@ -575,10 +575,9 @@ void TherapySession::onExoStatus(const exo::DeviceStatus& status) {
             m_clearPendingUntilNs = 0;
             m_powerOnPending = true;
             readiness = HandReadiness::PoweringOn;
+            m_powerOnDetail = QStringLiteral("open angle, after the operator cleared the latch");
             exoCall([](ExoController& c) { return c.powerOnOpen(); }, QStringLiteral("power-on"),
                     [this] { m_powerOnPending = false; });
-            recordExo(QStringLiteral("power-on"),
-                      QStringLiteral("open angle, after the operator cleared the latch"));
         }
     } else if (status.mode != deviceMode()) {
         m_clearPendingUntilNs = 0; // powered: nothing left for the clear's confirmation to cover
@@ -741,6 +740,9 @@ void TherapySession::onExoCommandFailed(exo::Command command, const Error& error
 void TherapySession::onExoAcknowledged(exo::Command command) {
     if (command == exo::Command::PowerOn) {
         m_powerOnPending = false;
+        // A hand event is what the device did: recorded on its acknowledgement, not on the
+        // request (a refused or cancelled one is recorded as such instead).
+        recordExo(QStringLiteral("power-on"), m_powerOnDetail);
     } else if (command == exo::Command::SetMode) {
         m_modePending = false;
     } else if (command == exo::Command::ClearEStop || command == exo::Command::ClearFaults) {
@@ -778,7 +780,7 @@ void TherapySession::doConfirmHandOpen() {
             [this] { m_powerOnPending = false; });
     m_powerOnPending = true;
     setReadiness(HandReadiness::PoweringOn);
-    recordExo(QStringLiteral("power-on"), QStringLiteral("open angle, confirmed by the therapist"));
+    m_powerOnDetail = QStringLiteral("open angle, the hand confirmed open and relaxed");
     // The therapist's confirmation; the device's answer is the hand event ("power-on" with
     // the status that follows, or "refused").
     record(QStringLiteral("audit: hand power-on"), [](RecordingSink& sink) {

@@ -1000,6 +1000,27 @@ TEST(TherapySession, AControllerResetMidSessionIsARestartThatPausesUntilTheHandI
     rig.endAndWait();
     const auto kinds = rig.exoEventKinds();
     EXPECT_NE(std::find(kinds.begin(), kinds.end(), QStringLiteral("restart")), kinds.end());
+    // Both power-ons, each recorded when the device acknowledged it.
+    EXPECT_EQ(std::count(kinds.begin(), kinds.end(), QStringLiteral("power-on")), 2);
+}
+
+TEST(TherapySession, APowerOnTheHandRefusedIsNotRecordedAsAPowerOn) {
+    // A hand with position feedback whose finger was moved by hand refuses the power-on at the
+    // open angle (POSITION_MISMATCH). The records had said "power-on" at the request.
+    exo::FirmwareConfig feedback;
+    feedback.feedbackMask = 0x1F;
+    Rig rig(TherapyMode::Active, true, feedback);
+    rig.device.moveFingerByHand(1, 500);
+    TherapySession* s = rig.start();
+    ASSERT_TRUE(waitUntil(
+        [&] { return rig.readiness.load() == static_cast<int>(HandReadiness::Unpowered); }, 5000));
+    s->confirmHandOpen();
+    ASSERT_TRUE(waitUntil([&] { return rig.hasNotice(NoticeKind::HandCommandRefused); }, 5000));
+    rig.endAndWait();
+    const auto kinds = rig.exoEventKinds();
+    EXPECT_EQ(std::count(kinds.begin(), kinds.end(), QStringLiteral("power-on")), 0);
+    EXPECT_EQ(std::count(kinds.begin(), kinds.end(), QStringLiteral("refused")), 1);
+    EXPECT_EQ(rig.device.status().powerMask, 0);
 }
 
 TEST(TherapySession, ARestartFirstSeenByACommandsRefusalIsRecordedAsARestartNotARefusal) {

@@ -438,6 +438,8 @@ private:
     HandState m_hand;
     bool m_connectedOnce = false;
     bool m_powerOnPending = false;
+    /// What the hand event "power-on" will say once the device acknowledged the POWER_ON.
+    QString m_powerOnDetail;
     bool m_modePending = false;
     bool m_stopPressed = false;
     /// Set by emergencyStop() on the caller's thread before the ESTOP frame is written: the
