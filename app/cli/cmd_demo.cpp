@@ -195,8 +195,7 @@ public:
                 [this](std::shared_ptr<const calibration::ErdReport> r) { onSignalChecked(*r); });
         connect(s, &TherapySession::calibrationFailed, this, [this](const Error& e) {
             line(QStringLiteral("calibration failed: %1").arg(QString::fromStdString(e.message())));
-            m_exitCode = kExitFailure;
-            m_thread->session()->end(QStringLiteral("calibration failed"), SessionEnd::Fault);
+            endAsFault(QStringLiteral("calibration failed"));
         });
         connect(s, &TherapySession::decodingWith, this,
                 [this](const QString& path, const QString& why) {
@@ -394,6 +393,12 @@ private:
         }
     }
 
+    /// Headless, nobody can resolve what stopped the session: it ends as a fault, exit 1.
+    void endAsFault(const QString& reason) {
+        m_exitCode = kExitFailure;
+        m_thread->session()->end(reason, SessionEnd::Fault);
+    }
+
     void onHand(const HandState& hand) {
         if (hand.readiness == m_readiness) {
             return;
@@ -421,19 +426,15 @@ private:
                               ? QStringLiteral("the finger that could not follow is unpowered, "
                                                "the others relaxed to open")
                               : QStringLiteral("the hand relaxed to open, still powered")));
-            m_exitCode = kExitFailure;
-            m_thread->session()->end(
-                QStringLiteral("latched fault during the session: %1").arg(faultList(hand.faults)),
-                SessionEnd::Fault);
+            endAsFault(
+                QStringLiteral("latched fault during the session: %1").arg(faultList(hand.faults)));
             return;
         }
         if (hand.readiness == HandReadiness::Unpowered) {
             if (m_wasReady) {
                 line(QStringLiteral("the hand lost power during the session; it stays unpowered "
                                     "until a therapist checks it"));
-                m_exitCode = kExitFailure;
-                m_thread->session()->end(QStringLiteral("the hand lost power during the session"),
-                                         SessionEnd::Fault);
+                endAsFault(QStringLiteral("the hand lost power during the session"));
                 return;
             }
             if (m_options.exo == QLatin1String("simulated")) {
@@ -445,10 +446,7 @@ private:
                 // (a restart, a supply that came and went): the fingers may have moved since.
                 line(QStringLiteral("the hand lost power again before the therapy; it stays "
                                     "unpowered until a therapist checks it"));
-                m_exitCode = kExitFailure;
-                m_thread->session()->end(
-                    QStringLiteral("the hand lost power again before the therapy"),
-                    SessionEnd::Fault);
+                endAsFault(QStringLiteral("the hand lost power again before the therapy"));
             } else if (m_options.handOpenConfirmed || m_options.clearEstopConfirmed) {
                 m_powerOnUsed = true;
                 line(QStringLiteral("hand unpowered: powering on at the open angle, as the "
@@ -459,10 +457,7 @@ private:
                 // the servo's native speed: only somebody who sees the hand may confirm it.
                 line(QStringLiteral("hand unpowered: nothing was powered; check that the hand is "
                                     "open and relaxed and run again with --hand-open-confirmed"));
-                m_exitCode = kExitFailure;
-                m_thread->session()->end(
-                    QStringLiteral("the hand is unpowered and nobody confirmed it open"),
-                    SessionEnd::Fault);
+                endAsFault(QStringLiteral("the hand is unpowered and nobody confirmed it open"));
             }
         } else if (hand.readiness == HandReadiness::Latched) {
             if (m_options.clearEstopConfirmed && !m_clearUsed && m_latchedAtConnect) {
@@ -478,19 +473,15 @@ private:
                 line(QStringLiteral("exoskeleton latched a fault after it connected (%1); the "
                                     "latch stays until a therapist checks the hand")
                          .arg(faultList(hand.faults)));
-                m_exitCode = kExitFailure;
-                m_thread->session()->end(
-                    QStringLiteral("latched fault after connect: %1").arg(faultList(hand.faults)),
-                    SessionEnd::Fault);
+                endAsFault(
+                    QStringLiteral("latched fault after connect: %1").arg(faultList(hand.faults)));
             } else {
                 line(QStringLiteral("exoskeleton reports a latched fault (%1); check that the "
                                     "hand is open and relaxed and run again with "
                                     "--clear-estop-confirmed to clear it")
                          .arg(faultList(hand.faults)));
-                m_exitCode = kExitFailure;
-                m_thread->session()->end(
-                    QStringLiteral("latched fault at connect: %1").arg(faultList(hand.faults)),
-                    SessionEnd::Fault);
+                endAsFault(
+                    QStringLiteral("latched fault at connect: %1").arg(faultList(hand.faults)));
             }
         }
     }
@@ -521,8 +512,7 @@ private:
                                     "the hand")
                          .arg(n.detail));
             }
-            m_exitCode = kExitFailure;
-            m_thread->session()->end(n.detail, SessionEnd::Fault);
+            endAsFault(n.detail);
         }
     }
 
